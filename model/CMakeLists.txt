@@ -1,0 +1,21 @@
+# footfall_model: the plant. URDF (urdfdom) -> RobotDescription -> Simbody MultibodySystem,
+# height-field terrain and penalty foot contact, CVODE integration between 1 kHz samples,
+# sensors, and the estimator's dynamics terms.
+find_package(Simbody 3.7 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(urdfdom REQUIRED)
+
+file(GLOB FOOTFALL_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(footfall_model STATIC ${FOOTFALL_MODEL_SOURCES})
+add_library(footfall::model ALIAS footfall_model)
+target_include_directories(footfall_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(footfall_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+# Link-order trap (../shared/notes/simbody-sundials.md): libSimTKmath.so exports an old
+# SUNDIALS (N_V*, Dense*). Linking SUNDIALS 6 *statically* binds CVODE's own calls inside the
+# executable, so SimTK's copies can never interpose. Never use SimTK::CPodesIntegrator here.
+# tests/model/link_order_test.cpp fails if this ever regresses.
+target_link_libraries(footfall_model
+  PUBLIC footfall::estimator Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon
+  PRIVATE SUNDIALS::cvode_static ${urdfdom_LIBRARIES} footfall_options)
+target_compile_definitions(footfall_model PUBLIC
+  FOOTFALL_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,43 @@
+# Tests mirror the source folders: tests/<folder>/*_test.cpp, one ctest entry per gtest case
+# group; benchmarks are tests/<folder>/*_bench.cpp (built, not run by ctest).
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
+
+# footfall_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l])
+function(footfall_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main footfall_options)
+  target_compile_definitions(${name} PRIVATE FOOTFALL_SOURCE_DIR="${FOOTFALL_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+# footfall_add_bench(NAME SOURCES a.cpp LIBS lib1)
+function(footfall_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark footfall_options)
+  target_compile_definitions(${name} PRIVATE FOOTFALL_SOURCE_DIR="${FOOTFALL_SOURCE_DIR}")
+endfunction()
+
+# footfall_add_folder(PREFIX LIB): every *_test.cpp in the calling folder becomes the gtest
+# executable PREFIX_<name>, every *_bench.cpp the benchmark executable <name>, linked to LIB.
+function(footfall_add_folder prefix lib)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  foreach(src ${tests})
+    get_filename_component(n ${src} NAME_WE)
+    footfall_add_test(${prefix}_${n} SOURCES ${src} LIBS ${lib} LABELS ${prefix})
+  endforeach()
+  file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+  foreach(src ${benches})
+    get_filename_component(n ${src} NAME_WE)
+    footfall_add_bench(${n} SOURCES ${src} LIBS ${lib})
+  endforeach()
+endfunction()
+
+foreach(dir estimator model control fmu scenarios)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
