@@ -6,6 +6,16 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(urdfdom REQUIRED)
 
 file(GLOB FOOTFALL_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Only model/src/sim_*.cpp include Simbody, and they are compiled as C++17: Simbody 3.7's
+# headers do not compile as C++20 with GCC 12 (SimTK index types' operator== is ambiguous
+# with C++20's reversed candidates; GCC 13 implements the P2468 fix). Public headers are
+# Simbody-free, so everything else stays C++20.
+file(GLOB FOOTFALL_MODEL_SIMBODY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim_*.cpp)
+# They are also compiled without NDEBUG: Debian's Simbody is built without it, and SimTK's
+# StateImpl has debug-only members, so an NDEBUG build of inline SimTK code disagrees with
+# the library about the layout (it crashed in ListOfDependents::notePrerequisiteChange).
+set_source_files_properties(${FOOTFALL_MODEL_SIMBODY_SOURCES} PROPERTIES
+  COMPILE_OPTIONS "-std=c++17;-UNDEBUG")
 add_library(footfall_model STATIC ${FOOTFALL_MODEL_SOURCES})
 add_library(footfall::model ALIAS footfall_model)
 target_include_directories(footfall_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -15,7 +25,8 @@ target_include_directories(footfall_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
 # executable, so SimTK's copies can never interpose. Never use SimTK::CPodesIntegrator here.
 # tests/model/link_order_test.cpp fails if this ever regresses.
 target_link_libraries(footfall_model
-  PUBLIC footfall::estimator Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon
-  PRIVATE SUNDIALS::cvode_static ${urdfdom_LIBRARIES} footfall_options)
+  PUBLIC footfall::estimator Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode_static SimTKsimbody SimTKmath SimTKcommon ${urdfdom_LIBRARIES}
+          footfall_options)
 target_compile_definitions(footfall_model PUBLIC
   FOOTFALL_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -10,7 +10,8 @@ function(footfall_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main footfall_options)
   target_compile_definitions(${name} PRIVATE FOOTFALL_SOURCE_DIR="${FOOTFALL_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_LABELS}/"
+                       PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
 # footfall_add_bench(NAME SOURCES a.cpp LIBS lib1)

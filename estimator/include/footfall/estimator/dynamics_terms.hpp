@@ -19,6 +19,8 @@ struct DynamicsTerms {
   Eigen::VectorXd CTu;      // C(q,u)^T u = (Mdot - C) u for a proper factorization (nu)
   Eigen::VectorXd g;        // generalized gravity force (on the left-hand side) (nu)
   Eigen::VectorXd Stau;     // S^T tau: commanded/measured joint torques mapped to nu (nu)
+                            // Timing: the torque that ACTED OVER (t_{k-1}, t_k], paired with
+                            // the momentum p sampled at t_k (see observer.hpp).
   // Per leg: the 3 x 3 block of the foot point's World-frame translational Jacobian
   // d(p_WF)/d(u_leg) over that leg's three joint rates (columns abad, hip, knee).
   std::array<Eigen::Matrix3d, kNumLegs> J_leg;

@@ -1,0 +1,144 @@
+// The estimator box of one 1 kHz tick (paper Sections III, IV, VI):
+//   dynamics terms -> momentum observer -> tau_d -> foot forces f_W (per leg)
+//   -> phase / height / force models -> Kalman fusion -> P(c) -> hysteresis -> s_hat
+//   -> event FSM -> per-leg mode and control flags.
+//
+// Const parameters (validated at construction; every out-of-range value throws
+// std::invalid_argument naming the parameter and the value), per-instance state, no globals:
+// any number of independent estimators may live in one process. All mutable state is plain
+// members, so copying an Estimator is a full snapshot; serialize()/deserialize() give the same
+// as a vector of doubles that restores bit-identically (for an FMU's get/set state).
+// update() does not allocate.
+//
+// Bad input handling:
+//  - wrong vector sizes are a caller bug: std::invalid_argument;
+//  - a NaN or inf anywhere in the inputs, or a time that is not after the last accepted one,
+//    refuses the step: the status says so, observer, FSM and hysteresis state stay untouched,
+//    the outputs keep the last accepted values, and the next good sample continues. (The
+//    observers assume a fixed dt, so the first sample after a refused one attributes the
+//    momentum change over the skipped interval to one interval: a transient of about
+//    (1 - gamma) times the missed impulse / dt, decaying like gamma^k.)
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "footfall/estimator/contact_model.hpp"
+#include "footfall/estimator/dynamics_terms.hpp"
+#include "footfall/estimator/event_fsm.hpp"
+#include "footfall/estimator/foot_force.hpp"
+#include "footfall/estimator/observer.hpp"
+
+namespace footfall::estimator {
+
+struct EstimatorParams {
+  // Number of generalized velocities; >= 18 (the legs' dofs start at leg_dof_start(0) = 6).
+  int nu = 18;
+  ObserverParams observer;  // kind, cutoff_hz (15), dt (1e-3 s) -- dt is the estimator's tick
+  ForceMapParams force_map;
+  ContactModelParams contact;
+  HysteresisParams hysteresis;
+  FsmParams fsm;  // fsm.start_in_stance also starts s_hat at 1
+};
+
+void validate(const EstimatorParams& params);
+
+enum class UpdateStatus : int {
+  kOk = 0,
+  kRejectedNonFinite = 1,  // NaN/inf in the time, dynamics terms or subphases
+  kRejectedTime = 2,       // time not after the last accepted sample
+};
+std::string_view update_status_name(UpdateStatus status);
+
+struct LegEstimate {
+  Eigen::Vector3d f_hat_W = Eigen::Vector3d::Zero();  // force on the foot, World [N]
+  double sigma_min_J_m = 0.0;     // smallest singular value of J_leg [m]
+  bool force_regularized = false; // near-singular J_leg: damped solve
+  double p_phase = 0.0;           // P(c | s_phi, phi)
+  double p_height = 0.0;          // P(c | p_z)
+  double p_force = 0.0;           // P(c | f_z)
+  double p_contact = 0.0;         // fused P(c), [0, 1]
+  bool s_hat = false;             // detected contact (hysteresis on P(c))
+  LegMode mode = LegMode::kSwing; // event-FSM mode
+  bool hold_foot = false;         // see event_fsm.hpp
+  bool balance_available = false;
+  bool extend_to_ground = false;
+};
+
+struct EstimatorOutput {
+  UpdateStatus status = UpdateStatus::kOk;  // of the latest update() call
+  double time_s = 0.0;                      // time of the last ACCEPTED sample
+  Eigen::VectorXd tau_d;                    // disturbance estimate (nu)
+  std::array<LegEstimate, kNumLegs> legs{};
+  int transitions = 0;                      // FSM transitions made by the last accepted tick
+  std::uint64_t accepted = 0;               // samples accepted so far
+  std::uint64_t rejected = 0;               // samples refused so far
+};
+
+class Estimator {
+ public:
+  explicit Estimator(const EstimatorParams& params = {});
+
+  // One sample at time t_s [s] (see observer.hpp for which torque goes with which momentum).
+  // s_phi: scheduled contact per leg; phi: that leg's subphase in [0, 1] of its scheduled
+  // stance or swing. Returns the output, also available from output().
+  const EstimatorOutput& update(double t_s, const DynamicsTerms& dyn,
+                                const std::array<bool, kNumLegs>& s_phi,
+                                const std::array<double, kNumLegs>& phi);
+
+  const EstimatorOutput& output() const { return out_; }
+  const EstimatorParams& params() const { return params_; }
+  const MomentumObserver& observer() const { return observer_; }
+  const ContactFusion& fusion() const { return fusion_; }
+  const EventFsm& fsm() const { return fsm_; }
+  const TransitionLog& transitions() const { return fsm_.log(); }
+  void clear_transition_log() { fsm_.log().clear(); }
+  // Back to the state right after construction.
+  void reset();
+
+  // Full mutable state as doubles; deserialize() into an estimator built with the same
+  // parameters restores it bit-identically. Throws std::invalid_argument on a snapshot of a
+  // different format, size or parameter set (nu, observer kind, cutoff, dt are checked).
+  std::vector<double> serialize() const;
+  void deserialize(std::span<const double> state);
+
+ private:
+  void check_sizes(const DynamicsTerms& dyn) const;
+  static bool all_finite(double t_s, const DynamicsTerms& dyn,
+                         const std::array<double, kNumLegs>& phi);
+
+  EstimatorParams params_;
+  MomentumObserver observer_;
+  FootForceMapper force_map_;
+  ContactFusion fusion_;
+  std::array<Hysteresis, kNumLegs> hysteresis_;
+  EventFsm fsm_;
+  bool has_time_ = false;  // a sample was accepted (out_.time_s is valid)
+  EstimatorOutput out_;
+};
+
+// The three observers side by side on identical inputs (for the observer comparison), with
+// the same foot-force mapping. Value type; update() does not allocate.
+class ObserverBank {
+ public:
+  ObserverBank(double cutoff_hz, double dt, int nu, const ForceMapParams& force_map = {});
+  // Returns false (and changes nothing) on NaN/inf input; sizes are checked (throws).
+  bool update(const DynamicsTerms& dyn);
+  const MomentumObserver& observer(ObserverKind kind) const {
+    return observers_[static_cast<int>(kind)];
+  }
+  const Eigen::VectorXd& tau_d(ObserverKind kind) const { return observer(kind).tau_d(); }
+  const FootForce& foot_force(ObserverKind kind, int leg) const {
+    return forces_[static_cast<int>(kind)][leg];
+  }
+
+ private:
+  std::array<MomentumObserver, kNumObserverKinds> observers_;
+  FootForceMapper force_map_;
+  std::array<std::array<FootForce, kNumLegs>, kNumObserverKinds> forces_{};
+};
+
+}  // namespace footfall::estimator

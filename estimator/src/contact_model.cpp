@@ -1,0 +1,131 @@
+#include "footfall/estimator/contact_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "validate.hpp"
+
+namespace footfall::estimator {
+namespace {
+
+double inv_sigma_sqrt2(double variance) { return 1.0 / std::sqrt(2.0 * variance); }
+
+double phase_probability(bool s_phi, double phi, double mu_c0, double k_c0, double mu_c1,
+                         double k_c1, double mu_cbar0, double k_cbar0, double mu_cbar1,
+                         double k_cbar1) {
+  // Only the active branch is evaluated: s_phi and sbar_phi are 0/1 switches. The erf sum
+  // is a probability only for ordered means and phi between them; otherwise the stance
+  // branch can dip below 0 (phi < mu_c0 with sigma_c0 < sigma_c1) and the swing branch can
+  // exceed 1 (mu_cbar0 > mu_cbar1), hence the clamp.
+  const double p =
+      s_phi ? 0.5 * (std::erf((phi - mu_c0) * k_c0) + std::erf((mu_c1 - phi) * k_c1))
+            : 0.5 * (2.0 + std::erf((mu_cbar0 - phi) * k_cbar0) +
+                     std::erf((phi - mu_cbar1) * k_cbar1));
+  return std::clamp(p, 0.0, 1.0);
+}
+
+}  // namespace
+
+void validate(const ContactModelParams& params) {
+  const auto& ph = params.phase;
+  const auto mean = [](double v, const char* name) {
+    detail::require(detail::in_closed(v, -1.0, 2.0), name, v, "in [-1, 2] (subphase)");
+  };
+  const auto var = [](double v, const char* name) {
+    detail::require(detail::in_open_closed(v, 0.0, 10.0), name, v, "in (0, 10]");
+  };
+  mean(ph.mu_c0, "contact.phase.mu_c0");
+  var(ph.var_c0, "contact.phase.var_c0");
+  mean(ph.mu_c1, "contact.phase.mu_c1");
+  var(ph.var_c1, "contact.phase.var_c1");
+  mean(ph.mu_cbar0, "contact.phase.mu_cbar0");
+  var(ph.var_cbar0, "contact.phase.var_cbar0");
+  mean(ph.mu_cbar1, "contact.phase.mu_cbar1");
+  var(ph.var_cbar1, "contact.phase.var_cbar1");
+  detail::require(detail::in_closed(params.height.mu_zg_m, -100.0, 100.0),
+                  "contact.height.mu_zg_m [m]", params.height.mu_zg_m, "in [-100, 100]");
+  detail::require(detail::in_open_closed(params.height.var_zg_m2, 0.0, 100.0),
+                  "contact.height.var_zg_m2 [m^2]", params.height.var_zg_m2, "in (0, 100]");
+  detail::require(detail::in_closed(params.force.mu_fc_N, -1e5, 1e5), "contact.force.mu_fc_N [N]",
+                  params.force.mu_fc_N, "in [-1e5, 1e5]");
+  detail::require(detail::in_open_closed(params.force.var_fc_N2, 0.0, 1e8),
+                  "contact.force.var_fc_N2 [N^2]", params.force.var_fc_N2, "in (0, 1e8]");
+  const auto cov = [](double v, const char* name) {
+    detail::require(detail::in_open_closed(v, 0.0, 1e6), name, v, "in (0, 1e6]");
+  };
+  cov(params.fusion.var_w, "contact.fusion.var_w");
+  cov(params.fusion.var_v1, "contact.fusion.var_v1");
+  cov(params.fusion.var_v2, "contact.fusion.var_v2");
+}
+
+double phase_contact_probability(bool s_phi, double phi, const PhaseModelParams& p) {
+  return phase_probability(s_phi, phi, p.mu_c0, inv_sigma_sqrt2(p.var_c0), p.mu_c1,
+                           inv_sigma_sqrt2(p.var_c1), p.mu_cbar0, inv_sigma_sqrt2(p.var_cbar0),
+                           p.mu_cbar1, inv_sigma_sqrt2(p.var_cbar1));
+}
+
+double height_contact_probability(double p_z_m, const HeightModelParams& p) {
+  return 0.5 * (1.0 + std::erf((p.mu_zg_m - p_z_m) * inv_sigma_sqrt2(p.var_zg_m2)));
+}
+
+double force_contact_probability(double f_z_N, const ForceModelParams& p) {
+  return 0.5 * (1.0 + std::erf((f_z_N - p.mu_fc_N) * inv_sigma_sqrt2(p.var_fc_N2)));
+}
+
+ContactFusion::ContactFusion(const ContactModelParams& params) : params_(params) {
+  validate(params);
+  const auto& ph = params.phase;
+  k_c0_ = inv_sigma_sqrt2(ph.var_c0);
+  k_c1_ = inv_sigma_sqrt2(ph.var_c1);
+  k_cbar0_ = inv_sigma_sqrt2(ph.var_cbar0);
+  k_cbar1_ = inv_sigma_sqrt2(ph.var_cbar1);
+  k_zg_ = inv_sigma_sqrt2(params.height.var_zg_m2);
+  k_fc_ = inv_sigma_sqrt2(params.force.var_fc_N2);
+  const auto& f = params.fusion;
+  var_post_ = 1.0 / (1.0 / f.var_w + 1.0 / f.var_v1 + 1.0 / f.var_v2);
+  w_u_ = var_post_ / f.var_w;
+  w_z1_ = var_post_ / f.var_v1;
+  w_z2_ = var_post_ / f.var_v2;
+}
+
+double ContactFusion::fuse(double u, double z_height, double z_force) const {
+  return std::clamp(w_u_ * u + w_z1_ * z_height + w_z2_ * z_force, 0.0, 1.0);
+}
+
+LegContactProbabilities ContactFusion::evaluate(bool s_phi, double phi, double p_z_m,
+                                                double f_z_N) const {
+  const auto& ph = params_.phase;
+  LegContactProbabilities out;
+  out.phase = phase_probability(s_phi, phi, ph.mu_c0, k_c0_, ph.mu_c1, k_c1_, ph.mu_cbar0,
+                                k_cbar0_, ph.mu_cbar1, k_cbar1_);
+  out.height = 0.5 * (1.0 + std::erf((params_.height.mu_zg_m - p_z_m) * k_zg_));
+  out.force = 0.5 * (1.0 + std::erf((f_z_N - params_.force.mu_fc_N) * k_fc_));
+  out.fused = fuse(out.phase, out.height, out.force);
+  return out;
+}
+
+void validate(const HysteresisParams& params) {
+  detail::require(detail::in_open(params.on_level, 0.0, 1.0), "hysteresis.on_level",
+                  params.on_level, "in (0, 1)");
+  detail::require(std::isfinite(params.off_level) && params.off_level >= 0.0 &&
+                      params.off_level <= params.on_level,
+                  "hysteresis.off_level", params.off_level,
+                  "in [0, on_level = " + detail::format_number(params.on_level) + "]");
+}
+
+Hysteresis::Hysteresis(const HysteresisParams& params, bool initial_state)
+    : params_(params), state_(initial_state) {
+  validate(params);
+}
+
+bool Hysteresis::update(double p_contact) {
+  if (p_contact > params_.on_level) {
+    state_ = true;
+  } else if (p_contact <= params_.off_level) {
+    state_ = false;
+  }
+  return state_;
+}
+
+}  // namespace footfall::estimator

@@ -1,0 +1,226 @@
+#include "footfall/estimator/event_fsm.hpp"
+
+#include <cassert>
+#include <stdexcept>
+#include <string>
+
+#include "validate.hpp"
+
+namespace footfall::estimator {
+namespace {
+
+constexpr double kTimeTolerance_s = 1e-9;
+
+bool elapsed(double t_s, double since_s, double duration_s) {
+  return t_s - since_s >= duration_s - kTimeTolerance_s;
+}
+
+LegMode mode_from_int(std::int64_t v) {
+  if (v < 0 || v >= kNumLegModes) {
+    throw std::invalid_argument("footfall::estimator: state snapshot holds leg mode " +
+                                std::to_string(v) + ", valid are 0.." +
+                                std::to_string(kNumLegModes - 1));
+  }
+  return static_cast<LegMode>(v);
+}
+
+}  // namespace
+
+std::string_view leg_mode_name(LegMode mode) {
+  switch (mode) {
+    case LegMode::kSwing: return "Swing";
+    case LegMode::kStance: return "Stance";
+    case LegMode::kEarlyContact: return "EarlyContact";
+    case LegMode::kLateContact: return "LateContact";
+    case LegMode::kContactLost: return "ContactLost";
+    case LegMode::kContactTimeout: return "ContactTimeout";
+  }
+  return "unknown";
+}
+
+LegFlags leg_mode_flags(LegMode mode) {
+  switch (mode) {
+    case LegMode::kSwing: return {false, false, false};
+    case LegMode::kStance: return {false, true, false};
+    case LegMode::kEarlyContact: return {true, false, false};
+    case LegMode::kLateContact: return {false, false, true};
+    case LegMode::kContactLost: return {false, false, true};
+    case LegMode::kContactTimeout: return {true, false, false};
+  }
+  return {};
+}
+
+void validate(const FsmParams& params) {
+  detail::require(detail::in_closed(params.t_delay_s, 0.0, 10.0), "fsm.t_delay_s [s]",
+                  params.t_delay_s, "in [0, 10]");
+  detail::require(detail::in_open_closed(params.search_timeout_s, 0.0, 100.0),
+                  "fsm.search_timeout_s [s]", params.search_timeout_s, "in (0, 100]");
+  detail::require(params.log_capacity >= 1 && params.log_capacity <= (1 << 20),
+                  "fsm.log_capacity", params.log_capacity, "in [1, 1048576]");
+}
+
+// ---------------------------------------------------------------------------------------------
+TransitionLog::TransitionLog(int capacity) {
+  detail::require(capacity >= 1 && capacity <= (1 << 20), "fsm.log_capacity", capacity,
+                  "in [1, 1048576]");
+  ring_.resize(static_cast<std::size_t>(capacity));
+}
+
+void TransitionLog::push(const Transition& tr) {
+  const std::size_t cap = ring_.size();
+  if (count_ < cap) {
+    ring_[(head_ + count_) % cap] = tr;
+    ++count_;
+  } else {
+    ring_[head_] = tr;  // overwrite the oldest
+    head_ = (head_ + 1) % cap;
+  }
+  ++total_;
+}
+
+const Transition& TransitionLog::operator[](int i) const {
+  assert(i >= 0 && static_cast<std::size_t>(i) < count_);
+  return ring_[(head_ + static_cast<std::size_t>(i)) % ring_.size()];
+}
+
+void TransitionLog::clear() {
+  head_ = 0;
+  count_ = 0;
+  total_ = 0;
+}
+
+void TransitionLog::save_state(StateWriter& out) const {
+  out.put_int(static_cast<std::int64_t>(ring_.size()));
+  out.put_int(static_cast<std::int64_t>(count_));
+  out.put_int(static_cast<std::int64_t>(total_));
+  for (int i = 0; i < size(); ++i) {
+    const Transition& tr = (*this)[i];
+    out.put(tr.time_s);
+    out.put_int(tr.leg);
+    out.put_int(static_cast<int>(tr.from));
+    out.put_int(static_cast<int>(tr.to));
+  }
+}
+
+void TransitionLog::load_state(StateReader& in) {
+  const std::int64_t cap = in.get_int();
+  if (cap != static_cast<std::int64_t>(ring_.size())) {
+    throw std::invalid_argument("footfall::estimator: state snapshot has a transition log of "
+                                "capacity " + std::to_string(cap) + ", this one has " +
+                                std::to_string(ring_.size()));
+  }
+  const std::int64_t count = in.get_int();
+  const std::int64_t total = in.get_int();
+  if (count < 0 || count > cap || total < count) {
+    throw std::invalid_argument("footfall::estimator: state snapshot has an inconsistent "
+                                "transition log (count " + std::to_string(count) + ", total " +
+                                std::to_string(total) + ")");
+  }
+  head_ = 0;
+  count_ = static_cast<std::size_t>(count);
+  total_ = static_cast<std::uint64_t>(total);
+  for (std::size_t i = 0; i < count_; ++i) {
+    Transition& tr = ring_[i];
+    tr.time_s = in.get();
+    const std::int64_t leg = in.get_int();
+    if (leg < 0 || leg >= kNumLegs) {
+      throw std::invalid_argument("footfall::estimator: state snapshot holds leg index " +
+                                  std::to_string(leg));
+    }
+    tr.leg = static_cast<int>(leg);
+    tr.from = mode_from_int(in.get_int());
+    tr.to = mode_from_int(in.get_int());
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+EventFsm::EventFsm(const FsmParams& params) : params_(params), log_(params.log_capacity) {
+  validate(params);
+  reset();
+}
+
+void EventFsm::reset() {
+  for (auto& leg : legs_) {
+    leg = LegFsmState{};
+    leg.mode = params_.start_in_stance ? LegMode::kStance : LegMode::kSwing;
+    leg.prev_s_phi = params_.start_in_stance;
+  }
+  log_.clear();
+}
+
+LegMode EventFsm::next_mode(const LegFsmState& leg, double t_s, bool s_phi, bool s_hat) const {
+  const bool fell = leg.prev_s_phi && !s_phi;
+  switch (leg.mode) {
+    case LegMode::kSwing:
+      if (s_phi) return s_hat ? LegMode::kStance : LegMode::kLateContact;
+      if (s_hat && leg.armed) return LegMode::kEarlyContact;
+      return LegMode::kSwing;
+    case LegMode::kEarlyContact:
+      if (!s_hat) return s_phi ? LegMode::kLateContact : LegMode::kSwing;
+      if (s_phi) return LegMode::kStance;
+      if (elapsed(t_s, leg.t_entered_s, params_.t_delay_s)) return LegMode::kStance;
+      return LegMode::kEarlyContact;
+    case LegMode::kStance:
+      if (fell) return LegMode::kSwing;
+      if (!s_hat) return s_phi ? LegMode::kContactLost : LegMode::kSwing;
+      return LegMode::kStance;
+    case LegMode::kLateContact:
+    case LegMode::kContactLost:
+      if (!s_phi) return LegMode::kSwing;
+      if (s_hat) return LegMode::kStance;
+      if (elapsed(t_s, leg.t_entered_s, params_.search_timeout_s)) return LegMode::kContactTimeout;
+      return leg.mode;
+    case LegMode::kContactTimeout:
+      if (!s_phi) return LegMode::kSwing;
+      if (s_hat) return LegMode::kStance;
+      return LegMode::kContactTimeout;
+  }
+  return leg.mode;
+}
+
+int EventFsm::update(double t_s, const std::array<bool, kNumLegs>& s_phi,
+                     const std::array<bool, kNumLegs>& s_hat) {
+  int transitions = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    LegFsmState& leg = legs_[i];
+    if (!leg.started) {
+      leg.t_entered_s = t_s;  // the initial mode counts as entered at the first tick
+      leg.started = true;
+    }
+    if (leg.mode == LegMode::kSwing && !s_hat[i]) leg.armed = true;
+    const LegMode next = next_mode(leg, t_s, s_phi[i], s_hat[i]);
+    if (next != leg.mode) {
+      log_.push({t_s, i, leg.mode, next});
+      leg.mode = next;
+      leg.t_entered_s = t_s;
+      if (next == LegMode::kSwing) leg.armed = !s_hat[i];
+      ++transitions;
+    }
+    leg.prev_s_phi = s_phi[i];
+  }
+  return transitions;
+}
+
+void EventFsm::save_state(StateWriter& out) const {
+  for (const auto& leg : legs_) {
+    out.put_int(static_cast<int>(leg.mode));
+    out.put(leg.t_entered_s);
+    out.put_bool(leg.prev_s_phi);
+    out.put_bool(leg.armed);
+    out.put_bool(leg.started);
+  }
+  log_.save_state(out);
+}
+
+void EventFsm::load_state(StateReader& in) {
+  for (auto& leg : legs_) {
+    leg.mode = mode_from_int(in.get_int());
+    leg.t_entered_s = in.get();
+    leg.prev_s_phi = in.get_bool();
+    leg.armed = in.get_bool();
+    leg.started = in.get_bool();
+  }
+  log_.load_state(in);
+}
+
+}  // namespace footfall::estimator

@@ -1,0 +1,121 @@
+#include "footfall/estimator/observer.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "validate.hpp"
+
+namespace footfall::estimator {
+
+ObserverKind observer_kind_from_name(std::string_view name) {
+  if (name == "continuous") return ObserverKind::kContinuous;
+  if (name == "discrete") return ObserverKind::kDiscrete;
+  if (name == "integral") return ObserverKind::kIntegral;
+  throw std::invalid_argument("footfall::estimator: unknown observer \"" + std::string(name) +
+                              "\": must be continuous, discrete or integral");
+}
+
+std::string_view observer_kind_name(ObserverKind kind) {
+  switch (kind) {
+    case ObserverKind::kContinuous: return "continuous";
+    case ObserverKind::kDiscrete: return "discrete";
+    case ObserverKind::kIntegral: return "integral";
+  }
+  return "unknown";
+}
+
+double cutoff_hz_to_lambda(double cutoff_hz) { return 2.0 * std::numbers::pi * cutoff_hz; }
+
+void validate(const ObserverParams& params) {
+  const int k = static_cast<int>(params.kind);
+  detail::require(k >= 0 && k < kNumObserverKinds, "observer.kind", k,
+                  "0 (continuous), 1 (discrete) or 2 (integral)");
+  detail::require(detail::in_open_closed(params.dt, 0.0, 1.0), "observer.dt [s]", params.dt,
+                  "in (0, 1]");
+  if (params.kind == ObserverKind::kIntegral) {
+    const double f_max = 1.0 / (2.0 * std::numbers::pi * params.dt);
+    detail::require(detail::in_open(params.cutoff_hz, 0.0, f_max), "observer.cutoff_hz [Hz]",
+                    params.cutoff_hz,
+                    "in (0, 1/(2 pi dt) = " + detail::format_number(f_max) +
+                        ") for the integral observer (lambda dt < 1)");
+  } else {
+    const double f_max = 0.5 / params.dt;
+    detail::require(detail::in_open(params.cutoff_hz, 0.0, f_max), "observer.cutoff_hz [Hz]",
+                    params.cutoff_hz, "in (0, 0.5/dt = " + detail::format_number(f_max) + ")");
+  }
+}
+
+MomentumObserver::MomentumObserver(const ObserverParams& params, int nu) : params_(params) {
+  validate(params);
+  detail::require(nu >= 1 && nu <= 100000, "observer nu", nu, "in [1, 100000]");
+  lambda_ = cutoff_hz_to_lambda(params.cutoff_hz);
+  gamma_ = std::exp(-lambda_ * params.dt);
+  beta_ = (1.0 - gamma_) / (gamma_ * params.dt);
+  feedforward_ = params.kind == ObserverKind::kDiscrete ? beta_ : lambda_;
+  tau_d_ = Eigen::VectorXd::Zero(nu);
+  w_ = Eigen::VectorXd::Zero(nu);
+  p0_ = Eigen::VectorXd::Zero(nu);
+  integral_ = Eigen::VectorXd::Zero(nu);
+}
+
+double MomentumObserver::pole() const {
+  return params_.kind == ObserverKind::kIntegral ? 1.0 - lambda_ * params_.dt : gamma_;
+}
+
+void MomentumObserver::reset() {
+  initialized_ = false;
+  tau_d_.setZero();
+  w_.setZero();
+  p0_.setZero();
+  integral_.setZero();
+}
+
+const Eigen::VectorXd& MomentumObserver::update(const Eigen::Ref<const Eigen::VectorXd>& p,
+                                                const Eigen::Ref<const Eigen::VectorXd>& CTu,
+                                                const Eigen::Ref<const Eigen::VectorXd>& g,
+                                                const Eigen::Ref<const Eigen::VectorXd>& Stau) {
+  assert(p.size() == tau_d_.size() && CTu.size() == tau_d_.size() &&
+         g.size() == tau_d_.size() && Stau.size() == tau_d_.size());
+  if (params_.kind == ObserverKind::kIntegral) {
+    if (!initialized_) {
+      p0_ = p;
+      integral_.setZero();
+      tau_d_.setZero();
+    } else {
+      // Forward Euler: the feedback term uses the previous residual.
+      integral_ += params_.dt * (Stau + CTu - g + tau_d_);
+      tau_d_ = lambda_ * (p - p0_ - integral_);
+    }
+  } else {
+    const double k = feedforward_;
+    if (!initialized_) {
+      w_ = k * p;  // tau_d_0 = 0 (absorbs the p_0 term of the summation by parts)
+    } else {
+      w_ = gamma_ * w_ + (1.0 - gamma_) * (k * p + Stau + CTu - g);
+    }
+    tau_d_ = k * p - w_;
+  }
+  initialized_ = true;
+  return tau_d_;
+}
+
+void MomentumObserver::save_state(StateWriter& out) const {
+  out.put_bool(initialized_);
+  out.put_vector(tau_d_);
+  out.put_vector(w_);
+  out.put_vector(p0_);
+  out.put_vector(integral_);
+}
+
+void MomentumObserver::load_state(StateReader& in) {
+  initialized_ = in.get_bool();
+  in.get_vector(tau_d_);
+  in.get_vector(w_);
+  in.get_vector(p0_);
+  in.get_vector(integral_);
+}
+
+}  // namespace footfall::estimator

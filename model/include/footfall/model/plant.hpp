@@ -1,0 +1,172 @@
+// The plant's public face, in Eigen types only. Simbody lives behind it (model/src/sim_*):
+// Simbody 3.7's headers do not compile as C++20 with GCC 12 (its index types' operator== is
+// ambiguous with C++20's reversed candidates), so those files are C++17 and nothing else
+// includes Simbody.
+//
+// RobotModel: built once from a RobotDescription (a Simbody MultibodySystem with gravity,
+// joint torques held between samples, optional joint friction and foot contact); const
+// afterwards and shareable between runs and threads.
+// Plant: one run. Its own state and CVODE integrator (see sim_integrator.hpp) stepping from
+// sample to sample with the joint torques held.
+// EstimatorTermsEvaluator: the estimator's dynamics terms at a sampled state.
+//
+// Layout (robot_description.hpp): q = [qw qx qy qz, p_WB (3), joints], u = [w_WB (3, World),
+// v_WB (3, World), joint rates]; the quadruped has nq = 19, nu = 18.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "footfall/estimator/dynamics_terms.hpp"
+#include "footfall/model/contact.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/model/terrain.hpp"
+
+namespace footfall::model {
+
+struct ModelOptions {
+  double gravity = 9.81;  // [m/s^2], along -z of World
+  // Joint friction from the URDF <dynamics>: tau_f = -damping qd - friction tanh(qd / v).
+  bool joint_friction = false;
+  double friction_velocity = 0.05;  // v [rad/s], smoothing of the dry friction
+};
+
+struct IntegratorConfig {
+  // Defaults: the torques jump at every sample (quantized, differenced encoder velocities in
+  // the controller), and an atol on u much below the velocity change such a jump causes over
+  // one sample makes BDF cut its step several times per sample. See the plant benchmark
+  // for the resulting trajectory error against a tight-tolerance run.
+  double rtol = 1e-3;      // relative tolerance [-]
+  double atol_q = 1e-5;    // absolute tolerance on q [rad or m]
+  double atol_u = 1e-2;    // absolute tolerance on u [rad/s or m/s]
+  long max_steps = 20000;  // CVODE steps per sample interval before giving up
+  double max_step = 0;     // largest internal step [s]; 0 = no limit
+  bool project_quaternion = true;  // keep free-body quaternions on the unit sphere
+  void validate() const;   // throws std::invalid_argument naming the field
+};
+
+// CVODE failed: the time reached, CVODE's flag name and number, and its message.
+class IntegrationError : public std::runtime_error {
+ public:
+  IntegrationError(double t, int flag, const std::string& message);
+  double time() const { return t_; }
+  int flag() const { return flag_; }
+
+ private:
+  double t_;
+  int flag_;
+};
+
+struct IntegratorStats {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_fails = 0, nonlinear_fails = 0;
+};
+
+class RobotModel {
+ public:
+  // Contact is added when `terrain` is set (needs a quadruped description, i.e. legs).
+  explicit RobotModel(RobotDescription robot, const ModelOptions& options = {},
+                      std::shared_ptr<const Terrain> terrain = nullptr,
+                      const ContactParams& contact = {});
+  ~RobotModel();
+  RobotModel(const RobotModel&) = delete;
+  RobotModel& operator=(const RobotModel&) = delete;
+
+  const RobotDescription& description() const;
+  int nq() const;
+  int nu() const;
+  int num_joints() const;
+  bool has_contact() const;
+  bool floating() const { return description().floating(); }
+
+  // q from a trunk pose and joint angles; u from trunk velocities (World) and joint rates.
+  // For a fixed-base robot the trunk arguments are ignored.
+  Eigen::VectorXd make_q(const Eigen::Quaterniond& R_WB, const Eigen::Vector3d& p_WB,
+                         const Eigen::VectorXd& joints) const;
+  Eigen::VectorXd make_u(const Eigen::Vector3d& w_WB, const Eigen::Vector3d& v_WB,
+                         const Eigen::VectorXd& joint_rates) const;
+  Eigen::VectorXd joint_angles(const Eigen::VectorXd& q) const;
+  Eigen::VectorXd joint_rates(const Eigen::VectorXd& u) const;
+
+  // Rigid-body queries at (q[, u]); no contact or joint friction involved.
+  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;                  // calcM
+  Eigen::VectorXd mass_times(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  Eigen::VectorXd bias_force(const Eigen::VectorXd& q, const Eigen::VectorXd& u) const;  // C u
+  Eigen::VectorXd gravity_force(const Eigen::VectorXd& q) const;  // g (left-hand side)
+  Eigen::MatrixXd foot_jacobian(const Eigen::VectorXd& q, int leg) const;  // 3 x nu, World
+  // Jacobian of the point of leg's knee body that is at p_WP (World) in configuration q.
+  Eigen::MatrixXd point_jacobian(const Eigen::VectorXd& q, int leg,
+                                 const Eigen::Vector3d& p_WP) const;
+  Eigen::Vector3d foot_position(const Eigen::VectorXd& q, int leg) const;  // p_WF
+  Eigen::Vector3d com_position(const Eigen::VectorXd& q) const;            // p_WCom
+  double total_mass() const { return description().total_mass(); }
+  // Kinetic + gravitational (+ contact spring) energy at (q, u) [J].
+  double energy(const Eigen::VectorXd& q, const Eigen::VectorXd& u) const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+class Plant {
+ public:
+  Plant(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& u0,
+        const IntegratorConfig& config = {}, double t0 = 0.0);
+  ~Plant();
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  // Torques (num_joints, q/u order) held from now until set again. NaN/inf throws.
+  void set_joint_torques(const Eigen::VectorXd& tau);
+  // Integrates to t_next > time(). Throws IntegrationError; the plant then stays at the last
+  // sample.
+  void advance_to(double t_next);
+
+  double time() const;
+  const Eigen::VectorXd& q() const { return q_; }
+  const Eigen::VectorXd& u() const { return u_; }
+  // Generalized accelerations at the current sample with the current torques (computed on
+  // demand: one extra dynamics evaluation).
+  Eigen::VectorXd udot() const;
+  const Eigen::VectorXd& joint_torques() const { return tau_; }
+  Eigen::Quaterniond R_WB() const;
+  Eigen::Vector3d p_WB() const { return q_.segment<3>(4); }
+  Eigen::Vector3d w_WB() const { return u_.head<3>(); }
+  Eigen::Vector3d v_WB() const { return u_.segment<3>(3); }
+  // Ground truth per foot at the current sample (the "force plate"); requires contact.
+  std::array<FootContact, kNumLegs> contacts() const;
+  // Foot point positions in World at the current sample.
+  std::array<Eigen::Vector3d, kNumLegs> foot_positions() const;
+  IntegratorStats stats() const;
+  const RobotModel& model() const { return model_; }
+
+ private:
+  void pull();
+  const RobotModel& model_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Eigen::VectorXd q_, u_, tau_;
+};
+
+class EstimatorTermsEvaluator {
+ public:
+  explicit EstimatorTermsEvaluator(const RobotModel& model);
+  ~EstimatorTermsEvaluator();
+  EstimatorTermsEvaluator(const EstimatorTermsEvaluator&) = delete;
+  EstimatorTermsEvaluator& operator=(const EstimatorTermsEvaluator&) = delete;
+  // q (nq), u (nu) in the model's layout; tau: the joint torques for S^T tau. No allocation
+  // after the first call.
+  void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u, const Eigen::VectorXd& tau,
+               estimator::DynamicsTerms& out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace footfall::model

@@ -1,0 +1,133 @@
+// The robot's sensors, sampled once per control tick: joint encoders (quantized, velocity by
+// differencing), measured joint torque, IMU (orientation and body-frame gyro with bias), and the
+// trunk's position and velocity. Eigen only; it sees the plant through TrueSample.
+//
+// The trunk position and linear velocity are ground truth plus white noise: a stand-in for a
+// state estimator (the paper's robot fuses leg kinematics and the IMU for these), not a model
+// of one.
+//
+// Determinism: every random draw comes from one std::mt19937_64 seeded with
+// SensorParams::seed; normal deviates come from our own Box-Muller transform (not
+// std::normal_distribution, whose output differs between standard libraries). Two Sensors with
+// equal params produce bit-identical outputs for equal inputs; reset() restarts the stream.
+// Draw order: at construction/reset, the gyro bias (x, y, z). Then per sample(): joint torque
+// noise (12, joint order), orientation noise (3), gyro white noise (3), position noise (3),
+// velocity noise (3). Every draw is made even when its standard deviation is zero, so changing
+// one noise level never changes the noise of another channel.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <random>
+
+#include "footfall/model/legs.hpp"
+
+namespace footfall::model {
+
+// One value per joint, leg-major: FR, FL, RR, RL, each (abad, hip, knee); see legs.hpp.
+using SensorJointVector = Eigen::Matrix<double, kNumJoints, 1>;
+
+// Gear ratios per joint from shared/notes/cheetah3.md: ab/ad 7.667, hip 7.667, knee 8.846.
+SensorJointVector cheetah3_gear_ratios();
+
+struct SensorParams {
+  double dt = 1e-3;  // sample period [s]; the paper samples at 1 kHz
+
+  // Joint encoders sit on the motors: one joint count is 2 pi / (counts_per_motor_rev x gear
+  // ratio) rad. 4096 (a 12-bit magnetic encoder) is an ASSUMPTION: the paper mentions encoder
+  // quantization but gives no resolution. With the default gear ratios one count is
+  // 2 pi / (4096 x 7.667) = 2.0e-4 rad (ab/ad, hip) and 2 pi / (4096 x 8.846) = 1.73e-4 rad
+  // (knee).
+  int encoder_counts_per_motor_rev = 4096;
+  SensorJointVector gear_ratio = cheetah3_gear_ratios();  // motor turns per joint turn [-]
+
+  // Optional first-order low-pass on the differenced joint velocity, cutoff in Hz; 0 = off.
+  double velocity_cutoff_hz = 0.0;
+
+  // Noise levels (standard deviations; 0 = none). The defaults are assumed orders of magnitude,
+  // not published Cheetah 3 figures.
+  double tau_noise_std = 0.5;           // measured joint torque, white [N m]
+  double orientation_noise_std = 1e-3;  // IMU attitude, small-angle, per body axis, white [rad]
+  double gyro_noise_std = 1e-2;         // gyro white noise per axis, per sample [rad/s]
+  double gyro_bias_std = 5e-3;          // gyro bias per axis, drawn once per run [rad/s]
+  double position_noise_std = 5e-3;     // trunk position in World, white [m]
+  double velocity_noise_std = 2e-2;     // trunk velocity in World, white [m/s]
+
+  std::uint64_t seed = 1;
+
+  // Throws std::invalid_argument naming the parameter and its value, e.g.
+  // "SensorParams.dt must be finite and > 0 (got -0.001)".
+  void validate() const;
+};
+
+// What the sensors see of the plant at one sample (ground truth).
+struct TrueSample {
+  double t = 0;                                              // sample time [s]
+  Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();  // trunk orientation, B in World
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();            // trunk origin in World [m]
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();            // trunk origin velocity, World [m/s]
+  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();         // trunk angular velocity, World [rad/s]
+  SensorJointVector q = SensorJointVector::Zero();        // joint angles [rad]
+  SensorJointVector qd = SensorJointVector::Zero();       // joint rates [rad/s] (unused by the
+                                                          // encoders; kept for logging)
+  SensorJointVector tau_cmd = SensorJointVector::Zero();  // commanded joint torques [N m]
+};
+
+// What the estimator gets at one sample.
+struct MeasuredSample {
+  double t = 0;  // sample time [s] (copied from the TrueSample)
+  // Encoder angle: the true angle rounded to the nearest count (std::round: halves away from
+  // zero), times the count size; exactly count x resolution()[j]. The encoder is ideal
+  // otherwise: absolute, zero count at zero angle, no offset or missed counts.
+  SensorJointVector q = SensorJointVector::Zero();  // [rad]
+  // Backward difference of successive encoder angles / dt, then the optional low-pass. The first
+  // sample after construction or reset() has no predecessor: qd = 0 and qd_valid = false. The
+  // low-pass state starts at the first valid difference (no start-up transient).
+  SensorJointVector qd = SensorJointVector::Zero();  // [rad/s]
+  bool qd_valid = false;
+  SensorJointVector tau = SensorJointVector::Zero();  // tau_cmd + noise [N m]
+  // IMU attitude: R_WB * exp(dtheta), dtheta ~ N(0, orientation_noise_std^2 I3) in body axes.
+  Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
+  // Gyro, body frame: R_WB^T w_WB + bias + white noise [rad/s].
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();  // truth + noise [m] (state-estimator stand-in)
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // truth + noise [m/s] (state-estimator stand-in)
+};
+
+class Sensors {
+ public:
+  // Validates params (std::invalid_argument) and draws the gyro bias.
+  explicit Sensors(const SensorParams& params = {});
+
+  // Samples the sensors at truth.t. Successive calls must be one sample period apart (within
+  // 1e-6 dt), else std::invalid_argument; so must truth be finite and R_WB a unit quaternion
+  // (within 1e-6).
+  MeasuredSample sample(const TrueSample& truth);
+
+  // Back to the state right after construction: the random stream restarts from the seed (the
+  // same bias is drawn again), the encoder history and the filter are cleared.
+  void reset();
+
+  const SensorParams& params() const { return params_; }
+  // Size of one encoder count at each joint [rad].
+  const SensorJointVector& resolution() const { return resolution_; }
+  // This run's gyro bias, body frame [rad/s] (for tests and logs; the estimator must not use it).
+  const Eigen::Vector3d& gyro_bias() const { return gyro_bias_; }
+
+ private:
+  double standard_normal();
+
+  SensorParams params_;
+  SensorJointVector resolution_;
+  double lowpass_alpha_ = 1.0;  // 1 - exp(-2 pi fc dt); 1 = filter off
+  std::mt19937_64 rng_;
+  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();
+  bool has_previous_ = false;
+  bool filter_started_ = false;
+  double t_previous_ = 0;
+  SensorJointVector q_previous_ = SensorJointVector::Zero();
+  SensorJointVector qd_filtered_ = SensorJointVector::Zero();
+};
+
+}  // namespace footfall::model

@@ -1,0 +1,169 @@
+#include "footfall/model/sensors.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace footfall::model {
+namespace {
+
+[[noreturn]] void bad_param(const std::string& name, const std::string& rule, double value) {
+  std::ostringstream os;
+  os << "SensorParams." << name << " must be " << rule << " (got " << value << ")";
+  throw std::invalid_argument(os.str());
+}
+
+void require_positive(const std::string& name, double v) {
+  if (!std::isfinite(v) || !(v > 0)) bad_param(name, "finite and > 0", v);
+}
+
+void require_non_negative(const std::string& name, double v) {
+  if (!std::isfinite(v) || !(v >= 0)) bad_param(name, "finite and >= 0", v);
+}
+
+std::string joint_label(int j) {
+  return std::string(kLegNames[static_cast<std::size_t>(j / kJointsPerLeg)]) + " " +
+         std::string(kJointRoles[static_cast<std::size_t>(j % kJointsPerLeg)]);
+}
+
+template <typename Derived>
+void require_finite(const char* field, const Eigen::MatrixBase<Derived>& v) {
+  if (!v.allFinite()) {
+    std::ostringstream os;
+    os << "Sensors::sample: TrueSample." << field << " is not finite: " << v.transpose();
+    throw std::invalid_argument(os.str());
+  }
+}
+
+// exp map of a rotation vector (body axes) as a unit quaternion.
+Eigen::Quaterniond quat_exp(const Eigen::Vector3d& rv) {
+  const double angle = rv.norm();
+  if (angle == 0.0) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rv / angle));
+}
+
+}  // namespace
+
+SensorJointVector cheetah3_gear_ratios() {
+  // shared/notes/cheetah3.md, "Geometry and actuators": ab/ad 7.667, hip 7.667, knee 8.846.
+  SensorJointVector g;
+  for (int leg = 0; leg < kNumLegs; ++leg) g.segment<3>(kJointsPerLeg * leg) << 7.667, 7.667, 8.846;
+  return g;
+}
+
+void SensorParams::validate() const {
+  require_positive("dt", dt);
+  if (encoder_counts_per_motor_rev <= 0)
+    bad_param("encoder_counts_per_motor_rev", "> 0", encoder_counts_per_motor_rev);
+  for (int j = 0; j < kNumJoints; ++j)
+    require_positive("gear_ratio[" + std::to_string(j) + "] (" + joint_label(j) + ")",
+                     gear_ratio[j]);
+  require_non_negative("velocity_cutoff_hz", velocity_cutoff_hz);
+  require_non_negative("tau_noise_std", tau_noise_std);
+  require_non_negative("orientation_noise_std", orientation_noise_std);
+  require_non_negative("gyro_noise_std", gyro_noise_std);
+  require_non_negative("gyro_bias_std", gyro_bias_std);
+  require_non_negative("position_noise_std", position_noise_std);
+  require_non_negative("velocity_noise_std", velocity_noise_std);
+}
+
+Sensors::Sensors(const SensorParams& params) : params_(params) {
+  params_.validate();
+  const double counts = static_cast<double>(params_.encoder_counts_per_motor_rev);
+  for (int j = 0; j < kNumJoints; ++j)
+    resolution_[j] = 2.0 * std::numbers::pi / (counts * params_.gear_ratio[j]);
+  if (params_.velocity_cutoff_hz > 0)
+    lowpass_alpha_ = -std::expm1(-2.0 * std::numbers::pi * params_.velocity_cutoff_hz * params_.dt);
+  reset();
+}
+
+void Sensors::reset() {
+  rng_.seed(params_.seed);
+  for (int i = 0; i < 3; ++i) gyro_bias_[i] = params_.gyro_bias_std * standard_normal();
+  has_previous_ = false;
+  filter_started_ = false;
+  t_previous_ = 0;
+  q_previous_.setZero();
+  qd_filtered_.setZero();
+}
+
+// Box-Muller from two 53-bit uniforms: u1 in (0, 1] (so log(u1) is finite), u2 in [0, 1).
+// One deviate per call, no cached second value: the stream position depends only on the call
+// count.
+double Sensors::standard_normal() {
+  constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;
+  const double u1 = static_cast<double>((rng_() >> 11) + 1) * kTwoPowMinus53;
+  const double u2 = static_cast<double>(rng_() >> 11) * kTwoPowMinus53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+MeasuredSample Sensors::sample(const TrueSample& truth) {
+  if (!std::isfinite(truth.t)) {
+    throw std::invalid_argument("Sensors::sample: TrueSample.t is not finite");
+  }
+  require_finite("R_WB", truth.R_WB.coeffs());
+  require_finite("p_WB", truth.p_WB);
+  require_finite("v_WB", truth.v_WB);
+  require_finite("w_WB", truth.w_WB);
+  require_finite("q", truth.q);
+  require_finite("tau_cmd", truth.tau_cmd);
+  if (std::abs(truth.R_WB.norm() - 1.0) > 1e-6) {
+    std::ostringstream os;
+    os << "Sensors::sample: TrueSample.R_WB must be a unit quaternion (norm " << truth.R_WB.norm()
+       << ")";
+    throw std::invalid_argument(os.str());
+  }
+  if (has_previous_ && std::abs((truth.t - t_previous_) - params_.dt) > 1e-6 * params_.dt) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "Sensors::sample: samples must be dt = " << params_.dt
+       << " s apart (previous t = " << t_previous_ << " s, this t = " << truth.t << " s)";
+    throw std::invalid_argument(os.str());
+  }
+
+  MeasuredSample m;
+  m.t = truth.t;
+
+  // Encoders: nearest count.
+  for (int j = 0; j < kNumJoints; ++j)
+    m.q[j] = std::round(truth.q[j] / resolution_[j]) * resolution_[j];
+
+  // Differenced velocity, optional low-pass y += alpha (x - y): the exact discretization of
+  // tau dy/dt = x - y with x held over the interval (t_{k-1}, t_k] the difference covers.
+  if (has_previous_) {
+    const SensorJointVector raw = (m.q - q_previous_) / params_.dt;
+    if (!filter_started_) {
+      qd_filtered_ = raw;
+      filter_started_ = true;
+    } else {
+      qd_filtered_ += lowpass_alpha_ * (raw - qd_filtered_);
+    }
+    m.qd = qd_filtered_;
+    m.qd_valid = true;
+  }
+  q_previous_ = m.q;
+  t_previous_ = truth.t;
+  has_previous_ = true;
+
+  // Fixed draw order (see the header).
+  for (int j = 0; j < kNumJoints; ++j)
+    m.tau[j] = truth.tau_cmd[j] + params_.tau_noise_std * standard_normal();
+
+  Eigen::Vector3d dtheta;
+  for (int i = 0; i < 3; ++i) dtheta[i] = params_.orientation_noise_std * standard_normal();
+  m.R_WB = (truth.R_WB * quat_exp(dtheta)).normalized();
+
+  const Eigen::Vector3d w_B_true = truth.R_WB.conjugate() * truth.w_WB;
+  for (int i = 0; i < 3; ++i)
+    m.w_B[i] = w_B_true[i] + gyro_bias_[i] + params_.gyro_noise_std * standard_normal();
+
+  for (int i = 0; i < 3; ++i)
+    m.p_WB[i] = truth.p_WB[i] + params_.position_noise_std * standard_normal();
+  for (int i = 0; i < 3; ++i)
+    m.v_WB[i] = truth.v_WB[i] + params_.velocity_noise_std * standard_normal();
+  return m;
+}
+
+}  // namespace footfall::model

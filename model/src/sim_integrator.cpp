@@ -1,0 +1,226 @@
+#include "sim_integrator.hpp"
+
+#include <cmath>
+#include <cvode/cvode.h>
+#include <cvode/cvode_proj.h>
+#include <nvector/nvector_serial.h>
+#include <sstream>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace footfall::model {
+
+namespace {
+std::string describe(double t, int flag, const std::string& message) {
+  std::ostringstream os;
+  os << "CVODE failed at t = " << t << " s: " << CVodeGetReturnFlagName(flag) << " (flag "
+     << flag << ")";
+  if (!message.empty()) os << ": " << message;
+  return os.str();
+}
+
+extern "C" int cvode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  return static_cast<CvodeIntegrator*>(user)->rhs(t, N_VGetArrayPointer(y),
+                                                   N_VGetArrayPointer(ydot));
+}
+
+extern "C" int cvode_project(realtype, N_Vector y, N_Vector corr, realtype, N_Vector err,
+                             void* user) {
+  return static_cast<CvodeIntegrator*>(user)->project(
+      N_VGetArrayPointer(y), N_VGetArrayPointer(corr), err ? N_VGetArrayPointer(err) : nullptr);
+}
+
+extern "C" void cvode_error(int code, const char*, const char* function, char* msg, void* user) {
+  static_cast<CvodeIntegrator*>(user)->on_error(code, function, msg);
+}
+}  // namespace
+
+void IntegratorConfig::validate() const {
+  auto bad = [](const char* name, double v, const char* rule) {
+    std::ostringstream os;
+    os << "integrator: " << name << " = " << v << " is invalid (" << rule << ")";
+    throw std::invalid_argument(os.str());
+  };
+  if (!(rtol > 0 && rtol < 1)) bad("rtol", rtol, "must be in (0, 1)");
+  if (!(atol_q > 0)) bad("atol_q", atol_q, "must be > 0");
+  if (!(atol_u > 0)) bad("atol_u", atol_u, "must be > 0");
+  if (!(max_steps > 0)) bad("max_steps", static_cast<double>(max_steps), "must be > 0");
+  if (!(max_step >= 0)) bad("max_step", max_step, "must be >= 0 (0 = no limit)");
+}
+
+IntegrationError::IntegrationError(double t, int flag, const std::string& message)
+    : std::runtime_error(describe(t, flag, message)), t_(t), flag_(flag) {}
+
+struct CvodeIntegrator::Sundials {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr, atol = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  void* mem = nullptr;
+  ~Sundials() {
+    if (mem) CVodeFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (atol) N_VDestroy(atol);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& initial,
+                                 const IntegratorConfig& config)
+    : model_(model), config_(config), work_(initial), sample_(initial), cv_(new Sundials) {
+  config_.validate();
+  nq_ = initial.getNQ();
+  nu_ = initial.getNU();
+  const auto& matter = model_.matter();
+  for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(i);
+    // A free (or ball) mobilizer in quaternion mode has 4 rotational q's first.
+    if (mb.getNumQ(initial) == 7 && mb.getNumU(initial) == 6)
+      quaternion_q_.push_back(mb.getFirstQIndex(initial));
+  }
+  const int n = nq_ + nu_;
+  const double t0 = initial.getTime();
+  auto check = [&](int flag, const char* what) {
+    if (flag < 0) throw IntegrationError(t0, flag, std::string("setting up: ") + what);
+  };
+  Sundials& cv = *cv_;
+  check(SUNContext_Create(nullptr, &cv.ctx), "SUNContext_Create");
+  cv.y = N_VNew_Serial(n, cv.ctx);
+  cv.atol = N_VNew_Serial(n, cv.ctx);
+  if (!cv.y || !cv.atol) throw IntegrationError(t0, CV_MEM_FAIL, "N_VNew_Serial");
+  double* y = N_VGetArrayPointer(cv.y);
+  double* atol = N_VGetArrayPointer(cv.atol);
+  for (int i = 0; i < nq_; ++i) {
+    y[i] = initial.getQ()[i];
+    atol[i] = config_.atol_q;
+  }
+  for (int i = 0; i < nu_; ++i) {
+    y[nq_ + i] = initial.getU()[i];
+    atol[nq_ + i] = config_.atol_u;
+  }
+  cv.mem = CVodeCreate(CV_BDF, cv.ctx);
+  if (!cv.mem) throw IntegrationError(t0, CV_MEM_FAIL, "CVodeCreate");
+  check(CVodeSetErrHandlerFn(cv.mem, cvode_error, this), "CVodeSetErrHandlerFn");
+  check(CVodeInit(cv.mem, cvode_rhs, t0, cv.y), "CVodeInit");
+  check(CVodeSetUserData(cv.mem, this), "CVodeSetUserData");
+  check(CVodeSVtolerances(cv.mem, config_.rtol, cv.atol), "CVodeSVtolerances");
+  cv.A = SUNDenseMatrix(n, n, cv.ctx);
+  // SUNLinSol_Dense is the call that returns NULL when SimTK's old SUNDIALS symbols
+  // interpose (the link-order trap): fail loudly rather than integrate garbage.
+  cv.LS = cv.A ? SUNLinSol_Dense(cv.y, cv.A, cv.ctx) : nullptr;
+  if (!cv.A || !cv.LS)
+    throw IntegrationError(t0, CV_MEM_FAIL,
+                           "SUNLinSol_Dense returned NULL (SUNDIALS/SimTK link-order trap?)");
+  check(CVodeSetLinearSolver(cv.mem, cv.LS, cv.A), "CVodeSetLinearSolver");
+  check(CVodeSetMaxNumSteps(cv.mem, config_.max_steps), "CVodeSetMaxNumSteps");
+  if (config_.max_step > 0) check(CVodeSetMaxStep(cv.mem, config_.max_step), "CVodeSetMaxStep");
+  if (config_.project_quaternion && !quaternion_q_.empty())
+    check(CVodeSetProjFn(cv.mem, cvode_project), "CVodeSetProjFn");
+  model_.system().realize(sample_, SimTK::Stage::Velocity);
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::load(SimTK::State& s, double t, const double* y) const {
+  s.setTime(t);
+  SimTK::Vector& q = s.updQ();
+  for (int i = 0; i < nq_; ++i) q[i] = y[i];
+  SimTK::Vector& u = s.updU();
+  for (int i = 0; i < nu_; ++i) u[i] = y[nq_ + i];
+}
+
+int CvodeIntegrator::rhs(double t, const double* y, double* ydot) {
+  for (int i = 0; i < nq_ + nu_; ++i)
+    if (!std::isfinite(y[i])) {
+      rhs_error_ = "non-finite state component " + std::to_string(i);
+      return 1;  // recoverable: CVODE retries with a smaller step
+    }
+  try {
+    load(work_, t, y);
+    model_.system().realize(work_, SimTK::Stage::Acceleration);
+    const SimTK::Vector& qdot = work_.getQDot();
+    const SimTK::Vector& udot = work_.getUDot();
+    for (int i = 0; i < nq_; ++i) ydot[i] = qdot[i];
+    for (int i = 0; i < nu_; ++i) ydot[nq_ + i] = udot[i];
+  } catch (const std::exception& e) {
+    rhs_error_ = std::string("Simbody: ") + e.what();
+    return 1;
+  }
+  for (int i = 0; i < nq_ + nu_; ++i) {
+    if (!std::isfinite(ydot[i])) {
+      rhs_error_ = "non-finite derivative component " + std::to_string(i);
+      return 1;
+    }
+  }
+  return 0;
+}
+
+int CvodeIntegrator::project(const double* y, double* corr, double* err) {
+  // corr is not zeroed by CVODE: every component off the constraint must be set to 0.
+  for (int i = 0; i < nq_ + nu_; ++i) corr[i] = 0.0;
+  for (int q0 : quaternion_q_) {
+    double norm2 = 0;
+    for (int k = 0; k < 4; ++k) norm2 += y[q0 + k] * y[q0 + k];
+    const double norm = std::sqrt(norm2);
+    if (!(norm > 0)) return 1;
+    for (int k = 0; k < 4; ++k) corr[q0 + k] = y[q0 + k] / norm - y[q0 + k];
+    if (err) {  // keep only the error component tangent to the unit sphere
+      double dot = 0;
+      for (int k = 0; k < 4; ++k) dot += err[q0 + k] * y[q0 + k] / norm;
+      for (int k = 0; k < 4; ++k) err[q0 + k] -= dot * y[q0 + k] / norm;
+    }
+  }
+  return 0;
+}
+
+void CvodeIntegrator::on_error(int code, const char* function, const char* msg) {
+  if (code >= 0) return;  // warnings are not errors
+  last_error_ = std::string(function ? function : "?") + ": " + (msg ? msg : "");
+}
+
+void CvodeIntegrator::set_joint_torques(const Eigen::VectorXd& tau) {
+  model_.set_joint_torques(work_, tau);
+  model_.set_joint_torques(sample_, tau);
+  model_.system().realize(sample_, SimTK::Stage::Velocity);
+}
+
+void CvodeIntegrator::advance_to(double t_next) {
+  const double t0 = time();
+  if (!(t_next > t0)) {
+    std::ostringstream os;
+    os << "advance_to(" << t_next << ") is not after the current time " << t0;
+    throw std::invalid_argument(os.str());
+  }
+  Sundials& cv = *cv_;
+  last_error_.clear();
+  rhs_error_.clear();
+  int flag = CVodeSetStopTime(cv.mem, t_next);
+  double t_reached = t0;
+  if (flag >= 0) flag = CVode(cv.mem, t_next, cv.y, &t_reached, CV_NORMAL);
+  if (flag < 0)
+    throw IntegrationError(t_reached, flag,
+                           last_error_ + (rhs_error_.empty() ? "" : " [last right-hand-side "
+                                                                    "failure: " + rhs_error_ + "]"));
+  load(sample_, t_next, N_VGetArrayPointer(cv.y));
+  model_.system().realize(sample_, SimTK::Stage::Velocity);
+}
+
+const SimTK::State& CvodeIntegrator::accelerations() const {
+  model_.system().realize(sample_, SimTK::Stage::Acceleration);
+  return sample_;
+}
+
+IntegratorStats CvodeIntegrator::stats() const {
+  IntegratorStats s;
+  CVodeGetNumSteps(cv_->mem, &s.steps);
+  CVodeGetNumRhsEvals(cv_->mem, &s.rhs_evals);
+  CVodeGetNumErrTestFails(cv_->mem, &s.error_test_fails);
+  CVodeGetNumNonlinSolvConvFails(cv_->mem, &s.nonlinear_fails);
+  CVodeGetNumJacEvals(cv_->mem, &s.jac_evals);
+  return s;
+}
+
+}  // namespace footfall::model

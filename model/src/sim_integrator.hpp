@@ -1,0 +1,62 @@
+// SUNDIALS CVODE (BDF, dense direct solver) integrating a Multibody between fixed sample
+// instants. Simbody evaluates, CVODE integrates: y = [Q; U], the right-hand side realizes a
+// scratch State to Acceleration and returns [QDot; UDot]. Joint torques live in the State's
+// discrete variables and are held (zero-order hold) over each interval.
+//
+// Each advance_to() sets CVODE's stop time to the next sample so no step crosses a sample
+// (torques change there), without CVodeReInit (which would discard the Jacobian and the BDF
+// history every tick). Quaternions of free bodies are kept on the unit sphere by CVODE's
+// projection interface (CVodeSetProjFn).
+#pragma once
+
+#include <Eigen/Core>
+#include <SimTKsimbody.h>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "sim_multibody.hpp"
+
+namespace footfall::model {
+
+class CvodeIntegrator {
+ public:
+  // `initial` must belong to `model`'s system; it is copied. Initial time = initial.getTime().
+  CvodeIntegrator(const Multibody& model, const SimTK::State& initial,
+                  const IntegratorConfig& config = {});
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  // Integrates to t_next (> time()). Throws IntegrationError on failure (the state then stays
+  // at the last successful sample).
+  void advance_to(double t_next);
+  // The state at the current sample, realized to Velocity (enough for kinematics and contact).
+  const SimTK::State& state() const { return sample_; }
+  // The same state realized to Acceleration (computed on demand: one extra evaluation).
+  const SimTK::State& accelerations() const;
+  double time() const { return sample_.getTime(); }
+  // Torques for the next interval (held until set again).
+  void set_joint_torques(const Eigen::VectorXd& tau);
+  IntegratorStats stats() const;
+
+  // Internals for the C callbacks.
+  int rhs(double t, const double* y, double* ydot);
+  int project(const double* y, double* corr, double* err);
+  void on_error(int code, const char* function, const char* msg);
+
+ private:
+  void load(SimTK::State& s, double t, const double* y) const;
+  const Multibody& model_;
+  IntegratorConfig config_;
+  SimTK::State work_;    // scratch for right-hand-side evaluations
+  mutable SimTK::State sample_;  // state at the last sample instant (cache realized lazily)
+  std::vector<int> quaternion_q_;  // first q index of each quaternion (free bodies)
+  int nq_, nu_;
+  struct Sundials;
+  std::unique_ptr<Sundials> cv_;
+  std::string last_error_;  // CVODE's own message
+  std::string rhs_error_;   // why the right-hand side last refused
+};
+
+}  // namespace footfall::model

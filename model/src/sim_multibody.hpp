@@ -1,0 +1,83 @@
+// A Simbody MultibodySystem built once from a RobotDescription; const afterwards, so any
+// number of runs (each with its own SimTK::State) can share it.
+//
+// Mobilized bodies are added in RobotDescription order, so Simbody's q/u layout is the one
+// documented in robot_description.hpp. A revolute joint is a MobilizedBody::Pin whose F and M
+// frames have z along the URDF axis, so its q is the URDF joint angle.
+//
+// Force elements: uniform gravity; Force::DiscreteForces holding the joint torques (a
+// Dynamics-stage discrete variable, so setting them invalidates Simbody's cache and they are
+// held constant between samples); optional joint friction (viscous + smoothed dry, from the
+// URDF <dynamics>); optional foot contact on a terrain.
+#pragma once
+
+#include <Eigen/Core>
+#include <SimTKsimbody.h>
+#include <memory>
+#include <vector>
+
+#include "footfall/model/plant.hpp"
+#include "sim_contact.hpp"
+
+namespace footfall::model {
+
+
+class Multibody {
+ public:
+  // Contact is added when `terrain` is set (the robot must be a quadruped description).
+  Multibody(RobotDescription robot, const ModelOptions& options = {},
+            std::shared_ptr<const Terrain> terrain = nullptr,
+            const ContactParams& contact = {});
+  ~Multibody();
+  Multibody(const Multibody&) = delete;
+  Multibody& operator=(const Multibody&) = delete;
+
+  const RobotDescription& description() const { return robot_; }
+  const ModelOptions& options() const { return options_; }
+  const SimTK::MultibodySystem& system() const { return *system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return *matter_; }
+  const SimTK::Force::Gravity& gravity() const { return *gravity_; }
+  bool has_contact() const { return contact_index_.isValid(); }
+  // The contact force element (only when has_contact()).
+  const FootContactForce& contact_force() const;
+  const FootContactElement& contact_force_element() const { return contact_; }
+
+  int nq() const { return nq_; }
+  int nu() const { return nu_; }
+  int num_joints() const { return static_cast<int>(joint_body_.size()); }  // revolute joints
+  // Mobilized body of RobotDescription body i (Ground for a massless welded "world").
+  const SimTK::MobilizedBody& mobod(int body) const;
+  // Revolute joint k (in q/u order): its q and u indices in the State.
+  int joint_q_index(int k) const { return joint_q_[k]; }
+  int joint_u_index(int k) const { return joint_u_[k]; }
+  // Foot point of leg i in its knee body's frame; the knee mobilized body (quadruped only).
+  SimTK::Vec3 foot_station(int leg) const;
+  const SimTK::MobilizedBody& foot_body(int leg) const;
+
+  // A fresh state: realized Topology/Model, all q = 0 (identity quaternion), u = 0, torques 0.
+  SimTK::State default_state() const { return default_state_; }
+  // Joint torques held until the next call (size num_joints(), q/u order).
+  void set_joint_torques(SimTK::State& state, const Eigen::VectorXd& tau) const;
+  Eigen::VectorXd joint_torques(const SimTK::State& state) const;
+
+  // Whole-system kinetic + gravitational potential (+ contact spring) energy (Velocity stage).
+  double energy(const SimTK::State& state) const;
+
+ private:
+  RobotDescription robot_;
+  ModelOptions options_;
+  std::unique_ptr<SimTK::MultibodySystem> system_;
+  std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter_;
+  std::unique_ptr<SimTK::GeneralForceSubsystem> forces_;
+  std::unique_ptr<SimTK::Force::Gravity> gravity_;
+  std::unique_ptr<SimTK::Force::DiscreteForces> torques_;
+  std::vector<SimTK::MobilizedBodyIndex> body_mobod_;  // per RobotDescription body
+  std::vector<int> joint_body_;                        // revolute joint k -> body index
+  std::vector<int> joint_q_, joint_u_;
+  SimTK::ForceIndex contact_index_;
+  FootContactElement contact_;
+  SimTK::State default_state_;
+  int nq_ = 0, nu_ = 0;
+};
+
+}  // namespace footfall::model

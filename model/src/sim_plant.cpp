@@ -1,0 +1,272 @@
+// The Eigen-typed façade of plant.hpp over the Simbody/CVODE internals.
+#include <cmath>
+#include <sstream>
+
+#include "footfall/model/plant.hpp"
+#include "sim_estimator_terms.hpp"
+#include "sim_integrator.hpp"
+#include "sim_multibody.hpp"
+
+namespace footfall::model {
+
+struct RobotModel::Impl {
+  Impl(RobotDescription robot, const ModelOptions& options,
+       std::shared_ptr<const Terrain> terrain, const ContactParams& contact)
+      : mb(std::move(robot), options, std::move(terrain), contact) {}
+  Multibody mb;
+
+  // A scratch state at (q[, u]) realized to `stage`. Queries are rare (tests, set-up), so a
+  // fresh copy per call keeps them const and thread-safe.
+  SimTK::State at(const Eigen::VectorXd& q, const Eigen::VectorXd* u, SimTK::Stage stage) const {
+    if (q.size() != mb.nq())
+      throw std::invalid_argument("robot model: q has size " + std::to_string(q.size()) +
+                                  ", expected " + std::to_string(mb.nq()));
+    if (u && u->size() != mb.nu())
+      throw std::invalid_argument("robot model: u has size " + std::to_string(u->size()) +
+                                  ", expected " + std::to_string(mb.nu()));
+    SimTK::State s = mb.default_state();
+    for (int i = 0; i < q.size(); ++i) s.updQ()[i] = q[i];
+    if (u)
+      for (int i = 0; i < u->size(); ++i) s.updU()[i] = (*u)[i];
+    mb.system().realize(s, stage);
+    return s;
+  }
+};
+
+namespace {
+Eigen::VectorXd to_eigen(const SimTK::Vector& v) {
+  Eigen::VectorXd out(v.size());
+  for (int i = 0; i < v.size(); ++i) out[i] = v[i];
+  return out;
+}
+SimTK::Vector to_simtk(const Eigen::VectorXd& v) {
+  SimTK::Vector out(static_cast<int>(v.size()));
+  for (int i = 0; i < v.size(); ++i) out[i] = v[i];
+  return out;
+}
+Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+}  // namespace
+
+RobotModel::RobotModel(RobotDescription robot, const ModelOptions& options,
+                       std::shared_ptr<const Terrain> terrain, const ContactParams& contact)
+    : impl_(std::make_unique<Impl>(std::move(robot), options, std::move(terrain), contact)) {}
+RobotModel::~RobotModel() = default;
+
+const RobotDescription& RobotModel::description() const { return impl_->mb.description(); }
+int RobotModel::nq() const { return impl_->mb.nq(); }
+int RobotModel::nu() const { return impl_->mb.nu(); }
+int RobotModel::num_joints() const { return impl_->mb.num_joints(); }
+bool RobotModel::has_contact() const { return impl_->mb.has_contact(); }
+
+Eigen::VectorXd RobotModel::make_q(const Eigen::Quaterniond& R_WB, const Eigen::Vector3d& p_WB,
+                                   const Eigen::VectorXd& joints) const {
+  if (joints.size() != num_joints())
+    throw std::invalid_argument("make_q: expected " + std::to_string(num_joints()) +
+                                " joint angles, got " + std::to_string(joints.size()));
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(nq());
+  if (floating()) {
+    const Eigen::Quaterniond R = R_WB.normalized();
+    q.head<4>() << R.w(), R.x(), R.y(), R.z();
+    q.segment<3>(4) = p_WB;
+  }
+  for (int k = 0; k < num_joints(); ++k) q[impl_->mb.joint_q_index(k)] = joints[k];
+  return q;
+}
+
+Eigen::VectorXd RobotModel::make_u(const Eigen::Vector3d& w_WB, const Eigen::Vector3d& v_WB,
+                                   const Eigen::VectorXd& joint_rates) const {
+  if (joint_rates.size() != num_joints())
+    throw std::invalid_argument("make_u: expected " + std::to_string(num_joints()) +
+                                " joint rates, got " + std::to_string(joint_rates.size()));
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(nu());
+  if (floating()) {
+    u.head<3>() = w_WB;
+    u.segment<3>(3) = v_WB;
+  }
+  for (int k = 0; k < num_joints(); ++k) u[impl_->mb.joint_u_index(k)] = joint_rates[k];
+  return u;
+}
+
+Eigen::VectorXd RobotModel::joint_angles(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd out(num_joints());
+  for (int k = 0; k < num_joints(); ++k) out[k] = q[impl_->mb.joint_q_index(k)];
+  return out;
+}
+
+Eigen::VectorXd RobotModel::joint_rates(const Eigen::VectorXd& u) const {
+  Eigen::VectorXd out(num_joints());
+  for (int k = 0; k < num_joints(); ++k) out[k] = u[impl_->mb.joint_u_index(k)];
+  return out;
+}
+
+Eigen::MatrixXd RobotModel::mass_matrix(const Eigen::VectorXd& q) const {
+  const SimTK::State s = impl_->at(q, nullptr, SimTK::Stage::Position);
+  SimTK::Matrix M;
+  impl_->mb.matter().calcM(s, M);
+  Eigen::MatrixXd out(M.nrow(), M.ncol());
+  for (int r = 0; r < M.nrow(); ++r)
+    for (int c = 0; c < M.ncol(); ++c) out(r, c) = M(r, c);
+  return out;
+}
+
+Eigen::VectorXd RobotModel::mass_times(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  const SimTK::State s = impl_->at(q, nullptr, SimTK::Stage::Position);
+  SimTK::Vector Mv;
+  impl_->mb.matter().multiplyByM(s, to_simtk(v), Mv);
+  return to_eigen(Mv);
+}
+
+Eigen::VectorXd RobotModel::bias_force(const Eigen::VectorXd& q, const Eigen::VectorXd& u) const {
+  const SimTK::State s = impl_->at(q, &u, SimTK::Stage::Velocity);
+  const int nb = impl_->mb.matter().getNumBodies();
+  SimTK::Vector cu;
+  impl_->mb.matter().calcResidualForceIgnoringConstraints(
+      s, SimTK::Vector(nu(), 0.0), SimTK::Vector_<SimTK::SpatialVec>(nb, SimTK::SpatialVec(SimTK::Vec3(0))),
+      SimTK::Vector(nu(), 0.0), cu);
+  return to_eigen(cu);
+}
+
+Eigen::VectorXd RobotModel::gravity_force(const Eigen::VectorXd& q) const {
+  const SimTK::State s = impl_->at(q, nullptr, SimTK::Stage::Position);
+  SimTK::Vector f;
+  impl_->mb.matter().multiplyBySystemJacobianTranspose(
+      s, impl_->mb.gravity().getBodyForces(s), f);
+  return -to_eigen(f);
+}
+
+namespace {
+Eigen::MatrixXd station_jacobian(const RobotModel::Impl& impl, const Eigen::VectorXd& q, int leg,
+                                 const Eigen::Vector3d* p_WP);
+}
+
+Eigen::MatrixXd RobotModel::foot_jacobian(const Eigen::VectorXd& q, int leg) const {
+  return station_jacobian(*impl_, q, leg, nullptr);
+}
+
+Eigen::MatrixXd RobotModel::point_jacobian(const Eigen::VectorXd& q, int leg,
+                                           const Eigen::Vector3d& p_WP) const {
+  return station_jacobian(*impl_, q, leg, &p_WP);
+}
+
+namespace {
+Eigen::MatrixXd station_jacobian(const RobotModel::Impl& impl, const Eigen::VectorXd& q, int leg,
+                                 const Eigen::Vector3d* p_WP) {
+  const SimTK::State s = impl.at(q, nullptr, SimTK::Stage::Position);
+  const SimTK::MobilizedBody& body = impl.mb.foot_body(leg);
+  const SimTK::Vec3 station =
+      p_WP ? body.findStationAtGroundPoint(s, SimTK::Vec3((*p_WP)[0], (*p_WP)[1], (*p_WP)[2]))
+           : impl.mb.foot_station(leg);
+  SimTK::Matrix J;
+  impl.mb.matter().calcStationJacobian(s, body.getMobilizedBodyIndex(), station, J);
+  Eigen::MatrixXd out(J.nrow(), J.ncol());
+  for (int r = 0; r < J.nrow(); ++r)
+    for (int c = 0; c < J.ncol(); ++c) out(r, c) = J(r, c);
+  return out;
+}
+}  // namespace
+
+Eigen::Vector3d RobotModel::foot_position(const Eigen::VectorXd& q, int leg) const {
+  const SimTK::State s = impl_->at(q, nullptr, SimTK::Stage::Position);
+  return to_eigen(impl_->mb.foot_body(leg).findStationLocationInGround(
+      s, impl_->mb.foot_station(leg)));
+}
+
+Eigen::Vector3d RobotModel::com_position(const Eigen::VectorXd& q) const {
+  const SimTK::State s = impl_->at(q, nullptr, SimTK::Stage::Position);
+  return to_eigen(impl_->mb.matter().calcSystemMassCenterLocationInGround(s));
+}
+
+double RobotModel::energy(const Eigen::VectorXd& q, const Eigen::VectorXd& u) const {
+  const SimTK::State s = impl_->at(q, &u, SimTK::Stage::Dynamics);
+  return impl_->mb.system().calcEnergy(s);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct Plant::Impl {
+  Impl(const Multibody& mb, const SimTK::State& s0, const IntegratorConfig& cfg)
+      : integrator(mb, s0, cfg) {}
+  CvodeIntegrator integrator;
+};
+
+Plant::Plant(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& u0,
+             const IntegratorConfig& config, double t0)
+    : model_(model) {
+  SimTK::State s0 = model.impl().at(q0, &u0, SimTK::Stage::Model);
+  s0.setTime(t0);
+  impl_ = std::make_unique<Impl>(model.impl().mb, s0, config);
+  tau_ = Eigen::VectorXd::Zero(model.num_joints());
+  pull();
+}
+Plant::~Plant() = default;
+
+void Plant::pull() {
+  const SimTK::State& s = impl_->integrator.state();
+  const SimTK::Vector& q = s.getQ();
+  const SimTK::Vector& u = s.getU();
+  q_.resize(q.size());
+  u_.resize(u.size());
+  for (int i = 0; i < q.size(); ++i) q_[i] = q[i];
+  for (int i = 0; i < u.size(); ++i) u_[i] = u[i];
+}
+
+void Plant::set_joint_torques(const Eigen::VectorXd& tau) {
+  if (tau.size() != model_.num_joints())
+    throw std::invalid_argument("plant: expected " + std::to_string(model_.num_joints()) +
+                                " joint torques, got " + std::to_string(tau.size()));
+  for (int k = 0; k < tau.size(); ++k) {
+    if (!std::isfinite(tau[k])) {
+      std::ostringstream os;
+      os << "plant: joint torque " << k << " is " << tau[k] << " at t = " << time() << " s";
+      throw std::invalid_argument(os.str());
+    }
+  }
+  impl_->integrator.set_joint_torques(tau);
+  tau_ = tau;
+}
+
+Eigen::VectorXd Plant::udot() const { return to_eigen(impl_->integrator.accelerations().getUDot()); }
+
+void Plant::advance_to(double t_next) {
+  impl_->integrator.advance_to(t_next);
+  pull();
+}
+
+double Plant::time() const { return impl_->integrator.time(); }
+
+Eigen::Quaterniond Plant::R_WB() const {
+  return Eigen::Quaterniond(q_[0], q_[1], q_[2], q_[3]).normalized();
+}
+
+std::array<FootContact, kNumLegs> Plant::contacts() const {
+  return model_.impl().mb.contact_force_element().evaluate_legs(impl_->integrator.state());
+}
+
+std::array<Eigen::Vector3d, kNumLegs> Plant::foot_positions() const {
+  const Multibody& mb = model_.impl().mb;
+  std::array<Eigen::Vector3d, kNumLegs> out;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    out[leg] = to_eigen(mb.foot_body(leg).findStationLocationInGround(impl_->integrator.state(),
+                                                                      mb.foot_station(leg)));
+  return out;
+}
+
+IntegratorStats Plant::stats() const { return impl_->integrator.stats(); }
+
+// ---------------------------------------------------------------------------------------------
+
+struct EstimatorTermsEvaluator::Impl {
+  explicit Impl(const Multibody& mb) : terms(mb) {}
+  EstimatorTerms terms;
+};
+
+EstimatorTermsEvaluator::EstimatorTermsEvaluator(const RobotModel& model)
+    : impl_(std::make_unique<Impl>(model.impl().mb)) {}
+EstimatorTermsEvaluator::~EstimatorTermsEvaluator() = default;
+
+void EstimatorTermsEvaluator::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                                      const Eigen::VectorXd& tau, estimator::DynamicsTerms& out) {
+  impl_->terms.compute(q, u, tau, out);
+}
+
+}  // namespace footfall::model

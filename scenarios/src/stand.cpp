@@ -1,0 +1,147 @@
+#include "footfall/scenarios/stand.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "footfall/scenarios/output.hpp"
+
+namespace footfall::scenarios {
+namespace {
+
+namespace fm = footfall::model;
+
+std::vector<std::string> trace_columns(const fm::RobotModel& model) {
+  std::vector<std::string> c = {"t[s]"};
+  for (const char* n : {"qw", "qx", "qy", "qz"}) c.push_back(std::string("q_") + n + "[-]");
+  for (const char* n : {"px", "py", "pz"}) c.push_back(std::string("q_") + n + "[m]");
+  std::vector<std::string> joints;
+  for (int leg = 0; leg < fm::kNumLegs; ++leg)
+    for (int r = 0; r < fm::kJointsPerLeg; ++r)
+      joints.push_back(std::string(fm::kLegNames[leg]) + "_" + std::string(fm::kJointRoles[r]));
+  for (const auto& j : joints) c.push_back("q_" + j + "[rad]");
+  for (const char* n : {"wx", "wy", "wz"}) c.push_back(std::string("u_") + n + "[rad/s]");
+  for (const char* n : {"vx", "vy", "vz"}) c.push_back(std::string("u_") + n + "[m/s]");
+  for (const auto& j : joints) c.push_back("u_" + j + "[rad/s]");
+  for (const auto& j : joints) c.push_back("tau_" + j + "[N m]");
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const std::string L(fm::kLegNames[leg]);
+    for (const char* a : {"x", "y", "z"}) c.push_back("p_W" + L + "_" + a + "[m]");
+  }
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const std::string L(fm::kLegNames[leg]);
+    c.push_back("contact_" + L + "[0/1]");
+    for (const char* a : {"x", "y", "z"}) c.push_back("f_W" + L + "_" + a + "[N]");
+    c.push_back("penetration_" + L + "[m]");
+  }
+  (void)model;
+  return c;
+}
+
+}  // namespace
+
+void StandConfig::validate() const {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("stand: " + what); };
+  if (!(duration > 0)) bad("duration must be > 0 s");
+  if (!(dt > 0 && dt <= 0.1)) bad("dt must be in (0, 0.1] s");
+  if (!(drop_height >= 0 && drop_height < 1)) bad("drop_height must be in [0, 1) m");
+  if (!(kp >= 0) || !(kd >= 0)) bad("kp and kd must be >= 0");
+  integrator.validate();
+  contact.validate();
+  sensors.validate();
+  if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
+}
+
+StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>& trace_path) {
+  cfg.validate();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
+  fm::ModelOptions options;
+  options.joint_friction = cfg.joint_friction;
+  auto terrain = fm::make_terrain(cfg.terrain);
+  const fm::RobotModel model(fm::load_quadruped(urdf), options, terrain, cfg.contact);
+
+  // Initial pose: nominal joints, trunk level, lowest foot sphere drop_height above ground.
+  Eigen::VectorXd joints(fm::kNumJoints);
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) joints.segment<3>(3 * leg) = cfg.nominal_leg;
+  Eigen::VectorXd q0 = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), joints);
+  double clearance = 1e9;
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const Eigen::Vector3d p = model.foot_position(q0, leg);
+    clearance = std::min(clearance, p.z() - cfg.contact.foot_radius - terrain->height(p.x(), p.y()));
+  }
+  q0[6] += cfg.drop_height - clearance;
+  const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(model.nu());
+
+  // Feed-forward: each foot pushes m g / 4 up; tau = -J_leg^T f (f acts on the robot).
+  Eigen::VectorXd tau_ff(fm::kNumJoints);
+  const Eigen::Vector3d f_foot(0, 0, model.total_mass() * 9.81 / fm::kNumLegs);
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const Eigen::MatrixXd J = model.foot_jacobian(q0, leg);
+    tau_ff.segment<3>(3 * leg) = -J.block<3, 3>(0, fm::leg_dof_start(leg)).transpose() * f_foot;
+  }
+  Eigen::VectorXd effort(fm::kNumJoints);
+  for (int k = 0; k < fm::kNumJoints; ++k) effort[k] = model.description().bodies[1 + k].effort;
+
+  fm::Plant plant(model, q0, u0, cfg.integrator);
+  fm::Sensors sensors(cfg.sensors);
+  std::optional<AtomicFile> file;
+  if (trace_path) {
+    file.emplace(*trace_path);
+    write_csv_header(file->stream(), trace_columns(model));
+  }
+
+  StandSummary summary;
+  summary.total_mass = model.total_mass();
+  const int n = static_cast<int>(std::llround(cfg.duration / cfg.dt));
+  Eigen::Vector3d p_settle = Eigen::Vector3d::Zero();
+  std::vector<double> row;
+  for (int k = 0; k <= n; ++k) {
+    // Sample, control, log, then integrate the interval with the torques held.
+    fm::TrueSample truth;
+    truth.t = k * cfg.dt;
+    truth.R_WB = plant.R_WB();
+    truth.p_WB = plant.p_WB();
+    truth.v_WB = plant.v_WB();
+    truth.w_WB = plant.w_WB();
+    truth.q = model.joint_angles(plant.q());
+    truth.qd = model.joint_rates(plant.u());
+    truth.tau_cmd = plant.joint_torques();
+    const fm::MeasuredSample meas = sensors.sample(truth);
+    Eigen::VectorXd tau = tau_ff + cfg.kp * (joints - Eigen::VectorXd(meas.q));
+    if (meas.qd_valid) tau -= cfg.kd * Eigen::VectorXd(meas.qd);
+    tau = tau.cwiseMax(-effort).cwiseMin(effort);
+    plant.set_joint_torques(tau);
+
+    const auto feet = plant.contacts();
+    if (file) {
+      row.clear();
+      row.push_back(plant.time());
+      for (int i = 0; i < plant.q().size(); ++i) row.push_back(plant.q()[i]);
+      for (int i = 0; i < plant.u().size(); ++i) row.push_back(plant.u()[i]);
+      for (int i = 0; i < tau.size(); ++i) row.push_back(tau[i]);
+      for (const auto& p : plant.foot_positions()) row.insert(row.end(), {p.x(), p.y(), p.z()});
+      for (const auto& f : feet)
+        row.insert(row.end(), {f.in_contact ? 1.0 : 0.0, f.f_W.x(), f.f_W.y(), f.f_W.z(), f.penetration});
+      write_csv_row(file->stream(), row);
+    }
+    if (k == n / 2) p_settle = plant.p_WB();
+    if (k == n) {
+      summary.final_normal_force = 0;
+      for (const auto& f : feet) summary.final_normal_force += f.f_W.z();
+      summary.final_trunk_height = plant.p_WB().z();
+      summary.height_drift = std::abs(plant.p_WB().z() - p_settle.z());
+      summary.horizontal_drift = (plant.p_WB() - p_settle).head<2>().norm();
+      break;
+    }
+    plant.advance_to((k + 1) * cfg.dt);
+    ++summary.samples;
+  }
+  summary.stats = plant.stats();
+  if (file) file->commit();
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return summary;
+}
+
+}  // namespace footfall::scenarios
