@@ -125,6 +125,7 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
         row.insert(row.end(), {f.in_contact ? 1.0 : 0.0, f.f_W.x(), f.f_W.y(), f.f_W.z(), f.penetration});
       write_csv_row(file->stream(), row);
     }
+    if (cfg.record_q) summary.q_history.push_back(plant.q());
     if (k == n / 2) p_settle = plant.p_WB();
     if (k == n) {
       summary.final_normal_force = 0;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
@@ -28,6 +29,7 @@ struct StandConfig {
   model::TerrainSpec terrain;
   model::SensorParams sensors;
   bool joint_friction = true;  // the URDF <dynamics> in the plant
+  bool record_q = false;       // keep q at every sample in StandSummary::q_history
   void validate() const;       // throws std::invalid_argument naming the field
 };
 
@@ -40,6 +42,7 @@ struct StandSummary {
   double horizontal_drift = 0;        // |xy(end) - xy(settle)| [m]
   double wall_seconds = 0;            // [s]
   model::IntegratorStats stats;
+  std::vector<Eigen::VectorXd> q_history;  // when StandConfig::record_q
 };
 
 // Runs the scenario; writes the CSV trace to `trace_path` (atomically) when given.

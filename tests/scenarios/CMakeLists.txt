@@ -1,0 +1,11 @@
+footfall_add_folder(scenarios footfall::scenarios)
+
+# The command line: a bad URDF ends the run with a non-zero exit and a message naming the file.
+add_test(NAME scenarios/cli_bad_urdf
+         COMMAND footfall stand --duration 0.01
+                 --urdf ${FOOTFALL_SOURCE_DIR}/tests/model/data/zero_mass.urdf)
+set_tests_properties(scenarios/cli_bad_urdf PROPERTIES WILL_FAIL TRUE LABELS scenarios)
+add_test(NAME scenarios/cli_bad_urdf_message
+         COMMAND sh -c "$<TARGET_FILE:footfall> stand --duration 0.01 --urdf ${FOOTFALL_SOURCE_DIR}/tests/model/data/zero_mass.urdf 2>&1; true")
+set_tests_properties(scenarios/cli_bad_urdf_message PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "footfall: error: .*zero_mass.urdf: link 'FR_thigh': mass must be > 0")
