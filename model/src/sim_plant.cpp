@@ -3,7 +3,6 @@
 #include <sstream>
 
 #include "footfall/model/plant.hpp"
-#include "sim_estimator_terms.hpp"
 #include "sim_integrator.hpp"
 #include "sim_multibody.hpp"
 
@@ -57,6 +56,7 @@ int RobotModel::nq() const { return impl_->mb.nq(); }
 int RobotModel::nu() const { return impl_->mb.nu(); }
 int RobotModel::num_joints() const { return impl_->mb.num_joints(); }
 bool RobotModel::has_contact() const { return impl_->mb.has_contact(); }
+double RobotModel::gravity() const { return impl_->mb.options().gravity; }
 
 Eigen::VectorXd RobotModel::make_q(const Eigen::Quaterniond& R_WB, const Eigen::Vector3d& p_WB,
                                    const Eigen::VectorXd& joints) const {
@@ -254,19 +254,5 @@ std::array<Eigen::Vector3d, kNumLegs> Plant::foot_positions() const {
 IntegratorStats Plant::stats() const { return impl_->integrator.stats(); }
 
 // ---------------------------------------------------------------------------------------------
-
-struct EstimatorTermsEvaluator::Impl {
-  explicit Impl(const Multibody& mb) : terms(mb) {}
-  EstimatorTerms terms;
-};
-
-EstimatorTermsEvaluator::EstimatorTermsEvaluator(const RobotModel& model)
-    : impl_(std::make_unique<Impl>(model.impl().mb)) {}
-EstimatorTermsEvaluator::~EstimatorTermsEvaluator() = default;
-
-void EstimatorTermsEvaluator::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
-                                      const Eigen::VectorXd& tau, estimator::DynamicsTerms& out) {
-  impl_->terms.compute(q, u, tau, out);
-}
 
 }  // namespace footfall::model

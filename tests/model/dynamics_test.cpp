@@ -6,6 +6,7 @@
 #include <random>
 
 #include "footfall/model/plant.hpp"
+#include "footfall/model/rigid_body_terms.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/terrain.hpp"
 
@@ -100,6 +101,7 @@ TEST(Dynamics, EstimatorTermsMatchIndependentRoutes) {
   fm::EstimatorTermsEvaluator eval(model);
   fe::DynamicsTerms terms;
   std::mt19937_64 rng(3);
+  double worst_ctu = 0;
   for (int trial = 0; trial < 10; ++trial) {
     const RandomState s = random_state(model, rng, 0.5);
     Eigen::VectorXd tau = Eigen::VectorXd::LinSpaced(12, -5, 5);
@@ -127,8 +129,32 @@ TEST(Dynamics, EstimatorTermsMatchIndependentRoutes) {
     const Eigen::VectorXd Mdot_u =
         (model.mass_times(s.q + h * qdot, s.u) - model.mass_times(s.q - h * qdot, s.u)) / (2 * h);
     const Eigen::VectorXd CTu = Mdot_u - model.bias_force(s.q, s.u);
-    EXPECT_LT((terms.CTu - CTu).norm(), 1e-4 * (CTu.norm() + 1)) << "trial " << trial;
+    worst_ctu = std::max(worst_ctu, (terms.CTu - CTu).norm() / (CTu.norm() + 1));
   }
+  std::printf("C^T u: worst relative difference to Simbody's central difference %.2e\n", worst_ctu);
+  EXPECT_LT(worst_ctu, 2e-7);  // measured 1.5e-8 (the Simbody-side difference dominates)
+}
+
+TEST(Dynamics, EigenInverseDynamicsMatchesSimbody) {
+  // RigidBodyTerms (our Eigen recursive Newton-Euler) against Simbody's operators:
+  // M udot + C u + g at random states and accelerations.
+  const fm::RobotModel model(cheetah());
+  fm::RigidBodyTerms rb(cheetah());
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> N(0.0, 3.0);
+  double worst = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const RandomState s = random_state(model, rng, 0.5);
+    Eigen::VectorXd udot(18);
+    for (int i = 0; i < 18; ++i) udot[i] = N(rng);
+    const Eigen::VectorXd ours = rb.inverse_dynamics(s.q, s.u, udot, true);
+    const Eigen::VectorXd simbody = model.mass_times(s.q, udot) + model.bias_force(s.q, s.u) +
+                                    model.gravity_force(s.q);
+    worst = std::max(worst, (ours - simbody).norm() / simbody.norm());
+  }
+  // Two exact algorithms in double precision: measured about 1e-15 relative.
+  EXPECT_LT(worst, 1e-12);
+  std::printf("Eigen RNEA vs Simbody: worst relative difference %.2e\n", worst);
 }
 
 TEST(Dynamics, MomentumBalanceAlongTrajectory) {

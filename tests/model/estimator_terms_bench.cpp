@@ -1,5 +1,6 @@
 // Per-tick cost of the estimator's dynamics terms (p = M u, C^T u, g, S^T tau, 3x3 leg
-// Jacobians, foot positions) on the Cheetah 3 model at a trotting-like state. Target: 15 us.
+// Jacobians, foot positions) on the Cheetah 3 model at a trotting-like state, by the Eigen
+// recursive Newton-Euler of rigid_body_terms.hpp. Target: at most 15 us per tick.
 #include <benchmark/benchmark.h>
 
 #include "footfall/model/plant.hpp"
@@ -31,8 +32,6 @@ void BM_EstimatorTerms(benchmark::State& state) {
     eval.compute(q, u, tau, terms);
     benchmark::DoNotOptimize(terms.CTu.data());
   }
-  state.counters["us_per_tick"] = benchmark::Counter(
-      double(state.iterations()) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_EstimatorTerms)->Unit(benchmark::kMicrosecond);
 

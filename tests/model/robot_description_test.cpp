@@ -152,3 +152,28 @@ TEST(RobotDescription, BadFilesNameFileAndCulprit) {
     EXPECT_NE(msg.find(c.needle), std::string::npos) << c.file << ": " << msg;
   }
 }
+
+TEST(RobotDescription, HindLegPrefixesAndExplicitLegMap) {
+  // HR/HL naming for the hind legs is found by the default leg map; an explicit foot-link map
+  // works for any naming.
+  std::string text = slurp(fm::embedded_cheetah3_urdf());
+  text = std::regex_replace(text, std::regex("RR_"), "HR_");
+  text = std::regex_replace(text, std::regex("RL_"), "HL_");
+  const auto hr = std::filesystem::temp_directory_path() / "footfall_hr.urdf";
+  std::ofstream(hr) << text;
+  const fm::RobotDescription a = fm::load_quadruped(hr.string());
+  EXPECT_EQ((*a.legs)[2].foot_link, "HR_foot");
+  EXPECT_EQ((*a.legs)[3].foot_link, "HL_foot");
+
+  text = std::regex_replace(text, std::regex("_foot\""), "_toe\"");
+  std::ofstream(hr) << text;
+  EXPECT_THROW(fm::load_quadruped(hr.string()), fm::ModelError);
+  fm::LegMapConfig cfg;
+  cfg.foot_links = {"FR_toe", "FL_toe", "HR_toe", "HL_toe"};
+  const fm::RobotDescription b = fm::load_quadruped(hr.string(), cfg);
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    EXPECT_EQ((*b.legs)[leg].body, (*a.legs)[leg].body);
+    EXPECT_LT(((*b.legs)[leg].p_KF - (*a.legs)[leg].p_KF).norm(), 1e-15);
+  }
+  std::filesystem::remove(hr);
+}

@@ -23,6 +23,7 @@
 
 #include "footfall/estimator/dynamics_terms.hpp"
 #include "footfall/model/contact.hpp"
+#include "footfall/model/rigid_body_terms.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/terrain.hpp"
 
@@ -81,6 +82,7 @@ class RobotModel {
   int num_joints() const;
   bool has_contact() const;
   bool floating() const { return description().floating(); }
+  double gravity() const;  // [m/s^2]
 
   // q from a trunk pose and joint angles; u from trunk velocities (World) and joint rates.
   // For a fixed-base robot the trunk arguments are ignored.
@@ -153,20 +155,21 @@ class Plant {
   Eigen::VectorXd q_, u_, tau_;
 };
 
+// The estimator's dynamics terms on `model`'s description (rigid_body_terms.hpp: Eigen
+// recursive Newton-Euler, cross-checked against this model's Simbody routes in the tests).
 class EstimatorTermsEvaluator {
  public:
-  explicit EstimatorTermsEvaluator(const RobotModel& model);
-  ~EstimatorTermsEvaluator();
-  EstimatorTermsEvaluator(const EstimatorTermsEvaluator&) = delete;
-  EstimatorTermsEvaluator& operator=(const EstimatorTermsEvaluator&) = delete;
+  explicit EstimatorTermsEvaluator(const RobotModel& model)
+      : terms_(model.description(), model.gravity()) {}
   // q (nq), u (nu) in the model's layout; tau: the joint torques for S^T tau. No allocation
   // after the first call.
   void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u, const Eigen::VectorXd& tau,
-               estimator::DynamicsTerms& out);
+               estimator::DynamicsTerms& out) {
+    terms_.compute(q, u, tau, out);
+  }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  RigidBodyTerms terms_;
 };
 
 }  // namespace footfall::model

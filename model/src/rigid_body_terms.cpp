@@ -1,0 +1,211 @@
+#include "footfall/model/rigid_body_terms.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace footfall::model {
+namespace {
+
+using Vector6d = RigidBodyTerms::Vector6d;
+
+// Spatial vectors in body coordinates: motion [w; v_o], force [n_o; f] (about the origin).
+inline Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
+  Vector6d out;
+  out.head<3>() = v.head<3>().cross(m.head<3>());
+  out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
+  return out;
+}
+
+inline Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
+  Vector6d out;
+  out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
+  out.tail<3>() = v.head<3>().cross(f.tail<3>());
+  return out;
+}
+
+// Motion vector of the parent re-expressed at the child origin in child coordinates.
+inline Vector6d motion_to_child(const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& p_PC,
+                                const Vector6d& m_P) {
+  Vector6d out;
+  out.head<3>() = R_PC.transpose() * m_P.head<3>();
+  out.tail<3>() = R_PC.transpose() * (m_P.tail<3>() + m_P.head<3>().cross(p_PC));
+  return out;
+}
+
+// Force on the child re-expressed about the parent origin in parent coordinates.
+inline Vector6d force_to_parent(const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& p_PC,
+                                const Vector6d& f_C) {
+  Vector6d out;
+  out.tail<3>() = R_PC * f_C.tail<3>();
+  out.head<3>() = R_PC * f_C.head<3>() + p_PC.cross(out.tail<3>());
+  return out;
+}
+
+Eigen::Matrix3d skew_sq(const Eigen::Vector3d& r) {
+  return r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose();
+}
+
+}  // namespace
+
+RigidBodyTerms::RigidBodyTerms(const RobotDescription& robot, double gravity)
+    : gravity_(gravity) {
+  if (!robot.floating())
+    throw std::invalid_argument("rigid-body terms: " + robot.source + " is not floating-base");
+  if (!robot.legs)
+    throw std::invalid_argument("rigid-body terms: " + robot.source + " has no leg map");
+  for (size_t i = 0; i < robot.bodies.size(); ++i) {
+    const BodyDesc& b = robot.bodies[i];
+    if (i > 0 && b.type != JointType::kRevolute)
+      throw std::invalid_argument("rigid-body terms: body '" + b.name + "' is not revolute");
+    Body out;
+    out.parent = b.parent;
+    out.R_PJ = b.X_PJ.linear();
+    out.p_PJ = b.X_PJ.translation();
+    out.axis = b.axis_J.normalized();
+    out.mass = b.mass;
+    out.h = b.mass * b.p_BCom;
+    out.I_o = b.I_Bcom + b.mass * skew_sq(b.p_BCom);
+    bodies_.push_back(out);
+  }
+  nj_ = static_cast<int>(bodies_.size()) - 1;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    leg_body_[leg] = (*robot.legs)[leg].body;
+    p_KF_[leg] = (*robot.legs)[leg].p_KF;
+  }
+  const size_t n = bodies_.size();
+  for (Kinematics* k : {&kin_, &kin_plus_, &kin_minus_}) {
+    k->R_WB.resize(n);
+    k->R_PB.resize(n);
+    k->p_WB.resize(n);
+    k->p_PB.resize(n);
+  }
+  v_.resize(n);
+  a_.resize(n);
+  f_.resize(n);
+  zero_ = Eigen::VectorXd::Zero(nu());
+  joints_plus_.resize(nj_);
+  joints_minus_.resize(nj_);
+  Mu_plus_.resize(nu());
+  Mu_minus_.resize(nu());
+  cu_.resize(nu());
+}
+
+void RigidBodyTerms::forward_kinematics(const Eigen::Quaterniond& R_W0, const Eigen::Vector3d& p_W0,
+                                        const double* joints, Kinematics& k) const {
+  k.R_WB[0] = R_W0.toRotationMatrix();
+  k.p_WB[0] = p_W0;
+  k.R_PB[0] = k.R_WB[0];
+  k.p_PB[0] = p_W0;
+  for (size_t i = 1; i < bodies_.size(); ++i) {
+    const Body& b = bodies_[i];
+    k.R_PB[i] = b.R_PJ * Eigen::AngleAxisd(joints[i - 1], b.axis).toRotationMatrix();
+    k.p_PB[i] = b.p_PJ;
+    k.R_WB[i] = k.R_WB[b.parent] * k.R_PB[i];
+    k.p_WB[i] = k.p_WB[b.parent] + k.R_WB[b.parent] * b.p_PJ;
+  }
+}
+
+void RigidBodyTerms::rnea(const Kinematics& k, const Eigen::VectorXd& u,
+                          const Eigen::VectorXd& udot, bool with_velocity, bool with_gravity,
+                          Eigen::VectorXd& tau) {
+  const Eigen::Matrix3d& R0 = k.R_WB[0];
+  // Trunk: u = [w_W, v_W] (World), so the body-frame spatial velocity is R^T u and its
+  // spatial acceleration R^T udot minus w x v (classical -> spatial acceleration).
+  v_[0].head<3>() = with_velocity ? Eigen::Vector3d(R0.transpose() * u.head<3>()) : Eigen::Vector3d::Zero();
+  v_[0].tail<3>() = with_velocity ? Eigen::Vector3d(R0.transpose() * u.segment<3>(3)) : Eigen::Vector3d::Zero();
+  a_[0].head<3>() = R0.transpose() * udot.head<3>();
+  a_[0].tail<3>() = R0.transpose() * udot.segment<3>(3) - v_[0].head<3>().cross(v_[0].tail<3>());
+  if (with_gravity) a_[0].tail<3>() -= R0.transpose() * Eigen::Vector3d(0, 0, -gravity_);
+
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const Body& b = bodies_[i];
+    if (i > 0) {
+      const double qd = with_velocity ? u[5 + i] : 0.0;
+      const double qdd = udot[5 + i];
+      Vector6d S;
+      S << b.axis, Eigen::Vector3d::Zero();
+      v_[i] = motion_to_child(k.R_PB[i], k.p_PB[i], v_[b.parent]) + S * qd;
+      a_[i] = motion_to_child(k.R_PB[i], k.p_PB[i], a_[b.parent]) + S * qdd;
+      if (with_velocity) a_[i] += cross_motion(v_[i], S * qd);
+    }
+    // f = I a + v x* I v, with I = [[I_o, h x], [-h x, m]] about the body origin.
+    auto inertia_times = [&](const Vector6d& m) {
+      Vector6d out;
+      out.head<3>() = b.I_o * m.head<3>() + b.h.cross(m.tail<3>());
+      out.tail<3>() = b.mass * m.tail<3>() - b.h.cross(m.head<3>());
+      return out;
+    };
+    f_[i] = inertia_times(a_[i]);
+    if (with_velocity) f_[i] += cross_force(v_[i], inertia_times(v_[i]));
+  }
+  for (size_t i = bodies_.size() - 1; i > 0; --i) {
+    const Body& b = bodies_[i];
+    tau[5 + i] = b.axis.dot(f_[i].head<3>());
+    f_[b.parent] += force_to_parent(k.R_PB[i], k.p_PB[i], f_[i]);
+  }
+  tau.head<3>() = R0 * f_[0].head<3>();
+  tau.segment<3>(3) = R0 * f_[0].tail<3>();
+}
+
+Eigen::VectorXd RigidBodyTerms::inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                                                 const Eigen::VectorXd& udot, bool with_gravity) {
+  if (q.size() != nq() || u.size() != nu() || udot.size() != nu())
+    throw std::invalid_argument("rigid-body terms: q/u/udot sizes do not match the robot");
+  forward_kinematics(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized(), q.segment<3>(4),
+                     q.data() + 7, kin_);
+  Eigen::VectorXd tau(nu());
+  rnea(kin_, u, udot, true, with_gravity, tau);
+  return tau;
+}
+
+void RigidBodyTerms::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                             const Eigen::VectorXd& tau, estimator::DynamicsTerms& out) {
+  if (q.size() != nq() || u.size() != nu() || tau.size() != nj_)
+    throw std::invalid_argument("rigid-body terms: q/u/tau sizes " + std::to_string(q.size()) +
+                                "/" + std::to_string(u.size()) + "/" + std::to_string(tau.size()) +
+                                ", expected " + std::to_string(nq()) + "/" + std::to_string(nu()) +
+                                "/" + std::to_string(nj_));
+  out.p.resize(nu());
+  out.CTu.resize(nu());
+  out.g.resize(nu());
+  out.Stau.resize(nu());
+  const Eigen::Quaterniond R_W0 = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+  const Eigen::Vector3d p_W0 = q.segment<3>(4);
+  forward_kinematics(R_W0, p_W0, q.data() + 7, kin_);
+
+  rnea(kin_, u, u, false, false, out.p);      // M u
+  rnea(kin_, u, zero_, true, false, cu_);     // C u
+  rnea(kin_, zero_, zero_, false, true, out.g);  // g
+
+  // Mdot u: M u at the configurations h before and after along the current motion.
+  const double h = kMdotStep;
+  const Eigen::Vector3d w_W = u.head<3>();
+  const double wn = w_W.norm();
+  const Eigen::Quaterniond dR =
+      wn > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(h * wn, w_W / wn)) : Eigen::Quaterniond::Identity();
+  joints_plus_ = q.tail(nj_) + h * u.tail(nj_);
+  joints_minus_ = q.tail(nj_) - h * u.tail(nj_);
+  forward_kinematics(dR * R_W0, p_W0 + h * u.segment<3>(3), joints_plus_.data(), kin_plus_);
+  forward_kinematics(dR.conjugate() * R_W0, p_W0 - h * u.segment<3>(3), joints_minus_.data(),
+                     kin_minus_);
+  rnea(kin_plus_, u, u, false, false, Mu_plus_);
+  rnea(kin_minus_, u, u, false, false, Mu_minus_);
+  out.CTu = (Mu_plus_ - Mu_minus_) / (2 * h) - cu_;
+
+  out.Stau.head<6>().setZero();
+  out.Stau.tail(nj_) = tau;
+
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const int knee = leg_body_[leg][2];
+    const Eigen::Vector3d p_WF = kin_.p_WB[knee] + kin_.R_WB[knee] * p_KF_[leg];
+    out.p_WF[leg] = p_WF;
+    for (int r = 0; r < kJointsPerLeg; ++r) {
+      const int i = leg_body_[leg][r];
+      const Eigen::Vector3d a_W = kin_.R_WB[i] * bodies_[i].axis;
+      out.J_leg[leg].col(r) = a_W.cross(p_WF - kin_.p_WB[i]);
+    }
+  }
+}
+
+}  // namespace footfall::model

@@ -1,0 +1,1 @@
+footfall_add_folder(control "footfall::control;footfall::model")
