@@ -184,6 +184,7 @@ void CvodeIntegrator::on_error(int code, const char* function, const char* msg) 
 void CvodeIntegrator::set_joint_torques(const Eigen::VectorXd& tau) {
   model_.set_joint_torques(work_, tau);
   model_.set_joint_torques(sample_, tau);
+  restart_pending_ = true;
   model_.system().realize(sample_, SimTK::Stage::Velocity);
 }
 
@@ -197,7 +198,13 @@ void CvodeIntegrator::advance_to(double t_next) {
   Sundials& cv = *cv_;
   last_error_.clear();
   rhs_error_.clear();
-  int flag = CVodeSetStopTime(cv.mem, t_next);
+  int flag = 0;
+  if (config_.restart_at_samples && restart_pending_) {
+    base_ = stats();  // CVodeReInit zeroes CVODE's counters: keep the totals
+    flag = CVodeReInit(cv.mem, t0, cv.y);
+    restart_pending_ = false;
+  }
+  if (flag >= 0) flag = CVodeSetStopTime(cv.mem, t_next);
   double t_reached = t0;
   if (flag >= 0) flag = CVode(cv.mem, t_next, cv.y, &t_reached, CV_NORMAL);
   if (flag < 0)
@@ -214,12 +221,18 @@ const SimTK::State& CvodeIntegrator::accelerations() const {
 }
 
 IntegratorStats CvodeIntegrator::stats() const {
-  IntegratorStats s;
-  CVodeGetNumSteps(cv_->mem, &s.steps);
-  CVodeGetNumRhsEvals(cv_->mem, &s.rhs_evals);
-  CVodeGetNumErrTestFails(cv_->mem, &s.error_test_fails);
-  CVodeGetNumNonlinSolvConvFails(cv_->mem, &s.nonlinear_fails);
-  CVodeGetNumJacEvals(cv_->mem, &s.jac_evals);
+  IntegratorStats s = base_;
+  IntegratorStats now;
+  CVodeGetNumSteps(cv_->mem, &now.steps);
+  CVodeGetNumRhsEvals(cv_->mem, &now.rhs_evals);
+  CVodeGetNumErrTestFails(cv_->mem, &now.error_test_fails);
+  CVodeGetNumNonlinSolvConvFails(cv_->mem, &now.nonlinear_fails);
+  CVodeGetNumJacEvals(cv_->mem, &now.jac_evals);
+  s.steps += now.steps;
+  s.rhs_evals += now.rhs_evals;
+  s.error_test_fails += now.error_test_fails;
+  s.nonlinear_fails += now.nonlinear_fails;
+  s.jac_evals += now.jac_evals;
   return s;
 }
 

@@ -56,7 +56,9 @@ class CvodeIntegrator {
   struct Sundials;
   std::unique_ptr<Sundials> cv_;
   std::string last_error_;  // CVODE's own message
-  std::string rhs_error_;   // why the right-hand side last refused
+  std::string rhs_error_;
+  bool restart_pending_ = false;  // torques changed since the last restart
+  IntegratorStats base_;          // counters accumulated before the last CVodeReInit   // why the right-hand side last refused
 };
 
 }  // namespace footfall::model

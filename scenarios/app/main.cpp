@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   cmd_stand->add_option("--rtol", stand.integrator.rtol, "CVODE relative tolerance")->capture_default_str();
   cmd_stand->add_option("--atol-q", stand.integrator.atol_q, "CVODE absolute tolerance on q")->capture_default_str();
   cmd_stand->add_option("--atol-u", stand.integrator.atol_u, "CVODE absolute tolerance on u")->capture_default_str();
+  cmd_stand->add_flag("--restart", stand.integrator.restart_at_samples,
+                      "restart CVODE at every sample (reference runs)");
   cmd_stand->add_option("--out", stand_out, "CSV trace to write");
   cmd_stand->add_option("--slip-velocity", stand.contact.slip_velocity,
                         "friction regularization velocity [m/s]")->capture_default_str();

@@ -20,6 +20,7 @@ const fs::StandSummary& reference() {
     cfg.integrator.rtol = 1e-8;
     cfg.integrator.atol_q = 1e-10;
     cfg.integrator.atol_u = 1e-8;
+    cfg.integrator.restart_at_samples = true;
     return fs::run_stand(cfg, std::nullopt);
   }();
   return ref;

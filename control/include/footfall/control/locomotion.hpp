@@ -55,7 +55,10 @@ std::string_view leg_action_name(LegAction action);
 
 struct SwingParams {
   double apex_height = 0.08;  // above the higher of lift-off and foothold [m], [0, 0.4]
-  ImpedanceGains gains;       // swing tracking
+  ImpedanceGains gains{Eigen::Vector3d(3000, 3000, 3000), Eigen::Vector3d(60, 60, 60)};
+  // Feed-forward f_ff = ff_mass a_des: the foot's apparent mass, so the trajectory's
+  // acceleration does not have to come from tracking error [kg], [0, 20].
+  double ff_mass = 1.5;
   FootholdParams foothold;
   void validate() const;
 };

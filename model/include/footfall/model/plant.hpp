@@ -47,6 +47,11 @@ struct IntegratorConfig {
   long max_steps = 20000;  // CVODE steps per sample interval before giving up
   double max_step = 0;     // largest internal step [s]; 0 = no limit
   bool project_quaternion = true;  // keep free-body quaternions on the unit sphere
+  // Restart CVODE (CVodeReInit) at every sample. The torques jump there; a BDF history that
+  // spans the jump needs ever smaller steps at tight tolerances and can fail its error test
+  // repeatedly. Restarting handles the jump exactly, at the cost of a new Jacobian per
+  // sample (several times slower): for tight-tolerance reference runs.
+  bool restart_at_samples = false;
   void validate() const;   // throws std::invalid_argument naming the field
 };
 

@@ -1,0 +1,271 @@
+// The estimator FMU's variable table: the single source of truth for both FMI versions.
+//
+// Every row is one FMI 3 variable (scalar or array). FMI 2 has no arrays: a row of n elements
+// becomes n scalar variables named "<name>[i]" (row-major "<name>[i,j]" for 2-D rows),
+// 0-based, with value references vr + flat index. Row value references are spaced so that
+// these ranges never overlap (checked at compile time below), so one number means the same
+// element in both versions (FMI 3 addresses whole rows by their first vr).
+//
+// From this table come: the FMU's get/set accessors (fmu/src/instance.cpp), the
+// modelDescription.xml of both FMUs and the documentation (generated at build time by
+// fmu/tools/generate_fmu_files.cpp from the same table), and the importer's name lookups in
+// the tests (which read the XML back and compare it with this table).
+//
+// Leg order FR, FL, RR, RL; joints leg-major (FR abad, FR hip, FR knee, FL abad, ...), as in
+// footfall/model/legs.hpp. u-order for tau_d: [w (3, World), v (3, World), 12 joint rates].
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "footfall/estimator/estimator.hpp"
+
+namespace footfall::fmu {
+
+enum class VarType : std::uint8_t { kFloat64, kInt32, kBoolean, kString };
+enum class Causality : std::uint8_t { kIndependent, kInput, kOutput, kParameter };
+enum class Variability : std::uint8_t { kContinuous, kDiscrete, kFixed };
+
+inline constexpr int kNumVarTypes = 4;
+
+// Row identifiers, in table order.
+enum class Var : int {
+  kTime,
+  // inputs
+  kQJoint, kQdJoint, kTauJoint, kQuatWB, kWB, kPWB, kVWB, kSPhi, kPhi,
+  // outputs
+  kPContact, kPPhase, kPHeight, kPForce, kSHat, kFHatW, kMode, kHoldFoot, kBalanceAvailable,
+  kExtendToGround, kForceRegularized, kSigmaMinJ, kTauD, kStatus, kTransitions,
+  // parameters
+  kObserverKind, kCutoffHz, kSamplePeriod, kSigmaThreshold, kDampingMax,
+  kMuC0, kVarC0, kMuC1, kVarC1, kMuCbar0, kVarCbar0, kMuCbar1, kVarCbar1,
+  kMuZg, kVarZg, kMuFc, kVarFc, kVarW, kVarV1, kVarV2, kOnLevel, kOffLevel,
+  kTDelay, kSearchTimeout, kStartInStance, kLogCapacity, kGravity, kUrdf,
+  kCount
+};
+inline constexpr int kNumVars = static_cast<int>(Var::kCount);
+
+struct VariableDef {
+  Var id;
+  std::string_view name;
+  std::uint32_t vr;  // FMI 3 vr of the row; FMI 2 vr of element i is vr + i
+  Causality causality;
+  Variability variability;
+  VarType type;
+  std::array<int, 2> dims;  // {0, 0} scalar, {n, 0} vector, {n, m} matrix (row-major)
+  std::string_view unit;    // "" for none
+  std::string_view description;
+  double start = 0.0;                // start of every element (Boolean: 0 / 1)
+  const double* starts = nullptr;    // per-element starts instead (size = elements)
+  std::string_view start_string{};   // String rows
+
+  constexpr int elements() const {
+    return dims[0] == 0 ? 1 : dims[0] * (dims[1] == 0 ? 1 : dims[1]);
+  }
+  constexpr bool has_start() const {
+    return causality == Causality::kInput || causality == Causality::kParameter;
+  }
+  constexpr double start_of(int element) const {
+    return starts != nullptr ? starts[element] : start;
+  }
+};
+
+namespace detail {
+inline constexpr estimator::EstimatorParams kDefaults{};
+inline constexpr double kQuatStart[4] = {1.0, 0.0, 0.0, 0.0};
+}  // namespace detail
+
+inline constexpr double kDefaultGravity = 9.81;  // [m/s^2], as RigidBodyTerms' default
+inline constexpr std::string_view kDefaultUrdf = "cheetah3.urdf";
+
+// clang-format off
+inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
+  {Var::kTime, "time", 0, Causality::kIndependent, Variability::kContinuous, VarType::kFloat64, {0, 0}, "s",
+   "Simulation time; the estimator's sample time is startTime + k * sample_period after the k-th doStep"},
+  // ---- inputs: the sample taken at the END of the communication step (t + h) ----
+  {Var::kQJoint, "q_joint", 100, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {12, 0}, "rad",
+   "Joint angles (encoders), leg-major FR, FL, RR, RL x (abad, hip, knee)"},
+  {Var::kQdJoint, "qd_joint", 120, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {12, 0}, "rad/s",
+   "Joint rates, same order as q_joint"},
+  {Var::kTauJoint, "tau_joint", 140, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {12, 0}, "N.m",
+   "Joint torques that acted over the step (t, t + h] (commanded at t and held), same order as q_joint"},
+  {Var::kQuatWB, "quat_WB", 160, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {4, 0}, "",
+   "Trunk orientation R_WB as a unit quaternion (w, x, y, z) (IMU attitude); normalized by the FMU",
+   0.0, detail::kQuatStart},
+  {Var::kWB, "w_B", 170, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {3, 0}, "rad/s",
+   "Trunk angular velocity in trunk (body) axes (gyro); the FMU rotates it to World for u"},
+  {Var::kPWB, "p_WB", 180, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {3, 0}, "m",
+   "Trunk origin position in World"},
+  {Var::kVWB, "v_WB", 190, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {3, 0}, "m/s",
+   "Trunk origin velocity in World"},
+  {Var::kSPhi, "s_phi", 200, Causality::kInput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
+   "Scheduled contact per leg (gait schedule): true = scheduled stance"},
+  {Var::kPhi, "phi", 210, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {4, 0}, "",
+   "Subphase per leg in [0, 1] of its scheduled stance or swing"},
+  // ---- outputs: the estimate at the sample time t + h ----
+  {Var::kPContact, "p_contact", 300, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "",
+   "Fused contact probability P(c) per leg, in [0, 1]"},
+  {Var::kPPhase, "p_phase", 310, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "",
+   "Phase-model contact probability P(c | s_phi, phi) per leg"},
+  {Var::kPHeight, "p_height", 320, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "",
+   "Height-model contact probability P(c | p_z) per leg"},
+  {Var::kPForce, "p_force", 330, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "",
+   "Force-model contact probability P(c | f_z) per leg"},
+  {Var::kSHat, "s_hat", 340, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
+   "Detected contact per leg (hysteresis on P(c))"},
+  {Var::kFHatW, "f_hat_W", 350, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 3}, "N",
+   "Estimated force on each foot, World (x, y, z), per leg"},
+  {Var::kMode, "mode", 370, Causality::kOutput, Variability::kDiscrete, VarType::kInt32, {4, 0}, "",
+   "Event-FSM mode per leg: 0 swing, 1 stance, 2 early contact, 3 late contact, 4 contact lost, 5 contact timeout"},
+  {Var::kHoldFoot, "hold_foot", 380, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
+   "Per leg: hold the current foot position"},
+  {Var::kBalanceAvailable, "balance_available", 390, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
+   "Per leg: the balance controller may use this leg"},
+  {Var::kExtendToGround, "extend_to_ground", 400, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
+   "Per leg: keep extending the foot toward the ground"},
+  {Var::kForceRegularized, "force_regularized", 410, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
+   "Per leg: near-singular leg Jacobian, damped force solve"},
+  {Var::kSigmaMinJ, "sigma_min_J", 420, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "m",
+   "Per leg: smallest singular value of the leg's foot Jacobian"},
+  {Var::kTauD, "tau_d", 430, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {18, 0}, "",
+   "Generalized disturbance estimate (u order: trunk moment World [N.m], trunk force World [N], 12 joints [N.m])"},
+  {Var::kStatus, "estimator_status", 460, Causality::kOutput, Variability::kDiscrete, VarType::kInt32, {0, 0}, "",
+   "Status of the last estimator update: 0 ok, 1 rejected (non-finite), 2 rejected (time)"},
+  {Var::kTransitions, "fsm_transitions", 461, Causality::kOutput, Variability::kDiscrete, VarType::kInt32, {0, 0}, "",
+   "FSM transitions made by the last accepted sample"},
+  // ---- parameters (fixed: settable after instantiation and in initialization mode) ----
+  {Var::kObserverKind, "observer_kind", 500, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
+   "Momentum observer: 0 continuous (eq. 3), 1 discrete (eq. 10), 2 integral",
+   static_cast<double>(static_cast<int>(detail::kDefaults.observer.kind))},
+  {Var::kCutoffHz, "cutoff_hz", 501, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "Hz",
+   "Observer cutoff frequency", detail::kDefaults.observer.cutoff_hz},
+  {Var::kSamplePeriod, "sample_period", 502, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
+   "Estimator sample period = the only accepted communication step size", detail::kDefaults.observer.dt},
+  {Var::kSigmaThreshold, "force_sigma_threshold", 503, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Damped foot-force solve below this smallest singular value of J_leg", detail::kDefaults.force_map.sigma_threshold_m},
+  {Var::kDampingMax, "force_damping_max", 504, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Damping of the foot-force solve at a singular J_leg", detail::kDefaults.force_map.damping_max_m},
+  {Var::kMuC0, "phase_mu_c0", 505, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Phase model (Table I): stance, expected subphase of touchdown", detail::kDefaults.contact.phase.mu_c0},
+  {Var::kVarC0, "phase_var_c0", 506, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Phase model: variance of mu_c0", detail::kDefaults.contact.phase.var_c0},
+  {Var::kMuC1, "phase_mu_c1", 507, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Phase model: stance, expected subphase of lift-off", detail::kDefaults.contact.phase.mu_c1},
+  {Var::kVarC1, "phase_var_c1", 508, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Phase model: variance of mu_c1", detail::kDefaults.contact.phase.var_c1},
+  {Var::kMuCbar0, "phase_mu_cbar0", 509, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Phase model: swing, expected subphase of lift-off", detail::kDefaults.contact.phase.mu_cbar0},
+  {Var::kVarCbar0, "phase_var_cbar0", 510, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Phase model: variance of mu_cbar0", detail::kDefaults.contact.phase.var_cbar0},
+  {Var::kMuCbar1, "phase_mu_cbar1", 511, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Phase model: swing, expected subphase of touchdown", detail::kDefaults.contact.phase.mu_cbar1},
+  {Var::kVarCbar1, "phase_var_cbar1", 512, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Phase model: variance of mu_cbar1", detail::kDefaults.contact.phase.var_cbar1},
+  {Var::kMuZg, "height_mu_zg", 513, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Height model: mean ground height in World", detail::kDefaults.contact.height.mu_zg_m},
+  {Var::kVarZg, "height_var_zg", 514, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m2",
+   "Height model: ground height variance", detail::kDefaults.contact.height.var_zg_m2},
+  {Var::kMuFc, "force_mu_fc", 515, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N",
+   "Force model: mean vertical force at contact", detail::kDefaults.contact.force.mu_fc_N},
+  {Var::kVarFc, "force_var_fc", 516, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N2",
+   "Force model: variance of mu_fc", detail::kDefaults.contact.force.var_fc_N2},
+  {Var::kVarW, "fusion_var_w", 517, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Kalman fusion: process noise Sigma_w (trust in the phase model)", detail::kDefaults.contact.fusion.var_w},
+  {Var::kVarV1, "fusion_var_v1", 518, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Kalman fusion: height measurement noise Sigma_v1", detail::kDefaults.contact.fusion.var_v1},
+  {Var::kVarV2, "fusion_var_v2", 519, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Kalman fusion: force measurement noise Sigma_v2", detail::kDefaults.contact.fusion.var_v2},
+  {Var::kOnLevel, "hysteresis_on", 520, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "s_hat turns on when P(c) > hysteresis_on", detail::kDefaults.hysteresis.on_level},
+  {Var::kOffLevel, "hysteresis_off", 521, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "s_hat turns off when P(c) <= hysteresis_off", detail::kDefaults.hysteresis.off_level},
+  {Var::kTDelay, "t_delay", 522, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
+   "FSM: early contact held this long -> stance (balance)", detail::kDefaults.fsm.t_delay_s},
+  {Var::kSearchTimeout, "search_timeout", 523, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
+   "FSM: late contact / contact lost -> contact timeout after this long", detail::kDefaults.fsm.search_timeout_s},
+  {Var::kStartInStance, "start_in_stance", 524, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
+   "FSM and s_hat start in stance (robot standing)", detail::kDefaults.fsm.start_in_stance ? 1.0 : 0.0},
+  {Var::kLogCapacity, "fsm_log_capacity", 525, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
+   "FSM transition ring-buffer capacity (part of the FMU state)", static_cast<double>(detail::kDefaults.fsm.log_capacity)},
+  {Var::kGravity, "gravity", 526, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
+   "Gravity magnitude of the estimator's model (along -z World)", kDefaultGravity},
+  {Var::kUrdf, "urdf", 527, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
+   "Robot model: URDF file name relative to the FMU's resources/ folder", 0.0, nullptr, kDefaultUrdf},
+}};
+// clang-format on
+
+constexpr const VariableDef& var(Var id) { return kVariables[static_cast<int>(id)]; }
+
+// ---- derived layout (compile time) ----
+struct Layout {
+  std::array<int, kNumVars> slot{};          // offset of the row in its type's storage
+  std::array<int, kNumVarTypes> count{};     // storage size per type
+  std::uint32_t max_vr = 0;                  // largest FMI 2 value reference
+};
+
+constexpr Layout make_layout() {
+  Layout l;
+  for (int i = 0; i < kNumVars; ++i) {
+    const auto& v = kVariables[i];
+    const int t = static_cast<int>(v.type);
+    l.slot[i] = l.count[t];
+    l.count[t] += v.elements();
+    const std::uint32_t last = v.vr + static_cast<std::uint32_t>(v.elements()) - 1;
+    if (last > l.max_vr) l.max_vr = last;
+  }
+  return l;
+}
+inline constexpr Layout kLayout = make_layout();
+
+constexpr int type_count(VarType t) { return kLayout.count[static_cast<int>(t)]; }
+constexpr int slot(Var id) { return kLayout.slot[static_cast<int>(id)]; }
+
+// vr -> (row, element) for FMI 2; FMI 3 accepts only element 0 (the row's own vr).
+struct VrEntry {
+  std::int16_t row = -1;
+  std::int16_t element = 0;
+};
+constexpr std::array<VrEntry, kLayout.max_vr + 1> make_vr_index() {
+  std::array<VrEntry, kLayout.max_vr + 1> idx{};
+  for (int i = 0; i < kNumVars; ++i) {
+    for (int e = 0; e < kVariables[i].elements(); ++e) {
+      idx[kVariables[i].vr + e] = VrEntry{static_cast<std::int16_t>(i), static_cast<std::int16_t>(e)};
+    }
+  }
+  return idx;
+}
+inline constexpr auto kVrIndex = make_vr_index();
+
+constexpr bool table_is_consistent() {
+  for (int i = 0; i < kNumVars; ++i) {
+    if (static_cast<int>(kVariables[i].id) != i) return false;  // rows in enum order
+  }
+  // No two rows' vr ranges overlap (each vr maps back to exactly one row element).
+  int total = 0;
+  for (const auto& v : kVariables) total += v.elements();
+  int mapped = 0;
+  for (const auto& e : kVrIndex) mapped += e.row >= 0 ? 1 : 0;
+  if (mapped != total) return false;
+  for (int i = 0; i < kNumVars; ++i) {
+    for (int e = 0; e < kVariables[i].elements(); ++e) {
+      const auto& x = kVrIndex[kVariables[i].vr + e];
+      if (x.row != i || x.element != e) return false;
+    }
+  }
+  return true;
+}
+static_assert(table_is_consistent(), "variable table: rows out of order or vr ranges overlap");
+static_assert(var(Var::kTauD).elements() == 18);
+static_assert(type_count(VarType::kString) == 1);
+
+// Name of one FMI 2 scalar: "q_joint[3]", "f_hat_W[1,2]", or the row name for scalars.
+std::string scalar_name(const VariableDef& v, int element);
+// Deterministic fingerprint of the table (FMI 2 guid / FMI 3 instantiationToken), "{...}".
+std::string instantiation_token();
+// Names for the XML.
+std::string_view causality_name(Causality c);
+std::string_view variability_name(Variability v);
+
+}  // namespace footfall::fmu
