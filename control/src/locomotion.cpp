@@ -40,6 +40,8 @@ void SwingParams::validate() const {
   validate_gains(gains, "swing.gains");
   require(std::isfinite(ff_mass) && ff_mass >= 0 && ff_mass <= 20,
           "swing.ff_mass must be in [0, 20] kg");
+  require(std::isfinite(touchdown_depth) && touchdown_depth >= 0 && touchdown_depth <= 0.1,
+          "swing.touchdown_depth must be in [0, 0.1] m");
   require(std::isfinite(foothold.k_v) && foothold.k_v >= 0, "swing.foothold.k_v must be >= 0");
   require(std::isfinite(foothold.max_reach) && foothold.max_reach > 0,
           "swing.foothold.max_reach must be > 0 m");
@@ -58,6 +60,8 @@ void ControllerParams::validate() const {
   balance.validate();
   for (int i = 0; i < kNumLegs; ++i)
     require(p_BH[i].allFinite(), "p_BH[" + std::to_string(i) + "] must be finite");
+  require(std::isfinite(max_accel) && max_accel > 0, "max_accel must be > 0 m/s^2");
+  require(std::isfinite(max_yaw_accel) && max_yaw_accel > 0, "max_yaw_accel must be > 0 rad/s^2");
   require(effort_limit.allFinite() && (effort_limit.array() > 0).all(),
           "effort_limit must be > 0 N m");
 }
@@ -83,6 +87,8 @@ void LocomotionController::reset() {
   t_prev_s_ = 0.0;
   p_des_W_.setZero();
   yaw_des_ = 0.0;
+  v_ref_.setZero();
+  yaw_rate_ref_ = 0.0;
   balance_.reset();
   out_ = ControllerOutput{};
 }
@@ -109,7 +115,16 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
   const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d p_WCom = in.trunk.p_WB + R_WB * P.balance.p_BCom;
   const Command& cmd = in.command;
-  const Eigen::Vector3d v_cmd_W = R_yaw * Eigen::Vector3d(cmd.v_forward, cmd.v_lateral, 0.0);
+  const double dt = started_ ? std::clamp(in.t_s - t_prev_s_, 0.0, 0.1) : 0.0;
+  // Ramp the velocity command (zero while the gait stands: a standing robot cannot walk).
+  const bool standing = in.t_s < P.gait.t0_s || P.gait.duty >= 1.0;
+  const Eigen::Vector2d v_goal = standing ? Eigen::Vector2d::Zero()
+                                          : Eigen::Vector2d(cmd.v_forward, cmd.v_lateral);
+  const double dv_max = P.max_accel * dt;
+  v_ref_ += (v_goal - v_ref_).cwiseMax(-dv_max).cwiseMin(dv_max);
+  const double dw_max = P.max_yaw_accel * dt;
+  yaw_rate_ref_ += std::clamp((standing ? 0.0 : cmd.yaw_rate) - yaw_rate_ref_, -dw_max, dw_max);
+  const Eigen::Vector3d v_cmd_W = R_yaw * Eigen::Vector3d(v_ref_.x(), v_ref_.y(), 0.0);
 
   if (!started_) {
     p_des_W_ = p_WCom;
@@ -120,7 +135,6 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
       legs_[i].foothold_W = in.p_WF[i];
     }
   }
-  const double dt = started_ ? std::clamp(in.t_s - t_prev_s_, 0.0, 0.1) : 0.0;
 
   // 1. What each leg does this tick.
   std::array<bool, kNumLegs> use{};
@@ -174,13 +188,13 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
   const double lim = P.balance.max_position_error;
   p_des_W_.head<2>() = p_WCom.head<2>() +
                        (p_des_W_.head<2>() - p_WCom.head<2>()).cwiseMax(-lim).cwiseMin(lim);
-  yaw_des_ += cmd.yaw_rate * dt;
+  yaw_des_ += yaw_rate_ref_ * dt;
   BalanceTarget target;
   target.R_WB_des = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ()));
   p_des_W_.z() = ground_z + cmd.body_height + (target.R_WB_des * P.balance.p_BCom).z();
   target.p_WCom_des = p_des_W_;
   target.v_W_des = v_cmd_W;
-  target.w_W_des = Eigen::Vector3d(0, 0, cmd.yaw_rate);
+  target.w_W_des = Eigen::Vector3d(0, 0, yaw_rate_ref_);
 
   // 3. Stance legs: QP balance.
   const BalanceResult& bal = balance_.update(in.trunk, target, in.p_WF, use);
@@ -214,7 +228,8 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
       case LegAction::kSwing: {
         const double s = ph.s_phi ? 1.0 : ph.subphase;
         const double T_sw = std::max(ph.swing_duration_s, 1e-3);
-        const SwingPoint sp = swing_trajectory(L.p0_W, L.foothold_W, P.swing.apex_height, s, T_sw);
+        const Eigen::Vector3d pf = L.foothold_W - Eigen::Vector3d(0, 0, P.swing.touchdown_depth);
+        const SwingPoint sp = swing_trajectory(L.p0_W, pf, P.swing.apex_height, s, T_sw);
         out.p_des_WF[i] = sp.p;
         out.v_des_WF[i] = sp.v;
         out.f_W[i] = impedance_force(P.swing.gains, sp.p, sp.v, in.p_WF[i], v_WF,

@@ -20,7 +20,8 @@
 // torques when given); stance legs: tau = -J^T f_grf (f_grf = ground reaction force on the
 // robot, see balance.hpp).
 //
-// Trunk targets: the COM tracks the commanded velocity (body-yaw frame) integrated from its
+// Trunk targets: the COM tracks the commanded velocity (body-yaw frame, acceleration-limited,
+// zero while the gait stands) integrated from its
 // first-tick position (re-anchored so it never leads the robot by more than
 // balance.max_position_error), yaw integrates the yaw rate, roll = pitch = 0, and the trunk
 // origin height is command.body_height above the ground estimate (mean of each leg's last
@@ -59,14 +60,17 @@ struct SwingParams {
   // Feed-forward f_ff = ff_mass a_des: the foot's apparent mass, so the trajectory's
   // acceleration does not have to come from tracking error [kg], [0, 20].
   double ff_mass = 1.5;
+  // The trajectory ends this far below the ground guess, so a foot that lags its target (joint
+  // friction, tracking error) still reaches the ground by the scheduled touchdown [m], [0, 0.1].
+  double touchdown_depth = 0.01;
   FootholdParams foothold;
   void validate() const;
 };
 
 struct EventParams {
   ImpedanceGains hold_gains;    // kHold: impedance to the held point
-  double extend_speed = 0.3;    // kExtend: descent speed [m/s], > 0
-  double max_extend = 0.15;     // kExtend: deepest target below the anchor [m], > 0
+  double extend_speed = 1.0;    // kExtend: descent speed [m/s], > 0 (a 10 cm drop in 0.1 s)
+  double max_extend = 0.2;      // kExtend: deepest target below the anchor [m], > 0
   void validate() const;
 };
 
@@ -80,6 +84,10 @@ struct ControllerParams {
   std::array<Eigen::Vector3d, kNumLegs> p_BH{
       Eigen::Vector3d(0.3, -0.173, 0), Eigen::Vector3d(0.3, 0.173, 0),
       Eigen::Vector3d(-0.3, -0.173, 0), Eigen::Vector3d(-0.3, 0.173, 0)};
+  // The commanded velocity reaches the trunk targets through this acceleration limit; while
+  // the gait stands (before gait.t0_s, or duty 1) the velocity command is held at zero.
+  double max_accel = 1.0;      // [m/s^2], > 0
+  double max_yaw_accel = 2.0;  // [rad/s^2], > 0
   // Per-joint |tau| limit (abad, hip, knee), the URDF effort limits [N m], > 0.
   Eigen::Vector3d effort_limit = Eigen::Vector3d(208.542, 208.542, 240.6);
   void validate() const;  // throws std::invalid_argument naming the parameter
@@ -157,6 +165,8 @@ class LocomotionController {
   double t_prev_s_ = 0.0;
   Eigen::Vector3d p_des_W_ = Eigen::Vector3d::Zero();  // COM target (x, y integrated)
   double yaw_des_ = 0.0;
+  Eigen::Vector2d v_ref_ = Eigen::Vector2d::Zero();  // ramped (v_forward, v_lateral)
+  double yaw_rate_ref_ = 0.0;
   ControllerOutput out_;
 };
 

@@ -1,0 +1,72 @@
+// The estimator box at sensor level: what the FMU computes in one doStep, also available
+// in-process, so a scenario can run "estimator: in-process" or "estimator: fmu" through one
+// interface (SensorEstimator) and the tests can compare the two bit for bit.
+//
+// One tick: SensorSample -> q (19), u (18), tau (12) (assemble_state) -> DynamicsTerms
+// (model::RigidBodyTerms, Eigen only) -> estimator::Estimator::update(t) -> EstimatorOutput.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+#include "footfall/estimator/estimator.hpp"
+#include "footfall/model/rigid_body_terms.hpp"
+#include "footfall/model/robot_description.hpp"
+
+namespace footfall::fmu {
+
+using JointVector = Eigen::Matrix<double, 12, 1>;
+
+// Sensor-level signals of one sample at time t_k (the FMU's inputs).
+struct SensorSample {
+  Eigen::Vector4d quat_WB{1.0, 0.0, 0.0, 0.0};  // R_WB as (w, x, y, z); normalized on use
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();   // trunk angular velocity, trunk axes [rad/s]
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();  // trunk origin, World [m]
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // trunk origin velocity, World [m/s]
+  JointVector q_joint = JointVector::Zero();       // [rad], leg-major (legs.hpp)
+  JointVector qd_joint = JointVector::Zero();      // [rad/s]
+  JointVector tau_joint = JointVector::Zero();     // torque over (t_{k-1}, t_k] [N m]
+  std::array<bool, estimator::kNumLegs> s_phi{};    // scheduled contact
+  std::array<double, estimator::kNumLegs> phi{};    // subphase in [0, 1]
+};
+
+// q = [quat (normalized, w x y z), p_WB, q_joint], u = [R_WB w_B, v_WB, qd_joint],
+// tau = tau_joint. q, u, tau must be sized 19, 18, 12 (no allocation).
+// Returns false (and leaves q, u, tau unspecified) if the quaternion norm is not in
+// [0.5, 2] or not finite: such an attitude is not a measurement.
+bool assemble_state(const SensorSample& s, Eigen::VectorXd& q, Eigen::VectorXd& u,
+                    Eigen::VectorXd& tau);
+
+// The per-tick role of the estimator as seen by a scenario.
+class SensorEstimator {
+ public:
+  virtual ~SensorEstimator() = default;
+  // One sample at t_s. Throws std::runtime_error if the implementation cannot run the sample
+  // at all (e.g. an FMU call failed); refused samples (non-finite) are reported by
+  // output().status as in estimator::Estimator.
+  virtual const estimator::EstimatorOutput& update(double t_s, const SensorSample& sample) = 0;
+  virtual const estimator::EstimatorOutput& output() const = 0;
+};
+
+// In-process: RigidBodyTerms + Estimator. Value type (a copy is a full snapshot).
+class InProcessEstimator final : public SensorEstimator {
+ public:
+  InProcessEstimator(const model::RobotDescription& robot, const estimator::EstimatorParams& params,
+                     double gravity = 9.81);
+
+  const estimator::EstimatorOutput& update(double t_s, const SensorSample& sample) override;
+  const estimator::EstimatorOutput& output() const override { return estimator_.output(); }
+
+  estimator::Estimator& estimator() { return estimator_; }
+  const estimator::Estimator& estimator() const { return estimator_; }
+  const estimator::DynamicsTerms& dynamics() const { return dyn_; }
+
+ private:
+  model::RigidBodyTerms terms_;
+  estimator::Estimator estimator_;
+  estimator::DynamicsTerms dyn_;
+  Eigen::VectorXd q_, u_, tau_;
+};
+
+}  // namespace footfall::fmu

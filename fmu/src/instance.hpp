@@ -1,0 +1,180 @@
+// One FMU instance, independent of the FMI version: the mode machine, the typed variable
+// storage laid out by the variable table, the estimator pipeline, the FMU state snapshots and
+// the logging policy. fmi2_api.cpp and fmi3_api.cpp are thin C adapters around this class;
+// every C entry point catches everything (no exception crosses the C boundary).
+//
+// Time / sample convention (documented in the FMU's documentation too):
+//   * exitInitializationMode processes the sample set during initialization as the sample
+//     at startTime (Estimator::update(startTime)); outputs at startTime are then available.
+//   * doStep(t, h) processes the inputs set before it as the sample taken at t + h (q, u at
+//     t + h; tau = the torque that acted over (t, t + h]); afterwards the outputs are the
+//     estimate at t + h. The sample time is computed as startTime + k * sample_period (k-th
+//     step), not by accumulating h, so it is exact for startTime = 0.
+//   * The communication step is fixed: h must equal the parameter sample_period within a
+//     relative 1e-9, and t must be the FMU's current time (startTime + k * sample_period)
+//     within 1e-6 sample periods; otherwise doStep returns Error with a message and changes
+//     nothing.
+//   * A sample the estimator refuses (e.g. a zero-norm quaternion) makes doStep return Discard:
+//     time does not advance, the outputs keep their last values, estimator_status says why.
+// A refused call (wrong mode, bad argument) changes nothing and returns Error.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/fmu/variables.hpp"
+
+namespace footfall::fmu {
+
+enum class Status : int { kOk = 0, kWarning = 1, kDiscard = 2, kError = 3, kFatal = 4 };
+
+enum Mode : std::uint32_t {
+  kModeInstantiated = 1u << 0,
+  kModeInitialization = 1u << 1,
+  kModeStep = 1u << 2,  // FMI 2 "step complete", FMI 3 "step mode"
+  kModeTerminated = 1u << 3,
+  kModeError = 1u << 4,
+  kModeFatal = 1u << 5,
+  kModeConfiguration = 1u << 6,  // FMI 3 only; never entered (no structural parameters)
+};
+inline constexpr std::uint32_t kModeAny = 0x7fu;
+std::string_view mode_name(std::uint32_t mode);
+
+enum class LogCategory : int {
+  kEvents,         // FSM transitions
+  kCalls,          // every API call
+  kStatusWarning,
+  kStatusDiscard,
+  kStatusError,
+  kStatusFatal,
+  kCount
+};
+inline constexpr int kNumLogCategories = static_cast<int>(LogCategory::kCount);
+struct LogCategoryDef {
+  std::string_view name;
+  std::string_view description;
+  bool debug;  // only with debug logging on (otherwise on unless switched off)
+};
+inline constexpr std::array<LogCategoryDef, kNumLogCategories> kLogCategories = {{
+    {"logEvents", "Event-FSM transitions (time, leg, from, to)", true},
+    {"logCalls", "Every FMI call with its arguments", true},
+    {"logStatusWarning", "Warnings", false},
+    {"logStatusDiscard", "Discarded steps (sample refused by the estimator)", false},
+    {"logStatusError", "Errors: refused calls, bad arguments, failed initialization", false},
+    {"logStatusFatal", "Fatal errors", false},
+}};
+
+// The API layer's sink: delivers one formatted message to the importer's callback.
+using LogSink = void (*)(void* context, Status status, const char* category, const char* message);
+
+class Instance {
+ public:
+  // fmi_version 2 or 3. resource_dir: the unzipped resources/ folder (no trailing slash
+  // needed); empty: found next to the shared library (../../resources).
+  Instance(int fmi_version, std::string name, std::string resource_dir, LogSink sink,
+           void* sink_context, bool logging_on);
+  ~Instance();
+  Instance(const Instance&) = delete;
+  Instance& operator=(const Instance&) = delete;
+
+  // Magic tag to recognize our own handles (a freed or foreign pointer fails the check in
+  // most cases; the C layer also nulls it on free).
+  static constexpr std::uint64_t kMagic = 0x464f4f5446414c4cull;  // "FOOTFALL"
+  bool valid() const { return magic_ == kMagic; }
+
+  int fmi_version() const { return fmi_version_; }
+  const std::string& name() const { return name_; }
+  std::uint32_t mode() const { return mode_; }
+  double time() const;
+
+  // Logging: status categories on by default, debug ones (events, calls) with logging_on.
+  void log(Status status, LogCategory category, const std::string& message) const;
+  bool log_enabled(LogCategory c) const { return enabled_[static_cast<int>(c)]; }
+  // Logs "<fn>: <message>" as an error and returns kError.
+  Status error(std::string_view fn, const std::string& message) const;
+  // Mode check: true if mode() is in allowed; otherwise logs the refusal.
+  bool allowed(std::string_view fn, std::uint32_t allowed_modes) const;
+  void log_call(std::string_view fn, const std::string& args = {}) const;
+
+  Status set_debug_logging(bool on, std::size_t n, const char* const* categories);
+  Status setup_experiment(std::string_view fn, double start_time);
+  Status enter_initialization(std::string_view fn);
+  Status exit_initialization(std::string_view fn);
+  Status do_step(std::string_view fn, double t, double h);
+  Status terminate(std::string_view fn);
+  Status reset(std::string_view fn);
+  // Puts the instance into the Error state (after a caught exception).
+  void enter_error_state() { mode_ = kModeError; }
+
+  // Typed access. FMI 2: one value per vr (element vrs). FMI 3: every vr is a whole row and
+  // n_values must equal the sum of their element counts. T: double, int32 / int, bool / int
+  // (Boolean), const char* (String).
+  template <class T>
+  Status get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
+             T* values, std::size_t n_values);
+  template <class T>
+  Status set(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
+             const T* values, std::size_t n_values);
+
+  // FMU state (opaque handles owned by this instance until freed or the instance dies).
+  Status get_state(std::string_view fn, void** state);
+  Status set_state(std::string_view fn, void* state);
+  Status free_state(std::string_view fn, void** state);
+  Status serialized_size(std::string_view fn, void* state, std::size_t* size);
+  Status serialize(std::string_view fn, void* state, std::uint8_t* out, std::size_t size);
+  Status deserialize(std::string_view fn, const std::uint8_t* in, std::size_t size, void** state);
+
+ private:
+  struct Resolved {
+    int row;
+    int element;  // FMI 2: the element; FMI 3: 0 (whole row)
+    int count;    // elements addressed
+  };
+  struct Snapshot;  // a saved FMU state (bytes)
+
+  Status resolve(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
+                 std::size_t n_values, bool for_set, std::vector<Resolved>& out) const;
+  void load_start_values();
+  estimator::EstimatorParams params_from_values() const;
+  void ensure_pipeline();  // throws on bad parameters or URDF
+  SensorSample sample_from_inputs() const;
+  void publish(const estimator::EstimatorOutput& out);
+  Status compute_initial(std::string_view fn);
+  void log_transitions(int count);
+  std::vector<std::uint8_t> save() const;
+  void restore(const std::uint8_t* data, std::size_t size);  // throws on bad data
+  Snapshot* find_snapshot(void* handle) const;
+
+  std::uint64_t magic_ = kMagic;
+  int fmi_version_;
+  std::string name_;
+  std::string resource_dir_;
+  LogSink sink_;
+  void* sink_context_;
+  std::array<bool, kNumLogCategories> enabled_{};
+
+  std::uint32_t mode_ = kModeInstantiated;
+  double t_start_ = 0.0;
+  std::uint64_t steps_ = 0;  // accepted doSteps since initialization
+  bool initial_dirty_ = true;  // initialization-mode inputs/parameters changed
+
+  std::array<double, type_count(VarType::kFloat64)> f64_{};
+  std::array<std::int32_t, type_count(VarType::kInt32)> i32_{};
+  std::array<bool, type_count(VarType::kBoolean)> b_{};
+  std::array<std::string, type_count(VarType::kString)> s_{};
+
+  // The robot loaded for urdf_loaded_ (kept across reset and parameter changes).
+  std::optional<model::RobotDescription> robot_;
+  std::string urdf_loaded_;
+  std::unique_ptr<InProcessEstimator> pipeline_;
+  std::vector<std::unique_ptr<Snapshot>> snapshots_;
+  mutable std::string message_;  // scratch for log formatting
+};
+
+}  // namespace footfall::fmu
