@@ -50,7 +50,7 @@ case "$what" in
     "$build/scenarios/footfall" main --out "$root/results"
     ;;
   test)
-    ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 600
     ;;
   *)
     echo "usage: bash .ci/setup.sh main|test|build" >&2

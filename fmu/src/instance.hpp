@@ -14,8 +14,9 @@
 //     relative 1e-9, and t must be the FMU's current time (startTime + k * sample_period)
 //     within 1e-6 sample periods; otherwise doStep returns Error with a message and changes
 //     nothing.
-//   * A sample the estimator refuses (e.g. a zero-norm quaternion) makes doStep return Discard:
-//     time does not advance, the outputs keep their last values, estimator_status says why.
+//   * A sample the estimator refuses (a quaternion of norm outside [0.5, 2], e.g. all zeros)
+//     makes doStep return Warning with a message: time advances, the outputs keep their last
+//     values, estimator_status says why (as the in-process Estimator does).
 // A refused call (wrong mode, bad argument) changes nothing and returns Error.
 #pragma once
 
@@ -29,6 +30,7 @@
 
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/fmu/variables.hpp"
+#include "log_categories.hpp"
 
 namespace footfall::fmu {
 
@@ -45,30 +47,6 @@ enum Mode : std::uint32_t {
 };
 inline constexpr std::uint32_t kModeAny = 0x7fu;
 std::string_view mode_name(std::uint32_t mode);
-
-enum class LogCategory : int {
-  kEvents,         // FSM transitions
-  kCalls,          // every API call
-  kStatusWarning,
-  kStatusDiscard,
-  kStatusError,
-  kStatusFatal,
-  kCount
-};
-inline constexpr int kNumLogCategories = static_cast<int>(LogCategory::kCount);
-struct LogCategoryDef {
-  std::string_view name;
-  std::string_view description;
-  bool debug;  // only with debug logging on (otherwise on unless switched off)
-};
-inline constexpr std::array<LogCategoryDef, kNumLogCategories> kLogCategories = {{
-    {"logEvents", "Event-FSM transitions (time, leg, from, to)", true},
-    {"logCalls", "Every FMI call with its arguments", true},
-    {"logStatusWarning", "Warnings", false},
-    {"logStatusDiscard", "Discarded steps (sample refused by the estimator)", false},
-    {"logStatusError", "Errors: refused calls, bad arguments, failed initialization", false},
-    {"logStatusFatal", "Fatal errors", false},
-}};
 
 // The API layer's sink: delivers one formatted message to the importer's callback.
 using LogSink = void (*)(void* context, Status status, const char* category, const char* message);
@@ -140,6 +118,8 @@ class Instance {
 
   Status resolve(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
                  std::size_t n_values, bool for_set, std::vector<Resolved>& out) const;
+  bool quick_check(VarType type, const std::uint32_t* vrs, std::size_t nvr, std::size_t n_values,
+                   bool for_set) const;
   void load_start_values();
   estimator::EstimatorParams params_from_values() const;
   void ensure_pipeline();  // throws on bad parameters or URDF

@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -104,7 +103,6 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
     in.q = model.joint_angles(plant.q());
     in.qd = model.joint_rates(plant.u());
     set_from_dynamics_terms(terms, in);
-    if (std::getenv("NOGRAV")) in.tau_gravity.setZero();
     const auto contacts = plant.contacts();
     std::array<bool, 4> s_hat{};
     for (int i = 0; i < 4; ++i) s_hat[i] = contacts[i].normal_force > cfg.contact_threshold_n;

@@ -1,0 +1,90 @@
+# footfall fmu: the estimator + event FSM as FMI 2.0 and FMI 3.0 co-simulation FMUs, and the
+# framework's own importer (footfall_fmu).
+#
+#   footfall_fmu_table     the variable table (single source of truth; Eigen only)
+#   footfall_fmu_pipeline  SensorSample -> RigidBodyTerms -> Estimator (in-process path)
+#   footfall_fmu_core      one FMU instance, version independent (mode machine, storage, state)
+#   footfall_fmu2_binary   -> fmi2/footfall_estimator/binaries/x86_64-linux/footfall_estimator.so
+#   footfall_fmu3_binary   -> fmi3/footfall_estimator_fmi3/binaries/x86_64-linux/footfall_estimator_fmi3.so
+#   footfall_fmu_generate  host tool: modelDescription.xml + documentation from the table
+#   footfall_fmus          builds ${CMAKE_BINARY_DIR}/footfall_estimator.fmu and
+#                          ${CMAKE_BINARY_DIR}/footfall_estimator_fmi3.fmu
+#   footfall_fmu           the importer (libzip + dlopen) and FmuEstimator
+# libzip: Debian's libzip-config.cmake fails unless libzip-tools is installed (its targets
+# file checks for /usr/bin/zipcmp), so find the library and header directly.
+find_path(FOOTFALL_LIBZIP_INCLUDE_DIR zip.h REQUIRED)
+find_library(FOOTFALL_LIBZIP_LIBRARY NAMES zip REQUIRED)
+add_library(footfall_libzip INTERFACE)
+target_include_directories(footfall_libzip SYSTEM INTERFACE ${FOOTFALL_LIBZIP_INCLUDE_DIR})
+target_link_libraries(footfall_libzip INTERFACE ${FOOTFALL_LIBZIP_LIBRARY})
+
+add_library(footfall_fmu_table STATIC src/variables.cpp)
+target_include_directories(footfall_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(footfall_fmu_table PUBLIC footfall::estimator PRIVATE footfall_options)
+
+add_library(footfall_fmu_pipeline STATIC src/sensor_estimator.cpp)
+target_link_libraries(footfall_fmu_pipeline
+  PUBLIC footfall_fmu_table footfall::model footfall::estimator PRIVATE footfall_options)
+
+add_library(footfall_fmu_core STATIC src/instance.cpp)
+target_link_libraries(footfall_fmu_core PUBLIC footfall_fmu_pipeline ${CMAKE_DL_LIBS}
+  PRIVATE footfall_options)
+set_target_properties(footfall_fmu_core PROPERTIES CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+add_executable(footfall_fmu_generate tools/generate_fmu_files.cpp)
+target_link_libraries(footfall_fmu_generate PRIVATE footfall_fmu_table footfall_options)
+
+set(FOOTFALL_FMU_URDF ${FOOTFALL_SOURCE_DIR}/model/urdf/cheetah3.urdf)
+set(FOOTFALL_FMU_FILES "")
+foreach(v 2 3)
+  if(v EQUAL 2)
+    set(id footfall_estimator)
+  else()
+    set(id footfall_estimator_fmi3)
+  endif()
+  set(stage ${CMAKE_CURRENT_BINARY_DIR}/fmi${v}/${id})
+  set(fmu_file ${CMAKE_BINARY_DIR}/${id}.fmu)
+  set(bin footfall_fmu${v}_binary)
+  add_library(${bin} SHARED src/fmi${v}_api.cpp)
+  target_link_libraries(${bin} PRIVATE footfall_fmu_core footfall_options)
+  set_target_properties(${bin} PROPERTIES
+    PREFIX "" OUTPUT_NAME ${id}
+    LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/x86_64-linux
+    BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN"
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/fmi${v}.map)
+  # --as-needed: of footfall_model only robot_description.o / rigid_body_terms.o are pulled in
+  # (static archive), and no SimTK / SUNDIALS library is recorded as needed.
+  # --exclude-libs + the version script: only the fmi2* / fmi3* functions are exported.
+  # --disable-new-dtags: DT_RPATH $ORIGIN also serves the bundled libraries' dependencies.
+  target_link_options(${bin} PRIVATE -Wl,--as-needed -Wl,--no-undefined -Wl,--exclude-libs,ALL
+    -Wl,--disable-new-dtags -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/fmi${v}.map)
+  add_custom_command(OUTPUT ${fmu_file}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}/resources ${stage}/documentation
+            ${stage}/modelDescription.xml
+    COMMAND footfall_fmu_generate ${v} ${id} ${stage}
+    COMMAND ${CMAKE_COMMAND} -E copy ${FOOTFALL_FMU_URDF} ${stage}/resources/cheetah3.urdf
+    COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${bin}>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu_file}
+    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu_file}
+            --format=zip modelDescription.xml binaries resources documentation
+    DEPENDS ${bin} footfall_fmu_generate ${FOOTFALL_FMU_URDF}
+            ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake
+    COMMENT "Assembling ${id}.fmu (FMI ${v}.0 co-simulation)"
+    VERBATIM)
+  list(APPEND FOOTFALL_FMU_FILES ${fmu_file})
+  set(FOOTFALL_FMU${v}_PATH ${fmu_file} PARENT_SCOPE)
+  set(FOOTFALL_FMU${v}_PATH ${fmu_file})
+endforeach()
+add_custom_target(footfall_fmus ALL DEPENDS ${FOOTFALL_FMU_FILES})
+
+# The importer.
+add_library(footfall_fmu STATIC src/importer.cpp src/xml.cpp src/fmu_estimator.cpp)
+add_library(footfall::fmu ALIAS footfall_fmu)
+target_link_libraries(footfall_fmu PUBLIC footfall_fmu_pipeline footfall_fmu_table
+  PRIVATE footfall_libzip ${CMAKE_DL_LIBS} footfall_options)
+# Where the build puts the FMUs (for tests and tools).
+target_compile_definitions(footfall_fmu PUBLIC
+  FOOTFALL_FMU2_PATH="${FOOTFALL_FMU2_PATH}" FOOTFALL_FMU3_PATH="${FOOTFALL_FMU3_PATH}")

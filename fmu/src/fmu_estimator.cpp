@@ -1,0 +1,266 @@
+#include "footfall/fmu/fmu_estimator.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "footfall/fmu/variables.hpp"
+
+namespace footfall::fmu {
+namespace {
+
+constexpr int kOutF64 = 4 * 5 + 12 + 18;  // p_contact, p_phase, p_height, p_force, sigma_min, f_hat, tau_d
+constexpr int kOutI32 = 4 + 2;             // mode, status, transitions
+constexpr int kOutBool = 4 * 5;            // s_hat, hold, balance, extend, regularized
+constexpr int kInF64 = 12 * 3 + 4 + 3 + 3 + 3 + 4;
+
+bool finite(const SensorSample& s) {
+  bool ok = s.quat_WB.allFinite() && s.w_B.allFinite() && s.p_WB.allFinite() &&
+            s.v_WB.allFinite() && s.q_joint.allFinite() && s.qd_joint.allFinite() &&
+            s.tau_joint.allFinite();
+  for (double p : s.phi) ok = ok && std::isfinite(p);
+  return ok;
+}
+
+}  // namespace
+
+FmuEstimator::FmuEstimator(const std::string& fmu_path, const estimator::EstimatorParams& params,
+                           double gravity, const std::string& urdf, LogHandler log)
+    : FmuEstimator(std::make_shared<const Fmu>(fmu_path), params, gravity, urdf, std::move(log)) {}
+
+FmuEstimator::FmuEstimator(std::shared_ptr<const Fmu> fmu, const estimator::EstimatorParams& params,
+                           double gravity, const std::string& urdf, LogHandler log,
+                           const std::string& instance_name)
+    : fmu_(std::move(fmu)) {
+  if (params.nu != 18) {
+    throw FmuError("FmuEstimator: EstimatorParams.nu = " + std::to_string(params.nu) +
+                   ", the FMU's model has nu = 18");
+  }
+  instance_ = std::make_unique<FmuInstance>(fmu_, instance_name, std::move(log));
+  dt_ = params.observer.dt;
+  resolve_vrs();
+  set_parameters(params, gravity, urdf);
+  out_.tau_d = Eigen::VectorXd::Zero(18);
+  out_bool_values_ = std::make_unique<bool[]>(kOutBool);
+}
+
+FmuEstimator::~FmuEstimator() = default;
+
+void FmuEstimator::add_vrs(std::vector<std::uint32_t>& vrs, const char* name, int n,
+                           int cols) const {
+  const ModelDescription& md = fmu_->description();
+  if (md.fmi_version == 3) {
+    const ModelVariable& v = md.variable(name);
+    if (static_cast<int>(v.elements()) != n) {
+      throw FmuError("FMU '" + fmu_->path() + "': variable '" + std::string(name) + "' has " +
+                     std::to_string(v.elements()) + " elements, expected " + std::to_string(n));
+    }
+    vrs.push_back(v.vr);
+    return;
+  }
+  if (n == 1) {
+    vrs.push_back(md.variable(name).vr);
+    return;
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::string elem = cols == 0 ? std::string(name) + "[" + std::to_string(i) + "]"
+                                       : std::string(name) + "[" + std::to_string(i / cols) + "," +
+                                             std::to_string(i % cols) + "]";
+    vrs.push_back(md.variable(elem).vr);
+  }
+}
+
+void FmuEstimator::resolve_vrs() {
+  // Inputs, in the order send_inputs() fills them.
+  add_vrs(in_f64_, "q_joint", 12);
+  add_vrs(in_f64_, "qd_joint", 12);
+  add_vrs(in_f64_, "tau_joint", 12);
+  add_vrs(in_f64_, "quat_WB", 4);
+  add_vrs(in_f64_, "w_B", 3);
+  add_vrs(in_f64_, "p_WB", 3);
+  add_vrs(in_f64_, "v_WB", 3);
+  add_vrs(in_f64_, "phi", 4);
+  add_vrs(in_bool_, "s_phi", 4);
+  // Outputs, in the order read_outputs() reads them.
+  add_vrs(out_f64_, "p_contact", 4);
+  add_vrs(out_f64_, "p_phase", 4);
+  add_vrs(out_f64_, "p_height", 4);
+  add_vrs(out_f64_, "p_force", 4);
+  add_vrs(out_f64_, "sigma_min_J", 4);
+  add_vrs(out_f64_, "f_hat_W", 12, 3);
+  add_vrs(out_f64_, "tau_d", 18);
+  add_vrs(out_i32_, "mode", 4);
+  add_vrs(out_i32_, "estimator_status", 1);
+  add_vrs(out_i32_, "fsm_transitions", 1);
+  add_vrs(out_bool_, "s_hat", 4);
+  add_vrs(out_bool_, "hold_foot", 4);
+  add_vrs(out_bool_, "balance_available", 4);
+  add_vrs(out_bool_, "extend_to_ground", 4);
+  add_vrs(out_bool_, "force_regularized", 4);
+  in_f64_values_.resize(kInF64);
+  out_f64_values_.resize(kOutF64);
+  out_i32_values_.resize(kOutI32);
+}
+
+void FmuEstimator::set_parameters(const estimator::EstimatorParams& p, double gravity,
+                                  const std::string& urdf) {
+  FmuInstance& in = *instance_;
+  const auto set_f = [&](const char* name, double v) {
+    const std::uint32_t vr = in.vr(name);
+    in.check(in.set_float64(&vr, 1, &v, 1), std::string("setting parameter ") + name);
+  };
+  const auto set_i = [&](const char* name, std::int32_t v) {
+    const std::uint32_t vr = in.vr(name);
+    in.check(in.set_int32(&vr, 1, &v, 1), std::string("setting parameter ") + name);
+  };
+  set_i("observer_kind", static_cast<std::int32_t>(p.observer.kind));
+  set_f("cutoff_hz", p.observer.cutoff_hz);
+  set_f("sample_period", p.observer.dt);
+  set_f("force_sigma_threshold", p.force_map.sigma_threshold_m);
+  set_f("force_damping_max", p.force_map.damping_max_m);
+  set_f("phase_mu_c0", p.contact.phase.mu_c0);
+  set_f("phase_var_c0", p.contact.phase.var_c0);
+  set_f("phase_mu_c1", p.contact.phase.mu_c1);
+  set_f("phase_var_c1", p.contact.phase.var_c1);
+  set_f("phase_mu_cbar0", p.contact.phase.mu_cbar0);
+  set_f("phase_var_cbar0", p.contact.phase.var_cbar0);
+  set_f("phase_mu_cbar1", p.contact.phase.mu_cbar1);
+  set_f("phase_var_cbar1", p.contact.phase.var_cbar1);
+  set_f("height_mu_zg", p.contact.height.mu_zg_m);
+  set_f("height_var_zg", p.contact.height.var_zg_m2);
+  set_f("force_mu_fc", p.contact.force.mu_fc_N);
+  set_f("force_var_fc", p.contact.force.var_fc_N2);
+  set_f("fusion_var_w", p.contact.fusion.var_w);
+  set_f("fusion_var_v1", p.contact.fusion.var_v1);
+  set_f("fusion_var_v2", p.contact.fusion.var_v2);
+  set_f("hysteresis_on", p.hysteresis.on_level);
+  set_f("hysteresis_off", p.hysteresis.off_level);
+  set_f("t_delay", p.fsm.t_delay_s);
+  set_f("search_timeout", p.fsm.search_timeout_s);
+  {
+    const std::uint32_t vr = in.vr("start_in_stance");
+    const bool v = p.fsm.start_in_stance;
+    in.check(in.set_bool(&vr, 1, &v, 1), "setting parameter start_in_stance");
+  }
+  set_i("fsm_log_capacity", p.fsm.log_capacity);
+  set_f("gravity", gravity);
+  {
+    const std::uint32_t vr = in.vr("urdf");
+    const char* v = urdf.c_str();
+    in.check(in.set_string(&vr, 1, &v, 1), "setting parameter urdf");
+  }
+}
+
+void FmuEstimator::send_inputs(const SensorSample& sample) {
+  const bool ok = finite(sample);
+  double* d = in_f64_values_.data();
+  const auto put = [&](const double* src, int n) {
+    for (int i = 0; i < n; ++i) *d++ = ok ? src[i] : 0.0;
+  };
+  put(sample.q_joint.data(), 12);
+  put(sample.qd_joint.data(), 12);
+  put(sample.tau_joint.data(), 12);
+  put(sample.quat_WB.data(), 4);  // all zeros when !ok: the FMU's estimator refuses it
+  put(sample.w_B.data(), 3);
+  put(sample.p_WB.data(), 3);
+  put(sample.v_WB.data(), 3);
+  put(sample.phi.data(), 4);
+  for (int i = 0; i < 4; ++i) in_bool_values_[i] = sample.s_phi[i];
+  FmuInstance& in = *instance_;
+  in.check(in.set_float64(in_f64_.data(), in_f64_.size(), in_f64_values_.data(), kInF64),
+           "setting the Float64 inputs");
+  in.check(in.set_bool(in_bool_.data(), in_bool_.size(), in_bool_values_.data(), 4),
+           "setting s_phi");
+}
+
+void FmuEstimator::read_outputs() {
+  FmuInstance& in = *instance_;
+  in.check(in.get_float64(out_f64_.data(), out_f64_.size(), out_f64_values_.data(), kOutF64),
+           "getting the Float64 outputs");
+  in.check(in.get_int32(out_i32_.data(), out_i32_.size(), out_i32_values_.data(), kOutI32),
+           "getting the Int32 outputs");
+  in.check(in.get_bool(out_bool_.data(), out_bool_.size(), out_bool_values_.get(), kOutBool),
+           "getting the Boolean outputs");
+  const double* f = out_f64_values_.data();
+  for (int i = 0; i < 4; ++i) {
+    auto& leg = out_.legs[i];
+    leg.p_contact = f[i];
+    leg.p_phase = f[4 + i];
+    leg.p_height = f[8 + i];
+    leg.p_force = f[12 + i];
+    leg.sigma_min_J_m = f[16 + i];
+    leg.f_hat_W = Eigen::Vector3d(f[20 + 3 * i], f[21 + 3 * i], f[22 + 3 * i]);
+    leg.mode = static_cast<estimator::LegMode>(out_i32_values_[i]);
+    const bool* b = out_bool_values_.get();
+    leg.s_hat = b[i];
+    leg.hold_foot = b[4 + i];
+    leg.balance_available = b[8 + i];
+    leg.extend_to_ground = b[12 + i];
+    leg.force_regularized = b[16 + i];
+  }
+  for (int k = 0; k < 18; ++k) out_.tau_d(k) = f[32 + k];
+  out_.status = static_cast<estimator::UpdateStatus>(out_i32_values_[4]);
+  out_.transitions = out_i32_values_[5];
+}
+
+const estimator::EstimatorOutput& FmuEstimator::update(double t_s, const SensorSample& sample) {
+  FmuInstance& in = *instance_;
+  if (!initialized_) {
+    if (!std::isfinite(t_s)) throw FmuError("FmuEstimator: the first sample time is not finite");
+    t0_ = t_s;
+    in.check(in.enter_initialization(t0_), "EnterInitializationMode");
+    send_inputs(sample);
+    in.check(in.exit_initialization(), "ExitInitializationMode");
+    initialized_ = true;
+    steps_ = 0;
+  } else {
+    const double expected = t0_ + static_cast<double>(steps_ + 1) * dt_;
+    if (!(std::abs(t_s - expected) <= 1e-6 * dt_)) {
+      throw FmuError("FmuEstimator: sample time " + std::to_string(t_s) +
+                     " s is not the next sample time " + std::to_string(expected) +
+                     " s (the FMU has a fixed step of sample_period = " + std::to_string(dt_) +
+                     " s)");
+    }
+    send_inputs(sample);
+    const double t_now = t0_ + static_cast<double>(steps_) * dt_;
+    in.check(in.do_step(t_now, dt_), "DoStep");
+    ++steps_;
+  }
+  read_outputs();
+  if (out_.status == estimator::UpdateStatus::kOk) {
+    ++out_.accepted;
+    out_.time_s = t0_ + static_cast<double>(steps_) * dt_;
+  } else {
+    ++out_.rejected;
+  }
+  return out_;
+}
+
+FmuEstimator::Snapshot FmuEstimator::save() {
+  FmuInstance& in = *instance_;
+  Snapshot s;
+  void* state = nullptr;
+  in.check(in.get_state(&state), "GetFMUState");
+  const int st = in.serialize_state(state, s.fmu_state);
+  in.free_state(&state);
+  in.check(st, "SerializeFMUState");
+  s.t0 = t0_;
+  s.steps = steps_;
+  s.initialized = initialized_;
+  s.out = out_;
+  return s;
+}
+
+void FmuEstimator::restore(const Snapshot& s) {
+  FmuInstance& in = *instance_;
+  void* state = nullptr;
+  in.check(in.deserialize_state(s.fmu_state, &state), "DeserializeFMUState");
+  const int st = in.set_state(state);
+  in.free_state(&state);
+  in.check(st, "SetFMUState");
+  t0_ = s.t0;
+  steps_ = s.steps;
+  initialized_ = s.initialized;
+  out_ = s.out;
+}
+
+}  // namespace footfall::fmu

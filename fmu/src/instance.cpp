@@ -1,0 +1,799 @@
+#include "instance.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+namespace footfall::fmu {
+namespace {
+
+constexpr std::uint32_t kGetModes =
+    kModeInitialization | kModeStep | kModeTerminated | kModeError;
+constexpr std::uint32_t kSetModes = kModeInstantiated | kModeInitialization | kModeStep;
+constexpr std::uint32_t kStateModes =
+    kModeInstantiated | kModeInitialization | kModeStep | kModeTerminated | kModeError;
+
+std::string_view type_name(VarType t) {
+  switch (t) {
+    case VarType::kFloat64: return "Float64";
+    case VarType::kInt32: return "Int32";
+    case VarType::kBoolean: return "Boolean";
+    case VarType::kString: return "String";
+  }
+  return "?";
+}
+
+std::string fmt_double(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+// Directory of this shared library (for the resources fallback).
+std::string library_dir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&library_dir), &info) == 0 || info.dli_fname == nullptr)
+    return {};
+  return std::filesystem::path(info.dli_fname).parent_path().string();
+}
+
+// Byte stream helpers for the FMU state.
+struct Writer {
+  std::vector<std::uint8_t> out;
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
+    out.insert(out.end(), p, p + sizeof(T));
+  }
+  void put_bytes(const void* p, std::size_t n) {
+    const auto* c = static_cast<const std::uint8_t*>(p);
+    out.insert(out.end(), c, c + n);
+  }
+  void put_string(const std::string& s) {
+    put<std::uint64_t>(s.size());
+    put_bytes(s.data(), s.size());
+  }
+};
+struct Reader {
+  const std::uint8_t* p;
+  std::size_t n;
+  std::size_t pos = 0;
+  void need(std::size_t k) const {
+    if (k > n - pos) throw std::invalid_argument("FMU state is truncated");
+  }
+  template <class T>
+  T get() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, p + pos, sizeof(T));
+    pos += sizeof(T);
+    return v;
+  }
+  void get_bytes(void* dst, std::size_t k) {
+    need(k);
+    std::memcpy(dst, p + pos, k);
+    pos += k;
+  }
+  std::string get_string() {
+    const auto len = get<std::uint64_t>();
+    if (len > (1u << 20)) throw std::invalid_argument("FMU state: implausible string length");
+    need(len);
+    std::string s(reinterpret_cast<const char*>(p + pos), len);
+    pos += len;
+    return s;
+  }
+};
+
+constexpr std::uint64_t kStateMagic = 0x4646535441544531ull;  // "FFSTATE1"
+constexpr std::uint32_t kStateFormat = 1;
+
+std::uint64_t token_hash() {
+  const std::string t = instantiation_token();
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : t) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+bool safe_relative_path(const std::string& s) {
+  if (s.empty() || s.front() == '/') return false;
+  for (const auto& part : std::filesystem::path(s)) {
+    if (part == "..") return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+struct Instance::Snapshot {
+  std::vector<std::uint8_t> bytes;
+};
+
+std::string_view mode_name(std::uint32_t mode) {
+  switch (mode) {
+    case kModeInstantiated: return "Instantiated";
+    case kModeInitialization: return "InitializationMode";
+    case kModeStep: return "StepMode";
+    case kModeTerminated: return "Terminated";
+    case kModeError: return "Error";
+    case kModeFatal: return "Fatal";
+    case kModeConfiguration: return "ConfigurationMode";
+    default: return "?";
+  }
+}
+
+Instance::Instance(int fmi_version, std::string name, std::string resource_dir, LogSink sink,
+                   void* sink_context, bool logging_on)
+    : fmi_version_(fmi_version),
+      name_(std::move(name)),
+      resource_dir_(std::move(resource_dir)),
+      sink_(sink),
+      sink_context_(sink_context) {
+  for (int i = 0; i < kNumLogCategories; ++i) {
+    enabled_[i] = kLogCategories[i].debug ? logging_on : true;
+  }
+  if (resource_dir_.empty()) {
+    const std::string lib = library_dir();
+    if (!lib.empty()) resource_dir_ = (std::filesystem::path(lib) / ".." / ".." / "resources").string();
+  }
+  load_start_values();
+}
+
+Instance::~Instance() { magic_ = 0; }
+
+double Instance::time() const {
+  return t_start_ + static_cast<double>(steps_) * f64_[slot(Var::kSamplePeriod)];
+}
+
+void Instance::log(Status status, LogCategory category, const std::string& message) const {
+  if (sink_ == nullptr || !enabled_[static_cast<int>(category)]) return;
+  sink_(sink_context_, status, kLogCategories[static_cast<int>(category)].name.data(),
+        message.c_str());
+}
+
+Status Instance::error(std::string_view fn, const std::string& message) const {
+  message_.assign(fn);
+  message_ += ": ";
+  message_ += message;
+  log(Status::kError, LogCategory::kStatusError, message_);
+  return Status::kError;
+}
+
+bool Instance::allowed(std::string_view fn, std::uint32_t allowed_modes) const {
+  if ((mode_ & allowed_modes) != 0) return true;
+  std::string allowed_list;
+  for (std::uint32_t m = 1; m <= kModeConfiguration; m <<= 1) {
+    if ((allowed_modes & m) == 0) continue;
+    if (!allowed_list.empty()) allowed_list += ", ";
+    allowed_list += mode_name(m);
+  }
+  error(fn, "not allowed in mode " + std::string(mode_name(mode_)) + " (allowed in: " +
+                allowed_list + ")");
+  return false;
+}
+
+void Instance::log_call(std::string_view fn, const std::string& args) const {
+  if (!log_enabled(LogCategory::kCalls)) return;
+  log(Status::kOk, LogCategory::kCalls, std::string(fn) + "(" + args + ")");
+}
+
+Status Instance::set_debug_logging(bool on, std::size_t n, const char* const* categories) {
+  if (n > 0 && categories == nullptr) return error("SetDebugLogging", "categories is NULL");
+  std::array<int, kNumLogCategories> which{};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (categories[i] == nullptr) return error("SetDebugLogging", "category name is NULL");
+    int found = -1;
+    for (int c = 0; c < kNumLogCategories; ++c) {
+      if (kLogCategories[c].name == categories[i]) found = c;
+    }
+    if (found < 0) {
+      return error("SetDebugLogging", std::string("unknown log category '") + categories[i] + "'");
+    }
+    which[found] = 1;
+  }
+  for (int c = 0; c < kNumLogCategories; ++c) {
+    if (n == 0) {
+      enabled_[c] = kLogCategories[c].debug ? on : true;
+    } else if (which[c] != 0) {
+      enabled_[c] = on;
+    }
+  }
+  return Status::kOk;
+}
+
+void Instance::load_start_values() {
+  for (int r = 0; r < kNumVars; ++r) {
+    const auto& v = kVariables[r];
+    const int s = kLayout.slot[r];
+    for (int e = 0; e < v.elements(); ++e) {
+      const double x = v.has_start() ? v.start_of(e) : 0.0;
+      switch (v.type) {
+        case VarType::kFloat64: f64_[s + e] = x; break;
+        case VarType::kInt32: i32_[s + e] = static_cast<std::int32_t>(x); break;
+        case VarType::kBoolean: b_[s + e] = x != 0.0; break;
+        case VarType::kString: s_[s + e] = std::string(v.start_string); break;
+      }
+    }
+  }
+}
+
+estimator::EstimatorParams Instance::params_from_values() const {
+  estimator::EstimatorParams p;
+  const auto f = [this](Var id) { return f64_[slot(id)]; };
+  p.nu = 18;
+  const int kind = i32_[slot(Var::kObserverKind)];
+  if (kind < 0 || kind >= estimator::kNumObserverKinds) {
+    throw std::invalid_argument("parameter observer_kind = " + std::to_string(kind) +
+                                " must be 0 (continuous), 1 (discrete) or 2 (integral)");
+  }
+  p.observer.kind = static_cast<estimator::ObserverKind>(kind);
+  p.observer.cutoff_hz = f(Var::kCutoffHz);
+  p.observer.dt = f(Var::kSamplePeriod);
+  p.force_map.sigma_threshold_m = f(Var::kSigmaThreshold);
+  p.force_map.damping_max_m = f(Var::kDampingMax);
+  auto& ph = p.contact.phase;
+  ph.mu_c0 = f(Var::kMuC0);
+  ph.var_c0 = f(Var::kVarC0);
+  ph.mu_c1 = f(Var::kMuC1);
+  ph.var_c1 = f(Var::kVarC1);
+  ph.mu_cbar0 = f(Var::kMuCbar0);
+  ph.var_cbar0 = f(Var::kVarCbar0);
+  ph.mu_cbar1 = f(Var::kMuCbar1);
+  ph.var_cbar1 = f(Var::kVarCbar1);
+  p.contact.height.mu_zg_m = f(Var::kMuZg);
+  p.contact.height.var_zg_m2 = f(Var::kVarZg);
+  p.contact.force.mu_fc_N = f(Var::kMuFc);
+  p.contact.force.var_fc_N2 = f(Var::kVarFc);
+  p.contact.fusion.var_w = f(Var::kVarW);
+  p.contact.fusion.var_v1 = f(Var::kVarV1);
+  p.contact.fusion.var_v2 = f(Var::kVarV2);
+  p.hysteresis.on_level = f(Var::kOnLevel);
+  p.hysteresis.off_level = f(Var::kOffLevel);
+  p.fsm.t_delay_s = f(Var::kTDelay);
+  p.fsm.search_timeout_s = f(Var::kSearchTimeout);
+  p.fsm.start_in_stance = b_[slot(Var::kStartInStance)];
+  p.fsm.log_capacity = i32_[slot(Var::kLogCapacity)];
+  return p;
+}
+
+void Instance::ensure_pipeline() {
+  const std::string& urdf = s_[slot(Var::kUrdf)];
+  if (!safe_relative_path(urdf)) {
+    throw std::invalid_argument("parameter urdf = '" + urdf +
+                                "' must be a relative path inside resources/ (no '..')");
+  }
+  if (!robot_ || urdf_loaded_ != urdf) {
+    if (resource_dir_.empty()) {
+      throw std::invalid_argument("no resource location was given and none could be found");
+    }
+    const std::string path = (std::filesystem::path(resource_dir_) / urdf).string();
+    robot_ = model::load_quadruped(path);
+    urdf_loaded_ = urdf;
+  }
+  const double gravity = f64_[slot(Var::kGravity)];
+  if (!(gravity >= 0.0 && gravity <= 100.0)) {
+    throw std::invalid_argument("parameter gravity = " + fmt_double(gravity) +
+                                " must be in [0, 100] m/s2");
+  }
+  pipeline_ = std::make_unique<InProcessEstimator>(*robot_, params_from_values(), gravity);
+}
+
+SensorSample Instance::sample_from_inputs() const {
+  SensorSample s;
+  const auto copy = [this](Var id, double* dst, int n) {
+    std::copy_n(f64_.begin() + slot(id), n, dst);
+  };
+  copy(Var::kQuatWB, s.quat_WB.data(), 4);
+  copy(Var::kWB, s.w_B.data(), 3);
+  copy(Var::kPWB, s.p_WB.data(), 3);
+  copy(Var::kVWB, s.v_WB.data(), 3);
+  copy(Var::kQJoint, s.q_joint.data(), 12);
+  copy(Var::kQdJoint, s.qd_joint.data(), 12);
+  copy(Var::kTauJoint, s.tau_joint.data(), 12);
+  copy(Var::kPhi, s.phi.data(), 4);
+  for (int i = 0; i < 4; ++i) s.s_phi[i] = b_[slot(Var::kSPhi) + i];
+  return s;
+}
+
+void Instance::publish(const estimator::EstimatorOutput& out) {
+  for (int i = 0; i < estimator::kNumLegs; ++i) {
+    const auto& leg = out.legs[i];
+    f64_[slot(Var::kPContact) + i] = leg.p_contact;
+    f64_[slot(Var::kPPhase) + i] = leg.p_phase;
+    f64_[slot(Var::kPHeight) + i] = leg.p_height;
+    f64_[slot(Var::kPForce) + i] = leg.p_force;
+    f64_[slot(Var::kSigmaMinJ) + i] = leg.sigma_min_J_m;
+    for (int a = 0; a < 3; ++a) f64_[slot(Var::kFHatW) + 3 * i + a] = leg.f_hat_W(a);
+    i32_[slot(Var::kMode) + i] = static_cast<std::int32_t>(leg.mode);
+    b_[slot(Var::kSHat) + i] = leg.s_hat;
+    b_[slot(Var::kHoldFoot) + i] = leg.hold_foot;
+    b_[slot(Var::kBalanceAvailable) + i] = leg.balance_available;
+    b_[slot(Var::kExtendToGround) + i] = leg.extend_to_ground;
+    b_[slot(Var::kForceRegularized) + i] = leg.force_regularized;
+  }
+  if (out.tau_d.size() == 18) {
+    std::copy_n(out.tau_d.data(), 18, f64_.begin() + slot(Var::kTauD));
+  }
+  i32_[slot(Var::kStatus)] = static_cast<std::int32_t>(out.status);
+  i32_[slot(Var::kTransitions)] = out.transitions;
+}
+
+void Instance::log_transitions(int count) {
+  if (count <= 0 || !log_enabled(LogCategory::kEvents) || !pipeline_) return;
+  const auto& log_ring = pipeline_->estimator().transitions();
+  const int n = std::min(count, log_ring.size());
+  for (int k = log_ring.size() - n; k < log_ring.size(); ++k) {
+    const auto& tr = log_ring[k];
+    log(Status::kOk, LogCategory::kEvents,
+        "t = " + fmt_double(tr.time_s) + " s: leg " + std::to_string(tr.leg) + " " +
+            std::string(estimator::leg_mode_name(tr.from)) + " -> " +
+            std::string(estimator::leg_mode_name(tr.to)));
+  }
+}
+
+Status Instance::compute_initial(std::string_view fn) {
+  if (!initial_dirty_ && pipeline_) return Status::kOk;
+  try {
+    ensure_pipeline();
+  } catch (const std::exception& e) {
+    pipeline_.reset();
+    return error(fn, std::string("cannot initialize the estimator: ") + e.what());
+  }
+  const auto& out = pipeline_->update(t_start_, sample_from_inputs());
+  publish(out);
+  initial_dirty_ = false;
+  if (out.status != estimator::UpdateStatus::kOk) {
+    log(Status::kWarning, LogCategory::kStatusWarning,
+        std::string(fn) + ": the estimator refused the initial sample (" +
+            std::string(estimator::update_status_name(out.status)) + ")");
+    return Status::kWarning;
+  }
+  log_transitions(out.transitions);
+  return Status::kOk;
+}
+
+Status Instance::setup_experiment(std::string_view fn, double start_time) {
+  if (!allowed(fn, kModeInstantiated)) return Status::kError;
+  if (!std::isfinite(start_time)) {
+    return error(fn, "startTime = " + fmt_double(start_time) + " is not finite");
+  }
+  t_start_ = start_time;
+  return Status::kOk;
+}
+
+Status Instance::enter_initialization(std::string_view fn) {
+  if (!allowed(fn, kModeInstantiated)) return Status::kError;
+  mode_ = kModeInitialization;
+  initial_dirty_ = true;
+  return Status::kOk;
+}
+
+Status Instance::exit_initialization(std::string_view fn) {
+  if (!allowed(fn, kModeInitialization)) return Status::kError;
+  const Status st = compute_initial(fn);
+  if (st == Status::kError) return st;
+  steps_ = 0;
+  mode_ = kModeStep;
+  return st;
+}
+
+Status Instance::do_step(std::string_view fn, double t, double h) {
+  if (!allowed(fn, kModeStep)) return Status::kError;
+  const double dt = f64_[slot(Var::kSamplePeriod)];
+  if (!std::isfinite(h) || std::abs(h - dt) > 1e-9 * dt) {
+    return error(fn, "communicationStepSize = " + fmt_double(h) +
+                         " s: this FMU has a fixed communication step equal to its parameter "
+                         "sample_period = " + fmt_double(dt) + " s");
+  }
+  const double now = time();
+  if (!std::isfinite(t) || std::abs(t - now) > 1e-6 * dt) {
+    return error(fn, "currentCommunicationPoint = " + fmt_double(t) +
+                         " s is not the FMU's current time " + fmt_double(now) + " s");
+  }
+  if (!pipeline_) return error(fn, "internal: estimator not initialized");
+  const double t_sample = t_start_ + static_cast<double>(steps_ + 1) * dt;
+  const auto& out = pipeline_->update(t_sample, sample_from_inputs());
+  publish(out);
+  ++steps_;  // a refused sample still ends the step (the estimator continues with the next)
+  if (out.status != estimator::UpdateStatus::kOk) {
+    log(Status::kWarning, LogCategory::kStatusWarning,
+        std::string(fn) + ": the estimator refused the sample at t = " + fmt_double(t_sample) +
+            " s (" + std::string(estimator::update_status_name(out.status)) +
+            "; e.g. a quaternion of norm outside [0.5, 2]); the outputs keep their last values");
+    return Status::kWarning;
+  }
+  log_transitions(out.transitions);
+  return Status::kOk;
+}
+
+Status Instance::terminate(std::string_view fn) {
+  if (!allowed(fn, kModeStep)) return Status::kError;
+  mode_ = kModeTerminated;
+  return Status::kOk;
+}
+
+Status Instance::reset(std::string_view fn) {
+  if (!allowed(fn, kModeAny & ~kModeFatal)) return Status::kError;
+  mode_ = kModeInstantiated;
+  t_start_ = 0.0;
+  steps_ = 0;
+  initial_dirty_ = true;
+  pipeline_.reset();
+  load_start_values();
+  return Status::kOk;
+}
+
+Status Instance::resolve(std::string_view fn, VarType type, const std::uint32_t* vrs,
+                         std::size_t nvr, std::size_t n_values, bool for_set,
+                         std::vector<Resolved>& out) const {
+  out.clear();
+  if (nvr == 0) return Status::kOk;
+  if (vrs == nullptr) return error(fn, "valueReferences is NULL");
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const std::uint32_t vr = vrs[i];
+    if (vr > kLayout.max_vr || kVrIndex[vr].row < 0 ||
+        (fmi_version_ == 3 && kVrIndex[vr].element != 0)) {
+      return error(fn, "unknown value reference " + std::to_string(vr));
+    }
+    const auto& e = kVrIndex[vr];
+    const auto& v = kVariables[e.row];
+    // Names are built only for messages (this is the per-tick path).
+    const auto vname = [&] {
+      return fmi_version_ == 2 ? scalar_name(v, e.element) : std::string(v.name);
+    };
+    if (v.type != type) {
+      return error(fn, "value reference " + std::to_string(vr) + " ('" + vname() +
+                           "') is of type " + std::string(type_name(v.type)) + ", not " +
+                           std::string(type_name(type)));
+    }
+    if (for_set) {
+      if (v.causality == Causality::kOutput || v.causality == Causality::kIndependent) {
+        return error(fn, "'" + vname() + "' is " + std::string(causality_name(v.causality)) +
+                             " and cannot be set");
+      }
+      if (v.causality == Causality::kParameter &&
+          (mode_ & (kModeInstantiated | kModeInitialization)) == 0) {
+        return error(fn, "parameter '" + vname() + "' has variability fixed: set it before " +
+                             "ExitInitializationMode (mode is " +
+                             std::string(mode_name(mode_)) + ")");
+      }
+    }
+    const int count = fmi_version_ == 2 ? 1 : v.elements();
+    out.push_back({e.row, fmi_version_ == 2 ? e.element : 0, count});
+    total += static_cast<std::size_t>(count);
+  }
+  if (total != n_values) {
+    return error(fn, "nValues = " + std::to_string(n_values) + " but the value references " +
+                         "address " + std::to_string(total) + " values");
+  }
+  return Status::kOk;
+}
+
+// Fast per-tick path: one validation pass (falls back to resolve() for the error message),
+// then one copy pass, with no allocation and no intermediate list.
+bool Instance::quick_check(VarType type, const std::uint32_t* vrs, std::size_t nvr,
+                           std::size_t n_values, bool for_set) const {
+  if (vrs == nullptr) return nvr == 0;
+  std::size_t total = 0;
+  const bool params_ok = (mode_ & (kModeInstantiated | kModeInitialization)) != 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const std::uint32_t vr = vrs[i];
+    if (vr > kLayout.max_vr) return false;
+    const VrEntry e = kVrIndex[vr];
+    if (e.row < 0 || (fmi_version_ == 3 && e.element != 0)) return false;
+    const VariableDef& v = kVariables[e.row];
+    if (v.type != type) return false;
+    if (for_set && (v.causality == Causality::kOutput || v.causality == Causality::kIndependent ||
+                    (v.causality == Causality::kParameter && !params_ok)))
+      return false;
+    total += fmi_version_ == 2 ? 1u : static_cast<std::size_t>(v.elements());
+  }
+  return total == n_values;
+}
+
+template <class T>
+Status Instance::get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
+                     T* values, std::size_t n_values) {
+  if (!allowed(fn, kGetModes)) return Status::kError;
+  if (!quick_check(type, vrs, nvr, n_values, false)) {
+    std::vector<Resolved> res;
+    const Status st = resolve(fn, type, vrs, nvr, n_values, false, res);
+    if (st != Status::kOk) return st;
+  }
+  if (nvr > 0 && values == nullptr) return error(fn, "values is NULL");
+  if (mode_ == kModeInitialization) {
+    bool wants_output = false;
+    for (std::size_t i = 0; i < nvr; ++i)
+      wants_output |= kVariables[kVrIndex[vrs[i]].row].causality == Causality::kOutput;
+    if (wants_output && compute_initial(fn) == Status::kError) return Status::kError;
+  }
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const VrEntry e = kVrIndex[vrs[i]];
+    const int base = kLayout.slot[e.row] + e.element;
+    const int count = fmi_version_ == 2 ? 1 : kVariables[e.row].elements();
+    for (int j = 0; j < count; ++j, ++k) {
+      if constexpr (std::is_same_v<T, double>) {
+        values[k] = e.row == static_cast<int>(Var::kTime) ? time() : f64_[base + j];
+      } else if constexpr (std::is_same_v<T, const char*>) {
+        values[k] = s_[base + j].c_str();
+      } else if constexpr (std::is_same_v<T, bool>) {
+        values[k] = b_[base + j];
+      } else {  // int: FMI 2 Integer or Boolean, FMI 3 Int32
+        values[k] = type == VarType::kBoolean ? (b_[base + j] ? 1 : 0)
+                                              : static_cast<T>(i32_[base + j]);
+      }
+    }
+  }
+  return Status::kOk;
+}
+
+template <class T>
+Status Instance::set(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
+                     const T* values, std::size_t n_values) {
+  if (!allowed(fn, kSetModes)) return Status::kError;
+  if (!quick_check(type, vrs, nvr, n_values, true)) {
+    std::vector<Resolved> res;
+    const Status st = resolve(fn, type, vrs, nvr, n_values, true, res);
+    if (st != Status::kOk) return st;
+  }
+  if (nvr > 0 && values == nullptr) return error(fn, "values is NULL");
+  // Check every value first: a refused call changes nothing.
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const VrEntry e = kVrIndex[vrs[i]];
+    const VariableDef& v = kVariables[e.row];
+    const int count = fmi_version_ == 2 ? 1 : v.elements();
+    for (int j = 0; j < count; ++j, ++k) {
+      if constexpr (std::is_same_v<T, double>) {
+        if (!std::isfinite(values[k])) {
+          return error(fn, "'" + scalar_name(v, e.element + j) + "' = " + fmt_double(values[k]) +
+                               " is not finite; the value was not set");
+        }
+      } else if constexpr (std::is_same_v<T, const char*>) {
+        if (values[k] == nullptr) {
+          return error(fn, "'" + std::string(v.name) + "': string value is NULL");
+        }
+      }
+    }
+  }
+  k = 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const VrEntry e = kVrIndex[vrs[i]];
+    const int base = kLayout.slot[e.row] + e.element;
+    const int count = fmi_version_ == 2 ? 1 : kVariables[e.row].elements();
+    for (int j = 0; j < count; ++j, ++k) {
+      if constexpr (std::is_same_v<T, double>) {
+        f64_[base + j] = values[k];
+      } else if constexpr (std::is_same_v<T, const char*>) {
+        s_[base + j] = values[k];
+      } else if constexpr (std::is_same_v<T, bool>) {
+        b_[base + j] = values[k];
+      } else {
+        if (type == VarType::kBoolean) {
+          b_[base + j] = values[k] != 0;
+        } else {
+          i32_[base + j] = static_cast<std::int32_t>(values[k]);
+        }
+      }
+    }
+  }
+  if (nvr > 0 && mode_ == kModeInitialization) initial_dirty_ = true;
+  return Status::kOk;
+}
+
+// Explicit instantiations for the C layers.
+template Status Instance::get<double>(std::string_view, VarType, const std::uint32_t*,
+                                      std::size_t, double*, std::size_t);
+template Status Instance::get<int>(std::string_view, VarType, const std::uint32_t*, std::size_t,
+                                   int*, std::size_t);
+template Status Instance::get<bool>(std::string_view, VarType, const std::uint32_t*,
+                                    std::size_t, bool*, std::size_t);
+template Status Instance::get<const char*>(std::string_view, VarType, const std::uint32_t*,
+                                           std::size_t, const char**, std::size_t);
+template Status Instance::set<double>(std::string_view, VarType, const std::uint32_t*,
+                                      std::size_t, const double*, std::size_t);
+template Status Instance::set<int>(std::string_view, VarType, const std::uint32_t*, std::size_t,
+                                   const int*, std::size_t);
+template Status Instance::set<bool>(std::string_view, VarType, const std::uint32_t*,
+                                    std::size_t, const bool*, std::size_t);
+template Status Instance::set<const char*>(std::string_view, VarType, const std::uint32_t*,
+                                           std::size_t, const char* const*, std::size_t);
+
+// ---- FMU state ----
+
+std::vector<std::uint8_t> Instance::save() const {
+  Writer w;
+  w.put(kStateMagic);
+  w.put(kStateFormat);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(fmi_version_));
+  w.put(token_hash());
+  w.put(mode_);
+  w.put(t_start_);
+  w.put(steps_);
+  w.put<std::uint8_t>(initial_dirty_ ? 1 : 0);
+  w.put_bytes(f64_.data(), sizeof(double) * f64_.size());
+  w.put_bytes(i32_.data(), sizeof(std::int32_t) * i32_.size());
+  for (bool b : b_) w.put<std::uint8_t>(b ? 1 : 0);
+  for (const auto& s : s_) w.put_string(s);
+  w.put<std::uint8_t>(pipeline_ ? 1 : 0);
+  if (pipeline_) {
+    const std::vector<double> est = pipeline_->estimator().serialize();
+    w.put<std::uint64_t>(est.size());
+    w.put_bytes(est.data(), sizeof(double) * est.size());
+  }
+  return std::move(w.out);
+}
+
+void Instance::restore(const std::uint8_t* data, std::size_t size) {
+  Reader r{data, size};
+  if (r.get<std::uint64_t>() != kStateMagic) throw std::invalid_argument("not a footfall FMU state");
+  if (r.get<std::uint32_t>() != kStateFormat) throw std::invalid_argument("unknown FMU state format");
+  if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(fmi_version_))
+    throw std::invalid_argument("FMU state of another FMI version");
+  if (r.get<std::uint64_t>() != token_hash())
+    throw std::invalid_argument("FMU state of another model (instantiation token differs)");
+  const auto mode = r.get<std::uint32_t>();
+  if (mode == 0 || (mode & (mode - 1)) != 0 || (mode & kModeAny) == 0)
+    throw std::invalid_argument("FMU state has an invalid mode");
+  const auto t_start = r.get<double>();
+  const auto steps = r.get<std::uint64_t>();
+  const bool dirty = r.get<std::uint8_t>() != 0;
+  decltype(f64_) f64;
+  decltype(i32_) i32;
+  decltype(b_) b;
+  decltype(s_) s;
+  r.get_bytes(f64.data(), sizeof(double) * f64.size());
+  r.get_bytes(i32.data(), sizeof(std::int32_t) * i32.size());
+  for (auto& x : b) x = r.get<std::uint8_t>() != 0;
+  for (auto& x : s) x = r.get_string();
+  const bool has_pipeline = r.get<std::uint8_t>() != 0;
+  std::vector<double> est;
+  if (has_pipeline) {
+    const auto n = r.get<std::uint64_t>();
+    if (n > (size - r.pos) / sizeof(double)) throw std::invalid_argument("FMU state is truncated");
+    est.resize(n);
+    r.get_bytes(est.data(), sizeof(double) * n);
+  }
+  if (r.pos != size) throw std::invalid_argument("FMU state has trailing bytes");
+
+  // Build the pipeline for the saved parameters on a copy of the values, then commit.
+  std::swap(f64_, f64);
+  std::swap(i32_, i32);
+  std::swap(b_, b);
+  std::swap(s_, s);
+  std::unique_ptr<InProcessEstimator> old = std::move(pipeline_);
+  try {
+    if (has_pipeline) {
+      ensure_pipeline();
+      pipeline_->estimator().deserialize(est);
+    }
+  } catch (...) {
+    std::swap(f64_, f64);
+    std::swap(i32_, i32);
+    std::swap(b_, b);
+    std::swap(s_, s);
+    pipeline_ = std::move(old);
+    throw;
+  }
+  mode_ = mode;
+  t_start_ = t_start;
+  steps_ = steps;
+  initial_dirty_ = dirty;
+}
+
+Instance::Snapshot* Instance::find_snapshot(void* handle) const {
+  for (const auto& s : snapshots_) {
+    if (s.get() == handle) return s.get();
+  }
+  return nullptr;
+}
+
+Status Instance::get_state(std::string_view fn, void** state) {
+  if (!allowed(fn, kStateModes)) return Status::kError;
+  if (state == nullptr) return error(fn, "FMUState pointer is NULL");
+  Snapshot* target = nullptr;
+  if (*state != nullptr) {
+    target = find_snapshot(*state);
+    if (target == nullptr) return error(fn, "*FMUState is not a state of this instance");
+  }
+  std::vector<std::uint8_t> bytes = save();
+  if (target == nullptr) {
+    snapshots_.push_back(std::make_unique<Snapshot>());
+    target = snapshots_.back().get();
+  }
+  target->bytes = std::move(bytes);
+  *state = target;
+  return Status::kOk;
+}
+
+Status Instance::set_state(std::string_view fn, void* state) {
+  if (!allowed(fn, kStateModes)) return Status::kError;
+  Snapshot* s = find_snapshot(state);
+  if (s == nullptr) return error(fn, "FMUState is NULL or not a state of this instance");
+  try {
+    restore(s->bytes.data(), s->bytes.size());
+  } catch (const std::exception& e) {
+    return error(fn, std::string("cannot restore the state: ") + e.what());
+  }
+  return Status::kOk;
+}
+
+Status Instance::free_state(std::string_view fn, void** state) {
+  if (state == nullptr) return error(fn, "FMUState pointer is NULL");
+  if (*state == nullptr) return Status::kOk;  // freeing NULL is a no-op
+  const auto it = std::find_if(snapshots_.begin(), snapshots_.end(),
+                               [&](const auto& p) { return p.get() == *state; });
+  if (it == snapshots_.end()) {
+    return error(fn, "FMUState is not a state of this instance (already freed?)");
+  }
+  snapshots_.erase(it);
+  *state = nullptr;
+  return Status::kOk;
+}
+
+Status Instance::serialized_size(std::string_view fn, void* state, std::size_t* size) {
+  if (!allowed(fn, kStateModes)) return Status::kError;
+  const Snapshot* s = find_snapshot(state);
+  if (s == nullptr) return error(fn, "FMUState is NULL or not a state of this instance");
+  if (size == nullptr) return error(fn, "size is NULL");
+  *size = s->bytes.size();
+  return Status::kOk;
+}
+
+Status Instance::serialize(std::string_view fn, void* state, std::uint8_t* out, std::size_t size) {
+  if (!allowed(fn, kStateModes)) return Status::kError;
+  const Snapshot* s = find_snapshot(state);
+  if (s == nullptr) return error(fn, "FMUState is NULL or not a state of this instance");
+  if (out == nullptr) return error(fn, "serializedState is NULL");
+  if (size != s->bytes.size()) {
+    return error(fn, "size = " + std::to_string(size) + " but the state needs " +
+                         std::to_string(s->bytes.size()) + " bytes (SerializedFMUStateSize)");
+  }
+  std::memcpy(out, s->bytes.data(), size);
+  return Status::kOk;
+}
+
+Status Instance::deserialize(std::string_view fn, const std::uint8_t* in, std::size_t size,
+                             void** state) {
+  if (!allowed(fn, kStateModes)) return Status::kError;
+  if (in == nullptr || state == nullptr) return error(fn, "NULL argument");
+  Snapshot* target = nullptr;
+  if (*state != nullptr) {
+    target = find_snapshot(*state);
+    if (target == nullptr) return error(fn, "*FMUState is not a state of this instance");
+  }
+  // Validate by restoring into a scratch check: parse the header and sizes without touching
+  // this instance (a full parse happens at SetFMUState).
+  try {
+    Reader r{in, size};
+    if (r.get<std::uint64_t>() != kStateMagic) throw std::invalid_argument("not a footfall FMU state");
+    if (r.get<std::uint32_t>() != kStateFormat) throw std::invalid_argument("unknown FMU state format");
+    if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(fmi_version_))
+      throw std::invalid_argument("FMU state of another FMI version");
+    if (r.get<std::uint64_t>() != token_hash())
+      throw std::invalid_argument("FMU state of another model (instantiation token differs)");
+  } catch (const std::exception& e) {
+    return error(fn, std::string("cannot deserialize: ") + e.what());
+  }
+  if (target == nullptr) {
+    snapshots_.push_back(std::make_unique<Snapshot>());
+    target = snapshots_.back().get();
+  }
+  target->bytes.assign(in, in + size);
+  *state = target;
+  return Status::kOk;
+}
+
+}  // namespace footfall::fmu

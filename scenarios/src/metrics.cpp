@@ -1,0 +1,150 @@
+#include "footfall/scenarios/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace footfall::scenarios {
+namespace {
+
+// Indices k > 0 where x goes from !value to value.
+std::vector<int> edges(const std::vector<bool>& x, bool value) {
+  std::vector<int> out;
+  for (size_t k = 1; k < x.size(); ++k)
+    if (x[k] == value && x[k - 1] != value) out.push_back(static_cast<int>(k));
+  return out;
+}
+
+// Matches each true edge to the nearest unused detected edge in [edge - window, end), where
+// end is the next opposite true edge; returns the delays in samples and marks used edges.
+std::vector<int> match(const std::vector<int>& truth, const std::vector<int>& opposite,
+                       const std::vector<int>& detected, int window, int n,
+                       std::vector<bool>& used) {
+  std::vector<int> delays;
+  for (int k : truth) {
+    const auto next = std::upper_bound(opposite.begin(), opposite.end(), k);
+    const int end = next == opposite.end() ? n : *next;
+    int best = -1, best_dist = std::numeric_limits<int>::max();
+    for (size_t j = 0; j < detected.size(); ++j) {
+      const int e = detected[j];
+      if (used[j] || e < k - window || e >= end) continue;
+      if (std::abs(e - k) < best_dist) {
+        best_dist = std::abs(e - k);
+        best = static_cast<int>(j);
+      }
+    }
+    if (best >= 0) {
+      used[best] = true;
+      delays.push_back(detected[best] - k);
+    }
+  }
+  return delays;
+}
+
+EdgeDelays summarize(const std::vector<int>& delays, double dt) {
+  EdgeDelays d;
+  d.count = static_cast<int>(delays.size());
+  if (delays.empty()) return d;
+  double sum = 0;
+  d.max_s = -std::numeric_limits<double>::infinity();
+  d.min_s = std::numeric_limits<double>::infinity();
+  for (int k : delays) {
+    sum += k * dt;
+    d.max_s = std::max(d.max_s, k * dt);
+    d.min_s = std::min(d.min_s, k * dt);
+  }
+  d.mean_s = sum / d.count;
+  return d;
+}
+
+}  // namespace
+
+DetectionMetrics detection_metrics(const std::vector<bool>& s, const std::vector<bool>& s_hat,
+                                   const DetectionOptions& opt) {
+  if (s.size() != s_hat.size())
+    throw std::invalid_argument("detection metrics: s and s_hat differ in length");
+  if (!(opt.dt > 0)) throw std::invalid_argument("detection metrics: dt must be > 0");
+  DetectionMetrics m;
+  const int n = static_cast<int>(s.size());
+  m.samples = n;
+  int agree = 0;
+  for (int k = 0; k < n; ++k) agree += s[k] == s_hat[k];
+  m.accuracy = n ? static_cast<double>(agree) / n : 0.0;
+
+  const std::vector<int> td = edges(s, true), lo = edges(s, false);
+  const std::vector<int> td_hat = edges(s_hat, true), lo_hat = edges(s_hat, false);
+  m.touchdowns = static_cast<int>(td.size());
+  m.liftoffs = static_cast<int>(lo.size());
+  const int window = static_cast<int>(std::lround(opt.match_window_s / opt.dt));
+  std::vector<bool> used_td(td_hat.size(), false), used_lo(lo_hat.size(), false);
+  m.touchdown_delay = summarize(match(td, lo, td_hat, window, n, used_td), opt.dt);
+  m.liftoff_delay = summarize(match(lo, td, lo_hat, window, n, used_lo), opt.dt);
+  m.false_detections = static_cast<int>(std::count(used_td.begin(), used_td.end(), false));
+
+  // Missed contacts: true stance intervals long enough to count with no detection inside.
+  const int min_len = static_cast<int>(std::lround(opt.min_stance_s / opt.dt));
+  for (int k = 0; k < n;) {
+    if (!s[k]) {
+      ++k;
+      continue;
+    }
+    int l = k;
+    bool seen = false;
+    for (; l < n && s[l]; ++l) seen = seen || s_hat[l];
+    if (l - k >= min_len && !seen) ++m.missed_contacts;
+    k = l;
+  }
+  // Bounces: touchdowns soon after a lift-off.
+  const int gap = static_cast<int>(std::lround(opt.bounce_gap_s / opt.dt));
+  for (int k : td) {
+    const auto prev = std::lower_bound(lo.begin(), lo.end(), k);
+    if (prev != lo.begin() && k - *(prev - 1) < gap) ++m.bounces;
+  }
+  return m;
+}
+
+DetectionMetrics combine(const std::vector<DetectionMetrics>& parts) {
+  DetectionMetrics out;
+  double agree = 0, td_sum = 0, lo_sum = 0;
+  bool any_td = false, any_lo = false;
+  for (const auto& p : parts) {
+    out.samples += p.samples;
+    agree += p.accuracy * p.samples;
+    out.touchdowns += p.touchdowns;
+    out.liftoffs += p.liftoffs;
+    out.missed_contacts += p.missed_contacts;
+    out.false_detections += p.false_detections;
+    out.bounces += p.bounces;
+    auto merge = [](EdgeDelays& into, const EdgeDelays& d, double& sum, bool& any) {
+      if (d.count == 0) return;
+      into.max_s = any ? std::max(into.max_s, d.max_s) : d.max_s;
+      into.min_s = any ? std::min(into.min_s, d.min_s) : d.min_s;
+      into.count += d.count;
+      sum += d.mean_s * d.count;
+      any = true;
+    };
+    merge(out.touchdown_delay, p.touchdown_delay, td_sum, any_td);
+    merge(out.liftoff_delay, p.liftoff_delay, lo_sum, any_lo);
+  }
+  out.accuracy = out.samples ? agree / out.samples : 0.0;
+  if (out.touchdown_delay.count) out.touchdown_delay.mean_s = td_sum / out.touchdown_delay.count;
+  if (out.liftoff_delay.count) out.liftoff_delay.mean_s = lo_sum / out.liftoff_delay.count;
+  return out;
+}
+
+double rms_force_error(const std::vector<Eigen::Vector3d>& f_hat,
+                       const std::vector<Eigen::Vector3d>& f_true, const std::vector<bool>& mask) {
+  if (f_hat.size() != f_true.size() || f_hat.size() != mask.size())
+    throw std::invalid_argument("rms_force_error: sequences differ in length");
+  double sum = 0;
+  int n = 0;
+  for (size_t k = 0; k < f_hat.size(); ++k) {
+    if (!mask[k]) continue;
+    sum += (f_hat[k] - f_true[k]).squaredNorm();
+    ++n;
+  }
+  return n ? std::sqrt(sum / n) : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace footfall::scenarios

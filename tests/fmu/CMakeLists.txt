@@ -1,0 +1,17 @@
+# FMU tests: every *_test.cpp -> fmu_<name> (ctest label fmu), fmu_bench.cpp -> fmu_bench.
+# They use the .fmu files the build assembles (footfall_fmus), at FOOTFALL_FMU{2,3}_PATH.
+add_library(footfall_fmu_tests INTERFACE)
+target_link_libraries(footfall_fmu_tests INTERFACE footfall::fmu footfall_fmu_pipeline
+  ${CMAKE_DL_LIBS} Threads::Threads)
+find_package(Threads REQUIRED)
+footfall_add_folder(fmu footfall_fmu_tests)
+file(GLOB fmu_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${fmu_test_sources})
+  get_filename_component(n ${src} NAME_WE)
+  if(n MATCHES "_bench$")
+    add_dependencies(${n} footfall_fmus)
+  else()
+    add_dependencies(fmu_${n} footfall_fmus)
+  endif()
+endforeach()

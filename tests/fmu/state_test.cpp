@@ -1,0 +1,107 @@
+// FMU state: a run restored from a saved state continues bit-identically (get/set and
+// serialize/deserialize, into the same and into a fresh instance); the saved state includes
+// the FMI mode. Both versions.
+#include <gtest/gtest.h>
+
+#include "fmu_test_util.hpp"
+
+namespace footfall::fmu {
+namespace {
+
+constexpr double kDt = 1e-3;
+constexpr int kSave = 437;  // after several FSM transitions
+constexpr int kEnd = 1200;
+
+std::vector<estimator::EstimatorOutput> run(SensorEstimator& e, int from, int to) {
+  std::vector<estimator::EstimatorOutput> out;
+  for (int k = from; k < to; ++k) out.push_back(e.update(k * kDt, test::synthetic_sample(k)));
+  return out;
+}
+
+int transitions(const std::vector<estimator::EstimatorOutput>& v) {
+  int n = 0;
+  for (const auto& o : v) n += o.transitions;
+  return n;
+}
+
+class State : public ::testing::TestWithParam<int> {
+ protected:
+  void SetUp() override { fmu_ = std::make_shared<const Fmu>(test::fmu_path(GetParam())); }
+  std::shared_ptr<const Fmu> fmu_;
+  test::LogCapture log_;
+};
+
+TEST_P(State, RestoredRunContinuesBitIdentically) {
+  FmuEstimator a(fmu_, {}, 9.81, "cheetah3.urdf", log_.handler(), "a");
+  const auto head = run(a, 0, kSave);
+  ASSERT_GT(transitions(head), 4) << "the saved state should be mid-run";
+  const FmuEstimator::Snapshot snap = a.save();
+  const auto reference = run(a, kSave, kEnd);
+  ASSERT_GT(transitions(reference), 4);
+
+  // Same instance, restored.
+  a.restore(snap);
+  const auto again = run(a, kSave, kEnd);
+  for (std::size_t i = 0; i < reference.size(); ++i)
+    test::expect_identical(reference[i], again[i], kSave + static_cast<int>(i), "same instance");
+
+  // A fresh instance (mode Instantiated): the state brings the mode (step mode) along.
+  FmuEstimator b(fmu_, {}, 9.81, "cheetah3.urdf", log_.handler(), "b");
+  b.restore(snap);
+  const auto fresh = run(b, kSave, kEnd);
+  for (std::size_t i = 0; i < reference.size(); ++i)
+    test::expect_identical(reference[i], fresh[i], kSave + static_cast<int>(i), "fresh instance");
+  EXPECT_FALSE(log_.contains("", kFmiError)) << log_.all();
+}
+
+TEST_P(State, SavedStateIncludesTheMode) {
+  FmuInstance in(fmu_, "modes", log_.handler());
+  void* instantiated = nullptr;
+  ASSERT_EQ(in.get_state(&instantiated), kFmiOk);
+  ASSERT_EQ(in.enter_initialization(0.0), kFmiOk);
+  ASSERT_EQ(in.exit_initialization(), kFmiOk);
+  ASSERT_EQ(in.do_step(0.0, kDt), kFmiOk);
+  void* stepping = nullptr;
+  ASSERT_EQ(in.get_state(&stepping), kFmiOk);
+  ASSERT_EQ(in.terminate(), kFmiOk);
+  void* terminated = nullptr;
+  ASSERT_EQ(in.get_state(&terminated), kFmiOk);
+
+  // Back to step mode at t = dt: doStep(dt) works, doStep(0) is the wrong time.
+  ASSERT_EQ(in.set_state(stepping), kFmiOk);
+  EXPECT_EQ(in.do_step(2 * kDt, kDt), kFmiError);
+  EXPECT_EQ(in.do_step(kDt, kDt), kFmiOk) << log_.all();
+  // Back to Terminated: doStep refused.
+  ASSERT_EQ(in.set_state(terminated), kFmiOk);
+  log_.clear();
+  EXPECT_EQ(in.do_step(2 * kDt, kDt), kFmiError);
+  EXPECT_TRUE(log_.contains("not allowed in mode Terminated"));
+  // Back to Instantiated: parameters may be set again, initialization works.
+  ASSERT_EQ(in.set_state(instantiated), kFmiOk);
+  const std::uint32_t c = in.vr("cutoff_hz");
+  const double f = 12.0;
+  EXPECT_EQ(in.set_float64(&c, 1, &f, 1), kFmiOk) << log_.all();
+  EXPECT_EQ(in.enter_initialization(0.0), kFmiOk);
+  for (void** s : {&instantiated, &stepping, &terminated}) EXPECT_EQ(in.free_state(s), kFmiOk);
+}
+
+TEST_P(State, StateOfAnotherParameterSetRestoresThoseParameters) {
+  estimator::EstimatorParams p;
+  p.observer.kind = estimator::ObserverKind::kIntegral;
+  p.observer.cutoff_hz = 20.0;
+  FmuEstimator a(fmu_, p, 9.81, "cheetah3.urdf", log_.handler(), "a");
+  run(a, 0, 100);
+  const auto snap = a.save();
+  const auto reference = run(a, 100, 300);
+  FmuEstimator b(fmu_, {}, 9.81, "cheetah3.urdf", log_.handler(), "b");  // default parameters
+  b.restore(snap);
+  const auto out = run(b, 100, 300);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    test::expect_identical(reference[i], out[i], 100 + static_cast<int>(i), "restored params");
+}
+
+INSTANTIATE_TEST_SUITE_P(Fmi, State, ::testing::Values(2, 3),
+                         [](const auto& info) { return "fmi" + std::to_string(info.param); });
+
+}  // namespace
+}  // namespace footfall::fmu
