@@ -6,7 +6,7 @@ file(GLOB FOOTFALL_SCENARIOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(footfall_scenarios STATIC ${FOOTFALL_SCENARIOS_SOURCES})
 add_library(footfall::scenarios ALIAS footfall_scenarios)
 target_include_directories(footfall_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(footfall_scenarios PUBLIC footfall::model PRIVATE footfall_options)
+target_link_libraries(footfall_scenarios PUBLIC footfall::model footfall::control PRIVATE footfall_options)
 
 add_executable(footfall app/main.cpp)
 target_link_libraries(footfall PRIVATE footfall::scenarios CLI11::CLI11 footfall_options)

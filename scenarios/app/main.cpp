@@ -8,6 +8,7 @@
 
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
+#include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
 
 namespace fs = footfall::scenarios;
@@ -53,6 +54,20 @@ int main(int argc, char** argv) {
   cmd_stand->add_option("--kd", stand.kd, "joint PD damping [N m s/rad]")->capture_default_str();
   cmd_stand->add_option("--seed", stand.sensors.seed, "sensor noise seed")->capture_default_str();
 
+  fs::SimulationConfig trot;
+  std::string trot_out, trot_mode = "timed";
+  auto* cmd_trot = app.add_subcommand("trot", "trot with the estimator in the loop (flat ground)");
+  cmd_trot->add_option("--duration", trot.duration, "simulated time [s]")->capture_default_str();
+  cmd_trot->add_option("--v", trot.command.v_forward, "forward velocity [m/s]")->capture_default_str();
+  cmd_trot->add_option("--mode", trot_mode, "timed | event")->capture_default_str();
+  cmd_trot->add_option("--out", trot_out, "CSV trace to write");
+  cmd_trot->add_option("--vel-noise", trot.sensors.velocity_noise_std, "trunk velocity noise [m/s]")->capture_default_str();
+  cmd_trot->add_option("--gyro-noise", trot.sensors.gyro_noise_std, "gyro noise [rad/s]")->capture_default_str();
+  cmd_trot->add_option("--gyro-bias", trot.sensors.gyro_bias_std, "gyro bias [rad/s]")->capture_default_str();
+  cmd_trot->add_option("--torque-noise", trot.sensors.tau_noise_std, "torque noise [N m]")->capture_default_str();
+  cmd_trot->add_option("--encoder-counts", trot.sensors.encoder_counts_per_motor_rev, "counts per motor rev")->capture_default_str();
+  cmd_trot->add_option("--joint-friction", trot.joint_friction, "plant joint friction")->capture_default_str();
+
   std::string main_out = "results";
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
@@ -64,6 +79,22 @@ int main(int argc, char** argv) {
                                                             : std::optional<std::string>(stand_out));
       print_stand(s, stand.duration);
       if (!stand_out.empty()) std::printf("  trace: %s\n", stand_out.c_str());
+    } else if (*cmd_trot) {
+      trot.controller.mode = trot_mode == "event" ? footfall::control::ControlMode::kEventBased
+                                                  : footfall::control::ControlMode::kTimed;
+      const auto r = fs::run_simulation(trot);
+      std::printf("trot (%s): fell %d at t = %.3f s; height dev %.4f m, roll %.2f deg, pitch %.2f deg, vx %.3f m/s\n",
+                  trot_mode.c_str(), r.locomotion.fell, r.locomotion.t_end, r.locomotion.max_height_dev,
+                  r.locomotion.max_roll_deg, r.locomotion.max_pitch_deg, r.locomotion.mean_vx);
+      std::printf("  detection: accuracy %.2f %%, touchdown delay mean %.1f ms max %.1f ms, lift-off delay mean %.1f ms, missed %d, false %d\n",
+                  100 * r.detection.accuracy, 1e3 * r.detection.touchdown_delay.mean_s,
+                  1e3 * r.detection.touchdown_delay.max_s, 1e3 * r.detection.liftoff_delay.mean_s,
+                  r.detection.missed_contacts, r.detection.false_detections);
+      std::printf("  swing RMS force error: continuous %.2f N, discrete %.2f N, integral %.2f N; stance: %.2f / %.2f / %.2f N\n",
+                  r.force.swing[0], r.force.swing[1], r.force.swing[2], r.force.stance[0], r.force.stance[1], r.force.stance[2]);
+      std::printf("  wall %.2f s (%.1fx real time), estimator rejected %d samples\n", r.wall_s,
+                  r.locomotion.t_end / r.wall_s, r.estimator_rejected);
+      if (!trot_out.empty()) fs::write_trace_csv(r, trot_out);
     } else if (*cmd_main) {
       std::filesystem::create_directories(main_out);
       const std::string trace = main_out + "/stand.csv";

@@ -1,0 +1,114 @@
+// The fixed-step co-simulation master (one sample period dt, 1 kHz by default):
+//
+//   t_k: plant state --sensors--> measured signals
+//        measured q, u --estimator model (mismatched)--> dynamics terms (S^T tau: the torque
+//        held over (t_k-1, t_k])
+//        gait scheduler -> s_phi, subphase -> estimator (observer, fusion, FSM) -> modes
+//        controller (timed: s_phi; event: the FSM's modes) -> joint torques
+//   (t_k, t_k+1]: CVODE integrates the plant with the torques held
+//
+// Ground truth (contact and force per foot, trunk pose) goes only to the trace and the
+// metrics. Deterministic: same config, same binary -> bit-identical trace.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "footfall/control/locomotion.hpp"
+#include "footfall/estimator/estimator.hpp"
+#include "footfall/model/contact.hpp"
+#include "footfall/model/plant.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/model/sensors.hpp"
+#include "footfall/model/terrain.hpp"
+#include "footfall/scenarios/metrics.hpp"
+
+namespace footfall::scenarios {
+
+inline constexpr int kNumLegs = estimator::kNumLegs;
+
+struct SimulationConfig {
+  std::string name = "scenario";
+  std::string urdf;                   // empty: the embedded Cheetah 3 model
+  model::LegMapConfig legs;
+  model::TerrainSpec terrain;
+  model::ContactParams contact;
+  bool joint_friction = true;         // URDF <dynamics> in the plant (unknown to the estimator)
+  model::IntegratorConfig integrator;
+  model::SensorParams sensors;        // sensors.seed is the run's seed
+  model::ModelMismatch mismatch;      // estimator model = plant model with this mismatch
+  estimator::EstimatorParams estimator;
+  control::ControllerParams controller;  // mode (timed / event), gait, gains
+  control::Command command;
+  double duration = 10.0;             // [s]
+  double dt = 1e-3;                   // sample period [s] (estimator, controller, sensors)
+  double settle = 1.0;                // metrics ignore [0, settle) [s]
+  double initial_clearance = 0.001;   // lowest foot sphere above the ground at t = 0 [m]
+  double contact_force_threshold = 0.0;  // true contact: normal force above this [N]
+  double fall_height = 0.25;          // trunk below this above the ground: fallen [m]
+  double fall_angle_deg = 40.0;       // |roll| or |pitch| above this: fallen
+  DetectionOptions detection;
+  bool record_trace = true;
+  void validate() const;              // throws std::invalid_argument naming the field
+};
+
+// One sample of the trace (all World frame).
+struct LegSample {
+  bool s = false;            // true contact (normal force > threshold)
+  Eigen::Vector3d f_true_W = Eigen::Vector3d::Zero();  // true contact force on the foot [N]
+  double p_z_true = 0;       // true foot point height [m]
+  bool s_phi = false;        // scheduled contact
+  double subphase = 0;       // [0, 1)
+  double p_z = 0;            // foot height from measured joints (estimator's input) [m]
+  double p_phase = 0, p_height = 0, p_force = 0, p_contact = 0;
+  bool s_hat = false;
+  estimator::LegMode mode = estimator::LegMode::kStance;
+  Eigen::Vector3d f_hat_W = Eigen::Vector3d::Zero();  // the estimator's force [N]
+  std::array<Eigen::Vector3d, estimator::kNumObserverKinds> f_obs_W{};  // all three observers
+  control::LegAction action = control::LegAction::kStance;
+};
+
+struct Sample {
+  double t = 0;
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // roll, pitch, yaw [rad]
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();
+  double ground_z = 0;  // terrain height under the trunk [m]
+  std::array<LegSample, kNumLegs> legs{};
+};
+
+struct ForceErrors {  // RMS |f_hat - f_true| per observer kind [N]; NaN when no sample
+  std::array<double, estimator::kNumObserverKinds> swing{}, stance{};
+};
+
+struct LocomotionMetrics {
+  bool fell = false;
+  double t_end = 0;             // last sample simulated [s]
+  double max_height_dev = 0;    // |(z - ground) - (z0 - ground0)| after settle [m]
+  double max_roll_deg = 0, max_pitch_deg = 0;
+  double mean_vx = 0;           // trunk x velocity averaged after settle [m/s]
+  int touchdown_bounces = 0;    // true re-touchdowns within the bounce gap (all legs)
+  double peak_normal_force = 0; // after settle [N]
+};
+
+struct SimulationResult {
+  std::string name;
+  std::vector<Sample> trace;                      // when record_trace
+  std::array<DetectionMetrics, kNumLegs> detection_per_leg{};
+  DetectionMetrics detection;                     // all legs
+  ForceErrors force;
+  LocomotionMetrics locomotion;
+  int estimator_rejected = 0;                     // samples the estimator refused
+  model::IntegratorStats integrator;
+  double wall_s = 0;
+};
+
+SimulationResult run_simulation(const SimulationConfig& config);
+
+// CSV trace with a header and units, written atomically. Throws std::runtime_error.
+void write_trace_csv(const SimulationResult& result, const std::string& path);
+
+}  // namespace footfall::scenarios

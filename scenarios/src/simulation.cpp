@@ -1,0 +1,278 @@
+#include "footfall/scenarios/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "footfall/scenarios/output.hpp"
+
+namespace footfall::scenarios {
+namespace {
+
+namespace fm = footfall::model;
+namespace fe = footfall::estimator;
+namespace fc = footfall::control;
+
+Eigen::Vector3d roll_pitch_yaw(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+          std::atan2(R(1, 0), R(0, 0))};
+}
+
+}  // namespace
+
+void SimulationConfig::validate() const {
+  auto bad = [&](const std::string& what) {
+    throw std::invalid_argument("scenario '" + name + "': " + what);
+  };
+  if (!(duration > 0)) bad("duration must be > 0 s");
+  if (!(dt > 0 && dt <= 0.01)) bad("dt must be in (0, 0.01] s");
+  if (!(settle >= 0 && settle < duration)) bad("settle must be in [0, duration)");
+  if (!(initial_clearance >= 0 && initial_clearance < 0.5))
+    bad("initial_clearance must be in [0, 0.5) m");
+  if (!(contact_force_threshold >= 0)) bad("contact_force_threshold must be >= 0 N");
+  if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
+  if (std::abs(estimator.observer.dt - dt) > 1e-12) bad("estimator.observer.dt must equal dt");
+  integrator.validate();
+  contact.validate();
+  sensors.validate();
+  fe::validate(estimator);
+  controller.validate();
+}
+
+SimulationResult run_simulation(const SimulationConfig& cfg) {
+  cfg.validate();
+  const auto wall0 = std::chrono::steady_clock::now();
+  SimulationResult res;
+  res.name = cfg.name;
+
+  // The plant (truth) and the estimator's model (possibly mismatched, no contact).
+  const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
+  const fm::RobotDescription robot = fm::load_quadruped(urdf, cfg.legs);
+  fm::ModelOptions plant_options;
+  plant_options.joint_friction = cfg.joint_friction;
+  const auto terrain = fm::make_terrain(cfg.terrain);
+  const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.contact);
+  const fm::RobotModel estimator_model(fm::apply_mismatch(robot, cfg.mismatch));
+  fm::EstimatorTermsEvaluator terms_eval(estimator_model);
+
+  // Initial pose: the controller's nominal stance, lowest foot just above the ground.
+  Eigen::VectorXd joints(fm::kNumJoints);
+  for (int leg = 0; leg < kNumLegs; ++leg) joints.segment<3>(3 * leg) << 0.0, -0.8, 1.6;
+  Eigen::VectorXd q0 =
+      plant_model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), joints);
+  double clearance = std::numeric_limits<double>::infinity();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Eigen::Vector3d p = plant_model.foot_position(q0, leg);
+    clearance =
+        std::min(clearance, p.z() - cfg.contact.foot_radius - terrain->height(p.x(), p.y()));
+  }
+  q0[6] += cfg.initial_clearance - clearance;
+  fm::Plant plant(plant_model, q0, Eigen::VectorXd::Zero(plant_model.nu()), cfg.integrator);
+  fm::Sensors sensors(cfg.sensors);
+  fe::EstimatorParams est_params = cfg.estimator;
+  est_params.fsm.start_in_stance = true;  // the robot starts standing
+  fe::Estimator estimator(est_params);
+  fe::ObserverBank bank(cfg.estimator.observer.cutoff_hz, cfg.dt, plant_model.nu(),
+                        cfg.estimator.force_map);
+  fc::LocomotionController controller(cfg.controller);
+  const bool event_mode = cfg.controller.mode == fc::ControlMode::kEventBased;
+
+  const int n = static_cast<int>(std::llround(cfg.duration / cfg.dt));
+  if (cfg.record_trace) res.trace.reserve(n + 1);
+  std::array<std::vector<bool>, kNumLegs> s_true, s_hat_seq, swing_mask, stance_mask;
+  std::array<std::array<std::vector<Eigen::Vector3d>, fe::kNumObserverKinds>, kNumLegs> f_obs;
+  std::array<std::vector<Eigen::Vector3d>, kNumLegs> f_true;
+  std::array<int, kNumLegs> last_liftoff{};
+  std::array<bool, kNumLegs> prev_s{};
+  last_liftoff.fill(-1'000'000);
+  prev_s.fill(true);
+  const double z0 = q0[6] - terrain->height(q0[4], q0[5]);
+  double x_settle = 0, t_settle = -1;
+
+  fe::DynamicsTerms terms;
+  fc::ControllerInput in;
+  in.command = cfg.command;
+  Eigen::VectorXd q_meas(plant_model.nq()), u_meas(plant_model.nu()), tau(fm::kNumJoints);
+  for (int k = 0; k <= n; ++k) {
+    const double t = k * cfg.dt;
+    // --- sample and sense
+    fm::TrueSample truth;
+    truth.t = t;
+    truth.R_WB = plant.R_WB();
+    truth.p_WB = plant.p_WB();
+    truth.v_WB = plant.v_WB();
+    truth.w_WB = plant.w_WB();
+    truth.q = plant_model.joint_angles(plant.q());
+    truth.qd = plant_model.joint_rates(plant.u());
+    truth.tau_cmd = plant.joint_torques();  // held over (t_k-1, t_k]
+    const fm::MeasuredSample meas = sensors.sample(truth);
+    q_meas = estimator_model.make_q(meas.R_WB, meas.p_WB, Eigen::VectorXd(meas.q));
+    const Eigen::Vector3d w_W = meas.R_WB * meas.w_B;
+    u_meas = estimator_model.make_u(w_W, meas.v_WB, Eigen::VectorXd(meas.qd));
+    terms_eval.compute(q_meas, u_meas, Eigen::VectorXd(meas.tau), terms);
+
+    // --- schedule, estimate, control
+    const fc::GaitState gait = controller.schedule(t);
+    std::array<bool, kNumLegs> s_phi{};
+    std::array<double, kNumLegs> subphase{};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      s_phi[leg] = gait.legs[leg].s_phi;
+      subphase[leg] = gait.legs[leg].subphase;
+    }
+    const fe::EstimatorOutput& est = estimator.update(t, terms, s_phi, subphase);
+    if (est.status != fe::UpdateStatus::kOk) ++res.estimator_rejected;
+    bank.update(terms);
+
+    in.t_s = t;
+    in.trunk.R_WB = meas.R_WB;
+    in.trunk.p_WB = meas.p_WB;
+    in.trunk.v_WB = meas.v_WB;
+    in.trunk.w_WB = w_W;
+    in.q = meas.q;
+    in.qd = meas.qd;
+    fc::set_from_dynamics_terms(terms, in);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      in.leg_mode[leg] = event_mode ? est.legs[leg].mode : fe::LegMode::kStance;
+    const fc::ControllerOutput& out = controller.update(in);
+
+    // --- ground truth, metrics, trace
+    const auto contacts = plant.contacts();
+    const std::array<Eigen::Vector3d, kNumLegs> p_WF_true = plant.foot_positions();
+    const Eigen::Vector3d p_WB = plant.p_WB();
+    const Eigen::Vector3d rpy = roll_pitch_yaw(plant.R_WB());
+    const double ground = terrain->height(p_WB.x(), p_WB.y());
+    const bool after_settle = t >= cfg.settle;
+    Sample sample;
+    sample.t = t;
+    sample.p_WB = p_WB;
+    sample.rpy = rpy;
+    sample.v_WB = plant.v_WB();
+    sample.ground_z = ground;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      LegSample& ls = sample.legs[leg];
+      const fe::LegEstimate& le = est.legs[leg];
+      ls.s = contacts[leg].normal_force > cfg.contact_force_threshold;
+      ls.f_true_W = contacts[leg].f_W;
+      ls.p_z_true = p_WF_true[leg].z();
+      ls.s_phi = s_phi[leg];
+      ls.subphase = subphase[leg];
+      ls.p_z = terms.p_WF[leg].z();
+      ls.p_phase = le.p_phase;
+      ls.p_height = le.p_height;
+      ls.p_force = le.p_force;
+      ls.p_contact = le.p_contact;
+      ls.s_hat = le.s_hat;
+      ls.mode = le.mode;
+      ls.f_hat_W = le.f_hat_W;
+      for (int o = 0; o < fe::kNumObserverKinds; ++o)
+        ls.f_obs_W[o] = bank.foot_force(static_cast<fe::ObserverKind>(o), leg).f_W;
+      ls.action = out.action[leg];
+      if (after_settle) {
+        s_true[leg].push_back(ls.s);
+        s_hat_seq[leg].push_back(ls.s_hat);
+        swing_mask[leg].push_back(!ls.s_phi && !ls.s);
+        stance_mask[leg].push_back(ls.s_phi && ls.s);
+        f_true[leg].push_back(ls.f_true_W);
+        for (int o = 0; o < fe::kNumObserverKinds; ++o) f_obs[leg][o].push_back(ls.f_obs_W[o]);
+        res.locomotion.peak_normal_force =
+            std::max(res.locomotion.peak_normal_force, contacts[leg].normal_force);
+        if (ls.s && !prev_s[leg] &&
+            k - last_liftoff[leg] < std::lround(cfg.detection.bounce_gap_s / cfg.dt))
+          ++res.locomotion.touchdown_bounces;
+      }
+      if (!ls.s && prev_s[leg]) last_liftoff[leg] = k;
+      prev_s[leg] = ls.s;
+    }
+    if (cfg.record_trace) res.trace.push_back(sample);
+    res.locomotion.t_end = t;
+    if (after_settle) {
+      if (t_settle < 0) {
+        t_settle = t;
+        x_settle = p_WB.x();
+      }
+      res.locomotion.max_height_dev =
+          std::max(res.locomotion.max_height_dev, std::abs(p_WB.z() - ground - z0));
+      res.locomotion.max_roll_deg =
+          std::max(res.locomotion.max_roll_deg, std::abs(rpy.x()) * 180 / std::numbers::pi);
+      res.locomotion.max_pitch_deg =
+          std::max(res.locomotion.max_pitch_deg, std::abs(rpy.y()) * 180 / std::numbers::pi);
+      if (t > t_settle) res.locomotion.mean_vx = (p_WB.x() - x_settle) / (t - t_settle);
+    }
+    const double fall_rad = cfg.fall_angle_deg * std::numbers::pi / 180;
+    if (p_WB.z() - ground < cfg.fall_height || std::abs(rpy.x()) > fall_rad ||
+        std::abs(rpy.y()) > fall_rad) {
+      res.locomotion.fell = true;
+      break;
+    }
+    if (k == n) break;
+    for (int j = 0; j < fm::kNumJoints; ++j) tau[j] = out.tau[j];
+    plant.set_joint_torques(tau);
+    plant.advance_to((k + 1) * cfg.dt);
+  }
+
+  // --- metrics
+  std::vector<DetectionMetrics> parts;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    DetectionOptions opt = cfg.detection;
+    opt.dt = cfg.dt;
+    res.detection_per_leg[leg] = detection_metrics(s_true[leg], s_hat_seq[leg], opt);
+    parts.push_back(res.detection_per_leg[leg]);
+  }
+  res.detection = combine(parts);
+  for (int o = 0; o < fe::kNumObserverKinds; ++o) {
+    // Pool the legs: sum of squared errors over all legs' masked samples.
+    double se_swing = 0, se_stance = 0;
+    int n_swing = 0, n_stance = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      for (size_t k = 0; k < f_true[leg].size(); ++k) {
+        const double e2 = (f_obs[leg][o][k] - f_true[leg][k]).squaredNorm();
+        if (swing_mask[leg][k]) se_swing += e2, ++n_swing;
+        if (stance_mask[leg][k]) se_stance += e2, ++n_stance;
+      }
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    res.force.swing[o] = n_swing ? std::sqrt(se_swing / n_swing) : nan;
+    res.force.stance[o] = n_stance ? std::sqrt(se_stance / n_stance) : nan;
+  }
+  res.integrator = plant.stats();
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+void write_trace_csv(const SimulationResult& res, const std::string& path) {
+  AtomicFile file(path);
+  std::vector<std::string> cols = {"t[s]", "x[m]", "y[m]", "z[m]", "roll[rad]", "pitch[rad]",
+                                   "yaw[rad]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ground_z[m]"};
+  static const char* kLeg[] = {"FR", "FL", "RR", "RL"};
+  for (const char* L : kLeg) {
+    const std::string p = std::string(L) + "_";
+    for (const char* c : {"s[0/1]", "fx_true[N]", "fy_true[N]", "fz_true[N]", "pz_true[m]",
+                          "s_phi[0/1]", "subphase[-]", "pz[m]", "P_phase[-]", "P_height[-]",
+                          "P_force[-]", "P_contact[-]", "s_hat[0/1]", "mode[-]", "fx_hat[N]",
+                          "fy_hat[N]", "fz_hat[N]", "fz_continuous[N]", "fz_discrete[N]",
+                          "fz_integral[N]", "action[-]"})
+      cols.push_back(p + c);
+  }
+  write_csv_header(file.stream(), cols);
+  std::vector<double> row;
+  for (const Sample& s : res.trace) {
+    row = {s.t,        s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.rpy.x(),  s.rpy.y(),
+           s.rpy.z(),  s.v_WB.x(), s.v_WB.y(), s.v_WB.z(), s.ground_z};
+    for (const LegSample& l : s.legs) {
+      row.insert(row.end(),
+                 {double(l.s), l.f_true_W.x(), l.f_true_W.y(), l.f_true_W.z(), l.p_z_true,
+                  double(l.s_phi), l.subphase, l.p_z, l.p_phase, l.p_height, l.p_force,
+                  l.p_contact, double(l.s_hat), double(static_cast<int>(l.mode)), l.f_hat_W.x(),
+                  l.f_hat_W.y(), l.f_hat_W.z(), l.f_obs_W[0].z(), l.f_obs_W[1].z(),
+                  l.f_obs_W[2].z(), double(static_cast<int>(l.action))});
+    }
+    write_csv_row(file.stream(), row);
+  }
+  file.commit();
+}
+
+}  // namespace footfall::scenarios
