@@ -61,6 +61,10 @@ int main(int argc, char** argv) {
   cmd_trot->add_option("--v", trot.command.v_forward, "forward velocity [m/s]")->capture_default_str();
   cmd_trot->add_option("--mode", trot_mode, "timed | event")->capture_default_str();
   cmd_trot->add_option("--out", trot_out, "CSV trace to write");
+  cmd_trot->add_option("--period", trot.controller.gait.period_s, "gait period [s]")->capture_default_str();
+  cmd_trot->add_option("--contact-threshold", trot.contact_force_threshold, "true contact above [N]")->capture_default_str();
+  cmd_trot->add_option("--on", trot.estimator.hysteresis.on_level, "hysteresis on level")->capture_default_str();
+  cmd_trot->add_option("--off", trot.estimator.hysteresis.off_level, "hysteresis off level")->capture_default_str();
   cmd_trot->add_option("--vel-noise", trot.sensors.velocity_noise_std, "trunk velocity noise [m/s]")->capture_default_str();
   cmd_trot->add_option("--gyro-noise", trot.sensors.gyro_noise_std, "gyro noise [rad/s]")->capture_default_str();
   cmd_trot->add_option("--gyro-bias", trot.sensors.gyro_bias_std, "gyro bias [rad/s]")->capture_default_str();
@@ -92,6 +96,9 @@ int main(int argc, char** argv) {
                   r.detection.missed_contacts, r.detection.false_detections);
       std::printf("  swing RMS force error: continuous %.2f N, discrete %.2f N, integral %.2f N; stance: %.2f / %.2f / %.2f N\n",
                   r.force.swing[0], r.force.swing[1], r.force.swing[2], r.force.stance[0], r.force.stance[1], r.force.stance[2]);
+      std::printf("  settled-swing RMS: continuous %.2f N, discrete %.2f N, integral %.2f N (ratio c/d %.2f)\n",
+                  r.force.swing_settled[0], r.force.swing_settled[1], r.force.swing_settled[2],
+                  r.force.swing_settled[0] / r.force.swing_settled[1]);
       std::printf("  wall %.2f s (%.1fx real time), estimator rejected %d samples\n", r.wall_s,
                   r.locomotion.t_end / r.wall_s, r.estimator_rejected);
       if (!trot_out.empty()) fs::write_trace_csv(r, trot_out);

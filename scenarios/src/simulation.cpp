@@ -83,7 +83,11 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
 
   const int n = static_cast<int>(std::llround(cfg.duration / cfg.dt));
   if (cfg.record_trace) res.trace.reserve(n + 1);
-  std::array<std::vector<bool>, kNumLegs> s_true, s_hat_seq, swing_mask, stance_mask;
+  std::array<std::vector<bool>, kNumLegs> s_true, s_hat_seq, swing_mask, settled_mask, stance_mask;
+  std::array<int, kNumLegs> last_contact{};
+  last_contact.fill(0);
+  const int settle_samples = static_cast<int>(std::ceil(
+      5.0 / (fe::cutoff_hz_to_lambda(cfg.estimator.observer.cutoff_hz) * cfg.dt)));
   std::array<std::array<std::vector<Eigen::Vector3d>, fe::kNumObserverKinds>, kNumLegs> f_obs;
   std::array<std::vector<Eigen::Vector3d>, kNumLegs> f_true;
   std::array<int, kNumLegs> last_liftoff{};
@@ -175,6 +179,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
         s_true[leg].push_back(ls.s);
         s_hat_seq[leg].push_back(ls.s_hat);
         swing_mask[leg].push_back(!ls.s_phi && !ls.s);
+        settled_mask[leg].push_back(!ls.s_phi && !ls.s && k - last_contact[leg] >= settle_samples);
         stance_mask[leg].push_back(ls.s_phi && ls.s);
         f_true[leg].push_back(ls.f_true_W);
         for (int o = 0; o < fe::kNumObserverKinds; ++o) f_obs[leg][o].push_back(ls.f_obs_W[o]);
@@ -185,6 +190,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
           ++res.locomotion.touchdown_bounces;
       }
       if (!ls.s && prev_s[leg]) last_liftoff[leg] = k;
+      if (ls.s) last_contact[leg] = k;
       prev_s[leg] = ls.s;
     }
     if (cfg.record_trace) res.trace.push_back(sample);
@@ -225,17 +231,19 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   res.detection = combine(parts);
   for (int o = 0; o < fe::kNumObserverKinds; ++o) {
     // Pool the legs: sum of squared errors over all legs' masked samples.
-    double se_swing = 0, se_stance = 0;
-    int n_swing = 0, n_stance = 0;
+    double se_swing = 0, se_settled = 0, se_stance = 0;
+    int n_swing = 0, n_settled = 0, n_stance = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       for (size_t k = 0; k < f_true[leg].size(); ++k) {
         const double e2 = (f_obs[leg][o][k] - f_true[leg][k]).squaredNorm();
         if (swing_mask[leg][k]) se_swing += e2, ++n_swing;
+        if (settled_mask[leg][k]) se_settled += e2, ++n_settled;
         if (stance_mask[leg][k]) se_stance += e2, ++n_stance;
       }
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     res.force.swing[o] = n_swing ? std::sqrt(se_swing / n_swing) : nan;
+    res.force.swing_settled[o] = n_settled ? std::sqrt(se_settled / n_settled) : nan;
     res.force.stance[o] = n_stance ? std::sqrt(se_stance / n_stance) : nan;
   }
   res.integrator = plant.stats();

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <regex>
 #include <sstream>
 
 #include "fmu_test_util.hpp"
@@ -32,17 +31,23 @@ TEST_P(SelfContained, LddFindsOnlyBundledAndBaseLibraries) {
   const std::string out = run("env -u LD_LIBRARY_PATH ldd '" + bin + "' 2>&1");
   ASSERT_FALSE(out.empty());
   EXPECT_EQ(out.find("not found"), std::string::npos) << out;
-  const std::regex base(R"(^(linux-vdso|ld-linux-x86-64|libc|libm|libstdc\+\+|libgcc_s)\.so)");
+  // Base system libraries, by file-name prefix.
+  const auto is_base = [](const std::string& name) {
+    for (const char* b : {"linux-vdso.so", "ld-linux-x86-64.so", "libc.so", "libm.so",
+                          "libstdc++.so", "libgcc_s.so"}) {
+      if (name.rfind(b, 0) == 0) return true;
+    }
+    return false;
+  };
   std::istringstream is(out);
   std::string line;
   int bundled = 0;
   while (std::getline(is, line)) {
-    std::smatch m;
-    const std::string trimmed = std::regex_replace(line, std::regex(R"(^\s+)"), "");
-    if (trimmed.rfind("/lib64/ld-linux", 0) == 0) continue;
-    if (!std::regex_search(trimmed, m, std::regex(R"(^(\S+) => (\S+))"))) continue;
-    const std::string name = m[1], path = m[2];
-    if (std::regex_search(name, base)) continue;
+    std::istringstream ls(line);
+    std::string name, arrow, path;
+    ls >> name >> arrow >> path;
+    if (arrow != "=>") continue;  // vdso and the loader line
+    if (is_base(name)) continue;
     EXPECT_EQ(path.rfind(dir + "/", 0), 0u) << name << " resolves outside the FMU: " << path;
     ++bundled;
   }

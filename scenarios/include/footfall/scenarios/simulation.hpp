@@ -80,8 +80,15 @@ struct Sample {
   std::array<LegSample, kNumLegs> legs{};
 };
 
-struct ForceErrors {  // RMS |f_hat - f_true| per observer kind [N]; NaN when no sample
-  std::array<double, estimator::kNumObserverKinds> swing{}, stance{};
+// RMS |f_hat - f_true| per observer kind (index: estimator::ObserverKind) [N]; NaN when no
+// sample. `swing`: scheduled and true swing; it includes the observers' common first-order lag
+// after lift-off (the stance force decays with time constant 1/lambda = 10.6 ms at 15 Hz),
+// which is the same for every observer. `swing_settled`: swing samples at least 5/lambda
+// after the foot's last true contact, where the filtered true force is below 1 % of the
+// stance force: what is left there are the observers' own (fictitious) disturbances, the
+// quantity the paper compares (Fig. 3).
+struct ForceErrors {
+  std::array<double, estimator::kNumObserverKinds> swing{}, swing_settled{}, stance{};
 };
 
 struct LocomotionMetrics {
