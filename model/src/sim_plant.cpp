@@ -1,5 +1,7 @@
 // The Eigen-typed façade of plant.hpp over the Simbody/CVODE internals.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "footfall/model/plant.hpp"
@@ -97,6 +99,20 @@ Eigen::VectorXd RobotModel::joint_rates(const Eigen::VectorXd& u) const {
   Eigen::VectorXd out(num_joints());
   for (int k = 0; k < num_joints(); ++k) out[k] = u[impl_->mb.joint_u_index(k)];
   return out;
+}
+
+Eigen::VectorXd RobotModel::standing_q(const Eigen::Vector3d& leg_joints, const Terrain& terrain,
+                                       double foot_radius, double clearance) const {
+  Eigen::VectorXd joints(num_joints());
+  for (int leg = 0; leg < kNumLegs; ++leg) joints.segment<3>(3 * leg) = leg_joints;
+  Eigen::VectorXd q = make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), joints);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Eigen::Vector3d p = foot_position(q, leg);
+    lowest = std::min(lowest, p.z() - foot_radius - terrain.height(p.x(), p.y()));
+  }
+  q[6] += clearance - lowest;
+  return q;
 }
 
 Eigen::MatrixXd RobotModel::mass_matrix(const Eigen::VectorXd& q) const {
@@ -240,6 +256,19 @@ Eigen::Quaterniond Plant::R_WB() const {
 
 std::array<FootContact, kNumLegs> Plant::contacts() const {
   return model_.impl().mb.contact_force_element().evaluate_legs(impl_->integrator.state());
+}
+
+TrueSample Plant::true_sample() const {
+  TrueSample truth;
+  truth.t = time();
+  truth.R_WB = R_WB();
+  truth.p_WB = p_WB();
+  truth.v_WB = v_WB();
+  truth.w_WB = w_WB();
+  truth.q = model_.joint_angles(q_);
+  truth.qd = model_.joint_rates(u_);
+  truth.tau_cmd = tau_;
+  return truth;
 }
 
 std::array<Eigen::Vector3d, kNumLegs> Plant::foot_positions() const {

@@ -60,17 +60,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   fm::EstimatorTermsEvaluator terms_eval(estimator_model);
 
   // Initial pose: the controller's nominal stance, lowest foot just above the ground.
-  Eigen::VectorXd joints(fm::kNumJoints);
-  for (int leg = 0; leg < kNumLegs; ++leg) joints.segment<3>(3 * leg) << 0.0, -0.8, 1.6;
-  Eigen::VectorXd q0 =
-      plant_model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), joints);
-  double clearance = std::numeric_limits<double>::infinity();
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Eigen::Vector3d p = plant_model.foot_position(q0, leg);
-    clearance =
-        std::min(clearance, p.z() - cfg.contact.foot_radius - terrain->height(p.x(), p.y()));
-  }
-  q0[6] += cfg.initial_clearance - clearance;
+  const Eigen::VectorXd q0 = plant_model.standing_q(
+      Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, cfg.contact.foot_radius, cfg.initial_clearance);
   fm::Plant plant(plant_model, q0, Eigen::VectorXd::Zero(plant_model.nu()), cfg.integrator);
   fm::Sensors sensors(cfg.sensors);
   fe::EstimatorParams est_params = cfg.estimator;
@@ -104,15 +95,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   for (int k = 0; k <= n; ++k) {
     const double t = k * cfg.dt;
     // --- sample and sense
-    fm::TrueSample truth;
-    truth.t = t;
-    truth.R_WB = plant.R_WB();
-    truth.p_WB = plant.p_WB();
-    truth.v_WB = plant.v_WB();
-    truth.w_WB = plant.w_WB();
-    truth.q = plant_model.joint_angles(plant.q());
-    truth.qd = plant_model.joint_rates(plant.u());
-    truth.tau_cmd = plant.joint_torques();  // held over (t_k-1, t_k]
+    fm::TrueSample truth = plant.true_sample();  // tau_cmd: held over (t_k-1, t_k]
+    truth.t = t;  // exactly on the grid the sensors expect
     const fm::MeasuredSample meas = sensors.sample(truth);
     q_meas = estimator_model.make_q(meas.R_WB, meas.p_WB, Eigen::VectorXd(meas.q));
     const Eigen::Vector3d w_W = meas.R_WB * meas.w_B;

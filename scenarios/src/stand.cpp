@@ -64,13 +64,8 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
   // Initial pose: nominal joints, trunk level, lowest foot sphere drop_height above ground.
   Eigen::VectorXd joints(fm::kNumJoints);
   for (int leg = 0; leg < fm::kNumLegs; ++leg) joints.segment<3>(3 * leg) = cfg.nominal_leg;
-  Eigen::VectorXd q0 = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), joints);
-  double clearance = 1e9;
-  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
-    const Eigen::Vector3d p = model.foot_position(q0, leg);
-    clearance = std::min(clearance, p.z() - cfg.contact.foot_radius - terrain->height(p.x(), p.y()));
-  }
-  q0[6] += cfg.drop_height - clearance;
+  const Eigen::VectorXd q0 =
+      model.standing_q(cfg.nominal_leg, *terrain, cfg.contact.foot_radius, cfg.drop_height);
   const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(model.nu());
 
   // Feed-forward: each foot pushes m g / 4 up; tau = -J_leg^T f (f acts on the robot).
@@ -98,15 +93,8 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
   std::vector<double> row;
   for (int k = 0; k <= n; ++k) {
     // Sample, control, log, then integrate the interval with the torques held.
-    fm::TrueSample truth;
-    truth.t = k * cfg.dt;
-    truth.R_WB = plant.R_WB();
-    truth.p_WB = plant.p_WB();
-    truth.v_WB = plant.v_WB();
-    truth.w_WB = plant.w_WB();
-    truth.q = model.joint_angles(plant.q());
-    truth.qd = model.joint_rates(plant.u());
-    truth.tau_cmd = plant.joint_torques();
+    fm::TrueSample truth = plant.true_sample();
+    truth.t = k * cfg.dt;  // exactly on the grid the sensors expect
     const fm::MeasuredSample meas = sensors.sample(truth);
     Eigen::VectorXd tau = tau_ff + cfg.kp * (joints - Eigen::VectorXd(meas.q));
     if (meas.qd_valid) tau -= cfg.kd * Eigen::VectorXd(meas.qd);

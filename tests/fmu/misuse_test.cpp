@@ -103,7 +103,7 @@ TEST_P(Misuse, WrongType) {
   std::int32_t i[12];
   expect(inst_->get_int32(&q, 1, i, n("q_joint", 12)), kFmiError,
          "is of type Float64, not Int32");
-  bool b[12];
+  bool b[12] = {};
   expect(inst_->set_bool(&q, 1, b, n("q_joint", 12)), kFmiError,
          "is of type Float64, not Boolean");
   const std::uint32_t mode = vr("mode");

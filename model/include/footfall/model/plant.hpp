@@ -25,6 +25,7 @@
 #include "footfall/model/contact.hpp"
 #include "footfall/model/rigid_body_terms.hpp"
 #include "footfall/model/robot_description.hpp"
+#include "footfall/model/sensors.hpp"
 #include "footfall/model/terrain.hpp"
 
 namespace footfall::model {
@@ -97,6 +98,10 @@ class RobotModel {
                          const Eigen::VectorXd& joint_rates) const;
   Eigen::VectorXd joint_angles(const Eigen::VectorXd& q) const;
   Eigen::VectorXd joint_rates(const Eigen::VectorXd& u) const;
+  // q of a level trunk with every leg at `leg_joints` (abad, hip, knee), raised so that the
+  // lowest foot sphere (radius foot_radius) is `clearance` above `terrain` (quadruped only).
+  Eigen::VectorXd standing_q(const Eigen::Vector3d& leg_joints, const Terrain& terrain,
+                             double foot_radius, double clearance) const;
 
   // Rigid-body queries at (q[, u]); no contact or joint friction involved.
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;                  // calcM
@@ -147,6 +152,9 @@ class Plant {
   Eigen::Vector3d v_WB() const { return u_.segment<3>(3); }
   // Ground truth per foot at the current sample (the "force plate"); requires contact.
   std::array<FootContact, kNumLegs> contacts() const;
+  // The current sample as the sensors see it (t, trunk pose and velocities, joint angles and
+  // rates, and the torques held over the interval that ended here).
+  TrueSample true_sample() const;
   // Foot point positions in World at the current sample.
   std::array<Eigen::Vector3d, kNumLegs> foot_positions() const;
   IntegratorStats stats() const;

@@ -1,0 +1,102 @@
+// Scenario files: one YAML file (yaml-cpp) per scenario, mapped onto a SimulationConfig plus
+// the run modes (timed and/or event-based) and the expected metrics with their tolerances.
+// The schema (every key, type, unit, default and range) is documented in scenarios/README.md.
+//
+// Strict: an unknown key, a duplicate key, a value of the wrong type or out of its range is a
+// ScenarioError whose message names the file, the line and column, and the key path, e.g.
+//   scenarios/suite/x.yaml:12:5: estimator.cutoff_hz: must be in (0, 500) Hz, got 900
+// Checks that the parameter structs' own validate() (and make_terrain, load_quadruped) make
+// on the assembled config are run at load time too, their messages prefixed with the file
+// (and the section's line where one applies). Loading never runs or writes anything.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "footfall/control/locomotion.hpp"
+#include "footfall/scenarios/simulation.hpp"
+
+namespace footfall::scenarios {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  // line, column: 1-based; 0 = unknown (then only "file: " prefixes the message).
+  ScenarioError(std::string file, int line, int column, std::string key, std::string message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& key() const { return key_; }      // dotted path, "" for the whole file
+  const std::string& message() const { return message_; }  // without the location prefix
+
+ private:
+  std::string file_, key_, message_;
+  int line_ = 0, column_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Expected metrics. Each metric of a run (see metric_table()) may get a lower bound
+// (`<name>_min`) and/or an upper bound (`<name>_max`) in the file's `expect:` section.
+
+struct MetricInfo {
+  std::string_view name;         // e.g. "accuracy", "touchdown_delay_mean_ms"
+  std::string_view unit;         // "" for dimensionless
+  std::string_view description;  // one line, for the README and messages
+  std::function<double(const SimulationResult&)> value;  // NaN when undefined for the run
+};
+// All metrics, in table order.
+const std::vector<MetricInfo>& metric_table();
+const MetricInfo* find_metric(std::string_view name);
+
+struct Bound {
+  std::string metric;  // MetricInfo::name
+  bool is_min = true;  // true: value >= limit; false: value <= limit
+  double limit = 0;
+  int line = 0;        // where the bound was given (for the report)
+};
+
+struct Expectations {
+  std::vector<Bound> bounds;  // checked in this order
+};
+
+// The outcome of one bound on one run.
+struct Check {
+  Bound bound;
+  double value = 0;  // NaN: metric undefined (counts as a failure)
+  bool passed = false;
+};
+std::vector<Check> check_expectations(const Expectations& expect, const SimulationResult& r);
+// "accuracy = 0.9512 < min 0.97" style text.
+std::string describe_check(const Check& check);
+
+// ---------------------------------------------------------------------------------------------
+
+struct ScenarioFile {
+  std::string path;         // as given to load_scenario_file
+  std::string name;         // `name:` (default: the file's stem)
+  std::string description;
+  SimulationConfig config;  // config.controller.mode is the first of `modes`
+  std::vector<control::ControlMode> modes;  // 1 or 2 distinct modes, file order
+  Expectations expect_common;               // `expect:` keys outside `timed:` / `event:`
+  Expectations expect_timed, expect_event;  // `expect.timed`, `expect.event` (added to common)
+
+  // The config of one run: `config` with controller.mode = mode and name "<name>/<mode>".
+  SimulationConfig config_for(control::ControlMode mode) const;
+  Expectations expectations_for(control::ControlMode mode) const;
+};
+
+// "timed" / "event".
+std::string_view mode_key(control::ControlMode mode);
+
+// Reads and validates a file. Relative `robot.urdf` paths are resolved against the file's
+// directory. Throws ScenarioError (every problem with the file, including a missing file).
+ScenarioFile load_scenario_file(const std::string& path);
+
+// The same from text; `source` names it in messages, `base_dir` resolves relative paths.
+ScenarioFile parse_scenario(const std::string& text, const std::string& source,
+                            const std::string& base_dir = ".");
+
+}  // namespace footfall::scenarios
