@@ -1,12 +1,14 @@
 # footfall_scenarios: the master loop, scenario runs, metrics and outputs; and the `footfall`
 # command-line program.
 find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 file(GLOB FOOTFALL_SCENARIOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(footfall_scenarios STATIC ${FOOTFALL_SCENARIOS_SOURCES})
 add_library(footfall::scenarios ALIAS footfall_scenarios)
 target_include_directories(footfall_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_scenarios PUBLIC footfall::model footfall::control PRIVATE footfall_options)
+target_link_libraries(footfall_scenarios PRIVATE yaml-cpp)
 
 add_executable(footfall app/main.cpp)
 target_link_libraries(footfall PRIVATE footfall::scenarios CLI11::CLI11 footfall_options)

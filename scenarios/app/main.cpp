@@ -5,9 +5,13 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <thread>
+
+#include "footfall/scenarios/output.hpp"
 
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
+#include "footfall/scenarios/compare_observers.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
 
@@ -72,6 +76,13 @@ int main(int argc, char** argv) {
   cmd_trot->add_option("--encoder-counts", trot.sensors.encoder_counts_per_motor_rev, "counts per motor rev")->capture_default_str();
   cmd_trot->add_option("--joint-friction", trot.joint_friction, "plant joint friction")->capture_default_str();
 
+  double cmp_duration = 4.0;
+  std::string cmp_out;
+  auto* cmd_cmp = app.add_subcommand("compare-observers",
+                                     "continuous vs discrete vs integral observer, with sweeps");
+  cmd_cmp->add_option("--duration", cmp_duration, "simulated time per run [s]")->capture_default_str();
+  cmd_cmp->add_option("--out", cmp_out, "Markdown table to write");
+
   std::string main_out = "results";
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
@@ -102,6 +113,16 @@ int main(int argc, char** argv) {
       std::printf("  wall %.2f s (%.1fx real time), estimator rejected %d samples\n", r.wall_s,
                   r.locomotion.t_end / r.wall_s, r.estimator_rejected);
       if (!trot_out.empty()) fs::write_trace_csv(r, trot_out);
+    } else if (*cmd_cmp) {
+      const auto rows = fs::compare_observers(fs::observer_comparison_base(cmp_duration),
+                                              static_cast<int>(std::thread::hardware_concurrency()));
+      const std::string table = fs::observer_comparison_markdown(rows);
+      std::fputs(table.c_str(), stdout);
+      if (!cmp_out.empty()) {
+        fs::AtomicFile f(cmp_out);
+        f.stream() << table;
+        f.commit();
+      }
     } else if (*cmd_main) {
       std::filesystem::create_directories(main_out);
       const std::string trace = main_out + "/stand.csv";
