@@ -7,7 +7,9 @@ file(GLOB FOOTFALL_SCENARIOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(footfall_scenarios STATIC ${FOOTFALL_SCENARIOS_SOURCES})
 add_library(footfall::scenarios ALIAS footfall_scenarios)
 target_include_directories(footfall_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(footfall_scenarios PUBLIC footfall::model footfall::control PRIVATE footfall_options)
+target_link_libraries(footfall_scenarios PUBLIC footfall::model footfall::control footfall::fmu
+                      PRIVATE footfall_options)
+add_dependencies(footfall_scenarios footfall_fmus)  # `estimator: fmu` loads the built FMUs
 target_link_libraries(footfall_scenarios PRIVATE yaml-cpp)
 
 add_executable(footfall app/main.cpp)

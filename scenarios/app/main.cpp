@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
   cmd_trot->add_option("--duration", trot.duration, "simulated time [s]")->capture_default_str();
   cmd_trot->add_option("--v", trot.command.v_forward, "forward velocity [m/s]")->capture_default_str();
   cmd_trot->add_option("--mode", trot_mode, "timed | event")->capture_default_str();
+  std::string trot_backend = "inprocess";
+  cmd_trot->add_option("--estimator", trot_backend, "inprocess | fmi2 | fmi3 (run it in the FMU)")
+      ->capture_default_str();
   cmd_trot->add_option("--out", trot_out, "CSV trace to write");
   cmd_trot->add_option("--period", trot.controller.gait.period_s, "gait period [s]")->capture_default_str();
   cmd_trot->add_option("--contact-threshold", trot.contact_force_threshold, "true contact above [N]")->capture_default_str();
@@ -97,6 +100,9 @@ int main(int argc, char** argv) {
     } else if (*cmd_trot) {
       trot.controller.mode = trot_mode == "event" ? footfall::control::ControlMode::kEventBased
                                                   : footfall::control::ControlMode::kTimed;
+      trot.estimator_backend = trot_backend == "fmi2"   ? fs::EstimatorBackend::kFmi2
+                               : trot_backend == "fmi3" ? fs::EstimatorBackend::kFmi3
+                                                        : fs::EstimatorBackend::kInProcess;
       const auto r = fs::run_simulation(trot);
       std::printf("trot (%s): fell %d at t = %.3f s; height dev %.4f m, roll %.2f deg, pitch %.2f deg, vx %.3f m/s\n",
                   trot_mode.c_str(), r.locomotion.fell, r.locomotion.t_end, r.locomotion.max_height_dev,

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
+#include "footfall/fmu/fmu_estimator.hpp"
+#include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/scenarios/output.hpp"
 
 namespace footfall::scenarios {
@@ -36,6 +39,10 @@ void SimulationConfig::validate() const {
   if (!(contact_force_threshold >= 0)) bad("contact_force_threshold must be >= 0 N");
   if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
   if (std::abs(estimator.observer.dt - dt) > 1e-12) bad("estimator.observer.dt must equal dt");
+  if (estimator_backend != EstimatorBackend::kInProcess) {
+    if (!urdf.empty()) bad("estimator: fmu needs the embedded robot (the FMU carries its URDF)");
+    if (!mismatch.is_identity()) bad("estimator: fmu cannot apply a model mismatch");
+  }
   integrator.validate();
   contact.validate();
   sensors.validate();
@@ -56,7 +63,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   plant_options.joint_friction = cfg.joint_friction;
   const auto terrain = fm::make_terrain(cfg.terrain);
   const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.contact);
-  const fm::RobotModel estimator_model(fm::apply_mismatch(robot, cfg.mismatch));
+  const fm::RobotModel estimator_model(fm::apply_mismatch(robot, cfg.mismatch));  // controller
   fm::EstimatorTermsEvaluator terms_eval(estimator_model);
 
   // Initial pose: the controller's nominal stance, lowest foot just above the ground.
@@ -66,7 +73,16 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   fm::Sensors sensors(cfg.sensors);
   fe::EstimatorParams est_params = cfg.estimator;
   est_params.fsm.start_in_stance = true;  // the robot starts standing
-  fe::Estimator estimator(est_params);
+  const fm::RobotDescription estimator_robot = fm::apply_mismatch(robot, cfg.mismatch);
+  std::unique_ptr<fmu::SensorEstimator> estimator;
+  if (cfg.estimator_backend == EstimatorBackend::kInProcess) {
+    estimator = std::make_unique<fmu::InProcessEstimator>(estimator_robot, est_params);
+  } else {
+    const bool v3 = cfg.estimator_backend == EstimatorBackend::kFmi3;
+    const std::string path =
+        !cfg.fmu_path.empty() ? cfg.fmu_path : (v3 ? FOOTFALL_FMU3_PATH : FOOTFALL_FMU2_PATH);
+    estimator = std::make_unique<fmu::FmuEstimator>(path, est_params);
+  }
   fe::ObserverBank bank(cfg.estimator.observer.cutoff_hz, cfg.dt, plant_model.nu(),
                         cfg.estimator.force_map);
   fc::LocomotionController controller(cfg.controller);
@@ -91,18 +107,15 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   fe::DynamicsTerms terms;
   fc::ControllerInput in;
   in.command = cfg.command;
-  Eigen::VectorXd q_meas(plant_model.nq()), u_meas(plant_model.nu()), tau(fm::kNumJoints);
+  Eigen::VectorXd q_meas(plant_model.nq()), u_meas(plant_model.nu()), tau_meas(fm::kNumJoints);
+  Eigen::VectorXd tau(fm::kNumJoints);
+  fmu::SensorSample sensed;
   for (int k = 0; k <= n; ++k) {
     const double t = k * cfg.dt;
     // --- sample and sense
     fm::TrueSample truth = plant.true_sample();  // tau_cmd: held over (t_k-1, t_k]
     truth.t = t;  // exactly on the grid the sensors expect
     const fm::MeasuredSample meas = sensors.sample(truth);
-    q_meas = estimator_model.make_q(meas.R_WB, meas.p_WB, Eigen::VectorXd(meas.q));
-    const Eigen::Vector3d w_W = meas.R_WB * meas.w_B;
-    u_meas = estimator_model.make_u(w_W, meas.v_WB, Eigen::VectorXd(meas.qd));
-    terms_eval.compute(q_meas, u_meas, Eigen::VectorXd(meas.tau), terms);
-
     // --- schedule, estimate, control
     const fc::GaitState gait = controller.schedule(t);
     std::array<bool, kNumLegs> s_phi{};
@@ -111,7 +124,21 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
       s_phi[leg] = gait.legs[leg].s_phi;
       subphase[leg] = gait.legs[leg].subphase;
     }
-    const fe::EstimatorOutput& est = estimator.update(t, terms, s_phi, subphase);
+    const Eigen::Quaterniond& R = meas.R_WB;
+    sensed.quat_WB << R.w(), R.x(), R.y(), R.z();
+    sensed.w_B = meas.w_B;
+    sensed.p_WB = meas.p_WB;
+    sensed.v_WB = meas.v_WB;
+    sensed.q_joint = meas.q;
+    sensed.qd_joint = meas.qd;
+    sensed.tau_joint = meas.tau;
+    sensed.s_phi = s_phi;
+    sensed.phi = subphase;
+    const fe::EstimatorOutput& est = estimator->update(t, sensed);
+    // The same state assembly as the estimator's, for the controller and the observer bank.
+    fmu::assemble_state(sensed, q_meas, u_meas, tau_meas);
+    terms_eval.compute(q_meas, u_meas, tau_meas, terms);
+    const Eigen::Vector3d w_W = Eigen::Vector3d(u_meas.head<3>());
     if (est.status != fe::UpdateStatus::kOk) ++res.estimator_rejected;
     bank.update(terms);
 

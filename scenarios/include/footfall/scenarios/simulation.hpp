@@ -30,6 +30,12 @@ namespace footfall::scenarios {
 
 inline constexpr int kNumLegs = estimator::kNumLegs;
 
+// Where the estimator runs: in this process, or inside one of the two FMUs the build makes
+// (fmu/), loaded by footfall's own importer. Both take the same sensor-level samples
+// (fmu::SensorSample) and give bit-identical traces. The FMUs carry the embedded Cheetah 3
+// URDF, so they require the embedded robot and no model mismatch.
+enum class EstimatorBackend { kInProcess, kFmi2, kFmi3 };
+
 struct SimulationConfig {
   std::string name = "scenario";
   std::string urdf;                   // empty: the embedded Cheetah 3 model
@@ -41,6 +47,8 @@ struct SimulationConfig {
   model::SensorParams sensors;        // sensors.seed is the run's seed
   model::ModelMismatch mismatch;      // estimator model = plant model with this mismatch
   estimator::EstimatorParams estimator;
+  EstimatorBackend estimator_backend = EstimatorBackend::kInProcess;
+  std::string fmu_path;               // empty: the FMU the build made for the backend
   control::ControllerParams controller;  // mode (timed / event), gait, gains
   control::Command command;
   double duration = 10.0;             // [s]

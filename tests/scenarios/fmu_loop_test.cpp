@@ -1,0 +1,50 @@
+// `estimator: fmu`: the same closed-loop scenario with the estimator in-process, inside the
+// FMI 2.0 FMU and inside the FMI 3.0 FMU (loaded by footfall's importer) writes byte-identical
+// traces. Event-based mode, so the estimator's output steers the controller and any
+// difference would change the plant's trajectory too.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "footfall/scenarios/simulation.hpp"
+
+namespace fs = footfall::scenarios;
+
+namespace {
+std::string run_to_csv(fs::EstimatorBackend backend, const std::string& name) {
+  fs::SimulationConfig cfg;
+  cfg.name = name;
+  cfg.duration = 1.2;
+  cfg.settle = 0.2;
+  cfg.controller.mode = footfall::control::ControlMode::kEventBased;
+  cfg.controller.gait.t0_s = 0.1;
+  cfg.estimator_backend = backend;
+  const fs::SimulationResult r = fs::run_simulation(cfg);
+  EXPECT_FALSE(r.locomotion.fell);
+  const auto path = std::filesystem::temp_directory_path() / ("footfall_" + name + ".csv");
+  fs::write_trace_csv(r, path.string());
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::filesystem::remove(path);
+  return ss.str();
+}
+}  // namespace
+
+TEST(FmuInTheLoop, TraceIsByteIdenticalInProcessFmi2Fmi3) {
+  const std::string a = run_to_csv(fs::EstimatorBackend::kInProcess, "inprocess");
+  const std::string b = run_to_csv(fs::EstimatorBackend::kFmi2, "fmi2");
+  const std::string c = run_to_csv(fs::EstimatorBackend::kFmi3, "fmi3");
+  ASSERT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == b) << "FMI 2 trace differs from in-process";
+  EXPECT_TRUE(a == c) << "FMI 3 trace differs from in-process";
+}
+
+TEST(FmuInTheLoop, RefusesMismatchAndForeignRobot) {
+  fs::SimulationConfig cfg;
+  cfg.estimator_backend = fs::EstimatorBackend::kFmi3;
+  cfg.mismatch.mass_scale = 1.1;
+  EXPECT_THROW(fs::run_simulation(cfg), std::invalid_argument);
+}
