@@ -205,6 +205,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
       prev_s[leg] = ls.s;
     }
     if (cfg.record_trace) res.trace.push_back(sample);
+    if (cfg.record_estimator_inputs) {
+      res.estimator_inputs.push_back(sensed);
+      std::array<bool, kNumLegs> s_now{};
+      for (int leg = 0; leg < kNumLegs; ++leg) s_now[leg] = sample.legs[leg].s;
+      res.true_contact.push_back(s_now);
+    }
     res.locomotion.t_end = t;
     if (after_settle) {
       if (t_settle < 0) {

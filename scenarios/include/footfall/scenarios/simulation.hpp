@@ -19,6 +19,7 @@
 
 #include "footfall/control/locomotion.hpp"
 #include "footfall/estimator/estimator.hpp"
+#include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
@@ -60,6 +61,10 @@ struct SimulationConfig {
   double fall_angle_deg = 40.0;       // |roll| or |pitch| above this: fallen
   DetectionOptions detection;
   bool record_trace = true;
+  // Keep the estimator's sensor-level inputs and the true contact of every sample, so the
+  // estimator can be replayed with other parameters without re-simulating the plant (in
+  // timed mode the estimator does not change the plant's run).
+  bool record_estimator_inputs = false;
   void validate() const;              // throws std::invalid_argument naming the field
 };
 
@@ -112,6 +117,10 @@ struct LocomotionMetrics {
 struct SimulationResult {
   std::string name;
   std::vector<Sample> trace;                      // when record_trace
+  // When record_estimator_inputs: per sample k (time k dt), the estimator's input and the
+  // true contact per leg.
+  std::vector<fmu::SensorSample> estimator_inputs;
+  std::vector<std::array<bool, kNumLegs>> true_contact;
   std::array<DetectionMetrics, kNumLegs> detection_per_leg{};
   DetectionMetrics detection;                     // all legs
   ForceErrors force;
