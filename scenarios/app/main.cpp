@@ -12,6 +12,7 @@
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/scenarios/compare_observers.hpp"
+#include "footfall/scenarios/main_job.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
 
@@ -130,11 +131,7 @@ int main(int argc, char** argv) {
         f.commit();
       }
     } else if (*cmd_main) {
-      std::filesystem::create_directories(main_out);
-      const std::string trace = main_out + "/stand.csv";
-      const auto s = fs::run_stand(stand, trace);
-      print_stand(s, stand.duration);
-      std::printf("  trace: %s\n", trace.c_str());
+      return fs::run_main_job(main_out);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "footfall: error: %s\n", e.what());

@@ -1,0 +1,116 @@
+#include "footfall/scenarios/main_job.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "footfall/scenarios/compare_observers.hpp"
+#include "footfall/scenarios/output.hpp"
+#include "footfall/scenarios/simulation.hpp"
+#include "footfall/scenarios/stand.hpp"
+
+namespace footfall::scenarios {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+SimulationConfig paper_trot(control::ControlMode mode, EstimatorBackend backend) {
+  SimulationConfig c = observer_comparison_base(6.0);  // slow trot in place, flat ground
+  c.name = mode == control::ControlMode::kTimed ? "paper-trot-timed" : "paper-trot-event";
+  c.controller.mode = mode;
+  c.estimator_backend = backend;
+  c.record_trace = true;
+  return c;
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+int run_main_job(const std::string& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::printf("footfall main job -> %s/\n", out_dir.c_str());
+
+  StandConfig stand;
+  const StandSummary st = run_stand(stand, out_dir + "/stand.csv");
+  std::printf("  stand: normal force %.2f N vs m g %.2f N, %.1fx real time\n",
+              st.final_normal_force, st.total_mass * 9.81, stand.duration / st.wall_seconds);
+
+  // The paper-like trot in both modes, and timed once more through the FMI 3 FMU.
+  SimulationResult runs[3];
+  const SimulationConfig cfgs[3] = {
+      paper_trot(control::ControlMode::kTimed, EstimatorBackend::kInProcess),
+      paper_trot(control::ControlMode::kEventBased, EstimatorBackend::kInProcess),
+      paper_trot(control::ControlMode::kTimed, EstimatorBackend::kFmi3)};
+  {
+    std::vector<std::thread> pool;
+    for (int i = 0; i < 3; ++i) pool.emplace_back([&, i] { runs[i] = run_simulation(cfgs[i]); });
+    for (auto& t : pool) t.join();
+  }
+  write_trace_csv(runs[0], out_dir + "/paper_trot_timed.csv");
+  write_trace_csv(runs[1], out_dir + "/paper_trot_event.csv");
+  write_trace_csv(runs[2], out_dir + "/paper_trot_timed_fmi3.csv");
+  const bool fmu_identical = slurp(out_dir + "/paper_trot_timed.csv") ==
+                             slurp(out_dir + "/paper_trot_timed_fmi3.csv");
+
+  std::printf("  observer comparison on %d threads...\n", threads);
+  const auto rows = compare_observers(observer_comparison_base(4.0), threads);
+
+  const SimulationResult& t = runs[0];
+  const SimulationResult& e = runs[1];
+  std::string table;
+  table += "| result | paper | footfall (timed) | footfall (event) |\n|---|---|---|---|\n";
+  table += "| contact detection accuracy | 99.3 % (hardware) | " + fmt("%.2f %%", 100 * t.detection.accuracy) +
+           " | " + fmt("%.2f %%", 100 * e.detection.accuracy) + " |\n";
+  table += "| mean touchdown delay | 4-5 ms | " + fmt("%.1f ms", 1e3 * t.detection.touchdown_delay.mean_s) +
+           " | " + fmt("%.1f ms", 1e3 * e.detection.touchdown_delay.mean_s) + " |\n";
+  table += "| swing RMS force error, continuous obs. | 8.7 N | " + fmt("%.2f N", t.force.swing[0]) +
+           " (settled " + fmt("%.2f N", t.force.swing_settled[0]) + ") | " +
+           fmt("%.2f N", e.force.swing[0]) + " |\n";
+  table += "| swing RMS force error, discrete obs. | 4.1 N | " + fmt("%.2f N", t.force.swing[1]) +
+           " (settled " + fmt("%.2f N", t.force.swing_settled[1]) + ") | " +
+           fmt("%.2f N", e.force.swing[1]) + " |\n";
+  table += "| continuous / discrete (settled swing) | 2.1 | " +
+           fmt("%.2f", t.force.swing_settled[0] / t.force.swing_settled[1]) + " | " +
+           fmt("%.2f", e.force.swing_settled[0] / e.force.swing_settled[1]) + " |\n";
+  auto ratio = [&](const std::string& value) {
+    for (const auto& r : rows)
+      if (r.value == value) return r.force.swing_settled[0] / r.force.swing_settled[1];
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  table += "| same, ideal sensors and no joint friction | | " +
+           fmt("%.2f", ratio("no sensor noise, no joint friction")) + " (15 Hz), " +
+           fmt("%.2f", ratio("no noise, no friction, 60 Hz cutoff")) + " (60 Hz) | |\n";
+  table += "| falls | 0 | " + std::to_string(int(t.locomotion.fell)) + " | " +
+           std::to_string(int(e.locomotion.fell)) + " |\n";
+  table += "| estimator through the FMI 3 FMU | | trace byte-identical: " +
+           std::string(fmu_identical ? "yes" : "NO") + " | |\n";
+  std::printf("\n%s\n", table.c_str());
+
+  AtomicFile report(out_dir + "/report.md");
+  report.stream() << "# footfall report\n\nPaper-like slow trot in place on flat ground, "
+                     "6 s, metrics after 1 s; default sensors (see README).\n\n"
+                  << table << "\n## Observer comparison\n\n"
+                  << observer_comparison_markdown(rows)
+                  << "\nTraces: stand.csv, paper_trot_timed.csv, paper_trot_event.csv, "
+                     "paper_trot_timed_fmi3.csv\n";
+  report.commit();
+  std::printf("  report: %s/report.md\n", out_dir.c_str());
+  return fmu_identical ? 0 : 1;
+}
+
+}  // namespace footfall::scenarios
