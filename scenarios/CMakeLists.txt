@@ -2,6 +2,7 @@
 # command-line program.
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(NLopt REQUIRED)  # footfall tune (Debian libnlopt-dev: target NLopt::nlopt)
 
 file(GLOB FOOTFALL_SCENARIOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(footfall_scenarios STATIC ${FOOTFALL_SCENARIOS_SOURCES})
@@ -10,7 +11,9 @@ target_include_directories(footfall_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(footfall_scenarios PUBLIC footfall::model footfall::control footfall::fmu
                       PRIVATE footfall_options)
 add_dependencies(footfall_scenarios footfall_fmus)  # `estimator: fmu` loads the built FMUs
-target_link_libraries(footfall_scenarios PRIVATE yaml-cpp)
+target_compile_definitions(footfall_scenarios PRIVATE
+  FOOTFALL_SUITE_DIR="${FOOTFALL_SOURCE_DIR}/scenarios/suite")
+target_link_libraries(footfall_scenarios PRIVATE yaml-cpp NLopt::nlopt)
 
 add_executable(footfall app/main.cpp)
 target_link_libraries(footfall PRIVATE footfall::scenarios CLI11::CLI11 footfall_options)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -51,6 +52,23 @@ void EventParams::validate() const {
   validate_gains(hold_gains, "event.hold_gains");
   require(std::isfinite(extend_speed) && extend_speed > 0, "event.extend_speed must be > 0 m/s");
   require(std::isfinite(max_extend) && max_extend > 0, "event.max_extend must be > 0 m");
+  require(std::isfinite(collision_slope) && collision_slope >= 0,
+          "event.collision_slope must be >= 0");
+  require(std::isfinite(collision_min_travel) && collision_min_travel >= 0,
+          "event.collision_min_travel must be >= 0 m");
+  require(std::isfinite(obstacle_clearance) && obstacle_clearance >= 0 &&
+              obstacle_clearance <= 0.4,
+          "event.obstacle_clearance must be in [0, 0.4] m");
+  require(std::isfinite(retreat) && retreat >= 0 && retreat <= 0.2,
+          "event.retreat must be in [0, 0.2] m");
+  require(std::isfinite(retry_min_time) && retry_min_time >= 0,
+          "event.retry_min_time must be >= 0 s");
+  require(std::isfinite(obstacle_radius) && obstacle_radius > 0,
+          "event.obstacle_radius must be > 0 m");
+  require(std::isfinite(foothold_margin) && foothold_margin >= 0 && foothold_margin <= 0.2,
+          "event.foothold_margin must be in [0, 0.2] m");
+  require(std::isfinite(max_apex) && max_apex > 0 && max_apex <= 0.5,
+          "event.max_apex must be in (0, 0.5] m");
 }
 
 void ControllerParams::validate() const {
@@ -89,8 +107,102 @@ void LocomotionController::reset() {
   yaw_des_ = 0.0;
   v_ref_.setZero();
   yaw_rate_ref_ = 0.0;
+  obstacles_ = {};
+  num_obstacles_ = next_obstacle_ = collisions_ = 0;
   balance_.reset();
   out_ = ControllerOutput{};
+}
+
+bool LocomotionController::is_collision(const Eigen::Vector3d& v_des, double slope) {
+  // The plan was moving the foot up, or forward more than down: it ran into something.
+  return v_des.z() > -slope * v_des.head<2>().norm();
+}
+
+void LocomotionController::remember_obstacle(const Eigen::Vector3d& p_W, double z_clear) {
+  for (int k = 0; k < num_obstacles_; ++k) {
+    Obstacle& o = obstacles_[k];
+    if ((o.p_W - p_W).head<2>().norm() < 0.05) {  // the same obstacle: keep the higher point
+      if (z_clear > o.z_clear) {
+        o.p_W = p_W;
+        o.z_clear = z_clear;
+      }
+      return;
+    }
+  }
+  obstacles_[next_obstacle_] = Obstacle{p_W, z_clear, p_W.z()};
+  next_obstacle_ = (next_obstacle_ + 1) % kMaxObstacles;
+  num_obstacles_ = std::min(num_obstacles_ + 1, kMaxObstacles);
+}
+
+int LocomotionController::obstacle_on(const Eigen::Vector3d& p0_W,
+                                      const Eigen::Vector3d& pf_W) const {
+  int best = -1;
+  double z = -std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d d = (pf_W - p0_W).head<2>();
+  const double len = d.norm();
+  if (len < 1e-6) return best;
+  const Eigen::Vector2d u = d / len;
+  const auto& E = params_.event;
+  for (int k = 0; k < num_obstacles_; ++k) {
+    const Eigen::Vector2d r = (obstacles_[k].p_W - p0_W).head<2>();
+    const double along = r.dot(u);
+    const double lateral = std::abs(r.x() * u.y() - r.y() * u.x());
+    if (lateral < E.obstacle_radius && along > -0.02 &&
+        along < len + E.foothold_margin + 0.02 && obstacles_[k].z_clear > z) {
+      z = obstacles_[k].z_clear;
+      best = k;
+    }
+  }
+  return best;
+}
+
+Eigen::Vector3d LocomotionController::push_foothold(const Eigen::Vector3d& from_W,
+                                                    Eigen::Vector3d pf_W) const {
+  const Eigen::Vector2d d = (pf_W - from_W).head<2>();
+  const double len = d.norm();
+  if (len < 1e-6) return pf_W;
+  const Eigen::Vector2d u = d / len;
+  const auto& E = params_.event;
+  for (int k = 0; k < num_obstacles_; ++k) {
+    const Eigen::Vector2d r = (pf_W - obstacles_[k].p_W).head<2>();
+    const double along = r.dot(u);
+    const double lateral = std::abs(r.x() * u.y() - r.y() * u.x());
+    if (lateral < E.obstacle_radius && along > -0.01 && along < E.foothold_margin)
+      pf_W.head<2>() += u * (E.foothold_margin - along);
+  }
+  return pf_W;
+}
+
+void LocomotionController::start_reflex(int i, const ControllerInput& in, const LegPhase& ph) {
+  const auto& P = params_;
+  LegState& L = legs_[i];
+  const Eigen::Vector3d& p_c = in.p_WF[i];
+  const double z_clear = p_c.z() + P.event.obstacle_clearance;
+  remember_obstacle(p_c, z_clear);
+  ++collisions_;
+  // Swing direction (lift-off -> foothold; else the planned velocity).
+  Eigen::Vector2d d = (L.foothold_W - L.p0_W).head<2>();
+  if (d.norm() < 1e-3) d = L.v_des_prev.head<2>();
+  const Eigen::Vector2d u = d.norm() > 1e-6 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
+  L.r0_W = p_c;
+  L.r0_W.head<2>() -= u * P.event.retreat;
+  L.r_t0_s = in.t_s;
+  const double time_left = ph.s_phi ? 0.0 : (1.0 - ph.subphase) * ph.swing_duration_s;
+  L.r_T_s = std::max(time_left, 0.05);
+  L.r_climb = time_left >= P.event.retry_min_time;
+  if (L.r_climb) {
+    // Retry: over the obstacle to the foothold, pushed past the collision point.
+    L.foothold_W = push_foothold(L.r0_W, L.foothold_W);
+    L.r1_W = L.foothold_W - Eigen::Vector3d(0, 0, P.swing.touchdown_depth);
+    const double apex_z = std::min(z_clear, L.p0_W.z() + P.event.max_apex);
+    L.r_apex = std::max(0.0, apex_z - std::max(L.r0_W.z(), L.r1_W.z()));
+  } else {
+    // Abort: put the foot down behind the obstacle, at the lift-off height.
+    L.foothold_W = Eigen::Vector3d(L.r0_W.x(), L.r0_W.y(), L.ground_z);
+    L.r1_W = L.foothold_W - Eigen::Vector3d(0, 0, P.swing.touchdown_depth);
+    L.r_apex = 0.0;
+  }
+  L.reflex = Reflex::kTouching;
 }
 
 const ControllerOutput& LocomotionController::update(const ControllerInput& in) {
@@ -156,6 +268,25 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
     LegState& L = legs_[i];
     const LegAction prev = L.started ? L.action : LegAction::kStance;
     const bool fell = L.started && L.prev_s_phi && !ph.s_phi;
+    if (P.mode == ControlMode::kEventBased && P.event.collision_reflex) {
+      const LegMode m = in.leg_mode[i];
+      const bool touch = m == LegMode::kEarlyContact || m == LegMode::kContactTimeout;
+      if (ph.s_phi || fell) L.reflex = Reflex::kNone;  // the scheduled swing is over
+      const bool travelled = (in.p_WF[i] - L.p0_W).norm() >= P.event.collision_min_travel;
+      if (L.reflex == Reflex::kNone) {
+        if (m == LegMode::kEarlyContact && prev == LegAction::kSwing && !ph.s_phi && travelled &&
+            is_collision(L.v_des_prev, P.event.collision_slope))
+          start_reflex(i, in, ph);
+      } else if (L.reflex == Reflex::kTouching) {
+        if (m == LegMode::kSwing) L.reflex = Reflex::kFree;  // off the obstacle
+      } else if (touch && prev == LegAction::kSwing &&
+                 is_collision(L.v_des_prev, P.event.collision_slope)) {
+        start_reflex(i, in, ph);  // bumped again: re-plan from here, higher
+      }
+      if (L.reflex == Reflex::kTouching ||
+          (L.reflex == Reflex::kFree && m == LegMode::kSwing))
+        a = LegAction::kSwing;  // the reflex trajectory, whatever the FSM says
+    }
     if (a == LegAction::kSwing && (fell || (prev != LegAction::kSwing && prev != LegAction::kHold)))
       L.p0_W = in.p_WF[i];  // a new swing starts here (a fleeting early contact resumes it)
     if (a == LegAction::kHold && (!L.started || prev != LegAction::kHold)) {
@@ -212,10 +343,41 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
     // Foothold for the current (or next) swing, from the hip's ground projection.
     const Eigen::Vector3d p_W_hip = in.trunk.p_WB + R_yaw * P.p_BH[i];
     const double t_left = ph.s_phi ? 0.0 : ph.time_left_s;
-    if (L.action == LegAction::kSwing || L.action == LegAction::kStance)
+    if (L.reflex == Reflex::kNone &&
+        (L.action == LegAction::kSwing || L.action == LegAction::kStance)) {
       L.foothold_W = raibert_foothold(p_W_hip, in.trunk.v_WB, v_cmd_W, t_left,
                                       ph.stance_duration_s, L.p0_W.z(), P.swing.foothold);
+      if (num_obstacles_ > 0) {
+        const Eigen::Vector3d& from = L.action == LegAction::kSwing ? L.p0_W : in.p_WF[i];
+        L.foothold_W = push_foothold(from, L.foothold_W);
+      }
+    }
+    if (L.climb && L.reflex == Reflex::kNone &&
+        (L.action == LegAction::kHold || L.action == LegAction::kStance) &&
+        L.climb_obstacle >= 0) {
+      // A climbing foot touched down: past the obstacle, that is the height behind it.
+      Obstacle& o = obstacles_[L.climb_obstacle];
+      const Eigen::Vector2d u = (L.foothold_W - L.p0_W).head<2>().normalized();
+      if ((in.p_WF[i] - o.p_W).head<2>().dot(u) > 0) o.z_land = in.p_WF[i].z();
+    }
+    if (L.action != LegAction::kSwing || ph.s_phi) {
+      L.climb = false;
+      L.climb_obstacle = -1;
+    }
+    if (L.action == LegAction::kSwing && L.reflex == Reflex::kNone && num_obstacles_ > 0) {
+      // A remembered obstacle on this swing's path: climb over it (latched for the swing).
+      const int k = obstacle_on(L.p0_W, L.foothold_W);
+      if (k >= 0 && (!L.climb || obstacles_[k].z_clear > L.climb_z)) {
+        L.climb_z = std::min(obstacles_[k].z_clear, L.p0_W.z() + P.event.max_apex);
+        L.climb_land_z = obstacles_[k].z_land;
+        L.climb_obstacle = k;
+        L.climb = true;
+      }
+      if (L.climb) L.foothold_W.z() = std::max(L.foothold_W.z(), L.climb_land_z);
+    }
     out.foothold_W[i] = L.foothold_W;
+    out.reflex[i] = L.reflex != Reflex::kNone;
+    out.climb[i] = L.climb;
     Eigen::Vector3d tau_i = Eigen::Vector3d::Zero();
     switch (L.action) {
       case LegAction::kStance: {
@@ -226,10 +388,26 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
         break;
       }
       case LegAction::kSwing: {
-        const double s = ph.s_phi ? 1.0 : ph.subphase;
-        const double T_sw = std::max(ph.swing_duration_s, 1e-3);
-        const Eigen::Vector3d pf = L.foothold_W - Eigen::Vector3d(0, 0, P.swing.touchdown_depth);
-        const SwingPoint sp = swing_trajectory(L.p0_W, pf, P.swing.apex_height, s, T_sw);
+        SwingPoint sp;
+        if (L.reflex != Reflex::kNone) {
+          const double s = std::clamp((in.t_s - L.r_t0_s) / L.r_T_s, 0.0, 1.0);
+          sp = L.r_climb ? swing_trajectory(L.r0_W, L.r1_W, L.r_apex, s, L.r_T_s, kClimbShape)
+                         : swing_trajectory(L.r0_W, L.r1_W, 0.0, s, L.r_T_s,
+                                            SwingShape{0.05, 0.05, 0.0, 0.3});
+        } else {
+          const double s = ph.s_phi ? 1.0 : ph.subphase;
+          const double T_sw = std::max(ph.swing_duration_s, 1e-3);
+          Eigen::Vector3d pf = L.foothold_W - Eigen::Vector3d(0, 0, P.swing.touchdown_depth);
+          if (L.climb) {
+            // Aim at the height guess past the obstacle (LateContact extends below it).
+            pf.z() = std::max(pf.z(), L.climb_land_z - P.swing.touchdown_depth);
+            const double apex = std::max(P.swing.apex_height,
+                                         L.climb_z - std::max(L.p0_W.z(), pf.z()));
+            sp = swing_trajectory(L.p0_W, pf, apex, s, T_sw, kClimbShape);
+          } else {
+            sp = swing_trajectory(L.p0_W, pf, P.swing.apex_height, s, T_sw);
+          }
+        }
         out.p_des_WF[i] = sp.p;
         out.v_des_WF[i] = sp.v;
         out.f_W[i] = impedance_force(P.swing.gains, sp.p, sp.v, in.p_WF[i], v_WF,
@@ -257,6 +435,7 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
         break;
       }
     }
+    L.v_des_prev = L.action == LegAction::kSwing ? out.v_des_WF[i] : Eigen::Vector3d::Zero();
     for (int j = 0; j < 3; ++j) {
       double t = std::isfinite(tau_i[j]) ? tau_i[j] : 0.0;
       const double lim_j = P.effort_limit[j];
@@ -264,6 +443,8 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
       out.tau[3 * i + j] = std::clamp(t, -lim_j, lim_j);
     }
   }
+  out.obstacles = num_obstacles_;
+  out.collisions = collisions_;
   started_ = true;
   t_prev_s_ = in.t_s;
   return out;

@@ -15,27 +15,41 @@ Smoothstep quintic_smoothstep(double s) {
   return out;
 }
 
+bool SwingShape::valid() const {
+  return std::isfinite(rise_end) && std::isfinite(fall_start) && std::isfinite(xy_start) &&
+         std::isfinite(xy_end) && rise_end > 0 && rise_end <= fall_start && fall_start < 1 &&
+         xy_start >= 0 && xy_start < xy_end && xy_end <= 1;
+}
+
 SwingPoint swing_trajectory(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& pf_W,
-                            double apex_height, double s, double duration_s) {
+                            double apex_height, double s, double duration_s,
+                            const SwingShape& shape) {
   s = std::clamp(s, 0.0, 1.0);
   const double inv_T = 1.0 / duration_s;
   SwingPoint out;
-  const Smoothstep h = quintic_smoothstep(s);
+  // Horizontal: smoothstep on [xy_start, xy_end], d sigma / ds = 1 / (xy_end - xy_start).
+  const double xy_rate = 1.0 / (shape.xy_end - shape.xy_start);
+  const Smoothstep h = quintic_smoothstep((s - shape.xy_start) * xy_rate);
   const Eigen::Vector2d d_xy = (pf_W - p0_W).head<2>();
   out.p.head<2>() = p0_W.head<2>() + d_xy * h.b;
-  out.v.head<2>() = d_xy * (h.db * inv_T);
-  out.a.head<2>() = d_xy * (h.ddb * inv_T * inv_T);
+  out.v.head<2>() = d_xy * (h.db * xy_rate * inv_T);
+  out.a.head<2>() = d_xy * (h.ddb * xy_rate * xy_rate * inv_T * inv_T);
 
   const double apex_z = std::max(p0_W.z(), pf_W.z()) + apex_height;
-  // Rising half on sigma = 2 s, falling half on sigma = 2 s - 1; d sigma / ds = 2.
-  const bool rising = s < 0.5;
+  if (s >= shape.rise_end && s <= shape.fall_start) {  // at the apex
+    out.p.z() = apex_z;
+    return out;
+  }
+  // Rising on sigma = s / rise_end, falling on sigma = (s - fall_start) / (1 - fall_start).
+  const bool rising = s < shape.rise_end;
+  const double rate = rising ? 1.0 / shape.rise_end : 1.0 / (1.0 - shape.fall_start);
   const double z_from = rising ? p0_W.z() : apex_z;
   const double z_to = rising ? apex_z : pf_W.z();
-  const Smoothstep v = quintic_smoothstep(rising ? 2.0 * s : 2.0 * s - 1.0);
+  const Smoothstep v = quintic_smoothstep(rising ? s * rate : (s - shape.fall_start) * rate);
   const double dz = z_to - z_from;
   out.p.z() = z_from + dz * v.b;
-  out.v.z() = dz * v.db * 2.0 * inv_T;
-  out.a.z() = dz * v.ddb * 4.0 * inv_T * inv_T;
+  out.v.z() = dz * v.db * rate * inv_T;
+  out.a.z() = dz * v.ddb * rate * rate * inv_T * inv_T;
   return out;
 }
 

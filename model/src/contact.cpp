@@ -60,6 +60,20 @@ FootContact compute_foot_contact(const Terrain& terrain, const Eigen::Vector3d& 
   c.penetration_rate = -v_n;
   c.v_slip_W = v_WC - v_n * n;
   if (!(c.signed_distance < 0.0)) return c;  // separated or just touching: no force
+  // The tangent plane under the centre extends without bound; on a steep, short riser (a
+  // smoothed step edge) it would reach far above the real ground and stop a foot passing
+  // over the edge. The sphere cannot touch ground lower than its lowest point: compare with
+  // the highest terrain under its footprint. On any plane this bound is never the tighter
+  // one near contact ((1 - sin a) / cos a <= 1), so slopes stay exact.
+  const double r = params.foot_radius;
+  double h_max = ground.height;
+  for (const auto& [dx, dy] : {std::pair{r, 0.0}, {-r, 0.0}, {0.0, r}, {0.0, -r}})
+    h_max = std::max(h_max, terrain.height(p_WS.x() + dx, p_WS.y() + dy));
+  const double footprint_gap = p_WS.z() - r - h_max;
+  if (footprint_gap > c.signed_distance) {
+    c.signed_distance = footprint_gap;
+    if (!(c.signed_distance < 0.0)) return c;
+  }
 
   c.in_contact = true;
   c.penetration = -c.signed_distance;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <iostream>
 #include <thread>
 
 #include "footfall/scenarios/output.hpp"
@@ -13,6 +14,9 @@
 #include "footfall/model/robot_description.hpp"
 #include "footfall/scenarios/compare_observers.hpp"
 #include "footfall/scenarios/main_job.hpp"
+#include "footfall/scenarios/plots.hpp"
+#include "footfall/scenarios/suite.hpp"
+#include "footfall/scenarios/tune.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
 
@@ -87,11 +91,59 @@ int main(int argc, char** argv) {
   cmd_cmp->add_option("--duration", cmp_duration, "simulated time per run [s]")->capture_default_str();
   cmd_cmp->add_option("--out", cmp_out, "Markdown table to write");
 
+  fs::SuiteOptions run_opt, suite_opt;
+  std::string run_file, suite_dir;
+  auto* cmd_run = app.add_subcommand("run", "run one scenario file (all its modes)");
+  cmd_run->add_option("FILE", run_file, "scenario file (.yaml)")->required();
+  cmd_run->add_option("--out", run_opt.out_dir, "output directory (JSON summaries, traces)");
+  cmd_run->add_flag("--traces", run_opt.write_traces, "also write CSV traces into --out");
+  cmd_run->add_option("-j,--jobs", run_opt.jobs, "worker threads (0 = all cores)")->capture_default_str();
+  cmd_run->add_flag("--determinism", run_opt.determinism_check, "repeat one run, compare traces bit for bit");
+  cmd_run->add_flag("!--no-progress", run_opt.progress, "no progress line on stderr");
+  auto* cmd_suite = app.add_subcommand("suite", "run every scenario of DIR in parallel");
+  cmd_suite->add_option("DIR", suite_dir, "scenario directory (default: the shipped suite)");
+  cmd_suite->add_option("--out", suite_opt.out_dir, "output directory (JSON summaries, traces)");
+  cmd_suite->add_flag("--traces", suite_opt.write_traces, "also write CSV traces into --out");
+  cmd_suite->add_option("-j,--jobs", suite_opt.jobs, "worker threads (0 = all cores)")->capture_default_str();
+  cmd_suite->add_flag("--determinism", suite_opt.determinism_check, "repeat one run, compare traces bit for bit");
+  cmd_suite->add_option("--determinism-run", suite_opt.determinism_run, "run to repeat: SCENARIO[/MODE] (default: the shortest)");
+  cmd_suite->add_option("--only", suite_opt.only, "run only these scenarios (names)");
+  cmd_suite->add_flag("!--no-progress", suite_opt.progress, "no progress line on stderr");
+
+  fs::TuneCommandOptions tune;
+  std::string tune_alg = "sbplx";
+  auto* cmd_tune = app.add_subcommand("tune",
+      "optimize the contact-model parameters with the paper's cost J (replayed timed runs)");
+  cmd_tune->add_option("--train", tune.train_files, "scenario files to tune on (default: built-in flat, rough, foot bounce)");
+  cmd_tune->add_option("--holdout", tune.holdout_files, "held-out scenario files (default: built-in small step, slope)");
+  cmd_tune->add_option("--out", tune.out, "parameter file to write")->capture_default_str();
+  cmd_tune->add_option("--max-duration", tune.max_duration, "cap on each run's duration [s] (<= 0: none)")->capture_default_str();
+  cmd_tune->add_option("--evals", tune.tune.max_evals, "evaluation budget")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd_tune->add_option("--wc", tune.tune.w_c, "W_c")->capture_default_str();
+  cmd_tune->add_option("--wn", tune.tune.w_n, "W_n")->capture_default_str();
+  cmd_tune->add_option("--algorithm", tune_alg, "sbplx, bobyqa or neldermead")
+      ->check(CLI::IsMember({"sbplx", "bobyqa", "neldermead"}))->capture_default_str();
+  cmd_tune->add_flag("--hysteresis", tune.tune.tune_hysteresis, "also tune on_level and the band");
+  cmd_tune->add_flag("--means,!--no-means", tune.tune.tune_means, "tune the models' means too")->capture_default_str();
+  cmd_tune->add_flag("--closed-loop,!--no-closed-loop", tune.closed_loop_check, "event-mode check afterwards")->capture_default_str();
+  cmd_tune->add_option("--jobs", tune.jobs, "threads for the plant runs")->capture_default_str();
+
+  std::string plot_trace, plot_event, plot_out = "plots";
+  fs::PlotOptions plot;
+  auto* cmd_plots = app.add_subcommand("plots", "PNG figures (paper Figs. 3, 7, 9) from a CSV trace (needs gnuplot)");
+  cmd_plots->add_option("TRACE", plot_trace, "CSV trace (timed run)")->required();
+  cmd_plots->add_option("--event", plot_event, "event-mode trace of the same scenario: also timed_vs_event.png");
+  cmd_plots->add_option("--out", plot_out, "output directory")->capture_default_str();
+  cmd_plots->add_option("--leg", plot.leg, "foot of Figs. 3 and 7 (0..3 = FR FL RR RL)")->check(CLI::Range(0, 3));
+  cmd_plots->add_option("--t-start", plot.t_start, "choose windows after this time [s]")->capture_default_str();
+
   std::string main_out = "results";
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
+  if (*cmd_run) return fs::run_command(run_file, run_opt);
+  if (*cmd_suite) return fs::suite_command(suite_dir, suite_opt);
   try {
     if (*cmd_stand) {
       const auto s = fs::run_stand(stand, stand_out.empty() ? std::nullopt
@@ -130,6 +182,20 @@ int main(int argc, char** argv) {
         f.stream() << table;
         f.commit();
       }
+    } else if (*cmd_tune) {
+      tune.tune.algorithm = tune_alg == "bobyqa"       ? fs::TuneAlgorithm::kBobyqa
+                            : tune_alg == "neldermead" ? fs::TuneAlgorithm::kNelderMead
+                                                       : fs::TuneAlgorithm::kSbplx;
+      return fs::tune_command(tune, std::cout, std::cerr);
+    } else if (*cmd_plots) {
+      for (const auto& f : fs::render_plots(plot_trace, plot_out, plot))
+        std::printf("wrote %s\n", f.c_str());
+      if (!plot_event.empty())
+        std::printf("wrote %s\n",
+                    fs::render_comparison_plot(
+                        plot_trace, plot_event,
+                        (std::filesystem::path(plot_out) / "timed_vs_event.png").string(), plot)
+                        .c_str());
     } else if (*cmd_main) {
       return fs::run_main_job(main_out);
     }

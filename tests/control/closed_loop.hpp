@@ -44,6 +44,8 @@ struct ClosedLoopResult {
   int touchdown_bounces = 0;     // contact lost again within 50 ms of a touchdown
   int qp_fallbacks = 0;
   int max_clipped = 0;
+  int collisions = 0;            // event mode: collision reflexes started
+  double peak_force_t_s = -1;    // time of peak_normal_force [s]
   double wall_s = 0;
 };
 
@@ -86,7 +88,7 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
   double t_window = 0;
   std::FILE* trace = cfg.trace_path.empty() ? nullptr : std::fopen(cfg.trace_path.c_str(), "w");
   if (trace) {
-    std::fprintf(trace, "t,x,y,z,roll,pitch,yaw,vx,vy,vz,nbal,qp");
+    std::fprintf(trace, "t,x,y,z,roll,pitch,yaw,vx,vy,vz,nbal,qp,refl,climb");
     for (int i = 0; i < 4; ++i)
       std::fprintf(trace, ",a%d,mode%d,fz%d,fn%d,pz%d,pdz%d,px%d,pdx%d,py%d,pdy%d", i, i, i, i, i, i,
                    i, i, i, i);
@@ -120,9 +122,15 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
     const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * 180.0 / M_PI;
     if (trace) {
       const Eigen::Vector3d v = plant.v_WB();
-      std::fprintf(trace, "%.4f,%.5f,%.5f,%.5f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%d,%d", t, p.x(), p.y(),
-                   p.z(), roll, pitch, std::atan2(R(1, 0), R(0, 0)) * 180 / M_PI, v.x(), v.y(),
-                   v.z(), out.num_balance_legs, static_cast<int>(out.qp_status));
+      int refl = 0, climb = 0;
+      for (int i = 0; i < 4; ++i) {
+        refl |= out.reflex[i] ? 1 << i : 0;
+        climb |= out.climb[i] ? 1 << i : 0;
+      }
+      std::fprintf(trace, "%.4f,%.5f,%.5f,%.5f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%d,%d,%d,%d", t, p.x(),
+                   p.y(), p.z(), roll, pitch, std::atan2(R(1, 0), R(0, 0)) * 180 / M_PI, v.x(),
+                   v.y(), v.z(), out.num_balance_legs, static_cast<int>(out.qp_status), refl,
+                   climb);
       for (int i = 0; i < 4; ++i)
         std::fprintf(trace, ",%d,%d,%.1f,%.1f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f",
                      static_cast<int>(out.action[i]), static_cast<int>(in.leg_mode[i]),
@@ -147,7 +155,10 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
       res.max_roll_deg = std::max(res.max_roll_deg, std::abs(roll));
       res.max_pitch_deg = std::max(res.max_pitch_deg, std::abs(pitch));
       for (int i = 0; i < 4; ++i) {
-        res.peak_normal_force = std::max(res.peak_normal_force, contacts[i].normal_force);
+        if (contacts[i].normal_force > res.peak_normal_force) {
+          res.peak_normal_force = contacts[i].normal_force;
+          res.peak_force_t_s = t;
+        }
         const bool c = contacts[i].in_contact;
         if (c && !prev_contact[i]) t_touchdown[i] = t;
         if (!c && prev_contact[i] && t_touchdown[i] >= 0 && t - t_touchdown[i] < 0.05)
@@ -155,6 +166,7 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
       }
       res.qp_fallbacks += out.qp_fallback ? 1 : 0;
       res.max_clipped = std::max(res.max_clipped, out.clipped_joints);
+      res.collisions = out.collisions;
       res.distance_x = p.x() - x_start;
       res.mean_vx = t > t_window ? res.distance_x / (t - t_window) : 0.0;
     }

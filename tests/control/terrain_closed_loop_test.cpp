@@ -36,10 +36,11 @@ ClosedLoopResult run(const std::string& name, ControlMode mode, const model::Ter
   cfg.trace_path = env_trace(tag);
   const ClosedLoopResult r = run_closed_loop(cfg);
   std::printf("[%s] fell=%d t_end=%.2f dz_max=%.4f m roll_max=%.2f deg pitch_max=%.2f deg "
-              "vx=%.3f m/s peak_fn=%.0f N bounces=%d fallbacks=%d clipped=%d\n",
+              "vx=%.3f m/s peak_fn=%.0f N (t=%.3f) bounces=%d fallbacks=%d clipped=%d "
+              "collisions=%d\n",
               tag.c_str(), r.fell, r.t_end_s, r.max_height_dev, r.max_roll_deg, r.max_pitch_deg,
-              r.mean_vx, r.peak_normal_force, r.touchdown_bounces, r.qp_fallbacks,
-              r.max_clipped);
+              r.mean_vx, r.peak_normal_force, r.peak_force_t_s, r.touchdown_bounces,
+              r.qp_fallbacks, r.max_clipped, r.collisions);
   return r;
 }
 
@@ -48,6 +49,7 @@ model::TerrainSpec step(double dh) {
   p.x_edge = 0.9;  // the front feet reach it about 1 s after the gait starts
   p.height_before = 0.0;
   p.height_after = dh;
+  if (const char* w = std::getenv("STEP_W")) p.smoothing_width = std::atof(w);  // default 2 cm
   return model::TerrainSpec{p};
 }
 
@@ -59,35 +61,38 @@ model::TerrainSpec rough() {
   return model::TerrainSpec{p};
 }
 
-// KNOWN FAILURE (disabled until fixed): onto the 10 cm step the event-based trot falls
-// (0.5 m/s, apex 0.15 m: at t = 2.7 s; 0.2-0.3 m/s: at 3.7-5 s) while the timed trot stalls at the
-// riser (mean vx 0.12-0.18 m/s, 4-6 kN impacts). The front feet touch the riser (the plant's
-// tangent-plane contact makes the riser a steep plane), the FSM's early contact holds them
-// there and then hands them to the balance QP, whose friction pyramid assumes a vertical
-// normal; they slip off and the leg cycles hold/stance/lost (150-250 bounces per run).
-// Run with --gtest_also_run_disabled_tests (STEP_V, STEP_APEX override speed and apex).
-TEST(TerrainClosedLoop, DISABLED_StepUp) {
+// 10 cm step up at 0.5 m/s, apex 0.15 m. (It used to fail: the plant's tangent-plane contact
+// turned the 2 cm smoothed edge into a 24 cm "phantom wall"; model/contact.hpp now caps the
+// contact at the highest ground under the foot's footprint.) Measured after that fix: event
+// no fall, roll 4.1 deg, pitch 1.9 deg, peak foot force 1019 N, 1 collision reflex; timed no
+// fall, roll 8.1 deg, pitch 4.7 deg, peak 1229 N. STEP_V, STEP_APEX, STEP_W override speed,
+// apex and edge smoothing.
+TEST(TerrainClosedLoop, StepUp) {
   // Blind stepping onto a 10 cm step needs the swing apex above it.
   const double v = std::getenv("STEP_V") ? std::atof(std::getenv("STEP_V")) : 0.5;
   const double h = std::getenv("STEP_APEX") ? std::atof(std::getenv("STEP_APEX")) : 0.15;
   const auto ev = run("step_up", ControlMode::kEventBased, step(0.10), h, v);
   const auto ti = run("step_up", ControlMode::kTimed, step(0.10), h, v);
   EXPECT_FALSE(ev.fell);
-  (void)ti;
+  EXPECT_LT(ev.max_roll_deg, 8.0);
+  EXPECT_LT(ev.max_pitch_deg, 8.0);
+  // Event-based touchdowns are softer than timed ones (measured 1019 N vs 1229 N).
+  EXPECT_LT(ev.peak_normal_force, ti.peak_normal_force);
 }
 
 TEST(TerrainClosedLoop, StepDown) {
   const auto ev = run("step_down", ControlMode::kEventBased, step(-0.10));
   const auto ti = run("step_down", ControlMode::kTimed, step(-0.10));
   EXPECT_FALSE(ev.fell);
-  (void)ti;
+  // Late contacts: stepping down instead of stomping (measured 637 N vs 3292 N).
+  EXPECT_LT(ev.peak_normal_force, 0.5 * ti.peak_normal_force);
 }
 
 TEST(TerrainClosedLoop, Rough) {
   const auto ev = run("rough", ControlMode::kEventBased, rough());
   const auto ti = run("rough", ControlMode::kTimed, rough());
   EXPECT_FALSE(ev.fell);
-  (void)ti;
+  EXPECT_LT(ev.peak_normal_force, ti.peak_normal_force);  // measured 901 N vs 2101 N
 }
 
 TEST(TerrainClosedLoop, EventFlatMatchesTimed) {

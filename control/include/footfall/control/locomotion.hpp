@@ -13,6 +13,29 @@
 //                  LateContact     -> keep stepping down from the planned foothold (kExtend)
 //                  ContactLost     -> step down from where the foot is (kExtend); out of balance
 //                The balance QP uses only the legs in Stance.
+//              Collision reflex (our extension, EventParams::collision_reflex; the paper's FSM
+//              has no notion of obstacles): an EarlyContact that begins while the swing
+//              trajectory is still moving the foot up or forward (desired velocity less than
+//              atan(collision_slope) below the horizontal on the tick before) and the foot is
+//              at least collision_min_travel from its lift-off point (not the lift-off scuff
+//              the detector sees just after a scheduled lift-off) is taken as a
+//              collision with an obstacle (a riser), not as the ground arriving early. The foot
+//              is not held there and never joins the balance set there: it backs off by
+//              `retreat` along the swing direction and then either retries the step over the
+//              obstacle (kClimbShape, apex obstacle_clearance above the contact point) when at
+//              least retry_min_time of the swing is left, or puts the foot down behind it (the
+//              lift-off height). Until the FSM reports the foot free (Swing) the leg ignores the
+//              FSM's EarlyContact/Stance; afterwards the FSM's semantics apply again (a touchdown
+//              is held and balanced after t_delay; a new collision re-plans higher). When
+//              the scheduled swing ends the reflex ends (LateContact extends down from the
+//              reflex's target). Every collision point is kept in a small obstacle memory
+//              (kMaxObstacles, shared by the legs): any later swing whose path from lift-off to
+//              foothold passes within obstacle_radius of a remembered point uses kClimbShape
+//              with its apex at least the point's clearance height, and footholds are pushed
+//              foothold_margin past a remembered point (never onto the riser). Contact that
+//              begins while the foot is moving down (a touchdown) follows the paper: hold,
+//              balance after t_delay. Timed mode has no contact information: no reflex, no
+//              memory (the paper's baseline).
 //
 // Frames and layout: World W (z up), trunk B. Leg order FR, FL, RR, RL; joints per leg abad,
 // hip, knee; torques and joint vectors leg-major (12). J_leg = d p_WF / d q_leg (World), as in
@@ -71,6 +94,16 @@ struct EventParams {
   ImpedanceGains hold_gains;    // kHold: impedance to the held point
   double extend_speed = 1.0;    // kExtend: descent speed [m/s], > 0 (a 10 cm drop in 0.1 s)
   double max_extend = 0.2;      // kExtend: deepest target below the anchor [m], > 0
+  // Collision reflex and obstacle memory (see the header comment).
+  bool collision_reflex = true;
+  double collision_slope = 1.0;      // tan of the angle below horizontal [-], >= 0
+  double collision_min_travel = 0.03;  // foot this far from lift-off (not a lift-off scuff) [m]
+  double obstacle_clearance = 0.12;  // apex above a collision point [m], [0, 0.4]
+  double retreat = 0.03;             // back-off from the collision point [m], [0, 0.2]
+  double retry_min_time = 0.2;       // swing time left to retry the step [s], >= 0
+  double obstacle_radius = 0.1;      // lateral reach of a remembered point [m], > 0
+  double foothold_margin = 0.04;     // footholds at least this past a point [m], [0, 0.2]
+  double max_apex = 0.3;             // climb apex at most this above lift-off [m], (0, 0.5]
   void validate() const;
 };
 
@@ -133,6 +166,10 @@ struct ControllerOutput {
   int num_balance_legs = 0;
   int clipped_joints = 0;                 // joints at the effort limit this tick
   bool input_valid = true;                // false: non-finite input, zero torques
+  std::array<bool, kNumLegs> reflex{};    // event mode: collision reflex active
+  std::array<bool, kNumLegs> climb{};     // this swing uses the climb shape
+  int obstacles = 0;                      // points in the obstacle memory
+  int collisions = 0;                     // collisions detected since reset
 };
 
 class LocomotionController {
@@ -145,7 +182,16 @@ class LocomotionController {
   const ControllerOutput& output() const { return out_; }
   const BalanceController& balance() const { return balance_; }
 
+  static constexpr int kMaxObstacles = 8;
+
  private:
+  enum class Reflex : int { kNone, kTouching, kFree };
+  struct Obstacle {
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // foot point at the collision [m]
+    double z_clear = 0.0;                           // apex needed to pass it [m]
+    double z_land = 0.0;  // touchdown height guess past it: the collision height until a
+                          // climbing foot has landed past it, then that landing height [m]
+  };
   struct LegState {
     LegAction action = LegAction::kStance;
     bool started = false;
@@ -155,7 +201,23 @@ class LocomotionController {
     double t_anchor_s = 0.0;
     Eigen::Vector3d foothold_W = Eigen::Vector3d::Zero();
     double ground_z = 0.0;  // last stance foot height
+    Eigen::Vector3d v_des_prev = Eigen::Vector3d::Zero();  // last tick's swing velocity
+    bool climb = false;      // this swing: climb shape (latched)
+    double climb_z = 0.0;    // its apex height (World) [m]
+    double climb_land_z = 0.0;  // its touchdown height guess (World) [m]
+    int climb_obstacle = -1;    // the obstacle it climbs
+    Reflex reflex = Reflex::kNone;
+    Eigen::Vector3d r0_W = Eigen::Vector3d::Zero(), r1_W = Eigen::Vector3d::Zero();
+    double r_t0_s = 0.0, r_T_s = 0.1, r_apex = 0.0;
+    bool r_climb = false;
   };
+  void start_reflex(int leg, const ControllerInput& in, const LegPhase& ph);
+  void remember_obstacle(const Eigen::Vector3d& p_W, double z_clear);
+  // The remembered point near the path p0 -> pf with the highest clearance (-1: none).
+  int obstacle_on(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& pf_W) const;
+  // pf pushed foothold_margin past any remembered point it would land on.
+  Eigen::Vector3d push_foothold(const Eigen::Vector3d& from_W, Eigen::Vector3d pf_W) const;
+  static bool is_collision(const Eigen::Vector3d& v_des, double slope);
 
   ControllerParams params_;
   GaitScheduler scheduler_;
@@ -167,6 +229,8 @@ class LocomotionController {
   double yaw_des_ = 0.0;
   Eigen::Vector2d v_ref_ = Eigen::Vector2d::Zero();  // ramped (v_forward, v_lateral)
   double yaw_rate_ref_ = 0.0;
+  std::array<Obstacle, kMaxObstacles> obstacles_{};
+  int num_obstacles_ = 0, next_obstacle_ = 0, collisions_ = 0;
   ControllerOutput out_;
 };
 

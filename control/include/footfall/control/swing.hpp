@@ -10,6 +10,12 @@
 //   ends), so the foot leaves and reaches the ground with zero velocity and acceleration, and
 //   the curve is C2 (also at the apex, where dz/ds = d2z/ds2 = 0).
 // Velocities and accelerations are d/dt = (1 / T_sw) d/ds.
+// SwingShape generalizes the timing (defaults: the curve above): z rises on [0, rise_end],
+// stays at the apex on [rise_end, fall_start], falls on [fall_start, 1]; the horizontal motion
+// runs on [xy_start, xy_end] (each segment the quintic smoothstep of its own progress, so the
+// curve stays C2 and starts/ends at rest). The climb shape (kClimbShape) lifts the foot most of
+// the way before it moves forward and keeps it at the apex while it crosses, for stepping over
+// an obstacle the event-based controller has bumped into (locomotion.hpp).
 //
 // Foothold (World): the hip's ground projection at touchdown plus the Raibert term
 //   pf_xy = p_hip_xy + v_xy t_left + v_xy T_st / 2 + k_v (v_xy - v_cmd_xy)
@@ -38,9 +44,19 @@ struct SwingPoint {
   Eigen::Vector3d a = Eigen::Vector3d::Zero();  // [m/s^2]
 };
 
+struct SwingShape {
+  double rise_end = 0.5;    // (0, 1), <= fall_start
+  double fall_start = 0.5;  // [rise_end, 1)
+  double xy_start = 0.0;    // [0, 1), < xy_end
+  double xy_end = 1.0;      // (xy_start, 1]
+  bool valid() const;
+};
+inline constexpr SwingShape kClimbShape{0.4, 0.65, 0.3, 0.8};
+
 // The trajectory above at progress s (clamped to [0, 1]). duration_s > 0.
 SwingPoint swing_trajectory(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& pf_W,
-                            double apex_height, double s, double duration_s);
+                            double apex_height, double s, double duration_s,
+                            const SwingShape& shape = {});
 
 struct FootholdParams {
   double k_v = 0.03;       // velocity-error gain k_v [s], >= 0

@@ -16,6 +16,13 @@
 // the smoothing band (the sphere's front may overlap the riser by up to r before). There is no
 // search for a farther closest point, so d and n are as smooth as the terrain (C2 terrain:
 // continuous force Jacobian away from touchdown and the no-pull clip).
+// Footprint cap: the tangent plane of a steep, short riser (a smoothed step edge, peak slope
+// 9.4 for a 10 cm step over 2 cm) reaches far above the real ground; unbounded, it made a
+// 10 cm step behave as a 24 cm wall. So g is also bounded below by z_S - r - h_max, with
+// h_max the highest terrain at the centre and at (x_S +- r, y_S), (x_S, y_S +- r). On a plane
+// this bound is never the tighter one near contact ((1 - sin a)/cos a <= 1), so flat and
+// sloped ground stay exact; where it governs (a foot passing over an edge), d is continuous
+// and the force keeps the plane's normal.
 //
 // Force law (on the foot, World frame):
 //   d_dot = -n . v_WC                                   penetration rate [m/s]

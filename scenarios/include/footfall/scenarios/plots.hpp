@@ -1,0 +1,52 @@
+// PNG figures from CSV traces (write_trace_csv), rendered by gnuplot (Debian package
+// gnuplot-nox, terminal pngcairo):
+//   fig3_force_swing.png   the paper's Fig. 3: one foot's vertical force estimate of the
+//                          continuous and the discrete observer (and the integral one) with
+//                          the true force, over one swing (top: whole step, bottom: zoom on
+//                          the swing, where the estimate should be 0)
+//   fig7_contact.png       Fig. 7: subphase (with s_phi), foot height p_z, estimated foot force
+//                          f_z, P(c) with the true s and the detected s_hat, over a few steps
+//   fig9_early_contact.png Fig. 9: an unexpected early contact (true touchdown during the
+//                          scheduled swing), preferably one with a bounce: P(c), s, s_hat,
+//                          s_phi, and the true and estimated force (only if the trace has one)
+//   timed_vs_event.png     (render_comparison_plot) trunk pitch and the peak true foot force
+//                          (largest over the legs) of a timed and an event-mode run
+// Every PNG is written whole or not at all: gnuplot renders to a temporary name in the output
+// directory, which is renamed into place only after gnuplot succeeded and the file is not
+// empty.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace footfall::scenarios {
+
+class PlotError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlotOptions {
+  std::string tool = "gnuplot";  // program name (looked up on PATH) or path
+  int leg = 0;                   // 0..3 = FR, FL, RR, RL: the foot of Figs. 3 and 7
+  double t_start = 1.0;          // windows are chosen after this time [s]
+  double fig7_span = 2.5;        // [s] of Fig. 7
+  int width = 1000, height = 900;  // [px]
+};
+
+// Whether `tool` can be run (found on PATH, or an executable path).
+bool plot_tool_available(const std::string& tool = "gnuplot");
+
+// Renders fig3, fig7 and (when the trace has an early contact) fig9 from one trace into
+// out_dir (created if needed). Returns the PNGs written. Throws PlotError: the tool is missing
+// (the message says which package to install), the CSV lacks a column or has no rows, or the
+// tool failed (its stderr in the message).
+std::vector<std::string> render_plots(const std::string& trace_csv, const std::string& out_dir,
+                                      const PlotOptions& options = {});
+
+// The timed-vs-event comparison of two traces of the same scenario. Returns out_png.
+std::string render_comparison_plot(const std::string& timed_csv, const std::string& event_csv,
+                                   const std::string& out_png, const PlotOptions& options = {});
+
+}  // namespace footfall::scenarios

@@ -1,0 +1,100 @@
+// The scenario suite: load every scenario file of a directory (sorted), validate them all
+// first (any bad file: its messages, nothing is run, nothing written), then run every
+// scenario x mode job in parallel on a std::thread pool (each run is independent and
+// deterministic: its own Simbody models, sensors, estimator, controller). A progress line on
+// stderr, a summary table on stdout, a JSON summary per run plus summary.json (and optionally
+// CSV traces) written atomically into an output directory. The exit code is non-zero when any
+// expected metric leaves its tolerance, a run fails, or the determinism check (one run
+// repeated, traces compared bit for bit) finds a difference.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
+
+namespace footfall::scenarios {
+
+// Exit codes of run_scenarios / run_suite / the CLI commands.
+inline constexpr int kExitPass = 0;
+inline constexpr int kExitFail = 1;      // a metric out of tolerance, a run error, determinism
+inline constexpr int kExitBadInput = 2;  // a bad scenario file, an empty directory, bad options
+
+struct SuiteOptions {
+  std::string out_dir;          // "" = write nothing; created when needed
+  int jobs = 0;                 // worker threads; 0 = std::thread::hardware_concurrency()
+  bool write_traces = false;    // CSV trace per run (<out_dir>/<scenario>.<mode>.csv)
+  bool determinism_check = false;
+  // Which run to repeat: "<scenario>/<mode>" or "<scenario>" (its first mode); "" = the
+  // shortest run of the suite.
+  std::string determinism_run;
+  std::vector<std::string> only;  // run only these scenario names (empty = all)
+  bool progress = true;           // progress line on `err`
+  std::ostream* out = nullptr;    // summary table; nullptr = std::cout
+  std::ostream* err = nullptr;    // progress and messages; nullptr = std::cerr
+};
+
+struct RunReport {
+  std::string scenario;  // ScenarioFile::name
+  std::string file;
+  control::ControlMode mode = control::ControlMode::kTimed;
+  std::string run_name;  // "<scenario>/<mode>"
+  double duration = 0;   // simulated time asked for [s]
+  SimulationResult result;  // the trace is kept only for the determinism check
+  std::vector<Check> checks;
+  std::string error;     // what the run threw ("" = it completed)
+  bool passed() const;
+};
+
+struct SuiteReport {
+  std::vector<std::string> file_errors;  // one message per bad file (then nothing ran)
+  std::vector<RunReport> runs;           // file order, then mode order
+  bool determinism_checked = false;
+  bool determinism_ok = true;
+  std::string determinism_run;           // the run repeated
+  std::string determinism_detail;        // first difference, or "bit-identical (N samples)"
+  std::vector<std::string> written;      // output files written
+  std::string output_error;              // writing outputs failed
+  double wall_s = 0;
+  int exit_code = kExitPass;
+};
+
+// *.yaml and *.yml files of `dir`, sorted by name. Throws std::runtime_error if `dir` is not
+// a directory.
+std::vector<std::string> list_scenario_files(const std::string& dir);
+
+// Loads and validates every file; messages of bad files go to `errors` (one per file).
+std::vector<ScenarioFile> load_scenario_files(const std::vector<std::string>& files,
+                                              std::vector<std::string>& errors);
+
+// Runs the given scenario files (all validated first). Prints progress, the table and any
+// failure details; writes the outputs.
+SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOptions& options);
+// run_scenarios on list_scenario_files(dir).
+SuiteReport run_suite(const std::string& dir, const SuiteOptions& options);
+
+// The summary table (one line per run) and, below it, every failed check.
+void print_summary(const SuiteReport& report, std::ostream& out);
+
+// Bit-for-bit comparison of two traces (every double by its bit pattern, every flag and
+// mode); on a difference, `where` names the first sample, leg and field.
+bool traces_identical(const SimulationResult& a, const SimulationResult& b,
+                      std::string* where = nullptr);
+
+// JSON of one run (metrics, per-leg detection, force errors, locomotion, checks).
+std::string run_json(const RunReport& run);
+
+// ---------------------------------------------------------------------------------------------
+// Command-line entry points (scenarios/src/cli_commands.cpp) for scenarios/app/main.cpp.
+// Both print "footfall: error: ..." on stderr for bad input and return an exit code above.
+
+// `footfall run FILE`: one scenario file, all its modes.
+int run_command(const std::string& file, const SuiteOptions& options);
+// `footfall suite [DIR]`: every scenario of DIR ("" = default_suite_dir()).
+int suite_command(const std::string& dir, const SuiteOptions& options);
+// The suite shipped with the sources (FOOTFALL_SUITE_DIR when defined, else "scenarios/suite").
+std::string default_suite_dir();
+
+}  // namespace footfall::scenarios

@@ -1,0 +1,1000 @@
+#include "footfall/scenarios/scenario_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "footfall/model/legs.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/model/terrain.hpp"
+
+namespace footfall::scenarios {
+
+namespace fm = footfall::model;
+namespace fe = footfall::estimator;
+namespace fc = footfall::control;
+
+namespace {
+
+std::string locate(const std::string& file, int line, int column) {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
+  return s;
+}
+
+std::string format_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::string file, int line, int column, std::string key,
+                             std::string message)
+    : std::runtime_error(locate(file, line, column) + ": " +
+                         (key.empty() ? std::string() : key + ": ") + message),
+      file_(std::move(file)),
+      key_(std::move(key)),
+      message_(std::move(message)),
+      line_(line),
+      column_(column) {}
+
+std::string_view mode_key(fc::ControlMode mode) {
+  return mode == fc::ControlMode::kEventBased ? "event" : "timed";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Metrics
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double ms(double s) { return 1e3 * s; }
+
+// A delay is undefined when no edge was matched.
+double delay_or_nan(const EdgeDelays& d, bool mean) {
+  if (d.count == 0) return kNaN;
+  return ms(mean ? d.mean_s : d.max_s);
+}
+
+}  // namespace
+
+const std::vector<MetricInfo>& metric_table() {
+  using R = SimulationResult;
+  constexpr int C = static_cast<int>(fe::ObserverKind::kContinuous);
+  constexpr int D = static_cast<int>(fe::ObserverKind::kDiscrete);
+  constexpr int I = static_cast<int>(fe::ObserverKind::kIntegral);
+  static const std::vector<MetricInfo> table = {
+      {"accuracy", "", "fraction of samples (all legs, after settle) with s_hat = s, [0, 1]",
+       [](const R& r) { return r.detection.accuracy; }},
+      {"leg_accuracy", "", "the lowest per-leg accuracy, [0, 1]",
+       [](const R& r) {
+         double a = 1.0;
+         for (const auto& d : r.detection_per_leg) a = std::min(a, d.accuracy);
+         return a;
+       }},
+      {"touchdown_delay_mean", "ms", "mean touchdown detection delay (NaN if none matched)",
+       [](const R& r) { return delay_or_nan(r.detection.touchdown_delay, true); }},
+      {"touchdown_delay", "ms", "largest touchdown detection delay",
+       [](const R& r) { return delay_or_nan(r.detection.touchdown_delay, false); }},
+      {"liftoff_delay_mean", "ms", "mean lift-off detection delay",
+       [](const R& r) { return delay_or_nan(r.detection.liftoff_delay, true); }},
+      {"liftoff_delay", "ms", "largest lift-off detection delay",
+       [](const R& r) { return delay_or_nan(r.detection.liftoff_delay, false); }},
+      {"touchdowns", "", "true touchdowns after settle (all legs)",
+       [](const R& r) { return double(r.detection.touchdowns); }},
+      {"missed", "", "missed contacts (true stance never detected), all legs",
+       [](const R& r) { return double(r.detection.missed_contacts); }},
+      {"false_detections", "", "detected touchdowns matched to no true touchdown, all legs",
+       [](const R& r) { return double(r.detection.false_detections); }},
+      {"bounces", "", "true re-touchdowns within the bounce gap, all legs",
+       [](const R& r) { return double(r.locomotion.touchdown_bounces); }},
+      {"swing_rms_continuous", "N", "swing RMS force error, continuous observer",
+       [](const R& r) { return r.force.swing[C]; }},
+      {"swing_rms_discrete", "N", "swing RMS force error, discrete observer",
+       [](const R& r) { return r.force.swing[D]; }},
+      {"swing_rms_integral", "N", "swing RMS force error, integral observer",
+       [](const R& r) { return r.force.swing[I]; }},
+      {"swing_rms_ratio", "", "swing RMS continuous / discrete",
+       [](const R& r) { return r.force.swing[C] / r.force.swing[D]; }},
+      {"settled_swing_rms_continuous", "N",
+       "settled-swing RMS force error (the observer's own disturbance), continuous",
+       [](const R& r) { return r.force.swing_settled[C]; }},
+      {"settled_swing_rms_discrete", "N", "settled-swing RMS force error, discrete",
+       [](const R& r) { return r.force.swing_settled[D]; }},
+      {"settled_swing_rms_integral", "N", "settled-swing RMS force error, integral",
+       [](const R& r) { return r.force.swing_settled[I]; }},
+      {"settled_swing_rms_ratio", "",
+       "settled-swing RMS continuous / discrete (the paper's Fig. 3 ratio: 8.7 / 4.1 = 2.1)",
+       [](const R& r) { return r.force.swing_settled[C] / r.force.swing_settled[D]; }},
+      {"stance_rms_continuous", "N", "stance RMS force error, continuous observer",
+       [](const R& r) { return r.force.stance[C]; }},
+      {"stance_rms_discrete", "N", "stance RMS force error, discrete observer",
+       [](const R& r) { return r.force.stance[D]; }},
+      {"stance_rms_integral", "N", "stance RMS force error, integral observer",
+       [](const R& r) { return r.force.stance[I]; }},
+      {"falls", "", "1 if the robot fell, else 0 (`falls: 0` is short for falls_max: 0)",
+       [](const R& r) { return r.locomotion.fell ? 1.0 : 0.0; }},
+      {"roll", "deg", "largest |roll| after settle",
+       [](const R& r) { return r.locomotion.max_roll_deg; }},
+      {"pitch", "deg", "largest |pitch| after settle",
+       [](const R& r) { return r.locomotion.max_pitch_deg; }},
+      {"height_dev", "m", "largest trunk height deviation above the ground after settle",
+       [](const R& r) { return r.locomotion.max_height_dev; }},
+      {"vx", "m_s", "mean trunk x velocity after settle [m/s]",
+       [](const R& r) { return r.locomotion.mean_vx; }},
+      {"peak_force", "N", "largest true normal force on any foot after settle",
+       [](const R& r) { return r.locomotion.peak_normal_force; }},
+      {"rejected", "", "estimator samples refused (non-finite input)",
+       [](const R& r) { return double(r.estimator_rejected); }},
+  };
+  return table;
+}
+
+const MetricInfo* find_metric(std::string_view name) {
+  for (const auto& m : metric_table())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::vector<Check> check_expectations(const Expectations& expect, const SimulationResult& r) {
+  std::vector<Check> out;
+  for (const Bound& b : expect.bounds) {
+    Check c;
+    c.bound = b;
+    const MetricInfo* m = find_metric(b.metric);
+    c.value = m ? m->value(r) : kNaN;
+    c.passed = std::isfinite(c.value) && (b.is_min ? c.value >= b.limit : c.value <= b.limit);
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string describe_check(const Check& c) {
+  const MetricInfo* m = find_metric(c.bound.metric);
+  const std::string unit = m && !m->unit.empty()
+                               ? " " + std::string(m->unit == "m_s" ? "m/s" : m->unit)
+                               : std::string();
+  std::string s = c.bound.metric + " = " +
+                  (std::isfinite(c.value) ? format_number(c.value) : std::string("n/a")) + unit;
+  if (c.passed)
+    s += c.bound.is_min ? " >= " : " <= ";
+  else
+    s += c.bound.is_min ? " < min " : " > max ";
+  s += format_number(c.bound.limit) + unit;
+  if (!c.passed && !std::isfinite(c.value)) s += " (metric undefined for this run)";
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading YAML strictly
+
+namespace {
+
+struct Ctx {
+  std::string source;
+  std::string base_dir;
+};
+
+[[noreturn]] void fail_at(const Ctx& ctx, const YAML::Mark& mark, const std::string& key,
+                          const std::string& message) {
+  if (mark.is_null()) throw ScenarioError(ctx.source, 0, 0, key, message);
+  throw ScenarioError(ctx.source, mark.line + 1, mark.column + 1, key, message);
+}
+
+std::string type_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Scalar: return n.Tag() == "!" ? "a string" : "a scalar";
+    case YAML::NodeType::Sequence: return "a sequence";
+    case YAML::NodeType::Map: return "a map";
+    default: return "an undefined value";
+  }
+}
+
+int edit_distance(std::string_view a, std::string_view b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string suggest(const std::string& key, const std::vector<std::string>& known) {
+  std::string best;
+  int best_d = 1 << 30;
+  for (const auto& k : known) {
+    const int d = edit_distance(key, k);
+    if (d < best_d) best_d = d, best = k;
+  }
+  std::string s;
+  if (!best.empty() && best_d <= std::max<int>(2, static_cast<int>(key.size()) / 3))
+    s = " (did you mean '" + best + "'?)";
+  s += "; known keys:";
+  for (size_t i = 0; i < known.size(); ++i) s += (i ? ", " : " ") + known[i];
+  return s;
+}
+
+// A value range; the bounds are inclusive unless marked open; +-inf means unbounded.
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+  bool contains(double v) const {
+    if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+    if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+    return true;
+  }
+  std::string text(std::string_view unit) const {
+    const std::string u = unit.empty() ? "" : " " + std::string(unit);
+    if (lo == -kInf && hi == kInf) return "must be finite";
+    if (hi == kInf) return std::string("must be ") + (lo_open ? "> " : ">= ") + format_number(lo) + u;
+    if (lo == -kInf) return std::string("must be ") + (hi_open ? "< " : "<= ") + format_number(hi) + u;
+    return std::string("must be in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
+           format_number(hi) + (hi_open ? ")" : "]") + u;
+  }
+};
+Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+Range open(double lo, double hi) { return {lo, hi, true, true}; }
+Range lopen(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
+Range ropen(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
+Range nonnegative() { return {0, kInf, false, false}; }
+
+class Map {
+ public:
+  Map(const Ctx& ctx, const YAML::Node& node, std::string path)
+      : ctx_(ctx), node_(node), path_(std::move(path)) {
+    if (node.IsNull()) return;  // an empty section
+    if (!node.IsMap())
+      fail_at(ctx, node.Mark(), path_, "expected a map of keys, got " + type_name(node));
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node& k = it->first;
+      if (!k.IsScalar())
+        fail_at(ctx, k.Mark(), path_, "keys must be plain names, got " + type_name(k));
+      const std::string name = k.Scalar();
+      for (const auto& e : entries_)
+        if (e.key == name)
+          fail_at(ctx, k.Mark(), join(name),
+                  "duplicate key (first given on line " + std::to_string(e.key_node.Mark().line + 1) + ")");
+      entries_.push_back({name, k, it->second, false});
+    }
+  }
+
+  const std::string& path() const { return path_; }
+  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const Ctx& ctx() const { return ctx_; }
+  const YAML::Node& node() const { return node_; }
+  YAML::Mark mark() const { return node_.Mark(); }
+
+  // The value under `key` (marks the key as known), or nullptr.
+  const YAML::Node* get(const std::string& key) {
+    known_.push_back(key);
+    for (auto& e : entries_)
+      if (e.key == key) {
+        e.used = true;
+        return &e.value;
+      }
+    return nullptr;
+  }
+  bool has(const std::string& key) const {
+    for (const auto& e : entries_)
+      if (e.key == key) return true;
+    return false;
+  }
+  YAML::Mark key_mark(const std::string& key) const {
+    for (const auto& e : entries_)
+      if (e.key == key) return e.key_node.Mark();
+    return node_.Mark();
+  }
+
+  // Rejects the first key never asked for.
+  void done() const {
+    for (const auto& e : entries_)
+      if (!e.used) fail_at(ctx_, e.key_node.Mark(), join(e.key), "unknown key" + suggest(e.key, known_));
+  }
+
+  struct Entry {
+    std::string key;
+    YAML::Node key_node, value;
+    bool used = false;
+  };
+  std::vector<Entry>& entries() { return entries_; }
+
+ private:
+  const Ctx& ctx_;
+  YAML::Node node_;
+  std::string path_;
+  std::vector<Entry> entries_;
+  std::vector<std::string> known_;
+};
+
+double to_number(const Ctx& ctx, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar() || n.Tag() == "!")
+    fail_at(ctx, n.Mark(), key, "expected a number, got " + type_name(n));
+  double v = 0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail_at(ctx, n.Mark(), key, "expected a number, got '" + n.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) fail_at(ctx, n.Mark(), key, "must be finite, got " + n.Scalar());
+  return v;
+}
+
+void check_range(const Ctx& ctx, const YAML::Node& n, const std::string& key, double v,
+                 const Range& r, std::string_view unit) {
+  if (!r.contains(v)) fail_at(ctx, n.Mark(), key, r.text(unit) + ", got " + format_number(v));
+}
+
+bool number(Map& m, const std::string& key, double& out, const Range& r, std::string_view unit = "") {
+  const YAML::Node* n = m.get(key);
+  if (!n) return false;
+  const std::string path = m.join(key);
+  const double v = to_number(m.ctx(), *n, path);
+  check_range(m.ctx(), *n, path, v, r, unit);
+  out = v;
+  return true;
+}
+
+template <class Int>
+bool integer(Map& m, const std::string& key, Int& out, long long lo, long long hi) {
+  const YAML::Node* n = m.get(key);
+  if (!n) return false;
+  const std::string path = m.join(key);
+  if (!n->IsScalar() || n->Tag() == "!")
+    fail_at(m.ctx(), n->Mark(), path, "expected an integer, got " + type_name(*n));
+  long long v = 0;
+  try {
+    v = n->as<long long>();
+  } catch (const YAML::Exception&) {
+    fail_at(m.ctx(), n->Mark(), path, "expected an integer, got '" + n->Scalar() + "'");
+  }
+  if (v < lo || v > hi)
+    fail_at(m.ctx(), n->Mark(), path,
+            "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                std::to_string(v));
+  out = static_cast<Int>(v);
+  return true;
+}
+
+bool boolean(Map& m, const std::string& key, bool& out) {
+  const YAML::Node* n = m.get(key);
+  if (!n) return false;
+  const std::string path = m.join(key);
+  if (!n->IsScalar() || n->Tag() == "!")
+    fail_at(m.ctx(), n->Mark(), path, "expected true or false, got " + type_name(*n));
+  try {
+    out = n->as<bool>();
+  } catch (const YAML::Exception&) {
+    fail_at(m.ctx(), n->Mark(), path, "expected true or false, got '" + n->Scalar() + "'");
+  }
+  return true;
+}
+
+bool string(Map& m, const std::string& key, std::string& out) {
+  const YAML::Node* n = m.get(key);
+  if (!n) return false;
+  if (!n->IsScalar()) fail_at(m.ctx(), n->Mark(), m.join(key), "expected a string, got " + type_name(*n));
+  out = n->Scalar();
+  return true;
+}
+
+// One of `names` (returns its index), or -1 when absent.
+int choice(Map& m, const std::string& key, const std::vector<std::string>& names) {
+  const YAML::Node* n = m.get(key);
+  if (!n) return -1;
+  const std::string path = m.join(key);
+  std::string list;
+  for (size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + names[i];
+  if (!n->IsScalar()) fail_at(m.ctx(), n->Mark(), path, "expected one of " + list + ", got " + type_name(*n));
+  for (size_t i = 0; i < names.size(); ++i)
+    if (n->Scalar() == names[i]) return static_cast<int>(i);
+  fail_at(m.ctx(), n->Mark(), path, "must be one of " + list + ", got '" + n->Scalar() + "'");
+}
+
+// A 3-vector: [x, y, z], or one number for all three.
+bool vector3(Map& m, const std::string& key, Eigen::Vector3d& out, const Range& r,
+             std::string_view unit = "") {
+  const YAML::Node* n = m.get(key);
+  if (!n) return false;
+  const std::string path = m.join(key);
+  if (n->IsScalar()) {
+    const double v = to_number(m.ctx(), *n, path);
+    check_range(m.ctx(), *n, path, v, r, unit);
+    out.setConstant(v);
+    return true;
+  }
+  if (!n->IsSequence() || n->size() != 3)
+    fail_at(m.ctx(), n->Mark(), path,
+            "expected a number or a sequence of 3 numbers, got " +
+                (n->IsSequence() ? "a sequence of " + std::to_string(n->size()) : type_name(*n)));
+  for (int i = 0; i < 3; ++i) {
+    const YAML::Node e = (*n)[i];
+    const std::string p = path + "[" + std::to_string(i) + "]";
+    const double v = to_number(m.ctx(), e, p);
+    check_range(m.ctx(), e, p, v, r, unit);
+    out[i] = v;
+  }
+  return true;
+}
+
+// Runs a validate()-style check, turning its exception into a ScenarioError at `mark`.
+template <class F>
+void wrap(const Ctx& ctx, const YAML::Mark& mark, const std::string& key, F&& f) {
+  try {
+    f();
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail_at(ctx, mark, key, e.what());
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sections
+
+fm::TerrainSpec read_terrain(const Ctx& ctx, const YAML::Node& node, const std::string& path,
+                             std::uint64_t default_seed, int depth) {
+  Map m(ctx, node, path);
+  if (node.IsNull()) return {};
+  const int kind = choice(m, "kind", {"flat", "step", "boxes", "slope", "rough", "composite"});
+  if (kind < 0) fail_at(ctx, m.mark(), path, "missing key 'kind' (flat, step, boxes, slope, rough, composite)");
+  fm::TerrainSpec spec;
+  const Range height = closed(-10, 10);
+  switch (kind) {
+    case 0: {
+      fm::FlatParams p;
+      number(m, "height", p.height, height, "m");
+      spec.params = p;
+      break;
+    }
+    case 1: {
+      fm::StepParams p;
+      number(m, "x_edge", p.x_edge, closed(-100, 100), "m");
+      number(m, "height_before", p.height_before, height, "m");
+      number(m, "height_after", p.height_after, height, "m");
+      number(m, "smoothing_width", p.smoothing_width, closed(0, 1), "m");
+      spec.params = p;
+      break;
+    }
+    case 2: {
+      fm::BoxesParams p;
+      number(m, "base_height", p.base_height, height, "m");
+      number(m, "edge_width", p.edge_width, closed(0, 1), "m");
+      const YAML::Node* blocks = m.get("blocks");
+      if (!blocks) fail_at(ctx, m.mark(), path, "missing key 'blocks' (a sequence of blocks)");
+      if (!blocks->IsSequence())
+        fail_at(ctx, blocks->Mark(), m.join("blocks"), "expected a sequence of blocks, got " + type_name(*blocks));
+      for (size_t i = 0; i < blocks->size(); ++i) {
+        const std::string bp = m.join("blocks") + "[" + std::to_string(i) + "]";
+        Map b(ctx, (*blocks)[i], bp);
+        fm::Block blk;
+        const char* keys[] = {"x_min", "x_max", "y_min", "y_max", "top"};
+        double* vals[] = {&blk.x_min, &blk.x_max, &blk.y_min, &blk.y_max, &blk.top};
+        for (int j = 0; j < 5; ++j)
+          if (!number(b, keys[j], *vals[j], j < 4 ? closed(-100, 100) : height, "m"))
+            fail_at(ctx, b.mark(), bp, std::string("missing key '") + keys[j] + "'");
+        b.done();
+        if (!(blk.x_max > blk.x_min)) fail_at(ctx, b.key_mark("x_max"), bp + ".x_max", "must be > x_min");
+        if (!(blk.y_max > blk.y_min)) fail_at(ctx, b.key_mark("y_max"), bp + ".y_max", "must be > y_min");
+        p.blocks.push_back(blk);
+      }
+      spec.params = p;
+      break;
+    }
+    case 3: {
+      fm::SlopeParams p;
+      double angle_deg = 0, h0 = 0;
+      Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+      const bool has_angle = number(m, "angle_deg", angle_deg, open(-60, 60), "deg");
+      const bool has_normal = vector3(m, "normal", normal, closed(-1e3, 1e3));
+      number(m, "height_at_origin", h0, height, "m");
+      if (has_angle && has_normal)
+        fail_at(ctx, m.key_mark("normal"), m.join("normal"), "give either angle_deg or normal, not both");
+      if (has_normal) {
+        if (!(normal.z() > 0)) fail_at(ctx, m.key_mark("normal"), m.join("normal"), "must point up (z > 0)");
+        p.normal = normal;
+        p.height_at_origin = h0;
+      } else {
+        p = fm::SlopeParams::incline_along_x(angle_deg * std::numbers::pi / 180, h0);
+      }
+      spec.params = p;
+      break;
+    }
+    case 4: {
+      fm::RoughParams p;
+      p.seed = default_seed;
+      number(m, "amplitude", p.amplitude, closed(0, 0.2), "m");
+      number(m, "correlation_length", p.correlation_length, lopen(0, 100), "m");
+      integer(m, "seed", p.seed, 0, std::numeric_limits<long long>::max());
+      if (integer(m, "num_waves", p.num_waves, 8, 4096) && p.num_waves % 8 != 0)
+        fail_at(ctx, m.get("num_waves")->Mark(), m.join("num_waves"),
+                "must be a multiple of 8, got " + std::to_string(p.num_waves));
+      number(m, "mean_height", p.mean_height, height, "m");
+      spec.params = p;
+      break;
+    }
+    case 5: {
+      if (depth > 8) fail_at(ctx, m.mark(), path, "composites nested too deeply");
+      fm::CompositeParams p;
+      const YAML::Node* parts = m.get("parts");
+      if (!parts || !parts->IsSequence() || parts->size() == 0)
+        fail_at(ctx, parts ? parts->Mark() : m.mark(), m.join("parts"),
+                "a composite needs a non-empty sequence of terrains");
+      for (size_t i = 0; i < parts->size(); ++i)
+        p.parts.push_back(read_terrain(ctx, (*parts)[i], m.join("parts") + "[" + std::to_string(i) + "]",
+                                       default_seed + i, depth + 1));
+      spec.params = p;
+      break;
+    }
+  }
+  m.done();
+  wrap(ctx, m.mark(), path, [&] { (void)fm::make_terrain(spec); });
+  return spec;
+}
+
+void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
+  Map m(ctx, node, "robot");
+  std::string urdf;
+  if (string(m, "urdf", urdf) && urdf != "embedded") {
+    std::filesystem::path p(urdf);
+    if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
+    if (!std::filesystem::exists(p))
+      fail_at(ctx, m.get("urdf")->Mark(), "robot.urdf", "no such file: " + p.string());
+    cfg.urdf = p.lexically_normal().string();
+  }
+  boolean(m, "joint_friction", cfg.joint_friction);
+  number(m, "default_foot_radius", cfg.legs.default_foot_radius, lopen(0, 0.2), "m");
+  if (const YAML::Node* legs = m.get("legs")) {
+    Map lm(ctx, *legs, "robot.legs");
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const std::string name(fm::kLegNames[leg]);
+      const YAML::Node* ln = lm.get(name);
+      if (!ln) continue;
+      Map l(ctx, *ln, lm.join(name));
+      string(l, "foot", cfg.legs.foot_links[leg]);
+      if (const YAML::Node* j = l.get("joints")) {
+        if (!j->IsSequence() || j->size() != 3)
+          fail_at(ctx, j->Mark(), l.join("joints"),
+                  "expected a sequence of 3 joint names (abad, hip, knee)");
+        for (int k = 0; k < 3; ++k) {
+          if (!(*j)[k].IsScalar())
+            fail_at(ctx, (*j)[k].Mark(), l.join("joints"), "joint names must be strings");
+          cfg.legs.joints[leg][k] = (*j)[k].Scalar();
+        }
+      }
+      l.done();
+    }
+    lm.done();
+  }
+  m.done();
+  // The robot file and leg map are checked now (cheap), not when the run starts.
+  wrap(ctx, m.mark(), "robot", [&] {
+    (void)fm::load_quadruped(cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf, cfg.legs);
+  });
+}
+
+void read_contact(Map& m, fm::ContactParams& c) {
+  number(m, "stiffness", c.stiffness, lopen(0, 1e8), "N/m");
+  number(m, "dissipation", c.dissipation, closed(0, 100), "s/m");
+  number(m, "friction_coefficient", c.friction_coefficient, closed(0, 5));
+  number(m, "slip_velocity", c.slip_velocity, lopen(0, 1), "m/s");
+  number(m, "foot_radius", c.foot_radius, lopen(0, 0.2), "m");
+  m.done();
+}
+
+fc::GaitParams read_gait(const Ctx& ctx, const YAML::Node& node) {
+  Map m(ctx, node, "gait");
+  const std::vector<std::string> names = {"stand", "trot", "pace", "bound", "walk"};
+  const fc::GaitType types[] = {fc::GaitType::kStand, fc::GaitType::kTrot, fc::GaitType::kPace,
+                                fc::GaitType::kBound, fc::GaitType::kWalk};
+  const int type = choice(m, "type", names);
+  fc::GaitParams g = fc::GaitParams::make(type < 0 ? fc::GaitType::kTrot : types[type]);
+  number(m, "t0", g.t0_s, closed(0, 1e4), "s");
+  number(m, "period", g.period_s, lopen(0, 10), "s");
+  number(m, "duty", g.duty, lopen(0, 1));
+  if (const YAML::Node* o = m.get("offsets")) {
+    if (!o->IsSequence() || o->size() != kNumLegs)
+      fail_at(ctx, o->Mark(), "gait.offsets", "expected a sequence of 4 numbers (FR, FL, RR, RL)");
+    for (int i = 0; i < kNumLegs; ++i) {
+      const std::string p = "gait.offsets[" + std::to_string(i) + "]";
+      const double v = to_number(ctx, (*o)[i], p);
+      check_range(ctx, (*o)[i], p, v, ropen(0, 1), "");
+      g.offsets[i] = v;
+    }
+  }
+  m.done();
+  wrap(ctx, m.mark(), "gait", [&] { g.validate(); });
+  return g;
+}
+
+void read_command(Map& m, fc::Command& c) {
+  number(m, "v_forward", c.v_forward, closed(-3, 3), "m/s");
+  number(m, "v_lateral", c.v_lateral, closed(-2, 2), "m/s");
+  number(m, "yaw_rate", c.yaw_rate, closed(-3, 3), "rad/s");
+  number(m, "body_height", c.body_height, closed(0.2, 0.7), "m");
+  m.done();
+}
+
+void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParams& c,
+                     std::optional<fc::ControlMode>& mode) {
+  Map m(ctx, node, "controller");
+  const int md = choice(m, "mode", {"timed", "event"});
+  if (md >= 0) mode = md == 0 ? fc::ControlMode::kTimed : fc::ControlMode::kEventBased;
+  number(m, "max_accel", c.max_accel, lopen(0, 100), "m/s^2");
+  number(m, "max_yaw_accel", c.max_yaw_accel, lopen(0, 100), "rad/s^2");
+  if (const YAML::Node* n = m.get("swing")) {
+    Map s(ctx, *n, "controller.swing");
+    number(s, "apex_height", c.swing.apex_height, closed(0, 0.4), "m");
+    number(s, "touchdown_depth", c.swing.touchdown_depth, closed(0, 0.1), "m");
+    number(s, "ff_mass", c.swing.ff_mass, closed(0, 20), "kg");
+    vector3(s, "kp", c.swing.gains.kp, closed(0, 1e5), "N/m");
+    vector3(s, "kd", c.swing.gains.kd, closed(0, 1e4), "N s/m");
+    number(s, "foothold_kv", c.swing.foothold.k_v, closed(0, 1), "s");
+    number(s, "max_reach", c.swing.foothold.max_reach, lopen(0, 1), "m");
+    s.done();
+  }
+  if (const YAML::Node* n = m.get("event")) {
+    Map e(ctx, *n, "controller.event");
+    number(e, "extend_speed", c.event.extend_speed, lopen(0, 10), "m/s");
+    number(e, "max_extend", c.event.max_extend, lopen(0, 1), "m");
+    vector3(e, "hold_kp", c.event.hold_gains.kp, closed(0, 1e5), "N/m");
+    vector3(e, "hold_kd", c.event.hold_gains.kd, closed(0, 1e4), "N s/m");
+    e.done();
+  }
+  if (const YAML::Node* n = m.get("balance")) {
+    Map b(ctx, *n, "controller.balance");
+    vector3(b, "kp_p", c.balance.kp_p, closed(0, 1e5), "1/s^2");
+    vector3(b, "kd_p", c.balance.kd_p, closed(0, 1e4), "1/s");
+    vector3(b, "kp_R", c.balance.kp_R, closed(0, 1e5), "1/s^2");
+    vector3(b, "kd_w", c.balance.kd_w, closed(0, 1e4), "1/s");
+    number(b, "mu", c.balance.mu, lopen(0, 5));
+    number(b, "fz_min", c.balance.fz_min, closed(0, 1e4), "N");
+    number(b, "fz_max", c.balance.fz_max, lopen(0, 1e5), "N");
+    number(b, "max_position_error", c.balance.max_position_error, lopen(0, 10), "m");
+    b.done();
+  }
+  m.done();
+}
+
+void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt) {
+  fe::EstimatorParams& e = cfg.estimator;
+  Map m(ctx, node, "estimator");
+  const int backend = choice(m, "backend", {"in_process", "fmi2", "fmi3"});
+  if (backend >= 0)
+    cfg.estimator_backend = backend == 0   ? EstimatorBackend::kInProcess
+                            : backend == 1 ? EstimatorBackend::kFmi2
+                                           : EstimatorBackend::kFmi3;
+  if (string(m, "fmu", cfg.fmu_path)) {
+    if (cfg.estimator_backend == EstimatorBackend::kInProcess)
+      fail_at(ctx, m.key_mark("fmu"), "estimator.fmu", "needs backend: fmi2 or fmi3");
+    std::filesystem::path p(cfg.fmu_path);
+    if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
+    if (!std::filesystem::exists(p))
+      fail_at(ctx, m.key_mark("fmu"), "estimator.fmu", "no such file: " + p.string());
+    cfg.fmu_path = p.lexically_normal().string();
+  }
+  const int obs = choice(m, "observer", {"continuous", "discrete", "integral"});
+  if (obs >= 0) e.observer.kind = static_cast<fe::ObserverKind>(obs);
+  {
+    // The cutoff limit depends on the observer and the sample period (observer.hpp).
+    const bool integral = e.observer.kind == fe::ObserverKind::kIntegral;
+    const double hi = integral ? 1.0 / (2 * std::numbers::pi * dt) : 0.5 / dt;
+    number(m, "cutoff_hz", e.observer.cutoff_hz, open(0, hi), "Hz");
+  }
+  if (const YAML::Node* n = m.get("phase")) {
+    Map p(ctx, *n, "estimator.phase");
+    auto& ph = e.contact.phase;
+    number(p, "mu_c0", ph.mu_c0, closed(-1, 2));
+    number(p, "var_c0", ph.var_c0, lopen(0, 10));
+    number(p, "mu_c1", ph.mu_c1, closed(-1, 2));
+    number(p, "var_c1", ph.var_c1, lopen(0, 10));
+    number(p, "mu_cbar0", ph.mu_cbar0, closed(-1, 2));
+    number(p, "var_cbar0", ph.var_cbar0, lopen(0, 10));
+    number(p, "mu_cbar1", ph.mu_cbar1, closed(-1, 2));
+    number(p, "var_cbar1", ph.var_cbar1, lopen(0, 10));
+    p.done();
+  }
+  if (const YAML::Node* n = m.get("height")) {
+    Map h(ctx, *n, "estimator.height");
+    number(h, "mean", e.contact.height.mu_zg_m, closed(-100, 100), "m");
+    number(h, "variance", e.contact.height.var_zg_m2, lopen(0, 100), "m^2");
+    h.done();
+  }
+  if (const YAML::Node* n = m.get("force")) {
+    Map f(ctx, *n, "estimator.force");
+    number(f, "mean", e.contact.force.mu_fc_N, closed(-1e5, 1e5), "N");
+    number(f, "variance", e.contact.force.var_fc_N2, lopen(0, 1e8), "N^2");
+    f.done();
+  }
+  if (const YAML::Node* n = m.get("covariance")) {
+    Map c(ctx, *n, "estimator.covariance");
+    number(c, "sigma_w", e.contact.fusion.var_w, lopen(0, 1e6));
+    number(c, "sigma_v1", e.contact.fusion.var_v1, lopen(0, 1e6));
+    number(c, "sigma_v2", e.contact.fusion.var_v2, lopen(0, 1e6));
+    c.done();
+  }
+  if (const YAML::Node* n = m.get("hysteresis")) {
+    Map h(ctx, *n, "estimator.hysteresis");
+    bool enabled = true;
+    boolean(h, "enabled", enabled);
+    number(h, "on_level", e.hysteresis.on_level, open(0, 1));
+    const bool has_off = number(h, "off_level", e.hysteresis.off_level, ropen(0, 1));
+    if (!enabled) {
+      if (has_off)
+        fail_at(ctx, h.key_mark("off_level"), "estimator.hysteresis.off_level",
+                "not used when enabled is false (one threshold: on_level)");
+      e.hysteresis.off_level = e.hysteresis.on_level;
+    } else if (e.hysteresis.off_level > e.hysteresis.on_level) {
+      fail_at(ctx, h.key_mark(has_off ? "off_level" : "on_level"), "estimator.hysteresis",
+              "off_level (" + format_number(e.hysteresis.off_level) + ") must be <= on_level (" +
+                  format_number(e.hysteresis.on_level) + ")");
+    }
+    h.done();
+  }
+  number(m, "t_delay", e.fsm.t_delay_s, closed(0, 10), "s");
+  number(m, "search_timeout", e.fsm.search_timeout_s, lopen(0, 100), "s");
+  if (const YAML::Node* n = m.get("force_map")) {
+    Map f(ctx, *n, "estimator.force_map");
+    number(f, "sigma_threshold", e.force_map.sigma_threshold_m, lopen(0, 1), "m");
+    number(f, "damping_max", e.force_map.damping_max_m, lopen(0, 1), "m");
+    f.done();
+  }
+  m.done();
+}
+
+void read_sensors(const Ctx& ctx, const YAML::Node& node, fm::SensorParams& s, double dt) {
+  Map m(ctx, node, "sensors");
+  integer(m, "encoder_counts", s.encoder_counts_per_motor_rev, 1, 1 << 30);
+  // gear_ratio is given per joint type (abad, hip, knee) and applies to every leg.
+  Eigen::Vector3d gear = s.gear_ratio.head<3>();
+  if (vector3(m, "gear_ratio", gear, lopen(0, 1000)))
+    for (int leg = 0; leg < kNumLegs; ++leg) s.gear_ratio.segment<3>(3 * leg) = gear;
+  number(m, "velocity_cutoff_hz", s.velocity_cutoff_hz, ropen(0, 0.5 / dt), "Hz");
+  if (const YAML::Node* n = m.get("noise")) {
+    Map z(ctx, *n, "sensors.noise");
+    number(z, "torque", s.tau_noise_std, closed(0, 100), "N m");
+    number(z, "orientation", s.orientation_noise_std, closed(0, 1), "rad");
+    number(z, "gyro", s.gyro_noise_std, closed(0, 10), "rad/s");
+    number(z, "gyro_bias", s.gyro_bias_std, closed(0, 10), "rad/s");
+    number(z, "position", s.position_noise_std, closed(0, 1), "m");
+    number(z, "velocity", s.velocity_noise_std, closed(0, 10), "m/s");
+    z.done();
+  }
+  m.done();
+}
+
+void read_mismatch(Map& m, fm::ModelMismatch& mm) {
+  number(m, "mass_scale", mm.mass_scale, lopen(0, 10));
+  number(m, "inertia_scale", mm.inertia_scale, lopen(0, 10));
+  vector3(m, "com_offset", mm.com_offset_B, closed(-0.5, 0.5), "m");
+  number(m, "added_damping", mm.added_damping, closed(0, 100), "N m s/rad");
+  number(m, "added_friction", mm.added_friction, closed(0, 100), "N m");
+  m.done();
+}
+
+void read_integrator(Map& m, fm::IntegratorConfig& c) {
+  number(m, "rtol", c.rtol, lopen(0, 0.1));
+  number(m, "atol_q", c.atol_q, lopen(0, 1), "rad or m");
+  number(m, "atol_u", c.atol_u, lopen(0, 10), "rad/s or m/s");
+  integer(m, "max_steps", c.max_steps, 1, 100'000'000);
+  number(m, "max_step", c.max_step, closed(0, 1), "s");
+  boolean(m, "restart_at_samples", c.restart_at_samples);
+  m.done();
+}
+
+void read_detection(Map& m, DetectionOptions& d) {
+  number(m, "match_window", d.match_window_s, closed(0, 1), "s");
+  number(m, "min_stance", d.min_stance_s, closed(0, 1), "s");
+  number(m, "bounce_gap", d.bounce_gap_s, closed(0, 1), "s");
+  m.done();
+}
+
+// Keys "<metric>_<min|max>[_<unit>]" and "falls".
+void read_expect(const Ctx& ctx, Map& m, Expectations& out, bool allow_modes,
+                 Expectations* timed, Expectations* event) {
+  std::map<std::string, std::pair<const MetricInfo*, bool>> keys;
+  std::vector<std::string> known;
+  for (const auto& mi : metric_table()) {
+    if (mi.name == "falls") continue;
+    for (const bool is_min : {true, false}) {
+      std::string k = std::string(mi.name) + (is_min ? "_min" : "_max");
+      if (!mi.unit.empty()) k += "_" + std::string(mi.unit);
+      keys[k] = {&mi, is_min};
+      known.push_back(k);
+    }
+  }
+  known.push_back("falls");
+  if (allow_modes) known.insert(known.end(), {"timed", "event"});
+  for (auto& e : m.entries()) {
+    e.used = true;
+    const std::string path = m.join(e.key);
+    if (allow_modes && (e.key == "timed" || e.key == "event")) {
+      Map sub(ctx, e.value, path);
+      read_expect(ctx, sub, e.key == "timed" ? *timed : *event, false, nullptr, nullptr);
+      continue;
+    }
+    Bound b;
+    b.line = e.key_node.Mark().line + 1;
+    if (e.key == "falls") {
+      const double v = to_number(ctx, e.value, path);
+      if (v != 0 && v != 1) fail_at(ctx, e.value.Mark(), path, "must be 0 or 1, got " + format_number(v));
+      b.metric = "falls";
+      b.is_min = v == 1;
+      b.limit = v;
+      out.bounds.push_back(b);
+      continue;
+    }
+    const auto it = keys.find(e.key);
+    if (it == keys.end())
+      fail_at(ctx, e.key_node.Mark(), path, "unknown expected metric" + suggest(e.key, known));
+    const MetricInfo& mi = *it->second.first;
+    b.metric = std::string(mi.name);
+    b.is_min = it->second.second;
+    b.limit = to_number(ctx, e.value, path);
+    const bool fraction = mi.name == "accuracy" || mi.name == "leg_accuracy";
+    const bool count = mi.unit.empty() && !fraction && mi.name.find("ratio") == std::string_view::npos;
+    if (fraction) check_range(ctx, e.value, path, b.limit, closed(0, 1), "");
+    if (count || mi.unit == "N" || mi.unit == "deg" || mi.unit == "m")
+      check_range(ctx, e.value, path, b.limit, nonnegative(), mi.unit == "m_s" ? "m/s" : mi.unit);
+    if (mi.name.find("ratio") != std::string_view::npos)
+      check_range(ctx, e.value, path, b.limit, nonnegative(), "");
+    out.bounds.push_back(b);
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+SimulationConfig ScenarioFile::config_for(fc::ControlMode mode) const {
+  SimulationConfig c = config;
+  c.controller.mode = mode;
+  c.name = name + "/" + std::string(mode_key(mode));
+  return c;
+}
+
+Expectations ScenarioFile::expectations_for(fc::ControlMode mode) const {
+  Expectations e = expect_common;
+  const Expectations& extra = mode == fc::ControlMode::kEventBased ? expect_event : expect_timed;
+  e.bounds.insert(e.bounds.end(), extra.bounds.begin(), extra.bounds.end());
+  return e;
+}
+
+ScenarioFile parse_scenario(const std::string& text, const std::string& source,
+                            const std::string& base_dir) {
+  const Ctx ctx{source, base_dir};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    fail_at(ctx, e.mark, "", "YAML syntax: " + e.msg);
+  }
+  if (!root.IsMap()) fail_at(ctx, root.Mark(), "", "a scenario file must be a map of sections, got " + type_name(root));
+
+  ScenarioFile sf;
+  sf.path = source;
+  sf.name = std::filesystem::path(source).stem().string();
+  SimulationConfig& cfg = sf.config;
+  Map m(ctx, root, "");
+
+  // Scalars first: other ranges depend on dt and duration.
+  if (string(m, "name", sf.name)) {
+    const YAML::Node* n = m.get("name");
+    if (sf.name.empty() || sf.name.find_first_of("/\\ \t") != std::string::npos)
+      fail_at(ctx, n->Mark(), "name", "must be a non-empty name without spaces or slashes");
+  }
+  string(m, "description", sf.description);
+  cfg.name = sf.name;
+  number(m, "dt", cfg.dt, lopen(0, 0.01), "s");
+  number(m, "duration", cfg.duration, lopen(0, 600), "s");
+  number(m, "settle", cfg.settle, ropen(0, cfg.duration), "s");
+  std::uint64_t seed = cfg.sensors.seed;
+  integer(m, "seed", seed, 0, std::numeric_limits<long long>::max());
+  cfg.sensors.seed = seed;
+  cfg.sensors.dt = cfg.dt;
+  cfg.estimator.observer.dt = cfg.dt;
+  cfg.detection.dt = cfg.dt;
+  number(m, "initial_clearance", cfg.initial_clearance, ropen(0, 0.5), "m");
+  number(m, "contact_force_threshold", cfg.contact_force_threshold, closed(0, 1e4), "N");
+  number(m, "fall_height", cfg.fall_height, closed(0, 2), "m");
+  number(m, "fall_angle_deg", cfg.fall_angle_deg, lopen(0, 180), "deg");
+  boolean(m, "record_trace", cfg.record_trace);
+
+  if (const YAML::Node* n = m.get("robot")) read_robot(ctx, *n, cfg);
+  if (const YAML::Node* n = m.get("contact")) {
+    Map c(ctx, *n, "contact");
+    read_contact(c, cfg.contact);
+  }
+  if (const YAML::Node* n = m.get("terrain")) cfg.terrain = read_terrain(ctx, *n, "terrain", seed, 0);
+  if (const YAML::Node* n = m.get("gait")) cfg.controller.gait = read_gait(ctx, *n);
+  if (const YAML::Node* n = m.get("command")) {
+    Map c(ctx, *n, "command");
+    read_command(c, cfg.command);
+  }
+  std::optional<fc::ControlMode> mode;
+  if (const YAML::Node* n = m.get("controller")) read_controller(ctx, *n, cfg.controller, mode);
+  if (const YAML::Node* n = m.get("modes")) {
+    if (mode)
+      fail_at(ctx, n->Mark(), "modes", "give either controller.mode or modes, not both");
+    if (!n->IsSequence() || n->size() < 1 || n->size() > 2)
+      fail_at(ctx, n->Mark(), "modes", "expected a sequence of 1 or 2 modes (timed, event)");
+    for (size_t i = 0; i < n->size(); ++i) {
+      const YAML::Node e = (*n)[i];
+      if (!e.IsScalar() || (e.Scalar() != "timed" && e.Scalar() != "event"))
+        fail_at(ctx, e.Mark(), "modes[" + std::to_string(i) + "]",
+                "must be timed or event, got " + (e.IsScalar() ? "'" + e.Scalar() + "'" : type_name(e)));
+      const fc::ControlMode md = e.Scalar() == "event" ? fc::ControlMode::kEventBased : fc::ControlMode::kTimed;
+      if (std::find(sf.modes.begin(), sf.modes.end(), md) != sf.modes.end())
+        fail_at(ctx, e.Mark(), "modes[" + std::to_string(i) + "]", "mode given twice");
+      sf.modes.push_back(md);
+    }
+  } else {
+    sf.modes.push_back(mode.value_or(fc::ControlMode::kTimed));
+  }
+  cfg.controller.mode = sf.modes.front();
+  if (const YAML::Node* n = m.get("estimator")) read_estimator(ctx, *n, cfg, cfg.dt);
+  if (const YAML::Node* n = m.get("sensors")) read_sensors(ctx, *n, cfg.sensors, cfg.dt);
+  if (const YAML::Node* n = m.get("mismatch")) {
+    Map c(ctx, *n, "mismatch");
+    read_mismatch(c, cfg.mismatch);
+  }
+  if (const YAML::Node* n = m.get("integrator")) {
+    Map c(ctx, *n, "integrator");
+    read_integrator(c, cfg.integrator);
+  }
+  if (const YAML::Node* n = m.get("detection")) {
+    Map c(ctx, *n, "detection");
+    read_detection(c, cfg.detection);
+  }
+  if (const YAML::Node* n = m.get("expect")) {
+    Map e(ctx, *n, "expect");
+    read_expect(ctx, e, sf.expect_common, true, &sf.expect_timed, &sf.expect_event);
+    const auto runs = [&](fc::ControlMode md) {
+      return std::find(sf.modes.begin(), sf.modes.end(), md) != sf.modes.end();
+    };
+    if (e.has("timed") && !runs(fc::ControlMode::kTimed))
+      fail_at(ctx, e.key_mark("timed"), "expect.timed", "the scenario does not run in timed mode");
+    if (e.has("event") && !runs(fc::ControlMode::kEventBased))
+      fail_at(ctx, e.key_mark("event"), "expect.event", "the scenario does not run in event mode");
+  }
+  m.done();
+
+  // The structs' own checks on the assembled config (every run mode).
+  for (const fc::ControlMode md : sf.modes) {
+    const SimulationConfig c = sf.config_for(md);
+    try {
+      c.validate();
+    } catch (const std::exception& ex) {
+      throw ScenarioError(source, 0, 0, "", ex.what());
+    }
+  }
+  return sf;
+}
+
+ScenarioFile load_scenario_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path, 0, 0, "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read the file");
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  return parse_scenario(text.str(), path, base.empty() ? "." : base.string());
+}
+
+}  // namespace footfall::scenarios

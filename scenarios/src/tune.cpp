@@ -1,0 +1,699 @@
+#include "footfall/scenarios/tune.hpp"
+
+#include <nlopt.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/scenarios/output.hpp"
+#include "footfall/scenarios/scenario_file.hpp"
+
+namespace footfall::scenarios {
+namespace {
+
+namespace fe = footfall::estimator;
+namespace fm = footfall::model;
+
+// ---------------------------------------------------------------------------------------------
+// The optimized parameters: where each lives in TunedParams, its transform and bounds.
+
+struct ParamSlot {
+  TuneParameterInfo info;
+  double* (*field)(TunedParams&);
+};
+
+std::vector<ParamSlot> slots(const TuneOptions& o) {
+  std::vector<ParamSlot> v;
+  auto add = [&](const char* name, bool log, double lo, double hi, double* (*f)(TunedParams&)) {
+    v.push_back({{name, log, lo, hi}, f});
+  };
+  // Phase model (dimensionless subphase). Means of the 0-edges below 0.5, of the 1-edges
+  // above it, so mu_c0 < mu_c1 and mu_cbar0 < mu_cbar1 always hold.
+  if (o.tune_means) add("phase.mu_c0", false, -0.3, 0.45, [](TunedParams& p) { return &p.contact.phase.mu_c0; });
+  add("phase.var_c0", true, 1e-4, 1.0, [](TunedParams& p) { return &p.contact.phase.var_c0; });
+  if (o.tune_means) add("phase.mu_c1", false, 0.55, 1.3, [](TunedParams& p) { return &p.contact.phase.mu_c1; });
+  add("phase.var_c1", true, 1e-4, 1.0, [](TunedParams& p) { return &p.contact.phase.var_c1; });
+  if (o.tune_means) add("phase.mu_cbar0", false, -0.3, 0.45, [](TunedParams& p) { return &p.contact.phase.mu_cbar0; });
+  add("phase.var_cbar0", true, 1e-4, 1.0, [](TunedParams& p) { return &p.contact.phase.var_cbar0; });
+  if (o.tune_means) add("phase.mu_cbar1", false, 0.55, 1.3, [](TunedParams& p) { return &p.contact.phase.mu_cbar1; });
+  add("phase.var_cbar1", true, 1e-4, 1.0, [](TunedParams& p) { return &p.contact.phase.var_cbar1; });
+  // Height model [m], [m^2].
+  if (o.tune_means) add("height.mean", false, -0.1, 0.1, [](TunedParams& p) { return &p.contact.height.mu_zg_m; });
+  add("height.variance", true, 1e-6, 1.0, [](TunedParams& p) { return &p.contact.height.var_zg_m2; });
+  // Force model [N], [N^2].
+  if (o.tune_means) add("force.mean", false, 0.0, 150.0, [](TunedParams& p) { return &p.contact.force.mu_fc_N; });
+  add("force.variance", true, 1.0, 1e4, [](TunedParams& p) { return &p.contact.force.var_fc_N2; });
+  // Fusion covariances (only their ratios matter; bounds keep the redundant scale finite).
+  add("covariance.sigma_w", true, 1e-2, 1e2, [](TunedParams& p) { return &p.contact.fusion.var_w; });
+  add("covariance.sigma_v1", true, 1e-2, 1e2, [](TunedParams& p) { return &p.contact.fusion.var_v1; });
+  add("covariance.sigma_v2", true, 1e-2, 1e2, [](TunedParams& p) { return &p.contact.fusion.var_v2; });
+  return v;
+}
+
+constexpr double kOnLo = 0.2, kOnHi = 0.8, kBandHi = 0.3;
+
+double to_unit(const TuneParameterInfo& i, double v) {
+  v = std::clamp(v, i.lo, i.hi);
+  const double u = i.log_scale ? (std::log(v) - std::log(i.lo)) / (std::log(i.hi) - std::log(i.lo))
+                               : (v - i.lo) / (i.hi - i.lo);
+  return std::clamp(u, 0.0, 1.0);
+}
+
+double from_unit(const TuneParameterInfo& i, double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return i.log_scale ? std::exp(std::log(i.lo) + u * (std::log(i.hi) - std::log(i.lo)))
+                     : i.lo + u * (i.hi - i.lo);
+}
+
+std::vector<double> encode(const std::vector<ParamSlot>& s, const TuneOptions& o, TunedParams p) {
+  std::vector<double> x;
+  for (const ParamSlot& slot : s) x.push_back(to_unit(slot.info, *slot.field(p)));
+  if (o.tune_hysteresis) {
+    x.push_back(std::clamp((p.hysteresis.on_level - kOnLo) / (kOnHi - kOnLo), 0.0, 1.0));
+    x.push_back(std::clamp((p.hysteresis.on_level - p.hysteresis.off_level) / kBandHi, 0.0, 1.0));
+  }
+  return x;
+}
+
+// Components equal to the start's encoding x0 keep the base's value exactly (the log/exp
+// round trip is not exact), so the optimizer's first evaluation is the start itself.
+TunedParams decode(const std::vector<ParamSlot>& s, const TuneOptions& o, const TunedParams& base,
+                   const double* x, const std::vector<double>& x0) {
+  TunedParams p = base;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (x[i] != x0[i]) *s[i].field(p) = from_unit(s[i].info, x[i]);
+  if (o.tune_hysteresis) {
+    const size_t n = s.size();
+    if (x[n] != x0[n] || x[n + 1] != x0[n + 1]) {
+      p.hysteresis.on_level = kOnLo + std::clamp(x[n], 0.0, 1.0) * (kOnHi - kOnLo);
+      p.hysteresis.off_level =
+          std::max(0.0, p.hysteresis.on_level - std::clamp(x[n + 1], 0.0, 1.0) * kBandHi);
+    }
+  }
+  return p;
+}
+
+// The start with every optimized value clamped into its bounds.
+TunedParams clamp_start(const std::vector<ParamSlot>& s, const TuneOptions& o, TunedParams p) {
+  for (const ParamSlot& slot : s) {
+    double* v = slot.field(p);
+    *v = std::clamp(*v, slot.info.lo, slot.info.hi);
+  }
+  if (o.tune_hysteresis) {
+    p.hysteresis.on_level = std::clamp(p.hysteresis.on_level, kOnLo, kOnHi);
+    p.hysteresis.off_level = std::clamp(p.hysteresis.off_level,
+                                        std::max(0.0, p.hysteresis.on_level - kBandHi),
+                                        p.hysteresis.on_level);
+  }
+  return p;
+}
+
+void check_options(const TuneOptions& o) {
+  if (!(o.w_c >= 0 && o.w_n >= 0 && o.w_c + o.w_n > 0))
+    throw std::invalid_argument("tune: weights W_c, W_n must be >= 0, not both 0");
+  if (o.max_evals < 1) throw std::invalid_argument("tune: max_evals must be >= 1");
+  if (!(o.initial_step > 0 && o.initial_step <= 1))
+    throw std::invalid_argument("tune: initial_step must be in (0, 1]");
+}
+
+ContactEvaluation evaluate_impl(const std::vector<TuneRun>& runs, const TunedParams& params,
+                                const TuneOptions& o, bool metrics) {
+  const fe::ContactFusion fusion(params.contact);  // validates
+  fe::validate(params.hysteresis);
+  double se_c = 0, se_n = 0;
+  long count = 0;
+  std::vector<DetectionMetrics> parts;
+  std::array<std::vector<bool>, kNumLegs> s_seq, h_seq;
+  for (const TuneRun& run : runs) {
+    std::array<fe::Hysteresis, kNumLegs> hyst{
+        fe::Hysteresis(params.hysteresis, run.start_in_stance),
+        fe::Hysteresis(params.hysteresis, run.start_in_stance),
+        fe::Hysteresis(params.hysteresis, run.start_in_stance),
+        fe::Hysteresis(params.hysteresis, run.start_in_stance)};
+    if (metrics)
+      for (int l = 0; l < kNumLegs; ++l) s_seq[l].clear(), h_seq[l].clear();
+    const size_t n = run.samples();
+    for (size_t k = 0; k < n; ++k) {
+      const bool scored = static_cast<long>(k) >= run.settle_samples;
+      for (int l = 0; l < kNumLegs; ++l) {
+        const fe::LegContactProbabilities pc =
+            fusion.evaluate(run.s_phi[k][l], run.phi[k][l], run.p_z[k][l], run.f_z[k][l]);
+        const bool s_hat = hyst[l].update(pc.fused);
+        if (!scored) continue;
+        const double s = run.s_true[k][l] ? 1.0 : 0.0;
+        const double ec = s - (s_hat ? 1.0 : 0.0);
+        const double en = s - pc.fused;
+        se_c += ec * ec;
+        se_n += en * en;
+        ++count;
+        if (metrics) s_seq[l].push_back(run.s_true[k][l]), h_seq[l].push_back(s_hat);
+      }
+    }
+    if (metrics) {
+      DetectionOptions opt = run.detection;
+      opt.dt = run.dt;
+      for (int l = 0; l < kNumLegs; ++l) parts.push_back(detection_metrics(s_seq[l], h_seq[l], opt));
+    }
+  }
+  ContactEvaluation e;
+  if (count > 0) {
+    e.classifier_error = se_c / count;
+    e.probability_error = se_n / count;
+  }
+  e.cost = o.w_c * e.classifier_error + o.w_n * e.probability_error;
+  if (metrics) e.detection = combine(parts);
+  return e;
+}
+
+std::string fmt(const char* f, auto... a) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, f, a...);
+  return buf;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+TuneRun make_tune_run(const SimulationConfig& cfg, const SimulationResult& rec) {
+  if (rec.estimator_inputs.empty() || rec.estimator_inputs.size() != rec.true_contact.size())
+    throw std::invalid_argument("tune: run '" + cfg.name +
+                                "' has no recorded estimator inputs (record_estimator_inputs)");
+  // The estimator exactly as run_simulation builds it.
+  const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
+  const fm::RobotDescription robot = fm::apply_mismatch(fm::load_quadruped(urdf, cfg.legs), cfg.mismatch);
+  fe::EstimatorParams params = cfg.estimator;
+  params.fsm.start_in_stance = true;
+  fmu::InProcessEstimator est(robot, params);
+
+  TuneRun run;
+  run.name = cfg.name;
+  run.dt = cfg.dt;
+  run.settle_samples = static_cast<int>(std::ceil(cfg.settle / cfg.dt - 1e-9));
+  run.start_in_stance = true;
+  run.detection = cfg.detection;
+  run.detection.dt = cfg.dt;
+  const size_t n = rec.estimator_inputs.size();
+  run.s_phi.resize(n);
+  run.phi.resize(n);
+  run.p_z.resize(n);
+  run.f_z.resize(n);
+  run.s_true = rec.true_contact;
+  for (size_t k = 0; k < n; ++k) {
+    const fmu::SensorSample& in = rec.estimator_inputs[k];
+    const fe::EstimatorOutput& out = est.update(static_cast<double>(k) * cfg.dt, in);
+    if (out.status != fe::UpdateStatus::kOk)
+      throw std::runtime_error("tune: run '" + cfg.name + "': the estimator refused sample " +
+                               std::to_string(k) + " (" +
+                               std::string(fe::update_status_name(out.status)) +
+                               "); such runs cannot be replayed from cached model inputs");
+    for (int l = 0; l < kNumLegs; ++l) {
+      run.s_phi[k][l] = in.s_phi[l];
+      run.phi[k][l] = in.phi[l];
+      run.p_z[k][l] = est.dynamics().p_WF[l].z();
+      run.f_z[k][l] = out.legs[l].f_hat_W.z();
+    }
+  }
+  return run;
+}
+
+TuneRun record_tune_run(SimulationConfig cfg) {
+  cfg.controller.mode = control::ControlMode::kTimed;
+  cfg.record_trace = false;
+  cfg.record_estimator_inputs = true;
+  const SimulationResult rec = run_simulation(cfg);
+  return make_tune_run(cfg, rec);
+}
+
+std::string_view tune_algorithm_name(TuneAlgorithm a) {
+  switch (a) {
+    case TuneAlgorithm::kBobyqa: return "bobyqa";
+    case TuneAlgorithm::kNelderMead: return "neldermead";
+    case TuneAlgorithm::kSbplx: return "sbplx";
+  }
+  return "?";
+}
+
+ContactEvaluation evaluate_contact(const std::vector<TuneRun>& runs, const TunedParams& params,
+                                   const TuneOptions& options) {
+  check_options(options);
+  return evaluate_impl(runs, params, options, true);
+}
+
+ContactReplay replay_contact(const TuneRun& run, const TunedParams& params) {
+  const fe::ContactFusion fusion(params.contact);
+  std::array<fe::Hysteresis, kNumLegs> hyst{
+      fe::Hysteresis(params.hysteresis, run.start_in_stance),
+      fe::Hysteresis(params.hysteresis, run.start_in_stance),
+      fe::Hysteresis(params.hysteresis, run.start_in_stance),
+      fe::Hysteresis(params.hysteresis, run.start_in_stance)};
+  ContactReplay r;
+  r.p_contact.resize(run.samples());
+  r.s_hat.resize(run.samples());
+  for (size_t k = 0; k < run.samples(); ++k)
+    for (int l = 0; l < kNumLegs; ++l) {
+      const auto pc = fusion.evaluate(run.s_phi[k][l], run.phi[k][l], run.p_z[k][l], run.f_z[k][l]);
+      r.p_contact[k][l] = pc.fused;
+      r.s_hat[k][l] = hyst[l].update(pc.fused);
+    }
+  return r;
+}
+
+std::vector<TuneParameterInfo> tune_parameters(const TuneOptions& options) {
+  std::vector<TuneParameterInfo> v;
+  for (const ParamSlot& s : slots(options)) v.push_back(s.info);
+  if (options.tune_hysteresis) {
+    v.push_back({"hysteresis.on_level", false, kOnLo, kOnHi});
+    v.push_back({"hysteresis.band", false, 0.0, kBandHi});
+  }
+  return v;
+}
+
+namespace {
+
+struct Objective {
+  const std::vector<TuneRun>* runs = nullptr;
+  const std::vector<ParamSlot>* slots = nullptr;
+  const TuneOptions* options = nullptr;
+  const TunedParams* base = nullptr;
+  std::vector<double>* history = nullptr;
+  const std::vector<double>* x0 = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x;
+  std::exception_ptr error;
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  auto* o = static_cast<Objective*>(data);
+  try {
+    const TunedParams p = decode(*o->slots, *o->options, *o->base, x, *o->x0);
+    const double c = evaluate_impl(*o->runs, p, *o->options, false).cost;
+    o->history->push_back(c);
+    if (c < o->best) {
+      o->best = c;
+      o->best_x.assign(x, x + n);
+    }
+    return c;
+  } catch (...) {
+    o->error = std::current_exception();
+    return std::numeric_limits<double>::max();
+  }
+}
+
+}  // namespace
+
+TuneResult tune_contact_models(const std::vector<TuneRun>& runs, const TunedParams& start,
+                               const TuneOptions& options) {
+  check_options(options);
+  if (runs.empty()) throw std::invalid_argument("tune: no runs to tune on");
+  const auto wall0 = std::chrono::steady_clock::now();
+  TuneResult res;
+  res.start = start;
+  res.before = evaluate_impl(runs, start, options, true);
+  const std::vector<ParamSlot> sl = slots(options);
+  // A start outside the bounds is clamped into them: the optimizer starts from there.
+  const TunedParams start_in_bounds = clamp_start(sl, options, start);
+  const std::vector<double> x0 = encode(sl, options, start_in_bounds);
+  std::vector<double> x = x0;
+  const unsigned n = static_cast<unsigned>(x.size());
+
+  nlopt_algorithm alg = NLOPT_LN_SBPLX;
+  if (options.algorithm == TuneAlgorithm::kBobyqa) alg = NLOPT_LN_BOBYQA;
+  if (options.algorithm == TuneAlgorithm::kNelderMead) alg = NLOPT_LN_NELDERMEAD;
+  nlopt_opt opt = nlopt_create(alg, n);
+  if (!opt) throw std::runtime_error("tune: nlopt_create failed");
+  struct Guard {
+    nlopt_opt o;
+    ~Guard() { nlopt_destroy(o); }
+  } guard{opt};
+  Objective obj;
+  obj.runs = &runs;
+  obj.slots = &sl;
+  obj.options = &options;
+  obj.base = &start_in_bounds;
+  obj.history = &res.cost_history;
+  obj.x0 = &x0;
+  nlopt_set_min_objective(opt, objective, &obj);
+  nlopt_set_lower_bounds1(opt, 0.0);
+  nlopt_set_upper_bounds1(opt, 1.0);
+  nlopt_set_maxeval(opt, options.max_evals);
+  nlopt_set_initial_step1(opt, options.initial_step);
+  nlopt_set_xtol_rel(opt, 0.0);
+  nlopt_set_ftol_rel(opt, 0.0);
+  double minf = 0;
+  const nlopt_result r = nlopt_optimize(opt, x.data(), &minf);
+  if (obj.error) std::rethrow_exception(obj.error);
+  switch (r) {
+    case NLOPT_SUCCESS: res.stop_reason = "success"; break;
+    case NLOPT_STOPVAL_REACHED: res.stop_reason = "stopval reached"; break;
+    case NLOPT_FTOL_REACHED: res.stop_reason = "ftol reached"; break;
+    case NLOPT_XTOL_REACHED: res.stop_reason = "xtol reached"; break;
+    case NLOPT_MAXEVAL_REACHED: res.stop_reason = "evaluation budget used"; break;
+    case NLOPT_MAXTIME_REACHED: res.stop_reason = "time limit"; break;
+    case NLOPT_ROUNDOFF_LIMITED: res.stop_reason = "roundoff limited"; break;
+    default: res.stop_reason = "nlopt error " + std::to_string(static_cast<int>(r)); break;
+  }
+  res.evaluations = static_cast<int>(res.cost_history.size());
+  res.best = start;
+  if (!obj.best_x.empty() && obj.best < res.before.cost)
+    res.best = decode(sl, options, start_in_bounds, obj.best_x.data(), x0);
+  res.after = evaluate_impl(runs, res.best, options, true);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parameter file.
+
+void write_tuned_params(const TunedParams& p, const std::string& path,
+                        const std::vector<std::string>& header) {
+  AtomicFile file(path);
+  std::ostream& o = file.stream();
+  for (const std::string& h : header) o << "# " << h << "\n";
+  auto num = [](double v) { return fmt("%.17g", v); };
+  const auto& ph = p.contact.phase;
+  o << "estimator:\n";
+  o << "  phase:\n";
+  o << "    mu_c0: " << num(ph.mu_c0) << "\n    var_c0: " << num(ph.var_c0) << "\n";
+  o << "    mu_c1: " << num(ph.mu_c1) << "\n    var_c1: " << num(ph.var_c1) << "\n";
+  o << "    mu_cbar0: " << num(ph.mu_cbar0) << "\n    var_cbar0: " << num(ph.var_cbar0) << "\n";
+  o << "    mu_cbar1: " << num(ph.mu_cbar1) << "\n    var_cbar1: " << num(ph.var_cbar1) << "\n";
+  o << "  height:   # [m], [m^2]\n";
+  o << "    mean: " << num(p.contact.height.mu_zg_m) << "\n    variance: "
+    << num(p.contact.height.var_zg_m2) << "\n";
+  o << "  force:    # [N], [N^2]\n";
+  o << "    mean: " << num(p.contact.force.mu_fc_N) << "\n    variance: "
+    << num(p.contact.force.var_fc_N2) << "\n";
+  o << "  covariance:\n";
+  o << "    sigma_w: " << num(p.contact.fusion.var_w) << "\n";
+  o << "    sigma_v1: " << num(p.contact.fusion.var_v1) << "\n";
+  o << "    sigma_v2: " << num(p.contact.fusion.var_v2) << "\n";
+  o << "  hysteresis:\n";
+  if (p.hysteresis.off_level == p.hysteresis.on_level) {
+    o << "    enabled: false\n    on_level: " << num(p.hysteresis.on_level) << "\n";
+  } else {
+    o << "    on_level: " << num(p.hysteresis.on_level) << "\n    off_level: "
+      << num(p.hysteresis.off_level) << "\n";
+  }
+  file.commit();
+}
+
+TunedParams read_tuned_params(const std::string& path, const TunedParams& base) {
+  TunedParams p = base;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  const YAML::Node est = root["estimator"];
+  if (!est || !est.IsMap()) throw std::runtime_error(path + ": no 'estimator:' map");
+  auto section = [&](const char* name,
+                     std::vector<std::pair<const char*, double*>> keys) {
+    const YAML::Node n = est[name];
+    if (!n) return;
+    if (!n.IsMap()) throw std::runtime_error(path + ": estimator." + name + ": not a map");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      auto it = std::find_if(keys.begin(), keys.end(), [&](auto& e) { return k == e.first; });
+      if (it == keys.end()) {
+        if (std::string(name) == "hysteresis" && k == "enabled") continue;
+        throw std::runtime_error(path + ": estimator." + name + "." + k + ": unknown key");
+      }
+      try {
+        *it->second = kv.second.as<double>();
+      } catch (const std::exception&) {
+        throw std::runtime_error(path + ": estimator." + name + "." + k + ": not a number");
+      }
+    }
+  };
+  auto& ph = p.contact.phase;
+  section("phase", {{"mu_c0", &ph.mu_c0}, {"var_c0", &ph.var_c0}, {"mu_c1", &ph.mu_c1},
+                    {"var_c1", &ph.var_c1}, {"mu_cbar0", &ph.mu_cbar0}, {"var_cbar0", &ph.var_cbar0},
+                    {"mu_cbar1", &ph.mu_cbar1}, {"var_cbar1", &ph.var_cbar1}});
+  section("height", {{"mean", &p.contact.height.mu_zg_m}, {"variance", &p.contact.height.var_zg_m2}});
+  section("force", {{"mean", &p.contact.force.mu_fc_N}, {"variance", &p.contact.force.var_fc_N2}});
+  section("covariance", {{"sigma_w", &p.contact.fusion.var_w}, {"sigma_v1", &p.contact.fusion.var_v1},
+                         {"sigma_v2", &p.contact.fusion.var_v2}});
+  bool has_off = false;
+  if (const YAML::Node h = est["hysteresis"]; h && h.IsMap()) has_off = bool(h["off_level"]);
+  section("hysteresis", {{"on_level", &p.hysteresis.on_level}, {"off_level", &p.hysteresis.off_level}});
+  if (const YAML::Node h = est["hysteresis"]; h && h["enabled"] && !h["enabled"].as<bool>())
+    p.hysteresis.off_level = p.hysteresis.on_level;
+  (void)has_off;
+  try {
+    fe::validate(p.contact);
+    fe::validate(p.hysteresis);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command.
+
+namespace {
+
+// The built-in tuning set: the suite's paper-like scenarios (scenarios/suite/*.yaml, same
+// settings), trained on flat ground, rough ground and the early-contact bounce, held out on a
+// step up and a slope.
+constexpr const char* kBuiltinTrain[] = {
+    R"(name: paper_flat_trot
+duration: 4.0
+settle: 1.0
+seed: 1
+terrain: {kind: flat}
+gait: {type: trot, period: 0.8, duty: 0.5}
+modes: [timed]
+estimator: {observer: discrete, cutoff_hz: 15}
+)",
+    R"(name: rough_terrain
+duration: 4.0
+settle: 1.0
+seed: 2
+terrain: {kind: rough, amplitude: 0.01, correlation_length: 0.2, seed: 7}
+gait: {type: trot, period: 0.8}
+command: {v_forward: 0.2}
+modes: [timed]
+)",
+    R"(name: foot_bounce
+duration: 4.0
+settle: 0.5
+seed: 7
+terrain:
+  kind: boxes
+  blocks:
+    - {x_min: 0.42, x_max: 0.80, y_min: -0.30, y_max: -0.05, top: 0.03}
+gait: {type: trot, period: 0.8}
+command: {v_forward: 0.15}
+modes: [timed]
+)"};
+constexpr const char* kBuiltinHoldout[] = {
+    R"(name: small_step
+duration: 4.0
+settle: 0.5
+seed: 3
+terrain: {kind: step, x_edge: 0.55, height_before: 0.0, height_after: 0.04}
+gait: {type: trot, period: 0.6}
+command: {v_forward: 0.3}
+modes: [timed]
+)",
+    R"(name: slope
+duration: 4.0
+settle: 1.0
+seed: 8
+terrain: {kind: slope, angle_deg: 8}
+gait: {type: trot, period: 0.6}
+command: {v_forward: 0.3}
+modes: [timed]
+)"};
+
+std::vector<SimulationConfig> load_set(const std::vector<std::string>& files,
+                                       const char* const* builtin, size_t n_builtin,
+                                       double max_duration) {
+  std::vector<SimulationConfig> v;
+  if (files.empty()) {
+    for (size_t i = 0; i < n_builtin; ++i)
+      v.push_back(parse_scenario(builtin[i], "<built-in tune set>").config_for(control::ControlMode::kTimed));
+  } else {
+    for (const std::string& f : files)
+      v.push_back(load_scenario_file(f).config_for(control::ControlMode::kTimed));
+  }
+  for (SimulationConfig& c : v) {
+    if (max_duration > 0 && c.duration > max_duration) c.duration = max_duration;
+    if (c.settle >= c.duration) c.settle = 0.5 * c.duration;
+    c.record_trace = false;
+  }
+  return v;
+}
+
+// Runs f(i) for i in [0, n) on `jobs` threads; rethrows the first exception.
+template <class F>
+void parallel_for(size_t n, int jobs, F&& f) {
+  std::atomic<size_t> next{0};
+  std::exception_ptr error;
+  std::mutex mu;
+  auto worker = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < n;) {
+      try {
+        f(i);
+      } catch (...) {
+        std::lock_guard lock(mu);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const int t = std::max(1, std::min<int>(jobs, static_cast<int>(n)));
+  for (int k = 1; k < t; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+std::string row(const std::string& name, const ContactEvaluation& b, const ContactEvaluation& a) {
+  return fmt("  %-28s %9.5f %9.5f   %7.3f %7.3f   %7.2f %7.2f\n", name.c_str(), b.cost, a.cost,
+             100 * b.detection.accuracy, 100 * a.detection.accuracy,
+             1e3 * b.detection.touchdown_delay.mean_s, 1e3 * a.detection.touchdown_delay.mean_s);
+}
+
+}  // namespace
+
+int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream& err) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  std::vector<SimulationConfig> train, holdout;
+  try {
+    train = load_set(opt.train_files, kBuiltinTrain, std::size(kBuiltinTrain), opt.max_duration);
+    holdout = load_set(opt.holdout_files, kBuiltinHoldout,
+                       opt.train_files.empty() || !opt.holdout_files.empty()
+                           ? std::size(kBuiltinHoldout) : 0,
+                       opt.max_duration);
+    check_options(opt.tune);
+  } catch (const std::exception& e) {
+    err << "footfall: error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    // 1. Record every run once (timed mode), in parallel.
+    std::vector<SimulationConfig> all = train;
+    all.insert(all.end(), holdout.begin(), holdout.end());
+    std::vector<TuneRun> runs(all.size());
+    parallel_for(all.size(), opt.jobs, [&](size_t i) { runs[i] = record_tune_run(all[i]); });
+    const std::vector<TuneRun> train_runs(runs.begin(), runs.begin() + train.size());
+    const std::vector<TuneRun> hold_runs(runs.begin() + train.size(), runs.end());
+    const double t_record = elapsed();
+
+    // 2. Tune from the first training config's parameters (Table I unless the file says).
+    TunedParams start{train.front().estimator.contact, train.front().estimator.hysteresis};
+    const TuneResult res = tune_contact_models(train_runs, start, opt.tune);
+    const double t_tune = elapsed() - t_record;
+
+    // 3. Write the parameter file.
+    std::vector<std::string> header = {
+        "footfall tune: contact-model parameters optimized with the paper's cost J (Section V-A)",
+        fmt("W_c = %g, W_n = %g, %s, %d evaluations (%s)", opt.tune.w_c, opt.tune.w_n,
+            std::string(tune_algorithm_name(opt.tune.algorithm)).c_str(), res.evaluations,
+            res.stop_reason.c_str()),
+        fmt("J on the tuning set: %.6f -> %.6f", res.before.cost, res.after.cost)};
+    std::string names;
+    for (const auto& r : train_runs) names += " " + r.name;
+    header.push_back("tuning runs (timed, replayed):" + names);
+    header.push_back("use: paste the estimator: section into a scenario file");
+    write_tuned_params(res.best, opt.out, header);
+
+    // 4. Report.
+    out << fmt("footfall tune: %zu tuning + %zu held-out runs recorded in %.1f s; %s, %d evaluations "
+               "in %.2f s (%s)\n",
+               train_runs.size(), hold_runs.size(), t_record,
+               std::string(tune_algorithm_name(opt.tune.algorithm)).c_str(), res.evaluations,
+               t_tune, res.stop_reason.c_str());
+    out << fmt("  W_c = %g, W_n = %g; J = W_c mean (s - s_hat)^2 + W_n mean (s - P(c))^2\n\n",
+               opt.tune.w_c, opt.tune.w_n);
+    out << "  replayed (timed)                  J before   J after  acc %  bef   after  td ms bef after\n";
+    for (size_t i = 0; i < train_runs.size(); ++i)
+      out << row("train " + train_runs[i].name, evaluate_contact({train_runs[i]}, start, opt.tune),
+                 evaluate_contact({train_runs[i]}, res.best, opt.tune));
+    out << row("tuning set", res.before, res.after);
+    if (!hold_runs.empty()) {
+      for (size_t i = 0; i < hold_runs.size(); ++i)
+        out << row("hold " + hold_runs[i].name, evaluate_contact({hold_runs[i]}, start, opt.tune),
+                   evaluate_contact({hold_runs[i]}, res.best, opt.tune));
+      out << row("held-out set", evaluate_contact(hold_runs, start, opt.tune),
+                 evaluate_contact(hold_runs, res.best, opt.tune));
+    }
+    out << "\n  parameter            start         tuned\n";
+    {
+      TuneOptions all_params = opt.tune;
+      all_params.tune_means = true;
+      for (const ParamSlot& s : slots(all_params)) {
+        TunedParams a = start, b = res.best;
+        out << fmt("  %-20s %-13.6g %-13.6g\n", s.info.name.c_str(), *s.field(a), *s.field(b));
+      }
+      out << fmt("  %-20s %-13.6g %-13.6g\n", "hysteresis.on_level", start.hysteresis.on_level,
+                 res.best.hysteresis.on_level);
+      out << fmt("  %-20s %-13.6g %-13.6g\n", "hysteresis.off_level", start.hysteresis.off_level,
+                 res.best.hysteresis.off_level);
+    }
+    out << "  wrote " << opt.out << "\n";
+
+    // 5. Closed loop: event mode with the default and the tuned parameters (the estimator's
+    //    s_hat now drives the controller, so this is a new plant run).
+    if (opt.closed_loop_check) {
+      const std::vector<SimulationConfig>& set = holdout.empty() ? train : holdout;
+      std::vector<SimulationConfig> jobs;
+      for (const SimulationConfig& c : set)
+        for (int tuned = 0; tuned < 2; ++tuned) {
+          SimulationConfig e = c;
+          e.controller.mode = control::ControlMode::kEventBased;
+          e.record_trace = false;
+          e.record_estimator_inputs = false;
+          if (tuned) {
+            e.estimator.contact = res.best.contact;
+            e.estimator.hysteresis = res.best.hysteresis;
+          }
+          jobs.push_back(e);
+        }
+      std::vector<SimulationResult> results(jobs.size());
+      const double t0 = elapsed();
+      parallel_for(jobs.size(), opt.jobs, [&](size_t i) { results[i] = run_simulation(jobs[i]); });
+      out << fmt("\n  closed loop (event mode, new plant runs, %.1f s):\n", elapsed() - t0);
+      out << "  run                     acc % def tuned   td ms def tuned   fell def tuned\n";
+      for (size_t i = 0; i + 1 < results.size(); i += 2) {
+        const SimulationResult& d = results[i];
+        const SimulationResult& t = results[i + 1];
+        std::string name = set[i / 2].name;
+      if (const auto slash = name.rfind('/'); slash != std::string::npos) name.resize(slash);
+      out << fmt("  %-22s %8.3f %7.3f   %7.2f %7.2f   %4s %5s\n", (name + "/event").c_str(),
+                   100 * d.detection.accuracy, 100 * t.detection.accuracy,
+                   1e3 * d.detection.touchdown_delay.mean_s, 1e3 * t.detection.touchdown_delay.mean_s,
+                   d.locomotion.fell ? "yes" : "no", t.locomotion.fell ? "yes" : "no");
+      }
+    }
+    out << fmt("  total wall %.1f s\n", elapsed());
+    return 0;
+  } catch (const std::exception& e) {
+    err << "footfall: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace footfall::scenarios

@@ -1,0 +1,110 @@
+// Plots: PNGs of Figs. 3, 7 (and 9 when the trace has an early contact) and the timed-vs-event
+// comparison are produced, non-empty, with no temporaries left; a missing tool is a clear
+// error. Skipped when gnuplot is not installed.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "footfall/scenarios/plots.hpp"
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
+
+namespace fs = footfall::scenarios;
+namespace fsys = std::filesystem;
+
+namespace {
+
+std::string trace(footfall::control::ControlMode mode, const fsys::path& dir, const char* name) {
+  fs::SimulationConfig cfg;
+  cfg.name = name;
+  cfg.duration = 1.6;
+  cfg.settle = 0.3;
+  cfg.controller.mode = mode;
+  const fs::SimulationResult r = fs::run_simulation(cfg);
+  const std::string path = (dir / (std::string(name) + ".csv")).string();
+  fs::write_trace_csv(r, path);
+  return path;
+}
+
+bool is_png(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  return in && sig[1] == 'P' && sig[2] == 'N' && sig[3] == 'G' && fsys::file_size(path) > 5000;
+}
+
+}  // namespace
+
+TEST(Plots, MissingToolIsAClearError) {
+  fs::PlotOptions o;
+  o.tool = "/nonexistent/gnuplot";
+  EXPECT_FALSE(fs::plot_tool_available(o.tool));
+  try {
+    fs::render_plots("/nonexistent.csv", "/tmp", o);
+    FAIL() << "no error";
+  } catch (const fs::PlotError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnuplot-nox"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Plots, RendersNonEmptyPngs) {
+  if (!fs::plot_tool_available()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  const fsys::path dir = fsys::temp_directory_path() / "footfall_plots_test";
+  fsys::remove_all(dir);
+  fsys::create_directories(dir);
+  const std::string timed = trace(footfall::control::ControlMode::kTimed, dir, "timed");
+  const std::string event = trace(footfall::control::ControlMode::kEventBased, dir, "event");
+  fs::PlotOptions o;
+  o.t_start = 0.4;
+  o.fig7_span = 1.2;
+  const auto files = fs::render_plots(timed, (dir / "png").string(), o);
+  ASSERT_GE(files.size(), 2u);
+  EXPECT_EQ(fsys::path(files[0]).filename(), "fig3_force_swing.png");
+  EXPECT_EQ(fsys::path(files[1]).filename(), "fig7_contact.png");
+  for (const auto& f : files) EXPECT_TRUE(is_png(f)) << f;
+  const std::string cmp =
+      fs::render_comparison_plot(timed, event, (dir / "png" / "timed_vs_event.png").string(), o);
+  EXPECT_TRUE(is_png(cmp));
+  // Nothing but the PNGs in the output directory (no temporaries).
+  for (const auto& e : fsys::directory_iterator(dir / "png"))
+    EXPECT_EQ(e.path().extension(), ".png") << e.path();
+  // A bad trace: an error, and no file for it.
+  const std::string bad = (dir / "bad.csv").string();
+  std::ofstream(bad) << "a,b\n1,2\n3,4\n";
+  EXPECT_THROW(fs::render_plots(bad, (dir / "bad").string(), o), fs::PlotError);
+  EXPECT_TRUE(!fsys::exists(dir / "bad") || fsys::is_empty(dir / "bad"));
+  fsys::remove_all(dir);
+}
+
+// Figures of one scenario file (timed and event runs), for looking at them:
+//   FOOTFALL_PLOT_SCENARIO=scenarios/suite/foot_bounce.yaml FOOTFALL_PLOT_OUT=/tmp/figs
+//   scenarios_plots_test --gtest_also_run_disabled_tests --gtest_filter='*RenderScenario*'
+TEST(Plots, DISABLED_RenderScenario) {
+  const char* file = std::getenv("FOOTFALL_PLOT_SCENARIO");
+  const char* out = std::getenv("FOOTFALL_PLOT_OUT");
+  if (!file || !out) GTEST_SKIP() << "set FOOTFALL_PLOT_SCENARIO and FOOTFALL_PLOT_OUT";
+  const fs::ScenarioFile sc = fs::load_scenario_file(file);
+  fsys::create_directories(out);
+  std::string csv[2];
+  int i = 0;
+  for (auto mode : {footfall::control::ControlMode::kTimed, footfall::control::ControlMode::kEventBased}) {
+    const fs::SimulationResult r = fs::run_simulation(sc.config_for(mode));
+    csv[i] = (fsys::path(out) / (sc.name + (i ? ".event.csv" : ".timed.csv"))).string();
+    fs::write_trace_csv(r, csv[i]);
+    std::printf("%s: accuracy %.4f, fell %d\n", csv[i].c_str(), r.detection.accuracy, r.locomotion.fell);
+    ++i;
+  }
+  fs::PlotOptions o;
+  o.t_start = sc.config.settle;
+  if (const char* leg = std::getenv("FOOTFALL_PLOT_LEG")) o.leg = std::atoi(leg);
+  for (const auto& f : fs::render_plots(csv[0], (fsys::path(out) / "timed").string(), o))
+    std::printf("wrote %s\n", f.c_str());
+  for (const auto& f : fs::render_plots(csv[1], (fsys::path(out) / "event").string(), o))
+    std::printf("wrote %s\n", f.c_str());
+  std::printf("wrote %s\n", fs::render_comparison_plot(csv[0], csv[1],
+                                                       (fsys::path(out) / "timed_vs_event.png").string(), o)
+                                .c_str());
+}

@@ -1,0 +1,321 @@
+// Scenario files: schema errors name file, line, column and key; a file maps onto the expected
+// SimulationConfig; the shipped suite loads; a bad file means nothing runs and nothing is
+// written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/suite.hpp"
+
+namespace footfall::scenarios {
+namespace {
+
+namespace fc = footfall::control;
+namespace fe = footfall::estimator;
+namespace fm = footfall::model;
+
+const std::string kData = std::string(FOOTFALL_SOURCE_DIR) + "/tests/scenarios/data/";
+
+// The message of the ScenarioError that parsing `text` throws ("" if none).
+std::string error_of(const std::string& text) {
+  try {
+    (void)parse_scenario(text, "t.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+ScenarioError load_error(const std::string& file) {
+  try {
+    (void)load_scenario_file(kData + file);
+  } catch (const ScenarioError& e) {
+    return e;
+  }
+  ADD_FAILURE() << file << " loaded without error";
+  return ScenarioError("", 0, 0, "", "");
+}
+
+TEST(ScenarioFile, UnknownKeyNamesFileLineAndKey) {
+  const ScenarioError e = load_error("bad_unknown_key.yaml");
+  EXPECT_EQ(e.line(), 6);
+  EXPECT_EQ(e.column(), 3);
+  EXPECT_EQ(e.key(), "estimator.cutof_hz");
+  const std::string msg = e.what();
+  EXPECT_NE(msg.find("bad_unknown_key.yaml:6:3: estimator.cutof_hz: unknown key"),
+            std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'cutoff_hz'?"), std::string::npos) << msg;
+}
+
+TEST(ScenarioFile, WrongTypeNamesFileLineAndKey) {
+  const ScenarioError e = load_error("bad_wrong_type.yaml");
+  const std::string msg = e.what();
+  EXPECT_NE(msg.find("bad_wrong_type.yaml:6:11: gait.period: expected a number, got 'slow'"),
+            std::string::npos) << msg;
+}
+
+TEST(ScenarioFile, OutOfRangeNamesFileLineAndKey) {
+  const ScenarioError e = load_error("bad_out_of_range.yaml");
+  const std::string msg = e.what();
+  EXPECT_NE(msg.find("bad_out_of_range.yaml:6:14: estimator.cutoff_hz: must be in (0, 500) Hz, "
+                     "got 900"),
+            std::string::npos) << msg;
+}
+
+TEST(ScenarioFile, MoreSchemaErrors) {
+  struct Case {
+    std::string text, expected;
+  };
+  const Case cases[] = {
+      {"name: a\nname: b\n", "t.yaml:2:1: name: duplicate key (first given on line 1)"},
+      {"duration: [1, 2]\n", "t.yaml:1:11: duration: expected a number, got a sequence"},
+      {"duration: -1\n", "t.yaml:1:11: duration: must be in (0, 600] s, got -1"},
+      {"duration: 2\nsettle: 3\n", "t.yaml:2:9: settle: must be in [0, 2) s, got 3"},
+      {"seed: 1.5\n", "t.yaml:1:7: seed: expected an integer, got '1.5'"},
+      {"modes: [timed, walk]\n", "t.yaml:1:16: modes[1]: must be timed or event, got 'walk'"},
+      {"modes: [timed, timed]\n", "modes[1]: mode given twice"},
+      {"modes: [timed]\ncontroller: {mode: event}\n", "modes: give either controller.mode or modes"},
+      {"terrain: {kind: lava}\n", "terrain.kind: must be one of flat, step, boxes, slope, rough, composite, got 'lava'"},
+      {"terrain: {kind: step, hieght_after: 0.1}\n", "terrain.hieght_after: unknown key (did you mean 'height_after'?)"},
+      {"terrain:\n  kind: boxes\n  blocks:\n    - {x_min: 1, x_max: 0.5, y_min: 0, y_max: 1, top: 0.1}\n",
+       "t.yaml:4:18: terrain.blocks[0].x_max: must be > x_min"},
+      {"terrain: {kind: rough, num_waves: 12}\n", "terrain.num_waves: must be a multiple of 8, got 12"},
+      {"terrain: {kind: composite, parts: [{kind: flat}, {kind: slope, angle_deg: 70}]}\n",
+       "terrain.parts[1].angle_deg: must be in (-60, 60) deg, got 70"},
+      {"gait: {offsets: [0, 0.5, 0.5]}\n", "gait.offsets: expected a sequence of 4 numbers"},
+      {"estimator: {observer: kalman}\n", "estimator.observer: must be one of continuous, discrete, integral, got 'kalman'"},
+      {"estimator: {observer: integral, cutoff_hz: 200}\n", "estimator.cutoff_hz: must be in (0, 159.1549431) Hz, got 200"},
+      {"estimator: {hysteresis: {on_level: 0.3, off_level: 0.4}}\n", "off_level (0.4) must be <= on_level (0.3)"},
+      {"estimator: {hysteresis: {enabled: maybe}}\n", "estimator.hysteresis.enabled: expected true or false, got 'maybe'"},
+      {"sensors: {noise: {velocity: -0.1}}\n", "sensors.noise.velocity: must be in [0, 10] m/s, got -0.1"},
+      {"controller: {swing: {kp: [1, 2]}}\n", "controller.swing.kp: expected a number or a sequence of 3 numbers, got a sequence of 2"},
+      {"robot: {urdf: nowhere.urdf}\n", "robot.urdf: no such file"},
+      {"expect: {acuracy_min: 0.9}\n", "expect.acuracy_min: unknown expected metric (did you mean 'accuracy_min'?)"},
+      {"expect: {accuracy_min: 1.5}\n", "expect.accuracy_min: must be in [0, 1], got 1.5"},
+      {"expect: {falls: 2}\n", "expect.falls: must be 0 or 1, got 2"},
+      {"modes: [timed]\nexpect: {event: {falls: 0}}\n", "expect.event: the scenario does not run in event mode"},
+      {"duration: 1\nbogus: 3\n", "t.yaml:2:1: bogus: unknown key"},
+      {"duration: 1\n  settle: [\n", "t.yaml:"},  // YAML syntax error, with its position
+      {"- 1\n- 2\n", "a scenario file must be a map of sections"},
+  };
+  for (const Case& c : cases) {
+    const std::string msg = error_of(c.text);
+    EXPECT_NE(msg.find(c.expected), std::string::npos)
+        << "input:\n" << c.text << "message: " << msg << "\nexpected to contain: " << c.expected;
+  }
+  // The parameter structs' own validate() messages are passed on with the file name.
+  const std::string msg = error_of("controller: {balance: {fz_min: 100, fz_max: 50}}\n");
+  EXPECT_EQ(msg.rfind("t.yaml: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("fz_max"), std::string::npos) << msg;
+}
+
+TEST(ScenarioFile, ParsesIntoTheExpectedConfig) {
+  const std::string text = R"(
+name: parse_me
+description: a short test scenario
+duration: 2.5
+settle: 0.5
+dt: 0.002
+seed: 42
+initial_clearance: 0.002
+robot: {urdf: embedded, joint_friction: false}
+contact: {stiffness: 2.0e5, friction_coefficient: 0.7}
+terrain:
+  kind: composite
+  parts:
+    - {kind: rough, amplitude: 0.005, correlation_length: 0.3}
+    - {kind: step, x_edge: 0.4, height_after: 0.03, smoothing_width: 0.04}
+gait: {type: trot, period: 0.9, duty: 0.6, offsets: [0, 0.5, 0.5, 0], t0: 0.25}
+command: {v_forward: 0.1, v_lateral: -0.05, yaw_rate: 0.2, body_height: 0.45}
+modes: [event, timed]
+controller:
+  swing: {apex_height: 0.1, kp: [2000, 2100, 2200], kd: 50}
+  event: {extend_speed: 0.5}
+  balance: {mu: 0.5}
+estimator:
+  observer: continuous
+  cutoff_hz: 20
+  phase: {mu_c0: 0.1, var_c0: 0.04, mu_cbar1: 0.9, var_cbar1: 0.03}
+  height: {mean: 0.01, variance: 0.05}
+  force: {mean: 35, variance: 30}
+  covariance: {sigma_w: 0.9, sigma_v1: 0.8, sigma_v2: 0.7}
+  hysteresis: {enabled: false, on_level: 0.45}
+  t_delay: 0.02
+  search_timeout: 0.2
+sensors:
+  encoder_counts: 2048
+  velocity_cutoff_hz: 100
+  noise: {torque: 0.1, velocity: 0.01, gyro_bias: 0}
+mismatch: {mass_scale: 1.05, com_offset: [0.01, 0, 0]}
+integrator: {rtol: 1.0e-4, atol_q: 1.0e-6, atol_u: 1.0e-3}
+detection: {match_window: 0.03}
+expect:
+  falls: 0
+  accuracy_min: 0.9
+  event:
+    touchdown_delay_mean_max_ms: 10
+)";
+  const ScenarioFile sf = parse_scenario(text, "parse_me.yaml");
+  const SimulationConfig& c = sf.config;
+  EXPECT_EQ(sf.name, "parse_me");
+  EXPECT_EQ(sf.description, "a short test scenario");
+  ASSERT_EQ(sf.modes.size(), 2u);
+  EXPECT_EQ(sf.modes[0], fc::ControlMode::kEventBased);
+  EXPECT_EQ(sf.modes[1], fc::ControlMode::kTimed);
+  EXPECT_EQ(c.duration, 2.5);
+  EXPECT_EQ(c.settle, 0.5);
+  EXPECT_EQ(c.dt, 0.002);
+  EXPECT_EQ(c.sensors.dt, 0.002);
+  EXPECT_EQ(c.estimator.observer.dt, 0.002);
+  EXPECT_EQ(c.sensors.seed, 42u);
+  EXPECT_EQ(c.initial_clearance, 0.002);
+  EXPECT_TRUE(c.urdf.empty());
+  EXPECT_FALSE(c.joint_friction);
+  EXPECT_EQ(c.contact.stiffness, 2.0e5);
+  EXPECT_EQ(c.contact.friction_coefficient, 0.7);
+  const auto& comp = std::get<fm::CompositeParams>(c.terrain.params);
+  ASSERT_EQ(comp.parts.size(), 2u);
+  const auto& rough = std::get<fm::RoughParams>(comp.parts[0].params);
+  EXPECT_EQ(rough.amplitude, 0.005);
+  EXPECT_EQ(rough.seed, 42u);  // defaults to the scenario seed (+ part index)
+  const auto& step = std::get<fm::StepParams>(comp.parts[1].params);
+  EXPECT_EQ(step.x_edge, 0.4);
+  EXPECT_EQ(step.height_after, 0.03);
+  EXPECT_EQ(step.smoothing_width, 0.04);
+  EXPECT_EQ(c.controller.gait.period_s, 0.9);
+  EXPECT_EQ(c.controller.gait.duty, 0.6);
+  EXPECT_EQ(c.controller.gait.t0_s, 0.25);
+  EXPECT_EQ(c.command.v_forward, 0.1);
+  EXPECT_EQ(c.command.v_lateral, -0.05);
+  EXPECT_EQ(c.command.yaw_rate, 0.2);
+  EXPECT_EQ(c.command.body_height, 0.45);
+  EXPECT_EQ(c.controller.swing.apex_height, 0.1);
+  EXPECT_EQ(c.controller.swing.gains.kp, Eigen::Vector3d(2000, 2100, 2200));
+  EXPECT_EQ(c.controller.swing.gains.kd, Eigen::Vector3d(50, 50, 50));
+  EXPECT_EQ(c.controller.event.extend_speed, 0.5);
+  EXPECT_EQ(c.controller.balance.mu, 0.5);
+  EXPECT_EQ(c.estimator.observer.kind, fe::ObserverKind::kContinuous);
+  EXPECT_EQ(c.estimator.observer.cutoff_hz, 20);
+  EXPECT_EQ(c.estimator.contact.phase.mu_c0, 0.1);
+  EXPECT_EQ(c.estimator.contact.phase.var_c0, 0.04);
+  EXPECT_EQ(c.estimator.contact.phase.mu_c1, 1.0);  // default kept
+  EXPECT_EQ(c.estimator.contact.phase.mu_cbar1, 0.9);
+  EXPECT_EQ(c.estimator.contact.phase.var_cbar1, 0.03);
+  EXPECT_EQ(c.estimator.contact.height.mu_zg_m, 0.01);
+  EXPECT_EQ(c.estimator.contact.height.var_zg_m2, 0.05);
+  EXPECT_EQ(c.estimator.contact.force.mu_fc_N, 35);
+  EXPECT_EQ(c.estimator.contact.force.var_fc_N2, 30);
+  EXPECT_EQ(c.estimator.contact.fusion.var_w, 0.9);
+  EXPECT_EQ(c.estimator.contact.fusion.var_v1, 0.8);
+  EXPECT_EQ(c.estimator.contact.fusion.var_v2, 0.7);
+  EXPECT_EQ(c.estimator.hysteresis.on_level, 0.45);
+  EXPECT_EQ(c.estimator.hysteresis.off_level, 0.45);  // hysteresis off: one threshold
+  EXPECT_EQ(c.estimator.fsm.t_delay_s, 0.02);
+  EXPECT_EQ(c.estimator.fsm.search_timeout_s, 0.2);
+  EXPECT_EQ(c.sensors.encoder_counts_per_motor_rev, 2048);
+  EXPECT_EQ(c.sensors.velocity_cutoff_hz, 100);
+  EXPECT_EQ(c.sensors.tau_noise_std, 0.1);
+  EXPECT_EQ(c.sensors.velocity_noise_std, 0.01);
+  EXPECT_EQ(c.sensors.gyro_bias_std, 0.0);
+  EXPECT_EQ(c.sensors.gyro_noise_std, fm::SensorParams{}.gyro_noise_std);  // default kept
+  EXPECT_EQ(c.mismatch.mass_scale, 1.05);
+  EXPECT_EQ(c.mismatch.com_offset_B, Eigen::Vector3d(0.01, 0, 0));
+  EXPECT_EQ(c.integrator.rtol, 1.0e-4);
+  EXPECT_EQ(c.integrator.atol_q, 1.0e-6);
+  EXPECT_EQ(c.integrator.atol_u, 1.0e-3);
+  EXPECT_EQ(c.detection.match_window_s, 0.03);
+  EXPECT_EQ(c.detection.dt, 0.002);
+
+  const SimulationConfig timed = sf.config_for(fc::ControlMode::kTimed);
+  EXPECT_EQ(timed.controller.mode, fc::ControlMode::kTimed);
+  EXPECT_EQ(timed.name, "parse_me/timed");
+  ASSERT_EQ(sf.expectations_for(fc::ControlMode::kTimed).bounds.size(), 2u);
+  const Expectations ev = sf.expectations_for(fc::ControlMode::kEventBased);
+  ASSERT_EQ(ev.bounds.size(), 3u);
+  EXPECT_EQ(ev.bounds[0].metric, "falls");
+  EXPECT_FALSE(ev.bounds[0].is_min);
+  EXPECT_EQ(ev.bounds[1].metric, "accuracy");
+  EXPECT_TRUE(ev.bounds[1].is_min);
+  EXPECT_EQ(ev.bounds[1].limit, 0.9);
+  EXPECT_EQ(ev.bounds[2].metric, "touchdown_delay_mean");
+  EXPECT_FALSE(ev.bounds[2].is_min);
+  EXPECT_EQ(ev.bounds[2].line, 44);  // line of the key in `text`
+}
+
+TEST(ScenarioFile, DefaultsAreTheConfigDefaults) {
+  const ScenarioFile sf = parse_scenario("duration: 3\n", "dir/my_case.yaml");
+  const SimulationConfig d;
+  EXPECT_EQ(sf.name, "my_case");  // the file's stem
+  ASSERT_EQ(sf.modes.size(), 1u);
+  EXPECT_EQ(sf.modes[0], fc::ControlMode::kTimed);
+  EXPECT_EQ(sf.config.dt, d.dt);
+  EXPECT_EQ(sf.config.settle, d.settle);
+  EXPECT_EQ(sf.config.sensors.seed, d.sensors.seed);
+  EXPECT_EQ(sf.config.estimator.observer.cutoff_hz, d.estimator.observer.cutoff_hz);
+  EXPECT_EQ(sf.config.controller.gait.period_s, d.controller.gait.period_s);
+  EXPECT_TRUE(std::holds_alternative<fm::FlatParams>(sf.config.terrain.params));
+  EXPECT_TRUE(sf.expect_common.bounds.empty());
+}
+
+TEST(ScenarioFile, ChecksCompareMetricsWithBounds) {
+  Expectations e;
+  e.bounds = {{"accuracy", true, 0.9, 1}, {"touchdown_delay_mean", false, 5.0, 2},
+              {"falls", false, 0, 3}};
+  SimulationResult r;
+  r.detection.accuracy = 0.95;
+  r.detection.touchdown_delay.count = 3;
+  r.detection.touchdown_delay.mean_s = 0.006;
+  const auto checks = check_expectations(e, r);
+  ASSERT_EQ(checks.size(), 3u);
+  EXPECT_TRUE(checks[0].passed);
+  EXPECT_FALSE(checks[1].passed);
+  EXPECT_DOUBLE_EQ(checks[1].value, 6.0);
+  EXPECT_TRUE(checks[2].passed);
+  EXPECT_NE(describe_check(checks[1]).find("> max 5 ms"), std::string::npos)
+      << describe_check(checks[1]);
+  r.detection.touchdown_delay.count = 0;  // no touchdown matched: undefined, a failure
+  EXPECT_FALSE(check_expectations(e, r)[1].passed);
+}
+
+TEST(ScenarioFile, ShippedSuiteLoads) {
+  const auto files = list_scenario_files(std::string(FOOTFALL_SOURCE_DIR) + "/scenarios/suite");
+  EXPECT_GE(files.size(), 9u);
+  std::vector<std::string> errors;
+  const auto scenarios = load_scenario_files(files, errors);
+  for (const auto& e : errors) ADD_FAILURE() << e;
+  EXPECT_EQ(scenarios.size(), files.size());
+  for (const auto& s : scenarios) {
+    EXPECT_FALSE(s.description.empty()) << s.path;
+    EXPECT_FALSE(s.expect_common.bounds.empty() && s.expect_timed.bounds.empty()) << s.path;
+    EXPECT_LE(s.config.duration, 6.0) << s.path;
+  }
+}
+
+TEST(ScenarioFile, BadFileMeansNothingRunsAndNothingIsWritten) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("footfall_scn_bad_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::remove_all(out);
+  SuiteOptions opt;
+  opt.out_dir = out.string();
+  std::ostringstream table, err;
+  opt.out = &table;
+  opt.err = &err;
+  const SuiteReport rep =
+      run_scenarios({kData + "tiny_pass.yaml", kData + "bad_out_of_range.yaml",
+                     kData + "bad_unknown_key.yaml"},
+                    opt);
+  EXPECT_EQ(rep.exit_code, kExitBadInput);
+  EXPECT_TRUE(rep.runs.empty());
+  ASSERT_EQ(rep.file_errors.size(), 2u);  // every bad file is reported
+  EXPECT_NE(err.str().find("bad_out_of_range.yaml:6:14: estimator.cutoff_hz"), std::string::npos)
+      << err.str();
+  EXPECT_NE(err.str().find("nothing was run"), std::string::npos);
+  EXPECT_TRUE(table.str().empty());
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace footfall::scenarios

@@ -1,0 +1,168 @@
+// footfall tune: the cached replay reproduces the in-loop estimator bit for bit, a full
+// InProcessEstimator replay with other parameters matches the cached evaluation bit for bit,
+// tuning lowers the paper's cost J on a small case (deterministically), and the parameter
+// file round-trips.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/scenarios/simulation.hpp"
+#include "footfall/scenarios/tune.hpp"
+
+namespace fs = footfall::scenarios;
+namespace fe = footfall::estimator;
+
+namespace {
+
+fs::SimulationConfig small_config() {
+  fs::SimulationConfig cfg;
+  cfg.name = "tune_small";
+  cfg.duration = 2.0;
+  cfg.settle = 0.5;
+  cfg.controller.mode = footfall::control::ControlMode::kTimed;
+  cfg.record_trace = true;
+  cfg.record_estimator_inputs = true;
+  return cfg;
+}
+
+struct Recorded {
+  fs::SimulationConfig cfg = small_config();
+  fs::SimulationResult res = fs::run_simulation(cfg);
+  fs::TuneRun run = fs::make_tune_run(cfg, res);
+};
+
+const Recorded& recorded() {
+  static const Recorded r;
+  return r;
+}
+
+fs::TunedParams defaults(const fs::SimulationConfig& cfg) {
+  return {cfg.estimator.contact, cfg.estimator.hysteresis};
+}
+
+}  // namespace
+
+TEST(Tune, CachedReplayReproducesInLoopEstimatorBitForBit) {
+  const Recorded& r = recorded();
+  ASSERT_FALSE(r.res.locomotion.fell);
+  ASSERT_EQ(r.res.trace.size(), r.run.samples());
+  ASSERT_GT(r.run.samples(), 1500u);
+  const fs::ContactReplay rep = fs::replay_contact(r.run, defaults(r.cfg));
+  for (size_t k = 0; k < r.run.samples(); ++k)
+    for (int l = 0; l < fs::kNumLegs; ++l) {
+      ASSERT_EQ(rep.p_contact[k][l], r.res.trace[k].legs[l].p_contact) << "k " << k << " leg " << l;
+      ASSERT_EQ(rep.s_hat[k][l], r.res.trace[k].legs[l].s_hat) << "k " << k << " leg " << l;
+      ASSERT_EQ(r.run.s_true[k][l], r.res.trace[k].legs[l].s);
+    }
+  // The metrics of the cached evaluation are the in-loop run's.
+  const fs::ContactEvaluation e = fs::evaluate_contact({r.run}, defaults(r.cfg));
+  EXPECT_EQ(e.detection.accuracy, r.res.detection.accuracy);
+  EXPECT_EQ(e.detection.samples, r.res.detection.samples);
+  EXPECT_EQ(e.detection.touchdown_delay.mean_s, r.res.detection.touchdown_delay.mean_s);
+}
+
+TEST(Tune, FullEstimatorReplayWithOtherParamsMatchesCachedEvaluation) {
+  const Recorded& r = recorded();
+  fs::TunedParams p = defaults(r.cfg);
+  p.contact.force.mu_fc_N = 25.0;
+  p.contact.height.var_zg_m2 = 0.01;
+  p.contact.fusion.var_w = 2.0;
+  p.contact.phase.var_cbar1 = 0.01;
+  p.hysteresis.on_level = 0.55;
+  const fs::ContactReplay rep = fs::replay_contact(r.run, p);
+
+  fe::EstimatorParams ep = r.cfg.estimator;
+  ep.fsm.start_in_stance = true;
+  ep.contact = p.contact;
+  ep.hysteresis = p.hysteresis;
+  footfall::fmu::InProcessEstimator est(
+      footfall::model::load_quadruped(footfall::model::embedded_cheetah3_urdf(), r.cfg.legs), ep);
+  int differing_from_default = 0;
+  for (size_t k = 0; k < r.run.samples(); ++k) {
+    const fe::EstimatorOutput& out = est.update(k * r.cfg.dt, r.res.estimator_inputs[k]);
+    for (int l = 0; l < fs::kNumLegs; ++l) {
+      ASSERT_EQ(out.legs[l].p_contact, rep.p_contact[k][l]) << "k " << k << " leg " << l;
+      ASSERT_EQ(out.legs[l].s_hat, rep.s_hat[k][l]) << "k " << k << " leg " << l;
+      differing_from_default += out.legs[l].p_contact != r.res.trace[k].legs[l].p_contact;
+    }
+  }
+  EXPECT_GT(differing_from_default, 1000);  // the parameters did change the output
+}
+
+TEST(Tune, LowersTheCostOnASmallCaseDeterministically) {
+  const Recorded& r = recorded();
+  fs::TuneOptions o;
+  o.max_evals = 60;
+  const fs::TuneResult a = fs::tune_contact_models({r.run}, defaults(r.cfg), o);
+  EXPECT_EQ(a.evaluations, 60);
+  EXPECT_LT(a.after.cost, a.before.cost);
+  EXPECT_EQ(a.cost_history.size(), 60u);
+  EXPECT_EQ(a.cost_history.front(), a.before.cost);  // starts at the given parameters
+  // The cost re-evaluated at the result is the reported one.
+  EXPECT_EQ(fs::evaluate_contact({r.run}, a.best, o).cost, a.after.cost);
+  const fs::TuneResult b = fs::tune_contact_models({r.run}, defaults(r.cfg), o);
+  EXPECT_EQ(a.cost_history, b.cost_history);
+  EXPECT_EQ(a.after.cost, b.after.cost);
+  // Other algorithms and the hysteresis option also never end above the start.
+  for (fs::TuneAlgorithm alg : {fs::TuneAlgorithm::kBobyqa, fs::TuneAlgorithm::kNelderMead}) {
+    fs::TuneOptions q = o;
+    q.algorithm = alg;
+    q.max_evals = 40;
+    q.tune_hysteresis = true;
+    const fs::TuneResult c = fs::tune_contact_models({r.run}, defaults(r.cfg), q);
+    EXPECT_LE(c.after.cost, c.before.cost) << fs::tune_algorithm_name(alg);
+  }
+}
+
+TEST(Tune, RejectsBadInput) {
+  EXPECT_THROW(fs::tune_contact_models({}, {}), std::invalid_argument);
+  fs::TuneOptions o;
+  o.max_evals = 0;
+  EXPECT_THROW(fs::tune_contact_models({recorded().run}, {}, o), std::invalid_argument);
+  fs::SimulationConfig cfg;
+  EXPECT_THROW(fs::make_tune_run(cfg, fs::SimulationResult{}), std::invalid_argument);
+}
+
+TEST(Tune, ParameterFileRoundTrips) {
+  fs::TunedParams p;
+  p.contact.phase.mu_c0 = 0.0123456789012345;
+  p.contact.phase.var_cbar1 = 0.00321;
+  p.contact.height.mu_zg_m = -0.0071;
+  p.contact.force.var_fc_N2 = 101.5;
+  p.contact.fusion.var_v2 = 0.333;
+  p.hysteresis.on_level = 0.45;
+  p.hysteresis.off_level = 0.45;
+  const auto path = (std::filesystem::temp_directory_path() / "footfall_tune_params.yaml").string();
+  fs::write_tuned_params(p, path, {"test"});
+  const fs::TunedParams q = fs::read_tuned_params(path);
+  EXPECT_EQ(q.contact.phase.mu_c0, p.contact.phase.mu_c0);
+  EXPECT_EQ(q.contact.phase.var_cbar1, p.contact.phase.var_cbar1);
+  EXPECT_EQ(q.contact.height.mu_zg_m, p.contact.height.mu_zg_m);
+  EXPECT_EQ(q.contact.force.var_fc_N2, p.contact.force.var_fc_N2);
+  EXPECT_EQ(q.contact.fusion.var_v2, p.contact.fusion.var_v2);
+  EXPECT_EQ(q.hysteresis.on_level, 0.45);
+  EXPECT_EQ(q.hysteresis.off_level, 0.45);
+  std::filesystem::remove(path);
+}
+
+// The default `footfall tune` run (built-in set, ~1 min): run with
+//   scenarios_tune_test --gtest_also_run_disabled_tests --gtest_filter='*DefaultCommand*'
+TEST(Tune, DISABLED_DefaultCommand) {
+  fs::TuneCommandOptions o;
+  o.out = (std::filesystem::temp_directory_path() / "footfall_tuned_contact.yaml").string();
+  if (const char* a = std::getenv("FOOTFALL_TUNE_ALG")) {
+    const std::string s = a;
+    o.tune.algorithm = s == "bobyqa" ? fs::TuneAlgorithm::kBobyqa
+                       : s == "neldermead" ? fs::TuneAlgorithm::kNelderMead
+                                           : fs::TuneAlgorithm::kSbplx;
+  }
+  if (const char* e = std::getenv("FOOTFALL_TUNE_EVALS")) o.tune.max_evals = std::atoi(e);
+  if (std::getenv("FOOTFALL_TUNE_HYST")) o.tune.tune_hysteresis = true;
+  if (std::getenv("FOOTFALL_TUNE_NO_MEANS")) o.tune.tune_means = false;
+  if (std::getenv("FOOTFALL_TUNE_NO_CLOSED_LOOP")) o.closed_loop_check = false;
+  EXPECT_EQ(fs::tune_command(o, std::cout, std::cerr), 0);
+}
