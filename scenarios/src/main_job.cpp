@@ -10,6 +10,8 @@
 
 #include "footfall/scenarios/compare_observers.hpp"
 #include "footfall/scenarios/output.hpp"
+#include "footfall/scenarios/plots.hpp"
+#include "footfall/scenarios/suite.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
 
@@ -108,9 +110,30 @@ int run_main_job(const std::string& out_dir) {
                   << observer_comparison_markdown(rows)
                   << "\nTraces: stand.csv, paper_trot_timed.csv, paper_trot_event.csv, "
                      "paper_trot_timed_fmi3.csv\n";
+  // Figures (paper Figs. 3, 7, 9 and timed vs event) from the paper-like traces.
+  std::vector<std::string> figures;
+  if (plot_tool_available()) {
+    figures = render_plots(out_dir + "/paper_trot_timed.csv", out_dir + "/figures");
+    figures.push_back(render_comparison_plot(out_dir + "/paper_trot_timed.csv",
+                                             out_dir + "/paper_trot_event.csv",
+                                             out_dir + "/figures/timed_vs_event.png"));
+  } else {
+    std::printf("  (gnuplot not found: no figures; bash .ci/setup.sh installs gnuplot-nox)\n");
+  }
+  for (const auto& f : figures)
+    report.stream() << "![" << std::filesystem::path(f).stem().string() << "](figures/"
+                    << std::filesystem::path(f).filename().string() << ")\n";
+
+  // The regression suite (scenarios/suite/*.yaml), in parallel; its table goes to stdout.
+  std::printf("\n  regression suite:\n");
+  SuiteOptions suite;
+  suite.out_dir = out_dir + "/suite";
+  suite.determinism_check = true;
+  const int suite_rc = suite_command("", suite);
+  report.stream() << "\nRegression suite: summaries in suite/ (exit code " << suite_rc << ").\n";
   report.commit();
   std::printf("  report: %s/report.md\n", out_dir.c_str());
-  return fmu_identical ? 0 : 1;
+  return fmu_identical && suite_rc == 0 ? 0 : 1;
 }
 
 }  // namespace footfall::scenarios
