@@ -85,8 +85,14 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   }
   fe::ObserverBank bank(cfg.estimator.observer.cutoff_hz, cfg.dt, plant_model.nu(),
                         cfg.estimator.force_map);
-  fc::LocomotionController controller(cfg.controller);
-  const bool event_mode = cfg.controller.mode == fc::ControlMode::kEventBased;
+  // Torques are clipped to the URDF's effort limits (abad, hip, knee of the first leg; the
+  // controller takes one limit per joint role).
+  fc::ControllerParams controller_params = cfg.controller;
+  const auto& leg0 = (*robot.legs)[0].body;
+  for (int r = 0; r < fm::kJointsPerLeg; ++r)
+    controller_params.effort_limit[r] = robot.bodies[leg0[r]].effort;
+  fc::LocomotionController controller(controller_params);
+  const bool event_mode = controller_params.mode == fc::ControlMode::kEventBased;
 
   const int n = static_cast<int>(std::llround(cfg.duration / cfg.dt));
   if (cfg.record_trace) res.trace.reserve(n + 1);
