@@ -12,6 +12,7 @@ endif()
 
 option(FOOTFALL_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(FOOTFALL_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(FOOTFALL_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; see .ci/fuzz.sh)" OFF)
 
 # C++20 everywhere. Set per target through footfall_options (after any package that
 # tries to force an older standard, e.g. simbody.pc's -std=c++11).
@@ -41,4 +42,7 @@ endforeach()
 if(FOOTFALL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FOOTFALL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
