@@ -5,7 +5,8 @@
 #   bash .ci/setup.sh test   # build, then the whole test suite (ctest)
 #   bash .ci/setup.sh build  # build only
 # Environment: BUILD_DIR (default build), CI=true turns warnings into errors,
-# JOBS (default: number of cores).
+# JOBS (default: number of cores), EXTRA_PACKAGES (more Debian packages to make sure of; .ci/run
+# adds its checking tools this way).
 set -euo pipefail
 
 what=${1:-main}
@@ -20,6 +21,8 @@ packages=(
   libyaml-cpp-dev libnlopt-dev libzip-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
 )
+read -r -a extra <<<"${EXTRA_PACKAGES:-}"
+packages+=("${extra[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

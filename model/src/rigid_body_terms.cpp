@@ -121,8 +121,9 @@ void RigidBodyTerms::rnea(const Kinematics& k, const Eigen::VectorXd& u,
   for (size_t i = 0; i < bodies_.size(); ++i) {
     const Body& b = bodies_[i];
     if (i > 0) {
-      const double qd = with_velocity ? u[5 + i] : 0.0;
-      const double qdd = udot[5 + i];
+      const auto dof = static_cast<Eigen::Index>(5 + i);  // body i's joint coordinate
+      const double qd = with_velocity ? u[dof] : 0.0;
+      const double qdd = udot[dof];
       Vector6d S;
       S << b.axis, Eigen::Vector3d::Zero();
       v_[i] = motion_to_child(k.R_PB[i], k.p_PB[i], v_[b.parent]) + S * qd;
@@ -141,7 +142,7 @@ void RigidBodyTerms::rnea(const Kinematics& k, const Eigen::VectorXd& u,
   }
   for (size_t i = bodies_.size() - 1; i > 0; --i) {
     const Body& b = bodies_[i];
-    tau[5 + i] = b.axis.dot(f_[i].head<3>());
+    tau[static_cast<Eigen::Index>(5 + i)] = b.axis.dot(f_[i].head<3>());
     f_[b.parent] += force_to_parent(k.R_PB[i], k.p_PB[i], f_[i]);
   }
   tau.head<3>() = R0 * f_[0].head<3>();
