@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzing (libFuzzer, clang 14, ASan + UBSan): build every target in tests/fuzz, replay its kept
-# inputs (seed corpus and past crashes: regression cases), then fuzz it for FUZZ_SECONDS.
+# inputs (seed corpus and past crashes: regression cases), then fuzz it for FUZZ_SECONDS
+# (with tests/fuzz/<target>.dict when there is one).
 # Any crash, sanitizer report, leak or timeout fails the run; the input is left in
 # $build/artifacts/ (add it to tests/fuzz/corpus/<target>/ once fixed).
 #   bash .ci/fuzz.sh [target ...]      # default: all targets
@@ -33,8 +34,10 @@ for t in "${targets[@]}"; do
   "$exe" -runs=0 "$corpus" 2>"$build/artifacts/$t-replay.log" \
     || { tail -40 "$build/artifacts/$t-replay.log" >&2; exit 1; }
   work=$(mktemp -d)
+  dict=()
+  [ -f "$root/tests/fuzz/$t.dict" ] && dict=(-dict="$root/tests/fuzz/$t.dict")
   echo "fuzz $t: ${secs} s"
-  "$exe" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$exe" "${dict[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" "$work" "$corpus" 2>"$build/artifacts/$t.log" \
     || { tail -60 "$build/artifacts/$t.log" >&2; rm -rf "$work"; exit 1; }
   grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$build/artifacts/$t.log" \
