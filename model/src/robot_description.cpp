@@ -3,13 +3,16 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <console_bridge/console.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 #include <urdf_parser/urdf_parser.h>
 
 namespace footfall::model {
@@ -24,11 +27,14 @@ class CollectingHandler : public console_bridge::OutputHandler {
       if (!text_.empty()) text_ += "; ";
       text_ += text;
     }
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_ = true;
   }
   const std::string& text() const { return text_; }
+  bool errors() const { return errors_; }
 
  private:
   std::string text_;
+  bool errors_ = false;
 };
 
 std::mutex& console_mutex() {
@@ -38,6 +44,27 @@ std::mutex& console_mutex() {
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) {
   throw ModelError(file + ": " + what);
+}
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+// `what` (e.g. "joint 'x': <origin>") must have finite numbers, |xyz| <= kMaxLength.
+void check_pose(const std::string& file, const std::string& what, const urdf::Pose& pose) {
+  const urdf::Vector3& p = pose.position;
+  const urdf::Rotation& r = pose.rotation;
+  for (const double v : {p.x, p.y, p.z}) {
+    if (!std::isfinite(v) || std::abs(v) > kMaxLength)
+      fail(file, what + " xyz (" + num(p.x) + ", " + num(p.y) + ", " + num(p.z) +
+                     ") must be finite and within +-" + num(kMaxLength) + " m");
+  }
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z) || !std::isfinite(r.w) ||
+      !(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w > 0.25))
+    fail(file, what + " rpy must be finite");
 }
 
 Eigen::Isometry3d to_iso(const urdf::Pose& pose) {
@@ -74,8 +101,15 @@ MassProps combine(const MassProps& a, const MassProps& b) {
 // Checks an inertia about the COM: symmetric positive definite and the triangle inequality
 // on its principal moments (any physical body satisfies both).
 void check_inertia(const std::string& file, const std::string& link, const Eigen::Matrix3d& I) {
+  if (!I.allFinite() || I.cwiseAbs().maxCoeff() > kMaxInertia) {
+    std::ostringstream os;
+    os << "link '" << link << "': inertia entries must be finite and within +-"
+       << num(kMaxInertia) << " kg m^2 (ixx " << I(0, 0) << ", iyy " << I(1, 1) << ", izz "
+       << I(2, 2) << ", ixy " << I(0, 1) << ", ixz " << I(0, 2) << ", iyz " << I(1, 2) << ")";
+    fail(file, os.str());
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
-  const Eigen::Vector3d d = es.eigenvalues();
+  const Eigen::Vector3d& d = es.eigenvalues();
   std::ostringstream os;
   os << "link '" << link << "': inertia is not physical (principal moments " << d(0) << ", "
      << d(1) << ", " << d(2) << " kg m^2): ";
@@ -93,6 +127,10 @@ MassProps link_mass_props(const std::string& file, const urdf::Link& link) {
     os << "link '" << link.name << "': mass must be > 0 kg (got " << in.mass << ")";
     fail(file, os.str());
   }
+  if (!(in.mass <= kMaxMass))
+    fail(file, "link '" + link.name + "': mass must be finite and <= " + num(kMaxMass) +
+                   " kg (got " + num(in.mass) + ")");
+  check_pose(file, "link '" + link.name + "': <inertial><origin>", in.origin);
   Eigen::Matrix3d I_C;
   I_C << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   check_inertia(file, link.name, I_C);
@@ -171,6 +209,7 @@ class Builder {
     body.X_PJ = X_PJ;
     body.axis_J = axis;
     if (uj && type == JointType::kRevolute) {
+      check_joint_numbers(*uj);
       if (uj->limits && uj->type == urdf::Joint::REVOLUTE) {
         body.lower = uj->limits->lower;
         body.upper = uj->limits->upper;
@@ -217,12 +256,39 @@ class Builder {
     for (const auto& [X_BJ, cj] : movable) visit_joint(robot, index, X_BJ, *cj);
   }
 
+  // <limit> and <dynamics> of a movable joint: finite, lower <= upper, damping and friction
+  // >= 0 (an effort or velocity <= 0 means "not given" and keeps the default).
+  void check_joint_numbers(const urdf::Joint& j) const {
+    const std::string what = "joint '" + j.name + "': ";
+    if (j.limits) {
+      const urdf::JointLimits& l = *j.limits;
+      if (!std::isfinite(l.lower) || !std::isfinite(l.upper) || !std::isfinite(l.effort) ||
+          !std::isfinite(l.velocity))
+        fail(file_, what + "<limit> values must be finite (lower " + num(l.lower) + ", upper " +
+                        num(l.upper) + ", effort " + num(l.effort) + ", velocity " +
+                        num(l.velocity) + ")");
+      if (j.type == urdf::Joint::REVOLUTE && !(l.lower <= l.upper))
+        fail(file_, what + "<limit> lower (" + num(l.lower) + ") must be <= upper (" +
+                        num(l.upper) + ")");
+    }
+    if (j.dynamics) {
+      const urdf::JointDynamics& d = *j.dynamics;
+      if (!std::isfinite(d.damping) || !(d.damping >= 0) || !std::isfinite(d.friction) ||
+          !(d.friction >= 0))
+        fail(file_, what + "<dynamics> damping (" + num(d.damping) + ") and friction (" +
+                        num(d.friction) + ") must be finite and >= 0");
+    }
+  }
+
   void visit_joint(RobotDescription& robot, int parent, const Eigen::Isometry3d& X_PJ,
                    const urdf::Joint& j) {
     if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS)
       fail(file_, "joint '" + j.name + "': only revolute, continuous and fixed joints are "
                   "supported below the root");
     Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+    if (!axis.allFinite())
+      fail(file_, "joint '" + j.name + "': axis (" + num(axis.x()) + ", " + num(axis.y()) + ", " +
+                      num(axis.z()) + ") must be finite");
     if (!(axis.norm() > 1e-9)) fail(file_, "joint '" + j.name + "': zero axis");
     add_body(robot, *urdf_.getLink(j.child_link_name), parent, j.name, JointType::kRevolute,
              X_PJ, axis.normalized(), &j);
@@ -247,26 +313,164 @@ class Builder {
   ChildOrder order_;
 };
 
-urdf::ModelInterfaceSharedPtr parse(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) fail(path, "cannot open URDF file (not found)");
-  std::ifstream in(path);
-  if (!in) fail(path, "cannot open URDF file (not readable)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  CollectingHandler handler;
+// The tree urdfdom built: at most kMaxLinks links and joints, every link reachable from the
+// root exactly once (urdfdom finds the root as the one link without a parent, but a cycle of
+// joints elsewhere has no parentless link and is left hanging), no deeper than kMaxTreeDepth,
+// and every joint origin finite. Iterative, so a deep file cannot overflow the stack here.
+void check_tree(const std::string& file, const urdf::ModelInterface& urdf) {
+  if (urdf.links_.size() > static_cast<std::size_t>(kMaxLinks))
+    fail(file, std::to_string(urdf.links_.size()) + " links, more than the limit of " +
+                   std::to_string(kMaxLinks));
+  if (urdf.joints_.size() > static_cast<std::size_t>(kMaxLinks))
+    fail(file, std::to_string(urdf.joints_.size()) + " joints, more than the limit of " +
+                   std::to_string(kMaxLinks));
+  const auto root = urdf.getRoot();
+  if (!root) fail(file, "no root link");
+  std::map<std::string, int> depth{{root->name, 0}};
+  std::vector<const urdf::Link*> todo{root.get()};
+  while (!todo.empty()) {
+    const urdf::Link* l = todo.back();
+    todo.pop_back();
+    const int d = depth.at(l->name) + 1;
+    for (const auto& cj : l->child_joints) {
+      if (!cj) continue;
+      check_pose(file, "joint '" + cj->name + "': <origin>", cj->parent_to_joint_origin_transform);
+      const auto child = urdf.getLink(cj->child_link_name);
+      if (!child) fail(file, "joint '" + cj->name + "': child link '" + cj->child_link_name +
+                                 "' not found");
+      if (!depth.emplace(child->name, d).second)
+        fail(file, "link '" + child->name + "' is reached twice from the root (the joints do "
+                   "not form a tree)");
+      if (d > kMaxTreeDepth)
+        fail(file, "link '" + child->name + "' is more than " + std::to_string(kMaxTreeDepth) +
+                       " joints deep below the root (limit)");
+      todo.push_back(child.get());
+    }
+  }
+  for (const auto& [name, link] : urdf.links_) {
+    if (!depth.count(name))
+      fail(file, "link '" + name + "' is not connected to the root link '" + root->name +
+                     "' (a second tree, or a cycle of joints)");
+  }
+}
+
+// urdfdom 3.0.1 hands some messages built from the file's text to console_bridge as the printf
+// format (e.g. "Unable to parse component [<text>] to a double"), so a '%' in an attribute is a
+// format-string bug: "%s%s%s" as a coordinate crashed the loader. '%' is therefore refused
+// anywhere but in comments, also as a character reference (&#37;, &#x25;).
+void check_no_percent(const std::string& file, const std::string& text) {
+  int line = 1;
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      continue;
+    }
+    if (c == '<' && text.compare(i, 4, "<!--") == 0) {
+      const std::size_t end = text.find("-->", i + 4);
+      if (end == std::string::npos) return;  // unterminated: the XML parser reports it
+      line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(i),
+                                          text.begin() + static_cast<std::ptrdiff_t>(end), '\n'));
+      i = end + 2;
+      continue;
+    }
+    bool percent = c == '%';
+    if (c == '&' && i + 1 < n && text[i + 1] == '#') {
+      std::size_t j = i + 2;
+      const bool hex = j < n && (text[j] == 'x' || text[j] == 'X');
+      if (hex) ++j;
+      while (j < n && text[j] == '0') ++j;
+      unsigned value = 0;
+      int digits = 0;
+      for (; j < n && digits < 8; ++j, ++digits) {
+        const unsigned char d = static_cast<unsigned char>(text[j]);
+        if (std::isdigit(d)) {
+          value = value * (hex ? 16 : 10) + (d - '0');
+        } else if (hex && std::isxdigit(d)) {
+          value = value * 16 + (std::tolower(d) - 'a' + 10);
+        } else {
+          break;
+        }
+      }
+      percent = value == '%' && j < n && text[j] == ';';
+    }
+    if (percent)
+      fail(file, "line " + std::to_string(line) + ": '%' is not accepted outside comments "
+                 "(urdfdom would pass it to printf as a format)");
+  }
+}
+
+// urdfdom's links own their children (shared_ptr), so a cycle of joints in a file would leak
+// the model; this drops those references when the parsed model goes away.
+struct ParsedUrdf {
   urdf::ModelInterfaceSharedPtr model;
+  ParsedUrdf() = default;
+  ParsedUrdf(const ParsedUrdf&) = delete;
+  ParsedUrdf& operator=(const ParsedUrdf&) = delete;
+  ~ParsedUrdf() {
+    if (!model) return;
+    for (auto& [name, link] : model->links_) {
+      if (!link) continue;
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+  }
+  const urdf::ModelInterface& operator*() const { return *model; }
+  const urdf::ModelInterface* operator->() const { return model.get(); }
+};
+
+void parse_text(const std::string& text, const std::string& source, ParsedUrdf& out) {
+  if (text.size() > kMaxUrdfBytes)
+    fail(source, "URDF text of " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                     std::to_string(kMaxUrdfBytes));
+  check_no_percent(source, text);
+  CollectingHandler handler;
+  urdf::ModelInterfaceSharedPtr& model = out.model;
+  std::string thrown;
   {
     std::lock_guard<std::mutex> lock(console_mutex());
     console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
     console_bridge::useOutputHandler(&handler);
-    model = urdf::parseURDF(ss.str());
+    try {
+      model = urdf::parseURDF(text);
+    } catch (const std::exception& e) {  // urdfdom lets some number-parsing errors through
+      model.reset();
+      thrown = e.what();
+    }
     console_bridge::useOutputHandler(previous);
   }
-  if (!model) {
-    fail(path, "malformed URDF: " + (handler.text().empty() ? std::string("urdfdom rejected it")
-                                                            : handler.text()));
+  // urdfdom logs some errors and still returns a model (a <mass> without value, a number it
+  // cannot read: the element is dropped or left zero); such a file is refused too.
+  if (!model || handler.errors()) {
+    model.reset();
+    std::string why = handler.text();
+    if (!thrown.empty()) why += (why.empty() ? "" : "; ") + thrown;
+    fail(source, "malformed URDF: " + (why.empty() ? std::string("urdfdom rejected it") : why));
   }
-  return model;
+  check_tree(source, *model);
+}
+
+std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot open URDF file (not found)");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxUrdfBytes)
+    fail(path, "URDF file of " + std::to_string(size) + " bytes, more than the limit of " +
+                   std::to_string(kMaxUrdfBytes));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open URDF file (not readable)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Message pieces joined without operator+ chains (the loops below would otherwise trip
+// clang-tidy's performance-inefficient-string-concatenation).
+std::string cat(std::initializer_list<std::string_view> parts) {
+  std::string s;
+  for (const std::string_view p : parts) s += p;
+  return s;
 }
 
 const std::array<std::vector<std::string>, kNumLegs> kLegPrefixes = {
@@ -287,15 +491,16 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
         }
         if (!foot.empty()) break;
       }
-      if (foot.empty())
-        fail(file, "leg " + leg_name + ": no foot link (looked for " + kLegPrefixes[leg][0] +
-                       "_foot" + (kLegPrefixes[leg].size() > 1 ? " or " + kLegPrefixes[leg][1] +
-                                                                       "_foot"
-                                                                 : std::string()) +
-                       "; set the leg map's foot link)");
+      if (foot.empty()) {
+        const bool two = kLegPrefixes[leg].size() > 1;
+        const std::string_view second = two ? std::string_view(kLegPrefixes[leg][1]) : "";
+        fail(file, cat({"leg ", leg_name, ": no foot link (looked for ", kLegPrefixes[leg][0],
+                        "_foot", two ? " or " : "", second, two ? "_foot" : "",
+                        "; set the leg map's foot link)"}));
+      }
     }
     auto link = urdf.getLink(foot);
-    if (!link) fail(file, "leg " + leg_name + ": foot link '" + foot + "' not found");
+    if (!link) fail(file, cat({"leg ", leg_name, ": foot link '", foot, "' not found"}));
     // Walk up to the root collecting movable joints.
     std::vector<std::string> chain;
     for (auto l = link; l && l->parent_joint; l = l->getParent()) {
@@ -305,15 +510,14 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
     std::array<std::string, kJointsPerLeg> joints = cfg.joints[leg];
     if (joints[0].empty()) {
       if (chain.size() != kJointsPerLeg) {
-        fail(file, "leg " + leg_name + ": foot '" + foot + "' has " +
-                       std::to_string(chain.size()) +
-                       " movable joints between it and the root, expected 3 (abad, hip, knee)");
+        fail(file, cat({"leg ", leg_name, ": foot '", foot, "' has ", std::to_string(chain.size()),
+                        " movable joints between it and the root, expected 3 (abad, hip, knee)"}));
       }
       std::copy(chain.begin(), chain.end(), joints.begin());
     }
     for (int r = 0; r < kJointsPerLeg; ++r) {
       if (!urdf.getJoint(joints[r]))
-        fail(file, "leg " + leg_name + ": joint '" + joints[r] + "' not found");
+        fail(file, cat({"leg ", leg_name, ": joint '", joints[r], "' not found"}));
     }
     out[leg] = {foot, joints};
   }
@@ -336,7 +540,8 @@ Eigen::Vector3d RobotDescription::com_root() const {
     if (bodies[i].parent >= 0) X_RB[i] = X_RB[bodies[i].parent] * bodies[i].X_PJ;
     sum += bodies[i].mass * (X_RB[i] * bodies[i].p_BCom);
   }
-  return sum / total_mass();
+  const double m = total_mass();
+  return m > 0 ? Eigen::Vector3d(sum / m) : Eigen::Vector3d::Zero();
 }
 
 int RobotDescription::num_revolute() const {
@@ -345,14 +550,26 @@ int RobotDescription::num_revolute() const {
   }));
 }
 
-RobotDescription load_urdf(const std::string& path) {
-  auto urdf = parse(path);
+RobotDescription parse_urdf(const std::string& text, const std::string& path) {
+  ParsedUrdf urdf;
+  parse_text(text, path, urdf);
   Builder builder(path, *urdf, nullptr);
   return builder.build();
 }
 
+RobotDescription load_urdf(const std::string& path) { return parse_urdf(read_file(path), path); }
+
 RobotDescription load_quadruped(const std::string& path, const LegMapConfig& cfg) {
-  auto urdf = parse(path);
+  return parse_quadruped(read_file(path), path, cfg);
+}
+
+RobotDescription parse_quadruped(const std::string& text, const std::string& path,
+                                 const LegMapConfig& cfg) {
+  if (!(cfg.default_foot_radius > 0 && cfg.default_foot_radius <= kMaxFootRadius))
+    fail(path, "leg map: default foot radius must be in (0, " + num(kMaxFootRadius) + "] m, got " +
+                   num(cfg.default_foot_radius));
+  ParsedUrdf urdf;
+  parse_text(text, path, urdf);
   const auto root = urdf->getRoot();
   if (!root || (root->name == "world" && !root->inertial))
     fail(path, "no floating root: the root link '" + (root ? root->name : std::string("?")) +
@@ -374,22 +591,31 @@ RobotDescription load_quadruped(const std::string& path, const LegMapConfig& cfg
                              [&](const BodyDesc& b) { return b.joint == jn; });
       ld.body[r] = static_cast<int>(it - robot.bodies.begin());
       const int expected = 1 + leg * kJointsPerLeg + r;  // body 0 is the trunk
-      if (ld.body[r] != expected || robot.bodies[ld.body[r]].type != JointType::kRevolute)
+      if (it == robot.bodies.end() || ld.body[r] != expected ||
+          robot.bodies[ld.body[r]].type != JointType::kRevolute)
         fail(path, "leg " + std::string(kLegNames[leg]) + ": joint '" + jn +
                        "' is not a revolute joint in a 3-joint chain from the trunk");
     }
     ld.foot_link = legs[leg].first;
-    if (builder.merged_into_.at(ld.foot_link) != ld.body[2])
+    const auto merged = builder.merged_into_.find(ld.foot_link);
+    if (merged == builder.merged_into_.end() || merged->second != ld.body[2])
       fail(path, "leg " + std::string(kLegNames[leg]) + ": foot link '" + ld.foot_link +
                      "' is not fixed to the knee link '" + robot.bodies[ld.body[2]].name + "'");
-    ld.p_KF = builder.link_in_body_.at(ld.foot_link).translation();
+    const Eigen::Isometry3d& X_KL = builder.link_in_body_.at(ld.foot_link);
+    ld.p_KF = X_KL.translation();
     ld.foot_radius = cfg.default_foot_radius;
     auto foot_link = urdf->getLink(ld.foot_link);
     for (const auto& col : foot_link->collision_array) {
       if (col && col->geometry && col->geometry->type == urdf::Geometry::SPHERE) {
-        ld.foot_radius = static_cast<const urdf::Sphere&>(*col->geometry).radius;
-        ld.p_KF = builder.link_in_body_.at(ld.foot_link) *
-                  to_iso(col->origin).translation();  // sphere centre is the foot point
+        const double radius = static_cast<const urdf::Sphere&>(*col->geometry).radius;
+        const std::string what = "leg " + std::string(kLegNames[leg]) + ": foot link '" +
+                                 ld.foot_link + "': <collision>";
+        if (!(radius > 0 && radius <= kMaxFootRadius))
+          fail(path, what + " sphere radius must be in (0, " + num(kMaxFootRadius) + "] m, got " +
+                         num(radius));
+        check_pose(path, what + "<origin>", col->origin);
+        ld.foot_radius = radius;
+        ld.p_KF = X_KL * to_iso(col->origin).translation();  // sphere centre is the foot point
         break;
       }
     }

@@ -186,7 +186,15 @@ namespace {
 struct Ctx {
   std::string source;
   std::string base_dir;
+  mutable int terrains = 0;  // terrain maps read so far (composite parts included)
 };
+
+// A scalar for a message: quoted, long ones cut (the message stays one readable line).
+std::string quote(const std::string& text) {
+  constexpr std::size_t kMax = 60;
+  if (text.size() <= kMax) return "'" + text + "'";
+  return "'" + text.substr(0, kMax) + "...' (" + std::to_string(text.size()) + " characters)";
+}
 
 [[noreturn]] void fail_at(const Ctx& ctx, const YAML::Mark& mark, const std::string& key,
                           const std::string& message) {
@@ -263,15 +271,23 @@ class Map {
     if (!node.IsMap())
       fail_at(ctx, node.Mark(), path_, "expected a map of keys, got " + type_name(node));
     for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node& k = it->first;
+      // Copies: yaml-cpp's iterator-> returns a temporary proxy, so a reference to its
+      // `first` dangles at the end of the statement (ASan: stack-use-after-scope).
+      const YAML::Node k = it->first;
+      const YAML::Node v = it->second;
       if (!k.IsScalar())
         fail_at(ctx, k.Mark(), path_, "keys must be plain names, got " + type_name(k));
-      const std::string name = k.Scalar();
-      for (const auto& e : entries_)
-        if (e.key == name)
-          fail_at(ctx, k.Mark(), join(name),
-                  "duplicate key (first given on line " + std::to_string(e.key_node.Mark().line + 1) + ")");
-      entries_.push_back({name, k, it->second, false});
+      const std::string& name = k.Scalar();  // owned by the document, which outlives us
+      if (name.size() > kMaxScenarioKeyLength)
+        fail_at(ctx, k.Mark(), path_,
+                "key " + quote(name) + " is longer than " + std::to_string(kMaxScenarioKeyLength) +
+                    " characters");
+      const auto [first, fresh] = index_.emplace(name, entries_.size());
+      if (!fresh)
+        fail_at(ctx, k.Mark(), join(name),
+                "duplicate key (first given on line " +
+                    std::to_string(entries_[first->second].key_node.Mark().line + 1) + ")");
+      entries_.push_back({name, k, v, false});
     }
   }
 
@@ -284,22 +300,16 @@ class Map {
   // The value under `key` (marks the key as known), or nullptr.
   const YAML::Node* get(const std::string& key) {
     known_.push_back(key);
-    for (auto& e : entries_)
-      if (e.key == key) {
-        e.used = true;
-        return &e.value;
-      }
-    return nullptr;
+    const auto it = index_.find(key);
+    if (it == index_.end()) return nullptr;
+    Entry& e = entries_[it->second];
+    e.used = true;
+    return &e.value;
   }
-  bool has(const std::string& key) const {
-    for (const auto& e : entries_)
-      if (e.key == key) return true;
-    return false;
-  }
+  bool has(const std::string& key) const { return index_.count(key) != 0; }
   YAML::Mark key_mark(const std::string& key) const {
-    for (const auto& e : entries_)
-      if (e.key == key) return e.key_node.Mark();
-    return node_.Mark();
+    const auto it = index_.find(key);
+    return it == index_.end() ? node_.Mark() : entries_[it->second].key_node.Mark();
   }
 
   // Rejects the first key never asked for.
@@ -320,6 +330,7 @@ class Map {
   YAML::Node node_;
   std::string path_;
   std::vector<Entry> entries_;
+  std::map<std::string, std::size_t> index_;  // key -> entries_ index
   std::vector<std::string> known_;
 };
 
@@ -330,9 +341,9 @@ double to_number(const Ctx& ctx, const YAML::Node& n, const std::string& key) {
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    fail_at(ctx, n.Mark(), key, "expected a number, got '" + n.Scalar() + "'");
+    fail_at(ctx, n.Mark(), key, "expected a number, got " + quote(n.Scalar()));
   }
-  if (!std::isfinite(v)) fail_at(ctx, n.Mark(), key, "must be finite, got " + n.Scalar());
+  if (!std::isfinite(v)) fail_at(ctx, n.Mark(), key, "must be finite, got " + quote(n.Scalar()));
   return v;
 }
 
@@ -362,7 +373,7 @@ bool integer(Map& m, const std::string& key, Int& out, long long lo, long long h
   try {
     v = n->as<long long>();
   } catch (const YAML::Exception&) {
-    fail_at(m.ctx(), n->Mark(), path, "expected an integer, got '" + n->Scalar() + "'");
+    fail_at(m.ctx(), n->Mark(), path, "expected an integer, got " + quote(n->Scalar()));
   }
   if (v < lo || v > hi)
     fail_at(m.ctx(), n->Mark(), path,
@@ -381,7 +392,7 @@ bool boolean(Map& m, const std::string& key, bool& out) {
   try {
     out = n->as<bool>();
   } catch (const YAML::Exception&) {
-    fail_at(m.ctx(), n->Mark(), path, "expected true or false, got '" + n->Scalar() + "'");
+    fail_at(m.ctx(), n->Mark(), path, "expected true or false, got " + quote(n->Scalar()));
   }
   return true;
 }
@@ -404,7 +415,7 @@ int choice(Map& m, const std::string& key, const std::vector<std::string>& names
   if (!n->IsScalar()) fail_at(m.ctx(), n->Mark(), path, "expected one of " + list + ", got " + type_name(*n));
   for (size_t i = 0; i < names.size(); ++i)
     if (n->Scalar() == names[i]) return static_cast<int>(i);
-  fail_at(m.ctx(), n->Mark(), path, "must be one of " + list + ", got '" + n->Scalar() + "'");
+  fail_at(m.ctx(), n->Mark(), path, "must be one of " + list + ", got " + quote(n->Scalar()));
 }
 
 // A 3-vector: [x, y, z], or one number for all three.
@@ -450,6 +461,10 @@ void wrap(const Ctx& ctx, const YAML::Mark& mark, const std::string& key, F&& f)
 
 fm::TerrainSpec read_terrain(const Ctx& ctx, const YAML::Node& node, const std::string& path,
                              std::uint64_t default_seed, int depth) {
+  if (++ctx.terrains > kMaxScenarioTerrains)
+    fail_at(ctx, node.Mark(), path,
+            "more than " + std::to_string(kMaxScenarioTerrains) +
+                " terrains in the file (composite parts included)");
   Map m(ctx, node, path);
   if (node.IsNull()) return {};
   const int kind = choice(m, "kind", {"flat", "step", "boxes", "slope", "rough", "composite"});
@@ -480,6 +495,10 @@ fm::TerrainSpec read_terrain(const Ctx& ctx, const YAML::Node& node, const std::
       if (!blocks) fail_at(ctx, m.mark(), path, "missing key 'blocks' (a sequence of blocks)");
       if (!blocks->IsSequence())
         fail_at(ctx, blocks->Mark(), m.join("blocks"), "expected a sequence of blocks, got " + type_name(*blocks));
+      if (blocks->size() > kMaxScenarioBlocks)
+        fail_at(ctx, blocks->Mark(), m.join("blocks"),
+                std::to_string(blocks->size()) + " blocks, more than " +
+                    std::to_string(kMaxScenarioBlocks));
       for (size_t i = 0; i < blocks->size(); ++i) {
         const std::string bp = m.join("blocks") + "[" + std::to_string(i) + "]";
         Map b(ctx, (*blocks)[i], bp);
@@ -764,7 +783,7 @@ void read_sensors(const Ctx& ctx, const YAML::Node& node, fm::SensorParams& s, d
   // gear_ratio is given per joint type (abad, hip, knee) and applies to every leg.
   Eigen::Vector3d gear = s.gear_ratio.head<3>();
   if (vector3(m, "gear_ratio", gear, lopen(0, 1000)))
-    for (int leg = 0; leg < kNumLegs; ++leg) s.gear_ratio.segment<3>(3 * leg) = gear;
+    for (Eigen::Index leg = 0; leg < kNumLegs; ++leg) s.gear_ratio.segment<3>(3 * leg) = gear;
   number(m, "velocity_cutoff_hz", s.velocity_cutoff_hz, ropen(0, 0.5 / dt), "Hz");
   if (const YAML::Node* n = m.get("noise")) {
     Map z(ctx, *n, "sensors.noise");
@@ -813,13 +832,19 @@ void read_expect(const Ctx& ctx, Map& m, Expectations& out, bool allow_modes,
   for (const auto& mi : metric_table()) {
     if (mi.name == "falls") continue;
     for (const bool is_min : {true, false}) {
-      std::string k = std::string(mi.name) + (is_min ? "_min" : "_max");
-      if (!mi.unit.empty()) k += "_" + std::string(mi.unit);
+      // Appended piecewise: GCC 12's -Wrestrict misfires on `k += "_" + std::string(...)`
+      // here (a known false positive of its string inlining).
+      std::string k(mi.name);
+      k += is_min ? "_min" : "_max";
+      if (!mi.unit.empty()) {
+        k += '_';
+        k += mi.unit;
+      }
       keys[k] = {&mi, is_min};
       known.push_back(k);
     }
   }
-  known.push_back("falls");
+  known.emplace_back("falls");
   if (allow_modes) known.insert(known.end(), {"timed", "event"});
   for (auto& e : m.entries()) {
     e.used = true;
@@ -879,6 +904,10 @@ Expectations ScenarioFile::expectations_for(fc::ControlMode mode) const {
 ScenarioFile parse_scenario(const std::string& text, const std::string& source,
                             const std::string& base_dir) {
   const Ctx ctx{source, base_dir};
+  if (text.size() > kMaxScenarioBytes)
+    throw ScenarioError(source, 0, 0, "",
+                        "larger than the limit of " + std::to_string(kMaxScenarioBytes) +
+                            " bytes");
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -938,7 +967,7 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
       const YAML::Node e = (*n)[i];
       if (!e.IsScalar() || (e.Scalar() != "timed" && e.Scalar() != "event"))
         fail_at(ctx, e.Mark(), "modes[" + std::to_string(i) + "]",
-                "must be timed or event, got " + (e.IsScalar() ? "'" + e.Scalar() + "'" : type_name(e)));
+                "must be timed or event, got " + (e.IsScalar() ? quote(e.Scalar()) : type_name(e)));
       const fc::ControlMode md = e.Scalar() == "event" ? fc::ControlMode::kEventBased : fc::ControlMode::kTimed;
       if (std::find(sf.modes.begin(), sf.modes.end(), md) != sf.modes.end())
         fail_at(ctx, e.Mark(), "modes[" + std::to_string(i) + "]", "mode given twice");
@@ -990,11 +1019,14 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
 ScenarioFile load_scenario_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, 0, 0, "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // At most one byte over the limit is read (a pipe or /dev/zero too); parse_scenario then
+  // reports the size.
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read the file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  return parse_scenario(text.str(), path, base.empty() ? "." : base.string());
+  return parse_scenario(text, path, base.empty() ? "." : base.string());
 }
 
 }  // namespace footfall::scenarios

@@ -177,3 +177,198 @@ TEST(RobotDescription, HindLegPrefixesAndExplicitLegMap) {
   }
   std::filesystem::remove(hr);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Hostile files (issue 7, found by fuzzing tests/fuzz/urdf_fuzz.cpp; the inputs are kept in
+// tests/fuzz/corpus/urdf/). Each must be a ModelError naming the source and the culprit.
+
+namespace {
+
+// The ModelError message of parse_quadruped(text), or "" (with a test failure) if none.
+std::string quadruped_error(const std::string& text) {
+  try {
+    (void)fm::parse_quadruped(text, "mem.urdf");
+  } catch (const fm::ModelError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ModelError";
+  return {};
+}
+
+std::string generic_error(const std::string& text) {
+  try {
+    (void)fm::parse_urdf(text, "mem.urdf");
+  } catch (const fm::ModelError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ModelError";
+  return {};
+}
+
+// The embedded robot with the first match of `re` replaced.
+std::string cheetah_with(const std::string& re, const std::string& replacement) {
+  const std::string text = slurp(fm::embedded_cheetah3_urdf());
+  const std::string out =
+      std::regex_replace(text, std::regex(re), replacement, std::regex_constants::format_first_only);
+  EXPECT_NE(out, text) << re;
+  return out;
+}
+
+const char* kLink =
+    R"(<inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)";
+
+}  // namespace
+
+TEST(RobotDescription, FromStringMatchesFile) {
+  const std::string path = fm::embedded_cheetah3_urdf();
+  const fm::RobotDescription a = fm::load_quadruped(path);
+  const fm::RobotDescription b = fm::parse_quadruped(slurp(path), "text.urdf");
+  EXPECT_EQ(b.source, "text.urdf");
+  ASSERT_EQ(a.bodies.size(), b.bodies.size());
+  for (size_t i = 0; i < a.bodies.size(); ++i) {
+    EXPECT_EQ(a.bodies[i].name, b.bodies[i].name);
+    EXPECT_EQ(a.bodies[i].mass, b.bodies[i].mass);
+  }
+  EXPECT_EQ(fm::parse_urdf(slurp(data("pendulum.urdf")), "p.urdf").bodies.size(),
+            fm::load_urdf(data("pendulum.urdf")).bodies.size());
+  const std::string msg = generic_error("<robot name='x'>");
+  EXPECT_NE(msg.find("mem.urdf: malformed URDF"), std::string::npos) << msg;
+}
+
+TEST(RobotDescription, CycleOfJointsIsAnErrorNotAHang) {
+  // FR's abad joint hangs off FR_foot instead of the trunk: FR_abad -> ... -> FR_foot -> FR_abad
+  // is a cycle with no parentless link, so urdfdom still finds `trunk` as the root. The leg
+  // map used to walk up from FR_foot forever.
+  const std::string text =
+      cheetah_with(R"(<parent link="trunk"/>(\s*)<child link="FR_abad"/>)",
+                   R"(<parent link="FR_foot"/>$1<child link="FR_abad"/>)");
+  for (const std::string& msg : {quadruped_error(text), generic_error(text)}) {
+    EXPECT_NE(msg.find("mem.urdf: link 'FR_abad' is not connected to the root link 'trunk'"),
+              std::string::npos) << msg;
+  }
+}
+
+TEST(RobotDescription, NonFiniteAndAbsurdNumbers) {
+  struct Case {
+    std::string re, replacement, needle;
+  };
+  const std::vector<Case> cases = {
+      // urdfdom cannot read these numbers; it logs an error but used to hand back a model
+      // with the element dropped or zeroed (the trunk silently massless, say).
+      {R"(<mass value="26.6"/>)", R"(<mass value="nan"/>)", "malformed URDF: Inertial: mass [nan]"},
+      {R"(<mass value="26.6"/>)", R"(<mass value="1e400"/>)", "malformed URDF"},
+      {R"(<mass value="26.6"/>)", R"(<mass value="26.6kg"/>)", "malformed URDF"},
+      {R"(<mass value="26.6"/>)", R"(<mass/>)", "malformed URDF"},
+      {R"re(ixx="([0-9.e-]+)")re", R"(ixx="nan")", "malformed URDF"},
+      {R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="nan 0 0"/>)", "malformed URDF"},
+      {R"(xyz="0.3 -0.128 0")", R"(xyz="0.3 -0.128 x")", "malformed URDF"},
+      // Finite but absurd.
+      {R"(<mass value="26.6"/>)", R"(<mass value="-3"/>)", "link 'trunk': mass must be > 0"},
+      {R"(<mass value="26.6"/>)", R"(<mass value="1e7"/>)",
+       "link 'trunk': mass must be finite and <= 1000000 kg (got 10000000)"},
+      {R"re(ixx="([0-9.e-]+)")re", R"(ixx="1e300")",
+       "link 'trunk': inertia entries must be finite and within +-1000000 kg m^2"},
+      {R"re(ixx="([0-9.e-]+)")re", R"(ixx="-1")", "link 'trunk': inertia is not physical"},
+      {R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="0 0 0"/>)", "joint 'FR_abad_joint': zero axis"},
+      {R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="1e-12 0 0"/>)", "joint 'FR_abad_joint': zero axis"},
+      {R"(xyz="0.3 -0.128 0")", R"(xyz="1e9 -0.128 0")",
+       "joint 'FR_abad_joint': <origin> xyz (1000000000, -0.128, 0) must be finite and within "
+       "+-1000 m"},
+      {R"(lower="-1.0" upper="1.0")", R"(lower="1.0" upper="-1.0")",
+       "joint 'FR_abad_joint': <limit> lower (1) must be <= upper (-1)"},
+      {R"((\n\s+)<dynamics damping="0.1")", R"($1<dynamics damping="-0.1")",
+       "joint 'FR_abad_joint': <dynamics> damping (-0.1) and friction (1) must be finite and >= 0"},
+      {R"(<sphere radius="0.02"/>)", R"(<sphere radius="0"/>)",
+       "foot link 'FR_foot': <collision> sphere radius must be in (0, 1] m, got 0"},
+      {R"(<sphere radius="0.02"/>)", R"(<sphere radius="5"/>)", "sphere radius must be in (0, 1]"},
+  };
+  for (const Case& c : cases) {
+    const std::string msg = quadruped_error(cheetah_with(c.re, c.replacement));
+    EXPECT_EQ(msg.rfind("mem.urdf: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(c.needle), std::string::npos) << c.replacement << ": " << msg;
+  }
+  fm::LegMapConfig legs;
+  legs.default_foot_radius = -1;
+  const std::string msg = [&] {
+    try {
+      (void)fm::parse_quadruped(slurp(fm::embedded_cheetah3_urdf()), "mem.urdf", legs);
+    } catch (const fm::ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(msg.find("default foot radius must be in (0, 1] m, got -1"), std::string::npos) << msg;
+}
+
+TEST(RobotDescription, SizeLinkAndDepthLimits) {
+  // Too many links: refused after urdfdom's parse, before the builder runs.
+  std::string many = "<robot name='many'><link name='l0'>" + std::string(kLink) + "</link>";
+  for (int i = 1; i <= fm::kMaxLinks; ++i) {
+    many += "<link name='l" + std::to_string(i) + "'>" + kLink + "</link><joint name='j" +
+            std::to_string(i) + "' type='continuous'><parent link='l0'/><child link='l" +
+            std::to_string(i) + "'/><axis xyz='0 0 1'/></joint>";
+  }
+  many += "</robot>";
+  std::string msg = generic_error(many);
+  EXPECT_NE(msg.find("1025 links, more than the limit of 1024"), std::string::npos) << msg;
+
+  // A chain deeper than the limit (the builder recurses per joint).
+  std::string deep = "<robot name='deep'><link name='l0'>" + std::string(kLink) + "</link>";
+  for (int i = 1; i <= fm::kMaxTreeDepth + 1; ++i) {
+    deep += "<link name='l" + std::to_string(i) + "'>" + kLink + "</link><joint name='j" +
+            std::to_string(i) + "' type='fixed'><parent link='l" + std::to_string(i - 1) +
+            "'/><child link='l" + std::to_string(i) + "'/></joint>";
+  }
+  deep += "</robot>";
+  msg = generic_error(deep);
+  EXPECT_NE(msg.find("link 'l129' is more than 128 joints deep"), std::string::npos) << msg;
+
+  // Text over the size limit is refused before parsing.
+  msg = generic_error(std::string(fm::kMaxUrdfBytes + 1, ' '));
+  EXPECT_NE(msg.find("more than the limit of 4194304"), std::string::npos) << msg;
+}
+
+TEST(RobotDescription, MasslessFixedRobotHasZeroCom) {
+  const fm::RobotDescription robot = fm::parse_urdf(
+      "<robot name='r'><link name='world'/><joint name='w' type='fixed'><parent link='world'/>"
+      "<child link='base'/></joint><link name='base'/></robot>",
+      "mem.urdf");
+  EXPECT_EQ(robot.total_mass(), 0.0);
+  EXPECT_TRUE(robot.com_root().isZero(0));
+}
+
+TEST(RobotDescription, LegMapNamingAFixedJointIsAnError) {
+  // RL's knee made fixed, and the leg map names it anyway: the robot has 12 bodies, so the
+  // search for the knee's body ended one past the last body, which was then read.
+  const std::string text = cheetah_with(R"(<joint name="RL_knee_joint" type="revolute">)",
+                                        R"(<joint name="RL_knee_joint" type="fixed">)");
+  fm::LegMapConfig cfg;
+  cfg.joints[3] = {"RL_abad_joint", "RL_hip_joint", "RL_knee_joint"};
+  try {
+    (void)fm::parse_quadruped(text, "mem.urdf", cfg);
+    ADD_FAILURE() << "no ModelError";
+  } catch (const fm::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("mem.urdf: leg RL: joint 'RL_knee_joint' is not a "
+                                         "revolute joint in a 3-joint chain from the trunk"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotDescription, PercentSignsAreRefusedNotPrinted) {
+  // urdfdom 3.0.1 logs "Unable to parse component [%s%s...]" with the text as printf's format:
+  // the loader (and `footfall stand --urdf`) crashed with SIGSEGV on this.
+  std::string msg =
+      quadruped_error(cheetah_with(R"(xyz="0.3 -0.128 0")", R"(xyz="0.3 -0.128 %s%s%s%s%s%s")"));
+  EXPECT_NE(msg.find("mem.urdf: line 76: '%' is not accepted outside comments"),
+            std::string::npos) << msg;
+  msg = generic_error("<robot name='r'>\n<link name='a&#x25;n'/></robot>");
+  EXPECT_NE(msg.find("mem.urdf: line 2: '%'"), std::string::npos) << msg;
+  msg = generic_error("<robot name='r&#0037;s'/>");
+  EXPECT_NE(msg.find("mem.urdf: line 1: '%'"), std::string::npos) << msg;
+  // In a comment it is harmless.
+  const fm::RobotDescription robot = fm::parse_urdf(
+      "<!-- 100% --><robot name='r'><!-- %s --><link name='a'>" + std::string(kLink) +
+          "</link></robot>",
+      "mem.urdf");
+  EXPECT_EQ(robot.bodies.size(), 1u);
+}

@@ -3,6 +3,7 @@
 // written.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -317,5 +318,79 @@ TEST(ScenarioFile, BadFileMeansNothingRunsAndNothingIsWritten) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// ---------------------------------------------------------------------------------------------
+// Hostile files (issue 7, found by fuzzing tests/fuzz/scenario_file_fuzz.cpp; the inputs are
+// kept in tests/fuzz/corpus/scenario_file/). Each is a ScenarioError naming the file, quickly.
+
+TEST(ScenarioFile, AliasedCompositesAreBounded) {
+  // Aliases repeat a composite 8 times per level: 8^8 terrain reads before the limit.
+  std::string t = "&l0 {kind: flat}";
+  for (int level = 1; level <= 8; ++level) {
+    std::string parts = t;
+    for (int i = 1; i < 8; ++i) parts += ", *l" + std::to_string(level - 1);
+    t = "&l" + std::to_string(level) + " {kind: composite, parts: [" + parts + "]}";
+  }
+  const std::string msg = error_of("terrain: " + t + "\n");
+  EXPECT_NE(msg.find("t.yaml:1:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("more than 64 terrains in the file"), std::string::npos) << msg;
+  // 64 parts are fine.
+  std::string ok = "terrain: {kind: composite, parts: [&f {kind: flat}";
+  for (int i = 1; i < 63; ++i) ok += ", *f";
+  ok += "]}\n";
+  EXPECT_EQ(error_of(ok), "");
+}
+
+TEST(ScenarioFile, ManyBlocksAndLongKeysAreRefused) {
+  std::string blocks = "terrain: {kind: boxes, blocks: [&b {x_min: 0, x_max: 1, y_min: 0, "
+                       "y_max: 1, top: 0.1}";
+  for (std::size_t i = 1; i <= kMaxScenarioBlocks; ++i) blocks += ", *b";
+  blocks += "]}\n";
+  std::string msg = error_of(blocks);
+  EXPECT_NE(msg.find("t.yaml:1:32: terrain.blocks: 1025 blocks, more than 1024"),
+            std::string::npos) << msg;
+
+  msg = error_of(std::string(200, 'k') + ": 1\n");
+  EXPECT_NE(msg.find("t.yaml:1:1: key 'kkkk"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(200 characters) is longer than 128 characters"), std::string::npos) << msg;
+
+  // Long scalars are cut in messages.
+  msg = error_of("duration: " + std::string(5000, 'x') + "\n");
+  EXPECT_NE(msg.find("expected a number, got 'xxx"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("...' (5000 characters)"), std::string::npos) << msg;
+  EXPECT_LT(msg.size(), 200u) << msg;
+}
+
+TEST(ScenarioFile, HugeMapsAreLinear) {
+  // 60000 distinct keys: the duplicate-key check used to compare every pair (1.8e9 string
+  // compares); now the file fails at once on its first unknown key.
+  std::string text;
+  for (int i = 0; i < 60000; ++i) {
+    text += 'k';
+    text += std::to_string(i);
+    text += ": 0\n";
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string msg = error_of(text);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NE(msg.find("t.yaml:1:1: k0: unknown key"), std::string::npos) << msg.substr(0, 200);
+  EXPECT_LT(s, 5.0);
+  // A duplicate among them is still found, with the first line.
+  const std::string dup = error_of(text + "k17: 1\n");
+  EXPECT_NE(dup.find("t.yaml:60001:1: k17: duplicate key (first given on line 18)"),
+            std::string::npos) << dup.substr(0, 200);
+}
+
+TEST(ScenarioFile, SizeLimit) {
+  std::string msg = error_of(std::string(kMaxScenarioBytes + 1, '#'));
+  EXPECT_NE(msg.find("t.yaml: larger than the limit of 1048576 bytes"), std::string::npos) << msg;
+  // A file that never ends is read only up to the limit (it used to be read until memory ran out).
+  try {
+    (void)load_scenario_file("/dev/zero");
+    ADD_FAILURE() << "/dev/zero loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: larger than the limit"), std::string::npos)
+        << e.what();
+  }
+}
 }  // namespace
 }  // namespace footfall::scenarios

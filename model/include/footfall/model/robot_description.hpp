@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -74,20 +75,41 @@ struct RobotDescription {
   std::optional<std::array<LegDesc, kNumLegs>> legs;  // set by load_quadruped
 
   double total_mass() const;
-  Eigen::Vector3d com_root() const;  // whole-robot COM in the root frame at q = 0 [m]
+  // Whole-robot COM in the root frame at q = 0 [m]; zero for a robot without mass.
+  Eigen::Vector3d com_root() const;
   int num_revolute() const;
   bool floating() const { return !bodies.empty() && bodies[0].type == JointType::kFloating; }
 };
 
+// Limits on a robot file. Anything outside them is a ModelError naming the file, the link or
+// joint, the value and the limit (they bound the loader's time, memory and recursion depth
+// and keep every number it hands on finite and physical):
+inline constexpr std::size_t kMaxUrdfBytes = 4u << 20;  // URDF text: 4 MiB (cheetah3: 17 KB)
+inline constexpr int kMaxLinks = 1024;      // <link> elements (a tree has one joint fewer)
+inline constexpr int kMaxTreeDepth = 128;   // joints (fixed or movable) from the root to a link
+inline constexpr double kMaxMass = 1e6;     // [kg] per <mass>: finite, in (0, kMaxMass]
+inline constexpr double kMaxInertia = 1e6;  // [kg m^2] |each <inertia> entry|, finite
+inline constexpr double kMaxLength = 1e3;   // [m] |each <origin xyz> component|, finite
+inline constexpr double kMaxFootRadius = 1;  // [m] foot sphere / default foot radius: (0, 1]
+// Also: every number is finite (origins' rpy, axes, <limit>, <dynamics>); an axis has norm
+// > 1e-9; a revolute joint's limit lower <= upper; damping and friction >= 0; every link is
+// connected to the root (no second tree, no cycle of joints); no '%' outside comments (also
+// not as &#37;): urdfdom 3.0.1 passes some file text to printf as the format.
+
 // Reads any tree-shaped URDF. Root "world" without inertia welds its single child to Ground.
 // Throws ModelError naming the file and the link/joint for: missing file, malformed XML,
 // unsupported joint types, zero/negative mass, non-positive-definite inertia, massless
-// terminal bodies.
+// terminal bodies, and anything outside the limits above.
 RobotDescription load_urdf(const std::string& path);
+// The same from URDF text in memory; `source` names it in messages (like a file name).
+RobotDescription parse_urdf(const std::string& text, const std::string& source);
 
 // load_urdf plus the quadruped checks: a floating root and four legs of three revolute joints
 // ending in a foot. Throws ModelError ("no floating root", "leg RL: no foot link ...").
 RobotDescription load_quadruped(const std::string& path, const LegMapConfig& legs = {});
+// The same from URDF text in memory; `source` names it in messages.
+RobotDescription parse_quadruped(const std::string& text, const std::string& source,
+                                 const LegMapConfig& legs = {});
 
 // A deliberate plant/estimator model mismatch, applied to a description.
 struct ModelMismatch {

@@ -8,8 +8,20 @@
 // Checks that the parameter structs' own validate() (and make_terrain, load_quadruped) make
 // on the assembled config are run at load time too, their messages prefixed with the file
 // (and the section's line where one applies). Loading never runs or writes anything.
+//
+// Limits (a ScenarioError beyond them; they bound the loader's time and memory whatever the
+// input, YAML aliases included, and are far above any real scenario):
+//   kMaxScenarioBytes      1 MiB of text per file (the shipped files are under 3 KB)
+//   kMaxScenarioKeyLength  128 characters per map key
+//   kMaxScenarioTerrains   64 terrain maps per file, composite parts included (an alias can
+//                          repeat a composite; each repetition counts)
+//   kMaxScenarioBlocks     1024 blocks per `boxes` terrain
+// YAML nesting is bounded by yaml-cpp itself (depth 2000, a "YAML syntax" error), composites
+// by 8 levels. A `robot.urdf` file is checked by load_quadruped (its limits are in
+// footfall/model/robot_description.hpp).
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -21,6 +33,11 @@
 #include "footfall/scenarios/simulation.hpp"
 
 namespace footfall::scenarios {
+
+inline constexpr std::size_t kMaxScenarioBytes = 1u << 20;
+inline constexpr std::size_t kMaxScenarioKeyLength = 128;
+inline constexpr int kMaxScenarioTerrains = 64;
+inline constexpr std::size_t kMaxScenarioBlocks = 1024;
 
 class ScenarioError : public std::runtime_error {
  public:

@@ -1,0 +1,1 @@
+robot: {urdf: zero_mass.urdf}

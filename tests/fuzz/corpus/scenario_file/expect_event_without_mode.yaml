@@ -1,0 +1,3 @@
+expect:
+  falls: 1
+  event: {accuracy_min: 0.9}

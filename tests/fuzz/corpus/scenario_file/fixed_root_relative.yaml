@@ -1,0 +1,1 @@
+robot: {urdf: fixed_root.urdf, legs: {FR: {joints: [a, b, c]}}}

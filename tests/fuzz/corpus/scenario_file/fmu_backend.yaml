@@ -1,0 +1,1 @@
+estimator: {backend: fmi3, fmu: missing.fmu, observer: continuous}

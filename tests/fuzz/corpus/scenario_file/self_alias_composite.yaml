@@ -1,0 +1,1 @@
+terrain: &t {kind: composite, parts: [*t]}
