@@ -87,6 +87,14 @@ ContactFusion::ContactFusion(const ContactModelParams& params) : params_(params)
   w_u_ = var_post_ / f.var_w;
   w_z1_ = var_post_ / f.var_v1;
   w_z2_ = var_post_ / f.var_v2;
+  // Without the force measurement (H = [I], z = z_height): the same closed form over u, z1.
+  var_post_nf_ = 1.0 / (1.0 / f.var_w + 1.0 / f.var_v1);
+  w_u_nf_ = var_post_nf_ / f.var_w;
+  w_z1_nf_ = var_post_nf_ / f.var_v1;
+}
+
+double ContactFusion::fuse_without_force(double u, double z_height) const {
+  return std::clamp(w_u_nf_ * u + w_z1_nf_ * z_height, 0.0, 1.0);
 }
 
 double ContactFusion::fuse(double u, double z_height, double z_force) const {
@@ -94,14 +102,15 @@ double ContactFusion::fuse(double u, double z_height, double z_force) const {
 }
 
 LegContactProbabilities ContactFusion::evaluate(bool s_phi, double phi, double p_z_m,
-                                                double f_z_N) const {
+                                                double f_z_N, bool force_valid) const {
   const auto& ph = params_.phase;
   LegContactProbabilities out;
   out.phase = phase_probability(s_phi, phi, ph.mu_c0, k_c0_, ph.mu_c1, k_c1_, ph.mu_cbar0,
                                 k_cbar0_, ph.mu_cbar1, k_cbar1_);
   out.height = 0.5 * (1.0 + std::erf((params_.height.mu_zg_m - p_z_m) * k_zg_));
   out.force = 0.5 * (1.0 + std::erf((f_z_N - params_.force.mu_fc_N) * k_fc_));
-  out.fused = fuse(out.phase, out.height, out.force);
+  out.fused = force_valid ? fuse(out.phase, out.height, out.force)
+                          : fuse_without_force(out.phase, out.height);
   return out;
 }
 

@@ -11,7 +11,7 @@ namespace {
 
 constexpr int kMinNu = leg_dof_start(kNumLegs - 1) + 3;  // 18
 constexpr double kSnapshotMagic = 4605040.0;              // "FFE" + format version, see below
-constexpr double kSnapshotVersion = 1.0;
+constexpr double kSnapshotVersion = 2.0;  // 2: force_valid, resynced, resyncs
 
 ObserverParams with_kind(double cutoff_hz, double dt, ObserverKind kind) {
   ObserverParams p;
@@ -122,8 +122,19 @@ const EstimatorOutput& Estimator::update(double t_s, const DynamicsTerms& dyn,
     return out_;
   }
 
-  const Eigen::VectorXd& tau_d = observer_.update(dyn.p, dyn.CTu, dyn.g, dyn.Stau);
+  // A gap (more than 1.5 dt since the last accepted sample): bridge it.
+  const double dt = params_.observer.dt;
+  const bool gap = has_time_ && t_s - out_.time_s > 1.5 * dt;
+  if (gap) {
+    const double m = std::round((t_s - out_.time_s) / dt);
+    observer_.bridge(dyn.p, dyn.CTu, dyn.g, dyn.Stau, m < 1e9 ? static_cast<int>(m) : 1000000000);
+  } else {
+    observer_.update(dyn.p, dyn.CTu, dyn.g, dyn.Stau);
+  }
+  const Eigen::VectorXd& tau_d = observer_.tau_d();
   out_.tau_d = tau_d;
+  out_.resynced = gap;
+  if (gap) ++out_.resyncs;
 
   std::array<bool, kNumLegs> s_hat{};
   for (int i = 0; i < kNumLegs; ++i) {
@@ -133,8 +144,9 @@ const EstimatorOutput& Estimator::update(double t_s, const DynamicsTerms& dyn,
     leg.f_hat_W = ff.f_W;
     leg.sigma_min_J_m = ff.sigma_min_m;
     leg.force_regularized = ff.regularized;
+    leg.force_valid = ff.valid;
     const LegContactProbabilities pc =
-        fusion_.evaluate(s_phi[i], phi[i], dyn.p_WF[i].z(), ff.f_W.z());
+        fusion_.evaluate(s_phi[i], phi[i], dyn.p_WF[i].z(), ff.f_W.z(), ff.valid);
     leg.p_phase = pc.phase;
     leg.p_height = pc.height;
     leg.p_force = pc.force;
@@ -184,6 +196,7 @@ std::vector<double> Estimator::serialize() const {
     for (int k = 0; k < 3; ++k) w.put(leg.f_hat_W[k]);
     w.put(leg.sigma_min_J_m);
     w.put_bool(leg.force_regularized);
+    w.put_bool(leg.force_valid);
     w.put(leg.p_phase);
     w.put(leg.p_height);
     w.put(leg.p_force);
@@ -195,8 +208,10 @@ std::vector<double> Estimator::serialize() const {
     w.put_bool(leg.extend_to_ground);
   }
   w.put_int(out_.transitions);
+  w.put_bool(out_.resynced);
   w.put_int(static_cast<std::int64_t>(out_.accepted));
   w.put_int(static_cast<std::int64_t>(out_.rejected));
+  w.put_int(static_cast<std::int64_t>(out_.resyncs));
   return data;
 }
 
@@ -228,6 +243,7 @@ void Estimator::deserialize(std::span<const double> state) {
     for (int k = 0; k < 3; ++k) leg.f_hat_W[k] = r.get();
     leg.sigma_min_J_m = r.get();
     leg.force_regularized = r.get_bool();
+    leg.force_valid = r.get_bool();
     leg.p_phase = r.get();
     leg.p_height = r.get();
     leg.p_force = r.get();
@@ -241,11 +257,14 @@ void Estimator::deserialize(std::span<const double> state) {
     leg.extend_to_ground = r.get_bool();
   }
   tmp.out_.transitions = static_cast<int>(r.get_int());
+  tmp.out_.resynced = r.get_bool();
   const std::int64_t accepted = r.get_int();
   const std::int64_t rejected = r.get_int();
-  expect(accepted >= 0 && rejected >= 0, "holds negative counters");
+  const std::int64_t resyncs = r.get_int();
+  expect(accepted >= 0 && rejected >= 0 && resyncs >= 0, "holds negative counters");
   tmp.out_.accepted = static_cast<std::uint64_t>(accepted);
   tmp.out_.rejected = static_cast<std::uint64_t>(rejected);
+  tmp.out_.resyncs = static_cast<std::uint64_t>(resyncs);
   expect(r.at_end(), "is longer than expected (" + std::to_string(state.size()) + " entries)");
   *this = tmp;
 }
@@ -261,13 +280,18 @@ ObserverBank::ObserverBank(double cutoff_hz, double dt, int nu, const ForceMapPa
 
 bool ObserverBank::update(const DynamicsTerms& dyn) {
   check_dynamics_sizes(dyn, observers_[0].nu());
-  if (!dynamics_finite(dyn)) return false;
+  if (!dynamics_finite(dyn)) {
+    ++missed_;
+    return false;
+  }
   for (int k = 0; k < kNumObserverKinds; ++k) {
-    const Eigen::VectorXd& tau_d = observers_[k].update(dyn.p, dyn.CTu, dyn.g, dyn.Stau);
+    observers_[k].bridge(dyn.p, dyn.CTu, dyn.g, dyn.Stau, 1 + missed_);
+    const Eigen::VectorXd& tau_d = observers_[k].tau_d();
     for (int i = 0; i < kNumLegs; ++i) {
       forces_[k][i] = force_map_.map(dyn.J_leg[i], tau_d.segment<3>(leg_dof_start(i)));
     }
   }
+  missed_ = 0;
   return true;
 }
 

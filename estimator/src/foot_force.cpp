@@ -13,6 +13,8 @@ void validate(const ForceMapParams& params) {
                   "force_map.sigma_threshold_m [m]", params.sigma_threshold_m, "in (0, 1]");
   detail::require(detail::in_open_closed(params.damping_max_m, 0.0, 1.0),
                   "force_map.damping_max_m [m]", params.damping_max_m, "in (0, 1]");
+  detail::require(detail::in_open_closed(params.sigma_valid_m, 0.0, 1.0),
+                  "force_map.sigma_valid_m [m]", params.sigma_valid_m, "in (0, 1]");
 }
 
 FootForceMapper::FootForceMapper(const ForceMapParams& params) : params_(params) {
@@ -39,6 +41,7 @@ FootForce FootForceMapper::map(const Eigen::Matrix3d& J_leg, const Eigen::Vector
     out.f_W = A.llt().solve(J_leg * tau_leg);
     out.regularized = true;
   }
+  out.valid = out.sigma_min_m >= params_.sigma_valid_m && out.f_W.allFinite();
   return out;
 }
 

@@ -59,6 +59,7 @@ MomentumObserver::MomentumObserver(const ObserverParams& params, int nu) : param
   w_ = Eigen::VectorXd::Zero(nu);
   p0_ = Eigen::VectorXd::Zero(nu);
   integral_ = Eigen::VectorXd::Zero(nu);
+  x_last_ = Eigen::VectorXd::Zero(nu);
 }
 
 double MomentumObserver::pole() const {
@@ -71,6 +72,7 @@ void MomentumObserver::reset() {
   w_.setZero();
   p0_.setZero();
   integral_.setZero();
+  x_last_.setZero();
 }
 
 const Eigen::VectorXd& MomentumObserver::update(const Eigen::Ref<const Eigen::VectorXd>& p,
@@ -98,8 +100,53 @@ const Eigen::VectorXd& MomentumObserver::update(const Eigen::Ref<const Eigen::Ve
     }
     tau_d_ = k * p - w_;
   }
+  x_last_ = Stau + CTu - g;
   initialized_ = true;
   return tau_d_;
+}
+
+const Eigen::VectorXd& MomentumObserver::bridge(const Eigen::Ref<const Eigen::VectorXd>& p,
+                                                const Eigen::Ref<const Eigen::VectorXd>& CTu,
+                                                const Eigen::Ref<const Eigen::VectorXd>& g,
+                                                const Eigen::Ref<const Eigen::VectorXd>& Stau,
+                                                int intervals) {
+  assert(p.size() == tau_d_.size() && CTu.size() == tau_d_.size() &&
+         g.size() == tau_d_.size() && Stau.size() == tau_d_.size());
+  if (!initialized_ || intervals <= 1) return update(p, CTu, g, Stau);
+  const double h = intervals * params_.dt;
+  const double a = std::pow(pole(), intervals);
+  const bool integral = params_.kind == ObserverKind::kIntegral;
+  for (Eigen::Index i = 0; i < tau_d_.size(); ++i) {
+    const double p_last =
+        integral ? p0_[i] + integral_[i] + tau_d_[i] / lambda_ : (w_[i] + tau_d_[i]) / feedforward_;
+    const double x = Stau[i] + CTu[i] - g[i];
+    const double d = (p[i] - p_last) / h - 0.5 * (x + x_last_[i]);
+    tau_d_[i] = a * tau_d_[i] + (1.0 - a) * d;
+  }
+  resync(p);
+  x_last_ = Stau + CTu - g;
+  return tau_d_;
+}
+
+void MomentumObserver::resync(const Eigen::Ref<const Eigen::VectorXd>& p) {
+  assert(p.size() == tau_d_.size());
+  if (!initialized_) {
+    // Nothing to hold yet: the same as a first sample.
+    if (params_.kind == ObserverKind::kIntegral) {
+      p0_ = p;
+      integral_.setZero();
+    } else {
+      w_ = feedforward_ * p;
+    }
+    tau_d_.setZero();
+    initialized_ = true;
+    return;
+  }
+  if (params_.kind == ObserverKind::kIntegral) {
+    integral_ = p - p0_ - tau_d_ / lambda_;  // lambda (p - p0 - I) = tau_d
+  } else {
+    w_ = feedforward_ * p - tau_d_;  // k p - w = tau_d
+  }
 }
 
 void MomentumObserver::save_state(StateWriter& out) const {
@@ -108,6 +155,7 @@ void MomentumObserver::save_state(StateWriter& out) const {
   out.put_vector(w_);
   out.put_vector(p0_);
   out.put_vector(integral_);
+  out.put_vector(x_last_);
 }
 
 void MomentumObserver::load_state(StateReader& in) {
@@ -116,6 +164,7 @@ void MomentumObserver::load_state(StateReader& in) {
   in.get_vector(w_);
   in.get_vector(p0_);
   in.get_vector(integral_);
+  in.get_vector(x_last_);
 }
 
 }  // namespace footfall::estimator

@@ -233,7 +233,11 @@ void Plant::set_joint_torques(const Eigen::VectorXd& tau) {
   for (int k = 0; k < tau.size(); ++k) {
     if (!std::isfinite(tau[k])) {
       std::ostringstream os;
-      os << "plant: joint torque " << k << " is " << tau[k] << " at t = " << time() << " s";
+      os << "plant: joint torque " << k;
+      if (tau.size() == kNumJoints)  // the quadruped's leg-major layout (legs.hpp)
+        os << " (" << kLegNames[static_cast<std::size_t>(k / kJointsPerLeg)] << " "
+           << kJointRoles[static_cast<std::size_t>(k % kJointsPerLeg)] << ")";
+      os << " is " << tau[k] << " at t = " << time() << " s; torques not applied";
       throw std::invalid_argument(os.str());
     }
   }

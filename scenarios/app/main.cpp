@@ -8,6 +8,7 @@
 #include <iostream>
 #include <thread>
 
+#include "footfall/scenarios/interrupt.hpp"
 #include "footfall/scenarios/output.hpp"
 
 #include "footfall/model/plant.hpp"
@@ -23,6 +24,25 @@
 namespace fs = footfall::scenarios;
 
 namespace {
+
+// "T:N" -> a burst of N samples from time T on all sensor groups.
+footfall::model::SensorFaultEvent parse_burst(const std::string& text,
+                                              footfall::model::SensorFaultKind kind) {
+  const auto colon = text.find(':');
+  footfall::model::SensorFaultEvent e;
+  e.kind = kind;
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument("");
+    std::size_t used = 0;
+    e.t_start_s = std::stod(text.substr(0, colon), &used);
+    if (used != colon) throw std::invalid_argument("");
+    e.samples = std::stoi(text.substr(colon + 1), &used);
+    if (used != text.size() - colon - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("bad sensor fault '" + text + "': expected TIME:SAMPLES, e.g. 1.5:10");
+  }
+  return e;
+}
 
 void print_stand(const fs::StandSummary& s, double duration) {
   std::printf("stand: %d samples, robot mass %.3f kg, m g = %.2f N\n", s.samples, s.total_mass,
@@ -41,6 +61,11 @@ void print_stand(const fs::StandSummary& s, double duration) {
 int main(int argc, char** argv) {
   CLI::App app{"footfall: contact model fusion for event-based locomotion (MIT Cheetah 3)"};
   app.require_subcommand(1);
+  // Test hook (hidden): simulate a disk that is full after this many bytes of output.
+  long long disk_budget = -1;
+  app.add_option("--fault-disk-budget", disk_budget,
+                 "fault injection: writes fail with ENOSPC after this many bytes")
+      ->group("");
 
   fs::StandConfig stand;
   std::string stand_out;
@@ -67,6 +92,7 @@ int main(int argc, char** argv) {
   std::string trot_out, trot_mode = "timed";
   auto* cmd_trot = app.add_subcommand("trot", "trot with the estimator in the loop (flat ground)");
   cmd_trot->add_option("--duration", trot.duration, "simulated time [s]")->capture_default_str();
+  cmd_trot->add_option("--settle", trot.settle, "metrics ignore [0, settle) [s]")->capture_default_str();
   cmd_trot->add_option("--v", trot.command.v_forward, "forward velocity [m/s]")->capture_default_str();
   cmd_trot->add_option("--mode", trot_mode, "timed | event")->capture_default_str();
   std::string trot_backend = "inprocess";
@@ -83,6 +109,22 @@ int main(int argc, char** argv) {
   cmd_trot->add_option("--torque-noise", trot.sensors.tau_noise_std, "torque noise [N m]")->capture_default_str();
   cmd_trot->add_option("--encoder-counts", trot.sensors.encoder_counts_per_motor_rev, "counts per motor rev")->capture_default_str();
   cmd_trot->add_option("--joint-friction", trot.joint_friction, "plant joint friction")->capture_default_str();
+  cmd_trot->add_option("--contact-stiffness", trot.contact.stiffness, "plant contact stiffness [N/m]")->capture_default_str();
+  cmd_trot->add_option("--max-steps", trot.integrator.max_steps, "CVODE steps per sample before giving up")->capture_default_str();
+  // Fault injection.
+  std::vector<std::string> trot_dropouts, trot_nan_bursts;
+  cmd_trot->add_option("--sensor-dropout", trot_dropouts,
+                       "fault: all sensors deliver nothing (NaN) for N samples from time T (T:N, repeatable)");
+  cmd_trot->add_option("--sensor-nan-burst", trot_nan_bursts,
+                       "fault: random sensor values read NaN/inf for N samples from time T (T:N, repeatable)");
+  cmd_trot->add_option("--sensor-fault-rate", trot.faults.sensors.burst_rate_hz,
+                       "fault: random bursts per second (seeded)")->capture_default_str();
+  cmd_trot->add_option("--sensor-fault-max", trot.faults.sensors.burst_max_samples,
+                       "fault: longest random burst [samples]")->capture_default_str();
+  cmd_trot->add_option("--sensor-fault-seed", trot.faults.sensors.seed, "fault: seed of the random bursts")
+      ->capture_default_str();
+  cmd_trot->add_option("--nan-torque-at", trot.faults.nan_torque_at_s,
+                       "fault: a NaN joint torque is sent to the plant after the sample at this time [s]");
 
   double cmp_duration = 4.0;
   std::string cmp_out;
@@ -100,6 +142,7 @@ int main(int argc, char** argv) {
   cmd_run->add_option("-j,--jobs", run_opt.jobs, "worker threads (0 = all cores)")->capture_default_str();
   cmd_run->add_flag("--determinism", run_opt.determinism_check, "repeat one run, compare traces bit for bit");
   cmd_run->add_flag("!--no-progress", run_opt.progress, "no progress line on stderr");
+  cmd_run->add_flag("--fresh", run_opt.fresh, "delete earlier results in --out instead of resuming");
   auto* cmd_suite = app.add_subcommand("suite", "run every scenario of DIR in parallel");
   cmd_suite->add_option("DIR", suite_dir, "scenario directory (default: the shipped suite)");
   cmd_suite->add_option("--out", suite_opt.out_dir, "output directory (JSON summaries, traces)");
@@ -109,6 +152,7 @@ int main(int argc, char** argv) {
   cmd_suite->add_option("--determinism-run", suite_opt.determinism_run, "run to repeat: SCENARIO[/MODE] (default: the shortest)");
   cmd_suite->add_option("--only", suite_opt.only, "run only these scenarios (names)");
   cmd_suite->add_flag("!--no-progress", suite_opt.progress, "no progress line on stderr");
+  cmd_suite->add_flag("--fresh", suite_opt.fresh, "delete earlier results in --out instead of resuming");
 
   fs::TuneCommandOptions tune;
   std::string tune_alg = "sbplx";
@@ -142,6 +186,12 @@ int main(int argc, char** argv) {
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
+  fs::set_simulated_disk_budget(disk_budget);
+  // SIGINT / SIGTERM: the commands that poll the stop flag finish cleanly (runs stop at their
+  // next sample, results so far are kept) and exit 128 + signal; the others keep the default
+  // action.
+  if (*cmd_run || *cmd_suite || *cmd_trot) fs::install_stop_handlers();
+  run_opt.stop = suite_opt.stop = &fs::stop_flag();
   if (*cmd_run) return fs::run_command(run_file, run_opt);
   if (*cmd_suite) return fs::suite_command(suite_dir, suite_opt);
   try {
@@ -156,7 +206,11 @@ int main(int argc, char** argv) {
       trot.estimator_backend = trot_backend == "fmi2"   ? fs::EstimatorBackend::kFmi2
                                : trot_backend == "fmi3" ? fs::EstimatorBackend::kFmi3
                                                         : fs::EstimatorBackend::kInProcess;
-      const auto r = fs::run_simulation(trot);
+      for (const auto& b : trot_dropouts)
+        trot.faults.sensors.events.push_back(parse_burst(b, footfall::model::SensorFaultKind::kDropout));
+      for (const auto& b : trot_nan_bursts)
+        trot.faults.sensors.events.push_back(parse_burst(b, footfall::model::SensorFaultKind::kNanBurst));
+      const auto r = fs::run_simulation(trot, &fs::stop_flag());
       std::printf("trot (%s): fell %d at t = %.3f s; height dev %.4f m, roll %.2f deg, pitch %.2f deg, vx %.3f m/s\n",
                   trot_mode.c_str(), r.locomotion.fell, r.locomotion.t_end, r.locomotion.max_height_dev,
                   r.locomotion.max_roll_deg, r.locomotion.max_pitch_deg, r.locomotion.mean_vx);
@@ -171,7 +225,19 @@ int main(int argc, char** argv) {
                   r.force.swing_settled[0] / r.force.swing_settled[1]);
       std::printf("  wall %.2f s (%.1fx real time), estimator rejected %d samples\n", r.wall_s,
                   r.locomotion.t_end / r.wall_s, r.estimator_rejected);
+      if (trot.faults.any())
+        std::printf("  faults: %ld corrupted sensor samples, %ld gaps bridged by the estimator\n",
+                    r.sensor_faulted_samples, r.estimator_resyncs);
       if (!trot_out.empty()) fs::write_trace_csv(r, trot_out);
+      if (!r.complete) {
+        std::fprintf(stderr, "footfall: error: trot stopped at t = %.6g s: %s%s%s\n", r.stop_time,
+                     r.stop_reason.c_str(),
+                     trot_out.empty() ? "" : "; the trace up to there is in ",
+                     trot_out.empty() ? "" : (trot_out + " (marked complete=0)").c_str());
+        return r.outcome == fs::RunOutcome::kInterrupted
+                   ? fs::exit_code_for_signal(fs::stop_flag().load())
+                   : 1;
+      }
     } else if (*cmd_cmp) {
       const auto rows = fs::compare_observers(fs::observer_comparison_base(cmp_duration),
                                               static_cast<int>(std::thread::hardware_concurrency()));

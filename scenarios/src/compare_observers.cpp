@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <stdexcept>
 #include <thread>
 
 namespace footfall::scenarios {
@@ -96,16 +97,26 @@ std::vector<ObserverComparisonRow> compare_observers(const SimulationConfig& bas
     jobs.push_back(j);
   }
   std::vector<ObserverComparisonRow> rows(jobs.size());
+  std::vector<std::string> errors(jobs.size());
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t i = next++; i < jobs.size(); i = next++) {
-      const SimulationResult r = run_simulation(jobs[i].config);
-      rows[i] = {jobs[i].sweep, jobs[i].value, r.force, r.locomotion.fell};
+      try {
+        const SimulationResult r = run_simulation(jobs[i].config);
+        require_complete(r);
+        rows[i] = {jobs[i].sweep, jobs[i].value, r.force, r.locomotion.fell};
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
     }
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  for (size_t i = 0; i < jobs.size(); ++i)
+    if (!errors[i].empty())
+      throw std::runtime_error("compare-observers: " + jobs[i].sweep + " = " + jobs[i].value +
+                               ": " + errors[i]);
   return rows;
 }
 

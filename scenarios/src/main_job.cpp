@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -59,9 +60,21 @@ int run_main_job(const std::string& out_dir) {
       paper_trot(control::ControlMode::kEventBased, EstimatorBackend::kInProcess),
       paper_trot(control::ControlMode::kTimed, EstimatorBackend::kFmi3)};
   {
+    std::string errors[3];
     std::vector<std::thread> pool;
-    for (int i = 0; i < 3; ++i) pool.emplace_back([&, i] { runs[i] = run_simulation(cfgs[i]); });
+    for (int i = 0; i < 3; ++i)
+      pool.emplace_back([&, i] {
+        try {
+          runs[i] = run_simulation(cfgs[i]);
+        } catch (const std::exception& e) {
+          errors[i] = e.what();
+        }
+      });
     for (auto& t : pool) t.join();
+    for (int i = 0; i < 3; ++i) {
+      if (!errors[i].empty()) throw std::runtime_error(errors[i]);
+      require_complete(runs[i]);
+    }
   }
   write_trace_csv(runs[0], out_dir + "/paper_trot_timed.csv");
   write_trace_csv(runs[1], out_dir + "/paper_trot_event.csv");
@@ -129,6 +142,7 @@ int run_main_job(const std::string& out_dir) {
   SuiteOptions suite;
   suite.out_dir = out_dir + "/suite";
   suite.determinism_check = true;
+  suite.fresh = true;  // the main job regenerates everything
   const int suite_rc = suite_command("", suite);
   report.stream() << "\nRegression suite: summaries in suite/ (exit code " << suite_rc << ").\n";
   report.commit();

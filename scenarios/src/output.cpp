@@ -1,46 +1,143 @@
 #include "footfall/scenarios/output.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace footfall::scenarios {
+namespace {
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
-  out_.open(tmp_, std::ios::out | std::ios::trunc);
-  if (!out_)
-    throw std::runtime_error("cannot write '" + path_ + "': cannot create '" + tmp_ +
-                             "': " + std::strerror(errno));
+std::atomic<long long> g_disk_budget{-1};  // bytes left on the simulated disk; < 0: off
+std::atomic<unsigned long> g_temp_counter{0};
+
+std::string temp_name(const std::string& path) {
+  return path + std::string(kAtomicTempMarker) + std::to_string(::getpid()) + "." +
+         std::to_string(g_temp_counter.fetch_add(1));
 }
 
-AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    out_.close();
-    std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
+// How many of n bytes the simulated disk still takes (all when the hook is off).
+std::size_t budget_take(std::size_t n) {
+  long long left = g_disk_budget.load();
+  for (;;) {
+    if (left < 0) return n;
+    const long long take = std::min<long long>(left, static_cast<long long>(n));
+    if (g_disk_budget.compare_exchange_weak(left, left - take)) return static_cast<std::size_t>(take);
   }
+}
+
+int open_temp(const std::string& path, const std::string& tmp) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot write '" + path + "': cannot create '" + tmp +
+                             "': " + std::strerror(errno));
+  return fd;
+}
+
+}  // namespace
+
+void set_simulated_disk_budget(long long bytes) { g_disk_budget.store(bytes < 0 ? -1 : bytes); }
+
+// ---------------------------------------------------------------------------------------------
+bool FdOutBuf::write_all(const char* p, std::size_t n) {
+  if (error_ != 0) return false;
+  while (n > 0) {
+    const std::size_t allowed = budget_take(n);
+    if (allowed == 0) {
+      error_ = ENOSPC;  // the simulated disk is full
+      return false;
+    }
+    const ssize_t w = ::write(fd_, p, allowed);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      error_ = errno;
+      return false;
+    }
+    if (w == 0) {
+      error_ = EIO;
+      return false;
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+int FdOutBuf::sync() {
+  const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
+  const bool ok = write_all(pbase(), n);
+  setp(buf_.data(), buf_.data() + buf_.size());
+  return ok ? 0 : -1;
+}
+
+FdOutBuf::int_type FdOutBuf::overflow(int_type ch) {
+  if (sync() != 0) return traits_type::eof();
+  if (!traits_type::eq_int_type(ch, traits_type::eof())) {
+    *pptr() = traits_type::to_char_type(ch);
+    pbump(1);
+  }
+  return traits_type::not_eof(ch);
+}
+
+std::streamsize FdOutBuf::xsputn(const char* s, std::streamsize n) {
+  if (error_ != 0) return 0;
+  const std::streamsize room = epptr() - pptr();
+  if (n <= room) {
+    std::memcpy(pptr(), s, static_cast<std::size_t>(n));
+    pbump(static_cast<int>(n));
+    return n;
+  }
+  if (sync() != 0) return 0;
+  if (n < static_cast<std::streamsize>(buf_.size())) {
+    std::memcpy(pptr(), s, static_cast<std::size_t>(n));
+    pbump(static_cast<int>(n));
+    return n;
+  }
+  return write_all(s, static_cast<std::size_t>(n)) ? n : 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), tmp_(temp_name(path_)), fd_(open_temp(path_, tmp_)), buf_(fd_),
+      out_(&buf_) {}
+
+AtomicFile::~AtomicFile() {
+  if (done_) return;
+  ::close(fd_);
+  ::unlink(tmp_.c_str());
+}
+
+void AtomicFile::fail(const std::string& what, int err) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(tmp_.c_str());
+  done_ = true;
+  throw std::runtime_error("cannot write '" + path_ + "': " + what +
+                           (err != 0 ? std::string(std::strerror(err)) : std::string("failed")));
 }
 
 void AtomicFile::commit() {
+  if (done_) throw std::logic_error("AtomicFile::commit: '" + path_ + "' already committed");
   out_.flush();
-  const bool ok = static_cast<bool>(out_);
-  out_.close();
-  if (!ok || out_.fail()) {
-    std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
-    committed_ = true;
-    throw std::runtime_error("cannot write '" + path_ + "': write failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
-  committed_ = true;
-  if (ec) {
-    std::filesystem::remove(tmp_, ec);
-    throw std::runtime_error("cannot write '" + path_ + "': rename failed: " + ec.message());
+  if (!buf_.flush_all() || buf_.error() != 0 || !out_) fail("", buf_.error());
+  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("fsync: ", errno);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0 && errno != EINTR) fail("close: ", errno);
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail("rename: ", errno);
+  done_ = true;
+  // Make the rename itself durable (best effort: not every file system supports it).
+  std::filesystem::path dir = std::filesystem::path(path_).parent_path();
+  if (dir.empty()) dir = ".";
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    (void)::fsync(dfd);
+    ::close(dfd);
   }
 }
 

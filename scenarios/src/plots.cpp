@@ -60,7 +60,7 @@ Csv read_csv(const std::string& path) {
     while (std::getline(ss, cell, ',')) c.columns.push_back(cell);
   }
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
+    if (line.empty() || line[0] == '#') continue;  // the trailer (complete=...) and comments
     std::vector<double> r;
     r.reserve(c.columns.size());
     const char* p = line.c_str();

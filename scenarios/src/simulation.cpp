@@ -25,7 +25,38 @@ Eigen::Vector3d roll_pitch_yaw(const Eigen::Quaterniond& q) {
           std::atan2(R(1, 0), R(0, 0))};
 }
 
+std::string fmt_time(double t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", t);
+  return buf;
+}
+
 }  // namespace
+
+std::string_view run_outcome_name(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::kCompleted: return "completed";
+    case RunOutcome::kIntegrationFailed: return "integration_failed";
+    case RunOutcome::kTorqueRefused: return "torque_refused";
+    case RunOutcome::kInterrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+void FaultInjection::validate() const {
+  sensors.validate();
+  if (!std::isfinite(nan_torque_at_s))
+    throw std::invalid_argument("faults.nan_torque_at_s must be finite (< 0 = off)");
+  if (nan_torque_joint < 0 || nan_torque_joint >= fm::kNumJoints)
+    throw std::invalid_argument("faults.nan_torque_joint must be in [0, 12), got " +
+                                std::to_string(nan_torque_joint));
+}
+
+void require_complete(const SimulationResult& r) {
+  if (r.complete) return;
+  throw std::runtime_error("run '" + r.name + "' stopped at t = " + fmt_time(r.stop_time) +
+                           " s: " + r.stop_reason);
+}
 
 void SimulationConfig::validate() const {
   auto bad = [&](const std::string& what) {
@@ -46,11 +77,16 @@ void SimulationConfig::validate() const {
   integrator.validate();
   contact.validate();
   sensors.validate();
+  try {
+    faults.validate();
+  } catch (const std::invalid_argument& e) {
+    bad(e.what());
+  }
   fe::validate(estimator);
   controller.validate();
 }
 
-SimulationResult run_simulation(const SimulationConfig& cfg) {
+SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<int>* stop) {
   cfg.validate();
   const auto wall0 = std::chrono::steady_clock::now();
   SimulationResult res;
@@ -115,13 +151,47 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   in.command = cfg.command;
   Eigen::VectorXd q_meas(plant_model.nq()), u_meas(plant_model.nu()), tau_meas(fm::kNumJoints);
   Eigen::VectorXd tau(fm::kNumJoints);
-  fmu::SensorSample sensed;
+  fmu::SensorSample sensed, sensed_ctrl;
+  const bool inject_sensors = cfg.faults.sensors.any();
+  fm::SensorFaultInjector injector(cfg.faults.sensors, cfg.dt, n + 1);
+  const long nan_torque_k =
+      cfg.faults.nan_torque_at_s >= 0 ? std::lround(cfg.faults.nan_torque_at_s / cfg.dt) : -1;
+  fm::MeasuredSample last_good;
+  auto to_sensor_sample = [](const fm::MeasuredSample& m, fmu::SensorSample& out) {
+    const Eigen::Quaterniond& R = m.R_WB;
+    out.quat_WB << R.w(), R.x(), R.y(), R.z();
+    out.w_B = m.w_B;
+    out.p_WB = m.p_WB;
+    out.v_WB = m.v_WB;
+    out.q_joint = m.q;
+    out.qd_joint = m.qd;
+    out.tau_joint = m.tau;
+  };
+  auto stop_run = [&](RunOutcome outcome, const std::string& reason) {
+    res.complete = false;
+    res.outcome = outcome;
+    res.stop_reason = reason;
+  };
   for (int k = 0; k <= n; ++k) {
     const double t = k * cfg.dt;
+    if (stop != nullptr && k > 0) {
+      const int sig = stop->load(std::memory_order_relaxed);
+      if (sig != 0) {
+        stop_run(RunOutcome::kInterrupted,
+                 "interrupted (signal " + std::to_string(sig) + ") before the sample at t = " +
+                     fmt_time(t) + " s");
+        break;
+      }
+    }
     // --- sample and sense
     fm::TrueSample truth = plant.true_sample();  // tau_cmd: held over (t_k-1, t_k]
     truth.t = t;  // exactly on the grid the sensors expect
-    const fm::MeasuredSample meas = sensors.sample(truth);
+    fm::MeasuredSample meas = sensors.sample(truth);
+    // Faults between the sensors and the estimator; never on sample 0.
+    const bool faulted = inject_sensors && k > 0 && injector.apply(k, meas);
+    if (faulted) ++res.sensor_faulted_samples;
+    else last_good = meas;
+    const fm::MeasuredSample& meas_ctrl = faulted ? last_good : meas;  // zero-order hold
     // --- schedule, estimate, control
     const fc::GaitState gait = controller.schedule(t);
     std::array<bool, kNumLegs> s_phi{};
@@ -130,31 +200,35 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
       s_phi[leg] = gait.legs[leg].s_phi;
       subphase[leg] = gait.legs[leg].subphase;
     }
-    const Eigen::Quaterniond& R = meas.R_WB;
-    sensed.quat_WB << R.w(), R.x(), R.y(), R.z();
-    sensed.w_B = meas.w_B;
-    sensed.p_WB = meas.p_WB;
-    sensed.v_WB = meas.v_WB;
-    sensed.q_joint = meas.q;
-    sensed.qd_joint = meas.qd;
-    sensed.tau_joint = meas.tau;
+    to_sensor_sample(meas, sensed);
     sensed.s_phi = s_phi;
     sensed.phi = subphase;
     const fe::EstimatorOutput& est = estimator->update(t, sensed);
-    // The same state assembly as the estimator's, for the controller and the observer bank.
-    fmu::assemble_state(sensed, q_meas, u_meas, tau_meas);
+    // The same state assembly as the estimator's, for the controller and the observer bank
+    // (from the held sample while the estimator's input is corrupted).
+    if (faulted) {
+      to_sensor_sample(meas_ctrl, sensed_ctrl);
+      sensed_ctrl.s_phi = s_phi;
+      sensed_ctrl.phi = subphase;
+    }
+    fmu::assemble_state(faulted ? sensed_ctrl : sensed, q_meas, u_meas, tau_meas);
     terms_eval.compute(q_meas, u_meas, tau_meas, terms);
     const Eigen::Vector3d w_W = Eigen::Vector3d(u_meas.head<3>());
     if (est.status != fe::UpdateStatus::kOk) ++res.estimator_rejected;
-    bank.update(terms);
+    if (est.status == fe::UpdateStatus::kOk && est.resynced) ++res.estimator_resyncs;
+    if (faulted) {
+      bank.skip();
+    } else {
+      bank.update(terms);
+    }
 
     in.t_s = t;
-    in.trunk.R_WB = meas.R_WB;
-    in.trunk.p_WB = meas.p_WB;
-    in.trunk.v_WB = meas.v_WB;
+    in.trunk.R_WB = meas_ctrl.R_WB;
+    in.trunk.p_WB = meas_ctrl.p_WB;
+    in.trunk.v_WB = meas_ctrl.v_WB;
     in.trunk.w_WB = w_W;
-    in.q = meas.q;
-    in.qd = meas.qd;
+    in.q = meas_ctrl.q;
+    in.qd = meas_ctrl.qd;
     fc::set_from_dynamics_terms(terms, in);
     for (int leg = 0; leg < kNumLegs; ++leg)
       in.leg_mode[leg] = event_mode ? est.legs[leg].mode : fe::LegMode::kStance;
@@ -173,6 +247,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
     sample.rpy = rpy;
     sample.v_WB = plant.v_WB();
     sample.ground_z = ground;
+    sample.sensor_fault = faulted;
+    sample.estimator_status = est.status;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegSample& ls = sample.legs[leg];
       const fe::LegEstimate& le = est.legs[leg];
@@ -192,6 +268,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
       for (int o = 0; o < fe::kNumObserverKinds; ++o)
         ls.f_obs_W[o] = bank.foot_force(static_cast<fe::ObserverKind>(o), leg).f_W;
       ls.action = out.action[leg];
+      ls.force_valid = le.force_valid;
       if (after_settle) {
         s_true[leg].push_back(ls.s);
         s_hat_seq[leg].push_back(ls.s_hat);
@@ -239,9 +316,24 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
     }
     if (k == n) break;
     for (int j = 0; j < fm::kNumJoints; ++j) tau[j] = out.tau[j];
-    plant.set_joint_torques(tau);
-    plant.advance_to((k + 1) * cfg.dt);
+    if (k == nan_torque_k) tau[cfg.faults.nan_torque_joint] = std::numeric_limits<double>::quiet_NaN();
+    try {
+      plant.set_joint_torques(tau);
+    } catch (const std::invalid_argument& e) {
+      stop_run(RunOutcome::kTorqueRefused, "the plant refused the joint torques after the "
+                                           "sample at t = " + fmt_time(t) + " s: " + e.what());
+      break;
+    }
+    try {
+      plant.advance_to((k + 1) * cfg.dt);
+    } catch (const fm::IntegrationError& e) {
+      res.failure_time = e.time();
+      stop_run(RunOutcome::kIntegrationFailed,
+               "integration failed after the sample at t = " + fmt_time(t) + " s: " + e.what());
+      break;
+    }
   }
+  res.stop_time = res.locomotion.t_end;
 
   // --- metrics
   std::vector<DetectionMetrics> parts;
@@ -274,7 +366,29 @@ SimulationResult run_simulation(const SimulationConfig& cfg) {
   return res;
 }
 
-void write_trace_csv(const SimulationResult& res, const std::string& path) {
+std::string trace_trailer(const SimulationResult& res, const std::string& key) {
+  std::string line = "# footfall-trace: complete=" + std::string(res.complete ? "1" : "0") +
+                     " samples=" + std::to_string(res.trace.size());
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", res.stop_time);
+  line += std::string(" t_end=") + buf + " outcome=" + std::string(run_outcome_name(res.outcome));
+  if (std::isfinite(res.failure_time)) {
+    std::snprintf(buf, sizeof buf, "%.17g", res.failure_time);
+    line += std::string(" failure_t=") + buf;
+  }
+  if (!key.empty()) line += " key=" + key;
+  if (!res.complete) {
+    std::string reason;
+    for (const char c : res.stop_reason) {
+      if (c == '"' || c == '\\') reason += '\\';
+      reason += (c == '\n' || c == '\r') ? ' ' : c;
+    }
+    line += " reason=\"" + reason + "\"";
+  }
+  return line;
+}
+
+void write_trace_csv(const SimulationResult& res, const std::string& path, const std::string& key) {
   AtomicFile file(path);
   std::vector<std::string> cols = {"t[s]", "x[m]", "y[m]", "z[m]", "roll[rad]", "pitch[rad]",
                                    "yaw[rad]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ground_z[m]"};
@@ -288,6 +402,10 @@ void write_trace_csv(const SimulationResult& res, const std::string& path) {
                           "fz_integral[N]", "action[-]"})
       cols.push_back(p + c);
   }
+  // Fault columns last (readers that go by position keep working).
+  cols.push_back("sensor_fault[0/1]");
+  cols.push_back("est_status[-]");
+  for (const char* L : kLeg) cols.push_back(std::string(L) + "_force_valid[0/1]");
   write_csv_header(file.stream(), cols);
   std::vector<double> row;
   for (const Sample& s : res.trace) {
@@ -301,8 +419,12 @@ void write_trace_csv(const SimulationResult& res, const std::string& path) {
                   l.f_hat_W.y(), l.f_hat_W.z(), l.f_obs_W[0].z(), l.f_obs_W[1].z(),
                   l.f_obs_W[2].z(), double(static_cast<int>(l.action))});
     }
+    row.push_back(double(s.sensor_fault));
+    row.push_back(double(static_cast<int>(s.estimator_status)));
+    for (const LegSample& l : s.legs) row.push_back(double(l.force_valid));
     write_csv_row(file.stream(), row);
   }
+  file.stream() << trace_trailer(res, key) << '\n';
   file.commit();
 }
 

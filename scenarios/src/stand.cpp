@@ -1,6 +1,7 @@
 #include "footfall/scenarios/stand.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <stdexcept>
 
@@ -127,7 +128,16 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
     ++summary.samples;
   }
   summary.stats = plant.stats();
-  if (file) file->commit();
+  if (file) {
+    // The same trailer as the closed-loop traces (write_trace_csv): a consumer checks the
+    // last line. A stand trace is only ever written complete: an integration failure throws
+    // and leaves no trace (nor its temporary).
+    char t_end[64];
+    std::snprintf(t_end, sizeof t_end, "%.17g", plant.time());
+    file->stream() << "# footfall-trace: complete=1 samples=" << summary.samples + 1
+                   << " t_end=" << t_end << " outcome=completed\n";
+    file->commit();
+  }
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return summary;

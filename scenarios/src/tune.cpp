@@ -236,6 +236,7 @@ TuneRun record_tune_run(SimulationConfig cfg) {
   cfg.record_trace = false;
   cfg.record_estimator_inputs = true;
   const SimulationResult rec = run_simulation(cfg);
+  require_complete(rec);
   return make_tune_run(cfg, rec);
 }
 
@@ -674,7 +675,10 @@ int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream&
         }
       std::vector<SimulationResult> results(jobs.size());
       const double t0 = elapsed();
-      parallel_for(jobs.size(), opt.jobs, [&](size_t i) { results[i] = run_simulation(jobs[i]); });
+      parallel_for(jobs.size(), opt.jobs, [&](size_t i) {
+        results[i] = run_simulation(jobs[i]);
+        require_complete(results[i]);
+      });
       out << fmt("\n  closed loop (event mode, new plant runs, %.1f s):\n", elapsed() - t0);
       out << "  run                     acc % def tuned   td ms def tuned   fell def tuned\n";
       for (size_t i = 0; i + 1 < results.size(); i += 2) {

@@ -9,3 +9,11 @@ add_test(NAME scenarios/cli_bad_urdf_message
          COMMAND sh -c "$<TARGET_FILE:footfall> stand --duration 0.01 --urdf ${FOOTFALL_SOURCE_DIR}/tests/model/data/zero_mass.urdf 2>&1; true")
 set_tests_properties(scenarios/cli_bad_urdf_message PROPERTIES LABELS scenarios
   PASS_REGULAR_EXPRESSION "footfall: error: .*zero_mass.urdf: link 'FR_thigh': mass must be > 0")
+
+# The fault-injection tests spawn the built command line.
+foreach(t scenarios_fault_integration_test scenarios_fault_output_test scenarios_fault_interrupt_test)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE FOOTFALL_CLI="$<TARGET_FILE:footfall>")
+    add_dependencies(${t} footfall)
+  endif()
+endforeach()

@@ -66,8 +66,12 @@ TEST(Stand, TraceHasUnitsAndOneRowPerSample) {
                           "penetration_FL[m]"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
   int rows = 0;
-  for (std::string line; std::getline(in, line);) ++rows;
+  std::string last;
+  for (std::string line; std::getline(in, line); last = line)
+    if (line.empty() || line[0] != '#') ++rows;
   EXPECT_EQ(rows, 101);
+  // The trailer says the trace is complete (the same marker as the closed-loop traces).
+  EXPECT_EQ(last.rfind("# footfall-trace: complete=1 samples=101 t_end=0.1", 0), 0u) << last;
   std::filesystem::remove(path);
 }
 

@@ -27,6 +27,10 @@
 // (never by more than a few ulps), so downstream code may rely on the range. No state is
 // clamped between ticks because none is carried (A = 0).
 // The tests check the closed form against hand values and the general 8 x 8 matrix form.
+// When a leg's force estimate is flagged invalid (a near-singular leg Jacobian, foot_force.hpp)
+// its force measurement is dropped (H = [I], z = z_height for that leg): x+ = Sigma+ (u / s_w +
+// z1 / s_v1), Sigma+ = 1 / (1/s_w + 1/s_v1); the force model's value is still reported but
+// does not enter P(c).
 //
 // Hysteresis (the paper's "hysteric threshold"): s_hat turns on when P(c) > on_level and off
 // when P(c) <= off_level, otherwise it keeps its value. on_level == off_level is eq. 26 with
@@ -95,10 +99,14 @@ class ContactFusion {
  public:
   explicit ContactFusion(const ContactModelParams& params = {});
 
-  // All three models and the fusion for one leg.
-  LegContactProbabilities evaluate(bool s_phi, double phi, double p_z_m, double f_z_N) const;
+  // All three models and the fusion for one leg; force_valid = false drops the force
+  // measurement from the fusion (`force` is still evaluated and returned).
+  LegContactProbabilities evaluate(bool s_phi, double phi, double p_z_m, double f_z_N,
+                                   bool force_valid = true) const;
   // The Kalman correction alone (closed form), clamped to [0, 1].
   double fuse(double u, double z_height, double z_force) const;
+  // The correction with the phase prior and the height measurement only, clamped to [0, 1].
+  double fuse_without_force(double u, double z_height) const;
 
   double posterior_variance() const { return var_post_; }  // Sigma+ (per leg)
   // Weights of u, z1, z2 in x+ (they sum to 1).
@@ -112,6 +120,7 @@ class ContactFusion {
   // 1 / (sigma sqrt 2) for each erf argument.
   double k_c0_, k_c1_, k_cbar0_, k_cbar1_, k_zg_, k_fc_;
   double var_post_, w_u_, w_z1_, w_z2_;
+  double var_post_nf_, w_u_nf_, w_z1_nf_;  // without the force measurement
 };
 
 // The paper does not give its threshold; the defaults are ours. With the default models an

@@ -13,11 +13,26 @@
 // Bad input handling:
 //  - wrong vector sizes are a caller bug: std::invalid_argument;
 //  - a NaN or inf anywhere in the inputs, or a time that is not after the last accepted one,
-//    refuses the step: the status says so, observer, FSM and hysteresis state stay untouched,
-//    the outputs keep the last accepted values, and the next good sample continues. (The
-//    observers assume a fixed dt, so the first sample after a refused one attributes the
-//    momentum change over the skipped interval to one interval: a transient of about
-//    (1 - gamma) times the missed impulse / dt, decaying like gamma^k.)
+//    refuses the step: the status says so, observer, FSM and hysteresis state stay untouched
+//    (serialize() differs only in the status and the refusal counter), the outputs keep the
+//    last accepted values, and the next good sample continues. A refused sample that is an
+//    extra one (the next good sample is one dt after the last accepted) leaves no trace at all.
+//  - a gap: when the next accepted sample is more than 1.5 dt after the last accepted one
+//    (samples were refused or never delivered, e.g. a sensor dropout or a NaN burst), the
+//    observer bridges the m = round(gap / dt) intervals (MomentumObserver::bridge: the
+//    momentum change over the real elapsed time minus the trapezoid of the generalized force,
+//    the filter advanced by pole^m) instead of reading the whole momentum change as one
+//    interval's; the foot forces, contact models,
+//    hysteresis and FSM then run on that sample as usual, and `resynced` is set on its output.
+//  - FSM clock: the FSM's durations (t_delay, search_timeout) are measured in sample time,
+//    which keeps running through refused samples, but the FSM is only ticked by accepted
+//    samples. So no transition is ever made from invalid data or during a gap; the first
+//    accepted sample after a gap sees the whole elapsed time (a search that ran out during
+//    the gap times out on that sample; an early contact held through the gap goes to Stance
+//    on that sample if s_hat, computed from that sample, still says contact).
+//  - a near-singular leg Jacobian (foot_force.hpp): the force stays finite and is flagged
+//    force_valid = false, and the force model is dropped from that leg's fusion while
+//    flagged, so contact is never declared from an unobservable force.
 #pragma once
 
 #include <Eigen/Core>
@@ -58,6 +73,8 @@ struct LegEstimate {
   Eigen::Vector3d f_hat_W = Eigen::Vector3d::Zero();  // force on the foot, World [N]
   double sigma_min_J_m = 0.0;     // smallest singular value of J_leg [m]
   bool force_regularized = false; // near-singular J_leg: damped solve
+  bool force_valid = true;        // sigma_min_J_m >= force_map.sigma_valid_m: the force
+                                  // model is fused; false: dropped from P(c) for this leg
   double p_phase = 0.0;           // P(c | s_phi, phi)
   double p_height = 0.0;          // P(c | p_z)
   double p_force = 0.0;           // P(c | f_z)
@@ -75,8 +92,11 @@ struct EstimatorOutput {
   Eigen::VectorXd tau_d;                    // disturbance estimate (nu)
   std::array<LegEstimate, kNumLegs> legs{};
   int transitions = 0;                      // FSM transitions made by the last accepted tick
+  bool resynced = false;                    // the last accepted sample came after a gap (the
+                                            // observer bridged it)
   std::uint64_t accepted = 0;               // samples accepted so far
   std::uint64_t rejected = 0;               // samples refused so far
+  std::uint64_t resyncs = 0;                // gaps bridged so far
 };
 
 class Estimator {
@@ -126,8 +146,12 @@ class Estimator {
 class ObserverBank {
  public:
   ObserverBank(double cutoff_hz, double dt, int nu, const ForceMapParams& force_map = {});
-  // Returns false (and changes nothing) on NaN/inf input; sizes are checked (throws).
+  // Returns false (and changes nothing else) on NaN/inf input; sizes are checked (throws).
+  // Every refused sample, and every skip(), counts as a missed sample period: the next
+  // accepted sample bridges the gap (MomentumObserver::bridge; see Estimator).
   bool update(const DynamicsTerms& dyn);
+  // A sample was missed (not delivered).
+  void skip() { ++missed_; }
   const MomentumObserver& observer(ObserverKind kind) const {
     return observers_[static_cast<int>(kind)];
   }
@@ -140,6 +164,7 @@ class ObserverBank {
   std::array<MomentumObserver, kNumObserverKinds> observers_;
   FootForceMapper force_map_;
   std::array<std::array<FootForce, kNumLegs>, kNumObserverKinds> forces_{};
+  int missed_ = 0;  // sample periods missed since the last accepted sample
 };
 
 }  // namespace footfall::estimator

@@ -11,6 +11,14 @@
 //   f_W = (J J^T + mu^2 I)^-1 J tau_leg,   mu^2 = damping_max_m^2 (1 - (sigma_min / threshold)^2),
 // which is continuous at the threshold (mu = 0 there), finite for any finite J (even J = 0,
 // which gives f = 0), and flagged as regularized in the result.
+//
+// Validity: near the singularity the force along the weak direction (for a straight leg, the
+// axial one, i.e. mostly the vertical force the contact model uses) is not observable from
+// the joint torques: the damped solve suppresses it and amplifies torque errors up to
+// 1 / (2 mu) times (25 N per N m at the defaults). So the estimate is flagged `valid = false`
+// when sigma_min < sigma_valid_m (or when the result is not finite, which finite input never
+// gives): f_W is still finite, but the contact fusion drops the force measurement for that
+// leg while it is flagged (estimator.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +31,10 @@ struct ForceMapParams {
   double sigma_threshold_m = 0.02;
   // Damping at sigma_min = 0 [m]. Range (0, 1].
   double damping_max_m = 0.02;
+  // Below this smallest singular value [m] the force is flagged invalid. Range (0, 1].
+  // 0.01 m: a Cheetah 3 knee about 3.4 degrees from straight; the damped solve's gain along
+  // the weak direction is then 25 N per N m of torque error.
+  double sigma_valid_m = 0.01;
 };
 
 void validate(const ForceMapParams& params);
@@ -31,6 +43,7 @@ struct FootForce {
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  // force on the foot, World [N]
   double sigma_min_m = 0.0;                       // smallest singular value of J_leg [m]
   bool regularized = false;                       // damped least squares was used
+  bool valid = true;  // sigma_min >= sigma_valid_m and f_W finite (see above)
 };
 
 // Stateless; holds the validated parameters.

@@ -39,6 +39,21 @@
 //
 // Cutoff: lambda [rad/s] = 2 pi f_c, f_c in Hz (default 15 Hz as in the paper); the discrete
 // pole is gamma = exp(-lambda dt).
+//
+// Gaps (missed samples, e.g. a sensor dropout): the recursions above need the momentum of the
+// previous sample and the torque over the one interval in between. bridge() instead takes a
+// sample that comes m > 1 intervals (h = m dt) after the last one: the sampled disturbance
+// over the gap is d = (p_k - p_last) / h - (x_last + x_k) / 2 (the generalized force over the
+// gap by the trapezoid rule: exact if d is constant and x linear over the gap), and the filter
+// advances by the gap's pole, tau_d = pole^m tau_d + (1 - pole^m) d, the first-order filter's
+// exact response over m intervals of constant input. Then the state is re-anchored at p_k
+// (resync) so the next update() continues the recursion from there. p_last is recovered from
+// the state (discrete/continuous: (w + tau_d) / k; integral: p_0 + I + tau_d / lambda); x_last
+// is kept. Without it, the momentum change over the whole gap would be read as one interval's:
+// a transient of about (1 - pole) (m - 1) x. Measured on replayed trot inputs (scenarios/
+// README.md, "Faults"), the bridge leaves a smaller force error after a gap than holding
+// tau_d or ignoring the gap, for gaps of 1 to 100 samples.
+// resync(p_k) alone re-anchors and HOLDS tau_d (no information used from the gap).
 #pragma once
 
 #include <Eigen/Core>
@@ -83,6 +98,15 @@ class MomentumObserver {
                                 const Eigen::Ref<const Eigen::VectorXd>& g,
                                 const Eigen::Ref<const Eigen::VectorXd>& Stau);
   void reset();
+  // A sample `intervals` (>= 1) sample periods after the previous one (see "Gaps" above);
+  // intervals == 1 is update(). Before the first sample it is the first sample. No allocation.
+  const Eigen::VectorXd& bridge(const Eigen::Ref<const Eigen::VectorXd>& p,
+                                const Eigen::Ref<const Eigen::VectorXd>& CTu,
+                                const Eigen::Ref<const Eigen::VectorXd>& g,
+                                const Eigen::Ref<const Eigen::VectorXd>& Stau, int intervals);
+  // Re-anchor at momentum p, holding tau_d (see above). Before the first sample it is the
+  // first sample (initialization). No allocation.
+  void resync(const Eigen::Ref<const Eigen::VectorXd>& p);
 
   const Eigen::VectorXd& tau_d() const { return tau_d_; }  // disturbance estimate (nu)
   bool initialized() const { return initialized_; }
@@ -108,6 +132,7 @@ class MomentumObserver {
   Eigen::VectorXd w_;         // continuous/discrete: low-pass state            (nu)
   Eigen::VectorXd p0_;        // integral: momentum at the first sample         (nu)
   Eigen::VectorXd integral_;  // integral: I_k                                  (nu)
+  Eigen::VectorXd x_last_;    // x = S^T tau + C^T u - g of the last sample     (nu)
 };
 
 }  // namespace footfall::estimator

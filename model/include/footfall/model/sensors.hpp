@@ -19,7 +19,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "footfall/model/legs.hpp"
 
@@ -128,6 +130,90 @@ class Sensors {
   double t_previous_ = 0;
   SensorJointVector q_previous_ = SensorJointVector::Zero();
   SensorJointVector qd_filtered_ = SensorJointVector::Zero();
+};
+
+
+// ---------------------------------------------------------------------------------------------
+// Fault injection between the sensors and the estimator.
+//
+// A SensorFaultInjector corrupts a MeasuredSample AFTER Sensors::sample(), so the sensors'
+// own state (noise stream, encoder history, velocity filter) never sees a fault: a run with
+// faults draws exactly the same sensor noise as the run without, and every sample outside a
+// burst is bit-identical to the fault-free one.
+//   dropout    the affected sensor groups deliver nothing for N samples: every value of
+//              theirs reads NaN (the "no data" value); encoders also clear qd_valid.
+//   NaN burst  corrupted values for N samples: in each affected group a random non-empty
+//              subset of the values reads NaN, +inf or -inf (drawn per sample).
+// Schedule: the explicit `events` plus, when burst_rate_hz > 0, a random one drawn at
+// construction from its own std::mt19937_64 seeded with `seed`: at each sample of
+// [t_begin_s, t_end_s) not inside a random burst, a burst starts with probability
+// burst_rate_hz * dt; its length is uniform in [burst_min_samples, burst_max_samples], its
+// kind is a dropout with probability dropout_fraction (else a NaN burst), and its groups are a
+// uniformly drawn non-empty subset of random_groups. The corrupted values of NaN bursts come
+// from a second engine (seed-derived) drawn only on corrupted samples. So the schedule and the
+// corruption are deterministic functions of (params, dt, number of samples) and of the call
+// sequence apply(0), apply(1), ... -- the master loop's.
+enum SensorGroup : unsigned {
+  kSensorEncoders = 1u << 0,  // joint angles q (and the differenced velocities qd)
+  kSensorTorque = 1u << 1,    // measured joint torques
+  kSensorImu = 1u << 2,       // attitude R_WB and gyro w_B
+  kSensorTrunk = 1u << 3,     // trunk position p_WB and velocity v_WB
+  kSensorAll = 0xFu,
+};
+
+enum class SensorFaultKind : int { kDropout = 0, kNanBurst = 1 };
+
+struct SensorFaultEvent {
+  double t_start_s = 0.0;    // first affected sample (rounded to the sample grid) [s], >= 0
+  int samples = 1;           // N, >= 1
+  SensorFaultKind kind = SensorFaultKind::kDropout;
+  unsigned groups = kSensorAll;  // non-empty subset of kSensorAll
+};
+
+struct SensorFaultParams {
+  std::vector<SensorFaultEvent> events;  // explicit schedule
+  double burst_rate_hz = 0.0;            // random bursts per second; 0 = none, [0, 1000]
+  int burst_min_samples = 1;             // [1, burst_max_samples]
+  int burst_max_samples = 20;            // [burst_min_samples, 1e6]
+  double dropout_fraction = 0.5;         // [0, 1]
+  unsigned random_groups = kSensorAll;   // non-empty subset of kSensorAll
+  double t_begin_s = 0.0;                // random bursts start in [t_begin_s, t_end_s)
+  double t_end_s = std::numeric_limits<double>::infinity();
+  std::uint64_t seed = 1;
+
+  bool any() const { return !events.empty() || burst_rate_hz > 0; }
+  // Throws std::invalid_argument naming the field, e.g.
+  // "SensorFaultParams.events[2].samples must be >= 1 (got 0)".
+  void validate() const;
+};
+
+// One scheduled burst: samples [begin, end) (sample index k = time / dt).
+struct SensorFaultBurst {
+  long begin = 0, end = 0;
+  SensorFaultKind kind = SensorFaultKind::kDropout;
+  unsigned groups = kSensorAll;
+};
+
+class SensorFaultInjector {
+ public:
+  // Validates params; builds the schedule over samples [0, num_samples).
+  SensorFaultInjector(const SensorFaultParams& params, double dt, long num_samples);
+
+  // Corrupts `m`, the sample with index k, if a burst covers k; returns whether it did.
+  bool apply(long k, MeasuredSample& m);
+  // Whether a burst covers sample k (no side effects).
+  bool covers(long k) const;
+
+  const std::vector<SensorFaultBurst>& schedule() const { return bursts_; }  // by begin
+  long scheduled_samples() const { return scheduled_samples_; }  // distinct samples covered
+  long corrupted_samples() const { return corrupted_; }          // apply() calls that corrupted
+
+ private:
+  double draw_uniform();
+  std::vector<SensorFaultBurst> bursts_;
+  long scheduled_samples_ = 0;
+  long corrupted_ = 0;
+  std::mt19937_64 pattern_rng_;
 };
 
 }  // namespace footfall::model

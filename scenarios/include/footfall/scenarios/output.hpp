@@ -1,15 +1,46 @@
 // Outputs are written whole or not at all: an AtomicFile writes to a temporary file beside the
-// target and renames it into place on commit(); if it is destroyed uncommitted (an exception,
-// an early return) the temporary is removed and any earlier file at the target is untouched.
+// target (`<target>.tmp.<pid>.<n>`), and commit() flushes it, fsyncs it, renames it into place
+// and fsyncs the directory; if it is destroyed uncommitted (an exception, an early return) or
+// any step fails, the temporary is removed and any earlier file at the target is untouched.
+// Every error names the target path and the system's reason (errno), e.g.
+//   cannot write 'out/summary.json': No space left on device
+//   cannot write 'out/x.json': cannot create 'out/x.json.tmp.12.3': Not a directory
+// Writes go through FdOutBuf (a streambuf over a POSIX descriptor), so a full disk is reported
+// as ENOSPC, not as a generic stream failure.
 #pragma once
 
+#include <array>
 #include <cstdio>
-#include <fstream>
+#include <ostream>
+#include <streambuf>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace footfall::scenarios {
+
+// A buffered std::streambuf writing to a file descriptor it does not own. The first failing
+// write(2) is remembered (error(): its errno, 0 = none) and every later write fails too.
+class FdOutBuf : public std::streambuf {
+ public:
+  explicit FdOutBuf(int fd) : fd_(fd) { setp(buf_.data(), buf_.data() + buf_.size()); }
+  FdOutBuf(const FdOutBuf&) = delete;
+  FdOutBuf& operator=(const FdOutBuf&) = delete;
+  int error() const { return error_; }
+  // Writes out the buffer; false on error.
+  bool flush_all() { return sync() == 0; }
+
+ protected:
+  int_type overflow(int_type ch) override;
+  int sync() override;
+  std::streamsize xsputn(const char* s, std::streamsize n) override;
+
+ private:
+  bool write_all(const char* p, std::size_t n);
+  int fd_;
+  int error_ = 0;
+  std::array<char, 1 << 16> buf_{};
+};
 
 class AtomicFile {
  public:
@@ -19,17 +50,31 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
-  std::ofstream& stream() { return out_; }
-  // Flushes, checks the stream, renames into place. Throws std::runtime_error on failure
-  // (then nothing is at the target that was not there before).
+  std::ostream& stream() { return out_; }
+  // Flushes, fsyncs, renames into place. Throws std::runtime_error naming the path and the
+  // reason on failure (then nothing is at the target that was not there before, and the
+  // temporary is gone).
   void commit();
   const std::string& path() const { return path_; }
+  const std::string& temp_path() const { return tmp_; }
 
  private:
+  [[noreturn]] void fail(const std::string& what, int err);
   std::string path_, tmp_;
-  std::ofstream out_;
-  bool committed_ = false;
+  int fd_;  // the temporary, open until commit() or destruction
+  FdOutBuf buf_;
+  std::ostream out_;
+  bool done_ = false;
 };
+
+// The temporaries AtomicFile makes for `target` are named target + kAtomicTempMarker + ...
+inline constexpr std::string_view kAtomicTempMarker = ".tmp.";
+
+// Test hook: a simulated full disk. After `bytes` more bytes have been written through
+// FdOutBuf in this process, every further write fails with ENOSPC, exactly as write(2) on a
+// full disk. bytes < 0 turns it off (the default). Thread-safe. The `footfall` command line
+// sets it from the hidden option --fault-disk-budget BYTES.
+void set_simulated_disk_budget(long long bytes);
 
 // Writes a CSV row of doubles with round-trip precision (%.17g): equal values give equal text,
 // so traces can be compared byte for byte.

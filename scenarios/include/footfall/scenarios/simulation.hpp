@@ -8,13 +8,29 @@
 //   (t_k, t_k+1]: CVODE integrates the plant with the torques held
 //
 // Ground truth (contact and force per foot, trunk pose) goes only to the trace and the
-// metrics. Deterministic: same config, same binary -> bit-identical trace.
+// metrics. Deterministic: same config, same binary -> bit-identical trace (fault schedules
+// included: they are seeded).
+//
+// Faults (SimulationConfig::faults, FaultInjection below):
+//  - sensor dropouts / NaN bursts (model::SensorFaultInjector, between the sensors and the
+//    estimator): the estimator gets the corrupted sample and refuses it; the controller (and
+//    the observer bank of the metrics) hold the last good sample, the bank skips the sample.
+//    Sample 0 is never corrupted (the controller needs one good sample to hold).
+//  - a NaN joint torque sent to the plant: the plant refuses it and the run stops.
+// How a run ends (SimulationResult::outcome): it completes (the duration, or a fall, which
+// is a regular outcome), or it STOPS early with everything up to the last good sample kept
+// and `complete = false`, `stop_reason`, `stop_time`: CVODE failed (model::IntegrationError),
+// the plant refused the torques, or it was interrupted (the `stop` flag of run_simulation).
+// Configuration errors still throw (std::invalid_argument, before anything runs).
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "footfall/control/locomotion.hpp"
@@ -36,6 +52,18 @@ inline constexpr int kNumLegs = estimator::kNumLegs;
 // (fmu::SensorSample) and give bit-identical traces. The FMUs carry the embedded Cheetah 3
 // URDF, so they require the embedded robot and no model mismatch.
 enum class EstimatorBackend { kInProcess, kFmi2, kFmi3 };
+
+// Fault injection (robustness runs and tests; configured in C++ or by CLI flags, not by
+// scenario files).
+struct FaultInjection {
+  model::SensorFaultParams sensors;  // dropouts / NaN bursts (model/sensors.hpp); seeded
+  // The joint torques sent to the plant after the sample at this time get a NaN at joint
+  // `nan_torque_joint` (0..11, leg-major). < 0: off.
+  double nan_torque_at_s = -1.0;
+  int nan_torque_joint = 0;
+  bool any() const { return sensors.any() || nan_torque_at_s >= 0; }
+  void validate() const;  // throws std::invalid_argument naming the field
+};
 
 struct SimulationConfig {
   std::string name = "scenario";
@@ -65,6 +93,7 @@ struct SimulationConfig {
   // estimator can be replayed with other parameters without re-simulating the plant (in
   // timed mode the estimator does not change the plant's run).
   bool record_estimator_inputs = false;
+  FaultInjection faults;
   void validate() const;              // throws std::invalid_argument naming the field
 };
 
@@ -82,6 +111,7 @@ struct LegSample {
   Eigen::Vector3d f_hat_W = Eigen::Vector3d::Zero();  // the estimator's force [N]
   std::array<Eigen::Vector3d, estimator::kNumObserverKinds> f_obs_W{};  // all three observers
   control::LegAction action = control::LegAction::kStance;
+  bool force_valid = true;   // the estimator's force was usable (not a near-singular leg)
 };
 
 struct Sample {
@@ -90,6 +120,8 @@ struct Sample {
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // roll, pitch, yaw [rad]
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();
   double ground_z = 0;  // terrain height under the trunk [m]
+  bool sensor_fault = false;  // the estimator's input sample was corrupted (fault injection)
+  estimator::UpdateStatus estimator_status = estimator::UpdateStatus::kOk;
   std::array<LegSample, kNumLegs> legs{};
 };
 
@@ -114,8 +146,26 @@ struct LocomotionMetrics {
   double peak_normal_force = 0; // after settle [N]
 };
 
+enum class RunOutcome : int {
+  kCompleted = 0,          // ran to its duration, or fell (a regular end)
+  kIntegrationFailed = 1,  // CVODE gave up (model::IntegrationError)
+  kTorqueRefused = 2,      // the plant refused the joint torques (e.g. NaN)
+  kInterrupted = 3,        // the stop flag was raised (SIGINT / SIGTERM)
+};
+// "completed", "integration_failed", "torque_refused", "interrupted".
+std::string_view run_outcome_name(RunOutcome outcome);
+
 struct SimulationResult {
   std::string name;
+  // How the run ended. complete == (outcome == kCompleted). When not complete, the trace and
+  // the metrics cover [0, stop_time] only.
+  bool complete = true;
+  RunOutcome outcome = RunOutcome::kCompleted;
+  double stop_time = 0;  // last sample simulated (the trace's last) [s]
+  double failure_time = std::numeric_limits<double>::quiet_NaN();  // where CVODE gave up [s]
+  std::string stop_reason;  // "" when complete
+  long sensor_faulted_samples = 0;  // samples whose estimator input was corrupted
+  long estimator_resyncs = 0;       // gaps the estimator bridged (re-anchored its observer)
   std::vector<Sample> trace;                      // when record_trace
   // When record_estimator_inputs: per sample k (time k dt), the estimator's input and the
   // true contact per leg.
@@ -130,9 +180,26 @@ struct SimulationResult {
   double wall_s = 0;
 };
 
-SimulationResult run_simulation(const SimulationConfig& config);
+// Runs the master loop. `stop` (may be null): checked before every sample; when it reads
+// non-zero the run stops there (outcome kInterrupted; the value is reported as the signal
+// number, e.g. 2 for SIGINT). Async-signal-safe to raise: a lock-free atomic store.
+// Throws std::invalid_argument on a bad config; runtime faults end the run instead (above).
+SimulationResult run_simulation(const SimulationConfig& config,
+                                const std::atomic<int>* stop = nullptr);
 
-// CSV trace with a header and units, written atomically. Throws std::runtime_error.
-void write_trace_csv(const SimulationResult& result, const std::string& path);
+// Throws std::runtime_error("run 'NAME' stopped at t = ... s: REASON") unless complete.
+void require_complete(const SimulationResult& result);
+
+// CSV trace with a header and units, written atomically (whole or not at all), ending with
+// one trailer line that says whether the run is complete (see scenarios/README.md):
+//   # footfall-trace: complete=1 samples=6001 t_end=6 outcome=completed
+//   # footfall-trace: complete=0 samples=533 t_end=0.532 outcome=integration_failed
+//     failure_t=0.53251 reason="..."            (one line)
+// plus ` key=KEY` before the reason when `key` is given (the suite's resume key).
+// Throws std::runtime_error naming the path.
+void write_trace_csv(const SimulationResult& result, const std::string& path,
+                     const std::string& key = "");
+// The trailer line (without the newline) write_trace_csv ends the file with.
+std::string trace_trailer(const SimulationResult& result, const std::string& key = "");
 
 }  // namespace footfall::scenarios

@@ -6,10 +6,27 @@
 // CSV traces) written atomically into an output directory. The exit code is non-zero when any
 // expected metric leaves its tolerance, a run fails, or the determinism check (one run
 // repeated, traces compared bit for bit) finds a difference.
+//
+// Faults and interruption (scenarios/README.md, "Faults, interruption and resuming"):
+//  - a run that stops early (CVODE failure, refused torques) is a failed run; its JSON and
+//    trace are still written, marked "complete": false with the stop time and reason;
+//  - summary.json is the suite's index: written when the suite starts and rewritten after
+//    every finished run, it lists every run as done / failed / interrupted / running /
+//    not_started, and says "complete": true only when the suite ran to its end;
+//  - on the stop flag (SIGINT / SIGTERM via interrupt.hpp) no new run starts, running runs
+//    stop at their next sample (status "interrupted"), finished results stay, and the exit
+//    code is 128 + signal;
+//  - re-running into the same --out resumes: a run whose <scenario>.<mode>.json is complete
+//    and carries the same resume key (scenario file + URDF/FMU it uses + this binary + mode)
+//    is read back instead of re-run (and its trace must be there, complete and with the same
+//    key, when traces are asked for); every other run's old outputs are deleted before it
+//    runs, so stale and new results never mix. --fresh deletes all earlier outputs first.
 #pragma once
 
+#include <atomic>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "footfall/scenarios/scenario_file.hpp"
@@ -21,6 +38,8 @@ namespace footfall::scenarios {
 inline constexpr int kExitPass = 0;
 inline constexpr int kExitFail = 1;      // a metric out of tolerance, a run error, determinism
 inline constexpr int kExitBadInput = 2;  // a bad scenario file, an empty directory, bad options
+                                         // or an output directory that cannot be created
+// Stopped by a signal: 128 + the signal number (130 SIGINT, 143 SIGTERM); see interrupt.hpp.
 
 struct SuiteOptions {
   std::string out_dir;          // "" = write nothing; created when needed
@@ -34,7 +53,13 @@ struct SuiteOptions {
   bool progress = true;           // progress line on `err`
   std::ostream* out = nullptr;    // summary table; nullptr = std::cout
   std::ostream* err = nullptr;    // progress and messages; nullptr = std::cerr
+  bool fresh = false;             // delete earlier outputs in out_dir first (default: resume)
+  const std::atomic<int>* stop = nullptr;  // stop flag (interrupt.hpp); nullptr = never
 };
+
+enum class RunState : int { kNotStarted, kRunning, kDone, kFailed, kInterrupted };
+// "not_started", "running", "done", "failed", "interrupted".
+std::string_view run_state_name(RunState state);
 
 struct RunReport {
   std::string scenario;  // ScenarioFile::name
@@ -44,7 +69,12 @@ struct RunReport {
   double duration = 0;   // simulated time asked for [s]
   SimulationResult result;  // the trace is kept only for the determinism check
   std::vector<Check> checks;
-  std::string error;     // what the run threw ("" = it completed)
+  std::string error;     // what the run threw or why it stopped ("" = it completed)
+  RunState state = RunState::kNotStarted;
+  bool resumed = false;  // read back from an earlier invocation's results, not re-run
+  std::string key;       // resume key ("" = none could be made: never resumed)
+  std::string output_error;  // writing this run's outputs failed (the trace, then the JSON)
+  // Done (complete) and every check held.
   bool passed() const;
 };
 
@@ -56,7 +86,8 @@ struct SuiteReport {
   std::string determinism_run;           // the run repeated
   std::string determinism_detail;        // first difference, or "bit-identical (N samples)"
   std::vector<std::string> written;      // output files written
-  std::string output_error;              // writing outputs failed
+  std::string output_error;              // writing outputs failed (first error)
+  int stop_signal = 0;                   // the signal that stopped the suite (0 = none)
   double wall_s = 0;
   int exit_code = kExitPass;
 };
@@ -83,8 +114,20 @@ void print_summary(const SuiteReport& report, std::ostream& out);
 bool traces_identical(const SimulationResult& a, const SimulationResult& b,
                       std::string* where = nullptr);
 
-// JSON of one run (metrics, per-leg detection, force errors, locomotion, checks).
+// JSON of one run (metrics, per-leg detection, force errors, locomotion, checks, how it
+// ended, the resume key).
 std::string run_json(const RunReport& run);
+// Reads a run JSON's result back (what run_json wrote: metrics, detection, forces,
+// locomotion, counters; not the trace). Throws std::runtime_error if it is not one.
+SimulationResult result_from_run_json(const std::string& json_text);
+
+// The resume key of a run: a hash over the scenario file's bytes, the URDF / FMU files the
+// run uses, this executable's bytes and the mode. "" when a file cannot be read.
+std::string run_resume_key(const ScenarioFile& file, control::ControlMode mode);
+// FNV-1a 64 of a file's bytes as 16 hex digits; "" if it cannot be read.
+std::string file_hash(const std::string& path);
+// file_hash of this executable (/proc/self/exe), computed once.
+const std::string& binary_hash();
 
 // ---------------------------------------------------------------------------------------------
 // Command-line entry points (scenarios/src/cli_commands.cpp) for scenarios/app/main.cpp.
