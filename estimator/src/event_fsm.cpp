@@ -43,7 +43,7 @@ LegFlags leg_mode_flags(LegMode mode) {
     case LegMode::kSwing: return {false, false, false};
     case LegMode::kStance: return {false, true, false};
     case LegMode::kEarlyContact: return {true, false, false};
-    case LegMode::kLateContact: return {false, false, true};
+    case LegMode::kLateContact:
     case LegMode::kContactLost: return {false, false, true};
     case LegMode::kContactTimeout: return {true, false, false};
   }

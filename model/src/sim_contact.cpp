@@ -163,8 +163,8 @@ std::vector<BallSample> simulate_ball_on_terrain(std::shared_ptr<const Terrain> 
   SimTK::Vector_<SimTK::Vec3> particle_forces;
   SimTK::Vector mobility_forces;
   for (long k = 0; k <= num_intervals; ++k) {
-    if (k > 0) stepper.stepTo(k * config.sample_interval);
-    SimTK::State s = integrator.getState();
+    if (k > 0) stepper.stepTo(static_cast<double>(k) * config.sample_interval);
+    const SimTK::State& s = integrator.getState();
     system.realize(s, SimTK::Stage::Dynamics);
     BallSample sample;
     sample.t = s.getTime();

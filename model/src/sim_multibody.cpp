@@ -115,6 +115,7 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
     if (!robot_.legs)
       throw ModelError(robot_.source + ": foot contact needs a quadruped (leg map) description");
     std::vector<FootStation> feet;
+    feet.reserve(kNumLegs);
     for (int leg = 0; leg < kNumLegs; ++leg)
       feet.push_back({foot_body(leg).getMobilizedBodyIndex(), foot_station(leg)});
     ContactParams params = contact;

@@ -58,7 +58,7 @@ void print_stand(const fs::StandSummary& s, double duration) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_cli(int argc, char** argv) {
   CLI::App app{"footfall: contact model fusion for event-based locomotion (MIT Cheetah 3)"};
   app.require_subcommand(1);
   // Test hook (hidden): simulate a disk that is full after this many bytes of output.
@@ -270,4 +270,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+// No exception leaves main: anything the command line set-up or a command throws is reported.
+int main(int argc, char** argv) {
+  try {
+    return run_cli(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "footfall: error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "footfall: error: unknown exception\n");
+  }
+  return 1;
 }

@@ -62,6 +62,7 @@ int run_main_job(const std::string& out_dir) {
   {
     std::string errors[3];
     std::vector<std::thread> pool;
+    pool.reserve(3);
     for (int i = 0; i < 3; ++i)
       pool.emplace_back([&, i] {
         try {

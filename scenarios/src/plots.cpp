@@ -96,7 +96,9 @@ std::string find_on_path(const std::string& tool) {
   std::string dir;
   while (std::getline(ss, dir, ':')) {
     if (dir.empty()) dir = ".";
-    const std::string p = dir + "/" + tool;
+    std::string p = dir;
+    p += '/';
+    p += tool;
     if (::access(p.c_str(), X_OK) == 0) return p;
   }
   return {};
@@ -114,6 +116,7 @@ void run_tool(const std::string& tool, const std::string& script_path, const std
   posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::vector<std::string> args = {exe, script_path};
   std::vector<char*> argv;
+  argv.reserve(args.size());
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;

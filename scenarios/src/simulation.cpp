@@ -403,8 +403,8 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
       cols.push_back(p + c);
   }
   // Fault columns last (readers that go by position keep working).
-  cols.push_back("sensor_fault[0/1]");
-  cols.push_back("est_status[-]");
+  cols.emplace_back("sensor_fault[0/1]");
+  cols.emplace_back("est_status[-]");
   for (const char* L : kLeg) cols.push_back(std::string(L) + "_force_valid[0/1]");
   write_csv_header(file.stream(), cols);
   std::vector<double> row;

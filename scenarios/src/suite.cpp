@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <fstream>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -64,7 +66,7 @@ std::vector<ScenarioFile> load_scenario_files(const std::vector<std::string>& fi
     try {
       out.push_back(load_scenario_file(f));
     } catch (const std::exception& e) {
-      errors.push_back(e.what());
+      errors.emplace_back(e.what());
     }
   }
   // Two files may not share a name: their outputs would collide.
@@ -81,7 +83,9 @@ std::vector<ScenarioFile> load_scenario_files(const std::vector<std::string>& fi
 
 namespace {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 bool same_vec(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
@@ -352,7 +356,8 @@ RunOutcome outcome_from_name(const std::string& name) {
 }
 
 bool same_number(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
+  return (std::isnan(a) && std::isnan(b)) ||
+         std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 }  // namespace
@@ -445,7 +450,7 @@ const std::string& binary_hash() {
 }
 
 std::string run_resume_key(const ScenarioFile& sf, fc::ControlMode mode) {
-  const std::string exe = binary_hash();
+  const std::string& exe = binary_hash();
   const std::string file = file_hash(sf.path);
   if (exe.empty() || file.empty()) return "";
   std::string text = "footfall-run-v1\nfile " + file + "\nbinary " + exe + "\nmode " +
@@ -744,7 +749,7 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
 
   // 1. Validate everything before anything runs.
   if (files.empty()) {
-    rep.file_errors.push_back("no scenario files given");
+    rep.file_errors.emplace_back("no scenario files given");
     err << "footfall: error: no scenario files\n";
     return finish(kExitBadInput);
   }
@@ -983,6 +988,7 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
     }
   };
   std::vector<std::thread> pool;
+  pool.reserve(threads);
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (opt.progress && tty) err << "\n";
@@ -1046,7 +1052,7 @@ SuiteReport run_suite(const std::string& dir, const SuiteOptions& options) {
     files = list_scenario_files(dir);
   } catch (const std::exception& e) {
     SuiteReport rep;
-    rep.file_errors.push_back(e.what());
+    rep.file_errors.emplace_back(e.what());
     (options.err ? *options.err : std::cerr) << "footfall: error: " << e.what() << "\n";
     rep.exit_code = kExitBadInput;
     return rep;

@@ -81,6 +81,7 @@ double from_unit(const TuneParameterInfo& i, double u) {
 
 std::vector<double> encode(const std::vector<ParamSlot>& s, const TuneOptions& o, TunedParams p) {
   std::vector<double> x;
+  x.reserve(s.size());
   for (const ParamSlot& slot : s) x.push_back(to_unit(slot.info, *slot.field(p)));
   if (o.tune_hysteresis) {
     x.push_back(std::clamp((p.hysteresis.on_level - kOnLo) / (kOnHi - kOnLo), 0.0, 1.0));
@@ -171,8 +172,8 @@ ContactEvaluation evaluate_impl(const std::vector<TuneRun>& runs, const TunedPar
   }
   ContactEvaluation e;
   if (count > 0) {
-    e.classifier_error = se_c / count;
-    e.probability_error = se_n / count;
+    e.classifier_error = se_c / static_cast<double>(count);
+    e.probability_error = se_n / static_cast<double>(count);
   }
   e.cost = o.w_c * e.classifier_error + o.w_n * e.probability_error;
   if (metrics) e.detection = combine(parts);
@@ -428,18 +429,26 @@ TunedParams read_tuned_params(const std::string& path, const TunedParams& base) 
                      std::vector<std::pair<const char*, double*>> keys) {
     const YAML::Node n = est[name];
     if (!n) return;
-    if (!n.IsMap()) throw std::runtime_error(path + ": estimator." + name + ": not a map");
+    const std::string where = path + ": estimator." + name;
+    if (!n.IsMap()) throw std::runtime_error(where + ": not a map");
+    auto key_error = [&](const std::string& k, const char* what) {
+      std::string m = where;
+      m += '.';
+      m += k;
+      m += what;
+      return std::runtime_error(m);
+    };
     for (const auto& kv : n) {
       const std::string k = kv.first.as<std::string>();
       auto it = std::find_if(keys.begin(), keys.end(), [&](auto& e) { return k == e.first; });
       if (it == keys.end()) {
         if (std::string(name) == "hysteresis" && k == "enabled") continue;
-        throw std::runtime_error(path + ": estimator." + name + "." + k + ": unknown key");
+        throw key_error(k, ": unknown key");
       }
       try {
         *it->second = kv.second.as<double>();
       } catch (const std::exception&) {
-        throw std::runtime_error(path + ": estimator." + name + "." + k + ": not a number");
+        throw key_error(k, ": not a number");
       }
     }
   };
@@ -599,8 +608,9 @@ int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream&
     all.insert(all.end(), holdout.begin(), holdout.end());
     std::vector<TuneRun> runs(all.size());
     parallel_for(all.size(), opt.jobs, [&](size_t i) { runs[i] = record_tune_run(all[i]); });
-    const std::vector<TuneRun> train_runs(runs.begin(), runs.begin() + train.size());
-    const std::vector<TuneRun> hold_runs(runs.begin() + train.size(), runs.end());
+    const auto n_train = static_cast<std::ptrdiff_t>(train.size());
+    const std::vector<TuneRun> train_runs(runs.begin(), runs.begin() + n_train);
+    const std::vector<TuneRun> hold_runs(runs.begin() + n_train, runs.end());
     const double t_record = elapsed();
 
     // 2. Tune from the first training config's parameters (Table I unless the file says).
@@ -618,7 +628,7 @@ int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream&
     std::string names;
     for (const auto& r : train_runs) names += " " + r.name;
     header.push_back("tuning runs (timed, replayed):" + names);
-    header.push_back("use: paste the estimator: section into a scenario file");
+    header.emplace_back("use: paste the estimator: section into a scenario file");
     write_tuned_params(res.best, opt.out, header);
 
     // 4. Report.
