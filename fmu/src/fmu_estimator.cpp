@@ -1,6 +1,8 @@
 #include "footfall/fmu/fmu_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "footfall/fmu/variables.hpp"
@@ -12,14 +14,6 @@ constexpr int kOutF64 = 4 * 5 + 12 + 18;  // p_contact, p_phase, p_height, p_for
 constexpr int kOutI32 = 4 + 2;             // mode, status, transitions
 constexpr int kOutBool = 4 * 5;            // s_hat, hold, balance, extend, regularized
 constexpr int kInF64 = 12 * 3 + 4 + 3 + 3 + 3 + 4;
-
-bool finite(const SensorSample& s) {
-  bool ok = s.quat_WB.allFinite() && s.w_B.allFinite() && s.p_WB.allFinite() &&
-            s.v_WB.allFinite() && s.q_joint.allFinite() && s.qd_joint.allFinite() &&
-            s.tau_joint.allFinite();
-  for (double p : s.phi) ok = ok && std::isfinite(p);
-  return ok;
-}
 
 }  // namespace
 
@@ -151,19 +145,29 @@ void FmuEstimator::set_parameters(const estimator::EstimatorParams& p, double gr
 }
 
 void FmuEstimator::send_inputs(const SensorSample& sample) {
-  const bool ok = finite(sample);
   double* d = in_f64_values_.data();
-  const auto put = [&](const double* src, int n) {
-    for (int i = 0; i < n; ++i) *d++ = ok ? src[i] : 0.0;
+  const auto put = [&]<int N>(const double* src) {  // fixed size: inlined, no memmove call
+    for (int i = 0; i < N; ++i) d[i] = src[i];
+    d += N;
   };
-  put(sample.q_joint.data(), 12);
-  put(sample.qd_joint.data(), 12);
-  put(sample.tau_joint.data(), 12);
-  put(sample.quat_WB.data(), 4);  // all zeros when !ok: the FMU's estimator refuses it
-  put(sample.w_B.data(), 3);
-  put(sample.p_WB.data(), 3);
-  put(sample.v_WB.data(), 3);
-  put(sample.phi.data(), 4);
+  put.operator()<12>(sample.q_joint.data());
+  put.operator()<12>(sample.qd_joint.data());
+  put.operator()<12>(sample.tau_joint.data());
+  put.operator()<4>(sample.quat_WB.data());
+  put.operator()<3>(sample.w_B.data());
+  put.operator()<3>(sample.p_WB.data());
+  put.operator()<3>(sample.v_WB.data());
+  put.operator()<4>(sample.phi.data());
+  // Every Float64 input of the sample is in the buffer: check them in one branch-free pass.
+  // A non-finite sample is sent as all zeros (the FMU's estimator refuses the zero quaternion).
+  // (Bits of |x| + 2^52 reach the sign bit exactly for inf and NaN: an OR reduction.)
+  std::uint64_t acc = 0;
+  for (const double x : in_f64_values_) {
+    std::uint64_t u;
+    std::memcpy(&u, &x, sizeof u);
+    acc |= (u & 0x7fffffffffffffffull) + (1ull << 52);
+  }
+  if ((acc >> 63) != 0) std::fill(in_f64_values_.begin(), in_f64_values_.end(), 0.0);
   for (int i = 0; i < 4; ++i) in_bool_values_[i] = sample.s_phi[i];
   FmuInstance& in = *instance_;
   in.check(in.set_float64(in_f64_.data(), in_f64_.size(), in_f64_values_.data(), kInF64),

@@ -1,15 +1,15 @@
-// Validation of the opaque instance handles an importer passes in. The FMU's only
-// process-wide data: the set of live handles of this shared library (so a NULL, foreign or
-// freed handle is refused without touching freed memory) and a short list of recently freed
-// handles with their logger (so a call on a freed instance, e.g. a double free, is still
-// reported through the importer's callback). Guarded by a mutex; the instances themselves
-// share nothing.
+// Validation of the opaque instance handles an importer passes in. Process-wide data of this
+// shared library (besides the cache of parsed URDFs in instance.cpp): the set of live
+// handles (so a NULL, foreign or freed handle is refused without touching freed memory) and
+// a short list of recently freed handles with their logger (so a call on a freed instance,
+// e.g. a double free, is still reported through the importer's callback). Guarded by a
+// mutex; the instances themselves share nothing.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -24,8 +24,8 @@ class HandleRegistry {
   void add(void* h) {
     std::lock_guard<std::mutex> lock(m_);
     live_.insert(h);
-    for (auto it = freed_.begin(); it != freed_.end();) {
-      it = it->handle == h ? freed_.erase(it) : std::next(it);
+    for (Freed& f : freed_) {
+      if (f.handle == h) f = Freed{};  // the address is live again
     }
   }
   // Hot path (every FMI call): a per-thread cache of the last handle found live, valid while
@@ -50,8 +50,8 @@ class HandleRegistry {
     std::lock_guard<std::mutex> lock(m_);
     if (live_.erase(h) == 0) return false;
     generation_.fetch_add(1, std::memory_order_acq_rel);
-    freed_.push_back({h, std::move(report)});
-    if (freed_.size() > kKeepFreed) freed_.pop_front();
+    freed_[next_freed_] = Freed{h, std::move(report)};  // replaces the oldest
+    next_freed_ = (next_freed_ + 1) % kKeepFreed;
     return true;
   }
   // Reports a call on a dead handle through its old logger, if it is remembered.
@@ -59,8 +59,8 @@ class HandleRegistry {
     Report r;
     {
       std::lock_guard<std::mutex> lock(m_);
-      for (const auto& f : freed_) {
-        if (f.handle == h) r = f.report;
+      for (const Freed& f : freed_) {
+        if (f.handle == h && h != nullptr) r = f.report;
       }
     }
     if (r) r(message);
@@ -69,13 +69,16 @@ class HandleRegistry {
  private:
   static constexpr std::size_t kKeepFreed = 64;
   struct Freed {
-    void* handle;
+    void* handle = nullptr;
     Report report;
   };
   std::mutex m_;
   std::atomic<std::uint64_t> generation_{1};
   std::unordered_set<void*> live_;
-  std::deque<Freed> freed_;
+  // A ring of the last kKeepFreed retired handles (fixed storage: no allocation per free
+  // beyond the report itself).
+  std::array<Freed, kKeepFreed> freed_{};
+  std::size_t next_freed_ = 0;
 };
 
 // One registry per shared library (function-local static: constructed on first use).

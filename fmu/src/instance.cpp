@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -92,17 +96,129 @@ struct Reader {
   }
 };
 
+// Per value reference, what get/set need on the per-tick path, built at compile time from
+// the variable table: one load per reference instead of vr -> (row, element) -> row fields.
+// FMI 2: every element's vr, count 1; FMI 3: only a row's own vr, count = its elements.
+enum : std::uint8_t {  // VrAccess::flags: 1 << causality
+  kAccIndependent = 1u << static_cast<int>(Causality::kIndependent),
+  kAccInput = 1u << static_cast<int>(Causality::kInput),
+  kAccOutput = 1u << static_cast<int>(Causality::kOutput),
+  kAccParameter = 1u << static_cast<int>(Causality::kParameter),
+};
+struct VrAccess {
+  std::uint8_t type = 0xff;  // VarType; 0xff: no such value reference
+  std::uint8_t flags = 0;
+  std::uint16_t count = 0;  // values addressed
+  std::uint16_t index = 0;  // first slot in the type's storage
+  std::uint16_t span = 1;   // FMI 2: elements of the row from this one on (vr .. vr + span - 1)
+};
+// One entry per vr plus a last "no such vr" entry that every larger vr is clamped to (so the
+// validation loops need no branch for it).
+constexpr std::uint32_t kNoVr = kLayout.max_vr + 1;
+using AccessTable = std::array<VrAccess, kNoVr + 1>;
+constexpr AccessTable make_access_table(int fmi_version) {
+  AccessTable t{};
+  for (std::uint32_t vr = 0; vr <= kLayout.max_vr; ++vr) {
+    const VrEntry e = kVrIndex[vr];
+    if (e.row < 0 || (fmi_version == 3 && e.element != 0)) continue;
+    const VariableDef& v = kVariables[e.row];
+    t[vr].type = static_cast<std::uint8_t>(v.type);
+    t[vr].flags = static_cast<std::uint8_t>(1u << static_cast<int>(v.causality));
+    t[vr].count = static_cast<std::uint16_t>(fmi_version == 2 ? 1 : v.elements());
+    t[vr].index =
+        static_cast<std::uint16_t>(kLayout.slot[e.row] + (fmi_version == 2 ? e.element : 0));
+    t[vr].span = static_cast<std::uint16_t>(fmi_version == 2 ? v.elements() - e.element : 1);
+  }
+  return t;
+}
+static_assert(kNoVr < 0xffffffffu && kLayout.count[0] < 0xffff && kLayout.count[1] < 0xffff &&
+              kLayout.count[2] < 0xffff && kLayout.count[3] < 0xffff);  // fits VrAccess
+constexpr AccessTable kAccess2 = make_access_table(2);
+constexpr AccessTable kAccess3 = make_access_table(3);
+inline const VrAccess& access(const VrAccess* table, std::uint32_t vr) {
+  return table[vr < kNoVr ? vr : kNoVr];
+}
+// FMI 2 importers pass arrays element by element, mostly in order: the length of the run
+// vrs[0] = vr, vrs[1] = vr + 1, ... (at most n), which all address one row (same type,
+// causality and consecutive storage), so only its first element needs the table.
+inline std::size_t run_length(const std::uint32_t* vrs, std::size_t n, std::uint32_t vr) {
+  std::size_t j = 1;
+  while (j < n && vrs[j] == vr + j) ++j;
+  return j;
+}
+// Branch-free finiteness of n doubles (an OR reduction, vectorized): for |x|'s bits u, the
+// exponent field is all ones (inf, NaN) exactly when u + 2^52 reaches the sign bit.
+inline bool all_finite(const double* x, std::size_t n) {
+  std::uint64_t acc = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t u;
+    std::memcpy(&u, x + i, sizeof u);
+    acc |= (u & 0x7fffffffffffffffull) + (1ull << 52);
+  }
+  return (acc >> 63) == 0;
+}
+static_assert(std::numeric_limits<double>::is_iec559);
+
 constexpr std::uint64_t kStateMagic = 0x4646535441544531ull;  // "FFSTATE1"
 constexpr std::uint32_t kStateFormat = 1;
 
 std::uint64_t token_hash() {
-  const std::string t = instantiation_token();
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : t) {
-    h ^= c;
-    h *= 1099511628211ull;
+  static const std::uint64_t hash = [] {
+    std::uint64_t h = 14695981039346656037ull;
+    for (unsigned char c : instantiation_token()) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    return h;
+  }();
+  return hash;
+}
+
+// The contents of a (regular, not huge) file, or nullopt.
+std::optional<std::string> read_small_file(const std::string& path) {
+  constexpr std::uintmax_t kMaxBytes = 8u << 20;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec) ||
+      std::filesystem::file_size(path, ec) > kMaxBytes || ec)
+    return std::nullopt;
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return std::nullopt;
+  std::ostringstream os;
+  os << f.rdbuf();
+  if (!f.good() && !f.eof()) return std::nullopt;
+  return std::move(os).str();
+}
+
+// The robot of a URDF file, parsed once per distinct file contents for all instances of this
+// library (the only other process-wide data besides the handle registry, handles.hpp):
+// parsing is most of ExitInitializationMode's cost, and importers often instantiate an FMU
+// many times (a parameter sweep, one instance per run). The file is read on every call and
+// parsed again whenever its contents differ from every cached parse, so the result is always
+// that of load_quadruped(path) now. A file that cannot be read is left to load_quadruped (and
+// its error message).
+model::RobotDescription load_robot(const std::string& path) {
+  struct Entry {
+    std::string path, text;
+    model::RobotDescription robot;
+  };
+  static std::mutex mutex;
+  static std::deque<Entry> cache;  // most recent first
+  constexpr std::size_t kEntries = 4;
+  const std::optional<std::string> text = read_small_file(path);
+  if (!text) return model::load_quadruped(path);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : cache) {
+      if (e.path == path && e.text == *text) return e.robot;
+    }
   }
-  return h;
+  model::RobotDescription robot = model::load_quadruped(path);
+  if (read_small_file(path) == text) {  // unchanged while parsing: cache it
+    std::lock_guard<std::mutex> lock(mutex);
+    cache.push_front({path, *text, robot});
+    if (cache.size() > kEntries) cache.pop_back();
+  }
+  return robot;
 }
 
 bool safe_relative_path(const std::string& s) {
@@ -169,8 +285,7 @@ Status Instance::error(std::string_view fn, const std::string& message) const {
   return Status::kError;
 }
 
-bool Instance::allowed(std::string_view fn, std::uint32_t allowed_modes) const {
-  if ((mode_ & allowed_modes) != 0) return true;
+bool Instance::refuse_mode(std::string_view fn, std::uint32_t allowed_modes) const {
   std::string allowed_list;
   for (std::uint32_t m = 1; m <= kModeConfiguration; m <<= 1) {
     if ((allowed_modes & m) == 0) continue;
@@ -182,9 +297,12 @@ bool Instance::allowed(std::string_view fn, std::uint32_t allowed_modes) const {
   return false;
 }
 
-void Instance::log_call(std::string_view fn, const std::string& args) const {
-  if (!log_enabled(LogCategory::kCalls)) return;
-  log(Status::kOk, LogCategory::kCalls, std::string(fn) + "(" + args + ")");
+void Instance::log_call_always(std::string_view fn, std::string_view args) const {
+  std::string m(fn);
+  m += '(';
+  m += args;
+  m += ')';
+  log(Status::kOk, LogCategory::kCalls, m);
 }
 
 Status Instance::set_debug_logging(bool on, std::size_t n, const char* const* categories) {
@@ -277,7 +395,7 @@ void Instance::ensure_pipeline() {
       throw std::invalid_argument("no resource location was given and none could be found");
     }
     const std::string path = (std::filesystem::path(resource_dir_) / urdf).string();
-    robot_ = model::load_quadruped(path);
+    robot_ = load_robot(path);
     urdf_loaded_ = urdf;
   }
   const double gravity = f64_[slot(Var::kGravity)];
@@ -290,17 +408,18 @@ void Instance::ensure_pipeline() {
 
 SensorSample Instance::sample_from_inputs() const {
   SensorSample s;
-  const auto copy = [this](Var id, double* dst, int n) {
-    std::copy_n(f64_.begin() + slot(id), n, dst);
+  // Fixed-size copies (inlined; no memmove call per row on the per-tick path).
+  const auto row = [this]<int N>(Var id, Eigen::Matrix<double, N, 1>& dst) {
+    dst = Eigen::Map<const Eigen::Matrix<double, N, 1>>(f64_.data() + slot(id));
   };
-  copy(Var::kQuatWB, s.quat_WB.data(), 4);
-  copy(Var::kWB, s.w_B.data(), 3);
-  copy(Var::kPWB, s.p_WB.data(), 3);
-  copy(Var::kVWB, s.v_WB.data(), 3);
-  copy(Var::kQJoint, s.q_joint.data(), 12);
-  copy(Var::kQdJoint, s.qd_joint.data(), 12);
-  copy(Var::kTauJoint, s.tau_joint.data(), 12);
-  copy(Var::kPhi, s.phi.data(), 4);
+  row(Var::kQuatWB, s.quat_WB);
+  row(Var::kWB, s.w_B);
+  row(Var::kPWB, s.p_WB);
+  row(Var::kVWB, s.v_WB);
+  row(Var::kQJoint, s.q_joint);
+  row(Var::kQdJoint, s.qd_joint);
+  row(Var::kTauJoint, s.tau_joint);
+  for (int i = 0; i < 4; ++i) s.phi[i] = f64_[slot(Var::kPhi) + i];
   for (int i = 0; i < 4; ++i) s.s_phi[i] = b_[slot(Var::kSPhi) + i];
   return s;
 }
@@ -480,52 +599,120 @@ Status Instance::resolve(std::string_view fn, VarType type, const std::uint32_t*
   return Status::kOk;
 }
 
-// Fast per-tick path: one validation pass (falls back to resolve() for the error message),
-// then one copy pass, with no allocation and no intermediate list.
-bool Instance::quick_check(VarType type, const std::uint32_t* vrs, std::size_t nvr,
-                           std::size_t n_values, bool for_set) const {
-  if (vrs == nullptr) return nvr == 0;
-  std::size_t total = 0;
-  const bool params_ok = (mode_ & (kModeInstantiated | kModeInitialization)) != 0;
-  for (std::size_t i = 0; i < nvr; ++i) {
-    const std::uint32_t vr = vrs[i];
-    if (vr > kLayout.max_vr) return false;
-    const VrEntry e = kVrIndex[vr];
-    if (e.row < 0 || (fmi_version_ == 3 && e.element != 0)) return false;
-    const VariableDef& v = kVariables[e.row];
-    if (v.type != type) return false;
-    if (for_set && (v.causality == Causality::kOutput || v.causality == Causality::kIndependent ||
-                    (v.causality == Causality::kParameter && !params_ok)))
-      return false;
-    total += fmi_version_ == 2 ? 1u : static_cast<std::size_t>(v.elements());
+// The get fast path: the status, or -1 for "take the slow path" (nothing was changed in the
+// instance; `values` may have been written, which a refused call leaves unspecified).
+template <class T>
+int Instance::fast_get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
+                       T* values, std::size_t n_values) {
+  const auto want = static_cast<std::uint8_t>(type);
+  const auto load = [&](int index) -> T {
+    if constexpr (std::is_same_v<T, double>) {
+      return f64_[index];
+    } else if constexpr (std::is_same_v<T, bool>) {
+      return b_[index];
+    } else {  // int: FMI 2 Integer or Boolean, FMI 3 Int32
+      return type == VarType::kBoolean ? (b_[index] ? 1 : 0) : static_cast<T>(i32_[index]);
+    }
+  };
+  // Loads n values from storage index `index` (rows are contiguous in storage).
+  const auto load_row = [&](int index, T* v, std::size_t n) {
+    if constexpr (std::is_same_v<T, double>) {
+      std::memcpy(v, &f64_[index], n * sizeof(double));
+    } else if constexpr (std::is_same_v<T, bool>) {
+      std::memcpy(v, &b_[index], n * sizeof(bool));
+    } else {
+      for (std::size_t j = 0; j < n; ++j) v[j] = load(index + static_cast<int>(j));
+    }
+  };
+  std::uint8_t seen = 0;    // causality bits of the addressed variables
+  if (fmi_version_ == 2) {  // one value per vr
+    const VrAccess* acc = kAccess2.data();
+    if (nvr != n_values) return -1;
+    if (mode_ == kModeInitialization) {
+      // Outputs in initialization mode are computed from the inputs set so far: validate
+      // everything before that.
+      for (std::size_t i = 0; i < nvr; ++i) {
+        const VrAccess& a = access(acc, vrs[i]);
+        if (a.type != want) return -1;
+        seen |= a.flags;
+      }
+      if ((seen & kAccOutput) != 0 && compute_initial(fn) == Status::kError)
+        return static_cast<int>(Status::kError);
+    }
+    // One pass over the runs of consecutive references: validate and copy.
+    for (std::size_t i = 0; i < nvr;) {
+      const std::uint32_t vr = vrs[i];
+      const VrAccess& a = access(acc, vr);
+      if (a.type != want) return -1;
+      if constexpr (std::is_same_v<T, double>) {
+        if ((a.flags & kAccIndependent) != 0) {  // time is computed, not stored
+          values[i++] = time();
+          continue;
+        }
+      }
+      const std::size_t n = run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
+      load_row(a.index, values + i, n);
+      i += n;
+    }
+    return static_cast<int>(Status::kOk);
   }
-  return total == n_values;
+  // FMI 3: whole rows; validate (so no row is read beyond n_values), then copy.
+  const VrAccess* acc = kAccess3.data();
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const VrAccess& a = access(acc, vrs[i]);
+    if (a.type != want || a.count > n_values - k) return -1;
+    seen |= a.flags;
+    k += a.count;
+  }
+  if (k != n_values) return -1;
+  if (mode_ == kModeInitialization && (seen & kAccOutput) != 0 &&
+      compute_initial(fn) == Status::kError)
+    return static_cast<int>(Status::kError);
+  k = 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const VrAccess& a = acc[vrs[i]];
+    if constexpr (std::is_same_v<T, double>) {
+      if ((a.flags & kAccIndependent) != 0) {  // time is computed, not stored
+        values[k++] = time();
+        continue;
+      }
+    }
+    load_row(a.index, values + k, a.count);
+    k += a.count;
+  }
+  return static_cast<int>(Status::kOk);
 }
 
 template <class T>
 Status Instance::get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
                      T* values, std::size_t n_values) {
   if (!allowed(fn, kGetModes)) return Status::kError;
-  if (!quick_check(type, vrs, nvr, n_values, false)) {
-    std::vector<Resolved> res;
-    const Status st = resolve(fn, type, vrs, nvr, n_values, false, res);
-    if (st != Status::kOk) return st;
+  // Fast path (every tick): no allocation, no message building. Anything unusual (NULL
+  // arrays, a refused reference, a count mismatch) takes the slow path below, which
+  // validates from scratch and logs the message.
+  if constexpr (!std::is_same_v<T, const char*>) {  // strings: slow path only
+    if (vrs != nullptr && values != nullptr) {
+      const int st = fast_get(fn, type, vrs, nvr, values, n_values);
+      if (st >= 0) return static_cast<Status>(st);
+    }
   }
+  // Slow path: full validation with messages.
+  std::vector<Resolved> res;
+  const Status st = resolve(fn, type, vrs, nvr, n_values, false, res);
+  if (st != Status::kOk) return st;
   if (nvr > 0 && values == nullptr) return error(fn, "values is NULL");
   if (mode_ == kModeInitialization) {
     bool wants_output = false;
-    for (std::size_t i = 0; i < nvr; ++i)
-      wants_output |= kVariables[kVrIndex[vrs[i]].row].causality == Causality::kOutput;
+    for (const Resolved& r : res) wants_output |= kVariables[r.row].causality == Causality::kOutput;
     if (wants_output && compute_initial(fn) == Status::kError) return Status::kError;
   }
   std::size_t k = 0;
-  for (std::size_t i = 0; i < nvr; ++i) {
-    const VrEntry e = kVrIndex[vrs[i]];
-    const int base = kLayout.slot[e.row] + e.element;
-    const int count = fmi_version_ == 2 ? 1 : kVariables[e.row].elements();
-    for (int j = 0; j < count; ++j, ++k) {
+  for (const Resolved& r : res) {
+    const int base = kLayout.slot[r.row] + r.element;
+    for (int j = 0; j < r.count; ++j, ++k) {
       if constexpr (std::is_same_v<T, double>) {
-        values[k] = e.row == static_cast<int>(Var::kTime) ? time() : f64_[base + j];
+        values[k] = r.row == static_cast<int>(Var::kTime) ? time() : f64_[base + j];
       } else if constexpr (std::is_same_v<T, const char*>) {
         values[k] = s_[base + j].c_str();
       } else if constexpr (std::is_same_v<T, bool>) {
@@ -539,26 +726,115 @@ Status Instance::get(std::string_view fn, VarType type, const std::uint32_t* vrs
   return Status::kOk;
 }
 
+// The set fast path: validates every reference and value first (a refused call changes
+// nothing), then stores. False: nothing was changed, take the slow path.
+template <class T>
+bool Instance::fast_set(VarType type, const std::uint32_t* vrs, std::size_t nvr, const T* values,
+                        std::size_t n_values) {
+  const auto want = static_cast<std::uint8_t>(type);
+  const std::uint8_t deny =
+      kAccOutput | kAccIndependent |
+      ((mode_ & (kModeInstantiated | kModeInitialization)) != 0 ? 0 : kAccParameter);
+  const auto store = [&](int index, T v) {
+    if constexpr (std::is_same_v<T, double>) {
+      f64_[index] = v;
+    } else if constexpr (std::is_same_v<T, bool>) {
+      b_[index] = v;
+    } else if (type == VarType::kBoolean) {
+      b_[index] = v != 0;
+    } else {
+      i32_[index] = static_cast<std::int32_t>(v);
+    }
+  };
+  // Stores n values at storage index `index` (rows are contiguous in storage).
+  const auto store_row = [&](int index, const T* v, std::size_t n) {
+    if constexpr (std::is_same_v<T, double>) {
+      std::memcpy(&f64_[index], v, n * sizeof(double));
+    } else {
+      for (std::size_t j = 0; j < n; ++j) store(index + static_cast<int>(j), v[j]);
+    }
+  };
+  if (fmi_version_ == 2) {  // one value per vr, mostly in runs of consecutive references
+    const VrAccess* acc = kAccess2.data();
+    if (nvr != n_values) return false;
+    // Validate each run by its first reference; keep the first runs for the copy.
+    struct Run {
+      std::uint32_t begin, n;
+    };
+    std::array<Run, 32> runs;
+    std::size_t n_runs = 0, covered = 0;
+    for (std::size_t i = 0; i < nvr;) {
+      const std::uint32_t vr = vrs[i];
+      const VrAccess& a = access(acc, vr);
+      if (a.type != want || (a.flags & deny) != 0) return false;
+      const std::size_t n = run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
+      if (n_runs < runs.size()) {
+        runs[n_runs++] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(n)};
+        covered = i + n;
+      }
+      i += n;
+    }
+    if constexpr (std::is_same_v<T, double>) {
+      if (!all_finite(values, n_values)) return false;
+    }
+    for (std::size_t r = 0; r < n_runs; ++r) {
+      store_row(acc[vrs[runs[r].begin]].index, values + runs[r].begin, runs[r].n);
+    }
+    for (std::size_t i = covered; i < nvr;) {  // beyond the kept runs
+      const std::uint32_t vr = vrs[i];
+      const VrAccess& a = acc[vr];
+      const std::size_t n = run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
+      store_row(a.index, values + i, n);
+      i += n;
+    }
+    return true;
+  }
+  // FMI 3: whole rows.
+  const VrAccess* acc = kAccess3.data();
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const VrAccess& a = access(acc, vrs[i]);
+    if (a.type != want || (a.flags & deny) != 0 || a.count > n_values - k) return false;
+    k += a.count;
+  }
+  if (k != n_values) return false;
+  if constexpr (std::is_same_v<T, double>) {
+    if (!all_finite(values, n_values)) return false;
+  }
+  k = 0;
+  for (std::size_t i = 0; i < nvr; ++i) {
+    const VrAccess& a = acc[vrs[i]];
+    store_row(a.index, values + k, a.count);
+    k += a.count;
+  }
+  return true;
+}
+
 template <class T>
 Status Instance::set(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
                      const T* values, std::size_t n_values) {
   if (!allowed(fn, kSetModes)) return Status::kError;
-  if (!quick_check(type, vrs, nvr, n_values, true)) {
-    std::vector<Resolved> res;
-    const Status st = resolve(fn, type, vrs, nvr, n_values, true, res);
-    if (st != Status::kOk) return st;
+  // Fast path (every tick): no allocation, no message building. Any refusal re-runs the
+  // slow path below, which validates from scratch and logs the message.
+  if constexpr (!std::is_same_v<T, const char*>) {  // strings: slow path only
+    if (vrs != nullptr && values != nullptr && fast_set(type, vrs, nvr, values, n_values)) {
+      if (nvr > 0 && mode_ == kModeInitialization) initial_dirty_ = true;
+      return Status::kOk;
+    }
   }
+  // Slow path: full validation with messages.
+  std::vector<Resolved> res;
+  const Status st = resolve(fn, type, vrs, nvr, n_values, true, res);
+  if (st != Status::kOk) return st;
   if (nvr > 0 && values == nullptr) return error(fn, "values is NULL");
   // Check every value first: a refused call changes nothing.
   std::size_t k = 0;
-  for (std::size_t i = 0; i < nvr; ++i) {
-    const VrEntry e = kVrIndex[vrs[i]];
-    const VariableDef& v = kVariables[e.row];
-    const int count = fmi_version_ == 2 ? 1 : v.elements();
-    for (int j = 0; j < count; ++j, ++k) {
+  for (const Resolved& r : res) {
+    const VariableDef& v = kVariables[r.row];
+    for (int j = 0; j < r.count; ++j, ++k) {
       if constexpr (std::is_same_v<T, double>) {
         if (!std::isfinite(values[k])) {
-          return error(fn, "'" + scalar_name(v, e.element + j) + "' = " + fmt_double(values[k]) +
+          return error(fn, "'" + scalar_name(v, r.element + j) + "' = " + fmt_double(values[k]) +
                                " is not finite; the value was not set");
         }
       } else if constexpr (std::is_same_v<T, const char*>) {
@@ -569,11 +845,9 @@ Status Instance::set(std::string_view fn, VarType type, const std::uint32_t* vrs
     }
   }
   k = 0;
-  for (std::size_t i = 0; i < nvr; ++i) {
-    const VrEntry e = kVrIndex[vrs[i]];
-    const int base = kLayout.slot[e.row] + e.element;
-    const int count = fmi_version_ == 2 ? 1 : kVariables[e.row].elements();
-    for (int j = 0; j < count; ++j, ++k) {
+  for (const Resolved& r : res) {
+    const int base = kLayout.slot[r.row] + r.element;
+    for (int j = 0; j < r.count; ++j, ++k) {
       if constexpr (std::is_same_v<T, double>) {
         f64_[base + j] = values[k];
       } else if constexpr (std::is_same_v<T, const char*>) {
@@ -667,6 +941,22 @@ void Instance::restore(const std::uint8_t* data, std::size_t size) {
     r.get_bytes(est.data(), sizeof(double) * n);
   }
   if (r.pos != size) throw std::invalid_argument("FMU state has trailing bytes");
+  // What the setters refuse, a state must not bring in either (every state this FMU saves
+  // passes): a non-finite start time, input or parameter. (A NaN start time, say, made
+  // doStep accept any communication point and the estimator refuse every sample; a state
+  // saved before initialization could carry NaN parameters into initialization mode.)
+  if (!std::isfinite(t_start)) throw std::invalid_argument("FMU state has a non-finite start time");
+  for (const VariableDef& v : kVariables) {
+    if (v.type != VarType::kFloat64 ||
+        (v.causality != Causality::kInput && v.causality != Causality::kParameter))
+      continue;
+    for (int e = 0; e < v.elements(); ++e) {
+      if (!std::isfinite(f64[kLayout.slot[static_cast<int>(v.id)] + e])) {
+        throw std::invalid_argument("FMU state holds a non-finite value of '" + scalar_name(v, e) +
+                                    "'");
+      }
+    }
+  }
 
   // Build the pipeline for the saved parameters on a copy of the values, then commit.
   std::swap(f64_, f64);

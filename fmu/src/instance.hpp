@@ -77,8 +77,13 @@ class Instance {
   // Logs "<fn>: <message>" as an error and returns kError.
   Status error(std::string_view fn, const std::string& message) const;
   // Mode check: true if mode() is in allowed; otherwise logs the refusal.
-  bool allowed(std::string_view fn, std::uint32_t allowed_modes) const;
-  void log_call(std::string_view fn, const std::string& args = {}) const;
+  bool allowed(std::string_view fn, std::uint32_t allowed_modes) const {
+    return (mode_ & allowed_modes) != 0 || refuse_mode(fn, allowed_modes);
+  }
+  // Logs "<fn>(<args>)" under logCalls (a debug category: one test on the hot path when off).
+  void log_call(std::string_view fn, std::string_view args = {}) const {
+    if (enabled_[static_cast<int>(LogCategory::kCalls)]) log_call_always(fn, args);
+  }
 
   Status set_debug_logging(bool on, std::size_t n, const char* const* categories);
   Status setup_experiment(std::string_view fn, double start_time);
@@ -116,10 +121,17 @@ class Instance {
   };
   struct Snapshot;  // a saved FMU state (bytes)
 
+  template <class T>
+  int fast_get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
+               T* values, std::size_t n_values);
+  template <class T>
+  bool fast_set(VarType type, const std::uint32_t* vrs, std::size_t nvr, const T* values,
+                std::size_t n_values);
+
   Status resolve(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
                  std::size_t n_values, bool for_set, std::vector<Resolved>& out) const;
-  bool quick_check(VarType type, const std::uint32_t* vrs, std::size_t nvr, std::size_t n_values,
-                   bool for_set) const;
+  bool refuse_mode(std::string_view fn, std::uint32_t allowed_modes) const;  // logs, false
+  void log_call_always(std::string_view fn, std::string_view args) const;
   void load_start_values();
   estimator::EstimatorParams params_from_values() const;
   void ensure_pipeline();  // throws on bad parameters or URDF

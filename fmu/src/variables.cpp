@@ -49,7 +49,8 @@ struct Fnv {
 };
 }  // namespace
 
-std::string instantiation_token() {
+namespace {
+std::string compute_instantiation_token() {
   // Two independent FNV-1a streams over every field of every row (and the format version),
   // printed as a GUID-shaped string.
   Fnv a{14695981039346656037ull}, b{0x84222325cbf29ce4ull};
@@ -77,6 +78,12 @@ std::string instantiation_token() {
                 static_cast<unsigned>(a.h & 0xffff), static_cast<unsigned>(b.h >> 48),
                 static_cast<unsigned long long>(b.h & 0xffffffffffffull));
   return buf;
+}
+}  // namespace
+
+std::string instantiation_token() {
+  static const std::string token = compute_instantiation_token();  // a function of the table
+  return token;
 }
 
 }  // namespace footfall::fmu

@@ -1,15 +1,20 @@
 // doStep cost through the importer (FMI 2 and FMI 3 FMUs) versus the in-process estimator
 // path doing the same work (SensorSample -> RigidBodyTerms -> Estimator). Each iteration is
 // one 1 kHz tick of the synthetic sequence (inputs precomputed, so only the estimator path is
-// timed). Prints both and the ratio (target <= 1.1).
-// Each benchmark runs 5 repetitions (interleaved order); the ratio uses the minimum CPU
-// time per tick of each.
-//   build-fmu/tests/fmu/fmu_bench [--benchmark_min_time=1]
+// timed). Prints both and the ratios (target <= 1.1).
+// By default every benchmark runs 5 repetitions in random interleaved order (so a load change
+// on the shared machine hits all three alike); the ratios use the median (and, for reference,
+// the minimum) CPU time per tick over the repetitions. Both defaults can be overridden
+// (--benchmark_repetitions=N, --benchmark_enable_random_interleaving=false).
+//   build-fmuh/tests/fmu/fmu_bench [--benchmark_min_time=0.5] [--benchmark_repetitions=5]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "fmu_test_util.hpp"
 
@@ -51,43 +56,148 @@ void BM_Fmu(benchmark::State& state) {
   drive(state, e);
 }
 
-BENCHMARK(BM_InProcess)->Unit(benchmark::kMicrosecond)->Repetitions(5);
-BENCHMARK(BM_Fmu)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond)->Repetitions(5);
+// Diagnostic: only the per-tick value transfer through the importer (the same sets and gets
+// FmuEstimator makes, no doStep), in step mode. Its time is the FMI layer's share of BM_Fmu.
+std::vector<std::uint32_t> vrs_of(const FmuInstance& in, int version,
+                                  std::initializer_list<std::pair<const char*, int>> rows) {
+  std::vector<std::uint32_t> out;
+  for (const auto& [name, n] : rows) {
+    const std::uint32_t vr = in.vr(name == std::string("f_hat_W") && version == 2 ? "f_hat_W[0,0]"
+                                   : version == 2 && n > 1 ? (std::string(name) + "[0]").c_str()
+                                                           : name);
+    if (version == 3) {
+      out.push_back(vr);
+    } else {
+      for (int i = 0; i < n; ++i) out.push_back(vr + static_cast<std::uint32_t>(i));
+    }
+  }
+  return out;
+}
+
+void BM_FmuIo(benchmark::State& state) {
+  const int version = static_cast<int>(state.range(0));
+  FmuEstimator e(test::fmu_path(version), {});
+  e.update(0.0, samples()[0]);  // initialize: step mode
+  FmuInstance& in = e.instance();
+  const auto in_f64 = vrs_of(in, version,
+                             {{"q_joint", 12},
+                              {"qd_joint", 12},
+                              {"tau_joint", 12},
+                              {"quat_WB", 4},
+                              {"w_B", 3},
+                              {"p_WB", 3},
+                              {"v_WB", 3},
+                              {"phi", 4}});
+  const auto in_bool = vrs_of(in, version, {{"s_phi", 4}});
+  const auto out_f64 = vrs_of(in, version,
+                              {{"p_contact", 4},
+                               {"p_phase", 4},
+                               {"p_height", 4},
+                               {"p_force", 4},
+                               {"sigma_min_J", 4},
+                               {"f_hat_W", 12},
+                               {"tau_d", 18}});
+  const auto out_i32 =
+      vrs_of(in, version, {{"mode", 4}, {"estimator_status", 1}, {"fsm_transitions", 1}});
+  const auto out_bool = vrs_of(in, version,
+                               {{"s_hat", 4},
+                                {"hold_foot", 4},
+                                {"balance_available", 4},
+                                {"extend_to_ground", 4},
+                                {"force_regularized", 4}});
+  std::vector<double> f_in(53, 0.1), f_out(50);
+  f_in[36] = 1.0;  // quat w
+  std::vector<std::int32_t> i_out(6);
+  bool b_in[4] = {true, false, true, false}, b_out[20];
+  for (auto _ : state) {
+    int st = in.set_float64(in_f64.data(), in_f64.size(), f_in.data(), f_in.size());
+    st |= in.set_bool(in_bool.data(), in_bool.size(), b_in, 4);
+    st |= in.get_float64(out_f64.data(), out_f64.size(), f_out.data(), f_out.size());
+    st |= in.get_int32(out_i32.data(), out_i32.size(), i_out.data(), i_out.size());
+    st |= in.get_bool(out_bool.data(), out_bool.size(), b_out, 20);
+    if (st != 0) {
+      state.SkipWithError(("an FMI call failed: " + in.last_error()).c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(f_out.data());
+    benchmark::DoNotOptimize(b_out);
+  }
+}
+
+BENCHMARK(BM_InProcess)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Fmu)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FmuIo)->Arg(2)->Arg(3)->Unit(benchmark::kNanosecond);
 
 class Collector : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs) {
       if (r.run_type == Run::RT_Iteration && !r.error_occurred) {
-        // Minimum CPU time over the repetitions: the machine is shared, so the least
-        // disturbed repetition is the best estimate of the cost.
         const std::string name = r.run_name.function_name +
                                  (r.run_name.args.empty() ? "" : "/" + r.run_name.args);
-        const double ns = r.GetAdjustedCPUTime() * 1000.0;  // us -> ns
-        auto it = per_tick_ns.find(name);
-        if (it == per_tick_ns.end() || ns < it->second) per_tick_ns[name] = ns;
+        const double to_ns = r.time_unit == benchmark::kMicrosecond   ? 1e3
+                             : r.time_unit == benchmark::kMillisecond ? 1e6
+                             : r.time_unit == benchmark::kSecond      ? 1e9
+                                                                      : 1.0;
+        per_tick_ns[name].push_back(r.GetAdjustedCPUTime() * to_ns);
       }
     }
     ConsoleReporter::ReportRuns(runs);
   }
-  std::map<std::string, double> per_tick_ns;
+  std::map<std::string, std::vector<double>> per_tick_ns;
 };
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+bool has_flag(int argc, char** argv, const char* prefix) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], prefix, std::strlen(prefix)) == 0) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
+  // Defaults: 5 repetitions, random interleaving (the user's flags win).
+  std::vector<char*> args(argv, argv + argc);
+  std::string reps = "--benchmark_repetitions=5";
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  if (!has_flag(argc, argv, "--benchmark_repetitions")) args.push_back(reps.data());
+  if (!has_flag(argc, argv, "--benchmark_enable_random_interleaving"))
+    args.push_back(interleave.data());
+  int n = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&n, args.data());
   Collector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto& t = reporter.per_tick_ns;
   const auto in = t.find("BM_InProcess");
   if (in != t.end()) {
-    std::printf("\nper tick (min CPU time of 5 repetitions): in-process %.0f ns\n", in->second);
+    const double in_med = median(in->second), in_min = minimum(in->second);
+    std::printf("\nper tick, CPU time over %zu repetitions: in-process median %.0f ns (min %.0f)\n",
+                in->second.size(), in_med, in_min);
     for (const char* name : {"BM_Fmu/2", "BM_Fmu/3"}) {
       const auto f = t.find(name);
       if (f == t.end()) continue;
-      std::printf("per tick: %s %.0f ns, ratio fmu / in-process = %.3f (target <= 1.1)\n", name,
-                  f->second, f->second / in->second);
+      const double med = median(f->second), mn = minimum(f->second);
+      std::printf(
+          "per tick: %s median %.0f ns (min %.0f): ratio fmu / in-process = %.3f "
+          "(medians; mins %.3f) target <= 1.1: %s\n",
+          name, med, mn, med / in_med, mn / in_min, med / in_med <= 1.1 ? "met" : "NOT met");
+    }
+    for (const char* name : {"BM_FmuIo/2", "BM_FmuIo/3"}) {
+      const auto f = t.find(name);
+      if (f == t.end()) continue;
+      std::printf(
+          "per tick: %s (value transfer only, no doStep) median %.0f ns = %.1f %% of "
+          "in-process\n",
+          name, median(f->second), 100.0 * median(f->second) / in_med);
     }
   }
   benchmark::Shutdown();

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "fmu_test_util.hpp"
@@ -242,6 +244,38 @@ TEST_P(Misuse, BadUrdfParameter) {
   }
   const char* null_str = nullptr;
   expect(inst_->set_string(&u, 1, &null_str, 1), kFmiError, "string value is NULL");
+}
+
+// The parsed robot is shared between instances only while the file's contents are the same:
+// every initialization reads the URDF again (a changed file is parsed again, a broken one
+// fails even after a good parse of the same name).
+TEST_P(Misuse, UrdfIsReadAgainOnEveryInitialization) {
+  const std::uint32_t u = vr("urdf");
+  const std::filesystem::path res(fmu_->resources_dir());
+  const std::filesystem::path copy = res / "copy.urdf";
+  const char* name = "copy.urdf";
+  const auto init_with_copy = [&] {
+    auto inst = std::make_unique<FmuInstance>(fmu_, "copy", log_.handler());
+    EXPECT_EQ(inst->set_string(&u, 1, &name, 1), kFmiOk);
+    EXPECT_EQ(inst->enter_initialization(0.0), kFmiOk);
+    return inst->exit_initialization();
+  };
+  std::filesystem::copy_file(res / "cheetah3.urdf", copy);
+  EXPECT_EQ(init_with_copy(), kFmiOk) << log_.all();
+  EXPECT_EQ(init_with_copy(), kFmiOk) << log_.all();  // (the cached parse)
+  {
+    std::ofstream f(copy, std::ios::trunc);
+    f << "<robot name=\"broken\"><link name=\"a\"/>";  // malformed XML
+  }
+  EXPECT_EQ(init_with_copy(), kFmiError);
+  EXPECT_TRUE(log_.contains("cannot initialize the estimator", kFmiError)) << log_.all();
+  log_.clear();
+  std::filesystem::remove(copy);
+  EXPECT_EQ(init_with_copy(), kFmiError);
+  log_.clear();
+  std::filesystem::copy_file(res / "cheetah3.urdf", copy);
+  EXPECT_EQ(init_with_copy(), kFmiOk) << log_.all();
+  std::filesystem::remove(copy);
 }
 
 TEST_P(Misuse, RefusedSampleIsAWarningAndTheRunContinues) {

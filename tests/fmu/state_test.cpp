@@ -3,6 +3,10 @@
 // the FMI mode. Both versions.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
+#include <tuple>
+
 #include "fmu_test_util.hpp"
 
 namespace footfall::fmu {
@@ -98,6 +102,38 @@ TEST_P(State, StateOfAnotherParameterSetRestoresThoseParameters) {
   const auto out = run(b, 100, 300);
   for (std::size_t i = 0; i < out.size(); ++i)
     test::expect_identical(reference[i], out[i], 100 + static_cast<int>(i), "restored params");
+}
+
+// A deserialized state is checked like a setter's values: a non-finite start time, input or
+// parameter (here written into the bytes) is refused at SetFMUState, which changes nothing.
+TEST_P(State, CorruptedStateWithNonFiniteValuesIsRefused) {
+  FmuInstance in(fmu_, "corrupt", log_.handler());
+  ASSERT_EQ(in.enter_initialization(0.0), kFmiOk);
+  ASSERT_EQ(in.exit_initialization(), kFmiOk);
+  ASSERT_EQ(in.do_step(0.0, kDt), kFmiOk);
+  void* s = nullptr;
+  ASSERT_EQ(in.get_state(&s), kFmiOk);
+  std::vector<std::uint8_t> good;
+  ASSERT_EQ(in.serialize_state(s, good), kFmiOk);
+  ASSERT_EQ(in.free_state(&s), kFmiOk);
+  // The format (instance.cpp, save()): magic u64, format u32, FMI version u32, token hash u64,
+  // mode u32, start time f64 (offset 28), steps u64, dirty u8, then the Float64 values
+  // (offset 45) in table order: time, then q_joint[0] (offset 53), ...
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const auto& [offset, value, what] :
+       {std::tuple{std::size_t{28}, nan, "non-finite start time"},
+        std::tuple{std::size_t{53}, inf, "non-finite value of 'q_joint[0]'"}}) {
+    std::vector<std::uint8_t> bad = good;
+    std::memcpy(bad.data() + offset, &value, sizeof value);
+    void* b = nullptr;
+    ASSERT_EQ(in.deserialize_state(bad, &b), kFmiOk);
+    log_.clear();
+    EXPECT_EQ(in.set_state(b), kFmiError);
+    EXPECT_TRUE(log_.contains(what, kFmiError)) << log_.all();
+    EXPECT_EQ(in.free_state(&b), kFmiOk);
+  }
+  EXPECT_EQ(in.do_step(kDt, kDt), kFmiOk) << log_.all();  // unchanged: still at t = dt
 }
 
 INSTANTIATE_TEST_SUITE_P(Fmi, State, ::testing::Values(2, 3),
