@@ -16,7 +16,8 @@
 # Suppressions: .ci/valgrind.supp, one false positive of glibc's dynamic loader (explained
 # there). No test is excluded: fmu_self_contained_test runs ldd as a child
 # process, which valgrind does not follow (no --trace-children), so only the test itself is
-# checked; nothing in the FMU tests is timing-based.
+# checked; nothing in the FMU tests is timing-based, so no gtest filter either.
+# Wall time: 34 s for the five tests (Release, 2 cores, 2 jobs, other work running).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$root/build}

@@ -262,6 +262,8 @@ fmi3Status fmi3SetString(fmi3Instance c, const fmi3ValueReference vr[], size_t n
 }
 
 // ---- types without variables ----
+// (T is a type: T[] cannot be parenthesized.)
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define FOOTFALL_NO_TYPE(N, T)                                                                \
   fmi3Status fmi3Get##N(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, T[],      \
                         size_t) {                                                            \
@@ -271,6 +273,7 @@ fmi3Status fmi3SetString(fmi3Instance c, const fmi3ValueReference vr[], size_t n
                         size_t) {                                                            \
     return no_such_type(c, "fmi3Set" #N, vr, nvr, #N);                                        \
   }
+// NOLINTEND(bugprone-macro-parentheses)
 FOOTFALL_NO_TYPE(Float32, fmi3Float32)
 FOOTFALL_NO_TYPE(Int8, fmi3Int8)
 FOOTFALL_NO_TYPE(UInt8, fmi3UInt8)

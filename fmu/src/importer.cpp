@@ -46,7 +46,7 @@ const ModelVariable& ModelDescription::variable(std::string_view name) const {
 
 namespace {
 
-std::string attr_or(const XmlElement& e, std::string_view key, std::string fallback = {}) {
+std::string attr_or(const XmlElement& e, std::string_view key, const std::string& fallback = {}) {
   const std::string* a = e.attribute(key);
   return a != nullptr ? *a : fallback;
 }
@@ -165,6 +165,14 @@ ModelDescription parse_model_description(std::string_view xml) {
 
 namespace {
 
+// The concatenation of the parts (one allocation; no temporaries).
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::string s;
+  (s.append(std::string_view(parts)), ...);
+  return s;
+}
+
 void unzip(const std::string& zip_path, const fs::path& dest) {
   int err = 0;
   zip_t* z = zip_open(zip_path.c_str(), ZIP_RDONLY, &err);
@@ -183,11 +191,11 @@ void unzip(const std::string& zip_path, const fs::path& dest) {
   std::vector<char> buf(1 << 16);
   for (zip_int64_t i = 0; i < n; ++i) {
     const char* name = zip_get_name(z, static_cast<zip_uint64_t>(i), 0);
-    if (name == nullptr) throw FmuError("FMU '" + zip_path + "': unreadable entry name");
+    if (name == nullptr) throw FmuError(cat("FMU '", zip_path, "': unreadable entry name"));
     const std::string entry(name);
     const fs::path rel = fs::path(entry).lexically_normal();
     if (entry.empty() || rel.is_absolute() || (!rel.empty() && *rel.begin() == "..")) {
-      throw FmuError("FMU '" + zip_path + "': entry '" + entry + "' points outside the archive");
+      throw FmuError(cat("FMU '", zip_path, "': entry '", entry, "' points outside the archive"));
     }
     const fs::path out = dest / rel;
     if (entry.back() == '/') {
@@ -196,12 +204,12 @@ void unzip(const std::string& zip_path, const fs::path& dest) {
     }
     fs::create_directories(out.parent_path());
     zip_file_t* f = zip_fopen_index(z, static_cast<zip_uint64_t>(i), 0);
-    if (f == nullptr) throw FmuError("FMU '" + zip_path + "': cannot read entry '" + entry + "'");
+    if (f == nullptr) throw FmuError(cat("FMU '", zip_path, "': cannot read entry '", entry, "'"));
     std::ofstream os(out, std::ios::binary);
     zip_int64_t got = 0;
     while ((got = zip_fread(f, buf.data(), buf.size())) > 0) os.write(buf.data(), got);
     zip_fclose(f);
-    if (got < 0 || !os) throw FmuError("FMU '" + zip_path + "': cannot extract '" + entry + "'");
+    if (got < 0 || !os) throw FmuError(cat("FMU '", zip_path, "': cannot extract '", entry, "'"));
   }
 }
 
@@ -470,6 +478,7 @@ void FmuInstance::check(int status, std::string_view what) const {
 
 int FmuInstance::set_debug_logging(bool on, const std::vector<std::string>& categories) {
   std::vector<const char*> c;
+  c.reserve(categories.size());
   for (const auto& s : categories) c.push_back(s.c_str());
   if (version_ == 2)
     return api2_->set_debug_logging(handle_, on ? fmi2True : fmi2False, c.size(), c.data());

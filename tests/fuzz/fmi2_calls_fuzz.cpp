@@ -86,7 +86,7 @@ struct Slot {
   fmi2Component c = nullptr;  // may be a freed handle (kept on purpose)
   bool live = false;          // instantiated and not freed by the harness
   fmi2FMUstate states[kStatesPerSlot] = {};
-  int env_tag = 0;  // its address is the componentEnvironment
+  int env_tag = 0;                    // its address is the componentEnvironment
   fmi2CallbackFunctions functions{};  // passed to fmi2Instantiate
 };
 
