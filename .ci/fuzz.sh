@@ -5,12 +5,14 @@
 # Any crash, sanitizer report, leak or timeout fails the run; the input is left in
 # $build/artifacts/ (add it to tests/fuzz/corpus/<target>/ once fixed).
 #   bash .ci/fuzz.sh [target ...]      # default: all targets
-# Environment: FUZZ_SECONDS (default 60), FUZZ_BUILD_DIR (default build-fuzz).
+# Environment: FUZZ_SECONDS (default 60), FUZZ_BUILD_DIR (default build-fuzz), FUZZ_SEED
+# (default 1: CI's runs are reproducible; set another seed, or 0 for a random one, to explore).
 # Needs clang-14 and libclang-rt-14-dev (installed by .ci/setup.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 secs=${FUZZ_SECONDS:-60}
+seed=${FUZZ_SEED:-1}
 
 san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja \
@@ -37,7 +39,7 @@ for t in "${targets[@]}"; do
   dict=()
   [ -f "$root/tests/fuzz/$t.dict" ] && dict=(-dict="$root/tests/fuzz/$t.dict")
   echo "fuzz $t: ${secs} s"
-  "$exe" "${dict[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$exe" "${dict[@]}" -seed="$seed" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" "$work" "$corpus" 2>"$build/artifacts/$t.log" \
     || { tail -60 "$build/artifacts/$t.log" >&2; rm -rf "$work"; exit 1; }
   grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$build/artifacts/$t.log" \

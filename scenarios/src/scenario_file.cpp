@@ -573,8 +573,11 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
   if (string(m, "urdf", urdf) && urdf != "embedded") {
     std::filesystem::path p(urdf);
     if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
-    if (!std::filesystem::exists(p))
-      fail_at(ctx, m.get("urdf")->Mark(), "robot.urdf", "no such file: " + p.string());
+    // The error_code overload: a path the system refuses (e.g. too long) is an input error too.
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec))
+      fail_at(ctx, m.get("urdf")->Mark(), "robot.urdf",
+              (ec ? "cannot access (" + ec.message() + "): " : "no such file: ") + p.string());
     cfg.urdf = p.lexically_normal().string();
   }
   boolean(m, "joint_friction", cfg.joint_friction);
@@ -704,8 +707,10 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
       fail_at(ctx, m.key_mark("fmu"), "estimator.fmu", "needs backend: fmi2 or fmi3");
     std::filesystem::path p(cfg.fmu_path);
     if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
-    if (!std::filesystem::exists(p))
-      fail_at(ctx, m.key_mark("fmu"), "estimator.fmu", "no such file: " + p.string());
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec))
+      fail_at(ctx, m.key_mark("fmu"), "estimator.fmu",
+              (ec ? "cannot access (" + ec.message() + "): " : "no such file: ") + p.string());
     cfg.fmu_path = p.lexically_normal().string();
   }
   const int obs = choice(m, "observer", {"continuous", "discrete", "integral"});

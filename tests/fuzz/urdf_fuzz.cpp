@@ -89,6 +89,7 @@ void check_simbody(const fm::RobotDescription& robot, bool quadruped) {
                                          Eigen::VectorXd::Zero(joints));
   const Eigen::MatrixXd M = model.mass_matrix(q);
   if (!M.allFinite()) bug("mass matrix not finite");
+  if (M.size() == 0) return;  // no degrees of freedom: maxCoeff of an empty matrix is undefined
   const double scale = M.cwiseAbs().maxCoeff();
   if ((M - M.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (1 + scale)) bug("mass matrix asymmetric");
 }

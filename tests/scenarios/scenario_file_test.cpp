@@ -394,3 +394,18 @@ TEST(ScenarioFile, SizeLimit) {
 }
 }  // namespace
 }  // namespace footfall::scenarios
+
+namespace footfall::scenarios {
+namespace {
+
+// Found by fuzz_scenario_file: a path the system refuses (ENAMETOOLONG) threw
+// std::filesystem::filesystem_error instead of an error naming the key and line.
+TEST(ScenarioFile, OverlongRobotPathIsAnInputError) {
+  const std::string msg = error_of("robot:\n  urdf: " + std::string(5000, 'a') + ".urdf\n");
+  EXPECT_NE(msg.find("t.yaml:2:"), std::string::npos) << msg.substr(0, 200);
+  EXPECT_NE(msg.find("robot.urdf"), std::string::npos) << msg.substr(0, 200);
+  EXPECT_NE(msg.find("cannot access"), std::string::npos) << msg.substr(0, 200);
+}
+
+}  // namespace
+}  // namespace footfall::scenarios
