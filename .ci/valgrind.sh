@@ -14,9 +14,11 @@
 # Environment: VALGRIND_JOBS (default: the number of cores) tests run side by side;
 # VALGRIND_LOG_DIR (default <build>/valgrind) keeps one log per test.
 # Suppressions: .ci/valgrind.supp, one false positive of glibc's dynamic loader (explained
-# there). No test is excluded: fmu_self_contained_test runs ldd as a child
+# there). One test case is left out for time: TimeModel.LongRunOfAMillionAccumulatedSteps
+# (10^6 doSteps, ~6 s natively, ~10 min under memcheck) runs the same code as the 5,000-step
+# runs of the same file, which are checked. fmu_self_contained_test runs ldd as a child
 # process, which valgrind does not follow (no --trace-children), so only the test itself is
-# checked; nothing in the FMU tests is timing-based, so no gtest filter either.
+# checked.
 # Wall time: 34 s for the five tests (Release, 2 cores, 2 jobs, other work running).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -38,7 +40,7 @@ mkdir -p "$logs"
 run_one() {  # name -> 0 clean, 1 memcheck errors or leaks, 2 test failure
   local name=$1 exe=$build/tests/fmu/fmu_$1 log=$logs/$1.log out=$logs/$1.out
   local rc=0
-  GTEST_COLOR=no valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
+  GTEST_COLOR=no GTEST_FILTER='-*LongRunOfAMillionAccumulatedSteps*' valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
     --errors-for-leak-kinds=definite --show-leak-kinds=definite --num-callers=40 \
     --suppressions="$root/.ci/valgrind.supp" \
     --log-file="$log" "$exe" >"$out" 2>&1 || rc=$?

@@ -4,7 +4,7 @@
 #   footfall_fmu_table     the variable table (single source of truth; Eigen only)
 #   footfall_fmu_pipeline  SensorSample -> RigidBodyTerms -> Estimator (in-process path)
 #   footfall_fmu_core      one FMU instance, version independent (mode machine, storage, state)
-#   footfall_fmu2_binary   -> fmi2/footfall_estimator/binaries/x86_64-linux/footfall_estimator.so
+#   footfall_fmu2_binary   -> fmi2/footfall_estimator/binaries/linux64/footfall_estimator.so
 #   footfall_fmu3_binary   -> fmi3/footfall_estimator_fmi3/binaries/x86_64-linux/footfall_estimator_fmi3.so
 #   footfall_fmu_generate  host tool: modelDescription.xml + documentation from the table
 #   footfall_fmus          builds ${CMAKE_BINARY_DIR}/footfall_estimator.fmu and
@@ -37,11 +37,15 @@ target_link_libraries(footfall_fmu_generate PRIVATE footfall_fmu_table footfall_
 
 set(FOOTFALL_FMU_URDF ${FOOTFALL_SOURCE_DIR}/model/urdf/cheetah3.urdf)
 set(FOOTFALL_FMU_FILES "")
+# Platform folders as the standards name them for 64-bit Linux: FMI 2.0.x section 2.3
+# "linux64", FMI 3.0 section 2.5.1.4 the platform tuple "x86_64-linux".
 foreach(v 2 3)
   if(v EQUAL 2)
     set(id footfall_estimator)
+    set(platform linux64)
   else()
     set(id footfall_estimator_fmi3)
+    set(platform x86_64-linux)
   endif()
   set(stage ${CMAKE_CURRENT_BINARY_DIR}/fmi${v}/${id})
   set(fmu_file ${CMAKE_BINARY_DIR}/${id}.fmu)
@@ -50,7 +54,7 @@ foreach(v 2 3)
   target_link_libraries(${bin} PRIVATE footfall_fmu_core footfall_options)
   set_target_properties(${bin} PROPERTIES
     PREFIX "" OUTPUT_NAME ${id}
-    LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/x86_64-linux
+    LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/${platform}
     BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN"
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/fmi${v}.map)
@@ -69,7 +73,7 @@ foreach(v 2 3)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake
     COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu_file}
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu_file}
-            --format=zip modelDescription.xml binaries resources documentation
+            --format=zip modelDescription.xml binaries/${platform} resources documentation
     DEPENDS ${bin} footfall_fmu_generate ${FOOTFALL_FMU_URDF}
             ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake
     COMMENT "Assembling ${id}.fmu (FMI ${v}.0 co-simulation)"

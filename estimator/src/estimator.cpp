@@ -171,6 +171,23 @@ const EstimatorOutput& Estimator::update(double t_s, const DynamicsTerms& dyn,
   return out_;
 }
 
+void Estimator::save_checkpoint(Checkpoint& cp) const {
+  cp.observer = observer_;
+  cp.hysteresis = hysteresis_;
+  fsm_.save_checkpoint(cp.fsm);
+  cp.has_time = has_time_;
+  cp.out = out_;
+}
+
+void Estimator::rollback(const Checkpoint& cp) {
+  if (!cp.observer) throw std::logic_error("footfall::estimator: rollback without a checkpoint");
+  observer_ = *cp.observer;
+  hysteresis_ = cp.hysteresis;
+  fsm_.rollback(cp.fsm);
+  has_time_ = cp.has_time;
+  out_ = cp.out;
+}
+
 // Snapshot layout: magic, version, nu, observer kind, cutoff_hz, dt, log capacity (checked
 // on load), then observer, hysteresis x4, FSM (with its log), has_time, and the output struct.
 std::vector<double> Estimator::serialize() const {

@@ -1,5 +1,6 @@
 #include "footfall/estimator/event_fsm.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <stdexcept>
 #include <string>
@@ -87,6 +88,35 @@ void TransitionLog::clear() {
   head_ = 0;
   count_ = 0;
   total_ = 0;
+}
+
+void TransitionLog::mark(Mark& m) const {
+  m.head = head_;
+  m.count = count_;
+  m.total = total_;
+  const std::size_t cap = ring_.size();
+  // Pushes fill the free slots first, then overwrite from head_ on: save what may be lost.
+  if (count_ + kMaxUndo > cap) {
+    for (std::size_t k = 0; k < std::min<std::size_t>(kMaxUndo, cap); ++k) {
+      m.overwritten[k] = ring_[(head_ + k) % cap];
+    }
+  }
+}
+
+void TransitionLog::undo_to(const Mark& m) {
+  if (total_ < m.total || total_ - m.total > kMaxUndo) {
+    throw std::logic_error("footfall::estimator: transition log cannot be rolled back over " +
+                           std::to_string(total_ - m.total) + " pushes");
+  }
+  const std::size_t cap = ring_.size();
+  if (m.count + kMaxUndo > cap) {
+    for (std::size_t k = 0; k < std::min<std::size_t>(kMaxUndo, cap); ++k) {
+      ring_[(m.head + k) % cap] = m.overwritten[k];
+    }
+  }
+  head_ = m.head;
+  count_ = m.count;
+  total_ = m.total;
 }
 
 void TransitionLog::save_state(StateWriter& out) const {
@@ -199,6 +229,16 @@ int EventFsm::update(double t_s, const std::array<bool, kNumLegs>& s_phi,
     leg.prev_s_phi = s_phi[i];
   }
   return transitions;
+}
+
+void EventFsm::save_checkpoint(Checkpoint& cp) const {
+  cp.legs = legs_;
+  log_.mark(cp.log);
+}
+
+void EventFsm::rollback(const Checkpoint& cp) {
+  legs_ = cp.legs;
+  log_.undo_to(cp.log);
 }
 
 void EventFsm::save_state(StateWriter& out) const {

@@ -1,5 +1,5 @@
 # Copies every shared library the FMU binary needs, other than the base system's, next to it
-# (binaries/x86_64-linux/), so the FMU runs where the project's dev packages are not installed.
+# (its binaries/<platform>/ folder), so the FMU runs where the project's dev packages are not installed.
 # The binary's run path is $ORIGIN (DT_RPATH, which also applies to the bundled libraries'
 # own dependencies). Usage: cmake -DBINARY=<path to .so> -P bundle_libs.cmake
 if(NOT BINARY)

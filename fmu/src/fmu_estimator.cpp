@@ -12,7 +12,7 @@ namespace {
 
 constexpr int kOutF64 = 4 * 5 + 12 + 18;  // p_contact, p_phase, p_height, p_force, sigma_min, f_hat, tau_d
 constexpr int kOutI32 = 4 + 2;             // mode, status, transitions
-constexpr int kOutBool = 4 * 5;            // s_hat, hold, balance, extend, regularized
+constexpr int kOutBool = 4 * 6 + 1;  // s_hat, hold, balance, extend, regularized, valid, resynced
 constexpr int kInF64 = 12 * 3 + 4 + 3 + 3 + 3 + 4;
 
 }  // namespace
@@ -90,6 +90,8 @@ void FmuEstimator::resolve_vrs() {
   add_vrs(out_bool_, "balance_available", 4);
   add_vrs(out_bool_, "extend_to_ground", 4);
   add_vrs(out_bool_, "force_regularized", 4);
+  add_vrs(out_bool_, "force_valid", 4);
+  add_vrs(out_bool_, "resynced", 1);
   in_f64_values_.resize(kInF64);
   out_f64_values_.resize(kOutF64);
   out_i32_values_.resize(kOutI32);
@@ -111,6 +113,7 @@ void FmuEstimator::set_parameters(const estimator::EstimatorParams& p, double gr
   set_f("sample_period", p.observer.dt);
   set_f("force_sigma_threshold", p.force_map.sigma_threshold_m);
   set_f("force_damping_max", p.force_map.damping_max_m);
+  set_f("force_sigma_valid", p.force_map.sigma_valid_m);
   set_f("phase_mu_c0", p.contact.phase.mu_c0);
   set_f("phase_var_c0", p.contact.phase.var_c0);
   set_f("phase_mu_c1", p.contact.phase.mu_c1);
@@ -200,12 +203,18 @@ void FmuEstimator::read_outputs() {
     leg.balance_available = b[8 + i];
     leg.extend_to_ground = b[12 + i];
     leg.force_regularized = b[16 + i];
+    leg.force_valid = b[20 + i];
   }
+  out_.resynced = out_bool_values_[24];
   for (int k = 0; k < 18; ++k) out_.tau_d(k) = f[32 + k];
   out_.status = static_cast<estimator::UpdateStatus>(out_i32_values_[4]);
   out_.transitions = out_i32_values_[5];
 }
 
+// The standard's order per sample k (FMI co-simulation): set the inputs at t_k, read the
+// outputs at t_k (the estimate of sample k: direct feedthrough), and commit with
+// doStep(t_k, dt) -- which this importer issues at the start of the next update(), so the
+// caller gets the estimate of sample k at tick k with no delay.
 const estimator::EstimatorOutput& FmuEstimator::update(double t_s, const SensorSample& sample) {
   FmuInstance& in = *instance_;
   if (!initialized_) {
@@ -224,14 +233,15 @@ const estimator::EstimatorOutput& FmuEstimator::update(double t_s, const SensorS
                      " s (the FMU has a fixed step of sample_period = " + std::to_string(dt_) +
                      " s)");
     }
-    send_inputs(sample);
     const double t_now = t0_ + static_cast<double>(steps_) * dt_;
-    in.check(in.do_step(t_now, dt_), "DoStep");
+    in.check(in.do_step(t_now, dt_), "DoStep");  // commits the previous sample
     ++steps_;
+    send_inputs(sample);
   }
   read_outputs();
   if (out_.status == estimator::UpdateStatus::kOk) {
     ++out_.accepted;
+    if (out_.resynced) ++out_.resyncs;
     out_.time_s = t0_ + static_cast<double>(steps_) * dt_;
   } else {
     ++out_.rejected;

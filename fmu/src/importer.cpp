@@ -251,7 +251,12 @@ Fmu::Fmu(const std::string& fmu_path) : path_(fmu_path) {
       throw FmuError("FMU '" + fmu_path + "': " + e.what());
     }
     const std::string bin = binary_path();
-    if (!fs::exists(bin)) throw FmuError("FMU '" + fmu_path + "' has no binary " + bin);
+    if (!fs::exists(bin)) {
+      throw FmuError("FMU '" + fmu_path + "' has no binary for this platform: FMI " +
+                     std::to_string(md_.fmi_version) + ".0 puts it at binaries/" +
+                     std::string(platform_folder(md_.fmi_version)) + "/" +
+                     md_.model_identifier + ".so (looked for " + bin + ")");
+    }
     lib_ = dlopen(bin.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (lib_ == nullptr) {
       const char* e = dlerror();
@@ -270,8 +275,15 @@ Fmu::~Fmu() {
   fs::remove_all(dir_, ec);
 }
 
+std::string_view platform_folder(int fmi_version) {
+  // FMI 2.0.x section 2.3 (linux64) and FMI 3.0 section 2.5.1.4 (platform tuple x86_64-linux).
+  return fmi_version == 2 ? "linux64" : "x86_64-linux";
+}
+
 std::string Fmu::binary_path() const {
-  return (fs::path(dir_) / "binaries" / "x86_64-linux" / (md_.model_identifier + ".so")).string();
+  return (fs::path(dir_) / "binaries" / std::string(platform_folder(md_.fmi_version)) /
+          (md_.model_identifier + ".so"))
+      .string();
 }
 
 std::string Fmu::resources_dir() const { return (fs::path(dir_) / "resources").string(); }

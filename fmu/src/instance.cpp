@@ -160,16 +160,21 @@ inline bool all_finite(const double* x, std::size_t n) {
 static_assert(std::numeric_limits<double>::is_iec559);
 
 constexpr std::uint64_t kStateMagic = 0x4646535441544531ull;  // "FFSTATE1"
-constexpr std::uint32_t kStateFormat = 1;
+constexpr std::uint32_t kStateFormat = 2;
+
+std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
 
 std::uint64_t token_hash() {
   static const std::uint64_t hash = [] {
-    std::uint64_t h = 14695981039346656037ull;
-    for (unsigned char c : instantiation_token()) {
-      h ^= c;
-      h *= 1099511628211ull;
-    }
-    return h;
+    const std::string token = instantiation_token();
+    return fnv1a(reinterpret_cast<const std::uint8_t*>(token.data()), token.size());
   }();
   return hash;
 }
@@ -267,7 +272,7 @@ Instance::Instance(int fmi_version, std::string name, std::string resource_dir, 
 
 Instance::~Instance() { magic_ = 0; }
 
-double Instance::time() const {
+double Instance::sample_time() const {
   return t_start_ + static_cast<double>(steps_) * f64_[slot(Var::kSamplePeriod)];
 }
 
@@ -346,10 +351,15 @@ void Instance::load_start_values() {
 }
 
 estimator::EstimatorParams Instance::params_from_values() const {
+  return params_from(f64_, i32_, b_);
+}
+
+estimator::EstimatorParams Instance::params_from(const F64Values& f64, const I32Values& i32,
+                                                 const BoolValues& b) {
   estimator::EstimatorParams p;
-  const auto f = [this](Var id) { return f64_[slot(id)]; };
+  const auto f = [&f64](Var id) { return f64[slot(id)]; };
   p.nu = 18;
-  const int kind = i32_[slot(Var::kObserverKind)];
+  const int kind = i32[slot(Var::kObserverKind)];
   if (kind < 0 || kind >= estimator::kNumObserverKinds) {
     throw std::invalid_argument("parameter observer_kind = " + std::to_string(kind) +
                                 " must be 0 (continuous), 1 (discrete) or 2 (integral)");
@@ -359,6 +369,7 @@ estimator::EstimatorParams Instance::params_from_values() const {
   p.observer.dt = f(Var::kSamplePeriod);
   p.force_map.sigma_threshold_m = f(Var::kSigmaThreshold);
   p.force_map.damping_max_m = f(Var::kDampingMax);
+  p.force_map.sigma_valid_m = f(Var::kSigmaValid);
   auto& ph = p.contact.phase;
   ph.mu_c0 = f(Var::kMuC0);
   ph.var_c0 = f(Var::kVarC0);
@@ -379,8 +390,8 @@ estimator::EstimatorParams Instance::params_from_values() const {
   p.hysteresis.off_level = f(Var::kOffLevel);
   p.fsm.t_delay_s = f(Var::kTDelay);
   p.fsm.search_timeout_s = f(Var::kSearchTimeout);
-  p.fsm.start_in_stance = b_[slot(Var::kStartInStance)];
-  p.fsm.log_capacity = i32_[slot(Var::kLogCapacity)];
+  p.fsm.start_in_stance = b[slot(Var::kStartInStance)];
+  p.fsm.log_capacity = i32[slot(Var::kLogCapacity)];
   return p;
 }
 
@@ -439,7 +450,9 @@ void Instance::publish(const estimator::EstimatorOutput& out) {
     b_[slot(Var::kBalanceAvailable) + i] = leg.balance_available;
     b_[slot(Var::kExtendToGround) + i] = leg.extend_to_ground;
     b_[slot(Var::kForceRegularized) + i] = leg.force_regularized;
+    b_[slot(Var::kForceValid) + i] = leg.force_valid;
   }
+  b_[slot(Var::kResynced)] = out.resynced;
   if (out.tau_d.size() == 18) {
     std::copy_n(out.tau_d.data(), 18, f64_.begin() + slot(Var::kTauD));
   }
@@ -460,25 +473,50 @@ void Instance::log_transitions(int count) {
   }
 }
 
-Status Instance::compute_initial(std::string_view fn) {
-  if (!initial_dirty_ && pipeline_) return Status::kOk;
-  try {
-    ensure_pipeline();
-  } catch (const std::exception& e) {
-    pipeline_.reset();
-    return error(fn, std::string("cannot initialize the estimator: ") + e.what());
+Status Instance::compute_current(std::string_view fn) {
+  if (mode_ == kModeInitialization && initial_dirty_) {
+    // Parameters may have changed: a fresh estimator for them.
+    try {
+      ensure_pipeline();
+    } catch (const std::exception& e) {
+      pipeline_.reset();
+      return error(fn, std::string("cannot initialize the estimator: ") + e.what());
+    }
+    initial_dirty_ = false;
+    computed_ = false;
   }
-  const auto& out = pipeline_->update(t_start_, sample_from_inputs());
+  if (!pipeline_) return error(fn, "internal: estimator not initialized");
+  if (computed_ && !inputs_dirty_) return computed_status_;
+  estimator::Estimator& est = pipeline_->estimator();
+  if (computed_) est.rollback(checkpoint_);  // the sample's inputs changed: redo it
+  est.save_checkpoint(checkpoint_);
+  const auto& out = pipeline_->update(sample_time(), sample_from_inputs());
   publish(out);
-  initial_dirty_ = false;
-  if (out.status != estimator::UpdateStatus::kOk) {
+  computed_ = true;
+  inputs_dirty_ = false;
+  computed_status_ = out.status == estimator::UpdateStatus::kOk ? Status::kOk : Status::kWarning;
+  return computed_status_;
+}
+
+void Instance::uncompute() {
+  if (computed_) pipeline_->estimator().rollback(checkpoint_);
+  computed_ = false;
+}
+
+Status Instance::commit_current(std::string_view fn) {
+  const Status st = compute_current(fn);
+  if (st == Status::kError) return st;
+  const auto& out = pipeline_->output();
+  if (st == Status::kWarning) {
     log(Status::kWarning, LogCategory::kStatusWarning,
-        std::string(fn) + ": the estimator refused the initial sample (" +
-            std::string(estimator::update_status_name(out.status)) + ")");
-    return Status::kWarning;
+        std::string(fn) + ": the estimator refused the sample at t = " +
+            fmt_double(sample_time()) + " s (" +
+            std::string(estimator::update_status_name(out.status)) +
+            "; e.g. a quaternion of norm outside [0.5, 2]); the outputs keep their last values");
+  } else {
+    log_transitions(out.transitions);
   }
-  log_transitions(out.transitions);
-  return Status::kOk;
+  return st;
 }
 
 Status Instance::setup_experiment(std::string_view fn, double start_time) {
@@ -487,6 +525,7 @@ Status Instance::setup_experiment(std::string_view fn, double start_time) {
     return error(fn, "startTime = " + fmt_double(start_time) + " is not finite");
   }
   t_start_ = start_time;
+  t_comm_ = start_time;
   return Status::kOk;
 }
 
@@ -499,11 +538,26 @@ Status Instance::enter_initialization(std::string_view fn) {
 
 Status Instance::exit_initialization(std::string_view fn) {
   if (!allowed(fn, kModeInitialization)) return Status::kError;
-  const Status st = compute_initial(fn);
+  // The sample set during initialization is the sample at startTime; it stays open (inputs
+  // set again at startTime in step mode replace it) until the first doStep commits it.
+  const Status st = compute_current(fn);
   if (st == Status::kError) return st;
+  if (st == Status::kWarning) {
+    log(Status::kWarning, LogCategory::kStatusWarning,
+        std::string(fn) + ": the estimator refused the initial sample (" +
+            std::string(estimator::update_status_name(pipeline_->output().status)) + ")");
+  }
   steps_ = 0;
+  t_comm_ = t_start_;
   mode_ = kModeStep;
   return st;
+}
+
+double Instance::time_tolerance(double t) const {
+  // One sample period's millionth, plus a few rounding steps of t itself: an importer that
+  // accumulates t += h and one that computes t0 + k h agree to within that.
+  return 1e-6 * f64_[slot(Var::kSamplePeriod)] +
+         16.0 * std::numeric_limits<double>::epsilon() * std::abs(t);
 }
 
 Status Instance::do_step(std::string_view fn, double t, double h) {
@@ -514,25 +568,18 @@ Status Instance::do_step(std::string_view fn, double t, double h) {
                          " s: this FMU has a fixed communication step equal to its parameter "
                          "sample_period = " + fmt_double(dt) + " s");
   }
-  const double now = time();
-  if (!std::isfinite(t) || std::abs(t - now) > 1e-6 * dt) {
+  if (!std::isfinite(t) || std::abs(t - t_comm_) > time_tolerance(t_comm_)) {
     return error(fn, "currentCommunicationPoint = " + fmt_double(t) +
-                         " s is not the FMU's current time " + fmt_double(now) + " s");
+                         " s is not the FMU's current time " + fmt_double(t_comm_) +
+                         " s (the previous communication point plus its step size)");
   }
-  if (!pipeline_) return error(fn, "internal: estimator not initialized");
-  const double t_sample = t_start_ + static_cast<double>(steps_ + 1) * dt;
-  const auto& out = pipeline_->update(t_sample, sample_from_inputs());
-  publish(out);
+  // Commit the sample at t (computed now if no output was read since its inputs were set).
+  const Status st = commit_current(fn);
+  if (st == Status::kError) return st;
   ++steps_;  // a refused sample still ends the step (the estimator continues with the next)
-  if (out.status != estimator::UpdateStatus::kOk) {
-    log(Status::kWarning, LogCategory::kStatusWarning,
-        std::string(fn) + ": the estimator refused the sample at t = " + fmt_double(t_sample) +
-            " s (" + std::string(estimator::update_status_name(out.status)) +
-            "; e.g. a quaternion of norm outside [0.5, 2]); the outputs keep their last values");
-    return Status::kWarning;
-  }
-  log_transitions(out.transitions);
-  return Status::kOk;
+  computed_ = false;
+  t_comm_ = t + h;
+  return st;
 }
 
 Status Instance::terminate(std::string_view fn) {
@@ -545,8 +592,11 @@ Status Instance::reset(std::string_view fn) {
   if (!allowed(fn, kModeAny & ~kModeFatal)) return Status::kError;
   mode_ = kModeInstantiated;
   t_start_ = 0.0;
+  t_comm_ = 0.0;
   steps_ = 0;
   initial_dirty_ = true;
+  computed_ = false;
+  inputs_dirty_ = true;
   pipeline_.reset();
   load_start_values();
   return Status::kOk;
@@ -628,15 +678,15 @@ int Instance::fast_get(std::string_view fn, VarType type, const std::uint32_t* v
   if (fmi_version_ == 2) {  // one value per vr
     const VrAccess* acc = kAccess2.data();
     if (nvr != n_values) return -1;
-    if (mode_ == kModeInitialization) {
-      // Outputs in initialization mode are computed from the inputs set so far: validate
+    if (stale()) {
+      // Outputs are computed from the inputs set so far (direct feedthrough): validate
       // everything before that.
       for (std::size_t i = 0; i < nvr; ++i) {
         const VrAccess& a = access(acc, vrs[i]);
         if (a.type != want) return -1;
         seen |= a.flags;
       }
-      if ((seen & kAccOutput) != 0 && compute_initial(fn) == Status::kError)
+      if ((seen & kAccOutput) != 0 && compute_current(fn) == Status::kError)
         return static_cast<int>(Status::kError);
     }
     // One pass over the runs of consecutive references: validate and copy.
@@ -666,8 +716,7 @@ int Instance::fast_get(std::string_view fn, VarType type, const std::uint32_t* v
     k += a.count;
   }
   if (k != n_values) return -1;
-  if (mode_ == kModeInitialization && (seen & kAccOutput) != 0 &&
-      compute_initial(fn) == Status::kError)
+  if (stale() && (seen & kAccOutput) != 0 && compute_current(fn) == Status::kError)
     return static_cast<int>(Status::kError);
   k = 0;
   for (std::size_t i = 0; i < nvr; ++i) {
@@ -702,10 +751,10 @@ Status Instance::get(std::string_view fn, VarType type, const std::uint32_t* vrs
   const Status st = resolve(fn, type, vrs, nvr, n_values, false, res);
   if (st != Status::kOk) return st;
   if (nvr > 0 && values == nullptr) return error(fn, "values is NULL");
-  if (mode_ == kModeInitialization) {
+  if (stale()) {
     bool wants_output = false;
     for (const Resolved& r : res) wants_output |= kVariables[r.row].causality == Causality::kOutput;
-    if (wants_output && compute_initial(fn) == Status::kError) return Status::kError;
+    if (wants_output && compute_current(fn) == Status::kError) return Status::kError;
   }
   std::size_t k = 0;
   for (const Resolved& r : res) {
@@ -818,7 +867,7 @@ Status Instance::set(std::string_view fn, VarType type, const std::uint32_t* vrs
   // slow path below, which validates from scratch and logs the message.
   if constexpr (!std::is_same_v<T, const char*>) {  // strings: slow path only
     if (vrs != nullptr && values != nullptr && fast_set(type, vrs, nvr, values, n_values)) {
-      if (nvr > 0 && mode_ == kModeInitialization) initial_dirty_ = true;
+      if (nvr > 0) note_set();
       return Status::kOk;
     }
   }
@@ -863,7 +912,7 @@ Status Instance::set(std::string_view fn, VarType type, const std::uint32_t* vrs
       }
     }
   }
-  if (nvr > 0 && mode_ == kModeInitialization) initial_dirty_ = true;
+  if (nvr > 0) note_set();
   return Status::kOk;
 }
 
@@ -887,14 +936,17 @@ template Status Instance::set<const char*>(std::string_view, VarType, const std:
 
 // ---- FMU state ----
 
-std::vector<std::uint8_t> Instance::save() const {
+// Layout: a header {magic, format, FMI version, token hash, payload size, payload FNV-1a
+// hash}, then the payload {mode, startTime, communication point, sample index, initialization
+// flag, the value storage, the estimator's state}. The state saved is the committed one: an
+// estimate computed but not yet committed by doStep is undone first (the next read computes
+// it again, bit-identically).
+std::vector<std::uint8_t> Instance::save() {
+  uncompute();
   Writer w;
-  w.put(kStateMagic);
-  w.put(kStateFormat);
-  w.put<std::uint32_t>(static_cast<std::uint32_t>(fmi_version_));
-  w.put(token_hash());
   w.put(mode_);
   w.put(t_start_);
+  w.put(t_comm_);
   w.put(steps_);
   w.put<std::uint8_t>(initial_dirty_ ? 1 : 0);
   w.put_bytes(f64_.data(), sizeof(double) * f64_.size());
@@ -907,80 +959,113 @@ std::vector<std::uint8_t> Instance::save() const {
     w.put<std::uint64_t>(est.size());
     w.put_bytes(est.data(), sizeof(double) * est.size());
   }
-  return std::move(w.out);
+  Writer h;
+  h.put(kStateMagic);
+  h.put(kStateFormat);
+  h.put<std::uint32_t>(static_cast<std::uint32_t>(fmi_version_));
+  h.put(token_hash());
+  h.put<std::uint64_t>(w.out.size());
+  h.put(fnv1a(w.out.data(), w.out.size()));
+  h.put_bytes(w.out.data(), w.out.size());
+  return std::move(h.out);
 }
 
-void Instance::restore(const std::uint8_t* data, std::size_t size) {
+// Checks a whole saved state (header, size, hash, every field, the estimator's part against
+// an estimator built for the saved parameters) without touching this instance; throws
+// std::invalid_argument naming what is wrong.
+Instance::ParsedState Instance::parse_state(const std::uint8_t* data, std::size_t size) const {
   Reader r{data, size};
   if (r.get<std::uint64_t>() != kStateMagic) throw std::invalid_argument("not a footfall FMU state");
-  if (r.get<std::uint32_t>() != kStateFormat) throw std::invalid_argument("unknown FMU state format");
+  const auto format = r.get<std::uint32_t>();
+  if (format != kStateFormat) {
+    throw std::invalid_argument("FMU state format " + std::to_string(format) + ", this FMU reads " +
+                                std::to_string(kStateFormat));
+  }
   if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(fmi_version_))
     throw std::invalid_argument("FMU state of another FMI version");
   if (r.get<std::uint64_t>() != token_hash())
     throw std::invalid_argument("FMU state of another model (instantiation token differs)");
-  const auto mode = r.get<std::uint32_t>();
-  if (mode == 0 || (mode & (mode - 1)) != 0 || (mode & kModeAny) == 0)
+  const auto payload = r.get<std::uint64_t>();
+  const auto hash = r.get<std::uint64_t>();
+  if (payload != size - r.pos) {
+    throw std::invalid_argument("FMU state has " + std::to_string(size) + " bytes, its header says " +
+                                std::to_string(payload + r.pos) +
+                                (payload > size - r.pos ? " (truncated)" : " (trailing bytes)"));
+  }
+  if (fnv1a(data + r.pos, payload) != hash)
+    throw std::invalid_argument("FMU state is corrupted (its hash does not match)");
+  ParsedState ps;
+  ps.mode = r.get<std::uint32_t>();
+  if (ps.mode == 0 || (ps.mode & (ps.mode - 1)) != 0 || (ps.mode & kModeAny) == 0)
     throw std::invalid_argument("FMU state has an invalid mode");
-  const auto t_start = r.get<double>();
-  const auto steps = r.get<std::uint64_t>();
-  const bool dirty = r.get<std::uint8_t>() != 0;
-  decltype(f64_) f64;
-  decltype(i32_) i32;
-  decltype(b_) b;
-  decltype(s_) s;
-  r.get_bytes(f64.data(), sizeof(double) * f64.size());
-  r.get_bytes(i32.data(), sizeof(std::int32_t) * i32.size());
-  for (auto& x : b) x = r.get<std::uint8_t>() != 0;
-  for (auto& x : s) x = r.get_string();
-  const bool has_pipeline = r.get<std::uint8_t>() != 0;
-  std::vector<double> est;
-  if (has_pipeline) {
+  ps.t_start = r.get<double>();
+  ps.t_comm = r.get<double>();
+  ps.steps = r.get<std::uint64_t>();
+  ps.initial_dirty = r.get<std::uint8_t>() != 0;
+  r.get_bytes(ps.f64.data(), sizeof(double) * ps.f64.size());
+  r.get_bytes(ps.i32.data(), sizeof(std::int32_t) * ps.i32.size());
+  for (auto& x : ps.b) x = r.get<std::uint8_t>() != 0;
+  for (auto& x : ps.s) x = r.get_string();
+  ps.has_pipeline = r.get<std::uint8_t>() != 0;
+  if (ps.has_pipeline) {
     const auto n = r.get<std::uint64_t>();
     if (n > (size - r.pos) / sizeof(double)) throw std::invalid_argument("FMU state is truncated");
-    est.resize(n);
-    r.get_bytes(est.data(), sizeof(double) * n);
+    ps.est.resize(n);
+    r.get_bytes(ps.est.data(), sizeof(double) * n);
   }
   if (r.pos != size) throw std::invalid_argument("FMU state has trailing bytes");
   // What the setters refuse, a state must not bring in either (every state this FMU saves
-  // passes): a non-finite start time, input or parameter. (A NaN start time, say, made
-  // doStep accept any communication point and the estimator refuse every sample; a state
-  // saved before initialization could carry NaN parameters into initialization mode.)
-  if (!std::isfinite(t_start)) throw std::invalid_argument("FMU state has a non-finite start time");
+  // passes): a non-finite time, input or parameter. (A NaN start time, say, made doStep
+  // accept any communication point and the estimator refuse every sample; a state saved
+  // before initialization could carry NaN parameters into initialization mode.)
+  if (!std::isfinite(ps.t_start) || !std::isfinite(ps.t_comm))
+    throw std::invalid_argument("FMU state has a non-finite time");
   for (const VariableDef& v : kVariables) {
     if (v.type != VarType::kFloat64 ||
         (v.causality != Causality::kInput && v.causality != Causality::kParameter))
       continue;
     for (int e = 0; e < v.elements(); ++e) {
-      if (!std::isfinite(f64[kLayout.slot[static_cast<int>(v.id)] + e])) {
+      if (!std::isfinite(ps.f64[kLayout.slot[static_cast<int>(v.id)] + e])) {
         throw std::invalid_argument("FMU state holds a non-finite value of '" + scalar_name(v, e) +
                                     "'");
       }
     }
   }
+  if (ps.has_pipeline) {  // the estimator's part, against the saved parameters
+    estimator::Estimator trial(params_from(ps.f64, ps.i32, ps.b));
+    trial.deserialize(ps.est);
+  }
+  return ps;
+}
 
+void Instance::restore(const std::uint8_t* data, std::size_t size) {
+  ParsedState ps = parse_state(data, size);
   // Build the pipeline for the saved parameters on a copy of the values, then commit.
-  std::swap(f64_, f64);
-  std::swap(i32_, i32);
-  std::swap(b_, b);
-  std::swap(s_, s);
+  std::swap(f64_, ps.f64);
+  std::swap(i32_, ps.i32);
+  std::swap(b_, ps.b);
+  std::swap(s_, ps.s);
   std::unique_ptr<InProcessEstimator> old = std::move(pipeline_);
   try {
-    if (has_pipeline) {
+    if (ps.has_pipeline) {
       ensure_pipeline();
-      pipeline_->estimator().deserialize(est);
+      pipeline_->estimator().deserialize(ps.est);
     }
   } catch (...) {
-    std::swap(f64_, f64);
-    std::swap(i32_, i32);
-    std::swap(b_, b);
-    std::swap(s_, s);
+    std::swap(f64_, ps.f64);
+    std::swap(i32_, ps.i32);
+    std::swap(b_, ps.b);
+    std::swap(s_, ps.s);
     pipeline_ = std::move(old);
     throw;
   }
-  mode_ = mode;
-  t_start_ = t_start;
-  steps_ = steps;
-  initial_dirty_ = dirty;
+  mode_ = ps.mode;
+  t_start_ = ps.t_start;
+  t_comm_ = ps.t_comm;
+  steps_ = ps.steps;
+  initial_dirty_ = ps.initial_dirty;
+  computed_ = false;  // the outputs of the open sample are computed again when read
+  inputs_dirty_ = true;
 }
 
 Instance::Snapshot* Instance::find_snapshot(void* handle) const {
@@ -1058,22 +1143,16 @@ Status Instance::serialize(std::string_view fn, void* state, std::uint8_t* out, 
 Status Instance::deserialize(std::string_view fn, const std::uint8_t* in, std::size_t size,
                              void** state) {
   if (!allowed(fn, kStateModes)) return Status::kError;
-  if (in == nullptr || state == nullptr) return error(fn, "NULL argument");
+  if (state == nullptr || (in == nullptr && size > 0)) return error(fn, "NULL argument");
   Snapshot* target = nullptr;
   if (*state != nullptr) {
     target = find_snapshot(*state);
     if (target == nullptr) return error(fn, "*FMUState is not a state of this instance");
   }
-  // Validate by restoring into a scratch check: parse the header and sizes without touching
-  // this instance (a full parse happens at SetFMUState).
+  // Validate the whole buffer now (size, hash, every field, the estimator's part), so a
+  // truncated, padded or corrupted state is refused here and not only at SetFMUState.
   try {
-    Reader r{in, size};
-    if (r.get<std::uint64_t>() != kStateMagic) throw std::invalid_argument("not a footfall FMU state");
-    if (r.get<std::uint32_t>() != kStateFormat) throw std::invalid_argument("unknown FMU state format");
-    if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(fmi_version_))
-      throw std::invalid_argument("FMU state of another FMI version");
-    if (r.get<std::uint64_t>() != token_hash())
-      throw std::invalid_argument("FMU state of another model (instantiation token differs)");
+    (void)parse_state(in, size);
   } catch (const std::exception& e) {
     return error(fn, std::string("cannot deserialize: ") + e.what());
   }

@@ -3,17 +3,24 @@
 // the logging policy. fmi2_api.cpp and fmi3_api.cpp are thin C adapters around this class;
 // every C entry point catches everything (no exception crosses the C boundary).
 //
-// Time / sample convention (documented in the FMU's documentation too):
-//   * exitInitializationMode processes the sample set during initialization as the sample
-//     at startTime (Estimator::update(startTime)); outputs at startTime are then available.
-//   * doStep(t, h) processes the inputs set before it as the sample taken at t + h (q, u at
-//     t + h; tau = the torque that acted over (t, t + h]); afterwards the outputs are the
-//     estimate at t + h. The sample time is computed as startTime + k * sample_period (k-th
-//     step), not by accumulating h, so it is exact for startTime = 0.
-//   * The communication step is fixed: h must equal the parameter sample_period within a
-//     relative 1e-9, and t must be the FMU's current time (startTime + k * sample_period)
-//     within 1e-6 sample periods; otherwise doStep returns Error with a message and changes
-//     nothing.
+// Time / sample convention: the standard co-simulation model (FMI 2.0 section 4.2, FMI 3.0
+// section 4.2.1), documented in the FMU's documentation too:
+//   * Inputs set at the communication point t are the sample u(t) (q, u at t; tau = the
+//     torque that acted over (t - h, t]). The outputs at t are the estimate for that sample
+//     (direct feedthrough, declared in ModelStructure): the first output read after inputs
+//     were set computes it (Estimator::update at the sample time), later reads return it.
+//     Inputs set again at the same t redo the computation from the state before it (an
+//     Estimator::Checkpoint, so the result is bit-identical to computing it once).
+//   * doStep(t, h) commits the sample at t (computing it if no output was read) and advances
+//     to t + h. Outputs read at t + h before new inputs are set are computed from the held
+//     inputs; setting the inputs at t + h replaces that computation.
+//   * The sample set during initialization is the sample at startTime; exitInitializationMode
+//     computes it, and it stays open (replaceable) until the first doStep.
+//   * Clock: the k-th sample's time is startTime + k * sample_period (the sample index is
+//     the exact clock). The communication step is fixed: h must equal sample_period within a
+//     relative 1e-9, and t must be the previous communication point plus its step size (as
+//     an importer accumulating t += h computes it) within 1e-6 sample periods plus 16
+//     rounding steps of t; otherwise doStep returns Error with a message and changes nothing.
 //   * A sample the estimator refuses (a quaternion of norm outside [0.5, 2], e.g. all zeros)
 //     makes doStep return Warning with a message: time advances, the outputs keep their last
 //     values, estimator_status says why (as the in-process Estimator does).
@@ -69,7 +76,7 @@ class Instance {
   int fmi_version() const { return fmi_version_; }
   const std::string& name() const { return name_; }
   std::uint32_t mode() const { return mode_; }
-  double time() const;
+  double time() const { return t_comm_; }  // the current communication point
 
   // Logging: status categories on by default, debug ones (events, calls) with logging_on.
   void log(Status status, LogCategory category, const std::string& message) const;
@@ -137,9 +144,43 @@ class Instance {
   void ensure_pipeline();  // throws on bad parameters or URDF
   SensorSample sample_from_inputs() const;
   void publish(const estimator::EstimatorOutput& out);
-  Status compute_initial(std::string_view fn);
+  double sample_time() const;             // startTime + k * sample_period
+  double time_tolerance(double t) const;  // accepted |t - current communication point|
+  // The outputs would have to be (re)computed before an output is read.
+  bool stale() const {
+    return (mode_ & (kModeInitialization | kModeStep)) != 0 &&
+           (!computed_ || inputs_dirty_ || (mode_ == kModeInitialization && initial_dirty_));
+  }
+  void note_set() {
+    inputs_dirty_ = true;
+    if (mode_ == kModeInitialization) initial_dirty_ = true;
+  }
+  // The estimate for the sample at the current communication point (see the convention
+  // above): kOk, kWarning (the estimator refused the sample) or kError.
+  Status compute_current(std::string_view fn);
+  Status commit_current(std::string_view fn);  // compute_current + its log messages
+  void uncompute();  // back to the state before compute_current (for saving the FMU state)
   void log_transitions(int count);
-  std::vector<std::uint8_t> save() const;
+  using F64Values = std::array<double, type_count(VarType::kFloat64)>;
+  using I32Values = std::array<std::int32_t, type_count(VarType::kInt32)>;
+  using BoolValues = std::array<bool, type_count(VarType::kBoolean)>;
+  using StringValues = std::array<std::string, type_count(VarType::kString)>;
+  static estimator::EstimatorParams params_from(const F64Values& f64, const I32Values& i32,
+                                                const BoolValues& b);  // throws on bad values
+  struct ParsedState {
+    std::uint32_t mode = 0;
+    double t_start = 0.0, t_comm = 0.0;
+    std::uint64_t steps = 0;
+    bool initial_dirty = true;
+    F64Values f64{};
+    I32Values i32{};
+    BoolValues b{};
+    StringValues s{};
+    bool has_pipeline = false;
+    std::vector<double> est;
+  };
+  std::vector<std::uint8_t> save();
+  ParsedState parse_state(const std::uint8_t* data, std::size_t size) const;  // throws
   void restore(const std::uint8_t* data, std::size_t size);  // throws on bad data
   Snapshot* find_snapshot(void* handle) const;
 
@@ -153,13 +194,18 @@ class Instance {
 
   std::uint32_t mode_ = kModeInstantiated;
   double t_start_ = 0.0;
+  double t_comm_ = 0.0;      // current communication point (as the importer computes it)
   std::uint64_t steps_ = 0;  // accepted doSteps since initialization
   bool initial_dirty_ = true;  // initialization-mode inputs/parameters changed
+  bool computed_ = false;      // the pipeline holds the estimate of the current sample
+  bool inputs_dirty_ = true;   // inputs set since that estimate was computed
+  Status computed_status_ = Status::kOk;
+  estimator::Estimator::Checkpoint checkpoint_;  // the state before that estimate
 
-  std::array<double, type_count(VarType::kFloat64)> f64_{};
-  std::array<std::int32_t, type_count(VarType::kInt32)> i32_{};
-  std::array<bool, type_count(VarType::kBoolean)> b_{};
-  std::array<std::string, type_count(VarType::kString)> s_{};
+  F64Values f64_{};
+  I32Values i32_{};
+  BoolValues b_{};
+  StringValues s_{};
 
   // The robot loaded for urdf_loaded_ (kept across reset and parameter changes).
   std::optional<model::RobotDescription> robot_;

@@ -102,7 +102,9 @@ std::string log_categories() {
 const char* kDescription =
     "footfall contact-model-fusion estimator and event FSM (Bledt et al., ICRA 2018): momentum "
     "observer, foot forces, phase/height/force contact models with Kalman fusion, per-leg "
-    "event-based contact FSM. Inputs at t + h are processed by doStep(t, h).";
+    "event-based contact FSM. Inputs set at the communication point t are the sample at t; the "
+    "outputs at t are its estimate (direct feedthrough); doStep(t, h) commits it and advances "
+    "to t + h.";
 
 std::string fmi2_xml(const std::string& id) {
   std::ostringstream os;
@@ -121,6 +123,20 @@ std::string fmi2_xml(const std::string& id) {
      << unit_definitions() << log_categories()
      << "  <DefaultExperiment startTime=\"0\" stepSize=\"" << num(dt) << "\"/>\n"
      << "  <ModelVariables>\n";
+  // Outputs depend on the inputs at the same communication point (direct feedthrough): list
+  // them (FMI 2.0 section 3.1.4 / 4.2.3: dependencies are ScalarVariable indices, 1-based).
+  std::string input_indices;
+  {
+    int i = 0;
+    for (const auto& v : kVariables) {
+      for (int e = 0; e < v.elements(); ++e) {
+        ++i;
+        if (v.causality != Causality::kInput) continue;
+        if (!input_indices.empty()) input_indices += ' ';
+        input_indices += std::to_string(i);
+      }
+    }
+  }
   int index = 0;  // 1-based ScalarVariable index
   std::ostringstream outputs;
   for (const auto& v : kVariables) {
@@ -141,12 +157,21 @@ std::string fmi2_xml(const std::string& id) {
       if (v.has_start()) os << " start=\"" << xml_escape(start_text(v, e)) << "\"";
       if (!v.unit.empty()) os << " unit=\"" << xml_escape(v.unit) << "\"";
       os << "/>\n    </ScalarVariable>\n";
-      if (v.causality == Causality::kOutput) outputs << "      <Unknown index=\"" << index << "\"/>\n";
+      if (v.causality == Causality::kOutput) {
+        outputs << "      <Unknown index=\"" << index << "\" dependencies=\"" << input_indices
+                << "\"/>\n";
+      }
     }
+  }
+  // InitialUnknowns: the outputs again; without a dependencies attribute each depends on all
+  // inputs and exact parameters (FMI 2.0 section 3.1.4), which is the case.
+  std::string initial = outputs.str();
+  for (std::size_t at; (at = initial.find(" dependencies=")) != std::string::npos;) {
+    initial.erase(at, initial.find("\"/>", at) + 1 - at);
   }
   os << "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n"
      << outputs.str() << "    </Outputs>\n    <InitialUnknowns>\n"
-     << outputs.str() << "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";
+     << initial << "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";
   return os.str();
 }
 
@@ -162,13 +187,23 @@ std::string fmi3_xml(const std::string& id) {
      << " canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\""
      << " canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"false\""
      << " providesAdjointDerivatives=\"false\" providesPerElementDependencies=\"false\""
-     << " canHandleVariableCommunicationStepSize=\"false\" fixedInternalStepSize=\"" << num(dt)
-     << "\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\""
+     // No fixedInternalStepSize: the internal step is the parameter sample_period (its start
+     // value is the DefaultExperiment stepSize), which an importer may set.
+     << " canHandleVariableCommunicationStepSize=\"false\""
+     << " maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\""
      << " mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\""
      << " hasEventMode=\"false\" providesEvaluateDiscreteStates=\"false\"/>\n"
      << unit_definitions() << log_categories()
      << "  <DefaultExperiment startTime=\"0\" stepSize=\"" << num(dt) << "\"/>\n"
      << "  <ModelVariables>\n";
+  // Outputs depend on the inputs at the same communication point (direct feedthrough):
+  // FMI 3.0 section 2.4.8, dependencies are value references.
+  std::string input_vrs;
+  for (const auto& v : kVariables) {
+    if (v.causality != Causality::kInput) continue;
+    if (!input_vrs.empty()) input_vrs += ' ';
+    input_vrs += std::to_string(v.vr);
+  }
   std::ostringstream outputs, initial;
   for (const auto& v : kVariables) {
     const char* tag = "";
@@ -202,7 +237,8 @@ std::string fmi3_xml(const std::string& id) {
       os << "    </" << tag << ">\n";
     }
     if (v.causality == Causality::kOutput) {
-      outputs << "    <Output valueReference=\"" << v.vr << "\"/>\n";
+      outputs << "    <Output valueReference=\"" << v.vr << "\" dependencies=\"" << input_vrs
+              << "\"/>\n";
       initial << "    <InitialUnknown valueReference=\"" << v.vr << "\"/>\n";
     }
   }
@@ -215,12 +251,14 @@ std::string variables_text(int version) {
   std::ostringstream os;
   os << "footfall estimator FMU (FMI " << version << ".0 co-simulation): variables\n"
      << "Generated from fmu/include/footfall/fmu/variables.hpp.\n\n"
-     << "Time convention: parameters and the initial inputs are set before\n"
-     << "ExitInitializationMode, which processes them as the sample at startTime. Each\n"
-     << "doStep(t, h) processes the inputs set before it as the sample taken at t + h\n"
-     << "(tau_joint = the torque that acted over (t, t + h]); afterwards the outputs are the\n"
-     << "estimate at t + h. h must equal the parameter sample_period (fixed step); another h\n"
-     << "gives an error with a message. The sample time is startTime + k * sample_period.\n\n";
+     << "Time convention (the standard co-simulation model): inputs set at the communication\n"
+     << "point t are the sample at t (tau_joint = the torque that acted over (t - h, t]); the\n"
+     << "outputs read at t are the estimate for that sample (direct feedthrough: computed on\n"
+     << "the first read after the inputs were set; setting them again at t recomputes it).\n"
+     << "The inputs set in initialization mode are the sample at startTime. doStep(t, h)\n"
+     << "commits the sample at t and advances to t + h. h must equal the parameter\n"
+     << "sample_period (fixed step) and t the previous point plus its step; otherwise an\n"
+     << "error with a message. The k-th sample's time is startTime + k * sample_period.\n\n";
   if (version == 2) {
     os << "FMI 2 has no arrays: a row of n elements is n scalars name[0] .. name[n-1]\n"
        << "(f_hat_W[leg,axis] for the 4 x 3 force), value references vr .. vr + n - 1.\n\n";

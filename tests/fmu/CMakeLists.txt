@@ -1,8 +1,9 @@
 # FMU tests: every *_test.cpp -> fmu_<name> (ctest label fmu), fmu_bench.cpp -> fmu_bench.
 # They use the .fmu files the build assembles (footfall_fmus), at FOOTFALL_FMU{2,3}_PATH.
 add_library(footfall_fmu_tests INTERFACE)
+# libzip: layout_test.cpp reads the archives itself (independently of the importer).
 target_link_libraries(footfall_fmu_tests INTERFACE footfall::fmu footfall_fmu_pipeline
-  ${CMAKE_DL_LIBS} Threads::Threads)
+  footfall_libzip ${CMAKE_DL_LIBS} Threads::Threads)
 find_package(Threads REQUIRED)
 footfall_add_folder(fmu footfall_fmu_tests)
 file(GLOB fmu_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp

@@ -90,7 +90,9 @@ inline void expect_identical(const estimator::EstimatorOutput& a,
     ASSERT_EQ(x.balance_available, y.balance_available) << what << " tick " << k;
     ASSERT_EQ(x.extend_to_ground, y.extend_to_ground) << what << " tick " << k;
     ASSERT_EQ(x.force_regularized, y.force_regularized) << what << " tick " << k;
+    ASSERT_EQ(x.force_valid, y.force_valid) << what << " tick " << k << " leg " << leg;
   }
+  ASSERT_EQ(a.resynced, b.resynced) << what << " tick " << k;
 }
 
 // Collects the FMU's log messages (thread-safe).

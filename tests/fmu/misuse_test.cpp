@@ -280,6 +280,8 @@ TEST_P(Misuse, UrdfIsReadAgainOnEveryInitialization) {
 
 TEST_P(Misuse, RefusedSampleIsAWarningAndTheRunContinues) {
   initialize();
+  ASSERT_EQ(inst_->do_step(0.0, kDt), kFmiOk);  // commits the good sample at t = 0
+  // Inputs set at t = 0.001 are the sample at 0.001 (FMI co-simulation model).
   const std::uint32_t qv = vr("quat_WB");
   std::vector<double> zero(4, 0.0);
   if (version() == 2) {
@@ -288,7 +290,7 @@ TEST_P(Misuse, RefusedSampleIsAWarningAndTheRunContinues) {
   } else {
     ASSERT_EQ(inst_->set_float64(&qv, 1, zero.data(), 4), kFmiOk);
   }
-  expect(inst_->do_step(0.0, kDt), kFmiWarning, "the estimator refused the sample at t = 0.001");
+  expect(inst_->do_step(kDt, kDt), kFmiWarning, "the estimator refused the sample at t = 0.001");
   const std::uint32_t st = vr("estimator_status");
   std::int32_t status = -1;
   ASSERT_EQ(inst_->get_int32(&st, 1, &status, 1), kFmiOk);
@@ -300,7 +302,7 @@ TEST_P(Misuse, RefusedSampleIsAWarningAndTheRunContinues) {
   } else {
     ASSERT_EQ(inst_->set_float64(&qv, 1, one.data(), 4), kFmiOk);
   }
-  EXPECT_EQ(inst_->do_step(kDt, kDt), kFmiOk) << log_.all();
+  EXPECT_EQ(inst_->do_step(2 * kDt, kDt), kFmiOk) << log_.all();
   ASSERT_EQ(inst_->get_int32(&st, 1, &status, 1), kFmiOk);
   EXPECT_EQ(status, 0);
 }
@@ -317,18 +319,18 @@ TEST_P(Misuse, StateHandles) {
   std::vector<std::uint8_t> junk(40, 7);
   void* d = nullptr;
   expect(inst_->deserialize_state(junk, &d), kFmiError, "not a footfall FMU state");
-  // A truncated real state is refused at SetFMUState, and the instance is unchanged.
+  // A truncated real state is refused at DeSerializeFMUState (the whole buffer is checked
+  // there; state_test.cpp tries every length), and the instance is unchanged.
   void* good = nullptr;
   ASSERT_EQ(inst_->get_state(&good), kFmiOk);
   std::vector<std::uint8_t> bytes;
   ASSERT_EQ(inst_->serialize_state(good, bytes), kFmiOk);
   bytes.resize(bytes.size() - 9);
   void* cut = nullptr;
-  ASSERT_EQ(inst_->deserialize_state(bytes, &cut), kFmiOk);
-  expect(inst_->set_state(cut), kFmiError, "truncated");
+  expect(inst_->deserialize_state(bytes, &cut), kFmiError, "truncated");
+  EXPECT_EQ(cut, nullptr);
   EXPECT_EQ(inst_->do_step(0.0, kDt), kFmiOk) << log_.all();
   inst_->free_state(&good);
-  inst_->free_state(&cut);
 }
 
 TEST_P(Misuse, WrongTokenAndUnsupportedFunctions) {

@@ -104,35 +104,99 @@ TEST_P(State, StateOfAnotherParameterSetRestoresThoseParameters) {
     test::expect_identical(reference[i], out[i], 100 + static_cast<int>(i), "restored params");
 }
 
+// The serialized layout (instance.cpp, save()): a 40-byte header {magic u64, format u32,
+// FMI version u32, token hash u64, payload size u64 (offset 24), payload FNV-1a 64 hash u64
+// (offset 32)}, then the payload {mode u32 (40), start time f64 (44), communication point f64
+// (52), sample index u64 (60), dirty u8 (68), the Float64 values (69) in table order: time,
+// then q_joint[0] (77), ...}.
+constexpr std::size_t kHeader = 40;
+std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {  // FNV-1a 64 (published constants)
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+void rehash(std::vector<std::uint8_t>& b) {
+  const std::uint64_t h = fnv1a(b.data() + kHeader, b.size() - kHeader);
+  std::memcpy(b.data() + 32, &h, sizeof h);
+}
+
+std::vector<std::uint8_t> serialized_mid_run(FmuInstance& in) {
+  EXPECT_EQ(in.enter_initialization(0.0), kFmiOk);
+  EXPECT_EQ(in.exit_initialization(), kFmiOk);
+  EXPECT_EQ(in.do_step(0.0, kDt), kFmiOk);
+  void* s = nullptr;
+  EXPECT_EQ(in.get_state(&s), kFmiOk);
+  std::vector<std::uint8_t> good;
+  EXPECT_EQ(in.serialize_state(s, good), kFmiOk);
+  EXPECT_EQ(in.free_state(&s), kFmiOk);
+  return good;
+}
+
 // A deserialized state is checked like a setter's values: a non-finite start time, input or
-// parameter (here written into the bytes) is refused at SetFMUState, which changes nothing.
+// parameter is refused, which changes nothing. Such bytes (with a consistent hash, as a
+// buggy or hostile writer could make them) are refused at DeSerializeFMUState already.
 TEST_P(State, CorruptedStateWithNonFiniteValuesIsRefused) {
   FmuInstance in(fmu_, "corrupt", log_.handler());
-  ASSERT_EQ(in.enter_initialization(0.0), kFmiOk);
-  ASSERT_EQ(in.exit_initialization(), kFmiOk);
-  ASSERT_EQ(in.do_step(0.0, kDt), kFmiOk);
-  void* s = nullptr;
-  ASSERT_EQ(in.get_state(&s), kFmiOk);
-  std::vector<std::uint8_t> good;
-  ASSERT_EQ(in.serialize_state(s, good), kFmiOk);
-  ASSERT_EQ(in.free_state(&s), kFmiOk);
-  // The format (instance.cpp, save()): magic u64, format u32, FMI version u32, token hash u64,
-  // mode u32, start time f64 (offset 28), steps u64, dirty u8, then the Float64 values
-  // (offset 45) in table order: time, then q_joint[0] (offset 53), ...
+  const std::vector<std::uint8_t> good = serialized_mid_run(in);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   for (const auto& [offset, value, what] :
-       {std::tuple{std::size_t{28}, nan, "non-finite start time"},
-        std::tuple{std::size_t{53}, inf, "non-finite value of 'q_joint[0]'"}}) {
+       {std::tuple{std::size_t{44}, nan, "non-finite time"},
+        std::tuple{std::size_t{52}, inf, "non-finite time"},
+        std::tuple{std::size_t{77}, inf, "non-finite value of 'q_joint[0]'"}}) {
     std::vector<std::uint8_t> bad = good;
     std::memcpy(bad.data() + offset, &value, sizeof value);
     void* b = nullptr;
-    ASSERT_EQ(in.deserialize_state(bad, &b), kFmiOk);
     log_.clear();
-    EXPECT_EQ(in.set_state(b), kFmiError);
+    EXPECT_EQ(in.deserialize_state(bad, &b), kFmiError);  // hash mismatch
+    EXPECT_TRUE(log_.contains("corrupted", kFmiError)) << log_.all();
+    rehash(bad);
+    log_.clear();
+    EXPECT_EQ(in.deserialize_state(bad, &b), kFmiError);
     EXPECT_TRUE(log_.contains(what, kFmiError)) << log_.all();
-    EXPECT_EQ(in.free_state(&b), kFmiOk);
+    EXPECT_EQ(b, nullptr);
   }
+  EXPECT_EQ(in.do_step(kDt, kDt), kFmiOk) << log_.all();  // unchanged: still at t = dt
+}
+
+// Every truncation, padding and single-byte corruption of a real state is refused at
+// DeSerializeFMUState with a message (a session's review found 2,996 of 3,020 truncations
+// accepted there before the size and hash were checked), and the instance is unchanged.
+TEST_P(State, TruncatedPaddedOrCorruptedStatesAreRefusedAtDeserialize) {
+  FmuInstance in(fmu_, "buffers", log_.handler());
+  const std::vector<std::uint8_t> good = serialized_mid_run(in);
+  ASSERT_GT(good.size(), 1000u);
+  void* ok = nullptr;
+  ASSERT_EQ(in.deserialize_state(good, &ok), kFmiOk) << log_.all();
+  ASSERT_EQ(in.free_state(&ok), kFmiOk);
+  int refused = 0, tried = 0;
+  const auto expect_refused = [&](const std::vector<std::uint8_t>& bytes, const char* what) {
+    void* b = nullptr;
+    log_.clear();
+    ++tried;
+    const int st = in.deserialize_state(bytes, &b);
+    if (st == kFmiError && b == nullptr && log_.contains("cannot deserialize", kFmiError)) {
+      ++refused;
+    } else {
+      ADD_FAILURE() << what << " (" << bytes.size() << " bytes) was not refused: " << log_.all();
+      in.free_state(&b);
+    }
+  };
+  for (std::size_t n = 0; n < good.size(); ++n) {
+    expect_refused(std::vector<std::uint8_t>(good.begin(), good.begin() + static_cast<long>(n)),
+                   "truncation");
+  }
+  for (std::size_t extra : {1u, 7u, 8u, 100u}) {
+    std::vector<std::uint8_t> padded = good;
+    padded.resize(good.size() + extra, 0);
+    expect_refused(padded, "padding");
+  }
+  for (std::size_t i = 0; i < good.size(); ++i) {
+    std::vector<std::uint8_t> flipped = good;
+    flipped[i] ^= 0x10;
+    expect_refused(flipped, "corruption");
+  }
+  EXPECT_EQ(refused, tried);
   EXPECT_EQ(in.do_step(kDt, kDt), kFmiOk) << log_.all();  // unchanged: still at t = dt
 }
 

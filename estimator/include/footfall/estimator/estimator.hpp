@@ -38,6 +38,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -125,6 +126,22 @@ class Estimator {
   // different format, size or parameter set (nu, observer kind, cutoff, dt are checked).
   std::vector<double> serialize() const;
   void deserialize(std::span<const double> state);
+
+  // A cheap restore point for a tentative update: an FMU computes the estimate of the sample
+  // at its current communication point when an output is read, and redoes it when that
+  // sample's inputs are set again. Copies the mutable state except the transition log's
+  // ring (a few hundred bytes; no allocation once the checkpoint has been used).
+  // rollback() restores this estimator bit-identically to the moment of save_checkpoint(),
+  // provided at most one update() came in between (std::logic_error otherwise).
+  struct Checkpoint {
+    std::optional<MomentumObserver> observer;  // engaged by the first save_checkpoint()
+    std::array<Hysteresis, kNumLegs> hysteresis;
+    EventFsm::Checkpoint fsm;
+    bool has_time = false;
+    EstimatorOutput out;
+  };
+  void save_checkpoint(Checkpoint& cp) const;
+  void rollback(const Checkpoint& cp);
 
  private:
   void check_sizes(const DynamicsTerms& dyn) const;

@@ -110,6 +110,19 @@ class TransitionLog {
   int capacity() const { return static_cast<int>(ring_.size()); }
   void clear();
 
+  // A restore point (see Estimator::Checkpoint): the ring's bookkeeping plus the entries the
+  // next kMaxUndo pushes could overwrite, so undoing up to kMaxUndo pushes costs no copy of
+  // the whole ring.
+  static constexpr int kMaxUndo = 8;
+  struct Mark {
+    std::size_t head = 0, count = 0;
+    std::uint64_t total = 0;
+    std::array<Transition, kMaxUndo> overwritten{};  // ring slots head, head + 1, ...
+  };
+  void mark(Mark& m) const;
+  // Back to the mark; throws std::logic_error if more than kMaxUndo pushes came since.
+  void undo_to(const Mark& m);
+
   void save_state(StateWriter& out) const;
   void load_state(StateReader& in);
 
@@ -147,6 +160,14 @@ class EventFsm {
 
   void save_state(StateWriter& out) const;
   void load_state(StateReader& in);
+
+  // Restore point of the per-leg state and the log (one update() logs at most kNumLegs).
+  struct Checkpoint {
+    std::array<LegFsmState, kNumLegs> legs{};
+    TransitionLog::Mark log;
+  };
+  void save_checkpoint(Checkpoint& cp) const;
+  void rollback(const Checkpoint& cp);
 
  private:
   LegMode next_mode(const LegFsmState& leg, double t_s, bool s_phi, bool s_hat) const;

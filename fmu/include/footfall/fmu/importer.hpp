@@ -1,6 +1,7 @@
 // footfall's own FMU importer: unzips an .fmu (libzip) into a private temporary folder,
 // reads modelDescription.xml (fmiVersion 2.0 or 3.0, variables name -> value reference),
-// dlopens binaries/x86_64-linux/<modelIdentifier>.so and drives one or more co-simulation
+// dlopens the binary where the standard puts it for 64-bit Linux (FMI 2.0:
+// binaries/linux64/<modelIdentifier>.so; FMI 3.0: binaries/x86_64-linux/...) and drives one or more co-simulation
 // instances through a version-independent C++ wrapper. Errors are FmuError exceptions whose
 // message names the FMU, the call and, where there is one, the variable; the FMU's own log
 // messages reach a LogHandler (and the last error message is quoted in the exception).
@@ -31,6 +32,10 @@ struct XmlElement {
 };
 // Throws FmuError("XML: <what> at line N") on malformed input.
 XmlElement parse_xml(std::string_view text);
+
+// The folder under binaries/ of a 64-bit Linux binary, as the standard names it: "linux64"
+// (FMI 2.0.x section 2.3), "x86_64-linux" (FMI 3.0, platform tuple).
+std::string_view platform_folder(int fmi_version);
 
 // ---- modelDescription.xml ----
 struct ModelVariable {

@@ -38,12 +38,13 @@ enum class Var : int {
   kQJoint, kQdJoint, kTauJoint, kQuatWB, kWB, kPWB, kVWB, kSPhi, kPhi,
   // outputs
   kPContact, kPPhase, kPHeight, kPForce, kSHat, kFHatW, kMode, kHoldFoot, kBalanceAvailable,
-  kExtendToGround, kForceRegularized, kSigmaMinJ, kTauD, kStatus, kTransitions,
+  kExtendToGround, kForceRegularized, kSigmaMinJ, kTauD, kStatus, kTransitions, kForceValid,
+  kResynced,
   // parameters
   kObserverKind, kCutoffHz, kSamplePeriod, kSigmaThreshold, kDampingMax,
   kMuC0, kVarC0, kMuC1, kVarC1, kMuCbar0, kVarCbar0, kMuCbar1, kVarCbar1,
   kMuZg, kVarZg, kMuFc, kVarFc, kVarW, kVarV1, kVarV2, kOnLevel, kOffLevel,
-  kTDelay, kSearchTimeout, kStartInStance, kLogCapacity, kGravity, kUrdf,
+  kTDelay, kSearchTimeout, kStartInStance, kLogCapacity, kGravity, kUrdf, kSigmaValid,
   kCount
 };
 inline constexpr int kNumVars = static_cast<int>(Var::kCount);
@@ -84,14 +85,15 @@ inline constexpr std::string_view kDefaultUrdf = "cheetah3.urdf";
 // clang-format off
 inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
   {Var::kTime, "time", 0, Causality::kIndependent, Variability::kContinuous, VarType::kFloat64, {0, 0}, "s",
-   "Simulation time; the estimator's sample time is startTime + k * sample_period after the k-th doStep"},
-  // ---- inputs: the sample taken at the END of the communication step (t + h) ----
+   "Simulation time: the current communication point (startTime, then t + h after doStep(t, h)); the "
+   "estimator's sample time is startTime + k * sample_period at the k-th point"},
+  // ---- inputs: the sample taken at the current communication point t ----
   {Var::kQJoint, "q_joint", 100, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {12, 0}, "rad",
    "Joint angles (encoders), leg-major FR, FL, RR, RL x (abad, hip, knee)"},
   {Var::kQdJoint, "qd_joint", 120, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {12, 0}, "rad/s",
    "Joint rates, same order as q_joint"},
   {Var::kTauJoint, "tau_joint", 140, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {12, 0}, "N.m",
-   "Joint torques that acted over the step (t, t + h] (commanded at t and held), same order as q_joint"},
+   "Joint torques that acted over the previous step (t - h, t] (commanded at t - h and held), same order as q_joint"},
   {Var::kQuatWB, "quat_WB", 160, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {4, 0}, "",
    "Trunk orientation R_WB as a unit quaternion (w, x, y, z) (IMU attitude); normalized by the FMU",
    0.0, detail::kQuatStart},
@@ -105,7 +107,8 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
    "Scheduled contact per leg (gait schedule): true = scheduled stance"},
   {Var::kPhi, "phi", 210, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {4, 0}, "",
    "Subphase per leg in [0, 1] of its scheduled stance or swing"},
-  // ---- outputs: the estimate at the sample time t + h ----
+  // ---- outputs: the estimate for the sample at the current communication point t (direct
+  //      feedthrough: computed from the inputs at t when first read after they were set) ----
   {Var::kPContact, "p_contact", 300, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "",
    "Fused contact probability P(c) per leg, in [0, 1]"},
   {Var::kPPhase, "p_phase", 310, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "",
@@ -136,6 +139,10 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
    "Status of the last estimator update: 0 ok, 1 rejected (non-finite), 2 rejected (time)"},
   {Var::kTransitions, "fsm_transitions", 461, Causality::kOutput, Variability::kDiscrete, VarType::kInt32, {0, 0}, "",
    "FSM transitions made by the last accepted sample"},
+  {Var::kForceValid, "force_valid", 470, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
+   "Per leg: sigma_min_J >= force_sigma_valid and the force is finite; false: the force model is dropped from P(c)"},
+  {Var::kResynced, "resynced", 480, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {0, 0}, "",
+   "The last accepted sample came after a gap (refused samples): the observer bridged it"},
   // ---- parameters (fixed: settable after instantiation and in initialization mode) ----
   {Var::kObserverKind, "observer_kind", 500, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
    "Momentum observer: 0 continuous (eq. 3), 1 discrete (eq. 10), 2 integral",
@@ -194,6 +201,9 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
    "Gravity magnitude of the estimator's model (along -z World)", kDefaultGravity},
   {Var::kUrdf, "urdf", 527, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
    "Robot model: URDF file name relative to the FMU's resources/ folder", 0.0, nullptr, kDefaultUrdf},
+  {Var::kSigmaValid, "force_sigma_valid", 528, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Below this smallest singular value of J_leg the foot force is flagged invalid (force_valid)",
+   detail::kDefaults.force_map.sigma_valid_m},
 }};
 // clang-format on
 

@@ -1,0 +1,99 @@
+// Estimator::Checkpoint: a tentative update followed by rollback() leaves the estimator
+// bit-identical (serialize() equal, the same future outputs) to one that never made it,
+// including the transition log when its ring is full and the update's transitions
+// overwrote its oldest entries. This is what lets the FMU compute the estimate of the sample
+// at the current communication point when an output is read and redo it when the inputs at
+// that point are set again (fmu/src/instance.hpp).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "footfall/estimator/estimator.hpp"
+#include "test_support.hpp"
+
+namespace fe = footfall::estimator;
+using fe::testing::FakeQuadruped;
+
+namespace {
+
+constexpr double kDt = 1e-3;
+
+struct Tick {
+  fe::DynamicsTerms dyn;
+  std::array<bool, 4> s_phi;
+  std::array<double, 4> phi;
+};
+
+// A trot-like stream: diagonal pairs swap every 150 ticks, the ground pushes on stance feet,
+// so the FSM logs transitions regularly.
+std::vector<Tick> trot_stream(int ticks) {
+  FakeQuadruped robot(kDt);
+  std::vector<Tick> out;
+  for (int k = 0; k < ticks; ++k) {
+    const bool a_stance = (k / 150) % 2 == 0;
+    std::array<Eigen::Vector3d, 4> f_W;
+    Tick t;
+    for (int i = 0; i < 4; ++i) {
+      const bool stance = (i == 0 || i == 3) == a_stance;
+      f_W[i] = stance ? Eigen::Vector3d(0.0, 0.0, 200.0) : Eigen::Vector3d::Zero();
+      t.s_phi[i] = stance;
+      t.phi[i] = (k % 150) / 150.0;
+    }
+    Eigen::VectorXd Stau(18);
+    for (int j = 0; j < 18; ++j) Stau[j] = 2.0 * std::sin(0.03 * k + j);
+    t.dyn = k == 0 ? robot.terms() : robot.step(Stau, f_W);
+    out.push_back(t);
+  }
+  return out;
+}
+
+void update(fe::Estimator& e, int k, const Tick& t) { e.update(k * kDt, t.dyn, t.s_phi, t.phi); }
+
+// log_capacity 3: the ring is full after a few hundred ticks, so rolled-back transitions
+// overwrote older entries that must come back.
+class Checkpoint : public ::testing::TestWithParam<int> {};
+
+TEST_P(Checkpoint, RollbackUndoesATentativeUpdateBitIdentically) {
+  fe::EstimatorParams p;
+  p.fsm.log_capacity = GetParam();
+  const auto stream = trot_stream(1500);
+  const auto garbage = trot_stream(1700);  // other samples for the tentative updates
+  fe::Estimator plain(p), tentative(p);
+  fe::Estimator::Checkpoint cp;
+  int rolled_back_transitions = 0;
+  for (int k = 0; k < 1500; ++k) {
+    update(plain, k, stream[k]);
+    // A tentative update with other inputs, undone; then the real one.
+    tentative.save_checkpoint(cp);
+    update(tentative, k, garbage[k + 200]);
+    rolled_back_transitions += tentative.output().transitions;
+    tentative.rollback(cp);
+    update(tentative, k, stream[k]);
+    ASSERT_EQ(tentative.serialize(), plain.serialize()) << "tick " << k;
+  }
+  EXPECT_GT(plain.transitions().total(), 20u);
+  EXPECT_GT(rolled_back_transitions, 0);
+  if (GetParam() < 10) {
+    EXPECT_GT(plain.transitions().dropped(), 0u) << "the ring should be full";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(LogCapacity, Checkpoint, ::testing::Values(3, 256));
+
+TEST(Checkpoint, RollingBackTwoUpdatesIsRefusedOrExact) {
+  const auto stream = trot_stream(400);
+  fe::Estimator e;
+  fe::Estimator::Checkpoint cp;
+  EXPECT_THROW(e.rollback(cp), std::logic_error);  // no checkpoint saved yet
+  for (int k = 0; k < 300; ++k) update(e, k, stream[k]);
+  const std::vector<double> before = e.serialize();
+  e.save_checkpoint(cp);
+  update(e, 300, stream[300]);
+  update(e, 301, stream[301]);
+  e.rollback(cp);  // two updates with few transitions: within kMaxUndo, exact
+  EXPECT_EQ(e.serialize(), before);
+}
+
+}  // namespace

@@ -1,0 +1,192 @@
+// The .fmu archives against the standards' text, read with libzip and plain text matching,
+// independently of footfall's importer (a packaging error shared by the exporter and the
+// importer went unnoticed before: both used the FMI 3 platform folder for FMI 2):
+//  * FMI 2.0.x section 2.3: the 64-bit Linux binary is binaries/linux64/<modelIdentifier>.so.
+//  * FMI 3.0 section 2.5.1.4: binaries/<platform tuple>/, x86_64-linux for 64-bit Linux.
+//  * Both: modelDescription.xml at the archive root, fmiVersion "2.0" / "3.0".
+//  * ModelStructure (FMI 2.0 section 3.1.4, FMI 3.0 section 2.4.8): every output is listed,
+//    with the inputs it depends on at the same communication point (here: all of them, the
+//    estimator is direct feedthrough); FMI 2 by 1-based ScalarVariable index, FMI 3 by value
+//    reference. FMI 3 declares no fixedInternalStepSize (the step is the parameter
+//    sample_period).
+// And the importer looks where the standard says, per version: an FMU laid out with the other
+// version's folder is refused with a message naming the path it looked for.
+#include <gtest/gtest.h>
+#include <zip.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iterator>
+#include <regex>
+#include <sstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "fmu_test_util.hpp"
+
+namespace footfall::fmu {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> zip_entries(const std::string& path) {
+  int err = 0;
+  zip_t* z = zip_open(path.c_str(), ZIP_RDONLY, &err);
+  EXPECT_NE(z, nullptr) << path;
+  std::vector<std::string> names;
+  if (z == nullptr) return names;
+  const zip_int64_t n = zip_get_num_entries(z, 0);
+  for (zip_int64_t i = 0; i < n; ++i) names.emplace_back(zip_get_name(z, i, 0));
+  zip_close(z);
+  return names;
+}
+
+std::string zip_text(const std::string& path, const std::string& entry) {
+  int err = 0;
+  zip_t* z = zip_open(path.c_str(), ZIP_RDONLY, &err);
+  if (z == nullptr) return {};
+  std::string text;
+  zip_stat_t st;
+  if (zip_stat(z, entry.c_str(), 0, &st) == 0) {
+    zip_file_t* f = zip_fopen(z, entry.c_str(), 0);
+    text.resize(st.size);
+    if (f != nullptr) {
+      zip_fread(f, text.data(), st.size);
+      zip_fclose(f);
+    }
+  }
+  zip_close(z);
+  return text;
+}
+
+std::string attr(const std::string& element, const std::string& name) {
+  std::smatch m;
+  const std::regex re("\\s" + name + "=\"([^\"]*)\"");
+  return std::regex_search(element, m, re) ? m[1].str() : std::string();
+}
+
+std::vector<std::string> elements(const std::string& xml, const std::string& tag) {
+  std::vector<std::string> out;
+  const std::regex re("<" + tag + "\\s[^>]*>");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator(); ++it)
+    out.push_back(it->str());
+  return out;
+}
+
+struct Expected {
+  int version;
+  const char* id;
+  const char* platform;
+};
+const Expected kFmus[] = {{2, "footfall_estimator", "linux64"},
+                          {3, "footfall_estimator_fmi3", "x86_64-linux"}};
+
+class Layout : public ::testing::TestWithParam<Expected> {};
+
+TEST_P(Layout, BinaryFolderIsTheStandardsPlatformName) {
+  const Expected e = GetParam();
+  const std::string path = test::fmu_path(e.version);
+  const auto names = zip_entries(path);
+  const std::set<std::string> have(names.begin(), names.end());
+  EXPECT_TRUE(have.count("modelDescription.xml")) << path;
+  const std::string bin = std::string("binaries/") + e.platform + "/" + e.id + ".so";
+  EXPECT_TRUE(have.count(bin)) << path << " has no " << bin;
+  for (const std::string& n : names) {
+    if (n.rfind("binaries/", 0) != 0 || n == "binaries/") continue;
+    EXPECT_EQ(n.rfind(std::string("binaries/") + e.platform + "/", 0), 0u)
+        << path << ": " << n << " is outside binaries/" << e.platform << "/";
+  }
+  const std::string xml = zip_text(path, "modelDescription.xml");
+  const auto root = elements(xml, "fmiModelDescription");
+  ASSERT_EQ(root.size(), 1u);
+  EXPECT_EQ(attr(root[0], "fmiVersion"), e.version == 2 ? "2.0" : "3.0");
+  const auto cs = elements(xml, "CoSimulation");
+  ASSERT_EQ(cs.size(), 1u);
+  EXPECT_EQ(attr(cs[0], "modelIdentifier"), e.id);
+}
+
+TEST_P(Layout, OutputsDeclareTheirDirectFeedthroughFromTheInputs) {
+  const Expected e = GetParam();
+  const std::string xml = zip_text(test::fmu_path(e.version), "modelDescription.xml");
+  const std::string vars = xml.substr(xml.find("<ModelVariables>"),
+                                      xml.find("</ModelVariables>") - xml.find("<ModelVariables>"));
+  std::set<std::string> inputs, outputs;  // FMI 2: 1-based indices; FMI 3: value references
+  if (e.version == 2) {
+    const auto sv = elements(vars, "ScalarVariable");
+    for (std::size_t i = 0; i < sv.size(); ++i) {
+      const std::string c = attr(sv[i], "causality");
+      if (c == "input") inputs.insert(std::to_string(i + 1));
+      if (c == "output") outputs.insert(std::to_string(i + 1));
+    }
+  } else {
+    for (const char* tag : {"Float64", "Int32", "Boolean", "String"}) {
+      for (const std::string& v : elements(vars, tag)) {
+        const std::string c = attr(v, "causality");
+        if (c == "input") inputs.insert(attr(v, "valueReference"));
+        if (c == "output") outputs.insert(attr(v, "valueReference"));
+      }
+    }
+  }
+  ASSERT_EQ(inputs.size(), e.version == 2 ? 57u : 9u);
+  const std::string structure = xml.substr(xml.find("<ModelStructure>"));
+  const std::string block =
+      e.version == 2 ? structure.substr(0, structure.find("</Outputs>")) : structure;
+  std::set<std::string> listed;
+  for (const std::string& u : elements(block, e.version == 2 ? "Unknown" : "Output")) {
+    const std::string who = attr(u, e.version == 2 ? "index" : "valueReference");
+    listed.insert(who);
+    std::istringstream deps(attr(u, "dependencies"));
+    std::set<std::string> d{std::istream_iterator<std::string>(deps), {}};
+    EXPECT_EQ(d, inputs) << "output " << who << " should depend on every input";
+  }
+  EXPECT_EQ(listed, outputs);
+  if (e.version == 3) {
+    EXPECT_EQ(attr(elements(xml, "CoSimulation")[0], "fixedInternalStepSize"), "");
+  }
+}
+
+// A copy of the FMU with its binary folder renamed to the other version's platform name.
+std::string misplaced_copy(const Expected& e, const fs::path& dir) {
+  const fs::path copy = dir / (std::string(e.id) + "_misplaced.fmu");
+  fs::copy_file(test::fmu_path(e.version), copy, fs::copy_options::overwrite_existing);
+  const std::string wrong = e.version == 2 ? "x86_64-linux" : "linux64";
+  int err = 0;
+  zip_t* z = zip_open(copy.c_str(), 0, &err);
+  EXPECT_NE(z, nullptr);
+  const std::string right = std::string("binaries/") + e.platform + "/";
+  const zip_int64_t n = zip_get_num_entries(z, 0);
+  for (zip_int64_t i = 0; i < n; ++i) {
+    const std::string name = zip_get_name(z, i, 0);
+    if (name.rfind(right, 0) == 0) {
+      const std::string renamed = "binaries/" + wrong + "/" + name.substr(right.size());
+      EXPECT_EQ(zip_file_rename(z, static_cast<zip_uint64_t>(i), renamed.c_str(), 0), 0);
+    }
+  }
+  EXPECT_EQ(zip_close(z), 0);
+  return copy.string();
+}
+
+TEST_P(Layout, ImporterRefusesTheOtherVersionsFolderNamingThePath) {
+  const Expected e = GetParam();
+  const fs::path dir = fs::temp_directory_path() /
+                       ("footfall_layout_test_" + std::to_string(::getpid()) + "_" + e.id);
+  fs::create_directories(dir);
+  const std::string copy = misplaced_copy(e, dir);
+  try {
+    const Fmu fmu(copy);
+    ADD_FAILURE() << "the importer loaded " << copy;
+  } catch (const FmuError& err) {
+    const std::string expected = std::string("binaries/") + e.platform + "/" + e.id + ".so";
+    EXPECT_NE(std::string(err.what()).find(expected), std::string::npos) << err.what();
+  }
+  EXPECT_NO_THROW(Fmu(test::fmu_path(e.version)));  // the standard layout loads
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fmi, Layout, ::testing::ValuesIn(kFmus),
+                         [](const auto& info) { return "fmi" + std::to_string(info.param.version); });
+
+}  // namespace
+}  // namespace footfall::fmu
