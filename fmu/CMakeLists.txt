@@ -22,7 +22,7 @@ add_library(footfall_fmu_table STATIC src/variables.cpp)
 target_include_directories(footfall_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_fmu_table PUBLIC footfall::estimator PRIVATE footfall_options)
 
-add_library(footfall_fmu_pipeline STATIC src/sensor_estimator.cpp)
+add_library(footfall_fmu_pipeline STATIC src/sensor_estimator.cpp src/signals.cpp)
 target_link_libraries(footfall_fmu_pipeline
   PUBLIC footfall_fmu_table footfall::model footfall::estimator PRIVATE footfall_options)
 

@@ -1,4 +1,5 @@
 #include "footfall/fmu/fmu_estimator.hpp"
+#include "footfall/fmu/signals.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -100,50 +101,28 @@ void FmuEstimator::resolve_vrs() {
 void FmuEstimator::set_parameters(const estimator::EstimatorParams& p, double gravity,
                                   const std::string& urdf) {
   FmuInstance& in = *instance_;
-  const auto set_f = [&](const char* name, double v) {
-    const std::uint32_t vr = in.vr(name);
-    in.check(in.set_float64(&vr, 1, &v, 1), std::string("setting parameter ") + name);
-  };
-  const auto set_i = [&](const char* name, std::int32_t v) {
-    const std::uint32_t vr = in.vr(name);
-    in.check(in.set_int32(&vr, 1, &v, 1), std::string("setting parameter ") + name);
-  };
-  set_i("observer_kind", static_cast<std::int32_t>(p.observer.kind));
-  set_f("cutoff_hz", p.observer.cutoff_hz);
-  set_f("sample_period", p.observer.dt);
-  set_f("force_sigma_threshold", p.force_map.sigma_threshold_m);
-  set_f("force_damping_max", p.force_map.damping_max_m);
-  set_f("force_sigma_valid", p.force_map.sigma_valid_m);
-  set_f("phase_mu_c0", p.contact.phase.mu_c0);
-  set_f("phase_var_c0", p.contact.phase.var_c0);
-  set_f("phase_mu_c1", p.contact.phase.mu_c1);
-  set_f("phase_var_c1", p.contact.phase.var_c1);
-  set_f("phase_mu_cbar0", p.contact.phase.mu_cbar0);
-  set_f("phase_var_cbar0", p.contact.phase.var_cbar0);
-  set_f("phase_mu_cbar1", p.contact.phase.mu_cbar1);
-  set_f("phase_var_cbar1", p.contact.phase.var_cbar1);
-  set_f("height_mu_zg", p.contact.height.mu_zg_m);
-  set_f("height_var_zg", p.contact.height.var_zg_m2);
-  set_f("force_mu_fc", p.contact.force.mu_fc_N);
-  set_f("force_var_fc", p.contact.force.var_fc_N2);
-  set_f("fusion_var_w", p.contact.fusion.var_w);
-  set_f("fusion_var_v1", p.contact.fusion.var_v1);
-  set_f("fusion_var_v2", p.contact.fusion.var_v2);
-  set_f("hysteresis_on", p.hysteresis.on_level);
-  set_f("hysteresis_off", p.hysteresis.off_level);
-  set_f("t_delay", p.fsm.t_delay_s);
-  set_f("search_timeout", p.fsm.search_timeout_s);
-  {
-    const std::uint32_t vr = in.vr("start_in_stance");
-    const bool v = p.fsm.start_in_stance;
-    in.check(in.set_bool(&vr, 1, &v, 1), "setting parameter start_in_stance");
-  }
-  set_i("fsm_log_capacity", p.fsm.log_capacity);
-  set_f("gravity", gravity);
-  {
-    const std::uint32_t vr = in.vr("urdf");
-    const char* v = urdf.c_str();
-    in.check(in.set_string(&vr, 1, &v, 1), "setting parameter urdf");
+  for (const ParameterValue& pv : parameter_values(p, gravity, urdf)) {
+    const VariableDef& v = var(pv.id);
+    const std::uint32_t vr = in.vr(v.name);
+    const std::string what = "setting parameter " + std::string(v.name);
+    switch (v.type) {
+      case VarType::kFloat64: in.check(in.set_float64(&vr, 1, &pv.number, 1), what); break;
+      case VarType::kInt32: {
+        const auto x = static_cast<std::int32_t>(pv.number);
+        in.check(in.set_int32(&vr, 1, &x, 1), what);
+        break;
+      }
+      case VarType::kBoolean: {
+        const bool x = pv.number != 0.0;
+        in.check(in.set_bool(&vr, 1, &x, 1), what);
+        break;
+      }
+      case VarType::kString: {
+        const char* x = pv.text.c_str();
+        in.check(in.set_string(&vr, 1, &x, 1), what);
+        break;
+      }
+    }
   }
 }
 

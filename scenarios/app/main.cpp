@@ -143,6 +143,9 @@ static int run_cli(int argc, char** argv) {
   cmd_run->add_flag("--determinism", run_opt.determinism_check, "repeat one run, compare traces bit for bit");
   cmd_run->add_flag("!--no-progress", run_opt.progress, "no progress line on stderr");
   cmd_run->add_flag("--fresh", run_opt.fresh, "delete earlier results in --out instead of resuming");
+  cmd_run->add_option("--fmu-inputs", run_opt.fmu_inputs_dir,
+                      "also write each run's estimator input signals (CSV for fmusim / FMPy), "
+                      "the in-process estimator's outputs and the FMU parameters into DIR");
   auto* cmd_suite = app.add_subcommand("suite", "run every scenario of DIR in parallel");
   cmd_suite->add_option("DIR", suite_dir, "scenario directory (default: the shipped suite)");
   cmd_suite->add_option("--out", suite_opt.out_dir, "output directory (JSON summaries, traces)");

@@ -1,5 +1,7 @@
 #include "footfall/scenarios/suite.hpp"
 
+#include "footfall/scenarios/fmu_signals.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -733,6 +735,23 @@ void remove_stale_temps(const std::string& dir, const std::vector<std::string>& 
 
 }  // namespace
 
+namespace {
+// --fmu-inputs: every run must be one the FMU can compute, and the folder must be usable.
+void check_fmu_signals(const std::vector<ScenarioFile>& scenarios, const SuiteOptions& opt,
+                       std::vector<std::string>& errors) {
+  for (const ScenarioFile& sf : scenarios) {
+    const std::string why = fmu_signals_unsupported(sf.config);
+    if (!why.empty())
+      errors.push_back("--fmu-inputs: " + sf.path + ": scenario '" + sf.name + "': " + why);
+  }
+  std::error_code ec;
+  fsys::create_directories(opt.fmu_inputs_dir, ec);
+  if (ec || !fsys::is_directory(opt.fmu_inputs_dir, ec))
+    errors.push_back("--fmu-inputs: cannot create the directory '" + opt.fmu_inputs_dir +
+                     "': " + (ec ? ec.message() : std::string("not a directory")));
+}
+}  // namespace
+
 SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::ostream& out = opt.out ? *opt.out : std::cout;
@@ -758,6 +777,7 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
     if (std::none_of(scenarios.begin(), scenarios.end(),
                      [&](const ScenarioFile& s) { return s.name == name; }))
       rep.file_errors.push_back("--only: no scenario named '" + name + "'");
+  if (!opt.fmu_inputs_dir.empty()) check_fmu_signals(scenarios, opt, rep.file_errors);
   if (!rep.file_errors.empty()) {
     for (const auto& e : rep.file_errors) err << "footfall: error: " << e << "\n";
     err << "footfall: " << rep.file_errors.size()
@@ -847,7 +867,8 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
       RunReport& r = rep.runs[i];
       const std::string stem = (fsys::path(opt.out_dir) / output_stem(r)).string();
       std::string why;
-      if (!opt.fresh && i != pick && try_resume(r, stem, opt.write_traces, why)) {
+      if (!opt.fresh && opt.fmu_inputs_dir.empty() && i != pick &&
+          try_resume(r, stem, opt.write_traces, why)) {
         r.state = RunState::kDone;
         r.resumed = true;
         for (const Job& j : jobs)
@@ -899,6 +920,7 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
       SimulationConfig cfg = job.file->config_for(job.mode);
       const bool want_trace = job.keep_trace || job.slot < 0 || opt.write_traces;
       cfg.record_trace = want_trace;
+      cfg.record_estimator_inputs = !opt.fmu_inputs_dir.empty() && job.slot >= 0;
       if (job.slot >= 0) {
         std::lock_guard<std::mutex> lock(mu);
         rep.runs[job.slot].state = RunState::kRunning;
@@ -932,6 +954,16 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
         r.state = state;
         if (state == RunState::kDone)
           r.checks = check_expectations(job.file->expectations_for(job.mode), r.result);
+        if (cfg.record_estimator_inputs && !threw) {
+          try {
+            for (auto& w : write_fmu_signals(cfg, r.result, opt.fmu_inputs_dir, output_stem(r)))
+              written.push_back(std::move(w));
+          } catch (const std::exception& e) {
+            out_error = e.what();
+          }
+          r.result.estimator_inputs = {};
+          r.result.true_contact = {};
+        }
         if (!opt.out_dir.empty()) {
           // Each file is whole or absent (AtomicFile). The trace first, so that the JSON
           // (which resuming trusts) can say whether its trace could be written.

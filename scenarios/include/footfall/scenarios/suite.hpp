@@ -54,6 +54,9 @@ struct SuiteOptions {
   std::ostream* out = nullptr;    // summary table; nullptr = std::cout
   std::ostream* err = nullptr;    // progress and messages; nullptr = std::cerr
   bool fresh = false;             // delete earlier outputs in out_dir first (default: resume)
+  // Non-empty: every run (none resumed) also writes its estimator's input signals and the
+  // in-process estimator's outputs for checking the FMU in another tool (fmu_signals.hpp).
+  std::string fmu_inputs_dir;
   const std::atomic<int>* stop = nullptr;  // stop flag (interrupt.hpp); nullptr = never
 };
 

@@ -1,0 +1,86 @@
+#include "footfall/fmu/signals.hpp"
+
+#include <stdexcept>
+
+namespace footfall::fmu {
+
+double input_value(const SensorSample& s, Var id, int e) {
+  switch (id) {
+    case Var::kQJoint: return s.q_joint(e);
+    case Var::kQdJoint: return s.qd_joint(e);
+    case Var::kTauJoint: return s.tau_joint(e);
+    case Var::kQuatWB: return s.quat_WB(e);
+    case Var::kWB: return s.w_B(e);
+    case Var::kPWB: return s.p_WB(e);
+    case Var::kVWB: return s.v_WB(e);
+    case Var::kSPhi: return s.s_phi[e] ? 1.0 : 0.0;
+    case Var::kPhi: return s.phi[e];
+    default: break;
+  }
+  throw std::invalid_argument("input_value: '" + std::string(var(id).name) + "' is not an input");
+}
+
+double output_value(const estimator::EstimatorOutput& out, Var id, int e) {
+  const auto b = [](bool x) { return x ? 1.0 : 0.0; };
+  const auto& leg = out.legs[e < estimator::kNumLegs ? e : 0];
+  switch (id) {
+    case Var::kPContact: return leg.p_contact;
+    case Var::kPPhase: return leg.p_phase;
+    case Var::kPHeight: return leg.p_height;
+    case Var::kPForce: return leg.p_force;
+    case Var::kSHat: return b(leg.s_hat);
+    case Var::kFHatW: return out.legs[e / 3].f_hat_W(e % 3);
+    case Var::kMode: return static_cast<double>(static_cast<int>(leg.mode));
+    case Var::kHoldFoot: return b(leg.hold_foot);
+    case Var::kBalanceAvailable: return b(leg.balance_available);
+    case Var::kExtendToGround: return b(leg.extend_to_ground);
+    case Var::kForceRegularized: return b(leg.force_regularized);
+    case Var::kSigmaMinJ: return leg.sigma_min_J_m;
+    case Var::kTauD: return out.tau_d(e);
+    case Var::kStatus: return static_cast<double>(static_cast<int>(out.status));
+    case Var::kTransitions: return static_cast<double>(out.transitions);
+    case Var::kForceValid: return b(leg.force_valid);
+    case Var::kResynced: return b(out.resynced);
+    default: break;
+  }
+  throw std::invalid_argument("output_value: '" + std::string(var(id).name) + "' is not an output");
+}
+
+std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p, double gravity,
+                                             const std::string& urdf) {
+  const auto& ph = p.contact.phase;
+  std::vector<ParameterValue> v = {
+      {Var::kObserverKind, static_cast<double>(static_cast<int>(p.observer.kind)), {}},
+      {Var::kCutoffHz, p.observer.cutoff_hz, {}},
+      {Var::kSamplePeriod, p.observer.dt, {}},
+      {Var::kSigmaThreshold, p.force_map.sigma_threshold_m, {}},
+      {Var::kDampingMax, p.force_map.damping_max_m, {}},
+      {Var::kMuC0, ph.mu_c0, {}},
+      {Var::kVarC0, ph.var_c0, {}},
+      {Var::kMuC1, ph.mu_c1, {}},
+      {Var::kVarC1, ph.var_c1, {}},
+      {Var::kMuCbar0, ph.mu_cbar0, {}},
+      {Var::kVarCbar0, ph.var_cbar0, {}},
+      {Var::kMuCbar1, ph.mu_cbar1, {}},
+      {Var::kVarCbar1, ph.var_cbar1, {}},
+      {Var::kMuZg, p.contact.height.mu_zg_m, {}},
+      {Var::kVarZg, p.contact.height.var_zg_m2, {}},
+      {Var::kMuFc, p.contact.force.mu_fc_N, {}},
+      {Var::kVarFc, p.contact.force.var_fc_N2, {}},
+      {Var::kVarW, p.contact.fusion.var_w, {}},
+      {Var::kVarV1, p.contact.fusion.var_v1, {}},
+      {Var::kVarV2, p.contact.fusion.var_v2, {}},
+      {Var::kOnLevel, p.hysteresis.on_level, {}},
+      {Var::kOffLevel, p.hysteresis.off_level, {}},
+      {Var::kTDelay, p.fsm.t_delay_s, {}},
+      {Var::kSearchTimeout, p.fsm.search_timeout_s, {}},
+      {Var::kStartInStance, p.fsm.start_in_stance ? 1.0 : 0.0, {}},
+      {Var::kLogCapacity, static_cast<double>(p.fsm.log_capacity), {}},
+      {Var::kGravity, gravity, {}},
+      {Var::kUrdf, 0.0, urdf},
+      {Var::kSigmaValid, p.force_map.sigma_valid_m, {}},
+  };
+  return v;
+}
+
+}  // namespace footfall::fmu
