@@ -74,8 +74,13 @@ std::vector<std::uint32_t> vrs_of(const FmuInstance& in, int version,
   return out;
 }
 
+// The value transfer of one tick without the estimator's work: the inputs' set calls alone
+// (range(1) = 0) and the outputs' get calls alone (range(1) = 1; the outputs were computed
+// before the loop, so these gets only copy; a get after a set would compute the estimate:
+// the outputs are direct feedthrough). Value transfer per tick = set + get.
 void BM_FmuIo(benchmark::State& state) {
   const int version = static_cast<int>(state.range(0));
+  const bool gets = state.range(1) == 1;
   FmuEstimator e(test::fmu_path(version), {});
   e.update(0.0, samples()[0]);  // initialize: step mode
   FmuInstance& in = e.instance();
@@ -109,12 +114,18 @@ void BM_FmuIo(benchmark::State& state) {
   f_in[36] = 1.0;  // quat w
   std::vector<std::int32_t> i_out(6);
   bool b_in[4] = {true, false, true, false}, b_out[20];
+  const auto set_all = [&] {
+    return in.set_float64(in_f64.data(), in_f64.size(), f_in.data(), f_in.size()) |
+           in.set_bool(in_bool.data(), in_bool.size(), b_in, 4);
+  };
+  const auto get_all = [&] {
+    return in.get_float64(out_f64.data(), out_f64.size(), f_out.data(), f_out.size()) |
+           in.get_int32(out_i32.data(), out_i32.size(), i_out.data(), i_out.size()) |
+           in.get_bool(out_bool.data(), out_bool.size(), b_out, 20);
+  };
+  if (gets && (set_all() | get_all()) != 0) state.SkipWithError("an FMI call failed");
   for (auto _ : state) {
-    int st = in.set_float64(in_f64.data(), in_f64.size(), f_in.data(), f_in.size());
-    st |= in.set_bool(in_bool.data(), in_bool.size(), b_in, 4);
-    st |= in.get_float64(out_f64.data(), out_f64.size(), f_out.data(), f_out.size());
-    st |= in.get_int32(out_i32.data(), out_i32.size(), i_out.data(), i_out.size());
-    st |= in.get_bool(out_bool.data(), out_bool.size(), b_out, 20);
+    const int st = gets ? get_all() : set_all();
     if (st != 0) {
       state.SkipWithError(("an FMI call failed: " + in.last_error()).c_str());
       break;
@@ -126,7 +137,8 @@ void BM_FmuIo(benchmark::State& state) {
 
 BENCHMARK(BM_InProcess)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Fmu)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FmuIo)->Arg(2)->Arg(3)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_FmuIo)->Args({2, 0})->Args({2, 1})->Args({3, 0})->Args({3, 1})
+    ->Unit(benchmark::kNanosecond);
 
 class Collector : public benchmark::ConsoleReporter {
  public:
@@ -191,13 +203,15 @@ int main(int argc, char** argv) {
           "(medians; mins %.3f) target <= 1.1: %s\n",
           name, med, mn, med / in_med, mn / in_min, med / in_med <= 1.1 ? "met" : "NOT met");
     }
-    for (const char* name : {"BM_FmuIo/2", "BM_FmuIo/3"}) {
-      const auto f = t.find(name);
-      if (f == t.end()) continue;
+    for (const char* v : {"2", "3"}) {
+      const auto set = t.find(std::string("BM_FmuIo/") + v + "/0");
+      const auto get = t.find(std::string("BM_FmuIo/") + v + "/1");
+      if (set == t.end() || get == t.end()) continue;
+      const double ns = median(set->second) + median(get->second);
       std::printf(
-          "per tick: %s (value transfer only, no doStep) median %.0f ns = %.1f %% of "
-          "in-process\n",
-          name, median(f->second), 100.0 * median(f->second) / in_med);
+          "per tick: FMI %s value transfer (set inputs + get outputs, no estimator work) "
+          "median %.0f ns = %.1f %% of in-process\n",
+          v, ns, 100.0 * ns / in_med);
     }
   }
   benchmark::Shutdown();
