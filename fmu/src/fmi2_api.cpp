@@ -175,9 +175,11 @@ void fmi2FreeInstance(fmi2Component c) {
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean /*toleranceDefined*/,
                                fmi2Real /*tolerance*/, fmi2Real startTime,
-                               fmi2Boolean /*stopTimeDefined*/, fmi2Real /*stopTime*/) {
-  return guarded(c, "fmi2SetupExperiment",
-                 [&](Instance& i) { return i.setup_experiment("fmi2SetupExperiment", startTime); });
+                               fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
+  return guarded(c, "fmi2SetupExperiment", [&](Instance& i) {
+    return i.setup_experiment("fmi2SetupExperiment", startTime, stopTimeDefined != fmi2False,
+                              stopTime);
+  });
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) {

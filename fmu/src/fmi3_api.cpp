@@ -184,10 +184,10 @@ void fmi3FreeInstance(fmi3Instance c) {
 
 fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean /*toleranceDefined*/,
                                        fmi3Float64 /*tolerance*/, fmi3Float64 startTime,
-                                       fmi3Boolean /*stopTimeDefined*/,
-                                       fmi3Float64 /*stopTime*/) {
+                                       fmi3Boolean stopTimeDefined, fmi3Float64 stopTime) {
   return guarded(c, "fmi3EnterInitializationMode", [&](Instance& i) {
-    const Status st = i.setup_experiment("fmi3EnterInitializationMode", startTime);
+    const Status st =
+        i.setup_experiment("fmi3EnterInitializationMode", startTime, stopTimeDefined, stopTime);
     if (st != Status::kOk) return st;
     return i.enter_initialization("fmi3EnterInitializationMode");
   });

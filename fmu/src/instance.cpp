@@ -519,13 +519,20 @@ Status Instance::commit_current(std::string_view fn) {
   return st;
 }
 
-Status Instance::setup_experiment(std::string_view fn, double start_time) {
+Status Instance::setup_experiment(std::string_view fn, double start_time, bool stop_defined,
+                                  double stop_time) {
   if (!allowed(fn, kModeInstantiated)) return Status::kError;
   if (!std::isfinite(start_time)) {
     return error(fn, "startTime = " + fmt_double(start_time) + " is not finite");
   }
+  if (stop_defined && !(std::isfinite(stop_time) && stop_time >= start_time)) {
+    return error(fn, "stopTime = " + fmt_double(stop_time) + " must be finite and not before startTime = " +
+                         fmt_double(start_time));
+  }
   t_start_ = start_time;
   t_comm_ = start_time;
+  stop_defined_ = stop_defined;
+  t_stop_ = stop_defined ? stop_time : 0.0;
   return Status::kOk;
 }
 
@@ -573,6 +580,11 @@ Status Instance::do_step(std::string_view fn, double t, double h) {
                          " s is not the FMU's current time " + fmt_double(t_comm_) +
                          " s (the previous communication point plus its step size)");
   }
+  if (stop_defined_ && t + h > t_stop_ + time_tolerance(t_stop_)) {
+    return error(fn, "doStep(" + fmt_double(t) + ", " + fmt_double(h) +
+                         ") would go past the stopTime = " + fmt_double(t_stop_) +
+                         " s given at initialization");
+  }
   // Commit the sample at t (computed now if no output was read since its inputs were set).
   const Status st = commit_current(fn);
   if (st == Status::kError) return st;
@@ -593,6 +605,8 @@ Status Instance::reset(std::string_view fn) {
   mode_ = kModeInstantiated;
   t_start_ = 0.0;
   t_comm_ = 0.0;
+  stop_defined_ = false;
+  t_stop_ = 0.0;
   steps_ = 0;
   initial_dirty_ = true;
   computed_ = false;
@@ -947,6 +961,8 @@ std::vector<std::uint8_t> Instance::save() {
   w.put(mode_);
   w.put(t_start_);
   w.put(t_comm_);
+  w.put<std::uint8_t>(stop_defined_ ? 1 : 0);
+  w.put(t_stop_);
   w.put(steps_);
   w.put<std::uint8_t>(initial_dirty_ ? 1 : 0);
   w.put_bytes(f64_.data(), sizeof(double) * f64_.size());
@@ -1000,6 +1016,8 @@ Instance::ParsedState Instance::parse_state(const std::uint8_t* data, std::size_
     throw std::invalid_argument("FMU state has an invalid mode");
   ps.t_start = r.get<double>();
   ps.t_comm = r.get<double>();
+  ps.stop_defined = r.get<std::uint8_t>() != 0;
+  ps.t_stop = r.get<double>();
   ps.steps = r.get<std::uint64_t>();
   ps.initial_dirty = r.get<std::uint8_t>() != 0;
   r.get_bytes(ps.f64.data(), sizeof(double) * ps.f64.size());
@@ -1018,7 +1036,7 @@ Instance::ParsedState Instance::parse_state(const std::uint8_t* data, std::size_
   // passes): a non-finite time, input or parameter. (A NaN start time, say, made doStep
   // accept any communication point and the estimator refuse every sample; a state saved
   // before initialization could carry NaN parameters into initialization mode.)
-  if (!std::isfinite(ps.t_start) || !std::isfinite(ps.t_comm))
+  if (!std::isfinite(ps.t_start) || !std::isfinite(ps.t_comm) || !std::isfinite(ps.t_stop))
     throw std::invalid_argument("FMU state has a non-finite time");
   for (const VariableDef& v : kVariables) {
     if (v.type != VarType::kFloat64 ||
@@ -1062,6 +1080,8 @@ void Instance::restore(const std::uint8_t* data, std::size_t size) {
   mode_ = ps.mode;
   t_start_ = ps.t_start;
   t_comm_ = ps.t_comm;
+  stop_defined_ = ps.stop_defined;
+  t_stop_ = ps.t_stop;
   steps_ = ps.steps;
   initial_dirty_ = ps.initial_dirty;
   computed_ = false;  // the outputs of the open sample are computed again when read

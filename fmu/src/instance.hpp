@@ -93,7 +93,10 @@ class Instance {
   }
 
   Status set_debug_logging(bool on, std::size_t n, const char* const* categories);
-  Status setup_experiment(std::string_view fn, double start_time);
+  // stop_defined: doStep past stop_time is an Error (FMI 2.0 fmi2SetupExperiment, FMI 3.0
+  // fmi3EnterInitializationMode: the FMU must not compute past a defined stopTime).
+  Status setup_experiment(std::string_view fn, double start_time, bool stop_defined = false,
+                          double stop_time = 0.0);
   Status enter_initialization(std::string_view fn);
   Status exit_initialization(std::string_view fn);
   Status do_step(std::string_view fn, double t, double h);
@@ -169,7 +172,8 @@ class Instance {
                                                 const BoolValues& b);  // throws on bad values
   struct ParsedState {
     std::uint32_t mode = 0;
-    double t_start = 0.0, t_comm = 0.0;
+    double t_start = 0.0, t_comm = 0.0, t_stop = 0.0;
+    bool stop_defined = false;
     std::uint64_t steps = 0;
     bool initial_dirty = true;
     F64Values f64{};
@@ -195,6 +199,8 @@ class Instance {
   std::uint32_t mode_ = kModeInstantiated;
   double t_start_ = 0.0;
   double t_comm_ = 0.0;      // current communication point (as the importer computes it)
+  bool stop_defined_ = false;
+  double t_stop_ = 0.0;      // when stop_defined_
   std::uint64_t steps_ = 0;  // accepted doSteps since initialization
   bool initial_dirty_ = true;  // initialization-mode inputs/parameters changed
   bool computed_ = false;      // the pipeline holds the estimate of the current sample

@@ -23,7 +23,7 @@ struct LogCategoryDef {
 };
 inline constexpr std::array<LogCategoryDef, kNumLogCategories> kLogCategories = {{
     {"logEvents", "Event-FSM transitions (time, leg, from, to)", true},
-    {"logCalls", "Every FMI call with its arguments", true},
+    {"logCalls", "Every FMI call on an instance, by function name", true},
     {"logStatusWarning", "Warnings", false},
     {"logStatusDiscard", "Discarded steps (sample refused by the estimator)", false},
     {"logStatusError", "Errors: refused calls, bad arguments, failed initialization", false},

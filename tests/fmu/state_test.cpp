@@ -107,8 +107,8 @@ TEST_P(State, StateOfAnotherParameterSetRestoresThoseParameters) {
 // The serialized layout (instance.cpp, save()): a 40-byte header {magic u64, format u32,
 // FMI version u32, token hash u64, payload size u64 (offset 24), payload FNV-1a 64 hash u64
 // (offset 32)}, then the payload {mode u32 (40), start time f64 (44), communication point f64
-// (52), sample index u64 (60), dirty u8 (68), the Float64 values (69) in table order: time,
-// then q_joint[0] (77), ...}.
+// (52), stop time defined u8 (60), stop time f64 (61), sample index u64 (69), dirty u8 (77),
+// the Float64 values (78) in table order: time, then q_joint[0] (86), ...}.
 constexpr std::size_t kHeader = 40;
 std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {  // FNV-1a 64 (published constants)
   std::uint64_t h = 14695981039346656037ull;
@@ -143,7 +143,8 @@ TEST_P(State, CorruptedStateWithNonFiniteValuesIsRefused) {
   for (const auto& [offset, value, what] :
        {std::tuple{std::size_t{44}, nan, "non-finite time"},
         std::tuple{std::size_t{52}, inf, "non-finite time"},
-        std::tuple{std::size_t{77}, inf, "non-finite value of 'q_joint[0]'"}}) {
+        std::tuple{std::size_t{61}, nan, "non-finite time"},
+        std::tuple{std::size_t{86}, inf, "non-finite value of 'q_joint[0]'"}}) {
     std::vector<std::uint8_t> bad = good;
     std::memcpy(bad.data() + offset, &value, sizeof value);
     void* b = nullptr;

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "fmu_test_util.hpp"
+#include "footfall/fmu/footfall_fmi2.h"
+#include "footfall/fmu/footfall_fmi3.h"
 
 namespace footfall::fmu {
 namespace {
@@ -209,6 +211,31 @@ TEST_P(TimeModel, LongRunOfAMillionAccumulatedSteps) {
     t += kDt;
   }
   EXPECT_GT(std::abs(t - 1000.0), 0.0) << "the accumulated time should have drifted from k h";
+}
+
+// FMI 2.0 fmi2SetupExperiment / FMI 3.0 fmi3EnterInitializationMode: with stopTimeDefined,
+// computing past stopTime is an Error (as Reference-FMUs' own FMUs do).
+TEST_P(TimeModel, DoStepPastADefinedStopTimeIsAnError) {
+  FmuInstance in(fmu_, "stop", log_.handler());
+  const double stop = 10 * kDt;
+  if (GetParam() == 2) {
+    auto* setup = reinterpret_cast<fmi2SetupExperimentTYPE*>(fmu_->symbol("fmi2SetupExperiment"));
+    auto* enter =
+        reinterpret_cast<fmi2EnterInitializationModeTYPE*>(fmu_->symbol("fmi2EnterInitializationMode"));
+    ASSERT_EQ(setup(in.handle(), fmi2False, 0.0, 0.0, fmi2True, -1.0), fmi2Error);  // before start
+    ASSERT_EQ(setup(in.handle(), fmi2False, 0.0, 0.0, fmi2True, stop), fmi2OK);
+    ASSERT_EQ(enter(in.handle()), fmi2OK);
+  } else {
+    auto* enter =
+        reinterpret_cast<fmi3EnterInitializationModeTYPE*>(fmu_->symbol("fmi3EnterInitializationMode"));
+    ASSERT_EQ(enter(in.handle(), false, 0.0, 0.0, true, stop), fmi3OK);
+  }
+  ASSERT_EQ(in.exit_initialization(), kFmiOk);
+  double t = 0.0;
+  for (int k = 0; k < 10; ++k, t += kDt) ASSERT_EQ(in.do_step(t, kDt), kFmiOk) << log_.all();
+  log_.clear();
+  EXPECT_EQ(in.do_step(t, kDt), kFmiError);
+  EXPECT_TRUE(log_.contains("would go past the stopTime", kFmiError)) << log_.all();
 }
 
 INSTANTIATE_TEST_SUITE_P(Fmi, TimeModel, ::testing::Values(2, 3),
