@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -12,8 +14,13 @@ namespace {
 
 constexpr double kTimeTolerance_s = 1e-9;
 
+// Durations are differences of absolute sample times, each rounded to the spacing of doubles
+// at t (2.4e-7 s at t = 1.7e9 s): allow 1e-9 s plus 8 rounding steps of t, so a wait of n
+// samples ends on the same sample at any start time (tests/estimator/start_time_test.cpp).
 bool elapsed(double t_s, double since_s, double duration_s) {
-  return t_s - since_s >= duration_s - kTimeTolerance_s;
+  const double tol =
+      kTimeTolerance_s + 8.0 * std::numeric_limits<double>::epsilon() * std::abs(t_s);
+  return t_s - since_s >= duration_s - tol;
 }
 
 LegMode mode_from_int(std::int64_t v) {
