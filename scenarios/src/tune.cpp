@@ -1,5 +1,7 @@
 #include "footfall/scenarios/tune.hpp"
 
+#include "footfall/scenarios/suite.hpp"
+
 #include <nlopt.h>
 #include <yaml-cpp/yaml.h>
 
@@ -480,59 +482,11 @@ TunedParams read_tuned_params(const std::string& path, const TunedParams& base) 
 
 namespace {
 
-// The built-in tuning set: the suite's paper-like scenarios (scenarios/suite/*.yaml, same
-// settings), trained on flat ground, rough ground and the early-contact bounce, held out on a
-// step up and a slope.
-constexpr const char* kBuiltinTrain[] = {
-    R"(name: paper_flat_trot
-duration: 4.0
-settle: 1.0
-seed: 1
-terrain: {kind: flat}
-gait: {type: trot, period: 0.8, duty: 0.5}
-modes: [timed]
-estimator: {observer: discrete, cutoff_hz: 15}
-)",
-    R"(name: rough_terrain
-duration: 4.0
-settle: 1.0
-seed: 2
-terrain: {kind: rough, amplitude: 0.01, correlation_length: 0.2, seed: 7}
-gait: {type: trot, period: 0.8}
-command: {v_forward: 0.2}
-modes: [timed]
-)",
-    R"(name: foot_bounce
-duration: 4.0
-settle: 0.5
-seed: 7
-terrain:
-  kind: boxes
-  blocks:
-    - {x_min: 0.42, x_max: 0.80, y_min: -0.30, y_max: -0.05, top: 0.03}
-gait: {type: trot, period: 0.8}
-command: {v_forward: 0.15}
-modes: [timed]
-)"};
-constexpr const char* kBuiltinHoldout[] = {
-    R"(name: small_step
-duration: 4.0
-settle: 0.5
-seed: 3
-terrain: {kind: step, x_edge: 0.55, height_before: 0.0, height_after: 0.04}
-gait: {type: trot, period: 0.6}
-command: {v_forward: 0.3}
-modes: [timed]
-)",
-    R"(name: slope
-duration: 4.0
-settle: 1.0
-seed: 8
-terrain: {kind: slope, angle_deg: 8}
-gait: {type: trot, period: 0.6}
-command: {v_forward: 0.3}
-modes: [timed]
-)"};
+// The built-in tuning set: the shipped suite's files (scenarios/suite/), trained on flat
+// ground, rough ground and the early-contact bounce, held out on a step up and a slope.
+constexpr const char* kBuiltinTrain[] = {"paper_flat_trot.yaml", "rough_terrain.yaml",
+                                         "foot_bounce.yaml"};
+constexpr const char* kBuiltinHoldout[] = {"small_step.yaml", "slope.yaml"};
 
 std::vector<SimulationConfig> load_set(const std::vector<std::string>& files,
                                        const char* const* builtin, size_t n_builtin,
@@ -540,7 +494,8 @@ std::vector<SimulationConfig> load_set(const std::vector<std::string>& files,
   std::vector<SimulationConfig> v;
   if (files.empty()) {
     for (size_t i = 0; i < n_builtin; ++i)
-      v.push_back(parse_scenario(builtin[i], "<built-in tune set>").config_for(control::ControlMode::kTimed));
+      v.push_back(load_scenario_file((std::filesystem::path(default_suite_dir()) / builtin[i]).string())
+                      .config_for(control::ControlMode::kTimed));
   } else {
     for (const std::string& f : files)
       v.push_back(load_scenario_file(f).config_for(control::ControlMode::kTimed));
@@ -585,7 +540,7 @@ std::string row(const std::string& name, const ContactEvaluation& b, const Conta
 
 }  // namespace
 
-int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream& err) {
+TuneSetsResult tune_sets(const TuneCommandOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -599,24 +554,54 @@ int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream&
                        opt.max_duration);
     check_options(opt.tune);
   } catch (const std::exception& e) {
+    throw std::invalid_argument(e.what());
+  }
+  TuneSetsResult out;
+  out.train = train;
+  out.holdout = holdout;
+  // 1. Record every run once (timed mode), in parallel.
+  std::vector<SimulationConfig> all = train;
+  all.insert(all.end(), holdout.begin(), holdout.end());
+  std::vector<TuneRun> runs(all.size());
+  parallel_for(all.size(), opt.jobs, [&](size_t i) { runs[i] = record_tune_run(all[i]); });
+  const auto n_train = static_cast<std::ptrdiff_t>(train.size());
+  out.train_runs.assign(runs.begin(), runs.begin() + n_train);
+  out.hold_runs.assign(runs.begin() + n_train, runs.end());
+  out.t_record = elapsed();
+  // 2. Tune from the first training config's parameters (Table I unless the file says).
+  out.start = TunedParams{train.front().estimator.contact, train.front().estimator.hysteresis};
+  out.result = tune_contact_models(out.train_runs, out.start, opt.tune);
+  out.t_tune = elapsed() - out.t_record;
+  if (!out.hold_runs.empty()) {
+    out.hold_before = evaluate_contact(out.hold_runs, out.start, opt.tune);
+    out.hold_after = evaluate_contact(out.hold_runs, out.result.best, opt.tune);
+  }
+  return out;
+}
+
+int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream& err) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  TuneSetsResult sets;
+  try {
+    sets = tune_sets(opt);
+  } catch (const std::invalid_argument& e) {
     err << "footfall: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    err << "footfall: error: " << e.what() << "\n";
+    return 1;
   }
   try {
-    // 1. Record every run once (timed mode), in parallel.
-    std::vector<SimulationConfig> all = train;
-    all.insert(all.end(), holdout.begin(), holdout.end());
-    std::vector<TuneRun> runs(all.size());
-    parallel_for(all.size(), opt.jobs, [&](size_t i) { runs[i] = record_tune_run(all[i]); });
-    const auto n_train = static_cast<std::ptrdiff_t>(train.size());
-    const std::vector<TuneRun> train_runs(runs.begin(), runs.begin() + n_train);
-    const std::vector<TuneRun> hold_runs(runs.begin() + n_train, runs.end());
-    const double t_record = elapsed();
-
-    // 2. Tune from the first training config's parameters (Table I unless the file says).
-    TunedParams start{train.front().estimator.contact, train.front().estimator.hysteresis};
-    const TuneResult res = tune_contact_models(train_runs, start, opt.tune);
-    const double t_tune = elapsed() - t_record;
+    const std::vector<SimulationConfig>& train = sets.train;
+    const std::vector<SimulationConfig>& holdout = sets.holdout;
+    const std::vector<TuneRun>& train_runs = sets.train_runs;
+    const std::vector<TuneRun>& hold_runs = sets.hold_runs;
+    const TunedParams& start = sets.start;
+    const TuneResult& res = sets.result;
+    const double t_record = sets.t_record, t_tune = sets.t_tune;
 
     // 3. Write the parameter file.
     std::vector<std::string> header = {
@@ -648,8 +633,7 @@ int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream&
       for (size_t i = 0; i < hold_runs.size(); ++i)
         out << row("hold " + hold_runs[i].name, evaluate_contact({hold_runs[i]}, start, opt.tune),
                    evaluate_contact({hold_runs[i]}, res.best, opt.tune));
-      out << row("held-out set", evaluate_contact(hold_runs, start, opt.tune),
-                 evaluate_contact(hold_runs, res.best, opt.tune));
+      out << row("held-out set", sets.hold_before, sets.hold_after);
     }
     out << "\n  parameter            start         tuned\n";
     {

@@ -4,6 +4,7 @@
 // file round-trips.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -149,20 +150,26 @@ TEST(Tune, ParameterFileRoundTrips) {
   std::filesystem::remove(path);
 }
 
-// The default `footfall tune` run (built-in set, ~1 min): run with
-//   scenarios_tune_test --gtest_also_run_disabled_tests --gtest_filter='*DefaultCommand*'
-TEST(Tune, DISABLED_DefaultCommand) {
+// The README's claim that tuning generalizes: with a small budget (60 evaluations on the
+// built-in tuning set, runs capped at 2.5 s) the tuned parameters have a lower cost J and no
+// lower accuracy than the defaults (the paper's tuned covariances) on the held-out runs, which
+// the tuner never saw (the built-in small step and slope of scenarios/suite/).
+TEST(Tune, TunedSetBeatsTheDefaultOnHeldOutRuns) {
   fs::TuneCommandOptions o;
-  o.out = (std::filesystem::temp_directory_path() / "footfall_tuned_contact.yaml").string();
-  if (const char* a = std::getenv("FOOTFALL_TUNE_ALG")) {
-    const std::string s = a;
-    o.tune.algorithm = s == "bobyqa" ? fs::TuneAlgorithm::kBobyqa
-                       : s == "neldermead" ? fs::TuneAlgorithm::kNelderMead
-                                           : fs::TuneAlgorithm::kSbplx;
-  }
-  if (const char* e = std::getenv("FOOTFALL_TUNE_EVALS")) o.tune.max_evals = std::atoi(e);
-  if (std::getenv("FOOTFALL_TUNE_HYST")) o.tune.tune_hysteresis = true;
-  if (std::getenv("FOOTFALL_TUNE_NO_MEANS")) o.tune.tune_means = false;
-  if (std::getenv("FOOTFALL_TUNE_NO_CLOSED_LOOP")) o.closed_loop_check = false;
-  EXPECT_EQ(fs::tune_command(o, std::cout, std::cerr), 0);
+  o.max_duration = 2.5;
+  o.tune.max_evals = 60;
+  o.closed_loop_check = false;
+  o.jobs = 2;
+  const fs::TuneSetsResult r = fs::tune_sets(o);
+  ASSERT_EQ(r.train_runs.size(), 3u);
+  ASSERT_EQ(r.hold_runs.size(), 2u);
+  EXPECT_LT(r.result.after.cost, r.result.before.cost);
+  EXPECT_LT(r.hold_after.cost, r.hold_before.cost)
+      << "held-out J " << r.hold_before.cost << " -> " << r.hold_after.cost;
+  EXPECT_GE(r.hold_after.detection.accuracy, r.hold_before.detection.accuracy)
+      << "held-out accuracy " << r.hold_before.detection.accuracy << " -> "
+      << r.hold_after.detection.accuracy;
+  std::printf("held-out: J %.5f -> %.5f, accuracy %.3f %% -> %.3f %%\n", r.hold_before.cost,
+              r.hold_after.cost, 100 * r.hold_before.detection.accuracy,
+              100 * r.hold_after.detection.accuracy);
 }

@@ -136,6 +136,20 @@ struct TuneCommandOptions {
   int jobs = 2;                   // threads for the plant runs
 };
 
+// What tune_command computes before it writes and prints: the recorded runs (timed,
+// replayed), the tuning result and the held-out set's evaluation at the start and at the
+// tuned parameters (cost NaN when there is no held-out set). Throws std::invalid_argument on
+// bad options or files, std::runtime_error when a run fails.
+struct TuneSetsResult {
+  std::vector<SimulationConfig> train, holdout;
+  std::vector<TuneRun> train_runs, hold_runs;
+  TunedParams start;
+  TuneResult result;
+  ContactEvaluation hold_before, hold_after;
+  double t_record = 0, t_tune = 0;  // wall [s]
+};
+TuneSetsResult tune_sets(const TuneCommandOptions& options);
+
 // Records, tunes, writes the parameter file and prints the before/after table to `out`.
 // Returns 0 on success, 1 on a failure (message on `err`), 2 on bad input.
 int tune_command(const TuneCommandOptions& options, std::ostream& out, std::ostream& err);
