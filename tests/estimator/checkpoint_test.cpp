@@ -14,39 +14,22 @@
 #include "test_support.hpp"
 
 namespace fe = footfall::estimator;
-using fe::testing::FakeQuadruped;
 
 namespace {
 
 constexpr double kDt = 1e-3;
 
-struct Tick {
-  fe::DynamicsTerms dyn;
-  std::array<bool, 4> s_phi;
-  std::array<double, 4> phi;
-};
+using fe::testing::Tick;
 
 // A trot-like stream: diagonal pairs swap every 150 ticks, the ground pushes on stance feet,
 // so the FSM logs transitions regularly.
 std::vector<Tick> trot_stream(int ticks) {
-  FakeQuadruped robot(kDt);
-  std::vector<Tick> out;
-  for (int k = 0; k < ticks; ++k) {
-    const bool a_stance = (k / 150) % 2 == 0;
-    std::array<Eigen::Vector3d, 4> f_W;
-    Tick t;
-    for (int i = 0; i < 4; ++i) {
-      const bool stance = (i == 0 || i == 3) == a_stance;
-      f_W[i] = stance ? Eigen::Vector3d(0.0, 0.0, 200.0) : Eigen::Vector3d::Zero();
-      t.s_phi[i] = stance;
-      t.phi[i] = (k % 150) / 150.0;
-    }
-    Eigen::VectorXd Stau(18);
-    for (int j = 0; j < 18; ++j) Stau[j] = 2.0 * std::sin(0.03 * k + j);
-    t.dyn = k == 0 ? robot.terms() : robot.step(Stau, f_W);
-    out.push_back(t);
-  }
-  return out;
+  const auto stance = [](int i, int k) { return (i == 0 || i == 3) == ((k / 150) % 2 == 0); };
+  return fe::testing::scripted_stream(
+      ticks, kDt, stance, [](int, int k) { return (k % 150) / 150.0; },
+      [&](int i, int k) {
+        return stance(i, k) ? Eigen::Vector3d(0.0, 0.0, 200.0) : Eigen::Vector3d::Zero();
+      });
 }
 
 void update(fe::Estimator& e, int k, const Tick& t) { e.update(k * kDt, t.dyn, t.s_phi, t.phi); }

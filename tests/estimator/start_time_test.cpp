@@ -13,40 +13,25 @@
 #include "test_support.hpp"
 
 namespace fe = footfall::estimator;
-using fe::testing::FakeQuadruped;
 
 namespace {
 
 constexpr double kDt = 1e-3;
 
-struct Tick {
-  fe::DynamicsTerms dyn;
-  std::array<bool, 4> s_phi;
-  std::array<double, 4> phi;
-};
+using fe::testing::Tick;
 
 // Diagonal pairs alternate every 200 ticks; the ground pushes on each foot from 30 ticks
 // before its scheduled stance (early contacts: the FSM waits t_delay) until lift-off, and one
 // leg in four touches down 25 ticks late (late contacts: the search runs).
 std::vector<Tick> stream(int ticks) {
-  FakeQuadruped robot(kDt);
-  std::vector<Tick> out;
-  for (int k = 0; k < ticks; ++k) {
-    Tick t;
-    std::array<Eigen::Vector3d, 4> f_W;
-    for (int i = 0; i < 4; ++i) {
-      const int c = (k + ((i == 0 || i == 3) ? 0 : 200)) % 400;  // stance on [200, 400)
-      const int early = (k / 400) % 4 == i ? -25 : 30;
-      f_W[i] = c >= 200 - early ? Eigen::Vector3d(3.0, 0.0, 180.0) : Eigen::Vector3d::Zero();
-      t.s_phi[i] = c >= 200;
-      t.phi[i] = (c % 200) / 200.0;
-    }
-    Eigen::VectorXd Stau(18);
-    for (int j = 0; j < 18; ++j) Stau[j] = 2.0 * std::sin(0.01 * k + j);
-    t.dyn = k == 0 ? robot.terms() : robot.step(Stau, f_W);
-    out.push_back(t);
-  }
-  return out;
+  const auto cycle = [](int i, int k) { return (k + ((i == 0 || i == 3) ? 0 : 200)) % 400; };
+  return fe::testing::scripted_stream(
+      ticks, kDt, [&](int i, int k) { return cycle(i, k) >= 200; },
+      [&](int i, int k) { return (cycle(i, k) % 200) / 200.0; },
+      [&](int i, int k) {
+        const int early = (k / 400) % 4 == i ? -25 : 30;
+        return cycle(i, k) >= 200 - early ? Eigen::Vector3d(3.0, 0.0, 180.0) : Eigen::Vector3d::Zero();
+      });
 }
 
 std::vector<double> without_time(const fe::EstimatorOutput& o) {

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "footfall/estimator/dynamics_terms.hpp"
 
@@ -71,5 +72,35 @@ class FakeQuadruped {
   double dt_;
   DynamicsTerms dyn_;
 };
+
+// One tick of a scripted estimator input.
+struct Tick {
+  DynamicsTerms dyn;
+  std::array<bool, kNumLegs> s_phi{};
+  std::array<double, kNumLegs> phi{};
+};
+
+// A scripted stream on FakeQuadruped: per tick k and leg i, the scheduled contact
+// stance(i, k), the subphase phi(i, k) and the ground force on the foot force(i, k) (World);
+// the joint torques wiggle (2 sin(0.01 k + j) N m).
+template <class Stance, class Phase, class Force>
+std::vector<Tick> scripted_stream(int ticks, double dt, Stance stance, Phase phase, Force force) {
+  FakeQuadruped robot(dt);
+  std::vector<Tick> out;
+  for (int k = 0; k < ticks; ++k) {
+    Tick t;
+    std::array<Eigen::Vector3d, kNumLegs> f_W;
+    for (int i = 0; i < kNumLegs; ++i) {
+      t.s_phi[i] = stance(i, k);
+      t.phi[i] = phase(i, k);
+      f_W[i] = force(i, k);
+    }
+    Eigen::VectorXd Stau(18);
+    for (int j = 0; j < 18; ++j) Stau[j] = 2.0 * std::sin(0.01 * k + j);
+    t.dyn = k == 0 ? robot.terms() : robot.step(Stau, f_W);
+    out.push_back(t);
+  }
+  return out;
+}
 
 }  // namespace footfall::estimator::testing
