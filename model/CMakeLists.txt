@@ -4,6 +4,10 @@
 find_package(Simbody 3.7 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(urdfdom REQUIRED)
+# TinyXML (Debian libtinyxml-dev, a dependency of liburdfdom-dev) reads the URDF's
+# <transmission> extension, which urdfdom ignores (robot_description.hpp).
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY NAMES tinyxml REQUIRED)
 
 file(GLOB FOOTFALL_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # Only model/src/sim_*.cpp include Simbody, and they are compiled as C++17: Simbody 3.7's
@@ -19,14 +23,14 @@ set_source_files_properties(${FOOTFALL_MODEL_SIMBODY_SOURCES} PROPERTIES
 add_library(footfall_model STATIC ${FOOTFALL_MODEL_SOURCES})
 add_library(footfall::model ALIAS footfall_model)
 target_include_directories(footfall_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(footfall_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_include_directories(footfall_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${TINYXML_INCLUDE_DIR})
 # Link-order trap (../shared/notes/simbody-sundials.md): libSimTKmath.so exports an old
 # SUNDIALS (N_V*, Dense*). Linking SUNDIALS 6 *statically* binds CVODE's own calls inside the
 # executable, so SimTK's copies can never interpose. Never use SimTK::CPodesIntegrator here.
 # tests/model/link_order_test.cpp fails if this ever regresses.
 target_link_libraries(footfall_model
   PUBLIC footfall::estimator Eigen3::Eigen
-  PRIVATE SUNDIALS::cvode_static SimTKsimbody SimTKmath SimTKcommon ${urdfdom_LIBRARIES}
+  PRIVATE SUNDIALS::cvode_static SimTKsimbody SimTKmath SimTKcommon ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY}
           footfall_options)
 target_compile_definitions(footfall_model PUBLIC
   FOOTFALL_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

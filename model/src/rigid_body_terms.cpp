@@ -46,10 +46,21 @@ Eigen::Matrix3d skew_sq(const Eigen::Vector3d& r) {
   return r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose();
 }
 
+// Spatial inertia [[I_o, h x], [-h x, m]] (about the body origin) times a motion vector.
+inline Vector6d inertia_times(double mass, const Eigen::Vector3d& h, const Eigen::Matrix3d& I_o,
+                              const Vector6d& m) {
+  Vector6d out;
+  out.head<3>() = I_o * m.head<3>() + h.cross(m.tail<3>());
+  out.tail<3>() = mass * m.tail<3>() - h.cross(m.head<3>());
+  return out;
+}
+
 }  // namespace
 
-RigidBodyTerms::RigidBodyTerms(const RobotDescription& robot, double gravity)
-    : gravity_(gravity) {
+RigidBodyTerms::RigidBodyTerms(const RobotDescription& robot_in, double gravity,
+                               RotorModel rotors)
+    : rotor_model_(rotors), gravity_(gravity) {
+  const RobotDescription robot = approximate_rotors(robot_in, rotors);
   if (!robot.floating())
     throw std::invalid_argument("rigid-body terms: " + robot.source + " is not floating-base");
   if (!robot.legs)
@@ -66,6 +77,17 @@ RigidBodyTerms::RigidBodyTerms(const RobotDescription& robot, double gravity)
     out.mass = b.mass;
     out.h = b.mass * b.p_BCom;
     out.I_o = b.I_Bcom + b.mass * skew_sq(b.p_BCom);
+    out.armature = b.armature;
+    if (const RotorDesc* r = b.rotor()) {
+      out.has_rotor = true;
+      out.ratio = b.transmission->gear_ratio;
+      out.R_PR0 = r->X_PR.linear();
+      out.p_PR = r->X_PR.translation();
+      out.axis_R = r->axis_R.normalized();
+      out.rotor_mass = r->mass;
+      out.rotor_h = r->mass * r->p_RCom;
+      out.rotor_I_o = r->I_Rcom + r->mass * skew_sq(r->p_RCom);
+    }
     bodies_.push_back(out);
   }
   nj_ = static_cast<int>(bodies_.size()) - 1;
@@ -79,10 +101,14 @@ RigidBodyTerms::RigidBodyTerms(const RobotDescription& robot, double gravity)
     k->R_PB.resize(n);
     k->p_WB.resize(n);
     k->p_PB.resize(n);
+    k->R_PR.assign(n, Eigen::Matrix3d::Identity());
   }
   v_.resize(n);
   a_.resize(n);
   f_.resize(n);
+  vr_.assign(n, Vector6d::Zero());
+  ar_.assign(n, Vector6d::Zero());
+  fr_.assign(n, Vector6d::Zero());
   zero_ = Eigen::VectorXd::Zero(nu());
   joints_plus_.resize(nj_);
   joints_minus_.resize(nj_);
@@ -103,6 +129,8 @@ void RigidBodyTerms::forward_kinematics(const Eigen::Quaterniond& R_W0, const Ei
     k.p_PB[i] = b.p_PJ;
     k.R_WB[i] = k.R_WB[b.parent] * k.R_PB[i];
     k.p_WB[i] = k.p_WB[b.parent] + k.R_WB[b.parent] * b.p_PJ;
+    if (b.has_rotor)
+      k.R_PR[i] = b.R_PR0 * Eigen::AngleAxisd(b.ratio * joints[i - 1], b.axis_R).toRotationMatrix();
   }
 }
 
@@ -129,21 +157,31 @@ void RigidBodyTerms::rnea(const Kinematics& k, const Eigen::VectorXd& u,
       v_[i] = motion_to_child(k.R_PB[i], k.p_PB[i], v_[b.parent]) + S * qd;
       a_[i] = motion_to_child(k.R_PB[i], k.p_PB[i], a_[b.parent]) + S * qdd;
       if (with_velocity) a_[i] += cross_motion(v_[i], S * qd);
+      if (b.has_rotor) {  // the joint's rotor, on the parent, turning at N qd
+        Vector6d Sr;
+        Sr << b.axis_R, Eigen::Vector3d::Zero();
+        vr_[i] = motion_to_child(k.R_PR[i], b.p_PR, v_[b.parent]) + Sr * (b.ratio * qd);
+        ar_[i] = motion_to_child(k.R_PR[i], b.p_PR, a_[b.parent]) + Sr * (b.ratio * qdd);
+        if (with_velocity) ar_[i] += cross_motion(vr_[i], Sr * (b.ratio * qd));
+        fr_[i] = inertia_times(b.rotor_mass, b.rotor_h, b.rotor_I_o, ar_[i]);
+        if (with_velocity)
+          fr_[i] += cross_force(vr_[i], inertia_times(b.rotor_mass, b.rotor_h, b.rotor_I_o, vr_[i]));
+      }
     }
     // f = I a + v x* I v, with I = [[I_o, h x], [-h x, m]] about the body origin.
-    auto inertia_times = [&](const Vector6d& m) {
-      Vector6d out;
-      out.head<3>() = b.I_o * m.head<3>() + b.h.cross(m.tail<3>());
-      out.tail<3>() = b.mass * m.tail<3>() - b.h.cross(m.head<3>());
-      return out;
-    };
-    f_[i] = inertia_times(a_[i]);
-    if (with_velocity) f_[i] += cross_force(v_[i], inertia_times(v_[i]));
+    f_[i] = inertia_times(b.mass, b.h, b.I_o, a_[i]);
+    if (with_velocity) f_[i] += cross_force(v_[i], inertia_times(b.mass, b.h, b.I_o, v_[i]));
   }
   for (size_t i = bodies_.size() - 1; i > 0; --i) {
     const Body& b = bodies_[i];
-    tau[static_cast<Eigen::Index>(5 + i)] = b.axis.dot(f_[i].head<3>());
+    const auto dof = static_cast<Eigen::Index>(5 + i);
+    tau[dof] = b.axis.dot(f_[i].head<3>());
     f_[b.parent] += force_to_parent(k.R_PB[i], k.p_PB[i], f_[i]);
+    if (b.armature != 0) tau[dof] += b.armature * udot[dof];
+    if (b.has_rotor) {
+      tau[dof] += b.ratio * b.axis_R.dot(fr_[i].head<3>());
+      f_[b.parent] += force_to_parent(k.R_PR[i], b.p_PR, fr_[i]);
+    }
   }
   tau.head<3>() = R0 * f_[0].head<3>();
   tau.segment<3>(3) = R0 * f_[0].tail<3>();

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <sstream>
 #include <string_view>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace footfall::model {
@@ -100,10 +101,10 @@ MassProps combine(const MassProps& a, const MassProps& b) {
 
 // Checks an inertia about the COM: symmetric positive definite and the triangle inequality
 // on its principal moments (any physical body satisfies both).
-void check_inertia(const std::string& file, const std::string& link, const Eigen::Matrix3d& I) {
+void check_inertia_of(const std::string& file, const std::string& what, const Eigen::Matrix3d& I) {
   if (!I.allFinite() || I.cwiseAbs().maxCoeff() > kMaxInertia) {
     std::ostringstream os;
-    os << "link '" << link << "': inertia entries must be finite and within +-"
+    os << what << ": inertia entries must be finite and within +-"
        << num(kMaxInertia) << " kg m^2 (ixx " << I(0, 0) << ", iyy " << I(1, 1) << ", izz "
        << I(2, 2) << ", ixy " << I(0, 1) << ", ixz " << I(0, 2) << ", iyz " << I(1, 2) << ")";
     fail(file, os.str());
@@ -111,11 +112,15 @@ void check_inertia(const std::string& file, const std::string& link, const Eigen
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
   const Eigen::Vector3d& d = es.eigenvalues();
   std::ostringstream os;
-  os << "link '" << link << "': inertia is not physical (principal moments " << d(0) << ", "
+  os << what << ": inertia is not physical (principal moments " << d(0) << ", "
      << d(1) << ", " << d(2) << " kg m^2): ";
   if (!(d(0) > 0)) fail(file, os.str() + "not positive definite");
   const double tol = 1e-9 * d.sum();
   if (d(0) + d(1) < d(2) - tol) fail(file, os.str() + "violates the triangle inequality");
+}
+
+void check_inertia(const std::string& file, const std::string& link, const Eigen::Matrix3d& I) {
+  check_inertia_of(file, "link '" + link + "'", I);
 }
 
 MassProps link_mass_props(const std::string& file, const urdf::Link& link) {
@@ -524,12 +529,217 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
   return out;
 }
 
+// ----- The <transmission> extension (robot_description.hpp) ---------------------------------
+
+constexpr const char* kRotorTag = "footfall:rotor";
+constexpr const char* kMotorTag = "footfall:motor";
+
+// A strict number: the whole text, finite.
+double parse_number(const std::string& file, const std::string& what, const char* text) {
+  if (!text) fail(file, what + ": missing number");
+  const std::string s(text);
+  std::istringstream is(s);
+  is.imbue(std::locale::classic());
+  double v = 0;
+  is >> v;
+  std::string rest;
+  if (is.fail() || (is >> rest) || !std::isfinite(v))
+    fail(file, what + ": '" + s + "' is not a finite number");
+  return v;
+}
+
+Eigen::Vector3d parse_vec3(const std::string& file, const std::string& what, const char* text,
+                           const Eigen::Vector3d& fallback) {
+  if (!text) return fallback;
+  const std::string s(text);
+  std::istringstream is(s);
+  is.imbue(std::locale::classic());
+  Eigen::Vector3d v;
+  std::string rest;
+  if (!(is >> v.x() >> v.y() >> v.z()) || (is >> rest) || !v.allFinite())
+    fail(file, what + ": '" + s + "' is not three finite numbers");
+  return v;
+}
+
+const TiXmlElement* only_child(const std::string& file, const std::string& what,
+                               const TiXmlElement& parent, const char* tag, bool required) {
+  const TiXmlElement* first = parent.FirstChildElement(tag);
+  if (!first) {
+    if (required) fail(file, what + ": missing <" + tag + ">");
+    return nullptr;
+  }
+  if (first->NextSiblingElement(tag)) fail(file, what + ": more than one <" + tag + ">");
+  return first;
+}
+
+// <origin xyz rpy>: URDF's convention, R = Rz(yaw) Ry(pitch) Rx(roll); absent = identity.
+Eigen::Isometry3d parse_origin(const std::string& file, const std::string& what,
+                               const TiXmlElement& parent) {
+  const TiXmlElement* o = only_child(file, what, parent, "origin", false);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (!o) return X;
+  const Eigen::Vector3d xyz =
+      parse_vec3(file, what + " <origin xyz>", o->Attribute("xyz"), Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy =
+      parse_vec3(file, what + " <origin rpy>", o->Attribute("rpy"), Eigen::Vector3d::Zero());
+  if (xyz.cwiseAbs().maxCoeff() > kMaxLength)
+    fail(file, what + " <origin xyz> must be within +-" + num(kMaxLength) + " m");
+  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = xyz;
+  return X;
+}
+
+double positive_attribute(const std::string& file, const std::string& what,
+                          const TiXmlElement& e, const char* name, double max) {
+  const char* text = e.Attribute(name);
+  if (!text) fail(file, what + ": missing attribute " + name);
+  const double v = parse_number(file, what + " " + name, text);
+  if (!(v > 0 && v <= max))
+    fail(file, what + " " + name + " = " + num(v) + " must be in (0, " + num(max) + "]");
+  return v;
+}
+
+RotorDesc parse_rotor(const std::string& file, const std::string& what, const TiXmlElement& e,
+                      const Eigen::Isometry3d& X_PL) {
+  RotorDesc r;
+  r.X_PR = X_PL * parse_origin(file, what, e);
+  const TiXmlElement* axis = only_child(file, what, e, "axis", true);
+  const Eigen::Vector3d a =
+      parse_vec3(file, what + " <axis xyz>", axis->Attribute("xyz"), Eigen::Vector3d::Zero());
+  if (!(a.norm() > 1e-9)) fail(file, what + " <axis xyz> must be a nonzero vector");
+  r.axis_R = a.normalized();
+  const TiXmlElement* in = only_child(file, what, e, "inertial", true);
+  const std::string iw = what + " <inertial>";
+  const Eigen::Isometry3d X_RC = parse_origin(file, iw, *in);
+  const TiXmlElement* mass = only_child(file, iw, *in, "mass", true);
+  r.mass = positive_attribute(file, iw + " <mass>", *mass, "value", kMaxMass);
+  const TiXmlElement* inertia = only_child(file, iw, *in, "inertia", true);
+  auto entry = [&](const char* name) {
+    return parse_number(file, iw + " <inertia " + name + ">", inertia->Attribute(name));
+  };
+  Eigen::Matrix3d I_C;
+  I_C << entry("ixx"), entry("ixy"), entry("ixz"),  //
+      entry("ixy"), entry("iyy"), entry("iyz"),     //
+      entry("ixz"), entry("iyz"), entry("izz");
+  check_inertia_of(file, what, I_C);
+  r.p_RCom = X_RC.translation();
+  r.I_Rcom = X_RC.linear() * I_C * X_RC.linear().transpose();
+  return r;
+}
+
+MotorDesc parse_motor(const std::string& file, const std::string& what, const TiXmlElement& e) {
+  MotorDesc m;
+  m.torque_constant = positive_attribute(file, what, e, "torque_constant", 1e6);
+  m.resistance = positive_attribute(file, what, e, "resistance", 1e6);
+  m.max_torque = positive_attribute(file, what, e, "max_torque", 1e6);
+  m.max_voltage = positive_attribute(file, what, e, "max_voltage", 1e6);
+  return m;
+}
+
+// Reads every <transmission> of the file into the bodies of `robot` (built by `builder`).
+void read_transmissions(const std::string& file, const std::string& text,
+                        const std::map<std::string, int>& merged_into,
+                        const std::map<std::string, Eigen::Isometry3d>& link_in_body,
+                        RobotDescription& robot) {
+  if (text.find("<transmission") == std::string::npos) return;  // nothing to read
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error()) fail(file, std::string("malformed XML: ") + doc.ErrorDesc());
+  const TiXmlElement* root = doc.RootElement();
+  if (!root) return;
+  for (const TiXmlElement* t = root->FirstChildElement("transmission"); t;
+       t = t->NextSiblingElement("transmission")) {
+    const char* name = t->Attribute("name");
+    const std::string tname = name ? name : "";
+    const std::string what = "transmission '" + tname + "'";
+    if (tname.empty()) fail(file, "a <transmission> has no name");
+    const TiXmlElement* joint = only_child(file, what, *t, "joint", true);
+    const char* jn = joint->Attribute("name");
+    if (!jn) fail(file, what + ": <joint> has no name");
+    const std::string jname(jn);
+    auto body = std::find_if(robot.bodies.begin(), robot.bodies.end(), [&](const BodyDesc& b) {
+      return b.joint == jname && b.type == JointType::kRevolute;
+    });
+    if (body == robot.bodies.end())
+      fail(file, what + ": joint '" + jname + "' is not a revolute or continuous joint of the "
+                 "robot");
+    if (body->transmission)
+      fail(file, what + ": joint '" + jname + "' already has transmission '" +
+                     body->transmission->name + "'");
+    const TiXmlElement* actuator = only_child(file, what, *t, "actuator", true);
+    TransmissionDesc td;
+    td.name = tname;
+    const TiXmlElement* red = only_child(file, what + " <actuator>", *actuator,
+                                         "mechanicalReduction", true);
+    td.gear_ratio = parse_number(file, what + " <mechanicalReduction>", red->GetText());
+    if (!(td.gear_ratio > 0 && td.gear_ratio <= kMaxGearRatio))
+      fail(file, what + " <mechanicalReduction> = " + num(td.gear_ratio) + " must be in (0, " +
+                     num(kMaxGearRatio) + "]");
+    for (const TiXmlElement* c = actuator->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string tag = c->ValueStr();
+      if (tag.rfind("footfall:", 0) == 0 && tag != kRotorTag && tag != kMotorTag)
+        fail(file, what + ": unknown element <" + tag + "> (expected <" + kRotorTag + "> or <" +
+                       kMotorTag + ">)");
+    }
+    if (const TiXmlElement* r = only_child(file, what, *actuator, kRotorTag, false)) {
+      const std::string rw = what + " <" + kRotorTag + ">";
+      const char* ln = r->Attribute("link");
+      if (!ln) fail(file, rw + ": missing attribute link (the carrier link)");
+      const auto carrier = merged_into.find(ln);
+      if (carrier == merged_into.end()) fail(file, rw + ": link '" + ln + "' not found");
+      if (carrier->second != body->parent)
+        fail(file, rw + ": link '" + ln + "' must be the parent link of joint '" + jname +
+                       "' (or a link fixed to it): the rotor is carried by the joint's parent");
+      td.rotor = parse_rotor(file, rw, *r, link_in_body.at(ln));
+    }
+    if (const TiXmlElement* m = only_child(file, what, *actuator, kMotorTag, false))
+      td.motor = parse_motor(file, what + " <" + kMotorTag + ">", *m);
+    body->transmission = std::move(td);
+  }
+}
+
+// Mass properties of a rotor in its carrier body's frame, averaged over the rotor angle (the
+// mass distribution of the spinning rotor smeared around its axis): first moment projected on
+// the axis line, inertia about the rotor origin averaged over a turn about the axis,
+//   avg(R I R^T) = (a^T I a) a a^T + (tr I - a^T I a) / 2 (I3 - a a^T).
+// For a balanced, axisymmetric rotor that is its mass properties at any angle.
+MassProps rotor_in_carrier(const RotorDesc& r) {
+  const Eigen::Vector3d& a = r.axis_R;
+  const Eigen::Matrix3d I_o = r.I_Rcom + r.mass * skew_sq(r.p_RCom);  // about R's origin
+  const double axial = a.dot(I_o * a);
+  const Eigen::Matrix3d aa = a * a.transpose();
+  const Eigen::Matrix3d I_avg =
+      axial * aa + 0.5 * (I_o.trace() - axial) * (Eigen::Matrix3d::Identity() - aa);
+  const Eigen::Vector3d c_R = a.dot(r.p_RCom) * a;  // averaged COM, in R
+  MassProps mp;
+  mp.m = r.mass;
+  mp.c = r.X_PR * c_R;
+  mp.I = r.X_PR.linear() * (I_avg - r.mass * skew_sq(c_R)) * r.X_PR.linear().transpose();
+  return mp;
+}
+
 }  // namespace
+
+double RotorDesc::spin_inertia() const {
+  const Eigen::Vector3d r = p_RCom;  // COM relative to the axis line through R's origin
+  return axis_R.dot((I_Rcom + mass * skew_sq(r)) * axis_R);
+}
 
 double RobotDescription::total_mass() const {
   double m = 0;
-  for (const auto& b : bodies) m += b.mass;
+  for (const auto& b : bodies) {
+    m += b.mass;
+    if (const RotorDesc* r = b.rotor()) m += r->mass;
+  }
   return m;
+}
+
+int RobotDescription::num_rotors() const {
+  return static_cast<int>(std::count_if(bodies.begin(), bodies.end(),
+                                        [](const BodyDesc& b) { return b.rotor() != nullptr; }));
 }
 
 Eigen::Vector3d RobotDescription::com_root() const {
@@ -539,6 +749,8 @@ Eigen::Vector3d RobotDescription::com_root() const {
   for (size_t i = 0; i < bodies.size(); ++i) {
     if (bodies[i].parent >= 0) X_RB[i] = X_RB[bodies[i].parent] * bodies[i].X_PJ;
     sum += bodies[i].mass * (X_RB[i] * bodies[i].p_BCom);
+    if (const RotorDesc* r = bodies[i].rotor())  // carried by the parent, at rotor angle 0
+      sum += r->mass * (X_RB[bodies[i].parent] * (r->X_PR * r->p_RCom));
   }
   const double m = total_mass();
   return m > 0 ? Eigen::Vector3d(sum / m) : Eigen::Vector3d::Zero();
@@ -554,7 +766,9 @@ RobotDescription parse_urdf(const std::string& text, const std::string& path) {
   ParsedUrdf urdf;
   parse_text(text, path, urdf);
   Builder builder(path, *urdf, nullptr);
-  return builder.build();
+  RobotDescription robot = builder.build();
+  read_transmissions(path, text, builder.merged_into_, builder.link_in_body_, robot);
+  return robot;
 }
 
 RobotDescription load_urdf(const std::string& path) { return parse_urdf(read_file(path), path); }
@@ -624,6 +838,8 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
     fail(path, "expected 12 revolute joints (4 legs x 3), found " +
                    std::to_string(robot.num_revolute()));
   robot.legs = legs_out;
+  // After the leg checks, whose messages are the more basic ones.
+  read_transmissions(path, text, builder.merged_into_, builder.link_in_body_, robot);
   return robot;
 }
 
@@ -646,6 +862,38 @@ RobotDescription apply_mismatch(RobotDescription robot, const ModelMismatch& mm)
       b.damping += mm.added_damping;
       b.friction += mm.added_friction;
     }
+    if (b.transmission && b.transmission->rotor) {
+      RotorDesc& r = *b.transmission->rotor;
+      r.mass *= mm.mass_scale;
+      r.I_Rcom *= mm.mass_scale * mm.inertia_scale;
+    }
+  }
+  return robot;
+}
+
+const char* rotor_model_name(RotorModel model) {
+  switch (model) {
+    case RotorModel::kExact: return "exact";
+    case RotorModel::kArmature: return "armature";
+    case RotorModel::kLumped: return "lumped";
+  }
+  return "?";
+}
+
+RobotDescription approximate_rotors(RobotDescription robot, RotorModel model) {
+  if (model == RotorModel::kExact) return robot;
+  for (BodyDesc& b : robot.bodies) {
+    const RotorDesc* r = b.rotor();
+    if (!r) continue;
+    BodyDesc& carrier = robot.bodies.at(static_cast<std::size_t>(b.parent));
+    const MassProps merged =
+        combine(MassProps{carrier.mass, carrier.p_BCom, carrier.I_Bcom}, rotor_in_carrier(*r));
+    carrier.mass = merged.m;
+    carrier.p_BCom = merged.c;
+    carrier.I_Bcom = merged.I;
+    const double N = b.transmission->gear_ratio;
+    if (model == RotorModel::kArmature) b.armature = N * N * r->spin_inertia();
+    b.transmission->rotor.reset();
   }
   return robot;
 }

@@ -72,8 +72,8 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
                                  const IntegratorConfig& config)
     : model_(model), config_(config), work_(initial), sample_(initial), cv_(new Sundials) {
   config_.validate();
-  nq_ = initial.getNQ();
-  nu_ = initial.getNU();
+  nq_ = model_.nq();  // the robot's; rotor coordinates are slaved, not integrated
+  nu_ = model_.nu();
   const auto& matter = model_.matter();
   for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
     const SimTK::MobilizedBody& mb = matter.getMobilizedBody(i);
@@ -130,6 +130,7 @@ void CvodeIntegrator::load(SimTK::State& s, double t, const double* y) const {
   for (int i = 0; i < nq_; ++i) q[i] = y[i];
   SimTK::Vector& u = s.updU();
   for (int i = 0; i < nu_; ++i) u[i] = y[nq_ + i];
+  model_.sync_rotors(s);
 }
 
 int CvodeIntegrator::rhs(double t, const double* y, double* ydot) {

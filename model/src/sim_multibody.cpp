@@ -1,5 +1,6 @@
 #include "sim_multibody.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,15 +17,95 @@ SimTK::Transform to_simtk(const Eigen::Isometry3d& X) {
   return SimTK::Transform(SimTK::Rotation(R, true), to_simtk(Eigen::Vector3d(X.translation())));
 }
 
-SimTK::Body::Rigid make_body(const BodyDesc& b) {
-  const SimTK::Vec3 com = to_simtk(b.p_BCom);
-  const SimTK::Mat33 I(b.I_Bcom(0, 0), b.I_Bcom(0, 1), b.I_Bcom(0, 2),  //
-                       b.I_Bcom(1, 0), b.I_Bcom(1, 1), b.I_Bcom(1, 2),  //
-                       b.I_Bcom(2, 0), b.I_Bcom(2, 1), b.I_Bcom(2, 2));
+SimTK::Body::Rigid make_body(double mass, const Eigen::Vector3d& p_BCom,
+                             const Eigen::Matrix3d& I_Bcom) {
+  const SimTK::Vec3 com = to_simtk(p_BCom);
+  const SimTK::Mat33 I(I_Bcom(0, 0), I_Bcom(0, 1), I_Bcom(0, 2),  //
+                       I_Bcom(1, 0), I_Bcom(1, 1), I_Bcom(1, 2),  //
+                       I_Bcom(2, 0), I_Bcom(2, 1), I_Bcom(2, 2));
   // Simbody wants the inertia about the body origin.
-  const SimTK::Inertia I_Bo = SimTK::Inertia(I).shiftFromMassCenter(com, b.mass);
-  return SimTK::Body::Rigid(SimTK::MassProperties(b.mass, com, I_Bo));
+  const SimTK::Inertia I_Bo = SimTK::Inertia(I).shiftFromMassCenter(com, mass);
+  return SimTK::Body::Rigid(SimTK::MassProperties(mass, com, I_Bo));
 }
+
+SimTK::Body::Rigid make_body(const BodyDesc& b) { return make_body(b.mass, b.p_BCom, b.I_Bcom); }
+
+// u_R - N u_j = 0 for one rotor R geared to joint j (a nonholonomic, i.e. velocity-level,
+// constraint: positions are slaved by sync_rotors, so only its velocity and acceleration forms
+// matter). Its force is G^T lambda with G = d(verr)/du: +lambda on the rotor, -N lambda on the
+// joint (the gear's reaction).
+class RotorGear : public SimTK::Constraint::Custom::Implementation {
+ public:
+  RotorGear(SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& rotor,
+            const SimTK::MobilizedBody& joint, double ratio)
+      : Implementation(matter, 0, 1, 0), ratio_(ratio) {
+    rotor_ = addConstrainedMobilizer(rotor);
+    joint_ = addConstrainedMobilizer(joint);
+  }
+  Implementation* clone() const override { return new RotorGear(*this); }
+
+  void calcVelocityErrors(const SimTK::State& s,
+                          const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
+                          const SimTK::Array_<SimTK::Real, SimTK::ConstrainedUIndex>& u,
+                          SimTK::Array_<SimTK::Real>& verr) const override {
+    verr[0] = getOneU(s, u, rotor_, SimTK::MobilizerUIndex(0)) -
+              ratio_ * getOneU(s, u, joint_, SimTK::MobilizerUIndex(0));
+  }
+  void calcVelocityDotErrors(const SimTK::State& s,
+                             const SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
+                             const SimTK::Array_<SimTK::Real, SimTK::ConstrainedUIndex>& udot,
+                             SimTK::Array_<SimTK::Real>& vaerr) const override {
+    vaerr[0] = getOneUDot(s, udot, rotor_, SimTK::MobilizerUIndex(0)) -
+               ratio_ * getOneUDot(s, udot, joint_, SimTK::MobilizerUIndex(0));
+  }
+  void addInVelocityConstraintForces(
+      const SimTK::State& s, const SimTK::Array_<SimTK::Real>& multipliers,
+      SimTK::Array_<SimTK::SpatialVec, SimTK::ConstrainedBodyIndex>&,
+      SimTK::Array_<SimTK::Real, SimTK::ConstrainedUIndex>& mobility) const override {
+    const double lambda = multipliers[0];
+    addInOneMobilityForce(s, rotor_, SimTK::MobilizerUIndex(0), lambda, mobility);
+    addInOneMobilityForce(s, joint_, SimTK::MobilizerUIndex(0), -ratio_ * lambda, mobility);
+  }
+
+ private:
+  double ratio_;
+  SimTK::ConstrainedMobilizerIndex rotor_, joint_;
+};
+
+// The actuator model on the joints that have a motor: adds actuator_torque(command, qd) minus
+// the command (which Force::DiscreteForces already applies), so the joint gets the motor's
+// output. Evaluated at every right-hand side (plant.hpp says why).
+class Actuators : public SimTK::Force::Custom::Implementation {
+ public:
+  struct Joint {
+    SimTK::MobilizedBodyIndex mobod;
+    double ratio;
+    MotorDesc motor;
+  };
+  Actuators(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::Force::DiscreteForces& held,
+            std::vector<Joint> joints)
+      : matter_(matter), held_(held), joints_(std::move(joints)) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility) const override {
+    const SimTK::Vector& cmd = held_.getAllMobilityForces(state);
+    for (const Joint& j : joints_) {
+      const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(j.mobod);
+      const int u = mb.getFirstUIndex(state);  // the joint's slot in the held forces
+      const double tau_cmd = cmd.size() > u ? cmd[u] : 0.0;
+      const double qd = mb.getOneU(state, 0);
+      mb.applyOneMobilityForce(state, 0,
+                               actuator_torque(j.motor, j.ratio, tau_cmd, qd) - tau_cmd,
+                               mobility);
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  const SimTK::Force::DiscreteForces& held_;
+  std::vector<Joint> joints_;
+};
 
 // Viscous plus smoothed dry friction on each revolute joint (tanh keeps the equations smooth
 // for the implicit integrator; the smoothing velocity is a documented option).
@@ -58,12 +139,29 @@ class JointFriction : public SimTK::Force::Custom::Implementation {
 
 }  // namespace
 
+double actuator_torque(const MotorDesc& motor, double gear_ratio, double tau_cmd, double qd) {
+  const double kt = motor.torque_constant;
+  const double tau_m = tau_cmd / gear_ratio;      // motor side [N m]
+  const double current = tau_m / (1.5 * kt);      // [A]
+  const double emf = 2.0 * kt * gear_ratio * qd;  // back-EMF [V]
+  const double v = std::clamp(current * motor.resistance + emf, -motor.max_voltage,
+                              motor.max_voltage);
+  const double out_m = std::clamp(1.5 * kt * (v - emf) / motor.resistance, -motor.max_torque,
+                                  motor.max_torque);
+  return gear_ratio * out_m;
+}
+
 Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
                      std::shared_ptr<const Terrain> terrain, const ContactParams& contact)
     : robot_(std::move(robot)), options_(options) {
   if (robot_.bodies.empty()) throw ModelError(robot_.source + ": robot has no bodies");
   if (!(options_.friction_velocity > 0))
     throw std::invalid_argument("multibody: friction_velocity must be > 0");
+  if (options_.rotors == RotorModel::kArmature)
+    throw std::invalid_argument("multibody: rotors = armature is an estimator approximation; the "
+                                "plant models rotors exact or lumped");
+  // The bodies Simbody gets: rotors welded to their carriers when lumped.
+  const RobotDescription built = approximate_rotors(robot_, options_.rotors);
   system_ = std::make_unique<SimTK::MultibodySystem>();
   matter_ = std::make_unique<SimTK::SimbodyMatterSubsystem>(*system_);
   forces_ = std::make_unique<SimTK::GeneralForceSubsystem>(*system_);
@@ -72,10 +170,11 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
   torques_ = std::make_unique<SimTK::Force::DiscreteForces>(*forces_, *matter_);
   matter_->setShowDefaultGeometry(false);
 
-  body_mobod_.resize(robot_.bodies.size());
+  body_mobod_.resize(built.bodies.size());
   std::vector<JointFriction::Joint> friction;
-  for (size_t i = 0; i < robot_.bodies.size(); ++i) {
-    const BodyDesc& b = robot_.bodies[i];
+  std::vector<Actuators::Joint> actuated;
+  for (size_t i = 0; i < built.bodies.size(); ++i) {
+    const BodyDesc& b = built.bodies[i];
     const bool is_ground = b.parent < 0 && b.type == JointType::kWeld && b.mass <= 0;
     if (is_ground) {
       body_mobod_[i] = SimTK::GroundIndex;
@@ -104,9 +203,32 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
         joint_body_.push_back(static_cast<int>(i));
         if (options_.joint_friction && (b.damping > 0 || b.friction > 0))
           friction.push_back({mb.getMobilizedBodyIndex(), b.damping, b.friction});
+        motors_.push_back(nullptr);
+        gear_.push_back(1.0);
+        if (options_.actuator && b.transmission && b.transmission->motor) {
+          motors_.back() = &*robot_.bodies[i].transmission->motor;
+          gear_.back() = b.transmission->gear_ratio;
+          actuated.push_back({mb.getMobilizedBodyIndex(), b.transmission->gear_ratio,
+                              *b.transmission->motor});
+        }
         break;
       }
     }
+  }
+  // Rotors after every robot body, so their q/u follow the robot's in the State.
+  std::vector<std::pair<SimTK::MobilizedBodyIndex, int>> rotor_mobods;  // (rotor, joint k)
+  for (size_t k = 0; k < joint_body_.size(); ++k) {
+    const BodyDesc& b = built.bodies[static_cast<size_t>(joint_body_[k])];
+    const RotorDesc* r = b.rotor();
+    if (!r) continue;
+    const SimTK::Rotation R_RA(SimTK::UnitVec3(to_simtk(r->axis_R)), SimTK::ZAxis);
+    const SimTK::Transform X_PF = to_simtk(r->X_PR) * SimTK::Transform(R_RA);
+    SimTK::MobilizedBody::Pin rotor(matter_->updMobilizedBody(body_mobod_[b.parent]), X_PF,
+                                    make_body(r->mass, r->p_RCom, r->I_Rcom),
+                                    SimTK::Transform(R_RA));
+    const SimTK::MobilizedBody& joint = matter_->getMobilizedBody(body_mobod_[joint_body_[k]]);
+    SimTK::Constraint::Custom(new RotorGear(*matter_, rotor, joint, b.transmission->gear_ratio));
+    rotor_mobods.emplace_back(rotor.getMobilizedBodyIndex(), static_cast<int>(k));
   }
   if (!friction.empty())
     SimTK::Force::Custom(*forces_,
@@ -124,16 +246,51 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
     contact_index_ = contact_.getForceIndex();
   }
 
+  if (!actuated.empty())
+    SimTK::Force::Custom(*forces_, new Actuators(*matter_, *torques_, std::move(actuated)));
+
   system_->realizeTopology();
   default_state_ = system_->getDefaultState();
   system_->realizeModel(default_state_);
-  nq_ = default_state_.getNQ();
-  nu_ = default_state_.getNU();
+  nq_ = default_state_.getNQ() - static_cast<int>(rotor_mobods.size());
+  nu_ = default_state_.getNU() - static_cast<int>(rotor_mobods.size());
   for (int body : joint_body_) {
     const SimTK::MobilizedBody& mb = matter_->getMobilizedBody(body_mobod_[body]);
     joint_q_.push_back(mb.getFirstQIndex(default_state_));
     joint_u_.push_back(mb.getFirstUIndex(default_state_));
   }
+  const int nu_ext = default_state_.getNU();
+  P_ = Eigen::MatrixXd::Zero(nu_ext, nu_);
+  P_.topRows(nu_).setIdentity();
+  for (const auto& [index, k] : rotor_mobods) {
+    const SimTK::MobilizedBody& mb = matter_->getMobilizedBody(index);
+    Rotor r;
+    r.joint = k;
+    r.ratio = built.bodies[static_cast<size_t>(joint_body_[k])].transmission->gear_ratio;
+    r.q = mb.getFirstQIndex(default_state_);
+    r.u = mb.getFirstUIndex(default_state_);
+    if (r.q < nq_ || r.u < nu_)
+      throw std::logic_error("multibody: a rotor's coordinates are not after the robot's");
+    P_(r.u, joint_u_[k]) = r.ratio;
+    rotors_.push_back(r);
+  }
+}
+
+void Multibody::sync_rotors(SimTK::State& state) const {
+  if (rotors_.empty()) return;
+  SimTK::Vector& q = state.updQ();
+  for (const Rotor& r : rotors_) q[r.q] = r.ratio * q[joint_q_[r.joint]];
+  SimTK::Vector& u = state.updU();
+  for (const Rotor& r : rotors_) u[r.u] = r.ratio * u[joint_u_[r.joint]];
+}
+
+Eigen::VectorXd Multibody::applied_joint_torques(const SimTK::State& state) const {
+  Eigen::VectorXd tau = joint_torques(state);
+  for (int k = 0; k < num_joints(); ++k) {
+    if (motors_[k])
+      tau[k] = actuator_torque(*motors_[k], gear_[k], tau[k], state.getU()[joint_u_[k]]);
+  }
+  return tau;
 }
 
 Multibody::~Multibody() = default;
@@ -161,7 +318,7 @@ void Multibody::set_joint_torques(SimTK::State& state, const Eigen::VectorXd& ta
   if (tau.size() != num_joints())
     throw std::invalid_argument("multibody: expected " + std::to_string(num_joints()) +
                                 " joint torques, got " + std::to_string(tau.size()));
-  SimTK::Vector f(nu_, 0.0);
+  SimTK::Vector f(state.getNU(), 0.0);  // rotors' slots (after the robot's) stay 0
   for (int k = 0; k < num_joints(); ++k) f[joint_u_[k]] = tau[k];
   torques_->setAllMobilityForces(state, f);
 }

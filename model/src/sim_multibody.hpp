@@ -8,7 +8,13 @@
 // Force elements: uniform gravity; Force::DiscreteForces holding the joint torques (a
 // Dynamics-stage discrete variable, so setting them invalidates Simbody's cache and they are
 // held constant between samples); optional joint friction (viscous + smoothed dry, from the
-// URDF <dynamics>); optional foot contact on a terrain.
+// URDF <dynamics>); optional actuator model (motors of the URDF transmission extension, fed by
+// the held commands); optional foot contact on a terrain.
+//
+// Rotors (ModelOptions::rotors = kExact, plant.hpp): one extra pin-mobilized body per rotor,
+// added after every robot body so that their q/u come after the robot's in the State
+// (nq(), nu() count the robot's only), and one velocity constraint u_R = N u_j each. Every
+// State handed to Simbody has its rotor coordinates slaved first (sync_rotors).
 #pragma once
 
 #include <Eigen/Core>
@@ -63,6 +69,14 @@ class Multibody {
   // Whole-system kinetic + gravitational potential (+ contact spring) energy (Velocity stage).
   double energy(const SimTK::State& state) const;
 
+  // Rotors (exact model): count, and slaving q_R = N q_j, u_R = N u_j in a State.
+  int num_rotors() const { return static_cast<int>(rotors_.size()); }
+  void sync_rotors(SimTK::State& state) const;
+  // P = d u_ext / d u (nu_ext x nu): identity on the robot's u, N at (rotor u, joint u).
+  const Eigen::MatrixXd& reduction() const { return P_; }
+  // The held joint torque commands and the actuators' output at the state's joint rates.
+  Eigen::VectorXd applied_joint_torques(const SimTK::State& state) const;
+
  private:
   RobotDescription robot_;
   ModelOptions options_;
@@ -78,6 +92,15 @@ class Multibody {
   FootContactElement contact_;
   SimTK::State default_state_;
   int nq_ = 0, nu_ = 0;
+  struct Rotor {
+    int joint;      // revolute joint index k
+    double ratio;   // N
+    int q, u;       // rotor's q and u index in the State
+  };
+  std::vector<Rotor> rotors_;
+  std::vector<const MotorDesc*> motors_;  // per joint k: its motor (actuator on) or nullptr
+  std::vector<double> gear_;              // per joint k: gear ratio (with a motor)
+  Eigen::MatrixXd P_;
 };
 
 }  // namespace footfall::model

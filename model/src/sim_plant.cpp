@@ -29,8 +29,14 @@ struct RobotModel::Impl {
     for (int i = 0; i < q.size(); ++i) s.updQ()[i] = q[i];
     if (u)
       for (int i = 0; i < u->size(); ++i) s.updU()[i] = (*u)[i];
+    mb.sync_rotors(s);
     mb.system().realize(s, stage);
     return s;
+  }
+  // P^T f_ext: a generalized force of the extended (rotor) system on the robot's u.
+  Eigen::VectorXd reduce(const Eigen::VectorXd& f_ext) const {
+    if (mb.num_rotors() == 0) return f_ext;
+    return mb.reduction().transpose() * f_ext;
   }
 };
 
@@ -122,24 +128,32 @@ Eigen::MatrixXd RobotModel::mass_matrix(const Eigen::VectorXd& q) const {
   Eigen::MatrixXd out(M.nrow(), M.ncol());
   for (int r = 0; r < M.nrow(); ++r)
     for (int c = 0; c < M.ncol(); ++c) out(r, c) = M(r, c);
-  return out;
+  if (impl_->mb.num_rotors() == 0) return out;
+  const Eigen::MatrixXd& P = impl_->mb.reduction();
+  return P.transpose() * out * P;
 }
 
 Eigen::VectorXd RobotModel::mass_times(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
   const SimTK::State s = impl_->at(q, nullptr, SimTK::Stage::Position);
+  if (v.size() != nu()) throw std::invalid_argument("mass_times: v has the wrong size");
   SimTK::Vector Mv;
-  impl_->mb.matter().multiplyByM(s, to_simtk(v), Mv);
-  return to_eigen(Mv);
+  if (impl_->mb.num_rotors() == 0) {
+    impl_->mb.matter().multiplyByM(s, to_simtk(v), Mv);
+    return to_eigen(Mv);
+  }
+  impl_->mb.matter().multiplyByM(s, to_simtk(impl_->mb.reduction() * v), Mv);
+  return impl_->reduce(to_eigen(Mv));
 }
 
 Eigen::VectorXd RobotModel::bias_force(const Eigen::VectorXd& q, const Eigen::VectorXd& u) const {
   const SimTK::State s = impl_->at(q, &u, SimTK::Stage::Velocity);
   const int nb = impl_->mb.matter().getNumBodies();
   SimTK::Vector cu;
+  const int nu_ext = s.getNU();
   impl_->mb.matter().calcResidualForceIgnoringConstraints(
-      s, SimTK::Vector(nu(), 0.0), SimTK::Vector_<SimTK::SpatialVec>(nb, SimTK::SpatialVec(SimTK::Vec3(0))),
-      SimTK::Vector(nu(), 0.0), cu);
-  return to_eigen(cu);
+      s, SimTK::Vector(nu_ext, 0.0), SimTK::Vector_<SimTK::SpatialVec>(nb, SimTK::SpatialVec(SimTK::Vec3(0))),
+      SimTK::Vector(nu_ext, 0.0), cu);
+  return impl_->reduce(to_eigen(cu));
 }
 
 Eigen::VectorXd RobotModel::gravity_force(const Eigen::VectorXd& q) const {
@@ -147,7 +161,7 @@ Eigen::VectorXd RobotModel::gravity_force(const Eigen::VectorXd& q) const {
   SimTK::Vector f;
   impl_->mb.matter().multiplyBySystemJacobianTranspose(
       s, impl_->mb.gravity().getBodyForces(s), f);
-  return -to_eigen(f);
+  return -impl_->reduce(to_eigen(f));
 }
 
 namespace {
@@ -174,9 +188,11 @@ Eigen::MatrixXd station_jacobian(const RobotModel::Impl& impl, const Eigen::Vect
            : impl.mb.foot_station(leg);
   SimTK::Matrix J;
   impl.mb.matter().calcStationJacobian(s, body.getMobilizedBodyIndex(), station, J);
-  Eigen::MatrixXd out(J.nrow(), J.ncol());
+  // Rotors are leaves off the foot's path: their columns (after the robot's) are zero.
+  const int nu = impl.mb.nu();
+  Eigen::MatrixXd out(J.nrow(), nu);
   for (int r = 0; r < J.nrow(); ++r)
-    for (int c = 0; c < J.ncol(); ++c) out(r, c) = J(r, c);
+    for (int c = 0; c < nu; ++c) out(r, c) = J(r, c);
   return out;
 }
 }  // namespace
@@ -220,10 +236,11 @@ void Plant::pull() {
   const SimTK::State& s = impl_->integrator.state();
   const SimTK::Vector& q = s.getQ();
   const SimTK::Vector& u = s.getU();
-  q_.resize(q.size());
-  u_.resize(u.size());
-  for (int i = 0; i < q.size(); ++i) q_[i] = q[i];
-  for (int i = 0; i < u.size(); ++i) u_[i] = u[i];
+  const int nq = model_.nq(), nu = model_.nu();  // the robot's (rotors' follow in the State)
+  q_.resize(nq);
+  u_.resize(nu);
+  for (int i = 0; i < nq; ++i) q_[i] = q[i];
+  for (int i = 0; i < nu; ++i) u_[i] = u[i];
 }
 
 void Plant::set_joint_torques(const Eigen::VectorXd& tau) {
@@ -245,7 +262,16 @@ void Plant::set_joint_torques(const Eigen::VectorXd& tau) {
   tau_ = tau;
 }
 
-Eigen::VectorXd Plant::udot() const { return to_eigen(impl_->integrator.accelerations().getUDot()); }
+Eigen::VectorXd Plant::udot() const {
+  const SimTK::Vector& udot = impl_->integrator.accelerations().getUDot();
+  Eigen::VectorXd out(model_.nu());
+  for (int i = 0; i < model_.nu(); ++i) out[i] = udot[i];
+  return out;
+}
+
+Eigen::VectorXd Plant::applied_joint_torques() const {
+  return model_.impl().mb.applied_joint_torques(impl_->integrator.state());
+}
 
 void Plant::advance_to(double t_next) {
   impl_->integrator.advance_to(t_next);

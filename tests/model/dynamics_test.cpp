@@ -97,8 +97,11 @@ TEST(Dynamics, ForwardDynamicsResidualWithContact) {
 }
 
 TEST(Dynamics, EstimatorTermsMatchIndependentRoutes) {
+  // The plant models the URDF's rotors exactly (a spinning body per rotor, constrained), so
+  // the estimator terms are compared in their exact rotor mode; the armature default is a
+  // documented approximation, measured in rotor_test.cpp.
   const fm::RobotModel model(cheetah());
-  fm::EstimatorTermsEvaluator eval(model);
+  fm::EstimatorTermsEvaluator eval(model, fm::RotorModel::kExact);
   fe::DynamicsTerms terms;
   std::mt19937_64 rng(3);
   double worst_ctu = 0;
@@ -139,7 +142,7 @@ TEST(Dynamics, EigenInverseDynamicsMatchesSimbody) {
   // RigidBodyTerms (our Eigen recursive Newton-Euler) against Simbody's operators:
   // M udot + C u + g at random states and accelerations.
   const fm::RobotModel model(cheetah());
-  fm::RigidBodyTerms rb(cheetah());
+  fm::RigidBodyTerms rb(cheetah(), 9.81, fm::RotorModel::kExact);  // rotors as the plant's
   std::mt19937_64 rng(5);
   std::normal_distribution<double> N(0.0, 3.0);
   double worst = 0;
@@ -162,8 +165,13 @@ TEST(Dynamics, MomentumBalanceAlongTrajectory) {
   // p from the evaluator and d/dt by a central difference of 1 ms samples (error O(dt^2)
   // times the third derivative of p: bounded by 2 % of the right-hand side here, impacts
   // excluded by requiring no contact change within the window).
-  const fm::RobotModel model(cheetah(), {}, fm::make_terrain(fm::TerrainSpec{}));
-  fm::EstimatorTermsEvaluator eval(model);
+  // Actuator model off: the joints reach 17 rad/s in this drop, past the motors' no-load speed
+  // (15.9 rad/s), where the applied torque differs from the command by design (measured up
+  // to 43 N m); this test is about the dynamics terms, so the plant applies the command.
+  fm::ModelOptions options;
+  options.actuator = false;
+  const fm::RobotModel model(cheetah(), options, fm::make_terrain(fm::TerrainSpec{}));
+  fm::EstimatorTermsEvaluator eval(model, fm::RotorModel::kExact);  // rotors as the plant's
   Eigen::VectorXd joints(12);
   for (int leg = 0; leg < 4; ++leg) joints.segment<3>(3 * leg) << 0.05, -0.7, 1.5;
   const Eigen::VectorXd q0 = model.make_q(

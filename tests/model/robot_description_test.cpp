@@ -90,7 +90,8 @@ TEST(RobotDescription, LayoutIndependentOfFileOrder) {
   // our layout and dynamics must not.
   const std::string path = fm::embedded_cheetah3_urdf();
   const std::string text = slurp(path);
-  const std::regex re(R"re(<joint[\s\S]*?</joint>)re");
+  // Only the joint elements (with a type), not the <joint> references inside <transmission>.
+  const std::regex re(R"re(<joint name="[^"]+" type=[\s\S]*?</joint>)re");
   std::vector<std::string> joints;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
        ++it)
@@ -255,16 +256,16 @@ TEST(RobotDescription, NonFiniteAndAbsurdNumbers) {
   const std::vector<Case> cases = {
       // urdfdom cannot read these numbers; it logs an error but used to hand back a model
       // with the element dropped or zeroed (the trunk silently massless, say).
-      {R"(<mass value="26.6"/>)", R"(<mass value="nan"/>)", "malformed URDF: Inertial: mass [nan]"},
-      {R"(<mass value="26.6"/>)", R"(<mass value="1e400"/>)", "malformed URDF"},
-      {R"(<mass value="26.6"/>)", R"(<mass value="26.6kg"/>)", "malformed URDF"},
-      {R"(<mass value="26.6"/>)", R"(<mass/>)", "malformed URDF"},
+      {R"(<mass value="24.60004"/>)", R"(<mass value="nan"/>)", "malformed URDF: Inertial: mass [nan]"},
+      {R"(<mass value="24.60004"/>)", R"(<mass value="1e400"/>)", "malformed URDF"},
+      {R"(<mass value="24.60004"/>)", R"(<mass value="24.60004kg"/>)", "malformed URDF"},
+      {R"(<mass value="24.60004"/>)", R"(<mass/>)", "malformed URDF"},
       {R"re(ixx="([0-9.e-]+)")re", R"(ixx="nan")", "malformed URDF"},
       {R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="nan 0 0"/>)", "malformed URDF"},
       {R"(xyz="0.3 -0.128 0")", R"(xyz="0.3 -0.128 x")", "malformed URDF"},
       // Finite but absurd.
-      {R"(<mass value="26.6"/>)", R"(<mass value="-3"/>)", "link 'trunk': mass must be > 0"},
-      {R"(<mass value="26.6"/>)", R"(<mass value="1e7"/>)",
+      {R"(<mass value="24.60004"/>)", R"(<mass value="-3"/>)", "link 'trunk': mass must be > 0"},
+      {R"(<mass value="24.60004"/>)", R"(<mass value="1e7"/>)",
        "link 'trunk': mass must be finite and <= 1000000 kg (got 10000000)"},
       {R"re(ixx="([0-9.e-]+)")re", R"(ixx="1e300")",
        "link 'trunk': inertia entries must be finite and within +-1000000 kg m^2"},
@@ -359,7 +360,8 @@ TEST(RobotDescription, PercentSignsAreRefusedNotPrinted) {
   // the loader (and `footfall stand --urdf`) crashed with SIGSEGV on this.
   std::string msg =
       quadruped_error(cheetah_with(R"(xyz="0.3 -0.128 0")", R"(xyz="0.3 -0.128 %s%s%s%s%s%s")"));
-  EXPECT_NE(msg.find("mem.urdf: line 76: '%' is not accepted outside comments"),
+  // Line 95 of the embedded cheetah3.urdf (its header comment grew with the drives section).
+  EXPECT_NE(msg.find("mem.urdf: line 95: '%' is not accepted outside comments"),
             std::string::npos) << msg;
   msg = generic_error("<robot name='r'>\n<link name='a&#x25;n'/></robot>");
   EXPECT_NE(msg.find("mem.urdf: line 2: '%'"), std::string::npos) << msg;

@@ -35,7 +35,40 @@ struct ModelOptions {
   // Joint friction from the URDF <dynamics>: tau_f = -damping qd - friction tanh(qd / v).
   bool joint_friction = false;
   double friction_velocity = 0.05;  // v [rad/s], smoothing of the dry friction
+  // Rotors of the URDF's transmission extension (robot_description.hpp): kExact = each rotor
+  // an extra Simbody body on a pin mobilizer on its carrier, its rate held at N x the joint
+  // rate by a velocity constraint (u_rotor = N u_joint; see "Rotors" below); kLumped = the
+  // rotors' mass properties welded to their carriers ("rotors off"). kArmature is an
+  // estimator-only approximation and is refused here. No effect on a URDF without rotors.
+  RotorModel rotors = RotorModel::kExact;
+  // The motor model of the URDF's <footfall:motor> elements (actuator_torque() below) between
+  // the commanded and the applied joint torque. No effect on joints without a motor.
+  bool actuator = true;
 };
+
+// Rotors (ModelOptions::rotors = kExact)
+// The rotor of joint j (gear ratio N) is a rigid body R on a pin mobilizer on j's parent body,
+// turning about its axis by N q_j. The rotors' coordinates are not integrated: they are
+// slaved (q_R = N q_j, u_R = N u_j) in every state the plant builds, and Simbody's
+// acceleration-level constraint udot_R = N udot_j (a Lagrange multiplier, i.e. the gear's
+// tooth force) makes the accelerations those of the constrained system. So the plant's
+// q/u layout stays the robot's (rotor coordinates live after it in Simbody's state), and its
+// dynamics are those of the reduced Lagrangian T(q, u) = T_ext(q, N q_j; u, N u_j): the
+// rotor's spin N^2 I_spin, its gyroscopic and Coriolis coupling with the carrier's rotation
+// (the N I_spin (a . w_carrier) cross terms the armature approximation drops), and its mass
+// on the carrier. The rigid-body queries below (M, C u, g, energy) are of that reduced system
+// (P^T M_ext P etc., P = d u_ext / d u).
+
+// MIT's simulator actuator model (shared/notes/cheetah3.md), joint side, for a joint torque
+// command tau_cmd [N m] at joint rate qd [rad/s] and gear ratio N:
+//   tau_m = tau_cmd / N, i = tau_m / (1.5 K_t), e = 2 K_t N qd (back-EMF),
+//   v = clip(i R + e, +-V_max), tau = N clip(1.5 K_t (v - e) / R, +-tau_m_max).
+// Below both limits tau = tau_cmd. Joint damping and dry friction are separate (the URDF
+// <dynamics> through ModelOptions::joint_friction). In the plant it is evaluated inside the
+// right-hand side (continuously in qd), not once per sample: the command is held over the
+// sample but the back-EMF follows the joint rate, as on the robot, and the model is a
+// continuous (piecewise smooth) function of the state, which BDF handles.
+double actuator_torque(const MotorDesc& motor, double gear_ratio, double tau_cmd, double qd);
 
 struct IntegratorConfig {
   // Defaults: the torques jump at every sample (quantized, differenced encoder velocities in
@@ -145,7 +178,11 @@ class Plant {
   // Generalized accelerations at the current sample with the current torques (computed on
   // demand: one extra dynamics evaluation).
   Eigen::VectorXd udot() const;
-  const Eigen::VectorXd& joint_torques() const { return tau_; }
+  const Eigen::VectorXd& joint_torques() const { return tau_; }  // the commands
+  // The torque the actuators apply at the current sample: actuator_torque() of the command at
+  // the current joint rates for joints with a motor (ModelOptions::actuator), the command
+  // otherwise; joint friction not included.
+  Eigen::VectorXd applied_joint_torques() const;
   Eigen::Quaterniond R_WB() const;
   Eigen::Vector3d p_WB() const { return q_.segment<3>(4); }
   Eigen::Vector3d w_WB() const { return u_.head<3>(); }
@@ -172,8 +209,9 @@ class Plant {
 // recursive Newton-Euler, cross-checked against this model's Simbody routes in the tests).
 class EstimatorTermsEvaluator {
  public:
-  explicit EstimatorTermsEvaluator(const RobotModel& model)
-      : terms_(model.description(), model.gravity()) {}
+  explicit EstimatorTermsEvaluator(const RobotModel& model,
+                                   RotorModel rotors = RotorModel::kArmature)
+      : terms_(model.description(), model.gravity(), rotors) {}
   // q (nq), u (nu) in the model's layout; tau: the joint torques for S^T tau. No allocation
   // after the first call.
   void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u, const Eigen::VectorXd& tau,

@@ -8,6 +8,41 @@
 //   q = [qw qx qy qz, px py pz (trunk, World), 12 joint angles]              nq = 19
 //   u = [w_WB (3, World), v_WB (3, World), 12 joint rates]                   nu = 18
 // with the joints leg-major (FR abad, FR hip, FR knee, FL abad, ...).
+//
+// Rotors and motors: a URDF extension (read by this loader; urdfdom ignores it)
+// ---------------------------------------------------------------------------------------------
+// Each joint's drive is a standard ROS <transmission> (transmission_interface/
+// SimpleTransmission) whose <actuator> holds the standard <mechanicalReduction> (gear ratio N:
+// motor angle = N x joint angle) and two footfall elements in the XML namespace
+// xmlns:footfall="https://footfall.invalid/urdf" (declared on <robot>; the prefix is what is
+// matched):
+//
+//   <transmission name="FR_hip_transmission">
+//     <type>transmission_interface/SimpleTransmission</type>
+//     <joint name="FR_hip_joint"><hardwareInterface>EffortJointInterface</hardwareInterface></joint>
+//     <actuator name="FR_hip_motor">
+//       <mechanicalReduction>7.667</mechanicalReduction>
+//       <footfall:rotor link="FR_abad">                 carrier link: the joint's parent link
+//         <origin xyz="0 -0.045 0" rpy="0 0 0"/>       rotor frame R in the carrier at angle 0
+//         <axis xyz="0 1 0"/>                           spin axis in R
+//         <inertial>                                    as a URDF link's <inertial>, in R
+//           <origin xyz="..." rpy="..."/> <mass value="..."/> <inertia ixx=... izz=.../>
+//         </inertial>
+//       </footfall:rotor>
+//       <footfall:motor torque_constant="0.266" resistance="0.45" max_torque="27.2"
+//                       max_voltage="65"/>             [N m/A], [ohm], [N m] motor side, [V]
+//     </actuator>
+//   </transmission>
+//
+// Why this form: <transmission>/<mechanicalReduction> is the standard place for a gear ratio
+// (ros_control and other URDF readers understand it), and a rotor needs more than the
+// single reflected-inertia number other extensions carry (e.g. a rotor_inertia scalar): its
+// full mass properties and location, so the plant can model the spinning body (gyroscopic
+// coupling, the carrier's share of the rotor mass). The rotor's angle relative to its carrier
+// is N q (q the joint angle), turning about +axis; its carrier must be the joint's parent body
+// (the link itself or a link fixed to it), as in MIT's Cheetah 3 model. Both footfall elements
+// are optional; a joint without a transmission has no rotor and no motor, and a URDF without
+// any behaves exactly as before the extension existed.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,6 +67,36 @@ class ModelError : public std::runtime_error {
 
 enum class JointType { kFloating, kWeld, kRevolute };
 
+// A motor rotor (URDF <footfall:rotor>): a rigid body carried by the joint's parent body P,
+// spinning about axis_R relative to P at gear_ratio x the joint rate (angle N q).
+struct RotorDesc {
+  Eigen::Isometry3d X_PR = Eigen::Isometry3d::Identity();  // rotor frame R in P, at angle 0
+  Eigen::Vector3d axis_R = Eigen::Vector3d::UnitZ();        // unit spin axis, in R
+  double mass = 0;                                           // [kg]
+  Eigen::Vector3d p_RCom = Eigen::Vector3d::Zero();          // [m], in R
+  Eigen::Matrix3d I_Rcom = Eigen::Matrix3d::Zero();          // about the COM, R axes [kg m^2]
+  // Moment of inertia about the spin axis line (through R's origin along axis_R) [kg m^2];
+  // the reflected ("armature") inertia the joint feels is gear_ratio^2 times this.
+  double spin_inertia() const;
+};
+
+// A DC motor behind the gear (URDF <footfall:motor>), MIT's simulator model (plant.hpp).
+struct MotorDesc {
+  double torque_constant = 0;  // K_t [N m/A]
+  double resistance = 0;       // R [ohm]
+  double max_torque = 0;       // motor-side torque limit [N m]
+  double max_voltage = 0;      // supply voltage limit [V]
+};
+
+// A joint's <transmission>: gear ratio N (motor angle / joint angle) and optional rotor and
+// motor.
+struct TransmissionDesc {
+  std::string name;         // URDF transmission name
+  double gear_ratio = 1.0;  // N [-], > 0
+  std::optional<RotorDesc> rotor;
+  std::optional<MotorDesc> motor;
+};
+
 struct BodyDesc {
   std::string name;            // URDF link name (fixed-joint children merged into it)
   int parent = -1;             // index into RobotDescription::bodies; -1 for the root
@@ -49,6 +114,14 @@ struct BodyDesc {
   double velocity = 1e10;              // [rad/s]
   double damping = 0;                  // [N m s/rad]
   double friction = 0;                 // [N m] (dry)
+  // Drive (revolute only): from the URDF <transmission> extension (see the top of this file).
+  std::optional<TransmissionDesc> transmission;
+  // Reflected rotor inertia added to this joint's diagonal of M [kg m^2]: set only by
+  // approximate_rotors(RotorModel::kArmature), 0 otherwise.
+  double armature = 0;
+  const RotorDesc* rotor() const {
+    return transmission && transmission->rotor ? &*transmission->rotor : nullptr;
+  }
 };
 
 // Which URDF names make up each leg. Empty strings are filled from defaults: the foot is the
@@ -74,11 +147,13 @@ struct RobotDescription {
   std::vector<BodyDesc> bodies;  // in q/u order, root first
   std::optional<std::array<LegDesc, kNumLegs>> legs;  // set by load_quadruped
 
+  // Including the rotors' masses.
   double total_mass() const;
-  // Whole-robot COM in the root frame at q = 0 [m]; zero for a robot without mass.
+  // Whole-robot COM (rotors included) in the root frame at q = 0 [m]; zero without mass.
   Eigen::Vector3d com_root() const;
   int num_revolute() const;
   bool floating() const { return !bodies.empty() && bodies[0].type == JointType::kFloating; }
+  int num_rotors() const;
 };
 
 // Limits on a robot file. Anything outside them is a ModelError naming the file, the link or
@@ -91,7 +166,11 @@ inline constexpr double kMaxMass = 1e6;     // [kg] per <mass>: finite, in (0, k
 inline constexpr double kMaxInertia = 1e6;  // [kg m^2] |each <inertia> entry|, finite
 inline constexpr double kMaxLength = 1e3;   // [m] |each <origin xyz> component|, finite
 inline constexpr double kMaxFootRadius = 1;  // [m] foot sphere / default foot radius: (0, 1]
-// Also: every number is finite (origins' rpy, axes, <limit>, <dynamics>); an axis has norm
+inline constexpr double kMaxGearRatio = 1e4;  // [-] <mechanicalReduction>
+// Also: every number is finite (origins' rpy, axes, <limit>, <dynamics>, the transmission
+// extension's numbers); a gear ratio is in (0, kMaxGearRatio]; rotor mass and inertia obey the
+// link rules; motor constants are > 0; at most one transmission per joint, naming a movable
+// joint; a rotor's link is the joint's parent link (or fixed to it); an axis has norm
 // > 1e-9; a revolute joint's limit lower <= upper; damping and friction >= 0; every link is
 // connected to the root (no second tree, no cycle of joints); no '%' outside comments (also
 // not as &#37;): urdfdom 3.0.1 passes some file text to printf as the format.
@@ -120,7 +199,24 @@ struct ModelMismatch {
   double added_friction = 0.0;  // added to every revolute joint [N m]
   bool is_identity() const;
 };
+// Rotor masses and inertias are scaled like the bodies' (mass_scale, inertia_scale).
 RobotDescription apply_mismatch(RobotDescription robot, const ModelMismatch& mismatch);
+
+// How a model treats the rotors of a description.
+enum class RotorModel {
+  kExact,     // each rotor a body spinning at N qdot on its carrier (plant default)
+  kArmature,  // rotor mass properties welded to the carrier (averaged over the rotor angle)
+              // plus N^2 I_spin on the joint's diagonal of M (the estimator's default)
+  kLumped,    // rotor mass properties (angle-averaged) welded to the carrier, no spin:
+              // "rotors off"
+};
+// "exact", "armature", "lumped" (for messages and scenario files).
+const char* rotor_model_name(RotorModel model);
+// For kArmature / kLumped: every rotor's mass properties merged into its carrier body (averaged
+// over the rotor angle: COM projected on the spin axis, inertia averaged over a turn; exact for
+// a balanced axisymmetric rotor) and the rotor removed (gear ratio and motor stay); kArmature also sets each
+// such joint's `armature` = N^2 spin_inertia(). kExact returns the description unchanged.
+RobotDescription approximate_rotors(RobotDescription robot, RotorModel model);
 
 // The embedded Cheetah 3-like robot shipped in model/urdf/.
 std::string embedded_cheetah3_urdf();
