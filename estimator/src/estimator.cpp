@@ -41,7 +41,15 @@ bool dynamics_finite(const DynamicsTerms& dyn) {
   for (int i = 0; i < kNumLegs; ++i) {
     if (!dyn.J_leg[i].allFinite() || !dyn.p_WF[i].allFinite()) return false;
   }
-  return true;
+  return dyn.qd.allFinite();
+}
+
+// The observers' torque input: dyn.Stau, or it minus the nominal friction (scratch `out`).
+const Eigen::VectorXd& torque_input(const FrictionCompensationParams& friction,
+                                    const DynamicsTerms& dyn, Eigen::VectorXd& out) {
+  if (!friction.enabled) return dyn.Stau;
+  compensate_friction(friction, dyn.Stau, dyn.qd, out);
+  return out;
 }
 
 }  // namespace
@@ -63,6 +71,7 @@ void validate(const EstimatorParams& params) {
   validate(params.contact);
   validate(params.hysteresis);
   validate(params.fsm);
+  validate(params.friction_compensation);
 }
 
 Estimator::Estimator(const EstimatorParams& params)
@@ -72,7 +81,8 @@ Estimator::Estimator(const EstimatorParams& params)
       fusion_(params.contact),
       hysteresis_{Hysteresis(params.hysteresis), Hysteresis(params.hysteresis),
                   Hysteresis(params.hysteresis), Hysteresis(params.hysteresis)},
-      fsm_(params.fsm) {
+      fsm_(params.fsm),
+      stau_(Eigen::VectorXd::Zero(params.nu)) {
   reset();
 }
 
@@ -125,11 +135,12 @@ const EstimatorOutput& Estimator::update(double t_s, const DynamicsTerms& dyn,
   // A gap (more than 1.5 dt since the last accepted sample): bridge it.
   const double dt = params_.observer.dt;
   const bool gap = has_time_ && t_s - out_.time_s > 1.5 * dt;
+  const Eigen::VectorXd& stau = torque_input(params_.friction_compensation, dyn, stau_);
   if (gap) {
     const double m = std::round((t_s - out_.time_s) / dt);
-    observer_.bridge(dyn.p, dyn.CTu, dyn.g, dyn.Stau, m < 1e9 ? static_cast<int>(m) : 1000000000);
+    observer_.bridge(dyn.p, dyn.CTu, dyn.g, stau, m < 1e9 ? static_cast<int>(m) : 1000000000);
   } else {
-    observer_.update(dyn.p, dyn.CTu, dyn.g, dyn.Stau);
+    observer_.update(dyn.p, dyn.CTu, dyn.g, stau);
   }
   const Eigen::VectorXd& tau_d = observer_.tau_d();
   out_.tau_d = tau_d;
@@ -270,12 +281,16 @@ void Estimator::deserialize(std::span<const double> state) {
 }
 
 // ---------------------------------------------------------------------------------------------
-ObserverBank::ObserverBank(double cutoff_hz, double dt, int nu, const ForceMapParams& force_map)
+ObserverBank::ObserverBank(double cutoff_hz, double dt, int nu, const ForceMapParams& force_map,
+                           const FrictionCompensationParams& friction)
     : observers_{MomentumObserver(with_kind(cutoff_hz, dt, ObserverKind::kContinuous), nu),
                  MomentumObserver(with_kind(cutoff_hz, dt, ObserverKind::kDiscrete), nu),
                  MomentumObserver(with_kind(cutoff_hz, dt, ObserverKind::kIntegral), nu)},
-      force_map_(force_map) {
+      force_map_(force_map),
+      friction_(friction),
+      stau_(Eigen::VectorXd::Zero(nu)) {
   detail::require(nu >= kMinNu, "nu", nu, "at least 18 for the foot forces");
+  validate(friction_);
 }
 
 bool ObserverBank::update(const DynamicsTerms& dyn) {
@@ -284,8 +299,9 @@ bool ObserverBank::update(const DynamicsTerms& dyn) {
     ++missed_;
     return false;
   }
+  const Eigen::VectorXd& stau = torque_input(friction_, dyn, stau_);
   for (int k = 0; k < kNumObserverKinds; ++k) {
-    observers_[k].bridge(dyn.p, dyn.CTu, dyn.g, dyn.Stau, 1 + missed_);
+    observers_[k].bridge(dyn.p, dyn.CTu, dyn.g, stau, 1 + missed_);
     const Eigen::VectorXd& tau_d = observers_[k].tau_d();
     for (int i = 0; i < kNumLegs; ++i) {
       forces_[k][i] = force_map_.map(dyn.J_leg[i], tau_d.segment<3>(leg_dof_start(i)));

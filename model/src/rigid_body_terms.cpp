@@ -234,6 +234,8 @@ void RigidBodyTerms::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
 
   out.Stau.head<6>().setZero();
   out.Stau.tail(nj_) = tau;
+  out.qd.resize(nj_);
+  out.qd = u.tail(nj_);
 
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const int knee = leg_body_[leg][2];

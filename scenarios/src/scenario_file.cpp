@@ -581,6 +581,11 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
     cfg.urdf = p.lexically_normal().string();
   }
   boolean(m, "joint_friction", cfg.joint_friction);
+  {  // Plant drives (URDF transmission extension): rotor model and actuator model.
+    const int rotors = choice(m, "rotors", {"exact", "lumped"});
+    if (rotors >= 0) cfg.plant_rotors = rotors == 0 ? fm::RotorModel::kExact : fm::RotorModel::kLumped;
+    boolean(m, "actuator", cfg.plant_actuator);
+  }
   number(m, "default_foot_radius", cfg.legs.default_foot_radius, lopen(0, 0.2), "m");
   if (const YAML::Node* legs = m.get("legs")) {
     Map lm(ctx, *legs, "robot.legs");
@@ -778,6 +783,21 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
     number(f, "sigma_threshold", e.force_map.sigma_threshold_m, lopen(0, 1), "m");
     number(f, "damping_max", e.force_map.damping_max_m, lopen(0, 1), "m");
     f.done();
+  }
+  {  // The estimator's rotor model and friction compensation.
+    const int rotors = choice(m, "rotors", {"armature", "lumped"});
+    if (rotors >= 0)
+      cfg.estimator_rotors = rotors == 0 ? fm::RotorModel::kArmature : fm::RotorModel::kLumped;
+    if (const YAML::Node* n = m.get("friction_compensation")) {
+      Map f(ctx, *n, "estimator.friction_compensation");
+      fe::FrictionCompensationParams& fc = e.friction_compensation;
+      boolean(f, "enabled", fc.enabled);
+      number(f, "damping", fc.damping, closed(0, 1e6), "N m s/rad");
+      number(f, "dry", fc.dry, closed(0, 1e6), "N m");
+      number(f, "velocity", fc.velocity, lopen(0, 1e6), "rad/s");
+      number(f, "scale", fc.scale, closed(0, 10), "");
+      f.done();
+    }
   }
   m.done();
 }

@@ -83,6 +83,11 @@ void SimulationConfig::validate() const {
     bad(e.what());
   }
   fe::validate(estimator);
+  if (estimator_rotors == model::RotorModel::kExact)
+    bad("estimator rotors: exact is not wired into the in-process estimator (use armature or lumped)");
+  if (estimator_backend != EstimatorBackend::kInProcess &&
+      (estimator.friction_compensation.enabled || estimator_rotors != model::RotorModel::kArmature))
+    bad("estimator: fmu has no friction compensation or rotor-model setting (in_process only)");
   controller.validate();
 }
 
@@ -97,10 +102,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   const fm::RobotDescription robot = fm::load_quadruped(urdf, cfg.legs);
   fm::ModelOptions plant_options;
   plant_options.joint_friction = cfg.joint_friction;
+  plant_options.rotors = cfg.plant_rotors;
+  plant_options.actuator = cfg.plant_actuator;
   const auto terrain = fm::make_terrain(cfg.terrain);
   const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.contact);
   const fm::RobotModel estimator_model(fm::apply_mismatch(robot, cfg.mismatch));  // controller
-  fm::EstimatorTermsEvaluator terms_eval(estimator_model);
+  fm::EstimatorTermsEvaluator terms_eval(estimator_model, cfg.estimator_rotors);
 
   // Initial pose: the controller's nominal stance, lowest foot just above the ground.
   const Eigen::VectorXd q0 = plant_model.standing_q(
@@ -109,7 +116,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   fm::Sensors sensors(cfg.sensors);
   fe::EstimatorParams est_params = cfg.estimator;
   est_params.fsm.start_in_stance = true;  // the robot starts standing
-  const fm::RobotDescription estimator_robot = fm::apply_mismatch(robot, cfg.mismatch);
+  // The in-process estimator's RigidBodyTerms use armature rotors on a description with rotors;
+  // lumped rotors are removed from the description first.
+  const fm::RobotDescription estimator_robot = fm::approximate_rotors(
+      fm::apply_mismatch(robot, cfg.mismatch),
+      cfg.estimator_rotors == fm::RotorModel::kLumped ? fm::RotorModel::kLumped
+                                                      : fm::RotorModel::kExact);
   std::unique_ptr<fmu::SensorEstimator> estimator;
   if (cfg.estimator_backend == EstimatorBackend::kInProcess) {
     estimator = std::make_unique<fmu::InProcessEstimator>(estimator_robot, est_params);
@@ -120,7 +132,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     estimator = std::make_unique<fmu::FmuEstimator>(path, est_params);
   }
   fe::ObserverBank bank(cfg.estimator.observer.cutoff_hz, cfg.dt, plant_model.nu(),
-                        cfg.estimator.force_map);
+                        cfg.estimator.force_map, cfg.estimator.friction_compensation);
   // Torques are clipped to the URDF's effort limits (abad, hip, knee of the first leg; the
   // controller takes one limit per joint role).
   fc::ControllerParams controller_params = cfg.controller;

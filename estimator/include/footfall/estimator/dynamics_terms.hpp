@@ -26,6 +26,9 @@ struct DynamicsTerms {
   std::array<Eigen::Matrix3d, kNumLegs> J_leg;
   // Per leg: foot point position in World [m] (the height model uses p_WF.z()).
   std::array<Eigen::Vector3d, kNumLegs> p_WF;
+  // Joint rates at the sample (nu - 6) [rad/s]: only read by the optional friction
+  // compensation (friction_compensation.hpp); may stay empty when that is off.
+  Eigen::VectorXd qd;
 };
 
 // Index of leg i's first joint rate in u (its three rates are contiguous).

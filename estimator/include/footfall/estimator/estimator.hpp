@@ -46,6 +46,7 @@
 #include "footfall/estimator/dynamics_terms.hpp"
 #include "footfall/estimator/event_fsm.hpp"
 #include "footfall/estimator/foot_force.hpp"
+#include "footfall/estimator/friction_compensation.hpp"
 #include "footfall/estimator/observer.hpp"
 
 namespace footfall::estimator {
@@ -58,6 +59,9 @@ struct EstimatorParams {
   ContactModelParams contact;
   HysteresisParams hysteresis;
   FsmParams fsm;  // fsm.start_in_stance also starts s_hat at 1
+  // Nominal joint friction subtracted from the observer's torque input (off by default; needs
+  // DynamicsTerms::qd when on).
+  FrictionCompensationParams friction_compensation;
 };
 
 void validate(const EstimatorParams& params);
@@ -139,13 +143,15 @@ class Estimator {
   EventFsm fsm_;
   bool has_time_ = false;  // a sample was accepted (out_.time_s is valid)
   EstimatorOutput out_;
+  Eigen::VectorXd stau_;  // S^T tau after friction compensation (scratch)
 };
 
 // The three observers side by side on identical inputs (for the observer comparison), with
 // the same foot-force mapping. Value type; update() does not allocate.
 class ObserverBank {
  public:
-  ObserverBank(double cutoff_hz, double dt, int nu, const ForceMapParams& force_map = {});
+  ObserverBank(double cutoff_hz, double dt, int nu, const ForceMapParams& force_map = {},
+               const FrictionCompensationParams& friction = {});
   // Returns false (and changes nothing else) on NaN/inf input; sizes are checked (throws).
   // Every refused sample, and every skip(), counts as a missed sample period: the next
   // accepted sample bridges the gap (MomentumObserver::bridge; see Estimator).
@@ -165,6 +171,8 @@ class ObserverBank {
   FootForceMapper force_map_;
   std::array<std::array<FootForce, kNumLegs>, kNumObserverKinds> forces_{};
   int missed_ = 0;  // sample periods missed since the last accepted sample
+  FrictionCompensationParams friction_;
+  Eigen::VectorXd stau_;  // compensated S^T tau (scratch)
 };
 
 }  // namespace footfall::estimator

@@ -72,6 +72,11 @@ struct SimulationConfig {
   model::TerrainSpec terrain;
   model::ContactParams contact;
   bool joint_friction = true;         // URDF <dynamics> in the plant (unknown to the estimator)
+  // Drives (URDF transmission extension; no effect on a URDF without them): the plant's rotors
+  // (exact spinning bodies or lumped), its actuator model, the estimator's rotor model.
+  model::RotorModel plant_rotors = model::RotorModel::kExact;
+  bool plant_actuator = true;
+  model::RotorModel estimator_rotors = model::RotorModel::kArmature;  // armature or lumped
   model::IntegratorConfig integrator;
   model::SensorParams sensors;        // sensors.seed is the run's seed
   model::ModelMismatch mismatch;      // estimator model = plant model with this mismatch
