@@ -141,11 +141,20 @@ int CvodeIntegrator::rhs(double t, const double* y, double* ydot) {
     }
   try {
     load(work_, t, y);
-    model_.system().realize(work_, SimTK::Stage::Acceleration);
-    const SimTK::Vector& qdot = work_.getQDot();
-    const SimTK::Vector& udot = work_.getUDot();
-    for (int i = 0; i < nq_; ++i) ydot[i] = qdot[i];
-    for (int i = 0; i < nu_; ++i) ydot[nq_ + i] = udot[i];
+    if (model_.num_rotors() > 0) {
+      // Rotors: the reduced equations instead of Simbody's constraint solve (same solution,
+      // Multibody::reduced_udot; Plant::udot() keeps the constrained route).
+      model_.system().realize(work_, SimTK::Stage::Dynamics);
+      const SimTK::Vector& qdot = work_.getQDot();
+      for (int i = 0; i < nq_; ++i) ydot[i] = qdot[i];
+      model_.reduced_udot(work_, reduced_, ydot + nq_);
+    } else {
+      model_.system().realize(work_, SimTK::Stage::Acceleration);
+      const SimTK::Vector& qdot = work_.getQDot();
+      const SimTK::Vector& udot = work_.getUDot();
+      for (int i = 0; i < nq_; ++i) ydot[i] = qdot[i];
+      for (int i = 0; i < nu_; ++i) ydot[nq_ + i] = udot[i];
+    }
   } catch (const std::exception& e) {
     rhs_error_ = std::string("Simbody: ") + e.what();
     return 1;

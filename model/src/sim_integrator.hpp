@@ -57,6 +57,7 @@ class CvodeIntegrator {
   std::unique_ptr<Sundials> cv_;
   std::string last_error_;  // CVODE's own message
   std::string rhs_error_;
+  Multibody::ReducedScratch reduced_;  // rotor systems: the reduced right-hand side
   bool restart_pending_ = false;  // torques changed since the last restart
   IntegratorStats base_;          // counters accumulated before the last CVodeReInit   // why the right-hand side last refused
 };

@@ -284,6 +284,34 @@ void Multibody::sync_rotors(SimTK::State& state) const {
   for (const Rotor& r : rotors_) u[r.u] = r.ratio * u[joint_u_[r.joint]];
 }
 
+void Multibody::reduced_udot(const SimTK::State& s, ReducedScratch& w, double* udot) const {
+  const int nu_ext = s.getNU();
+  if (w.zero.size() != nu_ext) {
+    w.zero = SimTK::Vector(nu_ext, 0.0);
+    w.v = SimTK::Vector(nu_ext, 0.0);
+    w.M = Eigen::MatrixXd::Zero(nu_, nu_);
+    w.f = Eigen::VectorXd::Zero(nu_);
+    w.llt = Eigen::LLT<Eigen::MatrixXd>(nu_);
+  }
+  matter_->calcResidualForceIgnoringConstraints(
+      s, system_->getMobilityForces(s, SimTK::Stage::Dynamics),
+      system_->getRigidBodyForces(s, SimTK::Stage::Dynamics), w.zero, w.residual);
+  for (int k = 0; k < nu_; ++k) w.f[k] = -w.residual[k];
+  for (const Rotor& r : rotors_) w.f[joint_u_[r.joint]] -= r.ratio * w.residual[r.u];
+  // M_red = P^T M_ext P, one column per multiplyByM (O(n)) on P's column.
+  for (int i = 0; i < nu_; ++i) {
+    w.v = 0.0;
+    w.v[i] = 1.0;
+    for (const Rotor& r : rotors_)
+      if (joint_u_[r.joint] == i) w.v[r.u] = r.ratio;
+    matter_->multiplyByM(s, w.v, w.Mv);
+    for (int k = 0; k < nu_; ++k) w.M(k, i) = w.Mv[k];
+    for (const Rotor& r : rotors_) w.M(joint_u_[r.joint], i) += r.ratio * w.Mv[r.u];
+  }
+  w.llt.compute(w.M);
+  Eigen::Map<Eigen::VectorXd>(udot, nu_) = w.llt.solve(w.f);
+}
+
 Eigen::VectorXd Multibody::applied_joint_torques(const SimTK::State& state) const {
   Eigen::VectorXd tau = joint_torques(state);
   for (int k = 0; k < num_joints(); ++k) {

@@ -17,6 +17,7 @@
 // State handed to Simbody has its rotor coordinates slaved first (sync_rotors).
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <SimTKsimbody.h>
 #include <memory>
@@ -74,6 +75,18 @@ class Multibody {
   void sync_rotors(SimTK::State& state) const;
   // P = d u_ext / d u (nu_ext x nu): identity on the robot's u, N at (rotor u, joint u).
   const Eigen::MatrixXd& reduction() const { return P_; }
+  // Accelerations of the rotor system by its reduced equations (no constraint solve):
+  //   (P^T M_ext P) udot = -P^T r,  r = C_ext u_ext - f_applied (Simbody's residual at
+  //   udot = 0), the robot's nu values into `udot`. `state` realized to Dynamics, rotors
+  //   synced. Equal to Simbody's constrained solution (plant.hpp); about 5x cheaper than it
+  //   (12 multipliers). Scratch in `w`, no allocation after the first call.
+  struct ReducedScratch {
+    SimTK::Vector zero, v, Mv, residual;
+    Eigen::MatrixXd M;
+    Eigen::VectorXd f;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+  };
+  void reduced_udot(const SimTK::State& state, ReducedScratch& w, double* udot) const;
   // The held joint torque commands and the actuators' output at the state's joint rates.
   Eigen::VectorXd applied_joint_torques(const SimTK::State& state) const;
 
