@@ -298,15 +298,18 @@ void Multibody::reduced_udot(const SimTK::State& s, ReducedScratch& w, double* u
       system_->getRigidBodyForces(s, SimTK::Stage::Dynamics), w.zero, w.residual);
   for (int k = 0; k < nu_; ++k) w.f[k] = -w.residual[k];
   for (const Rotor& r : rotors_) w.f[joint_u_[r.joint]] -= r.ratio * w.residual[r.u];
-  // M_red = P^T M_ext P, one column per multiplyByM (O(n)) on P's column.
-  for (int i = 0; i < nu_; ++i) {
-    w.v = 0.0;
-    w.v[i] = 1.0;
-    for (const Rotor& r : rotors_)
-      if (joint_u_[r.joint] == i) w.v[r.u] = r.ratio;
-    matter_->multiplyByM(s, w.v, w.Mv);
-    for (int k = 0; k < nu_; ++k) w.M(k, i) = w.Mv[k];
-    for (const Rotor& r : rotors_) w.M(joint_u_[r.joint], i) += r.ratio * w.Mv[r.u];
+  // M_red = P^T M_ext P from Simbody's M_ext (calcM); P is the identity plus one N per rotor.
+  matter_->calcM(s, w.Mext);
+  for (int c = 0; c < nu_; ++c)
+    for (int r = 0; r < nu_; ++r) w.M(r, c) = w.Mext(r, c);
+  for (const Rotor& a : rotors_) {
+    const int j = joint_u_[a.joint];
+    for (int k = 0; k < nu_; ++k) {
+      w.M(j, k) += a.ratio * w.Mext(a.u, k);
+      w.M(k, j) += a.ratio * w.Mext(k, a.u);
+    }
+    for (const Rotor& b : rotors_)
+      w.M(j, joint_u_[b.joint]) += a.ratio * b.ratio * w.Mext(a.u, b.u);
   }
   w.llt.compute(w.M);
   Eigen::Map<Eigen::VectorXd>(udot, nu_) = w.llt.solve(w.f);

@@ -82,6 +82,7 @@ class Multibody {
   //   (12 multipliers). Scratch in `w`, no allocation after the first call.
   struct ReducedScratch {
     SimTK::Vector zero, v, Mv, residual;
+    SimTK::Matrix Mext;
     Eigen::MatrixXd M;
     Eigen::VectorXd f;
     Eigen::LLT<Eigen::MatrixXd> llt;
