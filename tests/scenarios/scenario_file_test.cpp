@@ -409,3 +409,51 @@ TEST(ScenarioFile, OverlongRobotPathIsAnInputError) {
 
 }  // namespace
 }  // namespace footfall::scenarios
+
+namespace footfall::scenarios {
+namespace {
+
+TEST(ScenarioFile, DriveAndFrictionCompensationKeys) {
+  // Defaults: the faithful plant (exact rotors, actuator on), armature in the estimator, no
+  // friction compensation.
+  const SimulationConfig d = parse_scenario("duration: 3\n", "d.yaml").config;
+  EXPECT_EQ(d.plant_rotors, model::RotorModel::kExact);
+  EXPECT_TRUE(d.plant_actuator);
+  EXPECT_EQ(d.estimator_rotors, model::RotorModel::kArmature);
+  EXPECT_FALSE(d.estimator.friction_compensation.enabled);
+  const SimulationConfig c =
+      parse_scenario("robot: {rotors: lumped, actuator: false}\n"
+                     "estimator:\n  rotors: lumped\n"
+                     "  friction_compensation: {enabled: true, damping: 0.2, dry: 0.5, "
+                     "velocity: 0.1, scale: 0.8}\n",
+                     "c.yaml")
+          .config;
+  EXPECT_EQ(c.plant_rotors, model::RotorModel::kLumped);
+  EXPECT_FALSE(c.plant_actuator);
+  EXPECT_EQ(c.estimator_rotors, model::RotorModel::kLumped);
+  const auto& fc = c.estimator.friction_compensation;
+  EXPECT_TRUE(fc.enabled);
+  EXPECT_EQ(fc.damping, 0.2);
+  EXPECT_EQ(fc.dry, 0.5);
+  EXPECT_EQ(fc.velocity, 0.1);
+  EXPECT_EQ(fc.scale, 0.8);
+  // Bad values name the key.
+  std::string msg;
+  try {
+    (void)parse_scenario("robot: {rotors: armature}\n", "t.yaml");
+  } catch (const ScenarioError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("robot.rotors"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("must be one of exact, lumped"), std::string::npos) << msg;
+  msg.clear();
+  try {
+    (void)parse_scenario("estimator: {friction_compensation: {scale: 20}}\n", "t.yaml");
+  } catch (const ScenarioError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("estimator.friction_compensation.scale"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace footfall::scenarios
