@@ -72,8 +72,8 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
                                  const IntegratorConfig& config)
     : model_(model), config_(config), work_(initial), sample_(initial), cv_(new Sundials) {
   config_.validate();
-  nq_ = initial.getNQ();
-  nu_ = initial.getNU();
+  nq_ = model_.nq();  // the robot's; rotor coordinates are slaved, not integrated
+  nu_ = model_.nu();
   const auto& matter = model_.matter();
   for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
     const SimTK::MobilizedBody& mb = matter.getMobilizedBody(i);
@@ -130,6 +130,7 @@ void CvodeIntegrator::load(SimTK::State& s, double t, const double* y) const {
   for (int i = 0; i < nq_; ++i) q[i] = y[i];
   SimTK::Vector& u = s.updU();
   for (int i = 0; i < nu_; ++i) u[i] = y[nq_ + i];
+  model_.sync_rotors(s);
 }
 
 int CvodeIntegrator::rhs(double t, const double* y, double* ydot) {
@@ -140,11 +141,20 @@ int CvodeIntegrator::rhs(double t, const double* y, double* ydot) {
     }
   try {
     load(work_, t, y);
-    model_.system().realize(work_, SimTK::Stage::Acceleration);
-    const SimTK::Vector& qdot = work_.getQDot();
-    const SimTK::Vector& udot = work_.getUDot();
-    for (int i = 0; i < nq_; ++i) ydot[i] = qdot[i];
-    for (int i = 0; i < nu_; ++i) ydot[nq_ + i] = udot[i];
+    if (model_.num_rotors() > 0) {
+      // Rotors: the reduced equations instead of Simbody's constraint solve (same solution,
+      // Multibody::reduced_udot; Plant::udot() keeps the constrained route).
+      model_.system().realize(work_, SimTK::Stage::Dynamics);
+      const SimTK::Vector& qdot = work_.getQDot();
+      for (int i = 0; i < nq_; ++i) ydot[i] = qdot[i];
+      model_.reduced_udot(work_, reduced_, ydot + nq_);
+    } else {
+      model_.system().realize(work_, SimTK::Stage::Acceleration);
+      const SimTK::Vector& qdot = work_.getQDot();
+      const SimTK::Vector& udot = work_.getUDot();
+      for (int i = 0; i < nq_; ++i) ydot[i] = qdot[i];
+      for (int i = 0; i < nu_; ++i) ydot[nq_ + i] = udot[i];
+    }
   } catch (const std::exception& e) {
     rhs_error_ = std::string("Simbody: ") + e.what();
     return 1;
