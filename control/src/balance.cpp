@@ -80,6 +80,16 @@ const BalanceResult& BalanceController::update(const TrunkState& trunk,
                                                const BalanceTarget& target,
                                                const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
                                                const std::array<bool, kNumLegs>& use) {
+  std::array<double, kNumLegs> fz_upper;
+  fz_upper.fill(params_.fz_max);
+  return update(trunk, target, p_WF, use, fz_upper);
+}
+
+const BalanceResult& BalanceController::update(const TrunkState& trunk,
+                                               const BalanceTarget& target,
+                                               const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
+                                               const std::array<bool, kNumLegs>& use,
+                                               const std::array<double, kNumLegs>& fz_upper) {
   const auto& P = params_;
   BalanceResult& out = result_;
   for (auto& f : out.f_W) f.setZero();
@@ -143,7 +153,10 @@ const BalanceResult& BalanceController::update(const TrunkState& trunk,
     C(r + 3, col + 1) = 1;  C(r + 3, col + 2) = P.mu;
     C(r + 4, col + 2) = 1;   // fz >= fz_min
     C(r + 5, col + 2) = -1;  // -fz >= -fz_max
-    c.segment<6>(r) << 0, 0, 0, 0, P.fz_min, -P.fz_max;
+    const double up = std::isfinite(fz_upper[legs[j]])
+                          ? std::clamp(fz_upper[legs[j]], P.fz_min, P.fz_max)
+                          : P.fz_max;
+    c.segment<6>(r) << 0, 0, 0, 0, P.fz_min, -up;
   }
   out.status = qp_.solve(H, g, E_.leftCols(n), e_, C, c);
   out.qp_iterations = qp_.iterations();
@@ -152,7 +165,9 @@ const BalanceResult& BalanceController::update(const TrunkState& trunk,
   used_prev_.fill(false);
   for (int j = 0; j < k; ++j) {
     const int i = legs[j];
-    out.f_W[i] = ok ? Eigen::Vector3d(qp_.x().segment<3>(3 * j)) : Eigen::Vector3d(0, 0, fz_fb);
+    const double fz_fb_i =
+        std::isfinite(fz_upper[i]) ? std::min(fz_fb, std::max(fz_upper[i], P.fz_min)) : fz_fb;
+    out.f_W[i] = ok ? Eigen::Vector3d(qp_.x().segment<3>(3 * j)) : Eigen::Vector3d(0, 0, fz_fb_i);
     f_prev_[i] = out.f_W[i];
     used_prev_[i] = true;
     out.wrench_achieved += A.middleCols<3>(3 * j) * out.f_W[i];

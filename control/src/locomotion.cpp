@@ -79,6 +79,8 @@ void ControllerParams::validate() const {
   for (int i = 0; i < kNumLegs; ++i)
     require(p_BH[i].allFinite(), "p_BH[" + std::to_string(i) + "] must be finite");
   require(std::isfinite(max_accel) && max_accel > 0, "max_accel must be > 0 m/s^2");
+  require(std::isfinite(unload_fraction) && unload_fraction >= 0 && unload_fraction <= 0.5,
+          "unload_fraction must be in [0, 0.5]");
   require(std::isfinite(max_yaw_accel) && max_yaw_accel > 0, "max_yaw_accel must be > 0 rad/s^2");
   require(effort_limit.allFinite() && (effort_limit.array() > 0).all(),
           "effort_limit must be > 0 N m");
@@ -205,6 +207,24 @@ void LocomotionController::start_reflex(int i, const ControllerInput& in, const 
   L.reflex = Reflex::kTouching;
 }
 
+double LocomotionController::unload_bound(int i, const LegPhase& ph, bool balancing) {
+  const auto& P = params_;
+  LegState& L = legs_[i];
+  const double r = P.unload_fraction;
+  const double u0 = 1.0 - r;
+  if (!(r > 0) || !balancing || !ph.s_phi || ph.subphase < u0 || P.gait.duty >= 1.0) {
+    L.unloading = false;
+    return P.balance.fz_max;
+  }
+  if (!L.unloading) {
+    // f_0: this leg's normal force on the last tick (0 if it was not balancing then).
+    L.unload_f0 = balance_.result().f_W[i].z();
+    L.unloading = true;
+  }
+  const double progress = std::clamp((ph.subphase - u0) / r, 0.0, 1.0);
+  return L.unload_f0 + (P.balance.fz_min - L.unload_f0) * progress;
+}
+
 const ControllerOutput& LocomotionController::update(const ControllerInput& in) {
   const auto& P = params_;
   ControllerOutput& out = out_;
@@ -260,7 +280,8 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
         case LegMode::kSwing: a = LegAction::kSwing; break;
         case LegMode::kStance: a = LegAction::kStance; break;
         case LegMode::kEarlyContact:
-        case LegMode::kContactTimeout: a = LegAction::kHold; break;
+        case LegMode::kContactTimeout:
+        case LegMode::kTouchdown: a = LegAction::kHold; break;
         case LegMode::kLateContact:
         case LegMode::kContactLost: a = LegAction::kExtend; break;
       }
@@ -327,8 +348,10 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
   target.v_W_des = v_cmd_W;
   target.w_W_des = Eigen::Vector3d(0, 0, yaw_rate_ref_);
 
-  // 3. Stance legs: QP balance.
-  const BalanceResult& bal = balance_.update(in.trunk, target, in.p_WF, use);
+  // 3. Stance legs: QP balance, unloading the legs the schedule is about to lift.
+  std::array<double, kNumLegs> fz_upper{};
+  for (int i = 0; i < kNumLegs; ++i) fz_upper[i] = unload_bound(i, out.gait.legs[i], use[i]);
+  const BalanceResult& bal = balance_.update(in.trunk, target, in.p_WF, use, fz_upper);
   out.qp_status = bal.status;
   out.qp_fallback = bal.fallback;
   out.num_balance_legs = bal.num_feet;
@@ -397,15 +420,21 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
         } else {
           const double s = ph.s_phi ? 1.0 : ph.subphase;
           const double T_sw = std::max(ph.swing_duration_s, 1e-3);
-          Eigen::Vector3d pf = L.foothold_W - Eigen::Vector3d(0, 0, P.swing.touchdown_depth);
+          // Lands on the ground guess at the scheduled touchdown, moving down (landing cut
+          // of touchdown_depth, swing.hpp).
+          Eigen::Vector3d pf = L.foothold_W;
           if (L.climb) {
             // Aim at the height guess past the obstacle (LateContact extends below it).
-            pf.z() = std::max(pf.z(), L.climb_land_z - P.swing.touchdown_depth);
+            pf.z() = std::max(pf.z(), L.climb_land_z);
             const double apex = std::max(P.swing.apex_height,
                                          L.climb_z - std::max(L.p0_W.z(), pf.z()));
-            sp = swing_trajectory(L.p0_W, pf, apex, s, T_sw, kClimbShape);
+            SwingShape shape = kClimbShape;
+            shape.land_depth = P.swing.touchdown_depth;
+            sp = swing_trajectory(L.p0_W, pf, apex, s, T_sw, shape);
           } else {
-            sp = swing_trajectory(L.p0_W, pf, P.swing.apex_height, s, T_sw);
+            SwingShape shape;
+            shape.land_depth = P.swing.touchdown_depth;
+            sp = swing_trajectory(L.p0_W, pf, P.swing.apex_height, s, T_sw, shape);
           }
         }
         out.p_des_WF[i] = sp.p;

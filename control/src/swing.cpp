@@ -18,7 +18,20 @@ Smoothstep quintic_smoothstep(double s) {
 bool SwingShape::valid() const {
   return std::isfinite(rise_end) && std::isfinite(fall_start) && std::isfinite(xy_start) &&
          std::isfinite(xy_end) && rise_end > 0 && rise_end <= fall_start && fall_start < 1 &&
-         xy_start >= 0 && xy_start < xy_end && xy_end <= 1;
+         xy_start >= 0 && xy_start < xy_end && xy_end <= 1 && std::isfinite(land_depth) &&
+         land_depth >= 0;
+}
+
+double landing_cut(double fall_height, double land_depth) {
+  if (!(land_depth > 0) || !(fall_height + land_depth > 0)) return 1.0;
+  if (!(fall_height > 0)) return 0.0;
+  const double target = fall_height / (fall_height + land_depth);  // in (0, 1)
+  double lo = 0.0, hi = 1.0;  // b is increasing on [0, 1]
+  while (hi - lo > 1e-12) {
+    const double mid = 0.5 * (lo + hi);
+    (quintic_smoothstep(mid).b < target ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 SwingPoint swing_trajectory(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& pf_W,
@@ -44,12 +57,16 @@ SwingPoint swing_trajectory(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& 
   const bool rising = s < shape.rise_end;
   const double rate = rising ? 1.0 / shape.rise_end : 1.0 / (1.0 - shape.fall_start);
   const double z_from = rising ? p0_W.z() : apex_z;
-  const double z_to = rising ? apex_z : pf_W.z();
-  const Smoothstep v = quintic_smoothstep(rising ? s * rate : (s - shape.fall_start) * rate);
+  // Falling with a landing cut: toward pf_z - d, progress scaled by sigma_1.
+  const double cut = rising ? 1.0 : landing_cut(apex_z - pf_W.z(), shape.land_depth);
+  const double z_to = rising ? apex_z : (cut < 1.0 ? pf_W.z() - shape.land_depth : pf_W.z());
+  const double r = rate * cut;  // d(cut sigma) / ds
+  const Smoothstep v = quintic_smoothstep(rising ? s * rate : (s - shape.fall_start) * r);
   const double dz = z_to - z_from;
   out.p.z() = z_from + dz * v.b;
-  out.v.z() = dz * v.db * rate * inv_T;
-  out.a.z() = dz * v.ddb * rate * rate * inv_T * inv_T;
+  out.v.z() = dz * v.db * r * inv_T;
+  out.a.z() = dz * v.ddb * r * r * inv_T * inv_T;
+  if (!rising && cut < 1.0 && s >= 1.0) out.p.z() = pf_W.z();  // exact at the touchdown
   return out;
 }
 

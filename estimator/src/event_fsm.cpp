@@ -34,6 +34,7 @@ std::string_view leg_mode_name(LegMode mode) {
     case LegMode::kLateContact: return "LateContact";
     case LegMode::kContactLost: return "ContactLost";
     case LegMode::kContactTimeout: return "ContactTimeout";
+    case LegMode::kTouchdown: return "Touchdown";
   }
   return "unknown";
 }
@@ -45,7 +46,8 @@ LegFlags leg_mode_flags(LegMode mode) {
     case LegMode::kEarlyContact: return {true, false, false};
     case LegMode::kLateContact:
     case LegMode::kContactLost: return {false, false, true};
-    case LegMode::kContactTimeout: return {true, false, false};
+    case LegMode::kContactTimeout:
+    case LegMode::kTouchdown: return {true, false, false};
   }
   return {};
 }
@@ -148,18 +150,28 @@ void EventFsm::reset() {
   log_.clear();
 }
 
+LegMode EventFsm::scheduled_contact() const {
+  return params_.hold_every_contact && params_.t_delay_s > 0 ? LegMode::kTouchdown
+                                                              : LegMode::kStance;
+}
+
 LegMode EventFsm::next_mode(const LegFsmState& leg, double t_s, bool s_phi, bool s_hat) const {
   const bool fell = leg.prev_s_phi && !s_phi;
   switch (leg.mode) {
     case LegMode::kSwing:
-      if (s_phi) return s_hat ? LegMode::kStance : LegMode::kLateContact;
+      if (s_phi) return s_hat ? scheduled_contact() : LegMode::kLateContact;
       if (s_hat && leg.armed) return LegMode::kEarlyContact;
       return LegMode::kSwing;
     case LegMode::kEarlyContact:
       if (!s_hat) return s_phi ? LegMode::kLateContact : LegMode::kSwing;
-      if (s_phi) return LegMode::kStance;
+      if (s_phi && !params_.hold_every_contact) return LegMode::kStance;
       if (elapsed(t_s, leg.t_entered_s, params_.t_delay_s)) return LegMode::kStance;
       return LegMode::kEarlyContact;
+    case LegMode::kTouchdown:
+      if (fell) return LegMode::kSwing;
+      if (!s_hat) return s_phi ? LegMode::kLateContact : LegMode::kSwing;
+      if (elapsed(t_s, leg.t_entered_s, params_.t_delay_s)) return LegMode::kStance;
+      return LegMode::kTouchdown;
     case LegMode::kStance:
       if (fell) return LegMode::kSwing;
       if (!s_hat) return s_phi ? LegMode::kContactLost : LegMode::kSwing;
@@ -167,7 +179,7 @@ LegMode EventFsm::next_mode(const LegFsmState& leg, double t_s, bool s_phi, bool
     case LegMode::kLateContact:
     case LegMode::kContactLost:
       if (!s_phi) return LegMode::kSwing;
-      if (s_hat) return LegMode::kStance;
+      if (s_hat) return leg.mode == LegMode::kLateContact ? scheduled_contact() : LegMode::kStance;
       if (elapsed(t_s, leg.t_entered_s, params_.search_timeout_s)) return LegMode::kContactTimeout;
       return leg.mode;
     case LegMode::kContactTimeout:

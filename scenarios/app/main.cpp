@@ -126,11 +126,13 @@ static int run_cli(int argc, char** argv) {
   cmd_trot->add_option("--nan-torque-at", trot.faults.nan_torque_at_s,
                        "fault: a NaN joint torque is sent to the plant after the sample at this time [s]");
 
-  double cmp_duration = 4.0;
+  double cmp_duration = 0.0;  // 0: the paper scenario file's duration
   std::string cmp_out;
   auto* cmd_cmp = app.add_subcommand("compare-observers",
                                      "continuous vs discrete vs integral observer, with sweeps");
-  cmd_cmp->add_option("--duration", cmp_duration, "simulated time per run [s]")->capture_default_str();
+  cmd_cmp->add_option("--duration", cmp_duration,
+                      "simulated time per run [s] (0: the paper scenario's, scenarios/suite/paper_flat_trot.yaml)")
+      ->capture_default_str();
   cmd_cmp->add_option("--out", cmp_out, "Markdown table to write");
 
   fs::SuiteOptions run_opt, suite_opt;

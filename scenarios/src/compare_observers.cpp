@@ -6,6 +6,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/suite.hpp"
+
 namespace footfall::scenarios {
 namespace {
 
@@ -28,14 +31,17 @@ void set_dt(SimulationConfig& c, double dt) {
 
 }  // namespace
 
+std::string paper_scenario_path() { return default_suite_dir() + "/paper_flat_trot.yaml"; }
+
+SimulationConfig paper_scenario_config(control::ControlMode mode) {
+  return load_scenario_file(paper_scenario_path()).config_for(mode);
+}
+
 SimulationConfig observer_comparison_base(double duration) {
-  SimulationConfig c;
+  SimulationConfig c = paper_scenario_config(control::ControlMode::kTimed);
   c.name = "observer-comparison";
-  c.duration = duration;
-  c.settle = 1.0;
+  if (duration > 0) c.duration = duration;
   c.record_trace = false;
-  c.controller.gait.period_s = 0.6;  // a slow trot in place, as in the paper's study
-  c.controller.gait.t0_s = 0.2;
   return c;
 }
 

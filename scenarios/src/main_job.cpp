@@ -26,10 +26,9 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
+// The paper scenario (scenarios/suite/paper_flat_trot.yaml, the same file the suite runs).
 SimulationConfig paper_trot(control::ControlMode mode, EstimatorBackend backend) {
-  SimulationConfig c = observer_comparison_base(6.0);  // slow trot in place, flat ground
-  c.name = mode == control::ControlMode::kTimed ? "paper-trot-timed" : "paper-trot-event";
-  c.controller.mode = mode;
+  SimulationConfig c = paper_scenario_config(mode);
   c.estimator_backend = backend;
   c.record_trace = true;
   return c;
@@ -84,7 +83,7 @@ int run_main_job(const std::string& out_dir) {
                              slurp(out_dir + "/paper_trot_timed_fmi3.csv");
 
   std::printf("  observer comparison on %d threads...\n", threads);
-  const auto rows = compare_observers(observer_comparison_base(4.0), threads);
+  const auto rows = compare_observers(observer_comparison_base(), threads);
 
   const SimulationResult& t = runs[0];
   const SimulationResult& e = runs[1];
@@ -92,8 +91,21 @@ int run_main_job(const std::string& out_dir) {
   table += "| result | paper | footfall (timed) | footfall (event) |\n|---|---|---|---|\n";
   table += "| contact detection accuracy | 99.3 % (hardware) | " + fmt("%.2f %%", 100 * t.detection.accuracy) +
            " | " + fmt("%.2f %%", 100 * e.detection.accuracy) + " |\n";
+  table += "| accuracy in +-0.2 s of each true touchdown (paper-like, metrics.hpp) | 99.3 % | " +
+           fmt("%.2f %%", 100 * t.detection.paper_accuracy) + " | " +
+           fmt("%.2f %%", 100 * e.detection.paper_accuracy) + " |\n";
   table += "| mean touchdown delay | 4-5 ms | " + fmt("%.1f ms", 1e3 * t.detection.touchdown_delay.mean_s) +
            " | " + fmt("%.1f ms", 1e3 * e.detection.touchdown_delay.mean_s) + " |\n";
+  table += "| mean lift-off delay | | " + fmt("%.1f ms", 1e3 * t.detection.liftoff_delay.mean_s) +
+           " | " + fmt("%.1f ms", 1e3 * e.detection.liftoff_delay.mean_s) + " |\n";
+  table += "| true touchdown / lift-off - schedule (mean) | | " +
+           fmt("%.1f", 1e3 * t.detection.touchdown_vs_schedule.mean_s) + " / " +
+           fmt("%.1f ms", 1e3 * t.detection.liftoff_vs_schedule.mean_s) + " | " +
+           fmt("%.1f", 1e3 * e.detection.touchdown_vs_schedule.mean_s) + " / " +
+           fmt("%.1f ms", 1e3 * e.detection.liftoff_vs_schedule.mean_s) + " |\n";
+  table += "| touchdown bounces (lift-off < 50 ms after touchdown) | | " +
+           std::to_string(t.locomotion.touchdown_bounces) + " | " +
+           std::to_string(e.locomotion.touchdown_bounces) + " |\n";
   table += "| swing RMS force error, continuous obs. | 8.7 N | " + fmt("%.2f N", t.force.swing[0]) +
            " (settled " + fmt("%.2f N", t.force.swing_settled[0]) + ") | " +
            fmt("%.2f N", e.force.swing[0]) + " |\n";
@@ -118,8 +130,11 @@ int run_main_job(const std::string& out_dir) {
   std::printf("\n%s\n", table.c_str());
 
   AtomicFile report(out_dir + "/report.md");
-  report.stream() << "# footfall report\n\nPaper-like slow trot in place on flat ground, "
-                     "6 s, metrics after 1 s; default sensors (see README).\n\n"
+  report.stream() << "# footfall report\n\nThe paper scenario (" << paper_scenario_path()
+                  << "): slow trot in place on flat ground, " << fmt("%.1f", cfgs[0].duration)
+                  << " s, gait period " << fmt("%.2f", cfgs[0].controller.gait.period_s)
+                  << " s, metrics after " << fmt("%.1f", cfgs[0].settle)
+                  << " s; default sensors (see README).\n\n"
                   << table << "\n## Observer comparison\n\n"
                   << observer_comparison_markdown(rows)
                   << "\nTraces: stand.csv, paper_trot_timed.csv, paper_trot_event.csv, "

@@ -95,22 +95,62 @@ DetectionMetrics detection_metrics(const std::vector<bool>& s, const std::vector
     if (l - k >= min_len && !seen) ++m.missed_contacts;
     k = l;
   }
-  // Bounces: touchdowns soon after a lift-off.
+  // Bounces: lift-offs soon after a touchdown.
   const int gap = static_cast<int>(std::lround(opt.bounce_gap_s / opt.dt));
   for (int k : td) {
-    const auto prev = std::lower_bound(lo.begin(), lo.end(), k);
-    if (prev != lo.begin() && k - *(prev - 1) < gap) ++m.bounces;
+    const auto next = std::upper_bound(lo.begin(), lo.end(), k);
+    if (next != lo.end() && *next - k < gap) ++m.bounces;
   }
+  // Paper-window accuracy: the union of [k - W, k + W] around the true touchdowns.
+  const int w = static_cast<int>(std::lround(opt.paper_window_s / opt.dt));
+  int in_window = 0, agree_window = 0, covered_to = 0;  // samples [0, covered_to) done
+  for (int k : td) {
+    const int a = std::max({0, k - w, covered_to}), b = std::min(n, k + w + 1);
+    for (int j = a; j < b; ++j) {
+      ++in_window;
+      agree_window += s[j] == s_hat[j];
+    }
+    covered_to = std::max(covered_to, b);
+  }
+  m.paper_samples = in_window;
+  m.paper_accuracy = in_window ? static_cast<double>(agree_window) / in_window : 0.0;
+  return m;
+}
+
+DetectionMetrics detection_metrics(const std::vector<bool>& s, const std::vector<bool>& s_hat,
+                                   const std::vector<bool>& s_phi, const DetectionOptions& opt) {
+  DetectionMetrics m = detection_metrics(s, s_hat, opt);
+  if (s_phi.size() != s.size())
+    throw std::invalid_argument("detection metrics: s_phi and s differ in length");
+  const int w = static_cast<int>(std::lround(opt.schedule_window_s / opt.dt));
+  auto offsets = [&](bool value) {
+    const std::vector<int> sched = edges(s_phi, value), truth = edges(s, value);
+    std::vector<int> out;
+    for (int k : sched) {
+      int best = -1, best_dist = std::numeric_limits<int>::max();
+      for (int e : truth)
+        if (std::abs(e - k) <= w && std::abs(e - k) < best_dist) {
+          best_dist = std::abs(e - k);
+          best = e;
+        }
+      if (best >= 0) out.push_back(best - k);
+    }
+    return out;
+  };
+  m.touchdown_vs_schedule = summarize(offsets(true), opt.dt);
+  m.liftoff_vs_schedule = summarize(offsets(false), opt.dt);
   return m;
 }
 
 DetectionMetrics combine(const std::vector<DetectionMetrics>& parts) {
   DetectionMetrics out;
-  double agree = 0, td_sum = 0, lo_sum = 0;
-  bool any_td = false, any_lo = false;
+  double agree = 0, td_sum = 0, lo_sum = 0, paper_agree = 0, tds_sum = 0, los_sum = 0;
+  bool any_td = false, any_lo = false, any_tds = false, any_los = false;
   for (const auto& p : parts) {
     out.samples += p.samples;
     agree += p.accuracy * p.samples;
+    out.paper_samples += p.paper_samples;
+    paper_agree += p.paper_accuracy * p.paper_samples;
     out.touchdowns += p.touchdowns;
     out.liftoffs += p.liftoffs;
     out.missed_contacts += p.missed_contacts;
@@ -126,8 +166,15 @@ DetectionMetrics combine(const std::vector<DetectionMetrics>& parts) {
     };
     merge(out.touchdown_delay, p.touchdown_delay, td_sum, any_td);
     merge(out.liftoff_delay, p.liftoff_delay, lo_sum, any_lo);
+    merge(out.touchdown_vs_schedule, p.touchdown_vs_schedule, tds_sum, any_tds);
+    merge(out.liftoff_vs_schedule, p.liftoff_vs_schedule, los_sum, any_los);
   }
   out.accuracy = out.samples ? agree / out.samples : 0.0;
+  out.paper_accuracy = out.paper_samples ? paper_agree / out.paper_samples : 0.0;
+  if (out.touchdown_vs_schedule.count)
+    out.touchdown_vs_schedule.mean_s = tds_sum / out.touchdown_vs_schedule.count;
+  if (out.liftoff_vs_schedule.count)
+    out.liftoff_vs_schedule.mean_s = los_sum / out.liftoff_vs_schedule.count;
   if (out.touchdown_delay.count) out.touchdown_delay.mean_s = td_sum / out.touchdown_delay.count;
   if (out.liftoff_delay.count) out.liftoff_delay.mean_s = lo_sum / out.liftoff_delay.count;
   return out;

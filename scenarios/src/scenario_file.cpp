@@ -99,8 +99,16 @@ const std::vector<MetricInfo>& metric_table() {
        [](const R& r) { return double(r.detection.missed_contacts); }},
       {"false_detections", "", "detected touchdowns matched to no true touchdown, all legs",
        [](const R& r) { return double(r.detection.false_detections); }},
-      {"bounces", "", "true re-touchdowns within the bounce gap, all legs",
+      {"bounces", "", "true lift-offs within the bounce gap (50 ms) of a true touchdown, all legs",
        [](const R& r) { return double(r.locomotion.touchdown_bounces); }},
+      // Paper metrics and controller timing (metrics.hpp).
+      {"paper_accuracy", "",
+       "accuracy inside +-paper_window (0.2 s) of every true touchdown, [0, 1]",
+       [](const R& r) { return r.detection.paper_samples ? r.detection.paper_accuracy : kNaN; }},
+      {"touchdown_vs_schedule_mean", "ms", "mean true touchdown - scheduled touchdown",
+       [](const R& r) { return delay_or_nan(r.detection.touchdown_vs_schedule, true); }},
+      {"liftoff_vs_schedule_mean", "ms", "mean true lift-off - scheduled lift-off",
+       [](const R& r) { return delay_or_nan(r.detection.liftoff_vs_schedule, true); }},
       {"swing_rms_continuous", "N", "swing RMS force error, continuous observer",
        [](const R& r) { return r.force.swing[C]; }},
       {"swing_rms_discrete", "N", "swing RMS force error, discrete observer",
@@ -660,6 +668,8 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
   if (md >= 0) mode = md == 0 ? fc::ControlMode::kTimed : fc::ControlMode::kEventBased;
   number(m, "max_accel", c.max_accel, lopen(0, 100), "m/s^2");
   number(m, "max_yaw_accel", c.max_yaw_accel, lopen(0, 100), "rad/s^2");
+  // Stance unloading before a scheduled lift-off (control/locomotion.hpp).
+  number(m, "unload_fraction", c.unload_fraction, closed(0, 0.5));
   if (const YAML::Node* n = m.get("swing")) {
     Map s(ctx, *n, "controller.swing");
     number(s, "apex_height", c.swing.apex_height, closed(0, 0.4), "m");
@@ -773,6 +783,8 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
   }
   number(m, "t_delay", e.fsm.t_delay_s, closed(0, 10), "s");
   number(m, "search_timeout", e.fsm.search_timeout_s, lopen(0, 100), "s");
+  // The paper's hold rule for scheduled contact too (estimator/event_fsm.hpp).
+  boolean(m, "hold_every_contact", e.fsm.hold_every_contact);
   if (const YAML::Node* n = m.get("force_map")) {
     Map f(ctx, *n, "estimator.force_map");
     number(f, "sigma_threshold", e.force_map.sigma_threshold_m, lopen(0, 1), "m");
@@ -826,6 +838,8 @@ void read_detection(Map& m, DetectionOptions& d) {
   number(m, "match_window", d.match_window_s, closed(0, 1), "s");
   number(m, "min_stance", d.min_stance_s, closed(0, 1), "s");
   number(m, "bounce_gap", d.bounce_gap_s, closed(0, 1), "s");
+  number(m, "paper_window", d.paper_window_s, closed(0, 10), "s");
+  number(m, "schedule_window", d.schedule_window_s, closed(0, 1), "s");
   m.done();
 }
 

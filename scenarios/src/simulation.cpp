@@ -132,17 +132,14 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
 
   const int n = static_cast<int>(std::llround(cfg.duration / cfg.dt));
   if (cfg.record_trace) res.trace.reserve(n + 1);
-  std::array<std::vector<bool>, kNumLegs> s_true, s_hat_seq, swing_mask, settled_mask, stance_mask;
+  std::array<std::vector<bool>, kNumLegs> s_true, s_hat_seq, s_phi_seq, swing_mask, settled_mask,
+      stance_mask;
   std::array<int, kNumLegs> last_contact{};
   last_contact.fill(0);
   const int settle_samples = static_cast<int>(std::ceil(
       5.0 / (fe::cutoff_hz_to_lambda(cfg.estimator.observer.cutoff_hz) * cfg.dt)));
   std::array<std::array<std::vector<Eigen::Vector3d>, fe::kNumObserverKinds>, kNumLegs> f_obs;
   std::array<std::vector<Eigen::Vector3d>, kNumLegs> f_true;
-  std::array<int, kNumLegs> last_liftoff{};
-  std::array<bool, kNumLegs> prev_s{};
-  last_liftoff.fill(-1'000'000);
-  prev_s.fill(true);
   const double z0 = q0[6] - terrain->height(q0[4], q0[5]);
   double x_settle = 0, t_settle = -1;
 
@@ -272,6 +269,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       if (after_settle) {
         s_true[leg].push_back(ls.s);
         s_hat_seq[leg].push_back(ls.s_hat);
+        s_phi_seq[leg].push_back(ls.s_phi);
         swing_mask[leg].push_back(!ls.s_phi && !ls.s);
         settled_mask[leg].push_back(!ls.s_phi && !ls.s && k - last_contact[leg] >= settle_samples);
         stance_mask[leg].push_back(ls.s_phi && ls.s);
@@ -279,13 +277,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
         for (int o = 0; o < fe::kNumObserverKinds; ++o) f_obs[leg][o].push_back(ls.f_obs_W[o]);
         res.locomotion.peak_normal_force =
             std::max(res.locomotion.peak_normal_force, contacts[leg].normal_force);
-        if (ls.s && !prev_s[leg] &&
-            k - last_liftoff[leg] < std::lround(cfg.detection.bounce_gap_s / cfg.dt))
-          ++res.locomotion.touchdown_bounces;
       }
-      if (!ls.s && prev_s[leg]) last_liftoff[leg] = k;
       if (ls.s) last_contact[leg] = k;
-      prev_s[leg] = ls.s;
     }
     if (cfg.record_trace) res.trace.push_back(sample);
     if (cfg.record_estimator_inputs) {
@@ -340,10 +333,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   for (int leg = 0; leg < kNumLegs; ++leg) {
     DetectionOptions opt = cfg.detection;
     opt.dt = cfg.dt;
-    res.detection_per_leg[leg] = detection_metrics(s_true[leg], s_hat_seq[leg], opt);
+    res.detection_per_leg[leg] = detection_metrics(s_true[leg], s_hat_seq[leg], s_phi_seq[leg], opt);
     parts.push_back(res.detection_per_leg[leg]);
   }
   res.detection = combine(parts);
+  // One bounce definition (metrics.hpp): a true lift-off within bounce_gap_s of a true touchdown.
+  res.locomotion.touchdown_bounces = res.detection.bounces;
   for (int o = 0; o < fe::kNumObserverKinds; ++o) {
     // Pool the legs: sum of squared errors over all legs' masked samples.
     double se_swing = 0, se_settled = 0, se_stance = 0;

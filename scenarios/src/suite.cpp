@@ -226,6 +226,10 @@ std::string detection_json(const DetectionMetrics& d) {
       .integer("missed_contacts", d.missed_contacts)
       .integer("false_detections", d.false_detections)
       .integer("bounces", d.bounces)
+      .integer("paper_samples", d.paper_samples)
+      .num("paper_accuracy", d.paper_accuracy)
+      .raw("touchdown_vs_schedule", delays_json(d.touchdown_vs_schedule))
+      .raw("liftoff_vs_schedule", delays_json(d.liftoff_vs_schedule))
       .str();
 }
 
@@ -341,6 +345,10 @@ void read_detection(const Json& j, DetectionMetrics& d) {
   d.missed_contacts = static_cast<int>(j.at("missed_contacts").as_number());
   d.false_detections = static_cast<int>(j.at("false_detections").as_number());
   d.bounces = static_cast<int>(j.at("bounces").as_number());
+  d.paper_samples = static_cast<int>(j.at("paper_samples").as_number());
+  d.paper_accuracy = j.at("paper_accuracy").as_number();
+  read_delays(j.at("touchdown_vs_schedule"), d.touchdown_vs_schedule);
+  read_delays(j.at("liftoff_vs_schedule"), d.liftoff_vs_schedule);
 }
 
 void read_per_observer(const Json& j, std::array<double, fe::kNumObserverKinds>& v) {
@@ -489,20 +497,22 @@ std::string fmt(const char* f, double v) {
 void print_summary(const SuiteReport& report, std::ostream& out) {
   char line[512];
   std::snprintf(line, sizeof line,
-                "%-24s %-5s %7s %7s %7s %5s %5s %20s %5s %5s %6s %6s %6s\n", "scenario", "mode",
-                "acc[%]", "TDmean", "TDmax", "miss", "false", "swingRMS c/d/i[N]", "c/d",
-                "falls", "roll", "pitch", "result");
+                "%-24s %-5s %7s %7s %7s %7s %7s %5s %5s %5s %20s %5s %5s %6s %6s %6s\n",
+                "scenario", "mode", "acc[%]", "win[%]", "TDmean", "TDmax", "LOmean", "miss",
+                "false", "bnc", "swingRMS c/d/i[N]", "c/d", "falls", "roll", "pitch", "result");
   out << line;
-  std::snprintf(line, sizeof line, "%-24s %-5s %7s %7s %7s %5s %5s %20s %5s %5s %6s %6s %6s\n",
-                "", "", "", "[ms]", "[ms]", "", "", "(settled swing)", "", "", "[deg]", "[deg]",
-                "");
+  std::snprintf(line, sizeof line,
+                "%-24s %-5s %7s %7s %7s %7s %7s %5s %5s %5s %20s %5s %5s %6s %6s %6s\n", "", "",
+                "", "(paper)", "[ms]", "[ms]", "[ms]", "", "", "", "(settled swing)", "", "",
+                "[deg]", "[deg]", "");
   out << line;
   constexpr int C = 0, D = 1, I = 2;
   for (const RunReport& run : report.runs) {
     if (run.state == RunState::kNotStarted || run.state == RunState::kRunning) {
-      std::snprintf(line, sizeof line, "%-24s %-5s %7s %7s %7s %5s %5s %20s %5s %5s %6s %6s %6s\n",
+      std::snprintf(line, sizeof line,
+                    "%-24s %-5s %7s %7s %7s %7s %7s %5s %5s %5s %20s %5s %5s %6s %6s %6s\n",
                     run.scenario.c_str(), std::string(mode_key(run.mode)).c_str(), "-", "-", "-",
-                    "-", "-", "-", "-", "-", "-", "-", "NOTRUN");
+                    "-", "-", "-", "-", "-", "-", "-", "-", "-", "-", "NOTRUN");
       out << line;
       continue;
     }
@@ -510,13 +520,18 @@ void print_summary(const SuiteReport& report, std::ostream& out) {
     const auto& sw = r.force.swing_settled;
     const std::string rms = fmt("%.1f", sw[C]) + "/" + fmt("%.1f", sw[D]) + "/" + fmt("%.1f", sw[I]);
     const bool has_td = r.detection.touchdown_delay.count > 0;
+    const bool has_lo = r.detection.liftoff_delay.count > 0;
     std::snprintf(line, sizeof line,
-                  "%-24s %-5s %7s %7s %7s %5d %5d %20s %5s %5d %6s %6s %6s\n",
+                  "%-24s %-5s %7s %7s %7s %7s %7s %5d %5d %5d %20s %5s %5d %6s %6s %6s\n",
                   run.scenario.c_str(), std::string(mode_key(run.mode)).c_str(),
                   fmt("%.2f", 100 * r.detection.accuracy).c_str(),
+                  r.detection.paper_samples ? fmt("%.2f", 100 * r.detection.paper_accuracy).c_str()
+                                            : "-",
                   has_td ? fmt("%.1f", 1e3 * r.detection.touchdown_delay.mean_s).c_str() : "-",
                   has_td ? fmt("%.1f", 1e3 * r.detection.touchdown_delay.max_s).c_str() : "-",
-                  r.detection.missed_contacts, r.detection.false_detections, rms.c_str(),
+                  has_lo ? fmt("%.1f", 1e3 * r.detection.liftoff_delay.mean_s).c_str() : "-",
+                  r.detection.missed_contacts, r.detection.false_detections,
+                  r.locomotion.touchdown_bounces, rms.c_str(),
                   fmt("%.2f", sw[C] / sw[D]).c_str(), r.locomotion.fell ? 1 : 0,
                   fmt("%.2f", r.locomotion.max_roll_deg).c_str(),
                   fmt("%.2f", r.locomotion.max_pitch_deg).c_str(),

@@ -62,6 +62,34 @@ TEST(Balance, StandingWeightSplit) {
   expect_cones(r, p);
 }
 
+TEST(Balance, PerFootUpperBoundUnloadsThatFoot) {
+  // Unloading before a lift-off: foot 0's normal force capped at 20 N (unbounded it carries
+  // 111 N, StandingWeightSplit), foot 3's bound at 1 N is clamped up to fz_min. The other feet
+  // take the rest: the vertical force sum still equals m g within the weighted-LS trade-off.
+  BalanceParams p;
+  BalanceController bc(p);
+  const ControllerInput in = standing_input();
+  const Eigen::Vector3d p_WCom = in.trunk.p_WB + p.p_BCom;
+  BalanceTarget target;
+  target.p_WCom_des = p_WCom;
+  const std::array<double, kNumLegs> upper{20.0, p.fz_max, p.fz_max, 1.0};
+  const BalanceResult& r = bc.update(in.trunk, target, in.p_WF, {true, true, true, true}, upper);
+  ASSERT_EQ(r.status, QpStatus::kOptimal);
+  EXPECT_LE(r.f_W[0].z(), 20.0 + 1e-9);
+  EXPECT_NEAR(r.f_W[3].z(), p.fz_min, 1e-6);
+  const Sums s = sums(r, in.p_WF, p_WCom);
+  const double mg = p.mass * p.gravity;
+  EXPECT_NEAR(s.f.z(), mg, 2e-2 * mg);  // the moment balance is traded off (weighted LS)
+  expect_cones(r, p);
+  // The all-fz_max bound is the plain update (same solution, bit for bit).
+  BalanceController a(p), b(p);
+  std::array<double, kNumLegs> none;
+  none.fill(p.fz_max);
+  const BalanceResult ra = a.update(in.trunk, target, in.p_WF, {true, true, true, true});
+  const BalanceResult rb = b.update(in.trunk, target, in.p_WF, {true, true, true, true}, none);
+  for (int i = 0; i < kNumLegs; ++i) EXPECT_EQ(ra.f_W[i], rb.f_W[i]);
+}
+
 TEST(Balance, ShiftedComLoadsTheNearerLegs) {
   BalanceParams p;
   p.p_BCom = Eigen::Vector3d(0.06, 0, -0.04);  // COM 6 cm forward

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "footfall/control/locomotion.hpp"
 #include "footfall/estimator/event_fsm.hpp"
@@ -46,6 +47,13 @@ struct ClosedLoopResult {
   int max_clipped = 0;
   int collisions = 0;            // event mode: collision reflexes started
   double peak_force_t_s = -1;    // time of peak_normal_force [s]
+  // Controller timing after settle (plant contact = in_contact):
+  double max_liftoff_force = 0;  // largest true normal force on a foot at the tick its
+                                 // scheduled stance ends (s_phi 1 -> 0) [N]
+  int scheduled_liftoffs = 0;
+  int touchdowns_matched = 0;        // scheduled touchdowns with a true one within 0.1 s
+  double mean_touchdown_offset_s = 0;     // mean (true - scheduled touchdown) [s]
+  double max_abs_touchdown_offset_s = 0;  // [s]
   double wall_s = 0;
 };
 
@@ -82,6 +90,8 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(12);
   const int n = static_cast<int>(std::llround(cfg.duration_s / cfg.dt_s));
   std::array<bool, 4> prev_contact{true, true, true, true};
+  std::array<bool, 4> prev_s_phi{true, true, true, true};
+  std::array<std::vector<int>, 4> sched_td, true_td;  // tick indices after settle
   std::array<double, 4> t_touchdown{-1, -1, -1, -1};
   double x_start = 0;
   bool window_started = false;
@@ -161,6 +171,12 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
         }
         const bool c = contacts[i].in_contact;
         if (c && !prev_contact[i]) t_touchdown[i] = t;
+        if (c && !prev_contact[i]) true_td[i].push_back(k);
+        if (s_phi[i] && !prev_s_phi[i]) sched_td[i].push_back(k);
+        if (!s_phi[i] && prev_s_phi[i]) {
+          ++res.scheduled_liftoffs;
+          res.max_liftoff_force = std::max(res.max_liftoff_force, contacts[i].normal_force);
+        }
         if (!c && prev_contact[i] && t_touchdown[i] >= 0 && t - t_touchdown[i] < 0.05)
           ++res.touchdown_bounces;
       }
@@ -170,7 +186,10 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
       res.distance_x = p.x() - x_start;
       res.mean_vx = t > t_window ? res.distance_x / (t - t_window) : 0.0;
     }
-    for (int i = 0; i < 4; ++i) prev_contact[i] = contacts[i].in_contact;
+    for (int i = 0; i < 4; ++i) {
+      prev_contact[i] = contacts[i].in_contact;
+      prev_s_phi[i] = s_phi[i];
+    }
     res.t_end_s = t;
     if (k == n) break;
     for (int j = 0; j < 12; ++j) tau[j] = out.tau[j];
@@ -178,6 +197,23 @@ inline ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg) {
     plant.advance_to((k + 1) * cfg.dt_s);
   }
   if (trace) std::fclose(trace);
+  // Each scheduled touchdown matched to the nearest true touchdown within 0.1 s.
+  const int window = static_cast<int>(std::lround(0.1 / cfg.dt_s));
+  double sum = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int ks : sched_td[i]) {
+      int best = window + 1, off = 0;
+      for (int kt : true_td[i])
+        if (std::abs(kt - ks) < best) {
+          best = std::abs(kt - ks);
+          off = kt - ks;
+        }
+      if (best > window) continue;
+      ++res.touchdowns_matched;
+      sum += off * cfg.dt_s;
+      res.max_abs_touchdown_offset_s = std::max(res.max_abs_touchdown_offset_s, best * cfg.dt_s);
+    }
+  if (res.touchdowns_matched) res.mean_touchdown_offset_s = sum / res.touchdowns_matched;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

@@ -120,7 +120,12 @@ TEST(Locomotion, EventModeFollowsTheFsm) {
 }
 
 TEST(Locomotion, FleetingEarlyContactResumesTheSameSwing) {
-  LocomotionController c(trot_params(ControlMode::kEventBased));
+  // Without the collision reflex: whether a contact just past the apex reads as a collision
+  // depends on the direction of the (nearly zero) desired velocity there, which the landing
+  // cut changed; the reflex has its own tests. This test is about the FSM semantics.
+  ControllerParams params = trot_params(ControlMode::kEventBased);
+  params.event.collision_reflex = false;
+  LocomotionController c(params);
   ControllerInput in = standing_input(0.0);
   in.leg_mode = {LegMode::kStance, LegMode::kStance, LegMode::kStance, LegMode::kStance};
   c.update(in);
@@ -137,10 +142,14 @@ TEST(Locomotion, FleetingEarlyContactResumesTheSameSwing) {
   const ControllerOutput& out = c.update(in);
   // Same swing (from p0): at this subphase the target is the trajectory from p0, not from the
   // point of the fleeting contact.
+  // (The swing aims at the foothold with the landing cut of touchdown_depth, swing.hpp; it
+  // aimed touchdown_depth below the foothold before the cut existed.)
   const GaitState g = c.schedule(0.15);
-  const SwingPoint sp = swing_trajectory(
-      p0, out.foothold_W[1] - Eigen::Vector3d(0, 0, c.params().swing.touchdown_depth),
-      c.params().swing.apex_height, g.legs[1].subphase, g.legs[1].swing_duration_s);
+  SwingShape shape;
+  shape.land_depth = c.params().swing.touchdown_depth;
+  const SwingPoint sp =
+      swing_trajectory(p0, out.foothold_W[1], c.params().swing.apex_height, g.legs[1].subphase,
+                       g.legs[1].swing_duration_s, shape);
   EXPECT_LT((out.p_des_WF[1] - sp.p).norm(), 1e-12);
 }
 

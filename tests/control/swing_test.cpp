@@ -51,6 +51,42 @@ TEST(Swing, TrajectoryEndpointsVelocitiesApex) {
   EXPECT_NEAR(l.a.z(), r.a.z(), 1e-4);
 }
 
+TEST(Swing, LandingCutReachesTheGroundGuessAtTheEndMovingDown) {
+  // Closed form (swing.hpp): sigma_1 solves b(sigma_1) = h / (h + d); z(1) = pf_z exactly;
+  // v_z(1) = -(h + d) b'(sigma_1) sigma_1 / ((1 - fall_start) T).
+  const Eigen::Vector3d p0(0.0, 0.0, 0.02), pf(0.1, 0.0, 0.02);
+  const double T = 0.4, apex = 0.08, d = 0.01;
+  SwingShape shape;
+  shape.land_depth = d;
+  const double h = apex;  // apex_z - pf_z
+  const double c = landing_cut(h, d);
+  EXPECT_NEAR(quintic_smoothstep(c).b, h / (h + d), 1e-11);
+  const SwingPoint end = swing_trajectory(p0, pf, apex, 1.0, T, shape);
+  EXPECT_EQ(end.p.z(), pf.z());
+  EXPECT_LT((end.p.head<2>() - pf.head<2>()).norm(), 1e-15);
+  const double v_td = -(h + d) * quintic_smoothstep(c).db * c / (0.5 * T);
+  EXPECT_NEAR(end.v.z(), v_td, 1e-12);
+  EXPECT_NEAR(end.v.z(), -0.366, 0.001);  // the value quoted in locomotion.hpp
+  // Above the ground guess for the whole swing before the end (it lands at s = 1, not before).
+  for (double s = 0.001; s < 1.0; s += 0.001)
+    EXPECT_GT(swing_trajectory(p0, pf, apex, s, T, shape).p.z(), pf.z()) << s;
+  // Velocity and acceleration are the time derivatives on the cut fall too.
+  const double ds = 1e-6;
+  for (double s = 0.51; s < 1.0; s += 0.0137) {
+    const SwingPoint a = swing_trajectory(p0, pf, apex, s - ds, T, shape);
+    const SwingPoint b = swing_trajectory(p0, pf, apex, s + ds, T, shape);
+    const SwingPoint m = swing_trajectory(p0, pf, apex, s, T, shape);
+    EXPECT_LT(((b.p - a.p) / (2 * ds * T) - m.v).norm(), 1e-6) << s;
+    EXPECT_LT(((b.v - a.v) / (2 * ds * T) - m.a).norm(), 1e-3) << s;
+  }
+  // d = 0 is the plain curve; no fall height: no cut needed.
+  EXPECT_EQ(landing_cut(h, 0.0), 1.0);
+  EXPECT_EQ(landing_cut(0.0, d), 0.0);
+  const SwingPoint plain = swing_trajectory(p0, pf, apex, 0.8, T);
+  const SwingPoint zero = swing_trajectory(p0, pf, apex, 0.8, T, SwingShape{});
+  EXPECT_EQ(plain.p, zero.p);
+}
+
 TEST(Swing, RaibertFoothold) {
   FootholdParams fp;
   fp.k_v = 0.1;

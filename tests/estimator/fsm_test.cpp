@@ -274,3 +274,81 @@ TEST(EventFsm, ParameterValidationNamesParameterAndValue) {
   EXPECT_NE(msg_of(p).find("fsm.log_capacity = 0"), std::string::npos) << msg_of(p);
   EXPECT_EQ(msg_of(fe::FsmParams{}), "");
 }
+
+// ---------------------------------------------------------------------------------------------
+// The paper's hold rule (Section VI, FsmParams::hold_every_contact): every touchdown of a
+// swinging leg holds the foot for t_delay (10 ticks) before balance, early or on time.
+namespace {
+fe::FsmParams hold_rule() {
+  fe::FsmParams p;
+  p.hold_every_contact = true;
+  return p;
+}
+}  // namespace
+
+TEST(EventFsmHoldRule, OnTimeContactHoldsForTheDelay) {
+  const ScriptRun r = run([](int k) { return in(k, 100, 203); }, 250, hold_rule());
+  expect_log(r, {{100, M::kSwing, M::kTouchdown},
+                 {110, M::kTouchdown, M::kStance},
+                 {200, M::kStance, M::kSwing}});
+  for (int k = 100; k < 110; ++k) {
+    EXPECT_TRUE(r.flags[k].hold_foot) << k;
+    EXPECT_FALSE(r.flags[k].balance_available) << k;
+  }
+  EXPECT_TRUE(r.flags[110].balance_available);
+  EXPECT_EQ(fe::leg_mode_name(M::kTouchdown), "Touchdown");
+}
+
+TEST(EventFsmHoldRule, EarlyContactHoldsTheFullDelayAlthoughTheScheduleCatchesUp) {
+  // Without the rule this joins at 100 (EarlyContactJustBeforeTouchdown...); with it at 95 + 10.
+  const ScriptRun r = run([](int k) { return in(k, 95, 203); }, 250, hold_rule());
+  expect_log(r, {{95, M::kSwing, M::kEarlyContact},
+                 {105, M::kEarlyContact, M::kStance},
+                 {200, M::kStance, M::kSwing}});
+  EXPECT_TRUE(r.flags[102].hold_foot);
+}
+
+TEST(EventFsmHoldRule, LateContactFoundHoldsForTheDelay) {
+  const ScriptRun r = run([](int k) { return in(k, 104, 203); }, 250, hold_rule());
+  expect_log(r, {{100, M::kSwing, M::kLateContact},
+                 {104, M::kLateContact, M::kTouchdown},
+                 {114, M::kTouchdown, M::kStance},
+                 {200, M::kStance, M::kSwing}});
+}
+
+TEST(EventFsmHoldRule, FleetingContactRestartsTheDelay) {
+  const ScriptRun r =
+      run([](int k) { return in(k, 100, 103) || in(k, 120, 203); }, 250, hold_rule());
+  expect_log(r, {{100, M::kSwing, M::kTouchdown},
+                 {104, M::kTouchdown, M::kLateContact},
+                 {120, M::kLateContact, M::kTouchdown},
+                 {130, M::kTouchdown, M::kStance},
+                 {200, M::kStance, M::kSwing}});
+}
+
+TEST(EventFsmHoldRule, ScheduledLiftOffEndsTheHold) {
+  // Contact found 5 ticks before the scheduled lift-off: the schedule lifts the leg (fell)
+  // before t_delay passed; the lingering detection after 200 is not an early contact.
+  const ScriptRun r = run([](int k) { return in(k, 195, 249); }, 250, hold_rule());
+  expect_log(r, {{100, M::kSwing, M::kLateContact},
+                 {195, M::kLateContact, M::kTouchdown},
+                 {200, M::kTouchdown, M::kSwing}});
+}
+
+TEST(EventFsmHoldRule, StanceLegReDetectingContactBalancesAtOnce) {
+  // Not a touchdown from a swing: ContactLost -> Stance immediately, as without the rule.
+  const ScriptRun r =
+      run([](int k) { return in(k, 100, 150) || in(k, 153, 203); }, 250, hold_rule());
+  expect_log(r, {{100, M::kSwing, M::kTouchdown},
+                 {110, M::kTouchdown, M::kStance},
+                 {151, M::kStance, M::kContactLost},
+                 {153, M::kContactLost, M::kStance},
+                 {200, M::kStance, M::kSwing}});
+}
+
+TEST(EventFsmHoldRule, ZeroDelayBalancesAtOnce) {
+  fe::FsmParams p = hold_rule();
+  p.t_delay_s = 0.0;
+  const ScriptRun r = run([](int k) { return in(k, 100, 203); }, 250, p);
+  expect_log(r, {{100, M::kSwing, M::kStance}, {200, M::kStance, M::kSwing}});
+}

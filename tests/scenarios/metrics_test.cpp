@@ -52,11 +52,75 @@ TEST(Metrics, MissedContactFalseDetectionAndBounce) {
   const auto s_hat = intervals(1000, {{102, 201}, {222, 401}, {500, 510}});
   const fs::DetectionMetrics m = fs::detection_metrics(s, s_hat);
   EXPECT_EQ(m.touchdowns, 3);
-  EXPECT_EQ(m.bounces, 1);           // 220 follows the lift-off at 200 by 20 ms < 50 ms
+  // A bounce is a lift-off within 50 ms after a touchdown (metrics.hpp); here every contact
+  // lasts >= 100 ms, so none. (Before, a touchdown 20 ms after a lift-off counted: 1.)
+  EXPECT_EQ(m.bounces, 0);
   EXPECT_EQ(m.missed_contacts, 1);   // [700, 800)
   EXPECT_EQ(m.false_detections, 1);  // the blip at 500
   EXPECT_EQ(m.touchdown_delay.count, 2);
   EXPECT_NEAR(m.touchdown_delay.mean_s, 0.002, 1e-15);
+}
+
+TEST(Metrics, BounceIsALiftOffSoonAfterATouchdown) {
+  // Lift-off 30 ms after the touchdown at 100: a bounce. The later touchdown at 300 follows
+  // that lift-off by 170 ms and is not.
+  EXPECT_EQ(fs::detection_metrics(intervals(1000, {{100, 130}, {300, 600}}),
+                                  intervals(1000, {{100, 130}, {300, 600}}))
+                .bounces,
+            1);
+  // A touchdown 20 ms after a 200 ms stance: no lift-off follows a touchdown within 50 ms.
+  EXPECT_EQ(fs::detection_metrics(intervals(1000, {{100, 300}, {320, 600}}),
+                                  intervals(1000, {{100, 300}, {320, 600}}))
+                .bounces,
+            0);
+  // Exactly the gap (50 samples) is not a bounce, 49 is.
+  EXPECT_EQ(fs::detection_metrics(intervals(500, {{100, 150}}), intervals(500, {{100, 150}})).bounces, 0);
+  EXPECT_EQ(fs::detection_metrics(intervals(500, {{100, 149}}), intervals(500, {{100, 149}})).bounces, 1);
+}
+
+TEST(Metrics, PaperWindowCountsOnlySamplesAroundTouchdowns) {
+  // The trace of DelaysAccuracyAndEarlyDetection with W = 0.1 s: windows [0, 200] and
+  // [500, 700] (inclusive), 201 + 201 samples. Wrong inside: the 4 late samples
+  // 100..103 and the 3 early ones 597..599; the lift-off errors (400..404, 900..901) are
+  // outside.
+  const auto s = intervals(1000, {{100, 400}, {600, 900}});
+  const auto s_hat = intervals(1000, {{104, 405}, {597, 902}});
+  fs::DetectionOptions opt;
+  opt.paper_window_s = 0.1;
+  const fs::DetectionMetrics m = fs::detection_metrics(s, s_hat, opt);
+  EXPECT_EQ(m.paper_samples, 402);
+  EXPECT_NEAR(m.paper_accuracy, 1.0 - 7.0 / 402.0, 1e-15);
+  EXPECT_NEAR(m.accuracy, 1.0 - 14.0 / 1000.0, 1e-15);  // unchanged
+  // Overlapping windows count each sample once: touchdowns at 100 and 150 -> [0, 250].
+  const auto b = intervals(1000, {{100, 130}, {150, 400}});
+  const fs::DetectionMetrics mb = fs::detection_metrics(b, b, opt);
+  EXPECT_EQ(mb.paper_samples, 251);
+  EXPECT_EQ(mb.paper_accuracy, 1.0);
+  // No touchdown: no window.
+  const fs::DetectionMetrics none =
+      fs::detection_metrics(std::vector<bool>(100, false), std::vector<bool>(100, true), opt);
+  EXPECT_EQ(none.paper_samples, 0);
+  // Combining weights by window samples.
+  const fs::DetectionMetrics c = fs::combine({m, mb});
+  EXPECT_EQ(c.paper_samples, 653);
+  EXPECT_NEAR(c.paper_accuracy, 1.0 - 7.0 / 653.0, 1e-15);
+}
+
+TEST(Metrics, ScheduleTimingIsTrueEdgeMinusScheduledEdge) {
+  const auto s_phi = intervals(1000, {{100, 400}, {600, 900}});
+  const auto s = intervals(1000, {{103, 408}, {598, 905}});
+  const fs::DetectionMetrics m = fs::detection_metrics(s, s, s_phi);
+  EXPECT_EQ(m.touchdown_vs_schedule.count, 2);
+  EXPECT_NEAR(m.touchdown_vs_schedule.mean_s, (0.003 - 0.002) / 2, 1e-15);
+  EXPECT_NEAR(m.touchdown_vs_schedule.min_s, -0.002, 1e-15);
+  EXPECT_NEAR(m.liftoff_vs_schedule.mean_s, (0.008 + 0.005) / 2, 1e-15);
+  EXPECT_NEAR(m.liftoff_vs_schedule.max_s, 0.008, 1e-15);
+  // A true touchdown further than schedule_window_s (0.1 s) from the schedule is not matched.
+  const auto far = intervals(1000, {{250, 400}});
+  EXPECT_EQ(fs::detection_metrics(far, far, intervals(1000, {{100, 400}})).touchdown_vs_schedule.count, 0);
+  // Without s_phi: none.
+  EXPECT_EQ(fs::detection_metrics(s, s).touchdown_vs_schedule.count, 0);
+  EXPECT_THROW(fs::detection_metrics(s, s, std::vector<bool>(10, false)), std::invalid_argument);
 }
 
 TEST(Metrics, CombineWeightsBySamplesAndCounts) {

@@ -14,9 +14,11 @@
 // 2. Distribution over the k balance feet (x = [f_1; ...; f_k], 3k):
 //      A = [ I_3 ... I_3 ; [r_1]x ... [r_k]x ],  r_i = p_WF_i - p_WCom
 //      minimize (A x - b)^T S (A x - b) + alpha |x|^2 + beta |x - x_prev|^2
-//      subject to, per foot: fz_min <= f_z <= fz_max and the 4-face friction pyramid
+//      subject to, per foot: fz_min <= f_z <= fz_max_i and the 4-face friction pyramid
 //                 |f_x| <= mu f_z, |f_y| <= mu f_z  (World axes: flat-ground normal e_z).
-//    x_prev is the previous tick's solution (0 for a foot that just joined).
+//    x_prev is the previous tick's solution (0 for a foot that just joined). fz_max_i is
+//    fz_max unless the caller lowers it for foot i (unloading before a scheduled lift-off,
+//    locomotion.hpp), clamped to [fz_min, fz_max].
 // 3. Fallback (documented; the QP is always feasible for valid params since f = (0, 0, fz_min)
 //    satisfies every constraint, so this covers numerical failure only): each foot gets
 //    (0, 0, clamp(m g / k, fz_min, fz_max)). Non-finite inputs give zero forces. Never NaN.
@@ -89,6 +91,12 @@ class BalanceController {
   const BalanceResult& update(const TrunkState& trunk, const BalanceTarget& target,
                               const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
                               const std::array<bool, kNumLegs>& use);
+  // The same with a per-foot normal-force upper bound fz_upper[i] [N] (clamped to
+  // [fz_min, fz_max]).
+  const BalanceResult& update(const TrunkState& trunk, const BalanceTarget& target,
+                              const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
+                              const std::array<bool, kNumLegs>& use,
+                              const std::array<double, kNumLegs>& fz_upper);
   void reset();
   const BalanceParams& params() const { return params_; }
   const BalanceResult& result() const { return result_; }

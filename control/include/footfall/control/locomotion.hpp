@@ -10,6 +10,8 @@
 //                  EarlyContact    -> hold the foot where contact was detected (kHold); the FSM
 //                                     moves it to Stance (balance) after t_delay
 //                  ContactTimeout  -> hold (kHold)
+//                  Touchdown       -> hold (kHold): scheduled contact waiting t_delay (the
+//                                     paper's rule, FsmParams::hold_every_contact)
 //                  LateContact     -> keep stepping down from the planned foothold (kExtend)
 //                  ContactLost     -> step down from where the foot is (kExtend); out of balance
 //                The balance QP uses only the legs in Stance.
@@ -83,8 +85,24 @@ struct SwingParams {
   // Feed-forward f_ff = ff_mass a_des: the foot's apparent mass, so the trajectory's
   // acceleration does not have to come from tracking error [kg], [0, 20].
   double ff_mass = 1.5;
-  // The trajectory ends this far below the ground guess, so a foot that lags its target (joint
-  // friction, tracking error) still reaches the ground by the scheduled touchdown [m], [0, 0.1].
+  // Landing depth d: the swing's fall aims d below the ground guess and is cut where it
+  // crosses it, so the target reaches the ground exactly at the scheduled touchdown, moving
+  // down (swing.hpp, SwingShape::land_depth; 0.37 m/s for d = 10 mm, apex 80 mm, 0.4 s swing)
+  // [m], [0, 0.1].
+  // Measured on paper_flat_trot (0.8 s trot in place; no unloading, no hold rule; accuracy
+  // timed / event, mean touchdown detection delay, mean true touchdown - schedule, timed):
+  //   uncut curve ending d below (before):  d = 10 mm  94.22 / 93.37 %  27.0 ms  -35.9 ms
+  //                                          d =  3 mm  95.88 / 95.52 %  17.3 ms  -13.4 ms
+  //                                          d =  0     97.04 / 96.68 %  10.2 ms   -5.7 ms
+  //   landing cut (now):                     d =  0     97.04 / 96.68 %  10.2 ms   -5.7 ms
+  //                                          d =  3 mm  97.70 / 97.41 %   4.8 ms   -0.5 ms
+  //                                          d =  5 mm  97.77 / 97.53 %   5.0 ms   -1.0 ms
+  //                                          d = 10 mm  97.94 / 97.60 %   3.5 ms   -0.7 ms
+  //                                          d = 20 mm  98.05 / 97.87 %   2.7 ms   -0.9 ms
+  // The uncut curve reaches the ground 0.88 of the way through the swing and then presses only
+  // 20-50 N (detection waits for the schedule); the cut lands on the schedule with a
+  // downward velocity, so the ground force rises at once. 10 mm: within 0.2 points of 20 mm at
+  // three quarters of its touchdown speed (0.37 vs 0.49 m/s; 3 mm: 0.20 m/s).
   double touchdown_depth = 0.01;
   FootholdParams foothold;
   void validate() const;
@@ -121,6 +139,23 @@ struct ControllerParams {
   // the gait stands (before gait.t0_s, or duty 1) the velocity command is held at zero.
   double max_accel = 1.0;      // [m/s^2], > 0
   double max_yaw_accel = 2.0;  // [rad/s^2], > 0
+  // Stance unloading before a scheduled lift-off: over the last `unload_fraction` of each
+  // scheduled stance (subphase u in [1 - r, 1)) a balance leg's normal-force upper bound ramps
+  // linearly from the normal force the QP gave it on the tick before the ramp, f_0, to
+  // balance.fz_min at the scheduled lift-off:
+  //   fz_max_i(u) = f_0 + (fz_min - f_0) (u - (1 - r)) / r
+  // so the foot carries (almost) nothing when the schedule lifts it and the ground reaction
+  // (and the force estimate) falls during stance rather than after the lift-off. 0 disables.
+  // [-], [0, 0.5]. Measured on paper_flat_trot (touchdown_depth 10 mm, no hold rule; accuracy
+  // timed / event, mean lift-off detection delay timed, true lift-off - schedule timed):
+  //   r = 0      97.94 / 97.60 %  10.8 ms  7.7 ms   (the leg carried ~210 N at the lift-off)
+  //   r = 0.05   98.59 / 98.23 %   5.0 ms  4.6 ms
+  //   r = 0.1    98.90 / 98.63 %  -2.1 ms  8.0 ms
+  //   r = 0.15   98.93 / 98.60 %  -4.4 ms  8.8 ms
+  //   r = 0.2    98.76 / 98.44 %  -6.9 ms  9.2 ms
+  // 0.1 (40 ms of a 0.4 s stance): the best event-mode accuracy, within 0.03 points of the best
+  // timed one; beyond it the detector reports the lift-off before it happens.
+  double unload_fraction = 0.1;
   // Per-joint |tau| limit (abad, hip, knee), the URDF effort limits [N m], > 0.
   Eigen::Vector3d effort_limit = Eigen::Vector3d(208.542, 208.542, 240.6);
   void validate() const;  // throws std::invalid_argument naming the parameter
@@ -206,6 +241,8 @@ class LocomotionController {
     double climb_z = 0.0;    // its apex height (World) [m]
     double climb_land_z = 0.0;  // its touchdown height guess (World) [m]
     int climb_obstacle = -1;    // the obstacle it climbs
+    bool unloading = false;  // in the unloading ramp of this stance
+    double unload_f0 = 0.0;  // its starting normal force [N]
     Reflex reflex = Reflex::kNone;
     Eigen::Vector3d r0_W = Eigen::Vector3d::Zero(), r1_W = Eigen::Vector3d::Zero();
     double r_t0_s = 0.0, r_T_s = 0.1, r_apex = 0.0;
@@ -218,6 +255,8 @@ class LocomotionController {
   // pf pushed foothold_margin past any remembered point it would land on.
   Eigen::Vector3d push_foothold(const Eigen::Vector3d& from_W, Eigen::Vector3d pf_W) const;
   static bool is_collision(const Eigen::Vector3d& v_des, double slope);
+  // Leg i's normal-force upper bound this tick (unloading ramp, see unload_fraction) [N].
+  double unload_bound(int i, const LegPhase& ph, bool balancing);
 
   ControllerParams params_;
   GaitScheduler scheduler_;

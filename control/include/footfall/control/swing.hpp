@@ -10,6 +10,15 @@
 //   ends), so the foot leaves and reaches the ground with zero velocity and acceleration, and
 //   the curve is C2 (also at the apex, where dz/ds = d2z/ds2 = 0).
 // Velocities and accelerations are d/dt = (1 / T_sw) d/ds.
+// Landing (SwingShape::land_depth = d > 0): the fall aims d below pf_z and is cut where it
+// crosses pf_z, so the foot target reaches the ground guess exactly at s = 1 (the scheduled
+// touchdown), moving down, rather than d below it early (the uncut curve crosses pf_z at
+// b = h / (h + d), h = apex_z - pf_z: s = 0.89 of the swing for d = 10 mm, h = 80 mm):
+//   z(s) = apex_z - (h + d) b(sigma_1 sigma),   sigma = (s - fall_start) / (1 - fall_start)
+//   with sigma_1 in (0, 1] solving b(sigma_1) = h / (h + d)
+// so z(1) = pf_z and the touchdown velocity is -(h + d) b'(sigma_1) sigma_1 / ((1 - fall_start)
+// T_sw) (0.20 m/s for d = 3 mm, 0.37 m/s for 10 mm; h = 80 mm, T_sw = 0.4 s). d = 0 is the
+// plain curve.
 // SwingShape generalizes the timing (defaults: the curve above): z rises on [0, rise_end],
 // stays at the apex on [rise_end, fall_start], falls on [fall_start, 1]; the horizontal motion
 // runs on [xy_start, xy_end] (each segment the quintic smoothstep of its own progress, so the
@@ -49,9 +58,14 @@ struct SwingShape {
   double fall_start = 0.5;  // [rise_end, 1)
   double xy_start = 0.0;    // [0, 1), < xy_end
   double xy_end = 1.0;      // (xy_start, 1]
+  double land_depth = 0.0;  // d of the landing cut [m], >= 0 (see above)
   bool valid() const;
 };
 inline constexpr SwingShape kClimbShape{0.4, 0.65, 0.3, 0.8};
+
+// sigma_1 of the landing cut: b(sigma_1) = h / (h + d) (1 when d <= 0 or h + d <= 0; 0 when
+// h <= 0), by bisection to 1e-12.
+double landing_cut(double fall_height, double land_depth);
 
 // The trajectory above at progress s (clamped to [0, 1]). duration_s > 0.
 SwingPoint swing_trajectory(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& pf_W,

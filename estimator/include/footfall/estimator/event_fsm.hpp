@@ -15,25 +15,53 @@
 //                                                                   slip): out of balance, re-detect
 //   ContactTimeout      1             0                  0          searched search_timeout_s without
 //                                                                   contact: stop extending, hold
+//   Touchdown           1             0                  0          contact detected in (or at the
+//                                                                   start of) scheduled stance: hold
+//                                                                   the foot until t_delay_s passed
+//
+// The paper's rule (Section VI): "as soon as it detects a contact, it will attempt to hold the
+// current foot position rather than following a trajectory. If the algorithm continues to
+// detect contact after some delay time, t > t_delay + t_0, ... the balance controller will be
+// notified that the leg is available for balance."
+// The rule is about a leg that follows the swing trajectory and does not depend on the
+// schedule. With FsmParams::hold_every_contact every touchdown of a swinging leg waits
+// t_delay_s before balance: early in EarlyContact (also when the schedule reaches stance
+// meanwhile), on time or late (from Swing or LateContact, in scheduled stance) in Touchdown.
+// A stance leg that re-detects contact (ContactLost, ContactTimeout) balances at once either
+// way: it is not landing from a swing, and holding it would leave a standing robot without
+// support while its first estimates flicker (measured: a 10 ms hold there let the robot sink
+// from standing and fall within 0.3 s, each re-detection restarting the timer).
+// Without hold_every_contact (the default) or with t_delay_s = 0, contacts the schedule expects
+// join the balance set at once (the rows marked [no hold]); only early contact waits.
+// Why the default is off (measured, paper_flat_trot event mode, 0.8 s trot, touchdown depth
+// 10 mm, unload_fraction 0.1): the rule with t_delay 10 ms gives 95.41 % accuracy and 91
+// touchdown bounces against 98.63 % and 6 without it (t_delay 5 ms: 98.50 %, 6). In a
+// duty-0.5 trot the pair that lands is held while the other pair lifts off, so for t_delay no
+// leg balances, the trunk drops and the held feet rest at ~0 N (the ground truth flickers).
+// The paper gives no t_delay and reports no trot numbers with the rule.
 //
 // Transition table. Rows are tried top to bottom within a mode; at most one transition per
 // tick; "fell" = s_phi was 1 on the previous tick and is 0 now; tau = t - (entry time of the
 // current mode). Time comparisons allow 1e-9 s of round-off, so a delay that is a whole
 // number of ticks fires on that tick.
 //   from            condition                          to              why
-//   Swing           s_phi & s_hat                      Stance          on-time contact
+//   Swing           s_phi & s_hat                      Touchdown       on-time contact ([no hold]: Stance)
 //   Swing           s_phi & !s_hat                     LateContact     schedule says stance, no contact
 //   Swing           !s_phi & s_hat & armed             EarlyContact    unexpected contact
 //   EarlyContact    !s_hat & s_phi                     LateContact     fleeting contact, now scheduled stance
 //   EarlyContact    !s_hat & !s_phi                    Swing           fleeting contact: resume the swing
-//   EarlyContact    s_hat & s_phi                      Stance          the schedule caught up
+//   EarlyContact    s_hat & s_phi                      Stance          [no hold] the schedule caught up
 //   EarlyContact    s_hat & tau >= t_delay_s           Stance          contact held t_delay: balance
+//   Touchdown       fell                               Swing           lift-off follows the schedule
+//   Touchdown       !s_hat & s_phi                     LateContact     fleeting contact: keep searching
+//   Touchdown       !s_hat & !s_phi                    Swing           fleeting contact, stance over
+//   Touchdown       tau >= t_delay_s                   Stance          contact held t_delay: balance
 //   Stance          fell                               Swing           lift-off follows the schedule
 //   Stance          !s_hat & s_phi                     ContactLost     bounce or slip
 //   Stance          !s_hat & !s_phi                    Swing           early stance (before the scheduled
 //                                                                      stance began) lost: resume swing
 //   LateContact     !s_phi                             Swing           scheduled stance over, no contact
-//   LateContact     s_hat                              Stance          late contact found
+//   LateContact     s_hat                              Touchdown       late contact found ([no hold]: Stance)
 //   LateContact     tau >= search_timeout_s            ContactTimeout
 //   ContactLost     !s_phi                             Swing           lift-off follows the schedule
 //   ContactLost     s_hat                              Stance          re-detected
@@ -43,9 +71,8 @@
 // "armed": early-contact detection in Swing waits until s_hat has read 0 at least once since
 // the leg entered Swing (the entry tick included), because the detector still reports the
 // old contact for a few ticks after a scheduled lift-off.
-// Contact that the schedule agrees with (on-time, late, re-detected) is used for balance at
-// once; only contact the schedule does not expect (early) waits t_delay_s, the paper's guard
-// against fleeting contact.
+// t_delay_s is the paper's guard against fleeting contact; with hold_every_contact the
+// schedule does not shorten it.
 //
 // Every transition is logged as {time, leg, from, to} in a ring buffer of fixed capacity
 // (no allocation per tick, no printing); the oldest entries are overwritten when full.
@@ -68,8 +95,9 @@ enum class LegMode : int {
   kLateContact = 3,
   kContactLost = 4,
   kContactTimeout = 5,
+  kTouchdown = 6,
 };
-inline constexpr int kNumLegModes = 6;
+inline constexpr int kNumLegModes = 7;
 
 std::string_view leg_mode_name(LegMode mode);
 
@@ -86,6 +114,10 @@ struct FsmParams {
   double t_delay_s = 0.01;         // early contact held this long -> balance [s], [0, 10]
   double search_timeout_s = 0.15;  // LateContact/ContactLost -> ContactTimeout [s], (0, 100]
   bool start_in_stance = false;    // initial mode Stance (robot standing) instead of Swing
+  // The paper's rule: every touchdown of a swinging leg (early or scheduled) holds the foot
+  // t_delay_s before balance (false: only early contact does; see above why false is the
+  // default).
+  bool hold_every_contact = false;
   int log_capacity = 256;          // transitions kept, [1, 1048576]
 };
 
@@ -150,6 +182,8 @@ class EventFsm {
 
  private:
   LegMode next_mode(const LegFsmState& leg, double t_s, bool s_phi, bool s_hat) const;
+  // Where a contact the schedule expects goes: Touchdown (hold t_delay) or Stance.
+  LegMode scheduled_contact() const;
 
   FsmParams params_;
   std::array<LegFsmState, kNumLegs> legs_{};

@@ -23,8 +23,18 @@ struct ObserverComparisonRow {
 // a fixed order, each run deterministic).
 std::vector<ObserverComparisonRow> compare_observers(const SimulationConfig& base, int threads);
 
-// The paper-like base: slow trot in place on flat ground, default sensors, 15 Hz, 1 kHz.
-SimulationConfig observer_comparison_base(double duration = 4.0);
+// The paper scenario, defined once: scenarios/suite/paper_flat_trot.yaml (the paper's
+// Section V-A study: slow, long-period trot in place on flat ground, Table I parameters, the
+// tuned covariances, default sensors, 15 Hz, 1 kHz). The suite, the main job and the observer
+// comparison all run this file (path: default_suite_dir(), FOOTFALL_SUITE_DIR of the build).
+std::string paper_scenario_path();
+// Its config for one mode (name "paper_flat_trot/<mode>"); throws ScenarioError if the file is
+// missing or invalid.
+SimulationConfig paper_scenario_config(control::ControlMode mode);
+
+// The comparison's base: the paper scenario (timed), with `duration` [s] when > 0 (else the
+// file's), no trace.
+SimulationConfig observer_comparison_base(double duration = 0.0);
 
 // Markdown table of the rows (swing, settled swing, stance RMS per observer, ratios).
 std::string observer_comparison_markdown(const std::vector<ObserverComparisonRow>& rows);

@@ -142,7 +142,8 @@ struct LocomotionMetrics {
   double max_height_dev = 0;    // |(z - ground) - (z0 - ground0)| after settle [m]
   double max_roll_deg = 0, max_pitch_deg = 0;
   double mean_vx = 0;           // trunk x velocity averaged after settle [m/s]
-  int touchdown_bounces = 0;    // true re-touchdowns within the bounce gap (all legs)
+  int touchdown_bounces = 0;    // true lift-offs within bounce_gap of a true touchdown, all
+                                // legs after settle (= detection.bounces, metrics.hpp)
   double peak_normal_force = 0; // after settle [N]
 };
 
