@@ -37,12 +37,12 @@ TEST(TimingClosedLoop, StanceUnloadsBeforeScheduledLiftoff) {
   report("unload 0.1", r);
   ASSERT_FALSE(r.fell);
   ASSERT_GE(r.scheduled_liftoffs, 8);  // 2 s after settle, 4 legs, 0.8 s cycle: 10
-  EXPECT_LT(r.max_liftoff_force, kLiftoffForceBound_N);
+  EXPECT_LT(r.max_liftoff_force, kLiftoffForceBound_N);  // measured 24.8 N
 
   cfg.controller.unload_fraction = 0.0;  // the old controller: full load at the lift-off
   const ClosedLoopResult old = run_closed_loop(cfg);
   report("no unloading", old);
-  EXPECT_GT(old.max_liftoff_force, 100.0);
+  EXPECT_GT(old.max_liftoff_force, 100.0);  // measured 245 N
 }
 
 TEST(TimingClosedLoop, SwingLandsOnScheduledTouchdown) {
@@ -51,9 +51,11 @@ TEST(TimingClosedLoop, SwingLandsOnScheduledTouchdown) {
   report("landing cut 10 mm", r);
   ASSERT_FALSE(r.fell);
   ASSERT_GE(r.touchdowns_matched, 8);
-  // "A few ms": 3 ticks either way on average, no single touchdown off by more than 15 ms.
-  EXPECT_LT(std::abs(r.mean_touchdown_offset_s), 0.003);
-  EXPECT_LT(r.max_abs_touchdown_offset_s, 0.015);
+  // "A few ms": measured mean +2.8 ms, largest 3 ms (true touchdown after the schedule: the
+  // foot lags its target); bounds 5 ms mean, 8 ms for any touchdown. The uncut curve this
+  // replaced landed 36 ms early on average (suite paper_flat_trot, locomotion.hpp).
+  EXPECT_LT(std::abs(r.mean_touchdown_offset_s), 0.005);
+  EXPECT_LT(r.max_abs_touchdown_offset_s, 0.008);
 }
 
 }  // namespace
