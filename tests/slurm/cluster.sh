@@ -13,11 +13,14 @@
 #   - DIR: slurm.conf, plugstack.conf, cgroup.conf, munge.key, munge/ (socket, pid, log,
 #     seed), state/ (StateSaveLocation), spool/ (SlurmdSpoolDir), *.pid, *.log,
 #     jobcomp.txt (one line per finished job: JobId, JobState incl. CANCELLED, ExitCode).
+#   - The lock file /tmp/footfall-slurm-ports.lock (FOOTFALL_SLURM_LOCK overrides), held
+#     while a start picks its ports, so concurrent starts pick different ones.
 #   - Two TCP ports on this host (SlurmctldPort, SlurmdPort): the first free pair found
 #     with `ss -ltn` in 16817..16999 (FOOTFALL_SLURM_PORT_BASE overrides the start);
 #     they are recorded in DIR/slurm.conf.
 #   - Processes: one munged, one slurmctld, one slurmd (and the slurmstepd children slurmd
-#     forks for jobs), all run as root, pids in DIR/*.pid. The machine's /etc/slurm,
+#     forks for jobs), all run as root, pids in DIR/*.pid (stop also KILLs a slurmstepd
+#     left behind whose environment has SLURM_CONF=DIR/slurm.conf: none in normal runs). The machine's /etc/slurm,
 #     /etc/munge, /run/munge and systemd units are read by nobody here and never changed:
 #     daemons and clients get SLURM_CONF=DIR/slurm.conf, munged gets explicit paths for
 #     key, socket, pid, log and seed, and the Slurm munge plugins get the socket through
@@ -33,7 +36,11 @@ STARTING=0
 cannot_start() {
   echo "cluster.sh: cannot start: $*" >&2
   # Leave nothing running after a failed start (logs stay in DIR).
-  if ((STARTING)); then do_stop >/dev/null 2>&1 || true; fi
+  if ((STARTING)); then
+    STARTING=0
+    trap - ERR
+    (do_stop) >/dev/null 2>&1 || true
+  fi
   exit 3
 }
 
@@ -63,8 +70,19 @@ port_in_use() {
   ss -Hltn | awk '{print $4}' | grep -Eq "[:.]$1\$"
 }
 
+# Two starts at once (ctest -j) could pick the same free ports before either binds: the
+# pick-to-listen window runs under an flock on $LOCK (fd 9, closed for the daemons so they
+# do not inherit the lock).
+LOCK=${FOOTFALL_SLURM_LOCK:-/tmp/footfall-slurm-ports.lock}
+take_port_lock() {
+  exec 9>>"$LOCK"
+  flock -w 120 9 || cannot_start "could not lock $LOCK within 120 s"
+}
+
 pick_ports() {
   local base=${FOOTFALL_SLURM_PORT_BASE:-16817} p
+  [[ $base =~ ^[0-9]+$ ]] && ((base >= 1024 && base <= 65000)) ||
+    cannot_start "FOOTFALL_SLURM_PORT_BASE=$base is not a port in 1024..65000"
   for ((p = base; p < base + 180; p += 2)); do
     if ! port_in_use "$p" && ! port_in_use "$((p + 1))"; then
       CTLD_PORT=$p
@@ -88,7 +106,7 @@ write_conf() {
   cat >"$CONF" <<EOF
 # Written by tests/slurm/cluster.sh: a private single-node cluster under $DIR
 ClusterName=footfall
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$CTLD_PORT
 SlurmdPort=$SLURMD_PORT
 SlurmUser=root
@@ -123,7 +141,7 @@ SlurmdLogFile=$DIR/slurmd.log
 SlurmctldDebug=info
 SlurmdDebug=info
 PlugStackConfig=$DIR/plugstack.conf
-NodeName=$host $node_line State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 $node_line State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
   : >"$DIR/plugstack.conf"
@@ -163,7 +181,7 @@ start_munge() {
     --socket="$MUNGE_SOCKET" \
     --pid-file="$DIR/munge/munged.pid" \
     --log-file="$DIR/munge/munged.log" \
-    --seed-file="$DIR/munge/munged.seed" ||
+    --seed-file="$DIR/munge/munged.seed" 9>&- ||
     { last_log_lines "$DIR/munge/munged.log"; cannot_start "munged failed"; }
   wait_for 10 test -S "$MUNGE_SOCKET" ||
     { last_log_lines "$DIR/munge/munged.log"; cannot_start "munged socket did not appear"; }
@@ -175,7 +193,7 @@ start_slurmctld() {
   mkdir -p "$DIR/state"
   port_in_use "$CTLD_PORT" && cannot_start "port $CTLD_PORT was taken meanwhile"
   # -c: clear saved state (a fresh cluster each start). -i: ignore state errors.
-  SLURM_CONF=$CONF slurmctld -c -i ||
+  SLURM_CONF=$CONF slurmctld -c -i 9>&- ||
     { last_log_lines "$DIR/slurmctld.log"; cannot_start "slurmctld failed"; }
   wait_for 15 slurmctld_up ||
     { last_log_lines "$DIR/slurmctld.log"; cannot_start "slurmctld does not answer"; }
@@ -186,7 +204,7 @@ slurmctld_up() { SLURM_CONF=$CONF scontrol ping 2>/dev/null | grep -q 'is UP'; }
 start_slurmd() {
   mkdir -p "$DIR/spool"
   port_in_use "$SLURMD_PORT" && cannot_start "port $SLURMD_PORT was taken meanwhile"
-  SLURM_CONF=$CONF slurmd ||
+  SLURM_CONF=$CONF slurmd 9>&- ||
     { last_log_lines "$DIR/slurmd.log"; cannot_start "slurmd failed"; }
 }
 
@@ -211,6 +229,11 @@ do_start() {
   done
   local t0=$SECONDS
   STARTING=1
+  take_port_lock
+  # Any failing command while starting (e.g. mkdir on a file) counts as "cannot start"
+  # and stops what was already started.
+  set -E
+  trap 'cannot_start "command failed (line $LINENO): $BASH_COMMAND"' ERR
   write_conf
   start_munge
   start_slurmctld
@@ -223,6 +246,8 @@ do_start() {
     cannot_start "node not idle after 30 s (sinfo: ${state:-nothing})"
   fi
   STARTING=0
+  trap - ERR
+  exec 9>&- # release the port lock: both daemons listen now
   echo "cluster.sh: started in $DIR in $((SECONDS - t0)) s (slurmctld port $CTLD_PORT, slurmd port $SLURMD_PORT)" >&2
   print_env
 }
@@ -246,17 +271,42 @@ stop_pidfile() { # stop_pidfile FILE NAME: TERM, wait up to 10 s, then KILL
   rm -f "$f"
 }
 
+queue_empty() { [[ -z $(SLURM_CONF=$CONF squeue -h -o %i 2>/dev/null) ]]; }
+
+# The slurmstepd processes slurmd forks for jobs have no pid file; ours are those whose
+# environment holds SLURM_CONF=$CONF (slurmd passes its own environment on).
+our_stepds() {
+  local e pid comm
+  for e in /proc/[0-9]*/environ; do
+    pid=${e#/proc/}
+    pid=${pid%/environ}
+    comm=
+    { read -r comm <"/proc/$pid/comm"; } 2>/dev/null || continue
+    [[ $comm == slurmstepd ]] || continue
+    tr '\0' '\n' 2>/dev/null <"$e" | grep -qxF "SLURM_CONF=$CONF" && echo "$pid"
+  done
+  return 0
+}
+
 do_stop() {
   [[ -f $CONF ]] || die "no cluster in $DIR (no slurm.conf)"
-  # Cancel what still runs so slurmstepd children of slurmd end with their jobs.
+  # Cancel what still runs and let the steps end while slurmctld can still hear of it;
+  # else slurmd takes >10 s to exit on TERM and a slurmstepd outlives it, retrying.
   if pid_alive "$DIR/slurmctld.pid"; then
-    SLURM_CONF=$CONF timeout 10 scancel --full --quiet --user=root 2>/dev/null || true
+    SLURM_CONF=$CONF timeout 10 scancel --quiet --user=root 2>/dev/null || true
+    wait_for 20 queue_empty || echo "cluster.sh: jobs still listed after scancel + 20 s" >&2
   fi
   # slurmd and slurmctld take ~1-2 s each to exit on TERM: stop them together, then munged.
   stop_pidfile "$DIR/slurmd.pid" slurmd &
   stop_pidfile "$DIR/slurmctld.pid" slurmctld &
   wait
   stop_pidfile "$DIR/munge/munged.pid" munged
+  local left pid
+  left=$(our_stepds)
+  if [[ -n $left ]]; then
+    echo "cluster.sh: killing leftover slurmstepd of this cluster: $left" >&2
+    for pid in $left; do kill -KILL "$pid" 2>/dev/null || true; done
+  fi
   echo "cluster.sh: stopped $DIR" >&2
 }
 
