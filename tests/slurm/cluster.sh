@@ -6,6 +6,8 @@
 #   tests/slurm/cluster.sh status DIR   # exit 0 if all three run and the node answers
 #   tests/slurm/cluster.sh env    DIR   # print the exports clients need (same as env.sh DIR)
 #
+# FOOTFALL_SLURM_EXTRA_CONF: lines appended to DIR/slurm.conf (later keys win).
+#
 # Exit codes: 0 ok; 2 usage; 3 the daemons could not start (the reason is printed on
 # stderr as "cluster.sh: cannot start: <reason>", logs are left in DIR); 1 other errors.
 #
@@ -16,7 +18,7 @@
 #   - The lock file /tmp/footfall-slurm-ports.lock (FOOTFALL_SLURM_LOCK overrides), held
 #     while a start picks its ports, so concurrent starts pick different ones.
 #   - Two TCP ports on this host (SlurmctldPort, SlurmdPort): the first free pair found
-#     with `ss -ltn` in 16817..16999 (FOOTFALL_SLURM_PORT_BASE overrides the start);
+#     (listening sockets as `ss -ltn` shows them, read from /proc/net/tcp*) in 16817..16999 (FOOTFALL_SLURM_PORT_BASE overrides the start);
 #     they are recorded in DIR/slurm.conf.
 #   - Processes: one munged, one slurmctld, one slurmd (and the slurmstepd children slurmd
 #     forks for jobs), all run as root, pids in DIR/*.pid (stop also KILLs a slurmstepd
@@ -66,8 +68,12 @@ print_env() {
 }
 
 port_in_use() {
-  # ss prints "LISTEN 0 128 0.0.0.0:6817 ..." ; match the local port exactly.
-  ss -Hltn | awk '{print $4}' | grep -Eq "[:.]$1\$"
+  # What `ss -ltn` shows, read from the kernel directly (no iproute2 needed): rows of
+  # /proc/net/tcp{,6} with state 0A (LISTEN) and local port $1 (hex after the colon).
+  local hex
+  hex=$(printf '%04X' "$1")
+  awk -v port="$hex" '$4 == "0A" { split($2, a, ":"); if (a[2] == port) found = 1 }
+    END { exit !found }' /proc/net/tcp /proc/net/tcp6 2>/dev/null
 }
 
 # Two starts at once (ctest -j) could pick the same free ports before either binds: the
@@ -81,8 +87,9 @@ take_port_lock() {
 
 pick_ports() {
   local base=${FOOTFALL_SLURM_PORT_BASE:-16817} p
-  [[ $base =~ ^[0-9]+$ ]] && ((base >= 1024 && base <= 65000)) ||
+  if ! [[ $base =~ ^[0-9]+$ ]] || ((base < 1024 || base > 65000)); then
     cannot_start "FOOTFALL_SLURM_PORT_BASE=$base is not a port in 1024..65000"
+  fi
   for ((p = base; p < base + 180; p += 2)); do
     if ! port_in_use "$p" && ! port_in_use "$((p + 1))"; then
       CTLD_PORT=$p
@@ -94,7 +101,7 @@ pick_ports() {
 }
 
 write_conf() {
-  local host node_line cpus mem
+  local host node_line
   host=$(hostname -s)
   # slurmd -C prints "NodeName=vm CPUs=2 Boards=1 SocketsPerBoard=1 CoresPerSocket=2
   # ThreadsPerCore=1 RealMemory=24104": keep the hardware fields, name the node $host.
@@ -144,6 +151,8 @@ PlugStackConfig=$DIR/plugstack.conf
 NodeName=$host NodeAddr=127.0.0.1 $node_line State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
+  # Extra lines for experiments, e.g. FOOTFALL_SLURM_EXTRA_CONF='SchedulerParameters=...'.
+  if [[ -n ${FOOTFALL_SLURM_EXTRA_CONF:-} ]]; then printf '%s\n' "$FOOTFALL_SLURM_EXTRA_CONF" >>"$CONF"; fi
   : >"$DIR/plugstack.conf"
 }
 
@@ -163,7 +172,7 @@ wait_for() { # wait_for SECONDS command...: poll every 0.1 s
   done
 }
 
-last_log_lines() { [[ -f $1 ]] && tail -n 5 "$1" | sed 's/^/    /' >&2 || true; }
+last_log_lines() { if [[ -f $1 ]]; then tail -n 5 "$1" | sed 's/^/    /' >&2; fi; }
 
 start_munge() {
   mkdir -p "$DIR/munge"
@@ -258,7 +267,7 @@ stop_pidfile() { # stop_pidfile FILE NAME: TERM, wait up to 10 s, then KILL
   pid=$(<"$f")
   [[ $pid =~ ^[0-9]+$ ]] || return 0
   # Only signal the pid if it still is the daemon we started (pids get reused).
-  [[ -r /proc/$pid/comm && $(</proc/$pid/comm) == "$name" ]] || { rm -f "$f"; return 0; }
+  [[ -r /proc/$pid/comm && $(<"/proc/$pid/comm") == "$name" ]] || { rm -f "$f"; return 0; }
   kill -TERM "$pid" 2>/dev/null || true
   for ((i = 0; i < 100; i++)); do
     kill -0 "$pid" 2>/dev/null || break

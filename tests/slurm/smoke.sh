@@ -65,6 +65,7 @@ jobcomp_state() { # jobcomp_state ARRAY_ID TASK
 # 1 + 2: array of 4 and a dependent merge.
 W1=$DIR/array
 mkdir -p "$W1"
+# shellcheck disable=SC2016 # $SLURM_ARRAY_TASK_ID expands in the job, not here
 A=$(sbatch --parsable --array=0-3 --chdir="$W1" --output="$W1/slurm-%A_%a.log" \
   --wrap 'date +%s.%N > t.$SLURM_ARRAY_TASK_ID; sleep 2; echo $SLURM_ARRAY_TASK_ID > out.$SLURM_ARRAY_TASK_ID; date +%s.%N >> t.$SLURM_ARRAY_TASK_ID')
 M=$(sbatch --parsable --dependency=afterok:"$A" --chdir="$W1" --output="$W1/merge.log" \
@@ -84,6 +85,7 @@ say "two 1-CPU tasks ran concurrently"
 # 3: cancel one running task of a second array.
 W2=$DIR/cancel
 mkdir -p "$W2"
+# shellcheck disable=SC2016
 B=$(sbatch --parsable --array=0-2 --chdir="$W2" --output="$W2/task.%a.out" \
   --wrap 'echo start $SLURM_ARRAY_TASK_ID; sleep 5; echo done $SLURM_ARRAY_TASK_ID')
 deadline=$((SECONDS + 30))
