@@ -17,6 +17,7 @@
 #include "footfall/scenarios/main_job.hpp"
 #include "footfall/scenarios/plots.hpp"
 #include "footfall/scenarios/suite.hpp"
+#include "footfall/scenarios/sweep.hpp"
 #include "footfall/scenarios/tune.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
@@ -184,6 +185,26 @@ static int run_cli(int argc, char** argv) {
   cmd_plots->add_option("--leg", plot.leg, "foot of Figs. 3 and 7 (0..3 = FR FL RR RL)")->check(CLI::Range(0, 3));
   cmd_plots->add_option("--t-start", plot.t_start, "choose windows after this time [s]")->capture_default_str();
 
+  fs::SweepCommandOptions sweep;
+  auto* cmd_sweep = app.add_subcommand("sweep", "run a parameter sweep (all runs, one shard, or a Slurm job array)");
+  cmd_sweep->add_option("FILE", sweep.file, "sweep file (.yaml)")->required();
+  cmd_sweep->add_option("--out", sweep.run.out_dir, "output directory (manifest, runs/, slurm/)")->required();
+  cmd_sweep->add_option("-j,--jobs", sweep.run.jobs, "worker threads (0 = all cores)")->capture_default_str();
+  cmd_sweep->add_option("--shard", sweep.shard, "run shard I of N (I/N; run i is in shard i mod N)")->capture_default_str();
+  cmd_sweep->add_flag("--resume", sweep.run.resume, "skip runs whose result has the same id");
+  cmd_sweep->add_flag("!--no-progress", sweep.run.progress, "no progress lines on stderr");
+  cmd_sweep->add_flag("--slurm", sweep.slurm, "write an sbatch job array (one task per shard) and a merge job");
+  cmd_sweep->add_option("--shards", sweep.slurm_options.shards, "--slurm: array tasks (default min(runs, 1000))");
+  cmd_sweep->add_option("--partition", sweep.slurm_options.partition, "--slurm: partition");
+  cmd_sweep->add_option("--array-max", sweep.slurm_options.array_max, "--slurm: tasks running at once (%K)");
+  cmd_sweep->add_option("--time", sweep.slurm_options.time_limit, "--slurm: time limit per task (Slurm format)");
+  cmd_sweep->add_option("--cpus-per-task", sweep.slurm_options.cpus_per_task, "--slurm: threads per task")->capture_default_str();
+  cmd_sweep->add_flag("--submit", sweep.slurm_options.submit, "--slurm: submit with sbatch and print the job ids");
+  fs::MergeOptions merge;
+  auto* cmd_merge = app.add_subcommand("merge", "merge a sweep's results: table, statistics, plots");
+  cmd_merge->add_option("DIR", merge.dir, "the sweep's --out directory")->required();
+  cmd_merge->add_flag("!--no-plots", merge.plots, "no plots");
+
   std::string main_out = "results";
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
@@ -195,6 +216,10 @@ static int run_cli(int argc, char** argv) {
   // action.
   if (*cmd_run || *cmd_suite || *cmd_trot) fs::install_stop_handlers();
   run_opt.stop = suite_opt.stop = &fs::stop_flag();
+  if (*cmd_sweep) fs::install_stop_handlers();
+  sweep.run.stop = &fs::stop_flag();
+  if (*cmd_sweep) return fs::sweep_command(sweep, std::cout, std::cerr);
+  if (*cmd_merge) return fs::merge_command(merge, std::cout, std::cerr);
   if (*cmd_run) return fs::run_command(run_file, run_opt);
   if (*cmd_suite) return fs::suite_command(suite_dir, suite_opt);
   try {

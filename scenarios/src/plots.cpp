@@ -364,4 +364,24 @@ std::string render_comparison_plot(const std::string& timed_csv, const std::stri
   return out_png;
 }
 
+std::string render_series_plot(const std::vector<std::string>& rows, const std::string& x_label,
+                               const std::string& y_label, const std::string& out_png,
+                               const PlotOptions& o) {
+  if (rows.empty()) throw PlotError("series plot " + out_png + ": no points");
+  std::string body = "$points << EOD\n";
+  for (std::string r : rows) {
+    std::replace(r.begin(), r.end(), ' ', ',');
+    body += r + "\n";
+  }
+  body += "EOD\nset xlabel " + quote(x_label) + "\nset ylabel " + quote(y_label) +
+          "\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
+          "plot $points using 1:2:3:4 with yerrorbars pt 7 lc rgb '#1f77b4' title 'mean, 95 % CI', "
+          "$points using 1:2 with lines lc rgb '#1f77b4' notitle\n";
+  PlotOptions small = o;
+  small.width = 800;
+  small.height = 500;
+  render(small, out_png, body);
+  return out_png;
+}
+
 }  // namespace footfall::scenarios

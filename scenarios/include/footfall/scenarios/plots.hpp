@@ -49,4 +49,10 @@ std::vector<std::string> render_plots(const std::string& trace_csv, const std::s
 std::string render_comparison_plot(const std::string& timed_csv, const std::string& event_csv,
                                    const std::string& out_png, const PlotOptions& options = {});
 
+// One metric against one numeric axis (the sweep merge): `rows` are "x mean lo hi" (space
+// separated), drawn as points with error bars [lo, hi] joined by a line. Returns out_png.
+std::string render_series_plot(const std::vector<std::string>& rows, const std::string& x_label,
+                               const std::string& y_label, const std::string& out_png,
+                               const PlotOptions& options = {});
+
 }  // namespace footfall::scenarios
