@@ -12,21 +12,22 @@
 # stderr as "cluster.sh: cannot start: <reason>", logs are left in DIR); 1 other errors.
 #
 # What it touches (nothing else):
-#   - DIR: slurm.conf, plugstack.conf, cgroup.conf, munge.key, munge/ (socket, pid, log,
+#   - DIR: slurm.conf, plugstack.conf (empty), munge.key, munge/ (socket, pid, log,
 #     seed), state/ (StateSaveLocation), spool/ (SlurmdSpoolDir), *.pid, *.log,
 #     jobcomp.txt (one line per finished job: JobId, JobState incl. CANCELLED, ExitCode).
 #   - The lock file /tmp/footfall-slurm-ports.lock (FOOTFALL_SLURM_LOCK overrides), held
 #     while a start picks its ports, so concurrent starts pick different ones.
-#   - Two TCP ports on this host (SlurmctldPort, SlurmdPort): the first free pair found
-#     (listening sockets as `ss -ltn` shows them, read from /proc/net/tcp*) in 16817..16999 (FOOTFALL_SLURM_PORT_BASE overrides the start);
-#     they are recorded in DIR/slurm.conf.
-#   - Processes: one munged, one slurmctld, one slurmd (and the slurmstepd children slurmd
-#     forks for jobs), all run as root, pids in DIR/*.pid (stop also KILLs a slurmstepd
-#     left behind whose environment has SLURM_CONF=DIR/slurm.conf: none in normal runs). The machine's /etc/slurm,
-#     /etc/munge, /run/munge and systemd units are read by nobody here and never changed:
-#     daemons and clients get SLURM_CONF=DIR/slurm.conf, munged gets explicit paths for
-#     key, socket, pid, log and seed, and the Slurm munge plugins get the socket through
-#     AuthInfo socket=DIR/munge/munge.socket.
+#   - Two TCP ports on this host (SlurmctldPort, SlurmdPort): the first free pair in
+#     16817..16996 (FOOTFALL_SLURM_PORT_BASE overrides the start), free meaning no
+#     listening socket as `ss -ltn` would show, read from /proc/net/tcp{,6}; recorded in
+#     DIR/slurm.conf.
+#   - Processes: one munged, one slurmctld (+ its slurmscriptd), one slurmd and the
+#     slurmstepd children slurmd forks for jobs, all as root, pids in DIR/*.pid. stop also
+#     KILLs a slurmstepd left behind whose environment has SLURM_CONF=DIR/slurm.conf
+#     (none in normal runs). The machine's /etc/slurm, /etc/munge, /run/munge and systemd
+#     units are neither used nor changed: daemons and clients get SLURM_CONF=DIR/slurm.conf,
+#     munged gets explicit paths for key, socket, pid, log and seed, and Slurm's munge
+#     plugins (auth and cred) get the socket through AuthInfo=socket=DIR/munge/munge.socket.
 #   - The node is this host under its short name (`hostname -s`) with the CPUs and memory
 #     `slurmd -C` reports; one partition `debug`. No cgroups (proctrack/linuxproc,
 #     task/none), no accounting (AccountingStorageType=accounting_storage/none).
@@ -183,8 +184,9 @@ start_munge() {
       dd if=/dev/urandom of="$DIR/munge.key" bs=1024 count=1 status=none
   fi
   chmod 0600 "$DIR/munge.key"
-  # --force: lets munged run past checks it would otherwise fail as root (the paths here
-  # are root-owned, not writable by others).
+  # --force: not needed on this machine (munged starts without it under a 0755 DIR in the
+  # sticky /tmp); kept so munged still starts where its permission checks on the parents
+  # of DIR fail (e.g. a group-writable parent) — the paths it uses here are root-only.
   munged --force \
     --key-file="$DIR/munge.key" \
     --socket="$MUNGE_SOCKET" \
