@@ -42,3 +42,10 @@ foreach(dir estimator model control fmu scenarios)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Sweeps on a real single-node Slurm (tests/slurm/sweep_test.sh starts munged, slurmctld and
+# slurmd under a temporary directory and stops them by their pid files). Skipped (exit 77,
+# with the reason) unless run as root with slurm-wlm and munge installed; .ci/run installs them.
+add_test(NAME slurm/sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_test.sh $<TARGET_FILE:footfall>)
+set_tests_properties(slurm/sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1200)
