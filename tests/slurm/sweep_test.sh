@@ -113,7 +113,14 @@ say "cancelled task ${array}_1 after its first run"
 wait_gone "$array" 600
 state=$(squeue -h -t all -j "${array}_1" -o %T 2>/dev/null | head -1)
 [[ $state == CANCELLED* ]] || fail "task ${array}_1 is '$state', expected CANCELLED"
-reason=$(squeue -h -j "$merge" -o %r 2>/dev/null || true)
+# The scheduler marks the dependency unsatisfiable on its next pass (reason Dependency until then).
+t=$SECONDS
+reason=
+while ((SECONDS - t < 60)); do
+  reason=$(squeue -h -j "$merge" -o %r 2>/dev/null || true)
+  [[ $reason == *DependencyNeverSatisfied* ]] && break
+  sleep 1
+done
 [[ $reason == *DependencyNeverSatisfied* ]] || fail "merge job $merge: '$reason', expected DependencyNeverSatisfied"
 scancel "$merge"
 kept=() missing=()
