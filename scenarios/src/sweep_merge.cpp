@@ -155,7 +155,7 @@ double student_t_quantile(double p, double nu) {
 const std::vector<std::string>& sweep_report_metrics() {
   static const std::vector<std::string> m = {
       "accuracy",
-      "paper_window_accuracy",
+      "paper_accuracy",
       "touchdown_delay_mean",
       "liftoff_delay_mean",
       "settled_swing_rms_continuous",
