@@ -148,7 +148,12 @@ bool SensorFaultInjector::apply(long k, MeasuredSample& m) {
       if (b.kind == SensorFaultKind::kDropout) m.qd_valid = false;
     }
     if (b.groups & kSensorTorque) corrupt({{m.tau.data(), kNumJoints}});
-    if (b.groups & kSensorImu) corrupt({{m.R_WB.coeffs().data(), 4}, {m.w_B.data(), 3}});
+    if (b.groups & kSensorImu) {
+      corrupt({{m.R_WB.coeffs().data(), 4}, {m.w_B.data(), 3}});
+      // The accelerometer reads NaN whenever the IMU is hit (no draws: the corruption pattern
+      // of the other values stays what it was before the accelerometer existed).
+      m.f_B.setConstant(kNaN);
+    }
     if (b.groups & kSensorTrunk) corrupt({{m.p_WB.data(), 3}, {m.v_WB.data(), 3}});
   }
   if (hit) ++corrupted_;

@@ -67,6 +67,9 @@ void SensorParams::validate() const {
   require_non_negative("gyro_bias_std", gyro_bias_std);
   require_non_negative("position_noise_std", position_noise_std);
   require_non_negative("velocity_noise_std", velocity_noise_std);
+  require_non_negative("accel_noise_std", accel_noise_std);
+  require_non_negative("accel_bias_std", accel_bias_std);
+  require_positive("gravity", gravity);
 }
 
 Sensors::Sensors(const SensorParams& params) : params_(params) {
@@ -82,6 +85,8 @@ Sensors::Sensors(const SensorParams& params) : params_(params) {
 void Sensors::reset() {
   rng_.seed(params_.seed);
   for (int i = 0; i < 3; ++i) gyro_bias_[i] = params_.gyro_bias_std * standard_normal();
+  accel_rng_.seed(params_.seed ^ 0x9e3779b97f4a7c15ULL);
+  for (int i = 0; i < 3; ++i) accel_bias_[i] = params_.accel_bias_std * standard_normal(accel_rng_);
   has_previous_ = false;
   filter_started_ = false;
   t_previous_ = 0;
@@ -92,10 +97,10 @@ void Sensors::reset() {
 // Box-Muller from two 53-bit uniforms: u1 in (0, 1] (so log(u1) is finite), u2 in [0, 1).
 // One deviate per call, no cached second value: the stream position depends only on the call
 // count.
-double Sensors::standard_normal() {
+double Sensors::standard_normal(std::mt19937_64& rng) {
   constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;
-  const double u1 = static_cast<double>((rng_() >> 11) + 1) * kTwoPowMinus53;
-  const double u2 = static_cast<double>(rng_() >> 11) * kTwoPowMinus53;
+  const double u1 = static_cast<double>((rng() >> 11) + 1) * kTwoPowMinus53;
+  const double u2 = static_cast<double>(rng() >> 11) * kTwoPowMinus53;
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
@@ -107,6 +112,7 @@ MeasuredSample Sensors::sample(const TrueSample& truth) {
   require_finite("p_WB", truth.p_WB);
   require_finite("v_WB", truth.v_WB);
   require_finite("w_WB", truth.w_WB);
+  require_finite("a_WB", truth.a_WB);
   require_finite("q", truth.q);
   require_finite("tau_cmd", truth.tau_cmd);
   if (std::abs(truth.R_WB.norm() - 1.0) > 1e-6) {
@@ -163,6 +169,12 @@ MeasuredSample Sensors::sample(const TrueSample& truth) {
     m.p_WB[i] = truth.p_WB[i] + params_.position_noise_std * standard_normal();
   for (int i = 0; i < 3; ++i)
     m.v_WB[i] = truth.v_WB[i] + params_.velocity_noise_std * standard_normal();
+
+  // Accelerometer (its own stream; see the header).
+  const Eigen::Vector3d f_B_true =
+      truth.R_WB.conjugate() * (truth.a_WB + Eigen::Vector3d(0.0, 0.0, params_.gravity));
+  for (int i = 0; i < 3; ++i)
+    m.f_B[i] = f_B_true[i] + accel_bias_[i] + params_.accel_noise_std * standard_normal(accel_rng_);
   return m;
 }
 

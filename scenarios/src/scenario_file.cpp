@@ -782,8 +782,13 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
   m.done();
 }
 
-void read_sensors(const Ctx& ctx, const YAML::Node& node, fm::SensorParams& s, double dt) {
+void read_sensors(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt) {
+  fm::SensorParams& s = cfg.sensors;
   Map m(ctx, node, "sensors");
+  // Trunk position/velocity for the estimator and the controller (simulation.hpp).
+  const int trunk = choice(m, "trunk_state", {"kalman", "truth_noise"});
+  if (trunk >= 0)
+    cfg.trunk_state = trunk == 0 ? TrunkStateSource::kKalman : TrunkStateSource::kTruthNoise;
   integer(m, "encoder_counts", s.encoder_counts_per_motor_rev, 1, 1 << 30);
   // gear_ratio is given per joint type (abad, hip, knee) and applies to every leg.
   Eigen::Vector3d gear = s.gear_ratio.head<3>();
@@ -798,6 +803,8 @@ void read_sensors(const Ctx& ctx, const YAML::Node& node, fm::SensorParams& s, d
     number(z, "gyro_bias", s.gyro_bias_std, closed(0, 10), "rad/s");
     number(z, "position", s.position_noise_std, closed(0, 1), "m");
     number(z, "velocity", s.velocity_noise_std, closed(0, 10), "m/s");
+    number(z, "accel", s.accel_noise_std, closed(0, 100), "m/s^2");
+    number(z, "accel_bias", s.accel_bias_std, closed(0, 100), "m/s^2");
     z.done();
   }
   m.done();
@@ -983,7 +990,7 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
   }
   cfg.controller.mode = sf.modes.front();
   if (const YAML::Node* n = m.get("estimator")) read_estimator(ctx, *n, cfg, cfg.dt);
-  if (const YAML::Node* n = m.get("sensors")) read_sensors(ctx, *n, cfg.sensors, cfg.dt);
+  if (const YAML::Node* n = m.get("sensors")) read_sensors(ctx, *n, cfg, cfg.dt);
   if (const YAML::Node* n = m.get("mismatch")) {
     Map c(ctx, *n, "mismatch");
     read_mismatch(c, cfg.mismatch);

@@ -11,6 +11,7 @@
 #include "footfall/fmu/fmu_estimator.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/scenarios/output.hpp"
+#include "trunk_state.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -83,6 +84,11 @@ void SimulationConfig::validate() const {
     bad(e.what());
   }
   fe::validate(estimator);
+  try {
+    fe::validate(state_estimator);
+  } catch (const std::invalid_argument& e) {
+    bad(e.what());
+  }
   controller.validate();
 }
 
@@ -129,6 +135,18 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     controller_params.effort_limit[r] = robot.bodies[leg0[r]].effort;
   fc::LocomotionController controller(controller_params);
   const bool event_mode = controller_params.mode == fc::ControlMode::kEventBased;
+
+  // Trunk state source (kKalman: the state estimator; see trunk_state.hpp).
+  std::unique_ptr<detail::TrunkStateFilter> trunk_filter;
+  if (cfg.trunk_state == TrunkStateSource::kKalman) {
+    fe::StateEstimatorParams se = cfg.state_estimator;
+    se.dt = cfg.dt;
+    se.gravity = plant_model.gravity();
+    se.foot_height = (*estimator_robot.legs)[0].foot_radius;
+    trunk_filter = std::make_unique<detail::TrunkStateFilter>(
+        estimator_robot, se, plant_model.gravity(), Eigen::Vector3d(q0.segment<3>(4)));
+  }
+  Eigen::Vector3d se_p2 = Eigen::Vector3d::Zero(), se_v2 = Eigen::Vector3d::Zero();
 
   const int n = static_cast<int>(std::llround(cfg.duration / cfg.dt));
   if (cfg.record_trace) res.trace.reserve(n + 1);
@@ -186,9 +204,11 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     // --- sample and sense
     fm::TrueSample truth = plant.true_sample();  // tau_cmd: held over (t_k-1, t_k]
     truth.t = t;  // exactly on the grid the sensors expect
+    if (trunk_filter) truth.a_WB = plant.udot().segment<3>(3);  // for the accelerometer
     fm::MeasuredSample meas = sensors.sample(truth);
     // Faults between the sensors and the estimator; never on sample 0.
     const bool faulted = inject_sensors && k > 0 && injector.apply(k, meas);
+    if (trunk_filter) trunk_filter->apply(t, meas);  // p_WB, v_WB from the filter
     if (faulted) ++res.sensor_faulted_samples;
     else last_good = meas;
     const fm::MeasuredSample& meas_ctrl = faulted ? last_good : meas;  // zero-order hold
@@ -204,6 +224,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     sensed.s_phi = s_phi;
     sensed.phi = subphase;
     const fe::EstimatorOutput& est = estimator->update(t, sensed);
+    if (trunk_filter) trunk_filter->set_trust(est);  // P(c): the next tick's leg trust
     // The same state assembly as the estimator's, for the controller and the observer bank
     // (from the held sample while the estimator's input is corrupted).
     if (faulted) {
@@ -246,6 +267,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     sample.p_WB = p_WB;
     sample.rpy = rpy;
     sample.v_WB = plant.v_WB();
+    sample.p_WB_est = meas.p_WB;
+    sample.v_WB_est = meas.v_WB;
     sample.ground_z = ground;
     sample.sensor_fault = faulted;
     sample.estimator_status = est.status;
@@ -307,6 +330,13 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       res.locomotion.max_pitch_deg =
           std::max(res.locomotion.max_pitch_deg, std::abs(rpy.y()) * 180 / std::numbers::pi);
       if (t > t_settle) res.locomotion.mean_vx = (p_WB.x() - x_settle) / (t - t_settle);
+      const Eigen::Vector3d e_p = meas.p_WB - p_WB, e_v = meas.v_WB - sample.v_WB;
+      if (e_p.allFinite() && e_v.allFinite()) {
+        se_p2 += e_p.cwiseAbs2();
+        se_v2 += e_v.cwiseAbs2();
+        res.trunk_state.position_max_norm = std::max(res.trunk_state.position_max_norm, e_p.norm());
+        ++res.trunk_state.samples;
+      }
     }
     const double fall_rad = cfg.fall_angle_deg * std::numbers::pi / 180;
     if (p_WB.z() - ground < cfg.fall_height || std::abs(rpy.x()) > fall_rad ||
@@ -361,6 +391,14 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     res.force.swing_settled[o] = n_settled ? std::sqrt(se_settled / n_settled) : nan;
     res.force.stance[o] = n_stance ? std::sqrt(se_stance / n_stance) : nan;
   }
+  {
+    TrunkStateErrors& ts = res.trunk_state;
+    const double m = ts.samples > 0 ? ts.samples : std::numeric_limits<double>::quiet_NaN();
+    ts.position_rms = (se_p2 / m).cwiseSqrt();
+    ts.velocity_rms = (se_v2 / m).cwiseSqrt();
+    ts.position_rms_norm = std::sqrt(se_p2.sum() / m);
+    ts.velocity_rms_norm = std::sqrt(se_v2.sum() / m);
+  }
   res.integrator = plant.stats();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
@@ -406,6 +444,10 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
   cols.emplace_back("sensor_fault[0/1]");
   cols.emplace_back("est_status[-]");
   for (const char* L : kLeg) cols.push_back(std::string(L) + "_force_valid[0/1]");
+  // The trunk state the estimator and the controller got (trunk_state source).
+  for (const char* c : {"x_est[m]", "y_est[m]", "z_est[m]", "vx_est[m/s]", "vy_est[m/s]",
+                        "vz_est[m/s]"})
+    cols.emplace_back(c);
   write_csv_header(file.stream(), cols);
   std::vector<double> row;
   for (const Sample& s : res.trace) {
@@ -422,6 +464,8 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
     row.push_back(double(s.sensor_fault));
     row.push_back(double(static_cast<int>(s.estimator_status)));
     for (const LegSample& l : s.legs) row.push_back(double(l.force_valid));
+    for (int i = 0; i < 3; ++i) row.push_back(s.p_WB_est[i]);
+    for (int i = 0; i < 3; ++i) row.push_back(s.v_WB_est[i]);
     write_csv_row(file.stream(), row);
   }
   file.stream() << trace_trailer(res, key) << '\n';

@@ -1,10 +1,16 @@
 // The robot's sensors, sampled once per control tick: joint encoders (quantized, velocity by
-// differencing), measured joint torque, IMU (orientation and body-frame gyro with bias), and the
-// trunk's position and velocity. Eigen only; it sees the plant through TrueSample.
+// differencing), measured joint torque, IMU (orientation, body-frame gyro with bias, body-frame
+// accelerometer with bias), and the trunk's position and velocity. Eigen only; it sees the
+// plant through TrueSample.
 //
-// The trunk position and linear velocity are ground truth plus white noise: a stand-in for a
-// state estimator (the paper's robot fuses leg kinematics and the IMU for these), not a model
-// of one.
+// The trunk position and linear velocity (p_WB, v_WB of MeasuredSample) are ground truth plus
+// white noise: a stand-in for a state estimator, kept for comparison runs. The robot's own
+// estimate comes from the IMU and leg kinematics (estimator/state_estimator.hpp); the
+// accelerometer is what that filter's prediction needs.
+//
+// Accelerometer: at the trunk origin (no lever arm), body axes, specific force
+//   f_B = R_WB^T (a_WB - g_W) + bias + white noise,   g_W = (0, 0, -gravity),
+// with a_WB the true acceleration of the trunk origin in World at the sample (TrueSample).
 //
 // Determinism: every random draw comes from one std::mt19937_64 seeded with
 // SensorParams::seed; normal deviates come from our own Box-Muller transform (not
@@ -13,7 +19,10 @@
 // Draw order: at construction/reset, the gyro bias (x, y, z). Then per sample(): joint torque
 // noise (12, joint order), orientation noise (3), gyro white noise (3), position noise (3),
 // velocity noise (3). Every draw is made even when its standard deviation is zero, so changing
-// one noise level never changes the noise of another channel.
+// one noise level never changes the noise of another channel. The accelerometer draws from a
+// second std::mt19937_64 (seeded with seed XOR 0x9e3779b97f4a7c15), so adding it changed no
+// other channel's noise: its bias (x, y, z) at construction/reset, then its white noise (3)
+// per sample().
 #pragma once
 
 #include <Eigen/Core>
@@ -55,6 +64,10 @@ struct SensorParams {
   double gyro_bias_std = 5e-3;          // gyro bias per axis, drawn once per run [rad/s]
   double position_noise_std = 5e-3;     // trunk position in World, white [m]
   double velocity_noise_std = 2e-2;     // trunk velocity in World, white [m/s]
+  // Accelerometer (assumed orders of magnitude of a MEMS IMU sampled at 1 kHz, like the gyro's):
+  double accel_noise_std = 5e-2;        // white noise per axis, per sample [m/s^2]
+  double accel_bias_std = 2e-2;         // bias per axis, drawn once per run [m/s^2]
+  double gravity = 9.81;                // [m/s^2], along -z of World (the plant's)
 
   std::uint64_t seed = 1;
 
@@ -70,6 +83,9 @@ struct TrueSample {
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();            // trunk origin in World [m]
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();            // trunk origin velocity, World [m/s]
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();         // trunk angular velocity, World [rad/s]
+  // Acceleration of the trunk origin, World [m/s^2] (Plant::udot() at the sample, i.e. with
+  // the torques held over the interval that ended here). Zero in the default TrueSample.
+  Eigen::Vector3d a_WB = Eigen::Vector3d::Zero();
   SensorJointVector q = SensorJointVector::Zero();        // joint angles [rad]
   SensorJointVector qd = SensorJointVector::Zero();       // joint rates [rad/s] (unused by the
                                                           // encoders; kept for logging)
@@ -93,6 +109,8 @@ struct MeasuredSample {
   Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
   // Gyro, body frame: R_WB^T w_WB + bias + white noise [rad/s].
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
+  // Accelerometer, body frame: R_WB^T (a_WB - g_W) + bias + white noise [m/s^2] (true R_WB).
+  Eigen::Vector3d f_B = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();  // truth + noise [m] (state-estimator stand-in)
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // truth + noise [m/s] (state-estimator stand-in)
 };
@@ -116,15 +134,20 @@ class Sensors {
   const SensorJointVector& resolution() const { return resolution_; }
   // This run's gyro bias, body frame [rad/s] (for tests and logs; the estimator must not use it).
   const Eigen::Vector3d& gyro_bias() const { return gyro_bias_; }
+  // This run's accelerometer bias, body frame [m/s^2] (tests and logs only).
+  const Eigen::Vector3d& accel_bias() const { return accel_bias_; }
 
  private:
-  double standard_normal();
+  static double standard_normal(std::mt19937_64& rng);
+  double standard_normal() { return standard_normal(rng_); }
 
   SensorParams params_;
   SensorJointVector resolution_;
   double lowpass_alpha_ = 1.0;  // 1 - exp(-2 pi fc dt); 1 = filter off
   std::mt19937_64 rng_;
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();
+  std::mt19937_64 accel_rng_;
+  Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero();
   bool has_previous_ = false;
   bool filter_started_ = false;
   double t_previous_ = 0;
@@ -156,7 +179,7 @@ class Sensors {
 enum SensorGroup : unsigned {
   kSensorEncoders = 1u << 0,  // joint angles q (and the differenced velocities qd)
   kSensorTorque = 1u << 1,    // measured joint torques
-  kSensorImu = 1u << 2,       // attitude R_WB and gyro w_B
+  kSensorImu = 1u << 2,       // attitude R_WB, gyro w_B and accelerometer f_B
   kSensorTrunk = 1u << 3,     // trunk position p_WB and velocity v_WB
   kSensorAll = 0xFu,
 };

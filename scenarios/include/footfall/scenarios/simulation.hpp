@@ -35,6 +35,7 @@
 
 #include "footfall/control/locomotion.hpp"
 #include "footfall/estimator/estimator.hpp"
+#include "footfall/estimator/state_estimator.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
@@ -52,6 +53,13 @@ inline constexpr int kNumLegs = estimator::kNumLegs;
 // (fmu::SensorSample) and give bit-identical traces. The FMUs carry the embedded Cheetah 3
 // URDF, so they require the embedded robot and no model mismatch.
 enum class EstimatorBackend { kInProcess, kFmi2, kFmi3 };
+
+// Where the trunk position and velocity that the contact estimator and the controller get
+// come from. kKalman: estimator::StateEstimator on the IMU (attitude, gyro, accelerometer),
+// the encoders and the contact estimator's P(c) of the previous tick, started at the true
+// initial pose at rest (the odometry origin). kTruthNoise: ground truth plus the sensors'
+// white noise (SensorParams position/velocity_noise_std), the comparison stand-in.
+enum class TrunkStateSource { kKalman, kTruthNoise };
 
 // Fault injection (robustness runs and tests; configured in C++ or by CLI flags, not by
 // scenario files).
@@ -74,6 +82,10 @@ struct SimulationConfig {
   bool joint_friction = true;         // URDF <dynamics> in the plant (unknown to the estimator)
   model::IntegratorConfig integrator;
   model::SensorParams sensors;        // sensors.seed is the run's seed
+  TrunkStateSource trunk_state = TrunkStateSource::kKalman;
+  // kKalman's filter. run_simulation sets dt (= dt), gravity (the plant's) and foot_height
+  // (the estimator robot's foot radius: a stance foot's sphere centre above flat ground).
+  estimator::StateEstimatorParams state_estimator;
   model::ModelMismatch mismatch;      // estimator model = plant model with this mismatch
   estimator::EstimatorParams estimator;
   EstimatorBackend estimator_backend = EstimatorBackend::kInProcess;
@@ -119,6 +131,10 @@ struct Sample {
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // roll, pitch, yaw [rad]
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();
+  // The trunk position and velocity the estimator and the controller got (the filter's
+  // estimate in kKalman mode, truth plus noise in kTruthNoise) [m], [m/s].
+  Eigen::Vector3d p_WB_est = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_WB_est = Eigen::Vector3d::Zero();
   double ground_z = 0;  // terrain height under the trunk [m]
   bool sensor_fault = false;  // the estimator's input sample was corrupted (fault injection)
   estimator::UpdateStatus estimator_status = estimator::UpdateStatus::kOk;
@@ -134,6 +150,18 @@ struct Sample {
 // quantity the paper compares (Fig. 3).
 struct ForceErrors {
   std::array<double, estimator::kNumObserverKinds> swing{}, swing_settled{}, stance{};
+};
+
+// RMS over the samples after settle of the trunk state the estimator and the controller got
+// minus the truth, per World axis and as the norm (sqrt of the mean squared error norm); NaN
+// when no finite sample. Samples whose trunk state a fault made non-finite are skipped.
+struct TrunkStateErrors {
+  Eigen::Vector3d position_rms = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d velocity_rms = Eigen::Vector3d::Zero();  // [m/s]
+  double position_rms_norm = 0;                            // [m]
+  double velocity_rms_norm = 0;                            // [m/s]
+  double position_max_norm = 0;                            // max |error| [m]
+  int samples = 0;
 };
 
 struct LocomotionMetrics {
@@ -174,6 +202,7 @@ struct SimulationResult {
   std::array<DetectionMetrics, kNumLegs> detection_per_leg{};
   DetectionMetrics detection;                     // all legs
   ForceErrors force;
+  TrunkStateErrors trunk_state;
   LocomotionMetrics locomotion;
   int estimator_rejected = 0;                     // samples the estimator refused
   model::IntegratorStats integrator;
