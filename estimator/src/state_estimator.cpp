@@ -342,11 +342,14 @@ std::vector<double> StateEstimator::serialize() const {
 }
 
 void StateEstimator::deserialize(std::span<const double> state) {
+  // Into a copy first, so a bad snapshot leaves this filter unchanged.
+  StateEstimator tmp(*this);
   StateReader r(state);
-  load_state(r);
+  tmp.load_state(r);
   if (!r.at_end())
     throw std::invalid_argument(
         "footfall::estimator: state estimator snapshot has trailing values");
+  *this = tmp;
 }
 
 }  // namespace footfall::estimator
