@@ -19,7 +19,7 @@ int foot_index(int leg) { return 6 + 3 * leg; }
 int row_index(int leg) { return StateEstimator::kRowsPerLeg * leg; }
 
 // The parameters in a fixed order (snapshot check).
-std::array<double, 16> param_values(const StateEstimatorParams& p) {
+std::array<double, 19> param_values(const StateEstimatorParams& p) {
   return {p.dt,
           p.gravity,
           p.accel_noise_std,
@@ -35,7 +35,10 @@ std::array<double, 16> param_values(const StateEstimatorParams& p) {
           p.foot_height_swing_std,
           p.initial_position_std,
           p.initial_velocity_std,
-          p.initial_foot_std};
+          p.initial_foot_std,
+          p.estimate_accel_bias ? 1.0 : 0.0,
+          p.accel_bias_noise_std,
+          p.initial_accel_bias_std};
 }
 
 }  // namespace
@@ -80,6 +83,12 @@ void validate(const StateEstimatorParams& p) {
           "state_estimator.initial_velocity_std [m/s]", p.initial_velocity_std, "in (0, 1000]");
   require(in_open_closed(p.initial_foot_std, 0.0, 1e3), "state_estimator.initial_foot_std [m]",
           p.initial_foot_std, "in (0, 1000]");
+  require(in_closed(p.accel_bias_noise_std, 0.0, 1e3),
+          "state_estimator.accel_bias_noise_std [m/s^2/sqrt(s)]", p.accel_bias_noise_std,
+          "in [0, 1000]");
+  require(in_open_closed(p.initial_accel_bias_std, 0.0, 1e3),
+          "state_estimator.initial_accel_bias_std [m/s^2]", p.initial_accel_bias_std,
+          "in (0, 1000]");
 }
 
 void leg_kinematics(const DynamicsTerms& dyn, const Eigen::Vector3d& p_WB_used,
@@ -127,7 +136,8 @@ StateEstimator::StateEstimator(const StateEstimatorParams& params) : params_(par
 void StateEstimator::reset(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB) {
   initialized_ = false;
   t_last_ = 0.0;
-  a_last_W_.setZero();
+  R_last_.setIdentity();
+  f_last_B_.setZero();
   trust_.fill(1.0);
   x_.setZero();
   x_.segment<3>(0) = p_WB;
@@ -139,6 +149,8 @@ void StateEstimator::reset(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v
   P_.diagonal().segment<3>(0).setConstant(sp * sp);
   P_.diagonal().segment<3>(3).setConstant(sv * sv);
   P_.diagonal().segment<3 * kNumLegs>(6).setConstant(sf * sf);
+  const double sb = params_.estimate_accel_bias ? params_.initial_accel_bias_std : 0.0;
+  P_.diagonal().segment<3>(kBiasIndex).setConstant(sb * sb);  // 0: bias states off
   out_ = StateEstimatorOutput{};
   publish();
 }
@@ -152,9 +164,9 @@ bool StateEstimator::all_finite(const StateEstimatorInput& in) {
   return ok;
 }
 
-Eigen::Vector3d StateEstimator::world_acceleration(const StateEstimatorInput& in) const {
-  const Eigen::Matrix3d R = in.R_WB.normalized().toRotationMatrix();
-  return R * in.f_B + Eigen::Vector3d(0.0, 0.0, -params_.gravity);
+Eigen::Vector3d StateEstimator::world_acceleration(const Eigen::Matrix3d& R_WB,
+                                                   const Eigen::Vector3d& f_B) const {
+  return R_WB * (f_B - x_.segment<3>(kBiasIndex)) + Eigen::Vector3d(0.0, 0.0, -params_.gravity);
 }
 
 void StateEstimator::initialize_feet(const StateEstimatorInput& in) {
@@ -163,14 +175,23 @@ void StateEstimator::initialize_feet(const StateEstimatorInput& in) {
 }
 
 // x- = F x + (input terms), P- = F P F^T + Q (see the header).
-void StateEstimator::predict(const Eigen::Vector3d& a_W, int intervals) {
+void StateEstimator::predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B,
+                             int intervals) {
   const double h = intervals * params_.dt;
-  x_.segment<3>(0) += h * x_.segment<3>(3) + (h * h / 6.0) * (2.0 * a_last_W_ + a_W);
-  x_.segment<3>(3) += (0.5 * h) * (a_last_W_ + a_W);
-  // F P F^T with F = [I hI 0; 0 I 0; 0 0 I]: add h times the velocity rows to the position
-  // rows, then the same for the columns.
-  P_.middleRows<3>(0) += h * P_.middleRows<3>(3);
-  P_.middleCols<3>(0) += h * P_.middleCols<3>(3);
+  const Eigen::Vector3d a_prev = world_acceleration(R_last_, f_last_B_);
+  const Eigen::Vector3d a_now = world_acceleration(R_WB, f_B);
+  x_.segment<3>(0) += h * x_.segment<3>(3) + (h * h / 6.0) * (2.0 * a_prev + a_now);
+  x_.segment<3>(3) += (0.5 * h) * (a_prev + a_now);
+  // F P F^T with F = I + E (E: F_pv, F_pb, F_vb; see the header) as row operations, then the
+  // same as column operations. The position rows first (they use the old velocity rows); the
+  // bias rows never change.
+  const Eigen::Matrix3d F_pb = (-h * h / 6.0) * (2.0 * R_last_ + R_WB);
+  const Eigen::Matrix3d F_vb = (-h / 2.0) * (R_last_ + R_WB);
+  constexpr int b = kBiasIndex;
+  P_.middleRows<3>(0) += h * P_.middleRows<3>(3) + F_pb * P_.middleRows<3>(b);
+  P_.middleRows<3>(3) += F_vb * P_.middleRows<3>(b);
+  P_.middleCols<3>(0) += h * P_.middleCols<3>(3) + P_.middleCols<3>(b) * F_pb.transpose();
+  P_.middleCols<3>(3) += P_.middleCols<3>(b) * F_vb.transpose();
   const double qa = params_.accel_noise_std * params_.accel_noise_std * params_.dt;
   const double qp = params_.position_noise_std * params_.position_noise_std;
   for (int i = 0; i < 3; ++i) {
@@ -183,6 +204,10 @@ void StateEstimator::predict(const Eigen::Vector3d& a_W, int intervals) {
     const double sf =
         blend_std(params_.foot_stance_noise_std, params_.foot_swing_noise_std, trust_[leg]);
     for (int i = 0; i < 3; ++i) P_(foot_index(leg) + i, foot_index(leg) + i) += sf * sf * h;
+  }
+  if (params_.estimate_accel_bias) {
+    const double sb = params_.accel_bias_noise_std;
+    for (int i = 0; i < 3; ++i) P_(b + i, b + i) += sb * sb * h;
   }
 }
 
@@ -235,6 +260,7 @@ void StateEstimator::publish() {
   out_.p_WB_std = P_.diagonal().segment<3>(0).cwiseSqrt();
   out_.v_WB_std = P_.diagonal().segment<3>(3).cwiseSqrt();
   out_.contact = trust_;
+  out_.accel_bias_B = x_.segment<3>(kBiasIndex);
 }
 
 const StateEstimatorOutput& StateEstimator::update(const StateEstimatorInput& in) {
@@ -253,13 +279,13 @@ const StateEstimatorOutput& StateEstimator::update(const StateEstimatorInput& in
   const StateMatrix P_before = P_;
   const std::array<double, kNumLegs> trust_before = trust_;
   for (int leg = 0; leg < kNumLegs; ++leg) trust_[leg] = std::clamp(in.contact[leg], 0.0, 1.0);
-  const Eigen::Vector3d a_W = world_acceleration(in);
+  const Eigen::Matrix3d R_WB = in.R_WB.normalized().toRotationMatrix();
   int intervals = 0;
   if (!initialized_) {
     initialize_feet(in);
   } else {
     intervals = std::max(1, static_cast<int>(std::lround((in.t_s - t_last_) / params_.dt)));
-    predict(a_W, intervals);
+    predict(R_WB, in.f_B, intervals);
   }
   if (!correct(in)) {
     x_ = x_before;
@@ -269,10 +295,11 @@ const StateEstimatorOutput& StateEstimator::update(const StateEstimatorInput& in
   }
   initialized_ = true;
   t_last_ = in.t_s;
-  a_last_W_ = a_W;
+  R_last_ = R_WB;
+  f_last_B_ = in.f_B;
   out_.status = StateEstimatorStatus::kOk;
   out_.time_s = in.t_s;
-  out_.a_W = a_W;
+  out_.a_W = world_acceleration(R_WB, in.f_B);  // with the updated bias
   out_.gap_intervals = intervals;
   ++out_.accepted;
   publish();
@@ -280,7 +307,8 @@ const StateEstimatorOutput& StateEstimator::update(const StateEstimatorInput& in
 }
 
 // Snapshot layout: magic, version, the parameters (checked on load), then initialized, t_last,
-// a_last (3), trust (4), x (18), P (18 x 18, column-major), status, time, a_W (3),
+// R_last (9, column-major), f_last (3), trust (4), x (21), P (21 x 21, column-major), status,
+// time, a_W (3),
 // gap_intervals, accepted, rejected. The rest of the output is recomputed from x and P.
 void StateEstimator::save_state(StateWriter& w) const {
   w.put(kSnapshotMagic);
@@ -288,7 +316,8 @@ void StateEstimator::save_state(StateWriter& w) const {
   for (const double v : param_values(params_)) w.put(v);
   w.put_bool(initialized_);
   w.put(t_last_);
-  for (int i = 0; i < 3; ++i) w.put(a_last_W_[i]);
+  for (int i = 0; i < 9; ++i) w.put(R_last_.data()[i]);
+  for (int i = 0; i < 3; ++i) w.put(f_last_B_[i]);
   for (const double c : trust_) w.put(c);
   for (int i = 0; i < kN; ++i) w.put(x_[i]);
   for (int j = 0; j < kN; ++j)
@@ -312,7 +341,8 @@ void StateEstimator::load_state(StateReader& r) {
   StateEstimator tmp(*this);
   tmp.initialized_ = r.get_bool();
   tmp.t_last_ = r.get();
-  for (int i = 0; i < 3; ++i) tmp.a_last_W_[i] = r.get();
+  for (int i = 0; i < 9; ++i) tmp.R_last_.data()[i] = r.get();
+  for (int i = 0; i < 3; ++i) tmp.f_last_B_[i] = r.get();
   for (double& c : tmp.trust_) c = r.get();
   for (int i = 0; i < kN; ++i) tmp.x_[i] = r.get();
   for (int j = 0; j < kN; ++j)
@@ -327,7 +357,8 @@ void StateEstimator::load_state(StateReader& r) {
   expect(accepted >= 0 && rejected >= 0, "holds a negative counter");
   tmp.out_.accepted = static_cast<std::uint64_t>(accepted);
   tmp.out_.rejected = static_cast<std::uint64_t>(rejected);
-  expect(tmp.x_.allFinite() && tmp.P_.allFinite() && tmp.a_last_W_.allFinite(),
+  expect(tmp.x_.allFinite() && tmp.P_.allFinite() && tmp.R_last_.allFinite() &&
+             tmp.f_last_B_.allFinite(),
          "holds a non-finite state");
   tmp.publish();
   *this = tmp;

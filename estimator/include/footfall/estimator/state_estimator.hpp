@@ -7,7 +7,10 @@
 // the point p_WB the plant reports and where the IMU is assumed to sit (no lever-arm terms).
 // F_i: leg i's foot point (the centre of its foot sphere, as in DynamicsTerms::p_WF). SI units.
 //
-// State (18):  x = [p_WB (3) [m], v_WB (3) [m/s], p_WF_0 .. p_WF_3 (4 x 3) [m]], all World.
+// State (21):  x = [p_WB (3) [m], v_WB (3) [m/s], p_WF_0 .. p_WF_3 (4 x 3) [m], all World;
+//                   b_B (3) [m/s^2], the accelerometer's bias in trunk axes]
+// (the Cheetah 3 filter has the first 18; the bias states are ours, optional: with
+// estimate_accel_bias = false they keep zero variance and b_B = 0, i.e. the 18-state filter).
 //
 // Inputs at sample k (time t_k), all measured (StateEstimatorInput):
 //   R_WB            IMU attitude
@@ -20,19 +23,24 @@
 // leg_kinematics() fills r_i, rdot_i from DynamicsTerms (its p_WF, J_leg) at the same sample.
 //
 // Prediction from t_{k-1} to t_k, h = m dt (m = 1; m > 1 bridges refused samples):
-//   a_k  = R_WB,k f_B,k + g_W                       (World acceleration of the trunk origin)
+//   a_j  = R_WB,j (f_B,j - b_B) + g_W   (j = k-1, k: World acceleration of the trunk origin,
+//                                         both with the current bias estimate)
 //   p_WB += h v_WB + h^2 (2 a_{k-1} + a_k) / 6
 //   v_WB += h (a_{k-1} + a_k) / 2
-//   p_WF_i unchanged
+//   p_WF_i, b_B unchanged
 // i.e. the exact motion under an acceleration linear in time between the two samples (so also
-// exact for a constant one). Transition F = [I hI 0; 0 I 0; 0 0 I]. Process noise Q (ours):
+// exact for a constant one). Transition F = I except F_pv = h I, F_pb = -h^2 (2 R_{k-1} + R_k)
+// / 6, F_vb = -h (R_{k-1} + R_k) / 2. Process noise Q (ours):
 //   (p_WB, v_WB), per axis: q_a [h^3/3, h^2/2; h^2/2, h] + diag(sigma_p^2 h, 0),
 //                 q_a = accel_noise_std^2 dt (white acceleration of per-sample std
 //                 accel_noise_std, as a density [m^2/s^3])
 //   p_WF_i:       sigma_f(c_i)^2 h I3 (a random walk: tiny for a foot in contact, huge in swing)
+//   b_B:          accel_bias_noise_std^2 h I3 (a slow random walk)
 //
 // Measurement at t_k, per leg i (linear in x: y = H x + n with constant H):
 //   kinematics   y = r_i          = p_WF_i - p_WB      R = kinematic_position_std^2 I3
+//                (no row sees b_B: it is observed through the prediction, i.e. as the
+//                acceleration that makes the IMU agree with the stance-foot kinematics)
 //   velocity     y = -rdot_i      = v_WB               R = sigma_v(c_i)^2 I3
 //                (a foot at rest: v_WF = v_WB + rdot_i = 0)
 //   height       y = foot_height  = e_z^T p_WF_i       R = sigma_z(c_i)^2   (optional)
@@ -55,7 +63,11 @@
 // Observability: nothing measures the horizontal position absolutely, so x, y of p_WB move
 // together with the feet (a random walk of the common mode, growing with the stance feet's
 // process noise); z is observable only through the height rows; v_WB is observable through the
-// kinematics of stance feet (rows 2) and the kinematic positions of pinned feet (rows 1).
+// kinematics of stance feet (rows 2) and the kinematic positions of pinned feet (rows 1);
+// b_B once v_WB is (all three axes, the attitude being measured). Without the bias states an
+// accelerometer bias b leaves a steady velocity error of about b times the velocity
+// correction's time constant (measured in the paper trot: 1.6 cm/s in x for a 3.4e-2 m/s^2
+// bias draw; scenarios/README.md).
 //
 // Numbers from MIT's public Cheetah 3 / Mini Cheetah code (facts, for comparison; their
 // filter is tuned in covariances per 1 ms tick, not in densities): P0 = 100 I;
@@ -104,6 +116,12 @@ struct StateEstimatorParams {
   // over 1 s. Swing: 10 m/sqrt(s) (0.3 m per 1 ms tick), i.e. free. Ours.
   double foot_stance_noise_std = 0.01;
   double foot_swing_noise_std = 10.0;
+  // Accelerometer bias states: on/off; random walk [m/s^2/sqrt(s)], [0, 1e3] (1e-3: a bias
+  // that wanders by 1e-3 m/s^2 in 1 s, far slower than the 0.1 s the kinematics need to see
+  // it); initial std [m/s^2], (0, 1e3] (0.1: five times the sensor model's 0.02). Ours.
+  bool estimate_accel_bias = true;
+  double accel_bias_noise_std = 1e-3;
+  double initial_accel_bias_std = 0.1;
 
   // Measurement noise.
   // r_i [m], (0, 1]: encoder counts (2e-4 rad x 0.7 m = 0.14 mm) and attitude noise
@@ -165,6 +183,7 @@ struct StateEstimatorOutput {
   Eigen::Vector3d p_WB_std = Eigen::Vector3d::Zero();       // sqrt(diag P) [m]
   Eigen::Vector3d v_WB_std = Eigen::Vector3d::Zero();       // [m/s]
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();            // acceleration used, World [m/s^2]
+  Eigen::Vector3d accel_bias_B = Eigen::Vector3d::Zero();   // b_B estimate [m/s^2]
   std::array<double, kNumLegs> contact{};                   // the clamped trusts used
   int gap_intervals = 0;   // m of the last accepted prediction (0 on the first sample)
   std::uint64_t accepted = 0;
@@ -173,7 +192,8 @@ struct StateEstimatorOutput {
 
 class StateEstimator {
  public:
-  static constexpr int kStateSize = 6 + 3 * kNumLegs;   // 18
+  static constexpr int kBiasIndex = 6 + 3 * kNumLegs;   // 18
+  static constexpr int kStateSize = kBiasIndex + 3;      // 21
   static constexpr int kRowsPerLeg = 7;                 // 3 position, 3 velocity, 1 height
   static constexpr int kMaxRows = kRowsPerLeg * kNumLegs;  // 28
   using StateVector = Eigen::Matrix<double, kStateSize, 1>;
@@ -209,9 +229,10 @@ class StateEstimator {
 
  private:
   static bool all_finite(const StateEstimatorInput& in);
-  Eigen::Vector3d world_acceleration(const StateEstimatorInput& in) const;
+  Eigen::Vector3d world_acceleration(const Eigen::Matrix3d& R_WB,
+                                     const Eigen::Vector3d& f_B) const;
   void initialize_feet(const StateEstimatorInput& in);
-  void predict(const Eigen::Vector3d& a_W, int intervals);
+  void predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B, int intervals);
   bool correct(const StateEstimatorInput& in);
   void publish();
 
@@ -220,7 +241,8 @@ class StateEstimator {
   Eigen::Matrix<double, kMaxRows, kStateSize> H_;  // constant (first rows_ rows used)
   bool initialized_ = false;
   double t_last_ = 0.0;
-  Eigen::Vector3d a_last_W_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_last_ = Eigen::Matrix3d::Identity();  // attitude of the last sample
+  Eigen::Vector3d f_last_B_ = Eigen::Vector3d::Zero();    // accelerometer of the last sample
   std::array<double, kNumLegs> trust_{};
   StateVector x_;
   StateMatrix P_;
