@@ -160,6 +160,7 @@ bool StateEstimator::all_finite(const StateEstimatorInput& in) {
             in.f_B.allFinite();
   for (int leg = 0; leg < kNumLegs; ++leg)
     ok = ok && in.r_W[leg].allFinite() && in.rdot_W[leg].allFinite() &&
+         in.u_stance_W[leg].allFinite() &&
          std::isfinite(in.contact[leg]);
   return ok;
 }
@@ -175,13 +176,16 @@ void StateEstimator::initialize_feet(const StateEstimatorInput& in) {
 }
 
 // x- = F x + (input terms), P- = F P F^T + Q (see the header).
-void StateEstimator::predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B,
+void StateEstimator::predict(const StateEstimatorInput& in, const Eigen::Matrix3d& R_WB,
                              int intervals) {
+  const Eigen::Vector3d& f_B = in.f_B;
   const double h = intervals * params_.dt;
   const Eigen::Vector3d a_prev = world_acceleration(R_last_, f_last_B_);
   const Eigen::Vector3d a_now = world_acceleration(R_WB, f_B);
   x_.segment<3>(0) += h * x_.segment<3>(3) + (h * h / 6.0) * (2.0 * a_prev + a_now);
   x_.segment<3>(3) += (0.5 * h) * (a_prev + a_now);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    x_.segment<3>(foot_index(leg)) += (h * trust_[leg]) * in.u_stance_W[leg];
   // F P F^T with F = I + E (E: F_pv, F_pb, F_vb; see the header) as row operations, then the
   // same as column operations. The position rows first (they use the old velocity rows); the
   // bias rows never change.
@@ -219,7 +223,7 @@ bool StateEstimator::correct(const StateEstimatorInput& in) {
     const double sv = blend_std(params_.kinematic_velocity_stance_std,
                                 params_.kinematic_velocity_swing_std, c);
     y_.segment<3>(r0) = in.r_W[leg];
-    y_.segment<3>(r0 + 3) = -in.rdot_W[leg];
+    y_.segment<3>(r0 + 3) = in.u_stance_W[leg] - in.rdot_W[leg];
     r_diag_.segment<3>(r0).setConstant(sr * sr);
     r_diag_.segment<3>(r0 + 3).setConstant(sv * sv);
     if (params_.use_foot_height) {
@@ -285,7 +289,7 @@ const StateEstimatorOutput& StateEstimator::update(const StateEstimatorInput& in
     initialize_feet(in);
   } else {
     intervals = std::max(1, static_cast<int>(std::lround((in.t_s - t_last_) / params_.dt)));
-    predict(R_WB, in.f_B, intervals);
+    predict(in, R_WB, intervals);
   }
   if (!correct(in)) {
     x_ = x_before;

@@ -789,6 +789,16 @@ void read_sensors(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg,
   const int trunk = choice(m, "trunk_state", {"kalman", "truth_noise"});
   if (trunk >= 0)
     cfg.trunk_state = trunk == 0 ? TrunkStateSource::kKalman : TrunkStateSource::kTruthNoise;
+  if (const YAML::Node* n = m.get("state_estimator")) {
+    Map f(ctx, *n, "sensors.state_estimator");
+    fe::StateEstimatorParams& se = cfg.state_estimator;
+    boolean(f, "foot_height_rows", se.use_foot_height);
+    boolean(f, "accel_bias_states", se.estimate_accel_bias);
+    number(f, "accel_noise", se.accel_noise_std, closed(0, 1000), "m/s^2");
+    number(f, "foot_stance_noise", se.foot_stance_noise_std, lopen(0, 1000), "m/sqrt(s)");
+    number(f, "kinematic_velocity_noise", se.kinematic_velocity_stance_std, lopen(0, 1e4), "m/s");
+    f.done();
+  }
   integer(m, "encoder_counts", s.encoder_counts_per_motor_rev, 1, 1 << 30);
   // gear_ratio is given per joint type (abad, hip, knee) and applies to every leg.
   Eigen::Vector3d gear = s.gear_ratio.head<3>();

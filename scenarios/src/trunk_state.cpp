@@ -15,6 +15,19 @@ TrunkStateFilter::TrunkStateFilter(const model::RobotDescription& robot,
       u_(Eigen::VectorXd::Zero(18)),
       tau_(Eigen::VectorXd::Zero(12)) {
   filter_.reset(p_WB0, Eigen::Vector3d::Zero());
+  rolling_ = robot.legs.has_value();
+  for (int leg = 0; rolling_ && leg < fe::kNumLegs; ++leg) {
+    const model::LegDesc& ld = (*robot.legs)[leg];
+    int parent = 0;
+    for (int r = 0; r < 3; ++r) {
+      const model::BodyDesc& b = robot.bodies[ld.body[r]];
+      rolling_ = rolling_ && b.parent == parent && ld.body[r] == 1 + 3 * leg + r;
+      chains_[leg].R_PJ[r] = b.X_PJ.linear();
+      chains_[leg].axis[r] = b.axis_J;
+      parent = ld.body[r];
+    }
+    chains_[leg].radius = ld.foot_radius;
+  }
   trust_.fill(1.0);  // the robot starts standing (as the contact estimator does)
 }
 
@@ -38,6 +51,7 @@ void TrunkStateFilter::apply(double t_s, model::MeasuredSample& meas) {
     in_.w_B = meas.w_B;
     in_.f_B = meas.f_B;
     fe::leg_kinematics(dyn_, Eigen::Vector3d::Zero(), w_W, meas.qd, in_);
+    rolling_velocities(meas, w_W);
     in_.contact = trust_;
     filter_.update(in_);
   }
@@ -46,6 +60,25 @@ void TrunkStateFilter::apply(double t_s, model::MeasuredSample& meas) {
   for (int i = 0; i < 3; ++i) {
     if (std::isfinite(meas.p_WB[i])) meas.p_WB[i] = est.p_WB[i];
     if (std::isfinite(meas.v_WB[i])) meas.v_WB[i] = est.v_WB[i];
+  }
+}
+
+void TrunkStateFilter::rolling_velocities(const model::MeasuredSample& meas,
+                                          const Eigen::Vector3d& w_W) {
+  for (int leg = 0; leg < fe::kNumLegs; ++leg) {
+    if (!rolling_) {
+      in_.u_stance_W[leg].setZero();
+      continue;
+    }
+    const LegChain& c = chains_[leg];
+    Eigen::Matrix3d R = meas.R_WB.normalized().toRotationMatrix();
+    Eigen::Vector3d omega = w_W;  // foot (knee) body angular velocity, World
+    for (int r = 0; r < 3; ++r) {
+      const int j = 3 * leg + r;
+      R = R * c.R_PJ[r] * Eigen::AngleAxisd(meas.q[j], c.axis[r]).toRotationMatrix();
+      omega += (R * c.axis[r]) * meas.qd[j];
+    }
+    in_.u_stance_W[leg] = omega.cross(Eigen::Vector3d(0.0, 0.0, c.radius));
   }
 }
 

@@ -36,6 +36,17 @@ class TrunkStateFilter {
   const estimator::StateEstimator& filter() const { return filter_; }
 
  private:
+  // Rolling foot spheres: the stance foot point moves at omega_K x (rho z_W) (World z as the
+  // ground normal: the robot does not know the terrain). Per leg: the three joint bodies'
+  // fixed rotations in their parents and axes, the foot radius rho.
+  void rolling_velocities(const model::MeasuredSample& meas, const Eigen::Vector3d& w_W);
+  struct LegChain {
+    std::array<Eigen::Matrix3d, 3> R_PJ;
+    std::array<Eigen::Vector3d, 3> axis;
+    double radius = 0.0;
+  };
+  bool rolling_ = false;  // the legs are chains trunk -> abad -> hip -> knee
+  std::array<LegChain, estimator::kNumLegs> chains_{};
   model::RigidBodyTerms terms_;
   estimator::StateEstimator filter_;
   estimator::DynamicsTerms dyn_;

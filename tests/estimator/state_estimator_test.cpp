@@ -299,6 +299,38 @@ TEST(StateEstimator, SwingFootFollowsKinematics) {
   EXPECT_LT(worst, 4e-7);
 }
 
+// A rolling foot sphere: its centre moves at u = omega_K x (rho n) while the foot is in
+// contact (the robot is static here; the foot body turns at 0.6 rad/s about y, rho = 2 cm:
+// u = 1.2 cm/s in x). Given u_stance, the velocity rows are consistent and the trunk velocity
+// stays exact; treating the centre as fixed (u = 0) reads the rolling as trunk motion.
+TEST(StateEstimator, RollingFootVelocityIsAccountedFor) {
+  const Eigen::Vector3d u = Eigen::Vector3d(0.0, 0.6, 0.0).cross(Eigen::Vector3d(0, 0, 0.02));
+  const auto run = [&](bool give_u) {
+    Truth truth;
+    fe::StateEstimator f(params());
+    f.reset(truth.p_WB, Eigen::Vector3d::Zero());
+    double worst = 0;
+    for (int k = 0; k <= 1000; ++k) {
+      const double t = k * kDt;
+      fe::StateEstimatorInput in = exact_input(t, truth);
+      for (int leg = 0; leg < fe::kNumLegs; ++leg) {
+        in.r_W[leg] += u * t;
+        in.rdot_W[leg] += u;
+        if (give_u) in.u_stance_W[leg] = u;
+      }
+      worst = std::max(worst, (f.update(in).v_WB - truth.v_WB).norm());
+    }
+    return worst;
+  };
+  const double with_u = run(true), without_u = run(false);
+  std::printf("rolling feet: max |v error| with u %.3g m/s, without %.3g m/s\n", with_u,
+              without_u);
+  // Measured: 1.7e-15 m/s with u (the feet are also predicted along u); 1.2e-2 m/s (the whole
+  // rolling speed) without.
+  EXPECT_LT(with_u, 1e-12);
+  EXPECT_GT(without_u, 0.5 * u.norm());
+}
+
 // Outside fact (the header's definition): sigma(c) = stance^c swing^(1-c), clamped c.
 TEST(StateEstimator, TrustBlendIsGeometric) {
   EXPECT_DOUBLE_EQ(fe::StateEstimator::blend_std(0.1, 10.0, 1.0), 0.1);

@@ -18,6 +18,10 @@
 //   r_i             p_WF_i - p_WB in World axes from the encoders: R_WB p_BF_i(q) [m]
 //   rdot_i          its rate: J_i qdot_i + w_W x r_i, with J_i the World-frame 3x3 foot
 //                   Jacobian over leg i's joint rates and w_W = R_WB w_B (gyro) [m/s]
+//   u_i             the velocity foot point i has while its foot is in contact, World [m/s]:
+//                   0 for a point foot; for a foot sphere of radius rho rolling without
+//                   slipping on ground of normal n, omega_K x (rho n) (omega_K: the foot
+//                   body's angular velocity; the sphere centre moves, its contact point not)
 //   c_i in [0, 1]   trust in leg i's contact: the contact estimator's fused P(c) of the
 //                   previous tick (not the gait schedule, not ground truth)
 // leg_kinematics() fills r_i, rdot_i from DynamicsTerms (its p_WF, J_leg) at the same sample.
@@ -27,7 +31,8 @@
 //                                         both with the current bias estimate)
 //   p_WB += h v_WB + h^2 (2 a_{k-1} + a_k) / 6
 //   v_WB += h (a_{k-1} + a_k) / 2
-//   p_WF_i, b_B unchanged
+//   p_WF_i += h u_i (a foot in contact moves at u_i; in swing the kinematics rows rule)
+//   b_B unchanged
 // i.e. the exact motion under an acceleration linear in time between the two samples (so also
 // exact for a constant one). Transition F = I except F_pv = h I, F_pb = -h^2 (2 R_{k-1} + R_k)
 // / 6, F_vb = -h (R_{k-1} + R_k) / 2. Process noise Q (ours):
@@ -41,8 +46,8 @@
 //   kinematics   y = r_i          = p_WF_i - p_WB      R = kinematic_position_std^2 I3
 //                (no row sees b_B: it is observed through the prediction, i.e. as the
 //                acceleration that makes the IMU agree with the stance-foot kinematics)
-//   velocity     y = -rdot_i      = v_WB               R = sigma_v(c_i)^2 I3
-//                (a foot at rest: v_WF = v_WB + rdot_i = 0)
+//   velocity     y = u_i - rdot_i = v_WB               R = sigma_v(c_i)^2 I3
+//                (a foot in contact: v_WF = v_WB + rdot_i = u_i)
 //   height       y = foot_height  = e_z^T p_WF_i       R = sigma_z(c_i)^2   (optional)
 //                (a stance foot's point is foot_height above World z = 0: flat ground, the
 //                foot radius; the Cheetah 3 filter uses the same row with 0)
@@ -147,14 +152,22 @@ struct StateEstimatorParams {
 // Throws std::invalid_argument naming the parameter and the value if out of range.
 void validate(const StateEstimatorParams& params);
 
+// Four zero vectors (Eigen's default constructor leaves a vector uninitialized).
+inline std::array<Eigen::Vector3d, kNumLegs> zero_leg_vectors() {
+  std::array<Eigen::Vector3d, kNumLegs> v;
+  for (auto& x : v) x.setZero();
+  return v;
+}
+
 // One sample's sensor values (plain data; an FMU can map its inputs onto it directly).
 struct StateEstimatorInput {
   double t_s = 0.0;                                          // sample time [s]
   Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();  // IMU attitude (normalized on use)
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();             // gyro, trunk axes [rad/s]
   Eigen::Vector3d f_B = Eigen::Vector3d::Zero();             // accelerometer, trunk axes [m/s^2]
-  std::array<Eigen::Vector3d, kNumLegs> r_W{};               // p_WF_i - p_WB, World axes [m]
-  std::array<Eigen::Vector3d, kNumLegs> rdot_W{};            // d/dt r_W [m/s]
+  std::array<Eigen::Vector3d, kNumLegs> r_W = zero_leg_vectors();   // p_WF_i - p_WB, World [m]
+  std::array<Eigen::Vector3d, kNumLegs> rdot_W = zero_leg_vectors();      // d/dt r_W [m/s]
+  std::array<Eigen::Vector3d, kNumLegs> u_stance_W = zero_leg_vectors();  // u_i (0: point feet)
   std::array<double, kNumLegs> contact{};                    // trust c_i; clamped to [0, 1]
 };
 
@@ -179,7 +192,7 @@ struct StateEstimatorOutput {
   double time_s = 0.0;                                      // last accepted sample [s]
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();           // [m]
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();           // [m/s]
-  std::array<Eigen::Vector3d, kNumLegs> p_WF{};             // [m]
+  std::array<Eigen::Vector3d, kNumLegs> p_WF = zero_leg_vectors();  // [m]
   Eigen::Vector3d p_WB_std = Eigen::Vector3d::Zero();       // sqrt(diag P) [m]
   Eigen::Vector3d v_WB_std = Eigen::Vector3d::Zero();       // [m/s]
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();            // acceleration used, World [m/s^2]
@@ -232,7 +245,7 @@ class StateEstimator {
   Eigen::Vector3d world_acceleration(const Eigen::Matrix3d& R_WB,
                                      const Eigen::Vector3d& f_B) const;
   void initialize_feet(const StateEstimatorInput& in);
-  void predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& f_B, int intervals);
+  void predict(const StateEstimatorInput& in, const Eigen::Matrix3d& R_WB, int intervals);
   bool correct(const StateEstimatorInput& in);
   void publish();
 
