@@ -814,8 +814,23 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
   m.done();
 }
 
-void read_sensors(const Ctx& ctx, const YAML::Node& node, fm::SensorParams& s, double dt) {
+void read_sensors(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt) {
+  fm::SensorParams& s = cfg.sensors;
   Map m(ctx, node, "sensors");
+  // Trunk position/velocity for the estimator and the controller (simulation.hpp).
+  const int trunk = choice(m, "trunk_state", {"kalman", "truth_noise"});
+  if (trunk >= 0)
+    cfg.trunk_state = trunk == 0 ? TrunkStateSource::kKalman : TrunkStateSource::kTruthNoise;
+  if (const YAML::Node* n = m.get("state_estimator")) {
+    Map f(ctx, *n, "sensors.state_estimator");
+    fe::StateEstimatorParams& se = cfg.state_estimator;
+    boolean(f, "foot_height_rows", se.use_foot_height);
+    boolean(f, "accel_bias_states", se.estimate_accel_bias);
+    number(f, "accel_noise", se.accel_noise_std, closed(0, 1000), "m/s^2");
+    number(f, "foot_stance_noise", se.foot_stance_noise_std, lopen(0, 1000), "m/sqrt(s)");
+    number(f, "kinematic_velocity_noise", se.kinematic_velocity_stance_std, lopen(0, 1e4), "m/s");
+    f.done();
+  }
   integer(m, "encoder_counts", s.encoder_counts_per_motor_rev, 1, 1 << 30);
   // gear_ratio is given per joint type (abad, hip, knee) and applies to every leg.
   Eigen::Vector3d gear = s.gear_ratio.head<3>();
@@ -830,6 +845,8 @@ void read_sensors(const Ctx& ctx, const YAML::Node& node, fm::SensorParams& s, d
     number(z, "gyro_bias", s.gyro_bias_std, closed(0, 10), "rad/s");
     number(z, "position", s.position_noise_std, closed(0, 1), "m");
     number(z, "velocity", s.velocity_noise_std, closed(0, 10), "m/s");
+    number(z, "accel", s.accel_noise_std, closed(0, 100), "m/s^2");
+    number(z, "accel_bias", s.accel_bias_std, closed(0, 100), "m/s^2");
     z.done();
   }
   m.done();
@@ -1017,7 +1034,7 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
   }
   cfg.controller.mode = sf.modes.front();
   if (const YAML::Node* n = m.get("estimator")) read_estimator(ctx, *n, cfg, cfg.dt);
-  if (const YAML::Node* n = m.get("sensors")) read_sensors(ctx, *n, cfg.sensors, cfg.dt);
+  if (const YAML::Node* n = m.get("sensors")) read_sensors(ctx, *n, cfg, cfg.dt);
   if (const YAML::Node* n = m.get("mismatch")) {
     Map c(ctx, *n, "mismatch");
     read_mismatch(c, cfg.mismatch);
