@@ -274,6 +274,10 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
     P_(r.u, joint_u_[k]) = r.ratio;
     rotors_.push_back(r);
   }
+  // The leg-parallel M_red route needs the quadruped layout: a free trunk (u 0..5), then the
+  // 12 leg joints in order, nothing else.
+  legs_layout_ = robot_.legs && robot_.floating() && nu_ == 6 + kNumJoints;
+  for (int k = 0; legs_layout_ && k < num_joints(); ++k) legs_layout_ = joint_u_[k] == 6 + k;
 }
 
 void Multibody::sync_rotors(SimTK::State& state) const {
@@ -298,21 +302,64 @@ void Multibody::reduced_udot(const SimTK::State& s, ReducedScratch& w, double* u
       system_->getRigidBodyForces(s, SimTK::Stage::Dynamics), w.zero, w.residual);
   for (int k = 0; k < nu_; ++k) w.f[k] = -w.residual[k];
   for (const Rotor& r : rotors_) w.f[joint_u_[r.joint]] -= r.ratio * w.residual[r.u];
-  // M_red = P^T M_ext P from Simbody's M_ext (calcM); P is the identity plus one N per rotor.
-  matter_->calcM(s, w.Mext);
-  for (int c = 0; c < nu_; ++c)
-    for (int r = 0; r < nu_; ++r) w.M(r, c) = w.Mext(r, c);
-  for (const Rotor& a : rotors_) {
-    const int j = joint_u_[a.joint];
-    for (int k = 0; k < nu_; ++k) {
-      w.M(j, k) += a.ratio * w.Mext(a.u, k);
-      w.M(k, j) += a.ratio * w.Mext(k, a.u);
+  if (legs_layout_) {
+    reduced_mass_matrix_legs(s, w);
+  } else {
+    // M_red = P^T M_ext P from Simbody's M_ext (calcM); P is the identity plus one N per rotor.
+    matter_->calcM(s, w.Mext);
+    for (int c = 0; c < nu_; ++c)
+      for (int r = 0; r < nu_; ++r) w.M(r, c) = w.Mext(r, c);
+    for (const Rotor& a : rotors_) {
+      const int j = joint_u_[a.joint];
+      for (int k = 0; k < nu_; ++k) {
+        w.M(j, k) += a.ratio * w.Mext(a.u, k);
+        w.M(k, j) += a.ratio * w.Mext(k, a.u);
+      }
+      for (const Rotor& b : rotors_)
+        w.M(j, joint_u_[b.joint]) += a.ratio * b.ratio * w.Mext(a.u, b.u);
     }
-    for (const Rotor& b : rotors_)
-      w.M(j, joint_u_[b.joint]) += a.ratio * b.ratio * w.Mext(a.u, b.u);
   }
   w.llt.compute(w.M);
   Eigen::Map<Eigen::VectorXd>(udot, nu_) = w.llt.solve(w.f);
+}
+
+// The quadruped's M_red in 9 O(n) products instead of calcM's nu_ext: the 6 trunk columns
+// whole, then per joint role (abad, hip, knee) one product with that role's P columns of all
+// four legs at once. The legs are separate branches off the trunk (and each rotor is a leaf
+// on its leg or on the trunk), so M_ext has no entries between one leg's joint or rotor
+// coordinates and another's: each leg's rows of the product are its own column. The trunk
+// rows of the leg columns come from symmetry.
+void Multibody::reduced_mass_matrix_legs(const SimTK::State& s, ReducedScratch& w) const {
+  auto reduce_row = [&](int k) {  // (P^T Mv)_k for a robot coordinate k
+    double v = w.Mv[k];
+    for (const Rotor& r : rotors_)
+      if (joint_u_[r.joint] == k) v += r.ratio * w.Mv[r.u];
+    return v;
+  };
+  for (int i = 0; i < 6; ++i) {
+    w.v = 0.0;
+    w.v[i] = 1.0;
+    matter_->multiplyByM(s, w.v, w.Mv);
+    for (int k = 0; k < nu_; ++k) w.M(k, i) = reduce_row(k);
+  }
+  for (int role = 0; role < kJointsPerLeg; ++role) {
+    w.v = 0.0;
+    for (int leg = 0; leg < kNumLegs; ++leg) w.v[6 + kJointsPerLeg * leg + role] = 1.0;
+    for (const Rotor& r : rotors_)
+      if ((joint_u_[r.joint] - 6) % kJointsPerLeg == role) w.v[r.u] = r.ratio;
+    matter_->multiplyByM(s, w.v, w.Mv);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int c = 6 + kJointsPerLeg * leg + role;
+      for (int r = 0; r < kJointsPerLeg; ++r) {
+        const int k = 6 + kJointsPerLeg * leg + r;
+        w.M(k, c) = reduce_row(k);
+      }
+      for (int k = 0; k < 6; ++k) w.M(k, c) = w.M(c, k);
+      for (int other = 0; other < kNumLegs; ++other)
+        if (other != leg)
+          for (int r = 0; r < kJointsPerLeg; ++r) w.M(6 + kJointsPerLeg * other + r, c) = 0.0;
+    }
+  }
 }
 
 Eigen::VectorXd Multibody::applied_joint_torques(const SimTK::State& state) const {

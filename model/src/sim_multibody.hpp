@@ -88,6 +88,7 @@ class Multibody {
     Eigen::LLT<Eigen::MatrixXd> llt;
   };
   void reduced_udot(const SimTK::State& state, ReducedScratch& w, double* udot) const;
+  void reduced_mass_matrix_legs(const SimTK::State& state, ReducedScratch& w) const;
   // The held joint torque commands and the actuators' output at the state's joint rates.
   Eigen::VectorXd applied_joint_torques(const SimTK::State& state) const;
 
@@ -115,6 +116,7 @@ class Multibody {
   std::vector<const MotorDesc*> motors_;  // per joint k: its motor (actuator on) or nullptr
   std::vector<double> gear_;              // per joint k: gear ratio (with a motor)
   Eigen::MatrixXd P_;
+  bool legs_layout_ = false;  // quadruped u layout: M_red by leg-parallel products
 };
 
 }  // namespace footfall::model
