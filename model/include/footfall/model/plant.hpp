@@ -57,7 +57,12 @@ struct ModelOptions {
 // rotor's spin N^2 I_spin, its gyroscopic and Coriolis coupling with the carrier's rotation
 // (the N I_spin (a . w_carrier) cross terms the armature approximation drops), and its mass
 // on the carrier. The rigid-body queries below (M, C u, g, energy) are of that reduced system
-// (P^T M_ext P etc., P = d u_ext / d u).
+// (P^T M_ext P etc., P = d u_ext / d u). The integrator's right-hand side solves the same
+// reduced equations directly, (P^T M_ext P) udot = P^T (f_applied - C_ext u_ext), with
+// M_ext P from O(n) products (for the quadruped 9: the legs are separate branches), which is
+// much cheaper than Simbody's 12-multiplier constraint solve; Plant::udot() keeps the
+// constraint route, and the tests check the two against each other through the dynamics
+// residual, the momentum balance and energy conservation.
 
 // MIT's simulator actuator model (shared/notes/cheetah3.md), joint side, for a joint torque
 // command tau_cmd [N m] at joint rate qd [rad/s] and gear ratio N:
