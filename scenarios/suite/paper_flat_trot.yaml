@@ -1,4 +1,8 @@
-# The paper's simulation study (Section V-A, Fig. 7, Table I).
+# The paper's simulation study (Section V-A, Fig. 7, Table I): "a slow, long period trotting
+# gait with zero forward velocity and turn rate". THE paper scenario, defined once: `footfall
+# main` (results table, traces), `footfall compare-observers` (every sweep's base) and `footfall
+# suite` all load this file (scenarios/include/footfall/scenarios/compare_observers.hpp).
+# The covariances are the paper's tuned values (its fmincon result, Section V-A).
 name: paper_flat_trot
 description: >
   Slow, long-period trot in place (zero forward velocity and turn rate) on flat ground, the
