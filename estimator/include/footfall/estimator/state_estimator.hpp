@@ -1,7 +1,8 @@
-// Trunk state estimator: a linear Kalman filter over the trunk position and velocity and the
-// four foot positions, driven by the IMU and corrected by leg kinematics, each leg weighted by
-// footfall's own contact estimate (the structure of the Cheetah 3 state estimator,
-// ../shared/notes/cheetah3.md). Eigen only; no allocation in update().
+// Trunk state estimator: a linear Kalman filter over the trunk position and velocity, the
+// four foot positions and the accelerometer bias, driven by the IMU and corrected by leg
+// kinematics, each leg weighted by footfall's own contact estimate (the structure of the
+// Cheetah 3 state estimator, ../shared/notes/cheetah3.md, plus the bias states). Eigen only;
+// no allocation in update().
 //
 // Frames and units. W: World, z up, gravity g_W = (0, 0, -g). B: the trunk body; its origin is
 // the point p_WB the plant reports and where the IMU is assumed to sit (no lever-arm terms).
@@ -31,7 +32,7 @@
 //                                         both with the current bias estimate)
 //   p_WB += h v_WB + h^2 (2 a_{k-1} + a_k) / 6
 //   v_WB += h (a_{k-1} + a_k) / 2
-//   p_WF_i += h u_i (a foot in contact moves at u_i; in swing the kinematics rows rule)
+//   p_WF_i += h c_i u_i (a foot in contact moves at u_i; in swing the kinematics rows rule)
 //   b_B unchanged
 // i.e. the exact motion under an acceleration linear in time between the two samples (so also
 // exact for a constant one). Transition F = I except F_pv = h I, F_pb = -h^2 (2 R_{k-1} + R_k)
@@ -71,8 +72,8 @@
 // kinematics of stance feet (rows 2) and the kinematic positions of pinned feet (rows 1);
 // b_B once v_WB is (all three axes, the attitude being measured). Without the bias states an
 // accelerometer bias b leaves a steady velocity error of about b times the velocity
-// correction's time constant (measured in the paper trot: 1.6 cm/s in x for a 3.4e-2 m/s^2
-// bias draw; scenarios/README.md).
+// correction's time constant (measured in the paper trot with accel_bias_states: false: a
+// mean x-velocity error of 1.6 cm/s for seed 1's bias draw of 3.4e-2 m/s^2; 0.3 cm/s with).
 //
 // Numbers from MIT's public Cheetah 3 / Mini Cheetah code (facts, for comparison; their
 // filter is tuned in covariances per 1 ms tick, not in densities): P0 = 100 I;
