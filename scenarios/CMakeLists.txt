@@ -13,7 +13,7 @@ target_link_libraries(footfall_scenarios PUBLIC footfall::model footfall::contro
 add_dependencies(footfall_scenarios footfall_fmus)  # `estimator: fmu` loads the built FMUs
 target_compile_definitions(footfall_scenarios PRIVATE
   FOOTFALL_SUITE_DIR="${FOOTFALL_SOURCE_DIR}/scenarios/suite")
-target_link_libraries(footfall_scenarios PRIVATE yaml-cpp NLopt::nlopt)
+target_link_libraries(footfall_scenarios PRIVATE yaml-cpp NLopt::nlopt footfall_libzip)  # libzip: fmu_check.cpp
 
 add_executable(footfall app/main.cpp)
 target_link_libraries(footfall PRIVATE footfall::scenarios CLI11::CLI11 footfall_options)

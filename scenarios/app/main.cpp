@@ -1,14 +1,23 @@
 // footfall: command-line entry point.
 //   footfall stand [--duration S] [--drop M] [--urdf FILE] [--out FILE.csv]
 //   footfall main  [--out DIR]      the README's main job on the embedded Cheetah 3 model
+// Every option value is checked before anything runs (footfall/scenarios/cli_options.hpp:
+// options that set a simulation parameter go through the scenario file parser under their
+// scenario key; output paths must be new files or regular files). Exit codes: 0 success
+// (also --help), 1 a run failed, 2 a usage error (CLI11's own parse errors included, and
+// `footfall` alone, which prints the help on stderr), 128 + N interrupted by signal N.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <thread>
 
+#include "footfall/scenarios/cli_options.hpp"
 #include "footfall/scenarios/interrupt.hpp"
+#include "footfall/scenarios/progress.hpp"
 #include "footfall/scenarios/output.hpp"
 
 #include "footfall/model/plant.hpp"
@@ -25,23 +34,50 @@ namespace fs = footfall::scenarios;
 
 namespace {
 
-// "T:N" -> a burst of N samples from time T on all sensor groups.
-footfall::model::SensorFaultEvent parse_burst(const std::string& text,
-                                              footfall::model::SensorFaultKind kind) {
+// "T:N" -> a burst of N samples from time T on all sensor groups (T in [0, duration] s,
+// N in [1, 10^6]).
+footfall::model::SensorFaultEvent parse_burst(std::string_view option, const std::string& text,
+                                              footfall::model::SensorFaultKind kind,
+                                              double duration) {
   const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw fs::UsageError(std::string(option) + ": expected TIME:SAMPLES, e.g. 1.5:10, got '" + text + "'");
   footfall::model::SensorFaultEvent e;
   e.kind = kind;
-  try {
-    if (colon == std::string::npos) throw std::invalid_argument("");
-    std::size_t used = 0;
-    e.t_start_s = std::stod(text.substr(0, colon), &used);
-    if (used != colon) throw std::invalid_argument("");
-    e.samples = std::stoi(text.substr(colon + 1), &used);
-    if (used != text.size() - colon - 1) throw std::invalid_argument("");
-  } catch (const std::exception&) {
-    throw std::invalid_argument("bad sensor fault '" + text + "': expected TIME:SAMPLES, e.g. 1.5:10");
-  }
+  const std::string o = std::string(option) + " (" + text + ")";
+  e.t_start_s = fs::cli_number(o + " TIME", text.substr(0, colon), 0, duration, "s");
+  e.samples = static_cast<int>(fs::cli_integer(o + " SAMPLES", text.substr(colon + 1), 1, 1'000'000));
   return e;
+}
+
+// The options of `command` that set scenario keys (cli_option_table()), as text.
+struct TableOptions {
+  std::map<std::string, std::string> values;  // option name -> text (stable addresses)
+  std::vector<std::pair<std::string, CLI::Option*>> options;
+  std::map<std::string, std::string> given() const {
+    std::map<std::string, std::string> out;
+    for (const auto& [name, opt] : options)
+      if (opt->count() > 0) out[name] = values.at(name);
+    return out;
+  }
+};
+
+void add_table_options(CLI::App* cmd, std::string_view command, TableOptions& t) {
+  for (const auto& o : fs::cli_option_table()) {
+    if (o.command != command) continue;
+    const std::string name(o.name);
+    const std::string help = std::string(o.help) + " [scenario key " + std::string(o.key) + "]";
+    CLI::Option* opt = o.flag ? cmd->add_flag(name, help) : cmd->add_option(name, t.values[name], help);
+    t.options.emplace_back(name, opt);
+  }
+}
+
+// --progress / --no-progress: +1 / -1; neither: 0 (only on a terminal).
+void add_progress_flags(CLI::App* cmd, int& flag) {
+  cmd->add_flag_function("--progress", [&flag](std::int64_t) { flag = 1; },
+                         "progress on stderr even when it is not a terminal");
+  cmd->add_flag_function("--no-progress", [&flag](std::int64_t) { flag = -1; },
+                         "no progress on stderr");
 }
 
 void print_stand(const fs::StandSummary& s, double duration) {
@@ -68,70 +104,46 @@ static int run_cli(int argc, char** argv) {
       ->group("");
 
   fs::StandConfig stand;
-  std::string stand_out;
+  std::string stand_out, stand_kd;
+  int stand_progress = 0;
+  TableOptions stand_opts;
   auto* cmd_stand = app.add_subcommand("stand", "drop the robot and hold a nominal pose with joint PD");
-  cmd_stand->add_option("--duration", stand.duration, "simulated time [s]")->capture_default_str();
-  cmd_stand->add_option("--drop", stand.drop_height, "initial foot clearance [m]")->capture_default_str();
-  cmd_stand->add_option("--urdf", stand.urdf, "robot URDF (default: embedded Cheetah 3)");
-  cmd_stand->add_option("--rtol", stand.integrator.rtol, "CVODE relative tolerance")->capture_default_str();
-  cmd_stand->add_option("--atol-q", stand.integrator.atol_q, "CVODE absolute tolerance on q")->capture_default_str();
-  cmd_stand->add_option("--atol-u", stand.integrator.atol_u, "CVODE absolute tolerance on u")->capture_default_str();
-  cmd_stand->add_flag("--restart", stand.integrator.restart_at_samples,
-                      "restart CVODE at every sample (reference runs)");
-  cmd_stand->add_option("--out", stand_out, "CSV trace to write");
-  cmd_stand->add_option("--slip-velocity", stand.contact.slip_velocity,
-                        "friction regularization velocity [m/s]")->capture_default_str();
-  cmd_stand->add_option("--joint-friction", stand.joint_friction, "URDF joint friction in the plant")
-      ->capture_default_str();
-  cmd_stand->add_option("--encoder-counts", stand.sensors.encoder_counts_per_motor_rev,
-                        "encoder counts per motor revolution")->capture_default_str();
-  cmd_stand->add_option("--kd", stand.kd, "joint PD damping [N m s/rad]")->capture_default_str();
-  cmd_stand->add_option("--seed", stand.sensors.seed, "sensor noise seed")->capture_default_str();
+  add_table_options(cmd_stand, "stand", stand_opts);
+  cmd_stand->add_option("--out", stand_out, "CSV trace to write (a new or regular file)");
+  cmd_stand->add_option("--kd", stand_kd, "joint PD damping [N m s/rad], [0, 10000] (default 8)");
+  add_progress_flags(cmd_stand, stand_progress);
 
   fs::SimulationConfig trot;
-  std::string trot_out, trot_mode = "timed";
+  std::string trot_out;
+  int trot_progress = 0;
+  TableOptions trot_opts;
   auto* cmd_trot = app.add_subcommand("trot", "trot with the estimator in the loop (flat ground)");
-  cmd_trot->add_option("--duration", trot.duration, "simulated time [s]")->capture_default_str();
-  cmd_trot->add_option("--settle", trot.settle, "metrics ignore [0, settle) [s]")->capture_default_str();
-  cmd_trot->add_option("--v", trot.command.v_forward, "forward velocity [m/s]")->capture_default_str();
-  cmd_trot->add_option("--mode", trot_mode, "timed | event")->capture_default_str();
-  std::string trot_backend = "inprocess";
-  cmd_trot->add_option("--estimator", trot_backend, "inprocess | fmi2 | fmi3 (run it in the FMU)")
-      ->capture_default_str();
-  cmd_trot->add_option("--out", trot_out, "CSV trace to write");
-  cmd_trot->add_option("--period", trot.controller.gait.period_s, "gait period [s]")->capture_default_str();
-  cmd_trot->add_option("--contact-threshold", trot.contact_force_threshold, "true contact above [N]")->capture_default_str();
-  cmd_trot->add_option("--on", trot.estimator.hysteresis.on_level, "hysteresis on level")->capture_default_str();
-  cmd_trot->add_option("--off", trot.estimator.hysteresis.off_level, "hysteresis off level")->capture_default_str();
-  cmd_trot->add_option("--vel-noise", trot.sensors.velocity_noise_std, "trunk velocity noise [m/s]")->capture_default_str();
-  cmd_trot->add_option("--gyro-noise", trot.sensors.gyro_noise_std, "gyro noise [rad/s]")->capture_default_str();
-  cmd_trot->add_option("--gyro-bias", trot.sensors.gyro_bias_std, "gyro bias [rad/s]")->capture_default_str();
-  cmd_trot->add_option("--torque-noise", trot.sensors.tau_noise_std, "torque noise [N m]")->capture_default_str();
-  cmd_trot->add_option("--encoder-counts", trot.sensors.encoder_counts_per_motor_rev, "counts per motor rev")->capture_default_str();
-  cmd_trot->add_option("--joint-friction", trot.joint_friction, "plant joint friction")->capture_default_str();
-  cmd_trot->add_option("--contact-stiffness", trot.contact.stiffness, "plant contact stiffness [N/m]")->capture_default_str();
-  cmd_trot->add_option("--max-steps", trot.integrator.max_steps, "CVODE steps per sample before giving up")->capture_default_str();
-  // Fault injection.
+  add_table_options(cmd_trot, "trot", trot_opts);
+  cmd_trot->add_option("--out", trot_out, "CSV trace to write (a new or regular file)");
+  add_progress_flags(cmd_trot, trot_progress);
+  // Fault injection (no scenario keys: checked here).
   std::vector<std::string> trot_dropouts, trot_nan_bursts;
+  std::string trot_fault_rate, trot_fault_max, trot_fault_seed, trot_nan_torque;
   cmd_trot->add_option("--sensor-dropout", trot_dropouts,
                        "fault: all sensors deliver nothing (NaN) for N samples from time T (T:N, repeatable)");
   cmd_trot->add_option("--sensor-nan-burst", trot_nan_bursts,
                        "fault: random sensor values read NaN/inf for N samples from time T (T:N, repeatable)");
-  cmd_trot->add_option("--sensor-fault-rate", trot.faults.sensors.burst_rate_hz,
-                       "fault: random bursts per second (seeded)")->capture_default_str();
-  cmd_trot->add_option("--sensor-fault-max", trot.faults.sensors.burst_max_samples,
-                       "fault: longest random burst [samples]")->capture_default_str();
-  cmd_trot->add_option("--sensor-fault-seed", trot.faults.sensors.seed, "fault: seed of the random bursts")
-      ->capture_default_str();
-  cmd_trot->add_option("--nan-torque-at", trot.faults.nan_torque_at_s,
-                       "fault: a NaN joint torque is sent to the plant after the sample at this time [s]");
+  cmd_trot->add_option("--sensor-fault-rate", trot_fault_rate,
+                       "fault: random bursts per second (seeded), [0, 1000] (default 0)");
+  cmd_trot->add_option("--sensor-fault-max", trot_fault_max,
+                       "fault: longest random burst [samples], [1, 10^6] (default 20)");
+  cmd_trot->add_option("--sensor-fault-seed", trot_fault_seed,
+                       "fault: seed of the random bursts, [0, 2^63 - 1] (default 1)");
+  cmd_trot->add_option("--nan-torque-at", trot_nan_torque,
+                       "fault: a NaN joint torque is sent to the plant after the sample at this time [s], [0, duration]");
 
   double cmp_duration = 4.0;
   std::string cmp_out;
+  TableOptions cmp_opts;
   auto* cmd_cmp = app.add_subcommand("compare-observers",
                                      "continuous vs discrete vs integral observer, with sweeps");
-  cmd_cmp->add_option("--duration", cmp_duration, "simulated time per run [s]")->capture_default_str();
-  cmd_cmp->add_option("--out", cmp_out, "Markdown table to write");
+  add_table_options(cmd_cmp, "compare-observers", cmp_opts);
+  cmd_cmp->add_option("--out", cmp_out, "Markdown table to write (a new or regular file)");
 
   fs::SuiteOptions run_opt, suite_opt;
   std::string run_file, suite_dir;
@@ -141,7 +153,8 @@ static int run_cli(int argc, char** argv) {
   cmd_run->add_flag("--traces", run_opt.write_traces, "also write CSV traces into --out");
   cmd_run->add_option("-j,--jobs", run_opt.jobs, "worker threads (0 = all cores)")->capture_default_str();
   cmd_run->add_flag("--determinism", run_opt.determinism_check, "repeat one run, compare traces bit for bit");
-  cmd_run->add_flag("!--no-progress", run_opt.progress, "no progress line on stderr");
+  int run_progress = 0, suite_progress = 0;
+  add_progress_flags(cmd_run, run_progress);
   cmd_run->add_flag("--fresh", run_opt.fresh, "delete earlier results in --out instead of resuming");
   cmd_run->add_option("--fmu-inputs", run_opt.fmu_inputs_dir,
                       "also write each run's estimator input signals (CSV for fmusim / FMPy), "
@@ -154,7 +167,7 @@ static int run_cli(int argc, char** argv) {
   cmd_suite->add_flag("--determinism", suite_opt.determinism_check, "repeat one run, compare traces bit for bit");
   cmd_suite->add_option("--determinism-run", suite_opt.determinism_run, "run to repeat: SCENARIO[/MODE] (default: the shortest)");
   cmd_suite->add_option("--only", suite_opt.only, "run only these scenarios (names)");
-  cmd_suite->add_flag("!--no-progress", suite_opt.progress, "no progress line on stderr");
+  add_progress_flags(cmd_suite, suite_progress);
   cmd_suite->add_flag("--fresh", suite_opt.fresh, "delete earlier results in --out instead of resuming");
 
   fs::TuneCommandOptions tune;
@@ -163,17 +176,18 @@ static int run_cli(int argc, char** argv) {
       "optimize the contact-model parameters with the paper's cost J (replayed timed runs)");
   cmd_tune->add_option("--train", tune.train_files, "scenario files to tune on (default: built-in flat, rough, foot bounce)");
   cmd_tune->add_option("--holdout", tune.holdout_files, "held-out scenario files (default: built-in small step, slope)");
-  cmd_tune->add_option("--out", tune.out, "parameter file to write")->capture_default_str();
-  cmd_tune->add_option("--max-duration", tune.max_duration, "cap on each run's duration [s] (<= 0: none)")->capture_default_str();
-  cmd_tune->add_option("--evals", tune.tune.max_evals, "evaluation budget")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd_tune->add_option("--wc", tune.tune.w_c, "W_c")->capture_default_str();
-  cmd_tune->add_option("--wn", tune.tune.w_n, "W_n")->capture_default_str();
+  std::string tune_max_duration, tune_evals, tune_wc, tune_wn, tune_jobs;
+  cmd_tune->add_option("--out", tune.out, "parameter file to write (a new or regular file)")->capture_default_str();
+  cmd_tune->add_option("--max-duration", tune_max_duration, "cap on each run's duration [s], [0, 600] (0: none; default 4)");
+  cmd_tune->add_option("--evals", tune_evals, "evaluation budget, [1, 100000] (default 300)");
+  cmd_tune->add_option("--wc", tune_wc, "W_c, [0, 10^6] (default 1)");
+  cmd_tune->add_option("--wn", tune_wn, "W_n, [0, 10^6] (default 0.1)");
   cmd_tune->add_option("--algorithm", tune_alg, "sbplx, bobyqa or neldermead")
       ->check(CLI::IsMember({"sbplx", "bobyqa", "neldermead"}))->capture_default_str();
   cmd_tune->add_flag("--hysteresis", tune.tune.tune_hysteresis, "also tune on_level and the band");
   cmd_tune->add_flag("--means,!--no-means", tune.tune.tune_means, "tune the models' means too")->capture_default_str();
   cmd_tune->add_flag("--closed-loop,!--no-closed-loop", tune.closed_loop_check, "event-mode check afterwards")->capture_default_str();
-  cmd_tune->add_option("--jobs", tune.jobs, "threads for the plant runs")->capture_default_str();
+  cmd_tune->add_option("--jobs", tune_jobs, "threads for the plant runs, [1, 1024] (default 2)");
 
   std::string plot_trace, plot_event, plot_out = "plots";
   fs::PlotOptions plot;
@@ -182,14 +196,116 @@ static int run_cli(int argc, char** argv) {
   cmd_plots->add_option("--event", plot_event, "event-mode trace of the same scenario: also timed_vs_event.png");
   cmd_plots->add_option("--out", plot_out, "output directory")->capture_default_str();
   cmd_plots->add_option("--leg", plot.leg, "foot of Figs. 3 and 7 (0..3 = FR FL RR RL)")->check(CLI::Range(0, 3));
-  cmd_plots->add_option("--t-start", plot.t_start, "choose windows after this time [s]")->capture_default_str();
+  std::string plot_t_start;
+  cmd_plots->add_option("--t-start", plot_t_start, "choose windows after this time [s], [0, 10^6]");
 
   std::string main_out = "results";
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
 
-  CLI11_PARSE(app, argc, argv);
+  // Every value checked, every config built, before anything runs (throws fs::UsageError).
+  auto check_options = [&] {
+    if (*cmd_stand) {
+      const auto given = stand_opts.given();
+      const fs::SimulationConfig c = fs::cli_scenario("stand", given, {{"settle", "0"}}).config;
+      const auto has = [&](const char* o) { return given.count(o) != 0; };
+      if (has("--duration")) stand.duration = c.duration;
+      if (has("--drop")) stand.drop_height = c.initial_clearance;
+      if (has("--urdf")) stand.urdf = c.urdf;
+      if (has("--rtol")) stand.integrator.rtol = c.integrator.rtol;
+      if (has("--atol-q")) stand.integrator.atol_q = c.integrator.atol_q;
+      if (has("--atol-u")) stand.integrator.atol_u = c.integrator.atol_u;
+      if (has("--restart")) stand.integrator.restart_at_samples = true;
+      if (has("--slip-velocity")) stand.contact.slip_velocity = c.contact.slip_velocity;
+      if (has("--joint-friction")) stand.joint_friction = c.joint_friction;
+      if (has("--encoder-counts"))
+        stand.sensors.encoder_counts_per_motor_rev = c.sensors.encoder_counts_per_motor_rev;
+      if (has("--seed")) stand.sensors.seed = c.sensors.seed;
+      if (!stand_kd.empty() || cmd_stand->count("--kd") > 0)
+        stand.kd = fs::cli_number("--kd", stand_kd, 0, 1e4, "N m s/rad");
+      if (!stand_out.empty() || cmd_stand->count("--out") > 0) fs::check_output_file("--out", stand_out);
+      try {
+        stand.validate();
+      } catch (const std::invalid_argument& e) {
+        throw fs::UsageError(e.what());
+      }
+    } else if (*cmd_trot) {
+      trot = fs::cli_scenario("trot", trot_opts.given()).config;
+      const double d = trot.duration;
+      for (const auto& b : trot_dropouts)
+        trot.faults.sensors.events.push_back(
+            parse_burst("--sensor-dropout", b, footfall::model::SensorFaultKind::kDropout, d));
+      for (const auto& b : trot_nan_bursts)
+        trot.faults.sensors.events.push_back(
+            parse_burst("--sensor-nan-burst", b, footfall::model::SensorFaultKind::kNanBurst, d));
+      auto& fsn = trot.faults.sensors;
+      if (cmd_trot->count("--sensor-fault-rate") > 0)
+        fsn.burst_rate_hz = fs::cli_number("--sensor-fault-rate", trot_fault_rate, 0, 1000, "1/s");
+      if (cmd_trot->count("--sensor-fault-max") > 0)
+        fsn.burst_max_samples = static_cast<int>(
+            fs::cli_integer("--sensor-fault-max", trot_fault_max, fsn.burst_min_samples, 1'000'000));
+      if (cmd_trot->count("--sensor-fault-seed") > 0)
+        fsn.seed = static_cast<std::uint64_t>(fs::cli_integer(
+            "--sensor-fault-seed", trot_fault_seed, 0, std::numeric_limits<long long>::max()));
+      if (cmd_trot->count("--nan-torque-at") > 0)
+        trot.faults.nan_torque_at_s = fs::cli_number("--nan-torque-at", trot_nan_torque, 0, d, "s");
+      if (cmd_trot->count("--out") > 0) fs::check_output_file("--out", trot_out);
+      try {
+        trot.validate();
+      } catch (const std::invalid_argument& e) {
+        throw fs::UsageError(e.what());
+      }
+    } else if (*cmd_cmp) {
+      const auto given = cmp_opts.given();
+      const fs::SimulationConfig c = fs::cli_scenario("compare-observers", given, {{"settle", "0"}}).config;
+      if (given.count("--duration")) cmp_duration = c.duration;
+      if (cmd_cmp->count("--out") > 0) fs::check_output_file("--out", cmp_out);
+    } else if (*cmd_run || *cmd_suite) {
+      fs::SuiteOptions& o = *cmd_run ? run_opt : suite_opt;
+      if (o.jobs < 0 || o.jobs > 1024)
+        throw fs::UsageError("--jobs: must be an integer in [0, 1024], got " + std::to_string(o.jobs));
+      fs::check_output_dir("--out", o.out_dir);
+      if (!o.fmu_inputs_dir.empty()) fs::check_output_dir("--fmu-inputs", o.fmu_inputs_dir);
+      if (*cmd_run) fs::check_input_file("FILE", run_file);
+      if (*cmd_suite && !suite_dir.empty()) fs::check_input_dir("DIR", suite_dir);
+      o.progress = fs::progress_wanted(*cmd_run ? run_progress : suite_progress);
+    } else if (*cmd_tune) {
+      if (cmd_tune->count("--max-duration") > 0)
+        tune.max_duration = fs::cli_number("--max-duration", tune_max_duration, 0, 600, "s");
+      if (cmd_tune->count("--evals") > 0)
+        tune.tune.max_evals = static_cast<int>(fs::cli_integer("--evals", tune_evals, 1, 100'000));
+      if (cmd_tune->count("--wc") > 0) tune.tune.w_c = fs::cli_number("--wc", tune_wc, 0, 1e6);
+      if (cmd_tune->count("--wn") > 0) tune.tune.w_n = fs::cli_number("--wn", tune_wn, 0, 1e6);
+      if (cmd_tune->count("--jobs") > 0)
+        tune.jobs = static_cast<int>(fs::cli_integer("--jobs", tune_jobs, 1, 1024));
+      for (const auto& f : tune.train_files) fs::check_input_file("--train", f);
+      for (const auto& f : tune.holdout_files) fs::check_input_file("--holdout", f);
+      fs::check_output_file("--out", tune.out);
+    } else if (*cmd_plots) {
+      if (cmd_plots->count("--t-start") > 0)
+        plot.t_start = fs::cli_number("--t-start", plot_t_start, 0, 1e6, "s");
+      fs::check_input_file("TRACE", plot_trace);
+      if (!plot_event.empty()) fs::check_input_file("--event", plot_event);
+      fs::check_output_dir("--out", plot_out);
+    } else if (*cmd_main) {
+      fs::check_output_dir("--out", main_out);
+    }
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help (and --help-all): 0. Every parse error: CLI11's message and 2 (the documented
+    // usage-error code; CLI11's own codes would be 104-109). `footfall` alone gets the help.
+    if (argc == 1) std::cerr << app.help();
+    return app.exit(e) == 0 ? 0 : fs::kExitBadInput;
+  }
   fs::set_simulated_disk_budget(disk_budget);
+  try {
+    check_options();
+  } catch (const fs::UsageError& e) {
+    std::fprintf(stderr, "footfall: error: %s\n", e.what());
+    return fs::kExitBadInput;
+  }
   // SIGINT / SIGTERM: the commands that poll the stop flag finish cleanly (runs stop at their
   // next sample, results so far are kept) and exit 128 + signal; the others keep the default
   // action.
@@ -199,21 +315,23 @@ static int run_cli(int argc, char** argv) {
   if (*cmd_suite) return fs::suite_command(suite_dir, suite_opt);
   try {
     if (*cmd_stand) {
-      const auto s = fs::run_stand(stand, stand_out.empty() ? std::nullopt
-                                                            : std::optional<std::string>(stand_out));
+      fs::ProgressLine progress("stand", fs::run_sample_count(stand.duration, stand.dt), stand.dt,
+                                fs::progress_wanted(stand_progress));
+      const auto s = fs::run_stand(stand,
+                                   stand_out.empty() ? std::nullopt
+                                                     : std::optional<std::string>(stand_out),
+                                   progress.counter());
       print_stand(s, stand.duration);
       if (!stand_out.empty()) std::printf("  trace: %s\n", stand_out.c_str());
     } else if (*cmd_trot) {
-      trot.controller.mode = trot_mode == "event" ? footfall::control::ControlMode::kEventBased
-                                                  : footfall::control::ControlMode::kTimed;
-      trot.estimator_backend = trot_backend == "fmi2"   ? fs::EstimatorBackend::kFmi2
-                               : trot_backend == "fmi3" ? fs::EstimatorBackend::kFmi3
-                                                        : fs::EstimatorBackend::kInProcess;
-      for (const auto& b : trot_dropouts)
-        trot.faults.sensors.events.push_back(parse_burst(b, footfall::model::SensorFaultKind::kDropout));
-      for (const auto& b : trot_nan_bursts)
-        trot.faults.sensors.events.push_back(parse_burst(b, footfall::model::SensorFaultKind::kNanBurst));
-      const auto r = fs::run_simulation(trot, &fs::stop_flag());
+      const std::string trot_mode(
+          footfall::scenarios::mode_key(trot.controller.mode));
+      fs::SimulationResult r;
+      {
+        fs::ProgressLine progress("trot", fs::run_sample_count(trot.duration, trot.dt), trot.dt,
+                                  fs::progress_wanted(trot_progress));
+        r = fs::run_simulation(trot, &fs::stop_flag(), progress.counter());
+      }
       std::printf("trot (%s): fell %d at t = %.3f s; height dev %.4f m, roll %.2f deg, pitch %.2f deg, vx %.3f m/s\n",
                   trot_mode.c_str(), r.locomotion.fell, r.locomotion.t_end, r.locomotion.max_height_dev,
                   r.locomotion.max_roll_deg, r.locomotion.max_pitch_deg, r.locomotion.mean_vx);
@@ -268,6 +386,9 @@ static int run_cli(int argc, char** argv) {
     } else if (*cmd_main) {
       return fs::run_main_job(main_out);
     }
+  } catch (const fs::UsageError& e) {
+    std::fprintf(stderr, "footfall: error: %s\n", e.what());
+    return fs::kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "footfall: error: %s\n", e.what());
     return 1;

@@ -1,6 +1,7 @@
 #include "footfall/scenarios/output.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -31,7 +32,16 @@ std::size_t budget_take(std::size_t n) {
   }
 }
 
+const char* kReplaceRule = " (footfall writes only new files or replaces regular files)";
+
+void refuse_non_regular(const std::string& path) {
+  const std::string why = output_path_problem(path);
+  if (!why.empty())
+    throw std::runtime_error("cannot write '" + path + "': it is " + why + kReplaceRule);
+}
+
 int open_temp(const std::string& path, const std::string& tmp) {
+  refuse_non_regular(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0)
     throw std::runtime_error("cannot write '" + path + "': cannot create '" + tmp +
@@ -40,6 +50,19 @@ int open_temp(const std::string& path, const std::string& tmp) {
 }
 
 }  // namespace
+
+std::string output_path_problem(const std::string& path) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) != 0) return "";  // absent (or unreachable: creating says why)
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISCHR(st.st_mode)) return "a character device";
+  if (S_ISBLK(st.st_mode)) return "a block device";
+  if (S_ISFIFO(st.st_mode)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  if (S_ISDIR(st.st_mode)) return "a directory";
+  if (S_ISLNK(st.st_mode)) return "a symbolic link";
+  return "not a regular file";
+}
 
 void set_simulated_disk_budget(long long bytes) { g_disk_budget.store(bytes < 0 ? -1 : bytes); }
 
@@ -118,7 +141,9 @@ void AtomicFile::fail(const std::string& what, int err) {
   ::unlink(tmp_.c_str());
   done_ = true;
   throw std::runtime_error("cannot write '" + path_ + "': " + what +
-                           (err != 0 ? std::string(std::strerror(err)) : std::string("failed")));
+                           (err > 0    ? std::string(std::strerror(err))
+                            : err == 0 ? std::string("failed")
+                                       : std::string()));
 }
 
 void AtomicFile::commit() {
@@ -129,6 +154,10 @@ void AtomicFile::commit() {
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0 && errno != EINTR) fail("close: ", errno);
+  // The last line of defence: something other than a regular file may have appeared at the
+  // target while the output was written.
+  if (const std::string why = output_path_problem(path_); !why.empty())
+    fail("it is " + why + kReplaceRule, -1);
   if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail("rename: ", errno);
   done_ = true;
   // Make the rename itself durable (best effort: not every file system supports it).

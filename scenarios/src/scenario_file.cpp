@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "footfall/model/legs.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/terrain.hpp"
+#include "footfall/scenarios/fmu_check.hpp"
 
 namespace footfall::scenarios {
 
@@ -628,7 +630,7 @@ fc::GaitParams read_gait(const Ctx& ctx, const YAML::Node& node) {
   const int type = choice(m, "type", names);
   fc::GaitParams g = fc::GaitParams::make(type < 0 ? fc::GaitType::kTrot : types[type]);
   number(m, "t0", g.t0_s, closed(0, 1e4), "s");
-  number(m, "period", g.period_s, lopen(0, 10), "s");
+  number(m, "period", g.period_s, closed(0.05, 10), "s");  // >= 50 samples per cycle at 1 kHz
   number(m, "duty", g.duty, lopen(0, 1));
   if (const YAML::Node* o = m.get("offsets")) {
     if (!o->IsSequence() || o->size() != kNumLegs)
@@ -712,6 +714,12 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
       fail_at(ctx, m.key_mark("fmu"), "estimator.fmu",
               (ec ? "cannot access (" + ec.message() + "): " : "no such file: ") + p.string());
     cfg.fmu_path = p.lexically_normal().string();
+  }
+  // The FMU (given or the build's default) is checked now, not when the run starts.
+  if (!cfg.fmu_path.empty() && cfg.estimator_backend != EstimatorBackend::kInProcess) {
+    const int version = cfg.estimator_backend == EstimatorBackend::kFmi3 ? 3 : 2;
+    if (const std::string why = fmu_file_problem(cfg.fmu_path, version); !why.empty())
+      fail_at(ctx, m.key_mark("fmu"), "estimator.fmu", cfg.fmu_path + ": " + why);
   }
   const int obs = choice(m, "observer", {"continuous", "discrete", "integral"});
   if (obs >= 0) e.observer.kind = static_cast<fe::ObserverKind>(obs);
@@ -915,7 +923,12 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
                             " bytes");
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      fail_at(ctx, docs[1].Mark(), "",
+              "a scenario file holds one YAML document; found " + std::to_string(docs.size()) +
+                  " (a second one after `---` would be ignored)");
+    if (!docs.empty()) root = docs[0];
   } catch (const YAML::Exception& e) {
     fail_at(ctx, e.mark, "", "YAML syntax: " + e.msg);
   }
@@ -930,12 +943,15 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
   // Scalars first: other ranges depend on dt and duration.
   if (string(m, "name", sf.name)) {
     const YAML::Node* n = m.get("name");
-    if (sf.name.empty() || sf.name.find_first_of("/\\ \t") != std::string::npos)
-      fail_at(ctx, n->Mark(), "name", "must be a non-empty name without spaces or slashes");
+    if (const std::string why = scenario_name_problem(sf.name); !why.empty())
+      fail_at(ctx, n->Mark(), "name", why);
+  } else if (const std::string why = scenario_name_problem(sf.name); !why.empty()) {
+    fail_at(ctx, YAML::Mark::null_mark(), "name",
+            "no `name:` given, and the file name's stem (the default) " + why);
   }
   string(m, "description", sf.description);
   cfg.name = sf.name;
-  number(m, "dt", cfg.dt, lopen(0, 0.01), "s");
+  number(m, "dt", cfg.dt, closed(kMinScenarioDt, 0.01), "s");
   number(m, "duration", cfg.duration, lopen(0, 600), "s");
   number(m, "settle", cfg.settle, ropen(0, cfg.duration), "s");
   std::uint64_t seed = cfg.sensors.seed;
@@ -1021,7 +1037,36 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
   return sf;
 }
 
+std::string scenario_name_problem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > kMaxScenarioNameLength)
+    return "must be at most " + std::to_string(kMaxScenarioNameLength) + " characters, got " +
+           std::to_string(name.size());
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    const bool ok = std::isalnum(c) != 0 || ((c == '.' || c == '_' || c == '-') && i > 0);
+    if (!ok || c > 0x7f) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "character %zu (byte 0x%02x) is not allowed", i + 1, c);
+      return std::string(buf) + "; a name is 1 to " + std::to_string(kMaxScenarioNameLength) +
+             " of A-Z a-z 0-9 . _ - starting with a letter or digit";
+    }
+  }
+  return "";
+}
+
 ScenarioFile load_scenario_file(const std::string& path) {
+  // Not opened unless a regular file: a FIFO would block, a directory reads as nothing.
+  std::error_code fec;
+  const auto st = std::filesystem::status(path, fec);
+  if (fec && st.type() != std::filesystem::file_type::not_found)
+    throw ScenarioError(path, 0, 0, "", "cannot access the file: " + fec.message());
+  if (st.type() == std::filesystem::file_type::not_found &&
+      std::filesystem::is_symlink(std::filesystem::symlink_status(path, fec)))
+    throw ScenarioError(path, 0, 0, "", "a dangling symbolic link (its target does not exist)");
+  if (st.type() != std::filesystem::file_type::not_found &&
+      st.type() != std::filesystem::file_type::regular)
+    throw ScenarioError(path, 0, 0, "", "not a regular file (a FIFO, device or directory is refused)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, 0, 0, "", "cannot open the file");
   // At most one byte over the limit is read (a pipe or /dev/zero too); parse_scenario then

@@ -58,6 +58,14 @@ void require_complete(const SimulationResult& r) {
                            " s: " + r.stop_reason);
 }
 
+long long run_sample_count(double duration, double dt) {
+  const double n = std::round(duration / dt);
+  if (!std::isfinite(n) || !(n >= 0) || n + 1 > static_cast<double>(kMaxRunSamples))
+    throw std::invalid_argument("duration " + fmt_time(duration) + " s at dt " + fmt_time(dt) +
+                                " s is more than " + std::to_string(kMaxRunSamples) + " samples");
+  return static_cast<long long>(n) + 1;
+}
+
 void SimulationConfig::validate() const {
   auto bad = [&](const std::string& what) {
     throw std::invalid_argument("scenario '" + name + "': " + what);
@@ -65,6 +73,14 @@ void SimulationConfig::validate() const {
   if (!(duration > 0)) bad("duration must be > 0 s");
   if (!(dt > 0 && dt <= 0.01)) bad("dt must be in (0, 0.01] s");
   if (!(settle >= 0 && settle < duration)) bad("settle must be in [0, duration)");
+  try {
+    const long long samples = run_sample_count(duration, dt);
+    if (record_trace && samples > kMaxTraceBytes / static_cast<long long>(sizeof(Sample)))
+      bad("the trace of " + std::to_string(samples) + " samples would take more than " +
+          std::to_string(kMaxTraceBytes >> 30) + " GiB (shorten the run or turn record_trace off)");
+  } catch (const std::invalid_argument& e) {
+    bad(e.what());
+  }
   if (!(initial_clearance >= 0 && initial_clearance < 0.5))
     bad("initial_clearance must be in [0, 0.5) m");
   if (!(contact_force_threshold >= 0)) bad("contact_force_threshold must be >= 0 N");
@@ -86,7 +102,8 @@ void SimulationConfig::validate() const {
   controller.validate();
 }
 
-SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<int>* stop) {
+SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<int>* stop,
+                                std::atomic<long long>* samples_done) {
   cfg.validate();
   const auto wall0 = std::chrono::steady_clock::now();
   SimulationResult res;
@@ -130,7 +147,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   fc::LocomotionController controller(controller_params);
   const bool event_mode = controller_params.mode == fc::ControlMode::kEventBased;
 
-  const int n = static_cast<int>(std::llround(cfg.duration / cfg.dt));
+  // validate() bounded it: <= kMaxRunSamples (10^9) fits an int.
+  const int n = static_cast<int>(run_sample_count(cfg.duration, cfg.dt) - 1);
   if (cfg.record_trace) res.trace.reserve(n + 1);
   std::array<std::vector<bool>, kNumLegs> s_true, s_hat_seq, swing_mask, settled_mask, stance_mask;
   std::array<int, kNumLegs> last_contact{};
@@ -183,6 +201,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
         break;
       }
     }
+    if (samples_done != nullptr) samples_done->store(k, std::memory_order_relaxed);
     // --- sample and sense
     fm::TrueSample truth = plant.true_sample();  // tau_cmd: held over (t_k-1, t_k]
     truth.t = t;  // exactly on the grid the sensors expect

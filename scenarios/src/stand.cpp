@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "footfall/scenarios/output.hpp"
+#include "footfall/scenarios/simulation.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -46,6 +47,11 @@ void StandConfig::validate() const {
   if (!(duration > 0)) bad("duration must be > 0 s");
   if (!(dt > 0 && dt <= 0.1)) bad("dt must be in (0, 0.1] s");
   if (!(drop_height >= 0 && drop_height < 1)) bad("drop_height must be in [0, 1) m");
+  try {
+    (void)run_sample_count(duration, dt);
+  } catch (const std::invalid_argument& e) {
+    bad(e.what());
+  }
   if (!(kp >= 0) || !(kd >= 0)) bad("kp and kd must be >= 0");
   integrator.validate();
   contact.validate();
@@ -53,7 +59,8 @@ void StandConfig::validate() const {
   if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
 }
 
-StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>& trace_path) {
+StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>& trace_path,
+                       std::atomic<long long>* samples_done) {
   cfg.validate();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
@@ -89,11 +96,13 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
 
   StandSummary summary;
   summary.total_mass = model.total_mass();
-  const int n = static_cast<int>(std::llround(cfg.duration / cfg.dt));
+  // validate() bounded it (kMaxRunSamples, 10^9: fits an int).
+  const int n = static_cast<int>(run_sample_count(cfg.duration, cfg.dt) - 1);
   Eigen::Vector3d p_settle = Eigen::Vector3d::Zero();
   std::vector<double> row;
   for (int k = 0; k <= n; ++k) {
     // Sample, control, log, then integrate the interval with the torques held.
+    if (samples_done != nullptr) samples_done->store(k, std::memory_order_relaxed);
     fm::TrueSample truth = plant.true_sample();
     truth.t = k * cfg.dt;  // exactly on the grid the sensors expect
     const fm::MeasuredSample meas = sensors.sample(truth);

@@ -52,10 +52,17 @@ std::vector<std::string> list_scenario_files(const std::string& dir) {
   if (!fsys::is_directory(dir, ec))
     throw std::runtime_error("'" + dir + "' is not a directory of scenario files");
   std::vector<std::string> files;
-  for (const auto& entry : fsys::directory_iterator(dir)) {
-    if (!entry.is_regular_file()) continue;
-    const std::string ext = entry.path().extension().string();
-    if (ext == ".yaml" || ext == ".yml") files.push_back(entry.path().string());
+  // Every *.yaml / *.yml entry but a directory is listed, also a dangling link, a link loop or
+  // a FIFO: load_scenario_file then reports each bad one by name and nothing is run.
+  fsys::directory_iterator it(dir, ec), end;
+  if (ec) throw std::runtime_error("cannot list '" + dir + "': " + ec.message());
+  for (; it != end; it.increment(ec)) {
+    if (ec) throw std::runtime_error("cannot list '" + dir + "': " + ec.message());
+    const std::string ext = it->path().extension().string();
+    std::error_code sec;
+    if (ext != ".yaml" && ext != ".yml") continue;
+    if (fsys::is_directory(it->path(), sec)) continue;
+    files.push_back(it->path().string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -295,7 +302,7 @@ std::string run_json(const RunReport& run) {
                                     .num("peak_normal_force_N", l.peak_normal_force)
                                     .str())
              .integer("estimator_rejected", r.estimator_rejected)
-             .boolean("complete", r.complete)
+             .boolean("complete", r.complete && run.state == RunState::kDone)  // failed: never
              .str("status", run_state_name(run.state))
              .raw("stop", Obj()
                               .str("outcome", run_outcome_name(r.outcome))

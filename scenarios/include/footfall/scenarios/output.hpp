@@ -5,6 +5,12 @@
 // Every error names the target path and the system's reason (errno), e.g.
 //   cannot write 'out/summary.json': No space left on device
 //   cannot write 'out/x.json': cannot create 'out/x.json.tmp.12.3': Not a directory
+// Only a new file or an existing regular file is ever replaced: the constructor refuses, and
+// commit() checks again just before the rename, any other kind of file at the target (device,
+// FIFO, socket, directory, symbolic link -- a link is not followed, renaming would replace the
+// link itself), e.g.
+//   cannot write '/dev/full': it is a character device (footfall writes only new files or
+//   replaces regular files)
 // Writes go through FdOutBuf (a streambuf over a POSIX descriptor), so a full disk is reported
 // as ENOSPC, not as a generic stream failure.
 #pragma once
@@ -66,6 +72,11 @@ class AtomicFile {
   std::ostream out_;
   bool done_ = false;
 };
+
+// What is at `path` when footfall may not replace it: "a character device", "a block device",
+// "a FIFO (named pipe)", "a socket", "a directory", "a symbolic link"; "" when the path is
+// absent or a regular file. lstat(2): never follows a link.
+std::string output_path_problem(const std::string& path);
 
 // The temporaries AtomicFile makes for `target` are named target + kAtomicTempMarker + ...
 inline constexpr std::string_view kAtomicTempMarker = ".tmp.";

@@ -38,6 +38,14 @@ inline constexpr std::size_t kMaxScenarioBytes = 1u << 20;
 inline constexpr std::size_t kMaxScenarioKeyLength = 128;
 inline constexpr int kMaxScenarioTerrains = 64;
 inline constexpr std::size_t kMaxScenarioBlocks = 1024;
+// `name:` (and the file stem when no name is given): 1..kMaxScenarioNameLength characters of
+// A-Z a-z 0-9 . _ -, the first a letter or digit (outputs are named <name>.<mode>.json).
+inline constexpr std::size_t kMaxScenarioNameLength = 100;
+// The smallest `dt`: 10 us (100x the 1 kHz the estimator is designed for; 600 s at this dt is
+// 6e7 samples).
+inline constexpr double kMinScenarioDt = 1e-5;
+// "" when `name` is a valid scenario name; otherwise why not.
+std::string scenario_name_problem(const std::string& name);
 
 class ScenarioError : public std::runtime_error {
  public:

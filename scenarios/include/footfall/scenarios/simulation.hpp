@@ -180,12 +180,24 @@ struct SimulationResult {
   double wall_s = 0;
 };
 
+// Bounds of one run, checked by validate() before anything is allocated: at most
+// kMaxRunSamples samples (round(duration / dt) + 1, counted in 64 bits), and with
+// record_trace at most kMaxTraceBytes of trace (samples x sizeof(Sample)).
+inline constexpr long long kMaxRunSamples = 1'000'000'000;
+inline constexpr long long kMaxTraceBytes = 4LL << 30;  // 4 GiB
+// round(duration / dt) + 1 in 64 bits; throws std::invalid_argument (naming both and the
+// bound) when not finite or above kMaxRunSamples.
+long long run_sample_count(double duration, double dt);
+
 // Runs the master loop. `stop` (may be null): checked before every sample; when it reads
 // non-zero the run stops there (outcome kInterrupted; the value is reported as the signal
 // number, e.g. 2 for SIGINT). Async-signal-safe to raise: a lock-free atomic store.
+// `samples_done` (may be null): set to the number of samples simulated so far, for a progress
+// display polling it from another thread (it changes nothing else).
 // Throws std::invalid_argument on a bad config; runtime faults end the run instead (above).
 SimulationResult run_simulation(const SimulationConfig& config,
-                                const std::atomic<int>* stop = nullptr);
+                                const std::atomic<int>* stop = nullptr,
+                                std::atomic<long long>* samples_done = nullptr);
 
 // Throws std::runtime_error("run 'NAME' stopped at t = ... s: REASON") unless complete.
 void require_complete(const SimulationResult& result);

@@ -4,6 +4,8 @@
 // velocities (model/sensors.hpp), so it also exercises the sensor chain.
 #pragma once
 
+#include <atomic>
+
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -46,6 +48,8 @@ struct StandSummary {
 };
 
 // Runs the scenario; writes the CSV trace to `trace_path` (atomically) when given.
-StandSummary run_stand(const StandConfig& config, const std::optional<std::string>& trace_path);
+// `samples_done` (may be null): samples simulated so far, for a progress display.
+StandSummary run_stand(const StandConfig& config, const std::optional<std::string>& trace_path,
+                       std::atomic<long long>* samples_done = nullptr);
 
 }  // namespace footfall::scenarios

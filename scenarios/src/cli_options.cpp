@@ -1,0 +1,253 @@
+#include "footfall/scenarios/cli_options.hpp"
+
+#include <sys/stat.h>
+
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "footfall/scenarios/output.hpp"
+
+namespace footfall::scenarios {
+
+const std::vector<CliOption>& cli_option_table() {
+  static const std::vector<CliOption> table = {
+      // stand (its --kd has no scenario key: checked in main.cpp)
+      {"stand", "--duration", "duration", "simulated time [s]"},
+      {"stand", "--drop", "initial_clearance", "initial foot clearance [m]"},
+      {"stand", "--urdf", "robot.urdf", "robot URDF (default: embedded Cheetah 3)"},
+      {"stand", "--rtol", "integrator.rtol", "CVODE relative tolerance"},
+      {"stand", "--atol-q", "integrator.atol_q", "CVODE absolute tolerance on q"},
+      {"stand", "--atol-u", "integrator.atol_u", "CVODE absolute tolerance on u"},
+      {"stand", "--restart", "integrator.restart_at_samples",
+       "restart CVODE at every sample (reference runs)", true},
+      {"stand", "--slip-velocity", "contact.slip_velocity", "friction regularization velocity [m/s]"},
+      {"stand", "--joint-friction", "robot.joint_friction", "URDF joint friction in the plant (true/false)"},
+      {"stand", "--encoder-counts", "sensors.encoder_counts", "encoder counts per motor revolution"},
+      {"stand", "--seed", "seed", "sensor noise seed"},
+      // trot (its fault options have no scenario key: checked in main.cpp)
+      {"trot", "--duration", "duration", "simulated time [s]"},
+      {"trot", "--settle", "settle", "metrics ignore [0, settle) [s]"},
+      {"trot", "--v", "command.v_forward", "forward velocity [m/s]"},
+      {"trot", "--mode", "controller.mode", "timed | event"},
+      {"trot", "--estimator", "estimator.backend",
+       "in_process (alias inprocess) | fmi2 | fmi3 (run it in the FMU)"},
+      {"trot", "--period", "gait.period", "gait period [s]"},
+      {"trot", "--contact-threshold", "contact_force_threshold", "true contact above [N]"},
+      {"trot", "--on", "estimator.hysteresis.on_level", "hysteresis on level"},
+      {"trot", "--off", "estimator.hysteresis.off_level", "hysteresis off level"},
+      {"trot", "--vel-noise", "sensors.noise.velocity", "trunk velocity noise [m/s]"},
+      {"trot", "--gyro-noise", "sensors.noise.gyro", "gyro noise [rad/s]"},
+      {"trot", "--gyro-bias", "sensors.noise.gyro_bias", "gyro bias [rad/s]"},
+      {"trot", "--torque-noise", "sensors.noise.torque", "torque noise [N m]"},
+      {"trot", "--encoder-counts", "sensors.encoder_counts", "counts per motor rev"},
+      {"trot", "--joint-friction", "robot.joint_friction", "plant joint friction (true/false)"},
+      {"trot", "--contact-stiffness", "contact.stiffness", "plant contact stiffness [N/m]"},
+      {"trot", "--max-steps", "integrator.max_steps", "CVODE steps per sample before giving up"},
+      {"trot", "--seed", "seed", "sensor noise seed"},
+      // compare-observers
+      {"compare-observers", "--duration", "duration", "simulated time per run [s]"},
+  };
+  return table;
+}
+
+const CliOption* find_cli_option(std::string_view command, std::string_view name) {
+  for (const auto& o : cli_option_table())
+    if (o.command == command && o.name == name) return &o;
+  return nullptr;
+}
+
+namespace {
+
+// A token that YAML reads as the same plain scalar (numbers, words, .nan, -1e3).
+bool plain_token(const std::string& s) {
+  if (s.empty()) return false;
+  for (const char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '-'))
+      return false;
+  return s[0] != '-' || (s.size() > 1 && s[1] != '-');
+}
+
+std::string yaml_scalar(const std::string& s) {
+  if (plain_token(s)) return s;
+  std::string q = "\"";
+  for (const unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      q += '\\';
+      q += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      q += buf;
+    } else {
+      q += static_cast<char>(c);
+    }
+  }
+  return q + "\"";
+}
+
+struct KeyTree {
+  std::string value;  // a leaf when children is empty
+  std::map<std::string, KeyTree> children;
+};
+
+void insert(KeyTree& root, const std::string& path, const std::string& scalar) {
+  KeyTree* t = &root;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = path.find('.', start);
+    t = &t->children[path.substr(start, dot == std::string::npos ? std::string::npos : dot - start)];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  t->value = scalar;
+}
+
+void emit(const KeyTree& t, int indent, std::string& out) {
+  for (const auto& [k, child] : t.children) {
+    out += std::string(static_cast<std::size_t>(indent), ' ') + k + ":";
+    if (child.children.empty()) {
+      out += " " + child.value + "\n";
+    } else {
+      out += "\n";
+      emit(child, indent + 2, out);
+    }
+  }
+}
+
+std::string describe_stat(const struct stat& st) {
+  if (S_ISCHR(st.st_mode)) return "a character device";
+  if (S_ISBLK(st.st_mode)) return "a block device";
+  if (S_ISFIFO(st.st_mode)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  if (S_ISDIR(st.st_mode)) return "a directory";
+  if (S_ISLNK(st.st_mode)) return "a symbolic link";
+  if (S_ISREG(st.st_mode)) return "";
+  return "not a regular file";
+}
+
+}  // namespace
+
+std::string cli_scenario_yaml(std::string_view command, const std::map<std::string, std::string>& given,
+                              const std::map<std::string, std::string>& implied) {
+  KeyTree root;
+  insert(root, "name", std::string(command));  // never empty: a document is a map
+  for (const auto& [key, scalar] : implied) insert(root, key, scalar);
+  for (const auto& [name, text] : given) {
+    const CliOption* o = find_cli_option(command, name);
+    if (!o) throw UsageError(name + ": not an option of " + std::string(command));
+    std::string v = o->flag ? "true" : text;
+    if (o->key == "estimator.backend" && v == "inprocess") v = "in_process";
+    insert(root, std::string(o->key), yaml_scalar(v));
+  }
+  std::string out;
+  emit(root, 0, out);
+  return out;
+}
+
+ScenarioFile cli_scenario(std::string_view command, const std::map<std::string, std::string>& given,
+                          const std::map<std::string, std::string>& implied) {
+  const std::string text = cli_scenario_yaml(command, given, implied);
+  try {
+    ScenarioFile sf = parse_scenario(text, "command-line");
+    sf.name = sf.config.name = std::string(command);
+    return sf;
+  } catch (const ScenarioError& e) {
+    // The option whose key is the error's key, else the longest key the error's key starts
+    // (or that starts with it: a section-level check such as estimator.hysteresis).
+    const CliOption* best = nullptr;
+    for (const auto& [name, text_] : given) {
+      const CliOption* o = find_cli_option(command, name);
+      const std::string k(o->key);
+      const bool match = e.key() == k || e.key().rfind(k + ".", 0) == 0 ||
+                         k.rfind(e.key() + ".", 0) == 0;
+      if (match && (!best || e.key() == k)) best = o;
+    }
+    if (best)
+      throw UsageError(std::string(best->name) + " (" + std::string(best->key) + "): " + e.message());
+    throw UsageError("the options of " + std::string(command) + ": " +
+                     (e.key().empty() ? "" : e.key() + ": ") + e.message());
+  }
+}
+
+namespace {
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+}  // namespace
+
+double cli_number(std::string_view option, const std::string& text, double lo, double hi,
+                  std::string_view unit) {
+  // Appended piecewise: GCC 12's -Wrestrict misfires on chained string + here.
+  std::string range = "must be a finite number in [";
+  range += fmt(lo);
+  range += ", ";
+  range += fmt(hi);
+  range += "]";
+  if (!unit.empty()) {
+    range += ' ';
+    range += unit;
+  }
+  double v = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < lo || v > hi)
+    throw UsageError(std::string(option) + ": " + range + ", got '" + text + "'");
+  return v;
+}
+
+long long cli_integer(std::string_view option, const std::string& text, long long lo, long long hi) {
+  long long v = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end || v < lo || v > hi)
+    throw UsageError(std::string(option) + ": must be an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + text + "'");
+  return v;
+}
+
+void check_output_file(std::string_view option, const std::string& path) {
+  if (path.empty()) throw UsageError(std::string(option) + ": empty path");
+  const std::string why = output_path_problem(path);
+  if (!why.empty())
+    throw UsageError(std::string(option) + ": refusing to write '" + path + "': it is " + why +
+                     " (footfall writes only new files or replaces regular files)");
+}
+
+void check_output_dir(std::string_view option, const std::string& path) {
+  if (path.empty()) return;
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return;  // created when needed
+    throw UsageError(std::string(option) + ": cannot use '" + path + "': " + std::strerror(errno));
+  }
+  if (!S_ISDIR(st.st_mode))
+    throw UsageError(std::string(option) + ": '" + path + "' is " + describe_stat(st) +
+                     (S_ISREG(st.st_mode) ? "a regular file" : "") + ", not a directory");
+}
+
+void check_input_file(std::string_view option, const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0)
+    throw UsageError(std::string(option) + ": cannot read '" + path + "': " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode))
+    throw UsageError(std::string(option) + ": '" + path + "' is " + describe_stat(st) +
+                     ", not a regular file");
+}
+
+void check_input_dir(std::string_view option, const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0)
+    throw UsageError(std::string(option) + ": cannot read '" + path + "': " + std::strerror(errno));
+  if (!S_ISDIR(st.st_mode))
+    throw UsageError(std::string(option) + ": '" + path + "' is " + describe_stat(st) +
+                     (S_ISREG(st.st_mode) ? "a regular file" : "") + ", not a directory");
+}
+
+}  // namespace footfall::scenarios

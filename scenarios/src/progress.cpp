@@ -1,0 +1,65 @@
+#include "footfall/scenarios/progress.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+
+namespace footfall::scenarios {
+
+bool progress_wanted(int flag) {
+  if (flag != 0) return flag > 0;
+  return ::isatty(STDERR_FILENO) != 0;
+}
+
+ProgressLine::ProgressLine(std::string label, long long total, double dt, bool enabled,
+                           std::FILE* out)
+    : label_(std::move(label)), total_(total), dt_(dt), tty_(::isatty(::fileno(out)) != 0),
+      out_(out) {
+  if (enabled) thread_ = std::thread([this] { loop(); });
+}
+
+ProgressLine::~ProgressLine() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+std::string ProgressLine::format(const std::string& label, long long done, long long total,
+                                 double dt, double wall_s) {
+  const double rate = wall_s > 0 ? static_cast<double>(done) / wall_s : 0.0;
+  char eta[48] = "";
+  if (rate > 0) std::snprintf(eta, sizeof eta, ", ~%.1f s left", static_cast<double>(total - done) / rate);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: %lld/%lld samples, t = %.3f s, %.0f samples/s%s",
+                label.c_str(), done, total, static_cast<double>(done) * dt, rate, eta);
+  return buf;
+}
+
+void ProgressLine::loop() {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  auto next = t0 + std::chrono::seconds(1);
+  const auto period = tty_ ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000);
+  std::unique_lock<std::mutex> lock(mu_);
+  while (!cv_.wait_until(lock, next, [this] { return stop_; })) {
+    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+    const std::string line = format(label_, done_.load(std::memory_order_relaxed), total_, dt_, wall);
+    if (tty_)
+      std::fprintf(out_, "\r%s\033[K", line.c_str());
+    else
+      std::fprintf(out_, "%s\n", line.c_str());
+    std::fflush(out_);
+    drawn_ = true;
+    next += period;
+  }
+  if (drawn_ && tty_) {
+    std::fputs("\r\033[K", out_);
+    std::fflush(out_);
+  }
+}
+
+}  // namespace footfall::scenarios
