@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "test_util.hpp"
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/suite.hpp"
@@ -22,21 +23,8 @@ namespace footfall::scenarios {
 namespace {
 
 namespace fsys = std::filesystem;
-
-fsys::path fresh_dir(const std::string& tag) {
-  const fsys::path p = fsys::temp_directory_path() / ("footfall_fault_integ_" + tag + "_" +
-                                                      std::to_string(::getpid()));
-  fsys::remove_all(p);
-  fsys::create_directories(p);
-  return p;
-}
-
-std::string slurp(const fsys::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::fresh_dir;  // tests/scenarios/test_util.hpp
+using test::slurp;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;

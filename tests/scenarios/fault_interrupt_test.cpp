@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "test_util.hpp"
 #include "footfall/scenarios/interrupt.hpp"
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/suite.hpp"
@@ -29,21 +30,8 @@ namespace footfall::scenarios {
 namespace {
 
 namespace fsys = std::filesystem;
-
-fsys::path fresh_dir(const std::string& tag) {
-  const fsys::path p = fsys::temp_directory_path() /
-                       ("footfall_fault_intr_" + tag + "_" + std::to_string(::getpid()));
-  fsys::remove_all(p);
-  fsys::create_directories(p);
-  return p;
-}
-
-std::string slurp(const fsys::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::fresh_dir;  // tests/scenarios/test_util.hpp
+using test::slurp;
 
 void write_scenario(const fsys::path& dir, int i, int seed) {
   std::ofstream(dir / ("s" + std::to_string(i) + ".yaml"))

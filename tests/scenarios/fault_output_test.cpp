@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "test_util.hpp"
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "footfall/scenarios/simulation.hpp"
@@ -28,21 +29,8 @@ namespace footfall::scenarios {
 namespace {
 
 namespace fsys = std::filesystem;
-
-fsys::path fresh_dir(const std::string& tag) {
-  const fsys::path p = fsys::temp_directory_path() /
-                       ("footfall_fault_out_" + tag + "_" + std::to_string(::getpid()));
-  fsys::remove_all(p);
-  fsys::create_directories(p);
-  return p;
-}
-
-std::string slurp(const fsys::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::fresh_dir;  // tests/scenarios/test_util.hpp
+using test::slurp;
 
 struct DiskBudget {  // the simulated full disk, always switched off again
   explicit DiskBudget(long long bytes) { set_simulated_disk_budget(bytes); }

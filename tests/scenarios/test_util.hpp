@@ -1,0 +1,89 @@
+// Helpers shared by the scenarios tests that work on files and spawn the built `footfall`
+// command line (FOOTFALL_CLI, set by tests/scenarios/CMakeLists.txt).
+#pragma once
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <fcntl.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace footfall::scenarios::test {
+
+namespace fsys = std::filesystem;
+
+// A new, empty directory of this process under the system's temporary directory.
+inline fsys::path fresh_dir(const std::string& tag) {
+  const fsys::path p =
+      fsys::temp_directory_path() / ("footfall_" + tag + "_" + std::to_string(::getpid()));
+  fsys::remove_all(p);
+  fsys::create_directories(p);
+  return p;
+}
+
+// The whole file ("" when it cannot be read).
+inline std::string slurp(const fsys::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+#ifdef FOOTFALL_CLI
+struct CliRun {
+  int exit_code = -1;  // 1000 + N: killed by signal N; -1: could not start
+  std::string out, err;
+};
+
+// Runs `footfall args...` with stdout/stderr into files in `log_dir`; kills it after
+// `timeout_s` (then exit_code = 1000 + SIGKILL).
+inline CliRun run_cli(const std::vector<std::string>& args, const fsys::path& log_dir,
+                      double timeout_s = 60) {
+  std::vector<std::string> argv_s = {FOOTFALL_CLI};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const fsys::path out = log_dir / "cli_out.txt", err = log_dir / "cli_err.txt";
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  CliRun r;
+  if (rc != 0) return r;
+  const auto t0 = std::chrono::steady_clock::now();
+  int st = 0;
+  for (;;) {
+    const pid_t w = ::waitpid(pid, &st, WNOHANG);
+    if (w == pid) break;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > timeout_s) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &st, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 1000 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fsys::remove(out);
+  fsys::remove(err);
+  return r;
+}
+#endif
+
+}  // namespace footfall::scenarios::test
