@@ -225,7 +225,8 @@ void check_output_dir(std::string_view option, const std::string& path) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) {
     if (errno == ENOENT) return;  // created when needed
-    throw UsageError(std::string(option) + ": cannot use '" + path + "': " + std::strerror(errno));
+    throw UsageError(std::string(option) + ": cannot create output directory '" + path + "': " +
+                     std::strerror(errno));
   }
   if (!S_ISDIR(st.st_mode))
     throw UsageError(std::string(option) + ": '" + path + "' is " + describe_stat(st) +

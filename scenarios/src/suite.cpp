@@ -10,6 +10,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -918,7 +919,27 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
     err.flush();
   }
 
-  auto worker = [&] {
+  // Samples: of all runs to do, of the finished ones, and live per worker (progress only).
+  long long samples_total = 0;
+  for (const size_t i : order)
+    samples_total += run_sample_count(jobs[i].file->config.duration, jobs[i].file->config.dt);
+  std::atomic<long long> samples_finished{0};
+  std::vector<std::atomic<long long>> samples_live(static_cast<size_t>(threads));
+  const auto samples_text = [&] {
+    long long s_done = samples_finished.load();
+    for (auto& a : samples_live) s_done += a.load(std::memory_order_relaxed);
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "  %lld/%lld samples", s_done, samples_total);
+    std::string t = buf;
+    if (s_done > 0 && el > 0) {
+      std::snprintf(buf, sizeof buf, ", ~%.0f s left",
+                    el * static_cast<double>(samples_total - s_done) / static_cast<double>(s_done));
+      t += buf;
+    }
+    return t;
+  };
+  auto worker = [&](int slot) {
     for (;;) {
       if (stop_requested() != 0) return;  // start nothing new
       const size_t i = next.fetch_add(1);
@@ -936,7 +957,7 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
       std::string error;
       bool threw = false;
       try {
-        res = run_simulation(cfg, opt.stop);
+        res = run_simulation(cfg, opt.stop, &samples_live[static_cast<size_t>(slot)]);
       } catch (const std::exception& e) {
         error = e.what();
         threw = true;
@@ -1003,6 +1024,7 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
         rerun_error = error;
         rerun_state = state;
       }
+      samples_finished += samples_live[static_cast<size_t>(slot)].exchange(0) + 1;
       std::lock_guard<std::mutex> lock(mu);
       for (auto& w : written) rep.written.push_back(std::move(w));
       if (!out_error.empty() && rep.output_error.empty()) rep.output_error = out_error;
@@ -1021,15 +1043,48 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
                       std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(),
                       done, order.size(), el, name.c_str(),
                       state == RunState::kInterrupted ? "interrupted" : ok ? "ok" : "FAIL");
-        err << buf << (tty ? "" : "\n");
+        err << buf << samples_text() << (tty ? "\033[K" : "\n");
         err.flush();
       }
     }
   };
   std::vector<std::thread> pool;
   pool.reserve(threads);
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
+  // Between run ends, the bar's sample count is redrawn (terminal: every 0.25 s after 1 s;
+  // otherwise every 5 s). It only reads counters: no result depends on it.
+  std::mutex tick_mu;
+  std::condition_variable tick_cv;
+  bool tick_stop = false;
+  std::thread ticker;
+  if (opt.progress)
+    ticker = std::thread([&] {
+      auto next = wall0 + std::chrono::seconds(1);
+      std::unique_lock<std::mutex> tl(tick_mu);
+      while (!tick_cv.wait_until(tl, next, [&] { return tick_stop; })) {
+        next += tty ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000);
+        std::lock_guard<std::mutex> lock(mu);
+        constexpr int kBar = 24;
+        const int filled = static_cast<int>(kBar * done / std::max<size_t>(1, order.size()));
+        const double el =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s[%s%s] %zu/%zu %5.1f s ", tty ? "\r" : "",
+                      std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(),
+                      done, order.size(), el);
+        err << buf << samples_text() << (tty ? "\033[K" : "\n");
+        err.flush();
+      }
+    });
   for (auto& t : pool) t.join();
+  if (ticker.joinable()) {
+    {
+      std::lock_guard<std::mutex> tl(tick_mu);
+      tick_stop = true;
+    }
+    tick_cv.notify_all();
+    ticker.join();
+  }
   if (opt.progress && tty) err << "\n";
   // Interrupted only if the signal cost something (a run stopped or never started); one that
   // arrives after the last run finished changes nothing.

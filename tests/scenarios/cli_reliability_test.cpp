@@ -369,5 +369,26 @@ TEST(CliReliability, ProgressChangesNoOutput) {
             "trot: 2000/6001 samples, t = 2.000 s, 1000 samples/s, ~4.0 s left");
 }
 
+// Issue item 6, `run` of one file: its bar (runs and samples) is drawn while the run goes, not
+// only at its end; the trace is byte-identical with and without it.
+TEST(CliReliability, RunBarCountsSamplesWhileRunning) {
+  const fsys::path dir = fresh_dir("cli_run_bar");
+  std::ofstream(dir / "p.yaml") << "name: p\nduration: 3\nsettle: 1\n";
+  const auto run = [&](const char* flag, const char* out) {
+    return run_cli({"run", (dir / "p.yaml").string(), flag, "--traces", "--out", (dir / out).string()},
+                   dir, 120);
+  };
+  const CliRun with = run("--progress", "a");
+  const CliRun without = run("--no-progress", "b");
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  // A tick line after 1 s of wall time: no run finished yet, samples counted.
+  EXPECT_TRUE(contains(with.err, "] 0/1 ")) << with.err;
+  EXPECT_TRUE(contains(with.err, "/3001 samples")) << with.err;
+  EXPECT_TRUE(without.err.empty()) << without.err;
+  EXPECT_EQ(slurp(dir / "a" / "p.timed.csv"), slurp(dir / "b" / "p.timed.csv"));
+  EXPECT_FALSE(slurp(dir / "a" / "p.timed.csv").empty());
+}
+
 }  // namespace
 }  // namespace footfall::scenarios

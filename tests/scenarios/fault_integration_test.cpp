@@ -165,11 +165,12 @@ TEST(IntegrationFault, SuiteMarksTheFailedRunIncompleteAndKeepsTheOthers) {
 }
 
 // The command line: non-zero exit, the time and the reason on stderr, the trace written with
-// the incomplete trailer.
+// the incomplete trailer. (The stiffest contact the command line accepts, 1e8 N/m, with at most
+// 20 CVODE steps per sample: the 1e15 N/m used before is now refused as out of range, exit 2.)
 TEST(IntegrationFault, CommandLineExitsNonZeroWithTimeAndReason) {
   const fsys::path dir = fresh_dir("cli");
   const std::string csv = (dir / "trace.csv").string();
-  const std::string cmd = std::string(FOOTFALL_CLI) + " trot --duration 0.5 --settle 0.1 --contact-stiffness 1e15 --out " +
+  const std::string cmd = std::string(FOOTFALL_CLI) + " trot --duration 0.5 --settle 0.1 --contact-stiffness 1e8 --max-steps 20 --out " +
                           csv + " > " + (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));

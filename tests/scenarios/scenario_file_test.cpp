@@ -383,12 +383,14 @@ TEST(ScenarioFile, HugeMapsAreLinear) {
 TEST(ScenarioFile, SizeLimit) {
   std::string msg = error_of(std::string(kMaxScenarioBytes + 1, '#'));
   EXPECT_NE(msg.find("t.yaml: larger than the limit of 1048576 bytes"), std::string::npos) << msg;
-  // A file that never ends is read only up to the limit (it used to be read until memory ran out).
+  // A file that never ends (it used to be read until memory ran out) is now refused before it
+  // is opened: only regular files are read (issue "Reliability" item 5; the read itself is
+  // still bounded to the limit + 1 byte).
   try {
     (void)load_scenario_file("/dev/zero");
     ADD_FAILURE() << "/dev/zero loaded";
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/zero: larger than the limit"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file"), std::string::npos)
         << e.what();
   }
 }
