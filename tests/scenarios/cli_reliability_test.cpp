@@ -350,20 +350,20 @@ TEST(CliReliability, SampleCountsAreBounded) {
 // non-terminal stderr (the default) print none.
 TEST(CliReliability, ProgressChangesNoOutput) {
   const fsys::path dir = fresh_dir("cli_progress");
-  const auto a = dir / "a.csv", b = dir / "b.csv", c = dir / "c.csv";
-  // Long enough to draw (> 1 s wall), short enough for the test.
-  const CliRun with = run_cli({"stand", "--duration", "6", "--progress", "--out", a.string()}, dir, 120);
-  const CliRun without = run_cli({"stand", "--duration", "6", "--no-progress", "--out", b.string()}, dir, 120);
-  const CliRun dflt = run_cli({"stand", "--duration", "6", "--out", c.string()}, dir, 120);
+  const auto a = dir / "a.csv", c = dir / "c.csv";
+  // Long enough to draw (> 1 s wall even on an idle machine: stand runs ~10x real time).
+  const CliRun with = run_cli({"stand", "--duration", "25", "--progress", "--out", a.string()}, dir, 300);
+  const CliRun dflt = run_cli({"stand", "--duration", "25", "--out", c.string()}, dir, 300);
+  const CliRun off = run_cli({"stand", "--duration", "2", "--progress", "--no-progress"}, dir, 300);
   ASSERT_EQ(with.exit_code, 0) << with.err;
-  ASSERT_EQ(without.exit_code, 0) << without.err;
   ASSERT_EQ(dflt.exit_code, 0) << dflt.err;
-  EXPECT_EQ(slurp(a), slurp(b));
+  ASSERT_EQ(off.exit_code, 0) << off.err;
   EXPECT_EQ(slurp(a), slurp(c));
+  EXPECT_FALSE(slurp(a).empty());
   EXPECT_TRUE(contains(with.err, "stand: ")) << "no progress drawn: " << with.err;
-  EXPECT_TRUE(contains(with.err, "/6001 samples, t = ")) << with.err;
-  EXPECT_TRUE(without.err.empty()) << without.err;
+  EXPECT_TRUE(contains(with.err, "/25001 samples, t = ")) << with.err;
   EXPECT_TRUE(dflt.err.empty()) << "stderr is a file, not a terminal: " << dflt.err;
+  EXPECT_TRUE(off.err.empty()) << off.err;
   // The line: samples, simulated time, rate, time left (a closed form of the inputs).
   EXPECT_EQ(ProgressLine::format("trot", 2000, 6001, 1e-3, 2.0),
             "trot: 2000/6001 samples, t = 2.000 s, 1000 samples/s, ~4.0 s left");
