@@ -834,6 +834,24 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
     rep.determinism_run = rep.runs[pick].run_name;
   }
 
+  // Every output path of the run is a new file or a regular file (output.hpp); a FIFO, device,
+  // link or directory under an output's name is refused before anything runs or is removed.
+  if (!opt.out_dir.empty()) {
+    std::vector<std::string> names = {"summary.json"};
+    for (const RunReport& r : rep.runs)
+      for (const char* ext : {".json", ".csv"}) names.push_back(output_stem(r) + ext);
+    for (const std::string& n : names) {
+      const std::string path = (fsys::path(opt.out_dir) / n).string();
+      if (const std::string why = output_path_problem(path); !why.empty())
+        rep.file_errors.push_back("--out: refusing to write '" + path + "': it is " + why +
+                                  " (footfall writes only new files or replaces regular files)");
+    }
+    if (!rep.file_errors.empty()) {
+      for (const auto& e : rep.file_errors) err << "footfall: error: " << e << "\n";
+      return finish(kExitBadInput);
+    }
+  }
+
   // 3. The output directory: created, cleaned of stale temporaries; --fresh removes every
   // earlier output; otherwise complete results with the same key are resumed and every
   // other run's earlier outputs are removed before it runs.

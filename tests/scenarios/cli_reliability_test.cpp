@@ -145,6 +145,26 @@ TEST(CliReliability, AtomicFileRefusesNonRegularTargets) {
   EXPECT_EQ(entries(dir), (std::vector<std::string>{"f", "late"})) << "temporary left behind";
 }
 
+// Issue item 1 for `run --out DIR`: a special file under an output's name inside the
+// directory is refused before the run (and not removed by the resume clean-up).
+TEST(CliReliability, RunOutputDirEntriesThatAreNotRegularFilesAreRefused) {
+  const fsys::path dir = fresh_dir("cli_outdir"), out = dir / "out";
+  std::ofstream(dir / "q.yaml") << "name: q\nduration: 0.5\nsettle: 0.1\n";
+  fsys::create_directories(out);
+  ASSERT_EQ(::mkfifo((out / "q.timed.json").c_str(), 0644), 0);
+  fsys::create_symlink(dir / "q.yaml", out / "summary.json");
+  const auto names_before = entries(out);
+  const CliRun r = run_cli({"run", (dir / "q.yaml").string(), "--out", out.string(), "--no-progress"}, dir, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "refusing to write '" + (out / "q.timed.json").string() + "': it is a FIFO"))
+      << r.err;
+  EXPECT_TRUE(contains(r.err, "refusing to write '" + (out / "summary.json").string() + "': it is a symbolic link"))
+      << r.err;
+  EXPECT_EQ(entries(out), names_before);
+  EXPECT_TRUE(fsys::is_fifo(out / "q.timed.json"));
+  EXPECT_TRUE(fsys::is_symlink(out / "summary.json"));
+}
+
 // Issue item 2: the table-driven test. Every option that sets a scenario key gets values out
 // of any range, NaN, inf and the wrong type; each exits 2 naming the option and its key, the
 // message being the scenario parser's own.
