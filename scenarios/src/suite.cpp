@@ -842,9 +842,14 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
       for (const char* ext : {".json", ".csv"}) names.push_back(output_stem(r) + ext);
     for (const std::string& n : names) {
       const std::string path = (fsys::path(opt.out_dir) / n).string();
-      if (const std::string why = output_path_problem(path); !why.empty())
-        rep.file_errors.push_back("--out: refusing to write '" + path + "': it is " + why +
-                                  " (footfall writes only new files or replaces regular files)");
+      const std::string why = output_path_problem(path);
+      if (why.empty()) continue;
+      std::string e = "--out: refusing to write '";
+      e += path;
+      e += "': it is ";
+      e += why;
+      e += " (footfall writes only new files or replaces regular files)";
+      rep.file_errors.push_back(std::move(e));
     }
     if (!rep.file_errors.empty()) {
       for (const auto& e : rep.file_errors) err << "footfall: error: " << e << "\n";
