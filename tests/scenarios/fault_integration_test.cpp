@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "test_util.hpp"
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/suite.hpp"
@@ -22,21 +23,8 @@ namespace footfall::scenarios {
 namespace {
 
 namespace fsys = std::filesystem;
-
-fsys::path fresh_dir(const std::string& tag) {
-  const fsys::path p = fsys::temp_directory_path() / ("footfall_fault_integ_" + tag + "_" +
-                                                      std::to_string(::getpid()));
-  fsys::remove_all(p);
-  fsys::create_directories(p);
-  return p;
-}
-
-std::string slurp(const fsys::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::fresh_dir;  // tests/scenarios/test_util.hpp
+using test::slurp;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -177,11 +165,12 @@ TEST(IntegrationFault, SuiteMarksTheFailedRunIncompleteAndKeepsTheOthers) {
 }
 
 // The command line: non-zero exit, the time and the reason on stderr, the trace written with
-// the incomplete trailer.
+// the incomplete trailer. (The stiffest contact the command line accepts, 1e8 N/m, with at most
+// 20 CVODE steps per sample: the 1e15 N/m used before is now refused as out of range, exit 2.)
 TEST(IntegrationFault, CommandLineExitsNonZeroWithTimeAndReason) {
   const fsys::path dir = fresh_dir("cli");
   const std::string csv = (dir / "trace.csv").string();
-  const std::string cmd = std::string(FOOTFALL_CLI) + " trot --duration 0.5 --settle 0.1 --contact-stiffness 1e15 --out " +
+  const std::string cmd = std::string(FOOTFALL_CLI) + " trot --duration 0.5 --settle 0.1 --contact-stiffness 1e8 --max-steps 20 --out " +
                           csv + " > " + (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
