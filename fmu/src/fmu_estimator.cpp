@@ -40,6 +40,14 @@ FmuEstimator::FmuEstimator(std::shared_ptr<const Fmu> fmu, const estimator::Esti
 
 FmuEstimator::~FmuEstimator() = default;
 
+void FmuEstimator::set_rotor_model(model::RotorModel rotors) {
+  if (initialized_) throw FmuError("FmuEstimator: the rotor model is set before the first sample");
+  FmuInstance& in = *instance_;
+  const std::uint32_t vr = in.vr("rotor_model");
+  const auto v = static_cast<std::int32_t>(rotors);
+  in.check(in.set_int32(&vr, 1, &v, 1), "setting parameter rotor_model");
+}
+
 void FmuEstimator::add_vrs(std::vector<std::uint32_t>& vrs, const char* name, int n,
                            int cols) const {
   const ModelDescription& md = fmu_->description();

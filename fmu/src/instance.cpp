@@ -350,6 +350,15 @@ void Instance::load_start_values() {
   }
 }
 
+model::RotorModel Instance::rotor_model_from(const I32Values& i32) {
+  const int m = i32[slot(Var::kRotorModel)];
+  if (m < 0 || m > 2) {
+    throw std::invalid_argument("parameter rotor_model = " + std::to_string(m) +
+                                " must be 0 (exact), 1 (armature) or 2 (lumped)");
+  }
+  return static_cast<model::RotorModel>(m);
+}
+
 estimator::EstimatorParams Instance::params_from_values() const {
   return params_from(f64_, i32_, b_);
 }
@@ -392,6 +401,13 @@ estimator::EstimatorParams Instance::params_from(const F64Values& f64, const I32
   p.fsm.search_timeout_s = f(Var::kSearchTimeout);
   p.fsm.start_in_stance = b[slot(Var::kStartInStance)];
   p.fsm.log_capacity = i32[slot(Var::kLogCapacity)];
+  p.fsm.hold_every_contact = b[slot(Var::kHoldEveryContact)];
+  p.friction_compensation.enabled = b[slot(Var::kFrictionCompensation)];
+  p.friction_compensation.damping = f(Var::kFrictionDamping);
+  p.friction_compensation.dry = f(Var::kFrictionDry);
+  p.friction_compensation.velocity = f(Var::kFrictionVelocity);
+  p.friction_compensation.scale = f(Var::kFrictionScale);
+  rotor_model_from(i32);  // validates
   return p;
 }
 
@@ -414,7 +430,13 @@ void Instance::ensure_pipeline() {
     throw std::invalid_argument("parameter gravity = " + fmt_double(gravity) +
                                 " must be in [0, 100] m/s2");
   }
-  pipeline_ = std::make_unique<InProcessEstimator>(*robot_, params_from_values(), gravity);
+  const estimator::EstimatorParams params = params_from_values();
+  const model::RotorModel rotors = rotor_model_from(i32_);
+  pipeline_ = rotors == model::RotorModel::kLumped
+                  ? std::make_unique<InProcessEstimator>(
+                        model::approximate_rotors(*robot_, model::RotorModel::kLumped), params,
+                        gravity)
+                  : std::make_unique<InProcessEstimator>(*robot_, params, gravity, rotors);
 }
 
 SensorSample Instance::sample_from_inputs() const {

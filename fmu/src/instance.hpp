@@ -170,6 +170,7 @@ class Instance {
   using StringValues = std::array<std::string, type_count(VarType::kString)>;
   static estimator::EstimatorParams params_from(const F64Values& f64, const I32Values& i32,
                                                 const BoolValues& b);  // throws on bad values
+  static model::RotorModel rotor_model_from(const I32Values& i32);  // throws on a bad value
   struct ParsedState {
     std::uint32_t mode = 0;
     double t_start = 0.0, t_comm = 0.0, t_stop = 0.0;

@@ -24,8 +24,9 @@ bool assemble_state(const SensorSample& s, Eigen::VectorXd& q, Eigen::VectorXd& 
 }
 
 InProcessEstimator::InProcessEstimator(const model::RobotDescription& robot,
-                                       const estimator::EstimatorParams& params, double gravity)
-    : terms_(robot, gravity),
+                                       const estimator::EstimatorParams& params, double gravity,
+                                       model::RotorModel rotors)
+    : terms_(robot, gravity, rotors),
       estimator_(params),
       q_(Eigen::VectorXd::Zero(19)),
       u_(Eigen::VectorXd::Zero(18)),

@@ -47,7 +47,8 @@ double output_value(const estimator::EstimatorOutput& out, Var id, int e) {
 }
 
 std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p, double gravity,
-                                             const std::string& urdf) {
+                                             const std::string& urdf, model::RotorModel rotors) {
+  const auto& fc = p.friction_compensation;
   const auto& ph = p.contact.phase;
   std::vector<ParameterValue> v = {
       {Var::kObserverKind, static_cast<double>(static_cast<int>(p.observer.kind)), {}},
@@ -79,6 +80,13 @@ std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p
       {Var::kGravity, gravity, {}},
       {Var::kUrdf, 0.0, urdf},
       {Var::kSigmaValid, p.force_map.sigma_valid_m, {}},
+      {Var::kHoldEveryContact, p.fsm.hold_every_contact ? 1.0 : 0.0, {}},
+      {Var::kFrictionCompensation, fc.enabled ? 1.0 : 0.0, {}},
+      {Var::kFrictionDamping, fc.damping, {}},
+      {Var::kFrictionDry, fc.dry, {}},
+      {Var::kFrictionVelocity, fc.velocity, {}},
+      {Var::kFrictionScale, fc.scale, {}},
+      {Var::kRotorModel, static_cast<double>(static_cast<int>(rotors)), {}},
   };
   return v;
 }

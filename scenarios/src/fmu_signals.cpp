@@ -84,11 +84,8 @@ std::vector<std::string> write_fmu_signals(const SimulationConfig& cfg, const Si
   // The in-process estimator as the master loop builds it (simulation.cpp): the estimator's
   // robot, its parameters, starting in stance.
   const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
-  const fm::RobotDescription robot =
-      fm::apply_mismatch(fm::load_quadruped(urdf, cfg.legs), cfg.mismatch);
-  fe::EstimatorParams params = cfg.estimator;
-  params.fsm.start_in_stance = true;
-  fmu::InProcessEstimator est(robot, params);
+  fmu::InProcessEstimator est = loop_estimator(cfg, fm::load_quadruped(urdf, cfg.legs));
+  const fe::EstimatorParams& params = est.estimator().params();
 
   const std::string base = (std::filesystem::path(dir) / stem).string();
   AtomicFile in2(base + ".fmi2.csv"), in3(base + ".fmi3.csv"), outs(base + ".outputs.csv"),
@@ -107,7 +104,8 @@ std::vector<std::string> write_fmu_signals(const SimulationConfig& cfg, const Si
               [&](fmu::Var id, int e) { return fmu::output_value(o, id, e); });
   }
   pars.stream() << "# FMU parameters of run '" << cfg.name << "' (name = value)\n";
-  for (const fmu::ParameterValue& p : fmu::parameter_values(params, fmu::kDefaultGravity, std::string(fmu::kDefaultUrdf))) {
+  for (const fmu::ParameterValue& p : fmu::parameter_values(params, fmu::kDefaultGravity, std::string(fmu::kDefaultUrdf),
+                                                        cfg.estimator_rotors)) {
     const fmu::VariableDef& v = fmu::var(p.id);
     pars.stream() << v.name << " = "
                   << (v.type == fmu::VarType::kString ? p.text : num(p.number)) << "\n";

@@ -100,17 +100,32 @@ void SimulationConfig::validate() const {
     bad(e.what());
   }
   fe::validate(estimator);
-  if (estimator_rotors == model::RotorModel::kExact)
-    bad("estimator rotors: exact is not wired into the in-process estimator (use armature or lumped)");
-  if (estimator_backend != EstimatorBackend::kInProcess &&
-      (estimator.friction_compensation.enabled || estimator_rotors != model::RotorModel::kArmature))
-    bad("estimator: fmu has no friction compensation or rotor-model setting (in_process only)");
   try {
     fe::validate(state_estimator);
   } catch (const std::invalid_argument& e) {
     bad(e.what());
   }
   controller.validate();
+}
+
+fm::RobotDescription estimator_description(const SimulationConfig& cfg,
+                                           const fm::RobotDescription& robot) {
+  return fm::approximate_rotors(fm::apply_mismatch(robot, cfg.mismatch),
+                                cfg.estimator_rotors == fm::RotorModel::kLumped
+                                    ? fm::RotorModel::kLumped
+                                    : fm::RotorModel::kExact);
+}
+
+fmu::InProcessEstimator loop_estimator(const SimulationConfig& cfg,
+                                       const fm::RobotDescription& robot) {
+  fe::EstimatorParams params = cfg.estimator;
+  params.fsm.start_in_stance = true;  // the robot starts standing
+  // On a lumped description armature and exact have nothing left to act on.
+  const fm::RotorModel rotors = cfg.estimator_rotors == fm::RotorModel::kExact
+                                    ? fm::RotorModel::kExact
+                                    : fm::RotorModel::kArmature;
+  return fmu::InProcessEstimator(estimator_description(cfg, robot), params, fmu::kDefaultGravity,
+                                 rotors);
 }
 
 SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<int>* stop,
@@ -141,18 +156,17 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   est_params.fsm.start_in_stance = true;  // the robot starts standing
   // The in-process estimator's RigidBodyTerms use armature rotors on a description with rotors;
   // lumped rotors are removed from the description first.
-  const fm::RobotDescription estimator_robot = fm::approximate_rotors(
-      fm::apply_mismatch(robot, cfg.mismatch),
-      cfg.estimator_rotors == fm::RotorModel::kLumped ? fm::RotorModel::kLumped
-                                                      : fm::RotorModel::kExact);
+  const fm::RobotDescription estimator_robot = estimator_description(cfg, robot);
   std::unique_ptr<fmu::SensorEstimator> estimator;
   if (cfg.estimator_backend == EstimatorBackend::kInProcess) {
-    estimator = std::make_unique<fmu::InProcessEstimator>(estimator_robot, est_params);
+    estimator = std::make_unique<fmu::InProcessEstimator>(loop_estimator(cfg, robot));
   } else {
     const bool v3 = cfg.estimator_backend == EstimatorBackend::kFmi3;
     const std::string path =
         !cfg.fmu_path.empty() ? cfg.fmu_path : (v3 ? FOOTFALL_FMU3_PATH : FOOTFALL_FMU2_PATH);
-    estimator = std::make_unique<fmu::FmuEstimator>(path, est_params);
+    auto fmu_estimator = std::make_unique<fmu::FmuEstimator>(path, est_params);
+    fmu_estimator->set_rotor_model(cfg.estimator_rotors);  // the FMU lumps them itself
+    estimator = std::move(fmu_estimator);
   }
   fe::ObserverBank bank(cfg.estimator.observer.cutoff_hz, cfg.dt, plant_model.nu(),
                         cfg.estimator.force_map, cfg.estimator.friction_compensation);

@@ -198,10 +198,7 @@ TuneRun make_tune_run(const SimulationConfig& cfg, const SimulationResult& rec) 
                                 "' has no recorded estimator inputs (record_estimator_inputs)");
   // The estimator exactly as run_simulation builds it.
   const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
-  const fm::RobotDescription robot = fm::apply_mismatch(fm::load_quadruped(urdf, cfg.legs), cfg.mismatch);
-  fe::EstimatorParams params = cfg.estimator;
-  params.fsm.start_in_stance = true;
-  fmu::InProcessEstimator est(robot, params);
+  fmu::InProcessEstimator est = loop_estimator(cfg, fm::load_quadruped(urdf, cfg.legs));
 
   TuneRun run;
   run.name = cfg.name;

@@ -13,7 +13,8 @@
 namespace fs = footfall::scenarios;
 
 namespace {
-std::string run_to_csv(fs::EstimatorBackend backend, const std::string& name) {
+std::string run_to_csv(fs::EstimatorBackend backend, const std::string& name,
+                       void (*adjust)(fs::SimulationConfig&) = nullptr) {
   fs::SimulationConfig cfg;
   cfg.name = name;
   cfg.duration = 1.2;
@@ -21,6 +22,7 @@ std::string run_to_csv(fs::EstimatorBackend backend, const std::string& name) {
   cfg.controller.mode = footfall::control::ControlMode::kEventBased;
   cfg.controller.gait.t0_s = 0.1;
   cfg.estimator_backend = backend;
+  if (adjust != nullptr) adjust(cfg);
   const fs::SimulationResult r = fs::run_simulation(cfg);
   EXPECT_FALSE(r.locomotion.fell);
   const auto path = std::filesystem::temp_directory_path() / ("footfall_" + name + ".csv");
@@ -40,6 +42,26 @@ TEST(FmuInTheLoop, TraceIsByteIdenticalInProcessFmi2Fmi3) {
   ASSERT_GT(a.size(), 100000u);
   EXPECT_TRUE(a == b) << "FMI 2 trace differs from in-process";
   EXPECT_TRUE(a == c) << "FMI 3 trace differs from in-process";
+}
+
+// The estimator options that are FMU parameters too (friction compensation, the paper's hold
+// rule, the estimator's rotor model) reach the FMU: the traces stay byte-identical.
+TEST(FmuInTheLoop, EstimatorOptionsReachTheFmu) {
+  const auto options = [](fs::SimulationConfig& c) {
+    c.estimator.friction_compensation.enabled = true;
+    c.estimator.friction_compensation.scale = 0.8;
+    c.estimator.fsm.hold_every_contact = true;
+    c.estimator.fsm.t_delay_s = 0.005;
+    c.estimator_rotors = footfall::model::RotorModel::kLumped;
+  };
+  const std::string a = run_to_csv(fs::EstimatorBackend::kInProcess, "opt_inprocess", options);
+  const std::string b = run_to_csv(fs::EstimatorBackend::kFmi2, "opt_fmi2", options);
+  const std::string c = run_to_csv(fs::EstimatorBackend::kFmi3, "opt_fmi3", options);
+  ASSERT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == b) << "FMI 2 trace differs from in-process";
+  EXPECT_TRUE(a == c) << "FMI 3 trace differs from in-process";
+  EXPECT_NE(a, run_to_csv(fs::EstimatorBackend::kInProcess, "default_inprocess"))
+      << "the options should change the run";
 }
 
 TEST(FmuInTheLoop, RefusesMismatchAndForeignRobot) {

@@ -55,6 +55,9 @@ class FmuEstimator final : public SensorEstimator {
   // Deserializes and sets the FMU state (the FMI mode comes with it).
   void restore(const Snapshot& snapshot);
 
+  // The FMU's rotor_model parameter (default armature); only before the first update().
+  void set_rotor_model(model::RotorModel rotors);
+
   FmuInstance& instance() { return *instance_; }
   bool initialized() const { return initialized_; }
   std::uint64_t steps() const { return steps_; }

@@ -52,8 +52,10 @@ class SensorEstimator {
 // In-process: RigidBodyTerms + Estimator. Value type (a copy is a full snapshot).
 class InProcessEstimator final : public SensorEstimator {
  public:
+  // rotors: how RigidBodyTerms treats the URDF's rotors (armature: the reflected-inertia
+  // approximation; exact: spinning rotor bodies; see model/rigid_body_terms.hpp).
   InProcessEstimator(const model::RobotDescription& robot, const estimator::EstimatorParams& params,
-                     double gravity = 9.81);
+                     double gravity = 9.81, model::RotorModel rotors = model::RotorModel::kArmature);
 
   const estimator::EstimatorOutput& update(double t_s, const SensorSample& sample) override;
   const estimator::EstimatorOutput& output() const override { return estimator_.output(); }

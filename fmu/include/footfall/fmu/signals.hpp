@@ -27,7 +27,8 @@ struct ParameterValue {
   double number = 0.0;
   std::string text;
 };
-std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p, double gravity,
-                                             const std::string& urdf);
+std::vector<ParameterValue> parameter_values(
+    const estimator::EstimatorParams& p, double gravity, const std::string& urdf,
+    model::RotorModel rotors = model::RotorModel::kArmature);
 
 }  // namespace footfall::fmu

@@ -45,6 +45,8 @@ enum class Var : int {
   kMuC0, kVarC0, kMuC1, kVarC1, kMuCbar0, kVarCbar0, kMuCbar1, kVarCbar1,
   kMuZg, kVarZg, kMuFc, kVarFc, kVarW, kVarV1, kVarV2, kOnLevel, kOffLevel,
   kTDelay, kSearchTimeout, kStartInStance, kLogCapacity, kGravity, kUrdf, kSigmaValid,
+  kHoldEveryContact, kFrictionCompensation, kFrictionDamping, kFrictionDry, kFrictionVelocity,
+  kFrictionScale, kRotorModel,
   kCount
 };
 inline constexpr int kNumVars = static_cast<int>(Var::kCount);
@@ -122,7 +124,8 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
   {Var::kFHatW, "f_hat_W", 350, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 3}, "N",
    "Estimated force on each foot, World (x, y, z), per leg"},
   {Var::kMode, "mode", 370, Causality::kOutput, Variability::kDiscrete, VarType::kInt32, {4, 0}, "",
-   "Event-FSM mode per leg: 0 swing, 1 stance, 2 early contact, 3 late contact, 4 contact lost, 5 contact timeout"},
+   "Event-FSM mode per leg: 0 swing, 1 stance, 2 early contact, 3 late contact, 4 contact lost, 5 contact timeout, "
+   "6 touchdown (held for t_delay; only with fsm_hold_every_contact)"},
   {Var::kHoldFoot, "hold_foot", 380, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
    "Per leg: hold the current foot position"},
   {Var::kBalanceAvailable, "balance_available", 390, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {4, 0}, "",
@@ -204,6 +207,22 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
   {Var::kSigmaValid, "force_sigma_valid", 528, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
    "Below this smallest singular value of J_leg the foot force is flagged invalid (force_valid)",
    detail::kDefaults.force_map.sigma_valid_m},
+  {Var::kHoldEveryContact, "fsm_hold_every_contact", 529, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
+   "FSM: every touchdown (also on time or late) is held t_delay before balance (paper rule; off by default)",
+   detail::kDefaults.fsm.hold_every_contact ? 1.0 : 0.0},
+  {Var::kFrictionCompensation, "friction_compensation", 530, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
+   "Subtract nominal joint friction (viscous + smoothed Coulomb) from the observers' torque input",
+   detail::kDefaults.friction_compensation.enabled ? 1.0 : 0.0},
+  {Var::kFrictionDamping, "friction_damping", 531, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N.m.s/rad",
+   "Friction compensation: viscous coefficient b", detail::kDefaults.friction_compensation.damping},
+  {Var::kFrictionDry, "friction_dry", 532, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N.m",
+   "Friction compensation: Coulomb torque f_c", detail::kDefaults.friction_compensation.dry},
+  {Var::kFrictionVelocity, "friction_velocity", 533, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "rad/s",
+   "Friction compensation: tanh smoothing velocity v", detail::kDefaults.friction_compensation.velocity},
+  {Var::kFrictionScale, "friction_scale", 534, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Friction compensation: mismatch factor s on both terms", detail::kDefaults.friction_compensation.scale},
+  {Var::kRotorModel, "rotor_model", 535, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
+   "Estimator's rotor model from the URDF drives: 0 exact (spinning bodies), 1 armature, 2 lumped (no spin)", 1.0},
 }};
 // clang-format on
 

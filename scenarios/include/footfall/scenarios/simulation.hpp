@@ -37,6 +37,7 @@
 #include "footfall/estimator/estimator.hpp"
 #include "footfall/estimator/state_estimator.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/fmu/variables.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
@@ -230,6 +231,14 @@ long long run_sample_count(double duration, double dt);
 // `samples_done` (may be null): set to the number of samples simulated so far, for a progress
 // display polling it from another thread (it changes nothing else).
 // Throws std::invalid_argument on a bad config; runtime faults end the run instead (above).
+model::RobotDescription estimator_description(const SimulationConfig& cfg,
+                                              const model::RobotDescription& robot);
+// The estimator's model and the in-process estimator exactly as run_simulation builds them
+// from the plant's robot (cfg.mismatch, cfg.estimator_rotors; cfg.estimator starting in
+// stance), for replays of recorded estimator inputs (tune, --fmu-inputs).
+fmu::InProcessEstimator loop_estimator(const SimulationConfig& cfg,
+                                       const model::RobotDescription& robot);
+
 SimulationResult run_simulation(const SimulationConfig& config,
                                 const std::atomic<int>* stop = nullptr,
                                 std::atomic<long long>* samples_done = nullptr);
