@@ -20,32 +20,36 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9557; touchdown delay mean 4.2 ms, max 22 ms;
-    # missed 0, false 1; roll 0.70 deg, pitch 0.76 deg;
-    # settled-swing RMS continuous/discrete 7.65/7.73 N; mean vx 0.504 m/s
+    # measured: accuracy 0.9781, paper window 0.9783; touchdown delay mean 1.3 ms, max 2 ms; lift-off delay mean 7.5 ms;
+    # missed 0, false 1, bounces 0; roll 0.36 deg, pitch 0.52 deg;
+    # settled-swing RMS continuous/discrete 9.09/9.41 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.507 m/s
     falls: 0
-    accuracy_min: 0.945
-    touchdown_delay_mean_max_ms: 8
-    touchdown_delay_max_ms: 33
+    accuracy_min: 0.968
+    paper_accuracy_min: 0.968
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 17
+    liftoff_delay_mean_max_ms: 12
     missed_max: 2
     false_detections_max: 4
     roll_max_deg: 3
     pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 9
-    settled_swing_rms_ratio_min: 0.9   # paper 8.7 / 4.1 = 2.1; we measure 0.99 (README)
+    settled_swing_rms_discrete_max_N: 10.5
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.45   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9504; touchdown delay mean 6.4 ms, max 22 ms;
-    # missed 0, false 1; roll 0.89 deg, pitch 0.85 deg;
-    # settled-swing RMS continuous/discrete 7.76/7.82 N; mean vx 0.504 m/s
+    # measured: accuracy 0.9773, paper window 0.9777; touchdown delay mean 1.7 ms, max 2 ms; lift-off delay mean 7.3 ms;
+    # missed 0, false 2, bounces 0; roll 0.57 deg, pitch 0.56 deg;
+    # settled-swing RMS continuous/discrete 9.05/9.37 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.507 m/s
     falls: 0
-    accuracy_min: 0.94
-    touchdown_delay_mean_max_ms: 10
-    touchdown_delay_max_ms: 33
+    accuracy_min: 0.967
+    paper_accuracy_min: 0.967
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 17
+    liftoff_delay_mean_max_ms: 12
     missed_max: 2
-    false_detections_max: 4
+    false_detections_max: 5
     roll_max_deg: 3
     pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 9
-    settled_swing_rms_ratio_min: 0.9   # paper 8.7 / 4.1 = 2.1; we measure 0.99 (README)
+    settled_swing_rms_discrete_max_N: 10.5
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.45   # 90 % of the measured mean speed

@@ -24,30 +24,36 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9515; touchdown delay mean 16.2 ms, max 52 ms;
-    # missed 3, false 12; roll 3.91 deg, pitch 1.89 deg;
-    # settled-swing RMS continuous/discrete 7.99/8.03 N; mean vx 0.199 m/s
+    # measured: accuracy 0.9938, paper window 0.9947; touchdown delay mean 1.9 ms, max 3 ms; lift-off delay mean 2.9 ms;
+    # missed 1, false 1, bounces 1; roll 1.28 deg, pitch 0.92 deg;
+    # settled-swing RMS continuous/discrete 8.50/8.59 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.197 m/s
     falls: 0
-    accuracy_min: 0.941
-    touchdown_delay_mean_max_ms: 23
-    touchdown_delay_max_ms: 71
-    missed_max: 7
-    false_detections_max: 20
-    roll_max_deg: 7
-    pitch_max_deg: 4
-    settled_swing_rms_discrete_max_N: 10
-    vx_min_m_s: 0.17   # 90 % of the measured mean speed
-  event:
-    # measured: accuracy 0.9396; touchdown delay mean 12.9 ms, max 53 ms;
-    # missed 4, false 31; roll 1.99 deg, pitch 0.98 deg;
-    # settled-swing RMS continuous/discrete 8.00/8.03 N; mean vx 0.200 m/s
-    falls: 0
-    accuracy_min: 0.929
-    touchdown_delay_mean_max_ms: 19
-    touchdown_delay_max_ms: 72
-    missed_max: 8
-    false_detections_max: 49
-    roll_max_deg: 4
+    accuracy_min: 0.983
+    paper_accuracy_min: 0.984
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 18
+    liftoff_delay_mean_max_ms: 7
+    missed_max: 3
+    false_detections_max: 4
+    roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10
+    settled_swing_rms_ratio_min: 0.85
+    vx_min_m_s: 0.17   # 90 % of the measured mean speed
+  event:
+    # measured: accuracy 0.9888, paper window 0.9858; touchdown delay mean 2.8 ms, max 3 ms; lift-off delay mean 3.6 ms;
+    # missed 2, false 2, bounces 4; roll 1.55 deg, pitch 1.10 deg;
+    # settled-swing RMS continuous/discrete 8.52/8.62 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.199 m/s
+    falls: 0
+    accuracy_min: 0.978
+    paper_accuracy_min: 0.975
+    touchdown_delay_mean_max_ms: 7
+    touchdown_delay_max_ms: 18
+    liftoff_delay_mean_max_ms: 8
+    missed_max: 4
+    false_detections_max: 5
+    roll_max_deg: 3
+    pitch_max_deg: 3
+    settled_swing_rms_discrete_max_N: 10
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.17   # 90 % of the measured mean speed

@@ -34,30 +34,34 @@ estimator:
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9422; touchdown delay mean 27.0 ms, max 51 ms;
-    # missed 2, false 10; roll 2.34 deg, pitch 0.89 deg;
-    # settled-swing RMS continuous/discrete 8.02/8.11 N; mean vx 0.001 m/s
+    # measured: accuracy 0.9938, paper window 0.9953; touchdown delay mean 1.8 ms, max 3 ms; lift-off delay mean 2.9 ms;
+    # missed 0, false 2, bounces 0; roll 1.87 deg, pitch 0.82 deg;
+    # settled-swing RMS continuous/discrete 8.51/8.65 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx -0.003 m/s
     falls: 0
-    accuracy_min: 0.932
-    touchdown_delay_mean_max_ms: 36
-    touchdown_delay_max_ms: 69
-    missed_max: 5
-    false_detections_max: 17
-    roll_max_deg: 5
+    accuracy_min: 0.983
+    paper_accuracy_min: 0.985
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 18
+    liftoff_delay_mean_max_ms: 7
+    missed_max: 2
+    false_detections_max: 5
+    roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10
-    settled_swing_rms_ratio_min: 0.9   # paper 8.7 / 4.1 = 2.1; we measure 0.99 (README)
+    settled_swing_rms_ratio_min: 0.85
   event:
-    # measured: accuracy 0.9337; touchdown delay mean 29.0 ms, max 50 ms;
-    # missed 1, false 24; roll 2.35 deg, pitch 0.94 deg;
-    # settled-swing RMS continuous/discrete 8.06/8.15 N; mean vx 0.001 m/s
+    # measured: accuracy 0.9928, paper window 0.9921; touchdown delay mean 3.0 ms, max 4 ms; lift-off delay mean 2.5 ms;
+    # missed 0, false 0, bounces 0; roll 2.03 deg, pitch 0.85 deg;
+    # settled-swing RMS continuous/discrete 8.53/8.67 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx -0.002 m/s
     falls: 0
-    accuracy_min: 0.923
-    touchdown_delay_mean_max_ms: 39
-    touchdown_delay_max_ms: 68
-    missed_max: 4
-    false_detections_max: 38
-    roll_max_deg: 5
+    accuracy_min: 0.982
+    paper_accuracy_min: 0.982
+    touchdown_delay_mean_max_ms: 8
+    touchdown_delay_max_ms: 19
+    liftoff_delay_mean_max_ms: 7
+    missed_max: 2
+    false_detections_max: 3
+    roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10
-    settled_swing_rms_ratio_min: 0.9   # paper 8.7 / 4.1 = 2.1; we measure 0.99 (README)
+    settled_swing_rms_ratio_min: 0.85

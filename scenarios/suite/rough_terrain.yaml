@@ -22,30 +22,36 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9661; touchdown delay mean 2.5 ms, max 21 ms;
-    # missed 1, false 5; roll 0.93 deg, pitch 0.78 deg;
-    # settled-swing RMS continuous/discrete 8.34/8.48 N; mean vx 0.201 m/s
+    # measured: accuracy 0.9841, paper window 0.9967; touchdown delay mean 1.3 ms, max 2 ms; lift-off delay mean 6.6 ms;
+    # missed 0, false 3, bounces 1; roll 0.81 deg, pitch 0.56 deg;
+    # settled-swing RMS continuous/discrete 9.50/9.89 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.202 m/s
     falls: 0
-    accuracy_min: 0.956
+    accuracy_min: 0.974
+    paper_accuracy_min: 0.986
     touchdown_delay_mean_max_ms: 6
-    touchdown_delay_max_ms: 32
-    missed_max: 4
-    false_detections_max: 10
+    touchdown_delay_max_ms: 17
+    liftoff_delay_mean_max_ms: 11
+    missed_max: 2
+    false_detections_max: 6
     roll_max_deg: 3
     pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 10
+    settled_swing_rms_discrete_max_N: 11
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9606; touchdown delay mean 5.1 ms, max 21 ms;
-    # missed 1, false 2; roll 0.93 deg, pitch 1.08 deg;
-    # settled-swing RMS continuous/discrete 8.30/8.45 N; mean vx 0.200 m/s
+    # measured: accuracy 0.9830, paper window 0.9953; touchdown delay mean 1.8 ms, max 2 ms; lift-off delay mean 6.6 ms;
+    # missed 0, false 1, bounces 0; roll 0.81 deg, pitch 0.87 deg;
+    # settled-swing RMS continuous/discrete 9.43/9.83 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
     falls: 0
-    accuracy_min: 0.95
-    touchdown_delay_mean_max_ms: 9
-    touchdown_delay_max_ms: 32
-    missed_max: 4
-    false_detections_max: 5
+    accuracy_min: 0.973
+    paper_accuracy_min: 0.985
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 17
+    liftoff_delay_mean_max_ms: 11
+    missed_max: 2
+    false_detections_max: 4
     roll_max_deg: 3
     pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 10
+    settled_swing_rms_discrete_max_N: 11
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed

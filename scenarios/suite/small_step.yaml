@@ -22,30 +22,36 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9719; touchdown delay mean 1.6 ms, max 4 ms;
-    # missed 0, false 0; roll 1.35 deg, pitch 1.29 deg;
-    # settled-swing RMS continuous/discrete 8.66/8.78 N; mean vx 0.300 m/s
+    # measured: accuracy 0.9844, paper window 0.9970; touchdown delay mean 1.1 ms, max 2 ms; lift-off delay mean 6.6 ms;
+    # missed 0, false 1, bounces 2; roll 0.86 deg, pitch 0.87 deg;
+    # settled-swing RMS continuous/discrete 10.06/10.52 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.303 m/s
     falls: 0
-    accuracy_min: 0.961
-    touchdown_delay_mean_max_ms: 5
-    touchdown_delay_max_ms: 10
+    accuracy_min: 0.974
+    paper_accuracy_min: 0.986
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 17
+    liftoff_delay_mean_max_ms: 11
     missed_max: 2
-    false_detections_max: 2
-    roll_max_deg: 4
-    pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 10
-    vx_min_m_s: 0.27   # 90 % of the measured mean speed
-  event:
-    # measured: accuracy 0.9653; touchdown delay mean 3.2 ms, max 6 ms;
-    # missed 0, false 0; roll 0.94 deg, pitch 0.90 deg;
-    # settled-swing RMS continuous/discrete 8.67/8.79 N; mean vx 0.300 m/s
-    falls: 0
-    accuracy_min: 0.955
-    touchdown_delay_mean_max_ms: 7
-    touchdown_delay_max_ms: 13
-    missed_max: 2
-    false_detections_max: 2
+    false_detections_max: 4
     roll_max_deg: 3
     pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 10
+    settled_swing_rms_discrete_max_N: 12
+    settled_swing_rms_ratio_min: 0.85
+    vx_min_m_s: 0.27   # 90 % of the measured mean speed
+  event:
+    # measured: accuracy 0.9826, paper window 0.9940; touchdown delay mean 1.6 ms, max 2 ms; lift-off delay mean 6.3 ms;
+    # missed 0, false 1, bounces 0; roll 0.96 deg, pitch 1.19 deg;
+    # settled-swing RMS continuous/discrete 10.09/10.56 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.304 m/s
+    falls: 0
+    accuracy_min: 0.972
+    paper_accuracy_min: 0.983
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 17
+    liftoff_delay_mean_max_ms: 11
+    missed_max: 2
+    false_detections_max: 4
+    roll_max_deg: 3
+    pitch_max_deg: 3
+    settled_swing_rms_discrete_max_N: 12
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed

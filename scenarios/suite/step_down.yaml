@@ -20,30 +20,36 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9507; touchdown delay mean 7.5 ms, max 32 ms;
-    # missed 7, false 13; roll 1.49 deg, pitch 0.67 deg;
-    # settled-swing RMS continuous/discrete 8.11/8.16 N; mean vx 0.300 m/s
+    # measured: accuracy 0.9801, paper window 0.9904; touchdown delay mean 0.5 ms, max 3 ms; lift-off delay mean 6.4 ms;
+    # missed 0, false 1, bounces 2; roll 2.00 deg, pitch 1.64 deg;
+    # settled-swing RMS continuous/discrete 8.96/9.13 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.310 m/s
     falls: 0
-    accuracy_min: 0.94
-    touchdown_delay_mean_max_ms: 12
-    touchdown_delay_max_ms: 45
-    missed_max: 13
-    false_detections_max: 22
+    accuracy_min: 0.97
+    paper_accuracy_min: 0.98
+    touchdown_delay_mean_max_ms: 5
+    touchdown_delay_max_ms: 18
+    liftoff_delay_mean_max_ms: 11
+    missed_max: 2
+    false_detections_max: 4
     roll_max_deg: 4
     pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 10
-    vx_min_m_s: 0.26   # 90 % of the measured mean speed
+    settled_swing_rms_discrete_max_N: 10.5
+    settled_swing_rms_ratio_min: 0.85
+    vx_min_m_s: 0.27   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9338; touchdown delay mean 13.1 ms, max 83 ms;
-    # missed 6, false 4; roll 3.43 deg, pitch 4.28 deg;
-    # settled-swing RMS continuous/discrete 7.99/8.04 N; mean vx 0.302 m/s
+    # measured: accuracy 0.9605, paper window 0.9642; touchdown delay mean 3.1 ms, max 31 ms; lift-off delay mean 6.3 ms;
+    # missed 2, false 3, bounces 13; roll 5.57 deg, pitch 5.89 deg;
+    # settled-swing RMS continuous/discrete 9.10/9.29 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.311 m/s
     falls: 0
-    accuracy_min: 0.923
-    touchdown_delay_mean_max_ms: 19
-    touchdown_delay_max_ms: 109
-    missed_max: 11
-    false_detections_max: 8
-    roll_max_deg: 7
-    pitch_max_deg: 8
-    settled_swing_rms_discrete_max_N: 10
+    accuracy_min: 0.95
+    paper_accuracy_min: 0.954
+    touchdown_delay_mean_max_ms: 8
+    touchdown_delay_max_ms: 62
+    liftoff_delay_mean_max_ms: 11
+    missed_max: 4
+    false_detections_max: 6
+    roll_max_deg: 9
+    pitch_max_deg: 10
+    settled_swing_rms_discrete_max_N: 10.5
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed

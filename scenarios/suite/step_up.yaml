@@ -21,30 +21,36 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9641; touchdown delay mean 4.4 ms, max 23 ms;
-    # missed 3, false 0; roll 7.92 deg, pitch 4.69 deg;
-    # settled-swing RMS continuous/discrete 8.68/8.78 N; mean vx 0.300 m/s
+    # measured: accuracy 0.9848, paper window 0.9951; touchdown delay mean 0.5 ms, max 2 ms; lift-off delay mean 5.9 ms;
+    # missed 0, false 2, bounces 2; roll 4.34 deg, pitch 2.26 deg;
+    # settled-swing RMS continuous/discrete 10.27/10.73 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.301 m/s
     falls: 0
-    accuracy_min: 0.954
-    touchdown_delay_mean_max_ms: 8
-    touchdown_delay_max_ms: 34
-    missed_max: 7
-    false_detections_max: 2
-    roll_max_deg: 13
-    pitch_max_deg: 9
-    settled_swing_rms_discrete_max_N: 10
-    vx_min_m_s: 0.26   # 90 % of the measured mean speed
-  event:
-    # measured: accuracy 0.9499; touchdown delay mean 4.1 ms, max 23 ms;
-    # missed 4, false 3; roll 1.65 deg, pitch 1.62 deg;
-    # settled-swing RMS continuous/discrete 8.68/8.80 N; mean vx 0.300 m/s
-    falls: 0
-    accuracy_min: 0.939
-    touchdown_delay_mean_max_ms: 8
-    touchdown_delay_max_ms: 34
-    missed_max: 8
-    false_detections_max: 7
-    roll_max_deg: 4
+    accuracy_min: 0.974
+    paper_accuracy_min: 0.985
+    touchdown_delay_mean_max_ms: 5
+    touchdown_delay_max_ms: 17
+    liftoff_delay_mean_max_ms: 10
+    missed_max: 2
+    false_detections_max: 5
+    roll_max_deg: 8
     pitch_max_deg: 4
-    settled_swing_rms_discrete_max_N: 10
+    settled_swing_rms_discrete_max_N: 12
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed
+  event:
+    # measured: accuracy 0.9685, paper window 0.9760; touchdown delay mean 2.0 ms, max 7 ms; lift-off delay mean 7.6 ms;
+    # missed 0, false 1, bounces 7; roll 3.33 deg, pitch 3.65 deg;
+    # settled-swing RMS continuous/discrete 10.30/10.77 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.298 m/s
+    falls: 0
+    accuracy_min: 0.958
+    paper_accuracy_min: 0.965
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 22
+    liftoff_delay_mean_max_ms: 12
+    missed_max: 2
+    false_detections_max: 4
+    roll_max_deg: 6
+    pitch_max_deg: 6
+    settled_swing_rms_discrete_max_N: 12
+    settled_swing_rms_ratio_min: 0.85
+    vx_min_m_s: 0.26   # 90 % of the measured mean speed

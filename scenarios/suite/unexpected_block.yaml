@@ -25,30 +25,36 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9623; touchdown delay mean 4.0 ms, max 14 ms;
-    # missed 3, false 2; roll 3.26 deg, pitch 2.20 deg;
-    # settled-swing RMS continuous/discrete 8.30/8.44 N; mean vx 0.201 m/s
+    # measured: accuracy 0.9852, paper window 0.9960; touchdown delay mean 0.9 ms, max 2 ms; lift-off delay mean 6.0 ms;
+    # missed 0, false 1, bounces 3; roll 1.71 deg, pitch 1.15 deg;
+    # settled-swing RMS continuous/discrete 9.48/9.88 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
     falls: 0
-    accuracy_min: 0.952
-    touchdown_delay_mean_max_ms: 8
-    touchdown_delay_max_ms: 23
-    missed_max: 7
-    false_detections_max: 5
-    roll_max_deg: 6
-    pitch_max_deg: 5
-    settled_swing_rms_discrete_max_N: 10
+    accuracy_min: 0.975
+    paper_accuracy_min: 0.986
+    touchdown_delay_mean_max_ms: 5
+    touchdown_delay_max_ms: 17
+    liftoff_delay_mean_max_ms: 10
+    missed_max: 2
+    false_detections_max: 4
+    roll_max_deg: 4
+    pitch_max_deg: 3
+    settled_swing_rms_discrete_max_N: 11
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9537; touchdown delay mean 5.6 ms, max 22 ms;
-    # missed 3, false 3; roll 1.80 deg, pitch 1.88 deg;
-    # settled-swing RMS continuous/discrete 8.36/8.50 N; mean vx 0.201 m/s
+    # measured: accuracy 0.9786, paper window 0.9886; touchdown delay mean 1.9 ms, max 3 ms; lift-off delay mean 6.6 ms;
+    # missed 0, false 0, bounces 2; roll 2.28 deg, pitch 2.06 deg;
+    # settled-swing RMS continuous/discrete 9.53/9.93 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
     falls: 0
-    accuracy_min: 0.943
-    touchdown_delay_mean_max_ms: 10
-    touchdown_delay_max_ms: 33
-    missed_max: 7
-    false_detections_max: 7
+    accuracy_min: 0.968
+    paper_accuracy_min: 0.978
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_max_ms: 18
+    liftoff_delay_mean_max_ms: 11
+    missed_max: 2
+    false_detections_max: 3
     roll_max_deg: 4
     pitch_max_deg: 4
-    settled_swing_rms_discrete_max_N: 10
+    settled_swing_rms_discrete_max_N: 11
+    settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed

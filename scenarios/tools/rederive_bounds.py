@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Rewrites the `expect:` section of every scenario file from a suite run's JSON results.
+
+    build/scenarios/footfall suite --out /tmp/suite --fresh
+    python3 scenarios/tools/rederive_bounds.py /tmp/suite scenarios/suite/*.yaml
+
+Run it when the code changes a measured number on purpose (the bounds lock in regressions;
+the README states the gap to the paper). One rule for every file, so the margins say how much
+a result may move before the suite fails, not what we hoped for:
+
+  accuracy_min, paper_accuracy_min   measured - 0.01, floored to 0.001
+  touchdown/liftoff_delay_mean_max   measured + 4 ms, rounded up to 1 ms
+  touchdown_delay_max                max(2 x measured, measured + 15 ms): a single worst sample is
+                                     chaotic under round-off (see the suite section of the README)
+  missed_max                         measured + 2;  false_detections_max measured + 3
+  roll_max_deg, pitch_max_deg        max(3, 1.5 x measured + 0.5), rounded up to 1 deg
+  settled_swing_rms_discrete_max_N   measured + 1 N, rounded up to 0.5 N
+  settled_swing_rms_ratio_min        measured - 0.1, floored to 0.05 (paper: 2.1)
+  vx_min_m_s                         90 % of the measured mean speed (moving scenarios only)
+  falls                              0;  rejected_max 0
+Each mode's block starts with a comment holding the measured values.
+"""
+import json
+import math
+import pathlib
+import re
+import sys
+
+
+def floor_to(x, step):
+    return math.floor(x / step + 1e-9) * step
+
+
+def ceil_to(x, step):
+    return math.ceil(x / step - 1e-9) * step
+
+
+def fmt(x):
+    return f"{x:.3f}".rstrip("0").rstrip(".") if isinstance(x, float) else str(x)
+
+
+def block(m, moving):
+    acc, win = m["accuracy"], m.get("paper_accuracy")
+    td, td_max, lo = m["touchdown_delay_mean"], m["touchdown_delay"], m["liftoff_delay_mean"]
+    roll, pitch = m["roll"], m["pitch"]
+    sd, ratio, vx = m["settled_swing_rms_discrete"], m["settled_swing_rms_ratio"], m["vx"]
+    comment = (f"    # measured: accuracy {acc:.4f}" + (f", paper window {win:.4f}" if win is not None else "")
+               + f"; touchdown delay mean {td:.1f} ms, max {td_max:.0f} ms; lift-off delay mean {lo:.1f} ms;\n"
+               f"    # missed {m['missed']:.0f}, false {m['false_detections']:.0f}, bounces {m['bounces']:.0f}; "
+               f"roll {roll:.2f} deg, pitch {pitch:.2f} deg;\n"
+               f"    # settled-swing RMS continuous/discrete {m['settled_swing_rms_continuous']:.2f}/{sd:.2f} N "
+               f"(ratio {ratio:.2f}; paper 8.7 / 4.1 = 2.1); mean vx {vx:.3f} m/s\n")
+    lines = [comment + "    falls: 0",
+             f"    accuracy_min: {fmt(floor_to(acc - 0.01, 0.001))}"]
+    if win is not None:
+        lines.append(f"    paper_accuracy_min: {fmt(floor_to(win - 0.01, 0.001))}")
+    lines += [f"    touchdown_delay_mean_max_ms: {ceil_to(td + 4, 1):.0f}",
+              f"    touchdown_delay_max_ms: {max(2 * td_max, td_max + 15):.0f}",
+              f"    liftoff_delay_mean_max_ms: {ceil_to(lo + 4, 1):.0f}",
+              f"    missed_max: {m['missed'] + 2:.0f}",
+              f"    false_detections_max: {m['false_detections'] + 3:.0f}",
+              f"    roll_max_deg: {max(3, ceil_to(1.5 * roll + 0.5, 1)):.0f}",
+              f"    pitch_max_deg: {max(3, ceil_to(1.5 * pitch + 0.5, 1)):.0f}",
+              f"    settled_swing_rms_discrete_max_N: {fmt(ceil_to(sd + 1, 0.5))}",
+              f"    settled_swing_rms_ratio_min: {fmt(floor_to(ratio - 0.1, 0.05))}"]
+    if moving:
+        lines.append(f"    vx_min_m_s: {fmt(floor_to(0.9 * vx, 0.01))}   # 90 % of the measured mean speed")
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    out_dir, files = pathlib.Path(sys.argv[1]), sys.argv[2:]
+    for f in files:
+        path = pathlib.Path(f)
+        text = path.read_text()
+        name_match = re.search(r"^name:\s*(\S+)", text, re.M)
+        name = name_match.group(1) if name_match else path.stem
+        moving = re.search(r"v_forward:\s*([-0-9.e]+)", text)
+        moving = moving is not None and abs(float(moving.group(1))) > 0
+        head = text[: text.index("\nexpect:") + 1] if "\nexpect:" in text else text.rstrip("\n") + "\n"
+        modes = [m for m in ("timed", "event") if (out_dir / f"{name}.{m}.json").exists()]
+        body = "expect:\n  rejected_max: 0\n"
+        for mode in modes:
+            metrics = json.loads((out_dir / f"{name}.{mode}.json").read_text())["metrics"]
+            body += f"  {mode}:\n" + block(metrics, moving)
+        path.write_text(head + body)
+        print(f"{path}: {', '.join(modes)}")
+
+
+if __name__ == "__main__":
+    main()
