@@ -673,6 +673,10 @@ int sweep_command(const SweepCommandOptions& o, std::ostream& out, std::ostream&
     err << "footfall: error: sweep: --out DIR is required\n";
     return 2;
   }
+  if (run.jobs < 0 || run.jobs > 4096) {
+    err << "footfall: error: sweep: --jobs " << run.jobs << " must be in [0, 4096] (0 = all cores)\n";
+    return 2;
+  }
   if (o.slurm) return write_slurm(sw, run.out_dir, o.slurm_options, out, err).exit_code;
   return run_sweep(sw, run, out, err).exit_code;
 }
