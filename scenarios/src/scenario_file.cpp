@@ -805,9 +805,11 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
     f.done();
   }
   {  // The estimator's rotor model and friction compensation.
-    const int rotors = choice(m, "rotors", {"armature", "lumped"});
+    const int rotors = choice(m, "rotors", {"armature", "lumped", "exact"});
     if (rotors >= 0)
-      cfg.estimator_rotors = rotors == 0 ? fm::RotorModel::kArmature : fm::RotorModel::kLumped;
+      cfg.estimator_rotors = rotors == 0   ? fm::RotorModel::kArmature
+                             : rotors == 1 ? fm::RotorModel::kLumped
+                                           : fm::RotorModel::kExact;
     if (const YAML::Node* n = m.get("friction_compensation")) {
       Map f(ctx, *n, "estimator.friction_compensation");
       fe::FrictionCompensationParams& fc = e.friction_compensation;

@@ -1,0 +1,58 @@
+// The in-loop settled-swing metric separates the observers where the paper says it should:
+// with ideal sensors, no joint friction and an estimator whose model matches the plant's
+// rotors, the discrete observer's settled-swing error is clearly below the continuous one's
+// (paper Fig. 3: 4.1 N vs 8.7 N, 2.1x on the robot). Measured on the paper scenario: exact
+// rotors in both models 0.6 / 0.3 N (1.84x), rotors lumped in both 0.2 / 0.1 N (1.57x); with
+// the estimator's armature approximation of the exact plant's rotors the order flips (0.60x:
+// MIT's rotor data are unbalanced, which the armature model cannot express; README,
+// "Observer comparison"). Bounds: 1.5x and 1.3x (measured minus ~0.3).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
+
+namespace fs = footfall::scenarios;
+
+namespace {
+
+fs::SimulationResult run_ideal(const std::string& plant_rotors, const std::string& estimator_rotors) {
+  const std::string yaml = R"(name: ideal
+duration: 6
+settle: 1
+terrain: {kind: flat}
+gait: {type: trot, period: 0.8}
+robot: {joint_friction: false, rotors: )" + plant_rotors + R"(}
+estimator: {rotors: )" + estimator_rotors + R"(}
+sensors:
+  encoder_counts: 1073741824
+  noise: {torque: 0, orientation: 0, gyro: 0, gyro_bias: 0, position: 0, velocity: 0, accel: 0, accel_bias: 0}
+modes: [timed]
+)";
+  fs::SimulationConfig cfg = fs::parse_scenario(yaml, "<observer gap test>")
+                                 .config_for(footfall::control::ControlMode::kTimed);
+  cfg.record_trace = false;
+  const fs::SimulationResult r = fs::run_simulation(cfg);
+  EXPECT_TRUE(r.complete);
+  EXPECT_FALSE(r.locomotion.fell);
+  return r;
+}
+
+double ratio(const fs::SimulationResult& r) {
+  const auto& s = r.force.swing_settled;
+  return s[static_cast<int>(footfall::estimator::ObserverKind::kContinuous)] /
+         s[static_cast<int>(footfall::estimator::ObserverKind::kDiscrete)];
+}
+
+}  // namespace
+
+TEST(ObserverGap, DiscreteBeatsContinuousWithIdealSensorsAndMatchedRotors) {
+  const fs::SimulationResult exact = run_ideal("exact", "exact");
+  EXPECT_GT(ratio(exact), 1.5) << "settled-swing continuous / discrete, exact rotors";
+  const fs::SimulationResult lumped = run_ideal("lumped", "lumped");
+  EXPECT_GT(ratio(lumped), 1.3) << "settled-swing continuous / discrete, lumped rotors";
+  std::printf("settled-swing continuous / discrete: exact rotors %.2f, lumped rotors %.2f\n",
+              ratio(exact), ratio(lumped));
+}
