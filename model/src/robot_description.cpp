@@ -19,6 +19,15 @@
 namespace footfall::model {
 namespace {
 
+// Concatenates strings and string-likes into one (no temporaries per '+').
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::string s;
+  ((s += parts), ...);
+  return s;
+}
+
+
 // urdfdom reports parse errors through console_bridge's global handler; collect them so the
 // ModelError can quote them instead of letting them go to stderr.
 class CollectingHandler : public console_bridge::OutputHandler {
@@ -664,11 +673,10 @@ void read_transmissions(const std::string& file, const std::string& text,
       return b.joint == jname && b.type == JointType::kRevolute;
     });
     if (body == robot.bodies.end())
-      fail(file, what + ": joint '" + jname + "' is not a revolute or continuous joint of the "
-                 "robot");
+      fail(file, cat(what, ": joint '", jname, "' is not a revolute or continuous joint of the robot"));
     if (body->transmission)
-      fail(file, what + ": joint '" + jname + "' already has transmission '" +
-                     body->transmission->name + "'");
+      fail(file, cat(what, ": joint '", jname, "' already has transmission '",
+                     body->transmission->name, "'"));
     const TiXmlElement* actuator = only_child(file, what, *t, "actuator", true);
     TransmissionDesc td;
     td.name = tname;
@@ -681,8 +689,8 @@ void read_transmissions(const std::string& file, const std::string& text,
     for (const TiXmlElement* c = actuator->FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string tag = c->ValueStr();
       if (tag.rfind("footfall:", 0) == 0 && tag != kRotorTag && tag != kMotorTag)
-        fail(file, what + ": unknown element <" + tag + "> (expected <" + kRotorTag + "> or <" +
-                       kMotorTag + ">)");
+        fail(file, cat(what, ": unknown element <", tag, "> (expected <", kRotorTag, "> or <",
+                       kMotorTag, ">)"));
     }
     if (const TiXmlElement* r = only_child(file, what, *actuator, kRotorTag, false)) {
       const std::string rw = what + " <" + kRotorTag + ">";
@@ -691,8 +699,8 @@ void read_transmissions(const std::string& file, const std::string& text,
       const auto carrier = merged_into.find(ln);
       if (carrier == merged_into.end()) fail(file, rw + ": link '" + ln + "' not found");
       if (carrier->second != body->parent)
-        fail(file, rw + ": link '" + ln + "' must be the parent link of joint '" + jname +
-                       "' (or a link fixed to it): the rotor is carried by the joint's parent");
+        fail(file, cat(rw, ": link '", ln, "' must be the parent link of joint '", jname,
+                       "' (or a link fixed to it): the rotor is carried by the joint's parent"));
       td.rotor = parse_rotor(file, rw, *r, link_in_body.at(ln));
     }
     if (const TiXmlElement* m = only_child(file, what, *actuator, kMotorTag, false))

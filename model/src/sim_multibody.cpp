@@ -227,7 +227,10 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
                                     make_body(r->mass, r->p_RCom, r->I_Rcom),
                                     SimTK::Transform(R_RA));
     const SimTK::MobilizedBody& joint = matter_->getMobilizedBody(body_mobod_[joint_body_[k]]);
-    SimTK::Constraint::Custom(new RotorGear(*matter_, rotor, joint, b.transmission->gear_ratio));
+    // The handle adopts the constraint into the matter subsystem; it need not outlive this.
+    const SimTK::Constraint::Custom gear(
+        new RotorGear(*matter_, rotor, joint, b.transmission->gear_ratio));
+    (void)gear;
     rotor_mobods.emplace_back(rotor.getMobilizedBodyIndex(), static_cast<int>(k));
   }
   if (!friction.empty())

@@ -103,7 +103,7 @@ void check_unique_keys(const Where& w, const YAML::Node& map, const std::string&
 // range(a, b[, step]) -> integers; std::nullopt if the text is not a range() call.
 std::optional<std::vector<std::string>> parse_range(const Where& w, const YAML::Node& n,
                                                     const std::string& key) {
-  const std::string s = n.Scalar();
+  const std::string& s = n.Scalar();
   if (s.rfind("range(", 0) != 0) return std::nullopt;
   long long a = 0, b = 0, step = 1;
   char close = 0;
@@ -276,7 +276,7 @@ std::vector<Point> random_points(const std::vector<Axis>& axes, int samples, std
 
 // Sets the dotted key in a YAML map (maps created as needed). A scalar value is written as
 // YAML text, so numbers keep their exact text and `[1, 2]` style values stay sequences.
-void set_key(YAML::Node root, const std::string& key, const std::string& value) {
+void set_key(const YAML::Node& root, const std::string& key, const std::string& value) {
   std::vector<std::string> parts;
   std::string cur;
   for (char c : key) {
@@ -647,6 +647,7 @@ SweepReport run_sweep(const Sweep& sw, const SweepOptions& opt, std::ostream& ou
     }
   };
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   std::sort(rep.failed_ids.begin(), rep.failed_ids.end());

@@ -116,7 +116,7 @@ Stat stats_of(const std::vector<double>& v) {
 }
 
 // Axis values sorted numerically when they all are numbers, else as text.
-std::vector<std::string> sorted_values(std::set<std::string> values) {
+std::vector<std::string> sorted_values(const std::set<std::string>& values) {
   std::vector<std::string> v(values.begin(), values.end());
   const bool numeric = std::all_of(v.begin(), v.end(), [](const std::string& s) {
     char* end = nullptr;
@@ -197,6 +197,7 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
   // Metric names: the reported ones present in the table, in the table's order for the CSV.
   const auto& table = metric_table();
   std::vector<std::string> metric_names;
+  metric_names.reserve(table.size());
   for (const MetricInfo& m : table) metric_names.emplace_back(m.name);
 
   std::vector<MergedRun> runs;
@@ -214,12 +215,21 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
     try {
       const Json j = Json::parse(text);
       const Json& s = j.at("sweep");
+      const auto refuse = [&](const char* what, const std::string& theirs, const std::string& ours) {
+        std::string m = path;
+        m += ": a result of another ";
+        m += what;
+        m += " (";
+        m += theirs;
+        m += ", the manifest's ";
+        m += ours;
+        m += ")";
+        problems.push_back(std::move(m));
+      };
       if (s.at("sweep_file_hash").as_string() != sweep_hash)
-        problems.push_back(path + ": a result of another sweep file (hash " +
-                           s.at("sweep_file_hash").as_string() + ", the manifest's " + sweep_hash + ")");
+        refuse("sweep file", s.at("sweep_file_hash").as_string(), sweep_hash);
       else if (s.at("binary").as_string() != binary)
-        problems.push_back(path + ": a result of another footfall binary (" +
-                           s.at("binary").as_string() + ", the manifest's " + binary + ")");
+        refuse("footfall binary", s.at("binary").as_string(), binary);
       if (!j.at("complete").as_bool() || j.at("status").as_string() != "done") {
         rep.failed_ids.push_back(id);
         continue;
@@ -309,10 +319,18 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
         const Stat s = stats_of(x);
         md << "| " << v << " | " << name << " | " << s.n << " | " << num6(s.mean) << " | "
            << num6(s.sd) << " | [" << num6(s.lo) << ", " << num6(s.hi) << "] |\n";
-        if (s.n > 0)
-          plot_data[name + "|" + axis].push_back(v + " " + num17(s.mean) + " " +
-                                                 num17(std::isfinite(s.lo) ? s.lo : s.mean) + " " +
-                                                 num17(std::isfinite(s.hi) ? s.hi : s.mean));
+        if (s.n > 0) {
+          std::string row = v;
+          for (const double x : {s.mean, std::isfinite(s.lo) ? s.lo : s.mean,
+                                 std::isfinite(s.hi) ? s.hi : s.mean}) {
+            row += ' ';
+            row += num17(x);
+          }
+          std::string key = name;
+          key += '|';
+          key += axis;
+          plot_data[key].push_back(std::move(row));
+        }
       }
     }
   }
@@ -341,7 +359,11 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
       if (end == nullptr || *end != ' ') continue;  // numeric axes only
       std::string safe_axis = axis;
       std::replace(safe_axis.begin(), safe_axis.end(), '.', '_');
-      const std::string png = (plots / (metric + "_vs_" + safe_axis + ".png")).string();
+      std::string file = metric;
+      file += "_vs_";
+      file += safe_axis;
+      file += ".png";
+      const std::string png = (plots / file).string();
       try {
         render_series_plot(rows, axis, metric, png);
         rep.written.push_back(png);
