@@ -298,7 +298,8 @@ void Multibody::reduced_udot(const SimTK::State& s, ReducedScratch& w, double* u
     w.v = SimTK::Vector(nu_ext, 0.0);
     w.M = Eigen::MatrixXd::Zero(nu_, nu_);
     w.f = Eigen::VectorXd::Zero(nu_);
-    w.llt = Eigen::LLT<Eigen::MatrixXd>(nu_);
+    // The factorization's storage comes with its first compute() (the same size after that);
+    // assigning a preallocated LLT(n) copies its unset fields (GCC -Wmaybe-uninitialized).
   }
   matter_->calcResidualForceIgnoringConstraints(
       s, system_->getMobilityForces(s, SimTK::Stage::Dynamics),

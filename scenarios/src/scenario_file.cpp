@@ -1,5 +1,6 @@
 #include "footfall/scenarios/scenario_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -967,6 +968,39 @@ Expectations ScenarioFile::expectations_for(fc::ControlMode mode) const {
   return e;
 }
 
+namespace {
+// Events of a document, ignored: only where the next document starts matters.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  YAML::Mark start;
+  void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+}  // namespace
+
+YAML::Node load_single_document(const std::string& text, const std::string& source,
+                                const std::string& what) {
+  YAML::Node root = YAML::Load(text);
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
+    throw ScenarioError(source, starts.start.line + 1, starts.start.column + 1, "",
+                        what + " holds one YAML document; found 2 (a second one after `---` "
+                               "would be ignored)");
+  }
+  return root;
+}
+
 ScenarioFile parse_scenario(const std::string& text, const std::string& source,
                             const std::string& base_dir) {
   const Ctx ctx{source, base_dir};
@@ -976,12 +1010,7 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
                             " bytes");
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      fail_at(ctx, docs[1].Mark(), "",
-              "a scenario file holds one YAML document; found " + std::to_string(docs.size()) +
-                  " (a second one after `---` would be ignored)");
-    if (!docs.empty()) root = docs[0];
+    root = load_single_document(text, source, "a scenario file");
   } catch (const YAML::Exception& e) {
     fail_at(ctx, e.mark, "", "YAML syntax: " + e.msg);
   }

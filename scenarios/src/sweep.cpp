@@ -369,9 +369,7 @@ Sweep load_sweep(const std::string& path) {
   const Where w{path};
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() != 1) throw ScenarioError(path, 0, 0, "", "must hold exactly one YAML document");
-    root = docs[0];
+    root = load_single_document(text, path, "a sweep file");
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax: " + e.msg);
   }

@@ -29,6 +29,8 @@
 #include <string_view>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "footfall/control/locomotion.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
@@ -115,6 +117,13 @@ struct ScenarioFile {
 
 // "timed" / "event".
 std::string_view mode_key(control::ControlMode mode);
+
+// The one YAML document of `text` (yaml-cpp): throws YAML::Exception on a syntax error, and
+// ScenarioError(source, line, column) if a second document follows. The second document is
+// looked for with one more bounded parser pass: YAML::LoadAll loops forever on some malformed
+// input (found by fuzzing the scenario parser).
+YAML::Node load_single_document(const std::string& text, const std::string& source,
+                                const std::string& what);  // "a scenario file", ...
 
 // Reads and validates a file. Relative `robot.urdf` paths are resolved against the file's
 // directory. Throws ScenarioError (every problem with the file, including a missing file).
