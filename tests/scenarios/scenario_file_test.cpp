@@ -459,3 +459,18 @@ TEST(ScenarioFile, DriveAndFrictionCompensationKeys) {
 
 }  // namespace
 }  // namespace footfall::scenarios
+
+// A malformed flow map that made yaml-cpp's LoadAll loop forever (found by the scenario_file
+// fuzz target, kept in tests/fuzz/corpus/scenario_file/loadall_endless_documents.yaml): refused
+// at once with a position, as is a real second document.
+TEST(ScenarioFile, EndlessDocumentsAreRefusedAtOnce) {
+  const std::string text = ", b}\370F\264FFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFF\n";
+  EXPECT_THROW(footfall::scenarios::parse_scenario(text, "hang.yaml"), footfall::scenarios::ScenarioError);
+  try {
+    footfall::scenarios::parse_scenario("duration: 1\n---\nduration: 2\n", "two.yaml");
+    ADD_FAILURE() << "a second document was accepted";
+  } catch (const footfall::scenarios::ScenarioError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("holds one YAML document"), std::string::npos) << e.what();
+  }
+}
