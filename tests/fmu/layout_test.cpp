@@ -18,7 +18,6 @@
 
 #include <filesystem>
 #include <iterator>
-#include <regex>
 #include <sstream>
 #include <set>
 #include <string>
@@ -61,17 +60,30 @@ std::string zip_text(const std::string& path, const std::string& entry) {
   return text;
 }
 
+// Plain text matching (no <regex>: GCC 12's regex trips -Wmaybe-uninitialized in the
+// sanitizer build).
 std::string attr(const std::string& element, const std::string& name) {
-  std::smatch m;
-  const std::regex re("\\s" + name + "=\"([^\"]*)\"");
-  return std::regex_search(element, m, re) ? m[1].str() : std::string();
+  const std::string key = " " + name + "=\"";
+  std::size_t p = element.find(key);
+  if (p == std::string::npos) return {};
+  p += key.size();
+  return element.substr(p, element.find('"', p) - p);
 }
 
+// Every start tag <tag ...> (the tag followed by white space).
 std::vector<std::string> elements(const std::string& xml, const std::string& tag) {
   std::vector<std::string> out;
-  const std::regex re("<" + tag + "\\s[^>]*>");
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator(); ++it)
-    out.push_back(it->str());
+  const std::string open = "<" + tag;
+  for (std::size_t p = 0; (p = xml.find(open, p)) != std::string::npos;) {
+    const char next = p + open.size() < xml.size() ? xml[p + open.size()] : '\0';
+    if (next != ' ' && next != '\n' && next != '\t') {
+      p += open.size();
+      continue;
+    }
+    const std::size_t end = xml.find('>', p);
+    out.push_back(xml.substr(p, end - p + 1));
+    p = end;
+  }
   return out;
 }
 
