@@ -502,6 +502,7 @@ Status Instance::compute_current(std::string_view fn) {
       ensure_pipeline();
     } catch (const std::exception& e) {
       pipeline_.reset();
+      computed_ = false;  // nothing is computed without a pipeline
       return error(fn, std::string("cannot initialize the estimator: ") + e.what());
     }
     initial_dirty_ = false;
@@ -521,7 +522,7 @@ Status Instance::compute_current(std::string_view fn) {
 }
 
 void Instance::uncompute() {
-  if (computed_) pipeline_->estimator().rollback(checkpoint_);
+  if (computed_ && pipeline_) pipeline_->estimator().rollback(checkpoint_);
   computed_ = false;
 }
 
