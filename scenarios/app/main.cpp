@@ -189,6 +189,8 @@ static int run_cli(int argc, char** argv) {
   cmd_tune->add_flag("--means,!--no-means", tune.tune.tune_means, "tune the models' means too")->capture_default_str();
   cmd_tune->add_flag("--closed-loop,!--no-closed-loop", tune.closed_loop_check, "event-mode check afterwards")->capture_default_str();
   cmd_tune->add_option("--jobs", tune_jobs, "threads for the plant runs, [1, 1024] (default 2)");
+  int tune_progress = 0;
+  add_progress_flags(cmd_tune, tune_progress);
 
   std::string plot_trace, plot_event, plot_out = "plots";
   fs::PlotOptions plot;
@@ -207,7 +209,8 @@ static int run_cli(int argc, char** argv) {
   cmd_sweep->add_option("-j,--jobs", sweep.run.jobs, "worker threads (0 = all cores)")->capture_default_str();
   cmd_sweep->add_option("--shard", sweep.shard, "run shard I of N (I/N; run i is in shard i mod N)")->capture_default_str();
   cmd_sweep->add_flag("--resume", sweep.run.resume, "skip runs whose result has the same id");
-  cmd_sweep->add_flag("!--no-progress", sweep.run.progress, "no progress lines on stderr");
+  int sweep_progress = 0;
+  add_progress_flags(cmd_sweep, sweep_progress);
   cmd_sweep->add_flag("--slurm", sweep.slurm, "write an sbatch job array (one task per shard) and a merge job");
   cmd_sweep->add_option("--shards", sweep.slurm_options.shards, "--slurm: array tasks (default min(runs, 1000))");
   cmd_sweep->add_option("--partition", sweep.slurm_options.partition, "--slurm: partition");
@@ -302,6 +305,7 @@ static int run_cli(int argc, char** argv) {
       for (const auto& f : tune.train_files) fs::check_input_file("--train", f);
       for (const auto& f : tune.holdout_files) fs::check_input_file("--holdout", f);
       fs::check_output_file("--out", tune.out);
+      tune.progress = fs::progress_wanted(tune_progress);
     } else if (*cmd_plots) {
       if (cmd_plots->count("--t-start") > 0)
         plot.t_start = fs::cli_number("--t-start", plot_t_start, 0, 1e6, "s");
@@ -334,6 +338,7 @@ static int run_cli(int argc, char** argv) {
   run_opt.stop = suite_opt.stop = &fs::stop_flag();
   if (*cmd_sweep) fs::install_stop_handlers();
   sweep.run.stop = &fs::stop_flag();
+  sweep.run.progress = fs::progress_wanted(sweep_progress);
   if (*cmd_sweep) return fs::sweep_command(sweep, std::cout, std::cerr);
   if (*cmd_merge) return fs::merge_command(merge, std::cout, std::cerr);
   if (*cmd_run) return fs::run_command(run_file, run_opt);

@@ -18,6 +18,13 @@ ProgressLine::ProgressLine(std::string label, long long total, double dt, bool e
   if (enabled) thread_ = std::thread([this] { loop(); });
 }
 
+ProgressLine::ProgressLine(std::string label, long long total, std::string unit, bool enabled,
+                           std::FILE* out)
+    : label_(std::move(label)), total_(total), dt_(0.0), unit_(std::move(unit)),
+      tty_(::isatty(::fileno(out)) != 0), out_(out) {
+  if (enabled) thread_ = std::thread([this] { loop(); });
+}
+
 ProgressLine::~ProgressLine() {
   if (!thread_.joinable()) return;
   {
@@ -39,6 +46,17 @@ std::string ProgressLine::format(const std::string& label, long long done, long 
   return buf;
 }
 
+std::string ProgressLine::format_count(const std::string& label, long long done, long long total,
+                                       const std::string& unit, double wall_s) {
+  const double rate = wall_s > 0 ? static_cast<double>(done) / wall_s : 0.0;
+  char eta[48] = "";
+  if (rate > 0) std::snprintf(eta, sizeof eta, ", ~%.1f s left", static_cast<double>(total - done) / rate);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: %lld/%lld %s, %.1f %s/s%s", label.c_str(), done, total,
+                unit.c_str(), rate, unit.c_str(), eta);
+  return buf;
+}
+
 void ProgressLine::loop() {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
@@ -47,7 +65,9 @@ void ProgressLine::loop() {
   std::unique_lock<std::mutex> lock(mu_);
   while (!cv_.wait_until(lock, next, [this] { return stop_; })) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-    const std::string line = format(label_, done_.load(std::memory_order_relaxed), total_, dt_, wall);
+    const long long done = done_.load(std::memory_order_relaxed);
+    const std::string line = unit_.empty() ? format(label_, done, total_, dt_, wall)
+                                           : format_count(label_, done, total_, unit_, wall);
     if (tty_)
       std::fprintf(out_, "\r%s\033[K", line.c_str());
     else

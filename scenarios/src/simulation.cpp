@@ -40,6 +40,7 @@ std::string_view run_outcome_name(RunOutcome outcome) {
     case RunOutcome::kIntegrationFailed: return "integration_failed";
     case RunOutcome::kTorqueRefused: return "torque_refused";
     case RunOutcome::kInterrupted: return "interrupted";
+    case RunOutcome::kError: return "error";
   }
   return "unknown";
 }

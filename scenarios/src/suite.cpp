@@ -287,7 +287,7 @@ std::string run_json(const RunReport& run) {
              .boolean("passed", run.passed())
              .str("error", run.error)
              .num("duration_s", run.duration)
-             .raw("metrics", metrics_json(r))
+             .raw("metrics", r.outcome == RunOutcome::kError ? "null" : metrics_json(r))
              .raw("checks", json_array(checks))
              .raw("detection", detection_json(r.detection))
              .raw("legs", json_array(legs))
@@ -368,7 +368,8 @@ void read_per_observer(const Json& j, std::array<double, fe::kNumObserverKinds>&
 
 RunOutcome outcome_from_name(const std::string& name) {
   for (const RunOutcome o : {RunOutcome::kCompleted, RunOutcome::kIntegrationFailed,
-                             RunOutcome::kTorqueRefused, RunOutcome::kInterrupted})
+                             RunOutcome::kTorqueRefused, RunOutcome::kInterrupted,
+                             RunOutcome::kError})
     if (run_outcome_name(o) == name) return o;
   throw std::runtime_error("unknown run outcome '" + name + "'");
 }
@@ -635,7 +636,7 @@ std::string summary_json(const SuiteReport& rep, const std::vector<std::string>&
     if (ended) {
       o.str("output_error", r.output_error)
           .num("stop_time_s", r.result.stop_time)
-          .raw("metrics", metrics_json(r.result))
+          .raw("metrics", r.result.outcome == RunOutcome::kError ? "null" : metrics_json(r.result))
           .num("wall_s", r.result.wall_s);
     }
     runs.push_back(o.str());
@@ -999,6 +1000,9 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
       } catch (const std::exception& e) {
         error = e.what();
         threw = true;
+        res = SimulationResult{};
+        res.outcome = RunOutcome::kError;
+        res.stop_reason = error;
       }
       const RunState state = threw ? RunState::kFailed
                              : res.complete ? RunState::kDone

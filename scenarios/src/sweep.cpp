@@ -608,7 +608,9 @@ SweepReport run_sweep(const Sweep& sw, const SweepOptions& opt, std::ostream& ou
       } catch (const std::exception& e) {
         rr.state = RunState::kFailed;
         rr.error = e.what();
-        rr.result.complete = false;
+        rr.result = SimulationResult{};
+        rr.result.outcome = RunOutcome::kError;
+        rr.result.stop_reason = rr.error;
       }
       if (rr.state == RunState::kInterrupted) {
         stopped = opt.stop != nullptr ? opt.stop->load() : 2;
@@ -638,8 +640,10 @@ SweepReport run_sweep(const Sweep& sw, const SweepOptions& opt, std::ostream& ou
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         err << "  [" << rep.ran << "/" << todo.size() << "] " << r.id << " " << rr.run_name << " "
             << describe(r.axes) << (ok ? " ok" : " FAILED");
-        char t[32];
-        std::snprintf(t, sizeof t, "  %.1f s\n", el);
+        // Time left from the mean wall time per finished run and the threads in use.
+        const double left = el / rep.ran * (static_cast<double>(todo.size()) - rep.ran);
+        char t[64];
+        std::snprintf(t, sizeof t, "  %.1f s, ~%.0f s left\n", el, left);
         err << t;
       }
     }

@@ -22,6 +22,7 @@
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/scenarios/output.hpp"
+#include "footfall/scenarios/progress.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 
 namespace footfall::scenarios {
@@ -296,6 +297,7 @@ struct Objective {
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
   std::exception_ptr error;
+  std::atomic<long long>* done = nullptr;  // progress counter, may be null
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
@@ -305,6 +307,7 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
     const TunedParams p = decode(*o->slots, *o->options, *o->base, x, *o->x0);
     const double c = evaluate_impl(*o->runs, p, *o->options, false).cost;
     o->history->push_back(c);
+    if (o->done != nullptr) o->done->fetch_add(1, std::memory_order_relaxed);
     if (c < o->best) {
       o->best = c;
       o->best_x.assign(x, x + n);
@@ -319,7 +322,8 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
 }  // namespace
 
 TuneResult tune_contact_models(const std::vector<TuneRun>& runs, const TunedParams& start,
-                               const TuneOptions& options) {
+                               const TuneOptions& options,
+                               std::atomic<long long>* evaluations_done) {
   check_options(options);
   if (runs.empty()) throw std::invalid_argument("tune: no runs to tune on");
   const auto wall0 = std::chrono::steady_clock::now();
@@ -349,6 +353,7 @@ TuneResult tune_contact_models(const std::vector<TuneRun>& runs, const TunedPara
   obj.base = &start_in_bounds;
   obj.history = &res.cost_history;
   obj.x0 = &x0;
+  obj.done = evaluations_done;
   nlopt_set_min_objective(opt, objective, &obj);
   nlopt_set_lower_bounds1(opt, 0.0);
   nlopt_set_upper_bounds1(opt, 1.0);
@@ -560,14 +565,23 @@ TuneSetsResult tune_sets(const TuneCommandOptions& opt) {
   std::vector<SimulationConfig> all = train;
   all.insert(all.end(), holdout.begin(), holdout.end());
   std::vector<TuneRun> runs(all.size());
-  parallel_for(all.size(), opt.jobs, [&](size_t i) { runs[i] = record_tune_run(all[i]); });
+  {
+    ProgressLine bar("tune: recording", static_cast<long long>(all.size()), "runs", opt.progress);
+    parallel_for(all.size(), opt.jobs, [&](size_t i) {
+      runs[i] = record_tune_run(all[i]);
+      bar.counter()->fetch_add(1, std::memory_order_relaxed);
+    });
+  }
   const auto n_train = static_cast<std::ptrdiff_t>(train.size());
   out.train_runs.assign(runs.begin(), runs.begin() + n_train);
   out.hold_runs.assign(runs.begin() + n_train, runs.end());
   out.t_record = elapsed();
   // 2. Tune from the first training config's parameters (Table I unless the file says).
   out.start = TunedParams{train.front().estimator.contact, train.front().estimator.hysteresis};
-  out.result = tune_contact_models(out.train_runs, out.start, opt.tune);
+  {
+    ProgressLine bar("tune: optimizing", opt.tune.max_evals, "evaluations", opt.progress);
+    out.result = tune_contact_models(out.train_runs, out.start, opt.tune, bar.counter());
+  }
   out.t_tune = elapsed() - out.t_record;
   if (!out.hold_runs.empty()) {
     out.hold_before = evaluate_contact(out.hold_runs, out.start, opt.tune);
@@ -666,10 +680,15 @@ int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream&
         }
       std::vector<SimulationResult> results(jobs.size());
       const double t0 = elapsed();
-      parallel_for(jobs.size(), opt.jobs, [&](size_t i) {
-        results[i] = run_simulation(jobs[i]);
-        require_complete(results[i]);
-      });
+      {
+        ProgressLine bar("tune: closed-loop check", static_cast<long long>(jobs.size()), "runs",
+                         opt.progress);
+        parallel_for(jobs.size(), opt.jobs, [&](size_t i) {
+          results[i] = run_simulation(jobs[i]);
+          require_complete(results[i]);
+          bar.counter()->fetch_add(1, std::memory_order_relaxed);
+        });
+      }
       out << fmt("\n  closed loop (event mode, new plant runs, %.1f s):\n", elapsed() - t0);
       out << "  run                     acc % def tuned   td ms def tuned   fell def tuned\n";
       for (size_t i = 0; i + 1 < results.size(); i += 2) {

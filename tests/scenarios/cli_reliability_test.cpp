@@ -410,5 +410,40 @@ TEST(CliReliability, RunBarCountsSamplesWhileRunning) {
   EXPECT_FALSE(slurp(dir / "a" / "p.timed.csv").empty());
 }
 
+// Issue item 6 for the commands that count runs and evaluations (tune, sweep): a line with
+// done / total, the rate and the time left, only when asked (stderr here is a file).
+TEST(CliReliability, TuneAndSweepShowProgressWhenAsked) {
+  const fsys::path dir = fresh_dir("cli_count_progress");
+  EXPECT_EQ(ProgressLine::format_count("tune: optimizing", 45, 300, "evaluations", 5.0),
+            "tune: optimizing: 45/300 evaluations, 9.0 evaluations/s, ~28.3 s left");
+  const std::string paper = std::string(FOOTFALL_SOURCE_DIR) + "/scenarios/suite/paper_flat_trot.yaml";
+  // Three 2.5 s recordings on one thread: more than the 1 s before the first line is drawn.
+  const std::vector<std::string> tune = {"tune", "--train", paper, "--train", paper, "--train",
+                                         paper, "--max-duration", "2.5", "--evals", "3",
+                                         "--jobs", "1", "--no-closed-loop", "--out"};
+  std::vector<std::string> with = tune, without = tune;
+  with.insert(with.end(), {(dir / "a.yaml").string(), "--progress"});
+  without.push_back((dir / "b.yaml").string());
+  const CliRun t1 = run_cli(with, dir, 300);
+  ASSERT_EQ(t1.exit_code, 0) << t1.err;
+  EXPECT_TRUE(contains(t1.err, "tune: recording: ")) << t1.err;
+  EXPECT_TRUE(contains(t1.err, "/3 runs, ")) << t1.err;
+  const CliRun t2 = run_cli(without, dir, 300);
+  ASSERT_EQ(t2.exit_code, 0) << t2.err;
+  EXPECT_TRUE(t2.err.empty()) << t2.err;
+  EXPECT_EQ(slurp(dir / "a.yaml"), slurp(dir / "b.yaml"));
+  std::ofstream(dir / "s.yaml") << "name: p\nbase: " << paper
+                                << "\nmodes: [timed]\nset:\n  duration: 1.5\n  settle: 0.5\ngrid:\n  seed: [1, 2]\n";
+  const CliRun s1 = run_cli({"sweep", (dir / "s.yaml").string(), "--out", (dir / "sw1").string(),
+                             "-j", "1", "--progress"}, dir, 300);
+  ASSERT_EQ(s1.exit_code, 0) << s1.err;
+  EXPECT_TRUE(contains(s1.err, "[2/2] ")) << s1.err;
+  EXPECT_TRUE(contains(s1.err, " s left")) << s1.err;
+  const CliRun s2 = run_cli({"sweep", (dir / "s.yaml").string(), "--out", (dir / "sw2").string(),
+                             "-j", "1"}, dir, 300);
+  ASSERT_EQ(s2.exit_code, 0) << s2.err;
+  EXPECT_TRUE(s2.err.empty()) << s2.err;
+}
+
 }  // namespace
 }  // namespace footfall::scenarios

@@ -1,6 +1,8 @@
 // A progress line on stderr for one long run (stand, trot): samples done of the total,
 // simulated time, rate (samples per wall second) and the estimated time left, e.g.
 //   trot: 2301/6001 samples, t = 2.300 s, 1510 samples/s, ~2.5 s left
+// or, counting other units (tune's recorded runs and evaluations, compare-observers' runs):
+//   tune: evaluations: 45/300 evaluations, 12.3 evaluations/s, ~20.7 s left
 // It reads an atomic counter the run updates (run_simulation / run_stand's samples_done) from
 // its own thread, so it changes nothing the run computes or writes (outputs and traces are the
 // same with and without it). Drawn first after 1 s of wall time (short runs print nothing),
@@ -26,6 +28,9 @@ class ProgressLine {
   // `total`: samples of the run; `dt`: sample period [s]. Does nothing when !enabled.
   ProgressLine(std::string label, long long total, double dt, bool enabled,
                std::FILE* out = stderr);
+  // Counts `unit`s (e.g. "runs", "evaluations") instead of samples: no simulated time.
+  ProgressLine(std::string label, long long total, std::string unit, bool enabled,
+               std::FILE* out = stderr);
   ~ProgressLine();  // stops the thread, clears the line
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
@@ -33,12 +38,15 @@ class ProgressLine {
   // The text of one line for `done` samples after `wall_s` seconds (for tests).
   static std::string format(const std::string& label, long long done, long long total, double dt,
                             double wall_s);
+  static std::string format_count(const std::string& label, long long done, long long total,
+                                  const std::string& unit, double wall_s);
 
  private:
   void loop();
   std::string label_;
   long long total_;
-  double dt_;
+  double dt_;         // [s]; 0: counting unit_
+  std::string unit_;  // empty: samples
   bool tty_;
   std::FILE* out_;
   std::atomic<long long> done_{0};

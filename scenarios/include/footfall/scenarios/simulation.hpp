@@ -186,8 +186,10 @@ enum class RunOutcome : int {
   kIntegrationFailed = 1,  // CVODE gave up (model::IntegrationError)
   kTorqueRefused = 2,      // the plant refused the joint torques (e.g. NaN)
   kInterrupted = 3,        // the stop flag was raised (SIGINT / SIGTERM)
+  kError = 4,              // the run threw before or while running (e.g. an FMU that does not
+                           // load): nothing it computed is reported
 };
-// "completed", "integration_failed", "torque_refused", "interrupted".
+// "completed", "integration_failed", "torque_refused", "interrupted", "error".
 std::string_view run_outcome_name(RunOutcome outcome);
 
 struct SimulationResult {

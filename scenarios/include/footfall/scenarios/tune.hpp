@@ -22,6 +22,7 @@
 
 #include <array>
 #include <iosfwd>
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -108,9 +109,11 @@ struct TuneResult {
 };
 
 // Minimizes J over `runs` from `start`. Throws std::invalid_argument on no runs or bad
-// options. The returned `best` never has a higher cost than `start`.
+// options. The returned `best` never has a higher cost than `start`. `evaluations_done` (may
+// be null) counts the optimizer's evaluations as they finish (for a progress display).
 TuneResult tune_contact_models(const std::vector<TuneRun>& runs, const TunedParams& start,
-                               const TuneOptions& options = {});
+                               const TuneOptions& options = {},
+                               std::atomic<long long>* evaluations_done = nullptr);
 
 // The parameter file: the `estimator:` section of a scenario file (phase, height, force,
 // covariance, hysteresis; see scenario_file.hpp), written atomically; `header` lines become
@@ -134,6 +137,7 @@ struct TuneCommandOptions {
   TuneOptions tune;
   bool closed_loop_check = true;  // one event-mode run of each held-out set with the result
   int jobs = 2;                   // threads for the plant runs
+  bool progress = false;          // progress lines on stderr (recording, evaluations, check)
 };
 
 // What tune_command computes before it writes and prints: the recorded runs (timed,
