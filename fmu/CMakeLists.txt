@@ -83,6 +83,7 @@ foreach(v 2 3)
   set(FOOTFALL_FMU${v}_PATH ${fmu_file})
 endforeach()
 add_custom_target(footfall_fmus ALL DEPENDS ${FOOTFALL_FMU_FILES})
+install(FILES ${FOOTFALL_FMU_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/footfall/fmu)
 
 # The importer.
 add_library(footfall_fmu STATIC src/importer.cpp src/xml.cpp src/fmu_estimator.cpp)

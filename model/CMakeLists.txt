@@ -22,7 +22,12 @@ set_source_files_properties(${FOOTFALL_MODEL_SIMBODY_SOURCES} PROPERTIES
   COMPILE_OPTIONS "-std=c++17;-UNDEBUG")
 add_library(footfall_model STATIC ${FOOTFALL_MODEL_SOURCES})
 add_library(footfall::model ALIAS footfall_model)
-target_include_directories(footfall_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(footfall_model PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(footfall_model PROPERTIES EXPORT_NAME model)
+install(TARGETS footfall_model EXPORT footfallTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES urdf/cheetah3.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/footfall/urdf)
 target_include_directories(footfall_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${TINYXML_INCLUDE_DIR})
 # Link-order trap (../shared/notes/simbody-sundials.md): libSimTKmath.so exports an old
 # SUNDIALS (N_V*, Dense*). Linking SUNDIALS 6 *statically* binds CVODE's own calls inside the
@@ -32,5 +37,7 @@ target_link_libraries(footfall_model
   PUBLIC footfall::estimator Eigen3::Eigen
   PRIVATE SUNDIALS::cvode_static SimTKsimbody SimTKmath SimTKcommon ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY}
           footfall_options)
-target_compile_definitions(footfall_model PUBLIC
+# The source tree's model/ (embedded URDF) for programs run from the build tree; an installed
+# footfall finds <prefix>/share/footfall instead (data_paths.hpp).
+target_compile_definitions(footfall_model PRIVATE
   FOOTFALL_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -49,3 +49,11 @@ endforeach()
 add_test(NAME slurm/sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_test.sh $<TARGET_FILE:footfall>)
 set_tests_properties(slurm/sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1200)
+
+# The installed tree (cmake --install to a temporary prefix, moved elsewhere): data found next
+# to the program, the suite and the FMU backend run, the consumer example builds against the
+# CMake package, pkg-config works (tests/install/install_test.sh).
+add_test(NAME install/prefix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${FOOTFALL_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(install/prefix PROPERTIES LABELS install TIMEOUT 900)

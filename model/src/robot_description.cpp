@@ -16,6 +16,8 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "footfall/model/data_paths.hpp"
+
 namespace footfall::model {
 namespace {
 
@@ -906,6 +908,8 @@ RobotDescription approximate_rotors(RobotDescription robot, RotorModel model) {
   return robot;
 }
 
-std::string embedded_cheetah3_urdf() { return std::string(FOOTFALL_DATA_DIR) + "/urdf/cheetah3.urdf"; }
+std::string embedded_cheetah3_urdf() {
+  return data_path("urdf/cheetah3.urdf", std::string(FOOTFALL_DATA_DIR) + "/urdf/cheetah3.urdf");
+}
 
 }  // namespace footfall::model

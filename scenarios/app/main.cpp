@@ -18,8 +18,10 @@
 #include "footfall/scenarios/cli_options.hpp"
 #include "footfall/scenarios/interrupt.hpp"
 #include "footfall/scenarios/progress.hpp"
+#include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/output.hpp"
 
+#include "footfall/model/data_paths.hpp"
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/scenarios/compare_observers.hpp"
@@ -98,6 +100,13 @@ void print_stand(const fs::StandSummary& s, double duration) {
 static int run_cli(int argc, char** argv) {
   CLI::App app{"footfall: contact model fusion for event-based locomotion (MIT Cheetah 3)"};
   app.require_subcommand(1);
+  // --version: the version, the git revision it was built from and this binary's build id.
+  //   data: where it reads the embedded robot, the FMUs and the suite (data_paths.hpp).
+  const std::string& data = footfall::model::installed_data_dir();
+  app.set_version_flag("--version", std::string("footfall ") + footfall::build_version() +
+                                        " (git " + footfall::build_revision() + ")\nbuild " +
+                                        fs::build_id() + "\ndata " +
+                                        (data.empty() ? "build tree" : data));
   // Test hook (hidden): simulate a disk that is full after this many bytes of output.
   long long disk_budget = -1;
   app.add_option("--fault-disk-budget", disk_budget,

@@ -3,17 +3,12 @@
 #include <filesystem>
 #include <iostream>
 
+#include "footfall/model/data_paths.hpp"
 #include "footfall/scenarios/suite.hpp"
 
 namespace footfall::scenarios {
 
-std::string default_suite_dir() {
-#ifdef FOOTFALL_SUITE_DIR
-  return FOOTFALL_SUITE_DIR;
-#else
-  return "scenarios/suite";
-#endif
-}
+std::string default_suite_dir() { return model::data_path("suite", FOOTFALL_SUITE_DIR); }
 
 namespace {
 

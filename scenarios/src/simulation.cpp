@@ -10,6 +10,8 @@
 
 #include "footfall/fmu/fmu_estimator.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/model/data_paths.hpp"
+#include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "trunk_state.hpp"
 
@@ -33,6 +35,11 @@ std::string fmt_time(double t) {
 }
 
 }  // namespace
+
+std::string default_fmu_path(int fmi_version) {
+  return fmi_version == 3 ? model::data_path("fmu/footfall_estimator_fmi3.fmu", FOOTFALL_FMU3_PATH)
+                          : model::data_path("fmu/footfall_estimator.fmu", FOOTFALL_FMU2_PATH);
+}
 
 std::string_view run_outcome_name(RunOutcome outcome) {
   switch (outcome) {
@@ -164,7 +171,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   } else {
     const bool v3 = cfg.estimator_backend == EstimatorBackend::kFmi3;
     const std::string path =
-        !cfg.fmu_path.empty() ? cfg.fmu_path : (v3 ? FOOTFALL_FMU3_PATH : FOOTFALL_FMU2_PATH);
+        !cfg.fmu_path.empty() ? cfg.fmu_path : default_fmu_path(v3 ? 3 : 2);
     auto fmu_estimator = std::make_unique<fmu::FmuEstimator>(path, est_params);
     fmu_estimator->set_rotor_model(cfg.estimator_rotors);  // the FMU lumps them itself
     estimator = std::move(fmu_estimator);
@@ -456,6 +463,7 @@ std::string trace_trailer(const SimulationResult& res, const std::string& key) {
     line += std::string(" failure_t=") + buf;
   }
   if (!key.empty()) line += " key=" + key;
+  line += " build=" + build_id();
   if (!res.complete) {
     std::string reason;
     for (const char c : res.stop_reason) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
@@ -144,7 +145,7 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
     char t_end[64];
     std::snprintf(t_end, sizeof t_end, "%.17g", plant.time());
     file->stream() << "# footfall-trace: complete=1 samples=" << summary.samples + 1
-                   << " t_end=" << t_end << " outcome=completed\n";
+                   << " t_end=" << t_end << " outcome=completed build=" << build_id() << "\n";
     file->commit();
   }
   summary.wall_seconds =

@@ -1,5 +1,6 @@
 #include "footfall/scenarios/suite.hpp"
 
+#include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/fmu_signals.hpp"
 
 #include <unistd.h>
@@ -269,6 +270,14 @@ std::string metrics_json(const SimulationResult& r) {
 
 }  // namespace
 
+std::string build_json() {
+  return Obj()
+      .str("version", build_version())
+      .str("revision", build_revision())
+      .str("id", build_id())
+      .str();
+}
+
 std::string run_json(const RunReport& run) {
   const SimulationResult& r = run.result;
   std::vector<std::string> legs, checks;
@@ -323,6 +332,7 @@ std::string run_json(const RunReport& run) {
                                 .str("key", run.key)
                                 .str("binary_hash", binary_hash())
                                 .str())
+             .raw("build", build_json())
              .str("trace_error", run.output_error)
              .raw("integrator", Obj()
                                     .integer("steps", r.integrator.steps)
@@ -468,11 +478,17 @@ const std::string& binary_hash() {
   return h;
 }
 
+const std::string& build_id() {
+  static const std::string id =
+      std::string(build_version()) + "+" + build_revision() + "." + binary_hash();
+  return id;
+}
+
 std::string run_resume_key(const ScenarioFile& sf, fc::ControlMode mode) {
   const std::string& exe = binary_hash();
   const std::string file = file_hash(sf.path);
   if (exe.empty() || file.empty()) return "";
-  std::string text = "footfall-run-v1\nfile " + file + "\nbinary " + exe + "\nmode " +
+  std::string text = "footfall-run-v1\nfile " + file + "\nbinary " + build_id() + "\nmode " +
                      std::string(mode_key(mode)) + "\n";
   const SimulationConfig& c = sf.config;
   if (!c.urdf.empty()) {
@@ -481,9 +497,9 @@ std::string run_resume_key(const ScenarioFile& sf, fc::ControlMode mode) {
     text += "urdf " + u + "\n";
   }
   if (c.estimator_backend != EstimatorBackend::kInProcess) {
-    const std::string path = !c.fmu_path.empty() ? c.fmu_path
-                             : c.estimator_backend == EstimatorBackend::kFmi3 ? FOOTFALL_FMU3_PATH
-                                                                              : FOOTFALL_FMU2_PATH;
+    const std::string path =
+        !c.fmu_path.empty() ? c.fmu_path
+                            : default_fmu_path(c.estimator_backend == EstimatorBackend::kFmi3 ? 3 : 2);
     const std::string fh = file_hash(path);
     if (fh.empty()) return "";
     text += "fmu " + fh + "\n";
@@ -666,6 +682,7 @@ std::string summary_json(const SuiteReport& rep, const std::vector<std::string>&
       .integer("exit_code", rep.exit_code)
       .num("wall_s", rep.wall_s)
       .str("binary_hash", binary_hash())
+      .raw("build", build_json())
       .raw("runs", json_array(runs));
   return top.str() + "\n";
 }

@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
@@ -314,7 +315,7 @@ std::string describe(const Point& p) {
 
 // The hash of a resolved run: the resolved scenario, the files it reads, the executable.
 std::string run_id(const std::string& resolved, const ScenarioFile& sf) {
-  std::string text = "footfall-sweep-run-v1\n" + resolved + "\nbinary " + binary_hash() + "\n";
+  std::string text = "footfall-sweep-run-v1\n" + resolved + "\nbinary " + build_id() + "\n";
   if (!sf.config.urdf.empty()) text += "urdf " + file_hash(sf.config.urdf) + "\n";
   if (!sf.config.fmu_path.empty()) text += "fmu " + file_hash(sf.config.fmu_path) + "\n";
   return hex(fnv(text));
@@ -491,14 +492,14 @@ std::string axes_json(const std::vector<SweepAxisValue>& axes) {
 std::string sweep_fields(const Sweep& sw, const SweepRun& r) {
   return "{\"id\": " + json_quote(r.id) + ", \"index\": " + std::to_string(r.index) +
          ", \"sweep\": " + json_quote(sw.name) + ", \"sweep_file_hash\": " + json_quote(sw.file_hash) +
-         ", \"binary\": " + json_quote(binary_hash()) + ", \"base\": " + json_quote(r.base_name) +
+         ", \"binary\": " + json_quote(build_id()) + ", \"base\": " + json_quote(r.base_name) +
          ", \"mode\": " + json_quote(mode_key(r.mode)) + ", \"axes\": " + axes_json(r.axes) + "}";
 }
 
 std::string manifest_json(const Sweep& sw) {
   std::string s = "{\"format\": \"footfall-sweep-v1\", \"sweep\": " + json_quote(sw.name) +
                   ", \"sweep_file\": " + json_quote(sw.path) + ", \"sweep_file_hash\": " +
-                  json_quote(sw.file_hash) + ", \"binary\": " + json_quote(binary_hash()) +
+                  json_quote(sw.file_hash) + ", \"binary\": " + json_quote(build_id()) +
                   ", \"axes\": [";
   for (std::size_t i = 0; i < sw.axis_keys.size(); ++i) s += (i ? ", " : "") + json_quote(sw.axis_keys[i]);
   s += "], \"runs\": [\n";

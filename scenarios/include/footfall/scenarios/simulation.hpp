@@ -95,7 +95,7 @@ struct SimulationConfig {
   model::ModelMismatch mismatch;      // estimator model = plant model with this mismatch
   estimator::EstimatorParams estimator;
   EstimatorBackend estimator_backend = EstimatorBackend::kInProcess;
-  std::string fmu_path;               // empty: the FMU the build made for the backend
+  std::string fmu_path;               // empty: default_fmu_path() of the backend's version
   control::ControllerParams controller;  // mode (timed / event), gait, gains
   control::Command command;
   double duration = 10.0;             // [s]
@@ -189,6 +189,10 @@ enum class RunOutcome : int {
   kError = 4,              // the run threw before or while running (e.g. an FMU that does not
                            // load): nothing it computed is reported
 };
+// The estimator FMU footfall built for FMI version 2 or 3: <prefix>/share/footfall/fmu/ when
+// installed, else the build tree's (model/data_paths.hpp).
+std::string default_fmu_path(int fmi_version);
+
 // "completed", "integration_failed", "torque_refused", "interrupted", "error".
 std::string_view run_outcome_name(RunOutcome outcome);
 

@@ -131,6 +131,8 @@ std::string run_resume_key(const ScenarioFile& file, control::ControlMode mode);
 std::string file_hash(const std::string& path);
 // file_hash of this executable (/proc/self/exe), computed once.
 const std::string& binary_hash();
+// {"version": ..., "revision": ..., "id": build_id()} (build_info.hpp), for the JSON outputs.
+std::string build_json();
 
 // ---------------------------------------------------------------------------------------------
 // Command-line entry points (scenarios/src/cli_commands.cpp) for scenarios/app/main.cpp.
@@ -140,7 +142,8 @@ const std::string& binary_hash();
 int run_command(const std::string& file, const SuiteOptions& options);
 // `footfall suite [DIR]`: every scenario of DIR ("" = default_suite_dir()).
 int suite_command(const std::string& dir, const SuiteOptions& options);
-// The suite shipped with the sources (FOOTFALL_SUITE_DIR when defined, else "scenarios/suite").
+// The suite shipped with footfall: <prefix>/share/footfall/suite when installed, else the
+// source tree's scenarios/suite (model/data_paths.hpp).
 std::string default_suite_dir();
 
 }  // namespace footfall::scenarios
