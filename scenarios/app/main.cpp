@@ -179,6 +179,9 @@ static int run_cli(int argc, char** argv) {
   cmd_suite->add_option("--only", suite_opt.only, "run only these scenarios (names)");
   add_progress_flags(cmd_suite, suite_progress);
   cmd_suite->add_flag("--fresh", suite_opt.fresh, "delete earlier results in --out instead of resuming");
+  for (auto [cmd, opt] : {std::pair{cmd_run, &run_opt}, std::pair{cmd_suite, &suite_opt}})
+    cmd->add_option("--junit", opt->junit_path,
+                    "also write a JUnit XML report (one test case per scenario x mode) to FILE");
 
   fs::TuneCommandOptions tune;
   std::string tune_alg = "sbplx";
@@ -299,6 +302,7 @@ static int run_cli(int argc, char** argv) {
         throw fs::UsageError("--jobs: must be an integer in [0, 1024], got " + std::to_string(o.jobs));
       fs::check_output_dir("--out", o.out_dir);
       if (!o.fmu_inputs_dir.empty()) fs::check_output_dir("--fmu-inputs", o.fmu_inputs_dir);
+      if (!o.junit_path.empty()) fs::check_output_file("--junit", o.junit_path);
       if (*cmd_run) fs::check_input_file("FILE", run_file);
       if (*cmd_suite && !suite_dir.empty()) fs::check_input_dir("DIR", suite_dir);
       o.progress = fs::progress_wanted(*cmd_run ? run_progress : suite_progress);

@@ -23,6 +23,7 @@
 
 #include "footfall/scenarios/interrupt.hpp"
 #include "footfall/scenarios/json.hpp"
+#include "footfall/scenarios/junit.hpp"
 #include "footfall/scenarios/output.hpp"
 
 namespace footfall::scenarios {
@@ -1190,6 +1191,15 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
       rep.written.push_back(summary_path);
     } else if (rep.stop_signal == 0) {
       rep.exit_code = kExitFail;
+    }
+  }
+  if (!opt.junit_path.empty()) {
+    try {
+      write_text(opt.junit_path, junit_xml(rep, "footfall suite"));
+      rep.written.push_back(opt.junit_path);
+    } catch (const std::exception& e) {
+      if (rep.output_error.empty()) rep.output_error = e.what();
+      if (rep.stop_signal == 0) rep.exit_code = kExitFail;
     }
   }
   if (!rep.output_error.empty())

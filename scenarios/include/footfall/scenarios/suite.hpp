@@ -57,6 +57,9 @@ struct SuiteOptions {
   // Non-empty: every run (none resumed) also writes its estimator's input signals and the
   // in-process estimator's outputs for checking the FMU in another tool (fmu_signals.hpp).
   std::string fmu_inputs_dir;
+  // Non-empty: a JUnit XML report of the runs is written there at the end (junit.hpp), whole
+  // or not at all, also when runs fail or the suite is interrupted.
+  std::string junit_path;
   const std::atomic<int>* stop = nullptr;  // stop flag (interrupt.hpp); nullptr = never
 };
 
