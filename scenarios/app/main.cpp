@@ -145,6 +145,24 @@ static int run_cli(int argc, char** argv) {
                                      "continuous vs discrete vs integral observer, with sweeps");
   add_table_options(cmd_cmp, "compare-observers", cmp_opts);
   cmd_cmp->add_option("--out", cmp_out, "Markdown table to write (a new or regular file)");
+  bool cmp_full = false;
+  std::string cmp_axes;
+  std::string cmp_short_text = "3";
+  double cmp_short = 3.0;
+  std::vector<fs::ObserverComparisonJob> cmp_jobs;
+  int cmp_progress = 0;
+  cmd_cmp->add_flag("--full", cmp_full,
+                    "also the long sweeps: swing-speed grid (period x apex height), realistic "
+                    "configuration's encoder, torque-noise and friction-mismatch curves");
+  cmd_cmp->add_option("--axes", cmp_axes,
+                      "only these axes, comma-separated (e.g. baseline,rotors; an unknown name "
+                      "lists the axes)");
+  cmd_cmp->add_option("--short-duration", cmp_short_text,
+                      "simulated time of the rows of the rotor, friction-compensation, "
+                      "trunk-state, swing-speed and realistic axes [s], (0, 600]; the others "
+                      "run the scenario's duration")
+      ->capture_default_str();
+  add_progress_flags(cmd_cmp, cmp_progress);
 
   fs::SuiteOptions run_opt, suite_opt;
   std::string run_file, suite_dir;
@@ -281,6 +299,17 @@ static int run_cli(int argc, char** argv) {
       const fs::SimulationConfig c = fs::cli_scenario("compare-observers", given, {{"settle", "0"}}).config;
       if (given.count("--duration")) cmp_duration = c.duration;
       if (cmd_cmp->count("--out") > 0) fs::check_output_file("--out", cmp_out);
+      if (cmd_cmp->count("--short-duration") > 0)
+        cmp_short = fs::cli_number("--short-duration", cmp_short_text, 1e-3, 600, "s");
+      cmp_jobs = fs::observer_comparison_jobs(fs::observer_comparison_base(cmp_duration),
+                                              cmp_full, cmp_short);
+      if (!cmp_axes.empty()) {
+        try {
+          cmp_jobs = fs::select_axes(std::move(cmp_jobs), cmp_axes);
+        } catch (const std::invalid_argument& e) {
+          throw fs::UsageError(e.what());
+        }
+      }
     } else if (*cmd_run || *cmd_suite) {
       fs::SuiteOptions& o = *cmd_run ? run_opt : suite_opt;
       if (o.jobs < 0 || o.jobs > 1024)
@@ -385,8 +414,10 @@ static int run_cli(int argc, char** argv) {
                    : 1;
       }
     } else if (*cmd_cmp) {
-      const auto rows = fs::compare_observers(fs::observer_comparison_base(cmp_duration),
-                                              static_cast<int>(std::thread::hardware_concurrency()));
+      fs::ObserverComparisonOptions cmp_run;
+      cmp_run.threads = static_cast<int>(std::thread::hardware_concurrency());
+      cmp_run.progress = fs::progress_wanted(cmp_progress);
+      const auto rows = fs::run_observer_comparison(cmp_jobs, cmp_run);
       const std::string table = fs::observer_comparison_markdown(rows);
       std::fputs(table.c_str(), stdout);
       if (!cmp_out.empty()) {

@@ -12,7 +12,7 @@ set_tests_properties(scenarios/cli_bad_urdf_message PROPERTIES LABELS scenarios
 
 # The fault-injection tests spawn the built command line.
 foreach(t scenarios_fault_integration_test scenarios_fault_output_test scenarios_fault_interrupt_test
-          scenarios_cli_reliability_test)
+          scenarios_cli_reliability_test scenarios_compare_observers_test)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE FOOTFALL_CLI="$<TARGET_FILE:footfall>")
     add_dependencies(${t} footfall)

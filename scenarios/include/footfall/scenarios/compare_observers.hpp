@@ -1,10 +1,31 @@
 // The continuous-vs-discrete observer comparison (paper Section III, Fig. 3): closed-loop runs
 // in which the three observers see identical sampled signals (estimator::ObserverBank inside
-// the master loop), and sweeps over the cutoff frequency, the sample period, the encoder
-// resolution, the trunk-velocity noise and the gait, to show where the discrete observer's
-// advantage grows and where sensor noise hides it.
+// the master loop), and sweeps ("axes") that show where the discrete observer's advantage
+// grows and what hides it:
+//   baseline        the paper scenario (scenarios/suite/paper_flat_trot.yaml) as it is
+//   cutoff, sample period, encoder, sensor noise, joint friction, ideal, gait
+//                   one effect at a time (the first table of the README)
+//   rotors          the estimator's rotor model: armature (baseline) / lumped / exact
+//                   (SimulationConfig::estimator_rotors; the plant spins exact rotors)
+//   friction compensation
+//                   estimator.friction_compensation on, with mismatch factor s = 1 (the
+//                   plant's nominal friction) and 0.5
+//   trunk state     truth plus white noise (sensors.trunk_state: truth_noise) at two
+//                   velocity-noise levels against the Kalman filter of the baseline
+//   swing speed     trot period and swing apex height (in place): 0.4 s / 0.12 m, 0.3 s /
+//                   0.16 m against the file's 0.8 s / 0.08 m
+//   realistic       the Cheetah 3 configuration searched for the paper's 2.1x (README,
+//                   "Observer comparison in the loop": which effects are on and why)
+// and, with `full` (at base.duration), the swing-speed grid (period x apex height) for the
+// realistic and the ideal configurations, and the realistic configuration at the fast swing
+// with one effect changed at a time (the decomposition: rotor model, friction compensation
+// and its mismatch, trunk state, actuator, plant friction, sensor noise, encoder resolution).
+// The metric of every row is ForceErrors (simulation.hpp); the ratio reported is the settled
+// swing's continuous / discrete RMS.
 #pragma once
 
+#include <atomic>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -13,14 +34,48 @@
 namespace footfall::scenarios {
 
 struct ObserverComparisonRow {
-  std::string sweep;  // "baseline", "cutoff", "sample period", "encoder", "velocity noise", "gait"
+  std::string sweep;  // the axis: "baseline", "cutoff", "rotors", "swing speed", ...
   std::string value;  // the swept value, printable
   ForceErrors force;  // per observer kind
   bool fell = false;
+  double duration = 0;  // simulated time of the run [s]
 };
 
-// The runs of the comparison, derived from `base` (run on up to `threads` threads; results in
-// a fixed order, each run deterministic).
+// One run of the comparison: its axis, value and full config.
+struct ObserverComparisonJob {
+  std::string sweep, value;
+  SimulationConfig config;
+};
+
+// The rows' configurations, derived from `base`. Rows of the axes added for issue #12
+// (rotors, friction compensation, trunk state, swing speed, realistic) run for
+// `short_duration` [s] when > 0 and shorter than base.duration (they keep base.settle); the
+// first table's rows keep base.duration. `full` adds the long sweeps (header comment).
+std::vector<ObserverComparisonJob> observer_comparison_jobs(const SimulationConfig& base,
+                                                            bool full = false,
+                                                            double short_duration = 3.0);
+
+// The axes a job list has, in order of first appearance.
+std::vector<std::string> observer_comparison_axes(const std::vector<ObserverComparisonJob>& jobs);
+
+// Keeps the jobs whose axis is in `axes` (comma-separated names, e.g. "baseline,rotors").
+// Throws std::invalid_argument naming an unknown axis and listing the known ones.
+std::vector<ObserverComparisonJob> select_axes(std::vector<ObserverComparisonJob> jobs,
+                                               const std::string& axes);
+
+struct ObserverComparisonOptions {
+  int threads = 1;
+  // A progress line on `progress_out` (scenarios' ProgressLine over all runs' samples).
+  bool progress = false;
+  std::FILE* progress_out = stderr;
+};
+
+// Runs the jobs (on up to options.threads threads; results in job order, each run
+// deterministic). Throws std::runtime_error naming the row if a run fails or stops.
+std::vector<ObserverComparisonRow> run_observer_comparison(
+    const std::vector<ObserverComparisonJob>& jobs, const ObserverComparisonOptions& options);
+
+// observer_comparison_jobs(base) (the default set), run on `threads` threads, no progress.
 std::vector<ObserverComparisonRow> compare_observers(const SimulationConfig& base, int threads);
 
 // The paper scenario, defined once: scenarios/suite/paper_flat_trot.yaml (the paper's
@@ -36,7 +91,8 @@ SimulationConfig paper_scenario_config(control::ControlMode mode);
 // file's), no trace.
 SimulationConfig observer_comparison_base(double duration = 0.0);
 
-// Markdown table of the rows (swing, settled swing, stance RMS per observer, ratios).
+// Markdown table of the rows (swing, settled swing, stance RMS per observer, the settled
+// ratio, the run's simulated time).
 std::string observer_comparison_markdown(const std::vector<ObserverComparisonRow>& rows);
 
 }  // namespace footfall::scenarios
