@@ -22,7 +22,8 @@ add_library(footfall_fmu_table STATIC src/variables.cpp)
 target_include_directories(footfall_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_fmu_table PUBLIC footfall::estimator PRIVATE footfall_options)
 
-add_library(footfall_fmu_pipeline STATIC src/sensor_estimator.cpp src/signals.cpp)
+add_library(footfall_fmu_pipeline STATIC src/sensor_estimator.cpp src/signals.cpp
+            src/trunk_state_filter.cpp)
 target_link_libraries(footfall_fmu_pipeline
   PUBLIC footfall_fmu_table footfall::model footfall::estimator PRIVATE footfall_options)
 

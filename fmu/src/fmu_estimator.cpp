@@ -11,10 +11,11 @@
 namespace footfall::fmu {
 namespace {
 
-constexpr int kOutF64 = 4 * 5 + 12 + 18;  // p_contact, p_phase, p_height, p_force, sigma_min, f_hat, tau_d
+// p_contact, p_phase, p_height, p_force, sigma_min, f_hat, tau_d, p_hat_WB, v_hat_WB
+constexpr int kOutF64 = 4 * 5 + 12 + 18 + 3 + 3;
 constexpr int kOutI32 = 4 + 2;             // mode, status, transitions
 constexpr int kOutBool = 4 * 6 + 1;  // s_hat, hold, balance, extend, regularized, valid, resynced
-constexpr int kInF64 = 12 * 3 + 4 + 3 + 3 + 3 + 4;
+constexpr int kInF64 = 12 * 3 + 4 + 3 + 3 + 3 + 4 + 3;
 
 }  // namespace
 
@@ -82,6 +83,7 @@ void FmuEstimator::resolve_vrs() {
   add_vrs(in_f64_, "p_WB", 3);
   add_vrs(in_f64_, "v_WB", 3);
   add_vrs(in_f64_, "phi", 4);
+  add_vrs(in_f64_, "f_B", 3);
   add_vrs(in_bool_, "s_phi", 4);
   // Outputs, in the order read_outputs() reads them.
   add_vrs(out_f64_, "p_contact", 4);
@@ -91,6 +93,8 @@ void FmuEstimator::resolve_vrs() {
   add_vrs(out_f64_, "sigma_min_J", 4);
   add_vrs(out_f64_, "f_hat_W", 12, 3);
   add_vrs(out_f64_, "tau_d", 18);
+  add_vrs(out_f64_, "p_hat_WB", 3);
+  add_vrs(out_f64_, "v_hat_WB", 3);
   add_vrs(out_i32_, "mode", 4);
   add_vrs(out_i32_, "estimator_status", 1);
   add_vrs(out_i32_, "fsm_transitions", 1);
@@ -108,8 +112,24 @@ void FmuEstimator::resolve_vrs() {
 
 void FmuEstimator::set_parameters(const estimator::EstimatorParams& p, double gravity,
                                   const std::string& urdf) {
+  for (const ParameterValue& pv : parameter_values(p, gravity, urdf)) set_parameter(pv);
+  gravity_ = gravity;
+}
+
+void FmuEstimator::use_trunk_filter(const estimator::StateEstimatorParams& params,
+                                    const Eigen::Vector3d& p_WB0) {
+  if (initialized_)
+    throw FmuError("FmuEstimator: the trunk-state filter is chosen before the first sample");
+  estimator::validate(params);
+  KalmanSetup k{params, p_WB0};
+  for (const ParameterValue& pv :
+       parameter_values(estimator::EstimatorParams{}, gravity_, "", model::RotorModel::kArmature, &k))
+    if (static_cast<int>(pv.id) >= static_cast<int>(Var::kTrunkStateSource)) set_parameter(pv);
+}
+
+void FmuEstimator::set_parameter(const ParameterValue& pv) {
   FmuInstance& in = *instance_;
-  for (const ParameterValue& pv : parameter_values(p, gravity, urdf)) {
+  {
     const VariableDef& v = var(pv.id);
     const std::uint32_t vr = in.vr(v.name);
     const std::string what = "setting parameter " + std::string(v.name);
@@ -148,6 +168,7 @@ void FmuEstimator::send_inputs(const SensorSample& sample) {
   put.operator()<3>(sample.p_WB.data());
   put.operator()<3>(sample.v_WB.data());
   put.operator()<4>(sample.phi.data());
+  put.operator()<3>(sample.f_B.data());
   // Every Float64 input of the sample is in the buffer: check them in one branch-free pass.
   // A non-finite sample is sent as all zeros (the FMU's estimator refuses the zero quaternion).
   // (Bits of |x| + 2^52 reach the sign bit exactly for inf and NaN: an OR reduction.)
@@ -194,6 +215,8 @@ void FmuEstimator::read_outputs() {
   }
   out_.resynced = out_bool_values_[24];
   for (int k = 0; k < 18; ++k) out_.tau_d(k) = f[32 + k];
+  trunk_.p_WB = Eigen::Vector3d(f[50], f[51], f[52]);
+  trunk_.v_WB = Eigen::Vector3d(f[53], f[54], f[55]);
   out_.status = static_cast<estimator::UpdateStatus>(out_i32_values_[4]);
   out_.transitions = out_i32_values_[5];
 }

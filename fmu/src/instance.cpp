@@ -1,5 +1,7 @@
 #include "instance.hpp"
 
+#include "footfall/fmu/trunk_state_filter.hpp"
+
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <span>
 #include <type_traits>
 
 namespace footfall::fmu {
@@ -160,7 +163,9 @@ inline bool all_finite(const double* x, std::size_t n) {
 static_assert(std::numeric_limits<double>::is_iec559);
 
 constexpr std::uint64_t kStateMagic = 0x4646535441544531ull;  // "FFSTATE1"
-constexpr std::uint32_t kStateFormat = 2;
+// 3: the trunk-state filter's state (and f_B, p_hat_WB, v_hat_WB, the filter parameters in
+// the value storage) were added.
+constexpr std::uint32_t kStateFormat = 3;
 
 std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
   std::uint64_t h = 14695981039346656037ull;
@@ -411,6 +416,45 @@ estimator::EstimatorParams Instance::params_from(const F64Values& f64, const I32
   return p;
 }
 
+std::optional<estimator::StateEstimatorParams> Instance::kalman_from(const F64Values& f64,
+                                                                     const I32Values& i32,
+                                                                     const BoolValues& b) {
+  const int source = i32[slot(Var::kTrunkStateSource)];
+  if (source != 0 && source != 1) {
+    throw std::invalid_argument("parameter trunk_state_source = " + std::to_string(source) +
+                                " must be 0 (the inputs p_WB, v_WB) or 1 (the internal Kalman filter)");
+  }
+  if (source == 0) return std::nullopt;
+  const auto f = [&f64](Var id) { return f64[slot(id)]; };
+  estimator::StateEstimatorParams se;
+  se.dt = f(Var::kSamplePeriod);
+  se.gravity = f(Var::kGravity);
+  se.accel_noise_std = f(Var::kKalmanAccelNoise);
+  se.position_noise_std = f(Var::kKalmanPositionNoise);
+  se.foot_stance_noise_std = f(Var::kKalmanFootStanceNoise);
+  se.foot_swing_noise_std = f(Var::kKalmanFootSwingNoise);
+  se.estimate_accel_bias = b[slot(Var::kKalmanAccelBias)];
+  se.accel_bias_noise_std = f(Var::kKalmanAccelBiasNoise);
+  se.initial_accel_bias_std = f(Var::kKalmanInitialAccelBiasStd);
+  se.kinematic_position_std = f(Var::kKalmanKinematicPositionStd);
+  se.kinematic_velocity_stance_std = f(Var::kKalmanKinematicVelocityStanceStd);
+  se.kinematic_velocity_swing_std = f(Var::kKalmanKinematicVelocitySwingStd);
+  se.use_foot_height = b[slot(Var::kKalmanUseFootHeight)];
+  se.foot_height = f(Var::kKalmanFootHeight);
+  se.foot_height_stance_std = f(Var::kKalmanFootHeightStanceStd);
+  se.foot_height_swing_std = f(Var::kKalmanFootHeightSwingStd);
+  se.initial_position_std = f(Var::kKalmanInitialPositionStd);
+  se.initial_velocity_std = f(Var::kKalmanInitialVelocityStd);
+  se.initial_foot_std = f(Var::kKalmanInitialFootStd);
+  try {
+    estimator::validate(se);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("Kalman filter parameters (trunk_state_source = 1): ") +
+                                e.what());
+  }
+  return se;
+}
+
 void Instance::ensure_pipeline() {
   const std::string& urdf = s_[slot(Var::kUrdf)];
   if (!safe_relative_path(urdf)) {
@@ -437,6 +481,11 @@ void Instance::ensure_pipeline() {
                         model::approximate_rotors(*robot_, model::RotorModel::kLumped), params,
                         gravity)
                   : std::make_unique<InProcessEstimator>(*robot_, params, gravity, rotors);
+  if (const auto se = kalman_from(f64_, i32_, b_)) {
+    pipeline_->use_trunk_filter(*se, Eigen::Vector3d(f64_[slot(Var::kKalmanP0X)],
+                                                     f64_[slot(Var::kKalmanP0Y)],
+                                                     f64_[slot(Var::kKalmanP0Z)]));
+  }
 }
 
 SensorSample Instance::sample_from_inputs() const {
@@ -449,6 +498,7 @@ SensorSample Instance::sample_from_inputs() const {
   row(Var::kWB, s.w_B);
   row(Var::kPWB, s.p_WB);
   row(Var::kVWB, s.v_WB);
+  row(Var::kFB, s.f_B);
   row(Var::kQJoint, s.q_joint);
   row(Var::kQdJoint, s.qd_joint);
   row(Var::kTauJoint, s.tau_joint);
@@ -475,6 +525,11 @@ void Instance::publish(const estimator::EstimatorOutput& out) {
     b_[slot(Var::kForceValid) + i] = leg.force_valid;
   }
   b_[slot(Var::kResynced)] = out.resynced;
+  const TrunkState& trunk = pipeline_->trunk_state();
+  for (int a = 0; a < 3; ++a) {
+    f64_[slot(Var::kPHatWB) + a] = trunk.p_WB(a);
+    f64_[slot(Var::kVHatWB) + a] = trunk.v_WB(a);
+  }
   if (out.tau_d.size() == 18) {
     std::copy_n(out.tau_d.data(), 18, f64_.begin() + slot(Var::kTauD));
   }
@@ -510,9 +565,8 @@ Status Instance::compute_current(std::string_view fn) {
   }
   if (!pipeline_) return error(fn, "internal: estimator not initialized");
   if (computed_ && !inputs_dirty_) return computed_status_;
-  estimator::Estimator& est = pipeline_->estimator();
-  if (computed_) est.rollback(checkpoint_);  // the sample's inputs changed: redo it
-  est.save_checkpoint(checkpoint_);
+  if (computed_) pipeline_->rollback(checkpoint_);  // the sample's inputs changed: redo it
+  pipeline_->save_checkpoint(checkpoint_);
   const auto& out = pipeline_->update(sample_time(), sample_from_inputs());
   publish(out);
   computed_ = true;
@@ -522,7 +576,7 @@ Status Instance::compute_current(std::string_view fn) {
 }
 
 void Instance::uncompute() {
-  if (computed_ && pipeline_) pipeline_->estimator().rollback(checkpoint_);
+  if (computed_ && pipeline_) pipeline_->rollback(checkpoint_);
   computed_ = false;
 }
 
@@ -997,6 +1051,9 @@ std::vector<std::uint8_t> Instance::save() {
     const std::vector<double> est = pipeline_->estimator().serialize();
     w.put<std::uint64_t>(est.size());
     w.put_bytes(est.data(), sizeof(double) * est.size());
+    const std::vector<double> kf = pipeline_->serialize_trunk_filter();
+    w.put<std::uint64_t>(kf.size());
+    w.put_bytes(kf.data(), sizeof(double) * kf.size());
   }
   Writer h;
   h.put(kStateMagic);
@@ -1053,6 +1110,10 @@ Instance::ParsedState Instance::parse_state(const std::uint8_t* data, std::size_
     if (n > (size - r.pos) / sizeof(double)) throw std::invalid_argument("FMU state is truncated");
     ps.est.resize(n);
     r.get_bytes(ps.est.data(), sizeof(double) * n);
+    const auto nk = r.get<std::uint64_t>();
+    if (nk > (size - r.pos) / sizeof(double)) throw std::invalid_argument("FMU state is truncated");
+    ps.kalman.resize(nk);
+    r.get_bytes(ps.kalman.data(), sizeof(double) * nk);
   }
   if (r.pos != size) throw std::invalid_argument("FMU state has trailing bytes");
   // What the setters refuse, a state must not bring in either (every state this FMU saves
@@ -1075,6 +1136,19 @@ Instance::ParsedState Instance::parse_state(const std::uint8_t* data, std::size_
   if (ps.has_pipeline) {  // the estimator's part, against the saved parameters
     estimator::Estimator trial(params_from(ps.f64, ps.i32, ps.b));
     trial.deserialize(ps.est);
+    const auto se = kalman_from(ps.f64, ps.i32, ps.b);
+    if (!se && !ps.kalman.empty())
+      throw std::invalid_argument("FMU state has a Kalman filter state but trunk_state_source = 0");
+    if (se) {  // the filter's state, then the four leg trusts in [0, 1]
+      if (ps.kalman.size() < estimator::kNumLegs)
+        throw std::invalid_argument("FMU state lacks the Kalman filter's state");
+      const std::size_t n = ps.kalman.size() - estimator::kNumLegs;
+      estimator::StateEstimator kf(*se);
+      kf.deserialize(std::span<const double>(ps.kalman).first(n));
+      for (std::size_t i = n; i < ps.kalman.size(); ++i)
+        if (!(ps.kalman[i] >= 0.0 && ps.kalman[i] <= 1.0))
+          throw std::invalid_argument("FMU state has a leg trust outside [0, 1]");
+    }
   }
   return ps;
 }
@@ -1091,6 +1165,7 @@ void Instance::restore(const std::uint8_t* data, std::size_t size) {
     if (ps.has_pipeline) {
       ensure_pipeline();
       pipeline_->estimator().deserialize(ps.est);
+      pipeline_->deserialize_trunk_filter(ps.kalman);
     }
   } catch (...) {
     std::swap(f64_, ps.f64);

@@ -171,6 +171,11 @@ class Instance {
   static estimator::EstimatorParams params_from(const F64Values& f64, const I32Values& i32,
                                                 const BoolValues& b);  // throws on bad values
   static model::RotorModel rotor_model_from(const I32Values& i32);  // throws on a bad value
+  // The Kalman filter's parameters when trunk_state_source = 1 (dt = sample_period, gravity =
+  // gravity), nullopt for 0; throws on a bad source or filter parameter.
+  static std::optional<estimator::StateEstimatorParams> kalman_from(const F64Values& f64,
+                                                                    const I32Values& i32,
+                                                                    const BoolValues& b);
   struct ParsedState {
     std::uint32_t mode = 0;
     double t_start = 0.0, t_comm = 0.0, t_stop = 0.0;
@@ -183,6 +188,7 @@ class Instance {
     StringValues s{};
     bool has_pipeline = false;
     std::vector<double> est;
+    std::vector<double> kalman;  // the trunk-state filter's (empty without it)
   };
   std::vector<std::uint8_t> save();
   ParsedState parse_state(const std::uint8_t* data, std::size_t size) const;  // throws
@@ -207,7 +213,7 @@ class Instance {
   bool computed_ = false;      // the pipeline holds the estimate of the current sample
   bool inputs_dirty_ = true;   // inputs set since that estimate was computed
   Status computed_status_ = Status::kOk;
-  estimator::Estimator::Checkpoint checkpoint_;  // the state before that estimate
+  InProcessEstimator::Checkpoint checkpoint_;  // the state before that estimate
 
   F64Values f64_{};
   I32Values i32_{};

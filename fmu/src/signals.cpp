@@ -15,12 +15,14 @@ double input_value(const SensorSample& s, Var id, int e) {
     case Var::kVWB: return s.v_WB(e);
     case Var::kSPhi: return s.s_phi[e] ? 1.0 : 0.0;
     case Var::kPhi: return s.phi[e];
+    case Var::kFB: return s.f_B(e);
     default: break;
   }
   throw std::invalid_argument("input_value: '" + std::string(var(id).name) + "' is not an input");
 }
 
-double output_value(const estimator::EstimatorOutput& out, Var id, int e) {
+double output_value(const estimator::EstimatorOutput& out, const TrunkState& trunk, Var id,
+                    int e) {
   const auto b = [](bool x) { return x ? 1.0 : 0.0; };
   const auto& leg = out.legs[e < estimator::kNumLegs ? e : 0];
   switch (id) {
@@ -41,13 +43,16 @@ double output_value(const estimator::EstimatorOutput& out, Var id, int e) {
     case Var::kTransitions: return static_cast<double>(out.transitions);
     case Var::kForceValid: return b(leg.force_valid);
     case Var::kResynced: return b(out.resynced);
+    case Var::kPHatWB: return trunk.p_WB(e);
+    case Var::kVHatWB: return trunk.v_WB(e);
     default: break;
   }
   throw std::invalid_argument("output_value: '" + std::string(var(id).name) + "' is not an output");
 }
 
 std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p, double gravity,
-                                             const std::string& urdf, model::RotorModel rotors) {
+                                             const std::string& urdf, model::RotorModel rotors,
+                                             const KalmanSetup* kalman) {
   const auto& fc = p.friction_compensation;
   const auto& ph = p.contact.phase;
   std::vector<ParameterValue> v = {
@@ -88,6 +93,33 @@ std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p
       {Var::kFrictionScale, fc.scale, {}},
       {Var::kRotorModel, static_cast<double>(static_cast<int>(rotors)), {}},
   };
+  const estimator::StateEstimatorParams se = kalman != nullptr ? kalman->params : estimator::StateEstimatorParams{};
+  const Eigen::Vector3d p0 = kalman != nullptr ? kalman->p_WB0 : Eigen::Vector3d::Zero();
+  const auto b = [](bool x) { return x ? 1.0 : 0.0; };
+  const std::vector<ParameterValue> k = {
+      {Var::kTrunkStateSource, kalman != nullptr ? 1.0 : 0.0, {}},
+      {Var::kKalmanP0X, p0.x(), {}},
+      {Var::kKalmanP0Y, p0.y(), {}},
+      {Var::kKalmanP0Z, p0.z(), {}},
+      {Var::kKalmanAccelNoise, se.accel_noise_std, {}},
+      {Var::kKalmanPositionNoise, se.position_noise_std, {}},
+      {Var::kKalmanFootStanceNoise, se.foot_stance_noise_std, {}},
+      {Var::kKalmanFootSwingNoise, se.foot_swing_noise_std, {}},
+      {Var::kKalmanAccelBias, b(se.estimate_accel_bias), {}},
+      {Var::kKalmanAccelBiasNoise, se.accel_bias_noise_std, {}},
+      {Var::kKalmanInitialAccelBiasStd, se.initial_accel_bias_std, {}},
+      {Var::kKalmanKinematicPositionStd, se.kinematic_position_std, {}},
+      {Var::kKalmanKinematicVelocityStanceStd, se.kinematic_velocity_stance_std, {}},
+      {Var::kKalmanKinematicVelocitySwingStd, se.kinematic_velocity_swing_std, {}},
+      {Var::kKalmanUseFootHeight, b(se.use_foot_height), {}},
+      {Var::kKalmanFootHeight, se.foot_height, {}},
+      {Var::kKalmanFootHeightStanceStd, se.foot_height_stance_std, {}},
+      {Var::kKalmanFootHeightSwingStd, se.foot_height_swing_std, {}},
+      {Var::kKalmanInitialPositionStd, se.initial_position_std, {}},
+      {Var::kKalmanInitialVelocityStd, se.initial_velocity_std, {}},
+      {Var::kKalmanInitialFootStd, se.initial_foot_std, {}},
+  };
+  v.insert(v.end(), k.begin(), k.end());
   return v;
 }
 

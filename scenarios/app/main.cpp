@@ -158,9 +158,9 @@ static int run_cli(int argc, char** argv) {
                       "only these axes, comma-separated (e.g. baseline,rotors; an unknown name "
                       "lists the axes)");
   cmd_cmp->add_option("--short-duration", cmp_short_text,
-                      "simulated time of the rows of the rotor, friction-compensation, "
-                      "trunk-state, swing-speed and realistic axes [s], (0, 600]; the others "
-                      "run the scenario's duration")
+                      "simulated time of the default rows of the rotor, friction-compensation, "
+                      "trunk-state and swing-speed axes [s], (0, 600]; the others run the "
+                      "scenario's duration")
       ->capture_default_str();
   add_progress_flags(cmd_cmp, cmp_progress);
 

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <cstdint>
 #include <thread>
 
 #include "footfall/scenarios/progress.hpp"
@@ -67,7 +68,7 @@ SimulationConfig realistic(const SimulationConfig& base) {
 }
 
 // The fast swing of the realistic rows (trot period [s], swing apex height [m]).
-constexpr double kFastPeriod = 0.4, kFastApex = 0.12;
+constexpr double kFastPeriod = 0.4, kFastApex = 0.16;
 
 void set_swing(SimulationConfig& c, double period_s, double apex_m) {
   c.controller.gait.period_s = period_s;
@@ -128,8 +129,6 @@ void add_effect_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
 
 // Issue #12's axes (short runs).
 void add_model_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
-  jobs.push_back({"rotors", "estimator lumped (no spin, no reflected inertia)", base});
-  jobs.back().config.estimator_rotors = model::RotorModel::kLumped;
   jobs.push_back({"rotors", "estimator exact (spinning rotor bodies)", base});
   jobs.back().config.estimator_rotors = model::RotorModel::kExact;
   jobs.push_back({"rotors", "estimator exact, ideal sensors, no friction", ideal_exact(base)});
@@ -139,27 +138,35 @@ void add_model_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
     j.config.estimator.friction_compensation.scale = s;
     jobs.push_back(j);
   }
-  for (double vn : {0.0, 0.02}) {
+  jobs.push_back({"trunk state", "truth + noise, 0.02 m/s", base});
+  jobs.back().config.trunk_state = TrunkStateSource::kTruthNoise;
+  jobs.push_back({"swing speed", swing_label(kFastPeriod, kFastApex), base});
+  set_swing(jobs.back().config, kFastPeriod, kFastApex);
+}
+
+// The realistic configuration at the paper scenario's swing and at the fast swing (the
+// target row; base.duration).
+void add_realistic_axis(const SimulationConfig& base, std::vector<Job>& jobs) {
+  jobs.push_back({"realistic", "Cheetah 3: " + swing_label(0.8, 0.08), realistic(base)});
+  jobs.push_back({"realistic", "Cheetah 3: " + swing_label(kFastPeriod, kFastApex), realistic(base)});
+  set_swing(jobs.back().config, kFastPeriod, kFastApex);
+}
+
+// --full: the long sweeps (base.duration).
+void add_full_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
+  jobs.push_back({"rotors", "estimator lumped (no spin, no reflected inertia)", base});
+  jobs.back().config.estimator_rotors = model::RotorModel::kLumped;
+  for (double vn : {0.0, 0.05}) {
     Job j{"trunk state", fmt("truth + noise, %.2f m/s", vn), base};
     j.config.trunk_state = TrunkStateSource::kTruthNoise;
     j.config.sensors.velocity_noise_std = vn;
     jobs.push_back(j);
   }
-  for (const auto& [period, apex] : {std::pair{kFastPeriod, kFastApex}, std::pair{0.3, 0.16}}) {
+  for (const auto& [period, apex] : {std::pair{0.4, 0.12}, std::pair{0.3, 0.16}}) {
     Job j{"swing speed", swing_label(period, apex), base};
     set_swing(j.config, period, apex);
     jobs.push_back(j);
   }
-  jobs.push_back({"realistic", "Cheetah 3: " + swing_label(0.8, 0.08), realistic(base)});
-  for (const auto& [period, apex] : {std::pair{kFastPeriod, kFastApex}, std::pair{0.3, 0.16}}) {
-    Job j{"realistic", "Cheetah 3: " + swing_label(period, apex), realistic(base)};
-    set_swing(j.config, period, apex);
-    jobs.push_back(j);
-  }
-}
-
-// --full: the long sweeps (base.duration).
-void add_full_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
   for (double period : {0.8, 0.6, 0.5, 0.4, 0.3}) {
     for (double apex : {0.08, 0.12, 0.16}) {
       Job j{"realistic grid", swing_label(period, apex), realistic(base)};
@@ -210,6 +217,13 @@ void add_full_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
     minus(std::to_string(counts) + " counts/rev", [counts](SimulationConfig& c) {
       c.sensors.encoder_counts_per_motor_rev = counts;
     });
+  // The same configuration with other noise draws (sensors.seed): the spread of the ratio.
+  for (std::uint64_t seed : {2, 3, 4, 5}) {
+    Job j{"realistic seeds", "seed " + std::to_string(seed) + ", " + swing_label(kFastPeriod, kFastApex),
+          fast};
+    j.config.sensors.seed = seed;
+    jobs.push_back(j);
+  }
 }
 
 }  // namespace
@@ -237,6 +251,7 @@ std::vector<Job> observer_comparison_jobs(const SimulationConfig& base, bool ful
   if (short_duration > 0)
     for (size_t i = first_new; i < jobs.size(); ++i)
       jobs[i].config.duration = std::min(jobs[i].config.duration, short_duration);
+  add_realistic_axis(base, jobs);
   if (full) add_full_axes(base, jobs);
   return jobs;
 }

@@ -101,7 +101,7 @@ std::vector<std::string> write_fmu_signals(const SimulationConfig& cfg, const Si
     write_row(in3.stream(), t, fmu::Causality::kInput, true, in_value);
     const fe::EstimatorOutput& o = est.update(t, s);
     write_row(outs.stream(), t, fmu::Causality::kOutput, false,
-              [&](fmu::Var id, int e) { return fmu::output_value(o, id, e); });
+              [&](fmu::Var id, int e) { return fmu::output_value(o, est.trunk_state(), id, e); });
   }
   pars.stream() << "# FMU parameters of run '" << cfg.name << "' (name = value)\n";
   for (const fmu::ParameterValue& p : fmu::parameter_values(params, fmu::kDefaultGravity, std::string(fmu::kDefaultUrdf),

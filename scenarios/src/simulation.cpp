@@ -220,6 +220,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     const Eigen::Quaterniond& R = m.R_WB;
     out.quat_WB << R.w(), R.x(), R.y(), R.z();
     out.w_B = m.w_B;
+    out.f_B = m.f_B;  // used only by an estimator running its own trunk-state filter
     out.p_WB = m.p_WB;
     out.v_WB = m.v_WB;
     out.q_joint = m.q;

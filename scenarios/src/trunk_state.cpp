@@ -1,89 +1,20 @@
 #include "trunk_state.hpp"
 
-#include <cmath>
-
 namespace footfall::scenarios::detail {
 
-namespace fe = footfall::estimator;
-
-TrunkStateFilter::TrunkStateFilter(const model::RobotDescription& robot,
-                                   const fe::StateEstimatorParams& params, double gravity,
-                                   const Eigen::Vector3d& p_WB0)
-    : terms_(robot, gravity),
-      filter_(params),
-      q_(Eigen::VectorXd::Zero(19)),
-      u_(Eigen::VectorXd::Zero(18)),
-      tau_(Eigen::VectorXd::Zero(12)) {
-  filter_.reset(p_WB0, Eigen::Vector3d::Zero());
-  rolling_ = robot.legs.has_value();
-  for (int leg = 0; rolling_ && leg < fe::kNumLegs; ++leg) {
-    const model::LegDesc& ld = (*robot.legs)[leg];
-    int parent = 0;
-    for (int r = 0; r < 3; ++r) {
-      const model::BodyDesc& b = robot.bodies[ld.body[r]];
-      rolling_ = rolling_ && b.parent == parent && ld.body[r] == 1 + 3 * leg + r;
-      chains_[leg].R_PJ[r] = b.X_PJ.linear();
-      chains_[leg].axis[r] = b.axis_J;
-      parent = ld.body[r];
-    }
-    chains_[leg].radius = ld.foot_radius;
-  }
-  trust_.fill(1.0);  // the robot starts standing (as the contact estimator does)
-}
-
 void TrunkStateFilter::apply(double t_s, model::MeasuredSample& meas) {
-  // Leg kinematics from the encoders at the measured attitude. The trunk position and
-  // velocity in q, u do not change r_W or rdot_W (foot positions relative to the trunk).
-  q_.head<4>() << meas.R_WB.w(), meas.R_WB.x(), meas.R_WB.y(), meas.R_WB.z();
-  q_.segment<3>(4).setZero();
-  q_.tail<12>() = meas.q;
-  const Eigen::Vector3d w_W = meas.R_WB * meas.w_B;
-  u_.head<3>() = w_W;
-  u_.segment<3>(3).setZero();
-  u_.tail<12>() = meas.qd;
-  tau_ = meas.tau;
-  const double norm = q_.head<4>().norm();
-  if (std::isfinite(norm) && norm > 0.5 && norm < 2.0 && q_.allFinite() && u_.allFinite()) {
-    q_.head<4>() /= norm;
-    terms_.compute(q_, u_, tau_, dyn_);
-    in_.t_s = t_s;
-    in_.R_WB = meas.R_WB;
-    in_.w_B = meas.w_B;
-    in_.f_B = meas.f_B;
-    fe::leg_kinematics(dyn_, Eigen::Vector3d::Zero(), w_W, meas.qd, in_);
-    rolling_velocities(meas, w_W);
-    in_.contact = trust_;
-    filter_.update(in_);
-  }
-  // else: no usable attitude or encoders; the filter holds and bridges the gap later.
-  const fe::StateEstimatorOutput& est = filter_.output();
-  for (int i = 0; i < 3; ++i) {
-    if (std::isfinite(meas.p_WB[i])) meas.p_WB[i] = est.p_WB[i];
-    if (std::isfinite(meas.v_WB[i])) meas.v_WB[i] = est.v_WB[i];
-  }
-}
-
-void TrunkStateFilter::rolling_velocities(const model::MeasuredSample& meas,
-                                          const Eigen::Vector3d& w_W) {
-  for (int leg = 0; leg < fe::kNumLegs; ++leg) {
-    if (!rolling_) {
-      in_.u_stance_W[leg].setZero();
-      continue;
-    }
-    const LegChain& c = chains_[leg];
-    Eigen::Matrix3d R = meas.R_WB.normalized().toRotationMatrix();
-    Eigen::Vector3d omega = w_W;  // foot (knee) body angular velocity, World
-    for (int r = 0; r < 3; ++r) {
-      const int j = 3 * leg + r;
-      R = R * c.R_PJ[r] * Eigen::AngleAxisd(meas.q[j], c.axis[r]).toRotationMatrix();
-      omega += (R * c.axis[r]) * meas.qd[j];
-    }
-    in_.u_stance_W[leg] = omega.cross(Eigen::Vector3d(0.0, 0.0, c.radius));
-  }
-}
-
-void TrunkStateFilter::set_trust(const fe::EstimatorOutput& est) {
-  for (int leg = 0; leg < fe::kNumLegs; ++leg) trust_[leg] = est.legs[leg].p_contact;
+  const Eigen::Quaterniond& R = meas.R_WB;
+  sample_.quat_WB << R.w(), R.x(), R.y(), R.z();
+  sample_.w_B = meas.w_B;
+  sample_.f_B = meas.f_B;
+  sample_.p_WB = meas.p_WB;
+  sample_.v_WB = meas.v_WB;
+  sample_.q_joint = meas.q;
+  sample_.qd_joint = meas.qd;
+  sample_.tau_joint = meas.tau;
+  filter_.apply(t_s, sample_);
+  meas.p_WB = sample_.p_WB;
+  meas.v_WB = sample_.v_WB;
 }
 
 }  // namespace footfall::scenarios::detail

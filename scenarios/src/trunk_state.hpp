@@ -1,17 +1,17 @@
 // The master loop's trunk-state source (private to scenarios/): in `kalman` mode the trunk
 // position and velocity handed to the contact estimator and the controller come from
-// estimator::StateEstimator (IMU + leg kinematics, each leg trusted by the contact
-// estimator's P(c) of the previous tick); in `truth_noise` mode they stay the sensors'
-// truth-plus-white-noise stand-in (model/sensors.hpp).
+// fmu::TrunkStateFilter (estimator::StateEstimator on the IMU + leg kinematics, each leg
+// trusted by the contact estimator's P(c) of the previous tick; the same code the estimator
+// FMU runs with trunk_state_source = 1); in `truth_noise` mode they stay the sensors'
+// truth-plus-white-noise stand-in (model/sensors.hpp). This adapter only maps the sensors'
+// MeasuredSample onto the filter's SensorSample and back.
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
 
-#include "footfall/estimator/dynamics_terms.hpp"
 #include "footfall/estimator/estimator.hpp"
 #include "footfall/estimator/state_estimator.hpp"
-#include "footfall/model/rigid_body_terms.hpp"
+#include "footfall/fmu/trunk_state_filter.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/sensors.hpp"
 
@@ -23,7 +23,8 @@ class TrunkStateFilter {
   // (the robot starts where its estimate says, at rest).
   TrunkStateFilter(const model::RobotDescription& robot,
                    const estimator::StateEstimatorParams& params, double gravity,
-                   const Eigen::Vector3d& p_WB0);
+                   const Eigen::Vector3d& p_WB0)
+      : filter_(robot, params, gravity, p_WB0) {}
 
   // One sample: runs the filter on the measured IMU, accelerometer and encoders of `meas`
   // (possibly corrupted by fault injection: the filter then refuses the sample and holds),
@@ -31,28 +32,13 @@ class TrunkStateFilter {
   // non-finite (a trunk-group fault still reaches the estimator as a fault).
   void apply(double t_s, model::MeasuredSample& meas);
   // The contact estimator's output of this tick: its P(c) becomes the next tick's trust.
-  void set_trust(const estimator::EstimatorOutput& est);
+  void set_trust(const estimator::EstimatorOutput& est) { filter_.set_trust(est); }
 
-  const estimator::StateEstimator& filter() const { return filter_; }
+  const estimator::StateEstimator& filter() const { return filter_.filter(); }
 
  private:
-  // Rolling foot spheres: the stance foot point moves at omega_K x (rho z_W) (World z as the
-  // ground normal: the robot does not know the terrain). Per leg: the three joint bodies'
-  // fixed rotations in their parents and axes, the foot radius rho.
-  void rolling_velocities(const model::MeasuredSample& meas, const Eigen::Vector3d& w_W);
-  struct LegChain {
-    std::array<Eigen::Matrix3d, 3> R_PJ;
-    std::array<Eigen::Vector3d, 3> axis;
-    double radius = 0.0;
-  };
-  bool rolling_ = false;  // the legs are chains trunk -> abad -> hip -> knee
-  std::array<LegChain, estimator::kNumLegs> chains_{};
-  model::RigidBodyTerms terms_;
-  estimator::StateEstimator filter_;
-  estimator::DynamicsTerms dyn_;
-  estimator::StateEstimatorInput in_;
-  Eigen::VectorXd q_, u_, tau_;
-  std::array<double, estimator::kNumLegs> trust_{};
+  fmu::TrunkStateFilter filter_;
+  fmu::SensorSample sample_;
 };
 
 }  // namespace footfall::scenarios::detail

@@ -141,7 +141,9 @@ TEST_P(Layout, OutputsDeclareTheirDirectFeedthroughFromTheInputs) {
       }
     }
   }
-  ASSERT_EQ(inputs.size(), e.version == 2 ? 57u : 9u);
+  // 12 x 3 joint signals, quat 4, w_B 3, p_WB 3, v_WB 3, s_phi 4, phi 4, f_B 3 (the
+  // accelerometer, added with the internal Kalman filter): 60 scalars in 10 rows.
+  ASSERT_EQ(inputs.size(), e.version == 2 ? 60u : 10u);
   const std::string structure = xml.substr(xml.find("<ModelStructure>"));
   const std::string block =
       e.version == 2 ? structure.substr(0, structure.find("</Outputs>")) : structure;

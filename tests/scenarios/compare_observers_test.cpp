@@ -50,9 +50,7 @@ TEST(CompareObservers, JobsCarryTheirAxisChange) {
   ASSERT_NE(exact, nullptr);
   EXPECT_EQ(exact->config.estimator_rotors, model::RotorModel::kExact);
   EXPECT_EQ(exact->config.duration, 2.5);  // a new axis: the short duration
-  const auto* lumped = find(jobs, "rotors", "lumped");
-  ASSERT_NE(lumped, nullptr);
-  EXPECT_EQ(lumped->config.estimator_rotors, model::RotorModel::kLumped);
+  EXPECT_EQ(find(jobs, "rotors", "lumped"), nullptr);  // a --full row
 
   const auto* fc = find(jobs, "friction compensation", "s = 0.5");
   ASSERT_NE(fc, nullptr);
@@ -65,10 +63,11 @@ TEST(CompareObservers, JobsCarryTheirAxisChange) {
   EXPECT_EQ(ts->config.trunk_state, TrunkStateSource::kTruthNoise);
   EXPECT_EQ(b.trunk_state, TrunkStateSource::kKalman);
 
-  const auto* sw = find(jobs, "swing speed", "period 0.30 s, apex 0.16 m");
+  const auto* sw = find(jobs, "swing speed", "period 0.40 s, apex 0.16 m");
   ASSERT_NE(sw, nullptr);
-  EXPECT_EQ(sw->config.controller.gait.period_s, 0.3);
+  EXPECT_EQ(sw->config.controller.gait.period_s, 0.4);
   EXPECT_EQ(sw->config.controller.swing.apex_height, 0.16);
+  EXPECT_EQ(b.controller.gait.period_s, 0.8);  // the paper scenario's slow trot
 
   const auto* re = find(jobs, "realistic", "period 0.40 s");
   ASSERT_NE(re, nullptr);
@@ -79,6 +78,8 @@ TEST(CompareObservers, JobsCarryTheirAxisChange) {
   EXPECT_TRUE(re->config.joint_friction);  // the plant keeps every effect
   EXPECT_TRUE(re->config.plant_actuator);
   EXPECT_EQ(re->config.sensors.tau_noise_std, b.sensors.tau_noise_std);
+  EXPECT_EQ(re->config.controller.swing.apex_height, 0.16);
+  EXPECT_EQ(re->config.duration, b.duration);  // the target row runs the full scenario
 
   // --full adds the long sweeps at the base duration.
   const auto full = observer_comparison_jobs(b, true, 2.5);
@@ -90,10 +91,17 @@ TEST(CompareObservers, JobsCarryTheirAxisChange) {
   ASSERT_NE(arm, nullptr);
   EXPECT_EQ(arm->config.estimator_rotors, model::RotorModel::kArmature);
   EXPECT_TRUE(arm->config.estimator.friction_compensation.enabled);
+  EXPECT_EQ(arm->config.controller.gait.period_s, 0.4);
+  const auto* seed = find(full, "realistic seeds", "seed 3");
+  ASSERT_NE(seed, nullptr);
+  EXPECT_EQ(seed->config.sensors.seed, 3u);
+  const auto* lumped = find(full, "rotors", "lumped");
+  ASSERT_NE(lumped, nullptr);
+  EXPECT_EQ(lumped->config.estimator_rotors, model::RotorModel::kLumped);
 
   // Selection keeps the order; an unknown axis names the known ones.
   const auto sel = select_axes(jobs, "rotors,baseline");
-  ASSERT_EQ(sel.size(), 4u);
+  ASSERT_EQ(sel.size(), 3u);
   EXPECT_EQ(sel[0].sweep, "baseline");
   EXPECT_EQ(sel[1].sweep, "rotors");
   try {
@@ -132,7 +140,7 @@ TEST(CompareObservers, CommandLineWritesTheTableOfTheSelectedAxes) {
   const std::string md = test::slurp(out);
   EXPECT_EQ(md, r.out) << "--out holds the table printed on stdout";
   const auto rows = table_rows(md);
-  ASSERT_EQ(rows.size(), 4u) << md;  // header + the three rotor rows
+  ASSERT_EQ(rows.size(), 3u) << md;  // header + the two rotor rows
   EXPECT_EQ(rows[0][0], "sweep");
   EXPECT_NE(rows[0][4].find("settled ratio"), std::string::npos);
   for (size_t i = 1; i < rows.size(); ++i) {
@@ -144,11 +152,11 @@ TEST(CompareObservers, CommandLineWritesTheTableOfTheSelectedAxes) {
     ASSERT_EQ(std::sscanf(rows[i][3].c_str(), "%lf / %lf / %lf", &c, &d, &integral), 3);
     EXPECT_NEAR(std::atof(rows[i][4].c_str()), c / d, 0.006 + 0.01 * c / d) << rows[i][1];
   }
-  EXPECT_NE(rows[2][1].find("exact"), std::string::npos);
-  ASSERT_NE(rows[3][1].find("ideal sensors"), std::string::npos);
+  EXPECT_NE(rows[1][1].find("exact (spinning"), std::string::npos);
+  ASSERT_NE(rows[2][1].find("ideal sensors"), std::string::npos);
   // Ideal sensors, no friction, exact estimator rotors: discrete clearly below continuous
-  // (1.85 measured on 3 s; bound 1.4: measured minus ~0.45 for the shorter window).
-  EXPECT_GT(std::atof(rows[3][4].c_str()), 1.4) << md;
+  // (measured 1.84 on 2.5 s, 1.85 on 3 s, 1.84 on 6 s; bound 1.6).
+  EXPECT_GT(std::atof(rows[2][4].c_str()), 1.6) << md;
   // Progress went to stderr (asked for: stderr is a file here), never into the table.
   EXPECT_NE(r.err.find("compare-observers: "), std::string::npos) << r.err;
   EXPECT_EQ(md.find("samples/s"), std::string::npos);

@@ -23,6 +23,7 @@
 
 #include "footfall/fmu/importer.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/fmu/signals.hpp"
 
 namespace footfall::fmu {
 
@@ -41,6 +42,12 @@ class FmuEstimator final : public SensorEstimator {
 
   const estimator::EstimatorOutput& update(double t_s, const SensorSample& sample) override;
   const estimator::EstimatorOutput& output() const override { return out_; }
+  // Sets trunk_state_source = 1 and the kalman_* parameters (dt = sample_period and gravity
+  // as given to the constructor); only before the first update().
+  void use_trunk_filter(const estimator::StateEstimatorParams& params,
+                        const Eigen::Vector3d& p_WB0) override;
+  // The FMU's p_hat_WB, v_hat_WB of the last sample.
+  const TrunkState& trunk_state() const override { return trunk_; }
 
   // The FMU's state (FMI get + serialize, so it also restores into another instance of the
   // same FMU) plus this wrapper's clock and last output.
@@ -65,6 +72,7 @@ class FmuEstimator final : public SensorEstimator {
  private:
   void set_parameters(const estimator::EstimatorParams& params, double gravity,
                       const std::string& urdf);
+  void set_parameter(const ParameterValue& pv);
   void resolve_vrs();
   void send_inputs(const SensorSample& sample);
   void read_outputs();
@@ -78,6 +86,8 @@ class FmuEstimator final : public SensorEstimator {
   std::uint64_t steps_ = 0;
   bool initialized_ = false;
   estimator::EstimatorOutput out_;
+  TrunkState trunk_;
+  double gravity_ = 9.81;
 
   std::vector<std::uint32_t> in_f64_, in_bool_, out_f64_, out_i32_, out_bool_;
   std::vector<double> in_f64_values_, out_f64_values_;

@@ -2,15 +2,22 @@
 // in-process, so a scenario can run "estimator: in-process" or "estimator: fmu" through one
 // interface (SensorEstimator) and the tests can compare the two bit for bit.
 //
-// One tick: SensorSample -> q (19), u (18), tau (12) (assemble_state) -> DynamicsTerms
-// (model::RigidBodyTerms, Eigen only) -> estimator::Estimator::update(t) -> EstimatorOutput.
+// One tick: SensorSample -> [trunk-state filter: p_WB, v_WB from the IMU and the leg
+// kinematics, optional] -> q (19), u (18), tau (12) (assemble_state) -> DynamicsTerms
+// (model::RigidBodyTerms, Eigen only) -> estimator::Estimator::update(t) -> EstimatorOutput
+// [-> the filter's leg trust for the next tick]. The trunk state the contact estimator used
+// (the inputs' p_WB, v_WB, or the filter's estimate) is trunk_state().
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <memory>
+#include <span>
+#include <vector>
 
 #include "footfall/estimator/estimator.hpp"
+#include "footfall/estimator/state_estimator.hpp"
 #include "footfall/model/rigid_body_terms.hpp"
 #include "footfall/model/robot_description.hpp"
 
@@ -24,6 +31,9 @@ struct SensorSample {
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();   // trunk angular velocity, trunk axes [rad/s]
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();  // trunk origin, World [m]
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // trunk origin velocity, World [m/s]
+  // Accelerometer: specific force R_WB^T (a_WB - g_W) in trunk axes [m/s^2]; used only by
+  // the trunk-state filter (p_WB, v_WB are then ignored except for non-finite entries).
+  Eigen::Vector3d f_B = Eigen::Vector3d::Zero();
   JointVector q_joint = JointVector::Zero();       // [rad], leg-major (legs.hpp)
   JointVector qd_joint = JointVector::Zero();      // [rad/s]
   JointVector tau_joint = JointVector::Zero();     // torque over (t_{k-1}, t_k] [N m]
@@ -38,10 +48,25 @@ struct SensorSample {
 bool assemble_state(const SensorSample& s, Eigen::VectorXd& q, Eigen::VectorXd& u,
                     Eigen::VectorXd& tau);
 
+// The trunk position and velocity the contact estimator used at the last sample, World
+// [m], [m/s]: the sample's p_WB, v_WB, or the trunk-state filter's estimate.
+struct TrunkState {
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();
+};
+
+class TrunkStateFilter;
+
 // The per-tick role of the estimator as seen by a scenario.
 class SensorEstimator {
  public:
   virtual ~SensorEstimator() = default;
+  // Switches the trunk state to the internal Kalman filter (before the first update):
+  // params.dt must equal the sample period; p_WB0 the odometry origin [m]. Throws
+  // std::invalid_argument on bad parameters, std::logic_error after the first update.
+  virtual void use_trunk_filter(const estimator::StateEstimatorParams& params,
+                                const Eigen::Vector3d& p_WB0) = 0;
+  virtual const TrunkState& trunk_state() const = 0;
   // One sample at t_s. Throws std::runtime_error if the implementation cannot run the sample
   // at all (e.g. an FMU call failed); refused samples (non-finite) are reported by
   // output().status as in estimator::Estimator.
@@ -56,19 +81,49 @@ class InProcessEstimator final : public SensorEstimator {
   // approximation; exact: spinning rotor bodies; see model/rigid_body_terms.hpp).
   InProcessEstimator(const model::RobotDescription& robot, const estimator::EstimatorParams& params,
                      double gravity = 9.81, model::RotorModel rotors = model::RotorModel::kArmature);
+  ~InProcessEstimator() override;
+  InProcessEstimator(const InProcessEstimator& other);
+  InProcessEstimator& operator=(const InProcessEstimator& other);
+  InProcessEstimator(InProcessEstimator&&) noexcept;
+  InProcessEstimator& operator=(InProcessEstimator&&) noexcept;
 
   const estimator::EstimatorOutput& update(double t_s, const SensorSample& sample) override;
   const estimator::EstimatorOutput& output() const override { return estimator_.output(); }
+  // The filter runs on the robot given to the constructor, with its gravity.
+  void use_trunk_filter(const estimator::StateEstimatorParams& params,
+                        const Eigen::Vector3d& p_WB0) override;
+  const TrunkState& trunk_state() const override { return trunk_; }
+  const TrunkStateFilter* trunk_filter() const { return filter_.get(); }
+
+  // The state before a sample, to redo it (the FMU's repeated inputs at one time): the
+  // estimator's checkpoint plus a copy of the filter and the published trunk state.
+  struct Checkpoint {
+    estimator::Estimator::Checkpoint estimator;
+    std::unique_ptr<TrunkStateFilter> filter;
+    TrunkState trunk;
+  };
+  void save_checkpoint(Checkpoint& c) const;
+  void rollback(const Checkpoint& c);
+  // The filter's state (empty without the filter) and its restore (throws
+  // std::invalid_argument on a snapshot that does not fit).
+  std::vector<double> serialize_trunk_filter() const;
+  void deserialize_trunk_filter(std::span<const double> state);
 
   estimator::Estimator& estimator() { return estimator_; }
   const estimator::Estimator& estimator() const { return estimator_; }
   const estimator::DynamicsTerms& dynamics() const { return dyn_; }
 
  private:
+  model::RobotDescription robot_;  // for the filter
+  double gravity_;
   model::RigidBodyTerms terms_;
   estimator::Estimator estimator_;
   estimator::DynamicsTerms dyn_;
   Eigen::VectorXd q_, u_, tau_;
+  std::unique_ptr<TrunkStateFilter> filter_;
+  SensorSample filtered_;  // the sample with the filter's trunk state
+  TrunkState trunk_;
+  bool updated_ = false;
 };
 
 }  // namespace footfall::fmu

@@ -17,11 +17,20 @@ namespace footfall::fmu {
 
 // Input row `id` (causality input), element e, of a sample.
 double input_value(const SensorSample& s, Var id, int e);
-// Output row `id` (causality output), element e, of an estimator output.
-double output_value(const estimator::EstimatorOutput& out, Var id, int e);
+// Output row `id` (causality output), element e, of an estimator output and the trunk state
+// it used (p_hat_WB, v_hat_WB: SensorEstimator::trunk_state()).
+double output_value(const estimator::EstimatorOutput& out, const TrunkState& trunk, Var id, int e);
+
+// The trunk-state source of an FMU run: the internal Kalman filter with these parameters (dt
+// and gravity come from sample_period and gravity) and this odometry origin.
+struct KalmanSetup {
+  estimator::StateEstimatorParams params;
+  Eigen::Vector3d p_WB0 = Eigen::Vector3d::Zero();  // [m]
+};
 
 // Every parameter of the table for these estimator parameters (the values FmuEstimator
-// sets): number for Float64 / Int32 / Boolean rows, text for the String row.
+// sets): number for Float64 / Int32 / Boolean rows, text for the String row. kalman ==
+// nullptr: trunk_state_source = 0 (the inputs) and the filter's rows at their defaults.
 struct ParameterValue {
   Var id;
   double number = 0.0;
@@ -29,6 +38,6 @@ struct ParameterValue {
 };
 std::vector<ParameterValue> parameter_values(
     const estimator::EstimatorParams& p, double gravity, const std::string& urdf,
-    model::RotorModel rotors = model::RotorModel::kArmature);
+    model::RotorModel rotors = model::RotorModel::kArmature, const KalmanSetup* kalman = nullptr);
 
 }  // namespace footfall::fmu

@@ -22,6 +22,7 @@
 #include <string_view>
 
 #include "footfall/estimator/estimator.hpp"
+#include "footfall/estimator/state_estimator.hpp"
 
 namespace footfall::fmu {
 
@@ -35,11 +36,11 @@ inline constexpr int kNumVarTypes = 4;
 enum class Var : int {
   kTime,
   // inputs
-  kQJoint, kQdJoint, kTauJoint, kQuatWB, kWB, kPWB, kVWB, kSPhi, kPhi,
+  kQJoint, kQdJoint, kTauJoint, kQuatWB, kWB, kPWB, kVWB, kSPhi, kPhi, kFB,
   // outputs
   kPContact, kPPhase, kPHeight, kPForce, kSHat, kFHatW, kMode, kHoldFoot, kBalanceAvailable,
   kExtendToGround, kForceRegularized, kSigmaMinJ, kTauD, kStatus, kTransitions, kForceValid,
-  kResynced,
+  kResynced, kPHatWB, kVHatWB,
   // parameters
   kObserverKind, kCutoffHz, kSamplePeriod, kSigmaThreshold, kDampingMax,
   kMuC0, kVarC0, kMuC1, kVarC1, kMuCbar0, kVarCbar0, kMuCbar1, kVarCbar1,
@@ -47,6 +48,11 @@ enum class Var : int {
   kTDelay, kSearchTimeout, kStartInStance, kLogCapacity, kGravity, kUrdf, kSigmaValid,
   kHoldEveryContact, kFrictionCompensation, kFrictionDamping, kFrictionDry, kFrictionVelocity,
   kFrictionScale, kRotorModel,
+  kTrunkStateSource, kKalmanP0X, kKalmanP0Y, kKalmanP0Z, kKalmanAccelNoise, kKalmanPositionNoise, kKalmanFootStanceNoise,
+  kKalmanFootSwingNoise, kKalmanAccelBias, kKalmanAccelBiasNoise, kKalmanInitialAccelBiasStd,
+  kKalmanKinematicPositionStd, kKalmanKinematicVelocityStanceStd, kKalmanKinematicVelocitySwingStd,
+  kKalmanUseFootHeight, kKalmanFootHeight, kKalmanFootHeightStanceStd, kKalmanFootHeightSwingStd,
+  kKalmanInitialPositionStd, kKalmanInitialVelocityStd, kKalmanInitialFootStd,
   kCount
 };
 inline constexpr int kNumVars = static_cast<int>(Var::kCount);
@@ -78,6 +84,7 @@ struct VariableDef {
 
 namespace detail {
 inline constexpr estimator::EstimatorParams kDefaults{};
+inline constexpr estimator::StateEstimatorParams kSe{};
 inline constexpr double kQuatStart[4] = {1.0, 0.0, 0.0, 0.0};
 }  // namespace detail
 
@@ -109,6 +116,9 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
    "Scheduled contact per leg (gait schedule): true = scheduled stance"},
   {Var::kPhi, "phi", 210, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {4, 0}, "",
    "Subphase per leg in [0, 1] of its scheduled stance or swing"},
+  {Var::kFB, "f_B", 220, Causality::kInput, Variability::kContinuous, VarType::kFloat64, {3, 0}, "m/s2",
+   "Accelerometer: specific force R_WB^T (a_WB - g_W) in trunk axes (IMU); used by the internal Kalman "
+   "filter only (trunk_state_source = 1)"},
   // ---- outputs: the estimate for the sample at the current communication point t (direct
   //      feedthrough: computed from the inputs at t when first read after they were set) ----
   {Var::kPContact, "p_contact", 300, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "",
@@ -146,6 +156,12 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
    "Per leg: sigma_min_J >= force_sigma_valid and the force is finite; false: the force model is dropped from P(c)"},
   {Var::kResynced, "resynced", 480, Causality::kOutput, Variability::kDiscrete, VarType::kBoolean, {0, 0}, "",
    "The last accepted sample came after a gap (refused samples): the observer bridged it"},
+  {Var::kPHatWB, "p_hat_WB", 490, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {3, 0}, "m",
+   "Trunk origin position in World the estimator used: the input p_WB (trunk_state_source = 0) or the "
+   "internal Kalman filter's estimate (1)"},
+  {Var::kVHatWB, "v_hat_WB", 493, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {3, 0}, "m/s",
+   "Trunk origin velocity in World the estimator used: the input v_WB (trunk_state_source = 0) or the "
+   "internal Kalman filter's estimate (1)"},
   // ---- parameters (fixed: settable after instantiation and in initialization mode) ----
   {Var::kObserverKind, "observer_kind", 500, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
    "Momentum observer: 0 continuous (eq. 3), 1 discrete (eq. 10), 2 integral",
@@ -223,6 +239,51 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
    "Friction compensation: mismatch factor s on both terms", detail::kDefaults.friction_compensation.scale},
   {Var::kRotorModel, "rotor_model", 535, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
    "Estimator's rotor model from the URDF drives: 0 exact (spinning bodies), 1 armature, 2 lumped (no spin)", 1.0},
+  // ---- the trunk-state source and its Kalman filter (estimator/state_estimator.hpp) ----
+  {Var::kTrunkStateSource, "trunk_state_source", 536, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
+   "Trunk position and velocity: 0 the inputs p_WB, v_WB; 1 the internal Kalman filter (IMU quat_WB, w_B, f_B + leg "
+   "kinematics, each leg trusted by the previous sample's p_contact; p_WB, v_WB inputs then ignored)", 0.0},
+  {Var::kKalmanP0X, "kalman_p0_x", 537, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: initial trunk position in World, x (the odometry origin; the robot starts at rest)"},
+  {Var::kKalmanP0Y, "kalman_p0_y", 538, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: initial trunk position in World, y"},
+  {Var::kKalmanP0Z, "kalman_p0_z", 539, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: initial trunk position in World, z"},
+  {Var::kKalmanAccelNoise, "kalman_accel_noise", 540, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
+   "Kalman filter: white trunk acceleration, per-sample std", detail::kSe.accel_noise_std},
+  {Var::kKalmanPositionNoise, "kalman_position_noise", 541, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Kalman filter: extra trunk position random walk [m/sqrt(s)]", detail::kSe.position_noise_std},
+  {Var::kKalmanFootStanceNoise, "kalman_foot_stance_noise", 542, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Kalman filter: foot random walk in stance [m/sqrt(s)]", detail::kSe.foot_stance_noise_std},
+  {Var::kKalmanFootSwingNoise, "kalman_foot_swing_noise", 543, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Kalman filter: foot random walk in swing [m/sqrt(s)]", detail::kSe.foot_swing_noise_std},
+  {Var::kKalmanAccelBias, "kalman_accel_bias_states", 544, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
+   "Kalman filter: estimate the accelerometer bias (3 extra states)", detail::kSe.estimate_accel_bias ? 1.0 : 0.0},
+  {Var::kKalmanAccelBiasNoise, "kalman_accel_bias_noise", 545, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
+   "Kalman filter: accelerometer bias random walk [m/s2/sqrt(s)]", detail::kSe.accel_bias_noise_std},
+  {Var::kKalmanInitialAccelBiasStd, "kalman_initial_accel_bias_std", 546, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
+   "Kalman filter: initial accelerometer bias std", detail::kSe.initial_accel_bias_std},
+  {Var::kKalmanKinematicPositionStd, "kalman_kinematic_position_std", 547, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: leg-kinematics foot position noise", detail::kSe.kinematic_position_std},
+  {Var::kKalmanKinematicVelocityStanceStd, "kalman_kinematic_velocity_stance_std", 548, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s",
+   "Kalman filter: leg-kinematics velocity noise of a leg in contact", detail::kSe.kinematic_velocity_stance_std},
+  {Var::kKalmanKinematicVelocitySwingStd, "kalman_kinematic_velocity_swing_std", 549, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s",
+   "Kalman filter: leg-kinematics velocity noise of a leg in swing", detail::kSe.kinematic_velocity_swing_std},
+  {Var::kKalmanUseFootHeight, "kalman_use_foot_height", 550, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
+   "Kalman filter: stance-foot height rows (flat ground at World z = 0)", detail::kSe.use_foot_height ? 1.0 : 0.0},
+  {Var::kKalmanFootHeight, "kalman_foot_height", 551, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: height of a stance foot's point above World z = 0 (the foot sphere's radius; the master "
+   "loop sets the robot's)", detail::kSe.foot_height},
+  {Var::kKalmanFootHeightStanceStd, "kalman_foot_height_stance_std", 552, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: foot-height noise in stance", detail::kSe.foot_height_stance_std},
+  {Var::kKalmanFootHeightSwingStd, "kalman_foot_height_swing_std", 553, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: foot-height noise in swing", detail::kSe.foot_height_swing_std},
+  {Var::kKalmanInitialPositionStd, "kalman_initial_position_std", 554, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: initial trunk position std", detail::kSe.initial_position_std},
+  {Var::kKalmanInitialVelocityStd, "kalman_initial_velocity_std", 555, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s",
+   "Kalman filter: initial trunk velocity std", detail::kSe.initial_velocity_std},
+  {Var::kKalmanInitialFootStd, "kalman_initial_foot_std", 556, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Kalman filter: initial foot position std", detail::kSe.initial_foot_std},
 }};
 // clang-format on
 
@@ -289,6 +350,7 @@ constexpr bool table_is_consistent() {
 static_assert(table_is_consistent(), "variable table: rows out of order or vr ranges overlap");
 static_assert(var(Var::kTauD).elements() == 18);
 static_assert(type_count(VarType::kString) == 1);
+static_assert(var(Var::kKalmanInitialFootStd).vr == 556);
 
 // Name of one FMI 2 scalar: "q_joint[3]", "f_hat_W[1,2]", or the row name for scalars.
 std::string scalar_name(const VariableDef& v, int element);

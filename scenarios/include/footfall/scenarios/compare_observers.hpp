@@ -5,21 +5,25 @@
 //   baseline        the paper scenario (scenarios/suite/paper_flat_trot.yaml) as it is
 //   cutoff, sample period, encoder, sensor noise, joint friction, ideal, gait
 //                   one effect at a time (the first table of the README)
-//   rotors          the estimator's rotor model: armature (baseline) / lumped / exact
-//                   (SimulationConfig::estimator_rotors; the plant spins exact rotors)
+//   rotors          the estimator's rotor model: armature (baseline) / exact
+//                   (SimulationConfig::estimator_rotors; the plant spins exact rotors), and
+//                   exact with ideal sensors and no friction (only the discretization left)
 //   friction compensation
 //                   estimator.friction_compensation on, with mismatch factor s = 1 (the
 //                   plant's nominal friction) and 0.5
-//   trunk state     truth plus white noise (sensors.trunk_state: truth_noise) at two
-//                   velocity-noise levels against the Kalman filter of the baseline
-//   swing speed     trot period and swing apex height (in place): 0.4 s / 0.12 m, 0.3 s /
-//                   0.16 m against the file's 0.8 s / 0.08 m
-//   realistic       the Cheetah 3 configuration searched for the paper's 2.1x (README,
-//                   "Observer comparison in the loop": which effects are on and why)
-// and, with `full` (at base.duration), the swing-speed grid (period x apex height) for the
-// realistic and the ideal configurations, and the realistic configuration at the fast swing
-// with one effect changed at a time (the decomposition: rotor model, friction compensation
-// and its mismatch, trunk state, actuator, plant friction, sensor noise, encoder resolution).
+//   trunk state     truth plus white noise (sensors.trunk_state: truth_noise) against the
+//                   Kalman filter of the baseline
+//   swing speed     a faster, higher swing (trot period 0.4 s, apex 0.16 m) in place
+//   realistic       the Cheetah 3 configuration (realistic() in compare_observers.cpp and the
+//                   README, "Observer comparison in the loop": which effects are on and why)
+//                   at the paper scenario's swing and at the fast swing (the target row)
+// The rows of the first four new axes run for a short duration (observer_comparison_jobs);
+// the realistic rows run the full scenario. With `full` (base.duration): the remaining
+// values of those axes (lumped rotors, two more trunk-state noise levels, two more swings),
+// the swing-speed grid (period x apex height) for the realistic and the ideal
+// configurations, the realistic configuration at the fast swing with one effect changed at a
+// time (the decomposition: rotor model, friction compensation and its mismatch, trunk state,
+// actuator, plant friction, sensor noise, encoder resolution) and with four other seeds.
 // The metric of every row is ForceErrors (simulation.hpp); the ratio reported is the settled
 // swing's continuous / discrete RMS.
 #pragma once
@@ -47,10 +51,10 @@ struct ObserverComparisonJob {
   SimulationConfig config;
 };
 
-// The rows' configurations, derived from `base`. Rows of the axes added for issue #12
-// (rotors, friction compensation, trunk state, swing speed, realistic) run for
-// `short_duration` [s] when > 0 and shorter than base.duration (they keep base.settle); the
-// first table's rows keep base.duration. `full` adds the long sweeps (header comment).
+// The rows' configurations, derived from `base`. Rows of the rotor, friction-compensation,
+// trunk-state and swing-speed axes run for `short_duration` [s] when > 0 and shorter than
+// base.duration (they keep base.settle); every other row keeps base.duration. `full` adds
+// the long sweeps (header comment).
 std::vector<ObserverComparisonJob> observer_comparison_jobs(const SimulationConfig& base,
                                                             bool full = false,
                                                             double short_duration = 3.0);
