@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <string>
 
+#include "footfall/scenarios/compare_observers.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
@@ -55,4 +56,30 @@ TEST(ObserverGap, DiscreteBeatsContinuousWithIdealSensorsAndMatchedRotors) {
   EXPECT_GT(ratio(lumped), 1.3) << "settled-swing continuous / discrete, lumped rotors";
   std::printf("settled-swing continuous / discrete: exact rotors %.2f, lumped rotors %.2f\n",
               ratio(exact), ratio(lumped));
+}
+
+// The realistic Cheetah 3 configuration of `compare-observers` (every plant effect on, default
+// sensor noise, Kalman trunk state, the estimator's rotors exact and the nominal friction
+// compensated, 16384-count encoders) at the fast swing (0.4 s trot, 0.16 m apex): the
+// discrete observer's settled-swing error is about half the continuous one's (the paper's
+// 2.1x); with the friction compensation off, the unmodelled 1 N m dry friction is the floor of
+// both and the gap disappears. Measured (README, "Observer comparison in the loop"): 2.20 on
+// this 3 s run, 2.09 on 6 s (1.79-2.09 over seeds 1-5); compensation off 1.05 on 6 s. Bounds:
+// > 1.6 (the seed spread below the 6 s mean of 1.89 minus ~0.3) and < 1.3.
+TEST(ObserverGap, RealisticFastSwingNeedsTheFrictionCompensation) {
+  fs::SimulationConfig base = fs::observer_comparison_base(3.0);
+  const auto jobs = fs::select_axes(fs::observer_comparison_jobs(base), "realistic");
+  ASSERT_EQ(jobs.size(), 2u);
+  fs::SimulationConfig cfg = jobs[1].config;  // the fast swing
+  ASSERT_EQ(cfg.controller.gait.period_s, 0.4);
+  const fs::SimulationResult on = fs::run_simulation(cfg);
+  ASSERT_TRUE(on.complete);
+  EXPECT_FALSE(on.locomotion.fell);
+  cfg.estimator.friction_compensation.enabled = false;
+  const fs::SimulationResult off = fs::run_simulation(cfg);
+  ASSERT_TRUE(off.complete);
+  EXPECT_GT(ratio(on), 1.6) << "realistic, fast swing";
+  EXPECT_LT(ratio(off), 1.3) << "realistic, fast swing, friction compensation off";
+  std::printf("realistic fast swing: ratio %.2f with friction compensation, %.2f without\n",
+              ratio(on), ratio(off));
 }
