@@ -4,11 +4,11 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <cstdint>
 #include <thread>
 
 #include "footfall/scenarios/progress.hpp"
@@ -148,7 +148,8 @@ void add_model_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
 // target row; base.duration).
 void add_realistic_axis(const SimulationConfig& base, std::vector<Job>& jobs) {
   jobs.push_back({"realistic", "Cheetah 3: " + swing_label(0.8, 0.08), realistic(base)});
-  jobs.push_back({"realistic", "Cheetah 3: " + swing_label(kFastPeriod, kFastApex), realistic(base)});
+  jobs.push_back(
+      {"realistic", "Cheetah 3: " + swing_label(kFastPeriod, kFastApex), realistic(base)});
   set_swing(jobs.back().config, kFastPeriod, kFastApex);
 }
 
@@ -189,24 +190,18 @@ void add_full_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
     change(j.config);
     jobs.push_back(j);
   };
-  minus("estimator rotors armature", [](SimulationConfig& c) {
-    c.estimator_rotors = model::RotorModel::kArmature;
-  });
-  minus("friction compensation off", [](SimulationConfig& c) {
-    c.estimator.friction_compensation.enabled = false;
-  });
-  minus("friction compensation s = 0.8", [](SimulationConfig& c) {
-    c.estimator.friction_compensation.scale = 0.8;
-  });
-  minus("friction compensation s = 1.2", [](SimulationConfig& c) {
-    c.estimator.friction_compensation.scale = 1.2;
-  });
-  minus("trunk state truth + 0.02 m/s noise", [](SimulationConfig& c) {
-    c.trunk_state = TrunkStateSource::kTruthNoise;
-  });
-  minus("plant actuator ideal (no voltage / torque limit)", [](SimulationConfig& c) {
-    c.plant_actuator = false;
-  });
+  minus("estimator rotors armature",
+        [](SimulationConfig& c) { c.estimator_rotors = model::RotorModel::kArmature; });
+  minus("friction compensation off",
+        [](SimulationConfig& c) { c.estimator.friction_compensation.enabled = false; });
+  minus("friction compensation s = 0.8",
+        [](SimulationConfig& c) { c.estimator.friction_compensation.scale = 0.8; });
+  minus("friction compensation s = 1.2",
+        [](SimulationConfig& c) { c.estimator.friction_compensation.scale = 1.2; });
+  minus("trunk state truth + 0.02 m/s noise",
+        [](SimulationConfig& c) { c.trunk_state = TrunkStateSource::kTruthNoise; });
+  minus("plant actuator ideal (no voltage / torque limit)",
+        [](SimulationConfig& c) { c.plant_actuator = false; });
   minus("no joint friction in the plant (compensation off)", [](SimulationConfig& c) {
     c.joint_friction = false;
     c.estimator.friction_compensation.enabled = false;
@@ -214,13 +209,12 @@ void add_full_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
   minus("torque noise 0", [](SimulationConfig& c) { c.sensors.tau_noise_std = 0; });
   minus("no sensor noise, ideal encoders", [](SimulationConfig& c) { no_sensor_noise(c); });
   for (int counts : {4096, 65536, 1 << 20, 1 << 26})
-    minus(std::to_string(counts) + " counts/rev", [counts](SimulationConfig& c) {
-      c.sensors.encoder_counts_per_motor_rev = counts;
-    });
+    minus(std::to_string(counts) + " counts/rev",
+          [counts](SimulationConfig& c) { c.sensors.encoder_counts_per_motor_rev = counts; });
   // The same configuration with other noise draws (sensors.seed): the spread of the ratio.
   for (std::uint64_t seed : {2, 3, 4, 5}) {
-    Job j{"realistic seeds", "seed " + std::to_string(seed) + ", " + swing_label(kFastPeriod, kFastApex),
-          fast};
+    Job j{"realistic seeds",
+          "seed " + std::to_string(seed) + ", " + swing_label(kFastPeriod, kFastApex), fast};
     j.config.sensors.seed = seed;
     jobs.push_back(j);
   }
@@ -271,7 +265,8 @@ std::vector<Job> select_axes(std::vector<Job> jobs, const std::string& axes) {
     if (std::find(known.begin(), known.end(), a) == known.end()) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "'" : ", '") + k + "'";
-      throw std::invalid_argument("compare-observers: unknown axis '" + a + "' (axes: " + list + ")");
+      throw std::invalid_argument("compare-observers: unknown axis '" + a + "' (axes: " + list +
+                                  ")");
     }
     wanted.push_back(a);
   }
@@ -302,7 +297,8 @@ std::vector<ObserverComparisonRow> run_observer_comparison(const std::vector<Job
       try {
         const SimulationResult r = run_simulation(jobs[i].config, nullptr, &live[slot]);
         require_complete(r);
-        rows[i] = {jobs[i].sweep, jobs[i].value, r.force, r.locomotion.fell, jobs[i].config.duration};
+        rows[i] = {jobs[i].sweep, jobs[i].value, r.force, r.locomotion.fell,
+                   jobs[i].config.duration};
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
@@ -350,17 +346,18 @@ std::vector<ObserverComparisonRow> compare_observers(const SimulationConfig& bas
 std::string observer_comparison_markdown(const std::vector<ObserverComparisonRow>& rows) {
   std::string out =
       "| sweep | value | swing RMS cont. / disc. / integral [N] | settled swing RMS cont. / "
-      "disc. / integral [N] | settled ratio cont./disc. | stance RMS cont. / disc. [N] | run [s] |\n"
+      "disc. / integral [N] | settled ratio cont./disc. | stance RMS cont. / disc. [N] | run [s] "
+      "|\n"
       "|---|---|---|---|---|---|---|\n";
   char buf[640];
   for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf,
-                  "| %s | %s%s | %.2f / %.2f / %.2f | %.2f / %.2f / %.2f | %.2f | %.1f / %.1f | %.1f |\n",
-                  r.sweep.c_str(), r.value.c_str(), r.fell ? " (fell)" : "", r.force.swing[0],
-                  r.force.swing[1], r.force.swing[2], r.force.swing_settled[0],
-                  r.force.swing_settled[1], r.force.swing_settled[2],
-                  r.force.swing_settled[0] / r.force.swing_settled[1], r.force.stance[0],
-                  r.force.stance[1], r.duration);
+    std::snprintf(
+        buf, sizeof buf,
+        "| %s | %s%s | %.2f / %.2f / %.2f | %.2f / %.2f / %.2f | %.2f | %.1f / %.1f | %.1f |\n",
+        r.sweep.c_str(), r.value.c_str(), r.fell ? " (fell)" : "", r.force.swing[0],
+        r.force.swing[1], r.force.swing[2], r.force.swing_settled[0], r.force.swing_settled[1],
+        r.force.swing_settled[2], r.force.swing_settled[0] / r.force.swing_settled[1],
+        r.force.stance[0], r.force.stance[1], r.duration);
     out += buf;
   }
   return out;

@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,7 +49,7 @@ TEST(CompareObservers, JobsCarryTheirAxisChange) {
   const auto* exact = find(jobs, "rotors", "estimator exact (spinning");
   ASSERT_NE(exact, nullptr);
   EXPECT_EQ(exact->config.estimator_rotors, model::RotorModel::kExact);
-  EXPECT_EQ(exact->config.duration, 2.5);  // a new axis: the short duration
+  EXPECT_EQ(exact->config.duration, 2.5);              // a new axis: the short duration
   EXPECT_EQ(find(jobs, "rotors", "lumped"), nullptr);  // a --full row
 
   const auto* fc = find(jobs, "friction compensation", "s = 0.5");
@@ -163,9 +163,9 @@ TEST(CompareObservers, CommandLineWritesTheTableOfTheSelectedAxes) {
 
   // Without --progress and with stderr not a terminal: nothing on stderr.
   const auto out2 = dir / "table2.md";
-  const test::CliRun q = test::run_cli({"compare-observers", "--axes", "baseline", "--duration",
-                                        "1.2", "--out", out2.string()},
-                                       dir, 120);
+  const test::CliRun q = test::run_cli(
+      {"compare-observers", "--axes", "baseline", "--duration", "1.2", "--out", out2.string()}, dir,
+      120);
   ASSERT_EQ(q.exit_code, 0) << q.err;
   EXPECT_EQ(q.err, "");
   EXPECT_EQ(table_rows(test::slurp(out2)).size(), 2u);

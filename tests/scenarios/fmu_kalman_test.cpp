@@ -6,9 +6,9 @@
 // loop's contact estimate, bit for bit, at every sample. The outside fact is the master loop's
 // own trace; the recorded p_WB, v_WB (the loop's estimate) are sent as zeros, which the
 // filter ignores (it keeps only non-finite entries), so matching the trace means the FMU
-// computed the estimate itself. In a fault run the loop feeds its filter the finite part of a corrupted
-// sample while the importer sends a corrupted sample as all zeros (FMI setters refuse NaN),
-// so the two may differ there: fmu/README.md says so.
+// computed the estimate itself. In a fault run the loop feeds its filter the finite part of a
+// corrupted sample while the importer sends a corrupted sample as all zeros (FMI setters refuse
+// NaN), so the two may differ there: fmu/README.md says so.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -35,7 +35,8 @@ TEST(FmuKalman, InternalFilterReproducesTheLoopsTrunkEstimate) {
 
   // The filter as run_simulation sets it up: dt, the plant's gravity, the estimator robot's
   // foot radius; the odometry origin is the true initial trunk position.
-  const model::RobotDescription robot = model::load_quadruped(model::embedded_cheetah3_urdf(), cfg.legs);
+  const model::RobotDescription robot =
+      model::load_quadruped(model::embedded_cheetah3_urdf(), cfg.legs);
   estimator::StateEstimatorParams se = cfg.state_estimator;
   se.dt = cfg.dt;
   se.gravity = fmu::kDefaultGravity;
@@ -63,10 +64,9 @@ TEST(FmuKalman, InternalFilterReproducesTheLoopsTrunkEstimate) {
     direct.update(t, s);
     fmi2.update(t, s);
     fmi3.update(t, s);
-    for (const fmu::SensorEstimator* e :
-         {static_cast<const fmu::SensorEstimator*>(&direct),
-          static_cast<const fmu::SensorEstimator*>(&fmi2),
-          static_cast<const fmu::SensorEstimator*>(&fmi3)}) {
+    for (const fmu::SensorEstimator* e : {static_cast<const fmu::SensorEstimator*>(&direct),
+                                          static_cast<const fmu::SensorEstimator*>(&fmi2),
+                                          static_cast<const fmu::SensorEstimator*>(&fmi3)}) {
       bool ok = true;
       for (int a = 0; a < 3; ++a)
         ok = ok && same(e->trunk_state().p_WB(a), want.p_WB_est(a)) &&
