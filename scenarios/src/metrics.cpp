@@ -46,6 +46,9 @@ EdgeDelays summarize(const std::vector<int>& delays, double dt) {
   EdgeDelays d;
   d.count = static_cast<int>(delays.size());
   if (delays.empty()) return d;
+  for (int k : delays) d.values_s.push_back(k * dt);
+  std::sort(d.values_s.begin(), d.values_s.end());
+  d.p95_s = nearest_rank(d.values_s, 0.95);
   double sum = 0;
   d.max_s = -std::numeric_limits<double>::infinity();
   d.min_s = std::numeric_limits<double>::infinity();
@@ -59,6 +62,14 @@ EdgeDelays summarize(const std::vector<int>& delays, double dt) {
 }
 
 }  // namespace
+
+double nearest_rank(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const double n = static_cast<double>(sorted.size());
+  // ceil(q n) with a round-off guard (q n = 19.000000000000004 for q = 0.95, n = 20).
+  const auto rank = static_cast<std::size_t>(std::ceil(q * n - 1e-9));
+  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
+}
 
 DetectionMetrics detection_metrics(const std::vector<bool>& s, const std::vector<bool>& s_hat,
                                    const DetectionOptions& opt) {
@@ -162,12 +173,27 @@ DetectionMetrics combine(const std::vector<DetectionMetrics>& parts) {
       into.min_s = any ? std::min(into.min_s, d.min_s) : d.min_s;
       into.count += d.count;
       sum += d.mean_s * d.count;
+      into.values_s.insert(into.values_s.end(), d.values_s.begin(), d.values_s.end());
       any = true;
     };
     merge(out.touchdown_delay, p.touchdown_delay, td_sum, any_td);
     merge(out.liftoff_delay, p.liftoff_delay, lo_sum, any_lo);
     merge(out.touchdown_vs_schedule, p.touchdown_vs_schedule, tds_sum, any_tds);
     merge(out.liftoff_vs_schedule, p.liftoff_vs_schedule, los_sum, any_los);
+  }
+  // The pooled p95 needs every part's values; when a part was read back from JSON (no
+  // values), the largest part p95 is the (conservative) stand-in.
+  for (EdgeDelays DetectionMetrics::*member :
+       {&DetectionMetrics::touchdown_delay, &DetectionMetrics::liftoff_delay,
+        &DetectionMetrics::touchdown_vs_schedule, &DetectionMetrics::liftoff_vs_schedule}) {
+    EdgeDelays& d = out.*member;
+    if (static_cast<int>(d.values_s.size()) == d.count) {
+      std::sort(d.values_s.begin(), d.values_s.end());
+      d.p95_s = nearest_rank(d.values_s, 0.95);
+      continue;
+    }
+    d.values_s.clear();
+    for (const auto& p : parts) d.p95_s = std::max(d.p95_s, (p.*member).p95_s);
   }
   out.accuracy = out.samples ? agree / out.samples : 0.0;
   out.paper_accuracy = out.paper_samples ? paper_agree / out.paper_samples : 0.0;

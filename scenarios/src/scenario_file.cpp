@@ -71,6 +71,7 @@ double delay_or_nan(const EdgeDelays& d, bool mean) {
   if (d.count == 0) return kNaN;
   return ms(mean ? d.mean_s : d.max_s);
 }
+double p95_or_nan(const EdgeDelays& d) { return d.count == 0 ? kNaN : ms(d.p95_s); }
 
 }  // namespace
 
@@ -90,12 +91,18 @@ const std::vector<MetricInfo>& metric_table() {
        }},
       {"touchdown_delay_mean", "ms", "mean touchdown detection delay (NaN if none matched)",
        [](const R& r) { return delay_or_nan(r.detection.touchdown_delay, true); }},
-      {"touchdown_delay", "ms", "largest touchdown detection delay",
+      {"touchdown_delay", "ms",
+       "largest touchdown detection delay (one sample: reported, not bounded by the suite)",
        [](const R& r) { return delay_or_nan(r.detection.touchdown_delay, false); }},
+      {"touchdown_delay_p95", "ms",
+       "95th percentile (nearest rank) of the touchdown detection delays (metrics.hpp)",
+       [](const R& r) { return p95_or_nan(r.detection.touchdown_delay); }},
       {"liftoff_delay_mean", "ms", "mean lift-off detection delay",
        [](const R& r) { return delay_or_nan(r.detection.liftoff_delay, true); }},
       {"liftoff_delay", "ms", "largest lift-off detection delay",
        [](const R& r) { return delay_or_nan(r.detection.liftoff_delay, false); }},
+      {"liftoff_delay_p95", "ms", "95th percentile (nearest rank) of the lift-off detection delays",
+       [](const R& r) { return p95_or_nan(r.detection.liftoff_delay); }},
       {"touchdowns", "", "true touchdowns after settle (all legs)",
        [](const R& r) { return double(r.detection.touchdowns); }},
       {"missed", "", "missed contacts (true stance never detected), all legs",

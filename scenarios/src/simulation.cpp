@@ -198,6 +198,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       stance_mask;
   std::array<int, kNumLegs> last_contact{};
   last_contact.fill(0);
+  std::array<bool, kNumLegs> prev_s_phi{};
+  prev_s_phi.fill(true);  // the robot starts standing
   const int settle_samples = static_cast<int>(std::ceil(
       5.0 / (fe::cutoff_hz_to_lambda(cfg.estimator.observer.cutoff_hz) * cfg.dt)));
   std::array<std::array<std::vector<Eigen::Vector3d>, fe::kNumObserverKinds>, kNumLegs> f_obs;
@@ -345,7 +347,13 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
         for (int o = 0; o < fe::kNumObserverKinds; ++o) f_obs[leg][o].push_back(ls.f_obs_W[o]);
         res.locomotion.peak_normal_force =
             std::max(res.locomotion.peak_normal_force, contacts[leg].normal_force);
+        if (prev_s_phi[leg] && !ls.s_phi) {
+          ++res.locomotion.scheduled_liftoffs;
+          res.locomotion.max_liftoff_force =
+              std::max(res.locomotion.max_liftoff_force, contacts[leg].normal_force);
+        }
       }
+      prev_s_phi[leg] = ls.s_phi;
       if (ls.s) last_contact[leg] = k;
     }
     if (cfg.record_trace) res.trace.push_back(sample);
@@ -356,6 +364,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       res.true_contact.push_back(s_now);
     }
     res.locomotion.t_end = t;
+    res.locomotion.collisions = out.collisions;
     if (after_settle) {
       if (t_settle < 0) {
         t_settle = t;
@@ -368,6 +377,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       res.locomotion.max_pitch_deg =
           std::max(res.locomotion.max_pitch_deg, std::abs(rpy.y()) * 180 / std::numbers::pi);
       if (t > t_settle) res.locomotion.mean_vx = (p_WB.x() - x_settle) / (t - t_settle);
+      res.locomotion.qp_fallbacks += out.qp_fallback ? 1 : 0;
+      res.locomotion.max_clipped_joints =
+          std::max(res.locomotion.max_clipped_joints, out.clipped_joints);
       const Eigen::Vector3d e_p = meas.p_WB - p_WB, e_v = meas.v_WB - sample.v_WB;
       if (e_p.allFinite() && e_v.allFinite()) {
         se_p2 += e_p.cwiseAbs2();

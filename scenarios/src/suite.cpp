@@ -219,9 +219,11 @@ std::string delays_json(const EdgeDelays& d) {
       .num("mean_ms", 1e3 * d.mean_s)
       .num("max_ms", 1e3 * d.max_s)
       .num("min_ms", 1e3 * d.min_s)
+      .num("p95_ms", 1e3 * d.p95_s)
       .num("mean_s", d.mean_s)
       .num("max_s", d.max_s)
       .num("min_s", d.min_s)
+      .num("p95_s", d.p95_s)
       .str();
 }
 
@@ -343,6 +345,7 @@ void read_delays(const Json& j, EdgeDelays& d) {
   d.mean_s = j.at("mean_s").as_number();
   d.max_s = j.at("max_s").as_number();
   d.min_s = j.at("min_s").as_number();
+  d.p95_s = j.at("p95_s").as_number();
 }
 
 void read_detection(const Json& j, DetectionMetrics& d) {

@@ -10,8 +10,11 @@ a result may move before the suite fails, not what we hoped for:
 
   accuracy_min, paper_accuracy_min   measured - 0.01, floored to 0.001
   touchdown/liftoff_delay_mean_max   measured + 4 ms, rounded up to 1 ms
-  touchdown_delay_max                max(2 x measured, measured + 15 ms): a single worst sample is
-                                     chaotic under round-off (see the suite section of the README)
+  touchdown/liftoff_delay_p95_max    max(1.5 x measured, measured + 5 ms), rounded up to 1 ms
+                                     (the 95th percentile, metrics.hpp). The single worst delay
+                                     is not bounded, only reported in the comment: it is one
+                                     sample and flips under round-off-level integrator changes
+                                     (see the suite section of the README)
   missed_max                         measured + 2;  false_detections_max measured + 3
   roll_max_deg, pitch_max_deg        max(3, 1.5 x measured + 0.5), rounded up to 1 deg
   settled_swing_rms_discrete_max_N   measured + 1 N, rounded up to 0.5 N
@@ -42,11 +45,13 @@ def fmt(x):
 def block(m, moving):
     acc, win = m["accuracy"], m.get("paper_accuracy")
     td, td_max, lo = m["touchdown_delay_mean"], m["touchdown_delay"], m["liftoff_delay_mean"]
+    td95, lo95 = m["touchdown_delay_p95"], m["liftoff_delay_p95"]
     roll, pitch = m["roll"], m["pitch"]
     sd, ratio, vx = m["settled_swing_rms_discrete"], m["settled_swing_rms_ratio"], m["vx"]
     comment = (f"    # measured: accuracy {acc:.4f}" + (f", paper window {win:.4f}" if win is not None else "")
-               + f"; touchdown delay mean {td:.1f} ms, max {td_max:.0f} ms; lift-off delay mean {lo:.1f} ms;\n"
-               f"    # missed {m['missed']:.0f}, false {m['false_detections']:.0f}, bounces {m['bounces']:.0f}; "
+               + f"; touchdown delay mean {td:.1f} ms, p95 {td95:.0f} ms, max {td_max:.0f} ms;\n"
+               f"    # lift-off delay mean {lo:.1f} ms, p95 {lo95:.0f} ms; "
+               f"missed {m['missed']:.0f}, false {m['false_detections']:.0f}, bounces {m['bounces']:.0f}; "
                f"roll {roll:.2f} deg, pitch {pitch:.2f} deg;\n"
                f"    # settled-swing RMS continuous/discrete {m['settled_swing_rms_continuous']:.2f}/{sd:.2f} N "
                f"(ratio {ratio:.2f}; paper 8.7 / 4.1 = 2.1); mean vx {vx:.3f} m/s\n")
@@ -55,8 +60,9 @@ def block(m, moving):
     if win is not None:
         lines.append(f"    paper_accuracy_min: {fmt(floor_to(win - 0.01, 0.001))}")
     lines += [f"    touchdown_delay_mean_max_ms: {ceil_to(td + 4, 1):.0f}",
-              f"    touchdown_delay_max_ms: {max(2 * td_max, td_max + 15):.0f}",
+              f"    touchdown_delay_p95_max_ms: {ceil_to(max(1.5 * td95, td95 + 5), 1):.0f}",
               f"    liftoff_delay_mean_max_ms: {ceil_to(lo + 4, 1):.0f}",
+              f"    liftoff_delay_p95_max_ms: {ceil_to(max(1.5 * lo95, lo95 + 5), 1):.0f}",
               f"    missed_max: {m['missed'] + 2:.0f}",
               f"    false_detections_max: {m['false_detections'] + 3:.0f}",
               f"    roll_max_deg: {max(3, ceil_to(1.5 * roll + 0.5, 1)):.0f}",

@@ -144,3 +144,48 @@ TEST(Metrics, RmsForceError) {
   EXPECT_TRUE(std::isnan(fs::rms_force_error(f_hat, f_true, {false, false, false})));
   EXPECT_THROW(fs::detection_metrics({true}, {true, false}), std::invalid_argument);
 }
+
+// Outside fact: the nearest-rank percentile (the ceil(q n)-th smallest value; Hyndman & Fan's
+// definition 1). 20 values 1..20 ms: ceil(0.95 * 20) = 19 -> 19 ms (a naive floating ceil of
+// 19.000000000000004 would give 20); 21 values: ceil(19.95) = 20 -> 20 ms; one value: itself.
+TEST(Metrics, NearestRankPercentile) {
+  std::vector<double> v;
+  for (int i = 1; i <= 20; ++i) v.push_back(1e-3 * i);
+  EXPECT_DOUBLE_EQ(fs::nearest_rank(v, 0.95), 19e-3);
+  v.push_back(21e-3);
+  EXPECT_DOUBLE_EQ(fs::nearest_rank(v, 0.95), 20e-3);
+  EXPECT_DOUBLE_EQ(fs::nearest_rank({7e-3}, 0.95), 7e-3);
+  EXPECT_EQ(fs::nearest_rank({}, 0.95), 0.0);
+}
+
+// One missed-and-recovered touchdown among 20 sets the max but not the p95: 19 touchdowns
+// detected 2 ms late, one 150 ms late (a late detection inside its long stance). Max 150 ms,
+// p95 = the 19th of 20 sorted = 2 ms. Pooled over two legs (combine) the p95 is the pooled
+// sample's, not the larger leg's.
+TEST(Metrics, P95IgnoresOneOutlierAndPoolsOverLegs) {
+  std::vector<std::pair<int, int>> on, on_hat;
+  for (int i = 0; i < 20; ++i) {
+    const int k = 100 + 400 * i;
+    on.push_back({k, k + 300});
+    on_hat.push_back({k + (i == 7 ? 150 : 2), k + 300});
+  }
+  const auto s = intervals(8200, on), s_hat = intervals(8200, on_hat);
+  const fs::DetectionMetrics m = fs::detection_metrics(s, s_hat);
+  ASSERT_EQ(m.touchdown_delay.count, 20);
+  EXPECT_NEAR(m.touchdown_delay.max_s, 0.150, 1e-12);
+  EXPECT_NEAR(m.touchdown_delay.p95_s, 0.002, 1e-12);
+  // A second leg with 20 touchdowns all 5 ms late: pooled and sorted, 19 x 2 ms, 20 x 5 ms,
+  // 150 ms; ceil(0.95 * 40) = 38th -> 5 ms.
+  std::vector<std::pair<int, int>> on5;
+  for (int i = 0; i < 20; ++i) on5.push_back({100 + 400 * i + 5, 400 + 400 * i});
+  const fs::DetectionMetrics m5 = fs::detection_metrics(s, intervals(8200, on5));
+  EXPECT_NEAR(m5.touchdown_delay.p95_s, 0.005, 1e-12);
+  const fs::DetectionMetrics both = fs::combine({m, m5});
+  EXPECT_EQ(both.touchdown_delay.count, 40);
+  EXPECT_NEAR(both.touchdown_delay.p95_s, 0.005, 1e-12);
+  // Read back from JSON (no values): the larger part p95 stands in.
+  fs::DetectionMetrics m_read = m, m5_read = m5;
+  m_read.touchdown_delay.values_s.clear();
+  m5_read.touchdown_delay.values_s.clear();
+  EXPECT_NEAR(fs::combine({m_read, m5_read}).touchdown_delay.p95_s, 0.005, 1e-12);
+}

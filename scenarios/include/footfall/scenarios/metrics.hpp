@@ -33,6 +33,11 @@
 //    scheduled edge (> 0: the foot landed after the schedule). Lift-offs the same way. This
 //    is the controller's timing (does the foot land and leave when the schedule says?), not
 //    the detector's.
+//  - p95 of a delay (EdgeDelays::p95_s): the nearest-rank 95th percentile of the matched
+//    delays: sorted d_1 <= ... <= d_n, p95 = d_ceil(0.95 n). Why: the single worst delay of a
+//    run is one sample, and on a rough run it flips between a few ms and a missed-and-recovered
+//    touchdown (200 ms) under round-off-level changes of the integrator (issue 15); the suite
+//    bounds the mean and the p95, which move smoothly, and reports the max.
 #pragma once
 
 #include <Eigen/Core>
@@ -54,7 +59,14 @@ struct EdgeDelays {
   double mean_s = 0.0;   // mean delay [s] (0 when count == 0)
   double max_s = 0.0;    // largest delay [s]
   double min_s = 0.0;    // smallest (most negative = earliest) delay [s]
+  double p95_s = 0.0;    // nearest-rank 95th percentile (0 when count == 0) [s]
+  // The matched delays, sorted [s] (what combine() pools the p95 from; empty when the
+  // metrics were read back from a JSON summary).
+  std::vector<double> values_s;
 };
+
+// Nearest-rank percentile of sorted values: sorted[ceil(q n) - 1], q in (0, 1]; 0 when empty.
+double nearest_rank(const std::vector<double>& sorted, double q);
 
 struct DetectionMetrics {
   int samples = 0;

@@ -179,6 +179,13 @@ struct LocomotionMetrics {
   int touchdown_bounces = 0;    // true lift-offs within bounce_gap of a true touchdown, all
                                 // legs after settle (= detection.bounces, metrics.hpp)
   double peak_normal_force = 0; // after settle [N]
+  // Controller health and timing after settle (the control tests' closed-loop checks):
+  int qp_fallbacks = 0;         // ticks the balance QP fell back (control/balance.hpp)
+  int max_clipped_joints = 0;   // most joints at their effort limit on one tick
+  int collisions = 0;           // event mode: collision reflexes started (whole run)
+  int scheduled_liftoffs = 0;   // s_phi 1 -> 0 edges, all legs
+  double max_liftoff_force = 0; // largest true normal force on a foot at the tick its
+                                // scheduled stance ends (stance unloading) [N]
 };
 
 enum class RunOutcome : int {
