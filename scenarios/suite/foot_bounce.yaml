@@ -15,43 +15,47 @@ gait: {type: trot, period: 0.8, t0: 0.3}
 command: {v_forward: 0.2}
 modes: [timed, event]
 
-# Expected metrics, set from a measured run (footfall suite; every run is deterministic, so
-# these bounds only move when the code does): accuracy 1 percentage point below the
-# measurement, touchdown delays 25 % + 2 ms (mean) or + 5 ms (max) above, missed/false
-# counts 50 % + 2 above, roll/pitch 50 % + 1 deg above, the discrete observer's
-# settled-swing RMS 1 N above. A regression of the detector, the observer or the
-# controller breaks them; an improvement passes (one-sided bounds).
+# Expected metrics, derived from a measured run by scenarios/tools/rederive_bounds.py (one
+# rule for every file): accuracy 1 percentage point below the measurement, mean delays
+# + 4 ms, the 95th-percentile delays max(1.5x, + 5 ms) (the single worst delay is reported in
+# the comment, not bounded: it flips under round-off-level integrator changes), missed
+# + 2, false + 5, roll/pitch 1.5x + 0.5 deg, the discrete observer's settled-swing RMS
+# + 1 N. A regression of the detector, the observer or the controller breaks them; an
+# improvement passes (one-sided bounds). Checked to hold with the integrator's rtol moved
+# by +-10 % (README, "The regression suite").
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9938, paper window 0.9947; touchdown delay mean 1.9 ms, max 3 ms; lift-off delay mean 2.9 ms;
-    # missed 1, false 1, bounces 1; roll 1.28 deg, pitch 0.92 deg;
+    # measured: accuracy 0.9938, paper window 0.9947; touchdown delay mean 1.9 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 2.9 ms, p95 5 ms; missed 1, false 1, bounces 1; roll 1.28 deg, pitch 0.92 deg;
     # settled-swing RMS continuous/discrete 8.50/8.59 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.197 m/s
     falls: 0
     accuracy_min: 0.983
     paper_accuracy_min: 0.984
     touchdown_delay_mean_max_ms: 6
-    touchdown_delay_max_ms: 18
+    touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 7
+    liftoff_delay_p95_max_ms: 10
     missed_max: 3
-    false_detections_max: 4
+    false_detections_max: 6
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.17   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9888, paper window 0.9858; touchdown delay mean 2.8 ms, max 3 ms; lift-off delay mean 3.6 ms;
-    # missed 2, false 2, bounces 4; roll 1.55 deg, pitch 1.10 deg;
+    # measured: accuracy 0.9888, paper window 0.9858; touchdown delay mean 2.8 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 3.6 ms, p95 9 ms; missed 2, false 2, bounces 4; roll 1.55 deg, pitch 1.10 deg;
     # settled-swing RMS continuous/discrete 8.52/8.62 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.199 m/s
     falls: 0
     accuracy_min: 0.978
     paper_accuracy_min: 0.975
     touchdown_delay_mean_max_ms: 7
-    touchdown_delay_max_ms: 18
+    touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 8
+    liftoff_delay_p95_max_ms: 14
     missed_max: 4
-    false_detections_max: 5
+    false_detections_max: 7
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10

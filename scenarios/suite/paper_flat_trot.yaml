@@ -25,42 +25,46 @@ estimator:
   force: {mean: 40.0, variance: 25.0}
   covariance: {sigma_w: 0.998, sigma_v1: 0.841, sigma_v2: 0.930}
 
-# Expected metrics, set from a measured run (footfall suite; every run is deterministic, so
-# these bounds only move when the code does): accuracy 1 percentage point below the
-# measurement, touchdown delays 25 % + 2 ms (mean) or + 5 ms (max) above, missed/false
-# counts 50 % + 2 above, roll/pitch 50 % + 1 deg above, the discrete observer's
-# settled-swing RMS 1 N above. A regression of the detector, the observer or the
-# controller breaks them; an improvement passes (one-sided bounds).
+# Expected metrics, derived from a measured run by scenarios/tools/rederive_bounds.py (one
+# rule for every file): accuracy 1 percentage point below the measurement, mean delays
+# + 4 ms, the 95th-percentile delays max(1.5x, + 5 ms) (the single worst delay is reported in
+# the comment, not bounded: it flips under round-off-level integrator changes), missed
+# + 2, false + 5, roll/pitch 1.5x + 0.5 deg, the discrete observer's settled-swing RMS
+# + 1 N. A regression of the detector, the observer or the controller breaks them; an
+# improvement passes (one-sided bounds). Checked to hold with the integrator's rtol moved
+# by +-10 % (README, "The regression suite").
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9938, paper window 0.9953; touchdown delay mean 1.8 ms, max 3 ms; lift-off delay mean 2.9 ms;
-    # missed 0, false 2, bounces 0; roll 1.87 deg, pitch 0.82 deg;
+    # measured: accuracy 0.9938, paper window 0.9953; touchdown delay mean 1.8 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 2.9 ms, p95 4 ms; missed 0, false 2, bounces 0; roll 1.87 deg, pitch 0.82 deg;
     # settled-swing RMS continuous/discrete 8.51/8.65 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx -0.003 m/s
     falls: 0
     accuracy_min: 0.983
     paper_accuracy_min: 0.985
     touchdown_delay_mean_max_ms: 6
-    touchdown_delay_max_ms: 18
+    touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 7
+    liftoff_delay_p95_max_ms: 9
     missed_max: 2
-    false_detections_max: 5
+    false_detections_max: 7
     roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10
     settled_swing_rms_ratio_min: 0.85
   event:
-    # measured: accuracy 0.9928, paper window 0.9921; touchdown delay mean 3.0 ms, max 4 ms; lift-off delay mean 2.5 ms;
-    # missed 0, false 0, bounces 0; roll 2.03 deg, pitch 0.85 deg;
+    # measured: accuracy 0.9928, paper window 0.9921; touchdown delay mean 3.0 ms, p95 4 ms, max 4 ms;
+    # lift-off delay mean 2.5 ms, p95 3 ms; missed 0, false 0, bounces 0; roll 2.03 deg, pitch 0.85 deg;
     # settled-swing RMS continuous/discrete 8.53/8.67 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx -0.002 m/s
     falls: 0
     accuracy_min: 0.982
     paper_accuracy_min: 0.982
     touchdown_delay_mean_max_ms: 8
-    touchdown_delay_max_ms: 19
+    touchdown_delay_p95_max_ms: 9
     liftoff_delay_mean_max_ms: 7
+    liftoff_delay_p95_max_ms: 8
     missed_max: 2
-    false_detections_max: 3
+    false_detections_max: 5
     roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10

@@ -11,43 +11,47 @@ gait: {type: trot, period: 0.5, t0: 0.3}
 command: {v_forward: 0.3}
 modes: [timed, event]
 
-# Expected metrics, set from a measured run (footfall suite; every run is deterministic, so
-# these bounds only move when the code does): accuracy 1 percentage point below the
-# measurement, touchdown delays 25 % + 2 ms (mean) or + 5 ms (max) above, missed/false
-# counts 50 % + 2 above, roll/pitch 50 % + 1 deg above, the discrete observer's
-# settled-swing RMS 1 N above. A regression of the detector, the observer or the
-# controller breaks them; an improvement passes (one-sided bounds).
+# Expected metrics, derived from a measured run by scenarios/tools/rederive_bounds.py (one
+# rule for every file): accuracy 1 percentage point below the measurement, mean delays
+# + 4 ms, the 95th-percentile delays max(1.5x, + 5 ms) (the single worst delay is reported in
+# the comment, not bounded: it flips under round-off-level integrator changes), missed
+# + 2, false + 5, roll/pitch 1.5x + 0.5 deg, the discrete observer's settled-swing RMS
+# + 1 N. A regression of the detector, the observer or the controller breaks them; an
+# improvement passes (one-sided bounds). Checked to hold with the integrator's rtol moved
+# by +-10 % (README, "The regression suite").
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9804, paper window 0.9945; touchdown delay mean 2.2 ms, max 3 ms; lift-off delay mean 7.6 ms;
-    # missed 0, false 1, bounces 0; roll 3.52 deg, pitch 0.76 deg;
+    # measured: accuracy 0.9804, paper window 0.9945; touchdown delay mean 2.2 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 7.6 ms, p95 10 ms; missed 0, false 1, bounces 0; roll 3.52 deg, pitch 0.76 deg;
     # settled-swing RMS continuous/discrete 8.99/9.12 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.298 m/s
     falls: 0
     accuracy_min: 0.97
     paper_accuracy_min: 0.984
     touchdown_delay_mean_max_ms: 7
-    touchdown_delay_max_ms: 18
+    touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 12
+    liftoff_delay_p95_max_ms: 15
     missed_max: 2
-    false_detections_max: 4
+    false_detections_max: 6
     roll_max_deg: 6
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10.5
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.26   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9806, paper window 0.9946; touchdown delay mean 2.1 ms, max 3 ms; lift-off delay mean 7.6 ms;
-    # missed 0, false 0, bounces 0; roll 1.33 deg, pitch 0.58 deg;
+    # measured: accuracy 0.9806, paper window 0.9946; touchdown delay mean 2.1 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 7.6 ms, p95 9 ms; missed 0, false 0, bounces 0; roll 1.33 deg, pitch 0.58 deg;
     # settled-swing RMS continuous/discrete 8.95/9.09 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.301 m/s
     falls: 0
     accuracy_min: 0.97
     paper_accuracy_min: 0.984
     touchdown_delay_mean_max_ms: 7
-    touchdown_delay_max_ms: 18
+    touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 12
+    liftoff_delay_p95_max_ms: 14
     missed_max: 2
-    false_detections_max: 3
+    false_detections_max: 5
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10.5

@@ -15,7 +15,9 @@ a result may move before the suite fails, not what we hoped for:
                                      is not bounded, only reported in the comment: it is one
                                      sample and flips under round-off-level integrator changes
                                      (see the suite section of the README)
-  missed_max                         measured + 2;  false_detections_max measured + 3
+  missed_max                         measured + 2
+  false_detections_max               measured + 5 (a count of single flickers: with the
+                                     integrator's rtol moved by 10 % step_down/timed went 1 -> 5)
   roll_max_deg, pitch_max_deg        max(3, 1.5 x measured + 0.5), rounded up to 1 deg
   settled_swing_rms_discrete_max_N   measured + 1 N, rounded up to 0.5 N
   settled_swing_rms_ratio_min        measured - 0.1, floored to 0.05 (paper: 2.1)
@@ -64,7 +66,7 @@ def block(m, moving):
               f"    liftoff_delay_mean_max_ms: {ceil_to(lo + 4, 1):.0f}",
               f"    liftoff_delay_p95_max_ms: {ceil_to(max(1.5 * lo95, lo95 + 5), 1):.0f}",
               f"    missed_max: {m['missed'] + 2:.0f}",
-              f"    false_detections_max: {m['false_detections'] + 3:.0f}",
+              f"    false_detections_max: {m['false_detections'] + 5:.0f}",
               f"    roll_max_deg: {max(3, ceil_to(1.5 * roll + 0.5, 1)):.0f}",
               f"    pitch_max_deg: {max(3, ceil_to(1.5 * pitch + 0.5, 1)):.0f}",
               f"    settled_swing_rms_discrete_max_N: {fmt(ceil_to(sd + 1, 0.5))}",
