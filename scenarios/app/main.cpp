@@ -252,6 +252,8 @@ static int run_cli(int argc, char** argv) {
   auto* cmd_merge = app.add_subcommand("merge", "merge a sweep's results: table, statistics, plots");
   cmd_merge->add_option("DIR", merge.dir, "the sweep's --out directory")->required();
   cmd_merge->add_flag("!--no-plots", merge.plots, "no plots");
+  cmd_merge->add_option("--junit", merge.junit_path,
+                        "also write a JUnit XML report (one test case per run) to FILE");
 
   std::string main_out = "results";
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
@@ -356,6 +358,8 @@ static int run_cli(int argc, char** argv) {
       fs::check_output_dir("--out", plot_out);
     } else if (*cmd_main) {
       fs::check_output_dir("--out", main_out);
+    } else if (*cmd_merge) {
+      if (!merge.junit_path.empty()) fs::check_output_file("--junit", merge.junit_path);
     }
   };
   try {

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "footfall/scenarios/json.hpp"
+#include "footfall/scenarios/junit.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "footfall/scenarios/plots.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
@@ -22,6 +23,34 @@
 
 namespace footfall::scenarios {
 namespace {
+
+// One JUnit case from a run's JSON (suite.cpp run_json): state, error, checks, wall time.
+RunReport junit_case(const Json& j, const std::string& id) {
+  RunReport c;
+  c.scenario = j.at("scenario").as_string();
+  c.run_name = id + " " + j.at("run").as_string();
+  c.file = j.at("file").as_string();
+  const std::string status = j.at("status").as_string();
+  c.result.complete = j.at("complete").as_bool();
+  c.state = status == "done" && c.result.complete ? RunState::kDone
+            : status == "interrupted"              ? RunState::kInterrupted
+                                                   : RunState::kFailed;
+  c.error = j.at("error").as_string();
+  if (c.state == RunState::kFailed && c.error.empty()) c.error = "the result is not complete";
+  c.result.wall_s = j.at("wall_s").as_number();
+  for (const Json& k : j.at("checks").items()) {
+    Check check;
+    check.bound.metric = k.at("metric").as_string();
+    check.bound.is_min = k.at("bound").as_string() == "min";
+    check.bound.limit = k.at("limit").as_number();
+    const Json& v = k.at("value");
+    check.value = v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.as_number();
+    check.passed = k.at("passed").as_bool();
+    check.bound.line = static_cast<int>(k.at("line").as_number());
+    c.checks.push_back(std::move(check));
+  }
+  return c;
+}
 
 namespace fsys = std::filesystem;
 
@@ -202,6 +231,7 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
 
   std::vector<MergedRun> runs;
   std::vector<std::string> problems;
+  SuiteReport cases;  // for --junit: one case per run of the manifest
   for (const Json& r : manifest.at("runs").items()) {
     ++rep.runs;
     const std::string id = r.at("id").as_string();
@@ -210,10 +240,15 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
     const std::string text = slurp_file(path, &have);
     if (!have) {
       rep.missing_ids.push_back(id);
+      RunReport missing;
+      missing.scenario = manifest.at("sweep").as_string();
+      missing.run_name = id;
+      cases.runs.push_back(std::move(missing));
       continue;
     }
     try {
       const Json j = Json::parse(text);
+      cases.runs.push_back(junit_case(j, id));
       const Json& s = j.at("sweep");
       const auto refuse = [&](const char* what, const std::string& theirs, const std::string& ours) {
         std::string m = path;
@@ -252,6 +287,19 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
         << " result(s) do not belong to this sweep and binary; nothing was written\n";
     rep.exit_code = 2;
     return rep;
+  }
+  bool junit_failed = false;
+  if (!opt.junit_path.empty()) {
+    std::sort(cases.runs.begin(), cases.runs.end(),
+              [](const RunReport& a, const RunReport& b) { return a.run_name < b.run_name; });
+    try {
+      write_whole(opt.junit_path,
+                  junit_xml(cases, "footfall sweep " + manifest.at("sweep").as_string()));
+      rep.written.push_back(opt.junit_path);
+    } catch (const std::exception& e) {
+      err << "footfall: error: merge: " << e.what() << "\n";
+      junit_failed = true;
+    }
   }
   std::sort(runs.begin(), runs.end(), [](const MergedRun& a, const MergedRun& b) { return a.id < b.id; });
   std::sort(rep.missing_ids.begin(), rep.missing_ids.end());
@@ -378,7 +426,7 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
   out << " -> " << (dir / "merged.csv").string() << ", merged.json, stats.md\n";
   for (const auto& id : rep.missing_ids) out << "  missing " << id << "\n";
   for (const auto& id : rep.failed_ids) out << "  failed  " << id << "\n";
-  rep.exit_code = rep.missing_ids.empty() && rep.failed_ids.empty() ? 0 : 1;
+  rep.exit_code = rep.missing_ids.empty() && rep.failed_ids.empty() && !junit_failed ? 0 : 1;
   return rep;
 }
 

@@ -180,10 +180,20 @@ TEST(Sweep, MergeIsIndependentOfShardsAndReportsMissingRuns) {
   fs::MergeOptions m;
   m.dir = (d.path / "one").string();
   m.plots = false;
+  m.junit_path = (d.path / "junit.xml").string();
   const fs::MergeReport r = fs::merge_sweep(m, out, err);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.missing_ids, std::vector<std::string>{gone});
   EXPECT_EQ(r.failed_ids, std::vector<std::string>{bad});
+  {
+    // The JUnit report: one case per run of the manifest, the missing one skipped, the
+    // incomplete one an error (well-formedness is checked by xmllint in junit_test.cpp).
+    const std::string x = slurp(d.path / "junit.xml");
+    EXPECT_NE(x.find("tests=\"6\" failures=\"0\" errors=\"1\" skipped=\"1\""), std::string::npos) << x;
+    EXPECT_NE(x.find("name=\"" + bad + " "), std::string::npos) << x;
+    EXPECT_NE(x.find("<error message=\"the result is not complete\""), std::string::npos) << x;
+  }
+  m.junit_path.clear();
   fs::SweepOptions again = one;
   again.resume = true;
   const fs::SweepReport rr = fs::run_sweep(sw, again, out, err);

@@ -133,6 +133,7 @@ void write_manifest(const Sweep& sweep, const std::string& out_dir);
 struct MergeOptions {
   std::string dir;             // a sweep's --out
   bool plots = true;           // <dir>/plots/<metric>_vs_<axis>.png (gnuplot)
+  std::string junit_path;      // non-empty: a JUnit XML report, one case per run id (junit.hpp)
 };
 
 struct MergeReport {
