@@ -36,7 +36,7 @@
 //  - p95 of a delay (EdgeDelays::p95_s): the nearest-rank 95th percentile of the matched
 //    delays: sorted d_1 <= ... <= d_n, p95 = d_ceil(0.95 n). Why: the single worst delay of a
 //    run is one sample, and on a rough run it flips between a few ms and a missed-and-recovered
-//    touchdown (200 ms) under round-off-level changes of the integrator (issue 15); the suite
+//    touchdown (200 ms) under round-off-level changes of the integrator; the suite
 //    bounds the mean and the p95, which move smoothly, and reports the max.
 #pragma once
 
