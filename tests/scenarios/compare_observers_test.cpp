@@ -1,4 +1,5 @@
-// `footfall compare-observers`: the job list has the rotor, friction, trunk-state and swing-speed axes and each row's
+// `footfall compare-observers`: the job list has the rotor, friction, trunk-state and
+// swing-speed axes and each row's
 // config carries its axis' change (rotor model, friction compensation and its mismatch
 // factor, trunk-state source, swing speed, the realistic configuration); the command line
 // runs a selection of axes, writes the Markdown table to --out (header, one row per job in
