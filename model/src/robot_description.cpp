@@ -132,11 +132,29 @@ void check_inertia(const std::string& file, const std::string& link, const Eigen
   check_inertia_of(file, "link '" + link + "'", I);
 }
 
-MassProps link_mass_props(const std::string& file, const urdf::Link& link) {
+// True when I (about the COM) is symmetric positive definite and its principal moments obey
+// the triangle inequality (to 1e-9 of their sum): the moving-body rule of check_inertia_of.
+bool physical_inertia(const Eigen::Matrix3d& I) {
+  if (!I.allFinite()) return false;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+  const Eigen::Vector3d& d = es.eigenvalues();
+  return d(0) > 0 && d(0) + d(1) >= d(2) - 1e-9 * d.sum();
+}
+
+// One link's own <inertial> in its link frame. The per-link rules (the ROS conventions
+// Pinocchio's and MuJoCo's URDF readers accept): a negative or absurd mass, or absurd or
+// non-finite numbers, are errors; a link with mass 0 (or no <inertial>) is a frame and
+// contributes nothing (an inertia given with it is ignored, with a warning); a positive mass
+// whose inertia is not physical (a dummy 1e-6 tensor, a sensor link breaking the triangle
+// inequality) is kept as given and only warned about here: whether that matters is decided
+// on the merged body (Builder::check_masses), where a small unphysical piece is absorbed by
+// the physical link it is fixed to.
+MassProps link_mass_props(const std::string& file, const urdf::Link& link,
+                          std::vector<std::string>& warnings) {
   MassProps mp;
   if (!link.inertial) return mp;
   const urdf::Inertial& in = *link.inertial;
-  if (!(in.mass > 0)) {
+  if (!(in.mass >= 0)) {
     std::ostringstream os;
     os << "link '" << link.name << "': mass must be > 0 kg (got " << in.mass << ")";
     fail(file, os.str());
@@ -147,7 +165,18 @@ MassProps link_mass_props(const std::string& file, const urdf::Link& link) {
   check_pose(file, "link '" + link.name + "': <inertial><origin>", in.origin);
   Eigen::Matrix3d I_C;
   I_C << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  check_inertia(file, link.name, I_C);
+  if (!I_C.allFinite() || I_C.cwiseAbs().maxCoeff() > kMaxInertia)
+    check_inertia(file, link.name, I_C);  // throws with the entries
+  if (in.mass == 0) {
+    if (!I_C.isZero(0))
+      warnings.push_back("link '" + link.name + "': mass 0 with a nonzero inertia: treated as a "
+                         "massless frame (inertia ignored)");
+    return mp;
+  }
+  if (!physical_inertia(I_C) && !I_C.isZero(0))
+    warnings.push_back("link '" + link.name + "': inertia is not physical (not positive definite "
+                       "or violates the triangle inequality); absorbed into the body it is fixed "
+                       "to");
   const Eigen::Isometry3d X_LC = to_iso(in.origin);  // inertia frame C in link frame L
   mp.m = in.mass;
   mp.c = X_LC.translation();
@@ -206,6 +235,7 @@ class Builder {
                Eigen::Vector3d::UnitZ(), nullptr);
     }
     check_masses(robot);
+    robot.warnings = warnings_;
     return robot;
   }
 
@@ -243,7 +273,8 @@ class Builder {
     std::vector<std::pair<Eigen::Isometry3d, const urdf::Joint*>> movable;
     std::function<void(const urdf::Link&, const Eigen::Isometry3d&)> gather =
         [&](const urdf::Link& l, const Eigen::Isometry3d& X_BL) {
-          MassProps piece = link_mass_props(file_, l);
+          MassProps piece = link_mass_props(file_, l, warnings_);
+          if (&l != &link) body_links_[index].push_back(l.name);
           piece.c = X_BL * piece.c;
           piece.I = X_BL.linear() * piece.I * X_BL.linear().transpose();
           mp = combine(mp, piece);
@@ -308,16 +339,33 @@ class Builder {
              X_PJ, axis.normalized(), &j);
   }
 
+  // The merged bodies (a link and everything fixed to it): a moving body needs mass > 0 and a
+  // physical inertia about its COM; a welded root (fixed base) may be massless.
   void check_masses(const RobotDescription& robot) const {
-    for (const auto& b : robot.bodies) {
+    for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
+      const BodyDesc& b = robot.bodies[i];
       if (b.type == JointType::kWeld && b.parent < 0) continue;  // welded to Ground
+      const auto merged = body_links_.find(static_cast<int>(i));
+      std::string with;
+      if (merged != body_links_.end()) {
+        with = " (merged with the links fixed to it:";
+        for (const auto& n : merged->second) with += " '" + n + "'";
+        with += ")";
+      }
       if (!(b.mass > 0))
-        fail(file_, "link '" + b.name + "': has no mass (no <inertial> on it or on links fixed "
-                    "to it); a moving body needs mass > 0");
+        fail(file_, "link '" + b.name + "': mass must be > 0 kg for a moving body (no <inertial> "
+                    "with mass > 0 on it or on the links fixed to it)");
+      if (merged == body_links_.end()) {
+        check_inertia(file_, b.name, b.I_Bcom);
+      } else {
+        check_inertia_of(file_, "link '" + b.name + "'" + with, b.I_Bcom);
+      }
     }
   }
 
  public:
+  std::vector<std::string> warnings_;                     // absorbed or ignored inertias
+  std::map<int, std::vector<std::string>> body_links_;    // body -> links merged into it
   std::map<std::string, int> merged_into_;                // URDF link -> body index
   std::map<std::string, Eigen::Isometry3d> link_in_body_;  // URDF link frame in its body
 
@@ -487,31 +535,53 @@ std::string cat(std::initializer_list<std::string_view> parts) {
   return s;
 }
 
-const std::array<std::vector<std::string>, kNumLegs> kLegPrefixes = {
-    std::vector<std::string>{"FR"}, {"FL"}, {"RR", "HR"}, {"RL", "HL"}};
+// Leg naming families (prefix of the foot link, case-insensitive), per leg FR, FL, RR, RL:
+// the first family in this order whose foot link exists names that leg.
+struct LegFamily {
+  const char* name;
+  std::array<const char*, kNumLegs> prefix;
+};
+const std::array<LegFamily, 3> kLegFamilies = {{
+    {"FR/FL/RR/RL (MIT, Unitree)", {"FR", "FL", "RR", "RL"}},
+    {"RF/LF/RH/LH (ANYbotics, IIT)", {"RF", "LF", "RH", "LH"}},
+    {"FR/FL/HR/HL (ODRI)", {"FR", "FL", "HR", "HL"}},
+}};
 
-// Finds each leg's foot link and its three revolute joints (root to foot).
+// The link named <prefix>_foot or <prefix>_foot_link, case-insensitive ("" if none).
+std::string find_foot(const urdf::ModelInterface& urdf, const std::string& prefix) {
+  for (const auto& [name, link] : urdf.links_) {
+    const std::string u = upper(name);
+    if (u == prefix + "_FOOT" || u == prefix + "_FOOT_LINK") return name;
+  }
+  return "";
+}
+
+// Finds each leg's foot link and its three revolute joints (root to foot); `naming` gets the
+// naming family used per leg ("explicit" for a leg-map override).
 std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumLegs> map_legs(
-    const std::string& file, const urdf::ModelInterface& urdf, const LegMapConfig& cfg) {
+    const std::string& file, const urdf::ModelInterface& urdf, const LegMapConfig& cfg,
+    std::array<std::string, kNumLegs>& naming) {
   std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumLegs> out;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::string leg_name(kLegNames[leg]);
     std::string foot = cfg.foot_links[leg];
+    naming[leg] = "explicit";
     if (foot.empty()) {
-      for (const auto& prefix : kLegPrefixes[leg]) {
-        for (const auto& [name, link] : urdf.links_) {
-          const std::string u = upper(name);
-          if (u == prefix + "_FOOT" || u == prefix + "_FOOT_LINK") foot = name;
+      std::string looked;
+      for (const LegFamily& fam : kLegFamilies) {
+        const std::string prefix = fam.prefix[leg];
+        if (looked.find(prefix + "_foot") == std::string::npos)
+          looked += (looked.empty() ? "" : ", ") + prefix + "_foot";
+        foot = find_foot(urdf, prefix);
+        if (!foot.empty()) {
+          naming[leg] = fam.name;
+          break;
         }
-        if (!foot.empty()) break;
       }
-      if (foot.empty()) {
-        const bool two = kLegPrefixes[leg].size() > 1;
-        const std::string_view second = two ? std::string_view(kLegPrefixes[leg][1]) : "";
-        fail(file, cat({"leg ", leg_name, ": no foot link (looked for ", kLegPrefixes[leg][0],
-                        "_foot", two ? " or " : "", second, two ? "_foot" : "",
-                        "; set the leg map's foot link)"}));
-      }
+      if (foot.empty())
+        fail(file, cat({"leg ", leg_name, ": no foot link (looked for ", looked,
+                        ", case-insensitive, also *_foot_link; set the leg map's foot link, "
+                        "e.g. --legs)"}));
     }
     auto link = urdf.getLink(foot);
     if (!link) fail(file, cat({"leg ", leg_name, ": foot link '", foot, "' not found"}));
@@ -797,7 +867,8 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
     fail(path, "no floating root: the root link '" + (root ? root->name : std::string("?")) +
                    "' is the world (fixed base); a quadruped needs a free-floating trunk as "
                    "its root link");
-  const auto legs = map_legs(path, *urdf, cfg);
+  std::array<std::string, kNumLegs> naming;
+  const auto legs = map_legs(path, *urdf, cfg, naming);
   std::map<std::string, int> rank;
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (int r = 0; r < kJointsPerLeg; ++r) rank[legs[leg].second[r]] = leg * kJointsPerLeg + r;
@@ -846,6 +917,7 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
     fail(path, "expected 12 revolute joints (4 legs x 3), found " +
                    std::to_string(robot.num_revolute()));
   robot.legs = legs_out;
+  robot.leg_naming = naming;
   // After the leg checks, whose messages are the more basic ones.
   read_transmissions(path, text, builder.merged_into_, builder.link_in_body_, robot);
   return robot;

@@ -125,9 +125,13 @@ struct BodyDesc {
 };
 
 // Which URDF names make up each leg. Empty strings are filled from defaults: the foot is the
-// link named "<prefix>_foot" (prefixes FR, FL, RR|HR, RL|HL, case-insensitive, also
-// "<prefix>_foot_link"); the three joints are the revolute joints on the path from the root
-// to the foot, in order (abad, hip, knee).
+// link named "<prefix>_foot" or "<prefix>_foot_link" (case-insensitive), the prefix from the
+// first naming family that has it, per leg FR, FL, RR, RL:
+//   MIT / Unitree         FR  FL  RR  RL   (joints *_hip/_thigh/_calf or *_abad/_hip/_knee)
+//   ANYbotics / IIT       RF  LF  RH  LH   (joints *_HAA, *_HFE, *_KFE; feet *_FOOT / *_foot)
+//   ODRI (Solo)           FR  FL  HR  HL   (joints *_HAA, *_HFE, *_KFE; feet *_FOOT)
+// The three joints are the revolute joints on the path from the root to the foot, in order
+// (abad = HAA, hip = HFE, knee = KFE); joint names are not matched.
 struct LegMapConfig {
   std::array<std::string, kNumLegs> foot_links;                           // optional overrides
   std::array<std::array<std::string, kJointsPerLeg>, kNumLegs> joints;    // optional overrides
@@ -146,6 +150,12 @@ struct RobotDescription {
   std::string name;              // URDF robot name
   std::vector<BodyDesc> bodies;  // in q/u order, root first
   std::optional<std::array<LegDesc, kNumLegs>> legs;  // set by load_quadruped
+  // Per leg FR, FL, RR, RL: the naming family that found its foot ("FR/FL/RR/RL (MIT,
+  // Unitree)", "RF/LF/RH/LH (ANYbotics, IIT)", "FR/FL/HR/HL (ODRI)") or "explicit" (leg map).
+  std::array<std::string, kNumLegs> leg_naming;
+  // Loader warnings: inertias absorbed into a merged body or ignored on a massless frame,
+  // each naming the link (the run's JSON and the CLI show them).
+  std::vector<std::string> warnings;
 
   // Including the rotors' masses.
   double total_mass() const;
@@ -176,9 +186,20 @@ inline constexpr double kMaxGearRatio = 1e4;  // [-] <mechanicalReduction>
 // not as &#37;): urdfdom 3.0.1 passes some file text to printf as the format.
 
 // Reads any tree-shaped URDF. Root "world" without inertia welds its single child to Ground.
+// Fixed links are merged first, then the merged bodies are checked (the ROS conventions that
+// Pinocchio's and MuJoCo's URDF readers accept):
+//  - a link with mass 0 or no <inertial> is a frame (a nonzero inertia on it is ignored, with
+//    a warning);
+//  - a link with mass > 0 and an unphysical inertia (a dummy 1e-6 tensor, a sensor link
+//    breaking the triangle inequality, a point mass with zero inertia) merged into a body
+//    whose total inertia is physical is absorbed, with a warning naming the link
+//    (RobotDescription::warnings);
+//  - a moving body whose merged mass is 0 or whose merged inertia about its COM is not
+//    positive definite or breaks the triangle inequality is an error naming the body's link
+//    (and the links merged into it).
 // Throws ModelError naming the file and the link/joint for: missing file, malformed XML,
-// unsupported joint types, zero/negative mass, non-positive-definite inertia, massless
-// terminal bodies, and anything outside the limits above.
+// unsupported joint types, negative mass, such a moving body, and anything outside the limits
+// above.
 RobotDescription load_urdf(const std::string& path);
 // The same from URDF text in memory; `source` names it in messages (like a file name).
 RobotDescription parse_urdf(const std::string& text, const std::string& source);
