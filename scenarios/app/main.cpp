@@ -84,6 +84,13 @@ void add_progress_flags(CLI::App* cmd, int& flag) {
 void print_stand(const fs::StandSummary& s, double duration) {
   std::printf("stand: %d samples, robot mass %.3f kg, m g = %.2f N\n", s.samples, s.total_mass,
               s.total_mass * 9.81);
+  for (const auto& w : s.warnings) std::printf("  warning: %s\n", w.c_str());
+  std::printf("  legs FR, FL, RR, RL named as: %s | %s | %s | %s\n", s.leg_naming[0].c_str(),
+              s.leg_naming[1].c_str(), s.leg_naming[2].c_str(), s.leg_naming[3].c_str());
+  std::printf("  nominal joints (FR) %.4f %.4f %.4f rad, kp %.4g N m/rad, kd %.4g N m s/rad, "
+              "contact stiffness %.4g N/m\n",
+              s.nominal_joints[0], s.nominal_joints[1], s.nominal_joints[2], s.kp, s.kd,
+              s.contact_stiffness);
   std::printf("  final total normal force %.2f N (%.3f %% of m g)\n", s.final_normal_force,
               100.0 * (s.final_normal_force / (s.total_mass * 9.81) - 1.0));
   std::printf("  trunk height %.4f m, drift over the second half: %.2e m vertical, %.2e m horizontal\n",
@@ -233,9 +240,11 @@ static int run_cli(int argc, char** argv) {
       if (has("--duration")) stand.duration = c.duration;
       if (has("--drop")) stand.drop_height = c.initial_clearance;
       if (has("--urdf")) stand.urdf = c.urdf;
+      if (has("--legs")) stand.legs = c.legs;
       if (has("--rtol")) stand.integrator.rtol = c.integrator.rtol;
       if (has("--atol-q")) stand.integrator.atol_q = c.integrator.atol_q;
       if (has("--atol-u")) stand.integrator.atol_u = c.integrator.atol_u;
+      stand.integrator_given = has("--atol-q") || has("--atol-u");
       if (has("--restart")) stand.integrator.restart_at_samples = true;
       if (has("--slip-velocity")) stand.contact.slip_velocity = c.contact.slip_velocity;
       if (has("--joint-friction")) stand.joint_friction = c.joint_friction;
@@ -348,6 +357,10 @@ static int run_cli(int argc, char** argv) {
                                    progress.counter());
       print_stand(s, stand.duration);
       if (!stand_out.empty()) std::printf("  trace: %s\n", stand_out.c_str());
+      if (!s.failure.empty()) {
+        std::fprintf(stderr, "footfall: error: stand failed: %s\n", s.failure.c_str());
+        return 1;
+      }
     } else if (*cmd_trot) {
       const std::string trot_mode(
           footfall::scenarios::mode_key(trot.controller.mode));

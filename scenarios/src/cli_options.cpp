@@ -20,6 +20,8 @@ const std::vector<CliOption>& cli_option_table() {
       {"stand", "--duration", "duration", "simulated time [s]"},
       {"stand", "--drop", "initial_clearance", "initial foot clearance [m]"},
       {"stand", "--urdf", "robot.urdf", "robot URDF (default: embedded Cheetah 3)"},
+      {"stand", "--legs", "robot.legs",
+       "leg map LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL RR RL; URDF link and joint names)"},
       {"stand", "--rtol", "integrator.rtol", "CVODE relative tolerance"},
       {"stand", "--atol-q", "integrator.atol_q", "CVODE absolute tolerance on q"},
       {"stand", "--atol-u", "integrator.atol_u", "CVODE absolute tolerance on u"},
@@ -33,6 +35,9 @@ const std::vector<CliOption>& cli_option_table() {
       {"trot", "--duration", "duration", "simulated time [s]"},
       {"trot", "--settle", "settle", "metrics ignore [0, settle) [s]"},
       {"trot", "--v", "command.v_forward", "forward velocity [m/s]"},
+      {"trot", "--urdf", "robot.urdf", "robot URDF (default: embedded Cheetah 3)"},
+      {"trot", "--legs", "robot.legs",
+       "leg map LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL RR RL; URDF link and joint names)"},
       {"trot", "--mode", "controller.mode", "timed | event"},
       {"trot", "--estimator", "estimator.backend",
        "in_process (alias inprocess) | fmi2 | fmi3 (run it in the FMU)"},
@@ -132,6 +137,45 @@ std::string describe_stat(const struct stat& st) {
 
 }  // namespace
 
+std::string legs_option_yaml(std::string_view option, const std::string& text) {
+  auto bad = [&](const std::string& why) {
+    throw UsageError(std::string(option) + ": " + why + " (expected LEG=FOOT[:ABAD:HIP:KNEE],... "
+                     "with LEG one of FR FL RR RL, e.g. FR=RF_FOOT,FL=LF_FOOT,RR=RH_FOOT,RL=LH_FOOT), "
+                     "got '" + text + "'");
+  };
+  auto split = [](const std::string& s, char sep) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t at = s.find(sep, start);
+      out.push_back(s.substr(start, at == std::string::npos ? std::string::npos : at - start));
+      if (at == std::string::npos) return out;
+      start = at + 1;
+    }
+  };
+  if (text.empty()) bad("empty leg map");
+  std::map<std::string, std::string> legs;  // sorted by leg name: one spelling per map
+  for (const std::string& item : split(text, ',')) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) bad("'" + item + "' has no '='");
+    const std::string leg = item.substr(0, eq);
+    if (leg != "FR" && leg != "FL" && leg != "RR" && leg != "RL") bad("unknown leg '" + leg + "'");
+    if (legs.count(leg)) bad("leg " + leg + " given twice");
+    const std::vector<std::string> names = split(item.substr(eq + 1), ':');
+    if (names.size() != 1 && names.size() != 4) bad("leg " + leg + ": give FOOT or FOOT:ABAD:HIP:KNEE");
+    for (const auto& n : names)
+      if (n.empty()) bad("leg " + leg + ": empty name");
+    std::string y = "{foot: " + yaml_scalar(names[0]);
+    if (names.size() == 4)
+      y += ", joints: [" + yaml_scalar(names[1]) + ", " + yaml_scalar(names[2]) + ", " +
+           yaml_scalar(names[3]) + "]";
+    legs[leg] = y + "}";
+  }
+  std::string out = "{";
+  for (const auto& [leg, y] : legs) out += (out.size() > 1 ? ", " : "") + leg + ": " + y;
+  return out + "}";
+}
+
 std::string cli_scenario_yaml(std::string_view command, const std::map<std::string, std::string>& given,
                               const std::map<std::string, std::string>& implied) {
   KeyTree root;
@@ -142,7 +186,7 @@ std::string cli_scenario_yaml(std::string_view command, const std::map<std::stri
     if (!o) throw UsageError(name + ": not an option of " + std::string(command));
     std::string v = o->flag ? "true" : text;
     if (o->key == "estimator.backend" && v == "inprocess") v = "in_process";
-    insert(root, std::string(o->key), yaml_scalar(v));
+    insert(root, std::string(o->key), o->key == "robot.legs" ? legs_option_yaml(name, v) : yaml_scalar(v));
   }
   std::string out;
   emit(root, 0, out);

@@ -19,6 +19,7 @@
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/terrain.hpp"
 #include "footfall/scenarios/fmu_check.hpp"
+#include "footfall/scenarios/robot_defaults.hpp"
 
 namespace footfall::scenarios {
 
@@ -578,8 +579,30 @@ fm::TerrainSpec read_terrain(const Ctx& ctx, const YAML::Node& node, const std::
   return spec;
 }
 
-void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
+// The robot keys that steer the derivation (robot_defaults.hpp) rather than set a field.
+struct RobotKeys {
+  double stance_fraction = 0.7;
+  bool nominal_given = false;
+  control::JointVector nominal = control::JointVector::Zero();
+};
+
+void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, RobotKeys& keys) {
   Map m(ctx, node, "robot");
+  number(m, "stance_fraction", keys.stance_fraction, closed(0.3, 0.95));
+  if (const YAML::Node* n = m.get("nominal_joints")) {
+    const std::string path = "robot.nominal_joints";
+    if (!n->IsSequence() || (n->size() != 3 && n->size() != 12))
+      fail_at(ctx, n->Mark(), path,
+              "expected 3 joint angles (abad, hip, knee; every leg) or 12 (leg-major FR, FL, RR, "
+              "RL) [rad]");
+    for (std::size_t i = 0; i < 12; ++i) {
+      const YAML::Node e = (*n)[n->size() == 3 ? i % 3 : i];
+      const double v = to_number(ctx, e, path + "[" + std::to_string(i % n->size()) + "]");
+      check_range(ctx, e, path, v, closed(-10, 10), "rad");
+      keys.nominal[static_cast<Eigen::Index>(i)] = v;
+    }
+    keys.nominal_given = true;
+  }
   std::string urdf;
   if (string(m, "urdf", urdf) && urdf != "embedded") {
     std::filesystem::path p(urdf);
@@ -665,7 +688,7 @@ void read_command(Map& m, fc::Command& c) {
   number(m, "v_forward", c.v_forward, closed(-3, 3), "m/s");
   number(m, "v_lateral", c.v_lateral, closed(-2, 2), "m/s");
   number(m, "yaw_rate", c.yaw_rate, closed(-3, 3), "rad/s");
-  number(m, "body_height", c.body_height, closed(0.2, 0.7), "m");
+  number(m, "body_height", c.body_height, closed(0.05, 1.5), "m");
   m.done();
 }
 
@@ -707,6 +730,10 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
     number(b, "fz_min", c.balance.fz_min, closed(0, 1e4), "N");
     number(b, "fz_max", c.balance.fz_max, lopen(0, 1e5), "N");
     number(b, "max_position_error", c.balance.max_position_error, lopen(0, 10), "m");
+    // Derived from the robot (robot_defaults.hpp); given here, they override it.
+    number(b, "mass", c.balance.mass, lopen(0, 1e4), "kg");
+    vector3(b, "inertia", c.balance.inertia_B, lopen(0, 1e4), "kg m^2");
+    vector3(b, "p_BCom", c.balance.p_BCom, closed(-10, 10), "m");
     b.done();
   }
   m.done();
@@ -1048,7 +1075,21 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
   number(m, "fall_angle_deg", cfg.fall_angle_deg, lopen(0, 180), "deg");
   boolean(m, "record_trace", cfg.record_trace);
 
-  if (const YAML::Node* n = m.get("robot")) read_robot(ctx, *n, cfg);
+  RobotKeys robot_keys;
+  if (const YAML::Node* n = m.get("robot")) read_robot(ctx, *n, cfg, robot_keys);
+  // Another robot than the embedded Cheetah 3: the controller, stand pose, contact stiffness,
+  // tolerances and fall height derived from it (robot_defaults.hpp); keys given in this file
+  // (the sections read below, and a top-level fall_height) override them.
+  if (!cfg.urdf.empty()) {
+    const double fall_height = cfg.fall_height;
+    wrap(ctx, m.get("robot")->Mark(), "robot", [&] {
+      const RobotDefaults d =
+          derive_robot_defaults(fm::load_quadruped(cfg.urdf, cfg.legs), robot_keys.stance_fraction);
+      apply_robot_defaults(d, cfg);
+    });
+    if (m.get("fall_height")) cfg.fall_height = fall_height;
+  }
+  if (robot_keys.nominal_given) cfg.nominal_joints = robot_keys.nominal;
   if (const YAML::Node* n = m.get("contact")) {
     Map c(ctx, *n, "contact");
     read_contact(c, cfg.contact);

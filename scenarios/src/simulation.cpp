@@ -1,4 +1,5 @@
 #include "footfall/scenarios/simulation.hpp"
+#include "footfall/scenarios/robot_defaults.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -148,8 +149,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   fm::EstimatorTermsEvaluator terms_eval(estimator_model, cfg.estimator_rotors);
 
   // Initial pose: the controller's nominal stance, lowest foot just above the ground.
-  const Eigen::VectorXd q0 = plant_model.standing_q(
-      Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, cfg.contact.foot_radius, cfg.initial_clearance);
+  const Eigen::VectorXd q0 = standing_q(plant_model, cfg.nominal_joints, *terrain,
+                                        cfg.contact.foot_radius, cfg.initial_clearance);
+  res.robot_json = robot_json(robot, cfg);
   fm::Plant plant(plant_model, q0, Eigen::VectorXd::Zero(plant_model.nu()), cfg.integrator);
   fm::Sensors sensors(cfg.sensors);
   fe::EstimatorParams est_params = cfg.estimator;

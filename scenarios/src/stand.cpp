@@ -1,11 +1,13 @@
 #include "footfall/scenarios/stand.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <stdexcept>
 
 #include "footfall/scenarios/output.hpp"
+#include "footfall/scenarios/robot_defaults.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
 namespace footfall::scenarios {
@@ -40,6 +42,33 @@ std::vector<std::string> trace_columns(const fm::RobotModel& model) {
   return c;
 }
 
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// The pass/fail rules of stand.hpp, first failure first ("" when it stood).
+std::string stand_failure(const StandSummary& s, const StandConfig& cfg, double fall_height) {
+  const double height = s.final_trunk_height - s.ground_height;
+  if (!(height >= fall_height) || !(s.max_tilt_deg <= cfg.max_tilt_deg))
+    return "the robot fell: trunk " + num(height) + " m above the ground (fall height " +
+           num(fall_height) + " m), tilted " + num(s.max_tilt_deg) + " deg (limit " +
+           num(cfg.max_tilt_deg) + " deg)";
+  if (s.feet_in_contact < fm::kNumLegs)
+    return "the robot left the ground: " + std::to_string(s.feet_in_contact) +
+           " of 4 feet in contact at the end";
+  if (!(std::abs(s.force_error) <= cfg.force_tolerance))
+    return "the normal force " + num(s.final_normal_force) + " N differs from m g = " +
+           num(s.total_mass * 9.81) + " N by " + num(100 * s.force_error) +
+           " %, more than the tolerance of " + num(100 * cfg.force_tolerance) + " %";
+  const double drift = std::hypot(s.height_drift, s.horizontal_drift);
+  if (!(drift <= cfg.max_drift))
+    return "the robot did not settle: the trunk moved " + num(drift) +
+           " m over the second half (limit " + num(cfg.max_drift) + " m)";
+  return "";
+}
+
 }  // namespace
 
 void StandConfig::validate() const {
@@ -52,28 +81,53 @@ void StandConfig::validate() const {
   } catch (const std::invalid_argument& e) {
     bad(e.what());
   }
-  if (!(kp >= 0) || !(kd >= 0)) bad("kp and kd must be >= 0");
+  if ((kp && !(*kp >= 0)) || (kd && !(*kd >= 0))) bad("kp and kd must be >= 0");
+  if (!(force_tolerance > 0 && force_tolerance < 1)) bad("force_tolerance must be in (0, 1)");
+  if (!(max_drift > 0)) bad("max_drift must be > 0 m");
+  if (!(max_tilt_deg > 0 && max_tilt_deg <= 180)) bad("max_tilt_deg must be in (0, 180] deg");
   integrator.validate();
   contact.validate();
   sensors.validate();
   if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
 }
 
-StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>& trace_path,
+StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::string>& trace_path,
                        std::atomic<long long>* samples_done) {
-  cfg.validate();
+  cfg_in.validate();
   const auto wall0 = std::chrono::steady_clock::now();
-  const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
+  const std::string urdf = cfg_in.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg_in.urdf;
+  const fm::RobotDescription robot = fm::load_quadruped(urdf, cfg_in.legs);
+  // Defaults: Cheetah 3's hand-set values, or derived from another robot (robot_defaults.hpp).
+  StandConfig cfg = cfg_in;
+  Eigen::Matrix<double, 12, 1> nominal;
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) nominal.segment<3>(3 * leg) = Eigen::Vector3d(0, -0.8, 1.6);
+  double kp = 300.0, kd = 8.0, fall_height = 0.25;
+  if (!cfg_in.urdf.empty()) {
+    const RobotDefaults d = derive_robot_defaults(robot);
+    nominal = d.nominal_joints;
+    kp = d.stand_kp;
+    kd = d.stand_kd;
+    fall_height = d.fall_height;
+    if (!cfg.contact_stiffness_given) cfg.contact.stiffness = d.contact_stiffness;
+    if (!cfg.integrator_given) {
+      const fm::IntegratorConfig iref;
+      cfg.integrator.atol_q = iref.atol_q * d.scale_length;
+      cfg.integrator.atol_u = iref.atol_u * d.scale_length;
+    }
+  }
+  if (cfg.nominal_joints) nominal = *cfg.nominal_joints;
+  if (cfg.kp) kp = *cfg.kp;
+  if (cfg.kd) kd = *cfg.kd;
+  if (cfg.fall_height) fall_height = *cfg.fall_height;
   fm::ModelOptions options;
   options.joint_friction = cfg.joint_friction;
   auto terrain = fm::make_terrain(cfg.terrain);
-  const fm::RobotModel model(fm::load_quadruped(urdf), options, terrain, cfg.contact);
+  const fm::RobotModel model(robot, options, terrain, cfg.contact);
 
   // Initial pose: nominal joints, trunk level, lowest foot sphere drop_height above ground.
-  Eigen::VectorXd joints(fm::kNumJoints);
-  for (int leg = 0; leg < fm::kNumLegs; ++leg) joints.segment<3>(3 * leg) = cfg.nominal_leg;
-  const Eigen::VectorXd q0 =
-      model.standing_q(cfg.nominal_leg, *terrain, cfg.contact.foot_radius, cfg.drop_height);
+  const Eigen::VectorXd joints = nominal;
+  const double foot_radius = (*robot.legs)[0].foot_radius;
+  const Eigen::VectorXd q0 = standing_q(model, nominal, *terrain, foot_radius, cfg.drop_height);
   const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(model.nu());
 
   // Feed-forward: each foot pushes m g / 4 up; tau = -J_leg^T f (f acts on the robot).
@@ -106,8 +160,8 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
     fm::TrueSample truth = plant.true_sample();
     truth.t = k * cfg.dt;  // exactly on the grid the sensors expect
     const fm::MeasuredSample meas = sensors.sample(truth);
-    Eigen::VectorXd tau = tau_ff + cfg.kp * (joints - Eigen::VectorXd(meas.q));
-    if (meas.qd_valid) tau -= cfg.kd * Eigen::VectorXd(meas.qd);
+    Eigen::VectorXd tau = tau_ff + kp * (joints - Eigen::VectorXd(meas.q));
+    if (meas.qd_valid) tau -= kd * Eigen::VectorXd(meas.qd);
     tau = tau.cwiseMax(-effort).cwiseMin(effort);
     plant.set_joint_torques(tau);
 
@@ -127,7 +181,14 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
     if (k == n / 2) p_settle = plant.p_WB();
     if (k == n) {
       summary.final_normal_force = 0;
-      for (const auto& f : feet) summary.final_normal_force += f.f_W.z();
+      for (const auto& f : feet) {
+        summary.final_normal_force += f.f_W.z();
+        summary.feet_in_contact += f.f_W.z() > 0 ? 1 : 0;
+      }
+      summary.ground_height = terrain->height(plant.p_WB().x(), plant.p_WB().y());
+      const Eigen::Matrix3d R = plant.R_WB().toRotationMatrix();
+      const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(-std::clamp(R(2, 0), -1.0, 1.0));
+      summary.max_tilt_deg = std::max(std::abs(roll), std::abs(pitch)) * 180.0 / 3.141592653589793;
       summary.final_trunk_height = plant.p_WB().z();
       summary.height_drift = std::abs(plant.p_WB().z() - p_settle.z());
       summary.horizontal_drift = (plant.p_WB() - p_settle).head<2>().norm();
@@ -137,6 +198,14 @@ StandSummary run_stand(const StandConfig& cfg, const std::optional<std::string>&
     ++summary.samples;
   }
   summary.stats = plant.stats();
+  summary.nominal_joints = nominal;
+  summary.kp = kp;
+  summary.kd = kd;
+  summary.contact_stiffness = cfg.contact.stiffness;
+  summary.leg_naming = robot.leg_naming;
+  summary.warnings = robot.warnings;
+  summary.force_error = summary.final_normal_force / (summary.total_mass * 9.81) - 1.0;
+  summary.failure = stand_failure(summary, cfg, fall_height);
   if (file) {
     // The same trailer as the closed-loop traces (write_trace_csv): a consumer checks the
     // last line. A stand trace is only ever written complete: an integration failure throws

@@ -287,6 +287,7 @@ std::string run_json(const RunReport& run) {
              .boolean("passed", run.passed())
              .str("error", run.error)
              .num("duration_s", run.duration)
+             .raw("robot", r.robot_json.empty() ? "null" : r.robot_json)
              .raw("metrics", metrics_json(r))
              .raw("checks", json_array(checks))
              .raw("detection", detection_json(r.detection))

@@ -54,6 +54,12 @@ std::string cli_scenario_yaml(std::string_view command,
                               const std::map<std::string, std::string>& given,
                               const std::map<std::string, std::string>& implied = {});
 
+// The --legs option (scenario key robot.legs): "LEG=FOOT[:ABAD:HIP:KNEE],..." with LEG one of
+// FR FL RR RL and URDF link / joint names, as the YAML flow map the scenario file takes,
+// {FL: {foot: LINK, joints: [A, H, K]}, ...} (legs sorted by name, names quoted as needed).
+// Throws UsageError naming `option` for anything else.
+std::string legs_option_yaml(std::string_view option, const std::string& text);
+
 // cli_scenario_yaml parsed by parse_scenario; a ScenarioError becomes a UsageError naming
 // the option (found by the error's key; its closest enclosing key otherwise).
 ScenarioFile cli_scenario(std::string_view command, const std::map<std::string, std::string>& given,

@@ -78,6 +78,10 @@ struct SimulationConfig {
   std::string name = "scenario";
   std::string urdf;                   // empty: the embedded Cheetah 3 model
   model::LegMapConfig legs;
+  // Joint angles of the initial standing pose, leg-major [rad]: Cheetah 3's (0, -0.8, 1.6)
+  // per leg; for another URDF the scenario file derives them (robot_defaults.hpp).
+  control::JointVector nominal_joints =
+      (control::JointVector() << 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6).finished();
   model::TerrainSpec terrain;
   model::ContactParams contact;
   bool joint_friction = true;         // URDF <dynamics> in the plant (unknown to the estimator)
@@ -192,6 +196,7 @@ std::string_view run_outcome_name(RunOutcome outcome);
 
 struct SimulationResult {
   std::string name;
+  std::string robot_json;  // the robot, its leg map and derived values (robot_defaults.hpp)
   // How the run ended. complete == (outcome == kCompleted). When not complete, the trace and
   // the metrics cover [0, stop_time] only.
   bool complete = true;

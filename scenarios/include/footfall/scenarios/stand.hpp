@@ -2,8 +2,23 @@
 // weight on each foot) holds the nominal pose while the robot drops from a small height onto
 // the terrain and settles. The PD acts on the *measured* joint angles and differenced
 // velocities (model/sensors.hpp), so it also exercises the sensor chain.
+//
+// Robot-derived defaults (robot_defaults.hpp): for a URDF other than the embedded Cheetah 3,
+// every value left unset (std::nullopt) below is derived from the robot: the nominal joints,
+// kp, kd, the contact stiffness and the integrator's absolute tolerances. Cheetah 3 keeps its
+// hand-set values (0, -0.8, 1.6), 300 N m/rad, 8 N m s/rad, 1e5 N/m (which the scale laws
+// reproduce).
+//
+// Pass/fail (StandSummary::failure, empty when it stood): at the end of the run
+//  - the trunk is level (|roll|, |pitch| <= max_tilt_deg) and above fall_height over the
+//    ground (the robot did not fall),
+//  - every foot is in contact (the robot did not leave the ground),
+//  - |sum f_z - m g| <= force_tolerance m g,
+//  - the trunk moved less than max_drift over the second half (it settled).
+// The CLI exits 1 with the message when any fails.
 #pragma once
 
+#include <array>
 #include <atomic>
 
 #include <Eigen/Core>
@@ -20,14 +35,22 @@ namespace footfall::scenarios {
 
 struct StandConfig {
   std::string urdf;            // empty: the embedded Cheetah 3 model
+  model::LegMapConfig legs;    // leg-map overrides (--legs)
   double duration = 5.0;       // [s]
   double dt = 1e-3;            // sample period [s]
   double drop_height = 0.05;   // initial foot clearance above the ground [m]
-  Eigen::Vector3d nominal_leg{0.0, -0.8, 1.6};  // (abad, hip, knee) for every leg [rad]
-  double kp = 300.0;           // joint PD stiffness [N m/rad]
-  double kd = 8.0;             // joint PD damping [N m s/rad]
-  model::IntegratorConfig integrator;
-  model::ContactParams contact;
+  // (abad, hip, knee) per leg, leg-major [rad]; nullopt: Cheetah 3's (0, -0.8, 1.6), or derived.
+  std::optional<Eigen::Matrix<double, 12, 1>> nominal_joints;
+  std::optional<double> kp;    // joint PD stiffness [N m/rad]; nullopt: 300, or derived
+  std::optional<double> kd;    // joint PD damping [N m s/rad]; nullopt: 8, or derived
+  double force_tolerance = 0.01;  // |sum f_z - m g| / (m g) at the end [-]
+  double max_drift = 0.005;       // trunk motion over the second half [m]
+  double max_tilt_deg = 10.0;     // |roll|, |pitch| at the end [deg]
+  std::optional<double> fall_height;  // trunk origin above the ground [m]; nullopt: derived
+  model::IntegratorConfig integrator;  // atol_q, atol_u scaled by the leg length (derived)
+  bool integrator_given = false;       // true: integrator's atol_q / atol_u used as given
+  model::ContactParams contact;        // stiffness derived unless contact_stiffness_given
+  bool contact_stiffness_given = false;
   model::TerrainSpec terrain;
   model::SensorParams sensors;
   bool joint_friction = true;  // the URDF <dynamics> in the plant
@@ -42,6 +65,16 @@ struct StandSummary {
   double final_trunk_height = 0;      // [m]
   double height_drift = 0;            // |z(end) - z(settle)| [m], settle = duration / 2
   double horizontal_drift = 0;        // |xy(end) - xy(settle)| [m]
+  double ground_height = 0;           // terrain under the trunk at the end [m]
+  double max_tilt_deg = 0;            // max(|roll|, |pitch|) at the end [deg]
+  int feet_in_contact = 0;            // at the end
+  double force_error = 0;             // (sum f_z - m g) / (m g) at the end [-]
+  std::string failure;                // empty: stood; else what failed (the pass/fail above)
+  Eigen::Matrix<double, 12, 1> nominal_joints = Eigen::Matrix<double, 12, 1>::Zero();  // used
+  double kp = 0, kd = 0;              // used [N m/rad], [N m s/rad]
+  double contact_stiffness = 0;       // used [N/m]
+  std::array<std::string, 4> leg_naming;  // per leg (RobotDescription::leg_naming)
+  std::vector<std::string> warnings;  // the loader's
   double wall_seconds = 0;            // [s]
   model::IntegratorStats stats;
   std::vector<Eigen::VectorXd> q_history;  // when StandConfig::record_q

@@ -1,0 +1,108 @@
+// Controller, stand and plant defaults derived from the robot (any quadruped URDF), so a
+// robot other than Cheetah 3 stands and trots without hand-set constants.
+//
+// Math and conventions (trunk frame B = the root link frame; all at q = the nominal pose):
+//  - Forward kinematics from the description alone: X_B,i = X_B,parent(i) X_PJ,i Rot(a_i, q_i)
+//    (URDF: the child frame is the joint frame rotated about its axis).
+//  - Leg length L = |p_hip->knee| + |p_knee->foot| (the knee joint origin in the hip body, the
+//    foot point in the knee body).
+//  - Nominal stance, per leg: abad = 0 (clamped into its limits); hip and knee such that the
+//    foot point F is straight below the hip joint H, at a depth of stance_fraction x L:
+//      x_F = x_H,  z_F = z_H - stance_fraction L        (2 equations, 2 unknowns; Newton
+//    with a central-difference Jacobian from the start (-0.8 s, 1.6 s)). The knee's sign s is
+//    the side of 0 with the larger range in the URDF's limits (the knee bends the way the
+//    limits allow; s = +1 when both sides are equal). stance_fraction = 0.7 puts Cheetah 3's
+//    foot 0.481 m below the hip at (0, -0.795, 1.59), next to its hand-set (0, -0.8, 1.6).
+//    The solution must lie within the joint limits (else a ModelError naming the joint).
+//  - body_height = -z_F averaged over the legs (trunk origin above the foot points);
+//    fall_height = 0.5 (body_height + foot radius) (trunk origin above the ground: half the
+//    standing height; Cheetah 3: 0.25 m).
+//  - p_BH (foothold centre per leg) = (x_F, y_F, 0) at the nominal stance.
+//  - Balance: mass = total mass m (rotors included); p_BCom and the principal inertia =
+//    the whole robot's composite COM and inertia about it at the nominal stance (the
+//    diagonal of the composite tensor in B; off-diagonal terms of a symmetric robot vanish).
+//  - Scale laws anchored on Cheetah 3's hand-tuned values (kCheetah3 below), so Cheetah 3
+//    derives its own constants:
+//      stand kp  = 300 N m/rad x (m L) / (m L)_ref            (the same static sag in rad
+//                                                              under the weight's torque)
+//      stand kd  = 8 N m s/rad x sqrt(kp I_hip / (kp I_hip)_ref)   (the same damping ratio;
+//                  I_hip = the leg's inertia about its hip axis incl. reflected rotor inertia)
+//      swing kp, kd, ff_mass, hold kp, kd  x m_leg / m_leg,ref (the same foot bandwidth)
+//      balance fz_min, fz_max             x m / m_ref          (the same fraction of m g)
+//      swing apex, touchdown depth        x L / L_ref          (the same fraction of the leg)
+//      contact stiffness = m g / (4 delta), delta = Cheetah 3's static penetration
+//                  (1.1 mm: 1e5 N/m under 45 kg): a light robot gets a proportionally
+//                  softer ground, so its foot-ground frequency sqrt(k / m_foot) (the plant's
+//                  stiffest mode) does not grow as the robot shrinks.
+//      integrator atol_q x L / L_ref, atol_u x L / L_ref (tolerances relative to the size).
+//    m_leg = the mass below the abad joint of a leg (abad body included).
+//  Every derived value is overridable in a scenario file (the key sets it after the
+//  derivation) and shown in the run's JSON ("robot").
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "footfall/control/locomotion.hpp"
+#include "footfall/model/contact.hpp"
+#include "footfall/model/plant.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/model/terrain.hpp"
+
+namespace footfall::scenarios {
+
+// Cheetah 3's reference numbers for the scale laws: its hand-set gains, and its mass, leg
+// length, leg mass and hip inertia as the derivation measures them on the embedded
+// model/urdf/cheetah3.urdf (computed once, so Cheetah 3 derives exactly its own gains).
+struct ScaleReference {
+  double mass = 0;              // total mass [kg]
+  double leg_length = 0;        // L [m]
+  double leg_mass = 0;          // mass of the abad, hip and knee bodies [kg]
+  double hip_inertia = 0;       // leg inertia about the hip axis at the nominal stance [kg m^2]
+  double stand_kp = 300.0;      // [N m/rad]
+  double stand_kd = 8.0;        // [N m s/rad]
+  double contact_stiffness = 1.0e5;  // [N/m]
+};
+const ScaleReference& cheetah3_reference();
+
+struct RobotDefaults {
+  double stance_fraction = 0.7;                       // foot depth / leg length [-]
+  control::JointVector nominal_joints = control::JointVector::Zero();  // leg-major [rad]
+  std::array<int, 4> knee_sign{};                    // +1 / -1 per leg
+  double leg_length = 0;                              // mean over the legs [m]
+  double leg_mass = 0;                                // mean [kg]
+  double hip_inertia = 0;                             // mean [kg m^2]
+  double body_height = 0;                             // [m]
+  double fall_height = 0;                             // [m]
+  double total_mass = 0;                              // [kg]
+  Eigen::Vector3d p_BCom = Eigen::Vector3d::Zero();   // [m]
+  Eigen::Vector3d inertia_B = Eigen::Vector3d::Zero();  // [kg m^2]
+  std::array<Eigen::Vector3d, 4> p_BH{};              // [m]
+  double stand_kp = 0, stand_kd = 0;                  // [N m/rad], [N m s/rad]
+  double contact_stiffness = 0;                       // [N/m]
+  double scale_mass = 1, scale_leg_mass = 1, scale_length = 1;  // vs Cheetah 3 [-]
+};
+
+// Throws model::ModelError when the nominal stance cannot be reached within the limits.
+RobotDefaults derive_robot_defaults(const model::RobotDescription& robot,
+                                    double stance_fraction = 0.7);
+
+// The derived values written into a simulation's parameters (controller, command, contact,
+// integrator tolerances, fall height, nominal joints). Keys a scenario file gives are read
+// after this and override it.
+struct SimulationConfig;
+void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg);
+
+// q of a level trunk with the legs at `joints` (leg-major), raised so that the lowest foot
+// sphere is `clearance` above the terrain (per-leg joints, unlike RobotModel::standing_q).
+Eigen::VectorXd standing_q(const model::RobotModel& model, const control::JointVector& joints,
+                           const model::Terrain& terrain, double foot_radius, double clearance);
+
+// The robot part of a run's JSON: name, mass, leg naming per leg and the joints used, the
+// loader's warnings, the derived values ("derived"; "derivation_error" instead when the
+// derivation fails) and the values the run used ("used", from cfg).
+std::string robot_json(const model::RobotDescription& robot, const SimulationConfig& cfg);
+
+}  // namespace footfall::scenarios

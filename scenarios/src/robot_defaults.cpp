@@ -1,0 +1,316 @@
+#include "footfall/scenarios/robot_defaults.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+
+#include "footfall/scenarios/simulation.hpp"
+
+namespace footfall::scenarios {
+namespace {
+
+namespace fm = footfall::model;
+using Eigen::Isometry3d;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+// Body poses in the trunk frame for joint angles `joints` (leg-major; other revolute joints 0).
+std::vector<Isometry3d> body_poses(const fm::RobotDescription& robot,
+                                   const control::JointVector& joints) {
+  std::vector<Isometry3d> X(robot.bodies.size(), Isometry3d::Identity());
+  std::vector<double> q(robot.bodies.size(), 0.0);
+  const auto& legs = *robot.legs;
+  for (int leg = 0; leg < fm::kNumLegs; ++leg)
+    for (int r = 0; r < fm::kJointsPerLeg; ++r)
+      q[static_cast<std::size_t>(legs[leg].body[r])] = joints[3 * leg + r];
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
+    const fm::BodyDesc& b = robot.bodies[i];
+    if (b.parent < 0) continue;
+    Isometry3d R = Isometry3d::Identity();
+    if (b.type == fm::JointType::kRevolute) R.linear() = Eigen::AngleAxisd(q[i], b.axis_J).toRotationMatrix();
+    X[i] = X[static_cast<std::size_t>(b.parent)] * b.X_PJ * R;
+  }
+  return X;
+}
+
+Vector3d foot_point(const fm::RobotDescription& robot, const std::vector<Isometry3d>& X, int leg) {
+  const fm::LegDesc& l = (*robot.legs)[leg];
+  return X[static_cast<std::size_t>(l.body[2])] * l.p_KF;
+}
+
+Matrix3d parallel_axis(const Vector3d& r) {
+  return r.squaredNorm() * Matrix3d::Identity() - r * r.transpose();
+}
+
+double clamp_into(double v, const fm::BodyDesc& b) { return std::min(std::max(v, b.lower), b.upper); }
+
+// Hip and knee of one leg putting the foot straight below the hip joint, `depth` down
+// (Newton, central differences). Returns false if it did not converge.
+bool solve_stance(const fm::RobotDescription& robot, int leg, double depth, int knee_sign,
+                  control::JointVector& joints) {
+  const fm::LegDesc& l = (*robot.legs)[leg];
+  const int i0 = 3 * leg;
+  joints[i0] = clamp_into(0.0, robot.bodies[static_cast<std::size_t>(l.body[0])]);
+  joints[i0 + 1] = -0.8 * knee_sign;
+  joints[i0 + 2] = 1.6 * knee_sign;
+  auto residual = [&](const control::JointVector& j) {
+    const auto X = body_poses(robot, j);
+    const Vector3d p_H = X[static_cast<std::size_t>(l.body[1])].translation();
+    const Vector3d p_F = foot_point(robot, X, leg);
+    return Eigen::Vector2d(p_F.x() - p_H.x(), p_F.z() - (p_H.z() - depth));
+  };
+  for (int it = 0; it < 50; ++it) {
+    const Eigen::Vector2d r = residual(joints);
+    if (r.norm() < 1e-12) return true;
+    Eigen::Matrix2d J;
+    for (int c = 0; c < 2; ++c) {
+      const double h = 1e-6;
+      control::JointVector jp = joints, jm = joints;
+      jp[i0 + 1 + c] += h;
+      jm[i0 + 1 + c] -= h;
+      J.col(c) = (residual(jp) - residual(jm)) / (2 * h);
+    }
+    Eigen::Vector2d step = J.fullPivLu().solve(-r);
+    if (!step.allFinite()) return false;
+    const double n = step.norm();
+    if (n > 0.3) step *= 0.3 / n;  // keep to the starting branch
+    joints[i0 + 1] += step[0];
+    joints[i0 + 2] += step[1];
+  }
+  return residual(joints).norm() < 1e-9;
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+std::string quoted(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;
+    out += c;
+  }
+  return out + "\"";
+}
+std::string vec(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  return s + "]";
+}
+
+}  // namespace
+
+namespace {
+
+// The leg's inertia about its hip axis at body poses X, the hip rotor's reflected inertia
+// (armature) included [kg m^2].
+double hip_axis_inertia(const fm::RobotDescription& robot, const std::vector<Isometry3d>& X,
+                        int leg) {
+  const fm::LegDesc& l = (*robot.legs)[leg];
+  const std::size_t h = static_cast<std::size_t>(l.body[1]);
+  const Vector3d a = X[h].linear() * robot.bodies[h].axis_J, o = X[h].translation();
+  double Ih = robot.bodies[h].armature;
+  for (const int bi : {l.body[1], l.body[2]}) {
+    const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(bi)];
+    const auto& Xb = X[static_cast<std::size_t>(bi)];
+    const Matrix3d Ib = Xb.linear() * b.I_Bcom * Xb.linear().transpose();
+    const Vector3d r = Xb * b.p_BCom - o;
+    Ih += a.dot((Ib + b.mass * parallel_axis(r - a.dot(r) * a)) * a);
+  }
+  return Ih;
+}
+
+// Everything but the scale laws (they need the reference, which is this on Cheetah 3).
+RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stance_fraction) {
+  if (!robot_in.legs) throw fm::ModelError(robot_in.source + ": not a quadruped (no leg map)");
+  if (!(stance_fraction > 0.2 && stance_fraction < 0.98))
+    throw std::invalid_argument("stance fraction must be in (0.2, 0.98), got " + num(stance_fraction));
+  // Rotors: their mass welded to the carrier, their reflected inertia as joint armature.
+  const fm::RobotDescription robot = fm::approximate_rotors(robot_in, fm::RotorModel::kArmature);
+  const auto& legs = *robot.legs;
+  RobotDefaults d;
+  d.stance_fraction = stance_fraction;
+  d.total_mass = robot.total_mass();
+  double length_sum = 0, leg_mass_sum = 0;
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const fm::LegDesc& l = legs[leg];
+    const double L = robot.bodies[static_cast<std::size_t>(l.body[2])].X_PJ.translation().norm() +
+                     l.p_KF.norm();
+    length_sum += L;
+    for (int r = 0; r < fm::kJointsPerLeg; ++r)
+      leg_mass_sum += robot.bodies[static_cast<std::size_t>(l.body[r])].mass;
+    const fm::BodyDesc& knee = robot.bodies[static_cast<std::size_t>(l.body[2])];
+    const double up = std::min(knee.upper, 1e3), lo = std::max(knee.lower, -1e3);
+    d.knee_sign[leg] = up >= -lo ? 1 : -1;
+    if (!solve_stance(robot, leg, stance_fraction * L, d.knee_sign[leg], d.nominal_joints))
+      throw fm::ModelError(robot.source + ": leg " + std::string(fm::kLegNames[leg]) +
+                           ": no nominal stance with the foot " + num(stance_fraction * L) +
+                           " m below the hip (leg length " + num(L) + " m)");
+    for (int r = 0; r < fm::kJointsPerLeg; ++r) {
+      const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(l.body[r])];
+      const double v = d.nominal_joints[3 * leg + r];
+      if (v < b.lower - 1e-9 || v > b.upper + 1e-9)
+        throw fm::ModelError(robot.source + ": joint '" + b.joint + "': the nominal stance needs " +
+                             num(v) + " rad, outside its limits [" + num(b.lower) + ", " +
+                             num(b.upper) + "] (knee bending " +
+                             (d.knee_sign[leg] > 0 ? "positive" : "negative") + ")");
+    }
+  }
+  d.leg_length = length_sum / fm::kNumLegs;
+  d.leg_mass = leg_mass_sum / fm::kNumLegs;
+
+  const auto X = body_poses(robot, d.nominal_joints);
+  // Composite COM and inertia at the nominal stance; feet, hips, leg inertia about the hip.
+  Vector3d c = Vector3d::Zero();
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
+    c += robot.bodies[i].mass * (X[i] * robot.bodies[i].p_BCom);
+  c /= d.total_mass;
+  Matrix3d I = Matrix3d::Zero();
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
+    const fm::BodyDesc& b = robot.bodies[i];
+    const Vector3d ci = X[i] * b.p_BCom;
+    I += X[i].linear() * b.I_Bcom * X[i].linear().transpose() + b.mass * parallel_axis(ci - c);
+  }
+  d.p_BCom = c;
+  d.inertia_B = I.diagonal();
+  double depth = 0, hip_inertia = 0;
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const Vector3d p_F = foot_point(robot, X, leg);
+    depth += -p_F.z();
+    d.p_BH[leg] = Vector3d(p_F.x(), p_F.y(), 0.0);
+    hip_inertia += hip_axis_inertia(robot, X, leg);
+  }
+  d.body_height = depth / fm::kNumLegs;
+  d.hip_inertia = hip_inertia / fm::kNumLegs;
+  d.fall_height = 0.5 * (d.body_height + legs[0].foot_radius);
+  return d;
+}
+
+}  // namespace
+
+const ScaleReference& cheetah3_reference() {
+  static const ScaleReference ref = [] {
+    const RobotDefaults c3 = derive_geometry(fm::load_quadruped(fm::embedded_cheetah3_urdf()), 0.7);
+    ScaleReference r;
+    r.mass = c3.total_mass;
+    r.leg_length = c3.leg_length;
+    r.leg_mass = c3.leg_mass;
+    r.hip_inertia = c3.hip_inertia;
+    return r;
+  }();
+  return ref;
+}
+
+RobotDefaults derive_robot_defaults(const fm::RobotDescription& robot, double stance_fraction) {
+  RobotDefaults d = derive_geometry(robot, stance_fraction);
+  const ScaleReference& ref = cheetah3_reference();
+  d.scale_mass = d.total_mass / ref.mass;
+  d.scale_leg_mass = d.leg_mass / ref.leg_mass;
+  d.scale_length = d.leg_length / ref.leg_length;
+  d.stand_kp = ref.stand_kp * d.scale_mass * d.scale_length;
+  d.stand_kd =
+      ref.stand_kd * std::sqrt(d.stand_kp * d.hip_inertia / (ref.stand_kp * ref.hip_inertia));
+  d.contact_stiffness = ref.contact_stiffness * d.scale_mass;
+  return d;
+}
+
+void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
+  control::ControllerParams& c = cfg.controller;
+  const control::ControllerParams ref;  // Cheetah 3's hand-set values
+  c.balance.mass = d.total_mass;
+  c.balance.inertia_B = d.inertia_B;
+  c.balance.p_BCom = d.p_BCom;
+  c.balance.fz_min = ref.balance.fz_min * d.scale_mass;
+  c.balance.fz_max = ref.balance.fz_max * d.scale_mass;
+  c.p_BH = d.p_BH;
+  c.swing.gains.kp = ref.swing.gains.kp * d.scale_leg_mass;
+  c.swing.gains.kd = ref.swing.gains.kd * d.scale_leg_mass;
+  c.swing.ff_mass = ref.swing.ff_mass * d.scale_leg_mass;
+  c.swing.apex_height = ref.swing.apex_height * d.scale_length;
+  c.swing.touchdown_depth = ref.swing.touchdown_depth * d.scale_length;
+  c.event.hold_gains.kp = ref.event.hold_gains.kp * d.scale_leg_mass;
+  c.event.hold_gains.kd = ref.event.hold_gains.kd * d.scale_leg_mass;
+  cfg.command.body_height = d.body_height;
+  cfg.fall_height = d.fall_height;
+  cfg.contact.stiffness = d.contact_stiffness;
+  const model::IntegratorConfig iref;
+  cfg.integrator.atol_q = iref.atol_q * d.scale_length;
+  cfg.integrator.atol_u = iref.atol_u * d.scale_length;
+  cfg.nominal_joints = d.nominal_joints;
+}
+
+Eigen::VectorXd standing_q(const fm::RobotModel& model, const control::JointVector& joints,
+                           const fm::Terrain& terrain, double foot_radius, double clearance) {
+  Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Vector3d::Zero(),
+                                   Eigen::VectorXd(joints));
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const Vector3d p = model.foot_position(q, leg);
+    lowest = std::min(lowest, p.z() - foot_radius - terrain.height(p.x(), p.y()));
+  }
+  q[6] += clearance - lowest;
+  return q;
+}
+
+std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig& cfg) {
+  RobotDefaults d;
+  std::string derivation_error;
+  try {
+    d = derive_robot_defaults(robot);
+  } catch (const std::exception& e) {
+    derivation_error = e.what();
+  }
+  std::string legs = "[";
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const fm::LegDesc& l = (*robot.legs)[leg];
+    std::string joints = "[";
+    for (int r = 0; r < fm::kJointsPerLeg; ++r)
+      joints += (r ? ", " : "") + quoted(robot.bodies[static_cast<std::size_t>(l.body[r])].joint);
+    legs += std::string(leg ? ", " : "") + "{\"leg\": " + quoted(fm::kLegNames[leg]) +
+            ", \"naming\": " + quoted(robot.leg_naming[leg]) + ", \"foot\": " +
+            quoted(l.foot_link) + ", \"joints\": " + joints + "]" +
+            ", \"knee_sign\": " + std::to_string(d.knee_sign[leg]) + "}";
+  }
+  legs += "]";
+  std::string warnings = "[";
+  for (std::size_t i = 0; i < robot.warnings.size(); ++i)
+    warnings += (i ? ", " : "") + quoted(robot.warnings[i]);
+  warnings += "]";
+  std::string p_BH = "[";
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) p_BH += (leg ? ", " : "") + vec(cfg.controller.p_BH[leg]);
+  p_BH += "]";
+  const control::ControllerParams& c = cfg.controller;
+  return "{\"name\": " + quoted(robot.name) + ", \"urdf\": " + quoted(robot.source) +
+         ", \"total_mass_kg\": " + num(robot.total_mass()) + ", \"legs\": " + legs +
+         ", \"warnings\": " + warnings +
+         (derivation_error.empty() ? "" : ", \"derivation_error\": " + quoted(derivation_error)) +
+         ", \"derived\": {\"stance_fraction\": " + num(d.stance_fraction) +
+         ", \"leg_length_m\": " + num(d.leg_length) + ", \"leg_mass_kg\": " + num(d.leg_mass) +
+         ", \"hip_inertia_kg_m2\": " + num(d.hip_inertia) +
+         ", \"nominal_joints_rad\": " + vec(d.nominal_joints) +
+         ", \"body_height_m\": " + num(d.body_height) + ", \"fall_height_m\": " +
+         num(d.fall_height) + ", \"p_BCom_m\": " + vec(d.p_BCom) + ", \"inertia_B_kg_m2\": " +
+         vec(d.inertia_B) + ", \"stand_kp\": " + num(d.stand_kp) + ", \"stand_kd\": " +
+         num(d.stand_kd) + ", \"contact_stiffness_N_m\": " + num(d.contact_stiffness) + "}" +
+         ", \"used\": {\"nominal_joints_rad\": " + vec(cfg.nominal_joints) +
+         ", \"body_height_m\": " + num(cfg.command.body_height) +
+         ", \"fall_height_m\": " + num(cfg.fall_height) +
+         ", \"balance_mass_kg\": " + num(c.balance.mass) +
+         ", \"balance_inertia_B_kg_m2\": " + vec(c.balance.inertia_B) +
+         ", \"balance_p_BCom_m\": " + vec(c.balance.p_BCom) +
+         ", \"fz_min_N\": " + num(c.balance.fz_min) + ", \"fz_max_N\": " + num(c.balance.fz_max) +
+         ", \"p_BH_m\": " + p_BH + ", \"swing_kp\": " + vec(c.swing.gains.kp) +
+         ", \"swing_kd\": " + vec(c.swing.gains.kd) + ", \"swing_ff_mass_kg\": " +
+         num(c.swing.ff_mass) + ", \"apex_height_m\": " + num(c.swing.apex_height) +
+         ", \"contact_stiffness_N_m\": " + num(cfg.contact.stiffness) +
+         ", \"atol_q\": " + num(cfg.integrator.atol_q) + ", \"atol_u\": " +
+         num(cfg.integrator.atol_u) + "}}";
+}
+
+}  // namespace footfall::scenarios

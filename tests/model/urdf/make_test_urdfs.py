@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Writes footfall's test robots (tests/model/urdf/*.urdf): made-up quadrupeds, each reproducing
+the conventions of a family of public robot descriptions (no file of any project is copied).
+Run from this directory: python3 make_test_urdfs.py. Inertias are solid boxes / cylinders."""
+
+def box(m, a, b, c):  # solid box a x b x c [m] -> (ixx, iyy, izz) about its centre
+    return (m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12)
+
+def inertial(m, xyz=(0, 0, 0), I=None, full=None):
+    if full is None:
+        ixx, iyy, izz = I
+        full = (ixx, 0, 0, iyy, 0, izz)
+    ixx, ixy, ixz, iyy, iyz, izz = full
+    return (f'<inertial><origin xyz="{xyz[0]:.6g} {xyz[1]:.6g} {xyz[2]:.6g}"/><mass value="{m:.6g}"/>'
+            f'<inertia ixx="{ixx:.6g}" ixy="{ixy:.6g}" ixz="{ixz:.6g}" iyy="{iyy:.6g}" iyz="{iyz:.6g}" izz="{izz:.6g}"/></inertial>')
+
+def link(name, body=''):
+    return f'  <link name="{name}">{body}</link>\n'
+
+def joint(name, kind, parent, child, xyz, axis=None, lim=None, dyn=True):
+    s = f'  <joint name="{name}" type="{kind}"><origin xyz="{xyz[0]:.6g} {xyz[1]:.6g} {xyz[2]:.6g}"/>'
+    s += f'<parent link="{parent}"/><child link="{child}"/>'
+    if axis: s += f'<axis xyz="{axis[0]} {axis[1]} {axis[2]}"/>'
+    if lim: s += f'<limit lower="{lim[0]}" upper="{lim[1]}" effort="{lim[2]}" velocity="{lim[3]}"/>'
+    if axis and dyn: s += '<dynamics damping="0.01" friction="0.0"/>'
+    return s + '</joint>\n'
+
+def sphere(r):
+    return f'<collision><origin xyz="0 0 0"/><geometry><sphere radius="{r}"/></geometry></collision>'
+
+def leg(out, p, P, trunk, hx, hy, side, lens, masses, lims, names, foot_r, foot_mass=None):
+    """p: leg prefix in link names, side +1 left / -1 right; lens: (abad lateral offset,
+    thigh, shank); masses: (hip, thigh, shank); names: (hip link, thigh, shank, foot,
+    joint suffixes)."""
+    off, l1, l2 = lens
+    mh, mt, ms = masses
+    hl, tl, sl, fl, (j0, j1, j2) = names
+    out.append(joint(f'{p}{j0}', 'revolute', trunk, f'{p}{hl}', (hx, side * hy, 0), (1, 0, 0), lims[0]))
+    out.append(link(f'{p}{hl}', inertial(mh, (0, side * off / 2, 0), box(mh, 0.08 * l1 / 0.3, off + 0.02, 0.08 * l1 / 0.3))))
+    out.append(joint(f'{p}{j1}', 'revolute', f'{p}{hl}', f'{p}{tl}', (0, side * off, 0), (0, 1, 0), lims[1]))
+    out.append(link(f'{p}{tl}', inertial(mt, (0, 0, -l1 / 2), box(mt, 0.04 * l1 / 0.3, 0.04 * l1 / 0.3, l1))))
+    out.append(joint(f'{p}{j2}', 'revolute', f'{p}{tl}', f'{p}{sl}', (0, 0, -l1), (0, 1, 0), lims[2]))
+    out.append(link(f'{p}{sl}', inertial(ms, (0, 0, -l2 / 2), box(ms, 0.025 * l1 / 0.3, 0.025 * l1 / 0.3, l2))))
+    out.append(joint(f'{p}{fl}_fixed', 'fixed', f'{p}{sl}', f'{p}{fl}', (0, 0, -l2)))
+    body = sphere(foot_r)
+    if foot_mass:  # point mass: mass with zero inertia (fixed to the shank: absorbed)
+        body = inertial(foot_mass, I=(0, 0, 0)) + body
+    out.append(link(f'{p}{fl}', body))
+
+def write(fname, comment, name, parts):
+    with open(fname, 'w') as f:
+        f.write('<?xml version="1.0"?>\n<!-- footfall test robot (tests/model/urdf/make_test_urdfs.py).\n')
+        f.write(comment.strip() + ' -->\n')
+        f.write(f'<robot name="{name}">\n' + ''.join(parts) + '</robot>\n')
+
+# 1. Unitree-style, 12.7 kg: FR/FL/RR/RL, joints *_hip_joint/_thigh_joint/_calf_joint, feet
+#    *_foot on fixed joints; a dummy root link `base` whose inertia entries are all 1e-6 (not
+#    positive definite) fixed to the trunk; a massless `imu_link` frame; knees bend negative
+#    (calf limits [-2.7, -0.9]).
+p = []
+p.append(link('base', inertial(0.001, full=(1e-6,) * 6)))
+p.append(joint('floating_base', 'fixed', 'base', 'trunk', (0, 0, 0)))
+p.append(link('trunk', inertial(5.2, (0.01, 0, 0), box(5.2, 0.38, 0.09, 0.11))))
+p.append(joint('imu_joint', 'fixed', 'trunk', 'imu_link', (-0.02, 0, 0.03)))
+p.append(link('imu_link', inertial(0, I=(0, 0, 0))))
+for P, hx, side in (('FR', 0.19, -1), ('FL', 0.19, 1), ('RR', -0.19, -1), ('RL', -0.19, 1)):
+    leg(p, P + '_', P, 'trunk', hx, 0.047, side, (0.08, 0.213, 0.213), (0.68, 1.0, 0.2),
+        ((-0.86, 0.86, 23.7, 30), (-0.69, 4.5, 23.7, 30), (-2.7, -0.9, 35.5, 20)),
+        ('hip', 'thigh', 'calf', 'foot', ('hip_joint', 'thigh_joint', 'calf_joint')), 0.02)
+write('unitree_style_12kg.urdf', '''
+Convention: Unitree (FR/FL/RR/RL legs, joints *_hip_joint / *_thigh_joint / *_calf_joint, feet
+*_foot on fixed joints). Patterns: a dummy root link "base" with every inertia entry 1e-6 (not
+positive definite) fixed to the trunk; a massless "imu_link" frame; knees that bend negative per
+their limits (calf [-2.7, -0.9] rad). 12.7 kg.''', 'unitree_style_12kg', p)
+
+# 2. ANYbotics-style, 80 kg: LF/RF/LH/RH, joints *_HAA/_HFE/_KFE, feet *_FOOT; root `base`
+#    without inertial, mass on a fixed `base_inertia` link; a sensor link with an inertia that
+#    breaks the triangle inequality; a battery point mass (zero inertia); front knees bend
+#    negative, hind knees positive (X stance) per the limits.
+p = []
+p.append(link('base'))
+p.append(joint('base_to_base_inertia', 'fixed', 'base', 'base_inertia', (0, 0, 0)))
+p.append(link('base_inertia', inertial(50.0, (0, 0, 0), box(50.0, 0.8, 0.3, 0.2))))
+p.append(joint('base_to_lidar', 'fixed', 'base', 'lidar', (0.3, 0, 0.12)))
+p.append(link('lidar', inertial(0.05, I=(0.001, 0.001, 0.01))))
+p.append(joint('base_to_battery', 'fixed', 'base', 'battery', (0, 0, -0.05)))
+p.append(link('battery', inertial(6.0, I=(0, 0, 0))))
+for P, hx, side, kfe in (('LF', 0.35, 1, (-2.6, 0.1, 200, 15)), ('RF', 0.35, -1, (-2.6, 0.1, 200, 15)),
+                         ('LH', -0.35, 1, (-0.1, 2.6, 200, 15)), ('RH', -0.35, -1, (-0.1, 2.6, 200, 15))):
+    leg(p, P + '_', P, 'base', hx, 0.12, side, (0.1, 0.3, 0.32), (2.0, 3.0, 1.0),
+        ((-0.7, 0.7, 200, 15), (-9.42, 9.42, 200, 15), kfe),
+        ('HIP', 'THIGH', 'SHANK', 'FOOT', ('HAA', 'HFE', 'KFE')), 0.03)
+write('anybotics_style_80kg.urdf', '''
+Convention: ANYbotics / IIT (legs LF/RF/LH/RH, joints *_HAA / *_HFE / *_KFE, feet *_FOOT).
+Patterns: a root link "base" without <inertial> whose mass sits on a fixed "base_inertia" link;
+a sensor link "lidar" whose inertia breaks the triangle inequality (izz > ixx + iyy); a battery
+point mass with zero inertia; front knees bend negative, hind knees positive (X stance), as
+their limits allow. 80 kg.''', 'anybotics_style_80kg', p)
+
+# 3. ODRI-style, 3 kg: FL/FR/HL/HR, joints *_HAA/_HFE/_KFE, feet *_FOOT with point masses;
+#    knee limits allow both signs (the MIT convention is taken).
+p = []
+p.append(link('base_link', inertial(1.5, (0, 0, 0), box(1.5, 0.4, 0.1, 0.05))))
+p.append(joint('electronics_joint', 'fixed', 'base_link', 'electronics', (0, 0, 0.02)))
+p.append(link('electronics', inertial(0.3, I=(0, 0, 0))))
+for P, hx, side in (('FL', 0.19, 1), ('FR', 0.19, -1), ('HL', -0.19, 1), ('HR', -0.19, -1)):
+    leg(p, P + '_', P, 'base_link', hx, 0.09, side, (0.014, 0.16, 0.16), (0.1, 0.15, 0.03),
+        ((-3.1, 3.1, 2.7, 30), (-3.1, 3.1, 2.7, 30), (-3.1, 3.1, 2.7, 30)),
+        ('SHOULDER', 'UPPER_LEG', 'LOWER_LEG', 'FOOT', ('HAA', 'HFE', 'KFE')), 0.016, foot_mass=0.02)
+write('odri_style_3kg.urdf', '''
+Convention: ODRI / Solo (legs FL/FR/HL/HR, joints *_HAA / *_HFE / *_KFE, feet *_FOOT).
+Patterns: point masses (zero inertia) on the feet and for the electronics, fixed to physical
+links; knee limits that allow both directions (the MIT sign, positive, is taken). 3.0 kg.''',
+      'odri_style_3kg', p)
