@@ -243,6 +243,11 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   cfg.integrator.atol_q = iref.atol_q * d.scale_length;
   cfg.integrator.atol_u = iref.atol_u * d.scale_length;
   cfg.nominal_joints = d.nominal_joints;
+  // The force model of the contact estimator (Table I: 40 N, 25 N^2 for Cheetah 3) in the
+  // same fraction of the weight.
+  const estimator::ForceModelParams fref;
+  cfg.estimator.contact.force.mu_fc_N = fref.mu_fc_N * d.scale_mass;
+  cfg.estimator.contact.force.var_fc_N2 = fref.var_fc_N2 * d.scale_mass * d.scale_mass;
 }
 
 Eigen::VectorXd standing_q(const fm::RobotModel& model, const control::JointVector& joints,
@@ -309,6 +314,8 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
          ", \"swing_kd\": " + vec(c.swing.gains.kd) + ", \"swing_ff_mass_kg\": " +
          num(c.swing.ff_mass) + ", \"apex_height_m\": " + num(c.swing.apex_height) +
          ", \"contact_stiffness_N_m\": " + num(cfg.contact.stiffness) +
+         ", \"force_model_mu_fc_N\": " + num(cfg.estimator.contact.force.mu_fc_N) +
+         ", \"force_model_var_fc_N2\": " + num(cfg.estimator.contact.force.var_fc_N2) +
          ", \"atol_q\": " + num(cfg.integrator.atol_q) + ", \"atol_u\": " +
          num(cfg.integrator.atol_u) + "}}";
 }

@@ -171,6 +171,17 @@ std::vector<Check> check_expectations(const Expectations& expect, const Simulati
     c.passed = std::isfinite(c.value) && (b.is_min ? c.value >= b.limit : c.value <= b.limit);
     out.push_back(c);
   }
+  // A fall fails the run unless the file bounds `falls` itself (e.g. falls_max: 1 for a
+  // scenario that studies falling): the implicit check `falls <= 0` (line 0).
+  const bool bounded = std::any_of(expect.bounds.begin(), expect.bounds.end(),
+                                   [](const Bound& b) { return b.metric == "falls"; });
+  if (r.locomotion.fell && !bounded) {
+    Check c;
+    c.bound = Bound{"falls", false, 0.0, 0};
+    c.value = 1.0;
+    c.passed = false;
+    out.push_back(c);
+  }
   return out;
 }
 

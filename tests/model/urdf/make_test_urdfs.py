@@ -112,3 +112,16 @@ Convention: ODRI / Solo (legs FL/FR/HL/HR, joints *_HAA / *_HFE / *_KFE, feet *_
 Patterns: point masses (zero inertia) on the feet and for the electronics, fixed to physical
 links; knee limits that allow both directions (the MIT sign, positive, is taken). 3.0 kg.''',
       'odri_style_3kg', p)
+
+# 4. A robot that cannot stand: the Unitree-style robot with knee effort limits of 0.5 N m
+#    (it needs about 10 N m per knee): stand and run must fail (exit non-zero).
+p = []
+p.append(link('trunk', inertial(5.2, (0.01, 0, 0), box(5.2, 0.38, 0.09, 0.11))))
+for P, hx, side in (('FR', 0.19, -1), ('FL', 0.19, 1), ('RR', -0.19, -1), ('RL', -0.19, 1)):
+    leg(p, P + '_', P, 'trunk', hx, 0.047, side, (0.08, 0.213, 0.213), (0.68, 1.0, 0.2),
+        ((-0.86, 0.86, 23.7, 30), (-0.69, 4.5, 23.7, 30), (-2.7, -0.9, 0.5, 20)),
+        ('hip', 'thigh', 'calf', 'foot', ('hip_joint', 'thigh_joint', 'calf_joint')), 0.02)
+write('weak_knees_falls.urdf', '''
+Convention: Unitree (as unitree_style_12kg.urdf, without the dummy root and the imu frame).
+Pattern: a robot that falls: knee effort limits of 0.5 N m where standing needs about 10 N m.
+`footfall stand` and `footfall run` must exit non-zero on it. 12.7 kg.''', 'weak_knees_falls', p)

@@ -35,6 +35,8 @@
 //                  softer ground, so its foot-ground frequency sqrt(k / m_foot) (the plant's
 //                  stiffest mode) does not grow as the robot shrinks.
 //      integrator atol_q x L / L_ref, atol_u x L / L_ref (tolerances relative to the size).
+//      contact estimator's force model mu_fc x m / m_ref, var_fc x (m / m_ref)^2 (Table I's
+//                  40 N, 25 N^2 as the same fraction of the weight).
 //    m_leg = the mass below the abad joint of a leg (abad body included).
 //  Every derived value is overridable in a scenario file (the key sets it after the
 //  derivation) and shown in the run's JSON ("robot").
