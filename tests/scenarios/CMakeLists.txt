@@ -18,3 +18,17 @@ foreach(t scenarios_fault_integration_test scenarios_fault_output_test scenarios
     add_dependencies(${t} footfall)
   endif()
 endforeach()
+
+# A robot that falls: `footfall stand` and `footfall run` exit non-zero, with the reason.
+add_test(NAME scenarios/cli_stand_falls
+         COMMAND footfall stand --no-progress --duration 1
+                 --urdf ${FOOTFALL_SOURCE_DIR}/tests/model/urdf/weak_knees_falls.urdf)
+set_tests_properties(scenarios/cli_stand_falls PROPERTIES WILL_FAIL TRUE LABELS scenarios)
+add_test(NAME scenarios/cli_stand_falls_message
+         COMMAND sh -c "$<TARGET_FILE:footfall> stand --no-progress --duration 1 --urdf ${FOOTFALL_SOURCE_DIR}/tests/model/urdf/weak_knees_falls.urdf 2>&1; true")
+set_tests_properties(scenarios/cli_stand_falls_message PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "footfall: error: stand failed: the robot fell")
+add_test(NAME scenarios/cli_run_falls
+         COMMAND footfall run --no-progress
+                 ${FOOTFALL_SOURCE_DIR}/tests/scenarios/data/robot_weak_knees_trot.yaml)
+set_tests_properties(scenarios/cli_run_falls PROPERTIES WILL_FAIL TRUE LABELS scenarios)

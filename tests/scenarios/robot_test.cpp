@@ -1,0 +1,177 @@
+// Any quadruped URDF: the values derived from the robot (robot_defaults.hpp) against
+// Cheetah 3's hand-set constants and against Simbody's forward kinematics; every test robot of
+// tests/model/urdf/ stands (normal force within 1 % of m g, no drift) and trots 4 s at
+// 0.5 m/s without falling; the leg map from the command line equals the scenario file's; a
+// robot that falls fails stand and run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "footfall/model/plant.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/model/terrain.hpp"
+#include "footfall/scenarios/cli_options.hpp"
+#include "footfall/scenarios/robot_defaults.hpp"
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
+#include "footfall/scenarios/stand.hpp"
+#include "footfall/scenarios/suite.hpp"
+
+namespace fs = footfall::scenarios;
+namespace fm = footfall::model;
+
+namespace {
+
+std::string urdf(const std::string& name) {
+  return std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/urdf/" + name;
+}
+
+const std::vector<std::string> kRobots = {"unitree_style_12kg.urdf", "anybotics_style_80kg.urdf",
+                                          "odri_style_3kg.urdf"};
+
+}  // namespace
+
+TEST(RobotDefaults, Cheetah3DerivesItsHandSetConstants) {
+  // Outside facts: Cheetah 3's hand-set controller constants (control/locomotion.hpp,
+  // balance.hpp, stand.hpp): nominal (0, -0.8, 1.6) rad, body height 0.479 m, hips
+  // (+-0.3, +-0.173) m, fall height 0.25 m, kp 300, kd 8, contact stiffness 1e5 N/m.
+  const fm::RobotDescription robot = fm::load_quadruped(fm::embedded_cheetah3_urdf());
+  const fs::RobotDefaults d = fs::derive_robot_defaults(robot);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_EQ(d.knee_sign[leg], 1);
+    // stance fraction 0.7 vs the constants' 0.6967 (0.687 m legs at 0.8 rad): 5 mrad.
+    EXPECT_NEAR(d.nominal_joints[3 * leg + 0], 0.0, 1e-12);
+    EXPECT_NEAR(d.nominal_joints[3 * leg + 1], -0.8, 0.01);
+    EXPECT_NEAR(d.nominal_joints[3 * leg + 2], 1.6, 0.02);
+    EXPECT_NEAR(std::abs(d.p_BH[leg].x()), 0.3, 2e-3);
+    EXPECT_NEAR(std::abs(d.p_BH[leg].y()), 0.173, 1e-6);
+  }
+  EXPECT_NEAR(d.body_height, 0.479, 3e-3);
+  EXPECT_NEAR(d.fall_height, 0.25, 2e-3);
+  EXPECT_NEAR(d.stand_kp, 300.0, 1e-9);  // the scale laws are anchored on Cheetah 3
+  EXPECT_NEAR(d.stand_kd, 8.0, 1e-9);
+  EXPECT_NEAR(d.contact_stiffness, 1e5, 1e-6);
+  EXPECT_NEAR(d.total_mass, robot.total_mass(), 1e-12);
+}
+
+TEST(RobotDefaults, NominalStanceAgreesWithSimbodyAndLimits) {
+  // The derivation's own forward kinematics against Simbody's: the foot straight below the
+  // hip joint, stance_fraction x leg length down; every joint within its URDF limits; the
+  // knee sign is the limits' larger side (ANYbotics-style: front negative, hind positive).
+  for (const std::string& f : kRobots) {
+    const fm::RobotDescription robot = fm::load_quadruped(urdf(f));
+    const fs::RobotDefaults d = fs::derive_robot_defaults(robot);
+    const fm::RobotModel model(robot);
+    const Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
+                                           Eigen::VectorXd(d.nominal_joints));
+    for (int leg = 0; leg < 4; ++leg) {
+      const auto& l = (*robot.legs)[leg];
+      const double L = robot.bodies[l.body[2]].X_PJ.translation().norm() + l.p_KF.norm();
+      const Eigen::Vector3d p_F = model.foot_position(q, leg);
+      // Hip joint position: the hip body's origin (its joint frame) in the trunk.
+      const Eigen::Vector3d p_H =
+          robot.bodies[l.body[0]].X_PJ.translation() + robot.bodies[l.body[1]].X_PJ.translation();
+      EXPECT_NEAR(p_F.x(), p_H.x(), 1e-9) << f << " leg " << leg;  // abad 0: hip at rest
+      EXPECT_NEAR(p_H.z() - p_F.z(), 0.7 * L, 1e-9) << f << " leg " << leg;
+      EXPECT_NEAR(p_F.x(), d.p_BH[leg].x(), 1e-9);
+      for (int r = 0; r < 3; ++r) {
+        const auto& b = robot.bodies[l.body[r]];
+        EXPECT_GE(d.nominal_joints[3 * leg + r], b.lower) << f << " " << b.joint;
+        EXPECT_LE(d.nominal_joints[3 * leg + r], b.upper) << f << " " << b.joint;
+      }
+    }
+    if (f == "anybotics_style_80kg.urdf") {
+      EXPECT_EQ(d.knee_sign[0], -1);
+      EXPECT_EQ(d.knee_sign[1], -1);
+      EXPECT_EQ(d.knee_sign[2], 1);
+      EXPECT_EQ(d.knee_sign[3], 1);
+    }
+    if (f == "unitree_style_12kg.urdf") {
+      EXPECT_EQ(d.knee_sign[0], -1);
+    }
+    // The composite COM at the nominal stance equals Simbody's whole-system COM.
+    EXPECT_LT((model.com_position(q) - d.p_BCom).norm(), 1e-9) << f;
+  }
+}
+
+TEST(RobotDefaults, EveryTestRobotStands) {
+  // Normal force within 1 % of m g at the end, trunk drift over the second half under 5 mm
+  // (measured 0.2 % / 2 mm at most), and the stand's own pass/fail says so.
+  for (const std::string& f : kRobots) {
+    fs::StandConfig cfg;
+    cfg.urdf = urdf(f);
+    cfg.duration = 3.0;
+    const fs::StandSummary s = fs::run_stand(cfg, std::nullopt);
+    EXPECT_TRUE(s.failure.empty()) << f << ": " << s.failure;
+    EXPECT_LT(std::abs(s.force_error), 0.01) << f;
+    EXPECT_LT(std::hypot(s.height_drift, s.horizontal_drift), 5e-3) << f;
+    EXPECT_EQ(s.feet_in_contact, 4) << f;
+  }
+}
+
+TEST(RobotDefaults, EveryTestRobotTrots) {
+  // 4 s at 0.5 m/s, timed trot, derived controller: no fall, the mean speed within 20 % of
+  // the command, contact detection accuracy above 90 % (measured 97-98 %).
+  for (const std::string& f : kRobots) {
+    const std::string text = "name: t\nduration: 4\nsettle: 1\nrobot:\n  urdf: " + urdf(f) +
+                             "\ncommand:\n  v_forward: 0.5\n";
+    const fs::SimulationResult r = fs::run_simulation(fs::parse_scenario(text, "mem.yaml").config);
+    EXPECT_TRUE(r.complete) << f << ": " << r.stop_reason;
+    EXPECT_FALSE(r.locomotion.fell) << f;
+    EXPECT_NEAR(r.locomotion.mean_vx, 0.5, 0.1) << f;
+    EXPECT_GT(r.detection.accuracy, 0.9) << f;
+    EXPECT_NE(r.robot_json.find("\"derived\""), std::string::npos);
+  }
+}
+
+TEST(RobotDefaults, CliLegMapEqualsScenarioLegMap) {
+  // footfall trot --urdf ... --legs ... and the scenario file with robot.legs: the same run,
+  // bit for bit.
+  const std::string file = std::string(FOOTFALL_SOURCE_DIR) + "/tests/scenarios/data/robot_anybotics_legs.yaml";
+  const fs::SimulationConfig from_file = fs::load_scenario_file(file).config;
+  const fs::SimulationConfig from_cli =
+      fs::cli_scenario("trot", {{"--urdf", urdf("anybotics_style_80kg.urdf")},
+                                {"--legs", "FR=RF_FOOT,FL=LF_FOOT,RR=RH_FOOT,RL=LH_FOOT"},
+                                {"--duration", "1"},
+                                {"--settle", "0.5"},
+                                {"--v", "0.5"}})
+          .config;
+  const fs::SimulationResult a = fs::run_simulation(from_file);
+  const fs::SimulationResult b = fs::run_simulation(from_cli);
+  std::string where;
+  EXPECT_TRUE(fs::traces_identical(a, b, &where)) << where;
+  EXPECT_EQ(a.robot_json, b.robot_json);
+  EXPECT_NE(a.robot_json.find("\"naming\": \"explicit\""), std::string::npos);
+}
+
+TEST(RobotDefaults, LegsOptionIsChecked) {
+  EXPECT_EQ(fs::legs_option_yaml("--legs", "RL=b,FR=a:j1:j2:j3"),
+            "{FR: {foot: a, joints: [j1, j2, j3]}, RL: {foot: b}}");
+  for (const char* bad : {"", "XX=a", "FR", "FR=a,FR=b", "FR=a:b", "FR="}) {
+    EXPECT_THROW(fs::legs_option_yaml("--legs", bad), fs::UsageError) << bad;
+  }
+  try {
+    (void)fs::cli_scenario("trot", {{"--legs", "FR=no_such_link"}});
+    ADD_FAILURE();
+  } catch (const fs::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--legs (robot.legs)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no_such_link"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotDefaults, ARobotThatFallsFailsStandAndRun) {
+  fs::StandConfig cfg;
+  cfg.urdf = urdf("weak_knees_falls.urdf");
+  cfg.duration = 1.0;
+  const fs::StandSummary s = fs::run_stand(cfg, std::nullopt);
+  EXPECT_EQ(s.failure.rfind("the robot fell", 0), 0u) << s.failure;
+  const fs::ScenarioFile sf = fs::load_scenario_file(
+      std::string(FOOTFALL_SOURCE_DIR) + "/tests/scenarios/data/robot_weak_knees_trot.yaml");
+  const fs::SimulationResult r = fs::run_simulation(sf.config);
+  EXPECT_TRUE(r.locomotion.fell);
+  const auto checks = fs::check_expectations(sf.expectations_for(sf.modes.front()), r);
+  ASSERT_FALSE(checks.empty());
+  EXPECT_EQ(checks.back().bound.metric, "falls");
+  EXPECT_FALSE(checks.back().passed);
+}
