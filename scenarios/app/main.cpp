@@ -95,6 +95,11 @@ void print_stand(const fs::StandSummary& s, double duration) {
               100.0 * (s.final_normal_force / (s.total_mass * 9.81) - 1.0));
   std::printf("  trunk height %.4f m, drift over the second half: %.2e m vertical, %.2e m horizontal\n",
               s.final_trunk_height, s.height_drift, s.horizontal_drift);
+  if (s.limit_samples > 0)
+    std::printf("  joint limits: exceeded in %d samples (first: joint '%s'; the plant does not "
+                "model the limits)\n", s.limit_samples, s.first_limit_joint.c_str());
+  else
+    std::printf("  joint limits: never exceeded\n");
   std::printf("  CVODE: %ld steps, %ld rhs evaluations, %ld Jacobians; wall %.2f s (%.1fx real time)\n",
               s.stats.steps, s.stats.rhs_evals, s.stats.jac_evals, s.wall_seconds,
               duration / s.wall_seconds);

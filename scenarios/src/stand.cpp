@@ -178,6 +178,18 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
       write_csv_row(file->stream(), row);
     }
     if (cfg.record_q) summary.q_history.push_back(plant.q());
+    {
+      const Eigen::VectorXd qj = model.joint_angles(plant.q());
+      bool out = false;
+      for (int j = 0; j < fm::kNumJoints; ++j) {
+        const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(1 + j)];
+        if (qj[j] < b.lower || qj[j] > b.upper) {
+          if (summary.first_limit_joint.empty()) summary.first_limit_joint = b.joint;
+          out = true;
+        }
+      }
+      summary.limit_samples += out ? 1 : 0;
+    }
     if (k == n / 2) p_settle = plant.p_WB();
     if (k == n) {
       summary.final_normal_force = 0;
