@@ -249,9 +249,12 @@ static int run_cli(int argc, char** argv) {
       if (has("--rtol")) stand.integrator.rtol = c.integrator.rtol;
       if (has("--atol-q")) stand.integrator.atol_q = c.integrator.atol_q;
       if (has("--atol-u")) stand.integrator.atol_u = c.integrator.atol_u;
-      stand.integrator_given = has("--atol-q") || has("--atol-u");
       if (has("--restart")) stand.integrator.restart_at_samples = true;
       if (has("--slip-velocity")) stand.contact.slip_velocity = c.contact.slip_velocity;
+      if (has("--contact-stiffness")) {
+        stand.contact.stiffness = c.contact.stiffness;
+        stand.contact_stiffness_given = true;
+      }
       if (has("--joint-friction")) stand.joint_friction = c.joint_friction;
       if (has("--encoder-counts"))
         stand.sensors.encoder_counts_per_motor_rev = c.sensors.encoder_counts_per_motor_rev;

@@ -28,6 +28,8 @@ const std::vector<CliOption>& cli_option_table() {
       {"stand", "--restart", "integrator.restart_at_samples",
        "restart CVODE at every sample (reference runs)", true},
       {"stand", "--slip-velocity", "contact.slip_velocity", "friction regularization velocity [m/s]"},
+      {"stand", "--contact-stiffness", "contact.stiffness",
+       "contact stiffness [N/m] (default: m g / 4 per 1.1 mm, Cheetah 3: 1e5)"},
       {"stand", "--joint-friction", "robot.joint_friction", "URDF joint friction in the plant (true/false)"},
       {"stand", "--encoder-counts", "sensors.encoder_counts", "encoder counts per motor revolution"},
       {"stand", "--seed", "seed", "sensor noise seed"},

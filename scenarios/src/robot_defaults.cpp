@@ -239,9 +239,6 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   cfg.command.body_height = d.body_height;
   cfg.fall_height = d.fall_height;
   cfg.contact.stiffness = d.contact_stiffness;
-  const model::IntegratorConfig iref;
-  cfg.integrator.atol_q = iref.atol_q * d.scale_length;
-  cfg.integrator.atol_u = iref.atol_u * d.scale_length;
   cfg.nominal_joints = d.nominal_joints;
   // The force model of the contact estimator (Table I: 40 N, 25 N^2 for Cheetah 3) in the
   // same fraction of the weight.

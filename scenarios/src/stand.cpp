@@ -109,11 +109,6 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
     kd = d.stand_kd;
     fall_height = d.fall_height;
     if (!cfg.contact_stiffness_given) cfg.contact.stiffness = d.contact_stiffness;
-    if (!cfg.integrator_given) {
-      const fm::IntegratorConfig iref;
-      cfg.integrator.atol_q = iref.atol_q * d.scale_length;
-      cfg.integrator.atol_u = iref.atol_u * d.scale_length;
-    }
   }
   if (cfg.nominal_joints) nominal = *cfg.nominal_joints;
   if (cfg.kp) kp = *cfg.kp;

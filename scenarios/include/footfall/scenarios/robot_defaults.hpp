@@ -34,7 +34,10 @@
 //                  (1.1 mm: 1e5 N/m under 45 kg): a light robot gets a proportionally
 //                  softer ground, so its foot-ground frequency sqrt(k / m_foot) (the plant's
 //                  stiffest mode) does not grow as the robot shrinks.
-//      integrator atol_q x L / L_ref, atol_u x L / L_ref (tolerances relative to the size).
+//    The integrator's tolerances are NOT scaled: scaling atol_q / atol_u by L / L_ref (tighter
+//    for small robots) cost the 3 kg test robot 1.7x the CVODE steps (11484 vs 6740 in a 5 s
+//    stand) for the same force error (0.15 % vs 0.08 %); Cheetah 3's atol_u = 1e-2 m/s is
+//    what keeps BDF from cutting its step at every torque jump, whatever the robot's size.
 //      contact estimator's force model mu_fc x m / m_ref, var_fc x (m / m_ref)^2 (Table I's
 //                  40 N, 25 N^2 as the same fraction of the weight).
 //    m_leg = the mass below the abad joint of a leg (abad body included).

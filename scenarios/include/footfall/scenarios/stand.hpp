@@ -5,7 +5,7 @@
 //
 // Robot-derived defaults (robot_defaults.hpp): for a URDF other than the embedded Cheetah 3,
 // every value left unset (std::nullopt) below is derived from the robot: the nominal joints,
-// kp, kd, the contact stiffness and the integrator's absolute tolerances. Cheetah 3 keeps its
+// kp, kd and the contact stiffness. Cheetah 3 keeps its
 // hand-set values (0, -0.8, 1.6), 300 N m/rad, 8 N m s/rad, 1e5 N/m (which the scale laws
 // reproduce).
 //
@@ -47,8 +47,7 @@ struct StandConfig {
   double max_drift = 0.005;       // trunk motion over the second half [m]
   double max_tilt_deg = 10.0;     // |roll|, |pitch| at the end [deg]
   std::optional<double> fall_height;  // trunk origin above the ground [m]; nullopt: derived
-  model::IntegratorConfig integrator;  // atol_q, atol_u scaled by the leg length (derived)
-  bool integrator_given = false;       // true: integrator's atol_q / atol_u used as given
+  model::IntegratorConfig integrator;
   model::ContactParams contact;        // stiffness derived unless contact_stiffness_given
   bool contact_stiffness_given = false;
   model::TerrainSpec terrain;
