@@ -188,7 +188,9 @@ std::string cli_scenario_yaml(std::string_view command, const std::map<std::stri
     if (!o) throw UsageError(name + ": not an option of " + std::string(command));
     std::string v = o->flag ? "true" : text;
     if (o->key == "estimator.backend" && v == "inprocess") v = "in_process";
-    insert(root, std::string(o->key), o->key == "robot.legs" ? legs_option_yaml(name, v) : yaml_scalar(v));
+    insert(root, std::string(o->key),
+           o->key == "robot.legs" ? legs_option_yaml(name + " (" + std::string(o->key) + ")", v)
+                                  : yaml_scalar(v));
   }
   std::string out;
   emit(root, 0, out);

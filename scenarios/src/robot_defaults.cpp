@@ -260,7 +260,28 @@ Eigen::VectorXd standing_q(const fm::RobotModel& model, const control::JointVect
   return q;
 }
 
-std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig& cfg) {
+void count_limit_hits(const fm::RobotDescription& robot, const Eigen::VectorXd& joints, double t,
+                      JointLimitHits& hits) {
+  bool out = false;
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    for (int r = 0; r < fm::kJointsPerLeg; ++r) {
+      const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>((*robot.legs)[leg].body[r])];
+      const double q = joints[3 * leg + r];
+      const double excess = std::max(b.lower - q, q - b.upper);
+      if (!(excess > 0)) continue;
+      out = true;
+      hits.max_excess = std::max(hits.max_excess, excess);
+      if (hits.first_joint.empty()) {
+        hits.first_joint = b.joint;
+        hits.first_time = t;
+      }
+    }
+  }
+  hits.samples += out ? 1 : 0;
+}
+
+std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig& cfg,
+                       const JointLimitHits* hits) {
   RobotDefaults d;
   std::string derivation_error;
   try {
@@ -291,6 +312,11 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
   return "{\"name\": " + quoted(robot.name) + ", \"urdf\": " + quoted(robot.source) +
          ", \"total_mass_kg\": " + num(robot.total_mass()) + ", \"legs\": " + legs +
          ", \"warnings\": " + warnings +
+         (hits ? ", \"joint_limits\": {\"samples\": " + std::to_string(hits->samples) +
+                     ", \"first_joint\": " + quoted(hits->first_joint) +
+                     ", \"first_time_s\": " + num(hits->first_time) +
+                     ", \"max_excess_rad\": " + num(hits->max_excess) + "}"
+               : std::string()) +
          (derivation_error.empty() ? "" : ", \"derivation_error\": " + quoted(derivation_error)) +
          ", \"derived\": {\"stance_fraction\": " + num(d.stance_fraction) +
          ", \"leg_length_m\": " + num(d.leg_length) + ", \"leg_mass_kg\": " + num(d.leg_mass) +

@@ -151,7 +151,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   // Initial pose: the controller's nominal stance, lowest foot just above the ground.
   const Eigen::VectorXd q0 = standing_q(plant_model, cfg.nominal_joints, *terrain,
                                         cfg.contact.foot_radius, cfg.initial_clearance);
-  res.robot_json = robot_json(robot, cfg);
+  JointLimitHits limit_hits;
   fm::Plant plant(plant_model, q0, Eigen::VectorXd::Zero(plant_model.nu()), cfg.integrator);
   fm::Sensors sensors(cfg.sensors);
   fe::EstimatorParams est_params = cfg.estimator;
@@ -378,6 +378,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
         ++res.trunk_state.samples;
       }
     }
+    count_limit_hits(robot, plant_model.joint_angles(plant.q()), t, limit_hits);
     const double fall_rad = cfg.fall_angle_deg * std::numbers::pi / 180;
     if (p_WB.z() - ground < cfg.fall_height || std::abs(rpy.x()) > fall_rad ||
         std::abs(rpy.y()) > fall_rad) {
@@ -404,6 +405,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     }
   }
   res.stop_time = res.locomotion.t_end;
+  res.robot_json = robot_json(robot, cfg, &limit_hits);
 
   // --- metrics
   std::vector<DetectionMetrics> parts;

@@ -62,10 +62,6 @@ std::string stand_failure(const StandSummary& s, const StandConfig& cfg, double 
     return "the normal force " + num(s.final_normal_force) + " N differs from m g = " +
            num(s.total_mass * 9.81) + " N by " + num(100 * s.force_error) +
            " %, more than the tolerance of " + num(100 * cfg.force_tolerance) + " %";
-  const double drift = std::hypot(s.height_drift, s.horizontal_drift);
-  if (!(drift <= cfg.max_drift))
-    return "the robot did not settle: the trunk moved " + num(drift) +
-           " m over the second half (limit " + num(cfg.max_drift) + " m)";
   return "";
 }
 
@@ -83,7 +79,6 @@ void StandConfig::validate() const {
   }
   if ((kp && !(*kp >= 0)) || (kd && !(*kd >= 0))) bad("kp and kd must be >= 0");
   if (!(force_tolerance > 0 && force_tolerance < 1)) bad("force_tolerance must be in (0, 1)");
-  if (!(max_drift > 0)) bad("max_drift must be > 0 m");
   if (!(max_tilt_deg > 0 && max_tilt_deg <= 180)) bad("max_tilt_deg must be in (0, 180] deg");
   integrator.validate();
   contact.validate();

@@ -143,6 +143,8 @@ TEST(RobotDefaults, CliLegMapEqualsScenarioLegMap) {
   EXPECT_TRUE(fs::traces_identical(a, b, &where)) << where;
   EXPECT_EQ(a.robot_json, b.robot_json);
   EXPECT_NE(a.robot_json.find("\"naming\": \"explicit\""), std::string::npos);
+  // The derived stance is within the limits and the trot keeps it so.
+  EXPECT_NE(a.robot_json.find("\"joint_limits\": {\"samples\": 0,"), std::string::npos) << a.robot_json;
 }
 
 TEST(RobotDefaults, LegsOptionIsChecked) {
@@ -170,6 +172,9 @@ TEST(RobotDefaults, ARobotThatFallsFailsStandAndRun) {
       std::string(FOOTFALL_SOURCE_DIR) + "/tests/scenarios/data/robot_weak_knees_trot.yaml");
   const fs::SimulationResult r = fs::run_simulation(sf.config);
   EXPECT_TRUE(r.locomotion.fell);
+  // The collapsing knees pass their limits: reported in the run's JSON, naming a knee.
+  EXPECT_EQ(r.robot_json.find("\"joint_limits\": {\"samples\": 0,"), std::string::npos);
+  EXPECT_NE(r.robot_json.find("_calf_joint"), std::string::npos);
   const auto checks = fs::check_expectations(sf.expectations_for(sf.modes.front()), r);
   ASSERT_FALSE(checks.empty());
   EXPECT_EQ(checks.back().bound.metric, "falls");

@@ -105,9 +105,22 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg);
 Eigen::VectorXd standing_q(const model::RobotModel& model, const control::JointVector& joints,
                            const model::Terrain& terrain, double foot_radius, double clearance);
 
+// Joint-limit excursions over a run (the URDF <limit>s; the plant does not enforce them).
+struct JointLimitHits {
+  int samples = 0;          // samples with any leg joint outside its limits
+  std::string first_joint;  // the first joint outside ("" if none)
+  double first_time = -1;   // its time [s]
+  double max_excess = 0;    // largest distance outside a limit [rad]
+};
+// Adds the sample at time t with leg joints `joints` (leg-major) to `hits`.
+void count_limit_hits(const model::RobotDescription& robot, const Eigen::VectorXd& joints,
+                      double t, JointLimitHits& hits);
+
 // The robot part of a run's JSON: name, mass, leg naming per leg and the joints used, the
 // loader's warnings, the derived values ("derived"; "derivation_error" instead when the
 // derivation fails) and the values the run used ("used", from cfg).
-std::string robot_json(const model::RobotDescription& robot, const SimulationConfig& cfg);
+// With `hits`: also "joint_limits" {samples, first_joint, first_time_s, max_excess_rad}.
+std::string robot_json(const model::RobotDescription& robot, const SimulationConfig& cfg,
+                       const JointLimitHits* hits = nullptr);
 
 }  // namespace footfall::scenarios

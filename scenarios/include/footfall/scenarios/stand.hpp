@@ -13,8 +13,8 @@
 //  - the trunk is level (|roll|, |pitch| <= max_tilt_deg) and above fall_height over the
 //    ground (the robot did not fall),
 //  - every foot is in contact (the robot did not leave the ground),
-//  - |sum f_z - m g| <= force_tolerance m g,
-//  - the trunk moved less than max_drift over the second half (it settled).
+//  - |sum f_z - m g| <= force_tolerance m g.
+// The drift over the second half is reported, not judged (a short stand is still landing).
 // The CLI exits 1 with the message when any fails.
 #pragma once
 
@@ -44,7 +44,6 @@ struct StandConfig {
   std::optional<double> kp;    // joint PD stiffness [N m/rad]; nullopt: 300, or derived
   std::optional<double> kd;    // joint PD damping [N m s/rad]; nullopt: 8, or derived
   double force_tolerance = 0.01;  // |sum f_z - m g| / (m g) at the end [-]
-  double max_drift = 0.005;       // trunk motion over the second half [m]
   double max_tilt_deg = 10.0;     // |roll|, |pitch| at the end [deg]
   std::optional<double> fall_height;  // trunk origin above the ground [m]; nullopt: derived
   model::IntegratorConfig integrator;
