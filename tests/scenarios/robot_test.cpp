@@ -180,3 +180,32 @@ TEST(RobotDefaults, ARobotThatFallsFailsStandAndRun) {
   EXPECT_EQ(checks.back().bound.metric, "falls");
   EXPECT_FALSE(checks.back().passed);
 }
+
+TEST(RobotDefaults, ScenarioKeysOverrideDerivedValues) {
+  // Derived first, then the file's keys: each given key wins, the others keep the derivation.
+  const std::string base = "name: t\nduration: 1\nsettle: 0.5\nrobot:\n  urdf: " + urdf("odri_style_3kg.urdf");
+  const fs::SimulationConfig derived = fs::parse_scenario(base + "\n", "mem.yaml").config;
+  const fs::RobotDefaults d =
+      fs::derive_robot_defaults(fm::load_quadruped(urdf("odri_style_3kg.urdf")));
+  EXPECT_EQ(derived.controller.balance.mass, d.total_mass);
+  EXPECT_EQ(derived.contact.stiffness, d.contact_stiffness);
+  EXPECT_EQ(derived.command.body_height, d.body_height);
+  EXPECT_EQ(derived.fall_height, d.fall_height);
+  EXPECT_TRUE(derived.nominal_joints == d.nominal_joints);
+  const fs::SimulationConfig over = fs::parse_scenario(
+      base + "\n  nominal_joints: [0, -0.7, 1.4]\nfall_height: 0.1\ncontact:\n  stiffness: 12345\n"
+             "command:\n  body_height: 0.2\ncontroller:\n  balance:\n    mass: 3.5\n",
+      "mem.yaml").config;
+  EXPECT_EQ(over.controller.balance.mass, 3.5);
+  EXPECT_EQ(over.contact.stiffness, 12345);
+  EXPECT_EQ(over.command.body_height, 0.2);
+  EXPECT_EQ(over.fall_height, 0.1);
+  EXPECT_EQ(over.nominal_joints[4], -0.7);
+  EXPECT_EQ(over.nominal_joints[11], 1.4);
+  EXPECT_EQ(over.controller.balance.inertia_B, d.inertia_B);  // not given: derived
+  // The embedded Cheetah 3 keeps its hand-set values (the paper scenario is unchanged).
+  const fs::SimulationConfig c3 = fs::parse_scenario("name: t\n", "mem.yaml").config;
+  EXPECT_EQ(c3.controller.balance.mass, 45.07);
+  EXPECT_EQ(c3.contact.stiffness, 1e5);
+  EXPECT_EQ(c3.command.body_height, 0.479);
+}
