@@ -95,7 +95,7 @@ RobotDefaults derive_robot_defaults(const model::RobotDescription& robot,
                                     double stance_fraction = 0.7);
 
 // The derived values written into a simulation's parameters (controller, command, contact,
-// integrator tolerances, fall height, nominal joints). Keys a scenario file gives are read
+// the estimator's force model, fall height, nominal joints). Keys a scenario file gives are read
 // after this and override it.
 struct SimulationConfig;
 void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg);
