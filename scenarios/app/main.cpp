@@ -209,9 +209,17 @@ static int run_cli(int argc, char** argv) {
   cmd_suite->add_option("--only", suite_opt.only, "run only these scenarios (names)");
   add_progress_flags(cmd_suite, suite_progress);
   cmd_suite->add_flag("--fresh", suite_opt.fresh, "delete earlier results in --out instead of resuming");
+  std::vector<std::string> run_set, suite_set;
+  std::string run_legs;
   for (auto [cmd, opt] : {std::pair{cmd_run, &run_opt}, std::pair{cmd_suite, &suite_opt}})
     cmd->add_option("--junit", opt->junit_path,
                     "also write a JUnit XML report (one test case per scenario x mode) to FILE");
+  cmd_run->add_option("--set", run_set,
+                      "KEY=VALUE: set a scenario key on the file (e.g. estimator.cutoff_hz=30; "
+                      "VALUE is YAML, checked like the file's); repeatable");
+  cmd_suite->add_option("--set", suite_set, "KEY=VALUE: set a scenario key on every file; repeatable");
+  cmd_run->add_option("--legs", run_legs,
+                      "leg map LEG=FOOT[:ABAD:HIP:KNEE],... (robot.legs), replacing the file's");
 
   fs::TuneCommandOptions tune;
   std::string tune_alg = "sbplx";
@@ -351,6 +359,14 @@ static int run_cli(int argc, char** argv) {
       fs::check_output_dir("--out", o.out_dir);
       if (!o.fmu_inputs_dir.empty()) fs::check_output_dir("--fmu-inputs", o.fmu_inputs_dir);
       if (!o.junit_path.empty()) fs::check_output_file("--junit", o.junit_path);
+      for (const std::string& kv : *cmd_run ? run_set : suite_set) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw fs::UsageError("--set: expected KEY=VALUE (a dotted scenario key), got '" + kv + "'");
+        o.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+      }
+      if (*cmd_run && cmd_run->count("--legs") > 0)
+        o.overrides.emplace_back("robot.legs", fs::legs_option_yaml("--legs (robot.legs)", run_legs));
       if (*cmd_run) fs::check_input_file("FILE", run_file);
       if (*cmd_suite && !suite_dir.empty()) fs::check_input_dir("DIR", suite_dir);
       o.progress = fs::progress_wanted(*cmd_run ? run_progress : suite_progress);

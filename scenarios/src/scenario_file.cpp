@@ -1046,8 +1046,32 @@ YAML::Node load_single_document(const std::string& text, const std::string& sour
   return root;
 }
 
+void set_yaml_key(const YAML::Node& root, const std::string& key, const std::string& value) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : key) {
+    if (c == '.') {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(c);
+    }
+  }
+  parts.push_back(cur);
+  // (yaml-cpp: `node = other` assigns the value into the node; reset() rebinds the handle.)
+  YAML::Node n;
+  n.reset(root);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    const YAML::Node child = n[parts[i]];
+    if (!child.IsDefined() || !child.IsMap()) n[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = n[parts[i]];
+    n.reset(next);
+  }
+  n[parts.back()] = YAML::Load(value);
+}
+
 ScenarioFile parse_scenario(const std::string& text, const std::string& source,
-                            const std::string& base_dir) {
+                            const std::string& base_dir, const ScenarioOverrides& overrides) {
   const Ctx ctx{source, base_dir};
   if (text.size() > kMaxScenarioBytes)
     throw ScenarioError(source, 0, 0, "",
@@ -1060,9 +1084,17 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
     fail_at(ctx, e.mark, "", "YAML syntax: " + e.msg);
   }
   if (!root.IsMap()) fail_at(ctx, root.Mark(), "", "a scenario file must be a map of sections, got " + type_name(root));
+  for (const auto& [key, value] : overrides) {
+    try {
+      set_yaml_key(root, key, value);
+    } catch (const YAML::Exception& e) {
+      throw ScenarioError(source, 0, 0, key, "the value set on the command line is not YAML: " + e.msg);
+    }
+  }
 
   ScenarioFile sf;
   sf.path = source;
+  sf.overrides = overrides;
   sf.name = std::filesystem::path(source).stem().string();
   SimulationConfig& cfg = sf.config;
   Map m(ctx, root, "");
@@ -1196,7 +1228,7 @@ std::string scenario_name_problem(const std::string& name) {
   return "";
 }
 
-ScenarioFile load_scenario_file(const std::string& path) {
+ScenarioFile load_scenario_file(const std::string& path, const ScenarioOverrides& overrides) {
   // Not opened unless a regular file: a FIFO would block, a directory reads as nothing.
   std::error_code fec;
   const auto st = std::filesystem::status(path, fec);
@@ -1217,7 +1249,7 @@ ScenarioFile load_scenario_file(const std::string& path) {
   if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read the file");
   text.resize(static_cast<std::size_t>(in.gcount()));
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  return parse_scenario(text, path, base.empty() ? "." : base.string());
+  return parse_scenario(text, path, base.empty() ? "." : base.string(), overrides);
 }
 
 }  // namespace footfall::scenarios

@@ -72,11 +72,12 @@ std::vector<std::string> list_scenario_files(const std::string& dir) {
 }
 
 std::vector<ScenarioFile> load_scenario_files(const std::vector<std::string>& files,
-                                              std::vector<std::string>& errors) {
+                                              std::vector<std::string>& errors,
+                                              const ScenarioOverrides& overrides) {
   std::vector<ScenarioFile> out;
   for (const std::string& f : files) {
     try {
-      out.push_back(load_scenario_file(f));
+      out.push_back(load_scenario_file(f, overrides));
     } catch (const std::exception& e) {
       errors.emplace_back(e.what());
     }
@@ -495,6 +496,7 @@ std::string run_resume_key(const ScenarioFile& sf, fc::ControlMode mode) {
   if (exe.empty() || file.empty()) return "";
   std::string text = "footfall-run-v1\nfile " + file + "\nbinary " + build_id() + "\nmode " +
                      std::string(mode_key(mode)) + "\n";
+  for (const auto& [key, value] : sf.overrides) text += "set " + key + "=" + value + "\n";
   const SimulationConfig& c = sf.config;
   if (!c.urdf.empty()) {
     const std::string u = file_hash(c.urdf);
@@ -818,7 +820,7 @@ SuiteReport run_scenarios(const std::vector<std::string>& files, const SuiteOpti
     err << "footfall: error: no scenario files\n";
     return finish(kExitBadInput);
   }
-  std::vector<ScenarioFile> scenarios = load_scenario_files(files, rep.file_errors);
+  std::vector<ScenarioFile> scenarios = load_scenario_files(files, rep.file_errors, opt.overrides);
   for (const std::string& name : opt.only)
     if (std::none_of(scenarios.begin(), scenarios.end(),
                      [&](const ScenarioFile& s) { return s.name == name; }))

@@ -275,32 +275,6 @@ std::vector<Point> random_points(const std::vector<Axis>& axes, int samples, std
   return pts;
 }
 
-// Sets the dotted key in a YAML map (maps created as needed). A scalar value is written as
-// YAML text, so numbers keep their exact text and `[1, 2]` style values stay sequences.
-void set_key(const YAML::Node& root, const std::string& key, const std::string& value) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : key) {
-    if (c == '.') {
-      parts.push_back(cur);
-      cur.clear();
-    } else {
-      cur.push_back(c);
-    }
-  }
-  parts.push_back(cur);
-  // (yaml-cpp: `node = other` assigns the value into the node; reset() rebinds the handle.)
-  YAML::Node n;
-  n.reset(root);
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    const YAML::Node child = n[parts[i]];
-    if (!child.IsDefined() || !child.IsMap()) n[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    YAML::Node next = n[parts[i]];
-    n.reset(next);
-  }
-  n[parts.back()] = YAML::Load(value);
-}
-
 std::string emit(const YAML::Node& n) {
   YAML::Emitter e;
   e << n;
@@ -426,8 +400,8 @@ Sweep load_sweep(const std::string& path) {
         YAML::Node n = YAML::Clone(base_node);
         n.remove("expect");
         if (n["controller"] && n["controller"].IsMap()) n["controller"].remove("mode");
-        for (const auto& v : fixed) set_key(n, v.key, v.value);
-        for (const auto& v : p) set_key(n, v.key, v.value);
+        for (const auto& v : fixed) set_yaml_key(n, v.key, v.value);
+        for (const auto& v : p) set_yaml_key(n, v.key, v.value);
         n["modes"] = YAML::Load(std::string("[") + std::string(mode_key(mode)) + "]");
         if (!n["name"]) n["name"] = base_sf.name;
         SweepRun run;

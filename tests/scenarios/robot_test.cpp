@@ -147,6 +147,32 @@ TEST(RobotDefaults, CliLegMapEqualsScenarioLegMap) {
   EXPECT_NE(a.robot_json.find("\"joint_limits\": {\"samples\": 0,"), std::string::npos) << a.robot_json;
 }
 
+TEST(RobotDefaults, RunLegsOverrideEqualsScenarioLegMap) {
+  // footfall run FILE --legs ...: the leg map set on a file that has none (an override,
+  // ScenarioOverrides) gives the same run as the file that spells robot.legs out.
+  const std::string dir = std::string(FOOTFALL_SOURCE_DIR) + "/tests/scenarios/data";
+  const std::string file = dir + "/robot_anybotics_legs.yaml";
+  const std::string no_legs = "name: trot\nduration: 1.0\nsettle: 0.5\n"
+                              "robot:\n  urdf: ../../model/urdf/anybotics_style_80kg.urdf\n"
+                              "command:\n  v_forward: 0.5\n";
+  const fs::ScenarioFile with = fs::load_scenario_file(file);
+  const fs::ScenarioFile set = fs::parse_scenario(
+      no_legs, file, dir,
+      {{"robot.legs", fs::legs_option_yaml("--legs", "FR=RF_FOOT,FL=LF_FOOT,RR=RH_FOOT,RL=LH_FOOT")}});
+  const fs::SimulationResult a = fs::run_simulation(with.config);
+  const fs::SimulationResult b = fs::run_simulation(set.config);
+  std::string where;
+  EXPECT_TRUE(fs::traces_identical(a, b, &where)) << where;
+  EXPECT_EQ(a.robot_json, b.robot_json);
+  // A bad override is refused naming its key.
+  try {
+    (void)fs::parse_scenario(no_legs, file, dir, {{"estimator.cutoff_hz", "-3"}});
+    ADD_FAILURE() << "a negative cutoff was accepted";
+  } catch (const fs::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("estimator.cutoff_hz"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotDefaults, LegsOptionIsChecked) {
   EXPECT_EQ(fs::legs_option_yaml("--legs", "RL=b,FR=a:j1:j2:j3"),
             "{FR: {foot: a, joints: [j1, j2, j3]}, RL: {foot: b}}");

@@ -109,6 +109,9 @@ struct ScenarioFile {
   std::vector<control::ControlMode> modes;  // 1 or 2 distinct modes, file order
   Expectations expect_common;               // `expect:` keys outside `timed:` / `event:`
   Expectations expect_timed, expect_event;  // `expect.timed`, `expect.event` (added to common)
+  // Keys set on top of the file's text (`run --set`, `run --legs`), in order; part of the
+  // resume key.
+  std::vector<std::pair<std::string, std::string>> overrides;
 
   // The config of one run: `config` with controller.mode = mode and name "<name>/<mode>".
   SimulationConfig config_for(control::ControlMode mode) const;
@@ -125,12 +128,24 @@ std::string_view mode_key(control::ControlMode mode);
 YAML::Node load_single_document(const std::string& text, const std::string& source,
                                 const std::string& what);  // "a scenario file", ...
 
+// A dotted key and its value as YAML text (`estimator.cutoff_hz`, `30`; `robot.legs`,
+// `{FR: {foot: RF_FOOT}}`), set on a file's document before it is validated.
+using ScenarioOverrides = std::vector<std::pair<std::string, std::string>>;
+
+// Sets the dotted key in a YAML map (maps created as needed); `value` is YAML text, so numbers
+// keep their exact text and `[1, 2]` style values stay sequences. Throws YAML::Exception when
+// the value is not YAML.
+void set_yaml_key(const YAML::Node& root, const std::string& key, const std::string& value);
+
 // Reads and validates a file. Relative `robot.urdf` paths are resolved against the file's
-// directory. Throws ScenarioError (every problem with the file, including a missing file).
-ScenarioFile load_scenario_file(const std::string& path);
+// directory. `overrides` are set on the document first (their keys are checked like the
+// file's; a message about one names the key, with no line). Throws ScenarioError (every
+// problem with the file, including a missing file).
+ScenarioFile load_scenario_file(const std::string& path, const ScenarioOverrides& overrides = {});
 
 // The same from text; `source` names it in messages, `base_dir` resolves relative paths.
 ScenarioFile parse_scenario(const std::string& text, const std::string& source,
-                            const std::string& base_dir = ".");
+                            const std::string& base_dir = ".",
+                            const ScenarioOverrides& overrides = {});
 
 }  // namespace footfall::scenarios

@@ -60,6 +60,8 @@ struct SuiteOptions {
   // Non-empty: a JUnit XML report of the runs is written there at the end (junit.hpp), whole
   // or not at all, also when runs fail or the suite is interrupted.
   std::string junit_path;
+  // Keys set on every scenario file before it is validated (`--set KEY=VALUE`, `--legs`).
+  ScenarioOverrides overrides;
   const std::atomic<int>* stop = nullptr;  // stop flag (interrupt.hpp); nullptr = never
 };
 
@@ -102,9 +104,11 @@ struct SuiteReport {
 // a directory.
 std::vector<std::string> list_scenario_files(const std::string& dir);
 
-// Loads and validates every file; messages of bad files go to `errors` (one per file).
+// Loads and validates every file (with `overrides` set on each); messages of bad files go to
+// `errors` (one per file).
 std::vector<ScenarioFile> load_scenario_files(const std::vector<std::string>& files,
-                                              std::vector<std::string>& errors);
+                                              std::vector<std::string>& errors,
+                                              const ScenarioOverrides& overrides = {});
 
 // Runs the given scenario files (all validated first). Prints progress, the table and any
 // failure details; writes the outputs.
