@@ -89,6 +89,35 @@ FootContact compute_foot_contact(const Terrain& terrain, const Eigen::Vector3d& 
   return c;
 }
 
+bool foot_contact_derivatives(const Terrain& terrain, const Eigen::Vector3d& p_WS,
+                              const Eigen::Vector3d& v_WS, const Eigen::Vector3d& w_WB,
+                              const ContactParams& params, Eigen::Matrix3d& K_p,
+                              Eigen::Matrix3d& K_v) {
+  K_p.setZero();
+  K_v.setZero();
+  const FootContact c = compute_foot_contact(terrain, p_WS, v_WS, w_WB, params);
+  if (!c.in_contact) return false;
+  const Eigen::Vector3d& n = c.normal;
+  // Which bound set the gap: the tangent plane (gradient n) or the footprint cap (e_z).
+  const double plane_gap = centre_plane_distance(terrain.sample(p_WS.x(), p_WS.y()), p_WS) -
+                           params.foot_radius;
+  const Eigen::Vector3d e = c.signed_distance > plane_gap ? Eigen::Vector3d::UnitZ() : n;
+  const double k = params.stiffness, cd = params.dissipation, d = c.penetration;
+  if (!(k * d * (1.0 + cd * c.penetration_rate) > 0.0)) return true;  // clipped: f_n = 0
+  const Eigen::Vector3d grad_p = -k * (1.0 + cd * c.penetration_rate) * e;
+  const Eigen::Vector3d grad_v = -k * cd * d * n;
+  const Eigen::Vector3d& v_t = c.v_slip_W;
+  const double v_eps = params.slip_velocity;
+  const double s = std::sqrt(v_t.squaredNorm() + v_eps * v_eps);
+  const double mu = params.friction_coefficient;
+  const Eigen::Matrix3d T = Eigen::Matrix3d::Identity() - n * n.transpose();
+  const Eigen::Matrix3d dir = (Eigen::Matrix3d::Identity() / s -
+                               v_t * v_t.transpose() / (s * s * s)) * T;
+  K_p = n * grad_p.transpose() - (mu / s) * v_t * grad_p.transpose();
+  K_v = n * grad_v.transpose() - (mu / s) * v_t * grad_v.transpose() - mu * c.normal_force * dir;
+  return true;
+}
+
 FootContact compute_foot_contact(const Terrain& terrain, const Eigen::Vector3d& p_WS,
                                  const Eigen::Vector3d& v_WS, const ContactParams& params) {
   return compute_foot_contact(terrain, p_WS, v_WS, Eigen::Vector3d::Zero(), params);

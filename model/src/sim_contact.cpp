@@ -58,6 +58,26 @@ void FootContactForce::calcForce(const SimTK::State& state,
   }
 }
 
+void FootContactForce::add_generalized_derivatives(const SimTK::State& state, int nu,
+                                                   Eigen::MatrixXd& D_x, Eigen::MatrixXd& D_u,
+                                                   SimTK::Matrix& js) const {
+  Eigen::Matrix3d K_p, K_v;
+  Eigen::MatrixXd J(3, nu);
+  for (std::size_t i = 0; i < feet_.size(); ++i) {
+    const SimTK::MobilizedBody& body = bodies_[i];
+    const SimTK::Vec3& p_BS = feet_[i].p_BS;
+    const Eigen::Vector3d p_WS = to_eigen(body.findStationLocationInGround(state, p_BS));
+    const Eigen::Vector3d v_WS = to_eigen(body.findStationVelocityInGround(state, p_BS));
+    const Eigen::Vector3d w_WB = to_eigen(body.getBodyAngularVelocity(state));
+    if (!foot_contact_derivatives(*terrain_, p_WS, v_WS, w_WB, params_, K_p, K_v)) continue;
+    body.getMatterSubsystem().calcStationJacobian(state, body.getMobilizedBodyIndex(), p_BS, js);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < nu; ++c) J(r, c) = js(r, c);
+    D_x.noalias() += J.transpose() * (K_p * J);
+    D_u.noalias() += J.transpose() * (K_v * J);
+  }
+}
+
 SimTK::Real FootContactForce::calcPotentialEnergy(const SimTK::State& state) const {
   double energy = 0.0;
   for (std::size_t i = 0; i < feet_.size(); ++i) {

@@ -47,6 +47,14 @@ class FootContactForce final : public SimTK::Force::Custom::Implementation {
   void evaluate(const SimTK::State& state, FootContact* out, std::size_t n) const;
   std::vector<FootContact> evaluate(const SimTK::State& state) const;
 
+  // The contact forces' derivatives in generalized coordinates, added for the integrator's
+  // Newton matrix (foot_contact_derivatives per foot, mapped by the sphere centre's station
+  // Jacobian J_S, 3 x nu):  D_x += J_S^T K_p J_S (per displacement dx with dq = N dx),
+  // D_u += J_S^T K_v J_S. Only the first nu mobilities (the robot's; rotors are leaves that
+  // move no foot). State realized to Velocity. `js` is scratch.
+  void add_generalized_derivatives(const SimTK::State& state, int nu, Eigen::MatrixXd& D_x,
+                                   Eigen::MatrixXd& D_u, SimTK::Matrix& js) const;
+
   std::size_t num_feet() const { return feet_.size(); }
   const std::vector<FootStation>& feet() const { return feet_; }
   const ContactParams& params() const { return params_; }

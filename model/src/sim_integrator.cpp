@@ -31,6 +31,12 @@ extern "C" int cvode_project(realtype, N_Vector y, N_Vector corr, realtype, N_Ve
       N_VGetArrayPointer(y), N_VGetArrayPointer(corr), err ? N_VGetArrayPointer(err) : nullptr);
 }
 
+extern "C" int cvode_jacobian(realtype t, N_Vector y, N_Vector, SUNMatrix J, void* user,
+                              N_Vector, N_Vector, N_Vector) {
+  return static_cast<CvodeIntegrator*>(user)->jacobian(t, N_VGetArrayPointer(y),
+                                                        SUNDenseMatrix_Data(J));
+}
+
 extern "C" void cvode_error(int code, const char*, const char* function, char* msg, void* user) {
   static_cast<CvodeIntegrator*>(user)->on_error(code, function, msg);
 }
@@ -77,9 +83,20 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
   const auto& matter = model_.matter();
   for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
     const SimTK::MobilizedBody& mb = matter.getMobilizedBody(i);
+    const int nqb = mb.getNumQ(initial), nub = mb.getNumU(initial);
+    const int q0 = mb.getFirstQIndex(initial), u0 = mb.getFirstUIndex(initial);
+    if (q0 >= nq_) continue;  // a rotor: slaved, not integrated
     // A free (or ball) mobilizer in quaternion mode has 4 rotational q's first.
-    if (mb.getNumQ(initial) == 7 && mb.getNumU(initial) == 6)
-      quaternion_q_.push_back(mb.getFirstQIndex(initial));
+    const bool quaternion = (nqb == 7 && nub == 6) || (nqb == 4 && nub == 3);
+    if (quaternion) {
+      quaternion_q_.push_back(q0);
+      quaternion_u_.push_back(u0);
+      for (int k = 4; k < nqb; ++k) q_to_u_.emplace_back(q0 + k, u0 + k - 1);
+    } else if (nqb == nub) {
+      for (int k = 0; k < nqb; ++k) q_to_u_.emplace_back(q0 + k, u0 + k);
+    } else {
+      jacobian_ok_ = false;
+    }
   }
   const int n = nq_ + nu_;
   const double t0 = initial.getTime();
@@ -115,6 +132,12 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
     throw IntegrationError(t0, CV_MEM_FAIL,
                            "SUNLinSol_Dense returned NULL (SUNDIALS/SimTK link-order trap?)");
   check(CVodeSetLinearSolver(cv.mem, cv.LS, cv.A), "CVodeSetLinearSolver");
+  if (config_.analytic_jacobian && jacobian_ok_) {
+    jac_state_ = initial;
+    D_x_ = Eigen::MatrixXd::Zero(nu_, nu_);
+    D_u_ = Eigen::MatrixXd::Zero(nu_, nu_);
+    check(CVodeSetJacFn(cv.mem, cvode_jacobian), "CVodeSetJacFn");
+  }
   check(CVodeSetMaxNumSteps(cv.mem, config_.max_steps), "CVodeSetMaxNumSteps");
   if (config_.max_step > 0) check(CVodeSetMaxStep(cv.mem, config_.max_step), "CVodeSetMaxStep");
   if (config_.project_quaternion && !quaternion_q_.empty())
@@ -164,6 +187,54 @@ int CvodeIntegrator::rhs(double t, const double* y, double* ydot) {
       rhs_error_ = "non-finite derivative component " + std::to_string(i);
       return 1;
     }
+  }
+  return 0;
+}
+
+int CvodeIntegrator::jacobian(double t, const double* y, double* J) {
+  const int n = nq_ + nu_;
+  try {
+    load(jac_state_, t, y);
+    model_.system().realize(jac_state_, SimTK::Stage::Velocity);
+    model_.reduced_mass_matrix(jac_state_, jac_mass_);
+    jac_mass_.llt.compute(jac_mass_.M);
+    D_x_.setZero();
+    D_u_.setZero();
+    model_.add_force_derivatives(jac_state_, D_x_, D_u_, js_);
+  } catch (const std::exception& e) {
+    rhs_error_ = std::string("Simbody (Jacobian): ") + e.what();
+    return 1;
+  }
+  J_x_ = jac_mass_.llt.solve(D_x_);  // d udot / dx
+  J_u_ = jac_mass_.llt.solve(D_u_);  // d udot / du
+  Eigen::Map<Eigen::MatrixXd> Jm(J, n, n);
+  Jm.setZero();
+  Jm.bottomRightCorner(nu_, nu_) = J_u_;
+  // d udot / dq = J_x N+: N+ is 1 on the q_i = u_j pairs, 4 N_quat^T on a quaternion.
+  for (const auto& [qi, uj] : q_to_u_) {
+    Jm(qi, nq_ + uj) = 1.0;  // qdot_i = u_j
+    Jm.block(nq_, qi, nu_, 1) = J_x_.col(uj);
+  }
+  for (size_t b = 0; b < quaternion_q_.size(); ++b) {
+    const int q0 = quaternion_q_[b], u0 = quaternion_u_[b];
+    const double e0 = y[q0];
+    const Eigen::Vector3d e(y[q0 + 1], y[q0 + 2], y[q0 + 3]);
+    const Eigen::Vector3d w(y[nq_ + u0], y[nq_ + u0 + 1], y[nq_ + u0 + 2]);
+    // qdot_quat = 1/2 [-e . w; e0 w + w x e] = N_quat w.
+    Eigen::Matrix<double, 4, 3> N;
+    N.row(0) = -0.5 * e.transpose();
+    N.bottomRows<3>() << 0.5 * e0, 0.5 * e.z(), -0.5 * e.y(),  //
+        -0.5 * e.z(), 0.5 * e0, 0.5 * e.x(),                  //
+        0.5 * e.y(), -0.5 * e.x(), 0.5 * e0;
+    Jm.block<4, 3>(q0, nq_ + u0) = N;
+    // d qdot_quat / d quat = 1/2 [0 -w^T; w [w]x].
+    Eigen::Matrix4d A;
+    A << 0, -w.x(), -w.y(), -w.z(),  //
+        w.x(), 0, -w.z(), w.y(),     //
+        w.y(), w.z(), 0, -w.x(),     //
+        w.z(), -w.y(), w.x(), 0;
+    Jm.block<4, 4>(q0, q0) = 0.5 * A;
+    Jm.block(nq_, q0, nu_, 4) = 4.0 * J_x_.middleCols<3>(u0) * N.transpose();
   }
   return 0;
 }
@@ -238,6 +309,9 @@ IntegratorStats CvodeIntegrator::stats() const {
   CVodeGetNumErrTestFails(cv_->mem, &now.error_test_fails);
   CVodeGetNumNonlinSolvConvFails(cv_->mem, &now.nonlinear_fails);
   CVodeGetNumJacEvals(cv_->mem, &now.jac_evals);
+  long jac_rhs = 0;  // right-hand sides spent on difference-quotient Jacobians
+  CVodeGetNumLinRhsEvals(cv_->mem, &jac_rhs);
+  now.rhs_evals += jac_rhs;
   s.steps += now.steps;
   s.rhs_evals += now.rhs_evals;
   s.error_test_fails += now.error_test_fails;

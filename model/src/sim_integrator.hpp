@@ -7,6 +7,19 @@
 // (torques change there), without CVodeReInit (which would discard the Jacobian and the BDF
 // history every tick). Quaternions of free bodies are kept on the unit sphere by CVODE's
 // projection interface (CVodeSetProjFn).
+//
+// Newton matrix (IntegratorConfig::analytic_jacobian): CVODE gets a Jacobian function
+// instead of building J = d[QDot; UDot]/d[Q; U] from nq + nu difference quotients of the
+// right-hand side. With qdot = N(q) u and M(q) udot = f(q, u) - C(q, u) u:
+//   q-rows, exact:  d qdot / du = N (identity for pins and translations; the quaternion block
+//     1/2 [-e^T; e0 I - [e]x] for a Free body's angular velocity in Ground), and
+//     d qdot / dq = the quaternion's 1/2 [0 -w^T; w [w]x] (zero elsewhere);
+//   u-rows, approximate:  d udot / du = M^-1 D_u,  d udot / dq = M^-1 D_x N+, with D_u, D_x
+//     the applied forces' derivatives (Multibody::add_force_derivatives: contact through the
+//     foot-point Jacobians, joint damping and friction, the actuators' back-EMF) and N+ the
+//     left inverse of N (4 N^T on a unit quaternion block). Coriolis and dM/dq terms are
+//     dropped: BDF's Newton iteration needs an approximation only (convergence, not accuracy).
+// M is the reduced M_red with rotors (Multibody::reduced_mass_matrix), factored by Cholesky.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,6 +56,11 @@ class CvodeIntegrator {
   // Internals for the C callbacks.
   int rhs(double t, const double* y, double* ydot);
   int project(const double* y, double* corr, double* err);
+  // The Newton matrix's J (column-major, (nq + nu)^2 values) at (t, y).
+  int jacobian(double t, const double* y, double* J);
+  // False when a mobilizer is not a pin, translation-like or quaternion-Free/Ball one (the
+  // difference-quotient Jacobian is then used).
+  bool has_jacobian() const { return jacobian_ok_; }
   void on_error(int code, const char* function, const char* msg);
 
  private:
@@ -58,6 +76,15 @@ class CvodeIntegrator {
   std::string last_error_;  // CVODE's own message
   std::string rhs_error_;
   Multibody::ReducedScratch reduced_;  // rotor systems: the reduced right-hand side
+  // Jacobian function: q index -> u index for the q's with qdot_i = u_j; the quaternions'
+  // first u (angular velocity); scratch.
+  std::vector<std::pair<int, int>> q_to_u_;
+  std::vector<int> quaternion_u_;
+  bool jacobian_ok_ = true;
+  SimTK::State jac_state_;
+  Multibody::ReducedScratch jac_mass_;
+  Eigen::MatrixXd D_x_, D_u_, J_x_, J_u_;
+  SimTK::Matrix js_;
   bool restart_pending_ = false;  // torques changed since the last restart
   IntegratorStats base_;          // counters accumulated before the last CVodeReInit   // why the right-hand side last refused
 };

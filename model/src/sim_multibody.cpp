@@ -281,6 +281,11 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
   // 12 leg joints in order, nothing else.
   legs_layout_ = robot_.legs && robot_.floating() && nu_ == 6 + kNumJoints;
   for (int k = 0; legs_layout_ && k < num_joints(); ++k) legs_layout_ = joint_u_[k] == 6 + k;
+  if (options_.joint_friction)
+    for (int k = 0; k < num_joints(); ++k) {
+      const BodyDesc& b = built.bodies[static_cast<size_t>(joint_body_[k])];
+      if (b.damping > 0 || b.friction > 0) friction_.push_back({joint_u_[k], b.damping, b.friction});
+    }
 }
 
 void Multibody::sync_rotors(SimTK::State& state) const {
@@ -306,6 +311,15 @@ void Multibody::reduced_udot(const SimTK::State& s, ReducedScratch& w, double* u
       system_->getRigidBodyForces(s, SimTK::Stage::Dynamics), w.zero, w.residual);
   for (int k = 0; k < nu_; ++k) w.f[k] = -w.residual[k];
   for (const Rotor& r : rotors_) w.f[joint_u_[r.joint]] -= r.ratio * w.residual[r.u];
+  reduced_mass_matrix(s, w);
+  w.llt.compute(w.M);
+  Eigen::Map<Eigen::VectorXd>(udot, nu_) = w.llt.solve(w.f);
+}
+
+void Multibody::reduced_mass_matrix(const SimTK::State& s, ReducedScratch& w) const {
+  const int nu_ext = s.getNU();
+  if (w.v.size() != nu_ext) w.v = SimTK::Vector(nu_ext, 0.0);
+  if (w.M.rows() != nu_) w.M = Eigen::MatrixXd::Zero(nu_, nu_);
   if (legs_layout_) {
     reduced_mass_matrix_legs(s, w);
   } else {
@@ -323,8 +337,43 @@ void Multibody::reduced_udot(const SimTK::State& s, ReducedScratch& w, double* u
         w.M(j, joint_u_[b.joint]) += a.ratio * b.ratio * w.Mext(a.u, b.u);
     }
   }
-  w.llt.compute(w.M);
-  Eigen::Map<Eigen::VectorXd>(udot, nu_) = w.llt.solve(w.f);
+}
+
+namespace {
+// d actuator_torque / d qd [N m s/rad]: zero below the limits (the output is the command) and
+// at the torque limit; on the voltage limit the back-EMF term, -N^2 3 K_t^2 / R.
+double actuator_slope(const MotorDesc& motor, double gear_ratio, double tau_cmd, double qd) {
+  const double kt = motor.torque_constant;
+  const double current = tau_cmd / gear_ratio / (1.5 * kt);
+  const double emf = 2.0 * kt * gear_ratio * qd;
+  const double v_free = current * motor.resistance + emf;
+  if (std::abs(v_free) <= motor.max_voltage) return 0.0;
+  const double v = std::copysign(motor.max_voltage, v_free);
+  const double out_m = 1.5 * kt * (v - emf) / motor.resistance;
+  if (std::abs(out_m) >= motor.max_torque) return 0.0;
+  return -gear_ratio * gear_ratio * 3.0 * kt * kt / motor.resistance;
+}
+}  // namespace
+
+void Multibody::add_force_derivatives(const SimTK::State& s, Eigen::MatrixXd& D_x,
+                                      Eigen::MatrixXd& D_u, SimTK::Matrix& js) const {
+  const SimTK::Vector& u = s.getU();
+  for (const FrictionJoint& j : friction_) {
+    const double th = std::tanh(u[j.u] / options_.friction_velocity);
+    D_u(j.u, j.u) -= j.damping + j.friction * (1.0 - th * th) / options_.friction_velocity;
+  }
+  bool any_motor = false;
+  for (const MotorDesc* m : motors_) any_motor = any_motor || m;
+  if (any_motor) {
+    const SimTK::Vector& cmd = torques_->getAllMobilityForces(s);
+    for (int k = 0; k < num_joints(); ++k) {
+      if (!motors_[k]) continue;
+      const int ju = joint_u_[k];
+      const double tau_cmd = cmd.size() > ju ? cmd[ju] : 0.0;
+      D_u(ju, ju) += actuator_slope(*motors_[k], gear_[k], tau_cmd, u[ju]);
+    }
+  }
+  if (has_contact()) contact_force().add_generalized_derivatives(s, nu_, D_x, D_u, js);
 }
 
 // The quadruped's M_red in 9 O(n) products instead of calcM's nu_ext: the 6 trunk columns

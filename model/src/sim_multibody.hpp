@@ -89,6 +89,15 @@ class Multibody {
   };
   void reduced_udot(const SimTK::State& state, ReducedScratch& w, double* udot) const;
   void reduced_mass_matrix_legs(const SimTK::State& state, ReducedScratch& w) const;
+  // M_red = P^T M_ext P (nu x nu) into w.M; the plain M without rotors. Position stage.
+  void reduced_mass_matrix(const SimTK::State& state, ReducedScratch& w) const;
+  // The applied generalized forces' derivatives for the integrator's Newton matrix, added
+  // into D_x (per displacement dx, dq = N dx) and D_u (per du), both nu x nu: foot contact
+  // (FootContactForce::add_generalized_derivatives), joint damping and smoothed dry friction,
+  // and the actuators' back-EMF slope. Rigid-body terms (C u, g, dM/dq) are left out: Newton
+  // needs an approximation only. State realized to Velocity; `js` is scratch.
+  void add_force_derivatives(const SimTK::State& state, Eigen::MatrixXd& D_x,
+                             Eigen::MatrixXd& D_u, SimTK::Matrix& js) const;
   // The held joint torque commands and the actuators' output at the state's joint rates.
   Eigen::VectorXd applied_joint_torques(const SimTK::State& state) const;
 
@@ -115,6 +124,11 @@ class Multibody {
   std::vector<Rotor> rotors_;
   std::vector<const MotorDesc*> motors_;  // per joint k: its motor (actuator on) or nullptr
   std::vector<double> gear_;              // per joint k: gear ratio (with a motor)
+  struct FrictionJoint {
+    int u;
+    double damping, friction;  // [N m s/rad], [N m]
+  };
+  std::vector<FrictionJoint> friction_;
   Eigen::MatrixXd P_;
   bool legs_layout_ = false;  // quadruped u layout: M_red by leg-parallel products
 };

@@ -263,6 +263,12 @@ void Plant::set_joint_torques(const Eigen::VectorXd& tau) {
 }
 
 Eigen::VectorXd Plant::udot() const {
+  Eigen::VectorXd y(model_.nq() + model_.nu());
+  y << q_, u_;
+  return state_derivative(y).tail(model_.nu());
+}
+
+Eigen::VectorXd Plant::udot_constrained() const {
   const SimTK::Vector& udot = impl_->integrator.accelerations().getUDot();
   Eigen::VectorXd out(model_.nu());
   for (int i = 0; i < model_.nu(); ++i) out[i] = udot[i];
@@ -311,6 +317,26 @@ std::array<Eigen::Vector3d, kNumLegs> Plant::foot_positions() const {
 }
 
 IntegratorStats Plant::stats() const { return impl_->integrator.stats(); }
+
+Eigen::VectorXd Plant::state_derivative(const Eigen::VectorXd& y) const {
+  const int n = model_.nq() + model_.nu();
+  if (y.size() != n) throw std::invalid_argument("plant: state_derivative needs nq + nu values");
+  Eigen::VectorXd ydot(n);
+  if (impl_->integrator.rhs(time(), y.data(), ydot.data()) != 0)
+    throw std::runtime_error("plant: right-hand side refused the state");
+  return ydot;
+}
+
+Eigen::MatrixXd Plant::newton_jacobian(const Eigen::VectorXd& y) const {
+  const int n = model_.nq() + model_.nu();
+  if (y.size() != n) throw std::invalid_argument("plant: newton_jacobian needs nq + nu values");
+  if (!impl_->integrator.has_jacobian())
+    throw std::logic_error("plant: this model's mobilizers have no Jacobian function");
+  Eigen::MatrixXd J(n, n);
+  if (impl_->integrator.jacobian(time(), y.data(), J.data()) != 0)
+    throw std::runtime_error("plant: Jacobian refused the state");
+  return J;
+}
 
 // ---------------------------------------------------------------------------------------------
 

@@ -1,26 +1,58 @@
-// Plant real-time factor: a 10 s drop-and-stand (joint PD on quantized encoders, penalty
-// contact, joint friction) at the default CVODE tolerances, with the trajectory error against
-// a tight-tolerance reference run printed beside it. Target: at least 10x real time.
+// Plant real-time factors at the default CVODE tolerances, each with its trajectory error
+// against a tight-tolerance reference run (rtol 1e-8, atol 1e-8, CVODE restarted at every
+// sample), and CVODE's work per 1 ms sample:
+//  - BM_Stand10s: 10 s drop-and-stand (joint PD on quantized encoders, penalty contact, joint
+//    friction, spinning rotors, actuator model). Target (issue #15): >= 25x real time.
+//  - BM_Trot/0, BM_Trot/1: the `footfall trot` scenario (estimator, Kalman trunk state and
+//    controller in the loop) in place and at 0.5 m/s, timed mode. Target: >= 8x real time at
+//    trunk error <= 5e-4 m. The trace holds the trunk pose and the true foot heights (not the
+//    joint angles): the foot-height error stands in for the joints (1e-3 rad at a 0.35 m leg
+//    is 3.5e-4 m).
+// Counters: real_time_factor (wall), cpu_real_time_factor (process CPU time: the machine is
+// shared, so this is the steadier one), steps/rhs/jacobians/error-test failures per sample.
+// FOOTFALL_BENCH_TROT_S sets the trot's simulated duration (default 20 s).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <string>
 
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
 
 namespace fs = footfall::scenarios;
+namespace fm = footfall::model;
 
 namespace {
 
-const fs::StandSummary& reference() {
+fm::IntegratorConfig tight() {
+  fm::IntegratorConfig c;
+  c.rtol = 1e-8;
+  c.atol_q = 1e-8;
+  c.atol_u = 1e-8;
+  c.restart_at_samples = true;
+  return c;
+}
+
+double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
+
+void put_stats(benchmark::State& state, const fm::IntegratorStats& st, long samples) {
+  const double n = double(samples);
+  state.counters["steps_per_sample"] = st.steps / n;
+  state.counters["rhs_per_sample"] = st.rhs_evals / n;
+  state.counters["jac_per_sample"] = st.jac_evals / n;
+  state.counters["err_test_fails"] = double(st.error_test_fails);
+}
+
+const fs::StandSummary& stand_reference() {
   static const fs::StandSummary ref = [] {
     fs::StandConfig cfg;
     cfg.duration = 10.0;
     cfg.record_q = true;
-    cfg.integrator.rtol = 1e-8;
-    cfg.integrator.atol_q = 1e-10;
-    cfg.integrator.atol_u = 1e-8;
-    cfg.integrator.restart_at_samples = true;
+    cfg.integrator = tight();
     return fs::run_stand(cfg, std::nullopt);
   }();
   return ref;
@@ -31,12 +63,15 @@ void BM_Stand10s(benchmark::State& state) {
   cfg.duration = 10.0;
   cfg.record_q = true;
   fs::StandSummary s;
+  double cpu = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     s = fs::run_stand(cfg, std::nullopt);
+    cpu = cpu_seconds() - c0;
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  const fs::StandSummary& ref = reference();
+  const fs::StandSummary& ref = stand_reference();
   double err_pos = 0, err_joint = 0;
   for (size_t k = 0; k < s.q_history.size() && k < ref.q_history.size(); ++k) {
     const Eigen::VectorXd d = s.q_history[k] - ref.q_history[k];
@@ -44,12 +79,65 @@ void BM_Stand10s(benchmark::State& state) {
     err_joint = std::max(err_joint, d.tail(12).cwiseAbs().maxCoeff());
   }
   state.counters["real_time_factor"] = cfg.duration / s.wall_seconds;
+  state.counters["cpu_real_time_factor"] = cfg.duration / cpu;
   state.counters["max_trunk_pos_err_m"] = err_pos;
   state.counters["max_joint_err_rad"] = err_joint;
-  state.counters["cvode_steps_per_sample"] = double(s.stats.steps) / s.samples;
-  state.counters["ref_real_time_factor"] = cfg.duration / ref.wall_seconds;
+  put_stats(state, s.stats, s.samples);
 }
 BENCHMARK(BM_Stand10s)->UseManualTime()->Iterations(3)->Unit(benchmark::kSecond);
+
+double trot_duration() {
+  const char* env = std::getenv("FOOTFALL_BENCH_TROT_S");
+  return env ? std::stod(env) : 20.0;
+}
+
+fs::SimulationConfig trot_config(bool moving) {
+  std::string yaml = "name: trot\nduration: " + std::to_string(trot_duration()) + "\n";
+  if (moving) yaml += "command: {v_forward: 0.5}\n";
+  return fs::parse_scenario(yaml, "plant_bench").config;
+}
+
+const fs::SimulationResult& trot_reference(bool moving) {
+  static fs::SimulationResult ref[2];
+  static bool done[2] = {false, false};
+  if (!done[moving]) {
+    fs::SimulationConfig cfg = trot_config(moving);
+    cfg.integrator = tight();
+    ref[moving] = fs::run_simulation(cfg);
+    done[moving] = true;
+  }
+  return ref[moving];
+}
+
+void BM_Trot(benchmark::State& state) {
+  const bool moving = state.range(0) != 0;
+  const fs::SimulationConfig cfg = trot_config(moving);
+  fs::SimulationResult r;
+  double cpu = 0;
+  for (auto _ : state) {
+    const double c0 = cpu_seconds();
+    r = fs::run_simulation(cfg);
+    cpu = cpu_seconds() - c0;
+    state.SetIterationTime(r.wall_s);
+  }
+  const fs::SimulationResult& ref = trot_reference(moving);
+  double err_pos = 0, err_rpy = 0, err_foot = 0;
+  for (size_t k = 0; k < r.trace.size() && k < ref.trace.size(); ++k) {
+    err_pos = std::max(err_pos, (r.trace[k].p_WB - ref.trace[k].p_WB).norm());
+    err_rpy = std::max(err_rpy, (r.trace[k].rpy - ref.trace[k].rpy).cwiseAbs().maxCoeff());
+    for (int leg = 0; leg < fs::kNumLegs; ++leg)
+      err_foot = std::max(err_foot, std::abs(r.trace[k].legs[leg].p_z_true -
+                                             ref.trace[k].legs[leg].p_z_true));
+  }
+  state.counters["real_time_factor"] = cfg.duration / r.wall_s;
+  state.counters["cpu_real_time_factor"] = cfg.duration / cpu;
+  state.counters["max_trunk_pos_err_m"] = err_pos;
+  state.counters["max_trunk_rpy_err_rad"] = err_rpy;
+  state.counters["max_foot_z_err_m"] = err_foot;
+  state.counters["fell"] = r.locomotion.fell;
+  put_stats(state, r.integrator, long(r.trace.size()));
+}
+BENCHMARK(BM_Trot)->Arg(0)->Arg(1)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

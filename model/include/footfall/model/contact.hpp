@@ -96,6 +96,20 @@ FootContact compute_foot_contact(const Terrain& terrain, const Eigen::Vector3d& 
 FootContact compute_foot_contact(const Terrain& terrain, const Eigen::Vector3d& p_WS,
                                  const Eigen::Vector3d& v_WS, const ContactParams& params);
 
+// Derivatives of f_W (the law above) with respect to the sphere centre's position and
+// velocity, for the integrator's Newton matrix: K_p = d f_W / d p_WS, K_v = d f_W / d v_WS
+// [N/m, N s/m]. Exact for the law on a plane with the rotation term w_WB x r_SC held fixed;
+// on curved ground the normal's change along the terrain is dropped (curvature * d, small
+// beside the spring), and where the footprint cap governs the gap's gradient is e_z. With
+//   f_n = k d (1 + c d_dot),  d_dot = -n . v,  v_t = T v (T = I - n n^T),  s = |v_t|_eps:
+//   grad_p f_n = -k (1 + c d_dot) e,  grad_v f_n = -k c d n   (e = the gap's gradient)
+//   d f_t = -mu [ v_t/s (d f_n) + f_n (I/s - v_t v_t^T / s^3) T dv ]
+// Both are zero out of contact and where the no-pull clip holds f_n at 0. Returns in_contact.
+bool foot_contact_derivatives(const Terrain& terrain, const Eigen::Vector3d& p_WS,
+                              const Eigen::Vector3d& v_WS, const Eigen::Vector3d& w_WB,
+                              const ContactParams& params, Eigen::Matrix3d& K_p,
+                              Eigen::Matrix3d& K_v);
+
 // Signed distance g of the sphere surface from the terrain's tangent plane below its centre
 // (the geometry above; Position-only, used for the potential energy) [m].
 double foot_signed_distance(const Terrain& terrain, const Eigen::Vector3d& p_WS, double radius);

@@ -91,6 +91,10 @@ struct IntegratorConfig {
   // repeatedly. Restarting handles the jump exactly, at the cost of a new Jacobian per
   // sample (several times slower): for tight-tolerance reference runs.
   bool restart_at_samples = false;
+  // Give CVODE a Jacobian function (sim_integrator.hpp: exact kinematic rows, contact,
+  // friction and actuator terms through M^-1) instead of difference quotients of the whole
+  // right-hand side (nq + nu = 37 evaluations per Jacobian for the quadruped).
+  bool analytic_jacobian = true;
   void validate() const;   // throws std::invalid_argument naming the field
 };
 
@@ -107,6 +111,8 @@ class IntegrationError : public std::runtime_error {
 };
 
 struct IntegratorStats {
+  // rhs_evals includes those spent on difference-quotient Jacobians (none with
+  // IntegratorConfig::analytic_jacobian).
   long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_fails = 0, nonlinear_fails = 0;
 };
 
@@ -181,8 +187,12 @@ class Plant {
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& u() const { return u_; }
   // Generalized accelerations at the current sample with the current torques (computed on
-  // demand: one extra dynamics evaluation).
+  // demand: one extra right-hand side of the integrator, i.e. the reduced equations with
+  // rotors).
   Eigen::VectorXd udot() const;
+  // The same from Simbody's own constrained solution (realize to Acceleration: with rotors its
+  // 12 gear multipliers, several times the cost); for tests cross-checking the two routes.
+  Eigen::VectorXd udot_constrained() const;
   const Eigen::VectorXd& joint_torques() const { return tau_; }  // the commands
   // The torque the actuators apply at the current sample: actuator_torque() of the command at
   // the current joint rates for joints with a motor (ModelOptions::actuator), the command
@@ -201,6 +211,11 @@ class Plant {
   std::array<Eigen::Vector3d, kNumLegs> foot_positions() const;
   IntegratorStats stats() const;
   const RobotModel& model() const { return model_; }
+  // The integrator's view at y = [q; u] (nq + nu) with the held torques, for tests: the
+  // right-hand side [qdot; udot] and the Jacobian function's J (sim_integrator.hpp; throws
+  // std::logic_error when the model has none). Use a y near the current sample.
+  Eigen::VectorXd state_derivative(const Eigen::VectorXd& y) const;
+  Eigen::MatrixXd newton_jacobian(const Eigen::VectorXd& y) const;
 
  private:
   void pull();

@@ -1,0 +1,186 @@
+// The integrator's Jacobian function (model/src/sim_integrator.hpp, IntegratorConfig::
+// analytic_jacobian) against central differences of the quantities it approximates:
+//  - foot_contact_derivatives (contact.hpp) against differences of compute_foot_contact on
+//    flat and sloped ground, sliding and nearly sticking (exact there up to O(h^2));
+//  - the whole Newton-matrix J against differences of the plant's right-hand side (Simbody's
+//    dynamics with rotors, actuators, joint friction and contact): the kinematic rows exactly,
+//    the velocity rows up to the rigid-body terms the function drops (Coriolis, dM/dq, gravity
+//    slope), which are small beside the contact and friction slopes;
+//  - a tight-tolerance drop-and-stand integrated with it and with CVODE's difference quotients
+//    reaches the same state (the Jacobian changes Newton's convergence, not the solution).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "footfall/model/contact.hpp"
+#include "footfall/model/plant.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/model/terrain.hpp"
+
+namespace fm = footfall::model;
+
+namespace {
+
+struct Derivs {
+  Eigen::Matrix3d K_p, K_v;
+};
+
+Derivs central_differences(const fm::Terrain& ground, const Eigen::Vector3d& p,
+                           const Eigen::Vector3d& v, const Eigen::Vector3d& w,
+                           const fm::ContactParams& params) {
+  const double hp = 1e-7, hv = 1e-7;  // [m], [m/s]: << penetration and slip velocity
+  Derivs d;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
+    d.K_p.col(k) = (fm::compute_foot_contact(ground, p + hp * e, v, w, params).f_W -
+                    fm::compute_foot_contact(ground, p - hp * e, v, w, params).f_W) /
+                   (2 * hp);
+    d.K_v.col(k) = (fm::compute_foot_contact(ground, p, v + hv * e, w, params).f_W -
+                    fm::compute_foot_contact(ground, p, v - hv * e, w, params).f_W) /
+                   (2 * hv);
+  }
+  return d;
+}
+
+void expect_contact_derivatives(const fm::Terrain& ground, const Eigen::Vector3d& p,
+                                const Eigen::Vector3d& v) {
+  fm::ContactParams params;
+  const Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d K_p, K_v;
+  ASSERT_TRUE(fm::foot_contact_derivatives(ground, p, v, w, params, K_p, K_v));
+  const Derivs fd = central_differences(ground, p, v, w, params);
+  // Central differences at h = 1e-7 are good to about 1e-7 relative here (measured 1e-9 to
+  // 3e-8 with slopes of 1e5 N/m and 4e3 N s/m); the bound is 10x the worst.
+  EXPECT_LT((K_p - fd.K_p).norm(), 3e-7 * fd.K_p.norm()) << "K_p\n" << K_p << "\nfd\n" << fd.K_p;
+  EXPECT_LT((K_v - fd.K_v).norm(), 3e-7 * fd.K_v.norm()) << "K_v\n" << K_v << "\nfd\n" << fd.K_v;
+}
+
+}  // namespace
+
+TEST(ContactDerivatives, MatchDifferencesOnFlatGround) {
+  const fm::FlatTerrain ground({0.0});
+  const double r = fm::ContactParams{}.foot_radius;
+  expect_contact_derivatives(ground, {0.1, 0.2, r - 1e-3}, {0.3, -0.2, -0.1});     // sliding
+  expect_contact_derivatives(ground, {0.1, 0.2, r - 2e-3}, {0.004, 0.002, 0.05});  // creeping
+}
+
+TEST(ContactDerivatives, MatchDifferencesOnASlope) {
+  const fm::SlopeTerrain ground(fm::SlopeParams::incline_along_x(0.2));
+  const double r = fm::ContactParams{}.foot_radius;
+  const double h = ground.height(0.1, 0.2);
+  expect_contact_derivatives(ground, {0.1, 0.2, h + r - 1.5e-3}, {0.2, 0.1, -0.2});
+}
+
+TEST(ContactDerivatives, ZeroInTheAir) {
+  const fm::FlatTerrain ground({0.0});
+  Eigen::Matrix3d K_p, K_v;
+  EXPECT_FALSE(fm::foot_contact_derivatives(ground, {0, 0, 0.05}, {0, 0, -1}, Eigen::Vector3d::Zero(),
+                                            fm::ContactParams{}, K_p, K_v));
+  EXPECT_EQ(K_p.norm() + K_v.norm(), 0.0);
+}
+
+namespace {
+
+struct Standing {
+  std::shared_ptr<const fm::Terrain> terrain = std::make_shared<fm::FlatTerrain>(fm::FlatParams{0.0});
+  fm::ContactParams contact;
+  std::unique_ptr<fm::RobotModel> model;
+  Eigen::VectorXd q0, u0;
+  Standing() {
+    fm::ModelOptions options;
+    options.joint_friction = true;  // rotors exact and actuators on by default
+    model = std::make_unique<fm::RobotModel>(fm::load_quadruped(fm::embedded_cheetah3_urdf()),
+                                             options, terrain, contact);
+    // 1.5 mm into the ground, trunk tilted and moving, legs swinging: every term active.
+    q0 = model->standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, contact.foot_radius,
+                           -1.5e-3);
+    const Eigen::Quaterniond R(Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.3, 1, 0.2).normalized()));
+    q0.head<4>() << R.w(), R.x(), R.y(), R.z();
+    Eigen::VectorXd qd(fm::kNumJoints);
+    for (int k = 0; k < fm::kNumJoints; ++k) qd[k] = 0.4 * std::sin(1.7 * k + 0.3);
+    u0 = model->make_u({0.2, -0.1, 0.15}, {0.1, 0.05, -0.08}, qd);
+  }
+};
+
+}  // namespace
+
+TEST(NewtonJacobian, MatchesDifferencesOfTheRightHandSide) {
+  const Standing s;
+  fm::Plant plant(*s.model, s.q0, s.u0);
+  Eigen::VectorXd tau(fm::kNumJoints);
+  for (int k = 0; k < fm::kNumJoints; ++k) tau[k] = 5.0 * std::cos(0.9 * k);
+  plant.set_joint_torques(tau);
+  const int nq = s.model->nq(), nu = s.model->nu(), n = nq + nu;
+  Eigen::VectorXd y(n);
+  y << s.q0, s.u0;
+  const Eigen::MatrixXd J = plant.newton_jacobian(y);
+  Eigen::MatrixXd fd(n, n);
+  for (int k = 0; k < n; ++k) {
+    const double h = 1e-7;
+    Eigen::VectorXd yp = y, ym = y;
+    yp[k] += h;
+    ym[k] -= h;
+    fd.col(k) = (plant.state_derivative(yp) - plant.state_derivative(ym)) / (2 * h);
+  }
+  // Kinematic rows: qdot = N(q) u is linear in u and (on the quaternion) in q, so the
+  // differences are exact to round-off (measured < 1e-8).
+  EXPECT_LT((J.topRows(nq) - fd.topRows(nq)).cwiseAbs().maxCoeff(), 1e-7);
+  // Velocity rows with respect to u: contact damping and friction slopes (up to 4e3 N s/m
+  // through M^-1) dominate; the dropped Coriolis terms are O(|u| M). Measured 2.1e-2
+  // relative in this moving state; the bound 5e-2 leaves room for the state's details but
+  // fails if a term (a foot, the friction or actuator slope) is lost or mis-signed.
+  const Eigen::MatrixXd Ju = J.bottomRightCorner(nu, nu), fu = fd.bottomRightCorner(nu, nu);
+  EXPECT_LT((Ju - fu).norm(), 5e-2 * fu.norm()) << (Ju - fu).norm() / fu.norm();
+  // Velocity rows with respect to q: the contact spring (1e5 N/m) dominates; dropped are the
+  // gravity and dM/dq udot slopes, the legs in the air's inertial coupling, and the contact
+  // damping and friction through d(J u)/dq (a yaw turns the feet's velocities: the largest
+  // missing column). Measured 4.7e-2 relative; bound 1e-1. The quaternion's normal direction is not a motion (the
+  // function's N+ ignores it), so only the tangent directions are compared: J_x = J_q N.
+  Eigen::MatrixXd Nq = J.block(0, nq, nq, nu);  // d qdot / du = N
+  const Eigen::MatrixXd Jx = J.bottomLeftCorner(nu, nq) * Nq, fx = fd.bottomLeftCorner(nu, nq) * Nq;
+  EXPECT_LT((Jx - fx).norm(), 1e-1 * fx.norm()) << (Jx - fx).norm() / fx.norm();
+  std::printf("relative errors: u-block %.3g, q-block (tangent) %.3g\n", (Ju - fu).norm() / fu.norm(),
+              (Jx - fx).norm() / fx.norm());
+}
+
+TEST(NewtonJacobian, SameTrajectoryAsDifferenceQuotients) {
+  const Standing s;
+  fm::IntegratorConfig tight;
+  tight.rtol = 1e-9;
+  tight.atol_q = 1e-10;
+  tight.atol_u = 1e-9;
+  fm::IntegratorConfig dq = tight;
+  dq.analytic_jacobian = false;
+  fm::Plant a(*s.model, s.q0, s.u0, tight), b(*s.model, s.q0, s.u0, dq);
+  const Eigen::VectorXd q_ref = s.q0.tail(fm::kNumJoints);
+  for (int i = 1; i <= 200; ++i) {  // 0.2 s of joint PD on the exact state
+    for (fm::Plant* p : {&a, &b}) {
+      const Eigen::VectorXd tau = 300.0 * (q_ref - p->q().tail(fm::kNumJoints)) -
+                                  8.0 * p->u().tail(fm::kNumJoints);
+      p->set_joint_torques(tau);
+      p->advance_to(1e-3 * i);
+    }
+  }
+  // Both converge to the same solution at rtol 1e-9 (measured difference < 1e-8 m or rad).
+  EXPECT_LT((a.q() - b.q()).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT((a.u() - b.u()).cwiseAbs().maxCoeff(), 1e-5);
+  // And without the 37 difference-quotient evaluations per Jacobian (rhs_evals counts them).
+  EXPECT_LT(a.stats().rhs_evals, b.stats().rhs_evals);
+  std::printf("rhs evals: analytic %ld, difference quotients %ld; jacobians %ld / %ld\n",
+              a.stats().rhs_evals, b.stats().rhs_evals, a.stats().jac_evals, b.stats().jac_evals);
+}
+
+TEST(PlantAccelerations, ReducedRouteEqualsSimbodysConstrainedSolution) {
+  // Plant::udot() evaluates the integrator's right-hand side (with rotors the reduced
+  // equations P^T M_ext P udot = P^T (f - C_ext u_ext)); udot_constrained() realizes Simbody's
+  // own solution with the 12 gear multipliers. The same equations solved two ways: equal to
+  // rounding (measured about 1e-13 relative on accelerations of order 10-100).
+  const Standing s;
+  fm::Plant plant(*s.model, s.q0, s.u0);
+  Eigen::VectorXd tau(fm::kNumJoints);
+  for (int k = 0; k < fm::kNumJoints; ++k) tau[k] = 5.0 * std::cos(0.9 * k);
+  plant.set_joint_torques(tau);
+  const Eigen::VectorXd a = plant.udot(), b = plant.udot_constrained();
+  EXPECT_LT((a - b).norm(), 1e-10 * b.norm()) << (a - b).norm() / b.norm();
+}
