@@ -53,6 +53,10 @@ void IntegratorConfig::validate() const {
   if (!(atol_u > 0)) bad("atol_u", atol_u, "must be > 0");
   if (!(max_steps > 0)) bad("max_steps", static_cast<double>(max_steps), "must be > 0");
   if (!(max_step >= 0)) bad("max_step", max_step, "must be >= 0 (0 = no limit)");
+  if (!(lsetup_max_steps > 0))
+    bad("lsetup_max_steps", static_cast<double>(lsetup_max_steps), "must be > 0");
+  if (!(dgamma_lsetup > 0)) bad("dgamma_lsetup", dgamma_lsetup, "must be > 0");
+  if (!(jac_max_steps > 0)) bad("jac_max_steps", static_cast<double>(jac_max_steps), "must be > 0");
 }
 
 IntegrationError::IntegrationError(double t, int flag, const std::string& message)
@@ -138,6 +142,10 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
     D_u_ = Eigen::MatrixXd::Zero(nu_, nu_);
     check(CVodeSetJacFn(cv.mem, cvode_jacobian), "CVodeSetJacFn");
   }
+  check(CVodeSetLSetupFrequency(cv.mem, config_.lsetup_max_steps), "CVodeSetLSetupFrequency");
+  check(CVodeSetDeltaGammaMaxLSetup(cv.mem, config_.dgamma_lsetup),
+        "CVodeSetDeltaGammaMaxLSetup");
+  check(CVodeSetJacEvalFrequency(cv.mem, config_.jac_max_steps), "CVodeSetJacEvalFrequency");
   check(CVodeSetMaxNumSteps(cv.mem, config_.max_steps), "CVodeSetMaxNumSteps");
   if (config_.max_step > 0) check(CVodeSetMaxStep(cv.mem, config_.max_step), "CVodeSetMaxStep");
   if (config_.project_quaternion && !quaternion_q_.empty())

@@ -10,7 +10,12 @@
 //    is 3.5e-4 m).
 // Counters: real_time_factor (wall), cpu_real_time_factor (process CPU time: the machine is
 // shared, so this is the steadier one), steps/rhs/jacobians/error-test failures per sample.
-// FOOTFALL_BENCH_TROT_S sets the trot's simulated duration (default 20 s).
+// FOOTFALL_BENCH_TROT_S sets the trot's simulated duration (default 20 s). For tolerance and
+// LU-reuse studies the runs' (not the references') integrator settings can be overridden:
+// FOOTFALL_BENCH_RTOL, _ATOL_Q, _ATOL_U, _LSETUP (lsetup_max_steps), _DGAMMA (dgamma_lsetup),
+// _JAC (jac_max_steps), _DQ=1 (difference-quotient Jacobian). FOOTFALL_BENCH_FLOOR=1 also
+// runs a second reference (rtol = atol = 1e-9) and prints its distance from the first: the
+// error floor of the chaotic closed loop.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -34,6 +39,23 @@ fm::IntegratorConfig tight() {
   c.atol_q = 1e-8;
   c.atol_u = 1e-8;
   c.restart_at_samples = true;
+  return c;
+}
+
+double env_number(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::stod(v) : fallback;
+}
+
+// The defaults with the FOOTFALL_BENCH_* overrides.
+fm::IntegratorConfig under_test(fm::IntegratorConfig c) {
+  c.rtol = env_number("FOOTFALL_BENCH_RTOL", c.rtol);
+  c.atol_q = env_number("FOOTFALL_BENCH_ATOL_Q", c.atol_q);
+  c.atol_u = env_number("FOOTFALL_BENCH_ATOL_U", c.atol_u);
+  c.lsetup_max_steps = long(env_number("FOOTFALL_BENCH_LSETUP", double(c.lsetup_max_steps)));
+  c.dgamma_lsetup = env_number("FOOTFALL_BENCH_DGAMMA", c.dgamma_lsetup);
+  c.jac_max_steps = long(env_number("FOOTFALL_BENCH_JAC", double(c.jac_max_steps)));
+  if (env_number("FOOTFALL_BENCH_DQ", 0) != 0) c.analytic_jacobian = false;
   return c;
 }
 
@@ -62,6 +84,7 @@ void BM_Stand10s(benchmark::State& state) {
   fs::StandConfig cfg;
   cfg.duration = 10.0;
   cfg.record_q = true;
+  cfg.integrator = under_test(cfg.integrator);
   fs::StandSummary s;
   double cpu = 0;
   for (auto _ : state) {
@@ -111,7 +134,8 @@ const fs::SimulationResult& trot_reference(bool moving) {
 
 void BM_Trot(benchmark::State& state) {
   const bool moving = state.range(0) != 0;
-  const fs::SimulationConfig cfg = trot_config(moving);
+  fs::SimulationConfig cfg = trot_config(moving);
+  cfg.integrator = under_test(cfg.integrator);
   fs::SimulationResult r;
   double cpu = 0;
   for (auto _ : state) {
@@ -135,6 +159,21 @@ void BM_Trot(benchmark::State& state) {
   state.counters["max_trunk_rpy_err_rad"] = err_rpy;
   state.counters["max_foot_z_err_m"] = err_foot;
   state.counters["fell"] = r.locomotion.fell;
+  if (env_number("FOOTFALL_BENCH_FLOOR", 0) != 0) {
+    fs::SimulationConfig c2 = trot_config(moving);
+    c2.integrator = tight();
+    c2.integrator.rtol = c2.integrator.atol_q = c2.integrator.atol_u = 1e-9;
+    const fs::SimulationResult ref2 = fs::run_simulation(c2);
+    double floor_pos = 0, floor_foot = 0;
+    for (size_t k = 0; k < ref2.trace.size() && k < ref.trace.size(); ++k) {
+      floor_pos = std::max(floor_pos, (ref2.trace[k].p_WB - ref.trace[k].p_WB).norm());
+      for (int leg = 0; leg < fs::kNumLegs; ++leg)
+        floor_foot = std::max(floor_foot, std::abs(ref2.trace[k].legs[leg].p_z_true -
+                                                   ref.trace[k].legs[leg].p_z_true));
+    }
+    state.counters["floor_trunk_pos_m"] = floor_pos;
+    state.counters["floor_foot_z_m"] = floor_foot;
+  }
   put_stats(state, r.integrator, long(r.trace.size()));
 }
 BENCHMARK(BM_Trot)->Arg(0)->Arg(1)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);

@@ -95,6 +95,13 @@ struct IntegratorConfig {
   // friction and actuator terms through M^-1) instead of difference quotients of the whole
   // right-hand side (nq + nu = 37 evaluations per Jacobian for the quadruped).
   bool analytic_jacobian = true;
+  // Reuse of the Newton matrix's LU: CVODE refactors I - gamma J after at most
+  // lsetup_max_steps steps, or when gamma changed by more than the fraction dgamma_lsetup
+  // (CVodeSetLSetupFrequency, CVodeSetDeltaGammaMaxLSetup; CVODE's defaults 20 and 0.3), and
+  // evaluates a new J after jac_max_steps steps (CVodeSetJacEvalFrequency, default 51).
+  long lsetup_max_steps = 20;
+  double dgamma_lsetup = 0.3;
+  long jac_max_steps = 51;
   void validate() const;   // throws std::invalid_argument naming the field
 };
 
