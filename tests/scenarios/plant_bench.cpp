@@ -13,9 +13,10 @@
 // FOOTFALL_BENCH_TROT_S sets the trot's simulated duration (default 20 s). For tolerance and
 // LU-reuse studies the runs' (not the references') integrator settings can be overridden:
 // FOOTFALL_BENCH_RTOL, _ATOL_Q, _ATOL_U, _LSETUP (lsetup_max_steps), _DGAMMA (dgamma_lsetup),
-// _JAC (jac_max_steps), _DQ=1 (difference-quotient Jacobian). FOOTFALL_BENCH_FLOOR=1 also
+// _JAC (jac_max_steps), _DQ=1 (difference-quotient Jacobian), _RESTART=1 (restart_at_samples). FOOTFALL_BENCH_FLOOR=1 also
 // runs a second reference (rtol = atol = 1e-9) and prints its distance from the first: the
-// error floor of the chaotic closed loop.
+// error floor of the chaotic closed loop. FOOTFALL_BENCH_NO_REF=1 skips the trot references
+// (speed and CVODE counters only; the errors then read NaN).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -56,6 +57,7 @@ fm::IntegratorConfig under_test(fm::IntegratorConfig c) {
   c.dgamma_lsetup = env_number("FOOTFALL_BENCH_DGAMMA", c.dgamma_lsetup);
   c.jac_max_steps = long(env_number("FOOTFALL_BENCH_JAC", double(c.jac_max_steps)));
   if (env_number("FOOTFALL_BENCH_DQ", 0) != 0) c.analytic_jacobian = false;
+  if (env_number("FOOTFALL_BENCH_RESTART", 0) != 0) c.restart_at_samples = true;
   return c;
 }
 
@@ -144,6 +146,14 @@ void BM_Trot(benchmark::State& state) {
     cpu = cpu_seconds() - c0;
     state.SetIterationTime(r.wall_s);
   }
+  state.counters["fell"] = r.locomotion.fell;
+  state.counters["real_time_factor"] = cfg.duration / r.wall_s;
+  state.counters["cpu_real_time_factor"] = cfg.duration / cpu;
+  put_stats(state, r.integrator, long(r.trace.size()));
+  if (env_number("FOOTFALL_BENCH_NO_REF", 0) != 0) {
+    state.counters["max_trunk_pos_err_m"] = std::nan("");
+    return;
+  }
   const fs::SimulationResult& ref = trot_reference(moving);
   double err_pos = 0, err_rpy = 0, err_foot = 0;
   for (size_t k = 0; k < r.trace.size() && k < ref.trace.size(); ++k) {
@@ -153,12 +163,9 @@ void BM_Trot(benchmark::State& state) {
       err_foot = std::max(err_foot, std::abs(r.trace[k].legs[leg].p_z_true -
                                              ref.trace[k].legs[leg].p_z_true));
   }
-  state.counters["real_time_factor"] = cfg.duration / r.wall_s;
-  state.counters["cpu_real_time_factor"] = cfg.duration / cpu;
   state.counters["max_trunk_pos_err_m"] = err_pos;
   state.counters["max_trunk_rpy_err_rad"] = err_rpy;
   state.counters["max_foot_z_err_m"] = err_foot;
-  state.counters["fell"] = r.locomotion.fell;
   if (env_number("FOOTFALL_BENCH_FLOOR", 0) != 0) {
     fs::SimulationConfig c2 = trot_config(moving);
     c2.integrator = tight();

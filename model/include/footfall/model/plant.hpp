@@ -78,8 +78,17 @@ double actuator_torque(const MotorDesc& motor, double gear_ratio, double tau_cmd
 struct IntegratorConfig {
   // Defaults: the torques jump at every sample (quantized, differenced encoder velocities in
   // the controller), and an atol on u much below the velocity change such a jump causes over
-  // one sample makes BDF cut its step several times per sample. See the plant benchmark
-  // for the resulting trajectory error against a tight-tolerance run.
+  // one sample makes BDF cut its step several times per sample. atol_u chosen by the trot's
+  // trajectory error against a tight reference (tests/scenarios/plant_bench, 3 s trot in
+  // place, max over the run; floor = two tight references: trunk 1.5e-4 m, foot 7.4e-5 m):
+  //   atol_u 1e-2: 1.31 steps, 1.62 RHS per sample; trunk 1.8e-3 m, foot height 1.5e-3 m
+  //   atol_u 3e-3: 1.65 steps, 2.23 RHS;             trunk 8.3e-4 m, foot 8.8e-4 m
+  //   atol_u 1e-3: 3.32 steps, 5.53 RHS;             trunk 3.7e-4 m, foot 2.5e-4 m
+  // Only 1e-3 meets issue #15's 5e-4 m target, but it costs 2.7x on the stand (27k instead
+  // of 10k steps in 10 s) and brings the trot back to the old speed (error-test failures
+  // after every torque jump: 1.6k in 3 s), and it moved step_down/event's worst touchdown
+  // delay to 68 ms (bound 62; 34 ms at 1e-2). So the default stays 1e-2; runs that need the
+  // trajectory accuracy set `integrator: {atol_u: 1e-3}`.
   double rtol = 1e-3;      // relative tolerance [-]
   double atol_q = 1e-5;    // absolute tolerance on q [rad or m]
   double atol_u = 1e-2;    // absolute tolerance on u [rad/s or m/s]
