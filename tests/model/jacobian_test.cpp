@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "footfall/model/contact.hpp"
@@ -50,10 +51,12 @@ void expect_contact_derivatives(const fm::Terrain& ground, const Eigen::Vector3d
   Eigen::Matrix3d K_p, K_v;
   ASSERT_TRUE(fm::foot_contact_derivatives(ground, p, v, w, params, K_p, K_v));
   const Derivs fd = central_differences(ground, p, v, w, params);
-  // Central differences at h = 1e-7 are good to about 1e-7 relative here (measured 1e-9 to
-  // 3e-8 with slopes of 1e5 N/m and 4e3 N s/m); the bound is 10x the worst.
-  EXPECT_LT((K_p - fd.K_p).norm(), 3e-7 * fd.K_p.norm()) << "K_p\n" << K_p << "\nfd\n" << fd.K_p;
-  EXPECT_LT((K_v - fd.K_v).norm(), 3e-7 * fd.K_v.norm()) << "K_v\n" << K_v << "\nfd\n" << fd.K_v;
+  // Measured 5e-12 to 5e-10 relative (the differences' own truncation and round-off with
+  // slopes of 1e5 N/m and 4e3 N s/m); the bound 1e-8 is about 20x the worst.
+  std::printf("contact derivatives, relative to differences: K_p %.2g, K_v %.2g\n",
+              (K_p - fd.K_p).norm() / fd.K_p.norm(), (K_v - fd.K_v).norm() / fd.K_v.norm());
+  EXPECT_LT((K_p - fd.K_p).norm(), 1e-8 * fd.K_p.norm()) << "K_p\n" << K_p << "\nfd\n" << fd.K_p;
+  EXPECT_LT((K_v - fd.K_v).norm(), 1e-8 * fd.K_v.norm()) << "K_v\n" << K_v << "\nfd\n" << fd.K_v;
 }
 
 }  // namespace
@@ -124,8 +127,10 @@ TEST(NewtonJacobian, MatchesDifferencesOfTheRightHandSide) {
     fd.col(k) = (plant.state_derivative(yp) - plant.state_derivative(ym)) / (2 * h);
   }
   // Kinematic rows: qdot = N(q) u is linear in u and (on the quaternion) in q, so the
-  // differences are exact to round-off (measured < 1e-8).
-  EXPECT_LT((J.topRows(nq) - fd.topRows(nq)).cwiseAbs().maxCoeff(), 1e-7);
+  // differences are exact to round-off (measured 5.3e-11; bound about 20x).
+  EXPECT_LT((J.topRows(nq) - fd.topRows(nq)).cwiseAbs().maxCoeff(), 1e-9);
+  std::printf("kinematic rows: max |J - differences| %.2g\n",
+              (J.topRows(nq) - fd.topRows(nq)).cwiseAbs().maxCoeff());
   // Velocity rows with respect to u: contact damping and friction slopes (up to 4e3 N s/m
   // through M^-1) dominate; the dropped Coriolis terms are O(|u| M). Measured 2.1e-2
   // relative in this moving state; the bound 5e-2 leaves room for the state's details but
@@ -162,7 +167,10 @@ TEST(NewtonJacobian, SameTrajectoryAsDifferenceQuotients) {
       p->advance_to(1e-3 * i);
     }
   }
-  // Both converge to the same solution at rtol 1e-9 (measured difference < 1e-8 m or rad).
+  // Both converge to the same solution at rtol 1e-9 (measured 4.5e-9 on q, 3e-7 on u; bounds
+  // about 20x and 30x).
+  std::printf("analytic vs difference-quotient Jacobian: max |dq| %.2g, max |du| %.2g\n",
+              (a.q() - b.q()).cwiseAbs().maxCoeff(), (a.u() - b.u()).cwiseAbs().maxCoeff());
   EXPECT_LT((a.q() - b.q()).cwiseAbs().maxCoeff(), 1e-7);
   EXPECT_LT((a.u() - b.u()).cwiseAbs().maxCoeff(), 1e-5);
   // And without the 37 difference-quotient evaluations per Jacobian (rhs_evals counts them).
@@ -175,12 +183,15 @@ TEST(PlantAccelerations, ReducedRouteEqualsSimbodysConstrainedSolution) {
   // Plant::udot() evaluates the integrator's right-hand side (with rotors the reduced
   // equations P^T M_ext P udot = P^T (f - C_ext u_ext)); udot_constrained() realizes Simbody's
   // own solution with the 12 gear multipliers. The same equations solved two ways: equal to
-  // rounding (measured about 1e-13 relative on accelerations of order 10-100).
+  // rounding (measured 5.9e-16 relative, |udot| 8.7e3 in this penetrating, moving state; the
+  // bound 1e-12 leaves room for the two routes' different operation orders).
   const Standing s;
   fm::Plant plant(*s.model, s.q0, s.u0);
   Eigen::VectorXd tau(fm::kNumJoints);
   for (int k = 0; k < fm::kNumJoints; ++k) tau[k] = 5.0 * std::cos(0.9 * k);
   plant.set_joint_torques(tau);
   const Eigen::VectorXd a = plant.udot(), b = plant.udot_constrained();
-  EXPECT_LT((a - b).norm(), 1e-10 * b.norm()) << (a - b).norm() / b.norm();
+  std::printf("udot routes: relative difference %.2g (|udot| %.3g)\n", (a - b).norm() / b.norm(),
+              b.norm());
+  EXPECT_LT((a - b).norm(), 1e-12 * b.norm()) << (a - b).norm() / b.norm();
 }
