@@ -78,8 +78,17 @@ double actuator_torque(const MotorDesc& motor, double gear_ratio, double tau_cmd
 struct IntegratorConfig {
   // Defaults: the torques jump at every sample (quantized, differenced encoder velocities in
   // the controller), and an atol on u much below the velocity change such a jump causes over
-  // one sample makes BDF cut its step several times per sample. See the plant benchmark
-  // for the resulting trajectory error against a tight-tolerance run.
+  // one sample makes BDF cut its step several times per sample. atol_u chosen by the trot's
+  // trajectory error against a tight reference (tests/scenarios/plant_bench, 3 s trot in
+  // place, max over the run; floor = two tight references: trunk 1.5e-4 m, foot 7.4e-5 m):
+  //   atol_u 1e-2: 1.31 steps, 1.62 RHS per sample; trunk 1.8e-3 m, foot height 1.5e-3 m
+  //   atol_u 3e-3: 1.65 steps, 2.23 RHS;             trunk 8.3e-4 m, foot 8.8e-4 m
+  //   atol_u 1e-3: 3.32 steps, 5.53 RHS;             trunk 3.7e-4 m, foot 2.5e-4 m
+  // Only 1e-3 meets issue #15's 5e-4 m target, but it costs 2.7x on the stand (27k instead
+  // of 10k steps in 10 s) and brings the trot back to the old speed (error-test failures
+  // after every torque jump: 1.6k in 3 s), and it moved step_down/event's worst touchdown
+  // delay to 68 ms (bound 62; 34 ms at 1e-2). So the default stays 1e-2; runs that need the
+  // trajectory accuracy set `integrator: {atol_u: 1e-3}`.
   double rtol = 1e-3;      // relative tolerance [-]
   double atol_q = 1e-5;    // absolute tolerance on q [rad or m]
   double atol_u = 1e-2;    // absolute tolerance on u [rad/s or m/s]
@@ -91,6 +100,17 @@ struct IntegratorConfig {
   // repeatedly. Restarting handles the jump exactly, at the cost of a new Jacobian per
   // sample (several times slower): for tight-tolerance reference runs.
   bool restart_at_samples = false;
+  // Give CVODE a Jacobian function (sim_integrator.hpp: exact kinematic rows, contact,
+  // friction and actuator terms through M^-1) instead of difference quotients of the whole
+  // right-hand side (nq + nu = 37 evaluations per Jacobian for the quadruped).
+  bool analytic_jacobian = true;
+  // Reuse of the Newton matrix's LU: CVODE refactors I - gamma J after at most
+  // lsetup_max_steps steps, or when gamma changed by more than the fraction dgamma_lsetup
+  // (CVodeSetLSetupFrequency, CVodeSetDeltaGammaMaxLSetup; CVODE's defaults 20 and 0.3), and
+  // evaluates a new J after jac_max_steps steps (CVodeSetJacEvalFrequency, default 51).
+  long lsetup_max_steps = 20;
+  double dgamma_lsetup = 0.3;
+  long jac_max_steps = 51;
   void validate() const;   // throws std::invalid_argument naming the field
 };
 
@@ -107,6 +127,8 @@ class IntegrationError : public std::runtime_error {
 };
 
 struct IntegratorStats {
+  // rhs_evals includes those spent on difference-quotient Jacobians (none with
+  // IntegratorConfig::analytic_jacobian).
   long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_fails = 0, nonlinear_fails = 0;
 };
 
@@ -181,8 +203,12 @@ class Plant {
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& u() const { return u_; }
   // Generalized accelerations at the current sample with the current torques (computed on
-  // demand: one extra dynamics evaluation).
+  // demand: one extra right-hand side of the integrator, i.e. the reduced equations with
+  // rotors).
   Eigen::VectorXd udot() const;
+  // The same from Simbody's own constrained solution (realize to Acceleration: with rotors its
+  // 12 gear multipliers, several times the cost); for tests cross-checking the two routes.
+  Eigen::VectorXd udot_constrained() const;
   const Eigen::VectorXd& joint_torques() const { return tau_; }  // the commands
   // The torque the actuators apply at the current sample: actuator_torque() of the command at
   // the current joint rates for joints with a motor (ModelOptions::actuator), the command
@@ -201,6 +227,11 @@ class Plant {
   std::array<Eigen::Vector3d, kNumLegs> foot_positions() const;
   IntegratorStats stats() const;
   const RobotModel& model() const { return model_; }
+  // The integrator's view at y = [q; u] (nq + nu) with the held torques, for tests: the
+  // right-hand side [qdot; udot] and the Jacobian function's J (sim_integrator.hpp; throws
+  // std::logic_error when the model has none). Use a y near the current sample.
+  Eigen::VectorXd state_derivative(const Eigen::VectorXd& y) const;
+  Eigen::MatrixXd newton_jacobian(const Eigen::VectorXd& y) const;
 
  private:
   void pull();
