@@ -79,32 +79,3 @@ TEST(Plots, RendersNonEmptyPngs) {
   fsys::remove_all(dir);
 }
 
-// Figures of one scenario file (timed and event runs), for looking at them:
-//   FOOTFALL_PLOT_SCENARIO=scenarios/suite/foot_bounce.yaml FOOTFALL_PLOT_OUT=/tmp/figs
-//   scenarios_plots_test --gtest_also_run_disabled_tests --gtest_filter='*RenderScenario*'
-TEST(Plots, DISABLED_RenderScenario) {
-  const char* file = std::getenv("FOOTFALL_PLOT_SCENARIO");
-  const char* out = std::getenv("FOOTFALL_PLOT_OUT");
-  if (!file || !out) GTEST_SKIP() << "set FOOTFALL_PLOT_SCENARIO and FOOTFALL_PLOT_OUT";
-  const fs::ScenarioFile sc = fs::load_scenario_file(file);
-  fsys::create_directories(out);
-  std::string csv[2];
-  int i = 0;
-  for (auto mode : {footfall::control::ControlMode::kTimed, footfall::control::ControlMode::kEventBased}) {
-    const fs::SimulationResult r = fs::run_simulation(sc.config_for(mode));
-    csv[i] = (fsys::path(out) / (sc.name + (i ? ".event.csv" : ".timed.csv"))).string();
-    fs::write_trace_csv(r, csv[i]);
-    std::printf("%s: accuracy %.4f, fell %d\n", csv[i].c_str(), r.detection.accuracy, r.locomotion.fell);
-    ++i;
-  }
-  fs::PlotOptions o;
-  o.t_start = sc.config.settle;
-  if (const char* leg = std::getenv("FOOTFALL_PLOT_LEG")) o.leg = std::atoi(leg);
-  for (const auto& f : fs::render_plots(csv[0], (fsys::path(out) / "timed").string(), o))
-    std::printf("wrote %s\n", f.c_str());
-  for (const auto& f : fs::render_plots(csv[1], (fsys::path(out) / "event").string(), o))
-    std::printf("wrote %s\n", f.c_str());
-  std::printf("wrote %s\n", fs::render_comparison_plot(csv[0], csv[1],
-                                                       (fsys::path(out) / "timed_vs_event.png").string(), o)
-                                .c_str());
-}
