@@ -76,6 +76,15 @@ Eigen::Matrix<double, 6, 1> BalanceController::desired_wrench(const TrunkState& 
   return b;
 }
 
+double BalanceController::upper_bound(double fz_upper) const {
+  return std::isfinite(fz_upper) ? std::clamp(fz_upper, params_.fz_min, params_.fz_max)
+                                 : params_.fz_max;
+}
+
+double BalanceController::lower_bound(double fz_lower, double upper) const {
+  return std::isfinite(fz_lower) ? std::clamp(fz_lower, params_.fz_min, upper) : params_.fz_min;
+}
+
 const BalanceResult& BalanceController::update(const TrunkState& trunk,
                                                const BalanceTarget& target,
                                                const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
@@ -90,6 +99,17 @@ const BalanceResult& BalanceController::update(const TrunkState& trunk,
                                                const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
                                                const std::array<bool, kNumLegs>& use,
                                                const std::array<double, kNumLegs>& fz_upper) {
+  std::array<double, kNumLegs> fz_lower;
+  fz_lower.fill(params_.fz_min);
+  return update(trunk, target, p_WF, use, fz_upper, fz_lower);
+}
+
+const BalanceResult& BalanceController::update(const TrunkState& trunk,
+                                               const BalanceTarget& target,
+                                               const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
+                                               const std::array<bool, kNumLegs>& use,
+                                               const std::array<double, kNumLegs>& fz_upper,
+                                               const std::array<double, kNumLegs>& fz_lower) {
   const auto& P = params_;
   BalanceResult& out = result_;
   for (auto& f : out.f_W) f.setZero();
@@ -153,10 +173,8 @@ const BalanceResult& BalanceController::update(const TrunkState& trunk,
     C(r + 3, col + 1) = 1;  C(r + 3, col + 2) = P.mu;
     C(r + 4, col + 2) = 1;   // fz >= fz_min
     C(r + 5, col + 2) = -1;  // -fz >= -fz_max
-    const double up = std::isfinite(fz_upper[legs[j]])
-                          ? std::clamp(fz_upper[legs[j]], P.fz_min, P.fz_max)
-                          : P.fz_max;
-    c.segment<6>(r) << 0, 0, 0, 0, P.fz_min, -up;
+    const double up = upper_bound(fz_upper[legs[j]]);
+    c.segment<6>(r) << 0, 0, 0, 0, lower_bound(fz_lower[legs[j]], up), -up;
   }
   out.status = qp_.solve(H, g, E_.leftCols(n), e_, C, c);
   out.qp_iterations = qp_.iterations();
@@ -165,8 +183,8 @@ const BalanceResult& BalanceController::update(const TrunkState& trunk,
   used_prev_.fill(false);
   for (int j = 0; j < k; ++j) {
     const int i = legs[j];
-    const double fz_fb_i =
-        std::isfinite(fz_upper[i]) ? std::min(fz_fb, std::max(fz_upper[i], P.fz_min)) : fz_fb;
+    const double up = upper_bound(fz_upper[i]);
+    const double fz_fb_i = std::clamp(fz_fb, lower_bound(fz_lower[i], up), up);
     out.f_W[i] = ok ? Eigen::Vector3d(qp_.x().segment<3>(3 * j)) : Eigen::Vector3d(0, 0, fz_fb_i);
     f_prev_[i] = out.f_W[i];
     used_prev_[i] = true;

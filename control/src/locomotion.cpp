@@ -81,6 +81,8 @@ void ControllerParams::validate() const {
   require(std::isfinite(max_accel) && max_accel > 0, "max_accel must be > 0 m/s^2");
   require(std::isfinite(unload_fraction) && unload_fraction >= 0 && unload_fraction <= 0.5,
           "unload_fraction must be in [0, 0.5]");
+  require(std::isfinite(stance_fz_min) && stance_fz_min >= 0 && stance_fz_min < balance.fz_max,
+          "stance_fz_min must be in [0, balance.fz_max) N");
   require(std::isfinite(max_yaw_accel) && max_yaw_accel > 0, "max_yaw_accel must be > 0 rad/s^2");
   require(effort_limit.allFinite() && (effort_limit.array() > 0).all(),
           "effort_limit must be > 0 N m");
@@ -311,7 +313,12 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
     if (a == LegAction::kSwing && (fell || (prev != LegAction::kSwing && prev != LegAction::kHold)))
       L.p0_W = in.p_WF[i];  // a new swing starts here (a fleeting early contact resumes it)
     if (a == LegAction::kHold && (!L.started || prev != LegAction::kHold)) {
+      // Hold where the foot is; a swinging foot keeps the swing's last height set-point when
+      // that is below it (the surface stopped the foot short of it), so the downward push the
+      // swing had on the contact carries on instead of dropping to zero at the switch.
       L.anchor_W = in.p_WF[i];
+      if (P.event.hold_swing_setpoint && prev == LegAction::kSwing && L.started)
+        L.anchor_W.z() = std::min(L.anchor_W.z(), L.p_des_prev.z());
       L.t_anchor_s = in.t_s;
     }
     if (a == LegAction::kExtend && (!L.started || prev != LegAction::kExtend)) {
@@ -350,8 +357,13 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
 
   // 3. Stance legs: QP balance, unloading the legs the schedule is about to lift.
   std::array<double, kNumLegs> fz_upper{};
-  for (int i = 0; i < kNumLegs; ++i) fz_upper[i] = unload_bound(i, out.gait.legs[i], use[i]);
-  const BalanceResult& bal = balance_.update(in.trunk, target, in.p_WF, use, fz_upper);
+  std::array<double, kNumLegs> fz_lower{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    fz_upper[i] = unload_bound(i, out.gait.legs[i], use[i]);
+    // A stance foot carries at least stance_fz_min, except that it unloads with the ramp.
+    fz_lower[i] = std::min(P.stance_fz_min, fz_upper[i]);
+  }
+  const BalanceResult& bal = balance_.update(in.trunk, target, in.p_WF, use, fz_upper, fz_lower);
   out.qp_status = bal.status;
   out.qp_fallback = bal.fallback;
   out.num_balance_legs = bal.num_feet;
@@ -465,6 +477,7 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
       }
     }
     L.v_des_prev = L.action == LegAction::kSwing ? out.v_des_WF[i] : Eigen::Vector3d::Zero();
+    L.p_des_prev = out.p_des_WF[i];
     for (int j = 0; j < 3; ++j) {
       double t = std::isfinite(tau_i[j]) ? tau_i[j] : 0.0;
       const double lim_j = P.effort_limit[j];

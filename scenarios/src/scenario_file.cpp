@@ -685,6 +685,7 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
   number(m, "max_yaw_accel", c.max_yaw_accel, lopen(0, 100), "rad/s^2");
   // Stance unloading before a scheduled lift-off (control/locomotion.hpp).
   number(m, "unload_fraction", c.unload_fraction, closed(0, 0.5));
+  number(m, "stance_fz_min", c.stance_fz_min, closed(0, 1e4), "N");
   if (const YAML::Node* n = m.get("swing")) {
     Map s(ctx, *n, "controller.swing");
     number(s, "apex_height", c.swing.apex_height, closed(0, 0.4), "m");

@@ -14,11 +14,12 @@
 // 2. Distribution over the k balance feet (x = [f_1; ...; f_k], 3k):
 //      A = [ I_3 ... I_3 ; [r_1]x ... [r_k]x ],  r_i = p_WF_i - p_WCom
 //      minimize (A x - b)^T S (A x - b) + alpha |x|^2 + beta |x - x_prev|^2
-//      subject to, per foot: fz_min <= f_z <= fz_max_i and the 4-face friction pyramid
+//      subject to, per foot: fz_min_i <= f_z <= fz_max_i and the 4-face friction pyramid
 //                 |f_x| <= mu f_z, |f_y| <= mu f_z  (World axes: flat-ground normal e_z).
 //    x_prev is the previous tick's solution (0 for a foot that just joined). fz_max_i is
 //    fz_max unless the caller lowers it for foot i (unloading before a scheduled lift-off,
-//    locomotion.hpp), clamped to [fz_min, fz_max].
+//    locomotion.hpp), clamped to [fz_min, fz_max]; fz_min_i is fz_min unless the caller raises
+//    it for foot i (a stance foot's minimum load, locomotion.hpp), clamped to [fz_min, fz_max_i].
 // 3. Fallback (documented; the QP is always feasible for valid params since f = (0, 0, fz_min)
 //    satisfies every constraint, so this covers numerical failure only): each foot gets
 //    (0, 0, clamp(m g / k, fz_min, fz_max)). Non-finite inputs give zero forces. Never NaN.
@@ -97,6 +98,13 @@ class BalanceController {
                               const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
                               const std::array<bool, kNumLegs>& use,
                               const std::array<double, kNumLegs>& fz_upper);
+  // And a per-foot normal-force lower bound fz_lower[i] [N] (clamped to [fz_min, the foot's
+  // upper bound], so the QP stays feasible: f = (0, 0, lower) meets every constraint).
+  const BalanceResult& update(const TrunkState& trunk, const BalanceTarget& target,
+                              const std::array<Eigen::Vector3d, kNumLegs>& p_WF,
+                              const std::array<bool, kNumLegs>& use,
+                              const std::array<double, kNumLegs>& fz_upper,
+                              const std::array<double, kNumLegs>& fz_lower);
   void reset();
   const BalanceParams& params() const { return params_; }
   const BalanceResult& result() const { return result_; }
@@ -105,6 +113,8 @@ class BalanceController {
                                              const BalanceTarget& target) const;
 
  private:
+  double upper_bound(double fz_upper) const;                 // [fz_min, fz_max]
+  double lower_bound(double fz_lower, double upper) const;   // [fz_min, upper]
   BalanceParams params_;
   DenseQp qp_;
   BalanceResult result_;

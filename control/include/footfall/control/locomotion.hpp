@@ -110,6 +110,9 @@ struct SwingParams {
 
 struct EventParams {
   ImpedanceGains hold_gains;    // kHold: impedance to the held point
+  // kHold entered from the swing: hold at the swing's last height set-point when it is below
+  // the foot (see locomotion.cpp); false: at the foot point.
+  bool hold_swing_setpoint = true;
   double extend_speed = 1.0;    // kExtend: descent speed [m/s], > 0 (a 10 cm drop in 0.1 s)
   double max_extend = 0.2;      // kExtend: deepest target below the anchor [m], > 0
   // Collision reflex and obstacle memory (see the header comment).
@@ -156,6 +159,11 @@ struct ControllerParams {
   // 0.1 (40 ms of a 0.4 s stance): the best event-mode accuracy, within 0.03 points of the best
   // timed one; beyond it the detector reports the lift-off before it happens.
   double unload_fraction = 0.1;
+  // Minimum normal force of a balance leg outside its unloading ramp [N], [0, fz_max): the
+  // QP's lower bound is min(stance_fz_min, the leg's upper bound), so the ramp still takes the
+  // leg down to balance.fz_min at the scheduled lift-off. Values below balance.fz_min change
+  // nothing.
+  double stance_fz_min = 30.0;
   // Per-joint |tau| limit (abad, hip, knee), the URDF effort limits [N m], > 0.
   Eigen::Vector3d effort_limit = Eigen::Vector3d(208.542, 208.542, 240.6);
   void validate() const;  // throws std::invalid_argument naming the parameter
@@ -237,6 +245,7 @@ class LocomotionController {
     Eigen::Vector3d foothold_W = Eigen::Vector3d::Zero();
     double ground_z = 0.0;  // last stance foot height
     Eigen::Vector3d v_des_prev = Eigen::Vector3d::Zero();  // last tick's swing velocity
+    Eigen::Vector3d p_des_prev = Eigen::Vector3d::Zero();  // last tick's set-point [m]
     bool climb = false;      // this swing: climb shape (latched)
     double climb_z = 0.0;    // its apex height (World) [m]
     double climb_land_z = 0.0;  // its touchdown height guess (World) [m]
