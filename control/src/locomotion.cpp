@@ -50,6 +50,7 @@ void SwingParams::validate() const {
 
 void EventParams::validate() const {
   validate_gains(hold_gains, "event.hold_gains");
+  require(std::isfinite(hold_press) && hold_press >= 0, "event.hold_press must be >= 0 N");
   require(std::isfinite(extend_speed) && extend_speed > 0, "event.extend_speed must be > 0 m/s");
   require(std::isfinite(max_extend) && max_extend > 0, "event.max_extend must be > 0 m");
   require(std::isfinite(collision_slope) && collision_slope >= 0,
@@ -313,12 +314,7 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
     if (a == LegAction::kSwing && (fell || (prev != LegAction::kSwing && prev != LegAction::kHold)))
       L.p0_W = in.p_WF[i];  // a new swing starts here (a fleeting early contact resumes it)
     if (a == LegAction::kHold && (!L.started || prev != LegAction::kHold)) {
-      // Hold where the foot is; a swinging foot keeps the swing's last height set-point when
-      // that is below it (the surface stopped the foot short of it), so the downward push the
-      // swing had on the contact carries on instead of dropping to zero at the switch.
       L.anchor_W = in.p_WF[i];
-      if (P.event.hold_swing_setpoint && prev == LegAction::kSwing && L.started)
-        L.anchor_W.z() = std::min(L.anchor_W.z(), L.p_des_prev.z());
       L.t_anchor_s = in.t_s;
     }
     if (a == LegAction::kExtend && (!L.started || prev != LegAction::kExtend)) {
@@ -459,8 +455,14 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
       case LegAction::kHold: {
         out.p_des_WF[i] = L.anchor_W;
         out.v_des_WF[i].setZero();
+        // A detected contact (EarlyContact, Touchdown) is pressed down with the stance
+        // minimum, the load the QP gives it once it balances; a foot that found nothing
+        // (ContactTimeout) is only held.
+        const bool touching = in.leg_mode[i] == LegMode::kEarlyContact ||
+                              in.leg_mode[i] == LegMode::kTouchdown;
+        const Eigen::Vector3d f_press(0, 0, touching ? -P.event.hold_press : 0.0);
         out.f_W[i] = impedance_force(P.event.hold_gains, L.anchor_W, Eigen::Vector3d::Zero(),
-                                     in.p_WF[i], v_WF, Eigen::Vector3d::Zero());
+                                     in.p_WF[i], v_WF, f_press);
         tau_i = J.transpose() * out.f_W[i] + in.tau_gravity.segment<3>(3 * i);
         break;
       }
@@ -477,7 +479,6 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
       }
     }
     L.v_des_prev = L.action == LegAction::kSwing ? out.v_des_WF[i] : Eigen::Vector3d::Zero();
-    L.p_des_prev = out.p_des_WF[i];
     for (int j = 0; j < 3; ++j) {
       double t = std::isfinite(tau_i[j]) ? tau_i[j] : 0.0;
       const double lim_j = P.effort_limit[j];

@@ -703,6 +703,7 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
     number(e, "max_extend", c.event.max_extend, lopen(0, 1), "m");
     vector3(e, "hold_kp", c.event.hold_gains.kp, closed(0, 1e5), "N/m");
     vector3(e, "hold_kd", c.event.hold_gains.kd, closed(0, 1e4), "N s/m");
+    number(e, "hold_press", c.event.hold_press, closed(0, 1e4), "N");
     e.done();
   }
   if (const YAML::Node* n = m.get("balance")) {

@@ -110,9 +110,9 @@ struct SwingParams {
 
 struct EventParams {
   ImpedanceGains hold_gains;    // kHold: impedance to the held point
-  // kHold entered from the swing: hold at the swing's last height set-point when it is below
-  // the foot (see locomotion.cpp); false: at the foot point.
-  bool hold_swing_setpoint = true;
+  // kHold on a detected contact (EarlyContact, Touchdown): the foot is also pressed down with
+  // this force [N], >= 0 (ContactTimeout, nothing found: no press).
+  double hold_press = 30.0;
   double extend_speed = 1.0;    // kExtend: descent speed [m/s], > 0 (a 10 cm drop in 0.1 s)
   double max_extend = 0.2;      // kExtend: deepest target below the anchor [m], > 0
   // Collision reflex and obstacle memory (see the header comment).
@@ -245,7 +245,6 @@ class LocomotionController {
     Eigen::Vector3d foothold_W = Eigen::Vector3d::Zero();
     double ground_z = 0.0;  // last stance foot height
     Eigen::Vector3d v_des_prev = Eigen::Vector3d::Zero();  // last tick's swing velocity
-    Eigen::Vector3d p_des_prev = Eigen::Vector3d::Zero();  // last tick's set-point [m]
     bool climb = false;      // this swing: climb shape (latched)
     double climb_z = 0.0;    // its apex height (World) [m]
     double climb_land_z = 0.0;  // its touchdown height guess (World) [m]
