@@ -44,18 +44,18 @@ expect:
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.17   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9888, paper window 0.9858; touchdown delay mean 2.8 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 3.6 ms, p95 9 ms; missed 2, false 2, bounces 4; roll 1.55 deg, pitch 1.10 deg;
-    # settled-swing RMS continuous/discrete 8.52/8.62 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.199 m/s
+    # measured: accuracy 0.9891, paper window 0.9866; touchdown delay mean 2.8 ms, p95 3 ms, max 4 ms;
+    # lift-off delay mean 3.1 ms, p95 6 ms; missed 2, false 0, bounces 2; roll 1.48 deg, pitch 1.10 deg;
+    # settled-swing RMS continuous/discrete 8.50/8.59 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.199 m/s
     falls: 0
-    accuracy_min: 0.978
-    paper_accuracy_min: 0.975
+    accuracy_min: 0.979
+    paper_accuracy_min: 0.976
     touchdown_delay_mean_max_ms: 7
     touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 8
-    liftoff_delay_p95_max_ms: 14
+    liftoff_delay_p95_max_ms: 11
     missed_max: 4
-    false_detections_max: 7
+    false_detections_max: 5
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10

@@ -42,16 +42,16 @@ expect:
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9830, paper window 0.9953; touchdown delay mean 1.8 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.6 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.81 deg, pitch 0.87 deg;
-    # settled-swing RMS continuous/discrete 9.43/9.83 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
+    # measured: accuracy 0.9826, paper window 0.9953; touchdown delay mean 1.8 ms, p95 2 ms, max 3 ms;
+    # lift-off delay mean 6.8 ms, p95 10 ms; missed 0, false 1, bounces 0; roll 0.80 deg, pitch 0.91 deg;
+    # settled-swing RMS continuous/discrete 9.48/9.87 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
     falls: 0
-    accuracy_min: 0.973
+    accuracy_min: 0.972
     paper_accuracy_min: 0.985
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 14
+    liftoff_delay_p95_max_ms: 15
     missed_max: 2
     false_detections_max: 6
     roll_max_deg: 3

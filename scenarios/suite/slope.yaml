@@ -22,9 +22,9 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9804, paper window 0.9945; touchdown delay mean 2.2 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 7.6 ms, p95 10 ms; missed 0, false 1, bounces 0; roll 3.52 deg, pitch 0.76 deg;
-    # settled-swing RMS continuous/discrete 8.99/9.12 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.298 m/s
+    # measured: accuracy 0.9801, paper window 0.9943; touchdown delay mean 2.3 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 7.7 ms, p95 10 ms; missed 0, false 1, bounces 0; roll 0.40 deg, pitch 0.53 deg;
+    # settled-swing RMS continuous/discrete 8.95/9.09 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.297 m/s
     falls: 0
     accuracy_min: 0.97
     paper_accuracy_min: 0.984
@@ -34,25 +34,25 @@ expect:
     liftoff_delay_p95_max_ms: 15
     missed_max: 2
     false_detections_max: 6
-    roll_max_deg: 6
+    roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10.5
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.26   # 90 % of the measured mean speed
   event:
     # measured: accuracy 0.9806, paper window 0.9946; touchdown delay mean 2.1 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 7.6 ms, p95 9 ms; missed 0, false 0, bounces 0; roll 1.33 deg, pitch 0.58 deg;
-    # settled-swing RMS continuous/discrete 8.95/9.09 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.301 m/s
+    # lift-off delay mean 7.5 ms, p95 10 ms; missed 0, false 2, bounces 0; roll 1.69 deg, pitch 0.61 deg;
+    # settled-swing RMS continuous/discrete 9.00/9.14 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.303 m/s
     falls: 0
     accuracy_min: 0.97
     paper_accuracy_min: 0.984
     touchdown_delay_mean_max_ms: 7
     touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 12
-    liftoff_delay_p95_max_ms: 14
+    liftoff_delay_p95_max_ms: 15
     missed_max: 2
-    false_detections_max: 5
-    roll_max_deg: 3
+    false_detections_max: 7
+    roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10.5
     settled_swing_rms_ratio_min: 0.85

@@ -42,18 +42,18 @@ expect:
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9826, paper window 0.9940; touchdown delay mean 1.6 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.3 ms, p95 8 ms; missed 0, false 1, bounces 0; roll 0.96 deg, pitch 1.19 deg;
-    # settled-swing RMS continuous/discrete 10.09/10.56 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.304 m/s
+    # measured: accuracy 0.9828, paper window 0.9942; touchdown delay mean 1.7 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.2 ms, p95 8 ms; missed 0, false 2, bounces 0; roll 0.99 deg, pitch 1.19 deg;
+    # settled-swing RMS continuous/discrete 10.03/10.50 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.303 m/s
     falls: 0
     accuracy_min: 0.972
-    paper_accuracy_min: 0.983
+    paper_accuracy_min: 0.984
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 13
     missed_max: 2
-    false_detections_max: 6
+    false_detections_max: 7
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 12

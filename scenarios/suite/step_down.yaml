@@ -22,38 +22,38 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9801, paper window 0.9904; touchdown delay mean 0.5 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 6.4 ms, p95 9 ms; missed 0, false 1, bounces 2; roll 2.00 deg, pitch 1.64 deg;
-    # settled-swing RMS continuous/discrete 8.96/9.13 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.310 m/s
+    # measured: accuracy 0.9807, paper window 0.9912; touchdown delay mean 0.4 ms, p95 2 ms, max 3 ms;
+    # lift-off delay mean 6.4 ms, p95 9 ms; missed 0, false 3, bounces 2; roll 2.01 deg, pitch 1.62 deg;
+    # settled-swing RMS continuous/discrete 8.95/9.12 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.310 m/s
     falls: 0
     accuracy_min: 0.97
-    paper_accuracy_min: 0.98
+    paper_accuracy_min: 0.981
     touchdown_delay_mean_max_ms: 5
-    touchdown_delay_p95_max_ms: 8
+    touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 14
     missed_max: 2
-    false_detections_max: 6
+    false_detections_max: 8
     roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10.5
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9605, paper window 0.9642; touchdown delay mean 3.1 ms, p95 6 ms, max 31 ms;
-    # lift-off delay mean 6.3 ms, p95 11 ms; missed 2, false 3, bounces 13; roll 5.57 deg, pitch 5.89 deg;
-    # settled-swing RMS continuous/discrete 9.10/9.29 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.311 m/s
+    # measured: accuracy 0.9722, paper window 0.9783; touchdown delay mean 5.5 ms, p95 4 ms, max 92 ms;
+    # lift-off delay mean 6.5 ms, p95 12 ms; missed 1, false 6, bounces 7; roll 6.42 deg, pitch 5.63 deg;
+    # settled-swing RMS continuous/discrete 9.05/9.24 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.318 m/s
     falls: 0
-    accuracy_min: 0.95
-    paper_accuracy_min: 0.954
-    touchdown_delay_mean_max_ms: 8
-    touchdown_delay_p95_max_ms: 11
+    accuracy_min: 0.962
+    paper_accuracy_min: 0.968
+    touchdown_delay_mean_max_ms: 10
+    touchdown_delay_p95_max_ms: 9
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 17
-    missed_max: 4
-    false_detections_max: 8
-    roll_max_deg: 9
-    pitch_max_deg: 10
+    liftoff_delay_p95_max_ms: 18
+    missed_max: 3
+    false_detections_max: 11
+    roll_max_deg: 11
+    pitch_max_deg: 9
     settled_swing_rms_discrete_max_N: 10.5
     settled_swing_rms_ratio_min: 0.85
-    vx_min_m_s: 0.27   # 90 % of the measured mean speed
+    vx_min_m_s: 0.28   # 90 % of the measured mean speed

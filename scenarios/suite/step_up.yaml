@@ -41,20 +41,20 @@ expect:
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9685, paper window 0.9760; touchdown delay mean 2.0 ms, p95 5 ms, max 7 ms;
-    # lift-off delay mean 7.6 ms, p95 12 ms; missed 0, false 1, bounces 7; roll 3.33 deg, pitch 3.65 deg;
-    # settled-swing RMS continuous/discrete 10.30/10.77 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.298 m/s
+    # measured: accuracy 0.9768, paper window 0.9853; touchdown delay mean 4.3 ms, p95 3 ms, max 102 ms;
+    # lift-off delay mean 6.9 ms, p95 12 ms; missed 0, false 6, bounces 3; roll 3.72 deg, pitch 4.14 deg;
+    # settled-swing RMS continuous/discrete 10.26/10.72 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.296 m/s
     falls: 0
-    accuracy_min: 0.958
-    paper_accuracy_min: 0.965
-    touchdown_delay_mean_max_ms: 6
-    touchdown_delay_p95_max_ms: 10
-    liftoff_delay_mean_max_ms: 12
+    accuracy_min: 0.966
+    paper_accuracy_min: 0.975
+    touchdown_delay_mean_max_ms: 9
+    touchdown_delay_p95_max_ms: 8
+    liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 18
     missed_max: 2
-    false_detections_max: 6
-    roll_max_deg: 6
-    pitch_max_deg: 6
+    false_detections_max: 11
+    roll_max_deg: 7
+    pitch_max_deg: 7
     settled_swing_rms_discrete_max_N: 12
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.26   # 90 % of the measured mean speed

@@ -45,16 +45,16 @@ expect:
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9786, paper window 0.9886; touchdown delay mean 1.9 ms, p95 2 ms, max 3 ms;
-    # lift-off delay mean 6.6 ms, p95 11 ms; missed 0, false 0, bounces 2; roll 2.28 deg, pitch 2.06 deg;
-    # settled-swing RMS continuous/discrete 9.53/9.93 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
+    # measured: accuracy 0.9804, paper window 0.9913; touchdown delay mean 1.9 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.6 ms, p95 10 ms; missed 0, false 0, bounces 2; roll 2.25 deg, pitch 2.06 deg;
+    # settled-swing RMS continuous/discrete 9.51/9.90 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.203 m/s
     falls: 0
-    accuracy_min: 0.968
-    paper_accuracy_min: 0.978
+    accuracy_min: 0.97
+    paper_accuracy_min: 0.981
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 17
+    liftoff_delay_p95_max_ms: 15
     missed_max: 2
     false_detections_max: 5
     roll_max_deg: 4

@@ -90,6 +90,39 @@ TEST(Balance, PerFootUpperBoundUnloadsThatFoot) {
   for (int i = 0; i < kNumLegs; ++i) EXPECT_EQ(ra.f_W[i], rb.f_W[i]);
 }
 
+TEST(Balance, PerFootLowerBoundLoadsThatFoot) {
+  // A stance foot's minimum load (locomotion.hpp, stance_fz_min): foot 0 must carry at least
+  // 200 N although the unbounded split gives it 111 N (StandingWeightSplit), so the bound is
+  // active and the QP puts it exactly there; foot 3's lower bound 50 N above its upper bound
+  // 20 N is clamped to the upper bound (the QP stays feasible), which is then active too
+  // (unbounded: 111 N). The vertical sum stays m g within the weighted-LS trade-off.
+  BalanceParams p;
+  BalanceController bc(p);
+  const ControllerInput in = standing_input();
+  const Eigen::Vector3d p_WCom = in.trunk.p_WB + p.p_BCom;
+  BalanceTarget target;
+  target.p_WCom_des = p_WCom;
+  const std::array<double, kNumLegs> upper{p.fz_max, p.fz_max, p.fz_max, 20.0};
+  const std::array<double, kNumLegs> lower{200.0, p.fz_min, 0.0, 50.0};
+  const BalanceResult& r =
+      bc.update(in.trunk, target, in.p_WF, {true, true, true, true}, upper, lower);
+  ASSERT_EQ(r.status, QpStatus::kOptimal);
+  EXPECT_NEAR(r.f_W[0].z(), 200.0, 1e-6);
+  EXPECT_NEAR(r.f_W[3].z(), 20.0, 1e-6);
+  const Sums s = sums(r, in.p_WF, p_WCom);
+  const double mg = p.mass * p.gravity;
+  EXPECT_NEAR(s.f.z(), mg, 2e-2 * mg);
+  expect_cones(r, p);
+  // The all-fz_min lower bound is the upper-bound-only update (same solution, bit for bit).
+  BalanceController a(p), b(p);
+  std::array<double, kNumLegs> floor;
+  floor.fill(p.fz_min);
+  const BalanceResult ra = a.update(in.trunk, target, in.p_WF, {true, true, true, true}, upper);
+  const BalanceResult rb =
+      b.update(in.trunk, target, in.p_WF, {true, true, true, true}, upper, floor);
+  for (int i = 0; i < kNumLegs; ++i) EXPECT_EQ(ra.f_W[i], rb.f_W[i]);
+}
+
 TEST(Balance, ShiftedComLoadsTheNearerLegs) {
   BalanceParams p;
   p.p_BCom = Eigen::Vector3d(0.06, 0, -0.04);  // COM 6 cm forward

@@ -92,6 +92,9 @@ TEST(Locomotion, EventModeFollowsTheFsm) {
   EXPECT_EQ(out.action[2], LegAction::kHold);
   EXPECT_LT((out.p_des_WF[2] - held).norm(), 1e-15);
   EXPECT_NEAR(out.f_W[2].x(), -p.event.hold_gains.kp.x() * 0.01, 1e-9);
+  // A held detected contact is pressed down with hold_press (the standing input has no
+  // velocity, so the damping adds nothing).
+  EXPECT_NEAR(out.f_W[2].z(), -p.event.hold_press, 1e-9);
   EXPECT_NEAR(out.p_des_WF[3].z(), rl_anchor.z() - p.event.extend_speed * 0.02, 1e-12);
   EXPECT_NEAR(out.p_des_WF[3].x(), rl_anchor.x(), 1e-12);
   // The extension stops at max_extend.
@@ -117,6 +120,8 @@ TEST(Locomotion, EventModeFollowsTheFsm) {
   out = c.update(in);
   EXPECT_EQ(out.action[0], LegAction::kHold);
   EXPECT_LT((out.p_des_WF[0] - in.p_WF[0]).norm(), 1e-15);
+  // A foot that found nothing is held, not pressed.
+  EXPECT_LT(out.f_W[0].norm(), 1e-9);
 }
 
 TEST(Locomotion, FleetingEarlyContactResumesTheSameSwing) {

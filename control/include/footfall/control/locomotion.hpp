@@ -7,11 +7,13 @@
 //   kEventBased  each leg obeys the estimator's event FSM (Section VI, event_fsm.hpp):
 //                  Swing           -> swing trajectory (LegAction::kSwing)
 //                  Stance          -> balance set (kStance)
-//                  EarlyContact    -> hold the foot where contact was detected (kHold); the FSM
-//                                     moves it to Stance (balance) after t_delay
+//                  EarlyContact    -> hold the foot where contact was detected (kHold), pressed
+//                                     down with event.hold_press; the FSM moves it to Stance
+//                                     (balance) after t_delay
 //                  ContactTimeout  -> hold (kHold)
-//                  Touchdown       -> hold (kHold): scheduled contact waiting t_delay (the
-//                                     paper's rule, FsmParams::hold_every_contact)
+//                  Touchdown       -> hold (kHold), pressed like EarlyContact: scheduled
+//                                     contact waiting t_delay (the paper's rule,
+//                                     FsmParams::hold_every_contact)
 //                  LateContact     -> keep stepping down from the planned foothold (kExtend)
 //                  ContactLost     -> step down from where the foot is (kExtend); out of balance
 //                The balance QP uses only the legs in Stance.
@@ -111,7 +113,15 @@ struct SwingParams {
 struct EventParams {
   ImpedanceGains hold_gains;    // kHold: impedance to the held point
   // kHold on a detected contact (EarlyContact, Touchdown): the foot is also pressed down with
-  // this force [N], >= 0 (ContactTimeout, nothing found: no press).
+  // this force [N], >= 0 (ContactTimeout, nothing found: no press). The paper (Section VI)
+  // only says the leg "will attempt to hold the current foot position"; an impedance to the
+  // foot point alone drops the swing's push on the contact to zero at the switch, and the
+  // foot, stopped by the surface after a 240-870 N impact, rebounded 2-6 mm and lost the
+  // contact within 10-16 ms. 30 N = ControllerParams::stance_fz_min, so the load is continuous
+  // when the leg joins the balance set after t_delay. Measured (`footfall suite`, event
+  // touchdown bounces foot_bounce / step_up / step_down): 0 N 4 / 3 / 8, 30 N 2 / 3 / 7
+  // (timed mode 1 / 2 / 2); holding with the swing's gains (3000 N/m, 60 N s/m) instead:
+  // 4 / 3 / 7.
   double hold_press = 30.0;
   double extend_speed = 1.0;    // kExtend: descent speed [m/s], > 0 (a 10 cm drop in 0.1 s)
   double max_extend = 0.2;      // kExtend: deepest target below the anchor [m], > 0
@@ -162,7 +172,13 @@ struct ControllerParams {
   // Minimum normal force of a balance leg outside its unloading ramp [N], [0, fz_max): the
   // QP's lower bound is min(stance_fz_min, the leg's upper bound), so the ramp still takes the
   // leg down to balance.fz_min at the scheduled lift-off. Values below balance.fz_min change
-  // nothing.
+  // nothing. With the QP's floor at fz_min = 5 N a stance foot the QP hardly needed (the rear
+  // foot while the trunk pitches after a step down, 0-150 N) bounced off the ground while the
+  // detector still reported contact. Measured (`footfall suite`, event mode, accuracy and
+  // touchdown bounces): 5 N (before) step_down 96.05 % / 13, step_up 96.85 % / 7; 30 N
+  // 97.26 % / 8, 97.66 % / 3; paper_flat_trot unchanged (99.28 %). Raising balance.fz_min to
+  // 30 N instead (no ramp to the floor) gave step_down 97.11 % but lengthened the paper
+  // scenario's lift-off delay 2.5 -> 4.3 ms (99.28 -> 99.02 %).
   double stance_fz_min = 30.0;
   // Per-joint |tau| limit (abad, hip, knee), the URDF effort limits [N m], > 0.
   Eigen::Vector3d effort_limit = Eigen::Vector3d(208.542, 208.542, 240.6);
