@@ -50,6 +50,7 @@ void SwingParams::validate() const {
 
 void EventParams::validate() const {
   validate_gains(hold_gains, "event.hold_gains");
+  require(std::isfinite(hold_press) && hold_press >= 0, "event.hold_press must be >= 0 N");
   require(std::isfinite(extend_speed) && extend_speed > 0, "event.extend_speed must be > 0 m/s");
   require(std::isfinite(max_extend) && max_extend > 0, "event.max_extend must be > 0 m");
   require(std::isfinite(collision_slope) && collision_slope >= 0,
@@ -81,6 +82,8 @@ void ControllerParams::validate() const {
   require(std::isfinite(max_accel) && max_accel > 0, "max_accel must be > 0 m/s^2");
   require(std::isfinite(unload_fraction) && unload_fraction >= 0 && unload_fraction <= 0.5,
           "unload_fraction must be in [0, 0.5]");
+  require(std::isfinite(stance_fz_min) && stance_fz_min >= 0 && stance_fz_min < balance.fz_max,
+          "stance_fz_min must be in [0, balance.fz_max) N");
   require(std::isfinite(max_yaw_accel) && max_yaw_accel > 0, "max_yaw_accel must be > 0 rad/s^2");
   require(effort_limit.allFinite() && (effort_limit.array() > 0).all(),
           "effort_limit must be > 0 N m");
@@ -350,8 +353,13 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
 
   // 3. Stance legs: QP balance, unloading the legs the schedule is about to lift.
   std::array<double, kNumLegs> fz_upper{};
-  for (int i = 0; i < kNumLegs; ++i) fz_upper[i] = unload_bound(i, out.gait.legs[i], use[i]);
-  const BalanceResult& bal = balance_.update(in.trunk, target, in.p_WF, use, fz_upper);
+  std::array<double, kNumLegs> fz_lower{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    fz_upper[i] = unload_bound(i, out.gait.legs[i], use[i]);
+    // A stance foot carries at least stance_fz_min, except that it unloads with the ramp.
+    fz_lower[i] = std::min(P.stance_fz_min, fz_upper[i]);
+  }
+  const BalanceResult& bal = balance_.update(in.trunk, target, in.p_WF, use, fz_upper, fz_lower);
   out.qp_status = bal.status;
   out.qp_fallback = bal.fallback;
   out.num_balance_legs = bal.num_feet;
@@ -447,8 +455,14 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
       case LegAction::kHold: {
         out.p_des_WF[i] = L.anchor_W;
         out.v_des_WF[i].setZero();
+        // A detected contact (EarlyContact, Touchdown) is pressed down with the stance
+        // minimum, the load the QP gives it once it balances; a foot that found nothing
+        // (ContactTimeout) is only held.
+        const bool touching = in.leg_mode[i] == LegMode::kEarlyContact ||
+                              in.leg_mode[i] == LegMode::kTouchdown;
+        const Eigen::Vector3d f_press(0, 0, touching ? -P.event.hold_press : 0.0);
         out.f_W[i] = impedance_force(P.event.hold_gains, L.anchor_W, Eigen::Vector3d::Zero(),
-                                     in.p_WF[i], v_WF, Eigen::Vector3d::Zero());
+                                     in.p_WF[i], v_WF, f_press);
         tau_i = J.transpose() * out.f_W[i] + in.tau_gravity.segment<3>(3 * i);
         break;
       }

@@ -719,6 +719,7 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
   number(m, "max_yaw_accel", c.max_yaw_accel, lopen(0, 100), "rad/s^2");
   // Stance unloading before a scheduled lift-off (control/locomotion.hpp).
   number(m, "unload_fraction", c.unload_fraction, closed(0, 0.5));
+  number(m, "stance_fz_min", c.stance_fz_min, closed(0, 1e4), "N");
   if (const YAML::Node* n = m.get("swing")) {
     Map s(ctx, *n, "controller.swing");
     number(s, "apex_height", c.swing.apex_height, closed(0, 0.4), "m");
@@ -736,6 +737,7 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
     number(e, "max_extend", c.event.max_extend, lopen(0, 1), "m");
     vector3(e, "hold_kp", c.event.hold_gains.kp, closed(0, 1e5), "N/m");
     vector3(e, "hold_kd", c.event.hold_gains.kd, closed(0, 1e4), "N s/m");
+    number(e, "hold_press", c.event.hold_press, closed(0, 1e4), "N");
     e.done();
   }
   if (const YAML::Node* n = m.get("balance")) {
