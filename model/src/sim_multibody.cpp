@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 
 namespace footfall::model {
@@ -137,7 +138,70 @@ class JointFriction : public SimTK::Force::Custom::Implementation {
   double v_smooth_;
 };
 
+// The joint limit spring-dampers (plant.hpp JointLimit); no force inside the limits.
+class JointLimits : public SimTK::Force::Custom::Implementation {
+ public:
+  JointLimits(const SimTK::SimbodyMatterSubsystem& matter,
+              std::shared_ptr<const std::vector<Multibody::LimitJoint>> joints)
+      : matter_(matter), joints_(std::move(joints)) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility) const override {
+    for (const Multibody::LimitJoint& j : *joints_) {
+      const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(j.mobod);
+      const double q = mb.getOneQ(state, 0);
+      if (q >= j.limit.lower && q <= j.limit.upper) continue;  // exactly no force inside
+      mb.applyOneMobilityForce(state, 0, joint_limit_torque(j.limit, q, mb.getOneU(state, 0)).tau,
+                               mobility);
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override {
+    double e = 0;
+    for (const Multibody::LimitJoint& j : *joints_)
+      e += joint_limit_energy(j.limit, matter_.getMobilizedBody(j.mobod).getOneQ(state, 0));
+    return e;
+  }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  std::shared_ptr<const std::vector<Multibody::LimitJoint>> joints_;
+};
+
+// Excursion past the nearer limit (> 0 outside) and its side sigma (+1 upper, -1 lower).
+std::pair<double, double> limit_excursion(const JointLimit& l, double q) {
+  if (q > l.upper) return {q - l.upper, 1.0};
+  if (q < l.lower) return {l.lower - q, -1.0};
+  return {0.0, 0.0};
+}
+
 }  // namespace
+
+JointLimitTorque joint_limit_torque(const JointLimit& l, double q, double qd) {
+  const auto [delta, sigma] = limit_excursion(l, q);
+  JointLimitTorque out;
+  if (!(delta > 0)) return out;
+  const double w = l.width, k = l.stiffness, d = l.damping;
+  const bool band = delta < w;
+  const double s = band ? k * delta * delta / (2 * w) : k * (delta - 0.5 * w);
+  const double ds = band ? k * delta / w : k;
+  const double x = delta / w;
+  const double r = band ? x * x * (3 - 2 * x) : 1.0;  // smoothstep
+  const double dr = band ? 6 * x * (1 - x) / w : 0.0;
+  const double delta_dot = sigma * qd;
+  const double f = s + d * r * delta_dot;
+  if (!(f > 0)) return out;  // leaving faster than the spring pushes: no pull
+  out.tau = -sigma * f;
+  out.dtau_dq = -(ds + d * dr * delta_dot);
+  out.dtau_dqd = -d * r;
+  return out;
+}
+
+double joint_limit_energy(const JointLimit& l, double q) {
+  const double delta = limit_excursion(l, q).first, w = l.width, k = l.stiffness;
+  if (!(delta > 0)) return 0.0;
+  if (delta < w) return k * delta * delta * delta / (6 * w);
+  return k * (0.5 * delta * delta - 0.5 * w * delta + w * w / 6);
+}
 
 double actuator_torque(const MotorDesc& motor, double gear_ratio, double tau_cmd, double qd) {
   const double kt = motor.torque_constant;
@@ -157,6 +221,12 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
   if (robot_.bodies.empty()) throw ModelError(robot_.source + ": robot has no bodies");
   if (!(options_.friction_velocity > 0))
     throw std::invalid_argument("multibody: friction_velocity must be > 0");
+  if (!(options_.joint_limit_scale >= 0) || !std::isfinite(options_.joint_limit_scale))
+    throw std::invalid_argument("multibody: joint_limit_scale must be finite and >= 0");
+  if (!(options_.joint_limit_frequency > 0) || !(options_.joint_limit_damping_ratio >= 0) ||
+      !(options_.joint_limit_width > 0))
+    throw std::invalid_argument("multibody: joint_limit_frequency and joint_limit_width must be "
+                                "> 0, joint_limit_damping_ratio >= 0");
   if (options_.rotors == RotorModel::kArmature)
     throw std::invalid_argument("multibody: rotors = armature is an estimator approximation; the "
                                 "plant models rotors exact or lumped");
@@ -236,6 +306,20 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
   if (!friction.empty())
     SimTK::Force::Custom(*forces_,
                          new JointFriction(*matter_, std::move(friction), options_.friction_velocity));
+  limits_ = std::make_shared<std::vector<LimitJoint>>();
+  if (options_.joint_limit_scale > 0) {
+    for (size_t k = 0; k < joint_body_.size(); ++k) {
+      const BodyDesc& b = built.bodies[static_cast<size_t>(joint_body_[k])];
+      if (!(b.lower < b.upper) || b.upper - b.lower >= 1e9) continue;  // continuous or fixed
+      JointLimit l;
+      l.lower = b.lower;
+      l.upper = b.upper;
+      l.width = options_.joint_limit_width;
+      limits_->push_back({body_mobod_[static_cast<size_t>(joint_body_[k])], static_cast<int>(k),
+                          -1, l});
+    }
+    if (!limits_->empty()) SimTK::Force::Custom(*forces_, new JointLimits(*matter_, limits_));
+  }
   if (terrain) {
     if (!robot_.legs)
       throw ModelError(robot_.source + ": foot contact needs a quadruped (leg map) description");
@@ -286,6 +370,29 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
       const BodyDesc& b = built.bodies[static_cast<size_t>(joint_body_[k])];
       if (b.damping > 0 || b.friction > 0) friction_.push_back({joint_u_[k], b.damping, b.friction});
     }
+  set_limit_gains();
+}
+
+void Multibody::set_limit_gains() {
+  if (limits_->empty()) return;
+  // Reflected inertia I_k = M_red(k, k) at the zero pose (rotors' N^2 I_spin included).
+  SimTK::State s = default_state_;
+  system_->realize(s, SimTK::Stage::Position);
+  ReducedScratch w;
+  reduced_mass_matrix(s, w);
+  const double omega = 2 * SimTK::Pi * options_.joint_limit_frequency;  // [rad/s]
+  for (LimitJoint& j : *limits_) {
+    j.u = joint_u_[j.k];
+    const double inertia = w.M(j.u, j.u);
+    j.limit.stiffness = options_.joint_limit_scale * inertia * omega * omega;
+    j.limit.damping = 2 * options_.joint_limit_damping_ratio * std::sqrt(j.limit.stiffness * inertia);
+  }
+}
+
+const JointLimit* Multibody::joint_limit(int k) const {
+  for (const LimitJoint& j : *limits_)
+    if (j.k == k) return &j.limit;
+  return nullptr;
 }
 
 void Multibody::sync_rotors(SimTK::State& state) const {
@@ -361,6 +468,12 @@ void Multibody::add_force_derivatives(const SimTK::State& s, Eigen::MatrixXd& D_
   for (const FrictionJoint& j : friction_) {
     const double th = std::tanh(u[j.u] / options_.friction_velocity);
     D_u(j.u, j.u) -= j.damping + j.friction * (1.0 - th * th) / options_.friction_velocity;
+  }
+  const SimTK::Vector& q = s.getQ();
+  for (const LimitJoint& j : *limits_) {
+    const JointLimitTorque t = joint_limit_torque(j.limit, q[joint_q_[j.k]], u[j.u]);
+    D_x(j.u, j.u) += t.dtau_dq;
+    D_u(j.u, j.u) += t.dtau_dqd;
   }
   bool any_motor = false;
   for (const MotorDesc* m : motors_) any_motor = any_motor || m;

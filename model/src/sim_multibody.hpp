@@ -9,7 +9,8 @@
 // Dynamics-stage discrete variable, so setting them invalidates Simbody's cache and they are
 // held constant between samples); optional joint friction (viscous + smoothed dry, from the
 // URDF <dynamics>); optional actuator model (motors of the URDF transmission extension, fed by
-// the held commands); optional foot contact on a terrain.
+// the held commands); joint limits (a one-sided spring-damper past each URDF <limit>,
+// plant.hpp JointLimit); optional foot contact on a terrain.
 //
 // Rotors (ModelOptions::rotors = kExact, plant.hpp): one extra pin-mobilized body per rotor,
 // added after every robot body so that their q/u come after the robot's in the State
@@ -94,10 +95,12 @@ class Multibody {
   // The applied generalized forces' derivatives for the integrator's Newton matrix, added
   // into D_x (per displacement dx, dq = N dx) and D_u (per du), both nu x nu: foot contact
   // (FootContactForce::add_generalized_derivatives), joint damping and smoothed dry friction,
-  // and the actuators' back-EMF slope. Rigid-body terms (C u, g, dM/dq) are left out: Newton
+  // the joint limits' spring and damping slopes, and the actuators' back-EMF slope. Rigid-body terms (C u, g, dM/dq) are left out: Newton
   // needs an approximation only. State realized to Velocity; `js` is scratch.
   void add_force_derivatives(const SimTK::State& state, Eigen::MatrixXd& D_x,
                              Eigen::MatrixXd& D_u, SimTK::Matrix& js) const;
+  // Revolute joint k's limit force (ModelOptions::joint_limit_*), nullptr when it has none.
+  const JointLimit* joint_limit(int k) const;
   // The held joint torque commands and the actuators' output at the state's joint rates.
   Eigen::VectorXd applied_joint_torques(const SimTK::State& state) const;
 
@@ -112,6 +115,7 @@ class Multibody {
   std::vector<SimTK::MobilizedBodyIndex> body_mobod_;  // per RobotDescription body
   std::vector<int> joint_body_;                        // revolute joint k -> body index
   std::vector<int> joint_q_, joint_u_;
+  void set_limit_gains();  // stiffness and damping of limits_ from M (constructor)
   SimTK::ForceIndex contact_index_;
   FootContactElement contact_;
   SimTK::State default_state_;
@@ -129,6 +133,16 @@ class Multibody {
     double damping, friction;  // [N m s/rad], [N m]
   };
   std::vector<FrictionJoint> friction_;
+ public:
+  struct LimitJoint {
+    SimTK::MobilizedBodyIndex mobod;
+    int k, u;          // joint index, its u index
+    JointLimit limit;  // stiffness and damping set once M is known (constructor's end)
+  };
+
+ private:
+  // Shared with the JointLimits force element, which reads it; filled in the constructor.
+  std::shared_ptr<std::vector<LimitJoint>> limits_;
   Eigen::MatrixXd P_;
   bool legs_layout_ = false;  // quadruped u layout: M_red by leg-parallel products
 };

@@ -208,6 +208,8 @@ Eigen::Vector3d RobotModel::com_position(const Eigen::VectorXd& q) const {
   return to_eigen(impl_->mb.matter().calcSystemMassCenterLocationInGround(s));
 }
 
+const JointLimit* RobotModel::joint_limit(int k) const { return impl_->mb.joint_limit(k); }
+
 double RobotModel::energy(const Eigen::VectorXd& q, const Eigen::VectorXd& u) const {
   const SimTK::State s = impl_->at(q, &u, SimTK::Stage::Dynamics);
   return impl_->mb.system().calcEnergy(s);

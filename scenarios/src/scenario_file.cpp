@@ -638,6 +638,7 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
     if (rotors >= 0) cfg.plant_rotors = rotors == 0 ? fm::RotorModel::kExact : fm::RotorModel::kLumped;
     boolean(m, "actuator", cfg.plant_actuator);
   }
+  number(m, "joint_limit_scale", cfg.joint_limit_scale, closed(0, 100));
   number(m, "default_foot_radius", cfg.legs.default_foot_radius, lopen(0, 0.2), "m");
   if (const YAML::Node* legs = m.get("legs")) {
     Map lm(ctx, *legs, "robot.legs");

@@ -151,6 +151,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   plant_options.joint_friction = cfg.joint_friction;
   plant_options.rotors = cfg.plant_rotors;
   plant_options.actuator = cfg.plant_actuator;
+  plant_options.joint_limit_scale = cfg.joint_limit_scale;
   const auto terrain = fm::make_terrain(cfg.terrain);
   const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.contact);
   const fm::RobotModel estimator_model(fm::apply_mismatch(robot, cfg.mismatch));  // controller

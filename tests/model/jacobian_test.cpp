@@ -4,6 +4,7 @@
 //    flat and sloped ground, sliding and nearly sticking (exact there up to O(h^2));
 //  - the whole Newton-matrix J against differences of the plant's right-hand side (Simbody's
 //    dynamics with rotors, actuators, joint friction and contact): the kinematic rows exactly,
+//    (and with joints past their limits: the limit spring-damper's columns),
 //    the velocity rows up to the rigid-body terms the function drops (Coriolis, dM/dq, gravity
 //    slope), which are small beside the contact and friction slopes;
 //  - a tight-tolerance drop-and-stand integrated with it and with CVODE's difference quotients
@@ -147,6 +148,66 @@ TEST(NewtonJacobian, MatchesDifferencesOfTheRightHandSide) {
   EXPECT_LT((Jx - fx).norm(), 1e-1 * fx.norm()) << (Jx - fx).norm() / fx.norm();
   std::printf("relative errors: u-block %.3g, q-block (tangent) %.3g\n", (Ju - fu).norm() / fu.norm(),
               (Jx - fx).norm() / fx.norm());
+}
+
+// Joints past their limits (plant.hpp JointLimit): the Jacobian's columns of those joints
+// against differences of the right-hand side. Checked against the limit's own contribution
+// (the same differences with the limit force off), so a lost or mis-signed limit slope fails.
+TEST(NewtonJacobian, IncludesJointLimitSlopes) {
+  const Standing s;
+  fm::ModelOptions options;
+  options.joint_friction = true;
+  fm::ModelOptions off = options;
+  off.joint_limit_scale = 0;
+  const fm::RobotModel no_limits(fm::load_quadruped(fm::embedded_cheetah3_urdf()), off,
+                                 s.terrain, s.contact);
+  // Cheetah 3's limits (model/urdf/cheetah3.urdf): knee [-0.1, 2.6], hip [-2.6, 2.6]. FR knee
+  // inside the 5 mrad smoothing band, FL hip and RR knee beyond it, each moving.
+  // Rates into the limit (a stop leaving faster than its spring pushes has no force).
+  struct Past {
+    int joint;
+    double q, qd;  // [rad], [rad/s]
+  };
+  const Past past[] = {{2, 2.6 + 2e-3, 0.3}, {4, -2.6 - 2e-2, -0.3}, {8, -0.1 - 1e-2, -0.2}};
+  Eigen::VectorXd q = s.q0, u = s.u0;
+  const int nq = s.model->nq(), nu = s.model->nu(), n = nq + nu;
+  for (const Past& p : past) {
+    q[nq - fm::kNumJoints + p.joint] = p.q;
+    u[6 + p.joint] = p.qd;
+  }
+  Eigen::VectorXd y(n);
+  y << q, u;
+  fm::Plant plant(*s.model, q, u), plain(no_limits, q, u);
+  Eigen::VectorXd tau(fm::kNumJoints);
+  for (int k = 0; k < fm::kNumJoints; ++k) tau[k] = 5.0 * std::cos(0.9 * k);
+  plant.set_joint_torques(tau);
+  plain.set_joint_torques(tau);
+  const Eigen::MatrixXd J = plant.newton_jacobian(y);
+  auto column = [&](const fm::Plant& p, int k) {
+    const double h = 1e-7;  // << the 5 mrad band: no kink crossed
+    Eigen::VectorXd yp = y, ym = y;
+    yp[k] += h;
+    ym[k] -= h;
+    return Eigen::VectorXd((p.state_derivative(yp) - p.state_derivative(ym)) / (2 * h));
+  };
+  for (const Past& p : past) {
+    const fm::JointLimit* l = s.model->joint_limit(p.joint);
+    ASSERT_NE(l, nullptr);
+    std::printf("joint %d limit: k %.4g N m/rad, d %.4g N m s/rad\n", p.joint, l->stiffness,
+                l->damping);
+    for (int k : {nq - fm::kNumJoints + p.joint, nq + 6 + p.joint}) {  // its q, then its u
+      const Eigen::VectorXd fd = column(plant, k).tail(nu);
+      const Eigen::VectorXd limit_part = fd - column(plain, k).tail(nu);
+      const double err = (J.col(k).tail(nu) - fd).norm();
+      std::printf("joint %d %s column: |J - differences| %.3g, limit's own part %.3g\n",
+                  p.joint, k < nq ? "q" : "u", err, limit_part.norm());
+      // Left out are the rigid-body and contact terms of the other columns' kind (see
+      // above); the limit's slope (k = 9.4e3-2.4e4 N m/rad, d = 60-150 N m s/rad through M^-1)
+      // dominates these columns. Measured error 0.01 % to 0.5 % of the limit's part; bound
+      // 2 % (4x the worst).
+      EXPECT_LT(err, 0.02 * limit_part.norm()) << "joint " << p.joint << " column " << k;
+    }
+  }
 }
 
 TEST(NewtonJacobian, SameTrajectoryAsDifferenceQuotients) {

@@ -421,6 +421,10 @@ TEST(ScenarioFile, DriveAndFrictionCompensationKeys) {
   const SimulationConfig d = parse_scenario("duration: 3\n", "d.yaml").config;
   EXPECT_EQ(d.plant_rotors, model::RotorModel::kExact);
   EXPECT_TRUE(d.plant_actuator);
+  EXPECT_EQ(d.joint_limit_scale, 1.0);
+  EXPECT_EQ(parse_scenario("robot: {joint_limit_scale: 0}\n", "l.yaml").config.joint_limit_scale,
+            0.0);
+  EXPECT_THROW(parse_scenario("robot: {joint_limit_scale: -1}\n", "l.yaml"), ScenarioError);
   EXPECT_EQ(d.estimator_rotors, model::RotorModel::kArmature);
   EXPECT_FALSE(d.estimator.friction_compensation.enabled);
   const SimulationConfig c =

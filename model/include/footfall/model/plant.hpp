@@ -44,7 +44,51 @@ struct ModelOptions {
   // The motor model of the URDF's <footfall:motor> elements (actuator_torque() below) between
   // the commanded and the applied joint torque. No effect on joints without a motor.
   bool actuator = true;
+  // Joint position limits (JointLimit below): the URDF <limit lower upper> of each revolute
+  // joint with lower < upper becomes a one-sided spring-damper past the limit; none on
+  // continuous joints or lower = upper. joint_limit_scale s multiplies the stiffness (the
+  // damping keeps its ratio); 0 turns the limit force off. At s = 1 the limit of a joint with
+  // reflected inertia I (its diagonal entry of the reduced M at the zero pose, rotors
+  // included) has natural frequency joint_limit_frequency and damping ratio
+  // joint_limit_damping_ratio: k = s I (2 pi f)^2 [N m/rad], d = 2 zeta sqrt(k I) [N m s/rad].
+  double joint_limit_scale = 1.0;
+  double joint_limit_frequency = 50.0;     // f [Hz] at s = 1
+  double joint_limit_damping_ratio = 1.0;  // zeta [-]
+  double joint_limit_width = 5e-3;         // w [rad], the smoothing band past the limit
 };
+
+// Joint limit force (ModelOptions::joint_limit_*). With delta the excursion past the nearer
+// limit (q - upper above it, lower - q below it; sigma = +1 / -1) and its rate
+// delta_dot = sigma qd, the push-back is
+//   f = max(0, s(delta) + d r(delta) delta_dot),  tau = -sigma f  [N m] on the joint,
+//   s = k delta^2 / (2 w) for 0 < delta < w,  k (delta - w / 2) beyond,   (C1 spring)
+//   r = 3 x^2 - 2 x^3 with x = delta / w for delta < w, 1 beyond          (C1 damping ramp)
+// and exactly 0 (no force at all) for lower <= q <= upper. s and r are continuous with their
+// slopes, so the force and its Jacobian (dtau/dq = -(s' + d r' delta_dot), dtau/dqd = -d r)
+// have no jump at the limit or at the band's end: CVODE's error control sees a smooth
+// right-hand side. The max(0, .) keeps the stop from pulling while the joint leaves it faster
+// than the spring pushes (a kink in the slope only there, as in a one-sided contact). Static
+// deflection under a torque tau pushing past the limit: delta = sqrt(2 w |tau| / k) inside the
+// band (|tau| < k w / 2), |tau| / k + w / 2 beyond.
+// Why these defaults: CVODE's BDF is implicit, so stiffness is no stability issue, but the
+// error control resolves the limit's oscillation: 50 Hz (a 20 ms period, 20 samples, about 80
+// of the trot's 0.25 ms internal steps) is resolved without cutting the step, and critical
+// damping leaves no bounce to resolve. Cheetah 3 (exact rotors): knee I = 0.095 kg m^2,
+// k = 9.4e3 N m/rad, d = 60 N m s/rad, 0.013 rad (0.75 deg) past the limit under 100 N m;
+// hip I = 0.24 kg m^2, k = 2.4e4 N m/rad.
+struct JointLimit {
+  double lower = 0, upper = 0;  // [rad]
+  double stiffness = 0;         // k [N m/rad]
+  double damping = 0;           // d [N m s/rad]
+  double width = 0;             // w [rad]
+};
+struct JointLimitTorque {
+  double tau = 0;      // [N m]
+  double dtau_dq = 0;  // [N m/rad]
+  double dtau_dqd = 0; // [N m s/rad]
+};
+JointLimitTorque joint_limit_torque(const JointLimit& limit, double q, double qd);
+double joint_limit_energy(const JointLimit& limit, double q);  // integral of s [J]
 
 // Rotors (ModelOptions::rotors = kExact)
 // The rotor of joint j (gear ratio N) is a rigid body R on a pin mobilizer on j's parent body,
@@ -175,8 +219,11 @@ class RobotModel {
   Eigen::Vector3d foot_position(const Eigen::VectorXd& q, int leg) const;  // p_WF
   Eigen::Vector3d com_position(const Eigen::VectorXd& q) const;            // p_WCom
   double total_mass() const { return description().total_mass(); }
-  // Kinetic + gravitational (+ contact spring) energy at (q, u) [J].
+  // Kinetic + gravitational (+ contact spring, + joint limit spring) energy at (q, u) [J].
   double energy(const Eigen::VectorXd& q, const Eigen::VectorXd& u) const;
+  // Revolute joint k's limit force parameters (ModelOptions::joint_limit_*); nullptr when the
+  // joint has none (continuous, lower = upper, or joint_limit_scale = 0).
+  const JointLimit* joint_limit(int k) const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }

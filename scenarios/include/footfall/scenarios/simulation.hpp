@@ -89,6 +89,9 @@ struct SimulationConfig {
   // (exact spinning bodies or lumped), its actuator model, the estimator's rotor model.
   model::RotorModel plant_rotors = model::RotorModel::kExact;
   bool plant_actuator = true;
+  // Joint limit force in the plant (model::ModelOptions::joint_limit_scale): stiffness scale,
+  // 0 = off.
+  double joint_limit_scale = 1.0;
   model::RotorModel estimator_rotors = model::RotorModel::kArmature;  // armature or lumped
   model::IntegratorConfig integrator;
   model::SensorParams sensors;        // sensors.seed is the run's seed
