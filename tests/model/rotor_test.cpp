@@ -175,6 +175,9 @@ TEST(Rotors, CheetahFreeFlightEnergyConserved) {
   // inertias turning at N q) exercise the gyroscopic coupling in 3D.
   fm::ModelOptions options;
   options.actuator = false;
+  // The random pose lies past some joint limits, whose stops are damped (dissipative, as
+  // intended): off here, this test checks the rotors' conservative dynamics.
+  options.joint_limit_scale = 0;
   const fm::RobotModel model(cheetah(), options);
   std::mt19937_64 rng(21);
   const Eigen::VectorXd q0 = random_q(model, rng), u0 = random_u(model, rng);
