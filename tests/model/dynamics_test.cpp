@@ -168,8 +168,11 @@ TEST(Dynamics, MomentumBalanceAlongTrajectory) {
   // Actuator model off: the joints reach 17 rad/s in this drop, past the motors' no-load speed
   // (15.9 rad/s), where the applied torque differs from the command by design (measured up
   // to 43 N m); this test is about the dynamics terms, so the plant applies the command.
+  // Joint limit force off too: the joints swing past their limits in this drop, and the
+  // balance's right-hand side has the commanded torques only.
   fm::ModelOptions options;
   options.actuator = false;
+  options.joint_limit_scale = 0;
   const fm::RobotModel model(cheetah(), options, fm::make_terrain(fm::TerrainSpec{}));
   fm::EstimatorTermsEvaluator eval(model, fm::RotorModel::kExact);  // rotors as the plant's
   Eigen::VectorXd joints(12);
