@@ -264,7 +264,11 @@ std::vector<Job> select_axes(std::vector<Job> jobs, const std::string& axes) {
   for (std::string a; std::getline(ss, a, ',');) {
     if (std::find(known.begin(), known.end(), a) == known.end()) {
       std::string list;
-      for (const auto& k : known) list += (list.empty() ? "'" : ", '") + k + "'";
+      for (const auto& k : known) {
+        list += list.empty() ? "'" : ", '";
+        list += k;
+        list += "'";
+      }
       throw std::invalid_argument("compare-observers: unknown axis '" + a + "' (axes: " + list +
                                   ")");
     }
@@ -320,6 +324,7 @@ std::vector<ObserverComparisonRow> run_observer_comparison(const std::vector<Job
       }
     });
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<size_t>(threads));
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker, static_cast<size_t>(t));
   for (auto& t : pool) t.join();
   if (ticker.joinable()) {
