@@ -582,7 +582,7 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
       }
       if (foot.empty())
         fail(file, cat({"leg ", leg_name, ": no foot link (looked for ", looked,
-                        ", case-insensitive, also *_foot_link; set the leg map's foot link, "
+                        ", case-insensitive, also *_foot_link; set the leg map's foot link, ",
                         "e.g. --legs)"}));
     }
     auto link = urdf.getLink(foot);
