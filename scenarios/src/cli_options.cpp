@@ -174,7 +174,12 @@ std::string legs_option_yaml(std::string_view option, const std::string& text) {
     legs[leg] = y + "}";
   }
   std::string out = "{";
-  for (const auto& [leg, y] : legs) out += (out.size() > 1 ? ", " : "") + leg + ": " + y;
+  for (const auto& [leg, y] : legs) {
+    if (out.size() > 1) out += ", ";
+    out += leg;
+    out += ": ";
+    out += y;
+  }
   return out + "}";
 }
 
