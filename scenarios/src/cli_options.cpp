@@ -168,9 +168,14 @@ std::string legs_option_yaml(std::string_view option, const std::string& text) {
     for (const auto& n : names)
       if (n.empty()) bad("leg " + leg + ": empty name");
     std::string y = "{foot: " + yaml_scalar(names[0]);
-    if (names.size() == 4)
-      y += ", joints: [" + yaml_scalar(names[1]) + ", " + yaml_scalar(names[2]) + ", " +
-           yaml_scalar(names[3]) + "]";
+    if (names.size() == 4) {
+      y += ", joints: [";
+      for (std::size_t k = 1; k < 4; ++k) {
+        if (k > 1) y += ", ";
+        y += yaml_scalar(names[k]);
+      }
+      y += "]";
+    }
     legs[leg] = y + "}";
   }
   std::string out = "{";
