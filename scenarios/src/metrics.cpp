@@ -18,9 +18,13 @@ std::vector<int> edges(const std::vector<bool>& x, bool value) {
 
 // Matches each true edge to the nearest unused detected edge in [edge - window, end), where
 // end is the next opposite true edge; returns the delays in samples and marks used edges.
+// A true edge at k that the detector already reports (det[k] == value) with no detected edge
+// in [k - window, k] was held through: the detector never saw the brief opposite interval
+// before it (e.g. a foot in the air for a few ms while s_hat stayed 1), so its delay is 0 and
+// no later edge, which belongs to another event, is taken for it.
 std::vector<int> match(const std::vector<int>& truth, const std::vector<int>& opposite,
-                       const std::vector<int>& detected, int window, int n,
-                       std::vector<bool>& used) {
+                       const std::vector<int>& detected, const std::vector<bool>& det,
+                       bool value, int window, int n, std::vector<bool>& used) {
   std::vector<int> delays;
   for (int k : truth) {
     const auto next = std::upper_bound(opposite.begin(), opposite.end(), k);
@@ -33,6 +37,10 @@ std::vector<int> match(const std::vector<int>& truth, const std::vector<int>& op
         best_dist = std::abs(e - k);
         best = static_cast<int>(j);
       }
+    }
+    if (det[static_cast<size_t>(k)] == value && (best < 0 || detected[best] > k)) {
+      delays.push_back(0);  // held through
+      continue;
     }
     if (best >= 0) {
       used[best] = true;
@@ -89,8 +97,8 @@ DetectionMetrics detection_metrics(const std::vector<bool>& s, const std::vector
   m.liftoffs = static_cast<int>(lo.size());
   const int window = static_cast<int>(std::lround(opt.match_window_s / opt.dt));
   std::vector<bool> used_td(td_hat.size(), false), used_lo(lo_hat.size(), false);
-  m.touchdown_delay = summarize(match(td, lo, td_hat, window, n, used_td), opt.dt);
-  m.liftoff_delay = summarize(match(lo, td, lo_hat, window, n, used_lo), opt.dt);
+  m.touchdown_delay = summarize(match(td, lo, td_hat, s_hat, true, window, n, used_td), opt.dt);
+  m.liftoff_delay = summarize(match(lo, td, lo_hat, s_hat, false, window, n, used_lo), opt.dt);
   m.false_detections = static_cast<int>(std::count(used_td.begin(), used_td.end(), false));
 
   // Missed contacts: true stance intervals long enough to count with no detection inside.

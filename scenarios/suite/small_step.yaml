@@ -24,27 +24,29 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9844, paper window 0.9970; touchdown delay mean 1.1 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.6 ms, p95 9 ms; missed 0, false 1, bounces 2; roll 0.86 deg, pitch 0.87 deg;
-    # settled-swing RMS continuous/discrete 10.06/10.52 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.303 m/s
+    # measured: accuracy 0.9844, paper window 0.9971; touchdown delay mean 1.1 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.6 ms, p95 8 ms; missed 0, false 1, bounces 0; roll 0.81 deg, pitch 0.90 deg;
+    # settled-swing RMS continuous/discrete 10.12/10.58 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.303 m/s
+    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
     accuracy_min: 0.974
-    paper_accuracy_min: 0.986
+    paper_accuracy_min: 0.987
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 14
+    liftoff_delay_p95_max_ms: 13
     missed_max: 2
-    false_detections_max: 6
+    false_detections_max: 7
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 12
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9828, paper window 0.9942; touchdown delay mean 1.7 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.2 ms, p95 8 ms; missed 0, false 2, bounces 0; roll 0.99 deg, pitch 1.19 deg;
-    # settled-swing RMS continuous/discrete 10.03/10.50 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.303 m/s
+    # measured: accuracy 0.9828, paper window 0.9946; touchdown delay mean 1.5 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.5 ms, p95 8 ms; missed 0, false 0, bounces 0; roll 1.02 deg, pitch 1.20 deg;
+    # settled-swing RMS continuous/discrete 10.06/10.53 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.304 m/s
+    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
     accuracy_min: 0.972
     paper_accuracy_min: 0.984
@@ -53,7 +55,7 @@ expect:
     liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 13
     missed_max: 2
-    false_detections_max: 7
+    false_detections_max: 8
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 12

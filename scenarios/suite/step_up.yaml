@@ -23,36 +23,38 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9848, paper window 0.9951; touchdown delay mean 0.5 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 5.9 ms, p95 8 ms; missed 0, false 2, bounces 2; roll 4.34 deg, pitch 2.26 deg;
-    # settled-swing RMS continuous/discrete 10.27/10.73 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.301 m/s
+    # measured: accuracy 0.9848, paper window 0.9953; touchdown delay mean 0.5 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 5.9 ms, p95 9 ms; missed 0, false 0, bounces 0; roll 4.18 deg, pitch 2.28 deg;
+    # settled-swing RMS continuous/discrete 10.29/10.75 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.300 m/s
+    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
     accuracy_min: 0.974
     paper_accuracy_min: 0.985
     touchdown_delay_mean_max_ms: 5
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 10
-    liftoff_delay_p95_max_ms: 13
+    liftoff_delay_p95_max_ms: 14
     missed_max: 2
-    false_detections_max: 7
-    roll_max_deg: 8
+    false_detections_max: 6
+    roll_max_deg: 7
     pitch_max_deg: 4
     settled_swing_rms_discrete_max_N: 12
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9768, paper window 0.9853; touchdown delay mean 4.3 ms, p95 3 ms, max 102 ms;
-    # lift-off delay mean 6.9 ms, p95 12 ms; missed 0, false 6, bounces 3; roll 3.72 deg, pitch 4.14 deg;
-    # settled-swing RMS continuous/discrete 10.26/10.72 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.296 m/s
+    # measured: accuracy 0.9767, paper window 0.9857; touchdown delay mean 1.5 ms, p95 2 ms, max 3 ms;
+    # lift-off delay mean 7.1 ms, p95 12 ms; missed 0, false 2, bounces 3; roll 3.59 deg, pitch 4.08 deg;
+    # settled-swing RMS continuous/discrete 10.08/10.55 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.296 m/s
+    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
     accuracy_min: 0.966
-    paper_accuracy_min: 0.975
-    touchdown_delay_mean_max_ms: 9
-    touchdown_delay_p95_max_ms: 8
-    liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 18
+    paper_accuracy_min: 0.974
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_p95_max_ms: 7
+    liftoff_delay_mean_max_ms: 12
+    liftoff_delay_p95_max_ms: 20
     missed_max: 2
-    false_detections_max: 11
+    false_detections_max: 13
     roll_max_deg: 7
     pitch_max_deg: 7
     settled_swing_rms_discrete_max_N: 12

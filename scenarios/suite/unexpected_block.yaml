@@ -27,15 +27,16 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9852, paper window 0.9960; touchdown delay mean 0.9 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.0 ms, p95 8 ms; missed 0, false 1, bounces 3; roll 1.71 deg, pitch 1.15 deg;
-    # settled-swing RMS continuous/discrete 9.48/9.88 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
+    # measured: accuracy 0.9851, paper window 0.9957; touchdown delay mean 0.9 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.1 ms, p95 8 ms; missed 0, false 0, bounces 1; roll 1.81 deg, pitch 1.27 deg;
+    # settled-swing RMS continuous/discrete 9.57/9.96 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.202 m/s
+    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
-    accuracy_min: 0.975
-    paper_accuracy_min: 0.986
+    accuracy_min: 0.974
+    paper_accuracy_min: 0.985
     touchdown_delay_mean_max_ms: 5
     touchdown_delay_p95_max_ms: 7
-    liftoff_delay_mean_max_ms: 10
+    liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 13
     missed_max: 2
     false_detections_max: 6
@@ -45,18 +46,19 @@ expect:
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9804, paper window 0.9913; touchdown delay mean 1.9 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.6 ms, p95 10 ms; missed 0, false 0, bounces 2; roll 2.25 deg, pitch 2.06 deg;
-    # settled-swing RMS continuous/discrete 9.51/9.90 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.203 m/s
+    # measured: accuracy 0.9802, paper window 0.9912; touchdown delay mean 1.6 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.8 ms, p95 11 ms; missed 0, false 1, bounces 2; roll 2.22 deg, pitch 1.95 deg;
+    # settled-swing RMS continuous/discrete 9.55/9.95 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.203 m/s
+    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
     accuracy_min: 0.97
-    paper_accuracy_min: 0.981
+    paper_accuracy_min: 0.98
     touchdown_delay_mean_max_ms: 6
-    touchdown_delay_p95_max_ms: 7
+    touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 15
+    liftoff_delay_p95_max_ms: 17
     missed_max: 2
-    false_detections_max: 5
+    false_detections_max: 7
     roll_max_deg: 4
     pitch_max_deg: 4
     settled_swing_rms_discrete_max_N: 11

@@ -2,7 +2,14 @@
 """Rewrites the `expect:` section of every scenario file from a suite run's JSON results.
 
     build/scenarios/footfall suite --out /tmp/suite --fresh
-    python3 scenarios/tools/rederive_bounds.py /tmp/suite scenarios/suite/*.yaml
+    build/scenarios/footfall suite --out /tmp/suite-lo --fresh --set integrator.rtol=0.9e-3
+    build/scenarios/footfall suite --out /tmp/suite-hi --fresh --set integrator.rtol=1.1e-3
+    python3 scenarios/tools/rederive_bounds.py /tmp/suite,/tmp/suite-lo,/tmp/suite-hi scenarios/suite/*.yaml
+
+The first directory is the nominal run (its values go into the comments); the bounds are
+computed from the worst value of each metric over all the directories given, so a
+round-off-level change of the integrator (the closed loop is chaotic under quantized
+encoders) does not fail the suite.
 
 Run it when the code changes a measured number on purpose (the bounds lock in regressions;
 the README states the gap to the paper). One rule for every file, so the margins say how much
@@ -44,7 +51,7 @@ def fmt(x):
     return f"{x:.3f}".rstrip("0").rstrip(".") if isinstance(x, float) else str(x)
 
 
-def block(m, moving):
+def block(m, w, moving, n_runs):
     acc, win = m["accuracy"], m.get("paper_accuracy")
     td, td_max, lo = m["touchdown_delay_mean"], m["touchdown_delay"], m["liftoff_delay_mean"]
     td95, lo95 = m["touchdown_delay_p95"], m["liftoff_delay_p95"]
@@ -57,6 +64,14 @@ def block(m, moving):
                f"roll {roll:.2f} deg, pitch {pitch:.2f} deg;\n"
                f"    # settled-swing RMS continuous/discrete {m['settled_swing_rms_continuous']:.2f}/{sd:.2f} N "
                f"(ratio {ratio:.2f}; paper 8.7 / 4.1 = 2.1); mean vx {vx:.3f} m/s\n")
+    if n_runs > 1:
+        comment += f"    # bounds from the worst of {n_runs} runs (nominal, integrator rtol 0.9x and 1.1x)\n"
+    m = w
+    acc, win = m["accuracy"], m.get("paper_accuracy")
+    td, lo = m["touchdown_delay_mean"], m["liftoff_delay_mean"]
+    td95, lo95 = m["touchdown_delay_p95"], m["liftoff_delay_p95"]
+    roll, pitch = m["roll"], m["pitch"]
+    sd, ratio, vx = m["settled_swing_rms_discrete"], m["settled_swing_rms_ratio"], m["vx"]
     lines = [comment + "    falls: 0",
              f"    accuracy_min: {fmt(floor_to(acc - 0.01, 0.001))}"]
     if win is not None:
@@ -76,8 +91,24 @@ def block(m, moving):
     return "\n".join(lines) + "\n"
 
 
+# Metrics where a lower value is worse (the bound is a minimum); every other one is bounded
+# from above.
+LOWER_IS_WORSE = {"accuracy", "paper_accuracy", "settled_swing_rms_ratio", "vx"}
+
+
+def worst(runs):
+    out = dict(runs[0])
+    for m in runs[1:]:
+        for k, v in m.items():
+            if v is None or out.get(k) is None or not isinstance(v, (int, float)):
+                continue
+            out[k] = min(out[k], v) if k in LOWER_IS_WORSE else max(out[k], v)
+    return out
+
+
 def main():
-    out_dir, files = pathlib.Path(sys.argv[1]), sys.argv[2:]
+    dirs = [pathlib.Path(d) for d in sys.argv[1].split(",")]
+    out_dir, files = dirs[0], sys.argv[2:]
     for f in files:
         path = pathlib.Path(f)
         text = path.read_text()
@@ -89,8 +120,8 @@ def main():
         modes = [m for m in ("timed", "event") if (out_dir / f"{name}.{m}.json").exists()]
         body = "expect:\n  rejected_max: 0\n"
         for mode in modes:
-            metrics = json.loads((out_dir / f"{name}.{mode}.json").read_text())["metrics"]
-            body += f"  {mode}:\n" + block(metrics, moving)
+            runs = [json.loads((d / f"{name}.{mode}.json").read_text())["metrics"] for d in dirs]
+            body += f"  {mode}:\n" + block(runs[0], worst(runs), moving, len(dirs))
         path.write_text(head + body)
         print(f"{path}: {', '.join(modes)}")
 

@@ -189,3 +189,21 @@ TEST(Metrics, P95IgnoresOneOutlierAndPoolsOverLegs) {
   m5_read.touchdown_delay.values_s.clear();
   EXPECT_NEAR(fs::combine({m_read, m5_read}).touchdown_delay.p95_s, 0.005, 1e-12);
 }
+
+TEST(Metrics, ContactHeldThroughABriefAirGapHasZeroDelay) {
+  // True: stance [100, 300), 4 ms in the air, stance [304, 600). Detected: [102, 450) then,
+  // after a drop-out, [470, 601). The re-touchdown at 304 is already reported (s_hat stayed 1
+  // through the gap): delay 0, not the 166 ms to the re-detection edge at 470, which belongs
+  // to the drop-out and is a false detection. The 4 ms lift-off at 300 was never seen (no
+  // delay for it); the detector's lift-off at 450 is not taken for the one at 600.
+  const auto s = intervals(1000, {{100, 300}, {304, 600}});
+  const auto s_hat = intervals(1000, {{102, 450}, {470, 601}});
+  const fs::DetectionMetrics m = fs::detection_metrics(s, s_hat);
+  ASSERT_EQ(m.touchdown_delay.count, 2);
+  EXPECT_NEAR(m.touchdown_delay.max_s, 0.002, 1e-15);  // the first touchdown, 2 ms
+  EXPECT_NEAR(m.touchdown_delay.min_s, 0.0, 1e-15);    // the held-through one
+  EXPECT_EQ(m.false_detections, 1);                    // the re-detection at 470
+  ASSERT_EQ(m.liftoff_delay.count, 1);
+  EXPECT_NEAR(m.liftoff_delay.max_s, 0.001, 1e-15);    // 600 -> 601
+  // Before this rule the same sequence gave a 166 ms touchdown delay and no false detection.
+}
