@@ -269,8 +269,12 @@ std::vector<Job> select_axes(std::vector<Job> jobs, const std::string& axes) {
         list += k;
         list += "'";
       }
-      throw std::invalid_argument("compare-observers: unknown axis '" + a + "' (axes: " + list +
-                                  ")");
+      std::string message = "compare-observers: unknown axis '";
+      message += a;
+      message += "' (axes: ";
+      message += list;
+      message += ")";
+      throw std::invalid_argument(message);
     }
     wanted.push_back(a);
   }

@@ -173,7 +173,7 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
       const Eigen::VectorXd qj = model.joint_angles(plant.q());
       bool out = false;
       for (int j = 0; j < fm::kNumJoints; ++j) {
-        const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(1 + j)];
+        const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(j) + 1];
         if (qj[j] < b.lower || qj[j] > b.upper) {
           if (summary.first_limit_joint.empty()) summary.first_limit_joint = b.joint;
           out = true;

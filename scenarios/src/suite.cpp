@@ -496,7 +496,13 @@ std::string run_resume_key(const ScenarioFile& sf, fc::ControlMode mode) {
   if (exe.empty() || file.empty()) return "";
   std::string text = "footfall-run-v1\nfile " + file + "\nbinary " + build_id() + "\nmode " +
                      std::string(mode_key(mode)) + "\n";
-  for (const auto& [key, value] : sf.overrides) text += "set " + key + "=" + value + "\n";
+  for (const auto& [key, value] : sf.overrides) {
+    text += "set ";
+    text += key;
+    text += "=";
+    text += value;
+    text += "\n";
+  }
   const SimulationConfig& c = sf.config;
   if (!c.urdf.empty()) {
     const std::string u = file_hash(c.urdf);
