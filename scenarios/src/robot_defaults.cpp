@@ -228,6 +228,10 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   c.balance.p_BCom = d.p_BCom;
   c.balance.fz_min = ref.balance.fz_min * d.scale_mass;
   c.balance.fz_max = ref.balance.fz_max * d.scale_mass;
+  // The event-mode stance minimum and hold press are forces too: the same fraction of the
+  // weight (30 N each on Cheetah 3 = 7 % of its weight; a 3 kg robot weighs 29 N).
+  c.stance_fz_min = ref.stance_fz_min * d.scale_mass;
+  c.event.hold_press = ref.event.hold_press * d.scale_mass;
   c.p_BH = d.p_BH;
   c.swing.gains.kp = ref.swing.gains.kp * d.scale_leg_mass;
   c.swing.gains.kd = ref.swing.gains.kd * d.scale_leg_mass;
@@ -333,6 +337,8 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
          ", \"balance_inertia_B_kg_m2\": " + vec(c.balance.inertia_B) +
          ", \"balance_p_BCom_m\": " + vec(c.balance.p_BCom) +
          ", \"fz_min_N\": " + num(c.balance.fz_min) + ", \"fz_max_N\": " + num(c.balance.fz_max) +
+         ", \"stance_fz_min_N\": " + num(c.stance_fz_min) +
+         ", \"hold_press_N\": " + num(c.event.hold_press) +
          ", \"p_BH_m\": " + p_BH + ", \"swing_kp\": " + vec(c.swing.gains.kp) +
          ", \"swing_kd\": " + vec(c.swing.gains.kd) + ", \"swing_ff_mass_kg\": " +
          num(c.swing.ff_mass) + ", \"apex_height_m\": " + num(c.swing.apex_height) +

@@ -393,7 +393,9 @@ TEST(CliReliability, ProgressChangesNoOutput) {
 // only at its end; the trace is byte-identical with and without it.
 TEST(CliReliability, RunBarCountsSamplesWhileRunning) {
   const fsys::path dir = fresh_dir("cli_run_bar");
-  std::ofstream(dir / "p.yaml") << "name: p\nduration: 3\nsettle: 1\n";
+  // 15 s of trot: more than the 1 s before the first tick even at the plant's ~7x real time
+  // on an idle machine (3 s, the earlier length, ended in 0.7 s once the plant got faster).
+  std::ofstream(dir / "p.yaml") << "name: p\nduration: 15\nsettle: 1\n";
   const auto run = [&](const char* flag, const char* out) {
     return run_cli({"run", (dir / "p.yaml").string(), flag, "--traces", "--out", (dir / out).string()},
                    dir, 120);
@@ -404,7 +406,7 @@ TEST(CliReliability, RunBarCountsSamplesWhileRunning) {
   ASSERT_EQ(without.exit_code, 0) << without.err;
   // A tick line after 1 s of wall time: no run finished yet, samples counted.
   EXPECT_TRUE(contains(with.err, "] 0/1 ")) << with.err;
-  EXPECT_TRUE(contains(with.err, "/3001 samples")) << with.err;
+  EXPECT_TRUE(contains(with.err, "/15001 samples")) << with.err;
   EXPECT_TRUE(without.err.empty()) << without.err;
   EXPECT_EQ(slurp(dir / "a" / "p.timed.csv"), slurp(dir / "b" / "p.timed.csv"));
   EXPECT_FALSE(slurp(dir / "a" / "p.timed.csv").empty());
@@ -417,9 +419,10 @@ TEST(CliReliability, TuneAndSweepShowProgressWhenAsked) {
   EXPECT_EQ(ProgressLine::format_count("tune: optimizing", 45, 300, "evaluations", 5.0),
             "tune: optimizing: 45/300 evaluations, 9.0 evaluations/s, ~28.3 s left");
   const std::string paper = std::string(FOOTFALL_SOURCE_DIR) + "/scenarios/suite/paper_flat_trot.yaml";
-  // Three 2.5 s recordings on one thread: more than the 1 s before the first line is drawn.
+  // Three 4 s recordings on one thread: more than the 1 s before the first line is drawn
+  // (about 2 s at the plant's ~6x real time on an idle machine).
   const std::vector<std::string> tune = {"tune", "--train", paper, "--train", paper, "--train",
-                                         paper, "--max-duration", "2.5", "--evals", "3",
+                                         paper, "--max-duration", "4", "--evals", "3",
                                          "--jobs", "1", "--no-closed-loop", "--out"};
   std::vector<std::string> with = tune, without = tune;
   with.insert(with.end(), {(dir / "a.yaml").string(), "--progress"});

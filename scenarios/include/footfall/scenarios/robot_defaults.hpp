@@ -29,6 +29,7 @@
 //                  I_hip = the leg's inertia about its hip axis incl. reflected rotor inertia)
 //      swing kp, kd, ff_mass, hold kp, kd  x m_leg / m_leg,ref (the same foot bandwidth)
 //      balance fz_min, fz_max             x m / m_ref          (the same fraction of m g)
+//      stance_fz_min, event.hold_press    x m / m_ref          (the same fraction of m g)
 //      swing apex, touchdown depth        x L / L_ref          (the same fraction of the leg)
 //      contact stiffness = m g / (4 delta), delta = Cheetah 3's static penetration
 //                  (1.1 mm: 1e5 N/m under 45 kg): a light robot gets a proportionally
