@@ -86,6 +86,7 @@ struct Reader {
   }
   void get_bytes(void* dst, std::size_t k) {
     need(k);
+    if (k == 0) return;  // dst may be null then (an empty vector's data()): memcpy must not see it
     std::memcpy(dst, p + pos, k);
     pos += k;
   }

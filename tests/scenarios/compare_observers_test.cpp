@@ -134,8 +134,11 @@ std::vector<std::vector<std::string>> table_rows(const std::string& md) {
 TEST(CompareObservers, CommandLineWritesTheTableOfTheSelectedAxes) {
   const auto dir = test::fresh_dir("compare_observers");
   const auto out = dir / "table.md";
+  // 6 s rows (the scenario's whole length, the cap of --short-duration): the progress line is
+  // drawn after 1 s of wall time, and two 2.5 s rows ended in under a second once the plant got
+  // faster.
   const test::CliRun r = test::run_cli({"compare-observers", "--axes", "rotors", "--short-duration",
-                                        "2.5", "--progress", "--out", out.string()},
+                                        "6", "--progress", "--out", out.string()},
                                        dir, 300);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = test::slurp(out);
@@ -147,7 +150,7 @@ TEST(CompareObservers, CommandLineWritesTheTableOfTheSelectedAxes) {
   for (size_t i = 1; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), 7u) << md;
     EXPECT_EQ(rows[i][0], "rotors");
-    EXPECT_EQ(rows[i][6], "2.5") << "the row's simulated time [s]";
+    EXPECT_EQ(rows[i][6], "6.0") << "the row's simulated time [s]";
     // ratio = settled continuous / discrete of the row (to the table's 2 decimals).
     double c = 0, d = 0, integral = 0;
     ASSERT_EQ(std::sscanf(rows[i][3].c_str(), "%lf / %lf / %lf", &c, &d, &integral), 3);
