@@ -82,6 +82,8 @@ void ControllerParams::validate() const {
   require(std::isfinite(max_accel) && max_accel > 0, "max_accel must be > 0 m/s^2");
   require(std::isfinite(unload_fraction) && unload_fraction >= 0 && unload_fraction <= 0.5,
           "unload_fraction must be in [0, 0.5]");
+  require(stance_damping.allFinite() && (stance_damping.array() >= 0).all(),
+          "stance_damping must be finite and >= 0 N s/m");
   require(std::isfinite(stance_fz_min) && stance_fz_min >= 0 && stance_fz_min < balance.fz_max,
           "stance_fz_min must be in [0, balance.fz_max) N");
   require(std::isfinite(max_yaw_accel) && max_yaw_accel > 0, "max_yaw_accel must be > 0 rad/s^2");
@@ -415,7 +417,7 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
         out.f_W[i] = bal.f_W[i];
         out.p_des_WF[i] = in.p_WF[i];
         out.v_des_WF[i].setZero();
-        tau_i = -J.transpose() * bal.f_W[i];
+        tau_i = -J.transpose() * (bal.f_W[i] + P.stance_damping.cwiseProduct(v_WF));
         break;
       }
       case LegAction::kSwing: {

@@ -235,6 +235,7 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   c.p_BH = d.p_BH;
   c.swing.gains.kp = ref.swing.gains.kp * d.scale_leg_mass;
   c.swing.gains.kd = ref.swing.gains.kd * d.scale_leg_mass;
+  c.stance_damping = ref.stance_damping * d.scale_leg_mass;
   c.swing.ff_mass = ref.swing.ff_mass * d.scale_leg_mass;
   c.swing.apex_height = ref.swing.apex_height * d.scale_length;
   c.swing.touchdown_depth = ref.swing.touchdown_depth * d.scale_length;
@@ -340,7 +341,8 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
          ", \"stance_fz_min_N\": " + num(c.stance_fz_min) +
          ", \"hold_press_N\": " + num(c.event.hold_press) +
          ", \"p_BH_m\": " + p_BH + ", \"swing_kp\": " + vec(c.swing.gains.kp) +
-         ", \"swing_kd\": " + vec(c.swing.gains.kd) + ", \"swing_ff_mass_kg\": " +
+         ", \"swing_kd\": " + vec(c.swing.gains.kd) +
+         ", \"stance_damping_N_s_m\": " + vec(c.stance_damping) + ", \"swing_ff_mass_kg\": " +
          num(c.swing.ff_mass) + ", \"apex_height_m\": " + num(c.swing.apex_height) +
          ", \"contact_stiffness_N_m\": " + num(cfg.contact.stiffness) +
          ", \"force_model_mu_fc_N\": " + num(cfg.estimator.contact.force.mu_fc_N) +

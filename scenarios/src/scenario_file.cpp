@@ -721,6 +721,7 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
   // Stance unloading before a scheduled lift-off (control/locomotion.hpp).
   number(m, "unload_fraction", c.unload_fraction, closed(0, 0.5));
   number(m, "stance_fz_min", c.stance_fz_min, closed(0, 1e4), "N");
+  vector3(m, "stance_damping", c.stance_damping, closed(0, 1e4), "N s/m");
   if (const YAML::Node* n = m.get("swing")) {
     Map s(ctx, *n, "controller.swing");
     number(s, "apex_height", c.swing.apex_height, closed(0, 0.4), "m");

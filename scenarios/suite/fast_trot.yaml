@@ -22,28 +22,28 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9776, paper window 0.9783; touchdown delay mean 1.2 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 7.7 ms, p95 10 ms; missed 0, false 0, bounces 1; roll 0.69 deg, pitch 0.54 deg;
-    # settled-swing RMS continuous/discrete 9.08/9.41 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.505 m/s
+    # measured: accuracy 0.9774, paper window 0.9778; touchdown delay mean 1.2 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 7.8 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.43 deg, pitch 0.45 deg;
+    # settled-swing RMS continuous/discrete 9.17/9.49 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.507 m/s
     # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
-    accuracy_min: 0.967
-    paper_accuracy_min: 0.968
+    accuracy_min: 0.966
+    paper_accuracy_min: 0.966
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
-    liftoff_delay_mean_max_ms: 12
+    liftoff_delay_mean_max_ms: 13
     liftoff_delay_p95_max_ms: 15
     missed_max: 2
-    false_detections_max: 8
+    false_detections_max: 6
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 11
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.45   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9764, paper window 0.9767; touchdown delay mean 1.8 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 7.5 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.56 deg, pitch 0.57 deg;
-    # settled-swing RMS continuous/discrete 9.12/9.45 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.507 m/s
+    # measured: accuracy 0.9769, paper window 0.9772; touchdown delay mean 1.8 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 7.5 ms, p95 9 ms; missed 0, false 0, bounces 0; roll 0.55 deg, pitch 0.51 deg;
+    # settled-swing RMS continuous/discrete 9.10/9.43 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.507 m/s
     # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
     accuracy_min: 0.966
@@ -51,11 +51,11 @@ expect:
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 12
-    liftoff_delay_p95_max_ms: 14
+    liftoff_delay_p95_max_ms: 15
     missed_max: 2
-    false_detections_max: 6
+    false_detections_max: 7
     roll_max_deg: 3
     pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 10.5
+    settled_swing_rms_discrete_max_N: 11
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.45   # 90 % of the measured mean speed

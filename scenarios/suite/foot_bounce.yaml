@@ -26,17 +26,17 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9927, paper window 0.9928; touchdown delay mean 1.7 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 2.9 ms, p95 5 ms; missed 1, false 1, bounces 1; roll 1.40 deg, pitch 0.94 deg;
-    # settled-swing RMS continuous/discrete 8.52/8.61 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.196 m/s
+    # measured: accuracy 0.9921, paper window 0.9921; touchdown delay mean 2.0 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 3.1 ms, p95 6 ms; missed 1, false 0, bounces 1; roll 1.38 deg, pitch 0.94 deg;
+    # settled-swing RMS continuous/discrete 8.54/8.63 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.198 m/s
     # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
-    accuracy_min: 0.982
+    accuracy_min: 0.981
     paper_accuracy_min: 0.981
-    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_mean_max_ms: 7
     touchdown_delay_p95_max_ms: 9
-    liftoff_delay_mean_max_ms: 7
-    liftoff_delay_p95_max_ms: 10
+    liftoff_delay_mean_max_ms: 8
+    liftoff_delay_p95_max_ms: 11
     missed_max: 3
     false_detections_max: 6
     roll_max_deg: 3
@@ -45,17 +45,17 @@ expect:
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.17   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9888, paper window 0.9857; touchdown delay mean 2.7 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 3.6 ms, p95 15 ms; missed 2, false 0, bounces 2; roll 1.47 deg, pitch 1.10 deg;
-    # settled-swing RMS continuous/discrete 8.51/8.60 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.199 m/s
+    # measured: accuracy 0.9894, paper window 0.9874; touchdown delay mean 2.2 ms, p95 3 ms, max 4 ms;
+    # lift-off delay mean 2.3 ms, p95 5 ms; missed 2, false 1, bounces 2; roll 1.42 deg, pitch 1.09 deg;
+    # settled-swing RMS continuous/discrete 8.50/8.59 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.199 m/s
     # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
-    accuracy_min: 0.978
-    paper_accuracy_min: 0.974
+    accuracy_min: 0.979
+    paper_accuracy_min: 0.976
     touchdown_delay_mean_max_ms: 7
-    touchdown_delay_p95_max_ms: 8
-    liftoff_delay_mean_max_ms: 8
-    liftoff_delay_p95_max_ms: 23
+    touchdown_delay_p95_max_ms: 9
+    liftoff_delay_mean_max_ms: 7
+    liftoff_delay_p95_max_ms: 11
     missed_max: 5
     false_detections_max: 6
     roll_max_deg: 3

@@ -22,39 +22,39 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9809, paper window 0.9914; touchdown delay mean 0.3 ms, p95 2 ms, max 3 ms;
-    # lift-off delay mean 6.4 ms, p95 9 ms; missed 0, false 2, bounces 3; roll 1.91 deg, pitch 1.71 deg;
-    # settled-swing RMS continuous/discrete 8.99/9.16 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.310 m/s
+    # measured: accuracy 0.9826, paper window 0.9947; touchdown delay mean 1.0 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 6.7 ms, p95 9 ms; missed 0, false 3, bounces 1; roll 2.20 deg, pitch 1.88 deg;
+    # settled-swing RMS continuous/discrete 8.91/9.08 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.304 m/s
     # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
     falls: 0
-    accuracy_min: 0.963
-    paper_accuracy_min: 0.971
-    touchdown_delay_mean_max_ms: 5
-    touchdown_delay_p95_max_ms: 7
-    liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 15
-    missed_max: 2
-    false_detections_max: 9
-    roll_max_deg: 12
-    pitch_max_deg: 7
-    settled_swing_rms_discrete_max_N: 10.5
-    settled_swing_rms_ratio_min: 0.85
-    vx_min_m_s: 0.25   # 90 % of the measured mean speed
-  event:
-    # measured: accuracy 0.9713, paper window 0.9776; touchdown delay mean 1.8 ms, p95 3 ms, max 4 ms;
-    # lift-off delay mean 6.2 ms, p95 12 ms; missed 3, false 14, bounces 8; roll 6.05 deg, pitch 5.94 deg;
-    # settled-swing RMS continuous/discrete 9.11/9.31 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.315 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
-    falls: 0
-    accuracy_min: 0.961
-    paper_accuracy_min: 0.967
+    accuracy_min: 0.972
+    paper_accuracy_min: 0.984
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 20
-    missed_max: 5
-    false_detections_max: 19
-    roll_max_deg: 10
+    liftoff_delay_p95_max_ms: 15
+    missed_max: 2
+    false_detections_max: 8
+    roll_max_deg: 4
+    pitch_max_deg: 4
+    settled_swing_rms_discrete_max_N: 10.5
+    settled_swing_rms_ratio_min: 0.85
+    vx_min_m_s: 0.27   # 90 % of the measured mean speed
+  event:
+    # measured: accuracy 0.9772, paper window 0.9843; touchdown delay mean 0.9 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 5.9 ms, p95 11 ms; missed 0, false 7, bounces 8; roll 5.64 deg, pitch 6.51 deg;
+    # settled-swing RMS continuous/discrete 9.12/9.33 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.317 m/s
+    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    falls: 0
+    accuracy_min: 0.967
+    paper_accuracy_min: 0.974
+    touchdown_delay_mean_max_ms: 6
+    touchdown_delay_p95_max_ms: 8
+    liftoff_delay_mean_max_ms: 11
+    liftoff_delay_p95_max_ms: 17
+    missed_max: 2
+    false_detections_max: 14
+    roll_max_deg: 9
     pitch_max_deg: 11
     settled_swing_rms_discrete_max_N: 10.5
     settled_swing_rms_ratio_min: 0.85

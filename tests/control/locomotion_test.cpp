@@ -39,6 +39,42 @@ TEST(Locomotion, StandingBeforeGaitStartUsesAllLegs) {
   EXPECT_NEAR(fz, p.balance.mass * p.balance.gravity, 1.0);
 }
 
+// A stance leg adds the foot damping f = -D v_WF to the balance force (MIT's Cheetah code
+// gives stance legs the swing's Cartesian Kd with zero Kp): checked against the closed form
+// tau = -J^T (f_bal + D v_WF) with v_WF = v_WB + w_WB x (p_WF - p_WB) + J qd, and the damping's
+// power on the moving foot is negative (it takes energy out of the leg).
+TEST(Locomotion, StanceLegDampsTheFootVelocity) {
+  ControllerParams p = trot_params(ControlMode::kTimed);
+  p.gait.t0_s = 1.0;  // all four legs in stance
+  p.stance_damping = Eigen::Vector3d(60, 40, 80);
+  ControllerParams undamped = p;
+  undamped.stance_damping.setZero();
+  LocomotionController c(p), c0(undamped);
+  ControllerInput in = standing_input(0.0);
+  in.qd.segment<3>(3) = Eigen::Vector3d(0.5, -2.0, 3.0);  // FL's foot moving (in the air)
+  in.trunk.v_WB = Eigen::Vector3d(0.1, 0, 0);
+  in.trunk.w_WB = Eigen::Vector3d(0, 0, 0.2);
+  const ControllerOutput out = c.update(in);
+  const ControllerOutput out0 = c0.update(in);
+  for (int i = 0; i < kNumLegs; ++i) {
+    ASSERT_EQ(out.action[i], LegAction::kStance);
+    const Eigen::Vector3d v_WF = in.trunk.v_WB +
+                                 in.trunk.w_WB.cross(in.p_WF[i] - in.trunk.p_WB) +
+                                 in.J_leg[i] * in.qd.segment<3>(3 * i);
+    const Eigen::Vector3d tau =
+        -in.J_leg[i].transpose() * (out.f_W[i] + p.stance_damping.cwiseProduct(v_WF));
+    EXPECT_LT((out.tau.segment<3>(3 * i) - tau).norm(), 1e-9) << i;
+    // Without damping: the balance force alone.
+    const Eigen::Vector3d tau0 = -in.J_leg[i].transpose() * out0.f_W[i];
+    EXPECT_LT((out0.tau.segment<3>(3 * i) - tau0).norm(), 1e-12) << i;
+  }
+  // The damping part's power on FL's joint motion (the trunk terms aside) is negative.
+  const Eigen::Vector3d v_leg = in.J_leg[1] * in.qd.segment<3>(3);
+  const Eigen::Vector3d f_damp = -p.stance_damping.cwiseProduct(
+      in.trunk.v_WB + in.trunk.w_WB.cross(in.p_WF[1] - in.trunk.p_WB) + v_leg);
+  EXPECT_LT(f_damp.dot(v_leg), 0.0);
+}
+
 TEST(Locomotion, TimedTrotObeysSchedule) {
   LocomotionController c(trot_params(ControlMode::kTimed));
   ControllerInput in = standing_input(0.0);
@@ -222,6 +258,9 @@ TEST(Locomotion, ValidationNamesTheParameter) {
   p = {};
   p.gait.duty = 2;
   EXPECT_NE(msg(p).find("duty"), std::string::npos);
+  p = {};
+  p.stance_damping.y() = -1;
+  EXPECT_NE(msg(p).find("stance_damping"), std::string::npos);
   p = {};
   p.balance.alpha = 0;
   EXPECT_NE(msg(p).find("alpha"), std::string::npos);

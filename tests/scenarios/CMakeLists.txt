@@ -33,3 +33,15 @@ add_test(NAME scenarios/cli_run_falls
          COMMAND footfall run --no-progress
                  ${FOOTFALL_SOURCE_DIR}/tests/scenarios/data/robot_weak_knees_trot.yaml)
 set_tests_properties(scenarios/cli_run_falls PROPERTIES WILL_FAIL TRUE LABELS scenarios)
+
+# Stance-leg foot damping (control/locomotion.hpp, ControllerParams::stance_damping): without
+# it, rough_terrain's timed run fell at integrator rtol 0.95e-3 (an RR stance foot landed late
+# on lower ground after accelerating freely under -J^T f_bal, hit with 1.7 kN, bounced and
+# flew 21 cm while still commanded as stance) and rolled 2 deg at 0.97e-3; the suite passed
+# only at the nominal 1e-3. Both perturbed runs must meet every bound of the file (falls 0).
+foreach(rtol 0.95e-3 0.97e-3)
+  add_test(NAME scenarios/rough_terrain_rtol_${rtol}
+           COMMAND footfall run --no-progress --set integrator.rtol=${rtol}
+                   ${FOOTFALL_SOURCE_DIR}/scenarios/suite/rough_terrain.yaml)
+  set_tests_properties(scenarios/rough_terrain_rtol_${rtol} PROPERTIES LABELS scenarios)
+endforeach()

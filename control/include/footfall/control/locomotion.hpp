@@ -180,6 +180,13 @@ struct ControllerParams {
   // 30 N instead (no ramp to the floor) gave step_down 97.11 % but lengthened the paper
   // scenario's lift-off delay 2.5 -> 4.3 ms (99.28 -> 99.02 %).
   double stance_fz_min = 30.0;
+  // Foot damping of a stance leg [N s/m] per World axis, >= 0: the leg applies
+  // f = -stance_damping v_WF on top of the balance force, tau = -J^T (f_bal + D v_WF), as
+  // MIT's Cheetah locomotion code does (stance legs get the swing's Cartesian Kd with zero
+  // Kp, the desired foot velocity zero in World). A planted foot hardly moves, so the ground
+  // force is the QP's; a stance foot in the air (a late touchdown on lower ground, a bounce)
+  // no longer accelerates freely under -J^T f_bal.
+  Eigen::Vector3d stance_damping = Eigen::Vector3d(60, 60, 60);
   // Per-joint |tau| limit (abad, hip, knee), the URDF effort limits [N m], > 0.
   Eigen::Vector3d effort_limit = Eigen::Vector3d(208.542, 208.542, 240.6);
   void validate() const;  // throws std::invalid_argument naming the parameter
