@@ -98,8 +98,8 @@ void print_stand(const fs::StandSummary& s, double duration) {
   std::printf("  trunk height %.4f m, drift over the second half: %.2e m vertical, %.2e m horizontal\n",
               s.final_trunk_height, s.height_drift, s.horizontal_drift);
   if (s.limit_samples > 0)
-    std::printf("  joint limits: exceeded in %d samples (first: joint '%s'; the plant does not "
-                "model the limits)\n", s.limit_samples, s.first_limit_joint.c_str());
+    std::printf("  joint limits: exceeded in %d samples (first: joint '%s'; soft limits, "
+                "robot.joint_limit_scale)\n", s.limit_samples, s.first_limit_joint.c_str());
   else
     std::printf("  joint limits: never exceeded\n");
   std::printf("  CVODE: %ld steps, %ld rhs evaluations, %ld Jacobians; wall %.2f s (%.1fx real time)\n",

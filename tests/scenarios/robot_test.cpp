@@ -194,13 +194,16 @@ TEST(RobotDefaults, ARobotThatFallsFailsStandAndRun) {
   cfg.duration = 1.0;
   const fs::StandSummary s = fs::run_stand(cfg, std::nullopt);
   EXPECT_EQ(s.failure.rfind("the robot fell", 0), 0u) << s.failure;
+  // The collapsing knees pass their limits (the PD stand; the trot below falls by height
+  // first, its stance legs damped): reported, naming a knee.
+  EXPECT_GT(s.limit_samples, 0);
+  EXPECT_NE(s.first_limit_joint.find("_calf_joint"), std::string::npos) << s.first_limit_joint;
   const fs::ScenarioFile sf = fs::load_scenario_file(
       std::string(FOOTFALL_SOURCE_DIR) + "/tests/scenarios/data/robot_weak_knees_trot.yaml");
   const fs::SimulationResult r = fs::run_simulation(sf.config);
   EXPECT_TRUE(r.locomotion.fell);
-  // The collapsing knees pass their limits: reported in the run's JSON, naming a knee.
-  EXPECT_EQ(r.robot_json.find("\"joint_limits\": {\"samples\": 0,"), std::string::npos);
-  EXPECT_NE(r.robot_json.find("_calf_joint"), std::string::npos);
+  // The run's JSON reports its joint-limit excursions (none before this fall).
+  EXPECT_NE(r.robot_json.find("\"joint_limits\": {\"samples\": "), std::string::npos);
   const auto checks = fs::check_expectations(sf.expectations_for(sf.modes.front()), r);
   ASSERT_FALSE(checks.empty());
   EXPECT_EQ(checks.back().bound.metric, "falls");

@@ -106,7 +106,7 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg);
 Eigen::VectorXd standing_q(const model::RobotModel& model, const control::JointVector& joints,
                            const model::Terrain& terrain, double foot_radius, double clearance);
 
-// Joint-limit excursions over a run (the URDF <limit>s; the plant does not enforce them).
+// Joint-limit excursions over a run (past the URDF <limit>s, where the plant's limit spring acts).
 struct JointLimitHits {
   int samples = 0;          // samples with any leg joint outside its limits
   std::string first_joint;  // the first joint outside ("" if none)

@@ -66,7 +66,7 @@ struct StandSummary {
   double ground_height = 0;           // terrain under the trunk at the end [m]
   double max_tilt_deg = 0;            // max(|roll|, |pitch|) at the end [deg]
   int feet_in_contact = 0;            // at the end
-  // Joint limits (URDF <limit>; the plant does not enforce them): samples with any joint
+  // Joint limits (URDF <limit>, soft in the plant: model::JointLimit): samples with any joint
   // outside its limits, and the first such joint ("" if none).
   int limit_samples = 0;
   std::string first_limit_joint;
