@@ -36,7 +36,12 @@ def time_code(case):  # 0 raw, 1 NaN, 2 inf, 3 now + h, 4 now - h, 5 0, 6 -1, 7 
     return 176 + case
 
 
-N_SET = 77  # Float64 inputs (53 elements) + Float64 parameters (24), both versions
+# Float64 inputs (elements) and all settable Float64 values (inputs + parameters), both
+# versions, in the variable table's order (inputs first); from the built FMU's
+# modelDescription.xml (causality input / parameter of the Real variables). Change them with
+# the table (fmu/src/variables.cpp).
+N_IN = 56
+N_SET = 103
 
 
 def r_small(k):
@@ -82,7 +87,7 @@ class P:
         if self.v == 3:
             self.raw(0)  # nValues of the output read: exact
         for k in range(ticks):
-            vals = [((k * 7 + i * 3) * wiggle) % 16 - 8 for i in range(53)]
+            vals = [((k * 7 + i * 3) * wiggle) % 16 - 8 for i in range(N_IN)]
             self.raw([x & 0xFF for x in vals])
             self.raw([(k // 4 + leg) % 2 for leg in range(4)])  # s_phi
         return self
@@ -162,8 +167,8 @@ def misuse(v):
     p.exit_init()                  # not in initialization mode
     p.setup_and_enter().setup_and_enter()  # twice
     # NaN / inf / huge inputs (all refused or accepted as a whole)
-    p.set_real(0, [R_NAN] * 53 + [R_ZERO] * (N_SET - 53))
-    p.set_real(0, [R_INF] * 53 + [R_ZERO] * (N_SET - 53))
+    p.set_real(0, [R_NAN] * N_IN + [R_ZERO] * (N_SET - N_IN))
+    p.set_real(0, [R_INF] * N_IN + [R_ZERO] * (N_SET - N_IN))
     p.exit_init()
     for case in (1, 2, 3, 4, 5, 6, 8, 10):  # NaN, inf, -inf, -h, 0, 1e300, denormal, h(1+1e-8)
         p.do_step(step=step_code(case))
