@@ -63,9 +63,10 @@ TEST(ObserverGap, DiscreteBeatsContinuousWithIdealSensorsAndMatchedRotors) {
 // compensated, 16384-count encoders) at the fast swing (0.4 s trot, 0.16 m apex): the
 // discrete observer's settled-swing error is about half the continuous one's (the paper's
 // 2.1x); with the friction compensation off, the unmodelled 1 N m dry friction is the floor of
-// both and the gap disappears. Measured (README, "Observer comparison in the loop"): 2.20 on
-// this 3 s run, 2.09 on 6 s (1.79-2.09 over seeds 1-5); compensation off 1.05 on 6 s. Bounds:
-// > 1.6 (the seed spread below the 6 s mean of 1.89 minus ~0.3) and < 1.3.
+// both and the gap disappears. Measured (README, "Observer comparison in the loop"): 2.00 on
+// this 3 s run (1.04 without the compensation), 1.89 on 6 s (1.80-2.15 over seeds 1-5);
+// compensation off 1.05 on 6 s. Bounds: > 1.6 (the seed spread below the 6 s mean of 1.95
+// minus ~0.3) and < 1.3.
 TEST(ObserverGap, RealisticFastSwingNeedsTheFrictionCompensation) {
   fs::SimulationConfig base = fs::observer_comparison_base(3.0);
   const auto jobs = fs::select_axes(fs::observer_comparison_jobs(base), "realistic");
