@@ -12,6 +12,7 @@
 #include "footfall/scenarios/compare_observers.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "footfall/scenarios/plots.hpp"
+#include "footfall/scenarios/progress.hpp"
 #include "footfall/scenarios/suite.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
@@ -159,6 +160,7 @@ int run_main_job(const std::string& out_dir) {
   suite.out_dir = out_dir + "/suite";
   suite.determinism_check = true;
   suite.fresh = true;  // the main job regenerates everything
+  suite.progress = progress_wanted(0);  // as every command: only on a terminal
   const int suite_rc = suite_command("", suite);
   report.stream() << "\nRegression suite: summaries in suite/ (exit code " << suite_rc << ").\n";
   report.commit();
