@@ -1,6 +1,7 @@
 #include "sim_integrator.hpp"
 
 #include <cmath>
+#include <optional>
 #include <cvode/cvode.h>
 #include <cvode/cvode_proj.h>
 #include <nvector/nvector_serial.h>
@@ -57,6 +58,8 @@ void IntegratorConfig::validate() const {
     bad("lsetup_max_steps", static_cast<double>(lsetup_max_steps), "must be > 0");
   if (!(dgamma_lsetup > 0)) bad("dgamma_lsetup", dgamma_lsetup, "must be > 0");
   if (!(jac_max_steps > 0)) bad("jac_max_steps", static_cast<double>(jac_max_steps), "must be > 0");
+  if (rhs != Rhs::kSimbody && rhs != Rhs::kEigen)
+    bad("rhs", static_cast<double>(rhs), "must be simbody (0) or eigen (1)");
 }
 
 IntegrationError::IntegrationError(double t, int flag, const std::string& message)
@@ -150,6 +153,20 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
   if (config_.max_step > 0) check(CVodeSetMaxStep(cv.mem, config_.max_step), "CVodeSetMaxStep");
   if (config_.project_quaternion && !quaternion_q_.empty())
     check(CVodeSetProjFn(cv.mem, cvode_project), "CVodeSetProjFn");
+  if (config_.rhs == IntegratorConfig::Rhs::kEigen) {
+    std::vector<std::optional<JointLimit>> limits;
+    for (int k = 0; k < model_.num_joints(); ++k) {
+      const JointLimit* l = model_.joint_limit(k);
+      limits.push_back(l ? std::optional<JointLimit>(*l) : std::nullopt);
+    }
+    const FootContactForce* contact = model_.has_contact() ? &model_.contact_force() : nullptr;
+    eigen_ = std::make_unique<EigenRhs>(model_.description(), model_.options(), std::move(limits),
+                                        contact ? &contact->terrain() : nullptr,
+                                        contact ? contact->params() : ContactParams{});
+    if (eigen_->nq() != nq_ || eigen_->nu() != nu_)
+      throw std::invalid_argument("integrator: rhs = eigen: the Eigen model's layout differs");
+    eigen_->set_joint_torques(model_.joint_torques(initial));
+  }
   model_.system().realize(sample_, SimTK::Stage::Velocity);
 }
 
@@ -170,6 +187,10 @@ int CvodeIntegrator::rhs(double t, const double* y, double* ydot) {
       rhs_error_ = "non-finite state component " + std::to_string(i);
       return 1;  // recoverable: CVODE retries with a smaller step
     }
+  if (eigen_) {
+    eigen_->evaluate(y, ydot);
+    return finite_derivative(ydot);
+  }
   try {
     load(work_, t, y);
     if (model_.num_rotors() > 0) {
@@ -190,6 +211,10 @@ int CvodeIntegrator::rhs(double t, const double* y, double* ydot) {
     rhs_error_ = std::string("Simbody: ") + e.what();
     return 1;
   }
+  return finite_derivative(ydot);
+}
+
+int CvodeIntegrator::finite_derivative(const double* ydot) {
   for (int i = 0; i < nq_ + nu_; ++i) {
     if (!std::isfinite(ydot[i])) {
       rhs_error_ = "non-finite derivative component " + std::to_string(i);
@@ -273,6 +298,7 @@ void CvodeIntegrator::on_error(int code, const char* function, const char* msg) 
 void CvodeIntegrator::set_joint_torques(const Eigen::VectorXd& tau) {
   model_.set_joint_torques(work_, tau);
   model_.set_joint_torques(sample_, tau);
+  if (eigen_) eigen_->set_joint_torques(tau);
   restart_pending_ = true;
   model_.system().realize(sample_, SimTK::Stage::Velocity);
 }

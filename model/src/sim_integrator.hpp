@@ -3,6 +3,9 @@
 // scratch State to Acceleration and returns [QDot; UDot]. Joint torques live in the State's
 // discrete variables and are held (zero-order hold) over each interval.
 //
+// With IntegratorConfig::rhs = kEigen the right-hand side is EigenRhs (eigen_rhs.hpp: the same
+// model in Eigen, no Simbody State); samples are still loaded into the Simbody State.
+//
 // Each advance_to() sets CVODE's stop time to the next sample so no step crosses a sample
 // (torques change there), without CVodeReInit (which would discard the Jacobian and the BDF
 // history every tick). Quaternions of free bodies are kept on the unit sphere by CVODE's
@@ -28,6 +31,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "eigen_rhs.hpp"
 #include "sim_multibody.hpp"
 
 namespace footfall::model {
@@ -65,6 +69,8 @@ class CvodeIntegrator {
 
  private:
   void load(SimTK::State& s, double t, const double* y) const;
+  int finite_derivative(const double* ydot);  // 0, or 1 with rhs_error_ set
+  std::unique_ptr<EigenRhs> eigen_;           // IntegratorConfig::Rhs::kEigen
   const Multibody& model_;
   IntegratorConfig config_;
   SimTK::State work_;    // scratch for right-hand-side evaluations
@@ -86,7 +92,7 @@ class CvodeIntegrator {
   Eigen::MatrixXd D_x_, D_u_, J_x_, J_u_;
   SimTK::Matrix js_;
   bool restart_pending_ = false;  // torques changed since the last restart
-  IntegratorStats base_;          // counters accumulated before the last CVodeReInit   // why the right-hand side last refused
+  IntegratorStats base_;          // counters accumulated before the last CVodeReInit
 };
 
 }  // namespace footfall::model

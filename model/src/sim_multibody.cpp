@@ -569,7 +569,8 @@ void Multibody::set_joint_torques(SimTK::State& state, const Eigen::VectorXd& ta
 
 Eigen::VectorXd Multibody::joint_torques(const SimTK::State& state) const {
   const SimTK::Vector& f = torques_->getAllMobilityForces(state);
-  Eigen::VectorXd tau(num_joints());
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(num_joints());
+  if (f.size() == 0) return tau;  // never set: no torque
   for (int k = 0; k < num_joints(); ++k) tau[k] = f[joint_u_[k]];
   return tau;
 }

@@ -927,6 +927,12 @@ void read_integrator(Map& m, fm::IntegratorConfig& c) {
   integer(m, "max_steps", c.max_steps, 1, 100'000'000);
   number(m, "max_step", c.max_step, closed(0, 1), "s");
   boolean(m, "restart_at_samples", c.restart_at_samples);
+  boolean(m, "analytic_jacobian", c.analytic_jacobian);
+  integer(m, "lsetup_max_steps", c.lsetup_max_steps, 1, 1'000'000);
+  number(m, "dgamma_lsetup", c.dgamma_lsetup, lopen(0, 10));
+  integer(m, "jac_max_steps", c.jac_max_steps, 1, 1'000'000);
+  const int rhs = choice(m, "rhs", {"simbody", "eigen"});
+  if (rhs >= 0) c.rhs = rhs == 0 ? fm::IntegratorConfig::Rhs::kSimbody : fm::IntegratorConfig::Rhs::kEigen;
   m.done();
 }
 

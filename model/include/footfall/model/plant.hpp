@@ -155,6 +155,15 @@ struct IntegratorConfig {
   long lsetup_max_steps = 20;
   double dgamma_lsetup = 0.3;
   long jac_max_steps = 51;
+  // Which code evaluates the right-hand side. kSimbody (default): Simbody realizes a State to
+  // Acceleration (with rotors the reduced equations, Multibody::reduced_udot). kEigen: the same
+  // model's forward dynamics in Eigen (model/src/eigen_rhs.hpp: CRBA mass matrix, Newton-Euler
+  // bias, the plant's contact, friction, actuator and limit forces, Cholesky solve), the same
+  // udot to round-off and several times cheaper: for sweeps. Samples are still loaded into a
+  // Simbody State, so everything downstream is the same. Floating-base robots with revolute
+  // joints only (the plant refuses other models with kEigen at construction).
+  enum class Rhs { kSimbody, kEigen };
+  Rhs rhs = Rhs::kSimbody;
   void validate() const;   // throws std::invalid_argument naming the field
 };
 
