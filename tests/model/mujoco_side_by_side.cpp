@@ -19,13 +19,16 @@
 // over the sample; q_ref is the nominal stance (0, -0.8, 1.6) for 0.5 s, then an in-place
 // trot: diagonal pairs (FR+RL, FL+RR) lift in turn at 2 Hz (hip -0.3 rad, knee +0.6 rad at
 // mid-swing, sin^2 profile). footfall: Plant::advance_to per sample at the default
-// tolerances; MuJoCo: mj_step at 1 ms and 4 x 0.25 ms per sample.
+// tolerances, once with Simbody's right-hand side (the default) and once with the Eigen one
+// (IntegratorConfig::rhs = kEigen); MuJoCo: mj_step at 1 ms and 4 x 0.25 ms per sample.
 //
 // Outside fact checked: at the end of the stand phase (mean over 1.0-1.5 s) both plants carry
 // the robot's weight, total normal force = m g (m from each model: footfall 45.40 kg; MuJoCo's
 // mj_getTotalmass must give the same mass, which checks the rotor bodies added here); the
 // program exits 1 when either differs from m g by more than 0.5 % or the masses by 2e-4 kg.
-// Prints CPU seconds per simulated second for each and the ratios footfall / MuJoCo.
+// Prints CPU seconds per simulated second for each, the ratios footfall / MuJoCo, footfall's
+// CPU time per right-hand side (Plant::state_derivative at the final state) and CVODE's work
+// per sample for both right-hand sides, and how far apart the two footfall runs end.
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
@@ -154,10 +157,28 @@ struct Timing {
   double cpu_per_sim_s = 0;  // CPU seconds per simulated second
   double stand_fz = 0;       // mean total normal force over the stand's last 0.5 s [N]
   double z_min = 1e9;        // lowest trunk height during the trot [m] (did it fall?)
+  double rhs_us = 0;         // footfall: CPU microseconds per right-hand side at the last state
+  double steps_per_sample = 0, rhs_per_sample = 0;  // footfall: CVODE's work per 1 ms sample
+  Eigen::VectorXd q_end;     // footfall: the final q
 };
 
-Timing run_footfall(const fm::RobotModel& model, const Eigen::VectorXd& q0) {
-  fm::Plant plant(model, q0, Eigen::VectorXd::Zero(model.nu()));
+// CPU time per Plant::state_derivative at the plant's current sample [us].
+double rhs_cost_us(const fm::Plant& plant) {
+  Eigen::VectorXd y(plant.q().size() + plant.u().size());
+  y << plant.q(), plant.u();
+  const int n = 20000;
+  double sink = 0;
+  const double c0 = cpu_seconds();
+  for (int i = 0; i < n; ++i) sink += plant.state_derivative(y)[0];
+  const double us = (cpu_seconds() - c0) / n * 1e6;
+  return std::isfinite(sink) ? us : std::nan("");
+}
+
+Timing run_footfall(const fm::RobotModel& model, const Eigen::VectorXd& q0,
+                    fm::IntegratorConfig::Rhs rhs) {
+  fm::IntegratorConfig config;
+  config.rhs = rhs;
+  fm::Plant plant(model, q0, Eigen::VectorXd::Zero(model.nu()), config);
   Timing out;
   int n_avg = 0;
   const int samples = static_cast<int>(std::lround((kStand + kTrot) / kDt));
@@ -175,6 +196,11 @@ Timing run_footfall(const fm::RobotModel& model, const Eigen::VectorXd& q0) {
   }
   out.cpu_per_sim_s = (cpu_seconds() - c0) / (kStand + kTrot);
   out.stand_fz /= n_avg;
+  out.rhs_us = rhs_cost_us(plant);
+  const fm::IntegratorStats st = plant.stats();
+  out.steps_per_sample = double(st.steps) / samples;
+  out.rhs_per_sample = double(st.rhs_evals) / samples;
+  out.q_end = plant.q();
   return out;
 }
 
@@ -234,30 +260,39 @@ int main() {
   const double g = model.gravity(), m_ff = model.total_mass(), m_mj = mj_getTotalmass(mj);
   mj->opt.gravity[2] = -g;
 
-  const Timing ff = run_footfall(model, q0);
+  const Timing ff = run_footfall(model, q0, fm::IntegratorConfig::Rhs::kSimbody);
+  const Timing fe = run_footfall(model, q0, fm::IntegratorConfig::Rhs::kEigen);
   mj->opt.timestep = 1e-3;
   const Timing mj1 = run_mujoco(mj, robot, 1);
   mj->opt.timestep = 2.5e-4;
   const Timing mj4 = run_mujoco(mj, robot, 4);
   mj_deleteModel(mj);
 
-  const double e_ff = ff.stand_fz / (m_ff * g) - 1, e1 = mj1.stand_fz / (m_mj * g) - 1,
-               e4 = mj4.stand_fz / (m_mj * g) - 1;
+  const double e_ff = ff.stand_fz / (m_ff * g) - 1, e_fe = fe.stand_fz / (m_ff * g) - 1,
+               e1 = mj1.stand_fz / (m_mj * g) - 1, e4 = mj4.stand_fz / (m_mj * g) - 1;
   std::printf("mass: footfall %.6f kg, MuJoCo %.6f kg\n", m_ff, m_mj);
-  std::printf("stand normal force / m g - 1: footfall %+.3e, MuJoCo 1 ms %+.3e, 0.25 ms %+.3e\n",
-              e_ff, e1, e4);
-  std::printf("CPU s per simulated s (%.1f s stand + trot): footfall %.4f, MuJoCo 1 ms %.4f, "
-              "0.25 ms %.4f\n", kStand + kTrot, ff.cpu_per_sim_s, mj1.cpu_per_sim_s,
-              mj4.cpu_per_sim_s);
-  std::printf("footfall / MuJoCo: %.2fx (1 ms), %.2fx (0.25 ms)\n",
+  std::printf("stand normal force / m g - 1: footfall simbody %+.3e, eigen %+.3e, MuJoCo 1 ms "
+              "%+.3e, 0.25 ms %+.3e\n", e_ff, e_fe, e1, e4);
+  std::printf("CPU s per simulated s (%.1f s stand + trot): footfall simbody %.4f, eigen %.4f, "
+              "MuJoCo 1 ms %.4f, 0.25 ms %.4f\n", kStand + kTrot, ff.cpu_per_sim_s,
+              fe.cpu_per_sim_s, mj1.cpu_per_sim_s, mj4.cpu_per_sim_s);
+  std::printf("footfall simbody / MuJoCo: %.2fx (1 ms), %.2fx (0.25 ms)\n",
               ff.cpu_per_sim_s / mj1.cpu_per_sim_s, ff.cpu_per_sim_s / mj4.cpu_per_sim_s);
-  std::printf("lowest trunk height in the trot: footfall %.4f m, MuJoCo 1 ms %.4f m, 0.25 ms "
-              "%.4f m\n", ff.z_min, mj1.z_min, mj4.z_min);
+  std::printf("footfall eigen / MuJoCo: %.2fx (1 ms), %.2fx (0.25 ms)\n",
+              fe.cpu_per_sim_s / mj1.cpu_per_sim_s, fe.cpu_per_sim_s / mj4.cpu_per_sim_s);
+  std::printf("footfall right-hand side: simbody %.2f us, eigen %.2f us; per 1 ms sample: "
+              "simbody %.2f steps %.2f RHS, eigen %.2f steps %.2f RHS\n", ff.rhs_us, fe.rhs_us,
+              ff.steps_per_sample, ff.rhs_per_sample, fe.steps_per_sample, fe.rhs_per_sample);
+  std::printf("footfall eigen - simbody after %.1f s: trunk %.3g m, joints %.3g rad (max)\n",
+              kStand + kTrot, (fe.q_end.segment<3>(4) - ff.q_end.segment<3>(4)).norm(),
+              (fe.q_end.tail(12) - ff.q_end.tail(12)).cwiseAbs().maxCoeff());
+  std::printf("lowest trunk height in the trot: footfall simbody %.4f m, eigen %.4f m, MuJoCo "
+              "1 ms %.4f m, 0.25 ms %.4f m\n", ff.z_min, fe.z_min, mj1.z_min, mj4.z_min);
   // Forces: measured 3e-4 (footfall) and 1.5e-3 (MuJoCo) after 1 s of settling; the bound
   // 0.5 % is about 3x the worst (the trunk still sways slowly under joint PD alone). Masses:
   // MuJoCo's saved MJCF keeps 6 significant digits (measured 4e-5 kg); bound 2e-4 kg.
-  const bool ok = std::abs(m_ff - m_mj) < 2e-4 && std::abs(e_ff) < 5e-3 && std::abs(e1) < 5e-3 &&
-                  std::abs(e4) < 5e-3;
+  const bool ok = std::abs(m_ff - m_mj) < 2e-4 && std::abs(e_ff) < 5e-3 &&
+                  std::abs(e_fe) < 5e-3 && std::abs(e1) < 5e-3 && std::abs(e4) < 5e-3;
   if (!ok) std::printf("FAILED: masses or stand forces differ beyond the stated bounds\n");
   return ok ? 0 : 1;
 }
