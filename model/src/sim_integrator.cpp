@@ -229,7 +229,10 @@ int CvodeIntegrator::jacobian(double t, const double* y, double* J) {
   try {
     load(jac_state_, t, y);
     model_.system().realize(jac_state_, SimTK::Stage::Velocity);
-    model_.reduced_mass_matrix(jac_state_, jac_mass_);
+    if (eigen_)  // the same M_red by the Eigen path's composite-rigid-body pass
+      eigen_->mass_matrix(y, jac_mass_.M);
+    else
+      model_.reduced_mass_matrix(jac_state_, jac_mass_);
     jac_mass_.llt.compute(jac_mass_.M);
     D_x_.setZero();
     D_u_.setZero();
@@ -300,7 +303,6 @@ void CvodeIntegrator::set_joint_torques(const Eigen::VectorXd& tau) {
   model_.set_joint_torques(sample_, tau);
   if (eigen_) eigen_->set_joint_torques(tau);
   restart_pending_ = true;
-  model_.system().realize(sample_, SimTK::Stage::Velocity);
 }
 
 void CvodeIntegrator::advance_to(double t_next) {
@@ -327,8 +329,14 @@ void CvodeIntegrator::advance_to(double t_next) {
                            last_error_ + (rhs_error_.empty() ? "" : " [last right-hand-side "
                                                                     "failure: " + rhs_error_ + "]"));
   load(sample_, t_next, N_VGetArrayPointer(cv.y));
-  model_.system().realize(sample_, SimTK::Stage::Velocity);
 }
+
+const SimTK::State& CvodeIntegrator::state() const {
+  model_.system().realize(sample_, SimTK::Stage::Velocity);  // no-op when already realized
+  return sample_;
+}
+
+const double* CvodeIntegrator::y() const { return N_VGetArrayPointer(cv_->y); }
 
 const SimTK::State& CvodeIntegrator::accelerations() const {
   model_.system().realize(sample_, SimTK::Stage::Acceleration);

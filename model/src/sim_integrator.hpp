@@ -22,7 +22,8 @@
 //     foot-point Jacobians, joint damping and friction, the actuators' back-EMF) and N+ the
 //     left inverse of N (4 N^T on a unit quaternion block). Coriolis and dM/dq terms are
 //     dropped: BDF's Newton iteration needs an approximation only (convergence, not accuracy).
-// M is the reduced M_red with rotors (Multibody::reduced_mass_matrix), factored by Cholesky.
+// M is the reduced M_red with rotors (Multibody::reduced_mass_matrix; with the Eigen
+// right-hand side EigenRhs::mass_matrix, the same matrix), factored by Cholesky.
 #pragma once
 
 #include <Eigen/Core>
@@ -48,8 +49,11 @@ class CvodeIntegrator {
   // Integrates to t_next (> time()). Throws IntegrationError on failure (the state then stays
   // at the last successful sample).
   void advance_to(double t_next);
-  // The state at the current sample, realized to Velocity (enough for kinematics and contact).
-  const SimTK::State& state() const { return sample_; }
+  // The state at the current sample, realized to Velocity (enough for kinematics and contact;
+  // realized on the first call after each sample, so runs that only read y() skip Simbody).
+  const SimTK::State& state() const;
+  // The current sample's y = [q; u] (nq + nu values; no Simbody involved).
+  const double* y() const;
   // The same state realized to Acceleration (computed on demand: one extra evaluation).
   const SimTK::State& accelerations() const;
   double time() const { return sample_.getTime(); }

@@ -235,14 +235,10 @@ Plant::Plant(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::Ve
 Plant::~Plant() = default;
 
 void Plant::pull() {
-  const SimTK::State& s = impl_->integrator.state();
-  const SimTK::Vector& q = s.getQ();
-  const SimTK::Vector& u = s.getU();
-  const int nq = model_.nq(), nu = model_.nu();  // the robot's (rotors' follow in the State)
-  q_.resize(nq);
-  u_.resize(nu);
-  for (int i = 0; i < nq; ++i) q_[i] = q[i];
-  for (int i = 0; i < nu; ++i) u_[i] = u[i];
+  const double* y = impl_->integrator.y();  // [q; u], the robot's (rotors are not integrated)
+  const int nq = model_.nq(), nu = model_.nu();
+  q_ = Eigen::Map<const Eigen::VectorXd>(y, nq);
+  u_ = Eigen::Map<const Eigen::VectorXd>(y + nq, nu);
 }
 
 void Plant::set_joint_torques(const Eigen::VectorXd& tau) {

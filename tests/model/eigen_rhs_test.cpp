@@ -134,3 +134,29 @@ TEST(EigenRhs, ConfigRejectsAnUnknownRhs) {
   c.rhs = static_cast<fm::IntegratorConfig::Rhs>(7);
   EXPECT_THROW(c.validate(), std::invalid_argument);
 }
+
+// The Newton matrix with the Eigen right-hand side uses the Eigen path's M (CRBA) beside the
+// same force derivatives: equal to the Simbody one up to round-off through M^-1 (same bound
+// and reason as above). Outside fact: Simbody's M (its O(n) mass-matrix products).
+TEST(EigenRhs, NewtonJacobianMatchesSimbodys) {
+  fm::ModelOptions options;
+  options.joint_friction = true;
+  const auto terrain = std::make_shared<fm::FlatTerrain>(fm::FlatParams{0.0});
+  const fm::ContactParams contact;
+  const fm::RobotModel model(fm::load_quadruped(fm::embedded_cheetah3_urdf()), options, terrain,
+                             contact);
+  Eigen::VectorXd q = model.standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain,
+                                       contact.foot_radius, -1.5e-3);
+  const Eigen::Quaterniond R(Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.3, 1, 0.2).normalized()));
+  q.head<4>() << R.w(), R.x(), R.y(), R.z();
+  Eigen::VectorXd qd(fm::kNumJoints);
+  for (int k = 0; k < fm::kNumJoints; ++k) qd[k] = 0.4 * std::sin(1.7 * k + 0.3);
+  const Eigen::VectorXd u = model.make_u({0.2, -0.1, 0.15}, {0.1, 0.05, -0.08}, qd);
+  const fm::Plant simbody(model, q, u), eigen(model, q, u, eigen_rhs());
+  Eigen::VectorXd y(model.nq() + model.nu());
+  y << q, u;
+  const Eigen::MatrixXd Js = simbody.newton_jacobian(y), Je = eigen.newton_jacobian(y);
+  const double rel = (Js - Je).cwiseAbs().maxCoeff() / Js.cwiseAbs().maxCoeff();
+  std::printf("Newton matrix, eigen vs simbody: %.2g relative\n", rel);
+  EXPECT_LT(rel, 1e-9);
+}

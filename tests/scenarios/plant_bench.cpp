@@ -13,7 +13,8 @@
 // FOOTFALL_BENCH_TROT_S sets the trot's simulated duration (default 20 s). For tolerance and
 // LU-reuse studies the runs' (not the references') integrator settings can be overridden:
 // FOOTFALL_BENCH_RTOL, _ATOL_Q, _ATOL_U, _LSETUP (lsetup_max_steps), _DGAMMA (dgamma_lsetup),
-// _JAC (jac_max_steps), _DQ=1 (difference-quotient Jacobian), _RESTART=1 (restart_at_samples). FOOTFALL_BENCH_FLOOR=1 also
+// _JAC (jac_max_steps), _DQ=1 (difference-quotient Jacobian), _RESTART=1 (restart_at_samples),
+// _RHS=simbody|eigen (IntegratorConfig::rhs; the references stay Simbody's). FOOTFALL_BENCH_FLOOR=1 also
 // runs a second reference (rtol = atol = 1e-9) and prints its distance from the first: the
 // error floor of the chaotic closed loop. FOOTFALL_BENCH_NO_REF=1 skips the trot references
 // (speed and CVODE counters only; the errors then read NaN).
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
+#include <stdexcept>
 #include <string>
 
 #include "footfall/scenarios/scenario_file.hpp"
@@ -58,6 +60,12 @@ fm::IntegratorConfig under_test(fm::IntegratorConfig c) {
   c.jac_max_steps = long(env_number("FOOTFALL_BENCH_JAC", double(c.jac_max_steps)));
   if (env_number("FOOTFALL_BENCH_DQ", 0) != 0) c.analytic_jacobian = false;
   if (env_number("FOOTFALL_BENCH_RESTART", 0) != 0) c.restart_at_samples = true;
+  if (const char* rhs = std::getenv("FOOTFALL_BENCH_RHS")) {
+    const std::string r(rhs);
+    if (r != "simbody" && r != "eigen")
+      throw std::invalid_argument("FOOTFALL_BENCH_RHS must be simbody or eigen, got '" + r + "'");
+    c.rhs = r == "eigen" ? fm::IntegratorConfig::Rhs::kEigen : fm::IntegratorConfig::Rhs::kSimbody;
+  }
   return c;
 }
 
