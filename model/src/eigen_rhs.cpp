@@ -206,7 +206,8 @@ void EigenRhs::bias(Eigen::VectorXd& out) {
 }
 
 void EigenRhs::crba(Eigen::MatrixXd& M) {
-  for (size_t i = 0; i < bodies_.size(); ++i) Ic_[i] = {bodies_[i].mass, bodies_[i].h, bodies_[i].I_o};
+  for (size_t i = 0; i < bodies_.size(); ++i)
+    Ic_[i] = {bodies_[i].mass, bodies_[i].h, bodies_[i].I_o};
   for (size_t i = bodies_.size() - 1; i > 0; --i) {  // composite inertias, about each origin
     const Body& b = bodies_[i];
     const Eigen::Matrix3d& R = R_PB_[i];

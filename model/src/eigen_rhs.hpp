@@ -63,15 +63,15 @@ class EigenRhs {
  private:
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   struct Body {
-    int parent;             // index in bodies_, -1 for the trunk
-    int coord;              // its u index (the joint's for a rotor), -1 for the trunk
-    double ratio = 1;       // u_body = ratio u[coord]
-    Eigen::Matrix3d R_PJ;   // joint frame in the parent at angle 0
+    int parent;            // index in bodies_, -1 for the trunk
+    int coord;             // its u index (the joint's for a rotor), -1 for the trunk
+    double ratio = 1;      // u_body = ratio u[coord]
+    Eigen::Matrix3d R_PJ;  // joint frame in the parent at angle 0
     Eigen::Vector3d p_PJ;
-    Eigen::Vector3d axis;   // unit axis, body frame
+    Eigen::Vector3d axis;  // unit axis, body frame
     double mass;
-    Eigen::Vector3d h;      // first moment about the body origin, body frame
-    Eigen::Matrix3d I_o;    // rotational inertia about the body origin, body frame
+    Eigen::Vector3d h;    // first moment about the body origin, body frame
+    Eigen::Matrix3d I_o;  // rotational inertia about the body origin, body frame
   };
   struct Inertia {  // spatial inertia about a body's origin in its frame
     double m;
@@ -87,8 +87,8 @@ class EigenRhs {
   };
   void kinematics(const double* q);
   void velocities(const double* u);
-  void bias(Eigen::VectorXd& b);       // RNEA at udot = 0, gravity, contact: into b
-  void crba(Eigen::MatrixXd& M);       // on the current kinematics
+  void bias(Eigen::VectorXd& b);  // RNEA at udot = 0, gravity, contact: into b
+  void crba(Eigen::MatrixXd& M);  // on the current kinematics
   void joint_torques(const double* q, const double* u, Eigen::VectorXd& tau) const;
 
   RobotDescription robot_;  // with rotors approximated

@@ -1,14 +1,14 @@
 #include "sim_integrator.hpp"
 
-#include <cmath>
-#include <optional>
 #include <cvode/cvode.h>
 #include <cvode/cvode_proj.h>
 #include <nvector/nvector_serial.h>
-#include <sstream>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <cmath>
+#include <optional>
+#include <sstream>
 
 namespace footfall::model {
 

@@ -932,7 +932,8 @@ void read_integrator(Map& m, fm::IntegratorConfig& c) {
   number(m, "dgamma_lsetup", c.dgamma_lsetup, lopen(0, 10));
   integer(m, "jac_max_steps", c.jac_max_steps, 1, 1'000'000);
   const int rhs = choice(m, "rhs", {"simbody", "eigen"});
-  if (rhs >= 0) c.rhs = rhs == 0 ? fm::IntegratorConfig::Rhs::kSimbody : fm::IntegratorConfig::Rhs::kEigen;
+  if (rhs >= 0)
+    c.rhs = rhs == 0 ? fm::IntegratorConfig::Rhs::kSimbody : fm::IntegratorConfig::Rhs::kEigen;
   m.done();
 }
 

@@ -42,8 +42,8 @@ void compare(const Case& c, double* err_u, double* err_q, int* feet, int* past_l
   options.joint_friction = true;
   options.rotors = c.rotors;
   const fm::ContactParams contact;
-  const fm::RobotModel model(fm::load_quadruped(fm::embedded_cheetah3_urdf()), options,
-                             c.terrain, contact);
+  const fm::RobotModel model(fm::load_quadruped(fm::embedded_cheetah3_urdf()), options, c.terrain,
+                             contact);
   std::mt19937 rng(15);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   *err_u = *err_q = 0;
@@ -74,29 +74,32 @@ void compare(const Case& c, double* err_u, double* err_q, int* feet, int* past_l
     Eigen::VectorXd y(nq + nu);
     y << q, u;
     const Eigen::VectorXd a = simbody.state_derivative(y), b = eigen.state_derivative(y);
-    *err_q = std::max(*err_q, (a.head(nq) - b.head(nq)).cwiseAbs().maxCoeff() /
-                                  a.head(nq).cwiseAbs().maxCoeff());
-    *err_u = std::max(*err_u, (a.tail(nu) - b.tail(nu)).cwiseAbs().maxCoeff() /
-                                  a.tail(nu).cwiseAbs().maxCoeff());
+    *err_q = std::max(
+        *err_q, (a.head(nq) - b.head(nq)).cwiseAbs().maxCoeff() / a.head(nq).cwiseAbs().maxCoeff());
+    *err_u = std::max(
+        *err_u, (a.tail(nu) - b.tail(nu)).cwiseAbs().maxCoeff() / a.tail(nu).cwiseAbs().maxCoeff());
   }
 }
 
 }  // namespace
 
-// Measured 7.6e-14 (exact rotors, flat) and 1.5e-13 (lumped, slope). Bound 1e-9 relative: both sides solve M udot = f in double precision from the same inputs;
-// the summation orders differ, so round-off (1e-16 of the largest terms: contact forces of
-// 1e2-1e3 N, accelerations up to 1e3) grows by M's condition number (about 1e4 with the
-// light feet and rotors) to ~1e-12. A wrong term (a lost rotor coupling, a contact moment
-// with the wrong lever arm, a friction sign) is orders of magnitude above it.
+// Measured 7.6e-14 (exact rotors, flat) and 1.5e-13 (lumped, slope). Bound 1e-9 relative: both
+// sides solve M udot = f in double precision from the same inputs; the summation orders differ, so
+// round-off (1e-16 of the largest terms: contact forces of 1e2-1e3 N, accelerations up to 1e3)
+// grows by M's condition number (about 1e4 with the light feet and rotors) to ~1e-12. A wrong term
+// (a lost rotor coupling, a contact moment with the wrong lever arm, a friction sign) is orders of
+// magnitude above it.
 TEST(EigenRhs, MatchesSimbodyOnFlatGroundWithExactRotors) {
   Case c;
   c.terrain = std::make_shared<fm::FlatTerrain>(fm::FlatParams{0.0});
   double eu = 0, eq = 0;
   int feet = 0, limits = 0;
   compare(c, &eu, &eq, &feet, &limits);
-  std::printf("exact rotors, flat: udot %.2g, qdot %.2g (relative); %d feet loaded, %d joints "
-              "past a limit over 20 states\n", eu, eq, feet, limits);
-  EXPECT_GT(feet, 30);  // the contact law is exercised (measured 43)
+  std::printf(
+      "exact rotors, flat: udot %.2g, qdot %.2g (relative); %d feet loaded, %d joints "
+      "past a limit over 20 states\n",
+      eu, eq, feet, limits);
+  EXPECT_GT(feet, 30);   // the contact law is exercised (measured 43)
   EXPECT_GT(limits, 5);  // measured 10
   EXPECT_LT(eu, 1e-9);
   EXPECT_LT(eq, 1e-12);  // the same closed-form kinematics: round-off only
@@ -119,7 +122,8 @@ TEST(EigenRhs, MatchesSimbodyOnASlopeWithLumpedRotors) {
 TEST(EigenRhs, RefusesAFixedBaseRobot) {
   const fm::RobotModel model(
       fm::load_urdf(std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/data/pendulum.urdf"));
-  const Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq()), u = Eigen::VectorXd::Zero(model.nu());
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq()),
+                        u = Eigen::VectorXd::Zero(model.nu());
   try {
     const fm::Plant plant(model, q, u, eigen_rhs());
     FAIL() << "a fixed-base model was accepted";
@@ -145,8 +149,8 @@ TEST(EigenRhs, NewtonJacobianMatchesSimbodys) {
   const fm::ContactParams contact;
   const fm::RobotModel model(fm::load_quadruped(fm::embedded_cheetah3_urdf()), options, terrain,
                              contact);
-  Eigen::VectorXd q = model.standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain,
-                                       contact.foot_radius, -1.5e-3);
+  Eigen::VectorXd q =
+      model.standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, contact.foot_radius, -1.5e-3);
   const Eigen::Quaterniond R(Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.3, 1, 0.2).normalized()));
   q.head<4>() << R.w(), R.x(), R.y(), R.z();
   Eigen::VectorXd qd(fm::kNumJoints);

@@ -28,7 +28,8 @@
 // program exits 1 when either differs from m g by more than 0.5 % or the masses by 2e-4 kg.
 // Prints CPU seconds per simulated second for each, the ratios footfall / MuJoCo, footfall's
 // CPU time per right-hand side (Plant::state_derivative at the final state) and CVODE's work
-// per sample for both right-hand sides, and how far apart the two footfall runs end.
+// per sample for both right-hand sides, and how far apart the two footfall runs end beside
+// the floor: two Simbody runs at rtol 1e-3 and 1.1e-3.
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
@@ -43,6 +44,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "footfall/model/plant.hpp"
@@ -159,7 +161,7 @@ struct Timing {
   double z_min = 1e9;        // lowest trunk height during the trot [m] (did it fall?)
   double rhs_us = 0;         // footfall: CPU microseconds per right-hand side at the last state
   double steps_per_sample = 0, rhs_per_sample = 0;  // footfall: CVODE's work per 1 ms sample
-  Eigen::VectorXd q_end;     // footfall: the final q
+  Eigen::VectorXd q_end;                            // footfall: the final q
 };
 
 // CPU time per Plant::state_derivative at the plant's current sample [us].
@@ -175,9 +177,10 @@ double rhs_cost_us(const fm::Plant& plant) {
 }
 
 Timing run_footfall(const fm::RobotModel& model, const Eigen::VectorXd& q0,
-                    fm::IntegratorConfig::Rhs rhs) {
+                    fm::IntegratorConfig::Rhs rhs, double rtol = fm::IntegratorConfig{}.rtol) {
   fm::IntegratorConfig config;
   config.rhs = rhs;
+  config.rtol = rtol;
   fm::Plant plant(model, q0, Eigen::VectorXd::Zero(model.nu()), config);
   Timing out;
   int n_avg = 0;
@@ -262,6 +265,7 @@ int main() {
 
   const Timing ff = run_footfall(model, q0, fm::IntegratorConfig::Rhs::kSimbody);
   const Timing fe = run_footfall(model, q0, fm::IntegratorConfig::Rhs::kEigen);
+  const Timing ff2 = run_footfall(model, q0, fm::IntegratorConfig::Rhs::kSimbody, 1.1e-3);
   mj->opt.timestep = 1e-3;
   const Timing mj1 = run_mujoco(mj, robot, 1);
   mj->opt.timestep = 2.5e-4;
@@ -271,28 +275,41 @@ int main() {
   const double e_ff = ff.stand_fz / (m_ff * g) - 1, e_fe = fe.stand_fz / (m_ff * g) - 1,
                e1 = mj1.stand_fz / (m_mj * g) - 1, e4 = mj4.stand_fz / (m_mj * g) - 1;
   std::printf("mass: footfall %.6f kg, MuJoCo %.6f kg\n", m_ff, m_mj);
-  std::printf("stand normal force / m g - 1: footfall simbody %+.3e, eigen %+.3e, MuJoCo 1 ms "
-              "%+.3e, 0.25 ms %+.3e\n", e_ff, e_fe, e1, e4);
-  std::printf("CPU s per simulated s (%.1f s stand + trot): footfall simbody %.4f, eigen %.4f, "
-              "MuJoCo 1 ms %.4f, 0.25 ms %.4f\n", kStand + kTrot, ff.cpu_per_sim_s,
-              fe.cpu_per_sim_s, mj1.cpu_per_sim_s, mj4.cpu_per_sim_s);
+  std::printf(
+      "stand normal force / m g - 1: footfall simbody %+.3e, eigen %+.3e, MuJoCo 1 ms "
+      "%+.3e, 0.25 ms %+.3e\n",
+      e_ff, e_fe, e1, e4);
+  std::printf(
+      "CPU s per simulated s (%.1f s stand + trot): footfall simbody %.4f, eigen %.4f, "
+      "MuJoCo 1 ms %.4f, 0.25 ms %.4f\n",
+      kStand + kTrot, ff.cpu_per_sim_s, fe.cpu_per_sim_s, mj1.cpu_per_sim_s, mj4.cpu_per_sim_s);
   std::printf("footfall simbody / MuJoCo: %.2fx (1 ms), %.2fx (0.25 ms)\n",
               ff.cpu_per_sim_s / mj1.cpu_per_sim_s, ff.cpu_per_sim_s / mj4.cpu_per_sim_s);
   std::printf("footfall eigen / MuJoCo: %.2fx (1 ms), %.2fx (0.25 ms)\n",
               fe.cpu_per_sim_s / mj1.cpu_per_sim_s, fe.cpu_per_sim_s / mj4.cpu_per_sim_s);
-  std::printf("footfall right-hand side: simbody %.2f us, eigen %.2f us; per 1 ms sample: "
-              "simbody %.2f steps %.2f RHS, eigen %.2f steps %.2f RHS\n", ff.rhs_us, fe.rhs_us,
-              ff.steps_per_sample, ff.rhs_per_sample, fe.steps_per_sample, fe.rhs_per_sample);
-  std::printf("footfall eigen - simbody after %.1f s: trunk %.3g m, joints %.3g rad (max)\n",
-              kStand + kTrot, (fe.q_end.segment<3>(4) - ff.q_end.segment<3>(4)).norm(),
-              (fe.q_end.tail(12) - ff.q_end.tail(12)).cwiseAbs().maxCoeff());
-  std::printf("lowest trunk height in the trot: footfall simbody %.4f m, eigen %.4f m, MuJoCo "
-              "1 ms %.4f m, 0.25 ms %.4f m\n", ff.z_min, fe.z_min, mj1.z_min, mj4.z_min);
+  std::printf(
+      "footfall right-hand side: simbody %.2f us, eigen %.2f us; per 1 ms sample: "
+      "simbody %.2f steps %.2f RHS, eigen %.2f steps %.2f RHS\n",
+      ff.rhs_us, fe.rhs_us, ff.steps_per_sample, ff.rhs_per_sample, fe.steps_per_sample,
+      fe.rhs_per_sample);
+  auto apart = [](const Timing& a, const Timing& b) {
+    return std::make_pair((a.q_end.segment<3>(4) - b.q_end.segment<3>(4)).norm(),
+                          (a.q_end.tail(12) - b.q_end.tail(12)).cwiseAbs().maxCoeff());
+  };
+  const auto d_rhs = apart(fe, ff), d_rtol = apart(ff2, ff);
+  std::printf(
+      "footfall after %.1f s, eigen - simbody: trunk %.3g m, joints %.3g rad (max); "
+      "floor, simbody at rtol 1.1e-3 - 1e-3: trunk %.3g m, joints %.3g rad\n",
+      kStand + kTrot, d_rhs.first, d_rhs.second, d_rtol.first, d_rtol.second);
+  std::printf(
+      "lowest trunk height in the trot: footfall simbody %.4f m, eigen %.4f m, MuJoCo "
+      "1 ms %.4f m, 0.25 ms %.4f m\n",
+      ff.z_min, fe.z_min, mj1.z_min, mj4.z_min);
   // Forces: measured 3e-4 (footfall) and 1.5e-3 (MuJoCo) after 1 s of settling; the bound
   // 0.5 % is about 3x the worst (the trunk still sways slowly under joint PD alone). Masses:
   // MuJoCo's saved MJCF keeps 6 significant digits (measured 4e-5 kg); bound 2e-4 kg.
-  const bool ok = std::abs(m_ff - m_mj) < 2e-4 && std::abs(e_ff) < 5e-3 &&
-                  std::abs(e_fe) < 5e-3 && std::abs(e1) < 5e-3 && std::abs(e4) < 5e-3;
+  const bool ok = std::abs(m_ff - m_mj) < 2e-4 && std::abs(e_ff) < 5e-3 && std::abs(e_fe) < 5e-3 &&
+                  std::abs(e1) < 5e-3 && std::abs(e4) < 5e-3;
   if (!ok) std::printf("FAILED: masses or stand forces differ beyond the stated bounds\n");
   return ok ? 0 : 1;
 }

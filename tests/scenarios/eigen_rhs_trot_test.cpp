@@ -28,14 +28,13 @@ Distance distance(const SimulationResult& a, const SimulationResult& b) {
   for (size_t k = 0; k < a.trace.size() && k < b.trace.size(); ++k) {
     d.trunk = std::max(d.trunk, (a.trace[k].p_WB - b.trace[k].p_WB).norm());
     for (int leg = 0; leg < kNumLegs; ++leg)
-      d.foot = std::max(d.foot, std::abs(a.trace[k].legs[leg].p_z_true -
-                                         b.trace[k].legs[leg].p_z_true));
+      d.foot =
+          std::max(d.foot, std::abs(a.trace[k].legs[leg].p_z_true - b.trace[k].legs[leg].p_z_true));
   }
   return d;
 }
 
-SimulationResult run(const char* tag, double rtol, model::IntegratorConfig::Rhs rhs,
-                     bool moving) {
+SimulationResult run(const char* tag, double rtol, model::IntegratorConfig::Rhs rhs, bool moving) {
   SimulationConfig cfg = closed_loop_config(control::ControlMode::kTimed, 3.0, 1.0);
   if (moving) cfg.command.v_forward = 0.5;
   cfg.record_trace = true;
@@ -51,9 +50,10 @@ void compare(bool moving) {
   const SimulationResult floor = run("simbody_rtol_1.1e-3", 1.1e-3, Rhs::kSimbody, moving);
   EXPECT_FALSE(eigen.locomotion.fell);
   const Distance d = distance(simbody, eigen), f = distance(simbody, floor);
-  std::printf("3 s trot%s: eigen - simbody: trunk %.3g m, foot %.3g m; floor (rtol 1e-3 vs "
-              "1.1e-3): trunk %.3g m, foot %.3g m\n", moving ? " at 0.5 m/s" : " in place",
-              d.trunk, d.foot, f.trunk, f.foot);
+  std::printf(
+      "3 s trot%s: eigen - simbody: trunk %.3g m, foot %.3g m; floor (rtol 1e-3 vs "
+      "1.1e-3): trunk %.3g m, foot %.3g m\n",
+      moving ? " at 0.5 m/s" : " in place", d.trunk, d.foot, f.trunk, f.foot);
   // The bound: 3x the floor plus 1 mm (the floor itself varies by a few x from run to run
   // of such a chaotic loop: it is one sample of the integration-error sensitivity). A lost
   // force term would move the trunk by centimetres within the first second.

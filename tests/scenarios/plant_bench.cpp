@@ -14,8 +14,8 @@
 // LU-reuse studies the runs' (not the references') integrator settings can be overridden:
 // FOOTFALL_BENCH_RTOL, _ATOL_Q, _ATOL_U, _LSETUP (lsetup_max_steps), _DGAMMA (dgamma_lsetup),
 // _JAC (jac_max_steps), _DQ=1 (difference-quotient Jacobian), _RESTART=1 (restart_at_samples),
-// _RHS=simbody|eigen (IntegratorConfig::rhs; the references stay Simbody's). FOOTFALL_BENCH_FLOOR=1 also
-// runs a second reference (rtol = atol = 1e-9) and prints its distance from the first: the
+// _RHS=simbody|eigen (IntegratorConfig::rhs; the references stay Simbody's). FOOTFALL_BENCH_FLOOR=1
+// also runs a second reference (rtol = atol = 1e-9) and prints its distance from the first: the
 // error floor of the chaotic closed loop. FOOTFALL_BENCH_NO_REF=1 skips the trot references
 // (speed and CVODE counters only; the errors then read NaN).
 #include <benchmark/benchmark.h>
