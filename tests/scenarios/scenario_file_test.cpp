@@ -462,6 +462,31 @@ TEST(ScenarioFile, DriveAndFrictionCompensationKeys) {
 }
 
 }  // namespace
+
+// The integrator's right-hand side and Newton-matrix reuse keys (model::IntegratorConfig).
+TEST(ScenarioFile, IntegratorRhsAndNewtonKeys) {
+  using Rhs = model::IntegratorConfig::Rhs;
+  const SimulationConfig d = parse_scenario("duration: 3\n", "d.yaml").config;
+  EXPECT_EQ(d.integrator.rhs, Rhs::kSimbody);  // Simbody stays the default engine
+  const SimulationConfig c =
+      parse_scenario("integrator: {rhs: eigen, analytic_jacobian: false, lsetup_max_steps: 5, "
+                     "dgamma_lsetup: 0.1, jac_max_steps: 7}\n",
+                     "i.yaml")
+          .config;
+  EXPECT_EQ(c.integrator.rhs, Rhs::kEigen);
+  EXPECT_FALSE(c.integrator.analytic_jacobian);
+  EXPECT_EQ(c.integrator.lsetup_max_steps, 5);
+  EXPECT_EQ(c.integrator.dgamma_lsetup, 0.1);
+  EXPECT_EQ(c.integrator.jac_max_steps, 7);
+  const std::string e = error_of("integrator: {rhs: mujoco}\n");
+  EXPECT_NE(e.find("integrator.rhs"), std::string::npos) << e;
+  EXPECT_NE(e.find("simbody, eigen"), std::string::npos) << e;
+  EXPECT_NE(error_of("integrator: {jac_max_steps: 0}\n").find("integrator.jac_max_steps"),
+            std::string::npos);
+  EXPECT_NE(error_of("integrator: {dgamma_lsetup: 0}\n").find("integrator.dgamma_lsetup"),
+            std::string::npos);
+}
+
 }  // namespace footfall::scenarios
 
 // A malformed flow map that made yaml-cpp's LoadAll loop forever (found by the scenario_file
@@ -478,3 +503,4 @@ TEST(ScenarioFile, EndlessDocumentsAreRefusedAtOnce) {
     EXPECT_NE(std::string(e.what()).find("holds one YAML document"), std::string::npos) << e.what();
   }
 }
+
