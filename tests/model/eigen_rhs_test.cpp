@@ -56,7 +56,9 @@ void compare(const Case& c, double* err_u, double* err_q, int* feet, int* past_l
                                          contact.foot_radius, -2.5e-3 + 1.5e-3 * uni(rng));
     const Eigen::Vector3d axis(uni(rng), uni(rng), uni(rng));
     const Eigen::Quaterniond R(Eigen::AngleAxisd(0.03 * uni(rng), axis.normalized()));
+    // Off the unit sphere by up to 1e-3, as CVODE's iterates are between projections.
     q.head<4>() << R.w(), R.x(), R.y(), R.z();
+    q.head<4>() *= 1.0 + 1e-3 * uni(rng);
     for (int k = 0; k < fm::kNumJoints; ++k) q[7 + k] += 0.01 * uni(rng);
     if (trial % 4 == 3) q[7 + 2] = q[7 + 11] = -0.1 - 0.01 * (1.5 + uni(rng));
     Eigen::VectorXd u(nu);
@@ -83,7 +85,7 @@ void compare(const Case& c, double* err_u, double* err_q, int* feet, int* past_l
 
 }  // namespace
 
-// Measured 7.6e-14 (exact rotors, flat) and 1.5e-13 (lumped, slope). Bound 1e-9 relative: both
+// Measured 2.6e-13 (exact rotors, flat) and 1.8e-13 (lumped, slope). Bound 1e-9 relative: both
 // sides solve M udot = f in double precision from the same inputs; the summation orders differ, so
 // round-off (1e-16 of the largest terms: contact forces of 1e2-1e3 N, accelerations up to 1e3)
 // grows by M's condition number (about 1e4 with the light feet and rotors) to ~1e-12. A wrong term
@@ -114,7 +116,7 @@ TEST(EigenRhs, MatchesSimbodyOnASlopeWithLumpedRotors) {
   compare(c, &eu, &eq, &feet, &limits);
   std::printf("lumped rotors, slope: udot %.2g, qdot %.2g (relative); %d feet loaded\n", eu, eq,
               feet);
-  EXPECT_GT(feet, 15);  // measured 24
+  EXPECT_GT(feet, 12);  // measured 20
   EXPECT_LT(eu, 1e-9);
   EXPECT_LT(eq, 1e-12);
 }
