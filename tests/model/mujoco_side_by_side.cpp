@@ -61,7 +61,7 @@ constexpr double kStand = 1.5, kTrot = 4.0;      // [s]
 double cpu_seconds() {
   timespec ts;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 // Joint targets (12, leg order FR FL RR RL, each abad hip knee) at time t.
@@ -248,7 +248,7 @@ Timing run_mujoco(const mjModel* m, const fm::RobotDescription& robot, int subst
 
 }  // namespace
 
-int main() {
+int run() {
   const std::string urdf = std::string(FOOTFALL_SOURCE_DIR) + "/model/urdf/cheetah3.urdf";
   const fm::RobotDescription robot = fm::load_quadruped(urdf);
   fm::ModelOptions options;
@@ -312,4 +312,13 @@ int main() {
                   std::abs(e1) < 5e-3 && std::abs(e4) < 5e-3;
   if (!ok) std::printf("FAILED: masses or stand forces differ beyond the stated bounds\n");
   return ok ? 0 : 1;
+}
+
+int main() {
+  try {
+    return run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mujoco_side_by_side: %s\n", e.what());
+    return 1;
+  }
 }
