@@ -51,6 +51,9 @@ class EigenRhs {
   EigenRhs(const RobotDescription& robot, const ModelOptions& options,
            std::vector<std::optional<JointLimit>> limits, const Terrain* terrain,
            const ContactParams& contact);
+  // Not copyable: joints_ points into robot_'s motors.
+  EigenRhs(const EigenRhs&) = delete;
+  EigenRhs& operator=(const EigenRhs&) = delete;
 
   int nq() const { return 7 + nj_; }
   int nu() const { return 6 + nj_; }
