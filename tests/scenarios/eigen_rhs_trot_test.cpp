@@ -3,8 +3,8 @@
 // Simbody's (default) and the Eigen one (IntegratorConfig::rhs = kEigen). The two evaluate the
 // same model to round-off (tests/model/eigen_rhs_test.cpp), so their trajectories may differ
 // only as much as any two runs whose integrators take different steps. The outside fact is
-// that floor: the same Simbody plant at a slightly different rtol (1e-3 and 1.1e-3), i.e. the
-// closed loop's own sensitivity to integration error (chaotic: an encoder count that flips
+// that floor: the same Simbody plant at perturbed rtol (by 1e-9 relative and by +-10 %), i.e.
+// the closed loop's own sensitivity to integration error (chaotic: an encoder count that flips
 // changes every later torque). Compared: the trunk position and the true foot heights (the
 // trace holds no joint angles; a foot height moves 0.35 m per rad of hip or knee).
 #include <gtest/gtest.h>
@@ -47,18 +47,28 @@ void compare(bool moving) {
   using Rhs = model::IntegratorConfig::Rhs;
   const SimulationResult simbody = run("simbody", 1e-3, Rhs::kSimbody, moving);
   const SimulationResult eigen = run("eigen", 1e-3, Rhs::kEigen, moving);
-  const SimulationResult floor = run("simbody_rtol_1.1e-3", 1.1e-3, Rhs::kSimbody, moving);
   EXPECT_FALSE(eigen.locomotion.fell);
-  const Distance d = distance(simbody, eigen), f = distance(simbody, floor);
+  const Distance d = distance(simbody, eigen);
+  // The floor: the largest distance of the Simbody run from the same plant at perturbed
+  // tolerances, 1e-9 relative (a round-off-sized change) and +-10 %.
+  Distance f;
+  for (const double rtol : {1e-3 * (1 + 1e-9), 1.1e-3, 0.9e-3}) {
+    const Distance p =
+        distance(simbody, run("simbody_perturbed_rtol", rtol, Rhs::kSimbody, moving));
+    std::printf("floor, simbody rtol %.10g: trunk %.3g m, foot %.3g m\n", rtol, p.trunk, p.foot);
+    f.trunk = std::max(f.trunk, p.trunk);
+    f.foot = std::max(f.foot, p.foot);
+  }
   std::printf(
-      "3 s trot%s: eigen - simbody: trunk %.3g m, foot %.3g m; floor (rtol 1e-3 vs "
-      "1.1e-3): trunk %.3g m, foot %.3g m\n",
+      "3 s trot%s: eigen - simbody: trunk %.3g m, foot %.3g m; floor: trunk %.3g m, foot "
+      "%.3g m\n",
       moving ? " at 0.5 m/s" : " in place", d.trunk, d.foot, f.trunk, f.foot);
-  // The bound: 3x the floor plus 1 mm (the floor itself varies by a few x from run to run
-  // of such a chaotic loop: it is one sample of the integration-error sensitivity). A lost
-  // force term would move the trunk by centimetres within the first second.
-  EXPECT_LT(d.trunk, 3 * f.trunk + 1e-3);
-  EXPECT_LT(d.foot, 3 * f.foot + 1e-3);
+  // The bound: 2x the floor plus 1 mm. The floor is a sample of the loop's sensitivity (a
+  // round-off-sized rtol change alone moved the 0.5 m/s trunk 2-5 mm from the tight run), so
+  // the Eigen run's distance scatters as much; a lost force term would move the trunk by
+  // centimetres within the first second.
+  EXPECT_LT(d.trunk, 2 * f.trunk + 1e-3);
+  EXPECT_LT(d.foot, 2 * f.foot + 1e-3);
 }
 
 TEST(EigenRhsTrot, InPlaceWithinTheIntegrationFloor) { compare(false); }
