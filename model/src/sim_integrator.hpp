@@ -3,6 +3,9 @@
 // scratch State to Acceleration and returns [QDot; UDot]. Joint torques live in the State's
 // discrete variables and are held (zero-order hold) over each interval.
 //
+// With IntegratorConfig::rhs = kEigen the right-hand side is EigenRhs (eigen_rhs.hpp: the same
+// model in Eigen, no Simbody State); samples are still loaded into the Simbody State.
+//
 // Each advance_to() sets CVODE's stop time to the next sample so no step crosses a sample
 // (torques change there), without CVodeReInit (which would discard the Jacobian and the BDF
 // history every tick). Quaternions of free bodies are kept on the unit sphere by CVODE's
@@ -19,7 +22,8 @@
 //     foot-point Jacobians, joint damping and friction, the actuators' back-EMF) and N+ the
 //     left inverse of N (4 N^T on a unit quaternion block). Coriolis and dM/dq terms are
 //     dropped: BDF's Newton iteration needs an approximation only (convergence, not accuracy).
-// M is the reduced M_red with rotors (Multibody::reduced_mass_matrix), factored by Cholesky.
+// M is the reduced M_red with rotors (Multibody::reduced_mass_matrix; with the Eigen
+// right-hand side EigenRhs::mass_matrix, the same matrix), factored by Cholesky.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,6 +32,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "eigen_rhs.hpp"
 #include "sim_multibody.hpp"
 
 namespace footfall::model {
@@ -44,8 +49,11 @@ class CvodeIntegrator {
   // Integrates to t_next (> time()). Throws IntegrationError on failure (the state then stays
   // at the last successful sample).
   void advance_to(double t_next);
-  // The state at the current sample, realized to Velocity (enough for kinematics and contact).
-  const SimTK::State& state() const { return sample_; }
+  // The state at the current sample, realized to Velocity (enough for kinematics and contact;
+  // realized on the first call after each sample, so runs that only read y() skip Simbody).
+  const SimTK::State& state() const;
+  // The current sample's y = [q; u] (nq + nu values; no Simbody involved).
+  const double* y() const;
   // The same state realized to Acceleration (computed on demand: one extra evaluation).
   const SimTK::State& accelerations() const;
   double time() const { return sample_.getTime(); }
@@ -65,6 +73,8 @@ class CvodeIntegrator {
 
  private:
   void load(SimTK::State& s, double t, const double* y) const;
+  int finite_derivative(const double* ydot);  // 0, or 1 with rhs_error_ set
+  std::unique_ptr<EigenRhs> eigen_;           // IntegratorConfig::Rhs::kEigen
   const Multibody& model_;
   IntegratorConfig config_;
   SimTK::State work_;    // scratch for right-hand-side evaluations
@@ -86,7 +96,7 @@ class CvodeIntegrator {
   Eigen::MatrixXd D_x_, D_u_, J_x_, J_u_;
   SimTK::Matrix js_;
   bool restart_pending_ = false;  // torques changed since the last restart
-  IntegratorStats base_;          // counters accumulated before the last CVodeReInit   // why the right-hand side last refused
+  IntegratorStats base_;          // counters accumulated before the last CVodeReInit
 };
 
 }  // namespace footfall::model
