@@ -207,6 +207,18 @@ std::optional<std::string> read_small_file(const std::string& path) {
 // parsed again whenever its contents differ from every cached parse, so the result is always
 // that of load_quadruped(path) now. A file that cannot be read is left to load_quadruped (and
 // its error message).
+// The FMU's 12 joint inputs are the legs'; a robot with joints outside them (an arm) would need
+// their angles, rates and torques too.
+model::RobotDescription legs_only(model::RobotDescription robot) {
+  if (!robot.extra_joints.empty())
+    throw model::ModelError(robot.source + ": " + std::to_string(robot.extra_joints.size()) +
+                            " revolute joints outside the legs (first '" +
+                            robot.extra_joints.front().name +
+                            "'): the FMU has 12 joint inputs (the legs'); run such a robot "
+                            "with the in-process estimator");
+  return robot;
+}
+
 model::RobotDescription load_robot(const std::string& path) {
   struct Entry {
     std::string path, text;
@@ -216,14 +228,14 @@ model::RobotDescription load_robot(const std::string& path) {
   static std::deque<Entry> cache;  // most recent first
   constexpr std::size_t kEntries = 4;
   const std::optional<std::string> text = read_small_file(path);
-  if (!text) return model::load_quadruped(path);
+  if (!text) return legs_only(model::load_quadruped(path));
   {
     std::lock_guard<std::mutex> lock(mutex);
     for (const Entry& e : cache) {
       if (e.path == path && e.text == *text) return e.robot;
     }
   }
-  model::RobotDescription robot = model::load_quadruped(path);
+  model::RobotDescription robot = legs_only(model::load_quadruped(path));
   if (read_small_file(path) == text) {  // unchanged while parsing: cache it
     std::lock_guard<std::mutex> lock(mutex);
     cache.push_front({path, *text, robot});

@@ -597,7 +597,8 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
     if (joints[0].empty()) {
       if (chain.size() != kJointsPerLeg) {
         fail(file, cat({"leg ", leg_name, ": foot '", foot, "' has ", std::to_string(chain.size()),
-                        " movable joints between it and the root, expected 3 (abad, hip, knee)"}));
+                        " movable joints between it and the root, expected 3 (abad, hip, knee); "
+                        "legs of 2 or of 4 and more joints are not supported"}));
       }
       std::copy(chain.begin(), chain.end(), joints.begin());
     }
@@ -801,7 +802,119 @@ MassProps rotor_in_carrier(const RotorDesc& r) {
   return mp;
 }
 
+// The revolute joints outside the legs (bodies after the 12 leg bodies, in body order); a
+// ModelError when one hangs off a leg link (a joint inside a leg beyond abad, hip, knee).
+std::vector<ExtraJointDesc> extra_joints_of(
+    const std::string& file, const RobotDescription& robot,
+    const std::array<std::array<std::string, kJointsPerLeg>, kNumLegs>& leg_joints) {
+  std::vector<int> leg_of(robot.bodies.size(), -1);
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      for (const std::string& jn : leg_joints[leg])
+        if (robot.bodies[i].joint == jn) leg_of[i] = leg;
+  std::vector<ExtraJointDesc> out;
+  int joint = 0;
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
+    const BodyDesc& b = robot.bodies[i];
+    if (b.type != JointType::kRevolute) continue;
+    if (leg_of[i] < 0) {
+      for (int a = b.parent; a > 0; a = robot.bodies[static_cast<std::size_t>(a)].parent) {
+        const int leg = leg_of[static_cast<std::size_t>(a)];
+        if (leg < 0) continue;
+        fail(file, cat({"joint '", b.joint, "' hangs off leg ", std::string(kLegNames[leg]),
+                        " (link '", robot.bodies[static_cast<std::size_t>(a)].name,
+                        "'): a leg has exactly 3 revolute joints (abad, hip, knee); other joints "
+                        "are accepted only off the trunk (e.g. an arm)"}));
+      }
+      out.push_back({b.joint, static_cast<int>(i), joint});
+    }
+    ++joint;
+  }
+  return out;
+}
+
+Eigen::Isometry3d joint_rotation(const BodyDesc& b, double q) {
+  Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
+  R.linear() = Eigen::AngleAxisd(q, b.axis_J).toRotationMatrix();
+  return R;
+}
+
+MassProps transformed(const MassProps& mp, const Eigen::Isometry3d& X_AB) {
+  const Eigen::Matrix3d R = X_AB.linear();
+  return {mp.m, X_AB * mp.c, R * mp.I * R.transpose()};
+}
+
 }  // namespace
+
+std::vector<double> default_extra_joint_pose(const RobotDescription& robot) {
+  std::vector<double> q;
+  q.reserve(robot.extra_joints.size());
+  for (const ExtraJointDesc& e : robot.extra_joints) {
+    const BodyDesc& b = robot.bodies.at(static_cast<std::size_t>(e.body));
+    q.push_back(std::min(std::max(0.0, b.lower), b.upper));
+  }
+  return q;
+}
+
+RobotDescription lock_extra_joints(const RobotDescription& robot, const std::vector<double>& q_extra) {
+  if (q_extra.size() != robot.extra_joints.size())
+    throw std::invalid_argument("lock_extra_joints: expected " +
+                                std::to_string(robot.extra_joints.size()) + " angles, got " +
+                                std::to_string(q_extra.size()));
+  RobotDescription out = robot;
+  if (robot.extra_joints.empty()) return out;
+  const std::size_t n = robot.bodies.size();
+  std::vector<bool> locked(n, false);
+  std::vector<double> q(n, 0.0);
+  for (std::size_t k = 0; k < q_extra.size(); ++k) {
+    if (!std::isfinite(q_extra[k]))
+      throw std::invalid_argument("lock_extra_joints: angle of joint '" +
+                                  robot.extra_joints[k].name + "' is not finite");
+    const auto b = static_cast<std::size_t>(robot.extra_joints[k].body);
+    locked[b] = true;
+    q[b] = q_extra[k];
+  }
+  // keep[i]: the kept body i is merged into; X_KB[i]: body i's frame in it. Parents come
+  // before children in body order.
+  std::vector<int> keep(n);
+  std::vector<Eigen::Isometry3d> X_KB(n, Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < n; ++i) {
+    keep[i] = static_cast<int>(i);
+    const BodyDesc& b = robot.bodies[i];
+    if (!locked[i]) continue;
+    const auto p = static_cast<std::size_t>(b.parent);
+    keep[i] = keep[p];
+    X_KB[i] = X_KB[p] * b.X_PJ * joint_rotation(b, q[i]);
+    BodyDesc& k = out.bodies[static_cast<std::size_t>(keep[i])];
+    MassProps mp{k.mass, k.p_BCom, k.I_Bcom};
+    if (b.mass > 0) mp = combine(mp, transformed(MassProps{b.mass, b.p_BCom, b.I_Bcom}, X_KB[i]));
+    if (const RotorDesc* r = b.rotor()) mp = combine(mp, transformed(rotor_in_carrier(*r), X_KB[p]));
+    k.mass = mp.m;
+    k.p_BCom = mp.c;
+    k.I_Bcom = mp.I;
+  }
+  // Drop the locked bodies; re-point the parents (a kept body's parent is never locked: only
+  // the legs' bodies stay, and they hang off the trunk and each other).
+  std::vector<int> index(n, -1);
+  std::vector<BodyDesc> bodies;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (locked[i]) continue;
+    index[i] = static_cast<int>(bodies.size());
+    bodies.push_back(out.bodies[i]);
+  }
+  for (BodyDesc& b : bodies) {
+    if (b.parent < 0) continue;
+    if (locked[static_cast<std::size_t>(b.parent)])
+      throw std::logic_error("lock_extra_joints: a kept body hangs off a locked one");
+    b.parent = index[static_cast<std::size_t>(b.parent)];
+  }
+  out.bodies = std::move(bodies);
+  if (out.legs)
+    for (LegDesc& l : *out.legs)
+      for (int& b : l.body) b = index[static_cast<std::size_t>(b)];
+  out.extra_joints.clear();
+  return out;
+}
 
 double RotorDesc::spin_inertia() const {
   const Eigen::Vector3d r = p_RCom;  // COM relative to the axis line through R's origin
@@ -876,6 +989,10 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
     for (int r = 0; r < kJointsPerLeg; ++r) rank[legs[leg].second[r]] = leg * kJointsPerLeg + r;
   Builder builder(path, *urdf, &rank);
   RobotDescription robot = builder.build();
+  // First: a joint hanging off a leg would also shift the leg bodies' indices below.
+  std::array<std::array<std::string, kJointsPerLeg>, kNumLegs> leg_joints;
+  for (int leg = 0; leg < kNumLegs; ++leg) leg_joints[leg] = legs[leg].second;
+  robot.extra_joints = extra_joints_of(path, robot, leg_joints);
 
   std::array<LegDesc, kNumLegs> legs_out;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -915,9 +1032,6 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
       }
     }
   }
-  if (robot.num_revolute() != kNumJoints)
-    fail(path, "expected 12 revolute joints (4 legs x 3), found " +
-                   std::to_string(robot.num_revolute()));
   robot.legs = legs_out;
   robot.leg_naming = naming;
   // After the leg checks, whose messages are the more basic ones.

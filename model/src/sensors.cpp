@@ -178,4 +178,38 @@ MeasuredSample Sensors::sample(const TrueSample& truth) {
   return m;
 }
 
+JointEncoders::JointEncoders(const SensorParams& params, std::vector<double> gear_ratio)
+    : dt_(params.dt) {
+  params.validate();
+  resolution_.resize(static_cast<Eigen::Index>(gear_ratio.size()));
+  for (std::size_t j = 0; j < gear_ratio.size(); ++j) {
+    if (!(gear_ratio[j] > 0)) bad_param("extra joint gear_ratio[" + std::to_string(j) + "]", "> 0", gear_ratio[j]);
+    resolution_[static_cast<Eigen::Index>(j)] =
+        2.0 * std::numbers::pi /
+        (static_cast<double>(params.encoder_counts_per_motor_rev) * gear_ratio[j]);
+  }
+  if (params.velocity_cutoff_hz > 0)
+    lowpass_alpha_ = -std::expm1(-2.0 * std::numbers::pi * params.velocity_cutoff_hz * params.dt);
+  q_previous_ = qd_filtered_ = Eigen::VectorXd::Zero(resolution_.size());
+}
+
+void JointEncoders::sample(const Eigen::VectorXd& q_true, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                           bool& qd_valid) {
+  if (q_true.size() != resolution_.size())
+    throw std::invalid_argument("JointEncoders::sample: expected " +
+                                std::to_string(resolution_.size()) + " angles");
+  q = (q_true.cwiseQuotient(resolution_)).array().round().matrix().cwiseProduct(resolution_);
+  qd = Eigen::VectorXd::Zero(q.size());
+  qd_valid = has_previous_;
+  if (has_previous_) {
+    const Eigen::VectorXd raw = (q - q_previous_) / dt_;
+    qd_filtered_ = filter_started_ ? Eigen::VectorXd(qd_filtered_ + lowpass_alpha_ * (raw - qd_filtered_))
+                                   : raw;
+    filter_started_ = true;
+    qd = qd_filtered_;
+  }
+  q_previous_ = q;
+  has_previous_ = true;
+}
+
 }  // namespace footfall::model

@@ -253,7 +253,7 @@ void Plant::set_joint_torques(const Eigen::VectorXd& tau) {
     if (!std::isfinite(tau[k])) {
       std::ostringstream os;
       os << "plant: joint torque " << k;
-      if (tau.size() == kNumJoints)  // the quadruped's leg-major layout (legs.hpp)
+      if (model_.description().legs && k < kNumJoints)  // leg-major, then extra (legs.hpp)
         os << " (" << kLegNames[static_cast<std::size_t>(k / kJointsPerLeg)] << " "
            << kJointRoles[static_cast<std::size_t>(k % kJointsPerLeg)] << ")";
       os << " is " << tau[k] << " at t = " << time() << " s; torques not applied";
@@ -303,9 +303,10 @@ TrueSample Plant::true_sample() const {
   truth.p_WB = p_WB();
   truth.v_WB = v_WB();
   truth.w_WB = w_WB();
-  truth.q = model_.joint_angles(q_);
-  truth.qd = model_.joint_rates(u_);
-  truth.tau_cmd = tau_;
+  // The leg joints (the first 12; extra joints, e.g. an arm, follow them and are read from q()).
+  truth.q = model_.joint_angles(q_).head<kNumJoints>();
+  truth.qd = model_.joint_rates(u_).head<kNumJoints>();
+  truth.tau_cmd = tau_.head<kNumJoints>();
   return truth;
 }
 

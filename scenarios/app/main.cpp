@@ -93,6 +93,11 @@ void print_stand(const fs::StandSummary& s, double duration) {
               "contact stiffness %.4g N/m\n",
               s.nominal_joints[0], s.nominal_joints[1], s.nominal_joints[2], s.kp, s.kd,
               s.contact_stiffness);
+  for (int j = 0; j < s.extra_hold.size(); ++j)
+    std::printf("  extra joint '%s': held at %.4f rad, kp %.4g N m/rad, kd %.4g N m s/rad, "
+                "feed-forward %.4g N m\n",
+                s.extra_hold.names[static_cast<std::size_t>(j)].c_str(), s.extra_hold.q_nominal[j],
+                s.extra_hold.kp[j], s.extra_hold.kd[j], s.extra_hold.tau_ff[j]);
   std::printf("  final total normal force %.2f N (%.3f %% of m g)\n", s.final_normal_force,
               100.0 * (s.final_normal_force / (s.total_mass * 9.81) - 1.0));
   std::printf("  trunk height %.4f m, drift over the second half: %.2e m vertical, %.2e m horizontal\n",
@@ -133,6 +138,11 @@ static int run_cli(int argc, char** argv) {
   add_table_options(cmd_stand, "stand", stand_opts);
   cmd_stand->add_option("--out", stand_out, "CSV trace to write (a new or regular file)");
   cmd_stand->add_option("--kd", stand_kd, "joint PD damping [N m s/rad], [0, 10000] (default 8)");
+  std::vector<std::string> stand_set;
+  cmd_stand->add_option("--set", stand_set,
+                        "KEY=VALUE: set a scenario key the stand uses (robot.*, contact.*, "
+                        "integrator.*, sensors.*, terrain.*, duration, dt, seed, "
+                        "initial_clearance, fall_height); repeatable");
   add_progress_flags(cmd_stand, stand_progress);
 
   fs::SimulationConfig trot;
@@ -282,26 +292,7 @@ static int run_cli(int argc, char** argv) {
   // Every value checked, every config built, before anything runs (throws fs::UsageError).
   auto check_options = [&] {
     if (*cmd_stand) {
-      const auto given = stand_opts.given();
-      const fs::SimulationConfig c = fs::cli_scenario("stand", given, {{"settle", "0"}}).config;
-      const auto has = [&](const char* o) { return given.count(o) != 0; };
-      if (has("--duration")) stand.duration = c.duration;
-      if (has("--drop")) stand.drop_height = c.initial_clearance;
-      if (has("--urdf")) stand.urdf = c.urdf;
-      if (has("--legs")) stand.legs = c.legs;
-      if (has("--rtol")) stand.integrator.rtol = c.integrator.rtol;
-      if (has("--atol-q")) stand.integrator.atol_q = c.integrator.atol_q;
-      if (has("--atol-u")) stand.integrator.atol_u = c.integrator.atol_u;
-      if (has("--restart")) stand.integrator.restart_at_samples = true;
-      if (has("--slip-velocity")) stand.contact.slip_velocity = c.contact.slip_velocity;
-      if (has("--contact-stiffness")) {
-        stand.contact.stiffness = c.contact.stiffness;
-        stand.contact_stiffness_given = true;
-      }
-      if (has("--joint-friction")) stand.joint_friction = c.joint_friction;
-      if (has("--encoder-counts"))
-        stand.sensors.encoder_counts_per_motor_rev = c.sensors.encoder_counts_per_motor_rev;
-      if (has("--seed")) stand.sensors.seed = c.sensors.seed;
+      stand = fs::cli_stand_config(stand_opts.given(), fs::parse_set_options(stand_set));
       if (!stand_kd.empty() || cmd_stand->count("--kd") > 0)
         stand.kd = fs::cli_number("--kd", stand_kd, 0, 1e4, "N m s/rad");
       if (!stand_out.empty() || cmd_stand->count("--out") > 0) fs::check_output_file("--out", stand_out);
@@ -359,12 +350,8 @@ static int run_cli(int argc, char** argv) {
       fs::check_output_dir("--out", o.out_dir);
       if (!o.fmu_inputs_dir.empty()) fs::check_output_dir("--fmu-inputs", o.fmu_inputs_dir);
       if (!o.junit_path.empty()) fs::check_output_file("--junit", o.junit_path);
-      for (const std::string& kv : *cmd_run ? run_set : suite_set) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0)
-          throw fs::UsageError("--set: expected KEY=VALUE (a dotted scenario key), got '" + kv + "'");
-        o.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-      }
+      for (auto& kv : fs::parse_set_options(*cmd_run ? run_set : suite_set))
+        o.overrides.push_back(std::move(kv));
       if (*cmd_run && cmd_run->count("--legs") > 0)
         o.overrides.emplace_back("robot.legs", fs::legs_option_yaml("--legs (robot.legs)", run_legs));
       if (*cmd_run) fs::check_input_file("FILE", run_file);

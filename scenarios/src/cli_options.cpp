@@ -233,6 +233,90 @@ ScenarioFile cli_scenario(std::string_view command, const std::map<std::string, 
 }
 
 namespace {
+
+// The keys footfall stand reads (cli_options.hpp).
+constexpr std::string_view kStandKeys =
+    "duration, dt, seed, initial_clearance, fall_height, terrain.*, contact.*, integrator.*, "
+    "sensors.*, robot.urdf, robot.legs, robot.default_foot_radius, robot.joint_friction, "
+    "robot.nominal_joints, robot.extra_joints.*";
+
+bool key_in(const std::string& key, std::string_view section) {  // section or below it
+  return key == section || (key.size() > section.size() && key.compare(0, section.size(), section) == 0 &&
+                            key[section.size()] == '.');
+}
+
+bool stand_uses(const std::string& key) {
+  for (const std::string_view k : {"duration", "dt", "seed", "initial_clearance", "fall_height"})
+    if (key == k) return true;
+  for (const std::string_view k : {"terrain", "contact", "integrator", "sensors", "robot.urdf",
+                                   "robot.legs", "robot.default_foot_radius",
+                                   "robot.joint_friction", "robot.nominal_joints",
+                                   "robot.extra_joints"})
+    if (key_in(key, k)) return true;
+  return false;
+}
+
+}  // namespace
+
+ScenarioOverrides parse_set_options(const std::vector<std::string>& args) {
+  ScenarioOverrides out;
+  for (const std::string& kv : args) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError("--set: expected KEY=VALUE (a dotted scenario key), got '" + kv + "'");
+    out.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  return out;
+}
+
+StandConfig cli_stand_config(const std::map<std::string, std::string>& given,
+                             const ScenarioOverrides& sets) {
+  const std::map<std::string, std::string> implied = {{"settle", "0"}};
+  for (const auto& [key, value] : sets)
+    if (!stand_uses(key))
+      throw UsageError("--set " + key + ": not a key the stand uses (it uses " +
+                       std::string(kStandKeys) + ")");
+  // The options alone first: a bad option is named as such.
+  SimulationConfig c = cli_scenario("stand", given, implied).config;
+  if (!sets.empty()) {
+    try {
+      c = parse_scenario(cli_scenario_yaml("stand", given, implied), "command-line", ".", sets)
+              .config;
+    } catch (const ScenarioError& e) {
+      for (const auto& [key, value] : sets)
+        if (key_in(e.key(), key) || key_in(key, e.key()))
+          throw UsageError("--set " + key + ": " + (e.key() == key ? "" : e.key() + ": ") +
+                           e.message());
+      throw UsageError("--set: " + std::string(e.what()));
+    }
+  }
+  std::vector<std::string> keys;
+  for (const auto& [name, text] : given) keys.emplace_back(find_cli_option("stand", name)->key);
+  for (const auto& [key, value] : sets) keys.push_back(key);
+  const auto has = [&](std::string_view section) {
+    for (const std::string& k : keys)
+      if (key_in(k, section)) return true;
+    return false;
+  };
+  StandConfig stand;
+  if (has("duration")) stand.duration = c.duration;
+  if (has("dt")) stand.dt = c.dt;
+  if (has("initial_clearance")) stand.drop_height = c.initial_clearance;
+  if (has("fall_height")) stand.fall_height = c.fall_height;
+  if (has("robot.urdf")) stand.urdf = c.urdf;
+  if (has("robot.legs") || has("robot.default_foot_radius")) stand.legs = c.legs;
+  if (has("robot.joint_friction")) stand.joint_friction = c.joint_friction;
+  if (has("robot.nominal_joints")) stand.nominal_joints = c.nominal_joints;
+  if (has("robot.extra_joints")) stand.extra_joints = c.extra_joints;
+  if (has("integrator")) stand.integrator = c.integrator;
+  if (has("contact")) stand.contact = c.contact;
+  stand.contact_stiffness_given = has("contact.stiffness");
+  if (has("terrain")) stand.terrain = c.terrain;
+  if (has("sensors") || has("seed") || has("dt")) stand.sensors = c.sensors;  // sensors.dt = dt
+  return stand;
+}
+
+namespace {
 std::string fmt(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.10g", v);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string_view>
 
@@ -17,15 +18,19 @@ using Eigen::Isometry3d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-// Body poses in the trunk frame for joint angles `joints` (leg-major; other revolute joints 0).
+// Body poses in the trunk frame for joint angles `joints` (leg-major) and `extra` (the extra
+// joints', extra_joints order; empty: 0).
 std::vector<Isometry3d> body_poses(const fm::RobotDescription& robot,
-                                   const control::JointVector& joints) {
+                                   const control::JointVector& joints,
+                                   const std::vector<double>& extra = {}) {
   std::vector<Isometry3d> X(robot.bodies.size(), Isometry3d::Identity());
   std::vector<double> q(robot.bodies.size(), 0.0);
   const auto& legs = *robot.legs;
   for (int leg = 0; leg < fm::kNumLegs; ++leg)
     for (int r = 0; r < fm::kJointsPerLeg; ++r)
       q[static_cast<std::size_t>(legs[leg].body[r])] = joints[3 * leg + r];
+  for (std::size_t k = 0; k < extra.size() && k < robot.extra_joints.size(); ++k)
+    q[static_cast<std::size_t>(robot.extra_joints[k].body)] = extra[k];
   for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
     const fm::BodyDesc& b = robot.bodies[i];
     if (b.parent < 0) continue;
@@ -131,8 +136,11 @@ RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stanc
   if (!robot_in.legs) throw fm::ModelError(robot_in.source + ": not a quadruped (no leg map)");
   if (!(stance_fraction > 0.2 && stance_fraction < 0.98))
     throw std::invalid_argument("stance fraction must be in (0.2, 0.98), got " + num(stance_fraction));
-  // Rotors: their mass welded to the carrier, their reflected inertia as joint armature.
-  const fm::RobotDescription robot = fm::approximate_rotors(robot_in, fm::RotorModel::kArmature);
+  // Rotors: their mass welded to the carrier, their reflected inertia as joint armature; extra
+  // joints (an arm) locked at their default pose, as the controller sees them.
+  const fm::RobotDescription robot = fm::lock_extra_joints(
+      fm::approximate_rotors(robot_in, fm::RotorModel::kArmature),
+      fm::default_extra_joint_pose(robot_in));
   const auto& legs = *robot.legs;
   RobotDefaults d;
   d.stance_fraction = stance_fraction;
@@ -251,10 +259,114 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   cfg.estimator.contact.force.var_fc_N2 = fref.var_fc_N2 * d.scale_mass * d.scale_mass;
 }
 
+namespace {
+
+// The hold derivation's constants (robot_defaults.hpp).
+constexpr double kHoldBandwidthHz = 5.0;  // omega / 2 pi
+constexpr double kHoldSagRad = 0.02;      // delta
+constexpr double kHoldDamping = 1.0;      // zeta
+constexpr double kHoldMaxOmegaH = 0.25;   // omega_j h at most (h: the sample period)
+constexpr double kGravity = 9.81;         // [m/s^2]
+
+// `v` empty: `fallback`; one value: every joint; else one per joint.
+std::vector<double> per_joint(const std::vector<double>& v, const std::vector<double>& fallback,
+                              const std::string& key) {
+  if (v.empty()) return fallback;
+  if (v.size() == 1) return std::vector<double>(fallback.size(), v[0]);
+  if (v.size() != fallback.size())
+    throw std::invalid_argument(key + ": expected 1 value or " + std::to_string(fallback.size()) +
+                                " (one per extra joint), got " + std::to_string(v.size()));
+  return v;
+}
+
+}  // namespace
+
+std::vector<double> extra_joint_nominal(const fm::RobotDescription& robot,
+                                        const ExtraJointSettings& settings) {
+  return per_joint(settings.nominal, fm::default_extra_joint_pose(robot),
+                   "robot.extra_joints.nominal");
+}
+
+control::JointHoldParams extra_joint_hold(const fm::RobotDescription& robot_in,
+                                          const ExtraJointSettings& settings, double dt) {
+  if (!(dt > 0)) throw std::invalid_argument("extra joint hold: the sample period must be > 0");
+  const fm::RobotDescription robot = fm::approximate_rotors(robot_in, fm::RotorModel::kArmature);
+  const std::size_t n = robot.extra_joints.size();
+  const std::vector<double> q_nom = extra_joint_nominal(robot, settings);
+  control::JointVector legs = control::JointVector::Zero();
+  try {
+    legs = derive_geometry(robot_in, 0.7).nominal_joints;
+  } catch (const std::exception&) {
+    // The legs do not move the arm's axes (it hangs off the trunk): any pose will do.
+  }
+  const auto X = body_poses(robot, legs, q_nom);
+  // The effective inertias: 1 / (M_arm^-1)_jj, M_arm the extra joints' block of Simbody's mass
+  // matrix (rotors exact) with the trunk and legs held.
+  Eigen::VectorXd I_eff(static_cast<Eigen::Index>(n));
+  if (n > 0) {
+    const fm::RobotModel model(robot_in);
+    Eigen::VectorXd joints = Eigen::VectorXd::Zero(model.num_joints());
+    joints.head<fm::kNumJoints>() = legs;
+    for (std::size_t k = 0; k < n; ++k)
+      joints[robot.extra_joints[k].joint] = q_nom[k];
+    const Eigen::MatrixXd M =
+        model.mass_matrix(model.make_q(Eigen::Quaterniond::Identity(), Vector3d::Zero(), joints));
+    const auto e0 = static_cast<Eigen::Index>(6 + fm::kNumJoints), ne = static_cast<Eigen::Index>(n);
+    I_eff = M.block(e0, e0, ne, ne).inverse().diagonal().cwiseInverse();
+  }
+  const Vector3d g(0, 0, -kGravity);
+  control::JointHoldParams h;
+  h.q_nominal.resize(static_cast<Eigen::Index>(n));
+  h.kp = h.kd = h.tau_ff = h.effort = h.q_nominal;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int jb = robot.extra_joints[k].body;
+    const fm::BodyDesc& bj = robot.bodies[static_cast<std::size_t>(jb)];
+    const Vector3d a = X[static_cast<std::size_t>(jb)].linear() * bj.axis_J;
+    const Vector3d o = X[static_cast<std::size_t>(jb)].translation();
+    double m = 0;
+    Vector3d mc = Vector3d::Zero();
+    for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
+      int anc = static_cast<int>(i);
+      while (anc > jb) anc = robot.bodies[static_cast<std::size_t>(anc)].parent;
+      if (anc != jb) continue;  // not in the subtree of joint k
+      const fm::BodyDesc& b = robot.bodies[i];
+      const Vector3d r = X[i] * b.p_BCom - o;
+      m += b.mass;
+      mc += b.mass * r;
+    }
+    const Vector3d r_S = m > 0 ? Vector3d(mc / m) : Vector3d::Zero();
+    // Gravity's moment about a: a . (r x m g) peaks at m |r_perp| |g_perp| over a turn (zero
+    // for a vertical axis).
+    const double G = m * (r_S - a.dot(r_S) * a).norm() * (g - a.dot(g) * a).norm();
+    const double w = 2 * std::numbers::pi * kHoldBandwidthHz;
+    const auto e = static_cast<Eigen::Index>(k);
+    const double I = I_eff[e], w_max = kHoldMaxOmegaH / dt;
+    h.names.push_back(robot.extra_joints[k].name);
+    h.q_nominal[e] = q_nom[k];
+    h.tau_ff[e] = -a.dot(mc.cross(g));
+    h.kp[e] = std::min(std::max(w * w * I, G / kHoldSagRad), w_max * w_max * I);
+    h.kd[e] = 2 * kHoldDamping * std::sqrt(h.kp[e] * I);
+    h.effort[e] = bj.effort;
+  }
+  const std::vector<double> kp0(h.kp.data(), h.kp.data() + n), kd0(h.kd.data(), h.kd.data() + n);
+  const std::vector<double> kp = per_joint(settings.kp, kp0, "robot.extra_joints.kp");
+  const std::vector<double> kd = per_joint(settings.kd, kd0, "robot.extra_joints.kd");
+  for (std::size_t k = 0; k < n; ++k) {
+    h.kp[static_cast<Eigen::Index>(k)] = kp[k];
+    h.kd[static_cast<Eigen::Index>(k)] = kd[k];
+  }
+  h.validate();
+  return h;
+}
+
 Eigen::VectorXd standing_q(const fm::RobotModel& model, const control::JointVector& joints,
-                           const fm::Terrain& terrain, double foot_radius, double clearance) {
-  Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Vector3d::Zero(),
-                                   Eigen::VectorXd(joints));
+                           const fm::Terrain& terrain, double foot_radius, double clearance,
+                           const std::vector<double>& extra_joints) {
+  Eigen::VectorXd all = Eigen::VectorXd::Zero(model.num_joints());
+  all.head<fm::kNumJoints>() = joints;
+  for (std::size_t k = 0; k < extra_joints.size(); ++k)
+    all[fm::kNumJoints + static_cast<Eigen::Index>(k)] = extra_joints[k];
+  Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Vector3d::Zero(), all);
   double lowest = std::numeric_limits<double>::infinity();
   for (int leg = 0; leg < fm::kNumLegs; ++leg) {
     const Vector3d p = model.foot_position(q, leg);
@@ -283,6 +395,34 @@ void count_limit_hits(const fm::RobotDescription& robot, const Eigen::VectorXd& 
   }
   hits.samples += out ? 1 : 0;
 }
+
+namespace {
+
+// The extra joints and their hold (name, joint index in the plant, nominal, kp, kd, tau_ff,
+// effort); the estimator and controller see them locked at the nominal pose.
+std::string extra_joints_json(const fm::RobotDescription& robot, const ExtraJointSettings& set,
+                              double dt) {
+  std::string out = "[";
+  if (robot.extra_joints.empty()) return out + "]";
+  control::JointHoldParams h;
+  try {
+    h = extra_joint_hold(robot, set, dt);
+  } catch (const std::exception& e) {
+    return "{\"error\": " + quoted(e.what()) + "}";
+  }
+  for (std::size_t k = 0; k < robot.extra_joints.size(); ++k) {
+    const auto e = static_cast<Eigen::Index>(k);
+    out += std::string(k ? ", " : "") + "{\"joint\": " + quoted(robot.extra_joints[k].name) +
+           ", \"index\": " + std::to_string(robot.extra_joints[k].joint) +
+           ", \"nominal_rad\": " + num(h.q_nominal[e]) + ", \"kp\": " + num(h.kp[e]) +
+           ", \"kd\": " + num(h.kd[e]) + ", \"tau_ff_N_m\": " + num(h.tau_ff[e]) +
+           ", \"effort_N_m\": " + num(h.effort[e]) +
+           ", \"estimator_model\": \"locked at nominal\"}";
+  }
+  return out + "]";
+}
+
+}  // namespace
 
 std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig& cfg,
                        const JointLimitHits* hits) {
@@ -315,6 +455,7 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
   const control::ControllerParams& c = cfg.controller;
   return "{\"name\": " + quoted(robot.name) + ", \"urdf\": " + quoted(robot.source) +
          ", \"total_mass_kg\": " + num(robot.total_mass()) + ", \"legs\": " + legs +
+         ", \"extra_joints\": " + extra_joints_json(robot, cfg.extra_joints, cfg.dt) +
          ", \"warnings\": " + warnings +
          (hits ? ", \"joint_limits\": {\"samples\": " + std::to_string(hits->samples) +
                      ", \"first_joint\": " + quoted(hits->first_joint) +

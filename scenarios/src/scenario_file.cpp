@@ -621,6 +621,33 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
     }
     keys.nominal_given = true;
   }
+  if (const YAML::Node* n = m.get("extra_joints")) {
+    Map e(ctx, *n, "robot.extra_joints");
+    auto values = [&](const char* key, const Range& r, std::string_view unit, std::vector<double>& out) {
+      const YAML::Node* v = e.get(key);
+      if (!v) return;
+      const std::string path = e.join(key);
+      if (v->IsScalar()) {
+        out = {to_number(ctx, *v, path)};
+        check_range(ctx, *v, path, out[0], r, unit);
+        return;
+      }
+      if (!v->IsSequence() || v->size() < 1 || v->size() > 64)
+        fail_at(ctx, v->Mark(), path,
+                "expected a number (every extra joint) or a sequence of 1 to 64 numbers (one per "
+                "extra joint)");
+      out.clear();
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        const std::string at = path + "[" + std::to_string(i) + "]";
+        out.push_back(to_number(ctx, (*v)[i], at));
+        check_range(ctx, (*v)[i], at, out.back(), r, unit);
+      }
+    };
+    values("nominal", closed(-10, 10), "rad", cfg.extra_joints.nominal);
+    values("kp", closed(0, 1e5), "N m/rad", cfg.extra_joints.kp);
+    values("kd", closed(0, 1e4), "N m s/rad", cfg.extra_joints.kd);
+    e.done();
+  }
   std::string urdf;
   if (string(m, "urdf", urdf) && urdf != "embedded") {
     std::filesystem::path p(urdf);
@@ -667,6 +694,22 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
   wrap(ctx, m.mark(), "robot", [&] {
     (void)fm::load_quadruped(cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf, cfg.legs);
   });
+  if (const YAML::Node* n = m.get("extra_joints")) {  // one value or one per extra joint
+    const fm::RobotDescription robot =
+        fm::load_quadruped(cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf, cfg.legs);
+    const std::size_t count = robot.extra_joints.size();
+    if (count == 0)
+      fail_at(ctx, n->Mark(), "robot.extra_joints",
+              "the robot has no revolute joints outside its legs");
+    const std::pair<const char*, const std::vector<double>*> given[] = {
+        {"nominal", &cfg.extra_joints.nominal}, {"kp", &cfg.extra_joints.kp}, {"kd", &cfg.extra_joints.kd}};
+    for (const auto& [key, v] : given) {
+      if (v->empty() || v->size() == 1 || v->size() == count) continue;
+      fail_at(ctx, (*n)[key].Mark(), std::string("robot.extra_joints.") + key,
+              "expected 1 value or " + std::to_string(count) + " (one per extra joint, " +
+                  robot.extra_joints.front().name + " first), got " + std::to_string(v->size()));
+    }
+  }
 }
 
 void read_contact(Map& m, fm::ContactParams& c) {

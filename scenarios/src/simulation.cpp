@@ -97,7 +97,9 @@ void SimulationConfig::validate() const {
   if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
   if (std::abs(estimator.observer.dt - dt) > 1e-12) bad("estimator.observer.dt must equal dt");
   if (estimator_backend != EstimatorBackend::kInProcess) {
-    if (!urdf.empty()) bad("estimator: fmu needs the embedded robot (the FMU carries its URDF)");
+    if (!urdf.empty())
+      bad("estimator: fmu needs the embedded robot (the FMU carries its URDF and has 12 joint "
+          "inputs, the legs': a robot with an arm runs with estimator: in_process)");
     if (!mismatch.is_identity()) bad("estimator: fmu cannot apply a model mismatch");
   }
   integrator.validate();
@@ -117,9 +119,14 @@ void SimulationConfig::validate() const {
   controller.validate();
 }
 
+fm::RobotDescription controller_description(const SimulationConfig& cfg,
+                                            const fm::RobotDescription& robot) {
+  return fm::lock_extra_joints(robot, extra_joint_nominal(robot, cfg.extra_joints));
+}
+
 fm::RobotDescription estimator_description(const SimulationConfig& cfg,
                                            const fm::RobotDescription& robot) {
-  return fm::approximate_rotors(fm::apply_mismatch(robot, cfg.mismatch),
+  return fm::approximate_rotors(fm::apply_mismatch(controller_description(cfg, robot), cfg.mismatch),
                                 cfg.estimator_rotors == fm::RotorModel::kLumped
                                     ? fm::RotorModel::kLumped
                                     : fm::RotorModel::kExact);
@@ -154,12 +161,26 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   plant_options.joint_limit_scale = cfg.joint_limit_scale;
   const auto terrain = fm::make_terrain(cfg.terrain);
   const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.contact);
-  const fm::RobotModel estimator_model(fm::apply_mismatch(robot, cfg.mismatch));  // controller
+  // Extra joints (an arm): held by a joint PD in the plant, locked at their nominal pose in the
+  // controller's and the estimator's model (robot_defaults.hpp).
+  const fm::RobotModel estimator_model(
+      fm::apply_mismatch(controller_description(cfg, robot), cfg.mismatch));  // controller
+  const control::JointHold extra_hold(extra_joint_hold(robot, cfg.extra_joints, cfg.dt));
+  const int n_extra = extra_hold.params().size();
+  std::vector<double> extra_gear;
+  for (const fm::ExtraJointDesc& e : robot.extra_joints) {
+    const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(e.body)];
+    extra_gear.push_back(b.transmission ? b.transmission->gear_ratio : cfg.sensors.gear_ratio[0]);
+  }
+  fm::JointEncoders extra_encoders(cfg.sensors, extra_gear);
+  Eigen::VectorXd q_extra, qd_extra, tau_extra;
+  bool qd_extra_valid = false;
   fm::EstimatorTermsEvaluator terms_eval(estimator_model, cfg.estimator_rotors);
 
   // Initial pose: the controller's nominal stance, lowest foot just above the ground.
-  const Eigen::VectorXd q0 = standing_q(plant_model, cfg.nominal_joints, *terrain,
-                                        cfg.contact.foot_radius, cfg.initial_clearance);
+  const Eigen::VectorXd q0 =
+      standing_q(plant_model, cfg.nominal_joints, *terrain, cfg.contact.foot_radius,
+                 cfg.initial_clearance, extra_joint_nominal(robot, cfg.extra_joints));
   JointLimitHits limit_hits;
   fm::Plant plant(plant_model, q0, Eigen::VectorXd::Zero(plant_model.nu()), cfg.integrator);
   fm::Sensors sensors(cfg.sensors);
@@ -179,7 +200,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     fmu_estimator->set_rotor_model(cfg.estimator_rotors);  // the FMU lumps them itself
     estimator = std::move(fmu_estimator);
   }
-  fe::ObserverBank bank(cfg.estimator.observer.cutoff_hz, cfg.dt, plant_model.nu(),
+  fe::ObserverBank bank(cfg.estimator.observer.cutoff_hz, cfg.dt, estimator_model.nu(),
                         cfg.estimator.force_map, cfg.estimator.friction_compensation);
   // Torques are clipped to the URDF's effort limits (abad, hip, knee of the first leg; the
   // controller takes one limit per joint role).
@@ -221,8 +242,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   fe::DynamicsTerms terms;
   fc::ControllerInput in;
   in.command = cfg.command;
-  Eigen::VectorXd q_meas(plant_model.nq()), u_meas(plant_model.nu()), tau_meas(fm::kNumJoints);
-  Eigen::VectorXd tau(fm::kNumJoints);
+  Eigen::VectorXd q_meas(estimator_model.nq()), u_meas(estimator_model.nu()),
+      tau_meas(fm::kNumJoints);
+  Eigen::VectorXd tau(plant_model.num_joints());
   fmu::SensorSample sensed, sensed_ctrl;
   const bool inject_sensors = cfg.faults.sensors.any();
   fm::SensorFaultInjector injector(cfg.faults.sensors, cfg.dt, n + 1);
@@ -409,6 +431,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     }
     if (k == n) break;
     for (int j = 0; j < fm::kNumJoints; ++j) tau[j] = out.tau[j];
+    if (n_extra > 0) {  // the arm's hold, on its encoders
+      extra_encoders.sample(plant_model.joint_angles(plant.q()).tail(n_extra), q_extra, qd_extra,
+                            qd_extra_valid);
+      extra_hold.torques(q_extra, qd_extra, qd_extra_valid, tau_extra);
+      tau.tail(n_extra) = tau_extra;
+    }
     if (k == nan_torque_k) tau[cfg.faults.nan_torque_joint] = std::numeric_limits<double>::quiet_NaN();
     try {
       plant.set_joint_torques(tau);

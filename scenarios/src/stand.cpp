@@ -24,6 +24,7 @@ std::vector<std::string> trace_columns(const fm::RobotModel& model) {
   for (int leg = 0; leg < fm::kNumLegs; ++leg)
     for (int r = 0; r < fm::kJointsPerLeg; ++r)
       joints.push_back(std::string(fm::kLegNames[leg]) + "_" + std::string(fm::kJointRoles[r]));
+  for (const fm::ExtraJointDesc& e : model.description().extra_joints) joints.push_back(e.name);
   for (const auto& j : joints) c.push_back("q_" + j + "[rad]");
   for (const char* n : {"wx", "wy", "wz"}) c.push_back(std::string("u_") + n + "[rad/s]");
   for (const char* n : {"vx", "vy", "vz"}) c.push_back(std::string("u_") + n + "[m/s]");
@@ -118,7 +119,10 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
   // Initial pose: nominal joints, trunk level, lowest foot sphere drop_height above ground.
   const Eigen::VectorXd joints = nominal;
   const double foot_radius = (*robot.legs)[0].foot_radius;
-  const Eigen::VectorXd q0 = standing_q(model, nominal, *terrain, foot_radius, cfg.drop_height);
+  const control::JointHold extra_hold(extra_joint_hold(robot, cfg.extra_joints, cfg.dt));
+  const int n_extra = extra_hold.params().size();
+  const Eigen::VectorXd q0 = standing_q(model, nominal, *terrain, foot_radius, cfg.drop_height,
+                                        extra_joint_nominal(robot, cfg.extra_joints));
   const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(model.nu());
 
   // Feed-forward: each foot pushes m g / 4 up; tau = -J_leg^T f (f acts on the robot).
@@ -133,6 +137,15 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
 
   fm::Plant plant(model, q0, u0, cfg.integrator);
   fm::Sensors sensors(cfg.sensors);
+  std::vector<double> extra_gear;
+  for (const fm::ExtraJointDesc& e : robot.extra_joints) {
+    const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(e.body)];
+    extra_gear.push_back(b.transmission ? b.transmission->gear_ratio : cfg.sensors.gear_ratio[0]);
+  }
+  fm::JointEncoders extra_encoders(cfg.sensors, extra_gear);
+  Eigen::VectorXd q_extra, qd_extra, tau_extra;
+  bool qd_extra_valid = false;
+  Eigen::VectorXd tau(model.num_joints());
   std::optional<AtomicFile> file;
   if (trace_path) {
     file.emplace(*trace_path);
@@ -151,9 +164,15 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
     fm::TrueSample truth = plant.true_sample();
     truth.t = k * cfg.dt;  // exactly on the grid the sensors expect
     const fm::MeasuredSample meas = sensors.sample(truth);
-    Eigen::VectorXd tau = tau_ff + kp * (joints - Eigen::VectorXd(meas.q));
-    if (meas.qd_valid) tau -= kd * Eigen::VectorXd(meas.qd);
-    tau = tau.cwiseMax(-effort).cwiseMin(effort);
+    Eigen::VectorXd tau_legs = tau_ff + kp * (joints - Eigen::VectorXd(meas.q));
+    if (meas.qd_valid) tau_legs -= kd * Eigen::VectorXd(meas.qd);
+    tau.head<fm::kNumJoints>() = tau_legs.cwiseMax(-effort).cwiseMin(effort);
+    if (n_extra > 0) {  // the arm's hold, on its encoders
+      extra_encoders.sample(model.joint_angles(plant.q()).tail(n_extra), q_extra, qd_extra,
+                            qd_extra_valid);
+      extra_hold.torques(q_extra, qd_extra, qd_extra_valid, tau_extra);
+      tau.tail(n_extra) = tau_extra;
+    }
     plant.set_joint_torques(tau);
 
     const auto feet = plant.contacts();
@@ -204,6 +223,7 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
   summary.nominal_joints = nominal;
   summary.kp = kp;
   summary.kd = kd;
+  summary.extra_hold = extra_hold.params();
   summary.contact_stiffness = cfg.contact.stiffness;
   summary.leg_naming = robot.leg_naming;
   summary.warnings = robot.warnings;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -62,12 +63,14 @@ TEST(RobotUrdf, EveryTestRobotLoadsWithItsMassAndNaming) {
       {"anybotics_style_80kg.urdf", "RF/LF/RH/LH", "RF/LF/RH/LH", "link 'lidar': inertia is not physical"},
       {"odri_style_3kg.urdf", "FR/FL/RR/RL", "FR/FL/HR/HL", ""},
       {"weak_knees_falls.urdf", "FR/FL/RR/RL", "FR/FL/RR/RL", ""},
+      {"arm_on_trunk_14kg.urdf", "FR/FL/RR/RL", "FR/FL/RR/RL", ""},
   };
   for (const Case& c : cases) {
     const fm::RobotDescription r = fm::load_quadruped(urdf(c.file));
     // Total mass: the merge keeps every <mass> (massless frames add nothing), to rounding.
     EXPECT_NEAR(r.total_mass(), regex_mass_sum(slurp(urdf(c.file))), 1e-9) << c.file;
-    EXPECT_EQ(r.num_revolute(), 12) << c.file;
+    EXPECT_EQ(r.num_revolute(), 12 + static_cast<int>(r.extra_joints.size())) << c.file;
+    EXPECT_EQ(r.extra_joints.size(), c.file == "arm_on_trunk_14kg.urdf" ? 6u : 0u) << c.file;
     EXPECT_EQ(r.leg_naming[0].rfind(c.naming_front, 0), 0u) << c.file << ": " << r.leg_naming[0];
     EXPECT_EQ(r.leg_naming[3].rfind(c.naming_hind, 0), 0u) << c.file << ": " << r.leg_naming[3];
     if (!c.warning.empty()) {
@@ -77,7 +80,7 @@ TEST(RobotUrdf, EveryTestRobotLoadsWithItsMassAndNaming) {
     // physical: an independent check of the loader's rule).
     const fm::RobotModel model(r);
     const Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
-                                           Eigen::VectorXd::Constant(12, 0.3));
+                                           Eigen::VectorXd::Constant(r.num_revolute(), 0.3));
     const Eigen::MatrixXd M = model.mass_matrix(q);
     EXPECT_NEAR(M(3, 3), r.total_mass(), 1e-9) << c.file;
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
@@ -134,4 +137,74 @@ TEST(RobotUrdf, NamingIsCaseInsensitive) {
   const fm::RobotDescription r = fm::parse_quadruped(t, "mem.urdf");
   EXPECT_EQ((*r.legs)[0].foot_link, "rf_foot");
   EXPECT_EQ((*r.legs)[3].foot_link, "lh_foot");
+}
+
+TEST(RobotUrdf, ArmJointsAreListedApartFromTheLegs) {
+  // The 6-joint arm on the trunk: its joints follow the 12 leg joints in q/u, in chain order,
+  // each on a body whose ancestors are arm bodies or the trunk (none a leg's).
+  const fm::RobotDescription r = fm::load_quadruped(urdf("arm_on_trunk_14kg.urdf"));
+  ASSERT_EQ(r.extra_joints.size(), 6u);
+  for (int k = 0; k < 6; ++k) {
+    const fm::ExtraJointDesc& e = r.extra_joints[static_cast<std::size_t>(k)];
+    EXPECT_EQ(e.name, "arm_joint" + std::to_string(k + 1));
+    EXPECT_EQ(e.joint, 12 + k);
+    EXPECT_EQ(e.body, 13 + k);
+    EXPECT_EQ(r.bodies[static_cast<std::size_t>(e.body)].joint, e.name);
+    EXPECT_EQ(r.bodies[static_cast<std::size_t>(e.body)].parent, k == 0 ? 0 : 12 + k);
+  }
+  for (int leg = 0; leg < 4; ++leg)
+    for (int j = 0; j < 3; ++j) EXPECT_EQ((*r.legs)[leg].body[j], 1 + 3 * leg + j);
+  // The default hold pose: 0 clamped into the limits (all six include 0).
+  for (const double q : fm::default_extra_joint_pose(r)) EXPECT_EQ(q, 0.0);
+}
+
+TEST(RobotUrdf, LegJointsBeyondThreeAreRefused) {
+  const std::string text = slurp(urdf("unitree_style_12kg.urdf"));
+  // A 4-joint leg: the FR foot on a revolute (ankle) joint instead of a fixed one.
+  std::string t = std::regex_replace(
+      text, std::regex(R"re(<joint name="FR_foot_fixed" type="fixed">(<origin [^>]*/>)(<parent link="FR_calf"/><child link="FR_foot"/>))re"),
+      R"re(<joint name="FR_ankle" type="revolute">$1$2<axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="5" velocity="10"/>)re");
+  ASSERT_NE(t, text);
+  std::string msg = error_of(t);
+  EXPECT_NE(msg.find("leg FR: foot 'FR_foot' has 4 movable joints between it and the root, "
+                     "expected 3 (abad, hip, knee); legs of 2 or of 4 and more joints are not "
+                     "supported"),
+            std::string::npos)
+      << msg;
+  // A joint hanging off a leg link but not on the foot's path (a knee-mounted sensor arm).
+  t = std::regex_replace(
+      text, std::regex("</robot>"),
+      R"(<joint name="FR_probe_joint" type="revolute"><origin xyz="0 0 -0.1"/><parent link="FR_thigh"/><child link="FR_probe"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="5" velocity="10"/></joint>
+<link name="FR_probe"><inertial><origin xyz="0 0 0"/><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link></robot>)");
+  msg = error_of(t);
+  EXPECT_NE(msg.find("joint 'FR_probe_joint' hangs off leg FR (link 'FR_thigh'): a leg has "
+                     "exactly 3 revolute joints"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(RobotUrdf, LockedArmIsTheFullModelWithTheArmJointsFrozen) {
+  // Locking joints removes their coordinates: the locked model's mass matrix and gravity force
+  // are the full model's rows and columns of the remaining coordinates (trunk, legs) at the
+  // same pose, and its COM is the full model's (Simbody on both: independent of the merge).
+  const fm::RobotDescription full = fm::load_quadruped(urdf("arm_on_trunk_14kg.urdf"));
+  const std::vector<double> q_arm = {0.3, 0.7, -1.1, 0.2, -0.4, 0.5};
+  const fm::RobotDescription locked = fm::lock_extra_joints(full, q_arm);
+  EXPECT_TRUE(locked.extra_joints.empty());
+  EXPECT_EQ(locked.num_revolute(), 12);
+  EXPECT_NEAR(locked.total_mass(), full.total_mass(), 1e-12);
+  const fm::RobotModel mf(full), ml(locked);
+  Eigen::VectorXd legs(12), all(18);
+  for (int j = 0; j < 12; ++j) legs[j] = 0.1 * (j % 3) - 0.2 + 0.01 * j;
+  all << legs, Eigen::Map<const Eigen::VectorXd>(q_arm.data(), 6);
+  const Eigen::Quaterniond R(Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Vector3d p(0.1, -0.2, 0.4);
+  const Eigen::VectorXd qf = mf.make_q(R, p, all), ql = ml.make_q(R, p, legs);
+  const Eigen::MatrixXd Mf = mf.mass_matrix(qf), Ml = ml.mass_matrix(ql);
+  ASSERT_EQ(Ml.rows(), 18);
+  EXPECT_LT((Mf.topLeftCorner(18, 18) - Ml).cwiseAbs().maxCoeff(), 1e-12 * Mf.norm());
+  EXPECT_LT((mf.gravity_force(qf).head(18) - ml.gravity_force(ql)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((mf.com_position(qf) - ml.com_position(ql)).norm(), 1e-12);
+  // Wrong size: refused, naming the count.
+  EXPECT_THROW((void)fm::lock_extra_joints(full, {0.0}), std::invalid_argument);
 }

@@ -28,7 +28,14 @@ std::string urdf(const std::string& name) {
 }
 
 const std::vector<std::string> kRobots = {"unitree_style_12kg.urdf", "anybotics_style_80kg.urdf",
-                                          "odri_style_3kg.urdf"};
+                                          "odri_style_3kg.urdf", "arm_on_trunk_14kg.urdf"};
+
+// Leg joints followed by zeros for the extra joints (an arm at its default pose).
+Eigen::VectorXd with_extra(const fm::RobotDescription& robot, const Eigen::VectorXd& legs) {
+  Eigen::VectorXd all = Eigen::VectorXd::Zero(robot.num_revolute());
+  all.head(12) = legs;
+  return all;
+}
 
 }  // namespace
 
@@ -64,7 +71,7 @@ TEST(RobotDefaults, NominalStanceAgreesWithSimbodyAndLimits) {
     const fs::RobotDefaults d = fs::derive_robot_defaults(robot);
     const fm::RobotModel model(robot);
     const Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
-                                           Eigen::VectorXd(d.nominal_joints));
+                                           with_extra(robot, d.nominal_joints));
     for (int leg = 0; leg < 4; ++leg) {
       const auto& l = (*robot.legs)[leg];
       const double L = robot.bodies[l.body[2]].X_PJ.translation().norm() + l.p_KF.norm();
@@ -122,6 +129,58 @@ TEST(RobotDefaults, EveryTestRobotTrots) {
     EXPECT_NEAR(r.locomotion.mean_vx, 0.5, 0.1) << f;
     EXPECT_GT(r.detection.accuracy, 0.9) << f;
     EXPECT_NE(r.robot_json.find("\"derived\""), std::string::npos);
+    if (f == "arm_on_trunk_14kg.urdf")
+      EXPECT_NE(r.robot_json.find("\"extra_joints\": [{\"joint\": \"arm_joint1\", \"index\": 12,"),
+                std::string::npos) << r.robot_json;
+  }
+}
+
+TEST(RobotDefaults, ArmHoldAgreesWithSimbody) {
+  // The hold's derivation (robot_defaults.hpp) against Simbody's full model at the hold pose,
+  // trunk level: I_j = kd^2 / (4 kp) (zeta = 1) is the joint's diagonal entry of M (the
+  // subtree rigid about its axis), tau_ff its generalized gravity force.
+  const fm::RobotDescription robot = fm::load_quadruped(urdf("arm_on_trunk_14kg.urdf"));
+  const fs::ExtraJointSettings nominal{{0.2, 0.6, -0.9, 0.1, 0.3, -0.2}, {}, {}};
+  const footfall::control::JointHoldParams h = fs::extra_joint_hold(robot, nominal);
+  ASSERT_EQ(h.size(), 6);
+  const fm::RobotModel model(robot);
+  const fs::RobotDefaults d = fs::derive_robot_defaults(robot);
+  Eigen::VectorXd all(18);
+  all << Eigen::VectorXd(d.nominal_joints), Eigen::Map<const Eigen::VectorXd>(nominal.nominal.data(), 6);
+  const Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.3), all);
+  const Eigen::MatrixXd M = model.mass_matrix(q);
+  const Eigen::VectorXd g = model.gravity_force(q);
+  const Eigen::VectorXd I_eff = M.block(18, 18, 6, 6).inverse().diagonal().cwiseInverse();
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(h.q_nominal[k], nominal.nominal[static_cast<std::size_t>(k)]);
+    EXPECT_NEAR(h.kd[k] * h.kd[k] / (4 * h.kp[k]), I_eff[k], 1e-9 * I_eff[k]) << k;
+    EXPECT_LE(I_eff[k], M(18 + k, 18 + k)) << k;  // free neighbours: never more than locked
+    EXPECT_LE(h.kp[k], std::pow(0.25 / 1e-3, 2) * I_eff[k] * (1 + 1e-12)) << k;  // omega h <= 0.25
+    EXPECT_NEAR(h.tau_ff[k], g[18 + k], 1e-9) << k;
+    EXPECT_EQ(h.effort[k], robot.bodies[static_cast<std::size_t>(13 + k)].effort);
+  }
+  // The shoulder pitch carries the arm: the sag rule (G / 0.02 rad) sets its kp, above the
+  // bandwidth rule (omega^2 I).
+  EXPECT_GT(h.kp[1], std::pow(2 * M_PI * 5, 2) * I_eff[1] * 1.5);
+  // Scenario keys override: one value for all, or one per joint; a wrong count names the key.
+  const fs::SimulationConfig c = fs::parse_scenario(
+      "name: t\nrobot:\n  urdf: " + urdf("arm_on_trunk_14kg.urdf") +
+          "\n  extra_joints:\n    kp: 50\n    kd: [1, 2, 3, 4, 5, 6]\n",
+      "mem.yaml").config;
+  const footfall::control::JointHoldParams o = fs::extra_joint_hold(robot, c.extra_joints);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(o.kp[k], 50.0);
+    EXPECT_EQ(o.kd[k], k + 1.0);
+  }
+  try {
+    (void)fs::parse_scenario("name: t\nrobot:\n  urdf: " + urdf("arm_on_trunk_14kg.urdf") +
+                                 "\n  extra_joints:\n    nominal: [0, 0]\n",
+                             "mem.yaml");
+    ADD_FAILURE() << "two angles for six joints were accepted";
+  } catch (const fs::ScenarioError& e) {
+    EXPECT_EQ(e.key(), "robot.extra_joints.nominal");
+    EXPECT_NE(std::string(e.what()).find("expected 1 value or 6 (one per extra joint, arm_joint1 first), got 2"),
+              std::string::npos) << e.what();
   }
 }
 

@@ -125,3 +125,39 @@ write('weak_knees_falls.urdf', '''
 Convention: Unitree (as unitree_style_12kg.urdf, without the dummy root and the imu frame).
 Pattern: a robot that falls: knee effort limits of 0.5 N m where standing needs about 10 N m.
 `footfall stand` and `footfall run` must exit non-zero on it. 12.7 kg.''', 'weak_knees_falls', p)
+
+# 5. A quadruped with a 6-joint arm on the trunk, 14.4 kg: the Unitree-style robot (as 1.,
+#    without the dummy root) plus an arm in the convention of ROS manipulator descriptions
+#    mounted on a legged base (a fixed mount link on the trunk, joints arm_joint1 .. arm_joint6
+#    yaw-pitch-pitch-roll-pitch-roll, links arm_link1 .. arm_link6, a massless end-effector
+#    frame and a gripper mass fixed to the last link). At zero the arm lies forward along +x
+#    (upper arm and forearm horizontal): the largest gravity load of its range.
+p = []
+p.append(link('trunk', inertial(5.2, (0.01, 0, 0), box(5.2, 0.38, 0.09, 0.11))))
+for P, hx, side in (('FR', 0.19, -1), ('FL', 0.19, 1), ('RR', -0.19, -1), ('RL', -0.19, 1)):
+    leg(p, P + '_', P, 'trunk', hx, 0.047, side, (0.08, 0.213, 0.213), (0.68, 1.0, 0.2),
+        ((-0.86, 0.86, 23.7, 30), (-0.69, 4.5, 23.7, 30), (-2.7, -0.9, 35.5, 20)),
+        ('hip', 'thigh', 'calf', 'foot', ('hip_joint', 'thigh_joint', 'calf_joint')), 0.02)
+p.append(joint('arm_mount_joint', 'fixed', 'trunk', 'arm_base', (0.1, 0, 0.055)))
+p.append(link('arm_base', inertial(0.2, (0, 0, 0.02), box(0.2, 0.06, 0.06, 0.04))))
+arm = (  # name, parent, origin in the parent, axis, mass, COM, box (a, b, c), limits
+    ('arm_joint1', 'arm_base', (0, 0, 0.04), (0, 0, 1), 0.25, (0, 0, 0.02), (0.05, 0.05, 0.04), (-2.6, 2.6, 30, 3)),
+    ('arm_joint2', 'arm_link1', (0, 0, 0.04), (0, 1, 0), 0.45, (0.1, 0, 0), (0.2, 0.04, 0.04), (0.0, 3.0, 30, 3)),
+    ('arm_joint3', 'arm_link2', (0.2, 0, 0), (0, 1, 0), 0.3, (0.075, 0, 0), (0.15, 0.035, 0.035), (-2.8, 0.0, 20, 3)),
+    ('arm_joint4', 'arm_link3', (0.15, 0, 0), (1, 0, 0), 0.1, (0.02, 0, 0), (0.04, 0.03, 0.03), (-1.5, 1.5, 10, 3)),
+    ('arm_joint5', 'arm_link4', (0.04, 0, 0), (0, 1, 0), 0.1, (0.02, 0, 0), (0.04, 0.03, 0.03), (-1.5, 1.5, 10, 3)),
+    ('arm_joint6', 'arm_link5', (0.04, 0, 0), (1, 0, 0), 0.05, (0.01, 0, 0), (0.02, 0.03, 0.03), (-2.8, 2.8, 10, 3)),
+)
+for i, (jn, parent, xyz, axis, m, com, dims, lim) in enumerate(arm, 1):
+    p.append(joint(jn, 'revolute', parent, f'arm_link{i}', xyz, axis, lim))
+    p.append(link(f'arm_link{i}', inertial(m, com, box(m, *dims))))
+p.append(joint('arm_gripper_joint', 'fixed', 'arm_link6', 'arm_gripper', (0.03, 0, 0)))
+p.append(link('arm_gripper', inertial(0.25, (0.03, 0, 0), box(0.25, 0.06, 0.08, 0.04))))
+p.append(joint('arm_ee_joint', 'fixed', 'arm_gripper', 'arm_ee', (0.08, 0, 0)))
+p.append(link('arm_ee'))
+write('arm_on_trunk_14kg.urdf', '''
+Convention: Unitree legs (as unitree_style_12kg.urdf) with a ROS-manipulator-style 6-joint arm
+on the trunk (fixed mount link arm_base, joints arm_joint1 .. arm_joint6 yaw-pitch-pitch-roll-
+pitch-roll, links arm_link1 .. arm_link6, a gripper mass and a massless end-effector frame on
+fixed joints). Pattern: revolute joints that belong to no leg (footfall holds them by a joint
+PD). At zero the arm lies forward (its largest gravity load). 14.4 kg.''', 'arm_on_trunk_14kg', p)

@@ -145,11 +145,22 @@ struct LegDesc {
   double foot_radius = 0.02;                        // [m]
 };
 
+// A revolute joint outside the four legs (e.g. an arm on the trunk), accepted by
+// load_quadruped: its body, and its place in the plant's joint vector (after the 12 leg joints).
+struct ExtraJointDesc {
+  std::string name;  // URDF joint name
+  int body = -1;     // index into RobotDescription::bodies (the joint's child)
+  int joint = -1;    // index among the revolute joints (12, 13, ...): the plant's joint order
+};
+
 struct RobotDescription {
   std::string source;            // file the robot came from (for messages)
   std::string name;              // URDF robot name
   std::vector<BodyDesc> bodies;  // in q/u order, root first
   std::optional<std::array<LegDesc, kNumLegs>> legs;  // set by load_quadruped
+  // Set by load_quadruped: the revolute joints that belong to no leg, in body order (they
+  // follow the leg joints in q and u). None of them lies inside a leg's subtree.
+  std::vector<ExtraJointDesc> extra_joints;
   // Per leg FR, FL, RR, RL: the naming family that found its foot ("FR/FL/RR/RL (MIT,
   // Unitree)", "RF/LF/RH/LH (ANYbotics, IIT)", "FR/FL/HR/HL (ODRI)") or "explicit" (leg map).
   std::array<std::string, kNumLegs> leg_naming;
@@ -205,7 +216,10 @@ RobotDescription load_urdf(const std::string& path);
 RobotDescription parse_urdf(const std::string& text, const std::string& source);
 
 // load_urdf plus the quadruped checks: a floating root and four legs of three revolute joints
-// ending in a foot. Throws ModelError ("no floating root", "leg RL: no foot link ...").
+// ending in a foot. Other revolute joints are accepted when they hang off the trunk, not off a
+// leg (an arm chain; RobotDescription::extra_joints); a leg with other than 3 revolute joints
+// (a 2-DOF or 4-DOF leg) or a joint hanging off a leg link is refused. Throws ModelError ("no
+// floating root", "leg RL: no foot link ...", "joint 'x' hangs off leg FR ...").
 RobotDescription load_quadruped(const std::string& path, const LegMapConfig& legs = {});
 // The same from URDF text in memory; `source` names it in messages.
 RobotDescription parse_quadruped(const std::string& text, const std::string& source,
@@ -238,6 +252,17 @@ const char* rotor_model_name(RotorModel model);
 // a balanced axisymmetric rotor) and the rotor removed (gear ratio and motor stay); kArmature also sets each
 // such joint's `armature` = N^2 spin_inertia(). kExact returns the description unchanged.
 RobotDescription approximate_rotors(RobotDescription robot, RotorModel model);
+
+// The extra joints' nominal pose: 0 clamped into each joint's URDF limits (extra_joints order).
+std::vector<double> default_extra_joint_pose(const RobotDescription& robot);
+// The robot with every extra joint locked at `q_extra` (extra_joints order): each extra body's
+// mass properties (and the rotor of its joint, averaged over the rotor angle) merged into the
+// nearest leg-free ancestor kept (the trunk for an arm on the trunk), at the pose
+// X_AB = prod X_PJ Rot(a, q) along the chain. The result has the 12 leg joints only (bodies
+// 0..12 unchanged but for the trunk's mass properties); extra_joints is empty. Used as the
+// estimator's and the controller's model: an arm held rigid at its nominal pose.
+// Throws std::invalid_argument when q_extra does not have one finite angle per extra joint.
+RobotDescription lock_extra_joints(const RobotDescription& robot, const std::vector<double>& q_extra);
 
 // The embedded Cheetah 3-like robot shipped in model/urdf/.
 std::string embedded_cheetah3_urdf();

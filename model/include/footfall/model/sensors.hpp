@@ -115,6 +115,27 @@ struct MeasuredSample {
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // truth + noise [m/s] (state-estimator stand-in)
 };
 
+// Encoders for joints outside the legs (RobotDescription::extra_joints, e.g. an arm): the
+// same model as Sensors' (nearest count of 2 pi / (counts_per_motor_rev x gear ratio) rad,
+// backward-differenced rate, the optional low-pass), no noise draws (the legs' random stream
+// is untouched). The gear ratio per joint: its URDF transmission's, else the legs' abad ratio
+// (SensorParams::gear_ratio[0]: an assumption for an arm without a transmission).
+class JointEncoders {
+ public:
+  JointEncoders(const SensorParams& params, std::vector<double> gear_ratio);
+  // q_true: the joints' true angles; fills q (counts x resolution), qd (0 and qd_valid false on
+  // the first sample).
+  void sample(const Eigen::VectorXd& q_true, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+              bool& qd_valid);
+  const Eigen::VectorXd& resolution() const { return resolution_; }
+
+ private:
+  double dt_;
+  double lowpass_alpha_ = 1.0;
+  Eigen::VectorXd resolution_, q_previous_, qd_filtered_;
+  bool has_previous_ = false, filter_started_ = false;
+};
+
 class Sensors {
  public:
   // Validates params (std::invalid_argument) and draws the gyro bias.

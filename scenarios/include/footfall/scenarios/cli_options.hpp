@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/stand.hpp"
 
 namespace footfall::scenarios {
 
@@ -64,6 +65,19 @@ std::string legs_option_yaml(std::string_view option, const std::string& text);
 // the option (found by the error's key; its closest enclosing key otherwise).
 ScenarioFile cli_scenario(std::string_view command, const std::map<std::string, std::string>& given,
                           const std::map<std::string, std::string>& implied = {});
+
+// `footfall stand`'s config from its options (`given`, as cli_scenario) and --set KEY=VALUE
+// overrides (`sets`, set on the same document as run's --set: the same checks and messages).
+// The stand uses the keys duration, dt, seed, initial_clearance, fall_height, terrain.*,
+// contact.*, integrator.*, sensors.*, and of robot.*: urdf, legs, default_foot_radius,
+// joint_friction, nominal_joints (3 or 12 angles), extra_joints.* (kp, kd, nominal); any other
+// --set key is a UsageError naming it (it would change nothing). A bad value is a UsageError
+// naming the --set key ("--set contact.stiffness: must be in ..."). The values override
+// StandConfig's defaults and the robot-derived values as the keys do in a scenario file.
+StandConfig cli_stand_config(const std::map<std::string, std::string>& given,
+                             const ScenarioOverrides& sets = {});
+// The --set arguments KEY=VALUE split at the first '='; UsageError for one without a key.
+ScenarioOverrides parse_set_options(const std::vector<std::string>& args);
 
 // Explicit checks of options without a scenario key. `text` as typed; the whole text must be
 // the number. Throws UsageError "OPTION: must be in [lo, hi] UNIT, got TEXT" (NaN, inf,

@@ -44,6 +44,28 @@
 //    m_leg = the mass below the abad joint of a leg (abad body included).
 //  Every derived value is overridable in a scenario file (the key sets it after the
 //  derivation) and shown in the run's JSON ("robot").
+//
+// Extra joints (RobotDescription::extra_joints: revolute joints outside the legs, e.g. an arm
+// on the trunk). The controller and the estimator see the robot with them locked at their
+// nominal pose q_nom (model::lock_extra_joints: the arm a rigid part of the trunk; the
+// derivation above uses that robot at the default pose); the plant simulates them, held by a
+// joint PD with gravity feed-forward (control/joint_hold.hpp). Per extra joint j, with the
+// trunk level, the legs at their nominal stance and the chain at q_nom (trunk frame), S_j the
+// bodies beyond j (its subtree), a_j, o_j its axis and origin, h the sample period:
+//   I_j    = 1 / (M_x^-1)_jj, M_x the extra joints' block of the mass matrix (rotors exact):
+//            the inertia joint j feels when the other extra joints move freely (smaller than
+//            the locked-chain M_jj; with M_jj the pitch joints of a serial arm, differenced
+//            and delayed by the 1 kHz sampling, oscillated in a limit cycle)
+//   tau_ff = -a . ((c_S - o) x m_S g)       (the gravity load at q_nom, supplied by the joint)
+//   G_j    = m_S |(c_S - o)_perp| |g_perp|   (the largest gravity moment over the joint's turn;
+//            perp: the part normal to a_j; 0 for a vertical axis)
+//   kp_j   = min(max(omega^2 I_j, G_j / delta), (0.25 / h)^2 I_j)
+//            (omega = 2 pi x 5 Hz: a bandwidth well above the gait's 2-3 Hz; delta = 0.02 rad:
+//            the sag if the whole load were not fed forward; the cap keeps omega_j h <= 0.25,
+//            inside the sampled loop's stable range)
+//   kd_j   = 2 zeta sqrt(kp_j I_j), zeta = 1 (critically damped)
+// Scenario keys robot.extra_joints.{nominal, kp, kd} override q_nom, kp, kd (tau_ff is
+// recomputed at the given nominal); the run's JSON shows the values used.
 #pragma once
 
 #include <Eigen/Core>
@@ -51,6 +73,7 @@
 #include <string>
 #include <vector>
 
+#include "footfall/control/joint_hold.hpp"
 #include "footfall/control/locomotion.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
@@ -91,6 +114,22 @@ struct RobotDefaults {
   double scale_mass = 1, scale_leg_mass = 1, scale_length = 1;  // vs Cheetah 3 [-]
 };
 
+// Scenario overrides for the extra joints; each vector empty (derived), one value (every extra
+// joint) or one per extra joint (RobotDescription::extra_joints order).
+struct ExtraJointSettings {
+  std::vector<double> nominal;  // [rad]; default 0 clamped into the URDF limits
+  std::vector<double> kp;       // [N m/rad]
+  std::vector<double> kd;       // [N m s/rad]
+};
+// The hold of the extra joints (the formula above) with `settings` applied; throws
+// std::invalid_argument naming the key when a vector's size fits neither rule.
+control::JointHoldParams extra_joint_hold(const model::RobotDescription& robot,
+                                          const ExtraJointSettings& settings = {},
+                                          double dt = 1e-3);
+// The extra joints' nominal pose with `settings` applied (extra_joints order).
+std::vector<double> extra_joint_nominal(const model::RobotDescription& robot,
+                                        const ExtraJointSettings& settings);
+
 // Throws model::ModelError when the nominal stance cannot be reached within the limits.
 RobotDefaults derive_robot_defaults(const model::RobotDescription& robot,
                                     double stance_fraction = 0.7);
@@ -101,10 +140,12 @@ RobotDefaults derive_robot_defaults(const model::RobotDescription& robot,
 struct SimulationConfig;
 void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg);
 
-// q of a level trunk with the legs at `joints` (leg-major), raised so that the lowest foot
-// sphere is `clearance` above the terrain (per-leg joints, unlike RobotModel::standing_q).
+// q of a level trunk with the legs at `joints` (leg-major) and the extra joints at
+// `extra_joints` (empty: 0), raised so that the lowest foot sphere is `clearance` above the
+// terrain (per-leg joints, unlike RobotModel::standing_q).
 Eigen::VectorXd standing_q(const model::RobotModel& model, const control::JointVector& joints,
-                           const model::Terrain& terrain, double foot_radius, double clearance);
+                           const model::Terrain& terrain, double foot_radius, double clearance,
+                           const std::vector<double>& extra_joints = {});
 
 // Joint-limit excursions over a run (the URDF <limit>s; the plant does not enforce them).
 struct JointLimitHits {

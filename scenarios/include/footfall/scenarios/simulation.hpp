@@ -44,6 +44,7 @@
 #include "footfall/model/sensors.hpp"
 #include "footfall/model/terrain.hpp"
 #include "footfall/scenarios/metrics.hpp"
+#include "footfall/scenarios/robot_defaults.hpp"
 
 namespace footfall::scenarios {
 
@@ -82,6 +83,9 @@ struct SimulationConfig {
   // per leg; for another URDF the scenario file derives them (robot_defaults.hpp).
   control::JointVector nominal_joints =
       (control::JointVector() << 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6).finished();
+  // The revolute joints outside the legs (an arm): hold pose and gains (robot_defaults.hpp,
+  // extra_joint_hold); empty vectors: derived.
+  ExtraJointSettings extra_joints;
   model::TerrainSpec terrain;
   model::ContactParams contact;
   bool joint_friction = true;         // URDF <dynamics> in the plant (unknown to the estimator)
@@ -254,6 +258,11 @@ long long run_sample_count(double duration, double dt);
 // Throws std::invalid_argument on a bad config; runtime faults end the run instead (above).
 model::RobotDescription estimator_description(const SimulationConfig& cfg,
                                               const model::RobotDescription& robot);
+// The controller's robot: the plant's with its extra joints (an arm) locked at their nominal
+// pose (cfg.extra_joints; model::lock_extra_joints). The estimator's description is this with
+// cfg.mismatch and the rotor model applied. The error of locking: README, "Your robot".
+model::RobotDescription controller_description(const SimulationConfig& cfg,
+                                               const model::RobotDescription& robot);
 // The estimator's model and the in-process estimator exactly as run_simulation builds them
 // from the plant's robot (cfg.mismatch, cfg.estimator_rotors; cfg.estimator starting in
 // stance), for replays of recorded estimator inputs (tune, --fmu-inputs).

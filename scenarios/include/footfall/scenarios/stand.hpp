@@ -30,6 +30,7 @@
 #include "footfall/model/plant.hpp"
 #include "footfall/model/sensors.hpp"
 #include "footfall/model/terrain.hpp"
+#include "footfall/scenarios/robot_defaults.hpp"
 
 namespace footfall::scenarios {
 
@@ -43,6 +44,8 @@ struct StandConfig {
   std::optional<Eigen::Matrix<double, 12, 1>> nominal_joints;
   std::optional<double> kp;    // joint PD stiffness [N m/rad]; nullopt: 300, or derived
   std::optional<double> kd;    // joint PD damping [N m s/rad]; nullopt: 8, or derived
+  // Joints outside the legs (an arm): held by their own PD (robot_defaults.hpp, extra_joint_hold).
+  ExtraJointSettings extra_joints;
   double force_tolerance = 0.01;  // |sum f_z - m g| / (m g) at the end [-]
   double max_tilt_deg = 10.0;     // |roll|, |pitch| at the end [deg]
   std::optional<double> fall_height;  // trunk origin above the ground [m]; nullopt: derived
@@ -74,6 +77,7 @@ struct StandSummary {
   std::string failure;                // empty: stood; else what failed (the pass/fail above)
   Eigen::Matrix<double, 12, 1> nominal_joints = Eigen::Matrix<double, 12, 1>::Zero();  // used
   double kp = 0, kd = 0;              // used [N m/rad], [N m s/rad]
+  control::JointHoldParams extra_hold;  // the extra joints' hold used (empty without any)
   double contact_stiffness = 0;       // used [N/m]
   std::array<std::string, 4> leg_naming;  // per leg (RobotDescription::leg_naming)
   std::vector<std::string> warnings;  // the loader's
