@@ -33,3 +33,18 @@ add_test(NAME scenarios/cli_run_falls
          COMMAND footfall run --no-progress
                  ${FOOTFALL_SOURCE_DIR}/tests/scenarios/data/robot_weak_knees_trot.yaml)
 set_tests_properties(scenarios/cli_run_falls PROPERTIES WILL_FAIL TRUE LABELS scenarios)
+
+# footfall stand --set KEY=VALUE: a bad key or value exits 2 naming the key; a value set acts
+# as the key does in a scenario file (printed by the stand).
+add_test(NAME scenarios/cli_stand_set_bad_key
+         COMMAND sh -c "$<TARGET_FILE:footfall> stand --no-progress --duration 0.01 --set contact.stiffnes=1 2>&1; echo exit=$?")
+set_tests_properties(scenarios/cli_stand_set_bad_key PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "footfall: error: --set contact.stiffnes: unknown key.*exit=2")
+add_test(NAME scenarios/cli_stand_set_bad_value
+         COMMAND sh -c "$<TARGET_FILE:footfall> stand --no-progress --duration 0.01 --set contact.stiffness=-5 2>&1; echo exit=$?")
+set_tests_properties(scenarios/cli_stand_set_bad_value PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "footfall: error: --set contact.stiffness: must be in .*, got -5.*exit=2")
+add_test(NAME scenarios/cli_stand_set_value
+         COMMAND sh -c "$<TARGET_FILE:footfall> stand --no-progress --duration 3 --set contact.stiffness=54321 2>&1; echo exit=$?")
+set_tests_properties(scenarios/cli_stand_set_value PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "contact stiffness 5.432e\\+04 N/m.*exit=0")

@@ -6,7 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <tuple>
+#include <unistd.h>
 
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
@@ -129,9 +135,10 @@ TEST(RobotDefaults, EveryTestRobotTrots) {
     EXPECT_NEAR(r.locomotion.mean_vx, 0.5, 0.1) << f;
     EXPECT_GT(r.detection.accuracy, 0.9) << f;
     EXPECT_NE(r.robot_json.find("\"derived\""), std::string::npos);
-    if (f == "arm_on_trunk_14kg.urdf")
+    if (f == "arm_on_trunk_14kg.urdf") {
       EXPECT_NE(r.robot_json.find("\"extra_joints\": [{\"joint\": \"arm_joint1\", \"index\": 12,"),
                 std::string::npos) << r.robot_json;
+    }
   }
 }
 
@@ -293,4 +300,77 @@ TEST(RobotDefaults, ScenarioKeysOverrideDerivedValues) {
   EXPECT_EQ(c3.controller.balance.mass, 45.07);
   EXPECT_EQ(c3.contact.stiffness, 1e5);
   EXPECT_EQ(c3.command.body_height, 0.479);
+}
+
+TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
+  // The controller and the estimator see the arm locked at its hold pose; the plant moves it
+  // under its PD. Against the same robot with the arm welded (its six joints fixed in the URDF:
+  // the estimator's model is then exact), 4 s of trot at 0.5 m/s, seed 1: the disturbance
+  // observers' foot-force errors grow by the arm's sway only. Measured (seeds 1-3): stance RMS
+  // +0.26 .. +0.41 N (of 22.6 N), settled swing +0.00 .. +0.02 N (of 1.5 N).
+  const std::string arm = urdf("arm_on_trunk_14kg.urdf");
+  std::ifstream in(arm);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string welded_text = std::regex_replace(
+      ss.str(), std::regex(R"re(type="revolute"(><origin [^>]*/><parent link="arm_))re"), R"(type="fixed"$1)");
+  const std::string welded =
+      (std::filesystem::temp_directory_path() / ("footfall_arm_welded_" + std::to_string(::getpid()) + ".urdf")).string();
+  std::ofstream(welded) << welded_text;
+  ASSERT_TRUE(fm::load_quadruped(welded).extra_joints.empty());
+  auto trot = [](const std::string& file) {
+    return fs::run_simulation(fs::parse_scenario("name: t\nduration: 4\nsettle: 1\nrobot:\n  urdf: " + file +
+                                                     "\ncommand:\n  v_forward: 0.5\n",
+                                                 "mem.yaml")
+                                  .config);
+  };
+  const fs::SimulationResult a = trot(arm), w = trot(welded);
+  std::filesystem::remove(welded);
+  ASSERT_TRUE(a.complete && w.complete);
+  EXPECT_FALSE(a.locomotion.fell);
+  const int c = static_cast<int>(footfall::estimator::ObserverKind::kContinuous);
+  EXPECT_LT(std::abs(a.force.stance[c] - w.force.stance[c]), 1.0);
+  EXPECT_LT(std::abs(a.force.swing_settled[c] - w.force.swing_settled[c]), 0.1);
+  // The FMU's 12 joint inputs cannot carry the arm: refused, naming the reason.
+  try {
+    (void)fs::parse_scenario("name: t\nrobot:\n  urdf: " + arm + "\nestimator:\n  backend: fmi2\n", "mem.yaml");
+    ADD_FAILURE() << "the FMU backend was accepted for a robot with an arm";
+  } catch (const fs::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("12 joint inputs"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotDefaults, StandSetEqualsItsOptionAndKeys) {
+  // footfall stand --set KEY=VALUE: the same StandConfig as the option for that key, and the
+  // key acts as in a scenario file (the arm's kp reaches the hold).
+  const fs::StandConfig by_option =
+      fs::cli_stand_config({{"--contact-stiffness", "54321"}, {"--duration", "0.2"}});
+  const fs::StandConfig by_set =
+      fs::cli_stand_config({{"--duration", "0.2"}}, {{"contact.stiffness", "54321"}});
+  EXPECT_EQ(by_set.contact.stiffness, 54321);
+  EXPECT_TRUE(by_set.contact_stiffness_given);
+  const fs::StandSummary a = fs::run_stand(by_option, std::nullopt), b = fs::run_stand(by_set, std::nullopt);
+  EXPECT_EQ(a.contact_stiffness, 54321);
+  EXPECT_EQ(a.final_normal_force, b.final_normal_force);  // the same run, bit for bit
+  EXPECT_EQ(a.stats.steps, b.stats.steps);
+  const fs::StandConfig arm = fs::cli_stand_config(
+      {{"--urdf", urdf("arm_on_trunk_14kg.urdf")}, {"--duration", "0.2"}},
+      {{"robot.extra_joints.kp", "40"}, {"robot.extra_joints.nominal", "[0, 0.5, -1, 0, 0.5, 0]"}});
+  const fs::StandSummary s = fs::run_stand(arm, std::nullopt);
+  ASSERT_EQ(s.extra_hold.size(), 6);
+  EXPECT_EQ(s.extra_hold.kp[3], 40.0);
+  EXPECT_EQ(s.extra_hold.q_nominal[1], 0.5);
+  // Bad key, bad value, a key the stand does not use: UsageError naming the key.
+  for (const auto& [key, value, needle] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"contact.stiffnes", "1", "--set contact.stiffnes: unknown key"},
+           {"contact.stiffness", "-5", "--set contact.stiffness: must be in"},
+           {"estimator.cutoff_hz", "30", "--set estimator.cutoff_hz: not a key the stand uses"}}) {
+    try {
+      (void)fs::cli_stand_config({}, {{key, value}});
+      ADD_FAILURE() << key << " accepted";
+    } catch (const fs::UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
 }
