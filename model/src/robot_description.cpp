@@ -856,7 +856,8 @@ std::vector<double> default_extra_joint_pose(const RobotDescription& robot) {
   return q;
 }
 
-RobotDescription lock_extra_joints(const RobotDescription& robot, const std::vector<double>& q_extra) {
+RobotDescription lock_extra_joints(const RobotDescription& robot,
+                                   const std::vector<double>& q_extra) {
   if (q_extra.size() != robot.extra_joints.size())
     throw std::invalid_argument("lock_extra_joints: expected " +
                                 std::to_string(robot.extra_joints.size()) + " angles, got " +
@@ -888,7 +889,8 @@ RobotDescription lock_extra_joints(const RobotDescription& robot, const std::vec
     BodyDesc& k = out.bodies[static_cast<std::size_t>(keep[i])];
     MassProps mp{k.mass, k.p_BCom, k.I_Bcom};
     if (b.mass > 0) mp = combine(mp, transformed(MassProps{b.mass, b.p_BCom, b.I_Bcom}, X_KB[i]));
-    if (const RotorDesc* r = b.rotor()) mp = combine(mp, transformed(rotor_in_carrier(*r), X_KB[p]));
+    if (const RotorDesc* r = b.rotor())
+      mp = combine(mp, transformed(rotor_in_carrier(*r), X_KB[p]));
     k.mass = mp.m;
     k.p_BCom = mp.c;
     k.I_Bcom = mp.I;

@@ -183,7 +183,8 @@ JointEncoders::JointEncoders(const SensorParams& params, std::vector<double> gea
   params.validate();
   resolution_.resize(static_cast<Eigen::Index>(gear_ratio.size()));
   for (std::size_t j = 0; j < gear_ratio.size(); ++j) {
-    if (!(gear_ratio[j] > 0)) bad_param("extra joint gear_ratio[" + std::to_string(j) + "]", "> 0", gear_ratio[j]);
+    if (!(gear_ratio[j] > 0))
+      bad_param("extra joint gear_ratio[" + std::to_string(j) + "]", "> 0", gear_ratio[j]);
     resolution_[static_cast<Eigen::Index>(j)] =
         2.0 * std::numbers::pi /
         (static_cast<double>(params.encoder_counts_per_motor_rev) * gear_ratio[j]);
@@ -203,8 +204,9 @@ void JointEncoders::sample(const Eigen::VectorXd& q_true, Eigen::VectorXd& q, Ei
   qd_valid = has_previous_;
   if (has_previous_) {
     const Eigen::VectorXd raw = (q - q_previous_) / dt_;
-    qd_filtered_ = filter_started_ ? Eigen::VectorXd(qd_filtered_ + lowpass_alpha_ * (raw - qd_filtered_))
-                                   : raw;
+    qd_filtered_ = filter_started_
+                       ? Eigen::VectorXd(qd_filtered_ + lowpass_alpha_ * (raw - qd_filtered_))
+                       : raw;
     filter_started_ = true;
     qd = qd_filtered_;
   }

@@ -94,10 +94,11 @@ void print_stand(const fs::StandSummary& s, double duration) {
               s.nominal_joints[0], s.nominal_joints[1], s.nominal_joints[2], s.kp, s.kd,
               s.contact_stiffness);
   for (int j = 0; j < s.extra_hold.size(); ++j)
-    std::printf("  extra joint '%s': held at %.4f rad, kp %.4g N m/rad, kd %.4g N m s/rad, "
-                "feed-forward %.4g N m\n",
-                s.extra_hold.names[static_cast<std::size_t>(j)].c_str(), s.extra_hold.q_nominal[j],
-                s.extra_hold.kp[j], s.extra_hold.kd[j], s.extra_hold.tau_ff[j]);
+    std::printf(
+        "  extra joint '%s': held at %.4f rad, kp %.4g N m/rad, kd %.4g N m s/rad, "
+        "feed-forward %.4g N m\n",
+        s.extra_hold.names[static_cast<std::size_t>(j)].c_str(), s.extra_hold.q_nominal[j],
+        s.extra_hold.kp[j], s.extra_hold.kd[j], s.extra_hold.tau_ff[j]);
   std::printf("  final total normal force %.2f N (%.3f %% of m g)\n", s.final_normal_force,
               100.0 * (s.final_normal_force / (s.total_mass * 9.81) - 1.0));
   std::printf("  trunk height %.4f m, drift over the second half: %.2e m vertical, %.2e m horizontal\n",

@@ -241,17 +241,18 @@ constexpr std::string_view kStandKeys =
     "robot.nominal_joints, robot.extra_joints.*";
 
 bool key_in(const std::string& key, std::string_view section) {  // section or below it
-  return key == section || (key.size() > section.size() && key.compare(0, section.size(), section) == 0 &&
-                            key[section.size()] == '.');
+  return key == section ||
+         (key.size() > section.size() && key.compare(0, section.size(), section) == 0 &&
+          key[section.size()] == '.');
 }
 
 bool stand_uses(const std::string& key) {
   for (const std::string_view k : {"duration", "dt", "seed", "initial_clearance", "fall_height"})
     if (key == k) return true;
-  for (const std::string_view k : {"terrain", "contact", "integrator", "sensors", "robot.urdf",
-                                   "robot.legs", "robot.default_foot_radius",
-                                   "robot.joint_friction", "robot.nominal_joints",
-                                   "robot.extra_joints"})
+  for (const std::string_view k :
+       {"terrain", "contact", "integrator", "sensors", "robot.urdf", "robot.legs",
+        "robot.default_foot_radius", "robot.joint_friction", "robot.nominal_joints",
+        "robot.extra_joints"})
     if (key_in(key, k)) return true;
   return false;
 }

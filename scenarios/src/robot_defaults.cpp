@@ -138,9 +138,9 @@ RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stanc
     throw std::invalid_argument("stance fraction must be in (0.2, 0.98), got " + num(stance_fraction));
   // Rotors: their mass welded to the carrier, their reflected inertia as joint armature; extra
   // joints (an arm) locked at their default pose, as the controller sees them.
-  const fm::RobotDescription robot = fm::lock_extra_joints(
-      fm::approximate_rotors(robot_in, fm::RotorModel::kArmature),
-      fm::default_extra_joint_pose(robot_in));
+  const fm::RobotDescription robot =
+      fm::lock_extra_joints(fm::approximate_rotors(robot_in, fm::RotorModel::kArmature),
+                            fm::default_extra_joint_pose(robot_in));
   const auto& legs = *robot.legs;
   RobotDefaults d;
   d.stance_fraction = stance_fraction;
@@ -307,11 +307,11 @@ control::JointHoldParams extra_joint_hold(const fm::RobotDescription& robot_in,
     const fm::RobotModel model(robot_in);
     Eigen::VectorXd joints = Eigen::VectorXd::Zero(model.num_joints());
     joints.head<fm::kNumJoints>() = legs;
-    for (std::size_t k = 0; k < n; ++k)
-      joints[robot.extra_joints[k].joint] = q_nom[k];
+    for (std::size_t k = 0; k < n; ++k) joints[robot.extra_joints[k].joint] = q_nom[k];
     const Eigen::MatrixXd M =
         model.mass_matrix(model.make_q(Eigen::Quaterniond::Identity(), Vector3d::Zero(), joints));
-    const auto e0 = static_cast<Eigen::Index>(6 + fm::kNumJoints), ne = static_cast<Eigen::Index>(n);
+    const auto e0 = static_cast<Eigen::Index>(6 + fm::kNumJoints),
+               ne = static_cast<Eigen::Index>(n);
     I_eff = M.block(e0, e0, ne, ne).inverse().diagonal().cwiseInverse();
   }
   const Vector3d g(0, 0, -kGravity);

@@ -623,7 +623,8 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
   }
   if (const YAML::Node* n = m.get("extra_joints")) {
     Map e(ctx, *n, "robot.extra_joints");
-    auto values = [&](const char* key, const Range& r, std::string_view unit, std::vector<double>& out) {
+    auto values = [&](const char* key, const Range& r, std::string_view unit,
+                      std::vector<double>& out) {
       const YAML::Node* v = e.get(key);
       if (!v) return;
       const std::string path = e.join(key);
@@ -702,7 +703,9 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
       fail_at(ctx, n->Mark(), "robot.extra_joints",
               "the robot has no revolute joints outside its legs");
     const std::pair<const char*, const std::vector<double>*> given[] = {
-        {"nominal", &cfg.extra_joints.nominal}, {"kp", &cfg.extra_joints.kp}, {"kd", &cfg.extra_joints.kd}};
+        {"nominal", &cfg.extra_joints.nominal},
+        {"kp", &cfg.extra_joints.kp},
+        {"kd", &cfg.extra_joints.kd}};
     for (const auto& [key, v] : given) {
       if (v->empty() || v->size() == 1 || v->size() == count) continue;
       fail_at(ctx, (*n)[key].Mark(), std::string("robot.extra_joints.") + key,

@@ -126,10 +126,10 @@ fm::RobotDescription controller_description(const SimulationConfig& cfg,
 
 fm::RobotDescription estimator_description(const SimulationConfig& cfg,
                                            const fm::RobotDescription& robot) {
-  return fm::approximate_rotors(fm::apply_mismatch(controller_description(cfg, robot), cfg.mismatch),
-                                cfg.estimator_rotors == fm::RotorModel::kLumped
-                                    ? fm::RotorModel::kLumped
-                                    : fm::RotorModel::kExact);
+  return fm::approximate_rotors(
+      fm::apply_mismatch(controller_description(cfg, robot), cfg.mismatch),
+      cfg.estimator_rotors == fm::RotorModel::kLumped ? fm::RotorModel::kLumped
+                                                      : fm::RotorModel::kExact);
 }
 
 fmu::InProcessEstimator loop_estimator(const SimulationConfig& cfg,

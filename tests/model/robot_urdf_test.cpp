@@ -59,8 +59,10 @@ TEST(RobotUrdf, EveryTestRobotLoadsWithItsMassAndNaming) {
     std::string file, naming_front, naming_hind, warning;
   };
   const std::vector<Case> cases = {
-      {"unitree_style_12kg.urdf", "FR/FL/RR/RL", "FR/FL/RR/RL", "link 'base': inertia is not physical"},
-      {"anybotics_style_80kg.urdf", "RF/LF/RH/LH", "RF/LF/RH/LH", "link 'lidar': inertia is not physical"},
+      {"unitree_style_12kg.urdf", "FR/FL/RR/RL", "FR/FL/RR/RL",
+       "link 'base': inertia is not physical"},
+      {"anybotics_style_80kg.urdf", "RF/LF/RH/LH", "RF/LF/RH/LH",
+       "link 'lidar': inertia is not physical"},
       {"odri_style_3kg.urdf", "FR/FL/RR/RL", "FR/FL/HR/HL", ""},
       {"weak_knees_falls.urdf", "FR/FL/RR/RL", "FR/FL/RR/RL", ""},
       {"arm_on_trunk_14kg.urdf", "FR/FL/RR/RL", "FR/FL/RR/RL", ""},
@@ -162,7 +164,9 @@ TEST(RobotUrdf, LegJointsBeyondThreeAreRefused) {
   const std::string text = slurp(urdf("unitree_style_12kg.urdf"));
   // A 4-joint leg: the FR foot on a revolute (ankle) joint instead of a fixed one.
   std::string t = std::regex_replace(
-      text, std::regex(R"re(<joint name="FR_foot_fixed" type="fixed">(<origin [^>]*/>)(<parent link="FR_calf"/><child link="FR_foot"/>))re"),
+      text,
+      std::regex(
+          R"re(<joint name="FR_foot_fixed" type="fixed">(<origin [^>]*/>)(<parent link="FR_calf"/><child link="FR_foot"/>))re"),
       R"re(<joint name="FR_ankle" type="revolute">$1$2<axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="5" velocity="10"/>)re");
   ASSERT_NE(t, text);
   std::string msg = error_of(t);

@@ -5,6 +5,7 @@
 // robot that falls fails stand and run.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,6 @@
 #include <sstream>
 #include <string>
 #include <tuple>
-#include <unistd.h>
 
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
@@ -137,7 +137,8 @@ TEST(RobotDefaults, EveryTestRobotTrots) {
     EXPECT_NE(r.robot_json.find("\"derived\""), std::string::npos);
     if (f == "arm_on_trunk_14kg.urdf") {
       EXPECT_NE(r.robot_json.find("\"extra_joints\": [{\"joint\": \"arm_joint1\", \"index\": 12,"),
-                std::string::npos) << r.robot_json;
+                std::string::npos)
+          << r.robot_json;
     }
   }
 }
@@ -153,8 +154,10 @@ TEST(RobotDefaults, ArmHoldAgreesWithSimbody) {
   const fm::RobotModel model(robot);
   const fs::RobotDefaults d = fs::derive_robot_defaults(robot);
   Eigen::VectorXd all(18);
-  all << Eigen::VectorXd(d.nominal_joints), Eigen::Map<const Eigen::VectorXd>(nominal.nominal.data(), 6);
-  const Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.3), all);
+  all << Eigen::VectorXd(d.nominal_joints),
+      Eigen::Map<const Eigen::VectorXd>(nominal.nominal.data(), 6);
+  const Eigen::VectorXd q =
+      model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.3), all);
   const Eigen::MatrixXd M = model.mass_matrix(q);
   const Eigen::VectorXd g = model.gravity_force(q);
   const Eigen::VectorXd I_eff = M.block(18, 18, 6, 6).inverse().diagonal().cwiseInverse();
@@ -170,10 +173,11 @@ TEST(RobotDefaults, ArmHoldAgreesWithSimbody) {
   // bandwidth rule (omega^2 I).
   EXPECT_GT(h.kp[1], std::pow(2 * M_PI * 5, 2) * I_eff[1] * 1.5);
   // Scenario keys override: one value for all, or one per joint; a wrong count names the key.
-  const fs::SimulationConfig c = fs::parse_scenario(
-      "name: t\nrobot:\n  urdf: " + urdf("arm_on_trunk_14kg.urdf") +
-          "\n  extra_joints:\n    kp: 50\n    kd: [1, 2, 3, 4, 5, 6]\n",
-      "mem.yaml").config;
+  const fs::SimulationConfig c =
+      fs::parse_scenario("name: t\nrobot:\n  urdf: " + urdf("arm_on_trunk_14kg.urdf") +
+                             "\n  extra_joints:\n    kp: 50\n    kd: [1, 2, 3, 4, 5, 6]\n",
+                         "mem.yaml")
+          .config;
   const footfall::control::JointHoldParams o = fs::extra_joint_hold(robot, c.extra_joints);
   for (int k = 0; k < 6; ++k) {
     EXPECT_EQ(o.kp[k], 50.0);
@@ -186,8 +190,10 @@ TEST(RobotDefaults, ArmHoldAgreesWithSimbody) {
     ADD_FAILURE() << "two angles for six joints were accepted";
   } catch (const fs::ScenarioError& e) {
     EXPECT_EQ(e.key(), "robot.extra_joints.nominal");
-    EXPECT_NE(std::string(e.what()).find("expected 1 value or 6 (one per extra joint, arm_joint1 first), got 2"),
-              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(
+                  "expected 1 value or 6 (one per extra joint, arm_joint1 first), got 2"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -313,16 +319,19 @@ TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string welded_text = std::regex_replace(
-      ss.str(), std::regex(R"re(type="revolute"(><origin [^>]*/><parent link="arm_))re"), R"(type="fixed"$1)");
-  const std::string welded =
-      (std::filesystem::temp_directory_path() / ("footfall_arm_welded_" + std::to_string(::getpid()) + ".urdf")).string();
+      ss.str(), std::regex(R"re(type="revolute"(><origin [^>]*/><parent link="arm_))re"),
+      R"(type="fixed"$1)");
+  const std::string welded = (std::filesystem::temp_directory_path() /
+                              ("footfall_arm_welded_" + std::to_string(::getpid()) + ".urdf"))
+                                 .string();
   std::ofstream(welded) << welded_text;
   ASSERT_TRUE(fm::load_quadruped(welded).extra_joints.empty());
   auto trot = [](const std::string& file) {
-    return fs::run_simulation(fs::parse_scenario("name: t\nduration: 4\nsettle: 1\nrobot:\n  urdf: " + file +
-                                                     "\ncommand:\n  v_forward: 0.5\n",
-                                                 "mem.yaml")
-                                  .config);
+    return fs::run_simulation(
+        fs::parse_scenario("name: t\nduration: 4\nsettle: 1\nrobot:\n  urdf: " + file +
+                               "\ncommand:\n  v_forward: 0.5\n",
+                           "mem.yaml")
+            .config);
   };
   const fs::SimulationResult a = trot(arm), w = trot(welded);
   std::filesystem::remove(welded);
@@ -333,7 +342,8 @@ TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
   EXPECT_LT(std::abs(a.force.swing_settled[c] - w.force.swing_settled[c]), 0.1);
   // The FMU's 12 joint inputs cannot carry the arm: refused, naming the reason.
   try {
-    (void)fs::parse_scenario("name: t\nrobot:\n  urdf: " + arm + "\nestimator:\n  backend: fmi2\n", "mem.yaml");
+    (void)fs::parse_scenario("name: t\nrobot:\n  urdf: " + arm + "\nestimator:\n  backend: fmi2\n",
+                             "mem.yaml");
     ADD_FAILURE() << "the FMU backend was accepted for a robot with an arm";
   } catch (const fs::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("12 joint inputs"), std::string::npos) << e.what();
@@ -349,7 +359,8 @@ TEST(RobotDefaults, StandSetEqualsItsOptionAndKeys) {
       fs::cli_stand_config({{"--duration", "0.2"}}, {{"contact.stiffness", "54321"}});
   EXPECT_EQ(by_set.contact.stiffness, 54321);
   EXPECT_TRUE(by_set.contact_stiffness_given);
-  const fs::StandSummary a = fs::run_stand(by_option, std::nullopt), b = fs::run_stand(by_set, std::nullopt);
+  const fs::StandSummary a = fs::run_stand(by_option, std::nullopt),
+                         b = fs::run_stand(by_set, std::nullopt);
   EXPECT_EQ(a.contact_stiffness, 54321);
   EXPECT_EQ(a.final_normal_force, b.final_normal_force);  // the same run, bit for bit
   EXPECT_EQ(a.stats.steps, b.stats.steps);

@@ -262,7 +262,8 @@ std::vector<double> default_extra_joint_pose(const RobotDescription& robot);
 // 0..12 unchanged but for the trunk's mass properties); extra_joints is empty. Used as the
 // estimator's and the controller's model: an arm held rigid at its nominal pose.
 // Throws std::invalid_argument when q_extra does not have one finite angle per extra joint.
-RobotDescription lock_extra_joints(const RobotDescription& robot, const std::vector<double>& q_extra);
+RobotDescription lock_extra_joints(const RobotDescription& robot,
+                                   const std::vector<double>& q_extra);
 
 // The embedded Cheetah 3-like robot shipped in model/urdf/.
 std::string embedded_cheetah3_urdf();
