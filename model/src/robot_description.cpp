@@ -596,9 +596,11 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
     std::array<std::string, kJointsPerLeg> joints = cfg.joints[leg];
     if (joints[0].empty()) {
       if (chain.size() != kJointsPerLeg) {
+        const std::string_view why =
+            " movable joints between it and the root, expected 3 (abad, hip, knee); legs of 2 or "
+            "of 4 and more joints are not supported";
         fail(file, cat({"leg ", leg_name, ": foot '", foot, "' has ", std::to_string(chain.size()),
-                        " movable joints between it and the root, expected 3 (abad, hip, knee); "
-                        "legs of 2 or of 4 and more joints are not supported"}));
+                        why}));
       }
       std::copy(chain.begin(), chain.end(), joints.begin());
     }
@@ -821,10 +823,11 @@ std::vector<ExtraJointDesc> extra_joints_of(
       for (int a = b.parent; a > 0; a = robot.bodies[static_cast<std::size_t>(a)].parent) {
         const int leg = leg_of[static_cast<std::size_t>(a)];
         if (leg < 0) continue;
+        const std::string_view why =
+            "'): a leg has exactly 3 revolute joints (abad, hip, knee); other joints are accepted "
+            "only off the trunk (e.g. an arm)";
         fail(file, cat({"joint '", b.joint, "' hangs off leg ", std::string(kLegNames[leg]),
-                        " (link '", robot.bodies[static_cast<std::size_t>(a)].name,
-                        "'): a leg has exactly 3 revolute joints (abad, hip, knee); other joints "
-                        "are accepted only off the trunk (e.g. an arm)"}));
+                        " (link '", robot.bodies[static_cast<std::size_t>(a)].name, why}));
       }
       out.push_back({b.joint, static_cast<int>(i), joint});
     }

@@ -292,6 +292,7 @@ StandConfig cli_stand_config(const std::map<std::string, std::string>& given,
     }
   }
   std::vector<std::string> keys;
+  keys.reserve(given.size() + sets.size());
   for (const auto& [name, text] : given) keys.emplace_back(find_cli_option("stand", name)->key);
   for (const auto& [key, value] : sets) keys.push_back(key);
   const auto has = [&](std::string_view section) {

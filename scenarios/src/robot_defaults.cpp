@@ -279,6 +279,22 @@ std::vector<double> per_joint(const std::vector<double>& v, const std::vector<do
   return v;
 }
 
+// The extra joints' effective inertias 1 / (M_x^-1)_jj, M_x their block of Simbody's mass
+// matrix (rotors exact) at legs / q_extra, trunk level (robot_defaults.hpp).
+Eigen::VectorXd effective_inertias(const fm::RobotDescription& robot,
+                                   const control::JointVector& legs,
+                                   const std::vector<double>& q_extra) {
+  const fm::RobotModel model(robot);
+  Eigen::VectorXd joints = Eigen::VectorXd::Zero(model.num_joints());
+  joints.head<fm::kNumJoints>() = legs;
+  for (std::size_t k = 0; k < q_extra.size(); ++k) joints[robot.extra_joints[k].joint] = q_extra[k];
+  const Eigen::MatrixXd M =
+      model.mass_matrix(model.make_q(Eigen::Quaterniond::Identity(), Vector3d::Zero(), joints));
+  const Eigen::Index e0 = 6 + fm::kNumJoints;
+  const auto ne = static_cast<Eigen::Index>(q_extra.size());
+  return M.block(e0, e0, ne, ne).inverse().diagonal().cwiseInverse();
+}
+
 }  // namespace
 
 std::vector<double> extra_joint_nominal(const fm::RobotDescription& robot,
@@ -290,6 +306,8 @@ std::vector<double> extra_joint_nominal(const fm::RobotDescription& robot,
 control::JointHoldParams extra_joint_hold(const fm::RobotDescription& robot_in,
                                           const ExtraJointSettings& settings, double dt) {
   if (!(dt > 0)) throw std::invalid_argument("extra joint hold: the sample period must be > 0");
+  control::JointHoldParams h;
+  if (robot_in.extra_joints.empty()) return h;  // nothing to hold (no derivation to run)
   const fm::RobotDescription robot = fm::approximate_rotors(robot_in, fm::RotorModel::kArmature);
   const std::size_t n = robot.extra_joints.size();
   const std::vector<double> q_nom = extra_joint_nominal(robot, settings);
@@ -300,22 +318,8 @@ control::JointHoldParams extra_joint_hold(const fm::RobotDescription& robot_in,
     // The legs do not move the arm's axes (it hangs off the trunk): any pose will do.
   }
   const auto X = body_poses(robot, legs, q_nom);
-  // The effective inertias: 1 / (M_arm^-1)_jj, M_arm the extra joints' block of Simbody's mass
-  // matrix (rotors exact) with the trunk and legs held.
-  Eigen::VectorXd I_eff(static_cast<Eigen::Index>(n));
-  if (n > 0) {
-    const fm::RobotModel model(robot_in);
-    Eigen::VectorXd joints = Eigen::VectorXd::Zero(model.num_joints());
-    joints.head<fm::kNumJoints>() = legs;
-    for (std::size_t k = 0; k < n; ++k) joints[robot.extra_joints[k].joint] = q_nom[k];
-    const Eigen::MatrixXd M =
-        model.mass_matrix(model.make_q(Eigen::Quaterniond::Identity(), Vector3d::Zero(), joints));
-    const auto e0 = static_cast<Eigen::Index>(6 + fm::kNumJoints),
-               ne = static_cast<Eigen::Index>(n);
-    I_eff = M.block(e0, e0, ne, ne).inverse().diagonal().cwiseInverse();
-  }
+  const Eigen::VectorXd I_eff = effective_inertias(robot_in, legs, q_nom);
   const Vector3d g(0, 0, -kGravity);
-  control::JointHoldParams h;
   h.q_nominal.resize(static_cast<Eigen::Index>(n));
   h.kp = h.kd = h.tau_ff = h.effort = h.q_nominal;
   for (std::size_t k = 0; k < n; ++k) {

@@ -7,7 +7,8 @@
 // movable joint by name. For the quadruped that gives
 //   q = [qw qx qy qz, px py pz (trunk, World), 12 joint angles]              nq = 19
 //   u = [w_WB (3, World), v_WB (3, World), 12 joint rates]                   nu = 18
-// with the joints leg-major (FR abad, FR hip, FR knee, FL abad, ...).
+// with the joints leg-major (FR abad, FR hip, FR knee, FL abad, ...). Revolute joints outside the
+// legs (an arm on the trunk: RobotDescription::extra_joints) follow the 12 leg joints in q and u.
 //
 // Rotors and motors: a URDF extension (read by this loader; urdfdom ignores it)
 // ---------------------------------------------------------------------------------------------
@@ -19,7 +20,8 @@
 //
 //   <transmission name="FR_hip_transmission">
 //     <type>transmission_interface/SimpleTransmission</type>
-//     <joint name="FR_hip_joint"><hardwareInterface>EffortJointInterface</hardwareInterface></joint>
+//     <joint
+//     name="FR_hip_joint"><hardwareInterface>EffortJointInterface</hardwareInterface></joint>
 //     <actuator name="FR_hip_motor">
 //       <mechanicalReduction>7.667</mechanicalReduction>
 //       <footfall:rotor link="FR_abad">                 carrier link: the joint's parent link
