@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -212,6 +213,16 @@ void JointEncoders::sample(const Eigen::VectorXd& q_true, Eigen::VectorXd& q, Ei
   }
   q_previous_ = q;
   has_previous_ = true;
+}
+
+JointEncoders extra_joint_encoders(const SensorParams& params, const RobotDescription& robot) {
+  std::vector<double> gear;
+  gear.reserve(robot.extra_joints.size());
+  for (const ExtraJointDesc& e : robot.extra_joints) {
+    const BodyDesc& b = robot.bodies[static_cast<std::size_t>(e.body)];
+    gear.push_back(b.transmission ? b.transmission->gear_ratio : params.gear_ratio[0]);
+  }
+  return JointEncoders(params, std::move(gear));
 }
 
 }  // namespace footfall::model

@@ -167,12 +167,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       fm::apply_mismatch(controller_description(cfg, robot), cfg.mismatch));  // controller
   const control::JointHold extra_hold(extra_joint_hold(robot, cfg.extra_joints, cfg.dt));
   const int n_extra = extra_hold.params().size();
-  std::vector<double> extra_gear;
-  for (const fm::ExtraJointDesc& e : robot.extra_joints) {
-    const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(e.body)];
-    extra_gear.push_back(b.transmission ? b.transmission->gear_ratio : cfg.sensors.gear_ratio[0]);
-  }
-  fm::JointEncoders extra_encoders(cfg.sensors, extra_gear);
+  fm::JointEncoders extra_encoders = fm::extra_joint_encoders(cfg.sensors, robot);
   Eigen::VectorXd q_extra, qd_extra, tau_extra;
   bool qd_extra_valid = false;
   fm::EstimatorTermsEvaluator terms_eval(estimator_model, cfg.estimator_rotors);

@@ -137,12 +137,7 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
 
   fm::Plant plant(model, q0, u0, cfg.integrator);
   fm::Sensors sensors(cfg.sensors);
-  std::vector<double> extra_gear;
-  for (const fm::ExtraJointDesc& e : robot.extra_joints) {
-    const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(e.body)];
-    extra_gear.push_back(b.transmission ? b.transmission->gear_ratio : cfg.sensors.gear_ratio[0]);
-  }
-  fm::JointEncoders extra_encoders(cfg.sensors, extra_gear);
+  fm::JointEncoders extra_encoders = fm::extra_joint_encoders(cfg.sensors, robot);
   Eigen::VectorXd q_extra, qd_extra, tau_extra;
   bool qd_extra_valid = false;
   Eigen::VectorXd tau(model.num_joints());

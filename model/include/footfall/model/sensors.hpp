@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "footfall/model/legs.hpp"
+#include "footfall/model/robot_description.hpp"
 
 namespace footfall::model {
 
@@ -135,6 +136,9 @@ class JointEncoders {
   Eigen::VectorXd resolution_, q_previous_, qd_filtered_;
   bool has_previous_ = false, filter_started_ = false;
 };
+
+// The encoders of robot.extra_joints (their order), with the gear ratios described above.
+JointEncoders extra_joint_encoders(const SensorParams& params, const RobotDescription& robot);
 
 class Sensors {
  public:
