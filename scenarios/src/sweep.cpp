@@ -439,43 +439,26 @@ std::pair<int, int> parse_shard(const std::string& text) {
 
 namespace {
 
-std::string json_quote(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string axes_json(const std::vector<SweepAxisValue>& axes) {
   std::string s = "{";
   for (std::size_t i = 0; i < axes.size(); ++i)
-    s += (i ? ", " : "") + json_quote(axes[i].key) + ": " + json_quote(axes[i].value);
+    s += (i ? ", " : "") + json_string(axes[i].key) + ": " + json_string(axes[i].value);
   return s + "}";
 }
 
 std::string sweep_fields(const Sweep& sw, const SweepRun& r) {
-  return "{\"id\": " + json_quote(r.id) + ", \"index\": " + std::to_string(r.index) +
-         ", \"sweep\": " + json_quote(sw.name) + ", \"sweep_file_hash\": " + json_quote(sw.file_hash) +
-         ", \"binary\": " + json_quote(build_id()) + ", \"base\": " + json_quote(r.base_name) +
-         ", \"mode\": " + json_quote(mode_key(r.mode)) + ", \"axes\": " + axes_json(r.axes) + "}";
+  return "{\"id\": " + json_string(r.id) + ", \"index\": " + std::to_string(r.index) +
+         ", \"sweep\": " + json_string(sw.name) + ", \"sweep_file_hash\": " + json_string(sw.file_hash) +
+         ", \"binary\": " + json_string(build_id()) + ", \"base\": " + json_string(r.base_name) +
+         ", \"mode\": " + json_string(mode_key(r.mode)) + ", \"axes\": " + axes_json(r.axes) + "}";
 }
 
 std::string manifest_json(const Sweep& sw) {
-  std::string s = "{\"format\": \"footfall-sweep-v1\", \"sweep\": " + json_quote(sw.name) +
-                  ", \"sweep_file\": " + json_quote(sw.path) + ", \"sweep_file_hash\": " +
-                  json_quote(sw.file_hash) + ", \"binary\": " + json_quote(build_id()) +
+  std::string s = "{\"format\": \"footfall-sweep-v1\", \"sweep\": " + json_string(sw.name) +
+                  ", \"sweep_file\": " + json_string(sw.path) + ", \"sweep_file_hash\": " +
+                  json_string(sw.file_hash) + ", \"binary\": " + json_string(build_id()) +
                   ", \"axes\": [";
-  for (std::size_t i = 0; i < sw.axis_keys.size(); ++i) s += (i ? ", " : "") + json_quote(sw.axis_keys[i]);
+  for (std::size_t i = 0; i < sw.axis_keys.size(); ++i) s += (i ? ", " : "") + json_string(sw.axis_keys[i]);
   s += "], \"runs\": [\n";
   for (std::size_t i = 0; i < sw.runs.size(); ++i) s += (i ? ",\n  " : "  ") + sweep_fields(sw, sw.runs[i]);
   return s + "\n]}\n";

@@ -1,6 +1,7 @@
 // A small JSON reader for what footfall writes itself (the suite's run JSON and summary.json):
 // the resume logic reads earlier results back, and tests check the files through it. Numbers
 // are parsed with strtod (so "%.17g" text round-trips bit for bit); null reads as null.
+// json_string() is the writers' string quoting (suite, sweeps).
 #pragma once
 
 #include <memory>
@@ -43,5 +44,9 @@ class Json {
   std::vector<Json> a_;
   std::vector<std::pair<std::string, Json>> o_;
 };
+
+// `s` as a JSON string literal: quotes, backslash, \n \t \r escaped, other control
+// characters as \u00XX; bytes >= 0x20 (UTF-8 included) as they are.
+std::string json_string(std::string_view s);
 
 }  // namespace footfall::scenarios
