@@ -2,7 +2,7 @@
 // against a tight-tolerance reference run (rtol 1e-8, atol 1e-8, CVODE restarted at every
 // sample), and CVODE's work per 1 ms sample:
 //  - BM_Stand10s: 10 s drop-and-stand (joint PD on quantized encoders, penalty contact, joint
-//    friction, spinning rotors, actuator model). Target (issue #15): >= 25x real time.
+//    friction, spinning rotors, actuator model). Target: >= 25x real time.
 //  - BM_Trot/0, BM_Trot/1: the `footfall trot` scenario (estimator, Kalman trunk state and
 //    controller in the loop) in place and at 0.5 m/s, timed mode. Target: >= 8x real time at
 //    trunk error <= 5e-4 m. The trace holds the trunk pose and the true foot heights (not the

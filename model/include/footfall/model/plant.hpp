@@ -128,7 +128,7 @@ struct IntegratorConfig {
   //   atol_u 1e-2: 1.31 steps, 1.62 RHS per sample; trunk 1.8e-3 m, foot height 1.5e-3 m
   //   atol_u 3e-3: 1.65 steps, 2.23 RHS;             trunk 8.3e-4 m, foot 8.8e-4 m
   //   atol_u 1e-3: 3.32 steps, 5.53 RHS;             trunk 3.7e-4 m, foot 2.5e-4 m
-  // Only 1e-3 meets issue #15's 5e-4 m target, but it costs 2.7x on the stand (27k instead
+  // Only 1e-3 meets the trot's 5e-4 m error target, but it costs 2.7x on the stand (27k instead
   // of 10k steps in 10 s) and brings the trot back to the old speed (error-test failures
   // after every torque jump: 1.6k in 3 s), and it moved step_down/event's worst touchdown
   // delay to 68 ms (bound 62; 34 ms at 1e-2). So the default stays 1e-2; runs that need the
