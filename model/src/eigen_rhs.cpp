@@ -6,57 +6,19 @@
 #include <string>
 #include <utility>
 
+#include "spatial_algebra.hpp"
+
 namespace footfall::model {
 namespace {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
-  Eigen::Matrix3d S;
-  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  return S;
-}
-
-// Spatial vectors in body coordinates: motion [w; v_o], force [n_o; f] (about the origin).
-Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
-  Vector6d out;
-  out.head<3>() = v.head<3>().cross(m.head<3>());
-  out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
-  return out;
-}
-Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
-  Vector6d out;
-  out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
-  out.tail<3>() = v.head<3>().cross(f.tail<3>());
-  return out;
-}
-// A parent motion vector at the child origin in child coordinates (child at p_PC, R_PC).
-Vector6d motion_to_child(const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& p_PC,
-                         const Vector6d& m_P) {
-  Vector6d out;
-  out.head<3>() = R_PC.transpose() * m_P.head<3>();
-  out.tail<3>() = R_PC.transpose() * (m_P.tail<3>() + m_P.head<3>().cross(p_PC));
-  return out;
-}
-// A force on the child about the parent origin in parent coordinates.
-Vector6d force_to_parent(const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& p_PC,
-                         const Vector6d& f_C) {
-  Vector6d out;
-  out.tail<3>() = R_PC * f_C.tail<3>();
-  out.head<3>() = R_PC * f_C.head<3>() + p_PC.cross(out.tail<3>());
-  return out;
-}
-// [[I, h x], [-h x, m]] m.
-Vector6d inertia_times(double mass, const Eigen::Vector3d& h, const Eigen::Matrix3d& I,
-                       const Vector6d& m) {
-  Vector6d out;
-  out.head<3>() = I * m.head<3>() + h.cross(m.tail<3>());
-  out.tail<3>() = mass * m.tail<3>() - h.cross(m.head<3>());
-  return out;
-}
-Eigen::Matrix3d about_origin(double mass, const Eigen::Vector3d& c, const Eigen::Matrix3d& I_c) {
-  return I_c + mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-}
+using spatial::about_origin;
+using spatial::cross_force;
+using spatial::cross_motion;
+using spatial::force_to_parent;
+using spatial::inertia_times;
+using spatial::motion_to_child;
+using spatial::skew;
+using spatial::Vector6d;
 
 [[noreturn]] void refuse(const std::string& why) {
   throw std::invalid_argument("integrator: rhs = eigen does not support this model: " + why);

@@ -4,56 +4,19 @@
 #include <stdexcept>
 #include <string>
 
+#include "spatial_algebra.hpp"
+
 namespace footfall::model {
 namespace {
 
 using Vector6d = RigidBodyTerms::Vector6d;
 
-// Spatial vectors in body coordinates: motion [w; v_o], force [n_o; f] (about the origin).
-inline Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
-  Vector6d out;
-  out.head<3>() = v.head<3>().cross(m.head<3>());
-  out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
-  return out;
-}
-
-inline Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
-  Vector6d out;
-  out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
-  out.tail<3>() = v.head<3>().cross(f.tail<3>());
-  return out;
-}
-
-// Motion vector of the parent re-expressed at the child origin in child coordinates.
-inline Vector6d motion_to_child(const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& p_PC,
-                                const Vector6d& m_P) {
-  Vector6d out;
-  out.head<3>() = R_PC.transpose() * m_P.head<3>();
-  out.tail<3>() = R_PC.transpose() * (m_P.tail<3>() + m_P.head<3>().cross(p_PC));
-  return out;
-}
-
-// Force on the child re-expressed about the parent origin in parent coordinates.
-inline Vector6d force_to_parent(const Eigen::Matrix3d& R_PC, const Eigen::Vector3d& p_PC,
-                                const Vector6d& f_C) {
-  Vector6d out;
-  out.tail<3>() = R_PC * f_C.tail<3>();
-  out.head<3>() = R_PC * f_C.head<3>() + p_PC.cross(out.tail<3>());
-  return out;
-}
-
-Eigen::Matrix3d skew_sq(const Eigen::Vector3d& r) {
-  return r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose();
-}
-
-// Spatial inertia [[I_o, h x], [-h x, m]] (about the body origin) times a motion vector.
-inline Vector6d inertia_times(double mass, const Eigen::Vector3d& h, const Eigen::Matrix3d& I_o,
-                              const Vector6d& m) {
-  Vector6d out;
-  out.head<3>() = I_o * m.head<3>() + h.cross(m.tail<3>());
-  out.tail<3>() = mass * m.tail<3>() - h.cross(m.head<3>());
-  return out;
-}
+using spatial::cross_force;
+using spatial::cross_motion;
+using spatial::force_to_parent;
+using spatial::inertia_times;
+using spatial::motion_to_child;
+using spatial::skew_sq;
 
 }  // namespace
 
