@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Valgrind memcheck on the FMU tests (issue 7): every tests/fmu/*_test.cpp, i.e. the
+# Valgrind memcheck on the FMU tests: every tests/fmu/*_test.cpp, i.e. the
 # executables <build>/tests/fmu/fmu_<name>_test, run whole under
 #   valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite
 #            --show-leak-kinds=definite

@@ -236,6 +236,7 @@ class Builder {
       add_body(robot, *root, -1, "", JointType::kFloating, Eigen::Isometry3d::Identity(),
                Eigen::Vector3d::UnitZ(), nullptr);
     }
+    ignore_grounded_inertia(robot);
     check_masses(robot);
     robot.warnings = warnings_;
     return robot;
@@ -339,6 +340,21 @@ class Builder {
     if (!(axis.norm() > 1e-9)) fail(file_, "joint '" + j.name + "': zero axis");
     add_body(robot, *urdf_.getLink(j.child_link_name), parent, j.name, JointType::kRevolute,
              X_PJ, axis.normalized(), &j);
+  }
+
+  // A root welded to the world (fixed base) never moves, so its mass properties do not enter
+  // the dynamics (MuJoCo and Pinocchio load such a base whatever its inertia). An unphysical
+  // inertia there is dropped with a warning (mass and COM kept, so total_mass() is unchanged):
+  // Simbody refuses to build a body with it.
+  void ignore_grounded_inertia(RobotDescription& robot) {
+    if (robot.bodies.empty()) return;
+    BodyDesc& b = robot.bodies[0];
+    if (b.type != JointType::kWeld || b.parent >= 0 || !(b.mass > 0)) return;
+    if (physical_inertia(b.I_Bcom)) return;
+    warnings_.push_back("link '" + b.name + "': inertia is not physical (not positive definite "
+                        "or violates the triangle inequality); ignored, the link is welded to "
+                        "the world");
+    b.I_Bcom.setZero();
   }
 
   // The merged bodies (a link and everything fixed to it): a moving body needs mass > 0 and a

@@ -127,7 +127,7 @@ void add_effect_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
   }
 }
 
-// Issue #12's axes (short runs).
+// The axes of the observer comparison (short runs).
 void add_model_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
   jobs.push_back({"rotors", "estimator exact (spinning rotor bodies)", base});
   jobs.back().config.estimator_rotors = model::RotorModel::kExact;

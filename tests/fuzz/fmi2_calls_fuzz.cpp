@@ -1,4 +1,4 @@
-// libFuzzer target: random FMI 2.0 call sequences on footfall's estimator FMU (issue 7).
+// libFuzzer target: random FMI 2.0 call sequences on footfall's estimator FMU.
 //
 // fmu/src/fmi2_api.cpp is compiled into this executable and called directly (no dlopen). The
 // input is a byte program (tests/fmu/fmi_fuzz_program.hpp): each step reads an opcode and its

@@ -1,4 +1,4 @@
-# FMU call sequences (issue 7): random orders of the FMI 2 and FMI 3 API with random values.
+# FMU call sequences: random orders of the FMI 2 and FMI 3 API with random values.
 # Included by tests/fuzz/CMakeLists.txt. Each fuzzer compiles the version's C API
 # (fmu/src/fmi<v>_api.cpp) into the executable and links the version-independent instance
 # (footfall_fmu_core): no FMU shared library, no dlopen. The byte-program reader shared by both

@@ -1,4 +1,4 @@
-# Input surfaces (issue 7): the scenario-file parser and the URDF -> RobotDescription loader.
+# Input surfaces: the scenario-file parser and the URDF -> RobotDescription loader.
 # Included by tests/fuzz/CMakeLists.txt; seed corpora in corpus/<name>/, dictionaries <name>.dict.
 footfall_add_fuzzer(scenario_file SOURCES scenario_file_fuzz.cpp LIBS footfall::scenarios)
 footfall_add_fuzzer(urdf SOURCES urdf_fuzz.cpp LIBS footfall::model)

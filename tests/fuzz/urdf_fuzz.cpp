@@ -50,8 +50,11 @@ void check_description(const fm::RobotDescription& robot) {
     if (!b.p_BCom.allFinite() || !b.I_Bcom.allFinite()) bug(at + "mass properties not finite");
     if (b.mass > 0) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(b.I_Bcom);
-      if (!(es.eigenvalues()(0) >= -1e-9 * es.eigenvalues().cwiseAbs().sum()))
-        bug(at + "inertia not positive semi-definite");
+      const Eigen::Vector3d& d = es.eigenvalues();
+      if (!(d(0) >= -1e-9 * d.cwiseAbs().sum())) bug(at + "inertia not positive semi-definite");
+      // Simbody's Inertia rule (SimTK::Inertia::errChk, compiled only without NDEBUG): the
+      // moments obey the triangle inequality. Checked here so a Release build catches it too.
+      if (!(d(0) + d(1) >= d(2) - 1e-9 * d.sum())) bug(at + "inertia breaks the triangle inequality");
     }
     if (!b.X_PJ.matrix().allFinite()) bug(at + "joint frame not finite");
     if (!b.axis_J.allFinite() || std::abs(b.axis_J.norm() - 1) > 1e-9) bug(at + "axis not unit");

@@ -180,7 +180,7 @@ TEST(RobotDescription, HindLegPrefixesAndExplicitLegMap) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Hostile files (issue 7, found by fuzzing tests/fuzz/urdf_fuzz.cpp; the inputs are kept in
+// Hostile files (found by fuzzing tests/fuzz/urdf_fuzz.cpp; the inputs are kept in
 // tests/fuzz/corpus/urdf/). Each must be a ModelError naming the source and the culprit.
 
 namespace {
@@ -336,6 +336,30 @@ TEST(RobotDescription, MasslessFixedRobotHasZeroCom) {
       "mem.urdf");
   EXPECT_EQ(robot.total_mass(), 0.0);
   EXPECT_TRUE(robot.com_root().isZero(0));
+}
+
+TEST(RobotDescription, UnphysicalInertiaOnAWorldWeldedBaseIsIgnored) {
+  // Found by the URDF fuzzer: a fixed-base robot whose base link breaks the triangle
+  // inequality (5.1 > 0.1 + 0.1) passed the loader (a body welded to the world is exempt from
+  // the moving-body rule) and then made Simbody's Inertia constructor throw. The base never
+  // moves, so, as in MuJoCo and Pinocchio, the robot loads; the inertia is dropped with a
+  // warning and mass and COM are kept.
+  const fm::RobotDescription robot = fm::parse_urdf(
+      "<robot name='r'><link name='world'/><joint name='w' type='fixed'><parent link='world'/>"
+      "<child link='base'/></joint><link name='base'><inertial><mass value='2'/>"
+      "<origin xyz='0 0 0.1'/><inertia ixx='5.1' iyy='0.1' izz='0.1' ixy='0' ixz='0' "
+      "iyz='0'/></inertial></link><joint name='j' type='revolute'><parent link='base'/>"
+      "<child link='arm'/><axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='10' "
+      "velocity='10'/></joint><link name='arm'><inertial><mass value='1'/><inertia ixx='0.01' "
+      "iyy='0.01' izz='0.01' ixy='0' ixz='0' iyz='0'/></inertial></link></robot>",
+      "mem.urdf");
+  EXPECT_EQ(robot.total_mass(), 3.0);
+  EXPECT_TRUE(robot.bodies[0].I_Bcom.isZero(0));
+  ASSERT_EQ(robot.warnings.size(), 2u);  // the link's own warning and the grounded one
+  EXPECT_NE(robot.warnings[1].find("link 'base'"), std::string::npos) << robot.warnings[1];
+  EXPECT_NE(robot.warnings[1].find("welded to the world"), std::string::npos);
+  const fm::RobotModel model(robot, fm::ModelOptions{}, nullptr);
+  EXPECT_EQ(model.num_joints(), 1);
 }
 
 TEST(RobotDescription, LegMapNamingAFixedJointIsAnError) {

@@ -319,7 +319,7 @@ TEST(ScenarioFile, BadFileMeansNothingRunsAndNothingIsWritten) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Hostile files (issue 7, found by fuzzing tests/fuzz/scenario_file_fuzz.cpp; the inputs are
+// Hostile files (found by fuzzing tests/fuzz/scenario_file_fuzz.cpp; the inputs are
 // kept in tests/fuzz/corpus/scenario_file/). Each is a ScenarioError naming the file, quickly.
 
 TEST(ScenarioFile, AliasedCompositesAreBounded) {
