@@ -38,11 +38,9 @@ set(FOOTFALL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(estimator)
 add_subdirectory(model)
-foreach(dir control fmu scenarios)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(control)
+add_subdirectory(fmu)
+add_subdirectory(scenarios)
 
 # ---------------------------------------------------------------------------------------------
 # Install: the CMake package footfall (targets footfall::estimator, footfall::model,

@@ -29,10 +29,11 @@ install(TARGETS footfall_model EXPORT footfallTargets ARCHIVE DESTINATION ${CMAK
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES urdf/cheetah3.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/footfall/urdf)
 target_include_directories(footfall_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${TINYXML_INCLUDE_DIR})
-# Link-order trap (../shared/notes/simbody-sundials.md): libSimTKmath.so exports an old
+# Link-order trap: libSimTKmath.so exports an old
 # SUNDIALS (N_V*, Dense*). Linking SUNDIALS 6 *statically* binds CVODE's own calls inside the
 # executable, so SimTK's copies can never interpose. Never use SimTK::CPodesIntegrator here.
-# tests/model/link_order_test.cpp fails if this ever regresses.
+# LinkOrder.CvodeDenseSolverWorksBesideSimTK (tests/model/pendulum_test.cpp) fails if this
+# ever regresses.
 target_link_libraries(footfall_model
   PUBLIC footfall::estimator Eigen3::Eigen
   PRIVATE SUNDIALS::cvode_static SimTKsimbody SimTKmath SimTKcommon ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY}

@@ -38,9 +38,7 @@ function(footfall_add_folder prefix lib)
 endfunction()
 
 foreach(dir estimator model control fmu scenarios)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 
 # Sweeps on a real single-node Slurm (tests/slurm/sweep_test.sh starts munged, slurmctld and

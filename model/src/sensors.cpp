@@ -48,7 +48,8 @@ Eigen::Quaterniond quat_exp(const Eigen::Vector3d& rv) {
 }  // namespace
 
 SensorJointVector cheetah3_gear_ratios() {
-  // shared/notes/cheetah3.md, "Geometry and actuators": ab/ad 7.667, hip 7.667, knee 8.846.
+  // MIT's public Cheetah-Software (its Cheetah 3 model builder): ab/ad 7.667, hip 7.667,
+  // knee 8.846.
   SensorJointVector g;
   for (int leg = 0; leg < kNumLegs; ++leg) g.segment<3>(kJointsPerLeg * leg) << 7.667, 7.667, 8.846;
   return g;

@@ -33,7 +33,7 @@
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 
 namespace {
 
@@ -44,12 +44,12 @@ footfall::model::SensorFaultEvent parse_burst(std::string_view option, const std
                                               double duration) {
   const auto colon = text.find(':');
   if (colon == std::string::npos)
-    throw fs::UsageError(std::string(option) + ": expected TIME:SAMPLES, e.g. 1.5:10, got '" + text + "'");
+    throw fsc::UsageError(std::string(option) + ": expected TIME:SAMPLES, e.g. 1.5:10, got '" + text + "'");
   footfall::model::SensorFaultEvent e;
   e.kind = kind;
   const std::string o = std::string(option) + " (" + text + ")";
-  e.t_start_s = fs::cli_number(o + " TIME", text.substr(0, colon), 0, duration, "s");
-  e.samples = static_cast<int>(fs::cli_integer(o + " SAMPLES", text.substr(colon + 1), 1, 1'000'000));
+  e.t_start_s = fsc::cli_number(o + " TIME", text.substr(0, colon), 0, duration, "s");
+  e.samples = static_cast<int>(fsc::cli_integer(o + " SAMPLES", text.substr(colon + 1), 1, 1'000'000));
   return e;
 }
 
@@ -66,7 +66,7 @@ struct TableOptions {
 };
 
 void add_table_options(CLI::App* cmd, std::string_view command, TableOptions& t) {
-  for (const auto& o : fs::cli_option_table()) {
+  for (const auto& o : fsc::cli_option_table()) {
     if (o.command != command) continue;
     const std::string name(o.name);
     const std::string help = std::string(o.help) + " [scenario key " + std::string(o.key) + "]";
@@ -83,7 +83,7 @@ void add_progress_flags(CLI::App* cmd, int& flag) {
                          "no progress on stderr");
 }
 
-void print_stand(const fs::StandSummary& s, double duration) {
+void print_stand(const fsc::StandSummary& s, double duration) {
   std::printf("stand: %d samples, robot mass %.3f kg, m g = %.2f N\n", s.samples, s.total_mass,
               s.total_mass * 9.81);
   for (const auto& w : s.warnings) std::printf("  warning: %s\n", w.c_str());
@@ -123,7 +123,7 @@ static int run_cli(int argc, char** argv) {
   const std::string& data = footfall::model::installed_data_dir();
   app.set_version_flag("--version", std::string("footfall ") + footfall::build_version() +
                                         " (git " + footfall::build_revision() + ")\nbuild " +
-                                        fs::build_id() + "\ndata " +
+                                        fsc::build_id() + "\ndata " +
                                         (data.empty() ? "build tree" : data));
   // Test hook (hidden): simulate a disk that is full after this many bytes of output.
   long long disk_budget = -1;
@@ -131,7 +131,7 @@ static int run_cli(int argc, char** argv) {
                  "fault injection: writes fail with ENOSPC after this many bytes")
       ->group("");
 
-  fs::StandConfig stand;
+  fsc::StandConfig stand;
   std::string stand_out, stand_kd;
   int stand_progress = 0;
   TableOptions stand_opts;
@@ -146,7 +146,7 @@ static int run_cli(int argc, char** argv) {
                         "initial_clearance, fall_height); repeatable");
   add_progress_flags(cmd_stand, stand_progress);
 
-  fs::SimulationConfig trot;
+  fsc::SimulationConfig trot;
   std::string trot_out;
   int trot_progress = 0;
   TableOptions trot_opts;
@@ -181,7 +181,7 @@ static int run_cli(int argc, char** argv) {
   std::string cmp_axes;
   std::string cmp_short_text = "3";
   double cmp_short = 3.0;
-  std::vector<fs::ObserverComparisonJob> cmp_jobs;
+  std::vector<fsc::ObserverComparisonJob> cmp_jobs;
   int cmp_progress = 0;
   cmd_cmp->add_flag("--full", cmp_full,
                     "also the long sweeps: swing-speed grid (period x apex height), realistic "
@@ -196,7 +196,7 @@ static int run_cli(int argc, char** argv) {
       ->capture_default_str();
   add_progress_flags(cmd_cmp, cmp_progress);
 
-  fs::SuiteOptions run_opt, suite_opt;
+  fsc::SuiteOptions run_opt, suite_opt;
   std::string run_file, suite_dir;
   auto* cmd_run = app.add_subcommand("run", "run one scenario file (all its modes)");
   cmd_run->add_option("FILE", run_file, "scenario file (.yaml)")->required();
@@ -232,7 +232,7 @@ static int run_cli(int argc, char** argv) {
   cmd_run->add_option("--legs", run_legs,
                       "leg map LEG=FOOT[:ABAD:HIP:KNEE],... (robot.legs), replacing the file's");
 
-  fs::TuneCommandOptions tune;
+  fsc::TuneCommandOptions tune;
   std::string tune_alg = "sbplx";
   auto* cmd_tune = app.add_subcommand("tune",
       "optimize the contact-model parameters with the paper's cost J (replayed timed runs)");
@@ -254,7 +254,7 @@ static int run_cli(int argc, char** argv) {
   add_progress_flags(cmd_tune, tune_progress);
 
   std::string plot_trace, plot_event, plot_out = "plots";
-  fs::PlotOptions plot;
+  fsc::PlotOptions plot;
   auto* cmd_plots = app.add_subcommand("plots", "PNG figures (paper Figs. 3, 7, 9) from a CSV trace (needs gnuplot)");
   cmd_plots->add_option("TRACE", plot_trace, "CSV trace (timed run)")->required();
   cmd_plots->add_option("--event", plot_event, "event-mode trace of the same scenario: also timed_vs_event.png");
@@ -263,7 +263,7 @@ static int run_cli(int argc, char** argv) {
   std::string plot_t_start;
   cmd_plots->add_option("--t-start", plot_t_start, "choose windows after this time [s], [0, 10^6]");
 
-  fs::SweepCommandOptions sweep;
+  fsc::SweepCommandOptions sweep;
   auto* cmd_sweep = app.add_subcommand("sweep", "run a parameter sweep (all runs, one shard, or a Slurm job array)");
   cmd_sweep->add_option("FILE", sweep.file, "sweep file (.yaml)")->required();
   cmd_sweep->add_option("--out", sweep.run.out_dir, "output directory (manifest, runs/, slurm/)")->required();
@@ -279,7 +279,7 @@ static int run_cli(int argc, char** argv) {
   cmd_sweep->add_option("--time", sweep.slurm_options.time_limit, "--slurm: time limit per task (Slurm format)");
   cmd_sweep->add_option("--cpus-per-task", sweep.slurm_options.cpus_per_task, "--slurm: threads per task")->capture_default_str();
   cmd_sweep->add_flag("--submit", sweep.slurm_options.submit, "--slurm: submit with sbatch and print the job ids");
-  fs::MergeOptions merge;
+  fsc::MergeOptions merge;
   auto* cmd_merge = app.add_subcommand("merge", "merge a sweep's results: table, statistics, plots");
   cmd_merge->add_option("DIR", merge.dir, "the sweep's --out directory")->required();
   cmd_merge->add_flag("!--no-plots", merge.plots, "no plots");
@@ -290,20 +290,20 @@ static int run_cli(int argc, char** argv) {
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
 
-  // Every value checked, every config built, before anything runs (throws fs::UsageError).
+  // Every value checked, every config built, before anything runs (throws fsc::UsageError).
   auto check_options = [&] {
     if (*cmd_stand) {
-      stand = fs::cli_stand_config(stand_opts.given(), fs::parse_set_options(stand_set));
+      stand = fsc::cli_stand_config(stand_opts.given(), fsc::parse_set_options(stand_set));
       if (!stand_kd.empty() || cmd_stand->count("--kd") > 0)
-        stand.kd = fs::cli_number("--kd", stand_kd, 0, 1e4, "N m s/rad");
-      if (!stand_out.empty() || cmd_stand->count("--out") > 0) fs::check_output_file("--out", stand_out);
+        stand.kd = fsc::cli_number("--kd", stand_kd, 0, 1e4, "N m s/rad");
+      if (!stand_out.empty() || cmd_stand->count("--out") > 0) fsc::check_output_file("--out", stand_out);
       try {
         stand.validate();
       } catch (const std::invalid_argument& e) {
-        throw fs::UsageError(e.what());
+        throw fsc::UsageError(e.what());
       }
     } else if (*cmd_trot) {
-      trot = fs::cli_scenario("trot", trot_opts.given()).config;
+      trot = fsc::cli_scenario("trot", trot_opts.given()).config;
       const double d = trot.duration;
       for (const auto& b : trot_dropouts)
         trot.faults.sensors.events.push_back(
@@ -313,74 +313,74 @@ static int run_cli(int argc, char** argv) {
             parse_burst("--sensor-nan-burst", b, footfall::model::SensorFaultKind::kNanBurst, d));
       auto& fsn = trot.faults.sensors;
       if (cmd_trot->count("--sensor-fault-rate") > 0)
-        fsn.burst_rate_hz = fs::cli_number("--sensor-fault-rate", trot_fault_rate, 0, 1000, "1/s");
+        fsn.burst_rate_hz = fsc::cli_number("--sensor-fault-rate", trot_fault_rate, 0, 1000, "1/s");
       if (cmd_trot->count("--sensor-fault-max") > 0)
         fsn.burst_max_samples = static_cast<int>(
-            fs::cli_integer("--sensor-fault-max", trot_fault_max, fsn.burst_min_samples, 1'000'000));
+            fsc::cli_integer("--sensor-fault-max", trot_fault_max, fsn.burst_min_samples, 1'000'000));
       if (cmd_trot->count("--sensor-fault-seed") > 0)
-        fsn.seed = static_cast<std::uint64_t>(fs::cli_integer(
+        fsn.seed = static_cast<std::uint64_t>(fsc::cli_integer(
             "--sensor-fault-seed", trot_fault_seed, 0, std::numeric_limits<long long>::max()));
       if (cmd_trot->count("--nan-torque-at") > 0)
-        trot.faults.nan_torque_at_s = fs::cli_number("--nan-torque-at", trot_nan_torque, 0, d, "s");
-      if (cmd_trot->count("--out") > 0) fs::check_output_file("--out", trot_out);
+        trot.faults.nan_torque_at_s = fsc::cli_number("--nan-torque-at", trot_nan_torque, 0, d, "s");
+      if (cmd_trot->count("--out") > 0) fsc::check_output_file("--out", trot_out);
       try {
         trot.validate();
       } catch (const std::invalid_argument& e) {
-        throw fs::UsageError(e.what());
+        throw fsc::UsageError(e.what());
       }
     } else if (*cmd_cmp) {
       const auto given = cmp_opts.given();
-      const fs::SimulationConfig c = fs::cli_scenario("compare-observers", given, {{"settle", "0"}}).config;
+      const fsc::SimulationConfig c = fsc::cli_scenario("compare-observers", given, {{"settle", "0"}}).config;
       if (given.count("--duration")) cmp_duration = c.duration;
-      if (cmd_cmp->count("--out") > 0) fs::check_output_file("--out", cmp_out);
+      if (cmd_cmp->count("--out") > 0) fsc::check_output_file("--out", cmp_out);
       if (cmd_cmp->count("--short-duration") > 0)
-        cmp_short = fs::cli_number("--short-duration", cmp_short_text, 1e-3, 600, "s");
-      cmp_jobs = fs::observer_comparison_jobs(fs::observer_comparison_base(cmp_duration),
+        cmp_short = fsc::cli_number("--short-duration", cmp_short_text, 1e-3, 600, "s");
+      cmp_jobs = fsc::observer_comparison_jobs(fsc::observer_comparison_base(cmp_duration),
                                               cmp_full, cmp_short);
       if (!cmp_axes.empty()) {
         try {
-          cmp_jobs = fs::select_axes(std::move(cmp_jobs), cmp_axes);
+          cmp_jobs = fsc::select_axes(std::move(cmp_jobs), cmp_axes);
         } catch (const std::invalid_argument& e) {
-          throw fs::UsageError(e.what());
+          throw fsc::UsageError(e.what());
         }
       }
     } else if (*cmd_run || *cmd_suite) {
-      fs::SuiteOptions& o = *cmd_run ? run_opt : suite_opt;
+      fsc::SuiteOptions& o = *cmd_run ? run_opt : suite_opt;
       if (o.jobs < 0 || o.jobs > 1024)
-        throw fs::UsageError("--jobs: must be an integer in [0, 1024], got " + std::to_string(o.jobs));
-      fs::check_output_dir("--out", o.out_dir);
-      if (!o.fmu_inputs_dir.empty()) fs::check_output_dir("--fmu-inputs", o.fmu_inputs_dir);
-      if (!o.junit_path.empty()) fs::check_output_file("--junit", o.junit_path);
-      for (auto& kv : fs::parse_set_options(*cmd_run ? run_set : suite_set))
+        throw fsc::UsageError("--jobs: must be an integer in [0, 1024], got " + std::to_string(o.jobs));
+      fsc::check_output_dir("--out", o.out_dir);
+      if (!o.fmu_inputs_dir.empty()) fsc::check_output_dir("--fmu-inputs", o.fmu_inputs_dir);
+      if (!o.junit_path.empty()) fsc::check_output_file("--junit", o.junit_path);
+      for (auto& kv : fsc::parse_set_options(*cmd_run ? run_set : suite_set))
         o.overrides.push_back(std::move(kv));
       if (*cmd_run && cmd_run->count("--legs") > 0)
-        o.overrides.emplace_back("robot.legs", fs::legs_option_yaml("--legs (robot.legs)", run_legs));
-      if (*cmd_run) fs::check_input_file("FILE", run_file);
-      if (*cmd_suite && !suite_dir.empty()) fs::check_input_dir("DIR", suite_dir);
-      o.progress = fs::progress_wanted(*cmd_run ? run_progress : suite_progress);
+        o.overrides.emplace_back("robot.legs", fsc::legs_option_yaml("--legs (robot.legs)", run_legs));
+      if (*cmd_run) fsc::check_input_file("FILE", run_file);
+      if (*cmd_suite && !suite_dir.empty()) fsc::check_input_dir("DIR", suite_dir);
+      o.progress = fsc::progress_wanted(*cmd_run ? run_progress : suite_progress);
     } else if (*cmd_tune) {
       if (cmd_tune->count("--max-duration") > 0)
-        tune.max_duration = fs::cli_number("--max-duration", tune_max_duration, 0, 600, "s");
+        tune.max_duration = fsc::cli_number("--max-duration", tune_max_duration, 0, 600, "s");
       if (cmd_tune->count("--evals") > 0)
-        tune.tune.max_evals = static_cast<int>(fs::cli_integer("--evals", tune_evals, 1, 100'000));
-      if (cmd_tune->count("--wc") > 0) tune.tune.w_c = fs::cli_number("--wc", tune_wc, 0, 1e6);
-      if (cmd_tune->count("--wn") > 0) tune.tune.w_n = fs::cli_number("--wn", tune_wn, 0, 1e6);
+        tune.tune.max_evals = static_cast<int>(fsc::cli_integer("--evals", tune_evals, 1, 100'000));
+      if (cmd_tune->count("--wc") > 0) tune.tune.w_c = fsc::cli_number("--wc", tune_wc, 0, 1e6);
+      if (cmd_tune->count("--wn") > 0) tune.tune.w_n = fsc::cli_number("--wn", tune_wn, 0, 1e6);
       if (cmd_tune->count("--jobs") > 0)
-        tune.jobs = static_cast<int>(fs::cli_integer("--jobs", tune_jobs, 1, 1024));
-      for (const auto& f : tune.train_files) fs::check_input_file("--train", f);
-      for (const auto& f : tune.holdout_files) fs::check_input_file("--holdout", f);
-      fs::check_output_file("--out", tune.out);
-      tune.progress = fs::progress_wanted(tune_progress);
+        tune.jobs = static_cast<int>(fsc::cli_integer("--jobs", tune_jobs, 1, 1024));
+      for (const auto& f : tune.train_files) fsc::check_input_file("--train", f);
+      for (const auto& f : tune.holdout_files) fsc::check_input_file("--holdout", f);
+      fsc::check_output_file("--out", tune.out);
+      tune.progress = fsc::progress_wanted(tune_progress);
     } else if (*cmd_plots) {
       if (cmd_plots->count("--t-start") > 0)
-        plot.t_start = fs::cli_number("--t-start", plot_t_start, 0, 1e6, "s");
-      fs::check_input_file("TRACE", plot_trace);
-      if (!plot_event.empty()) fs::check_input_file("--event", plot_event);
-      fs::check_output_dir("--out", plot_out);
+        plot.t_start = fsc::cli_number("--t-start", plot_t_start, 0, 1e6, "s");
+      fsc::check_input_file("TRACE", plot_trace);
+      if (!plot_event.empty()) fsc::check_input_file("--event", plot_event);
+      fsc::check_output_dir("--out", plot_out);
     } else if (*cmd_main) {
-      fs::check_output_dir("--out", main_out);
+      fsc::check_output_dir("--out", main_out);
     } else if (*cmd_merge) {
-      if (!merge.junit_path.empty()) fs::check_output_file("--junit", merge.junit_path);
+      if (!merge.junit_path.empty()) fsc::check_output_file("--junit", merge.junit_path);
     }
   };
   try {
@@ -389,32 +389,32 @@ static int run_cli(int argc, char** argv) {
     // --help (and --help-all): 0. Every parse error: CLI11's message and 2 (the documented
     // usage-error code; CLI11's own codes would be 104-109). `footfall` alone gets the help.
     if (argc == 1) std::cerr << app.help();
-    return app.exit(e) == 0 ? 0 : fs::kExitBadInput;
+    return app.exit(e) == 0 ? 0 : fsc::kExitBadInput;
   }
-  fs::set_simulated_disk_budget(disk_budget);
+  fsc::set_simulated_disk_budget(disk_budget);
   try {
     check_options();
-  } catch (const fs::UsageError& e) {
+  } catch (const fsc::UsageError& e) {
     std::fprintf(stderr, "footfall: error: %s\n", e.what());
-    return fs::kExitBadInput;
+    return fsc::kExitBadInput;
   }
   // SIGINT / SIGTERM: the commands that poll the stop flag finish cleanly (runs stop at their
   // next sample, results so far are kept) and exit 128 + signal; the others keep the default
   // action.
-  if (*cmd_run || *cmd_suite || *cmd_trot) fs::install_stop_handlers();
-  run_opt.stop = suite_opt.stop = &fs::stop_flag();
-  if (*cmd_sweep) fs::install_stop_handlers();
-  sweep.run.stop = &fs::stop_flag();
-  sweep.run.progress = fs::progress_wanted(sweep_progress);
-  if (*cmd_sweep) return fs::sweep_command(sweep, std::cout, std::cerr);
-  if (*cmd_merge) return fs::merge_command(merge, std::cout, std::cerr);
-  if (*cmd_run) return fs::run_command(run_file, run_opt);
-  if (*cmd_suite) return fs::suite_command(suite_dir, suite_opt);
+  if (*cmd_run || *cmd_suite || *cmd_trot) fsc::install_stop_handlers();
+  run_opt.stop = suite_opt.stop = &fsc::stop_flag();
+  if (*cmd_sweep) fsc::install_stop_handlers();
+  sweep.run.stop = &fsc::stop_flag();
+  sweep.run.progress = fsc::progress_wanted(sweep_progress);
+  if (*cmd_sweep) return fsc::sweep_command(sweep, std::cout, std::cerr);
+  if (*cmd_merge) return fsc::merge_command(merge, std::cout, std::cerr);
+  if (*cmd_run) return fsc::run_command(run_file, run_opt);
+  if (*cmd_suite) return fsc::suite_command(suite_dir, suite_opt);
   try {
     if (*cmd_stand) {
-      fs::ProgressLine progress("stand", fs::run_sample_count(stand.duration, stand.dt), stand.dt,
-                                fs::progress_wanted(stand_progress));
-      const auto s = fs::run_stand(stand,
+      fsc::ProgressLine progress("stand", fsc::run_sample_count(stand.duration, stand.dt), stand.dt,
+                                fsc::progress_wanted(stand_progress));
+      const auto s = fsc::run_stand(stand,
                                    stand_out.empty() ? std::nullopt
                                                      : std::optional<std::string>(stand_out),
                                    progress.counter());
@@ -427,11 +427,11 @@ static int run_cli(int argc, char** argv) {
     } else if (*cmd_trot) {
       const std::string trot_mode(
           footfall::scenarios::mode_key(trot.controller.mode));
-      fs::SimulationResult r;
+      fsc::SimulationResult r;
       {
-        fs::ProgressLine progress("trot", fs::run_sample_count(trot.duration, trot.dt), trot.dt,
-                                  fs::progress_wanted(trot_progress));
-        r = fs::run_simulation(trot, &fs::stop_flag(), progress.counter());
+        fsc::ProgressLine progress("trot", fsc::run_sample_count(trot.duration, trot.dt), trot.dt,
+                                  fsc::progress_wanted(trot_progress));
+        r = fsc::run_simulation(trot, &fsc::stop_flag(), progress.counter());
       }
       std::printf("trot (%s): fell %d at t = %.3f s; height dev %.4f m, roll %.2f deg, pitch %.2f deg, vx %.3f m/s\n",
                   trot_mode.c_str(), r.locomotion.fell, r.locomotion.t_end, r.locomotion.max_height_dev,
@@ -450,48 +450,48 @@ static int run_cli(int argc, char** argv) {
       if (trot.faults.any())
         std::printf("  faults: %ld corrupted sensor samples, %ld gaps bridged by the estimator\n",
                     r.sensor_faulted_samples, r.estimator_resyncs);
-      if (!trot_out.empty()) fs::write_trace_csv(r, trot_out);
+      if (!trot_out.empty()) fsc::write_trace_csv(r, trot_out);
       if (!r.complete) {
         std::fprintf(stderr, "footfall: error: trot stopped at t = %.6g s: %s%s%s\n", r.stop_time,
                      r.stop_reason.c_str(),
                      trot_out.empty() ? "" : "; the trace up to there is in ",
                      trot_out.empty() ? "" : (trot_out + " (marked complete=0)").c_str());
-        return r.outcome == fs::RunOutcome::kInterrupted
-                   ? fs::exit_code_for_signal(fs::stop_flag().load())
+        return r.outcome == fsc::RunOutcome::kInterrupted
+                   ? fsc::exit_code_for_signal(fsc::stop_flag().load())
                    : 1;
       }
     } else if (*cmd_cmp) {
-      fs::ObserverComparisonOptions cmp_run;
+      fsc::ObserverComparisonOptions cmp_run;
       cmp_run.threads = static_cast<int>(std::thread::hardware_concurrency());
-      cmp_run.progress = fs::progress_wanted(cmp_progress);
-      const auto rows = fs::run_observer_comparison(cmp_jobs, cmp_run);
-      const std::string table = fs::observer_comparison_markdown(rows);
+      cmp_run.progress = fsc::progress_wanted(cmp_progress);
+      const auto rows = fsc::run_observer_comparison(cmp_jobs, cmp_run);
+      const std::string table = fsc::observer_comparison_markdown(rows);
       std::fputs(table.c_str(), stdout);
       if (!cmp_out.empty()) {
-        fs::AtomicFile f(cmp_out);
+        fsc::AtomicFile f(cmp_out);
         f.stream() << table;
         f.commit();
       }
     } else if (*cmd_tune) {
-      tune.tune.algorithm = tune_alg == "bobyqa"       ? fs::TuneAlgorithm::kBobyqa
-                            : tune_alg == "neldermead" ? fs::TuneAlgorithm::kNelderMead
-                                                       : fs::TuneAlgorithm::kSbplx;
-      return fs::tune_command(tune, std::cout, std::cerr);
+      tune.tune.algorithm = tune_alg == "bobyqa"       ? fsc::TuneAlgorithm::kBobyqa
+                            : tune_alg == "neldermead" ? fsc::TuneAlgorithm::kNelderMead
+                                                       : fsc::TuneAlgorithm::kSbplx;
+      return fsc::tune_command(tune, std::cout, std::cerr);
     } else if (*cmd_plots) {
-      for (const auto& f : fs::render_plots(plot_trace, plot_out, plot))
+      for (const auto& f : fsc::render_plots(plot_trace, plot_out, plot))
         std::printf("wrote %s\n", f.c_str());
       if (!plot_event.empty())
         std::printf("wrote %s\n",
-                    fs::render_comparison_plot(
+                    fsc::render_comparison_plot(
                         plot_trace, plot_event,
                         (std::filesystem::path(plot_out) / "timed_vs_event.png").string(), plot)
                         .c_str());
     } else if (*cmd_main) {
-      return fs::run_main_job(main_out);
+      return fsc::run_main_job(main_out);
     }
-  } catch (const fs::UsageError& e) {
+  } catch (const fsc::UsageError& e) {
     std::fprintf(stderr, "footfall: error: %s\n", e.what());
-    return fs::kExitBadInput;
+    return fsc::kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "footfall: error: %s\n", e.what());
     return 1;

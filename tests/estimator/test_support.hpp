@@ -10,7 +10,7 @@
 
 namespace footfall::estimator::testing {
 
-// Cheetah 3 leg lengths (../shared/notes/cheetah3.md): hip-knee 0.342 m, knee-foot 0.345 m,
+// Cheetah 3 leg lengths (MIT's public Cheetah-Software): hip-knee 0.342 m, knee-foot 0.345 m,
 // ab/ad-hip side offset 0.045 m.
 inline constexpr double kThigh_m = 0.342;
 inline constexpr double kShank_m = 0.345;

@@ -15,20 +15,20 @@
 
 #include "footfall/scenarios/scenario_file.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string kSource = "fuzz.yaml";
   static const std::string kBaseDir = std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/data";
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const fs::ScenarioFile sf = fs::parse_scenario(text, kSource, kBaseDir);
+    const fsc::ScenarioFile sf = fsc::parse_scenario(text, kSource, kBaseDir);
     // A loaded file is usable: its per-mode configs and expectations can be formed.
     for (const auto mode : sf.modes) {
       (void)sf.config_for(mode);
       (void)sf.expectations_for(mode);
     }
-  } catch (const fs::ScenarioError& e) {
+  } catch (const fsc::ScenarioError& e) {
     const std::string what = e.what();
     static const bool verbose = std::getenv("FOOTFALL_FUZZ_VERBOSE") != nullptr;
     if (verbose) std::fprintf(stderr, "ScenarioError: %s\n", what.c_str());

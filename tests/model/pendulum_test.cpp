@@ -92,7 +92,7 @@ TEST(Pendulum, DefaultToleranceStaysClose) {
 }
 
 TEST(LinkOrder, CvodeDenseSolverWorksBesideSimTK) {
-  // The trap in shared/notes/simbody-sundials.md: with SimTK's old SUNDIALS symbols first,
+  // The link-order trap (model/CMakeLists.txt): with SimTK's old SUNDIALS symbols first,
   // SUNLinSol_Dense returns NULL (our integrator then throws) or CVODE computes garbage.
   // One 10 ms step of the small-angle pendulum must match theta0 cos(w t) to 1e-6 rad
   // (small-angle error theta0^3/16 ~ 6e-8 at theta0 = 1e-2).

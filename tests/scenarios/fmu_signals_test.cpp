@@ -22,7 +22,7 @@
 #include "footfall/scenarios/fmu_signals.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 namespace fmu = footfall::fmu;
 namespace sfs = std::filesystem;
 
@@ -185,7 +185,7 @@ int play(int version, const std::string& stem, int* rows_played) {
 }  // namespace
 
 TEST(FmuSignals, PlayedIntoBothFmusTheyReproduceTheOutputsFile) {
-  fs::SimulationConfig cfg;
+  fsc::SimulationConfig cfg;
   cfg.name = "signals";
   cfg.duration = 1.5;
   cfg.settle = 0.2;
@@ -193,12 +193,12 @@ TEST(FmuSignals, PlayedIntoBothFmusTheyReproduceTheOutputsFile) {
   cfg.controller.gait.t0_s = 0.1;
   cfg.record_trace = false;
   cfg.record_estimator_inputs = true;
-  ASSERT_EQ(fs::fmu_signals_unsupported(cfg), "");
-  const fs::SimulationResult res = fs::run_simulation(cfg);
+  ASSERT_EQ(fsc::fmu_signals_unsupported(cfg), "");
+  const fsc::SimulationResult res = fsc::run_simulation(cfg);
   ASSERT_TRUE(res.complete);
   const sfs::path dir = sfs::temp_directory_path() / ("footfall_signals_" + std::to_string(::getpid()));
   sfs::create_directories(dir);
-  const auto paths = fs::write_fmu_signals(cfg, res, dir.string(), "run");
+  const auto paths = fsc::write_fmu_signals(cfg, res, dir.string(), "run");
   ASSERT_EQ(paths.size(), 4u);
   const std::string stem = (dir / "run").string();
   for (int version : {2, 3}) {
@@ -216,10 +216,10 @@ TEST(FmuSignals, PlayedIntoBothFmusTheyReproduceTheOutputsFile) {
 }
 
 TEST(FmuSignals, RunsTheFmuCannotComputeAreNamed) {
-  fs::SimulationConfig cfg;
+  fsc::SimulationConfig cfg;
   cfg.mismatch.mass_scale = 1.1;
-  EXPECT_NE(fs::fmu_signals_unsupported(cfg).find("mismatch"), std::string::npos);
+  EXPECT_NE(fsc::fmu_signals_unsupported(cfg).find("mismatch"), std::string::npos);
   cfg = {};
   cfg.urdf = "/some/robot.urdf";
-  EXPECT_NE(fs::fmu_signals_unsupported(cfg).find("/some/robot.urdf"), std::string::npos);
+  EXPECT_NE(fsc::fmu_signals_unsupported(cfg).find("/some/robot.urdf"), std::string::npos);
 }

@@ -15,11 +15,11 @@
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 
 namespace {
 
-fs::SimulationResult run_ideal(const std::string& plant_rotors, const std::string& estimator_rotors) {
+fsc::SimulationResult run_ideal(const std::string& plant_rotors, const std::string& estimator_rotors) {
   const std::string yaml = R"(name: ideal
 duration: 6
 settle: 1
@@ -32,16 +32,16 @@ sensors:
   noise: {torque: 0, orientation: 0, gyro: 0, gyro_bias: 0, position: 0, velocity: 0, accel: 0, accel_bias: 0}
 modes: [timed]
 )";
-  fs::SimulationConfig cfg = fs::parse_scenario(yaml, "<observer gap test>")
+  fsc::SimulationConfig cfg = fsc::parse_scenario(yaml, "<observer gap test>")
                                  .config_for(footfall::control::ControlMode::kTimed);
   cfg.record_trace = false;
-  const fs::SimulationResult r = fs::run_simulation(cfg);
+  const fsc::SimulationResult r = fsc::run_simulation(cfg);
   EXPECT_TRUE(r.complete);
   EXPECT_FALSE(r.locomotion.fell);
   return r;
 }
 
-double ratio(const fs::SimulationResult& r) {
+double ratio(const fsc::SimulationResult& r) {
   const auto& s = r.force.swing_settled;
   return s[static_cast<int>(footfall::estimator::ObserverKind::kContinuous)] /
          s[static_cast<int>(footfall::estimator::ObserverKind::kDiscrete)];
@@ -50,9 +50,9 @@ double ratio(const fs::SimulationResult& r) {
 }  // namespace
 
 TEST(ObserverGap, DiscreteBeatsContinuousWithIdealSensorsAndMatchedRotors) {
-  const fs::SimulationResult exact = run_ideal("exact", "exact");
+  const fsc::SimulationResult exact = run_ideal("exact", "exact");
   EXPECT_GT(ratio(exact), 1.5) << "settled-swing continuous / discrete, exact rotors";
-  const fs::SimulationResult lumped = run_ideal("lumped", "lumped");
+  const fsc::SimulationResult lumped = run_ideal("lumped", "lumped");
   EXPECT_GT(ratio(lumped), 1.3) << "settled-swing continuous / discrete, lumped rotors";
   std::printf("settled-swing continuous / discrete: exact rotors %.2f, lumped rotors %.2f\n",
               ratio(exact), ratio(lumped));
@@ -68,16 +68,16 @@ TEST(ObserverGap, DiscreteBeatsContinuousWithIdealSensorsAndMatchedRotors) {
 // compensation off 1.05 on 6 s. Bounds: > 1.6 (the seed spread below the 6 s mean of 1.95
 // minus ~0.3) and < 1.3.
 TEST(ObserverGap, RealisticFastSwingNeedsTheFrictionCompensation) {
-  fs::SimulationConfig base = fs::observer_comparison_base(3.0);
-  const auto jobs = fs::select_axes(fs::observer_comparison_jobs(base), "realistic");
+  fsc::SimulationConfig base = fsc::observer_comparison_base(3.0);
+  const auto jobs = fsc::select_axes(fsc::observer_comparison_jobs(base), "realistic");
   ASSERT_EQ(jobs.size(), 2u);
-  fs::SimulationConfig cfg = jobs[1].config;  // the fast swing
+  fsc::SimulationConfig cfg = jobs[1].config;  // the fast swing
   ASSERT_EQ(cfg.controller.gait.period_s, 0.4);
-  const fs::SimulationResult on = fs::run_simulation(cfg);
+  const fsc::SimulationResult on = fsc::run_simulation(cfg);
   ASSERT_TRUE(on.complete);
   EXPECT_FALSE(on.locomotion.fell);
   cfg.estimator.friction_compensation.enabled = false;
-  const fs::SimulationResult off = fs::run_simulation(cfg);
+  const fsc::SimulationResult off = fsc::run_simulation(cfg);
   ASSERT_TRUE(off.complete);
   EXPECT_GT(ratio(on), 1.6) << "realistic, fast swing";
   EXPECT_LT(ratio(off), 1.3) << "realistic, fast swing, friction compensation off";

@@ -9,18 +9,18 @@
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/suite.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 namespace fc = footfall::control;
 
 TEST(PaperScenario, TheFileLoadsAndIsTheSlowTrotInPlace) {
-  const std::string path = fs::paper_scenario_path();
+  const std::string path = fsc::paper_scenario_path();
   // In the shipped suite directory: `footfall suite` (and the main job's suite) runs it.
-  EXPECT_EQ(std::filesystem::path(path).parent_path(), std::filesystem::path(fs::default_suite_dir()));
+  EXPECT_EQ(std::filesystem::path(path).parent_path(), std::filesystem::path(fsc::default_suite_dir()));
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
-  const fs::ScenarioFile sf = fs::load_scenario_file(path);
+  const fsc::ScenarioFile sf = fsc::load_scenario_file(path);
   EXPECT_EQ(sf.name, "paper_flat_trot");
   ASSERT_EQ(sf.modes.size(), 2u);  // timed and event
-  const fs::SimulationConfig& c = sf.config;
+  const fsc::SimulationConfig& c = sf.config;
   EXPECT_EQ(c.controller.gait.period_s, 0.8);  // slow, long period
   EXPECT_EQ(c.controller.gait.duty, 0.5);
   EXPECT_EQ(c.controller.gait.offsets, (fc::GaitParams::make(fc::GaitType::kTrot).offsets));
@@ -34,10 +34,10 @@ TEST(PaperScenario, TheFileLoadsAndIsTheSlowTrotInPlace) {
 }
 
 TEST(PaperScenario, MainJobAndObserverComparisonUseTheFile) {
-  const fs::ScenarioFile sf = fs::load_scenario_file(fs::paper_scenario_path());
+  const fsc::ScenarioFile sf = fsc::load_scenario_file(fsc::paper_scenario_path());
   for (const fc::ControlMode mode : {fc::ControlMode::kTimed, fc::ControlMode::kEventBased}) {
-    const fs::SimulationConfig want = sf.config_for(mode);
-    const fs::SimulationConfig got = fs::paper_scenario_config(mode);  // the main job's runs
+    const fsc::SimulationConfig want = sf.config_for(mode);
+    const fsc::SimulationConfig got = fsc::paper_scenario_config(mode);  // the main job's runs
     EXPECT_EQ(got.name, want.name);
     EXPECT_EQ(got.controller.mode, mode);
     EXPECT_EQ(got.controller.gait.period_s, want.controller.gait.period_s);
@@ -47,11 +47,11 @@ TEST(PaperScenario, MainJobAndObserverComparisonUseTheFile) {
     EXPECT_EQ(got.sensors.seed, want.sensors.seed);
   }
   // The comparison's base: the same file (timed), its own duration only when asked.
-  const fs::SimulationConfig base = fs::observer_comparison_base();
+  const fsc::SimulationConfig base = fsc::observer_comparison_base();
   EXPECT_EQ(base.controller.gait.period_s, sf.config.controller.gait.period_s);
   EXPECT_EQ(base.controller.gait.t0_s, sf.config.controller.gait.t0_s);
   EXPECT_EQ(base.duration, sf.config.duration);
   EXPECT_EQ(base.controller.mode, fc::ControlMode::kTimed);
   EXPECT_EQ(base.estimator.observer.cutoff_hz, sf.config.estimator.observer.cutoff_hz);
-  EXPECT_EQ(fs::observer_comparison_base(2.5).duration, 2.5);
+  EXPECT_EQ(fsc::observer_comparison_base(2.5).duration, 2.5);
 }

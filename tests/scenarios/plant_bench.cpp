@@ -31,7 +31,7 @@
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 namespace fm = footfall::model;
 
 namespace {
@@ -79,32 +79,32 @@ void put_stats(benchmark::State& state, const fm::IntegratorStats& st, long samp
   state.counters["err_test_fails"] = double(st.error_test_fails);
 }
 
-const fs::StandSummary& stand_reference() {
-  static const fs::StandSummary ref = [] {
-    fs::StandConfig cfg;
+const fsc::StandSummary& stand_reference() {
+  static const fsc::StandSummary ref = [] {
+    fsc::StandConfig cfg;
     cfg.duration = 10.0;
     cfg.record_q = true;
     cfg.integrator = tight();
-    return fs::run_stand(cfg, std::nullopt);
+    return fsc::run_stand(cfg, std::nullopt);
   }();
   return ref;
 }
 
 void BM_Stand10s(benchmark::State& state) {
-  fs::StandConfig cfg;
+  fsc::StandConfig cfg;
   cfg.duration = 10.0;
   cfg.record_q = true;
   cfg.integrator = under_test(cfg.integrator);
-  fs::StandSummary s;
+  fsc::StandSummary s;
   double cpu = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpu_seconds();
-    s = fs::run_stand(cfg, std::nullopt);
+    s = fsc::run_stand(cfg, std::nullopt);
     cpu = cpu_seconds() - c0;
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  const fs::StandSummary& ref = stand_reference();
+  const fsc::StandSummary& ref = stand_reference();
   double err_pos = 0, err_joint = 0;
   for (size_t k = 0; k < s.q_history.size() && k < ref.q_history.size(); ++k) {
     const Eigen::VectorXd d = s.q_history[k] - ref.q_history[k];
@@ -124,19 +124,19 @@ double trot_duration() {
   return env ? std::stod(env) : 20.0;
 }
 
-fs::SimulationConfig trot_config(bool moving) {
+fsc::SimulationConfig trot_config(bool moving) {
   std::string yaml = "name: trot\nduration: " + std::to_string(trot_duration()) + "\n";
   if (moving) yaml += "command: {v_forward: 0.5}\n";
-  return fs::parse_scenario(yaml, "plant_bench").config;
+  return fsc::parse_scenario(yaml, "plant_bench").config;
 }
 
-const fs::SimulationResult& trot_reference(bool moving) {
-  static fs::SimulationResult ref[2];
+const fsc::SimulationResult& trot_reference(bool moving) {
+  static fsc::SimulationResult ref[2];
   static bool done[2] = {false, false};
   if (!done[moving]) {
-    fs::SimulationConfig cfg = trot_config(moving);
+    fsc::SimulationConfig cfg = trot_config(moving);
     cfg.integrator = tight();
-    ref[moving] = fs::run_simulation(cfg);
+    ref[moving] = fsc::run_simulation(cfg);
     done[moving] = true;
   }
   return ref[moving];
@@ -144,13 +144,13 @@ const fs::SimulationResult& trot_reference(bool moving) {
 
 void BM_Trot(benchmark::State& state) {
   const bool moving = state.range(0) != 0;
-  fs::SimulationConfig cfg = trot_config(moving);
+  fsc::SimulationConfig cfg = trot_config(moving);
   cfg.integrator = under_test(cfg.integrator);
-  fs::SimulationResult r;
+  fsc::SimulationResult r;
   double cpu = 0;
   for (auto _ : state) {
     const double c0 = cpu_seconds();
-    r = fs::run_simulation(cfg);
+    r = fsc::run_simulation(cfg);
     cpu = cpu_seconds() - c0;
     state.SetIterationTime(r.wall_s);
   }
@@ -162,12 +162,12 @@ void BM_Trot(benchmark::State& state) {
     state.counters["max_trunk_pos_err_m"] = std::nan("");
     return;
   }
-  const fs::SimulationResult& ref = trot_reference(moving);
+  const fsc::SimulationResult& ref = trot_reference(moving);
   double err_pos = 0, err_rpy = 0, err_foot = 0;
   for (size_t k = 0; k < r.trace.size() && k < ref.trace.size(); ++k) {
     err_pos = std::max(err_pos, (r.trace[k].p_WB - ref.trace[k].p_WB).norm());
     err_rpy = std::max(err_rpy, (r.trace[k].rpy - ref.trace[k].rpy).cwiseAbs().maxCoeff());
-    for (int leg = 0; leg < fs::kNumLegs; ++leg)
+    for (int leg = 0; leg < fsc::kNumLegs; ++leg)
       err_foot = std::max(err_foot, std::abs(r.trace[k].legs[leg].p_z_true -
                                              ref.trace[k].legs[leg].p_z_true));
   }
@@ -175,14 +175,14 @@ void BM_Trot(benchmark::State& state) {
   state.counters["max_trunk_rpy_err_rad"] = err_rpy;
   state.counters["max_foot_z_err_m"] = err_foot;
   if (env_number("FOOTFALL_BENCH_FLOOR", 0) != 0) {
-    fs::SimulationConfig c2 = trot_config(moving);
+    fsc::SimulationConfig c2 = trot_config(moving);
     c2.integrator = tight();
     c2.integrator.rtol = c2.integrator.atol_q = c2.integrator.atol_u = 1e-9;
-    const fs::SimulationResult ref2 = fs::run_simulation(c2);
+    const fsc::SimulationResult ref2 = fsc::run_simulation(c2);
     double floor_pos = 0, floor_foot = 0;
     for (size_t k = 0; k < ref2.trace.size() && k < ref.trace.size(); ++k) {
       floor_pos = std::max(floor_pos, (ref2.trace[k].p_WB - ref.trace[k].p_WB).norm());
-      for (int leg = 0; leg < fs::kNumLegs; ++leg)
+      for (int leg = 0; leg < fsc::kNumLegs; ++leg)
         floor_foot = std::max(floor_foot, std::abs(ref2.trace[k].legs[leg].p_z_true -
                                                    ref.trace[k].legs[leg].p_z_true));
     }

@@ -12,20 +12,20 @@
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 namespace fsys = std::filesystem;
 
 namespace {
 
 std::string trace(footfall::control::ControlMode mode, const fsys::path& dir, const char* name) {
-  fs::SimulationConfig cfg;
+  fsc::SimulationConfig cfg;
   cfg.name = name;
   cfg.duration = 1.6;
   cfg.settle = 0.3;
   cfg.controller.mode = mode;
-  const fs::SimulationResult r = fs::run_simulation(cfg);
+  const fsc::SimulationResult r = fsc::run_simulation(cfg);
   const std::string path = (dir / (std::string(name) + ".csv")).string();
-  fs::write_trace_csv(r, path);
+  fsc::write_trace_csv(r, path);
   return path;
 }
 
@@ -39,34 +39,34 @@ bool is_png(const std::string& path) {
 }  // namespace
 
 TEST(Plots, MissingToolIsAClearError) {
-  fs::PlotOptions o;
+  fsc::PlotOptions o;
   o.tool = "/nonexistent/gnuplot";
-  EXPECT_FALSE(fs::plot_tool_available(o.tool));
+  EXPECT_FALSE(fsc::plot_tool_available(o.tool));
   try {
-    fs::render_plots("/nonexistent.csv", "/tmp", o);
+    fsc::render_plots("/nonexistent.csv", "/tmp", o);
     FAIL() << "no error";
-  } catch (const fs::PlotError& e) {
+  } catch (const fsc::PlotError& e) {
     EXPECT_NE(std::string(e.what()).find("gnuplot-nox"), std::string::npos) << e.what();
   }
 }
 
 TEST(Plots, RendersNonEmptyPngs) {
-  if (!fs::plot_tool_available()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  if (!fsc::plot_tool_available()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
   const fsys::path dir = fsys::temp_directory_path() / "footfall_plots_test";
   fsys::remove_all(dir);
   fsys::create_directories(dir);
   const std::string timed = trace(footfall::control::ControlMode::kTimed, dir, "timed");
   const std::string event = trace(footfall::control::ControlMode::kEventBased, dir, "event");
-  fs::PlotOptions o;
+  fsc::PlotOptions o;
   o.t_start = 0.4;
   o.fig7_span = 1.2;
-  const auto files = fs::render_plots(timed, (dir / "png").string(), o);
+  const auto files = fsc::render_plots(timed, (dir / "png").string(), o);
   ASSERT_GE(files.size(), 2u);
   EXPECT_EQ(fsys::path(files[0]).filename(), "fig3_force_swing.png");
   EXPECT_EQ(fsys::path(files[1]).filename(), "fig7_contact.png");
   for (const auto& f : files) EXPECT_TRUE(is_png(f)) << f;
   const std::string cmp =
-      fs::render_comparison_plot(timed, event, (dir / "png" / "timed_vs_event.png").string(), o);
+      fsc::render_comparison_plot(timed, event, (dir / "png" / "timed_vs_event.png").string(), o);
   EXPECT_TRUE(is_png(cmp));
   // Nothing but the PNGs in the output directory (no temporaries).
   for (const auto& e : fsys::directory_iterator(dir / "png"))
@@ -74,7 +74,7 @@ TEST(Plots, RendersNonEmptyPngs) {
   // A bad trace: an error, and no file for it.
   const std::string bad = (dir / "bad.csv").string();
   std::ofstream(bad) << "a,b\n1,2\n3,4\n";
-  EXPECT_THROW(fs::render_plots(bad, (dir / "bad").string(), o), fs::PlotError);
+  EXPECT_THROW(fsc::render_plots(bad, (dir / "bad").string(), o), fsc::PlotError);
   EXPECT_TRUE(!fsys::exists(dir / "bad") || fsys::is_empty(dir / "bad"));
   fsys::remove_all(dir);
 }

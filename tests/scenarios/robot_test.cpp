@@ -24,7 +24,7 @@
 #include "footfall/scenarios/stand.hpp"
 #include "footfall/scenarios/suite.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 namespace fm = footfall::model;
 
 namespace {
@@ -50,7 +50,7 @@ TEST(RobotDefaults, Cheetah3DerivesItsHandSetConstants) {
   // balance.hpp, stand.hpp): nominal (0, -0.8, 1.6) rad, body height 0.479 m, hips
   // (+-0.3, +-0.173) m, fall height 0.25 m, kp 300, kd 8, contact stiffness 1e5 N/m.
   const fm::RobotDescription robot = fm::load_quadruped(fm::embedded_cheetah3_urdf());
-  const fs::RobotDefaults d = fs::derive_robot_defaults(robot);
+  const fsc::RobotDefaults d = fsc::derive_robot_defaults(robot);
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_EQ(d.knee_sign[leg], 1);
     // stance fraction 0.7 vs the constants' 0.6967 (0.687 m legs at 0.8 rad): 5 mrad.
@@ -74,7 +74,7 @@ TEST(RobotDefaults, NominalStanceAgreesWithSimbodyAndLimits) {
   // knee sign is the limits' larger side (ANYbotics-style: front negative, hind positive).
   for (const std::string& f : kRobots) {
     const fm::RobotDescription robot = fm::load_quadruped(urdf(f));
-    const fs::RobotDefaults d = fs::derive_robot_defaults(robot);
+    const fsc::RobotDefaults d = fsc::derive_robot_defaults(robot);
     const fm::RobotModel model(robot);
     const Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
                                            with_extra(robot, d.nominal_joints));
@@ -112,10 +112,10 @@ TEST(RobotDefaults, EveryTestRobotStands) {
   // Normal force within 1 % of m g at the end, trunk drift over the second half under 5 mm
   // (measured 0.2 % / 2 mm at most), and the stand's own pass/fail says so.
   for (const std::string& f : kRobots) {
-    fs::StandConfig cfg;
+    fsc::StandConfig cfg;
     cfg.urdf = urdf(f);
     cfg.duration = 3.0;
-    const fs::StandSummary s = fs::run_stand(cfg, std::nullopt);
+    const fsc::StandSummary s = fsc::run_stand(cfg, std::nullopt);
     EXPECT_TRUE(s.failure.empty()) << f << ": " << s.failure;
     EXPECT_LT(std::abs(s.force_error), 0.01) << f;
     EXPECT_LT(std::hypot(s.height_drift, s.horizontal_drift), 5e-3) << f;
@@ -129,7 +129,7 @@ TEST(RobotDefaults, EveryTestRobotTrots) {
   for (const std::string& f : kRobots) {
     const std::string text = "name: t\nduration: 4\nsettle: 1\nrobot:\n  urdf: " + urdf(f) +
                              "\ncommand:\n  v_forward: 0.5\n";
-    const fs::SimulationResult r = fs::run_simulation(fs::parse_scenario(text, "mem.yaml").config);
+    const fsc::SimulationResult r = fsc::run_simulation(fsc::parse_scenario(text, "mem.yaml").config);
     EXPECT_TRUE(r.complete) << f << ": " << r.stop_reason;
     EXPECT_FALSE(r.locomotion.fell) << f;
     EXPECT_NEAR(r.locomotion.mean_vx, 0.5, 0.1) << f;
@@ -148,11 +148,11 @@ TEST(RobotDefaults, ArmHoldAgreesWithSimbody) {
   // trunk level: I_j = kd^2 / (4 kp) (zeta = 1) is the joint's diagonal entry of M (the
   // subtree rigid about its axis), tau_ff its generalized gravity force.
   const fm::RobotDescription robot = fm::load_quadruped(urdf("arm_on_trunk_14kg.urdf"));
-  const fs::ExtraJointSettings nominal{{0.2, 0.6, -0.9, 0.1, 0.3, -0.2}, {}, {}};
-  const footfall::control::JointHoldParams h = fs::extra_joint_hold(robot, nominal);
+  const fsc::ExtraJointSettings nominal{{0.2, 0.6, -0.9, 0.1, 0.3, -0.2}, {}, {}};
+  const footfall::control::JointHoldParams h = fsc::extra_joint_hold(robot, nominal);
   ASSERT_EQ(h.size(), 6);
   const fm::RobotModel model(robot);
-  const fs::RobotDefaults d = fs::derive_robot_defaults(robot);
+  const fsc::RobotDefaults d = fsc::derive_robot_defaults(robot);
   Eigen::VectorXd all(18);
   all << Eigen::VectorXd(d.nominal_joints),
       Eigen::Map<const Eigen::VectorXd>(nominal.nominal.data(), 6);
@@ -173,22 +173,22 @@ TEST(RobotDefaults, ArmHoldAgreesWithSimbody) {
   // bandwidth rule (omega^2 I).
   EXPECT_GT(h.kp[1], std::pow(2 * M_PI * 5, 2) * I_eff[1] * 1.5);
   // Scenario keys override: one value for all, or one per joint; a wrong count names the key.
-  const fs::SimulationConfig c =
-      fs::parse_scenario("name: t\nrobot:\n  urdf: " + urdf("arm_on_trunk_14kg.urdf") +
+  const fsc::SimulationConfig c =
+      fsc::parse_scenario("name: t\nrobot:\n  urdf: " + urdf("arm_on_trunk_14kg.urdf") +
                              "\n  extra_joints:\n    kp: 50\n    kd: [1, 2, 3, 4, 5, 6]\n",
                          "mem.yaml")
           .config;
-  const footfall::control::JointHoldParams o = fs::extra_joint_hold(robot, c.extra_joints);
+  const footfall::control::JointHoldParams o = fsc::extra_joint_hold(robot, c.extra_joints);
   for (int k = 0; k < 6; ++k) {
     EXPECT_EQ(o.kp[k], 50.0);
     EXPECT_EQ(o.kd[k], k + 1.0);
   }
   try {
-    (void)fs::parse_scenario("name: t\nrobot:\n  urdf: " + urdf("arm_on_trunk_14kg.urdf") +
+    (void)fsc::parse_scenario("name: t\nrobot:\n  urdf: " + urdf("arm_on_trunk_14kg.urdf") +
                                  "\n  extra_joints:\n    nominal: [0, 0]\n",
                              "mem.yaml");
     ADD_FAILURE() << "two angles for six joints were accepted";
-  } catch (const fs::ScenarioError& e) {
+  } catch (const fsc::ScenarioError& e) {
     EXPECT_EQ(e.key(), "robot.extra_joints.nominal");
     EXPECT_NE(std::string(e.what()).find(
                   "expected 1 value or 6 (one per extra joint, arm_joint1 first), got 2"),
@@ -201,18 +201,18 @@ TEST(RobotDefaults, CliLegMapEqualsScenarioLegMap) {
   // footfall trot --urdf ... --legs ... and the scenario file with robot.legs: the same run,
   // bit for bit.
   const std::string file = std::string(FOOTFALL_SOURCE_DIR) + "/tests/scenarios/data/robot_anybotics_legs.yaml";
-  const fs::SimulationConfig from_file = fs::load_scenario_file(file).config;
-  const fs::SimulationConfig from_cli =
-      fs::cli_scenario("trot", {{"--urdf", urdf("anybotics_style_80kg.urdf")},
+  const fsc::SimulationConfig from_file = fsc::load_scenario_file(file).config;
+  const fsc::SimulationConfig from_cli =
+      fsc::cli_scenario("trot", {{"--urdf", urdf("anybotics_style_80kg.urdf")},
                                 {"--legs", "FR=RF_FOOT,FL=LF_FOOT,RR=RH_FOOT,RL=LH_FOOT"},
                                 {"--duration", "1"},
                                 {"--settle", "0.5"},
                                 {"--v", "0.5"}})
           .config;
-  const fs::SimulationResult a = fs::run_simulation(from_file);
-  const fs::SimulationResult b = fs::run_simulation(from_cli);
+  const fsc::SimulationResult a = fsc::run_simulation(from_file);
+  const fsc::SimulationResult b = fsc::run_simulation(from_cli);
   std::string where;
-  EXPECT_TRUE(fs::traces_identical(a, b, &where)) << where;
+  EXPECT_TRUE(fsc::traces_identical(a, b, &where)) << where;
   EXPECT_EQ(a.robot_json, b.robot_json);
   EXPECT_NE(a.robot_json.find("\"naming\": \"explicit\""), std::string::npos);
   // The derived stance is within the limits and the trot keeps it so.
@@ -227,56 +227,56 @@ TEST(RobotDefaults, RunLegsOverrideEqualsScenarioLegMap) {
   const std::string no_legs = "name: trot\nduration: 1.0\nsettle: 0.5\n"
                               "robot:\n  urdf: ../../model/urdf/anybotics_style_80kg.urdf\n"
                               "command:\n  v_forward: 0.5\n";
-  const fs::ScenarioFile with = fs::load_scenario_file(file);
-  const fs::ScenarioFile set = fs::parse_scenario(
+  const fsc::ScenarioFile with = fsc::load_scenario_file(file);
+  const fsc::ScenarioFile set = fsc::parse_scenario(
       no_legs, file, dir,
-      {{"robot.legs", fs::legs_option_yaml("--legs", "FR=RF_FOOT,FL=LF_FOOT,RR=RH_FOOT,RL=LH_FOOT")}});
-  const fs::SimulationResult a = fs::run_simulation(with.config);
-  const fs::SimulationResult b = fs::run_simulation(set.config);
+      {{"robot.legs", fsc::legs_option_yaml("--legs", "FR=RF_FOOT,FL=LF_FOOT,RR=RH_FOOT,RL=LH_FOOT")}});
+  const fsc::SimulationResult a = fsc::run_simulation(with.config);
+  const fsc::SimulationResult b = fsc::run_simulation(set.config);
   std::string where;
-  EXPECT_TRUE(fs::traces_identical(a, b, &where)) << where;
+  EXPECT_TRUE(fsc::traces_identical(a, b, &where)) << where;
   EXPECT_EQ(a.robot_json, b.robot_json);
   // A bad override is refused naming its key.
   try {
-    (void)fs::parse_scenario(no_legs, file, dir, {{"estimator.cutoff_hz", "-3"}});
+    (void)fsc::parse_scenario(no_legs, file, dir, {{"estimator.cutoff_hz", "-3"}});
     ADD_FAILURE() << "a negative cutoff was accepted";
-  } catch (const fs::ScenarioError& e) {
+  } catch (const fsc::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("estimator.cutoff_hz"), std::string::npos) << e.what();
   }
 }
 
 TEST(RobotDefaults, LegsOptionIsChecked) {
-  EXPECT_EQ(fs::legs_option_yaml("--legs", "RL=b,FR=a:j1:j2:j3"),
+  EXPECT_EQ(fsc::legs_option_yaml("--legs", "RL=b,FR=a:j1:j2:j3"),
             "{FR: {foot: a, joints: [j1, j2, j3]}, RL: {foot: b}}");
   for (const char* bad : {"", "XX=a", "FR", "FR=a,FR=b", "FR=a:b", "FR="}) {
-    EXPECT_THROW(fs::legs_option_yaml("--legs", bad), fs::UsageError) << bad;
+    EXPECT_THROW(fsc::legs_option_yaml("--legs", bad), fsc::UsageError) << bad;
   }
   try {
-    (void)fs::cli_scenario("trot", {{"--legs", "FR=no_such_link"}});
+    (void)fsc::cli_scenario("trot", {{"--legs", "FR=no_such_link"}});
     ADD_FAILURE();
-  } catch (const fs::UsageError& e) {
+  } catch (const fsc::UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("--legs (robot.legs)"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("no_such_link"), std::string::npos) << e.what();
   }
 }
 
 TEST(RobotDefaults, ARobotThatFallsFailsStandAndRun) {
-  fs::StandConfig cfg;
+  fsc::StandConfig cfg;
   cfg.urdf = urdf("weak_knees_falls.urdf");
   cfg.duration = 1.0;
-  const fs::StandSummary s = fs::run_stand(cfg, std::nullopt);
+  const fsc::StandSummary s = fsc::run_stand(cfg, std::nullopt);
   EXPECT_EQ(s.failure.rfind("the robot fell", 0), 0u) << s.failure;
   // The collapsing knees pass their limits (the PD stand; the trot below falls by height
   // first, its stance legs damped): reported, naming a knee.
   EXPECT_GT(s.limit_samples, 0);
   EXPECT_NE(s.first_limit_joint.find("_calf_joint"), std::string::npos) << s.first_limit_joint;
-  const fs::ScenarioFile sf = fs::load_scenario_file(
+  const fsc::ScenarioFile sf = fsc::load_scenario_file(
       std::string(FOOTFALL_SOURCE_DIR) + "/tests/scenarios/data/robot_weak_knees_trot.yaml");
-  const fs::SimulationResult r = fs::run_simulation(sf.config);
+  const fsc::SimulationResult r = fsc::run_simulation(sf.config);
   EXPECT_TRUE(r.locomotion.fell);
   // The run's JSON reports its joint-limit excursions (none before this fall).
   EXPECT_NE(r.robot_json.find("\"joint_limits\": {\"samples\": "), std::string::npos);
-  const auto checks = fs::check_expectations(sf.expectations_for(sf.modes.front()), r);
+  const auto checks = fsc::check_expectations(sf.expectations_for(sf.modes.front()), r);
   ASSERT_FALSE(checks.empty());
   EXPECT_EQ(checks.back().bound.metric, "falls");
   EXPECT_FALSE(checks.back().passed);
@@ -285,15 +285,15 @@ TEST(RobotDefaults, ARobotThatFallsFailsStandAndRun) {
 TEST(RobotDefaults, ScenarioKeysOverrideDerivedValues) {
   // Derived first, then the file's keys: each given key wins, the others keep the derivation.
   const std::string base = "name: t\nduration: 1\nsettle: 0.5\nrobot:\n  urdf: " + urdf("odri_style_3kg.urdf");
-  const fs::SimulationConfig derived = fs::parse_scenario(base + "\n", "mem.yaml").config;
-  const fs::RobotDefaults d =
-      fs::derive_robot_defaults(fm::load_quadruped(urdf("odri_style_3kg.urdf")));
+  const fsc::SimulationConfig derived = fsc::parse_scenario(base + "\n", "mem.yaml").config;
+  const fsc::RobotDefaults d =
+      fsc::derive_robot_defaults(fm::load_quadruped(urdf("odri_style_3kg.urdf")));
   EXPECT_EQ(derived.controller.balance.mass, d.total_mass);
   EXPECT_EQ(derived.contact.stiffness, d.contact_stiffness);
   EXPECT_EQ(derived.command.body_height, d.body_height);
   EXPECT_EQ(derived.fall_height, d.fall_height);
   EXPECT_TRUE(derived.nominal_joints == d.nominal_joints);
-  const fs::SimulationConfig over = fs::parse_scenario(
+  const fsc::SimulationConfig over = fsc::parse_scenario(
       base + "\n  nominal_joints: [0, -0.7, 1.4]\nfall_height: 0.1\ncontact:\n  stiffness: 12345\n"
              "command:\n  body_height: 0.2\ncontroller:\n  balance:\n    mass: 3.5\n",
       "mem.yaml").config;
@@ -305,7 +305,7 @@ TEST(RobotDefaults, ScenarioKeysOverrideDerivedValues) {
   EXPECT_EQ(over.nominal_joints[11], 1.4);
   EXPECT_EQ(over.controller.balance.inertia_B, d.inertia_B);  // not given: derived
   // The embedded Cheetah 3 keeps its hand-set values (the paper scenario is unchanged).
-  const fs::SimulationConfig c3 = fs::parse_scenario("name: t\n", "mem.yaml").config;
+  const fsc::SimulationConfig c3 = fsc::parse_scenario("name: t\n", "mem.yaml").config;
   EXPECT_EQ(c3.controller.balance.mass, 45.07);
   EXPECT_EQ(c3.contact.stiffness, 1e5);
   EXPECT_EQ(c3.command.body_height, 0.479);
@@ -330,13 +330,13 @@ TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
   std::ofstream(welded) << welded_text;
   ASSERT_TRUE(fm::load_quadruped(welded).extra_joints.empty());
   auto trot = [](const std::string& file) {
-    return fs::run_simulation(
-        fs::parse_scenario("name: t\nduration: 4\nsettle: 1\nrobot:\n  urdf: " + file +
+    return fsc::run_simulation(
+        fsc::parse_scenario("name: t\nduration: 4\nsettle: 1\nrobot:\n  urdf: " + file +
                                "\ncommand:\n  v_forward: 0.5\n",
                            "mem.yaml")
             .config);
   };
-  const fs::SimulationResult a = trot(arm), w = trot(welded);
+  const fsc::SimulationResult a = trot(arm), w = trot(welded);
   std::filesystem::remove(welded);
   ASSERT_TRUE(a.complete && w.complete);
   EXPECT_FALSE(a.locomotion.fell);
@@ -345,10 +345,10 @@ TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
   EXPECT_LT(std::abs(a.force.swing_settled[c] - w.force.swing_settled[c]), 0.1);
   // The FMU's 12 joint inputs cannot carry the arm: refused, naming the reason.
   try {
-    (void)fs::parse_scenario("name: t\nrobot:\n  urdf: " + arm + "\nestimator:\n  backend: fmi2\n",
+    (void)fsc::parse_scenario("name: t\nrobot:\n  urdf: " + arm + "\nestimator:\n  backend: fmi2\n",
                              "mem.yaml");
     ADD_FAILURE() << "the FMU backend was accepted for a robot with an arm";
-  } catch (const fs::ScenarioError& e) {
+  } catch (const fsc::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("12 joint inputs"), std::string::npos) << e.what();
   }
 }
@@ -356,21 +356,21 @@ TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
 TEST(RobotDefaults, StandSetEqualsItsOptionAndKeys) {
   // footfall stand --set KEY=VALUE: the same StandConfig as the option for that key, and the
   // key acts as in a scenario file (the arm's kp reaches the hold).
-  const fs::StandConfig by_option =
-      fs::cli_stand_config({{"--contact-stiffness", "54321"}, {"--duration", "0.2"}});
-  const fs::StandConfig by_set =
-      fs::cli_stand_config({{"--duration", "0.2"}}, {{"contact.stiffness", "54321"}});
+  const fsc::StandConfig by_option =
+      fsc::cli_stand_config({{"--contact-stiffness", "54321"}, {"--duration", "0.2"}});
+  const fsc::StandConfig by_set =
+      fsc::cli_stand_config({{"--duration", "0.2"}}, {{"contact.stiffness", "54321"}});
   EXPECT_EQ(by_set.contact.stiffness, 54321);
   EXPECT_TRUE(by_set.contact_stiffness_given);
-  const fs::StandSummary a = fs::run_stand(by_option, std::nullopt),
-                         b = fs::run_stand(by_set, std::nullopt);
+  const fsc::StandSummary a = fsc::run_stand(by_option, std::nullopt),
+                         b = fsc::run_stand(by_set, std::nullopt);
   EXPECT_EQ(a.contact_stiffness, 54321);
   EXPECT_EQ(a.final_normal_force, b.final_normal_force);  // the same run, bit for bit
   EXPECT_EQ(a.stats.steps, b.stats.steps);
-  const fs::StandConfig arm = fs::cli_stand_config(
+  const fsc::StandConfig arm = fsc::cli_stand_config(
       {{"--urdf", urdf("arm_on_trunk_14kg.urdf")}, {"--duration", "0.2"}},
       {{"robot.extra_joints.kp", "40"}, {"robot.extra_joints.nominal", "[0, 0.5, -1, 0, 0.5, 0]"}});
-  const fs::StandSummary s = fs::run_stand(arm, std::nullopt);
+  const fsc::StandSummary s = fsc::run_stand(arm, std::nullopt);
   ASSERT_EQ(s.extra_hold.size(), 6);
   EXPECT_EQ(s.extra_hold.kp[3], 40.0);
   EXPECT_EQ(s.extra_hold.q_nominal[1], 0.5);
@@ -381,9 +381,9 @@ TEST(RobotDefaults, StandSetEqualsItsOptionAndKeys) {
            {"contact.stiffness", "-5", "--set contact.stiffness: must be in"},
            {"estimator.cutoff_hz", "30", "--set estimator.cutoff_hz: not a key the stand uses"}}) {
     try {
-      (void)fs::cli_stand_config({}, {{key, value}});
+      (void)fsc::cli_stand_config({}, {{key, value}});
       ADD_FAILURE() << key << " accepted";
-    } catch (const fs::UsageError& e) {
+    } catch (const fsc::UsageError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   }

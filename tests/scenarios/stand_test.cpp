@@ -8,7 +8,7 @@
 
 #include "footfall/scenarios/stand.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 
 namespace {
 std::string slurp(const std::filesystem::path& p) {
@@ -20,9 +20,9 @@ std::string slurp(const std::filesystem::path& p) {
 }  // namespace
 
 TEST(Stand, SettlesCarriesWeightAndDoesNotDrift) {
-  fs::StandConfig cfg;
+  fsc::StandConfig cfg;
   cfg.duration = 5.0;
-  const fs::StandSummary s = fs::run_stand(cfg, std::nullopt);
+  const fsc::StandSummary s = fsc::run_stand(cfg, std::nullopt);
   const double mg = s.total_mass * 9.81;
   // Quasi-static at the end: the feet carry the weight to 1 % (measured 0.2 %).
   EXPECT_NEAR(s.final_normal_force, mg, 0.01 * mg);
@@ -38,26 +38,26 @@ TEST(Stand, SettlesCarriesWeightAndDoesNotDrift) {
 TEST(Stand, TwoRunsGiveByteIdenticalTraces) {
   const auto dir = std::filesystem::temp_directory_path() / "footfall_stand_determinism";
   std::filesystem::create_directories(dir);
-  fs::StandConfig cfg;
+  fsc::StandConfig cfg;
   cfg.duration = 0.5;
-  fs::run_stand(cfg, (dir / "a.csv").string());
-  fs::run_stand(cfg, (dir / "b.csv").string());
+  fsc::run_stand(cfg, (dir / "a.csv").string());
+  fsc::run_stand(cfg, (dir / "b.csv").string());
   const std::string a = slurp(dir / "a.csv"), b = slurp(dir / "b.csv");
   EXPECT_GT(a.size(), 100000u);
   EXPECT_TRUE(a == b) << "traces differ";
   // The comparison can fail: a finer encoder changes the PD torques and so the trace. (The
   // sensor seed would not: the stand PD reads only encoders, which are noise-free.)
   cfg.sensors.encoder_counts_per_motor_rev = 8192;
-  fs::run_stand(cfg, (dir / "c.csv").string());
+  fsc::run_stand(cfg, (dir / "c.csv").string());
   EXPECT_FALSE(a == slurp(dir / "c.csv"));
   std::filesystem::remove_all(dir);
 }
 
 TEST(Stand, TraceHasUnitsAndOneRowPerSample) {
   const auto path = std::filesystem::temp_directory_path() / "footfall_stand_trace.csv";
-  fs::StandConfig cfg;
+  fsc::StandConfig cfg;
   cfg.duration = 0.1;
-  fs::run_stand(cfg, path.string());
+  fsc::run_stand(cfg, path.string());
   std::ifstream in(path);
   std::string header;
   std::getline(in, header);
@@ -81,10 +81,10 @@ TEST(Stand, FailedRunLeavesNoPartialTrace) {
   const auto dir = std::filesystem::temp_directory_path() / "footfall_stand_nothing";
   std::filesystem::create_directories(dir);
   { std::ofstream(dir / "t.csv") << "old\n"; }
-  fs::StandConfig cfg;
+  fsc::StandConfig cfg;
   cfg.duration = 0.2;
   cfg.integrator.max_steps = 1;
-  EXPECT_THROW(fs::run_stand(cfg, (dir / "t.csv").string()), std::runtime_error);
+  EXPECT_THROW(fsc::run_stand(cfg, (dir / "t.csv").string()), std::runtime_error);
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1);

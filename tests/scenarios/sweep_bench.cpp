@@ -19,7 +19,7 @@
 
 #include "footfall/scenarios/sweep.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 namespace sfs = std::filesystem;
 
 namespace {
@@ -60,17 +60,17 @@ int main(int argc, char** argv) {
   std::ofstream(file) << "name: bench\nbase: " << FOOTFALL_SOURCE_DIR
                       << "/scenarios/suite/paper_flat_trot.yaml\nmodes: [timed]\nset:\n  duration: 4\n"
                       << "grid:\n  seed: range(0, " << runs << ")\n";
-  const fs::Sweep sw = fs::load_sweep(file);
+  const fsc::Sweep sw = fsc::load_sweep(file);
   std::ostringstream sink;
   double rate1 = 0;
   std::printf("local throughput: %d runs of the 4 s paper trot (timed), 2-core machine\n", runs);
   for (int jobs : {1, 2}) {
-    fs::SweepOptions o;
+    fsc::SweepOptions o;
     o.out_dir = (tmp / ("j" + std::to_string(jobs))).string();
     o.jobs = jobs;
     o.progress = false;
     const auto t0 = std::chrono::steady_clock::now();
-    const fs::SweepReport r = fs::run_sweep(sw, o, sink, sink);
+    const fsc::SweepReport r = fsc::run_sweep(sw, o, sink, sink);
     const double s = seconds_since(t0);
     const double rate = 60.0 * r.ran / s;
     if (jobs == 1) rate1 = rate;
@@ -102,11 +102,11 @@ int main(int argc, char** argv) {
     }
     m << "\n]}\n";
     m.close();
-    fs::MergeOptions mo;
+    fsc::MergeOptions mo;
     mo.dir = dir.string();
     mo.plots = false;
     const auto t0 = std::chrono::steady_clock::now();
-    const fs::MergeReport r = fs::merge_sweep(mo, sink, sink);
+    const fsc::MergeReport r = fsc::merge_sweep(mo, sink, sink);
     const double s = seconds_since(t0);
     std::printf("  N = %6d: merged %d in %.2f s = %.0f us per result (exit %d)\n", n, r.merged, s,
                 1e6 * s / n, r.exit_code);

@@ -16,7 +16,7 @@
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/sweep.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 namespace sfs = std::filesystem;
 
 namespace {
@@ -55,8 +55,8 @@ std::string sweep_text(const std::string& axes) {
 
 std::string error_of(const std::string& path) {
   try {
-    (void)fs::load_sweep(path);
-  } catch (const fs::ScenarioError& e) {
+    (void)fsc::load_sweep(path);
+  } catch (const fsc::ScenarioError& e) {
     return e.what();
   }
   return "";
@@ -67,15 +67,15 @@ std::string error_of(const std::string& path) {
 TEST(Sweep, StudentTQuantileMatchesClosedFormsAndTables) {
   // nu = 1 (Cauchy): t_p = tan(pi (p - 1/2)); nu = 2: t_p = (2p - 1) / sqrt(2 p (1 - p)).
   for (double p : {0.6, 0.9, 0.975, 0.995}) {
-    EXPECT_NEAR(fs::student_t_quantile(p, 1), std::tan(M_PI * (p - 0.5)), 1e-9 * std::tan(M_PI * (p - 0.5)));
-    EXPECT_NEAR(fs::student_t_quantile(p, 2), (2 * p - 1) / std::sqrt(2 * p * (1 - p)), 1e-10);
+    EXPECT_NEAR(fsc::student_t_quantile(p, 1), std::tan(M_PI * (p - 0.5)), 1e-9 * std::tan(M_PI * (p - 0.5)));
+    EXPECT_NEAR(fsc::student_t_quantile(p, 2), (2 * p - 1) / std::sqrt(2 * p * (1 - p)), 1e-10);
   }
   // Published two-sided 95 % values (e.g. NIST/SEMATECH handbook table), 4 decimals.
-  EXPECT_NEAR(fs::student_t_quantile(0.975, 10), 2.2281, 5e-5);
-  EXPECT_NEAR(fs::student_t_quantile(0.975, 30), 2.0423, 5e-5);
-  EXPECT_NEAR(fs::student_t_quantile(0.95, 5), 2.0150, 5e-5);
-  EXPECT_NEAR(fs::student_t_quantile(0.975, 1e7), 1.959964, 1e-5);  // the normal quantile
-  EXPECT_DOUBLE_EQ(fs::student_t_quantile(0.025, 10), -fs::student_t_quantile(0.975, 10));
+  EXPECT_NEAR(fsc::student_t_quantile(0.975, 10), 2.2281, 5e-5);
+  EXPECT_NEAR(fsc::student_t_quantile(0.975, 30), 2.0423, 5e-5);
+  EXPECT_NEAR(fsc::student_t_quantile(0.95, 5), 2.0150, 5e-5);
+  EXPECT_NEAR(fsc::student_t_quantile(0.975, 1e7), 1.959964, 1e-5);  // the normal quantile
+  EXPECT_DOUBLE_EQ(fsc::student_t_quantile(0.025, 10), -fsc::student_t_quantile(0.975, 10));
 }
 
 TEST(Sweep, BadFilesNameTheKeyAndLine) {
@@ -100,7 +100,7 @@ TEST(Sweep, BadFilesNameTheKeyAndLine) {
 
 TEST(Sweep, GridOrderAndReproducibleRandomDesign) {
   TempDir d("expand");
-  const fs::Sweep g = fs::load_sweep(d.file("g.yaml", sweep_text("grid:\n  seed: range(0, 3)\n  estimator.cutoff_hz: [10, 15]\n")));
+  const fsc::Sweep g = fsc::load_sweep(d.file("g.yaml", sweep_text("grid:\n  seed: range(0, 3)\n  estimator.cutoff_hz: [10, 15]\n")));
   ASSERT_EQ(g.runs.size(), 6u);
   EXPECT_EQ(g.runs[1].axes[0].value, "0");  // the last axis varies fastest
   EXPECT_EQ(g.runs[1].axes[1].value, "15");
@@ -111,15 +111,15 @@ TEST(Sweep, GridOrderAndReproducibleRandomDesign) {
   EXPECT_NE(g.runs[0].resolved_yaml.find("cutoff_hz: 10"), std::string::npos) << g.runs[0].resolved_yaml;
   EXPECT_EQ(g.runs[0].resolved_yaml.find("expect"), std::string::npos);
   // The same file again: the same ids (ids are over content, not paths or time).
-  EXPECT_EQ(fs::load_sweep(d.file("g2.yaml", sweep_text("grid:\n  seed: range(0, 3)\n  estimator.cutoff_hz: [10, 15]\n")))
+  EXPECT_EQ(fsc::load_sweep(d.file("g2.yaml", sweep_text("grid:\n  seed: range(0, 3)\n  estimator.cutoff_hz: [10, 15]\n")))
                 .runs[4]
                 .id,
             g.runs[4].id);
 
   const std::string rnd = "random:\n  samples: 50\n  seed: 7\n  axes:\n    estimator.cutoff_hz: {uniform: [10, 30]}\n"
                           "    seed: {integers: [0, 5]}\n    sensors.encoder_counts: {choice: [1024, 4096]}\n";
-  const fs::Sweep a = fs::load_sweep(d.file("r.yaml", sweep_text(rnd)));
-  const fs::Sweep b = fs::load_sweep(d.file("r2.yaml", sweep_text(rnd)));
+  const fsc::Sweep a = fsc::load_sweep(d.file("r.yaml", sweep_text(rnd)));
+  const fsc::Sweep b = fsc::load_sweep(d.file("r2.yaml", sweep_text(rnd)));
   ASSERT_EQ(a.runs.size(), 50u);
   std::set<std::string> seeds, counts;
   for (std::size_t i = 0; i < a.runs.size(); ++i) {
@@ -139,28 +139,28 @@ TEST(Sweep, GridOrderAndReproducibleRandomDesign) {
 TEST(Sweep, MergeIsIndependentOfShardsAndReportsMissingRuns) {
   TempDir d("merge");
   const std::string file = d.file("m.yaml", sweep_text("grid:\n  seed: range(0, 3)\n  estimator.cutoff_hz: [10, 15]\n"));
-  const fs::Sweep sw = fs::load_sweep(file);
+  const fsc::Sweep sw = fsc::load_sweep(file);
   std::ostringstream out, err;
-  fs::SweepOptions one;
+  fsc::SweepOptions one;
   one.out_dir = (d.path / "one").string();
   one.jobs = 2;
   one.progress = false;
-  ASSERT_EQ(fs::run_sweep(sw, one, out, err).exit_code, 0) << err.str();
+  ASSERT_EQ(fsc::run_sweep(sw, one, out, err).exit_code, 0) << err.str();
   for (int shard = 2; shard >= 0; --shard) {
-    fs::SweepOptions s = one;
+    fsc::SweepOptions s = one;
     s.out_dir = (d.path / "three").string();
     s.jobs = 1;
     s.shard = shard;
     s.shards = 3;
-    const fs::SweepReport r = fs::run_sweep(sw, s, out, err);
+    const fsc::SweepReport r = fsc::run_sweep(sw, s, out, err);
     ASSERT_EQ(r.exit_code, 0) << err.str();
     EXPECT_EQ(r.ran, 2);
   }
   for (const char* dir : {"one", "three"}) {
-    fs::MergeOptions m;
+    fsc::MergeOptions m;
     m.dir = (d.path / dir).string();
     m.plots = false;
-    const fs::MergeReport r = fs::merge_sweep(m, out, err);
+    const fsc::MergeReport r = fsc::merge_sweep(m, out, err);
     ASSERT_EQ(r.exit_code, 0) << err.str();
     EXPECT_EQ(r.merged, 6);
   }
@@ -177,11 +177,11 @@ TEST(Sweep, MergeIsIndependentOfShardsAndReportsMissingRuns) {
     j.replace(at, 16, "\"complete\": false");
     std::ofstream(d.path / "one" / "runs" / (bad + ".json")) << j;
   }
-  fs::MergeOptions m;
+  fsc::MergeOptions m;
   m.dir = (d.path / "one").string();
   m.plots = false;
   m.junit_path = (d.path / "junit.xml").string();
-  const fs::MergeReport r = fs::merge_sweep(m, out, err);
+  const fsc::MergeReport r = fsc::merge_sweep(m, out, err);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.missing_ids, std::vector<std::string>{gone});
   EXPECT_EQ(r.failed_ids, std::vector<std::string>{bad});
@@ -194,12 +194,12 @@ TEST(Sweep, MergeIsIndependentOfShardsAndReportsMissingRuns) {
     EXPECT_NE(x.find("<error message=\"the result is not complete\""), std::string::npos) << x;
   }
   m.junit_path.clear();
-  fs::SweepOptions again = one;
+  fsc::SweepOptions again = one;
   again.resume = true;
-  const fs::SweepReport rr = fs::run_sweep(sw, again, out, err);
+  const fsc::SweepReport rr = fsc::run_sweep(sw, again, out, err);
   EXPECT_EQ(rr.ran, 2);
   EXPECT_EQ(rr.resumed, 4);
-  EXPECT_EQ(fs::merge_sweep(m, out, err).exit_code, 0);
+  EXPECT_EQ(fsc::merge_sweep(m, out, err).exit_code, 0);
   EXPECT_EQ(slurp(d.path / "one" / "merged.csv"), slurp(d.path / "three" / "merged.csv"));
 
   // A result of another binary is refused, nothing written.
@@ -212,7 +212,7 @@ TEST(Sweep, MergeIsIndependentOfShardsAndReportsMissingRuns) {
   }
   sfs::remove(d.path / "one" / "merged.csv");
   std::ostringstream err2;
-  EXPECT_EQ(fs::merge_sweep(m, out, err2).exit_code, 2);
+  EXPECT_EQ(fsc::merge_sweep(m, out, err2).exit_code, 2);
   EXPECT_NE(err2.str().find("another footfall binary"), std::string::npos) << err2.str();
   EXPECT_FALSE(sfs::exists(d.path / "one" / "merged.csv"));
 }

@@ -14,13 +14,13 @@
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/tune.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 namespace fe = footfall::estimator;
 
 namespace {
 
-fs::SimulationConfig small_config() {
-  fs::SimulationConfig cfg;
+fsc::SimulationConfig small_config() {
+  fsc::SimulationConfig cfg;
   cfg.name = "tune_small";
   cfg.duration = 2.0;
   cfg.settle = 0.5;
@@ -31,9 +31,9 @@ fs::SimulationConfig small_config() {
 }
 
 struct Recorded {
-  fs::SimulationConfig cfg = small_config();
-  fs::SimulationResult res = fs::run_simulation(cfg);
-  fs::TuneRun run = fs::make_tune_run(cfg, res);
+  fsc::SimulationConfig cfg = small_config();
+  fsc::SimulationResult res = fsc::run_simulation(cfg);
+  fsc::TuneRun run = fsc::make_tune_run(cfg, res);
 };
 
 const Recorded& recorded() {
@@ -41,7 +41,7 @@ const Recorded& recorded() {
   return r;
 }
 
-fs::TunedParams defaults(const fs::SimulationConfig& cfg) {
+fsc::TunedParams defaults(const fsc::SimulationConfig& cfg) {
   return {cfg.estimator.contact, cfg.estimator.hysteresis};
 }
 
@@ -52,15 +52,15 @@ TEST(Tune, CachedReplayReproducesInLoopEstimatorBitForBit) {
   ASSERT_FALSE(r.res.locomotion.fell);
   ASSERT_EQ(r.res.trace.size(), r.run.samples());
   ASSERT_GT(r.run.samples(), 1500u);
-  const fs::ContactReplay rep = fs::replay_contact(r.run, defaults(r.cfg));
+  const fsc::ContactReplay rep = fsc::replay_contact(r.run, defaults(r.cfg));
   for (size_t k = 0; k < r.run.samples(); ++k)
-    for (int l = 0; l < fs::kNumLegs; ++l) {
+    for (int l = 0; l < fsc::kNumLegs; ++l) {
       ASSERT_EQ(rep.p_contact[k][l], r.res.trace[k].legs[l].p_contact) << "k " << k << " leg " << l;
       ASSERT_EQ(rep.s_hat[k][l], r.res.trace[k].legs[l].s_hat) << "k " << k << " leg " << l;
       ASSERT_EQ(r.run.s_true[k][l], r.res.trace[k].legs[l].s);
     }
   // The metrics of the cached evaluation are the in-loop run's.
-  const fs::ContactEvaluation e = fs::evaluate_contact({r.run}, defaults(r.cfg));
+  const fsc::ContactEvaluation e = fsc::evaluate_contact({r.run}, defaults(r.cfg));
   EXPECT_EQ(e.detection.accuracy, r.res.detection.accuracy);
   EXPECT_EQ(e.detection.samples, r.res.detection.samples);
   EXPECT_EQ(e.detection.touchdown_delay.mean_s, r.res.detection.touchdown_delay.mean_s);
@@ -68,13 +68,13 @@ TEST(Tune, CachedReplayReproducesInLoopEstimatorBitForBit) {
 
 TEST(Tune, FullEstimatorReplayWithOtherParamsMatchesCachedEvaluation) {
   const Recorded& r = recorded();
-  fs::TunedParams p = defaults(r.cfg);
+  fsc::TunedParams p = defaults(r.cfg);
   p.contact.force.mu_fc_N = 25.0;
   p.contact.height.var_zg_m2 = 0.01;
   p.contact.fusion.var_w = 2.0;
   p.contact.phase.var_cbar1 = 0.01;
   p.hysteresis.on_level = 0.55;
-  const fs::ContactReplay rep = fs::replay_contact(r.run, p);
+  const fsc::ContactReplay rep = fsc::replay_contact(r.run, p);
 
   fe::EstimatorParams ep = r.cfg.estimator;
   ep.fsm.start_in_stance = true;
@@ -85,7 +85,7 @@ TEST(Tune, FullEstimatorReplayWithOtherParamsMatchesCachedEvaluation) {
   int differing_from_default = 0;
   for (size_t k = 0; k < r.run.samples(); ++k) {
     const fe::EstimatorOutput& out = est.update(k * r.cfg.dt, r.res.estimator_inputs[k]);
-    for (int l = 0; l < fs::kNumLegs; ++l) {
+    for (int l = 0; l < fsc::kNumLegs; ++l) {
       ASSERT_EQ(out.legs[l].p_contact, rep.p_contact[k][l]) << "k " << k << " leg " << l;
       ASSERT_EQ(out.legs[l].s_hat, rep.s_hat[k][l]) << "k " << k << " leg " << l;
       differing_from_default += out.legs[l].p_contact != r.res.trace[k].legs[l].p_contact;
@@ -96,40 +96,40 @@ TEST(Tune, FullEstimatorReplayWithOtherParamsMatchesCachedEvaluation) {
 
 TEST(Tune, LowersTheCostOnASmallCaseDeterministically) {
   const Recorded& r = recorded();
-  fs::TuneOptions o;
+  fsc::TuneOptions o;
   o.max_evals = 60;
-  const fs::TuneResult a = fs::tune_contact_models({r.run}, defaults(r.cfg), o);
+  const fsc::TuneResult a = fsc::tune_contact_models({r.run}, defaults(r.cfg), o);
   EXPECT_EQ(a.evaluations, 60);
   EXPECT_LT(a.after.cost, a.before.cost);
   EXPECT_EQ(a.cost_history.size(), 60u);
   EXPECT_EQ(a.cost_history.front(), a.before.cost);  // starts at the given parameters
   // The cost re-evaluated at the result is the reported one.
-  EXPECT_EQ(fs::evaluate_contact({r.run}, a.best, o).cost, a.after.cost);
-  const fs::TuneResult b = fs::tune_contact_models({r.run}, defaults(r.cfg), o);
+  EXPECT_EQ(fsc::evaluate_contact({r.run}, a.best, o).cost, a.after.cost);
+  const fsc::TuneResult b = fsc::tune_contact_models({r.run}, defaults(r.cfg), o);
   EXPECT_EQ(a.cost_history, b.cost_history);
   EXPECT_EQ(a.after.cost, b.after.cost);
   // Other algorithms and the hysteresis option also never end above the start.
-  for (fs::TuneAlgorithm alg : {fs::TuneAlgorithm::kBobyqa, fs::TuneAlgorithm::kNelderMead}) {
-    fs::TuneOptions q = o;
+  for (fsc::TuneAlgorithm alg : {fsc::TuneAlgorithm::kBobyqa, fsc::TuneAlgorithm::kNelderMead}) {
+    fsc::TuneOptions q = o;
     q.algorithm = alg;
     q.max_evals = 40;
     q.tune_hysteresis = true;
-    const fs::TuneResult c = fs::tune_contact_models({r.run}, defaults(r.cfg), q);
-    EXPECT_LE(c.after.cost, c.before.cost) << fs::tune_algorithm_name(alg);
+    const fsc::TuneResult c = fsc::tune_contact_models({r.run}, defaults(r.cfg), q);
+    EXPECT_LE(c.after.cost, c.before.cost) << fsc::tune_algorithm_name(alg);
   }
 }
 
 TEST(Tune, RejectsBadInput) {
-  EXPECT_THROW(fs::tune_contact_models({}, {}), std::invalid_argument);
-  fs::TuneOptions o;
+  EXPECT_THROW(fsc::tune_contact_models({}, {}), std::invalid_argument);
+  fsc::TuneOptions o;
   o.max_evals = 0;
-  EXPECT_THROW(fs::tune_contact_models({recorded().run}, {}, o), std::invalid_argument);
-  fs::SimulationConfig cfg;
-  EXPECT_THROW(fs::make_tune_run(cfg, fs::SimulationResult{}), std::invalid_argument);
+  EXPECT_THROW(fsc::tune_contact_models({recorded().run}, {}, o), std::invalid_argument);
+  fsc::SimulationConfig cfg;
+  EXPECT_THROW(fsc::make_tune_run(cfg, fsc::SimulationResult{}), std::invalid_argument);
 }
 
 TEST(Tune, ParameterFileRoundTrips) {
-  fs::TunedParams p;
+  fsc::TunedParams p;
   p.contact.phase.mu_c0 = 0.0123456789012345;
   p.contact.phase.var_cbar1 = 0.00321;
   p.contact.height.mu_zg_m = -0.0071;
@@ -138,8 +138,8 @@ TEST(Tune, ParameterFileRoundTrips) {
   p.hysteresis.on_level = 0.45;
   p.hysteresis.off_level = 0.45;
   const auto path = (std::filesystem::temp_directory_path() / "footfall_tune_params.yaml").string();
-  fs::write_tuned_params(p, path, {"test"});
-  const fs::TunedParams q = fs::read_tuned_params(path);
+  fsc::write_tuned_params(p, path, {"test"});
+  const fsc::TunedParams q = fsc::read_tuned_params(path);
   EXPECT_EQ(q.contact.phase.mu_c0, p.contact.phase.mu_c0);
   EXPECT_EQ(q.contact.phase.var_cbar1, p.contact.phase.var_cbar1);
   EXPECT_EQ(q.contact.height.mu_zg_m, p.contact.height.mu_zg_m);
@@ -155,12 +155,12 @@ TEST(Tune, ParameterFileRoundTrips) {
 // lower accuracy than the defaults (the paper's tuned covariances) on the held-out runs, which
 // the tuner never saw (the built-in small step and slope of scenarios/suite/).
 TEST(Tune, TunedSetBeatsTheDefaultOnHeldOutRuns) {
-  fs::TuneCommandOptions o;
+  fsc::TuneCommandOptions o;
   o.max_duration = 2.5;
   o.tune.max_evals = 60;
   o.closed_loop_check = false;
   o.jobs = 2;
-  const fs::TuneSetsResult r = fs::tune_sets(o);
+  const fsc::TuneSetsResult r = fsc::tune_sets(o);
   ASSERT_EQ(r.train_runs.size(), 3u);
   ASSERT_EQ(r.hold_runs.size(), 2u);
   EXPECT_LT(r.result.after.cost, r.result.before.cost);

@@ -1,7 +1,7 @@
 // Trunk state estimator: a linear Kalman filter over the trunk position and velocity, the
 // four foot positions and the accelerometer bias, driven by the IMU and corrected by leg
 // kinematics, each leg weighted by footfall's own contact estimate (the structure of the
-// Cheetah 3 state estimator, ../shared/notes/cheetah3.md, plus the bias states). Eigen only;
+// Cheetah 3 state estimator in MIT's public Cheetah-Software, plus the bias states). Eigen only;
 // no allocation in update().
 //
 // Frames and units. W: World, z up, gravity g_W = (0, 0, -g). B: the trunk body; its origin is

@@ -58,7 +58,7 @@ struct ContactParams {
   // assume, so the controller's friction cone stays conservative.
   double friction_coefficient = 0.8;
   // v_eps [m/s]. The friction's slope at zero slip, mu f_n / v_eps, is the plant's stiffest
-  // term (../shared/notes/simbody-sundials.md), so v_eps trades integrator speed against
+  // term (it sets the Newton matrix's largest entries), so v_eps trades integrator speed against
   // creep: a foot carrying a tangential load of a fraction u of mu f_n creeps at
   // v_eps u / sqrt(1 - u^2), e.g. 1 mm/s at u = 0.05 for 0.02 m/s; a 10 degree slope
   // (u = 0.22 at mu = 0.8) creeps at 4.5 mm/s. In the stand scenario (CVODE BDF, rtol 1e-3)
@@ -124,7 +124,7 @@ inline double contact_potential_energy(double penetration, const ContactParams& 
 // centre = body origin) on `terrain`, pushed only by gravity and this contact law through the
 // Simbody force element (model/src/sim_contact.hpp, the same one the robot uses), integrated by
 // Simbody's RungeKuttaMersonIntegrator in a TimeStepper (explicit: CPodesIntegrator is unusable
-// in this binary, see ../shared/notes/simbody-sundials.md). Lets tests check the element in a
+// in this binary: the link-order trap in model/CMakeLists.txt). Lets tests check the element in a
 // real multibody system without including Simbody, which only model/src/sim_*.cpp may do.
 struct BallRunConfig {
   double mass = 1.0;       // [kg], > 0

@@ -108,7 +108,7 @@ double joint_limit_energy(const JointLimit& limit, double q);  // integral of s 
 // constraint route, and the tests check the two against each other through the dynamics
 // residual, the momentum balance and energy conservation.
 
-// MIT's simulator actuator model (shared/notes/cheetah3.md), joint side, for a joint torque
+// MIT's simulator actuator model (public Cheetah-Software), joint side, for a joint torque
 // command tau_cmd [N m] at joint rate qd [rad/s] and gear ratio N:
 //   tau_m = tau_cmd / N, i = tau_m / (1.5 K_t), e = 2 K_t N qd (back-EMF),
 //   v = clip(i R + e, +-V_max), tau = N clip(1.5 K_t (v - e) / R, +-tau_m_max).

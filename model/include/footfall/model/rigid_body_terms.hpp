@@ -24,7 +24,8 @@
 //             COMs 2-6 mm off the axis) the rotor's own unbalance terms turning at N q: a
 //             measured mismatch (tests/model/rotor_test.cpp).
 //   kLumped   rotor mass properties welded to P, no spin.
-// Cross-checked against Simbody in tests/model/rigid_body_terms_test.cpp.
+// Cross-checked against Simbody in tests/model/dynamics_test.cpp (Dynamics.EstimatorTerms*,
+// Dynamics.EigenInverseDynamicsMatchesSimbody) and tests/model/rotor_test.cpp.
 #pragma once
 
 #include <Eigen/Core>

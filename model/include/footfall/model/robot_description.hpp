@@ -1,5 +1,5 @@
 // A robot read from URDF into plain data: bodies with mass properties, joints with frames and
-// axes, and (for a quadruped) the leg map. No Simbody here; multibody.hpp builds from this.
+// axes, and (for a quadruped) the leg map. No Simbody here; model/src/sim_multibody.hpp builds from this.
 //
 // Body order (= Simbody mobilized-body order = the q/u layout) is fixed and independent of
 // urdfdom's child ordering: root first, then a depth-first walk whose children are visited

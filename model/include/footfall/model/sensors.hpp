@@ -40,7 +40,8 @@ namespace footfall::model {
 // One value per joint, leg-major: FR, FL, RR, RL, each (abad, hip, knee); see legs.hpp.
 using SensorJointVector = Eigen::Matrix<double, kNumJoints, 1>;
 
-// Gear ratios per joint from shared/notes/cheetah3.md: ab/ad 7.667, hip 7.667, knee 8.846.
+// Gear ratios per joint from MIT's public Cheetah-Software (Cheetah 3 model builder): ab/ad
+// 7.667, hip 7.667, knee 8.846.
 SensorJointVector cheetah3_gear_ratios();
 
 struct SensorParams {

@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <!--
-  footfall: a Cheetah 3-like quadruped, written for this project from the published numbers
-  collected in shared/notes/cheetah3.md (MIT Cheetah-Software's Cheetah 3 model builder, the
-  Cheetah 3 papers, Bledt et al. ICRA 2018). Every number below says where it comes from.
+  footfall: a Cheetah 3-like quadruped, written for this project from published numbers
+  (MIT Cheetah-Software's Cheetah 3 model builder, the Cheetah 3 papers, Bledt et al. ICRA
+  2018). Every number below says where it comes from.
 
   Frames and names
   - Root link `trunk` is free-floating (no `world` link). Trunk frame: x forward, y left, z up,
