@@ -246,6 +246,25 @@ TEST_P(Misuse, BadUrdfParameter) {
   expect(inst_->set_string(&u, 1, &null_str, 1), kFmiError, "string value is NULL");
 }
 
+// A robot with joints outside the legs (the arm test robot) is refused at initialization: the
+// FMU's joint inputs are the legs' 12, so the arm's angles, rates and torques have no input.
+TEST_P(Misuse, RobotWithAnArmIsRefusedNamingTheJoint) {
+  const std::uint32_t u = vr("urdf");
+  const std::filesystem::path res(fmu_->resources_dir());
+  const std::filesystem::path copy = res / "arm.urdf";
+  std::filesystem::copy_file(
+      std::filesystem::path(FOOTFALL_SOURCE_DIR) / "tests/model/urdf/arm_on_trunk_14kg.urdf", copy,
+      std::filesystem::copy_options::overwrite_existing);
+  const char* name = "arm.urdf";
+  auto inst = std::make_unique<FmuInstance>(fmu_, "arm", log_.handler());
+  ASSERT_EQ(inst->set_string(&u, 1, &name, 1), kFmiOk);
+  ASSERT_EQ(inst->enter_initialization(0.0), kFmiOk);
+  EXPECT_EQ(inst->exit_initialization(), kFmiError);
+  EXPECT_TRUE(log_.contains("6 revolute joints outside the legs", kFmiError)) << log_.all();
+  EXPECT_TRUE(log_.contains("the FMU has 12 joint inputs", kFmiError)) << log_.all();
+  std::filesystem::remove(copy);
+}
+
 // The parsed robot is shared between instances only while the file's contents are the same:
 // every initialization reads the URDF again (a changed file is parsed again, a broken one
 // fails even after a good parse of the same name).
