@@ -56,7 +56,7 @@ void BalanceController::reset() {
 Eigen::Matrix<double, 6, 1> BalanceController::desired_wrench(const TrunkState& trunk,
                                                               const BalanceTarget& target) const {
   const auto& P = params_;
-  const Eigen::Matrix3d R_WB = trunk.R_WB.normalized().toRotationMatrix();
+  const Eigen::Matrix3d R_WB = trunk.quat_WB.normalized().toRotationMatrix();
   const Eigen::Vector3d p_WCom = trunk.p_WB + R_WB * P.p_BCom;
   const Eigen::Vector3d e_p = (target.p_WCom_des - p_WCom)
                                   .cwiseMax(-P.max_position_error)
@@ -65,7 +65,7 @@ Eigen::Matrix<double, 6, 1> BalanceController::desired_wrench(const TrunkState& 
   const Eigen::Vector3d v_WCom = trunk.v_WB + trunk.w_WB.cross(R_WB * P.p_BCom);
   const Eigen::Vector3d a_des =
       P.kp_p.cwiseProduct(e_p) + P.kd_p.cwiseProduct(target.v_W_des - v_WCom);
-  const Eigen::AngleAxisd e_R(target.R_WB_des.normalized().toRotationMatrix() * R_WB.transpose());
+  const Eigen::AngleAxisd e_R(target.quat_WB_des.normalized().toRotationMatrix() * R_WB.transpose());
   const Eigen::Vector3d e_w = e_R.angle() * e_R.axis();  // World-frame rotation error
   const Eigen::Vector3d wdot_des =
       P.kp_R.cwiseProduct(e_w) + P.kd_w.cwiseProduct(target.w_W_des - trunk.w_WB);
@@ -123,12 +123,12 @@ const BalanceResult& BalanceController::update(const TrunkState& trunk,
     if (use[i]) legs[k++] = i;
   out.num_feet = k;
 
-  bool finite = trunk.R_WB.coeffs().allFinite() && trunk.p_WB.allFinite() &&
+  bool finite = trunk.quat_WB.coeffs().allFinite() && trunk.p_WB.allFinite() &&
                 trunk.v_WB.allFinite() && trunk.w_WB.allFinite() &&
                 target.p_WCom_des.allFinite() && target.v_W_des.allFinite() &&
-                target.R_WB_des.coeffs().allFinite() && target.w_W_des.allFinite();
+                target.quat_WB_des.coeffs().allFinite() && target.w_W_des.allFinite();
   for (int j = 0; j < k; ++j) finite = finite && p_WF[legs[j]].allFinite();
-  if (!finite || trunk.R_WB.norm() < 1e-9) {
+  if (!finite || trunk.quat_WB.norm() < 1e-9) {
     out.wrench_des.setZero();
     out.status = QpStatus::kInvalidInput;
     out.fallback = true;
@@ -141,7 +141,7 @@ const BalanceResult& BalanceController::update(const TrunkState& trunk,
     return out;
   }
 
-  const Eigen::Matrix3d R_WB = trunk.R_WB.normalized().toRotationMatrix();
+  const Eigen::Matrix3d R_WB = trunk.quat_WB.normalized().toRotationMatrix();
   const Eigen::Vector3d p_WCom = trunk.p_WB + R_WB * P.p_BCom;
   const int n = 3 * k;
   for (int j = 0; j < k; ++j) {

@@ -237,17 +237,17 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
   out.tau.setZero();
   out.clipped_joints = 0;
 
-  bool finite = std::isfinite(in.t_s) && in.trunk.R_WB.coeffs().allFinite() &&
+  bool finite = std::isfinite(in.t_s) && in.trunk.quat_WB.coeffs().allFinite() &&
                 in.trunk.p_WB.allFinite() && in.trunk.v_WB.allFinite() &&
                 in.trunk.w_WB.allFinite() && in.qd.allFinite() && in.tau_gravity.allFinite() &&
                 std::isfinite(in.command.v_forward) && std::isfinite(in.command.v_lateral) &&
                 std::isfinite(in.command.yaw_rate) && std::isfinite(in.command.body_height);
   for (int i = 0; i < kNumLegs; ++i)
     finite = finite && in.p_WF[i].allFinite() && in.J_leg[i].allFinite();
-  out.input_valid = finite && in.trunk.R_WB.norm() > 1e-9;
+  out.input_valid = finite && in.trunk.quat_WB.norm() > 1e-9;
   if (!out.input_valid) return out;  // zero torques: nothing sensible can be commanded
 
-  const Eigen::Matrix3d R_WB = in.trunk.R_WB.normalized().toRotationMatrix();
+  const Eigen::Matrix3d R_WB = in.trunk.quat_WB.normalized().toRotationMatrix();
   const double yaw = yaw_of(R_WB);
   const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d p_WCom = in.trunk.p_WB + R_WB * P.balance.p_BCom;
@@ -347,8 +347,8 @@ const ControllerOutput& LocomotionController::update(const ControllerInput& in) 
                        (p_des_W_.head<2>() - p_WCom.head<2>()).cwiseMax(-lim).cwiseMin(lim);
   yaw_des_ += yaw_rate_ref_ * dt;
   BalanceTarget target;
-  target.R_WB_des = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ()));
-  p_des_W_.z() = ground_z + cmd.body_height + (target.R_WB_des * P.balance.p_BCom).z();
+  target.quat_WB_des = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ()));
+  p_des_W_.z() = ground_z + cmd.body_height + (target.quat_WB_des * P.balance.p_BCom).z();
   target.p_WCom_des = p_des_W_;
   target.v_W_des = v_cmd_W;
   target.w_W_des = Eigen::Vector3d(0, 0, yaw_rate_ref_);

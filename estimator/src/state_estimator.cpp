@@ -156,7 +156,7 @@ void StateEstimator::reset(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v
 }
 
 bool StateEstimator::all_finite(const StateEstimatorInput& in) {
-  bool ok = std::isfinite(in.t_s) && in.R_WB.coeffs().allFinite() && in.w_B.allFinite() &&
+  bool ok = std::isfinite(in.t_s) && in.quat_WB.coeffs().allFinite() && in.w_B.allFinite() &&
             in.f_B.allFinite();
   for (int leg = 0; leg < kNumLegs; ++leg)
     ok = ok && in.r_W[leg].allFinite() && in.rdot_W[leg].allFinite() &&
@@ -275,7 +275,7 @@ const StateEstimatorOutput& StateEstimator::update(const StateEstimatorInput& in
   };
   if (!all_finite(in)) return refuse(StateEstimatorStatus::kRejectedNonFinite);
   if (initialized_ && !(in.t_s > t_last_)) return refuse(StateEstimatorStatus::kRejectedTime);
-  const double qn = in.R_WB.norm();
+  const double qn = in.quat_WB.norm();
   if (!(qn > 0.5 && qn < 2.0)) return refuse(StateEstimatorStatus::kRejectedNonFinite);
 
   // Keep the state for a refusal by the numeric check.
@@ -283,7 +283,7 @@ const StateEstimatorOutput& StateEstimator::update(const StateEstimatorInput& in
   const StateMatrix P_before = P_;
   const std::array<double, kNumLegs> trust_before = trust_;
   for (int leg = 0; leg < kNumLegs; ++leg) trust_[leg] = std::clamp(in.contact[leg], 0.0, 1.0);
-  const Eigen::Matrix3d R_WB = in.R_WB.normalized().toRotationMatrix();
+  const Eigen::Matrix3d R_WB = in.quat_WB.normalized().toRotationMatrix();
   int intervals = 0;
   if (!initialized_) {
     initialize_feet(in);

@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       Eigen::Vector4d quat;
       for (int i = 0; i < 4; ++i) quat(i) = r[col("quat_WB", i)];
       quat /= quat.norm();
-      const Eigen::Quaterniond R_WB(quat(0), quat(1), quat(2), quat(3));
+      const Eigen::Quaterniond quat_WB(quat(0), quat(1), quat(2), quat(3));
       Eigen::Vector3d w_B, p_WB, v_WB;
       for (int i = 0; i < 3; ++i) {
         w_B(i) = r[col("w_B", i)];
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
       }
       q.head<4>() = quat;
       q.segment<3>(4) = p_WB;
-      u.head<3>() = R_WB * w_B;
+      u.head<3>() = quat_WB * w_B;
       u.segment<3>(3) = v_WB;
       for (int j = 0; j < 12; ++j) {
         q(7 + j) = r[col("q_joint", j)];

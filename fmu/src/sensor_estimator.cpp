@@ -14,11 +14,11 @@ bool assemble_state(const SensorSample& s, Eigen::VectorXd& q, Eigen::VectorXd& 
   const double norm = s.quat_WB.norm();
   if (!(norm >= 0.5 && norm <= 2.0)) return false;  // also false for NaN
   const Eigen::Vector4d qn = s.quat_WB / norm;
-  const Eigen::Quaterniond R_WB(qn(0), qn(1), qn(2), qn(3));
+  const Eigen::Quaterniond quat_WB(qn(0), qn(1), qn(2), qn(3));
   q.head<4>() = qn;
   q.segment<3>(4) = s.p_WB;
   q.tail<12>() = s.q_joint;
-  u.head<3>() = R_WB * s.w_B;
+  u.head<3>() = quat_WB * s.w_B;
   u.segment<3>(3) = s.v_WB;
   u.tail<12>() = s.qd_joint;
   tau = s.tau_joint;

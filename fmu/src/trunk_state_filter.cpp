@@ -36,11 +36,11 @@ TrunkStateFilter::TrunkStateFilter(const model::RobotDescription& robot,
 void TrunkStateFilter::apply(double t_s, SensorSample& s) {
   // Leg kinematics from the encoders at the measured attitude. The trunk position and
   // velocity in q, u do not change r_W or rdot_W (foot positions relative to the trunk).
-  const Eigen::Quaterniond R_WB(s.quat_WB(0), s.quat_WB(1), s.quat_WB(2), s.quat_WB(3));
+  const Eigen::Quaterniond quat_WB(s.quat_WB(0), s.quat_WB(1), s.quat_WB(2), s.quat_WB(3));
   q_.head<4>() = s.quat_WB;
   q_.segment<3>(4).setZero();
   q_.tail<12>() = s.q_joint;
-  const Eigen::Vector3d w_W = R_WB * s.w_B;
+  const Eigen::Vector3d w_W = quat_WB * s.w_B;
   u_.head<3>() = w_W;
   u_.segment<3>(3).setZero();
   u_.tail<12>() = s.qd_joint;
@@ -50,11 +50,11 @@ void TrunkStateFilter::apply(double t_s, SensorSample& s) {
     q_.head<4>() /= norm;
     terms_.compute(q_, u_, tau_, dyn_);
     in_.t_s = t_s;
-    in_.R_WB = R_WB;
+    in_.quat_WB = quat_WB;
     in_.w_B = s.w_B;
     in_.f_B = s.f_B;
     fe::leg_kinematics(dyn_, Eigen::Vector3d::Zero(), w_W, s.qd_joint, in_);
-    rolling_velocities(R_WB, s.q_joint, s.qd_joint, w_W);
+    rolling_velocities(quat_WB, s.q_joint, s.qd_joint, w_W);
     in_.contact = trust_;
     filter_.update(in_);
   }
@@ -66,7 +66,7 @@ void TrunkStateFilter::apply(double t_s, SensorSample& s) {
   }
 }
 
-void TrunkStateFilter::rolling_velocities(const Eigen::Quaterniond& R_WB, const JointVector& q,
+void TrunkStateFilter::rolling_velocities(const Eigen::Quaterniond& quat_WB, const JointVector& q,
                                           const JointVector& qd, const Eigen::Vector3d& w_W) {
   for (int leg = 0; leg < fe::kNumLegs; ++leg) {
     if (!rolling_) {
@@ -74,7 +74,7 @@ void TrunkStateFilter::rolling_velocities(const Eigen::Quaterniond& R_WB, const 
       continue;
     }
     const LegChain& c = chains_[leg];
-    Eigen::Matrix3d R = R_WB.normalized().toRotationMatrix();
+    Eigen::Matrix3d R = quat_WB.normalized().toRotationMatrix();
     Eigen::Vector3d omega = w_W;  // foot (knee) body angular velocity, World
     for (int r = 0; r < 3; ++r) {
       const int j = 3 * leg + r;

@@ -80,9 +80,9 @@ RigidBodyTerms::RigidBodyTerms(const RobotDescription& robot_in, double gravity,
   cu_.resize(nu());
 }
 
-void RigidBodyTerms::forward_kinematics(const Eigen::Quaterniond& R_W0, const Eigen::Vector3d& p_W0,
+void RigidBodyTerms::forward_kinematics(const Eigen::Quaterniond& quat_W0, const Eigen::Vector3d& p_W0,
                                         const double* joints, Kinematics& k) const {
-  k.R_WB[0] = R_W0.toRotationMatrix();
+  k.R_WB[0] = quat_W0.toRotationMatrix();
   k.p_WB[0] = p_W0;
   k.R_PB[0] = k.R_WB[0];
   k.p_PB[0] = p_W0;
@@ -172,9 +172,9 @@ void RigidBodyTerms::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
   out.CTu.resize(nu());
   out.g.resize(nu());
   out.Stau.resize(nu());
-  const Eigen::Quaterniond R_W0 = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+  const Eigen::Quaterniond quat_W0 = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
   const Eigen::Vector3d p_W0 = q.segment<3>(4);
-  forward_kinematics(R_W0, p_W0, q.data() + 7, kin_);
+  forward_kinematics(quat_W0, p_W0, q.data() + 7, kin_);
 
   rnea(kin_, u, u, false, false, out.p);      // M u
   rnea(kin_, u, zero_, true, false, cu_);     // C u
@@ -188,8 +188,8 @@ void RigidBodyTerms::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
       wn > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(h * wn, w_W / wn)) : Eigen::Quaterniond::Identity();
   joints_plus_ = q.tail(nj_) + h * u.tail(nj_);
   joints_minus_ = q.tail(nj_) - h * u.tail(nj_);
-  forward_kinematics(dR * R_W0, p_W0 + h * u.segment<3>(3), joints_plus_.data(), kin_plus_);
-  forward_kinematics(dR.conjugate() * R_W0, p_W0 - h * u.segment<3>(3), joints_minus_.data(),
+  forward_kinematics(dR * quat_W0, p_W0 + h * u.segment<3>(3), joints_plus_.data(), kin_plus_);
+  forward_kinematics(dR.conjugate() * quat_W0, p_W0 - h * u.segment<3>(3), joints_minus_.data(),
                      kin_minus_);
   rnea(kin_plus_, u, u, false, false, Mu_plus_);
   rnea(kin_minus_, u, u, false, false, Mu_minus_);

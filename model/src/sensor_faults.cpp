@@ -149,7 +149,7 @@ bool SensorFaultInjector::apply(long k, MeasuredSample& m) {
     }
     if (b.groups & kSensorTorque) corrupt({{m.tau.data(), kNumJoints}});
     if (b.groups & kSensorImu) {
-      corrupt({{m.R_WB.coeffs().data(), 4}, {m.w_B.data(), 3}});
+      corrupt({{m.quat_WB.coeffs().data(), 4}, {m.w_B.data(), 3}});
       // The accelerometer reads NaN whenever the IMU is hit (no draws: the corruption pattern
       // of the other values stays what it was before the accelerometer existed).
       m.f_B.setConstant(kNaN);

@@ -110,16 +110,16 @@ MeasuredSample Sensors::sample(const TrueSample& truth) {
   if (!std::isfinite(truth.t)) {
     throw std::invalid_argument("Sensors::sample: TrueSample.t is not finite");
   }
-  require_finite("R_WB", truth.R_WB.coeffs());
+  require_finite("quat_WB", truth.quat_WB.coeffs());
   require_finite("p_WB", truth.p_WB);
   require_finite("v_WB", truth.v_WB);
   require_finite("w_WB", truth.w_WB);
   require_finite("a_WB", truth.a_WB);
   require_finite("q", truth.q);
   require_finite("tau_cmd", truth.tau_cmd);
-  if (std::abs(truth.R_WB.norm() - 1.0) > 1e-6) {
+  if (std::abs(truth.quat_WB.norm() - 1.0) > 1e-6) {
     std::ostringstream os;
-    os << "Sensors::sample: TrueSample.R_WB must be a unit quaternion (norm " << truth.R_WB.norm()
+    os << "Sensors::sample: TrueSample.quat_WB must be a unit quaternion (norm " << truth.quat_WB.norm()
        << ")";
     throw std::invalid_argument(os.str());
   }
@@ -161,9 +161,9 @@ MeasuredSample Sensors::sample(const TrueSample& truth) {
 
   Eigen::Vector3d dtheta;
   for (int i = 0; i < 3; ++i) dtheta[i] = params_.orientation_noise_std * standard_normal();
-  m.R_WB = (truth.R_WB * quat_exp(dtheta)).normalized();
+  m.quat_WB = (truth.quat_WB * quat_exp(dtheta)).normalized();
 
-  const Eigen::Vector3d w_B_true = truth.R_WB.conjugate() * truth.w_WB;
+  const Eigen::Vector3d w_B_true = truth.quat_WB.conjugate() * truth.w_WB;
   for (int i = 0; i < 3; ++i)
     m.w_B[i] = w_B_true[i] + gyro_bias_[i] + params_.gyro_noise_std * standard_normal();
 
@@ -174,7 +174,7 @@ MeasuredSample Sensors::sample(const TrueSample& truth) {
 
   // Accelerometer (its own stream; see the header).
   const Eigen::Vector3d f_B_true =
-      truth.R_WB.conjugate() * (truth.a_WB + Eigen::Vector3d(0.0, 0.0, params_.gravity));
+      truth.quat_WB.conjugate() * (truth.a_WB + Eigen::Vector3d(0.0, 0.0, params_.gravity));
   for (int i = 0; i < 3; ++i)
     m.f_B[i] = f_B_true[i] + accel_bias_[i] + params_.accel_noise_std * standard_normal(accel_rng_);
   return m;

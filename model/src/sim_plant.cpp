@@ -66,14 +66,14 @@ int RobotModel::num_joints() const { return impl_->mb.num_joints(); }
 bool RobotModel::has_contact() const { return impl_->mb.has_contact(); }
 double RobotModel::gravity() const { return impl_->mb.options().gravity; }
 
-Eigen::VectorXd RobotModel::make_q(const Eigen::Quaterniond& R_WB, const Eigen::Vector3d& p_WB,
+Eigen::VectorXd RobotModel::make_q(const Eigen::Quaterniond& quat_WB, const Eigen::Vector3d& p_WB,
                                    const Eigen::VectorXd& joints) const {
   if (joints.size() != num_joints())
     throw std::invalid_argument("make_q: expected " + std::to_string(num_joints()) +
                                 " joint angles, got " + std::to_string(joints.size()));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(nq());
   if (floating()) {
-    const Eigen::Quaterniond R = R_WB.normalized();
+    const Eigen::Quaterniond R = quat_WB.normalized();
     q.head<4>() << R.w(), R.x(), R.y(), R.z();
     q.segment<3>(4) = p_WB;
   }
@@ -284,7 +284,7 @@ void Plant::advance_to(double t_next) {
 
 double Plant::time() const { return impl_->integrator.time(); }
 
-Eigen::Quaterniond Plant::R_WB() const {
+Eigen::Quaterniond Plant::quat_WB() const {
   return Eigen::Quaterniond(q_[0], q_[1], q_[2], q_[3]).normalized();
 }
 
@@ -295,7 +295,7 @@ std::array<FootContact, kNumLegs> Plant::contacts() const {
 TrueSample Plant::true_sample() const {
   TrueSample truth;
   truth.t = time();
-  truth.R_WB = R_WB();
+  truth.quat_WB = quat_WB();
   truth.p_WB = p_WB();
   truth.v_WB = v_WB();
   truth.w_WB = w_WB();

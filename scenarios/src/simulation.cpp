@@ -247,7 +247,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       cfg.faults.nan_torque_at_s >= 0 ? std::lround(cfg.faults.nan_torque_at_s / cfg.dt) : -1;
   fm::MeasuredSample last_good;
   auto to_sensor_sample = [](const fm::MeasuredSample& m, fmu::SensorSample& out) {
-    const Eigen::Quaterniond& R = m.R_WB;
+    const Eigen::Quaterniond& R = m.quat_WB;
     out.quat_WB << R.w(), R.x(), R.y(), R.z();
     out.w_B = m.w_B;
     out.f_B = m.f_B;  // used only by an estimator running its own trunk-state filter
@@ -317,7 +317,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     }
 
     in.t_s = t;
-    in.trunk.R_WB = meas_ctrl.R_WB;
+    in.trunk.quat_WB = meas_ctrl.quat_WB;
     in.trunk.p_WB = meas_ctrl.p_WB;
     in.trunk.v_WB = meas_ctrl.v_WB;
     in.trunk.w_WB = w_W;
@@ -332,7 +332,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     const auto contacts = plant.contacts();
     const std::array<Eigen::Vector3d, kNumLegs> p_WF_true = plant.foot_positions();
     const Eigen::Vector3d p_WB = plant.p_WB();
-    const Eigen::Vector3d rpy = roll_pitch_yaw(plant.R_WB());
+    const Eigen::Vector3d rpy = roll_pitch_yaw(plant.quat_WB());
     const double ground = terrain->height(p_WB.x(), p_WB.y());
     const bool after_settle = t >= cfg.settle;
     Sample sample;

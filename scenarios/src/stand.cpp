@@ -203,7 +203,7 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
         summary.feet_in_contact += f.f_W.z() > 0 ? 1 : 0;
       }
       summary.ground_height = terrain->height(plant.p_WB().x(), plant.p_WB().y());
-      const Eigen::Matrix3d R = plant.R_WB().toRotationMatrix();
+      const Eigen::Matrix3d R = plant.quat_WB().toRotationMatrix();
       const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(-std::clamp(R(2, 0), -1.0, 1.0));
       summary.max_tilt_deg = std::max(std::abs(roll), std::abs(pitch)) * 180.0 / 3.141592653589793;
       summary.final_trunk_height = plant.p_WB().z();

@@ -3,7 +3,7 @@
 namespace footfall::scenarios::detail {
 
 void TrunkStateFilter::apply(double t_s, model::MeasuredSample& meas) {
-  const Eigen::Quaterniond& R = meas.R_WB;
+  const Eigen::Quaterniond& R = meas.quat_WB;
   sample_.quat_WB << R.w(), R.x(), R.y(), R.z();
   sample_.w_B = meas.w_B;
   sample_.f_B = meas.f_B;

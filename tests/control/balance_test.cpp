@@ -187,7 +187,7 @@ TEST(Balance, NeverNanAndFallbacks) {
   std::uniform_real_distribution<double> u(-1, 1);
   for (int k = 0; k < 500; ++k) {
     TrunkState t = in.trunk;
-    t.R_WB = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng) + 1.5).normalized());
+    t.quat_WB = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng) + 1.5).normalized());
     t.v_WB = 10 * Eigen::Vector3d(u(rng), u(rng), u(rng));
     t.w_WB = 20 * Eigen::Vector3d(u(rng), u(rng), u(rng));
     std::array<bool, kNumLegs> use{};

@@ -27,7 +27,7 @@ struct Truth {
   Eigen::Vector3d p_WB{0.1, -0.2, 0.5};
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_WB = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond R_WB{Eigen::AngleAxisd(0.1, Eigen::Vector3d(1, 2, 3).normalized())};
+  Eigen::Quaterniond quat_WB{Eigen::AngleAxisd(0.1, Eigen::Vector3d(1, 2, 3).normalized())};
   std::array<Eigen::Vector3d, fe::kNumLegs> p_WF{
       Eigen::Vector3d(0.4, -0.3, kFootHeight), Eigen::Vector3d(0.4, 0.1, kFootHeight),
       Eigen::Vector3d(-0.2, -0.3, kFootHeight), Eigen::Vector3d(-0.2, 0.1, kFootHeight)};
@@ -45,8 +45,8 @@ fe::StateEstimatorParams params() {
 fe::StateEstimatorInput exact_input(double t, const Truth& truth, double contact = 1.0) {
   fe::StateEstimatorInput in;
   in.t_s = t;
-  in.R_WB = truth.R_WB;
-  in.f_B = truth.R_WB.conjugate() * (truth.a_WB + Eigen::Vector3d(0, 0, kG));
+  in.quat_WB = truth.quat_WB;
+  in.f_B = truth.quat_WB.conjugate() * (truth.a_WB + Eigen::Vector3d(0, 0, kG));
   for (int leg = 0; leg < fe::kNumLegs; ++leg) {
     in.r_W[leg] = truth.p_WF[leg] - truth.p_WB;
     in.rdot_W[leg] = -truth.v_WB;
@@ -363,7 +363,7 @@ TEST(StateEstimator, RefusesBadSamplesAndKeepsState) {
   bad.contact[1] = std::nan("");
   EXPECT_EQ(f.update(bad).status, fe::StateEstimatorStatus::kRejectedNonFinite);
   bad = exact_input(2 * kDt, truth);
-  bad.R_WB.coeffs() *= 0.1;  // not an attitude
+  bad.quat_WB.coeffs() *= 0.1;  // not an attitude
   EXPECT_EQ(f.update(bad).status, fe::StateEstimatorStatus::kRejectedNonFinite);
   EXPECT_EQ(f.output().rejected, 4u);
   EXPECT_TRUE(f.state() == before.state());

@@ -22,7 +22,7 @@ fm::MeasuredSample some_sample(double t) {
     m.tau[j] = 3.0 + j;
   }
   m.qd_valid = true;
-  m.R_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()));
+  m.quat_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()));
   m.w_B = Eigen::Vector3d(0.01, 0.02, 0.03);
   m.p_WB = Eigen::Vector3d(0.1, 0.2, 0.5);
   m.v_WB = Eigen::Vector3d(0.3, 0.0, -0.1);
@@ -40,7 +40,7 @@ int non_finite_in(const fm::MeasuredSample& m, unsigned group) {
   switch (group) {
     case fm::kSensorEncoders: return non_finite(m.q) + non_finite(m.qd);
     case fm::kSensorTorque: return non_finite(m.tau);
-    case fm::kSensorImu: return non_finite(m.R_WB.coeffs()) + non_finite(m.w_B);
+    case fm::kSensorImu: return non_finite(m.quat_WB.coeffs()) + non_finite(m.w_B);
     case fm::kSensorTrunk: return non_finite(m.p_WB) + non_finite(m.v_WB);
   }
   return -1;

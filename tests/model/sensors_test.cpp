@@ -38,7 +38,7 @@ TrueSample moving_truth(int k, double dt) {
   TrueSample s;
   s.t = k * dt;
   const double t = s.t;
-  s.R_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * std::sin(t), Eigen::Vector3d::UnitZ()) *
+  s.quat_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * std::sin(t), Eigen::Vector3d::UnitZ()) *
                               Eigen::AngleAxisd(0.1 * std::cos(2 * t), Eigen::Vector3d::UnitY()) *
                               Eigen::AngleAxisd(0.05 * t, Eigen::Vector3d::UnitX()));
   s.p_WB = Eigen::Vector3d(0.1 * t, 0.02 * std::sin(t), 0.48 + 0.01 * std::cos(3 * t));
@@ -210,8 +210,8 @@ TEST(Sensors, NoiseStandardDeviations) {
     const TrueSample t = moving_truth(k, p.dt);
     const MeasuredSample m = s.sample(t);
     for (int j = 0; j < kNumJoints; ++j) tau.add(m.tau[j] - t.tau_cmd[j]);
-    const Eigen::Vector3d e = rotation_error(t.R_WB, m.R_WB);
-    const Eigen::Vector3d g = m.w_B - t.R_WB.conjugate() * t.w_WB - s.gyro_bias();
+    const Eigen::Vector3d e = rotation_error(t.quat_WB, m.quat_WB);
+    const Eigen::Vector3d g = m.w_B - t.quat_WB.conjugate() * t.w_WB - s.gyro_bias();
     for (int i = 0; i < 3; ++i) {
       ori.add(e[i]);
       gyro.add(g[i]);
@@ -246,7 +246,7 @@ TEST(Sensors, GyroBiasConstantWithinARunAndDrawnPerSeed) {
     const TrueSample t = moving_truth(k, p.dt);
     const MeasuredSample m = s.sample(t);
     // Body-frame reading: R_WB^T w_WB plus the same bias every sample.
-    const Eigen::Vector3d w_B = t.R_WB.toRotationMatrix().transpose() * t.w_WB;
+    const Eigen::Vector3d w_B = t.quat_WB.toRotationMatrix().transpose() * t.w_WB;
     ASSERT_LT((m.w_B - w_B - bias).cwiseAbs().maxCoeff(), 1e-15) << "sample " << k;
   }
   EXPECT_EQ(s.gyro_bias(), bias);
@@ -274,7 +274,7 @@ TEST(Sensors, NoiselessChannelsPassTruth) {
     EXPECT_EQ(m.tau, t.tau_cmd);
     EXPECT_EQ(m.p_WB, t.p_WB);
     EXPECT_EQ(m.v_WB, t.v_WB);
-    EXPECT_LT(m.R_WB.angularDistance(t.R_WB), 1e-12);
+    EXPECT_LT(m.quat_WB.angularDistance(t.quat_WB), 1e-12);
   }
 }
 
@@ -284,7 +284,7 @@ bool bit_identical(const MeasuredSample& a, const MeasuredSample& b) {
            0;
   };
   return std::memcmp(&a.t, &b.t, sizeof a.t) == 0 && a.qd_valid == b.qd_valid && same(a.q, b.q) &&
-         same(a.qd, b.qd) && same(a.tau, b.tau) && same(a.R_WB.coeffs(), b.R_WB.coeffs()) &&
+         same(a.qd, b.qd) && same(a.tau, b.tau) && same(a.quat_WB.coeffs(), b.quat_WB.coeffs()) &&
          same(a.w_B, b.w_B) && same(a.p_WB, b.p_WB) && same(a.v_WB, b.v_WB);
 }
 
@@ -399,7 +399,7 @@ TEST(Sensors, SampleRejectsBadTimingAndInputs) {
 
   TrueSample bad = t;
   bad.t = 1.002;
-  bad.R_WB.coeffs() << 0, 0, 0, 2;
+  bad.quat_WB.coeffs() << 0, 0, 0, 2;
   EXPECT_THROW(s.sample(bad), std::invalid_argument);
   bad = t;
   bad.t = 1.002;

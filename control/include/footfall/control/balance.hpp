@@ -62,12 +62,12 @@ struct BalanceParams {
 struct BalanceTarget {
   Eigen::Vector3d p_WCom_des = Eigen::Vector3d::Zero();  // desired COM position [m]
   Eigen::Vector3d v_W_des = Eigen::Vector3d::Zero();     // [m/s]
-  Eigen::Quaterniond R_WB_des = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond quat_WB_des = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w_W_des = Eigen::Vector3d::Zero();     // [rad/s]
 };
 
 struct TrunkState {
-  Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond quat_WB = Eigen::Quaterniond::Identity();
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();  // trunk origin [m]
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // trunk origin velocity, World [m/s]
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  // World [rad/s]

@@ -14,7 +14,7 @@
 // estimate_accel_bias = false they keep zero variance and b_B = 0, i.e. the 18-state filter).
 //
 // Inputs at sample k (time t_k), all measured (StateEstimatorInput):
-//   R_WB            IMU attitude
+//   quat_WB         IMU attitude: the rotation R_WB as a unit quaternion
 //   f_B             accelerometer: specific force R_WB^T (a_WB - g_W) in trunk axes [m/s^2]
 //   r_i             p_WF_i - p_WB in World axes from the encoders: R_WB p_BF_i(q) [m]
 //   rdot_i          its rate: J_i qdot_i + w_W x r_i, with J_i the World-frame 3x3 foot
@@ -163,7 +163,7 @@ inline std::array<Eigen::Vector3d, kNumLegs> zero_leg_vectors() {
 // One sample's sensor values (plain data; an FMU can map its inputs onto it directly).
 struct StateEstimatorInput {
   double t_s = 0.0;                                          // sample time [s]
-  Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();  // IMU attitude (normalized on use)
+  Eigen::Quaterniond quat_WB = Eigen::Quaterniond::Identity();  // IMU attitude (normalized on use)
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();             // gyro, trunk axes [rad/s]
   Eigen::Vector3d f_B = Eigen::Vector3d::Zero();             // accelerometer, trunk axes [m/s^2]
   std::array<Eigen::Vector3d, kNumLegs> r_W = zero_leg_vectors();   // p_WF_i - p_WB, World [m]

@@ -54,7 +54,7 @@ class TrunkStateFilter {
   void deserialize(std::span<const double> state);
 
  private:
-  void rolling_velocities(const Eigen::Quaterniond& R_WB, const JointVector& q,
+  void rolling_velocities(const Eigen::Quaterniond& quat_WB, const JointVector& q,
                           const JointVector& qd, const Eigen::Vector3d& w_W);
   struct LegChain {
     std::array<Eigen::Matrix3d, 3> R_PJ;

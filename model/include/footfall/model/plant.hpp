@@ -205,7 +205,7 @@ class RobotModel {
 
   // q from a trunk pose and joint angles; u from trunk velocities (World) and joint rates.
   // For a fixed-base robot the trunk arguments are ignored.
-  Eigen::VectorXd make_q(const Eigen::Quaterniond& R_WB, const Eigen::Vector3d& p_WB,
+  Eigen::VectorXd make_q(const Eigen::Quaterniond& quat_WB, const Eigen::Vector3d& p_WB,
                          const Eigen::VectorXd& joints) const;
   Eigen::VectorXd make_u(const Eigen::Vector3d& w_WB, const Eigen::Vector3d& v_WB,
                          const Eigen::VectorXd& joint_rates) const;
@@ -270,7 +270,7 @@ class Plant {
   // the current joint rates for joints with a motor (ModelOptions::actuator), the command
   // otherwise; joint friction not included.
   Eigen::VectorXd applied_joint_torques() const;
-  Eigen::Quaterniond R_WB() const;
+  Eigen::Quaterniond quat_WB() const;
   Eigen::Vector3d p_WB() const { return q_.segment<3>(4); }
   Eigen::Vector3d w_WB() const { return u_.head<3>(); }
   Eigen::Vector3d v_WB() const { return u_.segment<3>(3); }

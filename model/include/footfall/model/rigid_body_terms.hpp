@@ -87,7 +87,7 @@ class RigidBodyTerms {
     std::vector<Eigen::Vector3d> p_WB, p_PB;  // p_PB: body origin in parent coordinates
     std::vector<Eigen::Matrix3d> R_PR;        // body i's rotor in body i's parent
   };
-  void forward_kinematics(const Eigen::Quaterniond& R_W0, const Eigen::Vector3d& p_W0,
+  void forward_kinematics(const Eigen::Quaterniond& quat_W0, const Eigen::Vector3d& p_W0,
                           const double* joints, Kinematics& k) const;
   // RNEA on given kinematics; writes nu generalized forces into `tau`.
   void rnea(const Kinematics& k, const Eigen::VectorXd& u, const Eigen::VectorXd& udot,

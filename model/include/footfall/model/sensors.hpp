@@ -81,7 +81,7 @@ struct SensorParams {
 // What the sensors see of the plant at one sample (ground truth).
 struct TrueSample {
   double t = 0;                                              // sample time [s]
-  Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();  // trunk orientation, B in World
+  Eigen::Quaterniond quat_WB = Eigen::Quaterniond::Identity();  // trunk orientation, B in World
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();            // trunk origin in World [m]
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();            // trunk origin velocity, World [m/s]
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();         // trunk angular velocity, World [rad/s]
@@ -108,7 +108,7 @@ struct MeasuredSample {
   bool qd_valid = false;
   SensorJointVector tau = SensorJointVector::Zero();  // tau_cmd + noise [N m]
   // IMU attitude: R_WB * exp(dtheta), dtheta ~ N(0, orientation_noise_std^2 I3) in body axes.
-  Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond quat_WB = Eigen::Quaterniond::Identity();
   // Gyro, body frame: R_WB^T w_WB + bias + white noise [rad/s].
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
   // Accelerometer, body frame: R_WB^T (a_WB - g_W) + bias + white noise [m/s^2] (true R_WB).
@@ -147,7 +147,7 @@ class Sensors {
   explicit Sensors(const SensorParams& params = {});
 
   // Samples the sensors at truth.t. Successive calls must be one sample period apart (within
-  // 1e-6 dt), else std::invalid_argument; so must truth be finite and R_WB a unit quaternion
+  // 1e-6 dt), else std::invalid_argument; so must truth be finite and quat_WB a unit quaternion
   // (within 1e-6).
   MeasuredSample sample(const TrueSample& truth);
 
