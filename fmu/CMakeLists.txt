@@ -87,7 +87,8 @@ add_custom_target(footfall_fmus ALL DEPENDS ${FOOTFALL_FMU_FILES})
 install(FILES ${FOOTFALL_FMU_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/footfall/fmu)
 
 # The importer.
-add_library(footfall_fmu STATIC src/importer.cpp src/xml.cpp src/fmu_estimator.cpp)
+add_library(footfall_fmu STATIC src/importer.cpp src/xml.cpp src/fmu_estimator.cpp
+            src/slot_estimator.cpp)
 add_library(footfall::fmu ALIAS footfall_fmu)
 target_link_libraries(footfall_fmu PUBLIC footfall_fmu_pipeline footfall_fmu_table
   PRIVATE footfall_libzip ${CMAKE_DL_LIBS} footfall_options)

@@ -5,6 +5,7 @@ add_library(footfall_fmu_tests INTERFACE)
 target_link_libraries(footfall_fmu_tests INTERFACE footfall::fmu footfall_fmu_pipeline
   footfall_libzip ${CMAKE_DL_LIBS} Threads::Threads)
 find_package(Threads REQUIRED)
+add_subdirectory(passthrough)
 footfall_add_folder(fmu footfall_fmu_tests)
 file(GLOB fmu_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
@@ -15,4 +16,12 @@ foreach(src ${fmu_test_sources})
   else()
     add_dependencies(fmu_${n} footfall_fmus)
   endif()
+endforeach()
+
+# The estimator slot's tests use the pass-through test FMUs (passthrough/).
+foreach(t fmu_slot_test)
+  target_compile_definitions(${t} PRIVATE
+    FOOTFALL_PASSTHROUGH_FMU2="${FOOTFALL_PASSTHROUGH_FMU2_PATH}"
+    FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
+  add_dependencies(${t} footfall_test_fmus)
 endforeach()

@@ -57,6 +57,21 @@ struct TrunkState {
 
 class TrunkStateFilter;
 
+// Which fields of estimator::EstimatorOutput an estimator really computes (s_hat and the
+// counters always): footfall's own estimators all of them, an FMU in the estimator slot
+// (slot_estimator.hpp) those it has outputs for. A field that is not available holds a
+// placeholder (NaN for numbers) that traces write as NaN and metrics do not use.
+struct EstimatorOutputsAvailable {
+  bool p_contact = true;
+  bool p_phase = true;
+  bool p_height = true;
+  bool p_force = true;
+  bool f_hat_W = true;
+  bool mode = true;
+  bool force_valid = true;
+  bool status = true;
+};
+
 // The per-tick role of the estimator as seen by a scenario.
 class SensorEstimator {
  public:
@@ -72,6 +87,7 @@ class SensorEstimator {
   // output().status as in estimator::Estimator.
   virtual const estimator::EstimatorOutput& update(double t_s, const SensorSample& sample) = 0;
   virtual const estimator::EstimatorOutput& output() const = 0;
+  virtual EstimatorOutputsAvailable outputs_available() const { return {}; }
 };
 
 // In-process: RigidBodyTerms + Estimator. Value type (a copy is a full snapshot).

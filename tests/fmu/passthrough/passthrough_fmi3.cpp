@@ -1,0 +1,218 @@
+// The schedule pass-through contact estimator (passthrough_model.hpp) as an FMI 3.0
+// co-simulation FMU, written against the C API of the standard as footfall declares it
+// (footfall/fmu/footfall_fmi3.h). It stands in for a third-party estimator FMU: it knows
+// nothing of footfall beyond the standard and the estimator slot's names
+// (footfall/fmu/slot_estimator.hpp).
+//
+// Variables (modelDescription_fmi3.xml): vr 0 time, vr 1 s_phi Boolean[4] input, vr 2 s_hat
+// Boolean[4] output, vr 3 lag_samples Int32 parameter (fixed, start 0, >= 0).
+// Exports the co-simulation functions footfall's importer resolves; FMU state functions
+// return fmi3Error (canGetAndSetFMUState="false").
+#include <cstring>
+#include <new>
+#include <string>
+
+#include "footfall/fmu/footfall_fmi3.h"
+#include "passthrough_model.hpp"
+
+namespace {
+
+using footfall::test_fmu::kLegs;
+using footfall::test_fmu::Passthrough;
+
+enum class Mode { kInstantiated, kInitialization, kStep, kTerminated };
+
+struct Instance {
+  std::string name;
+  fmi3InstanceEnvironment env = nullptr;
+  fmi3LogMessageCallback log = nullptr;
+  Mode mode = Mode::kInstantiated;
+  double time = 0.0;
+  Passthrough model;
+};
+
+constexpr fmi3ValueReference kTime = 0, kSPhi = 1, kSHat = 2, kLag = 3;
+
+fmi3Status fail(Instance* in, const std::string& message) {
+  if (in != nullptr && in->log != nullptr)
+    in->log(in->env, fmi3Error, "logStatusError", message.c_str());
+  return fmi3Error;
+}
+
+Instance* cast(fmi3Instance instance) { return static_cast<Instance*>(instance); }
+
+}  // namespace
+
+extern "C" {
+
+FOOTFALL_FMI3_EXPORT const char* fmi3GetVersion(void) { return FOOTFALL_FMI3_VERSION; }
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetDebugLogging(fmi3Instance, fmi3Boolean, size_t,
+                                                    const fmi3String[]) {
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Instance fmi3InstantiateCoSimulation(
+    fmi3String instanceName, fmi3String instantiationToken, fmi3String, fmi3Boolean, fmi3Boolean,
+    fmi3Boolean, fmi3Boolean, const fmi3ValueReference[], size_t,
+    fmi3InstanceEnvironment instanceEnvironment, fmi3LogMessageCallback logMessage,
+    fmi3IntermediateUpdateCallback) {
+  const char* token = "{5b1e0c4a-7d1f-4e8a-9c33-passthrough3}";
+  if (instantiationToken == nullptr || std::strcmp(instantiationToken, token) != 0) return nullptr;
+  auto* in = new (std::nothrow) Instance;
+  if (in == nullptr) return nullptr;
+  in->name = instanceName != nullptr ? instanceName : "";
+  in->env = instanceEnvironment;
+  in->log = logMessage;
+  return in;
+}
+
+FOOTFALL_FMI3_EXPORT void fmi3FreeInstance(fmi3Instance instance) { delete cast(instance); }
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean,
+                                                            fmi3Float64, fmi3Float64 startTime,
+                                                            fmi3Boolean, fmi3Float64) {
+  Instance* in = cast(instance);
+  if (in->mode != Mode::kInstantiated) return fail(in, "EnterInitializationMode: wrong state");
+  in->mode = Mode::kInitialization;
+  in->time = startTime;
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3ExitInitializationMode(fmi3Instance instance) {
+  Instance* in = cast(instance);
+  if (in->mode != Mode::kInitialization) return fail(in, "ExitInitializationMode: wrong state");
+  in->mode = Mode::kStep;
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3DoStep(
+    fmi3Instance instance, fmi3Float64 currentCommunicationPoint, fmi3Float64 communicationStepSize,
+    fmi3Boolean, fmi3Boolean* eventHandlingNeeded, fmi3Boolean* terminateSimulation,
+    fmi3Boolean* earlyReturn, fmi3Float64* lastSuccessfulTime) {
+  Instance* in = cast(instance);
+  if (in->mode != Mode::kStep) return fail(in, "DoStep: not in step mode");
+  if (!(communicationStepSize > 0)) return fail(in, "DoStep: the step size must be > 0");
+  in->model.commit();
+  in->time = currentCommunicationPoint + communicationStepSize;
+  if (eventHandlingNeeded != nullptr) *eventHandlingNeeded = fmi3False;
+  if (terminateSimulation != nullptr) *terminateSimulation = fmi3False;
+  if (earlyReturn != nullptr) *earlyReturn = fmi3False;
+  if (lastSuccessfulTime != nullptr) *lastSuccessfulTime = in->time;
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3Terminate(fmi3Instance instance) {
+  cast(instance)->mode = Mode::kTerminated;
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3Reset(fmi3Instance instance) {
+  Instance* in = cast(instance);
+  in->mode = Mode::kInstantiated;
+  in->time = 0.0;
+  in->model.reset();
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetFloat64(fmi3Instance instance,
+                                               const fmi3ValueReference vrs[], size_t nvr,
+                                               fmi3Float64 values[], size_t n) {
+  Instance* in = cast(instance);
+  if (n != nvr) return fail(in, "GetFloat64: nValues != nValueReferences");
+  for (size_t i = 0; i < nvr; ++i) {
+    if (vrs[i] != kTime) return fail(in, "GetFloat64: no Float64 variable with this vr");
+    values[i] = in->time;
+  }
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference[],
+                                               size_t nvr, const fmi3Float64[], size_t) {
+  return nvr == 0 ? fmi3OK : fail(cast(instance), "SetFloat64: no settable Float64 variable");
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference vrs[],
+                                             size_t nvr, fmi3Int32 values[], size_t n) {
+  Instance* in = cast(instance);
+  if (n != nvr) return fail(in, "GetInt32: nValues != nValueReferences");
+  for (size_t i = 0; i < nvr; ++i) {
+    if (vrs[i] != kLag) return fail(in, "GetInt32: no Int32 variable with this vr");
+    values[i] = in->model.lag();
+  }
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetInt32(fmi3Instance instance, const fmi3ValueReference vrs[],
+                                             size_t nvr, const fmi3Int32 values[], size_t n) {
+  Instance* in = cast(instance);
+  if (n != nvr) return fail(in, "SetInt32: nValues != nValueReferences");
+  for (size_t i = 0; i < nvr; ++i) {
+    if (vrs[i] != kLag) return fail(in, "SetInt32: no settable Int32 variable with this vr");
+    if (in->mode != Mode::kInstantiated && in->mode != Mode::kInitialization)
+      return fail(in, "SetInt32: lag_samples is fixed after initialization");
+    if (values[i] < 0) return fail(in, "SetInt32: lag_samples must be >= 0");
+    in->model.set_lag(values[i]);
+  }
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetBoolean(fmi3Instance instance,
+                                               const fmi3ValueReference vrs[], size_t nvr,
+                                               fmi3Boolean values[], size_t n) {
+  Instance* in = cast(instance);
+  if (n != kLegs * nvr) return fail(in, "GetBoolean: nValues is not 4 per array");
+  for (size_t i = 0; i < nvr; ++i) {
+    if (vrs[i] != kSPhi && vrs[i] != kSHat) return fail(in, "GetBoolean: no Boolean with this vr");
+    const footfall::test_fmu::Legs v = vrs[i] == kSHat ? in->model.s_hat() : in->model.s_phi();
+    for (size_t leg = 0; leg < kLegs; ++leg) values[kLegs * i + leg] = v[leg];
+  }
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetBoolean(fmi3Instance instance,
+                                               const fmi3ValueReference vrs[], size_t nvr,
+                                               const fmi3Boolean values[], size_t n) {
+  Instance* in = cast(instance);
+  if (n != kLegs * nvr) return fail(in, "SetBoolean: nValues is not 4 per array");
+  for (size_t i = 0; i < nvr; ++i) {
+    if (vrs[i] != kSPhi) return fail(in, "SetBoolean: only s_phi is settable");
+    for (size_t leg = 0; leg < kLegs; ++leg) in->model.s_phi()[leg] = values[kLegs * i + leg];
+  }
+  return fmi3OK;
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference[],
+                                              size_t nvr, fmi3String[], size_t) {
+  return nvr == 0 ? fmi3OK : fail(cast(instance), "GetString: no String variable");
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetString(fmi3Instance instance, const fmi3ValueReference[],
+                                              size_t nvr, const fmi3String[], size_t) {
+  return nvr == 0 ? fmi3OK : fail(cast(instance), "SetString: no String variable");
+}
+
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState*) {
+  return fail(cast(instance), "GetFMUState: not supported");
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState) {
+  return fail(cast(instance), "SetFMUState: not supported");
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState* state) {
+  if (state == nullptr || *state == nullptr) return fmi3OK;
+  return fail(cast(instance), "FreeFMUState: not supported");
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState,
+                                                           size_t*) {
+  return fail(cast(instance), "SerializedFMUStateSize: not supported");
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState,
+                                                      fmi3Byte[], size_t) {
+  return fail(cast(instance), "SerializeFMUState: not supported");
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte[],
+                                                        size_t, fmi3FMUState*) {
+  return fail(cast(instance), "DeserializeFMUState: not supported");
+}
+
+}  // extern "C"
