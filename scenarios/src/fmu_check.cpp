@@ -24,7 +24,7 @@ struct ZipFileCloser {
 
 }  // namespace
 
-std::string fmu_file_problem(const std::string& path, int fmi_version) {
+std::string read_fmu_description(const std::string& path, fmu::ModelDescription& md) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) return "cannot access the file";
   if (!S_ISREG(st.st_mode)) return "not a regular file";
@@ -42,12 +42,18 @@ std::string fmu_file_problem(const std::string& path, int fmi_version) {
   std::string xml(static_cast<std::size_t>(zs.size), '\0');
   if (zip_fread(f.get(), xml.data(), zs.size) != static_cast<zip_int64_t>(zs.size))
     return "cannot read modelDescription.xml";
-  int version = 0;
   try {
-    version = fmu::parse_model_description(xml).fmi_version;
+    md = fmu::parse_model_description(xml);
   } catch (const std::exception& e) {
     return e.what();
   }
+  return "";
+}
+
+std::string fmu_file_problem(const std::string& path, int fmi_version) {
+  fmu::ModelDescription md;
+  if (std::string why = read_fmu_description(path, md); !why.empty()) return why;
+  const int version = md.fmi_version;
   if (version != fmi_version)
     return "is an FMI " + std::to_string(version) + " FMU, but backend fmi" +
            std::to_string(fmi_version) + " needs an FMI " + std::to_string(fmi_version) + " FMU";

@@ -807,9 +807,95 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
   m.done();
 }
 
-void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt) {
+// estimator.parameters: each name checked against the FMU's parameters, its value read as the
+// parameter's type asks and checked (connect_slot, slot_estimator.hpp).
+std::vector<fmu::SlotParameter> read_fmu_parameters(const Ctx& ctx, const YAML::Node& node,
+                                                    const fmu::ModelDescription& md) {
+  Map m(ctx, node, "estimator.parameters");
+  std::vector<fmu::SlotParameter> out;
+  for (Map::Entry& e : m.entries()) {
+    e.used = true;
+    const std::string path = m.join(e.key);
+    fmu::SlotParameter p;
+    p.name = e.key;
+    try {
+      p.kind = fmu::slot_parameter_kind(fmu::slot_parameter(md, e.key));
+    } catch (const fmu::FmuError& err) {
+      fail_at(ctx, e.key_node.Mark(), path, err.what());
+    }
+    const YAML::Node& v = e.value;
+    if (!v.IsScalar() || v.Tag() == "!")
+      fail_at(ctx, v.Mark(), path, "expected a scalar value, got " + type_name(v));
+    switch (p.kind) {
+      case fmu::SlotParameter::Kind::kNumber:
+        p.number = to_number(ctx, v, path);
+        break;
+      case fmu::SlotParameter::Kind::kBoolean:
+        try {
+          p.boolean = v.as<bool>();
+        } catch (const YAML::Exception&) {
+          fail_at(ctx, v.Mark(), path, "expected true or false, got " + quote(v.Scalar()));
+        }
+        break;
+      case fmu::SlotParameter::Kind::kString:
+        p.text = v.Scalar();
+        break;
+    }
+    try {
+      fmu::connect_slot(md, {p});  // the type's own checks (an Int32 takes integers)
+    } catch (const fmu::FmuError& err) {
+      fail_at(ctx, v.Mark(), path, err.what());
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// estimator: {external_fmu: PATH, parameters: {...}}: any contact-estimator FMU in the
+// estimator slot (EstimatorBackend::kExternalFmu); footfall's estimator keys do not apply.
+void read_external_estimator(const Ctx& ctx, Map& m, SimulationConfig& cfg, bool event_mode) {
+  for (const Map::Entry& e : m.entries())
+    if (e.key != "external_fmu" && e.key != "parameters")
+      fail_at(ctx, e.key_node.Mark(), m.join(e.key),
+              "not used with external_fmu (footfall's estimator settings do not apply to "
+              "another FMU; set the FMU's own parameters under estimator.parameters)");
+  std::string path;
+  string(m, "external_fmu", path);
+  std::filesystem::path p(path);
+  if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
+  path = p.lexically_normal().string();
+  const YAML::Mark mark = m.key_mark("external_fmu");
+  fmu::ModelDescription md;
+  if (const std::string why = read_fmu_description(path, md); !why.empty())
+    fail_at(ctx, mark, "estimator.external_fmu", path + ": " + why);
+  try {
+    const fmu::SlotConnection c = fmu::connect_slot(md);
+    if (event_mode && !c.outputs[static_cast<int>(fmu::SlotOutput::kMode)].present)
+      throw fmu::FmuError(
+          "the FMU has no output 'mode' (Int32[4], the per-leg FSM mode) that "
+          "the event-based controller acts on: run it in timed mode");
+  } catch (const fmu::FmuError& err) {
+    fail_at(ctx, mark, "estimator.external_fmu", path + ": " + err.what());
+  }
+  cfg.estimator_backend = EstimatorBackend::kExternalFmu;
+  cfg.fmu_path = path;
+  cfg.fmu_parameters.clear();
+  if (const YAML::Node* n = m.get("parameters"))
+    cfg.fmu_parameters = read_fmu_parameters(ctx, *n, md);
+  m.done();
+}
+
+void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt,
+                    bool event_mode) {
   fe::EstimatorParams& e = cfg.estimator;
   Map m(ctx, node, "estimator");
+  if (m.has("external_fmu")) {
+    read_external_estimator(ctx, m, cfg, event_mode);
+    return;
+  }
+  if (m.has("parameters"))
+    fail_at(ctx, m.key_mark("parameters"), "estimator.parameters",
+            "sets an external FMU's parameters: only with estimator.external_fmu");
   const int backend = choice(m, "backend", {"in_process", "fmi2", "fmi3"});
   if (backend >= 0)
     cfg.estimator_backend = backend == 0   ? EstimatorBackend::kInProcess
@@ -1228,7 +1314,11 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
     sf.modes.push_back(mode.value_or(fc::ControlMode::kTimed));
   }
   cfg.controller.mode = sf.modes.front();
-  if (const YAML::Node* n = m.get("estimator")) read_estimator(ctx, *n, cfg, cfg.dt);
+  if (const YAML::Node* n = m.get("estimator")) {
+    const bool event =
+        std::find(sf.modes.begin(), sf.modes.end(), fc::ControlMode::kEventBased) != sf.modes.end();
+    read_estimator(ctx, *n, cfg, cfg.dt, event);
+  }
   if (const YAML::Node* n = m.get("sensors")) read_sensors(ctx, *n, cfg, cfg.dt);
   if (const YAML::Node* n = m.get("mismatch")) {
     Map c(ctx, *n, "mismatch");

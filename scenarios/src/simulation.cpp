@@ -96,7 +96,10 @@ void SimulationConfig::validate() const {
   if (!(contact_force_threshold >= 0)) bad("contact_force_threshold must be >= 0 N");
   if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
   if (std::abs(estimator.observer.dt - dt) > 1e-12) bad("estimator.observer.dt must equal dt");
-  if (estimator_backend != EstimatorBackend::kInProcess) {
+  if (estimator_backend == EstimatorBackend::kExternalFmu && fmu_path.empty())
+    bad("estimator: an external FMU needs its path (estimator.external_fmu)");
+  if (estimator_backend == EstimatorBackend::kFmi2 ||
+      estimator_backend == EstimatorBackend::kFmi3) {
     if (!urdf.empty())
       bad("estimator: fmu needs the embedded robot (the FMU carries its URDF and has 12 joint "
           "inputs, the legs': a robot with an arm runs with estimator: in_process)");
@@ -187,6 +190,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   std::unique_ptr<fmu::SensorEstimator> estimator;
   if (cfg.estimator_backend == EstimatorBackend::kInProcess) {
     estimator = std::make_unique<fmu::InProcessEstimator>(loop_estimator(cfg, robot));
+  } else if (cfg.estimator_backend == EstimatorBackend::kExternalFmu) {
+    estimator = std::make_unique<fmu::SlotEstimator>(cfg.fmu_path, cfg.dt, cfg.fmu_parameters);
   } else {
     const bool v3 = cfg.estimator_backend == EstimatorBackend::kFmi3;
     const std::string path =
@@ -195,6 +200,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     fmu_estimator->set_rotor_model(cfg.estimator_rotors);  // the FMU lumps them itself
     estimator = std::move(fmu_estimator);
   }
+  res.estimator_outputs = estimator->outputs_available();
+  // The event-based controller acts on the estimator's FSM modes.
+  if (cfg.controller.mode == fc::ControlMode::kEventBased && !res.estimator_outputs.mode)
+    throw std::invalid_argument("scenario '" + cfg.name + "': controller.mode event needs the " +
+                                "estimator's per-leg FSM mode; the FMU " + cfg.fmu_path +
+                                " has no output 'mode' (Int32[4]): run it in timed mode");
   fe::ObserverBank bank(cfg.estimator.observer.cutoff_hz, cfg.dt, estimator_model.nu(),
                         cfg.estimator.force_map, cfg.estimator.friction_compensation);
   // Torques are clipped to the URDF's effort limits (abad, hip, knee of the first leg; the
@@ -297,7 +308,15 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     sensed.s_phi = s_phi;
     sensed.phi = subphase;
     const fe::EstimatorOutput& est = estimator->update(t, sensed);
-    if (trunk_filter) trunk_filter->set_trust(est);  // P(c): the next tick's leg trust
+    if (trunk_filter) {  // P(c): the next tick's leg trust (without P(c): s_hat as 0 / 1)
+      if (res.estimator_outputs.p_contact) {
+        trunk_filter->set_trust(est);
+      } else {
+        std::array<double, kNumLegs> trust{};
+        for (int leg = 0; leg < kNumLegs; ++leg) trust[leg] = est.legs[leg].s_hat ? 1.0 : 0.0;
+        trunk_filter->set_trust(trust);
+      }
+    }
     // The same state assembly as the estimator's, for the controller and the observer bank
     // (from the held sample while the estimator's input is corrupted).
     if (faulted) {
@@ -540,20 +559,26 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
     cols.emplace_back(c);
   write_csv_header(file.stream(), cols);
   std::vector<double> row;
+  // An estimator output that is not available (an external FMU without it) is written NaN.
+  const fmu::EstimatorOutputsAvailable& a = res.estimator_outputs;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const Sample& s : res.trace) {
     row = {s.t,        s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.rpy.x(),  s.rpy.y(),
            s.rpy.z(),  s.v_WB.x(), s.v_WB.y(), s.v_WB.z(), s.ground_z};
     for (const LegSample& l : s.legs) {
+      const double pp = a.p_phase ? l.p_phase : nan, ph = a.p_height ? l.p_height : nan,
+                   pf = a.p_force ? l.p_force : nan, pc = a.p_contact ? l.p_contact : nan,
+                   mode = a.mode ? double(static_cast<int>(l.mode)) : nan;
+      const Eigen::Vector3d f_hat = a.f_hat_W ? l.f_hat_W : Eigen::Vector3d::Constant(nan);
       row.insert(row.end(),
                  {double(l.s), l.f_true_W.x(), l.f_true_W.y(), l.f_true_W.z(), l.p_z_true,
-                  double(l.s_phi), l.subphase, l.p_z, l.p_phase, l.p_height, l.p_force,
-                  l.p_contact, double(l.s_hat), double(static_cast<int>(l.mode)), l.f_hat_W.x(),
-                  l.f_hat_W.y(), l.f_hat_W.z(), l.f_obs_W[0].z(), l.f_obs_W[1].z(),
+                  double(l.s_phi), l.subphase, l.p_z, pp, ph, pf, pc, double(l.s_hat), mode,
+                  f_hat.x(), f_hat.y(), f_hat.z(), l.f_obs_W[0].z(), l.f_obs_W[1].z(),
                   l.f_obs_W[2].z(), double(static_cast<int>(l.action))});
     }
     row.push_back(double(s.sensor_fault));
     row.push_back(double(static_cast<int>(s.estimator_status)));
-    for (const LegSample& l : s.legs) row.push_back(double(l.force_valid));
+    for (const LegSample& l : s.legs) row.push_back(a.force_valid ? double(l.force_valid) : nan);
     for (int i = 0; i < 3; ++i) row.push_back(s.p_WB_est[i]);
     for (int i = 0; i < 3; ++i) row.push_back(s.v_WB_est[i]);
     write_csv_row(file.stream(), row);

@@ -33,6 +33,7 @@ class TrunkStateFilter {
   void apply(double t_s, model::MeasuredSample& meas);
   // The contact estimator's output of this tick: its P(c) becomes the next tick's trust.
   void set_trust(const estimator::EstimatorOutput& est) { filter_.set_trust(est); }
+  void set_trust(const std::array<double, estimator::kNumLegs>& trust) { filter_.set_trust(trust); }
 
   const estimator::StateEstimator& filter() const { return filter_.filter(); }
 

@@ -60,3 +60,19 @@ add_test(NAME scenarios/cli_stand_set_value
          COMMAND sh -c "$<TARGET_FILE:footfall> stand --no-progress --duration 3 --set contact.stiffness=54321 2>&1; echo exit=$?")
 set_tests_properties(scenarios/cli_stand_set_value PROPERTIES LABELS scenarios
   PASS_REGULAR_EXPRESSION "contact stiffness 5.432e\\+04 N/m.*exit=0")
+
+# A third-party estimator FMU in the loop (estimator.external_fmu): the pass-through test FMUs
+# of tests/fmu/passthrough.
+if(TARGET scenarios_external_fmu_test)
+  target_compile_definitions(scenarios_external_fmu_test PRIVATE
+    FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
+  add_dependencies(scenarios_external_fmu_test footfall_test_fmus)
+endif()
+# The command line: an FMU parameter name the FMU does not have is a usage error (exit 2)
+# naming the key and the FMU's parameters.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/external_fmu_bad_parameter.yaml
+     CONTENT "name: bad\nduration: 0.1\nestimator:\n  external_fmu: ${FOOTFALL_PASSTHROUGH_FMU3_PATH}\n  parameters: {threshold: 30}\n")
+add_test(NAME scenarios/cli_external_fmu_bad_parameter
+         COMMAND sh -c "$<TARGET_FILE:footfall> run --no-progress ${CMAKE_CURRENT_BINARY_DIR}/external_fmu_bad_parameter.yaml 2>&1; echo exit=$?")
+set_tests_properties(scenarios/cli_external_fmu_bad_parameter PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "estimator.parameters.threshold: the FMU has no parameter 'threshold' \\(its parameters: lag_samples\\).*exit=2")

@@ -45,6 +45,8 @@ class TrunkStateFilter {
   void apply(double t_s, SensorSample& sample);
   // The contact estimator's output of this tick: its P(c) becomes the next tick's trust.
   void set_trust(const estimator::EstimatorOutput& est);
+  // The same from a trust per leg in [0, 1] (an estimator without P(c): its s_hat as 0 / 1).
+  void set_trust(const std::array<double, estimator::kNumLegs>& trust) { trust_ = trust; }
 
   const estimator::StateEstimator& filter() const { return filter_; }
 

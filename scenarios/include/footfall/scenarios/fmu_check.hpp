@@ -6,7 +6,13 @@
 
 #include <string>
 
+#include "footfall/fmu/importer.hpp"
+
 namespace footfall::scenarios {
+
+// "" when `path` is a regular file, a zip archive with a modelDescription.xml the importer
+// parses (then in `md`); otherwise why not (as below). Nothing is unpacked or loaded.
+std::string read_fmu_description(const std::string& path, fmu::ModelDescription& md);
 
 // "" when `path` is an FMU of FMI version `fmi_version` (2 or 3); otherwise why not, e.g.
 //   "not a zip archive (an FMU is a zip file)"

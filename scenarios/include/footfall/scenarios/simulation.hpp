@@ -37,6 +37,7 @@
 #include "footfall/estimator/estimator.hpp"
 #include "footfall/estimator/state_estimator.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/fmu/slot_estimator.hpp"
 #include "footfall/fmu/variables.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
@@ -53,8 +54,13 @@ inline constexpr int kNumLegs = estimator::kNumLegs;
 // Where the estimator runs: in this process, or inside one of the two FMUs the build makes
 // (fmu/), loaded by footfall's own importer. Both take the same sensor-level samples
 // (fmu::SensorSample) and give bit-identical traces. The FMUs carry the embedded Cheetah 3
-// URDF, so they require the embedded robot and no model mismatch.
-enum class EstimatorBackend { kInProcess, kFmi2, kFmi3 };
+// URDF, so they require the embedded robot and no model mismatch. kExternalFmu: any FMI 2.0 /
+// 3.0 co-simulation contact-estimator FMU (`fmu_path`, its FMI version from its
+// modelDescription) connected by name through the estimator slot
+// (footfall/fmu/slot_estimator.hpp): the master offers it the sensor-level signals and reads
+// its contact estimate s_hat (required) and whatever optional outputs it has; footfall's
+// estimator parameters (`estimator`) do not apply, `fmu_parameters` set the FMU's own.
+enum class EstimatorBackend { kInProcess, kFmi2, kFmi3, kExternalFmu };
 
 // Where the trunk position and velocity that the contact estimator and the controller get
 // come from. kKalman: estimator::StateEstimator on the IMU (attitude, gyro, accelerometer),
@@ -107,6 +113,8 @@ struct SimulationConfig {
   estimator::EstimatorParams estimator;
   EstimatorBackend estimator_backend = EstimatorBackend::kInProcess;
   std::string fmu_path;               // empty: default_fmu_path() of the backend's version
+  // kExternalFmu: the FMU's parameters set by name (the others keep their start values).
+  std::vector<fmu::SlotParameter> fmu_parameters;
   control::ControllerParams controller;  // mode (timed / event), gait, gains
   control::Command command;
   double duration = 10.0;             // [s]
@@ -237,6 +245,9 @@ struct SimulationResult {
   TrunkStateErrors trunk_state;
   LocomotionMetrics locomotion;
   int estimator_rejected = 0;                     // samples the estimator refused
+  // Which estimator outputs are real (all for footfall's estimators; an external FMU's those
+  // it has): the trace writes the others as NaN. The detection metrics need s_hat only.
+  fmu::EstimatorOutputsAvailable estimator_outputs;
   model::IntegratorStats integrator;
   double wall_s = 0;
 };

@@ -1,0 +1,227 @@
+// `estimator: {external_fmu: PATH}`: a third-party contact-estimator FMU in the closed loop
+// through the estimator slot (fmu/include/footfall/fmu/slot_estimator.hpp).
+//  - the schedule pass-through test FMU (tests/fmu/passthrough): its s_hat column equals the
+//    trace's scheduled-contact column at every sample (a fact from outside the FMU), its
+//    detection metrics equal the schedule baseline recomputed from the trace's columns, and
+//    the outputs it does not have are NaN in the trace;
+//  - footfall's own FMI 3 FMU through the slot writes the byte-identical trace of
+//    `backend: fmi3` (FmuEstimator), in event mode, where the estimate steers the plant;
+//  - the scenario key's refusals name the key and the FMU variable.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "footfall/scenarios/metrics.hpp"
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
+
+namespace fs = footfall::scenarios;
+
+namespace {
+
+const char* const kLegs[] = {"FR", "FL", "RR", "RL"};
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int col(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+std::string trace_text(const fs::SimulationResult& r, const std::string& name) {
+  const auto path = std::filesystem::temp_directory_path() / ("footfall_ext_" + name + ".csv");
+  fs::write_trace_csv(r, path.string());
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::filesystem::remove(path);
+  return ss.str();
+}
+
+Csv parse_csv(const std::string& text) {
+  Csv csv;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (csv.header.empty()) {
+      csv.header = cells;
+      continue;
+    }
+    std::vector<double> row;
+    row.reserve(cells.size());
+    for (const std::string& c : cells) row.push_back(std::strtod(c.c_str(), nullptr));
+    csv.rows.push_back(row);
+  }
+  return csv;
+}
+
+fs::SimulationConfig loop_config(const std::string& name) {
+  fs::SimulationConfig cfg;
+  cfg.name = name;
+  cfg.duration = 3.0;
+  cfg.settle = 0.5;
+  cfg.controller.gait.t0_s = 0.1;
+  return cfg;
+}
+
+fs::SimulationConfig passthrough_config(int lag) {
+  fs::SimulationConfig cfg = loop_config("passthrough");
+  cfg.estimator_backend = fs::EstimatorBackend::kExternalFmu;
+  cfg.fmu_path = FOOTFALL_PASSTHROUGH_FMU3;
+  footfall::fmu::SlotParameter p;
+  p.name = "lag_samples";
+  p.number = lag;
+  cfg.fmu_parameters = {p};
+  return cfg;
+}
+
+std::string scenario_error(const std::string& estimator_yaml, const std::string& extra = "") {
+  try {
+    fs::parse_scenario("name: x\nduration: 1\n" + extra + "estimator: " + estimator_yaml + "\n",
+                       "x.yaml");
+  } catch (const fs::ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline) {
+  const fs::SimulationConfig cfg = passthrough_config(0);
+  const fs::SimulationResult r = fs::run_simulation(cfg);
+  ASSERT_TRUE(r.complete) << r.stop_reason;
+  ASSERT_FALSE(r.locomotion.fell);
+  EXPECT_FALSE(r.estimator_outputs.p_contact);
+  EXPECT_FALSE(r.estimator_outputs.mode);
+  const Csv csv = parse_csv(trace_text(r, "passthrough"));
+  ASSERT_EQ(csv.rows.size(), r.trace.size());
+  const int t_col = csv.col("t[s]");
+  std::vector<fs::DetectionMetrics> parts;
+  int schedule_edges = 0;
+  for (int leg = 0; leg < 4; ++leg) {
+    const std::string L = std::string(kLegs[leg]) + "_";
+    const int s_col = csv.col(L + "s[0/1]"), phi_col = csv.col(L + "s_phi[0/1]"),
+              hat_col = csv.col(L + "s_hat[0/1]");
+    std::vector<bool> s, s_phi;
+    for (std::size_t k = 0; k < csv.rows.size(); ++k) {
+      const std::vector<double>& row = csv.rows[k];
+      ASSERT_EQ(row[hat_col], row[phi_col]) << kLegs[leg] << " sample " << k;
+      for (const char* na : {"P_contact[-]", "P_phase[-]", "mode[-]", "fz_hat[N]"})
+        ASSERT_TRUE(std::isnan(row[csv.col(L + na)])) << na << " sample " << k;
+      if (k > 0 && row[phi_col] != csv.rows[k - 1][phi_col]) ++schedule_edges;
+      if (row[t_col] >= cfg.settle) {
+        s.push_back(row[s_col] != 0.0);
+        s_phi.push_back(row[phi_col] != 0.0);
+      }
+    }
+    fs::DetectionOptions opt = cfg.detection;
+    opt.dt = cfg.dt;
+    // The schedule baseline: the schedule itself scored as the detection.
+    parts.push_back(fs::detection_metrics(s, s_phi, s_phi, opt));
+  }
+  EXPECT_GT(schedule_edges, 20);  // 3 s of trot: the schedule switched many times
+  const fs::DetectionMetrics baseline = fs::combine(parts);
+  const fs::DetectionMetrics& d = r.detection;
+  EXPECT_EQ(d.samples, baseline.samples);
+  EXPECT_EQ(d.accuracy, baseline.accuracy);
+  EXPECT_EQ(d.touchdowns, baseline.touchdowns);
+  EXPECT_EQ(d.touchdown_delay.count, baseline.touchdown_delay.count);
+  EXPECT_EQ(d.touchdown_delay.mean_s, baseline.touchdown_delay.mean_s);
+  EXPECT_EQ(d.liftoff_delay.mean_s, baseline.liftoff_delay.mean_s);
+  EXPECT_EQ(d.missed_contacts, baseline.missed_contacts);
+  EXPECT_EQ(d.false_detections, baseline.false_detections);
+  EXPECT_EQ(d.paper_accuracy, baseline.paper_accuracy);
+  EXPECT_GT(d.touchdowns, 10);
+  EXPECT_LT(d.accuracy, 1.0);  // the schedule is not the truth: the metrics see a real error
+}
+
+TEST(ExternalFmu, ParameterSetByNameReachesTheFmu) {
+  constexpr int kLag = 7;
+  const fs::SimulationResult r = fs::run_simulation(passthrough_config(kLag));
+  ASSERT_TRUE(r.complete) << r.stop_reason;
+  int differs = 0;
+  for (std::size_t k = 0; k < r.trace.size(); ++k) {
+    const std::size_t from = k >= kLag ? k - kLag : 0;
+    for (int leg = 0; leg < 4; ++leg) {
+      ASSERT_EQ(r.trace[k].legs[leg].s_hat, r.trace[from].legs[leg].s_phi) << k;
+      differs += r.trace[k].legs[leg].s_hat != r.trace[k].legs[leg].s_phi ? 1 : 0;
+    }
+  }
+  EXPECT_GT(differs, 20);  // the lag is visible at the schedule's edges
+}
+
+TEST(ExternalFmu, FootfallsFmuThroughTheSlotWritesTheFmi3BackendsTrace) {
+  for (const auto mode :
+       {footfall::control::ControlMode::kEventBased, footfall::control::ControlMode::kTimed}) {
+    fs::SimulationConfig a = loop_config("fmi3");
+    a.duration = 1.2;
+    a.controller.mode = mode;
+    a.estimator_backend = fs::EstimatorBackend::kFmi3;
+    fs::SimulationConfig b = a;
+    b.name = "slot";
+    b.estimator_backend = fs::EstimatorBackend::kExternalFmu;
+    b.fmu_path = fs::default_fmu_path(3);
+    footfall::fmu::SlotParameter stance;  // what the loop sets for its own estimators
+    stance.name = "start_in_stance";
+    stance.kind = footfall::fmu::SlotParameter::Kind::kBoolean;
+    stance.boolean = true;
+    b.fmu_parameters = {stance};
+    const fs::SimulationResult ra = fs::run_simulation(a);
+    const fs::SimulationResult rb = fs::run_simulation(b);
+    ASSERT_FALSE(ra.locomotion.fell);
+    int stance_samples = 0;
+    for (const fs::Sample& s : ra.trace) stance_samples += s.legs[0].s_hat ? 1 : 0;
+    EXPECT_GT(stance_samples, 100);
+    EXPECT_LT(stance_samples, static_cast<int>(ra.trace.size()) - 100);
+    EXPECT_EQ(trace_text(ra, "a"), trace_text(rb, "b"));
+  }
+}
+
+TEST(ExternalFmu, ScenarioKeyRefusalsNameTheProblem) {
+  const std::string fmu = FOOTFALL_PASSTHROUGH_FMU3;
+  const std::string bad_name =
+      scenario_error("{external_fmu: " + fmu + ", parameters: {threshold: 30}}");
+  EXPECT_NE(bad_name.find("estimator.parameters.threshold"), std::string::npos) << bad_name;
+  EXPECT_NE(bad_name.find("the FMU has no parameter 'threshold' (its parameters: lag_samples)"),
+            std::string::npos)
+      << bad_name;
+  const std::string bad_value =
+      scenario_error("{external_fmu: " + fmu + ", parameters: {lag_samples: 1.5}}");
+  EXPECT_NE(bad_value.find("lag_samples' is Int32: expected an integer"), std::string::npos)
+      << bad_value;
+  const std::string footfall_key = scenario_error("{external_fmu: " + fmu + ", cutoff_hz: 30}");
+  EXPECT_NE(footfall_key.find("estimator.cutoff_hz: not used with external_fmu"), std::string::npos)
+      << footfall_key;
+  const std::string event =
+      scenario_error("{external_fmu: " + fmu + "}", "modes: [timed, event]\n");
+  EXPECT_NE(event.find("no output 'mode'"), std::string::npos) << event;
+  const std::string missing = scenario_error("{external_fmu: /nonexistent/x.fmu}");
+  EXPECT_NE(missing.find("estimator.external_fmu: /nonexistent/x.fmu: cannot access the file"),
+            std::string::npos)
+      << missing;
+  const std::string stray = scenario_error("{parameters: {a: 1}}");
+  EXPECT_NE(stray.find("only with estimator.external_fmu"), std::string::npos) << stray;
+  // Accepted: the FMU's version comes from its modelDescription, parameters checked.
+  const fs::ScenarioFile ok = fs::parse_scenario(
+      "name: ok\nestimator: {external_fmu: " + fmu + ", parameters: {lag_samples: 2}}\n",
+      "ok.yaml");
+  EXPECT_EQ(ok.config.estimator_backend, fs::EstimatorBackend::kExternalFmu);
+  ASSERT_EQ(ok.config.fmu_parameters.size(), 1u);
+  EXPECT_EQ(ok.config.fmu_parameters[0].number, 2.0);
+}
