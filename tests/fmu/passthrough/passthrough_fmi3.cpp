@@ -6,8 +6,10 @@
 //
 // Variables (modelDescription_fmi3.xml): vr 0 time, vr 1 s_phi Boolean[4] input, vr 2 s_hat
 // Boolean[4] output, vr 3 lag_samples Int32 parameter (fixed, start 0, >= 0).
-// Exports the co-simulation functions footfall's importer resolves; FMU state functions
-// return fmi3Error (canGetAndSetFMUState="false").
+// Exports every function of the standard: the co-simulation ones work; FMU state, other
+// variable types, derivatives, clocks, event mode and model exchange return fmi3Error
+// (canGetAndSetFMUState="false", no such variables), the other interface types' instantiate
+// functions NULL.
 #include <cstring>
 #include <new>
 #include <string>
@@ -214,5 +216,188 @@ FOOTFALL_FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, c
                                                         size_t, fmi3FMUState*) {
   return fail(cast(instance), "DeserializeFMUState: not supported");
 }
+
+// ---- the rest of the standard's functions: refused ----
+#define PASSTHROUGH_REFUSE(name) return fail(cast(instance), #name ": not supported by this FMU")
+#define PASSTHROUGH_GETSET(T, N)                                                                \
+  FOOTFALL_FMI3_EXPORT fmi3Status fmi3Get##N(fmi3Instance instance, const fmi3ValueReference[], \
+                                             size_t nvr, T[], size_t) {                         \
+    if (nvr == 0) return fmi3OK;                                                                \
+    PASSTHROUGH_REFUSE(fmi3Get##N);                                                             \
+  }                                                                                             \
+  FOOTFALL_FMI3_EXPORT fmi3Status fmi3Set##N(fmi3Instance instance, const fmi3ValueReference[], \
+                                             size_t nvr, const T[], size_t) {                   \
+    if (nvr == 0) return fmi3OK;                                                                \
+    PASSTHROUGH_REFUSE(fmi3Set##N);                                                             \
+  }
+PASSTHROUGH_GETSET(fmi3Float32, Float32)
+PASSTHROUGH_GETSET(fmi3Int8, Int8)
+PASSTHROUGH_GETSET(fmi3UInt8, UInt8)
+PASSTHROUGH_GETSET(fmi3Int16, Int16)
+PASSTHROUGH_GETSET(fmi3UInt16, UInt16)
+PASSTHROUGH_GETSET(fmi3UInt32, UInt32)
+PASSTHROUGH_GETSET(fmi3Int64, Int64)
+PASSTHROUGH_GETSET(fmi3UInt64, UInt64)
+#undef PASSTHROUGH_GETSET
+
+FOOTFALL_FMI3_EXPORT fmi3Instance fmi3InstantiateModelExchange(fmi3String, fmi3String, fmi3String,
+                                                               fmi3Boolean, fmi3Boolean,
+                                                               fmi3InstanceEnvironment,
+                                                               fmi3LogMessageCallback) {
+  return nullptr;  // co-simulation only
+}
+FOOTFALL_FMI3_EXPORT fmi3Instance fmi3InstantiateScheduledExecution(
+    fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3InstanceEnvironment,
+    fmi3LogMessageCallback, fmi3ClockUpdateCallback, fmi3LockPreemptionCallback,
+    fmi3UnlockPreemptionCallback) {
+  return nullptr;
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3EnterEventMode(fmi3Instance instance) {
+  PASSTHROUGH_REFUSE(fmi3EnterEventMode);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3EnterStepMode(fmi3Instance instance) {
+  PASSTHROUGH_REFUSE(fmi3EnterStepMode);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference[],
+                                              size_t, size_t[], fmi3Binary[], size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetBinary);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetBinary(fmi3Instance instance, const fmi3ValueReference[],
+                                              size_t, const size_t[], const fmi3Binary[], size_t) {
+  PASSTHROUGH_REFUSE(fmi3SetBinary);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference[],
+                                             size_t, fmi3Clock[]) {
+  PASSTHROUGH_REFUSE(fmi3GetClock);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference[],
+                                             size_t, const fmi3Clock[]) {
+  PASSTHROUGH_REFUSE(fmi3SetClock);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance instance,
+                                                                    fmi3ValueReference, size_t*) {
+  PASSTHROUGH_REFUSE(fmi3GetNumberOfVariableDependencies);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetVariableDependencies(fmi3Instance instance,
+                                                            fmi3ValueReference, size_t[],
+                                                            fmi3ValueReference[], size_t[],
+                                                            fmi3DependencyKind[], size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetVariableDependencies);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance,
+                                                             const fmi3ValueReference[], size_t,
+                                                             const fmi3ValueReference[], size_t,
+                                                             const fmi3Float64[], size_t,
+                                                             fmi3Float64[], size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetDirectionalDerivative);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance,
+                                                         const fmi3ValueReference[], size_t,
+                                                         const fmi3ValueReference[], size_t,
+                                                         const fmi3Float64[], size_t, fmi3Float64[],
+                                                         size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetAdjointDerivative);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance) {
+  PASSTHROUGH_REFUSE(fmi3EnterConfigurationMode);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance) {
+  PASSTHROUGH_REFUSE(fmi3ExitConfigurationMode);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance,
+                                                       const fmi3ValueReference[], size_t,
+                                                       fmi3Float64[], fmi3IntervalQualifier[]) {
+  PASSTHROUGH_REFUSE(fmi3GetIntervalDecimal);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetIntervalFraction(fmi3Instance instance,
+                                                        const fmi3ValueReference[], size_t,
+                                                        fmi3UInt64[], fmi3UInt64[],
+                                                        fmi3IntervalQualifier[]) {
+  PASSTHROUGH_REFUSE(fmi3GetIntervalFraction);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetShiftDecimal(fmi3Instance instance,
+                                                    const fmi3ValueReference[], size_t,
+                                                    fmi3Float64[]) {
+  PASSTHROUGH_REFUSE(fmi3GetShiftDecimal);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetShiftFraction(fmi3Instance instance,
+                                                     const fmi3ValueReference[], size_t,
+                                                     fmi3UInt64[], fmi3UInt64[]) {
+  PASSTHROUGH_REFUSE(fmi3GetShiftFraction);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance,
+                                                       const fmi3ValueReference[], size_t,
+                                                       const fmi3Float64[]) {
+  PASSTHROUGH_REFUSE(fmi3SetIntervalDecimal);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetIntervalFraction(fmi3Instance instance,
+                                                        const fmi3ValueReference[], size_t,
+                                                        const fmi3UInt64[], const fmi3UInt64[]) {
+  PASSTHROUGH_REFUSE(fmi3SetIntervalFraction);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetShiftDecimal(fmi3Instance instance,
+                                                    const fmi3ValueReference[], size_t,
+                                                    const fmi3Float64[]) {
+  PASSTHROUGH_REFUSE(fmi3SetShiftDecimal);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetShiftFraction(fmi3Instance instance,
+                                                     const fmi3ValueReference[], size_t,
+                                                     const fmi3UInt64[], const fmi3UInt64[]) {
+  PASSTHROUGH_REFUSE(fmi3SetShiftFraction);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance) {
+  PASSTHROUGH_REFUSE(fmi3EvaluateDiscreteStates);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean*,
+                                                         fmi3Boolean*, fmi3Boolean*, fmi3Boolean*,
+                                                         fmi3Boolean*, fmi3Float64*) {
+  PASSTHROUGH_REFUSE(fmi3UpdateDiscreteStates);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance) {
+  PASSTHROUGH_REFUSE(fmi3EnterContinuousTimeMode);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean,
+                                                            fmi3Boolean*, fmi3Boolean*) {
+  PASSTHROUGH_REFUSE(fmi3CompletedIntegratorStep);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64) {
+  PASSTHROUGH_REFUSE(fmi3SetTime);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64[],
+                                                        size_t) {
+  PASSTHROUGH_REFUSE(fmi3SetContinuousStates);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance,
+                                                                  fmi3Float64[], size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetContinuousStateDerivatives);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64[],
+                                                       size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetEventIndicators);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64[],
+                                                        size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetContinuousStates);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance,
+                                                                  fmi3Float64[], size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetNominalsOfContinuousStates);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t*) {
+  PASSTHROUGH_REFUSE(fmi3GetNumberOfEventIndicators);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t*) {
+  PASSTHROUGH_REFUSE(fmi3GetNumberOfContinuousStates);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetOutputDerivatives(fmi3Instance instance,
+                                                         const fmi3ValueReference[], size_t,
+                                                         const fmi3Int32[], fmi3Float64[], size_t) {
+  PASSTHROUGH_REFUSE(fmi3GetOutputDerivatives);
+}
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
+                                                           fmi3ValueReference, fmi3Float64) {
+  PASSTHROUGH_REFUSE(fmi3ActivateModelPartition);
+}
+#undef PASSTHROUGH_REFUSE
 
 }  // extern "C"
