@@ -219,6 +219,8 @@ FOOTFALL_FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, c
 
 // ---- the rest of the standard's functions: refused ----
 #define PASSTHROUGH_REFUSE(name) return fail(cast(instance), #name ": not supported by this FMU")
+// NOLINTBEGIN(bugprone-macro-parentheses): T is a type in a parameter list, T[] cannot be
+// parenthesized.
 #define PASSTHROUGH_GETSET(T, N)                                                                \
   FOOTFALL_FMI3_EXPORT fmi3Status fmi3Get##N(fmi3Instance instance, const fmi3ValueReference[], \
                                              size_t nvr, T[], size_t) {                         \
@@ -230,6 +232,7 @@ FOOTFALL_FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, c
     if (nvr == 0) return fmi3OK;                                                                \
     PASSTHROUGH_REFUSE(fmi3Set##N);                                                             \
   }
+// NOLINTEND(bugprone-macro-parentheses)
 PASSTHROUGH_GETSET(fmi3Float32, Float32)
 PASSTHROUGH_GETSET(fmi3Int8, Int8)
 PASSTHROUGH_GETSET(fmi3UInt8, UInt8)
