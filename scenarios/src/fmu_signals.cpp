@@ -66,6 +66,10 @@ void write_row(std::ostream& out, double t, fmu::Causality c, bool fmi3, const V
 }  // namespace
 
 std::string fmu_signals_unsupported(const SimulationConfig& cfg) {
+  if (cfg.estimator_backend == EstimatorBackend::kExternalFmu) {
+    return "its estimator is an external FMU (estimator.external_fmu); --fmu-inputs writes the "
+           "signals and estimates of footfall's own FMU";
+  }
   if (!cfg.urdf.empty()) {
     return "it uses the robot '" + cfg.urdf + "'; the FMU's model is the embedded Cheetah 3";
   }

@@ -269,6 +269,18 @@ std::string run_json(const RunReport& run) {
                        .raw("detection", detection_json(r.detection_per_leg[leg]))
                        .str());
   for (const Check& c : run.checks) checks.push_back(check_json(c));
+  // The estimator outputs the run did not have (an external FMU's; NaN in the trace).
+  std::vector<std::string> missing;
+  const fmu::EstimatorOutputsAvailable& a = r.estimator_outputs;
+  for (const auto& [ok, name] : {std::pair{a.p_contact, "p_contact"},
+                                 {a.p_phase, "p_phase"},
+                                 {a.p_height, "p_height"},
+                                 {a.p_force, "p_force"},
+                                 {a.f_hat_W, "f_hat_W"},
+                                 {a.mode, "mode"},
+                                 {a.force_valid, "force_valid"},
+                                 {a.status, "estimator_status"}})
+    if (!ok) missing.push_back(json_string(name));
   const LocomotionMetrics& l = r.locomotion;
   return Obj()
              .str("run", run.run_name)
@@ -299,6 +311,7 @@ std::string run_json(const RunReport& run) {
                                     .num("peak_normal_force_N", l.peak_normal_force)
                                     .str())
              .integer("estimator_rejected", r.estimator_rejected)
+             .raw("estimator_outputs_not_available", json_array(missing))
              .boolean("complete", r.complete && run.state == RunState::kDone)  // failed: never
              .str("status", run_state_name(run.state))
              .raw("stop", Obj()

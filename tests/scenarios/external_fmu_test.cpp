@@ -20,6 +20,7 @@
 #include "footfall/scenarios/metrics.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
+#include "footfall/scenarios/suite.hpp"
 
 namespace fs = footfall::scenarios;
 
@@ -149,6 +150,15 @@ TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline
   EXPECT_EQ(d.paper_accuracy, baseline.paper_accuracy);
   EXPECT_GT(d.touchdowns, 10);
   EXPECT_LT(d.accuracy, 1.0);  // the schedule is not the truth: the metrics see a real error
+  // The run's JSON summary says which outputs the FMU did not have.
+  fs::RunReport run;
+  run.result = r;
+  const std::string json = fs::run_json(run);
+  EXPECT_NE(json.find("\"estimator_outputs_not_available\": [\"p_contact\", \"p_phase\", "
+                      "\"p_height\", \"p_force\", \"f_hat_W\", \"mode\", \"force_valid\", "
+                      "\"estimator_status\"]"),
+            std::string::npos)
+      << json;
 }
 
 TEST(ExternalFmu, ParameterSetByNameReachesTheFmu) {
@@ -190,6 +200,9 @@ TEST(ExternalFmu, FootfallsFmuThroughTheSlotWritesTheFmi3BackendsTrace) {
     EXPECT_GT(stance_samples, 100);
     EXPECT_LT(stance_samples, static_cast<int>(ra.trace.size()) - 100);
     EXPECT_EQ(trace_text(ra, "a"), trace_text(rb, "b"));
+    fs::RunReport run;
+    run.result = rb;
+    EXPECT_NE(fs::run_json(run).find("\"estimator_outputs_not_available\": []"), std::string::npos);
   }
 }
 
