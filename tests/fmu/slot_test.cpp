@@ -5,7 +5,9 @@
 // missing required output, an input the slot does not offer, wrong types and sizes, and bad
 // parameter names or values, each with an error naming the variable.
 #include <gtest/gtest.h>
+#include <zip.h>
 
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -52,6 +54,42 @@ SlotParameter number(const std::string& name, double v) {
   p.name = name;
   p.number = v;
   return p;
+}
+
+std::vector<std::string> zip_entries(const std::string& path) {
+  int err = 0;
+  zip_t* z = zip_open(path.c_str(), ZIP_RDONLY, &err);
+  std::vector<std::string> names;
+  if (z == nullptr) return names;
+  const zip_int64_t n = zip_get_num_entries(z, 0);
+  for (zip_int64_t i = 0; i < n; ++i) names.emplace_back(zip_get_name(z, i, 0));
+  zip_discard(z);
+  return names;
+}
+
+// The test FMUs as the standards lay them out, read with libzip (not the importer): the
+// modelDescription.xml at the root, the binary at binaries/<platform>/<modelIdentifier>.so
+// (FMI 2.0.x section 2.3: linux64; FMI 3.0 section 2.5.1.4: x86_64-linux), and the binary
+// exports the standard's functions (dlsym on the unpacked copy).
+TEST(PassthroughFmu, ArchiveLayoutFollowsTheStandards) {
+  for (const int version : {2, 3}) {
+    const std::vector<std::string> entries = zip_entries(passthrough_path(version));
+    const std::string id = "passthrough_contact_fmi" + std::to_string(version);
+    const std::string bin =
+        std::string("binaries/") + (version == 2 ? "linux64/" : "x86_64-linux/") + id + ".so";
+    EXPECT_NE(std::find(entries.begin(), entries.end(), "modelDescription.xml"), entries.end());
+    EXPECT_NE(std::find(entries.begin(), entries.end(), bin), entries.end()) << bin;
+    const Fmu fmu(passthrough_path(version));
+    EXPECT_EQ(fmu.description().model_identifier, id);
+    EXPECT_EQ(fmu.description().fmi_version, version);
+    for (const char* f :
+         version == 2 ? std::vector<const char*>{"fmi2GetTypesPlatform", "fmi2Instantiate",
+                                                 "fmi2DoStep", "fmi2GetRealOutputDerivatives"}
+                      : std::vector<const char*>{"fmi3GetVersion", "fmi3InstantiateCoSimulation",
+                                                 "fmi3DoStep", "fmi3GetUInt64",
+                                                 "fmi3InstantiateModelExchange"})
+      EXPECT_NE(fmu.symbol(f), nullptr) << f;
+  }
 }
 
 TEST(SlotConnection, FootfallsOwnFmusFitTheSlot) {
