@@ -63,11 +63,9 @@ set_tests_properties(scenarios/cli_stand_set_value PROPERTIES LABELS scenarios
 
 # A third-party estimator FMU in the loop (estimator.external_fmu): the pass-through test FMUs
 # of tests/fmu/passthrough.
-if(TARGET scenarios_external_fmu_test)
-  target_compile_definitions(scenarios_external_fmu_test PRIVATE
-    FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
-  add_dependencies(scenarios_external_fmu_test footfall_test_fmus)
-endif()
+target_compile_definitions(scenarios_external_fmu_test PRIVATE
+  FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
+add_dependencies(scenarios_external_fmu_test footfall_test_fmus)
 # The command line: an FMU parameter name the FMU does not have is a usage error (exit 2)
 # naming the key and the FMU's parameters.
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/external_fmu_bad_parameter.yaml

@@ -22,7 +22,7 @@
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/suite.hpp"
 
-namespace fs = footfall::scenarios;
+namespace fsc = footfall::scenarios;
 
 namespace {
 
@@ -39,9 +39,9 @@ struct Csv {
   }
 };
 
-std::string trace_text(const fs::SimulationResult& r, const std::string& name) {
+std::string trace_text(const fsc::SimulationResult& r, const std::string& name) {
   const auto path = std::filesystem::temp_directory_path() / ("footfall_ext_" + name + ".csv");
-  fs::write_trace_csv(r, path.string());
+  fsc::write_trace_csv(r, path.string());
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -71,8 +71,8 @@ Csv parse_csv(const std::string& text) {
   return csv;
 }
 
-fs::SimulationConfig loop_config(const std::string& name) {
-  fs::SimulationConfig cfg;
+fsc::SimulationConfig loop_config(const std::string& name) {
+  fsc::SimulationConfig cfg;
   cfg.name = name;
   cfg.duration = 3.0;
   cfg.settle = 0.5;
@@ -80,9 +80,9 @@ fs::SimulationConfig loop_config(const std::string& name) {
   return cfg;
 }
 
-fs::SimulationConfig passthrough_config(int lag) {
-  fs::SimulationConfig cfg = loop_config("passthrough");
-  cfg.estimator_backend = fs::EstimatorBackend::kExternalFmu;
+fsc::SimulationConfig passthrough_config(int lag) {
+  fsc::SimulationConfig cfg = loop_config("passthrough");
+  cfg.estimator_backend = fsc::EstimatorBackend::kExternalFmu;
   cfg.fmu_path = FOOTFALL_PASSTHROUGH_FMU3;
   footfall::fmu::SlotParameter p;
   p.name = "lag_samples";
@@ -93,9 +93,9 @@ fs::SimulationConfig passthrough_config(int lag) {
 
 std::string scenario_error(const std::string& estimator_yaml, const std::string& extra = "") {
   try {
-    fs::parse_scenario("name: x\nduration: 1\n" + extra + "estimator: " + estimator_yaml + "\n",
-                       "x.yaml");
-  } catch (const fs::ScenarioError& e) {
+    fsc::parse_scenario("name: x\nduration: 1\n" + extra + "estimator: " + estimator_yaml + "\n",
+                        "x.yaml");
+  } catch (const fsc::ScenarioError& e) {
     return e.what();
   }
   return "";
@@ -104,8 +104,8 @@ std::string scenario_error(const std::string& estimator_yaml, const std::string&
 }  // namespace
 
 TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline) {
-  const fs::SimulationConfig cfg = passthrough_config(0);
-  const fs::SimulationResult r = fs::run_simulation(cfg);
+  const fsc::SimulationConfig cfg = passthrough_config(0);
+  const fsc::SimulationResult r = fsc::run_simulation(cfg);
   ASSERT_TRUE(r.complete) << r.stop_reason;
   ASSERT_FALSE(r.locomotion.fell);
   EXPECT_FALSE(r.estimator_outputs.p_contact);
@@ -113,7 +113,7 @@ TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline
   const Csv csv = parse_csv(trace_text(r, "passthrough"));
   ASSERT_EQ(csv.rows.size(), r.trace.size());
   const int t_col = csv.col("t[s]");
-  std::vector<fs::DetectionMetrics> parts;
+  std::vector<fsc::DetectionMetrics> parts;
   int schedule_edges = 0;
   for (int leg = 0; leg < 4; ++leg) {
     const std::string L = std::string(kLegs[leg]) + "_";
@@ -131,14 +131,14 @@ TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline
         s_phi.push_back(row[phi_col] != 0.0);
       }
     }
-    fs::DetectionOptions opt = cfg.detection;
+    fsc::DetectionOptions opt = cfg.detection;
     opt.dt = cfg.dt;
     // The schedule baseline: the schedule itself scored as the detection.
-    parts.push_back(fs::detection_metrics(s, s_phi, s_phi, opt));
+    parts.push_back(fsc::detection_metrics(s, s_phi, s_phi, opt));
   }
   EXPECT_GT(schedule_edges, 20);  // 3 s of trot: the schedule switched many times
-  const fs::DetectionMetrics baseline = fs::combine(parts);
-  const fs::DetectionMetrics& d = r.detection;
+  const fsc::DetectionMetrics baseline = fsc::combine(parts);
+  const fsc::DetectionMetrics& d = r.detection;
   EXPECT_EQ(d.samples, baseline.samples);
   EXPECT_EQ(d.accuracy, baseline.accuracy);
   EXPECT_EQ(d.touchdowns, baseline.touchdowns);
@@ -151,9 +151,9 @@ TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline
   EXPECT_GT(d.touchdowns, 10);
   EXPECT_LT(d.accuracy, 1.0);  // the schedule is not the truth: the metrics see a real error
   // The run's JSON summary says which outputs the FMU did not have.
-  fs::RunReport run;
+  fsc::RunReport run;
   run.result = r;
-  const std::string json = fs::run_json(run);
+  const std::string json = fsc::run_json(run);
   EXPECT_NE(json.find("\"estimator_outputs_not_available\": [\"p_contact\", \"p_phase\", "
                       "\"p_height\", \"p_force\", \"f_hat_W\", \"mode\", \"force_valid\", "
                       "\"estimator_status\"]"),
@@ -163,7 +163,7 @@ TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline
 
 TEST(ExternalFmu, ParameterSetByNameReachesTheFmu) {
   constexpr int kLag = 7;
-  const fs::SimulationResult r = fs::run_simulation(passthrough_config(kLag));
+  const fsc::SimulationResult r = fsc::run_simulation(passthrough_config(kLag));
   ASSERT_TRUE(r.complete) << r.stop_reason;
   int differs = 0;
   for (std::size_t k = 0; k < r.trace.size(); ++k) {
@@ -179,30 +179,31 @@ TEST(ExternalFmu, ParameterSetByNameReachesTheFmu) {
 TEST(ExternalFmu, FootfallsFmuThroughTheSlotWritesTheFmi3BackendsTrace) {
   for (const auto mode :
        {footfall::control::ControlMode::kEventBased, footfall::control::ControlMode::kTimed}) {
-    fs::SimulationConfig a = loop_config("fmi3");
+    fsc::SimulationConfig a = loop_config("fmi3");
     a.duration = 1.2;
     a.controller.mode = mode;
-    a.estimator_backend = fs::EstimatorBackend::kFmi3;
-    fs::SimulationConfig b = a;
+    a.estimator_backend = fsc::EstimatorBackend::kFmi3;
+    fsc::SimulationConfig b = a;
     b.name = "slot";
-    b.estimator_backend = fs::EstimatorBackend::kExternalFmu;
-    b.fmu_path = fs::default_fmu_path(3);
+    b.estimator_backend = fsc::EstimatorBackend::kExternalFmu;
+    b.fmu_path = fsc::default_fmu_path(3);
     footfall::fmu::SlotParameter stance;  // what the loop sets for its own estimators
     stance.name = "start_in_stance";
     stance.kind = footfall::fmu::SlotParameter::Kind::kBoolean;
     stance.boolean = true;
     b.fmu_parameters = {stance};
-    const fs::SimulationResult ra = fs::run_simulation(a);
-    const fs::SimulationResult rb = fs::run_simulation(b);
+    const fsc::SimulationResult ra = fsc::run_simulation(a);
+    const fsc::SimulationResult rb = fsc::run_simulation(b);
     ASSERT_FALSE(ra.locomotion.fell);
     int stance_samples = 0;
-    for (const fs::Sample& s : ra.trace) stance_samples += s.legs[0].s_hat ? 1 : 0;
+    for (const fsc::Sample& s : ra.trace) stance_samples += s.legs[0].s_hat ? 1 : 0;
     EXPECT_GT(stance_samples, 100);
     EXPECT_LT(stance_samples, static_cast<int>(ra.trace.size()) - 100);
     EXPECT_EQ(trace_text(ra, "a"), trace_text(rb, "b"));
-    fs::RunReport run;
+    fsc::RunReport run;
     run.result = rb;
-    EXPECT_NE(fs::run_json(run).find("\"estimator_outputs_not_available\": []"), std::string::npos);
+    EXPECT_NE(fsc::run_json(run).find("\"estimator_outputs_not_available\": []"),
+              std::string::npos);
   }
 }
 
@@ -231,10 +232,10 @@ TEST(ExternalFmu, ScenarioKeyRefusalsNameTheProblem) {
   const std::string stray = scenario_error("{parameters: {a: 1}}");
   EXPECT_NE(stray.find("only with estimator.external_fmu"), std::string::npos) << stray;
   // Accepted: the FMU's version comes from its modelDescription, parameters checked.
-  const fs::ScenarioFile ok = fs::parse_scenario(
+  const fsc::ScenarioFile ok = fsc::parse_scenario(
       "name: ok\nestimator: {external_fmu: " + fmu + ", parameters: {lag_samples: 2}}\n",
       "ok.yaml");
-  EXPECT_EQ(ok.config.estimator_backend, fs::EstimatorBackend::kExternalFmu);
+  EXPECT_EQ(ok.config.estimator_backend, fsc::EstimatorBackend::kExternalFmu);
   ASSERT_EQ(ok.config.fmu_parameters.size(), 1u);
   EXPECT_EQ(ok.config.fmu_parameters[0].number, 2.0);
 }
