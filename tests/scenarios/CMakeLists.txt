@@ -64,6 +64,7 @@ set_tests_properties(scenarios/cli_stand_set_value PROPERTIES LABELS scenarios
 # A third-party estimator FMU in the loop (estimator.external_fmu): the pass-through test FMUs
 # of tests/fmu/passthrough.
 target_compile_definitions(scenarios_external_fmu_test PRIVATE
+  FOOTFALL_PASSTHROUGH_FMU2="${FOOTFALL_PASSTHROUGH_FMU2_PATH}"
   FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
 add_dependencies(scenarios_external_fmu_test footfall_test_fmus)
 # The command line: an FMU parameter name the FMU does not have is a usage error (exit 2)

@@ -80,10 +80,10 @@ fsc::SimulationConfig loop_config(const std::string& name) {
   return cfg;
 }
 
-fsc::SimulationConfig passthrough_config(int lag) {
+fsc::SimulationConfig passthrough_config(int lag, int fmi_version = 3) {
   fsc::SimulationConfig cfg = loop_config("passthrough");
   cfg.estimator_backend = fsc::EstimatorBackend::kExternalFmu;
-  cfg.fmu_path = FOOTFALL_PASSTHROUGH_FMU3;
+  cfg.fmu_path = fmi_version == 2 ? FOOTFALL_PASSTHROUGH_FMU2 : FOOTFALL_PASSTHROUGH_FMU3;
   footfall::fmu::SlotParameter p;
   p.name = "lag_samples";
   p.number = lag;
@@ -103,8 +103,10 @@ std::string scenario_error(const std::string& estimator_yaml, const std::string&
 
 }  // namespace
 
-TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline) {
-  const fsc::SimulationConfig cfg = passthrough_config(0);
+class ExternalFmuVersion : public ::testing::TestWithParam<int> {};
+
+TEST_P(ExternalFmuVersion, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline) {
+  const fsc::SimulationConfig cfg = passthrough_config(0, GetParam());
   const fsc::SimulationResult r = fsc::run_simulation(cfg);
   ASSERT_TRUE(r.complete) << r.stop_reason;
   ASSERT_FALSE(r.locomotion.fell);
@@ -160,6 +162,9 @@ TEST(ExternalFmu, PassthroughEstimateIsTheScheduleAndScoresAsTheScheduleBaseline
             std::string::npos)
       << json;
 }
+
+INSTANTIATE_TEST_SUITE_P(Fmi, ExternalFmuVersion, ::testing::Values(2, 3),
+                         [](const auto& info) { return "fmi" + std::to_string(info.param); });
 
 TEST(ExternalFmu, ParameterSetByNameReachesTheFmu) {
   constexpr int kLag = 7;
