@@ -13,7 +13,7 @@ namespace {
 
 // p_contact, p_phase, p_height, p_force, sigma_min, f_hat, tau_d, p_hat_WB, v_hat_WB
 constexpr int kOutF64 = 4 * 5 + 12 + 18 + 3 + 3;
-constexpr int kOutI32 = 4 + 2;             // mode, status, transitions
+constexpr int kOutI32 = 4 + 2;       // mode, status, transitions
 constexpr int kOutBool = 4 * 6 + 1;  // s_hat, hold, balance, extend, regularized, valid, resynced
 constexpr int kInF64 = 12 * 3 + 4 + 3 + 3 + 3 + 4 + 3;
 
@@ -32,7 +32,7 @@ FmuEstimator::FmuEstimator(std::shared_ptr<const Fmu> fmu, const estimator::Esti
                    ", the FMU's model has nu = 18");
   }
   instance_ = std::make_unique<FmuInstance>(fmu_, instance_name, std::move(log));
-  dt_ = params.observer.dt;
+  clock_.dt = params.observer.dt;
   resolve_vrs();
   set_parameters(params, gravity, urdf);
   out_.tau_d = Eigen::VectorXd::Zero(18);
@@ -42,7 +42,8 @@ FmuEstimator::FmuEstimator(std::shared_ptr<const Fmu> fmu, const estimator::Esti
 FmuEstimator::~FmuEstimator() = default;
 
 void FmuEstimator::set_rotor_model(model::RotorModel rotors) {
-  if (initialized_) throw FmuError("FmuEstimator: the rotor model is set before the first sample");
+  if (clock_.initialized)
+    throw FmuError("FmuEstimator: the rotor model is set before the first sample");
   FmuInstance& in = *instance_;
   const std::uint32_t vr = in.vr("rotor_model");
   const auto v = static_cast<std::int32_t>(rotors);
@@ -118,12 +119,12 @@ void FmuEstimator::set_parameters(const estimator::EstimatorParams& p, double gr
 
 void FmuEstimator::use_trunk_filter(const estimator::StateEstimatorParams& params,
                                     const Eigen::Vector3d& p_WB0) {
-  if (initialized_)
+  if (clock_.initialized)
     throw FmuError("FmuEstimator: the trunk-state filter is chosen before the first sample");
   estimator::validate(params);
   KalmanSetup k{params, p_WB0};
-  for (const ParameterValue& pv :
-       parameter_values(estimator::EstimatorParams{}, gravity_, "", model::RotorModel::kArmature, &k))
+  for (const ParameterValue& pv : parameter_values(estimator::EstimatorParams{}, gravity_, "",
+                                                   model::RotorModel::kArmature, &k))
     if (static_cast<int>(pv.id) >= static_cast<int>(Var::kTrunkStateSource)) set_parameter(pv);
 }
 
@@ -134,7 +135,9 @@ void FmuEstimator::set_parameter(const ParameterValue& pv) {
     const std::uint32_t vr = in.vr(v.name);
     const std::string what = "setting parameter " + std::string(v.name);
     switch (v.type) {
-      case VarType::kFloat64: in.check(in.set_float64(&vr, 1, &pv.number, 1), what); break;
+      case VarType::kFloat64:
+        in.check(in.set_float64(&vr, 1, &pv.number, 1), what);
+        break;
       case VarType::kInt32: {
         const auto x = static_cast<std::int32_t>(pv.number);
         in.check(in.set_int32(&vr, 1, &x, 1), what);
@@ -226,33 +229,15 @@ void FmuEstimator::read_outputs() {
 // doStep(t_k, dt) -- which this importer issues at the start of the next update(), so the
 // caller gets the estimate of sample k at tick k with no delay.
 const estimator::EstimatorOutput& FmuEstimator::update(double t_s, const SensorSample& sample) {
-  FmuInstance& in = *instance_;
-  if (!initialized_) {
-    if (!std::isfinite(t_s)) throw FmuError("FmuEstimator: the first sample time is not finite");
-    t0_ = t_s;
-    in.check(in.enter_initialization(t0_), "EnterInitializationMode");
+  clock_.advance(*instance_, t_s, "FmuEstimator", [&] {
     send_inputs(sample);
-    in.check(in.exit_initialization(), "ExitInitializationMode");
-    initialized_ = true;
-    steps_ = 0;
-  } else {
-    const double expected = t0_ + static_cast<double>(steps_ + 1) * dt_;
-    if (!(std::abs(t_s - expected) <= 1e-6 * dt_)) {
-      throw FmuError("FmuEstimator: sample time " + std::to_string(t_s) +
-                     " s is not the next sample time " + std::to_string(expected) +
-                     " s (the FMU has a fixed step of sample_period = " + std::to_string(dt_) +
-                     " s)");
-    }
-    const double t_now = t0_ + static_cast<double>(steps_) * dt_;
-    in.check(in.do_step(t_now, dt_), "DoStep");  // commits the previous sample
-    ++steps_;
-    send_inputs(sample);
-  }
+    return true;
+  });
   read_outputs();
   if (out_.status == estimator::UpdateStatus::kOk) {
     ++out_.accepted;
     if (out_.resynced) ++out_.resyncs;
-    out_.time_s = t0_ + static_cast<double>(steps_) * dt_;
+    out_.time_s = clock_.time();
   } else {
     ++out_.rejected;
   }
@@ -267,9 +252,9 @@ FmuEstimator::Snapshot FmuEstimator::save() {
   const int st = in.serialize_state(state, s.fmu_state);
   in.free_state(&state);
   in.check(st, "SerializeFMUState");
-  s.t0 = t0_;
-  s.steps = steps_;
-  s.initialized = initialized_;
+  s.t0 = clock_.t0;
+  s.steps = clock_.steps;
+  s.initialized = clock_.initialized;
   s.out = out_;
   return s;
 }
@@ -281,9 +266,9 @@ void FmuEstimator::restore(const Snapshot& s) {
   const int st = in.set_state(state);
   in.free_state(&state);
   in.check(st, "SetFMUState");
-  t0_ = s.t0;
-  steps_ = s.steps;
-  initialized_ = s.initialized;
+  clock_.t0 = s.t0;
+  clock_.steps = s.steps;
+  clock_.initialized = s.initialized;
   out_ = s.out;
 }
 

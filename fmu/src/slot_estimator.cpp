@@ -358,9 +358,11 @@ SlotEstimator::SlotEstimator(const std::string& fmu_path, double step_size_s,
 SlotEstimator::SlotEstimator(std::shared_ptr<const Fmu> fmu, double step_size_s,
                              const std::vector<SlotParameter>& parameters, LogHandler log,
                              const std::string& instance_name)
-    : fmu_(std::move(fmu)), dt_(step_size_s) {
-  if (!(dt_ > 0.0) || !std::isfinite(dt_))
-    throw FmuError("SlotEstimator: the step size must be > 0 s, got " + std::to_string(dt_));
+    : fmu_(std::move(fmu)) {
+  if (!(step_size_s > 0.0) || !std::isfinite(step_size_s))
+    throw FmuError("SlotEstimator: the step size must be > 0 s, got " +
+                   std::to_string(step_size_s));
+  clock_.dt = step_size_s;
   try {
     connection_ = connect_slot(fmu_->description(), parameters);
   } catch (const FmuError& e) {
@@ -533,33 +535,14 @@ void SlotEstimator::read_outputs() {
 }
 
 const estimator::EstimatorOutput& SlotEstimator::update(double t_s, const SensorSample& sample) {
-  FmuInstance& in = *instance_;
-  bool sent = false;
-  if (!initialized_) {
-    if (!std::isfinite(t_s)) throw FmuError("SlotEstimator: the first sample time is not finite");
-    t0_ = t_s;
-    in.check(in.enter_initialization(t0_), "EnterInitializationMode");
-    sent = send_inputs(sample);
-    in.check(in.exit_initialization(), "ExitInitializationMode");
-    initialized_ = true;
-    steps_ = 0;
-  } else {
-    const double expected = t0_ + static_cast<double>(steps_ + 1) * dt_;
-    if (!(std::abs(t_s - expected) <= 1e-6 * dt_)) {
-      throw FmuError("SlotEstimator: sample time " + std::to_string(t_s) +
-                     " s is not the next sample time " + std::to_string(expected) +
-                     " s (fixed step " + std::to_string(dt_) + " s)");
-    }
-    in.check(in.do_step(t0_ + static_cast<double>(steps_) * dt_, dt_), "DoStep");
-    ++steps_;
-    sent = send_inputs(sample);
-  }
+  const bool sent =
+      clock_.advance(*instance_, t_s, "SlotEstimator", [&] { return send_inputs(sample); });
   out_.status = fe::UpdateStatus::kOk;
   read_outputs();
   if (!sent) out_.status = fe::UpdateStatus::kRejectedNonFinite;
   if (out_.status == fe::UpdateStatus::kOk) {
     ++out_.accepted;
-    out_.time_s = t0_ + static_cast<double>(steps_) * dt_;
+    out_.time_s = clock_.time();
   } else {
     ++out_.rejected;
   }

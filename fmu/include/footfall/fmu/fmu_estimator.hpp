@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "footfall/fmu/importer.hpp"
+#include "footfall/fmu/sample_clock.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/fmu/signals.hpp"
 
@@ -66,8 +67,8 @@ class FmuEstimator final : public SensorEstimator {
   void set_rotor_model(model::RotorModel rotors);
 
   FmuInstance& instance() { return *instance_; }
-  bool initialized() const { return initialized_; }
-  std::uint64_t steps() const { return steps_; }
+  bool initialized() const { return clock_.initialized; }
+  std::uint64_t steps() const { return clock_.steps; }
 
  private:
   void set_parameters(const estimator::EstimatorParams& params, double gravity,
@@ -81,10 +82,7 @@ class FmuEstimator final : public SensorEstimator {
 
   std::shared_ptr<const Fmu> fmu_;
   std::unique_ptr<FmuInstance> instance_;
-  double dt_ = 0.0;
-  double t0_ = 0.0;
-  std::uint64_t steps_ = 0;
-  bool initialized_ = false;
+  SampleClock clock_;
   estimator::EstimatorOutput out_;
   TrunkState trunk_;
   double gravity_ = 9.81;

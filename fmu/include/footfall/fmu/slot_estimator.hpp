@@ -62,6 +62,7 @@
 #include <vector>
 
 #include "footfall/fmu/importer.hpp"
+#include "footfall/fmu/sample_clock.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 
 namespace footfall::fmu {
@@ -171,10 +172,7 @@ class SlotEstimator final : public SensorEstimator {
   std::unique_ptr<FmuInstance> instance_;
   SlotConnection connection_;
   EstimatorOutputsAvailable available_;
-  double dt_ = 0.0;
-  double t0_ = 0.0;
-  std::uint64_t steps_ = 0;
-  bool initialized_ = false;
+  SampleClock clock_;
   estimator::EstimatorOutput out_;
   TrunkState trunk_;
   std::vector<double> flat_, f64_values_, read_f64_;
