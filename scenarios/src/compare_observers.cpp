@@ -14,17 +14,13 @@
 #include "footfall/scenarios/progress.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/suite.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios {
 namespace {
 
 using Job = ObserverComparisonJob;
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 void set_dt(SimulationConfig& c, double dt) {
   c.dt = dt;

@@ -9,6 +9,7 @@
 #include "footfall/fmu/variables.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/scenarios/output.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -16,11 +17,6 @@ namespace {
 namespace fe = footfall::estimator;
 namespace fm = footfall::model;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 bool has_causality(const fmu::VariableDef& v, fmu::Causality c) { return v.causality == c; }
 
@@ -53,11 +49,11 @@ void write_header(std::ostream& out, const std::vector<std::string>& cols) {
 
 template <class ValueOf>
 void write_row(std::ostream& out, double t, fmu::Causality c, bool fmi3, const ValueOf& value) {
-  out << num(t);
+  out << num17(t);
   for (const auto& v : fmu::kVariables) {
     if (!has_causality(v, c)) continue;
     for (int e = 0; e < v.elements(); ++e) {
-      out << ((fmi3 && e > 0) ? " " : ",") << num(value(v.id, e));
+      out << ((fmi3 && e > 0) ? " " : ",") << num17(value(v.id, e));
     }
   }
   out << "\n";
@@ -112,7 +108,7 @@ std::vector<std::string> write_fmu_signals(const SimulationConfig& cfg, const Si
                                                         cfg.estimator_rotors)) {
     const fmu::VariableDef& v = fmu::var(p.id);
     pars.stream() << v.name << " = "
-                  << (v.type == fmu::VarType::kString ? p.text : num(p.number)) << "\n";
+                  << (v.type == fmu::VarType::kString ? p.text : num17(p.number)) << "\n";
   }
   std::vector<std::string> paths;
   for (AtomicFile* f : {&in2, &in3, &outs, &pars}) {

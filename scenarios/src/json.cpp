@@ -202,4 +202,11 @@ std::string json_string(std::string_view s) {
   return out + "\"";
 }
 
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 }  // namespace footfall::scenarios

@@ -16,6 +16,7 @@
 #include "footfall/scenarios/suite.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -35,11 +36,6 @@ SimulationConfig paper_trot(control::ControlMode mode, EstimatorBackend backend)
   return c;
 }
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 }  // namespace
 

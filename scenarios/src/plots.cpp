@@ -16,6 +16,8 @@
 #include <limits>
 #include <sstream>
 
+#include "text_format.hpp"
+
 extern char** environ;
 
 namespace footfall::scenarios {
@@ -25,11 +27,6 @@ namespace fsys = std::filesystem;
 
 constexpr const char* kLegName[] = {"FR", "FL", "RR", "RL"};
 
-std::string fmt(const char* f, auto... a) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf, f, a...);
-  return buf;
-}
 
 // A whole CSV trace in memory (a few MB at most).
 struct Csv {

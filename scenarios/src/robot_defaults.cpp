@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
 namespace footfall::scenarios {
@@ -88,12 +89,6 @@ bool solve_stance(const fm::RobotDescription& robot, int leg, double depth, int 
   return residual(joints).norm() < 1e-9;
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 std::string quoted(std::string_view s) {
   std::string out = "\"";
   for (const char c : s) {
@@ -105,7 +100,7 @@ std::string quoted(std::string_view s) {
 }
 std::string vec(const Eigen::Ref<const Eigen::VectorXd>& v) {
   std::string s = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json_number(v[i]);
   return s + "]";
 }
 
@@ -135,7 +130,7 @@ double hip_axis_inertia(const fm::RobotDescription& robot, const std::vector<Iso
 RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stance_fraction) {
   if (!robot_in.legs) throw fm::ModelError(robot_in.source + ": not a quadruped (no leg map)");
   if (!(stance_fraction > 0.2 && stance_fraction < 0.98))
-    throw std::invalid_argument("stance fraction must be in (0.2, 0.98), got " + num(stance_fraction));
+    throw std::invalid_argument("stance fraction must be in (0.2, 0.98), got " + json_number(stance_fraction));
   // Rotors: their mass welded to the carrier, their reflected inertia as joint armature; extra
   // joints (an arm) locked at their default pose, as the controller sees them.
   const fm::RobotDescription robot =
@@ -158,15 +153,15 @@ RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stanc
     d.knee_sign[leg] = up >= -lo ? 1 : -1;
     if (!solve_stance(robot, leg, stance_fraction * L, d.knee_sign[leg], d.nominal_joints))
       throw fm::ModelError(robot.source + ": leg " + std::string(fm::kLegNames[leg]) +
-                           ": no nominal stance with the foot " + num(stance_fraction * L) +
-                           " m below the hip (leg length " + num(L) + " m)");
+                           ": no nominal stance with the foot " + json_number(stance_fraction * L) +
+                           " m below the hip (leg length " + json_number(L) + " m)");
     for (int r = 0; r < fm::kJointsPerLeg; ++r) {
       const fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(l.body[r])];
       const double v = d.nominal_joints[3 * leg + r];
       if (v < b.lower - 1e-9 || v > b.upper + 1e-9)
         throw fm::ModelError(robot.source + ": joint '" + b.joint + "': the nominal stance needs " +
-                             num(v) + " rad, outside its limits [" + num(b.lower) + ", " +
-                             num(b.upper) + "] (knee bending " +
+                             json_number(v) + " rad, outside its limits [" + json_number(b.lower) + ", " +
+                             json_number(b.upper) + "] (knee bending " +
                              (d.knee_sign[leg] > 0 ? "positive" : "negative") + ")");
     }
   }
@@ -419,9 +414,9 @@ std::string extra_joints_json(const fm::RobotDescription& robot, const ExtraJoin
     const auto e = static_cast<Eigen::Index>(k);
     out += std::string(k ? ", " : "") + "{\"joint\": " + quoted(robot.extra_joints[k].name) +
            ", \"index\": " + std::to_string(robot.extra_joints[k].joint) +
-           ", \"nominal_rad\": " + num(h.q_nominal[e]) + ", \"kp\": " + num(h.kp[e]) +
-           ", \"kd\": " + num(h.kd[e]) + ", \"tau_ff_N_m\": " + num(h.tau_ff[e]) +
-           ", \"effort_N_m\": " + num(h.effort[e]) +
+           ", \"nominal_rad\": " + json_number(h.q_nominal[e]) + ", \"kp\": " + json_number(h.kp[e]) +
+           ", \"kd\": " + json_number(h.kd[e]) + ", \"tau_ff_N_m\": " + json_number(h.tau_ff[e]) +
+           ", \"effort_N_m\": " + json_number(h.effort[e]) +
            ", \"estimator_model\": \"locked at nominal\"}";
   }
   return out + "]";
@@ -459,41 +454,41 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
   p_BH += "]";
   const control::ControllerParams& c = cfg.controller;
   return "{\"name\": " + quoted(robot.name) + ", \"urdf\": " + quoted(robot.source) +
-         ", \"total_mass_kg\": " + num(robot.total_mass()) + ", \"legs\": " + legs +
+         ", \"total_mass_kg\": " + json_number(robot.total_mass()) + ", \"legs\": " + legs +
          ", \"extra_joints\": " + extra_joints_json(robot, cfg.extra_joints, cfg.dt) +
          ", \"warnings\": " + warnings +
          (hits ? ", \"joint_limits\": {\"samples\": " + std::to_string(hits->samples) +
                      ", \"first_joint\": " + quoted(hits->first_joint) +
-                     ", \"first_time_s\": " + num(hits->first_time) +
-                     ", \"max_excess_rad\": " + num(hits->max_excess) + "}"
+                     ", \"first_time_s\": " + json_number(hits->first_time) +
+                     ", \"max_excess_rad\": " + json_number(hits->max_excess) + "}"
                : std::string()) +
          (derivation_error.empty() ? "" : ", \"derivation_error\": " + quoted(derivation_error)) +
-         ", \"derived\": {\"stance_fraction\": " + num(d.stance_fraction) +
-         ", \"leg_length_m\": " + num(d.leg_length) + ", \"leg_mass_kg\": " + num(d.leg_mass) +
-         ", \"hip_inertia_kg_m2\": " + num(d.hip_inertia) +
+         ", \"derived\": {\"stance_fraction\": " + json_number(d.stance_fraction) +
+         ", \"leg_length_m\": " + json_number(d.leg_length) + ", \"leg_mass_kg\": " + json_number(d.leg_mass) +
+         ", \"hip_inertia_kg_m2\": " + json_number(d.hip_inertia) +
          ", \"nominal_joints_rad\": " + vec(d.nominal_joints) +
-         ", \"body_height_m\": " + num(d.body_height) + ", \"fall_height_m\": " +
-         num(d.fall_height) + ", \"p_BCom_m\": " + vec(d.p_BCom) + ", \"inertia_B_kg_m2\": " +
-         vec(d.inertia_B) + ", \"stand_kp\": " + num(d.stand_kp) + ", \"stand_kd\": " +
-         num(d.stand_kd) + ", \"contact_stiffness_N_m\": " + num(d.contact_stiffness) + "}" +
+         ", \"body_height_m\": " + json_number(d.body_height) + ", \"fall_height_m\": " +
+         json_number(d.fall_height) + ", \"p_BCom_m\": " + vec(d.p_BCom) + ", \"inertia_B_kg_m2\": " +
+         vec(d.inertia_B) + ", \"stand_kp\": " + json_number(d.stand_kp) + ", \"stand_kd\": " +
+         json_number(d.stand_kd) + ", \"contact_stiffness_N_m\": " + json_number(d.contact_stiffness) + "}" +
          ", \"used\": {\"nominal_joints_rad\": " + vec(cfg.nominal_joints) +
-         ", \"body_height_m\": " + num(cfg.command.body_height) +
-         ", \"fall_height_m\": " + num(cfg.fall_height) +
-         ", \"balance_mass_kg\": " + num(c.balance.mass) +
+         ", \"body_height_m\": " + json_number(cfg.command.body_height) +
+         ", \"fall_height_m\": " + json_number(cfg.fall_height) +
+         ", \"balance_mass_kg\": " + json_number(c.balance.mass) +
          ", \"balance_inertia_B_kg_m2\": " + vec(c.balance.inertia_B) +
          ", \"balance_p_BCom_m\": " + vec(c.balance.p_BCom) +
-         ", \"fz_min_N\": " + num(c.balance.fz_min) + ", \"fz_max_N\": " + num(c.balance.fz_max) +
-         ", \"stance_fz_min_N\": " + num(c.stance_fz_min) +
-         ", \"hold_press_N\": " + num(c.event.hold_press) +
+         ", \"fz_min_N\": " + json_number(c.balance.fz_min) + ", \"fz_max_N\": " + json_number(c.balance.fz_max) +
+         ", \"stance_fz_min_N\": " + json_number(c.stance_fz_min) +
+         ", \"hold_press_N\": " + json_number(c.event.hold_press) +
          ", \"p_BH_m\": " + p_BH + ", \"swing_kp\": " + vec(c.swing.gains.kp) +
          ", \"swing_kd\": " + vec(c.swing.gains.kd) +
          ", \"stance_damping_N_s_m\": " + vec(c.stance_damping) + ", \"swing_ff_mass_kg\": " +
-         num(c.swing.ff_mass) + ", \"apex_height_m\": " + num(c.swing.apex_height) +
-         ", \"contact_stiffness_N_m\": " + num(cfg.contact.stiffness) +
-         ", \"force_model_mu_fc_N\": " + num(cfg.estimator.contact.force.mu_fc_N) +
-         ", \"force_model_var_fc_N2\": " + num(cfg.estimator.contact.force.var_fc_N2) +
-         ", \"atol_q\": " + num(cfg.integrator.atol_q) + ", \"atol_u\": " +
-         num(cfg.integrator.atol_u) + "}}";
+         json_number(c.swing.ff_mass) + ", \"apex_height_m\": " + json_number(c.swing.apex_height) +
+         ", \"contact_stiffness_N_m\": " + json_number(cfg.contact.stiffness) +
+         ", \"force_model_mu_fc_N\": " + json_number(cfg.estimator.contact.force.mu_fc_N) +
+         ", \"force_model_var_fc_N2\": " + json_number(cfg.estimator.contact.force.var_fc_N2) +
+         ", \"atol_q\": " + json_number(cfg.integrator.atol_q) + ", \"atol_u\": " +
+         json_number(cfg.integrator.atol_u) + "}}";
 }
 
 }  // namespace footfall::scenarios

@@ -164,12 +164,6 @@ bool traces_identical(const SimulationResult& a, const SimulationResult& b, std:
 
 namespace {
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // A tiny JSON object writer (keys in insertion order).
 class Obj {

@@ -23,6 +23,7 @@
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/suite.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -43,11 +44,6 @@ std::string hex(std::uint64_t h) {
   return buf;
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // ---- errors with the sweep file's position ----
 
@@ -237,7 +233,7 @@ std::vector<Point> grid_points(const std::vector<Axis>& axes, const Where& w, co
   double total = 1;
   for (const Axis& a : axes) total *= static_cast<double>(a.values.size());
   if (total > kMaxSweepRuns)
-    w.fail(at, "grid", "expands to " + num(total) + " points, more than " + std::to_string(kMaxSweepRuns));
+    w.fail(at, "grid", "expands to " + num17(total) + " points, more than " + std::to_string(kMaxSweepRuns));
   std::vector<Point> pts(1);
   for (const Axis& a : axes) {  // the last axis varies fastest
     std::vector<Point> next;
@@ -261,7 +257,7 @@ std::vector<Point> random_points(const std::vector<Axis>& axes, int samples, std
     for (const Axis& a : axes) {
       std::string v;
       if (a.kind == "uniform") {
-        v = num(a.lo + (a.hi - a.lo) * unit(g));
+        v = num17(a.lo + (a.hi - a.lo) * unit(g));
       } else if (a.kind == "integers") {
         v = std::to_string(a.ilo + static_cast<long long>(
                                        below(g, static_cast<std::uint64_t>(a.ihi - a.ilo) + 1)));

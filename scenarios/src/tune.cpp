@@ -24,6 +24,7 @@
 #include "footfall/scenarios/output.hpp"
 #include "footfall/scenarios/progress.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -183,11 +184,6 @@ ContactEvaluation evaluate_impl(const std::vector<TuneRun>& runs, const TunedPar
   return e;
 }
 
-std::string fmt(const char* f, auto... a) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, f, a...);
-  return buf;
-}
 
 }  // namespace
 

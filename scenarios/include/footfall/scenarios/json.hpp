@@ -1,7 +1,8 @@
 // A small JSON reader for what footfall writes itself (the suite's run JSON and summary.json):
 // the resume logic reads earlier results back, and tests check the files through it. Numbers
 // are parsed with strtod (so "%.17g" text round-trips bit for bit); null reads as null.
-// json_string() is the writers' string quoting (suite, sweeps).
+// json_string() and json_number() are the writers' string quoting and number format (suite,
+// sweeps, robot defaults).
 #pragma once
 
 #include <memory>
@@ -48,5 +49,9 @@ class Json {
 // `s` as a JSON string literal: quotes, backslash, \n \t \r escaped, other control
 // characters as \u00XX; bytes >= 0x20 (UTF-8 included) as they are.
 std::string json_string(std::string_view s);
+
+// `v` as a JSON number with 17 significant digits (round-trips bit for bit through parse());
+// non-finite values as null.
+std::string json_number(double v);
 
 }  // namespace footfall::scenarios
