@@ -288,6 +288,11 @@ std::string Fmu::binary_path() const {
 
 std::string Fmu::resources_dir() const { return (fs::path(dir_) / "resources").string(); }
 
+void* Fmu::optional_symbol(const char* name) const {
+  dlerror();
+  return dlsym(lib_, name);
+}
+
 void* Fmu::symbol(const char* name) const {
   dlerror();
   void* s = dlsym(lib_, name);
@@ -357,6 +362,14 @@ T* sym(const Fmu& fmu, const char* name) {
   return reinterpret_cast<T*>(fmu.symbol(name));
 }
 
+// An FMU-state function: required when the FMU declares canGetAndSetFMUState, else nullptr
+// when the binary leaves it out (FmuInstance::get_state and the others then return Error).
+template <class T>
+T* state_sym(const Fmu& fmu, const char* name) {
+  if (fmu.description().can_get_and_set_state) return sym<T>(fmu, name);
+  return reinterpret_cast<T*>(fmu.optional_symbol(name));
+}
+
 extern "C" void footfall_importer_log2(fmi2ComponentEnvironment env, fmi2String /*instance*/,
                                        fmi2Status status, fmi2String category,
                                        fmi2String message, ...) {
@@ -414,12 +427,12 @@ FmuInstance::FmuInstance(std::shared_ptr<const Fmu> fmu, const std::string& inst
         sym<fmi2SetBooleanTYPE>(f, "fmi2SetBoolean"),
         sym<fmi2GetStringTYPE>(f, "fmi2GetString"),
         sym<fmi2SetStringTYPE>(f, "fmi2SetString"),
-        sym<fmi2GetFMUstateTYPE>(f, "fmi2GetFMUstate"),
-        sym<fmi2SetFMUstateTYPE>(f, "fmi2SetFMUstate"),
-        sym<fmi2FreeFMUstateTYPE>(f, "fmi2FreeFMUstate"),
-        sym<fmi2SerializedFMUstateSizeTYPE>(f, "fmi2SerializedFMUstateSize"),
-        sym<fmi2SerializeFMUstateTYPE>(f, "fmi2SerializeFMUstate"),
-        sym<fmi2DeSerializeFMUstateTYPE>(f, "fmi2DeSerializeFMUstate"),
+        state_sym<fmi2GetFMUstateTYPE>(f, "fmi2GetFMUstate"),
+        state_sym<fmi2SetFMUstateTYPE>(f, "fmi2SetFMUstate"),
+        state_sym<fmi2FreeFMUstateTYPE>(f, "fmi2FreeFMUstate"),
+        state_sym<fmi2SerializedFMUstateSizeTYPE>(f, "fmi2SerializedFMUstateSize"),
+        state_sym<fmi2SerializeFMUstateTYPE>(f, "fmi2SerializeFMUstate"),
+        state_sym<fmi2DeSerializeFMUstateTYPE>(f, "fmi2DeSerializeFMUstate"),
     });
     callbacks_.resize(sizeof(fmi2CallbackFunctions));
     auto* cb = reinterpret_cast<fmi2CallbackFunctions*>(callbacks_.data());
@@ -448,12 +461,12 @@ FmuInstance::FmuInstance(std::shared_ptr<const Fmu> fmu, const std::string& inst
         sym<fmi3SetBooleanTYPE>(f, "fmi3SetBoolean"),
         sym<fmi3GetStringTYPE>(f, "fmi3GetString"),
         sym<fmi3SetStringTYPE>(f, "fmi3SetString"),
-        sym<fmi3GetFMUStateTYPE>(f, "fmi3GetFMUState"),
-        sym<fmi3SetFMUStateTYPE>(f, "fmi3SetFMUState"),
-        sym<fmi3FreeFMUStateTYPE>(f, "fmi3FreeFMUState"),
-        sym<fmi3SerializedFMUStateSizeTYPE>(f, "fmi3SerializedFMUStateSize"),
-        sym<fmi3SerializeFMUStateTYPE>(f, "fmi3SerializeFMUState"),
-        sym<fmi3DeserializeFMUStateTYPE>(f, "fmi3DeserializeFMUState"),
+        state_sym<fmi3GetFMUStateTYPE>(f, "fmi3GetFMUState"),
+        state_sym<fmi3SetFMUStateTYPE>(f, "fmi3SetFMUState"),
+        state_sym<fmi3FreeFMUStateTYPE>(f, "fmi3FreeFMUState"),
+        state_sym<fmi3SerializedFMUStateSizeTYPE>(f, "fmi3SerializedFMUStateSize"),
+        state_sym<fmi3SerializeFMUStateTYPE>(f, "fmi3SerializeFMUState"),
+        state_sym<fmi3DeserializeFMUStateTYPE>(f, "fmi3DeserializeFMUState"),
     });
     const std::string res = resources + "/";
     handle_ = api3_->instantiate(name_.c_str(), f.description().token.c_str(), res.c_str(), false,
@@ -570,19 +583,41 @@ int FmuInstance::set_string(const std::uint32_t* vrs, std::size_t nvr, const cha
   return api3_->set_string(handle_, vrs, nvr, v, n);
 }
 
+int FmuInstance::missing_state_function(const char* name) {
+  last_error_ = std::string("the binary does not export ") + (version_ == 2 ? "fmi2" : "fmi3") +
+                name + " (the FMU declares no FMU-state support)";
+  return kFmiError;
+}
+
+bool FmuInstance::has_state_functions() const {
+  if (version_ == 2)
+    return api2_->get_state && api2_->set_state && api2_->free_state && api2_->state_size &&
+           api2_->serialize && api2_->deserialize;
+  return api3_->get_state && api3_->set_state && api3_->free_state && api3_->state_size &&
+         api3_->serialize && api3_->deserialize;
+}
+
 int FmuInstance::get_state(void** s) {
+  if (!has_state_functions())
+    return missing_state_function(version_ == 2 ? "GetFMUstate" : "GetFMUState");
   if (version_ == 2) return api2_->get_state(handle_, s);
   return api3_->get_state(handle_, s);
 }
 int FmuInstance::set_state(void* s) {
+  if (!has_state_functions())
+    return missing_state_function(version_ == 2 ? "SetFMUstate" : "SetFMUState");
   if (version_ == 2) return api2_->set_state(handle_, s);
   return api3_->set_state(handle_, s);
 }
 int FmuInstance::free_state(void** s) {
+  if (!has_state_functions())
+    return missing_state_function(version_ == 2 ? "FreeFMUstate" : "FreeFMUState");
   if (version_ == 2) return api2_->free_state(handle_, s);
   return api3_->free_state(handle_, s);
 }
 int FmuInstance::serialize_state(void* s, std::vector<std::uint8_t>& bytes) {
+  if (!has_state_functions())
+    return missing_state_function(version_ == 2 ? "SerializeFMUstate" : "SerializeFMUState");
   std::size_t size = 0;
   const int st = version_ == 2 ? static_cast<int>(api2_->state_size(handle_, s, &size))
                                : static_cast<int>(api3_->state_size(handle_, s, &size));
@@ -592,6 +627,8 @@ int FmuInstance::serialize_state(void* s, std::vector<std::uint8_t>& bytes) {
   return api3_->serialize(handle_, s, bytes.data(), size);
 }
 int FmuInstance::deserialize_state(const std::vector<std::uint8_t>& bytes, void** s) {
+  if (!has_state_functions())
+    return missing_state_function(version_ == 2 ? "DeSerializeFMUstate" : "DeserializeFMUState");
   if (version_ == 2) return api2_->deserialize(handle_, reinterpret_cast<const fmi2Byte*>(bytes.data()),
                                             bytes.size(), s);
   return api3_->deserialize(handle_, bytes.data(), bytes.size(), s);

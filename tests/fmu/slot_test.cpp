@@ -235,6 +235,28 @@ TEST(SlotEstimator, PassthroughEchoesTheScheduleWithItsLag) {
   }
 }
 
+// An FMU whose binary leaves out the six FMU-state functions (the standard requires them;
+// exporters omit them when canGetAndSetFMUState is false, and FMPy then refuses the FMU):
+// it loads and runs in the slot; only the state calls fail, naming the missing function.
+TEST(SlotEstimator, FmuWithoutStateFunctionsLoadsAndRuns) {
+  auto fmu = std::make_shared<const Fmu>(FOOTFALL_PASSTHROUGH_FMU3_NOSTATE);
+  ASSERT_FALSE(fmu->description().can_get_and_set_state);
+  EXPECT_EQ(fmu->optional_symbol("fmi3GetFMUState"), nullptr);  // really left out
+  EXPECT_NE(fmu->optional_symbol("fmi3DoStep"), nullptr);
+  SlotEstimator est(fmu, kDt, {});
+  for (int k = 0; k < 100; ++k) {
+    const SensorSample s = test::synthetic_sample(k);
+    const estimator::EstimatorOutput& out = est.update(k * kDt, s);
+    ASSERT_EQ(out.status, estimator::UpdateStatus::kOk);
+    for (int leg = 0; leg < 4; ++leg) ASSERT_EQ(out.legs[leg].s_hat, s.s_phi[leg]) << k;
+  }
+  FmuInstance inst(fmu, "state");
+  void* state = nullptr;
+  EXPECT_EQ(inst.get_state(&state), kFmiError);
+  EXPECT_NE(inst.last_error().find("does not export fmi3GetFMUState"), std::string::npos)
+      << inst.last_error();
+}
+
 // footfall's own FMU through the slot (parameters at their start values, which are
 // EstimatorParams' defaults) and through FmuEstimator: the same contact estimates, bit for bit.
 TEST(SlotEstimator, FootfallsFmuThroughTheSlotMatchesFmuEstimator) {

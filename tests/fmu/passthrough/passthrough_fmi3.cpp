@@ -194,6 +194,9 @@ FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetString(fmi3Instance instance, const fmi3V
   return nvr == 0 ? fmi3OK : fail(cast(instance), "SetString: no String variable");
 }
 
+// Left out of passthrough_contact_fmi3_nostate (CMakeLists.txt): an FMU whose exporter omitted
+// the FMU-state functions.
+#ifndef FOOTFALL_PASSTHROUGH_WITHOUT_STATE_FUNCTIONS
 FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState*) {
   return fail(cast(instance), "GetFMUState: not supported");
 }
@@ -216,6 +219,7 @@ FOOTFALL_FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, c
                                                         size_t, fmi3FMUState*) {
   return fail(cast(instance), "DeserializeFMUState: not supported");
 }
+#endif
 
 // ---- the rest of the standard's functions: refused ----
 #define PASSTHROUGH_REFUSE(name) return fail(cast(instance), #name ": not supported by this FMU")

@@ -88,6 +88,8 @@ class Fmu {
   std::string resources_dir() const;  // absolute, no trailing slash
   // dlsym; throws FmuError naming the symbol if missing.
   void* symbol(const char* name) const;
+  // dlsym; nullptr if missing.
+  void* optional_symbol(const char* name) const;
 
  private:
   std::string path_;
@@ -149,7 +151,11 @@ class FmuInstance {
   int set_string(const std::uint32_t* vrs, std::size_t nvr, const char* const* values,
                  std::size_t n);
 
-  // FMU state.
+  // FMU state. The standards require every FMU to export these six functions, but exporters
+  // in use leave them out when canGetAndSetFMUState is false (FMPy refuses such FMUs), and an
+  // estimator in footfall's loop does not need them: such an FMU loads, and these calls
+  // return Error (the message names the missing function). An FMU that declares the
+  // capability and lacks a function is refused when it is instantiated.
   int get_state(void** state);
   int set_state(void* state);
   int free_state(void** state);
@@ -166,6 +172,9 @@ class FmuInstance {
  private:
   struct Api2;
   struct Api3;
+  bool has_state_functions() const;
+  // Sets last_error() to name the function and returns Error.
+  int missing_state_function(const char* name);
 
   std::shared_ptr<const Fmu> fmu_;
   int version_;
