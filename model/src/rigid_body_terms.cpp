@@ -16,7 +16,7 @@ using spatial::cross_motion;
 using spatial::force_to_parent;
 using spatial::inertia_times;
 using spatial::motion_to_child;
-using spatial::skew_sq;
+using spatial::about_origin;
 
 }  // namespace
 
@@ -39,7 +39,7 @@ RigidBodyTerms::RigidBodyTerms(const RobotDescription& robot_in, double gravity,
     out.axis = b.axis_J.normalized();
     out.mass = b.mass;
     out.h = b.mass * b.p_BCom;
-    out.I_o = b.I_Bcom + b.mass * skew_sq(b.p_BCom);
+    out.I_o = about_origin(b.mass, b.p_BCom, b.I_Bcom);
     out.armature = b.armature;
     if (const RotorDesc* r = b.rotor()) {
       out.has_rotor = true;
@@ -49,7 +49,7 @@ RigidBodyTerms::RigidBodyTerms(const RobotDescription& robot_in, double gravity,
       out.axis_R = r->axis_R.normalized();
       out.rotor_mass = r->mass;
       out.rotor_h = r->mass * r->p_RCom;
-      out.rotor_I_o = r->I_Rcom + r->mass * skew_sq(r->p_RCom);
+      out.rotor_I_o = about_origin(r->mass, r->p_RCom, r->I_Rcom);
     }
     bodies_.push_back(out);
   }

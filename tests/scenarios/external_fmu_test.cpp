@@ -21,6 +21,7 @@
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/suite.hpp"
+#include "test_util.hpp"
 
 namespace fsc = footfall::scenarios;
 
@@ -38,16 +39,6 @@ struct Csv {
     return 0;
   }
 };
-
-std::string trace_text(const fsc::SimulationResult& r, const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() / ("footfall_ext_" + name + ".csv");
-  fsc::write_trace_csv(r, path.string());
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::filesystem::remove(path);
-  return ss.str();
-}
 
 Csv parse_csv(const std::string& text) {
   Csv csv;
@@ -112,7 +103,7 @@ TEST_P(ExternalFmuVersion, PassthroughEstimateIsTheScheduleAndScoresAsTheSchedul
   ASSERT_FALSE(r.locomotion.fell);
   EXPECT_FALSE(r.estimator_outputs.p_contact);
   EXPECT_FALSE(r.estimator_outputs.mode);
-  const Csv csv = parse_csv(trace_text(r, "passthrough"));
+  const Csv csv = parse_csv(fsc::test::trace_text(r, "ext_passthrough"));
   ASSERT_EQ(csv.rows.size(), r.trace.size());
   const int t_col = csv.col("t[s]");
   std::vector<fsc::DetectionMetrics> parts;
@@ -204,7 +195,7 @@ TEST(ExternalFmu, FootfallsFmuThroughTheSlotWritesTheFmi3BackendsTrace) {
     for (const fsc::Sample& s : ra.trace) stance_samples += s.legs[0].s_hat ? 1 : 0;
     EXPECT_GT(stance_samples, 100);
     EXPECT_LT(stance_samples, static_cast<int>(ra.trace.size()) - 100);
-    EXPECT_EQ(trace_text(ra, "a"), trace_text(rb, "b"));
+    EXPECT_EQ(fsc::test::trace_text(ra, "ext_a"), fsc::test::trace_text(rb, "ext_b"));
     fsc::RunReport run;
     run.result = rb;
     EXPECT_NE(fsc::run_json(run).find("\"estimator_outputs_not_available\": []"),

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "footfall/scenarios/simulation.hpp"
+#include "test_util.hpp"
 
 namespace fsc = footfall::scenarios;
 
@@ -25,13 +26,7 @@ std::string run_to_csv(fsc::EstimatorBackend backend, const std::string& name,
   if (adjust != nullptr) adjust(cfg);
   const fsc::SimulationResult r = fsc::run_simulation(cfg);
   EXPECT_FALSE(r.locomotion.fell);
-  const auto path = std::filesystem::temp_directory_path() / ("footfall_" + name + ".csv");
-  fsc::write_trace_csv(r, path.string());
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::filesystem::remove(path);
-  return ss.str();
+  return fsc::test::trace_text(r, name);
 }
 }  // namespace
 

@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "footfall/scenarios/simulation.hpp"
+
 extern char** environ;
 
 namespace footfall::scenarios::test {
@@ -37,6 +39,15 @@ inline std::string slurp(const fsys::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A run's CSV trace as write_trace_csv writes it (through a file in a fresh directory).
+inline std::string trace_text(const SimulationResult& r, const std::string& tag) {
+  const fsys::path dir = fresh_dir("trace_" + tag);
+  write_trace_csv(r, (dir / "trace.csv").string());
+  std::string text = slurp(dir / "trace.csv");
+  fsys::remove_all(dir);
+  return text;
 }
 
 #ifdef FOOTFALL_CLI
