@@ -167,7 +167,25 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
       throw std::invalid_argument("integrator: rhs = eigen: the Eigen model's layout differs");
     eigen_->set_joint_torques(model_.joint_torques(initial));
   }
+  // The rotor gears are Simbody constraints that only accelerations() solves; the reduced
+  // equations slave the rotors themselves, so the integrator's states skip their position and
+  // velocity errors (nothing else reads them).
+  set_gears_enabled(work_, false);
+  set_gears_enabled(sample_, false);
+  if (config_.analytic_jacobian && jacobian_ok_) set_gears_enabled(jac_state_, false);
   model_.system().realize(sample_, SimTK::Stage::Velocity);
+}
+
+void CvodeIntegrator::set_gears_enabled(SimTK::State& s, bool enabled) const {
+  const auto& matter = model_.matter();
+  for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c) {
+    if (enabled) {
+      matter.getConstraint(c).enable(s);
+    } else {
+      matter.getConstraint(c).disable(s);
+    }
+  }
+  model_.system().realize(s, SimTK::Stage::Instance);
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
@@ -338,9 +356,33 @@ const SimTK::State& CvodeIntegrator::state() const {
 
 const double* CvodeIntegrator::y() const { return N_VGetArrayPointer(cv_->y); }
 
+bool CvodeIntegrator::sample_udot(double* udot) const {
+  if (eigen_) return false;
+  try {
+    if (model_.num_rotors() > 0) {
+      model_.system().realize(sample_, SimTK::Stage::Dynamics);
+      model_.reduced_udot(sample_, sample_reduced_, udot);
+    } else {
+      model_.system().realize(sample_, SimTK::Stage::Acceleration);
+      const SimTK::Vector& u_dot = sample_.getUDot();
+      for (int i = 0; i < nu_; ++i) udot[i] = u_dot[i];
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("plant: accelerations at the sample: Simbody: ") +
+                             e.what());
+  }
+  for (int i = 0; i < nu_; ++i)
+    if (!std::isfinite(udot[i]))
+      throw std::runtime_error("plant: accelerations at the sample: non-finite udot component " +
+                               std::to_string(i));
+  return true;
+}
+
 const SimTK::State& CvodeIntegrator::accelerations() const {
-  model_.system().realize(sample_, SimTK::Stage::Acceleration);
-  return sample_;
+  constrained_ = sample_;
+  set_gears_enabled(constrained_, true);
+  model_.system().realize(constrained_, SimTK::Stage::Acceleration);
+  return constrained_;
 }
 
 IntegratorStats CvodeIntegrator::stats() const {

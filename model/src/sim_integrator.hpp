@@ -54,8 +54,14 @@ class CvodeIntegrator {
   const SimTK::State& state() const;
   // The current sample's y = [q; u] (nq + nu values; no Simbody involved).
   const double* y() const;
-  // The same state realized to Acceleration (computed on demand: one extra evaluation).
+  // The same state realized to Acceleration by Simbody's constrained solution, the rotor
+  // gears enabled (computed on demand on a copy: for tests cross-checking the routes).
   const SimTK::State& accelerations() const;
+  // udot (nu values) at the current sample: the right-hand side's accelerations, evaluated on
+  // the sample state itself, so its Position and Velocity stages are shared with state()
+  // (the same numbers as rhs(time(), y())). False with the Eigen right-hand side (call rhs()).
+  // Throws std::runtime_error when Simbody fails or the result is not finite.
+  bool sample_udot(double* udot) const;
   double time() const { return sample_.getTime(); }
   // Torques for the next interval (held until set again).
   void set_joint_torques(const Eigen::VectorXd& tau);
@@ -73,12 +79,14 @@ class CvodeIntegrator {
 
  private:
   void load(SimTK::State& s, double t, const double* y) const;
+  void set_gears_enabled(SimTK::State& s, bool enabled) const;  // then realized to Instance
   int finite_derivative(const double* ydot);  // 0, or 1 with rhs_error_ set
   std::unique_ptr<EigenRhs> eigen_;           // IntegratorConfig::Rhs::kEigen
   const Multibody& model_;
   IntegratorConfig config_;
   SimTK::State work_;    // scratch for right-hand-side evaluations
   mutable SimTK::State sample_;  // state at the last sample instant (cache realized lazily)
+  mutable SimTK::State constrained_;  // accelerations(): sample_ with the rotor gears enabled
   std::vector<int> quaternion_q_;  // first q index of each quaternion (free bodies)
   int nq_, nu_;
   struct Sundials;
@@ -86,6 +94,7 @@ class CvodeIntegrator {
   std::string last_error_;  // CVODE's own message
   std::string rhs_error_;
   Multibody::ReducedScratch reduced_;  // rotor systems: the reduced right-hand side
+  mutable Multibody::ReducedScratch sample_reduced_;  // the same for sample_udot()
   // Jacobian function: q index -> u index for the q's with qdot_i = u_j; the quaternions'
   // first u (angular velocity); scratch.
   std::vector<std::pair<int, int>> q_to_u_;

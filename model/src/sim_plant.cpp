@@ -261,6 +261,8 @@ void Plant::set_joint_torques(const Eigen::VectorXd& tau) {
 }
 
 Eigen::VectorXd Plant::udot() const {
+  Eigen::VectorXd out(model_.nu());
+  if (impl_->integrator.sample_udot(out.data())) return out;
   Eigen::VectorXd y(model_.nq() + model_.nu());
   y << q_, u_;
   return state_derivative(y).tail(model_.nu());

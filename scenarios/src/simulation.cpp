@@ -200,6 +200,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     fmu_estimator->set_rotor_model(cfg.estimator_rotors);  // the FMU lumps them itself
     estimator = std::move(fmu_estimator);
   }
+  const auto* in_process = dynamic_cast<const fmu::InProcessEstimator*>(estimator.get());
   res.estimator_outputs = estimator->outputs_available();
   // The event-based controller acts on the estimator's FSM modes.
   if (cfg.controller.mode == fc::ControlMode::kEventBased && !res.estimator_outputs.mode)
@@ -324,8 +325,16 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       sensed_ctrl.s_phi = s_phi;
       sensed_ctrl.phi = subphase;
     }
-    fmu::assemble_state(faulted ? sensed_ctrl : sensed, q_meas, u_meas, tau_meas);
-    terms_eval.compute(q_meas, u_meas, tau_meas, terms);
+    const bool assembled =
+        fmu::assemble_state(faulted ? sensed_ctrl : sensed, q_meas, u_meas, tau_meas);
+    // The in-process estimator has just computed these terms from the same sample on the
+    // same model (estimator_description() applies the rotor choice that terms_eval's
+    // RigidBodyTerms applies itself): reuse them; otherwise compute them here.
+    if (in_process != nullptr && !faulted && assembled) {
+      terms = in_process->dynamics();
+    } else {
+      terms_eval.compute(q_meas, u_meas, tau_meas, terms);
+    }
     const Eigen::Vector3d w_W = Eigen::Vector3d(u_meas.head<3>());
     if (est.status != fe::UpdateStatus::kOk) ++res.estimator_rejected;
     if (est.status == fe::UpdateStatus::kOk && est.resynced) ++res.estimator_resyncs;

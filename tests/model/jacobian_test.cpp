@@ -256,3 +256,33 @@ TEST(PlantAccelerations, ReducedRouteEqualsSimbodysConstrainedSolution) {
               b.norm());
   EXPECT_LT((a - b).norm(), 1e-12 * b.norm()) << (a - b).norm() / b.norm();
 }
+
+TEST(PlantAccelerations, SampleStateRouteEqualsTheRightHandSideBitForBit) {
+  // Plant::udot() realizes the sample state itself (its kinematics shared with contacts());
+  // state_derivative() loads y into the integrator's scratch state and evaluates the
+  // right-hand side there. The same function of the same (t, q, u, torques), so the bits must
+  // agree: also after an advance and after new torques, which must invalidate the sample's
+  // cached Dynamics stage (a stale cache would return the old torques' accelerations).
+  const Standing s;
+  fm::Plant plant(*s.model, s.q0, s.u0);
+  Eigen::VectorXd tau(fm::kNumJoints);
+  auto rhs_udot = [&] {
+    Eigen::VectorXd y(plant.q().size() + plant.u().size());
+    y << plant.q(), plant.u();
+    return Eigen::VectorXd(plant.state_derivative(y).tail(plant.u().size()));
+  };
+  for (int step = 0; step < 3; ++step) {
+    for (int k = 0; k < fm::kNumJoints; ++k) tau[k] = (5.0 + step) * std::cos(0.9 * k + step);
+    plant.set_joint_torques(tau);
+    (void)plant.contacts();  // realizes the sample state to Velocity first, as the loop does
+    const Eigen::VectorXd a = plant.udot(), b = rhs_udot();
+    ASSERT_EQ(a.size(), b.size());
+    for (int i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "step " << step << ", udot " << i;
+    tau *= -2.0;  // new torques on the same sample: udot must change with them
+    plant.set_joint_torques(tau);
+    const Eigen::VectorXd c = plant.udot(), d = rhs_udot();
+    for (int i = 0; i < c.size(); ++i) EXPECT_EQ(c[i], d[i]) << "step " << step << ", udot " << i;
+    EXPECT_GT((c - a).norm(), 1.0) << "udot did not follow the new torques";
+    plant.advance_to(plant.time() + 1e-3);
+  }
+}

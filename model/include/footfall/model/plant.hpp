@@ -259,8 +259,8 @@ class Plant {
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& u() const { return u_; }
   // Generalized accelerations at the current sample with the current torques (computed on
-  // demand: one extra right-hand side of the integrator, i.e. the reduced equations with
-  // rotors).
+  // demand: the integrator's right-hand side, i.e. the reduced equations with rotors,
+  // evaluated on the sample state, whose kinematics contacts() and foot_positions() share).
   Eigen::VectorXd udot() const;
   // The same from Simbody's own constrained solution (realize to Acceleration: with rotors its
   // 12 gear multipliers, several times the cost); for tests cross-checking the two routes.
