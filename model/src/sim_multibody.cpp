@@ -361,10 +361,7 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
     P_(r.u, joint_u_[k]) = r.ratio;
     rotors_.push_back(r);
   }
-  // The leg-parallel M_red route needs the quadruped layout: a free trunk (u 0..5), then the
-  // 12 leg joints in order, nothing else.
-  legs_layout_ = robot_.legs && robot_.floating() && nu_ == 6 + kNumJoints;
-  for (int k = 0; legs_layout_ && k < num_joints(); ++k) legs_layout_ = joint_u_[k] == 6 + k;
+  setup_composite_mass_matrix();
   if (options_.joint_friction)
     for (int k = 0; k < num_joints(); ++k) {
       const BodyDesc& b = built.bodies[static_cast<size_t>(joint_body_[k])];
@@ -424,25 +421,27 @@ void Multibody::reduced_udot(const SimTK::State& s, ReducedScratch& w, double* u
 }
 
 void Multibody::reduced_mass_matrix(const SimTK::State& s, ReducedScratch& w) const {
-  const int nu_ext = s.getNU();
-  if (w.v.size() != nu_ext) w.v = SimTK::Vector(nu_ext, 0.0);
-  if (w.M.rows() != nu_) w.M = Eigen::MatrixXd::Zero(nu_, nu_);
-  if (legs_layout_) {
-    reduced_mass_matrix_legs(s, w);
+  if (crba_ok_) {
+    composite_mass_matrix(s, w);
   } else {
-    // M_red = P^T M_ext P from Simbody's M_ext (calcM); P is the identity plus one N per rotor.
-    matter_->calcM(s, w.Mext);
-    for (int c = 0; c < nu_; ++c)
-      for (int r = 0; r < nu_; ++r) w.M(r, c) = w.Mext(r, c);
-    for (const Rotor& a : rotors_) {
-      const int j = joint_u_[a.joint];
-      for (int k = 0; k < nu_; ++k) {
-        w.M(j, k) += a.ratio * w.Mext(a.u, k);
-        w.M(k, j) += a.ratio * w.Mext(k, a.u);
-      }
-      for (const Rotor& b : rotors_)
-        w.M(j, joint_u_[b.joint]) += a.ratio * b.ratio * w.Mext(a.u, b.u);
+    reduced_mass_matrix_calcm(s, w);
+  }
+}
+
+void Multibody::reduced_mass_matrix_calcm(const SimTK::State& s, ReducedScratch& w) const {
+  if (w.M.rows() != nu_) w.M = Eigen::MatrixXd::Zero(nu_, nu_);
+  // M_red = P^T M_ext P from Simbody's M_ext (calcM); P is the identity plus one N per rotor.
+  matter_->calcM(s, w.Mext);
+  for (int c = 0; c < nu_; ++c)
+    for (int r = 0; r < nu_; ++r) w.M(r, c) = w.Mext(r, c);
+  for (const Rotor& a : rotors_) {
+    const int j = joint_u_[a.joint];
+    for (int k = 0; k < nu_; ++k) {
+      w.M(j, k) += a.ratio * w.Mext(a.u, k);
+      w.M(k, j) += a.ratio * w.Mext(k, a.u);
     }
+    for (const Rotor& b : rotors_)
+      w.M(j, joint_u_[b.joint]) += a.ratio * b.ratio * w.Mext(a.u, b.u);
   }
 }
 
@@ -487,45 +486,6 @@ void Multibody::add_force_derivatives(const SimTK::State& s, Eigen::MatrixXd& D_
     }
   }
   if (has_contact()) contact_force().add_generalized_derivatives(s, nu_, D_x, D_u, js);
-}
-
-// The quadruped's M_red in 9 O(n) products instead of calcM's nu_ext: the 6 trunk columns
-// whole, then per joint role (abad, hip, knee) one product with that role's P columns of all
-// four legs at once. The legs are separate branches off the trunk (and each rotor is a leaf
-// on its leg or on the trunk), so M_ext has no entries between one leg's joint or rotor
-// coordinates and another's: each leg's rows of the product are its own column. The trunk
-// rows of the leg columns come from symmetry.
-void Multibody::reduced_mass_matrix_legs(const SimTK::State& s, ReducedScratch& w) const {
-  auto reduce_row = [&](int k) {  // (P^T Mv)_k for a robot coordinate k
-    double v = w.Mv[k];
-    for (const Rotor& r : rotors_)
-      if (joint_u_[r.joint] == k) v += r.ratio * w.Mv[r.u];
-    return v;
-  };
-  for (int i = 0; i < 6; ++i) {
-    w.v = 0.0;
-    w.v[i] = 1.0;
-    matter_->multiplyByM(s, w.v, w.Mv);
-    for (int k = 0; k < nu_; ++k) w.M(k, i) = reduce_row(k);
-  }
-  for (int role = 0; role < kJointsPerLeg; ++role) {
-    w.v = 0.0;
-    for (int leg = 0; leg < kNumLegs; ++leg) w.v[6 + kJointsPerLeg * leg + role] = 1.0;
-    for (const Rotor& r : rotors_)
-      if ((joint_u_[r.joint] - 6) % kJointsPerLeg == role) w.v[r.u] = r.ratio;
-    matter_->multiplyByM(s, w.v, w.Mv);
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      const int c = 6 + kJointsPerLeg * leg + role;
-      for (int r = 0; r < kJointsPerLeg; ++r) {
-        const int k = 6 + kJointsPerLeg * leg + r;
-        w.M(k, c) = reduce_row(k);
-      }
-      for (int k = 0; k < 6; ++k) w.M(k, c) = w.M(c, k);
-      for (int other = 0; other < kNumLegs; ++other)
-        if (other != leg)
-          for (int r = 0; r < kJointsPerLeg; ++r) w.M(6 + kJointsPerLeg * other + r, c) = 0.0;
-    }
-  }
 }
 
 Eigen::VectorXd Multibody::applied_joint_torques(const SimTK::State& state) const {

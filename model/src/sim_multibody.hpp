@@ -87,11 +87,21 @@ class Multibody {
     Eigen::MatrixXd M;
     Eigen::VectorXd f;
     Eigen::LLT<Eigen::MatrixXd> llt;
+    // The composite-rigid-body route (sim_mass_matrix.cpp): composite inertias, each
+    // mobility's spatial axis, body origins (index 0: Ground), M_ext.
+    SimTK::Array_<SimTK::SpatialInertia, SimTK::MobilizedBodyIndex> R;
+    std::vector<SimTK::SpatialVec> S;
+    std::vector<SimTK::Vec3> o;
+    Eigen::MatrixXd Mx;
   };
   void reduced_udot(const SimTK::State& state, ReducedScratch& w, double* udot) const;
-  void reduced_mass_matrix_legs(const SimTK::State& state, ReducedScratch& w) const;
-  // M_red = P^T M_ext P (nu x nu) into w.M; the plain M without rotors. Position stage.
+  // M_red = P^T M_ext P (nu x nu) into w.M; the plain M without rotors. Position stage. By
+  // the composite-rigid-body algorithm (sim_mass_matrix.cpp) when every mobilizer is a pin, a
+  // weld or the free base; otherwise from Simbody's calcM.
   void reduced_mass_matrix(const SimTK::State& state, ReducedScratch& w) const;
+  // The calcM route whatever the tree (for tests cross-checking the two).
+  void reduced_mass_matrix_calcm(const SimTK::State& state, ReducedScratch& w) const;
+  bool composite_mass_matrix_applies() const { return crba_ok_; }
   // The applied generalized forces' derivatives for the integrator's Newton matrix, added
   // into D_x (per displacement dx, dq = N dx) and D_u (per du), both nu x nu: foot contact
   // (FootContactForce::add_generalized_derivatives), joint damping and smoothed dry friction,
@@ -144,7 +154,19 @@ class Multibody {
   // Shared with the JointLimits force element, which reads it; filled in the constructor.
   std::shared_ptr<std::vector<LimitJoint>> limits_;
   Eigen::MatrixXd P_;
-  bool legs_layout_ = false;  // quadruped u layout: M_red by leg-parallel products
+  // The composite-rigid-body route's tree: per mobilized body (MobilizedBodyIndex - 1) its
+  // parent's MobilizedBodyIndex (0: Ground), first u and count, and, for a pin, its mobilizer
+  // frame's z axis and origin in the body frame (sim_mass_matrix.cpp).
+  struct CrbaBody {
+    enum Kind { kPin, kWeld, kFreeBase, kOther } kind = kOther;
+    int parent = 0, u0 = 0, nu = 0;
+    SimTK::Vec3 z_B, p_BM;
+  };
+  std::vector<CrbaBody> crba_bodies_;
+  bool crba_ok_ = false;
+  void setup_composite_mass_matrix();  // constructor, after the default state is realized
+  void composite_mass_matrix_ext(const SimTK::State& state, ReducedScratch& w) const;
+  void composite_mass_matrix(const SimTK::State& state, ReducedScratch& w) const;
 };
 
 }  // namespace footfall::model

@@ -133,6 +133,17 @@ Eigen::MatrixXd RobotModel::mass_matrix(const Eigen::VectorXd& q) const {
   return P.transpose() * out * P;
 }
 
+Eigen::MatrixXd RobotModel::integrator_mass_matrix(const Eigen::VectorXd& q) const {
+  const SimTK::State s = impl_->at(q, nullptr, SimTK::Stage::Position);
+  Multibody::ReducedScratch w;
+  impl_->mb.reduced_mass_matrix(s, w);
+  return w.M;
+}
+
+bool RobotModel::composite_mass_matrix_applies() const {
+  return impl_->mb.composite_mass_matrix_applies();
+}
+
 Eigen::VectorXd RobotModel::mass_times(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
   const SimTK::State s = impl_->at(q, nullptr, SimTK::Stage::Position);
   if (v.size() != nu()) throw std::invalid_argument("mass_times: v has the wrong size");

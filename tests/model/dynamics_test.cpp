@@ -228,3 +228,48 @@ TEST(Dynamics, MomentumBalanceAlongTrajectory) {
   EXPECT_LT(worst, 3e-4);  // measured 2.9e-5
   std::printf("momentum balance: %d free-flight intervals, worst relative residual %.2e\n", checked, worst);
 }
+
+TEST(Dynamics, CompositeRigidBodyMassMatrixEqualsSimbodysCalcM) {
+  // The integrator's M_red (P^T M_ext P with rotors) comes from the composite-rigid-body
+  // algorithm on Simbody's composite body inertias (model/src/sim_mass_matrix.cpp); calcM is
+  // Simbody's own route (n products M e_i). Every tree footfall builds (free trunk with legs,
+  // rotors spinning on the legs and the trunk, an arm, a welded base, a fixed-base pendulum
+  // with rotors) at random configurations: equal to rounding (measured 2e-17 to 3e-16
+  // relative; bound 1e-13), exactly symmetric.
+  struct Case {
+    std::string name;
+    fm::RobotDescription robot;
+    fm::ModelOptions options;
+  };
+  const std::string src = FOOTFALL_SOURCE_DIR;
+  std::vector<Case> cases;
+  cases.push_back({"cheetah3 (exact rotors)", cheetah(), {}});
+  fm::ModelOptions lumped;
+  lumped.rotors = fm::RotorModel::kLumped;
+  cases.push_back({"cheetah3 (lumped rotors)", cheetah(), lumped});
+  cases.push_back({"arm_on_trunk_14kg",
+                   fm::load_quadruped(src + "/tests/model/urdf/arm_on_trunk_14kg.urdf"), {}});
+  cases.push_back({"anybotics_style_80kg",
+                   fm::load_quadruped(src + "/tests/model/urdf/anybotics_style_80kg.urdf"), {}});
+  cases.push_back({"fixed_root", fm::load_urdf(src + "/tests/model/data/fixed_root.urdf"), {}});
+  cases.push_back({"rotor_double_pendulum",
+                   fm::load_urdf(src + "/tests/model/data/rotor_double_pendulum.urdf"), {}});
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (const Case& c : cases) {
+    const fm::RobotModel model(c.robot, c.options);
+    EXPECT_TRUE(model.composite_mass_matrix_applies()) << c.name;
+    double worst = 0;
+    for (int trial = 0; trial < 5; ++trial) {
+      Eigen::VectorXd q(model.nq());
+      for (int i = 0; i < q.size(); ++i) q[i] = 1.5 * U(rng);
+      if (c.robot.floating()) q.head<4>().normalize();
+      const Eigen::MatrixXd A = model.integrator_mass_matrix(q), B = model.mass_matrix(q);
+      ASSERT_EQ(A.rows(), B.rows()) << c.name;
+      EXPECT_EQ((A - A.transpose()).norm(), 0.0) << c.name;
+      worst = std::max(worst, (A - B).norm() / B.norm());
+      EXPECT_LT((A - B).norm(), 1e-13 * B.norm()) << c.name << ", trial " << trial;
+    }
+    std::printf("%s: nu %d, max relative difference %.2g\n", c.name.c_str(), model.nu(), worst);
+  }
+}

@@ -218,6 +218,11 @@ class RobotModel {
 
   // Rigid-body queries at (q[, u]); no contact or joint friction involved.
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;                  // calcM
+  // The same M by the integrator's route (the composite-rigid-body algorithm on Simbody's
+  // composite body inertias where the tree allows it, sim_mass_matrix.cpp; else calcM), and
+  // whether that algorithm applies to this model: for tests cross-checking the two.
+  Eigen::MatrixXd integrator_mass_matrix(const Eigen::VectorXd& q) const;
+  bool composite_mass_matrix_applies() const;
   Eigen::VectorXd mass_times(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   Eigen::VectorXd bias_force(const Eigen::VectorXd& q, const Eigen::VectorXd& u) const;  // C u
   Eigen::VectorXd gravity_force(const Eigen::VectorXd& q) const;  // g (left-hand side)
