@@ -73,6 +73,16 @@ class RotorGear : public SimTK::Constraint::Custom::Implementation {
   SimTK::ConstrainedMobilizerIndex rotor_, joint_;
 };
 
+// Each joint's u index in `model_stage` (a state realized to Model); J has a `mobod`.
+template <class J>
+std::vector<int> u_indices(const SimTK::SimbodyMatterSubsystem& matter, const std::vector<J>& joints,
+                           const SimTK::State& model_stage) {
+  std::vector<int> u;
+  u.reserve(joints.size());
+  for (const J& j : joints) u.push_back(matter.getMobilizedBody(j.mobod).getFirstUIndex(model_stage));
+  return u;
+}
+
 // The actuator model on the joints that have a motor: adds actuator_torque(command, qd) minus
 // the command (which Force::DiscreteForces already applies), so the joint gets the motor's
 // output. Evaluated at every right-hand side (plant.hpp says why).
@@ -90,22 +100,24 @@ class Actuators : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility) const override {
     const SimTK::Vector& cmd = held_.getAllMobilityForces(state);
-    for (const Joint& j : joints_) {
-      const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(j.mobod);
-      const int u = mb.getFirstUIndex(state);  // the joint's slot in the held forces
+    const SimTK::Vector& speeds = state.getU();
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+      const int u = u_[i];  // the joint's slot in the held forces
       const double tau_cmd = cmd.size() > u ? cmd[u] : 0.0;
-      const double qd = mb.getOneU(state, 0);
-      mb.applyOneMobilityForce(state, 0,
-                               actuator_torque(j.motor, j.ratio, tau_cmd, qd) - tau_cmd,
-                               mobility);
+      mobility[u] += actuator_torque(joints_[i].motor, joints_[i].ratio, tau_cmd, speeds[u]) -
+                     tau_cmd;
     }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  void set_indices(const SimTK::State& model_stage) {
+    u_ = u_indices(matter_, joints_, model_stage);
+  }
 
  private:
   const SimTK::SimbodyMatterSubsystem& matter_;
   const SimTK::Force::DiscreteForces& held_;
   std::vector<Joint> joints_;
+  std::vector<int> u_;  // per joint: its u index (set_indices, once the Model stage exists)
 };
 
 // Viscous plus smoothed dry friction on each revolute joint (tanh keeps the equations smooth
@@ -122,20 +134,23 @@ class JointFriction : public SimTK::Force::Custom::Implementation {
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility) const override {
-    for (const Joint& j : joints_) {
-      const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(j.mobod);
-      const double qd = mb.getOneU(state, 0);
-      mb.applyOneMobilityForce(state, 0,
-                               -j.damping * qd - j.friction * std::tanh(qd / v_smooth_),
-                               mobility);
+    const SimTK::Vector& speeds = state.getU();
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+      const Joint& j = joints_[i];
+      const double qd = speeds[u_[i]];
+      mobility[u_[i]] += -j.damping * qd - j.friction * std::tanh(qd / v_smooth_);
     }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  void set_indices(const SimTK::State& model_stage) {
+    u_ = u_indices(matter_, joints_, model_stage);
+  }
 
  private:
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<Joint> joints_;
   double v_smooth_;
+  std::vector<int> u_;  // per joint: its u index (set_indices)
 };
 
 // The joint limit spring-dampers (plant.hpp JointLimit); no force inside the limits.
@@ -147,13 +162,20 @@ class JointLimits : public SimTK::Force::Custom::Implementation {
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility) const override {
-    for (const Multibody::LimitJoint& j : *joints_) {
-      const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(j.mobod);
-      const double q = mb.getOneQ(state, 0);
+    const SimTK::Vector& angles = state.getQ();
+    const SimTK::Vector& speeds = state.getU();
+    for (std::size_t i = 0; i < joints_->size(); ++i) {
+      const Multibody::LimitJoint& j = (*joints_)[i];
+      const double q = angles[q_[i]];
       if (q >= j.limit.lower && q <= j.limit.upper) continue;  // exactly no force inside
-      mb.applyOneMobilityForce(state, 0, joint_limit_torque(j.limit, q, mb.getOneU(state, 0)).tau,
-                               mobility);
+      mobility[u_[i]] += joint_limit_torque(j.limit, q, speeds[u_[i]]).tau;
     }
+  }
+  void set_indices(const SimTK::State& model_stage) {
+    u_ = u_indices(matter_, *joints_, model_stage);
+    q_.clear();
+    for (const Multibody::LimitJoint& j : *joints_)
+      q_.push_back(matter_.getMobilizedBody(j.mobod).getFirstQIndex(model_stage));
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override {
     double e = 0;
@@ -165,6 +187,7 @@ class JointLimits : public SimTK::Force::Custom::Implementation {
  private:
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::shared_ptr<const std::vector<Multibody::LimitJoint>> joints_;
+  std::vector<int> u_, q_;  // per joint: its u and q index (set_indices)
 };
 
 // Excursion past the nearer limit (> 0 outside) and its side sigma (+1 upper, -1 lower).
@@ -303,9 +326,15 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
     (void)gear;
     rotor_mobods.emplace_back(rotor.getMobilizedBodyIndex(), static_cast<int>(k));
   }
-  if (!friction.empty())
-    SimTK::Force::Custom(*forces_,
-                         new JointFriction(*matter_, std::move(friction), options_.friction_velocity));
+  // The custom forces read and write State vectors by index; the indices exist once the Model
+  // stage is realized (set below, never changed after).
+  JointFriction* friction_force = nullptr;
+  JointLimits* limit_force = nullptr;
+  Actuators* actuator_force = nullptr;
+  if (!friction.empty()) {
+    friction_force = new JointFriction(*matter_, std::move(friction), options_.friction_velocity);
+    SimTK::Force::Custom(*forces_, friction_force);  // the subsystem owns it
+  }
   limits_ = std::make_shared<std::vector<LimitJoint>>();
   if (options_.joint_limit_scale > 0) {
     for (size_t k = 0; k < joint_body_.size(); ++k) {
@@ -318,7 +347,10 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
       limits_->push_back({body_mobod_[static_cast<size_t>(joint_body_[k])], static_cast<int>(k),
                           -1, l});
     }
-    if (!limits_->empty()) SimTK::Force::Custom(*forces_, new JointLimits(*matter_, limits_));
+    if (!limits_->empty()) {
+      limit_force = new JointLimits(*matter_, limits_);
+      SimTK::Force::Custom(*forces_, limit_force);
+    }
   }
   if (terrain) {
     if (!robot_.legs)
@@ -333,12 +365,17 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
     contact_index_ = contact_.getForceIndex();
   }
 
-  if (!actuated.empty())
-    SimTK::Force::Custom(*forces_, new Actuators(*matter_, *torques_, std::move(actuated)));
+  if (!actuated.empty()) {
+    actuator_force = new Actuators(*matter_, *torques_, std::move(actuated));
+    SimTK::Force::Custom(*forces_, actuator_force);
+  }
 
   system_->realizeTopology();
   default_state_ = system_->getDefaultState();
   system_->realizeModel(default_state_);
+  if (friction_force) friction_force->set_indices(default_state_);
+  if (limit_force) limit_force->set_indices(default_state_);
+  if (actuator_force) actuator_force->set_indices(default_state_);
   nq_ = default_state_.getNQ() - static_cast<int>(rotor_mobods.size());
   nu_ = default_state_.getNU() - static_cast<int>(rotor_mobods.size());
   for (int body : joint_body_) {

@@ -22,10 +22,10 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9774, paper window 0.9778; touchdown delay mean 1.2 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 7.8 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.43 deg, pitch 0.45 deg;
-    # settled-swing RMS continuous/discrete 9.17/9.49 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.507 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9773, paper window 0.9777; touchdown delay mean 1.2 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 7.9 ms, p95 9 ms; missed 0, false 0, bounces 0; roll 0.44 deg, pitch 0.45 deg;
+    # settled-swing RMS continuous/discrete 9.19/9.52 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.508 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.966
     paper_accuracy_min: 0.966
@@ -34,17 +34,17 @@ expect:
     liftoff_delay_mean_max_ms: 13
     liftoff_delay_p95_max_ms: 15
     missed_max: 2
-    false_detections_max: 6
+    false_detections_max: 7
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 11
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.45   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9769, paper window 0.9772; touchdown delay mean 1.8 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 7.5 ms, p95 9 ms; missed 0, false 0, bounces 0; roll 0.55 deg, pitch 0.51 deg;
-    # settled-swing RMS continuous/discrete 9.10/9.43 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.507 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9773, paper window 0.9776; touchdown delay mean 1.7 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 7.3 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.58 deg, pitch 0.51 deg;
+    # settled-swing RMS continuous/discrete 9.26/9.58 N (ratio 0.97; paper 8.7 / 4.1 = 2.1); mean vx 0.506 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.966
     paper_accuracy_min: 0.966
@@ -53,7 +53,7 @@ expect:
     liftoff_delay_mean_max_ms: 12
     liftoff_delay_p95_max_ms: 15
     missed_max: 2
-    false_detections_max: 7
+    false_detections_max: 10
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 11

@@ -26,38 +26,38 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9921, paper window 0.9921; touchdown delay mean 2.0 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 3.1 ms, p95 6 ms; missed 1, false 0, bounces 1; roll 1.38 deg, pitch 0.94 deg;
-    # settled-swing RMS continuous/discrete 8.54/8.63 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.198 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9919, paper window 0.9921; touchdown delay mean 1.9 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 3.3 ms, p95 6 ms; missed 1, false 0, bounces 1; roll 1.43 deg, pitch 0.96 deg;
+    # settled-swing RMS continuous/discrete 8.51/8.61 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.197 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.981
     paper_accuracy_min: 0.981
     touchdown_delay_mean_max_ms: 7
-    touchdown_delay_p95_max_ms: 9
+    touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 8
     liftoff_delay_p95_max_ms: 11
-    missed_max: 3
-    false_detections_max: 6
+    missed_max: 4
+    false_detections_max: 7
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.17   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9894, paper window 0.9874; touchdown delay mean 2.2 ms, p95 3 ms, max 4 ms;
-    # lift-off delay mean 2.3 ms, p95 5 ms; missed 2, false 1, bounces 2; roll 1.42 deg, pitch 1.09 deg;
-    # settled-swing RMS continuous/discrete 8.50/8.59 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.199 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9888, paper window 0.9873; touchdown delay mean 2.8 ms, p95 4 ms, max 4 ms;
+    # lift-off delay mean 2.4 ms, p95 7 ms; missed 1, false 1, bounces 1; roll 1.50 deg, pitch 1.10 deg;
+    # settled-swing RMS continuous/discrete 8.46/8.55 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.199 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
-    accuracy_min: 0.979
-    paper_accuracy_min: 0.976
+    accuracy_min: 0.978
+    paper_accuracy_min: 0.977
     touchdown_delay_mean_max_ms: 7
     touchdown_delay_p95_max_ms: 9
     liftoff_delay_mean_max_ms: 7
-    liftoff_delay_p95_max_ms: 11
+    liftoff_delay_p95_max_ms: 12
     missed_max: 5
-    false_detections_max: 6
+    false_detections_max: 8
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10

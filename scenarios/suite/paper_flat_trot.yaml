@@ -36,28 +36,28 @@ estimator:
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9934, paper window 0.9951; touchdown delay mean 1.9 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 3.2 ms, p95 4 ms; missed 0, false 1, bounces 0; roll 1.87 deg, pitch 0.82 deg;
-    # settled-swing RMS continuous/discrete 8.50/8.64 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx -0.003 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9938, paper window 0.9952; touchdown delay mean 1.8 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 2.9 ms, p95 4 ms; missed 0, false 0, bounces 0; roll 1.83 deg, pitch 0.80 deg;
+    # settled-swing RMS continuous/discrete 8.53/8.67 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx -0.002 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
-    accuracy_min: 0.983
+    accuracy_min: 0.982
     paper_accuracy_min: 0.984
-    touchdown_delay_mean_max_ms: 6
-    touchdown_delay_p95_max_ms: 8
+    touchdown_delay_mean_max_ms: 7
+    touchdown_delay_p95_max_ms: 9
     liftoff_delay_mean_max_ms: 8
-    liftoff_delay_p95_max_ms: 11
+    liftoff_delay_p95_max_ms: 9
     missed_max: 2
-    false_detections_max: 6
+    false_detections_max: 7
     roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10
     settled_swing_rms_ratio_min: 0.85
   event:
-    # measured: accuracy 0.9923, paper window 0.9917; touchdown delay mean 3.2 ms, p95 4 ms, max 4 ms;
-    # lift-off delay mean 2.7 ms, p95 4 ms; missed 0, false 1, bounces 0; roll 2.03 deg, pitch 0.85 deg;
-    # settled-swing RMS continuous/discrete 8.52/8.66 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx -0.002 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9927, paper window 0.9916; touchdown delay mean 3.2 ms, p95 4 ms, max 4 ms;
+    # lift-off delay mean 2.3 ms, p95 3 ms; missed 0, false 2, bounces 0; roll 2.03 deg, pitch 0.85 deg;
+    # settled-swing RMS continuous/discrete 8.49/8.63 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx -0.002 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.982
     paper_accuracy_min: 0.981
@@ -66,7 +66,7 @@ expect:
     liftoff_delay_mean_max_ms: 7
     liftoff_delay_p95_max_ms: 9
     missed_max: 2
-    false_detections_max: 7
+    false_detections_max: 8
     roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10

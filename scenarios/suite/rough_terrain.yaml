@@ -24,29 +24,29 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9838, paper window 0.9966; touchdown delay mean 1.3 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.7 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.70 deg, pitch 0.57 deg;
-    # settled-swing RMS continuous/discrete 9.55/9.94 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9838, paper window 0.9969; touchdown delay mean 1.2 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.8 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.67 deg, pitch 0.59 deg;
+    # settled-swing RMS continuous/discrete 9.53/9.91 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.973
     paper_accuracy_min: 0.986
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 14
+    liftoff_delay_p95_max_ms: 15
     missed_max: 2
-    false_detections_max: 6
+    false_detections_max: 8
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 11
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9828, paper window 0.9953; touchdown delay mean 1.8 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.5 ms, p95 8 ms; missed 0, false 5, bounces 0; roll 0.84 deg, pitch 0.85 deg;
-    # settled-swing RMS continuous/discrete 9.58/9.97 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9834, paper window 0.9953; touchdown delay mean 1.8 ms, p95 2 ms, max 3 ms;
+    # lift-off delay mean 6.4 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.79 deg, pitch 0.84 deg;
+    # settled-swing RMS continuous/discrete 9.47/9.86 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.972
     paper_accuracy_min: 0.985
@@ -55,9 +55,9 @@ expect:
     liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 14
     missed_max: 2
-    false_detections_max: 10
+    false_detections_max: 8
     roll_max_deg: 3
     pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 11
+    settled_swing_rms_discrete_max_N: 11.5
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed

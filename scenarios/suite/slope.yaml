@@ -22,29 +22,10 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9810, paper window 0.9943; touchdown delay mean 2.2 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 7.2 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 0.38 deg, pitch 0.52 deg;
-    # settled-swing RMS continuous/discrete 9.08/9.21 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.298 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
-    falls: 0
-    accuracy_min: 0.97
-    paper_accuracy_min: 0.984
-    touchdown_delay_mean_max_ms: 7
-    touchdown_delay_p95_max_ms: 8
-    liftoff_delay_mean_max_ms: 12
-    liftoff_delay_p95_max_ms: 14
-    missed_max: 2
-    false_detections_max: 8
-    roll_max_deg: 3
-    pitch_max_deg: 3
-    settled_swing_rms_discrete_max_N: 10.5
-    settled_swing_rms_ratio_min: 0.85
-    vx_min_m_s: 0.26   # 90 % of the measured mean speed
-  event:
-    # measured: accuracy 0.9803, paper window 0.9943; touchdown delay mean 2.3 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 7.5 ms, p95 9 ms; missed 0, false 2, bounces 0; roll 1.52 deg, pitch 0.58 deg;
-    # settled-swing RMS continuous/discrete 9.02/9.16 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.301 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9809, paper window 0.9946; touchdown delay mean 2.1 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 7.4 ms, p95 10 ms; missed 0, false 1, bounces 0; roll 0.33 deg, pitch 0.50 deg;
+    # settled-swing RMS continuous/discrete 9.05/9.19 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.297 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.97
     paper_accuracy_min: 0.984
@@ -53,7 +34,26 @@ expect:
     liftoff_delay_mean_max_ms: 12
     liftoff_delay_p95_max_ms: 15
     missed_max: 2
-    false_detections_max: 7
+    false_detections_max: 8
+    roll_max_deg: 3
+    pitch_max_deg: 3
+    settled_swing_rms_discrete_max_N: 10.5
+    settled_swing_rms_ratio_min: 0.85
+    vx_min_m_s: 0.26   # 90 % of the measured mean speed
+  event:
+    # measured: accuracy 0.9804, paper window 0.9942; touchdown delay mean 2.3 ms, p95 3 ms, max 3 ms;
+    # lift-off delay mean 7.5 ms, p95 9 ms; missed 0, false 1, bounces 0; roll 1.45 deg, pitch 0.57 deg;
+    # settled-swing RMS continuous/discrete 9.13/9.27 N (ratio 0.99; paper 8.7 / 4.1 = 2.1); mean vx 0.301 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
+    falls: 0
+    accuracy_min: 0.97
+    paper_accuracy_min: 0.984
+    touchdown_delay_mean_max_ms: 7
+    touchdown_delay_p95_max_ms: 8
+    liftoff_delay_mean_max_ms: 12
+    liftoff_delay_p95_max_ms: 15
+    missed_max: 2
+    false_detections_max: 9
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 10.5

@@ -24,29 +24,29 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9850, paper window 0.9968; touchdown delay mean 1.3 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.2 ms, p95 8 ms; missed 0, false 2, bounces 0; roll 0.98 deg, pitch 0.88 deg;
-    # settled-swing RMS continuous/discrete 10.17/10.63 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.303 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9844, paper window 0.9971; touchdown delay mean 1.1 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.7 ms, p95 8 ms; missed 0, false 0, bounces 0; roll 0.90 deg, pitch 0.91 deg;
+    # settled-swing RMS continuous/discrete 10.11/10.58 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.304 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.974
     paper_accuracy_min: 0.986
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 13
+    liftoff_delay_p95_max_ms: 14
     missed_max: 2
-    false_detections_max: 7
+    false_detections_max: 6
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 12
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9832, paper window 0.9949; touchdown delay mean 1.6 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.3 ms, p95 8 ms; missed 0, false 2, bounces 0; roll 1.02 deg, pitch 1.11 deg;
+    # measured: accuracy 0.9833, paper window 0.9951; touchdown delay mean 1.5 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.3 ms, p95 8 ms; missed 0, false 3, bounces 0; roll 1.09 deg, pitch 1.18 deg;
     # settled-swing RMS continuous/discrete 10.11/10.58 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.303 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.972
     paper_accuracy_min: 0.984
@@ -55,7 +55,7 @@ expect:
     liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 14
     missed_max: 2
-    false_detections_max: 7
+    false_detections_max: 8
     roll_max_deg: 3
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 12

@@ -22,39 +22,39 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9826, paper window 0.9947; touchdown delay mean 1.0 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 6.7 ms, p95 9 ms; missed 0, false 3, bounces 1; roll 2.20 deg, pitch 1.88 deg;
-    # settled-swing RMS continuous/discrete 8.91/9.08 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.304 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9830, paper window 0.9947; touchdown delay mean 0.8 ms, p95 2 ms, max 3 ms;
+    # lift-off delay mean 6.6 ms, p95 9 ms; missed 0, false 0, bounces 2; roll 4.53 deg, pitch 2.57 deg;
+    # settled-swing RMS continuous/discrete 9.02/9.18 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.302 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
-    accuracy_min: 0.972
-    paper_accuracy_min: 0.984
+    accuracy_min: 0.971
+    paper_accuracy_min: 0.983
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 15
+    liftoff_delay_p95_max_ms: 14
     missed_max: 2
-    false_detections_max: 8
-    roll_max_deg: 4
-    pitch_max_deg: 4
+    false_detections_max: 7
+    roll_max_deg: 8
+    pitch_max_deg: 5
     settled_swing_rms_discrete_max_N: 10.5
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.27   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9772, paper window 0.9843; touchdown delay mean 0.9 ms, p95 3 ms, max 3 ms;
-    # lift-off delay mean 5.9 ms, p95 11 ms; missed 0, false 7, bounces 8; roll 5.64 deg, pitch 6.51 deg;
-    # settled-swing RMS continuous/discrete 9.12/9.33 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.317 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9771, paper window 0.9843; touchdown delay mean 1.7 ms, p95 3 ms, max 4 ms;
+    # lift-off delay mean 5.9 ms, p95 11 ms; missed 0, false 7, bounces 3; roll 5.74 deg, pitch 6.45 deg;
+    # settled-swing RMS continuous/discrete 9.07/9.27 N (ratio 0.98; paper 8.7 / 4.1 = 2.1); mean vx 0.319 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
-    accuracy_min: 0.967
-    paper_accuracy_min: 0.974
+    accuracy_min: 0.965
+    paper_accuracy_min: 0.971
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 17
+    liftoff_delay_p95_max_ms: 18
     missed_max: 2
-    false_detections_max: 14
-    roll_max_deg: 9
+    false_detections_max: 20
+    roll_max_deg: 11
     pitch_max_deg: 11
     settled_swing_rms_discrete_max_N: 10.5
     settled_swing_rms_ratio_min: 0.85

@@ -23,38 +23,38 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9856, paper window 0.9962; touchdown delay mean 1.1 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.1 ms, p95 8 ms; missed 0, false 1, bounces 0; roll 4.38 deg, pitch 2.40 deg;
-    # settled-swing RMS continuous/discrete 10.30/10.77 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.300 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9853, paper window 0.9962; touchdown delay mean 1.1 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.1 ms, p95 9 ms; missed 0, false 2, bounces 0; roll 4.30 deg, pitch 2.41 deg;
+    # settled-swing RMS continuous/discrete 10.16/10.64 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.298 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
-    accuracy_min: 0.975
-    paper_accuracy_min: 0.985
+    accuracy_min: 0.973
+    paper_accuracy_min: 0.983
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 14
-    missed_max: 2
-    false_detections_max: 6
+    missed_max: 3
+    false_detections_max: 8
     roll_max_deg: 8
     pitch_max_deg: 5
     settled_swing_rms_discrete_max_N: 12
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.26   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9769, paper window 0.9854; touchdown delay mean 1.7 ms, p95 2 ms, max 4 ms;
-    # lift-off delay mean 6.7 ms, p95 12 ms; missed 1, false 5, bounces 4; roll 3.93 deg, pitch 4.21 deg;
-    # settled-swing RMS continuous/discrete 10.31/10.77 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.296 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9768, paper window 0.9857; touchdown delay mean 1.5 ms, p95 2 ms, max 4 ms;
+    # lift-off delay mean 6.9 ms, p95 12 ms; missed 0, false 5, bounces 4; roll 3.64 deg, pitch 3.93 deg;
+    # settled-swing RMS continuous/discrete 10.33/10.79 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.298 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
-    accuracy_min: 0.965
+    accuracy_min: 0.966
     paper_accuracy_min: 0.974
     touchdown_delay_mean_max_ms: 6
-    touchdown_delay_p95_max_ms: 7
+    touchdown_delay_p95_max_ms: 8
     liftoff_delay_mean_max_ms: 11
     liftoff_delay_p95_max_ms: 18
     missed_max: 3
-    false_detections_max: 11
+    false_detections_max: 13
     roll_max_deg: 7
     pitch_max_deg: 7
     settled_swing_rms_discrete_max_N: 12

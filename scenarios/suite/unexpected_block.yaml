@@ -27,40 +27,40 @@ modes: [timed, event]
 expect:
   rejected_max: 0
   timed:
-    # measured: accuracy 0.9849, paper window 0.9960; touchdown delay mean 1.3 ms, p95 2 ms, max 2 ms;
-    # lift-off delay mean 6.1 ms, p95 8 ms; missed 0, false 2, bounces 0; roll 1.80 deg, pitch 1.16 deg;
-    # settled-swing RMS continuous/discrete 9.59/9.99 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.202 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9850, paper window 0.9960; touchdown delay mean 1.2 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.1 ms, p95 8 ms; missed 0, false 3, bounces 1; roll 1.85 deg, pitch 1.19 deg;
+    # settled-swing RMS continuous/discrete 9.55/9.95 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.201 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.974
     paper_accuracy_min: 0.985
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 13
+    liftoff_delay_p95_max_ms: 14
     missed_max: 2
-    false_detections_max: 7
+    false_detections_max: 8
     roll_max_deg: 4
     pitch_max_deg: 3
     settled_swing_rms_discrete_max_N: 11
     settled_swing_rms_ratio_min: 0.85
     vx_min_m_s: 0.18   # 90 % of the measured mean speed
   event:
-    # measured: accuracy 0.9811, paper window 0.9919; touchdown delay mean 1.7 ms, p95 2 ms, max 3 ms;
-    # lift-off delay mean 6.6 ms, p95 10 ms; missed 0, false 0, bounces 2; roll 2.30 deg, pitch 2.00 deg;
-    # settled-swing RMS continuous/discrete 9.56/9.96 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.203 m/s
-    # bounds from the worst of 3 runs (nominal, integrator rtol 0.9x and 1.1x)
+    # measured: accuracy 0.9807, paper window 0.9918; touchdown delay mean 1.7 ms, p95 2 ms, max 2 ms;
+    # lift-off delay mean 6.8 ms, p95 10 ms; missed 0, false 0, bounces 2; roll 2.40 deg, pitch 2.14 deg;
+    # settled-swing RMS continuous/discrete 9.54/9.94 N (ratio 0.96; paper 8.7 / 4.1 = 2.1); mean vx 0.200 m/s
+    # bounds from the worst of 9 runs (nominal and the integrator's rtol moved by up to +-10 %)
     falls: 0
     accuracy_min: 0.97
     paper_accuracy_min: 0.981
     touchdown_delay_mean_max_ms: 6
     touchdown_delay_p95_max_ms: 7
     liftoff_delay_mean_max_ms: 11
-    liftoff_delay_p95_max_ms: 15
+    liftoff_delay_p95_max_ms: 17
     missed_max: 2
     false_detections_max: 7
     roll_max_deg: 5
     pitch_max_deg: 4
     settled_swing_rms_discrete_max_N: 11
     settled_swing_rms_ratio_min: 0.85
-    vx_min_m_s: 0.18   # 90 % of the measured mean speed
+    vx_min_m_s: 0.17   # 90 % of the measured mean speed

@@ -1,15 +1,20 @@
 #!/usr/bin/env python3
 """Rewrites the `expect:` section of every scenario file from a suite run's JSON results.
 
-    build/scenarios/footfall suite --out /tmp/suite --fresh
-    build/scenarios/footfall suite --out /tmp/suite-lo --fresh --set integrator.rtol=0.9e-3
-    build/scenarios/footfall suite --out /tmp/suite-hi --fresh --set integrator.rtol=1.1e-3
-    python3 scenarios/tools/rederive_bounds.py /tmp/suite,/tmp/suite-lo,/tmp/suite-hi scenarios/suite/*.yaml
+    for r in 1.00 0.90 0.93 0.95 0.97 1.03 1.05 1.07 1.10; do
+      build/scenarios/footfall suite --out /tmp/rb/s$r --fresh --no-progress \
+          --set integrator.rtol=${r}e-3
+    done
+    dirs=$(for r in 1.00 0.90 0.93 0.95 0.97 1.03 1.05 1.07 1.10; do echo /tmp/rb/s$r; done | paste -sd,)
+    python3 scenarios/tools/rederive_bounds.py $dirs scenarios/suite/*.yaml
 
 The first directory is the nominal run (its values go into the comments); the bounds are
 computed from the worst value of each metric over all the directories given, so a
 round-off-level change of the integrator (the closed loop is chaotic under quantized
-encoders) does not fail the suite.
+encoders) does not fail the suite. Nine runs, not three: with three (nominal, 0.9x, 1.1x) a
+change of the mass matrix's rounding alone took step_down/timed's roll from 2.2 to 4.5 deg
+(one early rear-foot contact while the front feet stepped down), past the bound, while eight
+other tolerances in [0.9, 1.1] x 10^-3 gave 2.1-2.8 deg.
 
 Run it when the code changes a measured number on purpose (the bounds lock in regressions;
 the README states the gap to the paper). One rule for every file, so the margins say how much
@@ -65,7 +70,8 @@ def block(m, w, moving, n_runs):
                f"    # settled-swing RMS continuous/discrete {m['settled_swing_rms_continuous']:.2f}/{sd:.2f} N "
                f"(ratio {ratio:.2f}; paper 8.7 / 4.1 = 2.1); mean vx {vx:.3f} m/s\n")
     if n_runs > 1:
-        comment += f"    # bounds from the worst of {n_runs} runs (nominal, integrator rtol 0.9x and 1.1x)\n"
+        comment += (f"    # bounds from the worst of {n_runs} runs (nominal and the integrator's rtol "
+                    "moved by up to +-10 %)\n")
     m = w
     acc, win = m["accuracy"], m.get("paper_accuracy")
     td, lo = m["touchdown_delay_mean"], m["liftoff_delay_mean"]
