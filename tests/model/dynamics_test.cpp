@@ -233,9 +233,9 @@ TEST(Dynamics, CompositeRigidBodyMassMatrixEqualsSimbodysCalcM) {
   // The integrator's M_red (P^T M_ext P with rotors) comes from the composite-rigid-body
   // algorithm on Simbody's composite body inertias (model/src/sim_mass_matrix.cpp); calcM is
   // Simbody's own route (n products M e_i). Every tree footfall builds (free trunk with legs,
-  // rotors spinning on the legs and the trunk, an arm, a welded base, a fixed-base pendulum
-  // with rotors) at random configurations: equal to rounding (measured 2e-17 to 3e-16
-  // relative; bound 1e-13), exactly symmetric.
+  // rotors spinning on the legs and the trunk, the test robots of other conventions, an arm,
+  // a welded base, a fixed-base pendulum with rotors) at random configurations: equal to
+  // rounding (measured 1e-17 to 3e-16 relative; bound 1e-13), exactly symmetric.
   struct Case {
     std::string name;
     fm::RobotDescription robot;
@@ -251,6 +251,10 @@ TEST(Dynamics, CompositeRigidBodyMassMatrixEqualsSimbodysCalcM) {
                    fm::load_quadruped(src + "/tests/model/urdf/arm_on_trunk_14kg.urdf"), {}});
   cases.push_back({"anybotics_style_80kg",
                    fm::load_quadruped(src + "/tests/model/urdf/anybotics_style_80kg.urdf"), {}});
+  cases.push_back({"unitree_style_12kg",
+                   fm::load_quadruped(src + "/tests/model/urdf/unitree_style_12kg.urdf"), {}});
+  cases.push_back({"odri_style_3kg",
+                   fm::load_quadruped(src + "/tests/model/urdf/odri_style_3kg.urdf"), {}});
   cases.push_back({"fixed_root", fm::load_urdf(src + "/tests/model/data/fixed_root.urdf"), {}});
   cases.push_back({"rotor_double_pendulum",
                    fm::load_urdf(src + "/tests/model/data/rotor_double_pendulum.urdf"), {}});
