@@ -89,7 +89,7 @@ void Multibody::composite_mass_matrix_ext(const SimTK::State& s, ReducedScratch&
       for (int k = 0; k < 6; ++k) {
         SimTK::SpatialVec e(SimTK::Vec3(0), SimTK::Vec3(0));
         e[k / 3][k % 3] = 1.0;
-        w.S[static_cast<size_t>(b.u0 + k)] = e;
+        w.S[static_cast<size_t>(b.u0) + static_cast<size_t>(k)] = e;
       }
     }
   }
