@@ -1,6 +1,7 @@
 #include "footfall/scenarios/stand.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
@@ -170,7 +171,10 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
     }
     plant.set_joint_torques(tau);
 
-    const auto feet = plant.contacts();
+    // The contact truth realizes the sample state (a quarter of a stand sample): only for
+    // the trace and the final summary.
+    std::array<fm::FootContact, fm::kNumLegs> feet{};
+    if (file || k == n) feet = plant.contacts();
     if (file) {
       row.clear();
       row.push_back(plant.time());
