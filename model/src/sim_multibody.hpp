@@ -99,7 +99,7 @@ class Multibody {
   // the composite-rigid-body algorithm (sim_mass_matrix.cpp) when every mobilizer is a pin, a
   // weld or the free base; otherwise from Simbody's calcM.
   void reduced_mass_matrix(const SimTK::State& state, ReducedScratch& w) const;
-  // The calcM route whatever the tree (for tests cross-checking the two).
+  // The calcM route, for any tree (reduced_mass_matrix's fallback).
   void reduced_mass_matrix_calcm(const SimTK::State& state, ReducedScratch& w) const;
   bool composite_mass_matrix_applies() const { return crba_ok_; }
   // The applied generalized forces' derivatives for the integrator's Newton matrix, added
