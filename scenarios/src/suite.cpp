@@ -291,8 +291,7 @@ bool SuiteRun::pick_determinism_run() {
           rep_.runs[i].scenario == opt_.determinism_run)
         pick_ = static_cast<int>(i);
     if (pick_ < 0) {
-      rep_.file_errors.push_back("determinism check: no run named '" + opt_.determinism_run +
-                                 "'");
+      rep_.file_errors.push_back("determinism check: no run named '" + opt_.determinism_run + "'");
       err_ << "footfall: error: " << rep_.file_errors.back() << "\n";
       return false;
     }
@@ -493,10 +492,10 @@ JobOutcome SuiteRun::simulate(const SimulationConfig& cfg, int slot) {
     o.result.outcome = RunOutcome::kError;
     o.result.stop_reason = o.error;
   }
-  o.state = o.threw                                         ? RunState::kFailed
-            : o.result.complete                             ? RunState::kDone
+  o.state = o.threw                                        ? RunState::kFailed
+            : o.result.complete                            ? RunState::kDone
             : o.result.outcome == RunOutcome::kInterrupted ? RunState::kInterrupted
-                                                            : RunState::kFailed;
+                                                           : RunState::kFailed;
   if (!o.threw && !o.result.complete) o.error = o.result.stop_reason;
   return o;
 }
@@ -568,7 +567,9 @@ void SuiteRun::print_run_end(const Job& job, const std::string& error, RunState 
   std::snprintf(buf, sizeof buf, "%s[%s%s] %zu/%zu %5.1f s  %-28s %s", tty_ ? "\r" : "",
                 std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(), done_,
                 order_.size(), el, name.c_str(),
-                state == RunState::kInterrupted ? "interrupted" : ok ? "ok" : "FAIL");
+                state == RunState::kInterrupted ? "interrupted"
+                : ok                            ? "ok"
+                                                : "FAIL");
   err_ << buf << samples_text() << (tty_ ? "\033[K" : "\n");
   err_.flush();
 }
@@ -600,8 +601,8 @@ void SuiteRun::tick_loop() {
     const double el = elapsed_s();
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s[%s%s] %zu/%zu %5.1f s ", tty_ ? "\r" : "",
-                  std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(),
-                  done_, order_.size(), el);
+                  std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(), done_,
+                  order_.size(), el);
     err_ << buf << samples_text() << (tty_ ? "\033[K" : "\n");
     err_.flush();
   }
@@ -630,11 +631,9 @@ void SuiteRun::check_determinism() {
     rep_.determinism_detail = "not checked: the suite was interrupted";
   } else if (!first.error.empty() || !rerun_error_.empty()) {
     rep_.determinism_ok = false;
-    rep_.determinism_detail =
-        "a run failed: " + (first.error.empty() ? rerun_error_ : first.error);
+    rep_.determinism_detail = "a run failed: " + (first.error.empty() ? rerun_error_ : first.error);
   } else if (traces_identical(first.result, rerun_, &where)) {
-    rep_.determinism_detail =
-        "bit-identical (" + std::to_string(rerun_.trace.size()) + " samples)";
+    rep_.determinism_detail = "bit-identical (" + std::to_string(rerun_.trace.size()) + " samples)";
   } else {
     rep_.determinism_ok = false;
     rep_.determinism_detail = where;

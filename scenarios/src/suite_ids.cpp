@@ -78,8 +78,9 @@ std::string run_resume_key(const ScenarioFile& sf, fc::ControlMode mode) {
   }
   if (c.estimator_backend != EstimatorBackend::kInProcess) {
     const std::string path =
-        !c.fmu_path.empty() ? c.fmu_path
-                            : default_fmu_path(c.estimator_backend == EstimatorBackend::kFmi3 ? 3 : 2);
+        !c.fmu_path.empty()
+            ? c.fmu_path
+            : default_fmu_path(c.estimator_backend == EstimatorBackend::kFmi3 ? 3 : 2);
     const std::string fh = file_hash(path);
     if (fh.empty()) return "";
     text += "fmu " + fh + "\n";

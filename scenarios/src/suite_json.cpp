@@ -175,10 +175,7 @@ std::string run_json(const RunReport& run) {
                                 .integer("sensor_faulted_samples", r.sensor_faulted_samples)
                                 .integer("estimator_resyncs", r.estimator_resyncs)
                                 .str())
-             .raw("resume", Obj()
-                                .str("key", run.key)
-                                .str("binary_hash", binary_hash())
-                                .str())
+             .raw("resume", Obj().str("key", run.key).str("binary_hash", binary_hash()).str())
              .raw("build", build_json())
              .str("trace_error", run.output_error)
              .raw("integrator", Obj()
@@ -225,9 +222,9 @@ void read_per_observer(const Json& j, std::array<double, fe::kNumObserverKinds>&
 }
 
 RunOutcome outcome_from_name(const std::string& name) {
-  for (const RunOutcome o : {RunOutcome::kCompleted, RunOutcome::kIntegrationFailed,
-                             RunOutcome::kTorqueRefused, RunOutcome::kInterrupted,
-                             RunOutcome::kError})
+  for (const RunOutcome o :
+       {RunOutcome::kCompleted, RunOutcome::kIntegrationFailed, RunOutcome::kTorqueRefused,
+        RunOutcome::kInterrupted, RunOutcome::kError})
     if (run_outcome_name(o) == name) return o;
   throw std::runtime_error("unknown run outcome '" + name + "'");
 }
@@ -246,7 +243,8 @@ SimulationResult result_from_run_json(const std::string& text) {
   read_detection(j.at("detection"), r.detection);
   const auto& legs = j.at("legs").items();
   if (legs.size() != static_cast<size_t>(kNumLegs)) throw std::runtime_error("expected 4 legs");
-  for (int leg = 0; leg < kNumLegs; ++leg) read_detection(legs[leg].at("detection"), r.detection_per_leg[leg]);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    read_detection(legs[leg].at("detection"), r.detection_per_leg[leg]);
   const Json& f = j.at("force_rms_N");
   read_per_observer(f.at("swing"), r.force.swing);
   read_per_observer(f.at("swing_settled"), r.force.swing_settled);
