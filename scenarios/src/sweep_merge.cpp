@@ -24,7 +24,7 @@
 namespace footfall::scenarios {
 namespace {
 
-// One JUnit case from a run's JSON (suite.cpp run_json): state, error, checks, wall time.
+// One JUnit case from a run's JSON (suite_json.cpp run_json): state, error, checks, wall time.
 RunReport junit_case(const Json& j, const std::string& id) {
   RunReport c;
   c.scenario = j.at("scenario").as_string();
