@@ -76,7 +76,8 @@ void check_description(const fm::RobotDescription& robot) {
   if (!std::isfinite(off.total_mass()) || !off.com_root().allFinite()) bug("mismatch not finite");
 }
 
-// The Simbody system of an accepted robot builds, and M(q = 0) is finite and symmetric.
+// The Simbody system of an accepted robot builds, and M(q = 0) is finite, symmetric and the
+// integrator's own M.
 void check_simbody(const fm::RobotDescription& robot, bool quadruped) {
   std::shared_ptr<const fm::Terrain> terrain;
   fm::ModelOptions options;
@@ -95,6 +96,12 @@ void check_simbody(const fm::RobotDescription& robot, bool quadruped) {
   if (M.size() == 0) return;  // no degrees of freedom: maxCoeff of an empty matrix is undefined
   const double scale = M.cwiseAbs().maxCoeff();
   if ((M - M.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (1 + scale)) bug("mass matrix asymmetric");
+  // The integrator's composite-rigid-body M (sim_mass_matrix.cpp) is the same matrix as
+  // Simbody's calcM on every tree it accepts (rounding only: measured 1e-17 to 3e-16 relative
+  // on the test robots).
+  const Eigen::MatrixXd A = model.integrator_mass_matrix(q);
+  if (A.rows() != M.rows() || (A - M).cwiseAbs().maxCoeff() > 1e-9 * (1 + scale))
+    bug("integrator mass matrix differs from calcM");
 }
 
 void check_quadruped(const fm::RobotDescription& robot) {
