@@ -119,8 +119,7 @@ void Multibody::composite_mass_matrix_ext(const SimTK::State& s, ReducedScratch&
   }
 }
 
-void Multibody::composite_mass_matrix(const SimTK::State& s, ReducedScratch& w) const {
-  composite_mass_matrix_ext(s, w);
+void Multibody::reduce_by_rotors(ReducedScratch& w) const {
   w.M = w.Mx.topLeftCorner(nu_, nu_);
   for (const Rotor& a : rotors_) {
     const int j = joint_u_[a.joint];
@@ -131,6 +130,11 @@ void Multibody::composite_mass_matrix(const SimTK::State& s, ReducedScratch& w) 
     for (const Rotor& b : rotors_)
       w.M(j, joint_u_[b.joint]) += a.ratio * b.ratio * w.Mx(a.u, b.u);
   }
+}
+
+void Multibody::composite_mass_matrix(const SimTK::State& s, ReducedScratch& w) const {
+  composite_mass_matrix_ext(s, w);
+  reduce_by_rotors(w);
 }
 
 }  // namespace footfall::model

@@ -466,20 +466,13 @@ void Multibody::reduced_mass_matrix(const SimTK::State& s, ReducedScratch& w) co
 }
 
 void Multibody::reduced_mass_matrix_calcm(const SimTK::State& s, ReducedScratch& w) const {
-  if (w.M.rows() != nu_) w.M = Eigen::MatrixXd::Zero(nu_, nu_);
   // M_red = P^T M_ext P from Simbody's M_ext (calcM); P is the identity plus one N per rotor.
   matter_->calcM(s, w.Mext);
-  for (int c = 0; c < nu_; ++c)
-    for (int r = 0; r < nu_; ++r) w.M(r, c) = w.Mext(r, c);
-  for (const Rotor& a : rotors_) {
-    const int j = joint_u_[a.joint];
-    for (int k = 0; k < nu_; ++k) {
-      w.M(j, k) += a.ratio * w.Mext(a.u, k);
-      w.M(k, j) += a.ratio * w.Mext(k, a.u);
-    }
-    for (const Rotor& b : rotors_)
-      w.M(j, joint_u_[b.joint]) += a.ratio * b.ratio * w.Mext(a.u, b.u);
-  }
+  const int n = w.Mext.nrow();
+  if (w.Mx.rows() != n) w.Mx.resize(n, n);
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < n; ++r) w.Mx(r, c) = w.Mext(r, c);
+  reduce_by_rotors(w);
 }
 
 namespace {

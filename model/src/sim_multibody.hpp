@@ -167,6 +167,8 @@ class Multibody {
   void setup_composite_mass_matrix();  // constructor, after the default state is realized
   void composite_mass_matrix_ext(const SimTK::State& state, ReducedScratch& w) const;
   void composite_mass_matrix(const SimTK::State& state, ReducedScratch& w) const;
+  // w.M = P^T w.Mx P: the robot's columns e_k + N_k e_{r_k} (sim_mass_matrix.cpp).
+  void reduce_by_rotors(ReducedScratch& w) const;
 };
 
 }  // namespace footfall::model
