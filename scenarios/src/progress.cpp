@@ -62,12 +62,15 @@ void ProgressLine::loop() {
   const auto t0 = clock::now();
   auto next = t0 + std::chrono::seconds(1);
   const auto period = tty_ ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000);
-  std::unique_lock<std::mutex> lock(mu_);
-  while (!cv_.wait_until(lock, next, [this] { return stop_; })) {
+  auto line_now = [&] {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     const long long done = done_.load(std::memory_order_relaxed);
-    const std::string line = unit_.empty() ? format(label_, done, total_, dt_, wall)
-                                           : format_count(label_, done, total_, unit_, wall);
+    return unit_.empty() ? format(label_, done, total_, dt_, wall)
+                         : format_count(label_, done, total_, unit_, wall);
+  };
+  std::unique_lock<std::mutex> lock(mu_);
+  while (!cv_.wait_until(lock, next, [this] { return stop_; })) {
+    const std::string line = line_now();
     if (tty_)
       std::fprintf(out_, "\r%s\033[K", line.c_str());
     else
@@ -76,10 +79,12 @@ void ProgressLine::loop() {
     drawn_ = true;
     next += period;
   }
-  if (drawn_ && tty_) {
-    std::fputs("\r\033[K", out_);
-    std::fflush(out_);
+  if (tty_) {
+    if (drawn_) std::fputs("\r\033[K", out_);
+  } else {
+    std::fprintf(out_, "%s\n", line_now().c_str());  // the last count, also for short runs
   }
+  std::fflush(out_);
 }
 
 }  // namespace footfall::scenarios

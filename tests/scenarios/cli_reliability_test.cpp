@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -371,7 +372,7 @@ TEST(CliReliability, SampleCountsAreBounded) {
 TEST(CliReliability, ProgressChangesNoOutput) {
   const fsys::path dir = fresh_dir("cli_progress");
   const auto a = dir / "a.csv", c = dir / "c.csv";
-  // Long enough to draw (> 1 s wall even on an idle machine: stand runs ~10x real time).
+  // 25 s: a tick line while it runs on a loaded machine; at least the final line otherwise.
   const CliRun with = run_cli({"stand", "--duration", "25", "--progress", "--out", a.string()}, dir, 300);
   const CliRun dflt = run_cli({"stand", "--duration", "25", "--out", c.string()}, dir, 300);
   const CliRun off = run_cli({"stand", "--duration", "2", "--progress", "--no-progress"}, dir, 300);
@@ -387,6 +388,29 @@ TEST(CliReliability, ProgressChangesNoOutput) {
   // The line: samples, simulated time, rate, time left (a closed form of the inputs).
   EXPECT_EQ(ProgressLine::format("trot", 2000, 6001, 1e-3, 2.0),
             "trot: 2000/6001 samples, t = 2.000 s, 1000 samples/s, ~4.0 s left");
+}
+
+// A log that asked for progress (stderr a file) ends with the final count, however fast the
+// run: the line stops before its first 1 s tick here.
+TEST(CliReliability, ProgressToAFileEndsWithTheFinalCount) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  {
+    ProgressLine line("stand", 101, 1e-3, true, f);
+    line.counter()->store(101);
+  }
+  std::rewind(f);
+  std::string text;
+  for (int c = std::fgetc(f); c != EOF; c = std::fgetc(f)) text.push_back(static_cast<char>(c));
+  std::fclose(f);
+  EXPECT_EQ(text.rfind("stand: 101/101 samples, t = 0.101 s, ", 0), 0u) << text;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  // Disabled: nothing at all.
+  std::FILE* g = std::tmpfile();
+  ASSERT_NE(g, nullptr);
+  { ProgressLine off("stand", 101, 1e-3, false, g); }
+  EXPECT_EQ(std::ftell(g), 0L);
+  std::fclose(g);
 }
 
 // Issue item 6, `run` of one file: its bar (runs and samples) is drawn while the run goes, not

@@ -5,9 +5,10 @@
 //   tune: evaluations: 45/300 evaluations, 12.3 evaluations/s, ~20.7 s left
 // It reads an atomic counter the run updates (run_simulation / run_stand's samples_done) from
 // its own thread, so it changes nothing the run computes or writes (outputs and traces are the
-// same with and without it). Drawn first after 1 s of wall time (short runs print nothing),
-// then every 0.25 s on a terminal (one line, redrawn with \r, cleared at the end), every 5 s
-// as separate lines otherwise.
+// same with and without it). Drawn first after 1 s of wall time, then every 0.25 s on a
+// terminal (one line, redrawn with \r, cleared at the end; short runs print nothing), every
+// 5 s as separate lines otherwise, where a last line with the final count follows when the
+// line stops (so a log that asked for progress always holds one, however fast the run).
 #pragma once
 
 #include <atomic>
