@@ -361,7 +361,7 @@ bool CvodeIntegrator::sample_udot(double* udot) const {
   try {
     if (model_.num_rotors() > 0) {
       model_.system().realize(sample_, SimTK::Stage::Dynamics);
-      model_.reduced_udot(sample_, sample_reduced_, udot);
+      model_.reduced_udot(sample_, reduced_, udot);
     } else {
       model_.system().realize(sample_, SimTK::Stage::Acceleration);
       const SimTK::Vector& u_dot = sample_.getUDot();

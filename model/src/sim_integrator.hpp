@@ -93,8 +93,8 @@ class CvodeIntegrator {
   std::unique_ptr<Sundials> cv_;
   std::string last_error_;  // CVODE's own message
   std::string rhs_error_;
-  Multibody::ReducedScratch reduced_;  // rotor systems: the reduced right-hand side
-  mutable Multibody::ReducedScratch sample_reduced_;  // the same for sample_udot()
+  // Rotor systems: the reduced right-hand side's scratch (rhs() and sample_udot()).
+  mutable Multibody::ReducedScratch reduced_;
   // Jacobian function: q index -> u index for the q's with qdot_i = u_j; the quaternions'
   // first u (angular velocity); scratch.
   std::vector<std::pair<int, int>> q_to_u_;

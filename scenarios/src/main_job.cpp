@@ -21,13 +21,6 @@
 namespace footfall::scenarios {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The paper scenario (scenarios/suite/paper_flat_trot.yaml, the same file the suite runs).
 SimulationConfig paper_trot(control::ControlMode mode, EstimatorBackend backend) {
   SimulationConfig c = paper_scenario_config(mode);
@@ -76,8 +69,8 @@ int run_main_job(const std::string& out_dir) {
   write_trace_csv(runs[0], out_dir + "/paper_trot_timed.csv");
   write_trace_csv(runs[1], out_dir + "/paper_trot_event.csv");
   write_trace_csv(runs[2], out_dir + "/paper_trot_timed_fmi3.csv");
-  const bool fmu_identical = slurp(out_dir + "/paper_trot_timed.csv") ==
-                             slurp(out_dir + "/paper_trot_timed_fmi3.csv");
+  const bool fmu_identical = read_file_bytes(out_dir + "/paper_trot_timed.csv") ==
+                             read_file_bytes(out_dir + "/paper_trot_timed_fmi3.csv");
 
   std::printf("  observer comparison on %d threads...\n", threads);
   const auto rows = compare_observers(observer_comparison_base(), threads);

@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace footfall::scenarios {
@@ -183,6 +185,14 @@ void write_csv_row(std::ostream& out, const std::vector<double>& row) {
 void write_csv_header(std::ostream& out, const std::vector<std::string>& columns) {
   for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
   out << '\n';
+}
+
+std::string read_file_bytes(const std::string& path, bool* ok) {
+  std::ifstream in(path, std::ios::binary);
+  if (ok) *ok = static_cast<bool>(in);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
 }
 
 }  // namespace footfall::scenarios

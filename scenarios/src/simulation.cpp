@@ -246,7 +246,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   const double z0 = q0[6] - terrain->height(q0[4], q0[5]);
   double x_settle = 0, t_settle = -1;
 
-  fe::DynamicsTerms terms;
+  fe::DynamicsTerms computed_terms;  // when the estimator's cannot be reused (below)
   fc::ControllerInput in;
   in.command = cfg.command;
   Eigen::VectorXd q_meas(estimator_model.nq()), u_meas(estimator_model.nu()),
@@ -330,11 +330,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     // The in-process estimator has just computed these terms from the same sample on the
     // same model (estimator_description() applies the rotor choice that terms_eval's
     // RigidBodyTerms applies itself): reuse them; otherwise compute them here.
-    if (in_process != nullptr && !faulted && assembled) {
-      terms = in_process->dynamics();
-    } else {
-      terms_eval.compute(q_meas, u_meas, tau_meas, terms);
-    }
+    const bool shared = in_process != nullptr && !faulted && assembled;
+    if (!shared) terms_eval.compute(q_meas, u_meas, tau_meas, computed_terms);
+    const fe::DynamicsTerms& terms = shared ? in_process->dynamics() : computed_terms;
     const Eigen::Vector3d w_W = Eigen::Vector3d(u_meas.head<3>());
     if (est.status != fe::UpdateStatus::kOk) ++res.estimator_rejected;
     if (est.status == fe::UpdateStatus::kOk && est.resynced) ++res.estimator_resyncs;

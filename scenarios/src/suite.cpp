@@ -360,7 +360,7 @@ std::vector<std::string> SuiteRun::output_targets() const {
   std::vector<std::string> old_stems;
   {
     bool ok = false;
-    const std::string old = suite_detail::slurp(summary_path_, &ok);
+    const std::string old = read_file_bytes(summary_path_, &ok);
     if (ok) {
       try {
         for (const Json& r : Json::parse(old).at("runs").items())

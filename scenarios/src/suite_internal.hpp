@@ -24,8 +24,6 @@ std::string summary_json(const SuiteReport& rep, const std::vector<std::string>&
 
 // Writes `text` to `path` whole or not at all (AtomicFile). Throws on failure.
 void write_text(const std::string& path, const std::string& text);
-// The bytes of a file ("" if it cannot be read; then *ok = false).
-std::string slurp(const std::string& path, bool* ok = nullptr);
 
 // An earlier complete result of this run with the same key (<stem>.json, and <stem>.csv when
 // `need_trace`), read back into r.result; false if there is none (why: a short reason for the

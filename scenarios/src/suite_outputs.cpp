@@ -46,21 +46,13 @@ void write_text(const std::string& path, const std::string& text) {
   f.commit();
 }
 
-std::string slurp(const std::string& path, bool* ok) {
-  std::ifstream in(path, std::ios::binary);
-  if (ok) *ok = static_cast<bool>(in);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 bool try_resume(RunReport& r, const std::string& stem, bool need_trace, std::string& why) {
   if (r.key.empty()) {
     why = "no resume key";
     return false;
   }
   bool ok = false;
-  const std::string text = slurp(stem + ".json", &ok);
+  const std::string text = read_file_bytes(stem + ".json", &ok);
   if (!ok) {
     why = "no earlier result";
     return false;

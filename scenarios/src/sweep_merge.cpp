@@ -54,14 +54,6 @@ RunReport junit_case(const Json& j, const std::string& id) {
 
 namespace fsys = std::filesystem;
 
-std::string slurp_file(const std::string& path, bool* ok) {
-  std::ifstream in(path, std::ios::binary);
-  *ok = static_cast<bool>(in);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 std::string num17(double v) {
   if (!std::isfinite(v)) return "nan";
   char buf[32];
@@ -201,7 +193,7 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
   MergeReport rep;
   const fsys::path dir(opt.dir);
   bool ok = false;
-  const std::string manifest_text = slurp_file((dir / "sweep.json").string(), &ok);
+  const std::string manifest_text = read_file_bytes((dir / "sweep.json").string(), &ok);
   if (!ok) {
     err << "footfall: error: merge: '" << (dir / "sweep.json").string()
         << "' cannot be read: is '" << opt.dir << "' a sweep's --out directory?\n";
@@ -237,7 +229,7 @@ MergeReport merge_sweep(const MergeOptions& opt, std::ostream& out, std::ostream
     const std::string id = r.at("id").as_string();
     const std::string path = (dir / "runs" / (id + ".json")).string();
     bool have = false;
-    const std::string text = slurp_file(path, &have);
+    const std::string text = read_file_bytes(path, &have);
     if (!have) {
       rep.missing_ids.push_back(id);
       RunReport missing;

@@ -92,4 +92,7 @@ void set_simulated_disk_budget(long long bytes);
 void write_csv_row(std::ostream& out, const std::vector<double>& row);
 void write_csv_header(std::ostream& out, const std::vector<std::string>& columns);
 
+// The bytes of a file ("" when it cannot be opened; then *ok = false, else true).
+std::string read_file_bytes(const std::string& path, bool* ok = nullptr);
+
 }  // namespace footfall::scenarios
