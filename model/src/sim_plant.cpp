@@ -232,15 +232,26 @@ struct Plant::Impl {
   Impl(const Multibody& mb, const SimTK::State& s0, const IntegratorConfig& cfg)
       : integrator(mb, s0, cfg) {}
   CvodeIntegrator integrator;
+  bool torques_set = false;  // set_joint_torques since the last advance_to (the history's flag)
 };
+
+std::unique_ptr<Plant::Impl> Plant::make_impl(const RobotModel& model, const Eigen::VectorXd& q0,
+                                              const Eigen::VectorXd& u0,
+                                              const IntegratorConfig& config, double t0) {
+  SimTK::State s0 = model.impl().at(q0, &u0, SimTK::Stage::Model);
+  s0.setTime(t0);
+  return std::make_unique<Plant::Impl>(model.impl().mb, s0, config);
+}
 
 Plant::Plant(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& u0,
              const IntegratorConfig& config, double t0)
     : model_(model) {
-  SimTK::State s0 = model.impl().at(q0, &u0, SimTK::Stage::Model);
-  s0.setTime(t0);
-  impl_ = std::make_unique<Impl>(model.impl().mb, s0, config);
+  impl_ = make_impl(model, q0, u0, config, t0);
   tau_ = Eigen::VectorXd::Zero(model.num_joints());
+  config_ = config;
+  q0_ = q0;
+  u0_ = u0;
+  t0_ = t0;
   pull();
 }
 Plant::~Plant() = default;
@@ -268,6 +279,7 @@ void Plant::set_joint_torques(const Eigen::VectorXd& tau) {
     }
   }
   impl_->integrator.set_joint_torques(tau);
+  impl_->torques_set = true;
   tau_ = tau;
 }
 
@@ -291,7 +303,89 @@ Eigen::VectorXd Plant::applied_joint_torques() const {
 }
 
 void Plant::advance_to(double t_next) {
-  impl_->integrator.advance_to(t_next);
+  if (keep_history_ && config_.restart_at_samples && impl_->torques_set) {
+    // CVODE restarts at this sample (CvodeIntegrator::advance_to): everything before it is
+    // summed up by the sample itself, so the history starts here (restore is then O(1)).
+    history_.clear();
+    q0_ = q_;
+    u0_ = u_;
+    t0_ = time();
+    start_stats_ = stats();
+  }
+  try {
+    impl_->integrator.advance_to(t_next);
+  } catch (const IntegrationError&) {
+    failed_ = true;  // CVODE's history now holds the failed attempt
+    throw;
+  }
+  advanced_ = true;
+  if (keep_history_) {
+    history_.push_back(impl_->torques_set ? 1.0 : 0.0);
+    history_.insert(history_.end(), tau_.data(), tau_.data() + tau_.size());
+    history_.push_back(t_next);
+  }
+  impl_->torques_set = false;
+  pull();
+}
+
+std::size_t PlantSnapshot::samples() const {
+  return model_ ? history_.size() / static_cast<std::size_t>(model_->num_joints() + 2) : 0;
+}
+
+void Plant::enable_snapshots() {
+  if (advanced_ && !keep_history_)
+    throw std::logic_error("plant: enable_snapshots() must come before the first advance_to");
+  keep_history_ = true;
+}
+
+PlantSnapshot Plant::save() const {
+  if (!keep_history_) throw std::logic_error("plant: save() needs enable_snapshots() first");
+  if (failed_)
+    throw std::logic_error("plant: no snapshot after a failed advance_to (t = " +
+                           std::to_string(time()) + " s)");
+  PlantSnapshot s;
+  s.model_ = &model_;
+  s.config_ = config_;
+  s.q0_ = q0_;
+  s.u0_ = u0_;
+  s.t0_ = t0_;
+  s.tau_ = tau_;
+  s.t_ = time();
+  s.torques_pending_ = impl_->torques_set;
+  s.history_ = history_;
+  s.start_stats_ = start_stats_;
+  return s;
+}
+
+void Plant::restore(const PlantSnapshot& snapshot) {
+  if (snapshot.model_ != &model_)
+    throw std::invalid_argument(
+        "plant: restore() needs a snapshot of this plant's model (a snapshot is tied to the "
+        "RobotModel it was saved from)");
+  const int nj = model_.num_joints();
+  auto impl = make_impl(model_, snapshot.q0_, snapshot.u0_, snapshot.config_, snapshot.t0_);
+  const std::vector<double>& h = snapshot.history_;
+  for (std::size_t k = 0; k < h.size(); k += static_cast<std::size_t>(nj) + 2) {
+    if (h[k] != 0.0)
+      impl->integrator.set_joint_torques(Eigen::Map<const Eigen::VectorXd>(&h[k + 1], nj));
+    impl->integrator.advance_to(h[k + 1 + static_cast<std::size_t>(nj)]);
+  }
+  if (snapshot.torques_pending_) {  // torques set after the last advance
+    impl->integrator.set_joint_torques(snapshot.tau_);
+    impl->torques_set = true;
+  }
+  impl_ = std::move(impl);
+  tau_ = snapshot.tau_;
+  config_ = snapshot.config_;
+  q0_ = snapshot.q0_;
+  u0_ = snapshot.u0_;
+  t0_ = snapshot.t0_;
+  history_ = snapshot.history_;
+  start_stats_ = snapshot.start_stats_;
+  stats_base_ = snapshot.start_stats_;  // the fresh integrator counts from the start
+  keep_history_ = true;
+  failed_ = false;
+  advanced_ = !history_.empty();
   pull();
 }
 
@@ -328,7 +422,15 @@ std::array<Eigen::Vector3d, kNumLegs> Plant::foot_positions() const {
   return out;
 }
 
-IntegratorStats Plant::stats() const { return impl_->integrator.stats(); }
+IntegratorStats Plant::stats() const {
+  IntegratorStats s = impl_->integrator.stats();
+  s.steps += stats_base_.steps;
+  s.rhs_evals += stats_base_.rhs_evals;
+  s.jac_evals += stats_base_.jac_evals;
+  s.error_test_fails += stats_base_.error_test_fails;
+  s.nonlinear_fails += stats_base_.nonlinear_fails;
+  return s;
+}
 
 Eigen::VectorXd Plant::state_derivative(const Eigen::VectorXd& y) const {
   const int n = model_.nq() + model_.nu();

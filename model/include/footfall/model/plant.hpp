@@ -17,9 +17,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "footfall/estimator/dynamics_terms.hpp"
 #include "footfall/model/contact.hpp"
@@ -246,6 +248,43 @@ class RobotModel {
   std::unique_ptr<Impl> impl_;
 };
 
+// A saved plant state (Plant::save / Plant::restore), like MuJoCo's mj_getState / mj_setState
+// and what FMI's Get/SetFMUState need; copyable, opaque.
+//
+// What is saved, and why it is a history and not a vector: the next samples of a plant depend
+// on its q, u and held torques AND on CVODE's multistep history (Nordsieck array, step size
+// and order, error weights, the age of the Jacobian and of its LU), which SUNDIALS' public API
+// can neither read nor set. So a snapshot holds the plant's start (q0, u0, t0, the integrator
+// configuration) and every (torques, t_next) it advanced with since, and restore() builds a
+// fresh integrator at the start and replays them: the same CVODE calls in the same order.
+// Guarantee ("bit-identical after restore"): after restore(S), the plant's time, q, u, held
+// torques and stats() equal, bit for bit, those of the plant S was saved from at the moment
+// of saving, and for the same later set_joint_torques / advance_to calls every later sample
+// (q, u, accelerations, contacts, stats) equals the one that plant produced or would produce.
+// Queries between samples (udot(), contacts(), true_sample(), ...) do not enter the history
+// and do not change it (tests/model/plant_snapshot_test.cpp checks both rhs routes).
+// Cost: restore replays the simulated time since the start (the CPU time the run took to get
+// there); memory (num_joints + 2) doubles per sample, kept only after enable_snapshots().
+// With IntegratorConfig::restart_at_samples CVODE restarts at every sample whose torques were
+// set, so there the history starts anew: the snapshot is one sample and restore is O(1).
+class PlantSnapshot {
+ public:
+  double time() const { return t_; }
+  std::size_t samples() const;  // advance_to calls replayed by a restore
+
+ private:
+  friend class Plant;
+  const RobotModel* model_ = nullptr;
+  IntegratorConfig config_;
+  Eigen::VectorXd q0_, u0_, tau_;  // start state; torques held at the save
+  double t0_ = 0, t_ = 0;
+  bool torques_pending_ = false;  // set_joint_torques after the last advance
+  IntegratorStats start_stats_;   // the plant's stats() at the start
+  // Per advance: 1 if torques were set since the previous advance (else 0), the torques then
+  // held (num_joints), t_next.
+  std::vector<double> history_;
+};
+
 class Plant {
  public:
   Plant(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& u0,
@@ -288,6 +327,18 @@ class Plant {
   std::array<Eigen::Vector3d, kNumLegs> foot_positions() const;
   IntegratorStats stats() const;
   const RobotModel& model() const { return model_; }
+
+  // Snapshots (PlantSnapshot above). enable_snapshots() must come before the first advance_to
+  // (std::logic_error otherwise): the plant then keeps its history. save() throws
+  // std::logic_error when snapshots are not enabled or after an advance_to that failed (CVODE's
+  // history then holds the failed attempt, which no replay reproduces). restore() takes a
+  // snapshot of this plant's model (std::invalid_argument otherwise), also one saved from
+  // another Plant or later than the current time (a rollback or a jump forward); the plant takes
+  // the snapshot's integrator configuration and keeps snapshots enabled. If the replay throws,
+  // the plant is unchanged.
+  void enable_snapshots();
+  PlantSnapshot save() const;
+  void restore(const PlantSnapshot& snapshot);
   // The integrator's view at y = [q; u] (nq + nu) with the held torques, for tests: the
   // right-hand side [qdot; udot] and the Jacobian function's J (sim_integrator.hpp; throws
   // std::logic_error when the model has none). Use a y near the current sample.
@@ -296,10 +347,20 @@ class Plant {
 
  private:
   void pull();
-  const RobotModel& model_;
   struct Impl;
+  static std::unique_ptr<Impl> make_impl(const RobotModel& model, const Eigen::VectorXd& q0,
+                                         const Eigen::VectorXd& u0,
+                                         const IntegratorConfig& config, double t0);
+  const RobotModel& model_;
   std::unique_ptr<Impl> impl_;
   Eigen::VectorXd q_, u_, tau_;
+  // Snapshot history (PlantSnapshot): the start and, when enabled, every advance.
+  IntegratorConfig config_;
+  Eigen::VectorXd q0_, u0_;
+  double t0_ = 0;
+  IntegratorStats start_stats_, stats_base_;  // stats at the start; added to the integrator's
+  bool keep_history_ = false, failed_ = false, advanced_ = false;
+  std::vector<double> history_;
 };
 
 // The estimator's dynamics terms on `model`'s description (rigid_body_terms.hpp: Eigen
