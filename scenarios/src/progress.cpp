@@ -3,12 +3,28 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 
 namespace footfall::scenarios {
 
 bool progress_wanted(int flag) {
   if (flag != 0) return flag > 0;
   return ::isatty(STDERR_FILENO) != 0;
+}
+
+ProgressTiming progress_timing(bool tty) {
+  using clock = std::chrono::steady_clock;
+  const char* v = std::getenv("FOOTFALL_PROGRESS_PERIOD_S");
+  if (v != nullptr && *v != '\0') {
+    char* end = nullptr;
+    const double s = std::strtod(v, &end);
+    if (*end == '\0' && s > 0 && s <= 60) {
+      const auto d = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(s));
+      return {d, d};
+    }
+  }
+  return {std::chrono::seconds(1), tty ? clock::duration(std::chrono::milliseconds(250))
+                                       : clock::duration(std::chrono::milliseconds(5000))};
 }
 
 ProgressLine::ProgressLine(std::string label, long long total, double dt, bool enabled,
@@ -60,8 +76,9 @@ std::string ProgressLine::format_count(const std::string& label, long long done,
 void ProgressLine::loop() {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  auto next = t0 + std::chrono::seconds(1);
-  const auto period = tty_ ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000);
+  const ProgressTiming timing = progress_timing(tty_);
+  auto next = t0 + timing.first;
+  const auto period = timing.period;
   auto line_now = [&] {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     const long long done = done_.load(std::memory_order_relaxed);

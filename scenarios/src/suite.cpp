@@ -28,6 +28,7 @@
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/junit.hpp"
 #include "footfall/scenarios/output.hpp"
+#include "footfall/scenarios/progress.hpp"
 #include "suite_internal.hpp"
 
 namespace footfall::scenarios {
@@ -591,10 +592,11 @@ std::string SuiteRun::samples_text() {
 
 // The progress ticker's thread: redraws the bar until tick_stop_.
 void SuiteRun::tick_loop() {
-  auto next = wall0_ + std::chrono::seconds(1);
+  const ProgressTiming timing = progress_timing(tty_);  // progress.hpp
+  auto next = wall0_ + timing.first;
   std::unique_lock<std::mutex> tl(tick_mu_);
   while (!tick_cv_.wait_until(tl, next, [&] { return tick_stop_; })) {
-    next += tty_ ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000);
+    next += timing.period;
     std::lock_guard<std::mutex> lock(mu_);
     constexpr int kBar = 24;
     const int filled = static_cast<int>(kBar * done_ / std::max<size_t>(1, order_.size()));

@@ -19,9 +19,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -417,20 +420,33 @@ TEST(CliReliability, ProgressToAFileEndsWithTheFinalCount) {
 // only at its end; the trace is byte-identical with and without it.
 TEST(CliReliability, RunBarCountsSamplesWhileRunning) {
   const fsys::path dir = fresh_dir("cli_run_bar");
-  // 15 s of trot: more than the 1 s before the first tick even at the plant's ~7x real time
-  // on an idle machine (3 s, the earlier length, ended in 0.7 s once the plant got faster).
-  std::ofstream(dir / "p.yaml") << "name: p\nduration: 15\nsettle: 1\n";
+  // Bar lines every 20 ms (FOOTFALL_PROGRESS_PERIOD_S, progress.hpp) instead of after 1 s and
+  // then every 5 s, so a line drawn while the 6 s trot (about 0.7 s of wall time idle) runs
+  // does not depend on the machine's speed.
+  std::ofstream(dir / "p.yaml") << "name: p\nduration: 6\nsettle: 1\n";
   const auto run = [&](const char* flag, const char* out) {
     return run_cli({"run", (dir / "p.yaml").string(), flag, "--traces", "--out", (dir / out).string()},
                    dir, 120);
   };
+  ::setenv("FOOTFALL_PROGRESS_PERIOD_S", "0.02", 1);
   const CliRun with = run("--progress", "a");
   const CliRun without = run("--no-progress", "b");
+  ::unsetenv("FOOTFALL_PROGRESS_PERIOD_S");
   ASSERT_EQ(with.exit_code, 0) << with.err;
   ASSERT_EQ(without.exit_code, 0) << without.err;
-  // A tick line after 1 s of wall time: no run finished yet, samples counted.
-  EXPECT_TRUE(contains(with.err, "] 0/1 ")) << with.err;
-  EXPECT_TRUE(contains(with.err, "/15001 samples")) << with.err;
+  // A tick line while the run goes: no run finished yet, some but not all samples counted.
+  bool mid_run = false;
+  std::istringstream lines(with.err);
+  const std::regex tick(R"(\] 0/1 .* ([0-9]+)/6001 samples)");
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, tick)) {
+      const long long done = std::stoll(m[1].str());
+      mid_run = mid_run || (done > 0 && done < 6001);
+    }
+  }
+  EXPECT_TRUE(mid_run) << with.err;
+  EXPECT_TRUE(contains(with.err, "6001/6001 samples")) << with.err;  // the run's end line
   EXPECT_TRUE(without.err.empty()) << without.err;
   EXPECT_EQ(slurp(dir / "a" / "p.timed.csv"), slurp(dir / "b" / "p.timed.csv"));
   EXPECT_FALSE(slurp(dir / "a" / "p.timed.csv").empty());

@@ -9,9 +9,14 @@
 // terminal (one line, redrawn with \r, cleared at the end; short runs print nothing), every
 // 5 s as separate lines otherwise, where a last line with the final count follows when the
 // line stops (so a log that asked for progress always holds one, however fast the run).
+// The environment variable FOOTFALL_PROGRESS_PERIOD_S (a number in (0, 60]) replaces both the
+// 1 s before the first line and the period, for every progress display (this line and the
+// suite's bar): tests use it so that a line drawn while a run is going does not depend on how
+// fast the machine is. Other values are ignored.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
@@ -23,6 +28,13 @@ namespace footfall::scenarios {
 // Whether to show progress: `flag` > 0 (--progress) yes, < 0 (--no-progress) no, 0: only when
 // stderr is a terminal.
 bool progress_wanted(int flag);
+
+// When a progress display draws: `first` after its start, then every `period` (the values
+// above, or FOOTFALL_PROGRESS_PERIOD_S for both).
+struct ProgressTiming {
+  std::chrono::steady_clock::duration first, period;
+};
+ProgressTiming progress_timing(bool tty);
 
 class ProgressLine {
  public:
