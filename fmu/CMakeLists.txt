@@ -88,7 +88,7 @@ install(FILES ${FOOTFALL_FMU_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/footfal
 
 # The importer.
 add_library(footfall_fmu STATIC src/importer.cpp src/xml.cpp src/fmu_estimator.cpp
-            src/slot_estimator.cpp)
+            src/slot.cpp src/slot_estimator.cpp src/slot_controller.cpp)
 add_library(footfall::fmu ALIAS footfall_fmu)
 target_link_libraries(footfall_fmu PUBLIC footfall_fmu_pipeline footfall_fmu_table
   PRIVATE footfall_libzip ${CMAKE_DL_LIBS} footfall_options)

@@ -23,19 +23,10 @@
 //                                event-based controller needs it
 //   force_valid      Boolean[4]  optional
 //   estimator_status Int32       optional (estimator::UpdateStatus values; absent: 0 = ok)
-// A port is one variable in FMI 3 (an array of that many elements, a scalar for size 1) and
-// scalars "<port>[i]" ("f_hat_W[leg,axis]", 0-based, row-major) in FMI 2, as footfall's FMU
-// names them; a scalar "<port>[i]" is accepted in either version.
-//
-// Connection (connect_slot), every refusal an FmuError naming the FMU variable:
-//  - each FMU variable of causality "input" must be an offered port (or one element of it) of
-//    the same type and size;
-//  - each REQUIRED output must exist with an accepted type and size, each present optional
-//    output too (an FMI 2 port must have all its elements);
-//  - parameters keep their start values unless set by name (SlotParameter): each name must be
-//    a scalar FMU parameter (causality "parameter", not constant) of type Float64 / Real,
-//    Int32 / Integer (an integral number in range), Boolean or String, and the value's kind
-//    must be that type's.
+// Ports, connection rules and parameters as every slot's (footfall/fmu/slot.hpp): a port is
+// one variable in FMI 3 and scalars "<port>[i]" ("f_hat_W[leg,axis]") in FMI 2; each FMU
+// input must be an offered port of the same type and size, each required output must exist,
+// parameters are set by name; every refusal is an FmuError naming the FMU variable.
 //
 // Time (as FmuEstimator): the first update(t0) enters initialization mode with startTime t0,
 // sets the inputs, exits it and reads the outputs; update k (k >= 1) must come at
@@ -64,22 +55,9 @@
 #include "footfall/fmu/importer.hpp"
 #include "footfall/fmu/sample_clock.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/fmu/slot.hpp"
 
 namespace footfall::fmu {
-
-enum class SlotType : std::uint8_t { kFloat64, kInt32, kBoolean };
-std::string_view slot_type_name(SlotType t);
-
-struct SlotPort {
-  std::string_view name;
-  SlotType type;
-  int rows;  // elements (a matrix: rows x cols)
-  int cols;  // 0: a vector (or a scalar when rows == 1)
-  bool required;
-  bool int32_ok;  // an output that may also be Int32 (nonzero = true)
-  std::string_view meaning;
-  constexpr int elements() const { return cols == 0 ? rows : rows * cols; }
-};
 
 // The offered inputs and the read outputs, in the order above.
 std::span<const SlotPort> slot_inputs();
@@ -98,40 +76,9 @@ enum class SlotOutput : int {
   kCount
 };
 
-// A parameter value given by name (a scenario's estimator.parameters).
-struct SlotParameter {
-  enum class Kind : std::uint8_t { kNumber, kBoolean, kString };
-  std::string name;
-  Kind kind = Kind::kNumber;
-  double number = 0.0;
-  bool boolean = false;
-  std::string text;
-};
-
-// The FMU's parameter `name`, if a scenario may set it; otherwise throws FmuError naming it
-// (no such variable, listing the FMU's parameters; not a parameter; an array; a type the slot
-// does not set).
-const ModelVariable& slot_parameter(const ModelDescription& md, std::string_view name);
-// The kind of value the parameter takes (Float64/Real, Int32/Integer: kNumber).
-SlotParameter::Kind slot_parameter_kind(const ModelVariable& v);
-
-// The checked name mapping of one FMU onto the slot.
-struct SlotConnection {
-  // Value references and, per value, the index into the flat Float64 sample (the offered
-  // Float64 ports in slot_inputs() order: q_joint 0..11, qd_joint 12.., ..., phi 52..55) or
-  // into s_phi.
-  std::vector<std::uint32_t> in_f64_vrs, in_bool_vrs;
-  std::vector<int> in_f64_index, in_bool_index;
-  struct Output {
-    bool present = false;
-    SlotType fmu_type = SlotType::kFloat64;
-    std::vector<std::uint32_t> vrs;  // FMI 3: one array vr; FMI 2: one per element
-  };
-  std::vector<Output> outputs;  // slot_outputs() order
-  std::vector<SlotParameter> parameters;
-  bool takes(std::string_view input_port) const;  // the FMU has (part of) this input
-};
-// Throws FmuError naming the FMU variable (or parameter) on the first refusal.
+// The estimator slot's tables (name "estimator").
+const SlotSpec& estimator_slot();
+// connect_slot(md, estimator_slot(), parameters).
 SlotConnection connect_slot(const ModelDescription& md,
                             const std::vector<SlotParameter>& parameters = {});
 
@@ -160,24 +107,18 @@ class SlotEstimator final : public SensorEstimator {
   const TrunkState& trunk_state() const override { return trunk_; }
   EstimatorOutputsAvailable outputs_available() const override { return available_; }
 
-  const SlotConnection& connection() const { return connection_; }
-  FmuInstance& instance() { return *instance_; }
+  const SlotConnection& connection() const { return slot_->connection(); }
+  FmuInstance& instance() { return slot_->instance(); }
 
  private:
-  void set_parameters();
   bool send_inputs(const SensorSample& sample);  // false: not sent (non-finite)
   void read_outputs();
 
-  std::shared_ptr<const Fmu> fmu_;
-  std::unique_ptr<FmuInstance> instance_;
-  SlotConnection connection_;
+  std::unique_ptr<SlotInstance> slot_;
   EstimatorOutputsAvailable available_;
   SampleClock clock_;
   estimator::EstimatorOutput out_;
   TrunkState trunk_;
-  std::vector<double> flat_, f64_values_, read_f64_;
-  std::vector<std::int32_t> read_i32_;
-  std::unique_ptr<bool[]> bool_values_, read_bool_;
 };
 
 }  // namespace footfall::fmu
