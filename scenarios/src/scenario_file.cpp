@@ -757,9 +757,19 @@ void read_command(Map& m, fc::Command& c) {
   m.done();
 }
 
-void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParams& c,
+void read_external_controller(const Ctx& ctx, Map& m, SimulationConfig& cfg);
+
+void read_controller(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg,
                      std::optional<fc::ControlMode>& mode) {
+  fc::ControllerParams& c = cfg.controller;
   Map m(ctx, node, "controller");
+  if (m.has("external_fmu")) {
+    read_external_controller(ctx, m, cfg);
+    return;
+  }
+  if (m.has("parameters"))
+    fail_at(ctx, m.key_mark("parameters"), "controller.parameters",
+            "sets an external FMU's parameters: only with controller.external_fmu");
   const int md = choice(m, "mode", {"timed", "event"});
   if (md >= 0) mode = md == 0 ? fc::ControlMode::kTimed : fc::ControlMode::kEventBased;
   number(m, "max_accel", c.max_accel, lopen(0, 100), "m/s^2");
@@ -807,11 +817,12 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, fc::ControllerParam
   m.done();
 }
 
-// estimator.parameters: each name checked against the FMU's parameters, its value read as the
-// parameter's type asks and checked (connect_slot, slot_estimator.hpp).
+// <slot>.parameters: each name checked against the FMU's parameters, its value read as the
+// parameter's type asks and checked (connect_slot, footfall/fmu/slot.hpp).
 std::vector<fmu::SlotParameter> read_fmu_parameters(const Ctx& ctx, const YAML::Node& node,
-                                                    const fmu::ModelDescription& md) {
-  Map m(ctx, node, "estimator.parameters");
+                                                    const fmu::ModelDescription& md,
+                                                    const fmu::SlotSpec& spec) {
+  Map m(ctx, node, std::string(spec.name) + ".parameters");
   std::vector<fmu::SlotParameter> out;
   for (Map::Entry& e : m.entries()) {
     e.used = true;
@@ -842,7 +853,7 @@ std::vector<fmu::SlotParameter> read_fmu_parameters(const Ctx& ctx, const YAML::
         break;
     }
     try {
-      fmu::connect_slot(md, {p});  // the type's own checks (an Int32 takes integers)
+      fmu::connect_slot(md, spec, {p});  // the type's own checks (an Int32 takes integers)
     } catch (const fmu::FmuError& err) {
       fail_at(ctx, v.Mark(), path, err.what());
     }
@@ -881,7 +892,37 @@ void read_external_estimator(const Ctx& ctx, Map& m, SimulationConfig& cfg, bool
   cfg.fmu_path = path;
   cfg.fmu_parameters.clear();
   if (const YAML::Node* n = m.get("parameters"))
-    cfg.fmu_parameters = read_fmu_parameters(ctx, *n, md);
+    cfg.fmu_parameters = read_fmu_parameters(ctx, *n, md, fmu::estimator_slot());
+  m.done();
+}
+
+// controller: {external_fmu: PATH, parameters: {...}}: any controller FMU in the controller
+// slot (ControllerBackend::kExternalFmu); footfall's controller keys do not apply.
+void read_external_controller(const Ctx& ctx, Map& m, SimulationConfig& cfg) {
+  for (const Map::Entry& e : m.entries())
+    if (e.key != "external_fmu" && e.key != "parameters")
+      fail_at(ctx, e.key_node.Mark(), m.join(e.key),
+              "not used with external_fmu (footfall's controller settings do not apply to "
+              "another FMU; set the FMU's own parameters under controller.parameters)");
+  std::string path;
+  string(m, "external_fmu", path);
+  std::filesystem::path p(path);
+  if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
+  path = p.lexically_normal().string();
+  const YAML::Mark mark = m.key_mark("external_fmu");
+  fmu::ModelDescription md;
+  if (const std::string why = read_fmu_description(path, md); !why.empty())
+    fail_at(ctx, mark, "controller.external_fmu", path + ": " + why);
+  try {
+    fmu::connect_slot(md, fmu::controller_slot(), {});
+  } catch (const fmu::FmuError& err) {
+    fail_at(ctx, mark, "controller.external_fmu", path + ": " + err.what());
+  }
+  cfg.controller_backend = ControllerBackend::kExternalFmu;
+  cfg.controller_fmu_path = path;
+  cfg.controller_fmu_parameters.clear();
+  if (const YAML::Node* n = m.get("parameters"))
+    cfg.controller_fmu_parameters = read_fmu_parameters(ctx, *n, md, fmu::controller_slot());
   m.done();
 }
 
@@ -1294,7 +1335,7 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
     read_command(c, cfg.command);
   }
   std::optional<fc::ControlMode> mode;
-  if (const YAML::Node* n = m.get("controller")) read_controller(ctx, *n, cfg.controller, mode);
+  if (const YAML::Node* n = m.get("controller")) read_controller(ctx, *n, cfg, mode);
   if (const YAML::Node* n = m.get("modes")) {
     if (mode)
       fail_at(ctx, n->Mark(), "modes", "give either controller.mode or modes, not both");
@@ -1314,6 +1355,11 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
     sf.modes.push_back(mode.value_or(fc::ControlMode::kTimed));
   }
   cfg.controller.mode = sf.modes.front();
+  if (cfg.controller_backend == ControllerBackend::kExternalFmu &&
+      std::find(sf.modes.begin(), sf.modes.end(), fc::ControlMode::kEventBased) != sf.modes.end())
+    fail_at(ctx, m.get("controller")->Mark(), "controller.external_fmu",
+            "an external controller FMU runs in timed mode only (footfall's timed / event "
+            "modes are its own controller's; the FMU gets the estimator's mode as an input)");
   if (const YAML::Node* n = m.get("estimator")) {
     const bool event =
         std::find(sf.modes.begin(), sf.modes.end(), fc::ControlMode::kEventBased) != sf.modes.end();

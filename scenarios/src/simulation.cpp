@@ -29,6 +29,28 @@ Eigen::Vector3d roll_pitch_yaw(const Eigen::Quaterniond& q) {
           std::atan2(R(1, 0), R(0, 0))};
 }
 
+// The controller slot's sample (slot_controller.hpp) from what footfall's controller gets.
+void fill_slot_sample(const fm::MeasuredSample& m, const fe::EstimatorOutput& est,
+                      const fc::GaitState& gait, const fc::Command& command,
+                      fmu::ControllerSlotSample& s) {
+  s.q_joint = m.q;
+  s.qd_joint = m.qd;
+  s.quat_WB << m.quat_WB.w(), m.quat_WB.x(), m.quat_WB.y(), m.quat_WB.z();
+  s.w_B = m.w_B;
+  s.p_WB = m.p_WB;
+  s.v_WB = m.v_WB;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    s.s_hat[leg] = est.legs[leg].s_hat;
+    s.mode[leg] = static_cast<std::int32_t>(est.legs[leg].mode);
+    s.phi[leg] = gait.legs[leg].subphase;
+    s.s_phi[leg] = gait.legs[leg].s_phi;
+  }
+  s.v_forward = command.v_forward;
+  s.v_lateral = command.v_lateral;
+  s.yaw_rate = command.yaw_rate;
+  s.body_height = command.body_height;
+}
+
 std::string fmt_time(double t) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6g", t);
@@ -40,6 +62,10 @@ std::string fmt_time(double t) {
 std::string default_fmu_path(int fmi_version) {
   return fmi_version == 3 ? model::data_path("fmu/footfall_estimator_fmi3.fmu", FOOTFALL_FMU3_PATH)
                           : model::data_path("fmu/footfall_estimator.fmu", FOOTFALL_FMU2_PATH);
+}
+
+std::string_view controller_backend_name(ControllerBackend backend) {
+  return backend == ControllerBackend::kExternalFmu ? "external_fmu" : "in_process";
 }
 
 std::string_view run_outcome_name(RunOutcome outcome) {
@@ -104,6 +130,13 @@ void SimulationConfig::validate() const {
       bad("estimator: fmu needs the embedded robot (the FMU carries its URDF and has 12 joint "
           "inputs, the legs': a robot with an arm runs with estimator: in_process)");
     if (!mismatch.is_identity()) bad("estimator: fmu cannot apply a model mismatch");
+  }
+  if (controller_backend == ControllerBackend::kExternalFmu) {
+    if (controller_fmu_path.empty())
+      bad("controller: an external FMU needs its path (controller.external_fmu)");
+    if (controller.mode == fc::ControlMode::kEventBased)
+      bad("controller: an external FMU replaces footfall's controller, whose timed / event "
+          "modes do not apply: run it in timed mode (the FMU gets the estimator's mode input)");
   }
   integrator.validate();
   contact.validate();
@@ -215,8 +248,20 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   const auto& leg0 = (*robot.legs)[0].body;
   for (int r = 0; r < fm::kJointsPerLeg; ++r)
     controller_params.effort_limit[r] = robot.bodies[leg0[r]].effort;
+  const long long n_samples = run_sample_count(cfg.duration, cfg.dt);
   fc::LocomotionController controller(controller_params);
   const bool event_mode = controller_params.mode == fc::ControlMode::kEventBased;
+  // An external controller FMU (controller slot): footfall's controller then only schedules.
+  std::unique_ptr<fmu::SlotController> fmu_controller;
+  res.controller = cfg.controller_backend;
+  if (cfg.controller_backend == ControllerBackend::kExternalFmu) {
+    fmu_controller = std::make_unique<fmu::SlotController>(cfg.controller_fmu_path, cfg.dt,
+                                                           cfg.controller_fmu_parameters);
+    res.controller_fmu = cfg.controller_fmu_path;
+    if (cfg.record_trace) res.controller_trace.reserve(static_cast<std::size_t>(n_samples));
+  }
+  const fc::ControllerOutput no_controller_output;  // the FMU's runs: no actions, no QP
+  fmu::ControllerSlotSample slot_sample;
 
   // Trunk state source (kKalman: the state estimator; see trunk_state.hpp).
   std::unique_ptr<detail::TrunkStateFilter> trunk_filter;
@@ -231,7 +276,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   Eigen::Vector3d se_p2 = Eigen::Vector3d::Zero(), se_v2 = Eigen::Vector3d::Zero();
 
   // validate() bounded it: <= kMaxRunSamples (10^9) fits an int.
-  const int n = static_cast<int>(run_sample_count(cfg.duration, cfg.dt) - 1);
+  const int n = static_cast<int>(n_samples - 1);
   if (cfg.record_trace) res.trace.reserve(n + 1);
   std::array<std::vector<bool>, kNumLegs> s_true, s_hat_seq, s_phi_seq, swing_mask, settled_mask,
       stance_mask;
@@ -352,7 +397,10 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     fc::set_from_dynamics_terms(terms, in);
     for (int leg = 0; leg < kNumLegs; ++leg)
       in.leg_mode[leg] = event_mode ? est.legs[leg].mode : fe::LegMode::kStance;
-    const fc::ControllerOutput& out = controller.update(in);
+    if (fmu_controller) fill_slot_sample(meas_ctrl, est, gait, cfg.command, slot_sample);
+    const fc::ControllerOutput& out =
+        fmu_controller ? no_controller_output : controller.update(in);
+    if (fmu_controller) fmu_controller->update(t, slot_sample);
 
     // --- ground truth, metrics, trace
     const auto contacts = plant.contacts();
@@ -412,6 +460,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       if (ls.s) last_contact[leg] = k;
     }
     if (cfg.record_trace) res.trace.push_back(sample);
+    if (cfg.record_trace && fmu_controller)
+      res.controller_trace.push_back({meas_ctrl.q, meas_ctrl.qd, fmu_controller->tau()});
     if (cfg.record_estimator_inputs) {
       res.estimator_inputs.push_back(sensed);
       std::array<bool, kNumLegs> s_now{};
@@ -451,7 +501,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       break;
     }
     if (k == n) break;
-    for (int j = 0; j < fm::kNumJoints; ++j) tau[j] = out.tau[j];
+    const fc::JointVector& tau_legs = fmu_controller ? fmu_controller->tau() : out.tau;
+    for (int j = 0; j < fm::kNumJoints; ++j) tau[j] = tau_legs[j];
     if (n_extra > 0) {  // the arm's hold, on its encoders
       extra_encoders.sample(plant_model.joint_angles(plant.q()).tail(n_extra), q_extra, qd_extra,
                             qd_extra_valid);
@@ -462,8 +513,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     try {
       plant.set_joint_torques(tau);
     } catch (const std::invalid_argument& e) {
-      stop_run(RunOutcome::kTorqueRefused, "the plant refused the joint torques after the "
-                                           "sample at t = " + fmt_time(t) + " s: " + e.what());
+      stop_run(RunOutcome::kTorqueRefused,
+               "the plant refused the joint torques after the sample at t = " + fmt_time(t) +
+                   " s: " + e.what() +
+                   (fmu_controller ? " (torques from the controller FMU " +
+                                         cfg.controller_fmu_path + ")"
+                                   : std::string()));
       break;
     }
     try {
@@ -514,6 +569,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     ts.position_rms_norm = std::sqrt(se_p2.sum() / m);
     ts.velocity_rms_norm = std::sqrt(se_v2.sum() / m);
   }
+  if (fmu_controller) res.controller_rejected = fmu_controller->rejected();
   res.integrator = plant.stats();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
@@ -525,6 +581,8 @@ std::string trace_trailer(const SimulationResult& res, const std::string& key) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", res.stop_time);
   line += std::string(" t_end=") + buf + " outcome=" + std::string(run_outcome_name(res.outcome));
+  if (res.controller != ControllerBackend::kInProcess)
+    line += " controller=" + std::string(controller_backend_name(res.controller));
   if (std::isfinite(res.failure_time)) {
     std::snprintf(buf, sizeof buf, "%.17g", res.failure_time);
     line += std::string(" failure_t=") + buf;
@@ -564,12 +622,21 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
   for (const char* c : {"x_est[m]", "y_est[m]", "z_est[m]", "vx_est[m/s]", "vy_est[m/s]",
                         "vz_est[m/s]"})
     cols.emplace_back(c);
+  // An external controller FMU: what it got and gave, per joint (simulation.hpp).
+  const bool fmu_columns = res.controller == ControllerBackend::kExternalFmu;
+  if (fmu_columns) {
+    static const char* kRole[] = {"abad", "hip", "knee"};
+    for (const char* c : {"_q[rad]", "_qd[rad/s]", "_tau[N m]"})
+      for (int j = 0; j < fm::kNumJoints; ++j)
+        cols.push_back(std::string(kLeg[j / 3]) + "_" + kRole[j % 3] + c);
+  }
   write_csv_header(file.stream(), cols);
   std::vector<double> row;
   // An estimator output that is not available (an external FMU without it) is written NaN.
   const fmu::EstimatorOutputsAvailable& a = res.estimator_outputs;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const Sample& s : res.trace) {
+  for (std::size_t k = 0; k < res.trace.size(); ++k) {
+    const Sample& s = res.trace[k];
     row = {s.t,        s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.rpy.x(),  s.rpy.y(),
            s.rpy.z(),  s.v_WB.x(), s.v_WB.y(), s.v_WB.z(), s.ground_z};
     for (const LegSample& l : s.legs) {
@@ -581,13 +648,19 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
                  {double(l.s), l.f_true_W.x(), l.f_true_W.y(), l.f_true_W.z(), l.p_z_true,
                   double(l.s_phi), l.subphase, l.p_z, pp, ph, pf, pc, double(l.s_hat), mode,
                   f_hat.x(), f_hat.y(), f_hat.z(), l.f_obs_W[0].z(), l.f_obs_W[1].z(),
-                  l.f_obs_W[2].z(), double(static_cast<int>(l.action))});
+                  l.f_obs_W[2].z(),
+                  fmu_columns ? nan : double(static_cast<int>(l.action))});
     }
     row.push_back(double(s.sensor_fault));
     row.push_back(double(static_cast<int>(s.estimator_status)));
     for (const LegSample& l : s.legs) row.push_back(a.force_valid ? double(l.force_valid) : nan);
     for (int i = 0; i < 3; ++i) row.push_back(s.p_WB_est[i]);
     for (int i = 0; i < 3; ++i) row.push_back(s.v_WB_est[i]);
+    if (fmu_columns) {
+      const ControllerSample& c = res.controller_trace.at(k);
+      for (const fc::JointVector* v : {&c.q, &c.qd, &c.tau})
+        for (int j = 0; j < fm::kNumJoints; ++j) row.push_back((*v)[j]);
+    }
     write_csv_row(file.stream(), row);
   }
   file.stream() << trace_trailer(res, key) << '\n';

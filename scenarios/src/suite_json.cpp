@@ -163,6 +163,11 @@ std::string run_json(const RunReport& run) {
                                     .str())
              .integer("estimator_rejected", r.estimator_rejected)
              .raw("estimator_outputs_not_available", json_array(missing))
+             .raw("controller", Obj()
+                                    .str("backend", controller_backend_name(r.controller))
+                                    .str("fmu", r.controller_fmu)
+                                    .integer("rejected", r.controller_rejected)
+                                    .str())
              .boolean("complete", r.complete && run.state == RunState::kDone)  // failed: never
              .str("status", run_state_name(run.state))
              .raw("stop", Obj()
@@ -259,6 +264,13 @@ SimulationResult result_from_run_json(const std::string& text) {
   r.locomotion.touchdown_bounces = static_cast<int>(l.at("touchdown_bounces").as_number());
   r.locomotion.peak_normal_force = l.at("peak_normal_force_N").as_number();
   r.estimator_rejected = static_cast<int>(j.at("estimator_rejected").as_number());
+  if (const Json* c = j.find("controller")) {  // absent in results of older builds
+    r.controller = c->at("backend").as_string() == "external_fmu"
+                       ? ControllerBackend::kExternalFmu
+                       : ControllerBackend::kInProcess;
+    r.controller_fmu = c->at("fmu").as_string();
+    r.controller_rejected = static_cast<long>(c->at("rejected").as_number());
+  }
   r.complete = j.at("complete").as_bool();
   const Json& st = j.at("stop");
   r.outcome = outcome_from_name(st.at("outcome").as_string());

@@ -5,7 +5,9 @@ add_library(footfall_fmu_tests INTERFACE)
 target_link_libraries(footfall_fmu_tests INTERFACE footfall::fmu footfall_fmu_pipeline
   footfall_libzip ${CMAKE_DL_LIBS} Threads::Threads)
 find_package(Threads REQUIRED)
+include(${CMAKE_CURRENT_SOURCE_DIR}/test_fmu.cmake)
 add_subdirectory(passthrough)
+add_subdirectory(joint_pd)
 footfall_add_folder(fmu footfall_fmu_tests)
 file(GLOB fmu_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)

@@ -37,6 +37,7 @@
 #include "footfall/estimator/estimator.hpp"
 #include "footfall/estimator/state_estimator.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/fmu/slot_controller.hpp"
 #include "footfall/fmu/slot_estimator.hpp"
 #include "footfall/fmu/variables.hpp"
 #include "footfall/model/contact.hpp"
@@ -61,6 +62,16 @@ inline constexpr int kNumLegs = estimator::kNumLegs;
 // its contact estimate s_hat (required) and whatever optional outputs it has; footfall's
 // estimator parameters (`estimator`) do not apply, `fmu_parameters` set the FMU's own.
 enum class EstimatorBackend { kInProcess, kFmi2, kFmi3, kExternalFmu };
+
+// Where the joint torques come from: footfall's LocomotionController (kInProcess), or
+// (kExternalFmu) any FMI 2.0 / 3.0 co-simulation controller FMU (`controller_fmu_path`)
+// connected by name through the controller slot (footfall/fmu/slot_controller.hpp): the master
+// offers it the measured joints, the trunk state estimate, the estimator's s_hat and mode of
+// the tick, the gait schedule and the command, and applies its tau_joint over the next sample.
+// footfall's gait scheduler and estimator keep running; the controller's own settings
+// (`controller`: gains, timed / event) do not apply, `controller_fmu_parameters` set the FMU's.
+enum class ControllerBackend { kInProcess, kExternalFmu };
+std::string_view controller_backend_name(ControllerBackend backend);  // "in_process", ...
 
 // Where the trunk position and velocity that the contact estimator and the controller get
 // come from. kKalman: estimator::StateEstimator on the IMU (attitude, gyro, accelerometer),
@@ -116,6 +127,10 @@ struct SimulationConfig {
   // kExternalFmu: the FMU's parameters set by name (the others keep their start values).
   std::vector<fmu::SlotParameter> fmu_parameters;
   control::ControllerParams controller;  // mode (timed / event), gait, gains
+  ControllerBackend controller_backend = ControllerBackend::kInProcess;
+  std::string controller_fmu_path;  // kExternalFmu: the FMU
+  // kExternalFmu: the FMU's parameters set by name (the others keep their start values).
+  std::vector<fmu::SlotParameter> controller_fmu_parameters;
   control::Command command;
   double duration = 10.0;             // [s]
   double dt = 1e-3;                   // sample period [s] (estimator, controller, sensors)
@@ -164,6 +179,13 @@ struct Sample {
   bool sensor_fault = false;  // the estimator's input sample was corrupted (fault injection)
   estimator::UpdateStatus estimator_status = estimator::UpdateStatus::kOk;
   std::array<LegSample, kNumLegs> legs{};
+};
+
+// What an external controller FMU got and gave at one tick (SimulationResult::controller_trace).
+struct ControllerSample {
+  control::JointVector q = control::JointVector::Zero();    // measured angles it got [rad]
+  control::JointVector qd = control::JointVector::Zero();   // measured rates it got [rad/s]
+  control::JointVector tau = control::JointVector::Zero();  // its tau_joint [N m]
 };
 
 // RMS |f_hat - f_true| per observer kind (index: estimator::ObserverKind) [N]; NaN when no
@@ -248,6 +270,13 @@ struct SimulationResult {
   // Which estimator outputs are real (all for footfall's estimators; an external FMU's those
   // it has): the trace writes the others as NaN. The detection metrics need s_hat only.
   fmu::EstimatorOutputsAvailable estimator_outputs;
+  // Which controller ran (the JSON's "controller", the trace trailer's controller=) and, for an
+  // external FMU, its path, the samples it was not sent (non-finite inputs) and, when
+  // record_trace, per trace sample what it got and gave (the trace's q/qd/tau columns).
+  ControllerBackend controller = ControllerBackend::kInProcess;
+  std::string controller_fmu;
+  long controller_rejected = 0;
+  std::vector<ControllerSample> controller_trace;
   model::IntegratorStats integrator;
   double wall_s = 0;
 };
@@ -290,6 +319,9 @@ void require_complete(const SimulationResult& result);
 // CSV trace with a header and units, written atomically (whole or not at all), ending with
 // one trailer line that says whether the run is complete (see scenarios/README.md):
 //   # footfall-trace: complete=1 samples=6001 t_end=6 outcome=completed
+// (an external controller FMU adds ` controller=external_fmu` after the outcome, and the
+// columns <joint>_q[rad], <joint>_qd[rad/s], <joint>_tau[N m] per joint FR_abad ... RL_knee
+// after the others: what the FMU got and the torques it gave for the next sample)
 //   # footfall-trace: complete=0 samples=533 t_end=0.532 outcome=integration_failed
 //     failure_t=0.53251 reason="..."            (one line)
 // plus ` key=KEY` before the reason when `key` is given (the suite's resume key).
