@@ -28,3 +28,9 @@ foreach(t fmu_slot_test)
     FOOTFALL_PASSTHROUGH_FMU3_NOSTATE="${FOOTFALL_PASSTHROUGH_FMU3_NOSTATE_PATH}")
   add_dependencies(${t} footfall_test_fmus)
 endforeach()
+# The controller slot's tests use the joint PD test FMUs (joint_pd/).
+target_compile_definitions(fmu_controller_slot_test PRIVATE
+  FOOTFALL_JOINT_PD_FMU2="${FOOTFALL_JOINT_PD_FMU2_PATH}"
+  FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}"
+  FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
+add_dependencies(fmu_controller_slot_test footfall_test_fmus)

@@ -75,3 +75,19 @@ add_test(NAME scenarios/cli_external_fmu_bad_parameter
          COMMAND sh -c "$<TARGET_FILE:footfall> run --no-progress ${CMAKE_CURRENT_BINARY_DIR}/external_fmu_bad_parameter.yaml 2>&1; echo exit=$?")
 set_tests_properties(scenarios/cli_external_fmu_bad_parameter PROPERTIES LABELS scenarios
   PASS_REGULAR_EXPRESSION "estimator.parameters.threshold: the FMU has no parameter 'threshold' \\(its parameters: lag_samples\\).*exit=2")
+
+# A third-party controller FMU in the loop (controller.external_fmu): the joint PD test FMUs
+# of tests/fmu/joint_pd (and the pass-through one, which is no controller).
+target_compile_definitions(scenarios_external_controller_test PRIVATE
+  FOOTFALL_JOINT_PD_FMU2="${FOOTFALL_JOINT_PD_FMU2_PATH}"
+  FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}"
+  FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
+add_dependencies(scenarios_external_controller_test footfall_test_fmus)
+# The command line: an FMU without tau_joint in the controller slot is a usage error (exit 2)
+# naming the key and the missing port.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/external_controller_no_tau.yaml
+     CONTENT "name: bad\nduration: 0.1\ncontroller:\n  external_fmu: ${FOOTFALL_PASSTHROUGH_FMU3_PATH}\n")
+add_test(NAME scenarios/cli_external_controller_no_tau
+         COMMAND sh -c "$<TARGET_FILE:footfall> run --no-progress ${CMAKE_CURRENT_BINARY_DIR}/external_controller_no_tau.yaml 2>&1; echo exit=$?")
+set_tests_properties(scenarios/cli_external_controller_no_tau PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "controller.external_fmu: .*the FMU has no output 'tau_joint', which the controller slot requires.*exit=2")

@@ -1,0 +1,172 @@
+// The controller slot (footfall/fmu/slot_controller.hpp): the joint PD test FMUs
+// (tests/fmu/joint_pd) connect, taking only q_joint and qd_joint; SlotController's torques are
+// the PD law tau = kp (q_nom - q) - kd qd of the sample it sent, with the FMU's start values or
+// parameters set by name; a non-finite sample is not sent (the FMU keeps the previous one) and
+// counted; and the slot refuses an FMU without tau_joint, a tau_joint of another size, an input
+// it does not offer and an input of the wrong size, each refusal naming the FMU variable.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "footfall/fmu/slot_controller.hpp"
+
+namespace footfall::fmu {
+namespace {
+
+constexpr double kDt = 1e-3;
+
+const char* joint_pd_path(int version) {
+  return version == 2 ? FOOTFALL_JOINT_PD_FMU2 : FOOTFALL_JOINT_PD_FMU3;
+}
+
+ModelDescription fmi3(const std::string& variables) {
+  return parse_model_description(
+      "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" instantiationToken=\"t\">"
+      "<CoSimulation modelIdentifier=\"m\"/><ModelVariables>"
+      "<Float64 name=\"time\" valueReference=\"0\" causality=\"independent\"/>" +
+      variables + "</ModelVariables></fmiModelDescription>");
+}
+
+std::string float64(const std::string& name, int vr, const std::string& causality, int n) {
+  return "<Float64 name=\"" + name + "\" valueReference=\"" + std::to_string(vr) +
+         "\" causality=\"" + causality + "\"><Dimension start=\"" + std::to_string(n) +
+         "\"/></Float64>";
+}
+
+std::string refusal(const ModelDescription& md) {
+  try {
+    connect_slot(md, controller_slot(), {});
+  } catch (const FmuError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+SlotParameter number(const std::string& name, double v) {
+  SlotParameter p;
+  p.name = name;
+  p.number = v;
+  return p;
+}
+
+// A sample with distinct joint values (a few degrees around the stand pose, rates of a few
+// rad/s) at tick k.
+ControllerSlotSample sample(int k) {
+  ControllerSlotSample s;
+  for (int j = 0; j < 12; ++j) {
+    s.q_joint[j] = 0.1 * std::sin(0.37 * j + 0.01 * k) + (j % 3 == 1 ? -0.8 : j % 3 == 2 ? 1.6 : 0);
+    s.qd_joint[j] = 2.0 * std::cos(0.53 * j + 0.02 * k);
+  }
+  return s;
+}
+
+TEST(ControllerSlotConnection, JointPdFmusTakeTheJointsAndGiveTheTorques) {
+  for (const int version : {2, 3}) {
+    const Fmu fmu(joint_pd_path(version));
+    const SlotConnection c = connect_slot(fmu.description(), controller_slot(), {});
+    EXPECT_TRUE(c.takes("q_joint")) << version;
+    EXPECT_TRUE(c.takes("qd_joint")) << version;
+    for (const char* other : {"quat_WB", "p_WB", "s_hat", "mode", "s_phi", "v_forward"})
+      EXPECT_FALSE(c.takes(other)) << version << " " << other;
+    EXPECT_EQ(c.in_f64_index.size(), 24u);
+    EXPECT_TRUE(c.in_bool_index.empty());
+    EXPECT_TRUE(c.in_i32_index.empty());
+    ASSERT_EQ(c.outputs.size(), 1u);
+    EXPECT_TRUE(c.outputs[0].present);
+    EXPECT_EQ(c.outputs[0].vrs.size(), version == 2 ? 12u : 1u);
+  }
+}
+
+// The PD law evaluated here, from the sample sent, in the FMU's order of operations: the FMU
+// and this test compile the same IEEE expression, so it agrees to the last bit unless the
+// compiler contracts one of them into an FMA (not on baseline x86-64); 1e-12 N m allows that.
+TEST(SlotController, TorquesAreThePdLawOfTheSampleSent) {
+  for (const int version : {2, 3}) {
+    for (const bool set : {false, true}) {
+      const double kp = set ? 120.5 : 300.0, kd = set ? 3.25 : 8.0;
+      const double q_nom[3] = {set ? 0.05 : 0.0, set ? -0.7 : -0.8, set ? 1.4 : 1.6};
+      std::vector<SlotParameter> params;
+      if (set)
+        params = {number("kp", kp), number("kd", kd), number("q_nom_abad", q_nom[0]),
+                  number("q_nom_hip", q_nom[1]), number("q_nom_knee", q_nom[2])};
+      SlotController ctrl(joint_pd_path(version), kDt, params);
+      for (int k = 0; k < 20; ++k) {
+        const ControllerSlotSample s = sample(k);
+        const SlotController::Torques& tau = ctrl.update(k * kDt, s);
+        for (int j = 0; j < 12; ++j)
+          ASSERT_NEAR(tau[j], kp * (q_nom[j % 3] - s.q_joint[j]) - kd * s.qd_joint[j], 1e-12)
+              << "FMI " << version << " set " << set << " tick " << k << " joint " << j;
+      }
+      EXPECT_EQ(ctrl.rejected(), 0);
+    }
+  }
+}
+
+TEST(SlotController, NonFiniteSampleIsNotSentAndCounted) {
+  SlotController ctrl(joint_pd_path(3), kDt);
+  const SlotController::Torques tau0 = ctrl.update(0.0, sample(0));
+  ControllerSlotSample bad = sample(1);
+  bad.qd_joint[4] = std::numeric_limits<double>::quiet_NaN();
+  const SlotController::Torques tau1 = ctrl.update(kDt, bad);
+  EXPECT_EQ(ctrl.rejected(), 1);
+  EXPECT_TRUE(tau1 == tau0) << "the FMU keeps the previous sample's inputs";
+  // A NaN in a port the FMU does not take is not its business.
+  ControllerSlotSample other = sample(2);
+  other.p_WB.x() = std::numeric_limits<double>::quiet_NaN();
+  ctrl.update(2 * kDt, other);
+  EXPECT_EQ(ctrl.rejected(), 1);
+}
+
+TEST(SlotController, SampleTimesMustFollowTheStep) {
+  SlotController ctrl(joint_pd_path(2), kDt);
+  ctrl.update(0.0, sample(0));
+  EXPECT_THROW(ctrl.update(2 * kDt, sample(2)), FmuError);
+}
+
+TEST(ControllerSlotConnection, RefusalsNameThePort) {
+  const std::string q = float64("q_joint", 1, "input", 12);
+  const std::string none = refusal(fmi3(q));
+  EXPECT_NE(none.find("the FMU has no output 'tau_joint', which the controller slot requires: "
+                      "tau_joint (Float64[12])"),
+            std::string::npos)
+      << none;
+  const std::string size = refusal(fmi3(q + float64("tau_joint", 2, "output", 4)));
+  EXPECT_NE(size.find("FMU output 'tau_joint' has 4 element(s), the slot reads tau_joint "
+                      "(Float64[12])"),
+            std::string::npos)
+      << size;
+  const std::string in_size =
+      refusal(fmi3(float64("q_joint", 1, "input", 3) + float64("tau_joint", 2, "output", 12)));
+  EXPECT_NE(in_size.find("FMU input 'q_joint' has 3 element(s), the slot offers q_joint "
+                         "(Float64[12])"),
+            std::string::npos)
+      << in_size;
+  // f_B is an estimator-slot input, not a controller-slot one.
+  const std::string unknown =
+      refusal(fmi3(float64("f_B", 1, "input", 3) + float64("tau_joint", 2, "output", 12)));
+  EXPECT_NE(unknown.find("FMU input 'f_B' is not a signal the controller slot offers"),
+            std::string::npos)
+      << unknown;
+  const std::string type = refusal(fmi3(
+      "<Int32 name=\"tau_joint\" valueReference=\"2\" causality=\"output\"><Dimension "
+      "start=\"12\"/></Int32>"));
+  EXPECT_NE(type.find("FMU output 'tau_joint' is Int32, the slot reads tau_joint (Float64[12])"),
+            std::string::npos)
+      << type;
+  // SlotController prefixes the FMU's path: the estimator's pass-through FMU has no tau_joint.
+  try {
+    SlotController ctrl(FOOTFALL_PASSTHROUGH_FMU3, kDt);
+    ADD_FAILURE() << "connected";
+  } catch (const FmuError& e) {
+    const std::string why = e.what();
+    EXPECT_NE(why.find(std::string("FMU '") + FOOTFALL_PASSTHROUGH_FMU3 + "': "),
+              std::string::npos)
+        << why;
+    EXPECT_NE(why.find("no output 'tau_joint'"), std::string::npos) << why;
+  }
+}
+
+}  // namespace
+}  // namespace footfall::fmu
