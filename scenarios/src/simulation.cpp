@@ -398,8 +398,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     for (int leg = 0; leg < kNumLegs; ++leg)
       in.leg_mode[leg] = event_mode ? est.legs[leg].mode : fe::LegMode::kStance;
     if (fmu_controller) fill_slot_sample(meas_ctrl, est, gait, cfg.command, slot_sample);
-    const fc::ControllerOutput& out =
-        fmu_controller ? no_controller_output : controller.update(in);
+    const fc::ControllerOutput& out = fmu_controller ? no_controller_output : controller.update(in);
     if (fmu_controller) fmu_controller->update(t, slot_sample);
 
     // --- ground truth, metrics, trace
@@ -513,12 +512,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     try {
       plant.set_joint_torques(tau);
     } catch (const std::invalid_argument& e) {
-      stop_run(RunOutcome::kTorqueRefused,
-               "the plant refused the joint torques after the sample at t = " + fmt_time(t) +
-                   " s: " + e.what() +
-                   (fmu_controller ? " (torques from the controller FMU " +
-                                         cfg.controller_fmu_path + ")"
-                                   : std::string()));
+      stop_run(
+          RunOutcome::kTorqueRefused,
+          "the plant refused the joint torques after the sample at t = " + fmt_time(t) +
+              " s: " + e.what() +
+              (fmu_controller ? " (torques from the controller FMU " + cfg.controller_fmu_path + ")"
+                              : std::string()));
       break;
     }
     try {
@@ -644,12 +643,12 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
                    pf = a.p_force ? l.p_force : nan, pc = a.p_contact ? l.p_contact : nan,
                    mode = a.mode ? double(static_cast<int>(l.mode)) : nan;
       const Eigen::Vector3d f_hat = a.f_hat_W ? l.f_hat_W : Eigen::Vector3d::Constant(nan);
+      const double action = fmu_columns ? nan : double(static_cast<int>(l.action));
       row.insert(row.end(),
                  {double(l.s), l.f_true_W.x(), l.f_true_W.y(), l.f_true_W.z(), l.p_z_true,
                   double(l.s_phi), l.subphase, l.p_z, pp, ph, pf, pc, double(l.s_hat), mode,
                   f_hat.x(), f_hat.y(), f_hat.z(), l.f_obs_W[0].z(), l.f_obs_W[1].z(),
-                  l.f_obs_W[2].z(),
-                  fmu_columns ? nan : double(static_cast<int>(l.action))});
+                  l.f_obs_W[2].z(), action});
     }
     row.push_back(double(s.sensor_fault));
     row.push_back(double(static_cast<int>(s.estimator_status)));

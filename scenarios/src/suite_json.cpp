@@ -265,9 +265,8 @@ SimulationResult result_from_run_json(const std::string& text) {
   r.locomotion.peak_normal_force = l.at("peak_normal_force_N").as_number();
   r.estimator_rejected = static_cast<int>(j.at("estimator_rejected").as_number());
   if (const Json* c = j.find("controller")) {  // absent in results of older builds
-    r.controller = c->at("backend").as_string() == "external_fmu"
-                       ? ControllerBackend::kExternalFmu
-                       : ControllerBackend::kInProcess;
+    r.controller = c->at("backend").as_string() == "external_fmu" ? ControllerBackend::kExternalFmu
+                                                                  : ControllerBackend::kInProcess;
     r.controller_fmu = c->at("fmu").as_string();
     r.controller_rejected = static_cast<long>(c->at("rejected").as_number());
   }

@@ -149,9 +149,9 @@ TEST(ControllerSlotConnection, RefusalsNameThePort) {
   EXPECT_NE(unknown.find("FMU input 'f_B' is not a signal the controller slot offers"),
             std::string::npos)
       << unknown;
-  const std::string type = refusal(fmi3(
-      "<Int32 name=\"tau_joint\" valueReference=\"2\" causality=\"output\"><Dimension "
-      "start=\"12\"/></Int32>"));
+  const std::string type =
+      refusal(fmi3("<Int32 name=\"tau_joint\" valueReference=\"2\" causality=\"output\"><Dimension "
+                   "start=\"12\"/></Int32>"));
   EXPECT_NE(type.find("FMU output 'tau_joint' is Int32, the slot reads tau_joint (Float64[12])"),
             std::string::npos)
       << type;
@@ -161,8 +161,7 @@ TEST(ControllerSlotConnection, RefusalsNameThePort) {
     ADD_FAILURE() << "connected";
   } catch (const FmuError& e) {
     const std::string why = e.what();
-    EXPECT_NE(why.find(std::string("FMU '") + FOOTFALL_PASSTHROUGH_FMU3 + "': "),
-              std::string::npos)
+    EXPECT_NE(why.find(std::string("FMU '") + FOOTFALL_PASSTHROUGH_FMU3 + "': "), std::string::npos)
         << why;
     EXPECT_NE(why.find("no output 'tau_joint'"), std::string::npos) << why;
   }

@@ -208,8 +208,8 @@ TEST(ExternalController, NonFiniteFmuTorqueStopsTheRunAsTorqueRefused) {
 TEST(ExternalController, ScenarioKeyRefusalsNameTheProblem) {
   const std::string pd = FOOTFALL_JOINT_PD_FMU3;
   // The estimator's pass-through FMU has no tau_joint.
-  const std::string no_tau = scenario_error(std::string("{external_fmu: ") +
-                                            FOOTFALL_PASSTHROUGH_FMU3 + "}");
+  const std::string no_tau =
+      scenario_error(std::string("{external_fmu: ") + FOOTFALL_PASSTHROUGH_FMU3 + "}");
   EXPECT_NE(no_tau.find("controller.external_fmu: "), std::string::npos) << no_tau;
   EXPECT_NE(no_tau.find("the FMU has no output 'tau_joint', which the controller slot requires"),
             std::string::npos)
