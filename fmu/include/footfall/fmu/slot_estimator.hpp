@@ -82,7 +82,10 @@ const SlotSpec& estimator_slot();
 SlotConnection connect_slot(const ModelDescription& md,
                             const std::vector<SlotParameter>& parameters = {});
 
-inline constexpr int kSlotFloat64Inputs = 56;  // the flat Float64 sample
+// The flat Float64 sample (SlotConnection::in_f64_index): q_joint 0..11, qd_joint 12..23,
+// tau_joint 24..35, quat_WB 36..39, w_B 40..42, p_WB 43..45, v_WB 46..48, f_B 49..51,
+// phi 52..55; the Boolean one: s_phi 0..3.
+inline constexpr int kSlotFloat64Inputs = 56;
 
 class SlotEstimator final : public SensorEstimator {
  public:
