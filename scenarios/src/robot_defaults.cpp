@@ -1,6 +1,8 @@
 #include "footfall/scenarios/robot_defaults.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,6 +10,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "footfall/model/rigid_body_terms.hpp"
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/simulation.hpp"
 
@@ -126,6 +129,37 @@ double hip_axis_inertia(const fm::RobotDescription& robot, const std::vector<Iso
   return Ih;
 }
 
+// foot_inertias() on a robot whose rotors are armature and whose extra joints are locked.
+std::array<Matrix3d, fm::kNumLegs> foot_inertias_prepared(const fm::RobotDescription& robot,
+                                                          const control::JointVector& joints) {
+  fm::RigidBodyTerms terms(robot, 9.81, fm::RotorModel::kArmature);
+  const int nu = terms.nu();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(terms.nq());
+  q[0] = 1.0;  // trunk level at the origin (q = [quat, p_WB, joints])
+  q.tail(fm::kNumJoints) = joints;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nu);
+  estimator::DynamicsTerms terms_out;
+  terms.compute(q, zero, Eigen::VectorXd::Zero(fm::kNumJoints), terms_out);
+  std::array<Matrix3d, fm::kNumLegs> Lambda{};
+  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+    const int s = estimator::leg_dof_start(leg);
+    Matrix3d M_leg;  // columns M e_k = ID(q, u = 0, udot = e_k), no gravity
+    for (int c = 0; c < fm::kJointsPerLeg; ++c) {
+      Eigen::VectorXd e = zero;
+      e[s + c] = 1.0;
+      M_leg.col(c) = terms.inverse_dynamics(q, zero, e, false).segment<3>(s);
+    }
+    const Matrix3d& J = terms_out.J_leg[static_cast<std::size_t>(leg)];
+    Lambda[static_cast<std::size_t>(leg)] = (J * M_leg.inverse() * J.transpose()).inverse();
+  }
+  return Lambda;
+}
+
+fm::RobotDescription controller_view(const fm::RobotDescription& robot_in) {
+  return fm::lock_extra_joints(fm::approximate_rotors(robot_in, fm::RotorModel::kArmature),
+                               fm::default_extra_joint_pose(robot_in));
+}
+
 // Everything but the scale laws (they need the reference, which is this on Cheetah 3).
 RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stance_fraction) {
   if (!robot_in.legs) throw fm::ModelError(robot_in.source + ": not a quadruped (no leg map)");
@@ -133,9 +167,7 @@ RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stanc
     throw std::invalid_argument("stance fraction must be in (0.2, 0.98), got " + json_number(stance_fraction));
   // Rotors: their mass welded to the carrier, their reflected inertia as joint armature; extra
   // joints (an arm) locked at their default pose, as the controller sees them.
-  const fm::RobotDescription robot =
-      fm::lock_extra_joints(fm::approximate_rotors(robot_in, fm::RotorModel::kArmature),
-                            fm::default_extra_joint_pose(robot_in));
+  const fm::RobotDescription robot = controller_view(robot_in);
   const auto& legs = *robot.legs;
   RobotDefaults d;
   d.stance_fraction = stance_fraction;
@@ -191,11 +223,23 @@ RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stanc
   }
   d.body_height = depth / fm::kNumLegs;
   d.hip_inertia = hip_inertia / fm::kNumLegs;
+  for (const Matrix3d& Lambda : foot_inertias_prepared(robot, d.nominal_joints)) {
+    const Vector3d lambda =
+        Eigen::SelfAdjointEigenSolver<Matrix3d>(Lambda, Eigen::EigenvaluesOnly).eigenvalues();
+    d.foot_inertia_min += lambda[0] / fm::kNumLegs;  // ascending
+    d.foot_inertia_max += lambda[2] / fm::kNumLegs;
+  }
   d.fall_height = 0.5 * (d.body_height + legs[0].foot_radius);
   return d;
 }
 
 }  // namespace
+
+std::array<Matrix3d, fm::kNumLegs> foot_inertias(const fm::RobotDescription& robot,
+                                                 const control::JointVector& joints) {
+  if (!robot.legs) throw fm::ModelError(robot.source + ": not a quadruped (no leg map)");
+  return foot_inertias_prepared(controller_view(robot), joints);
+}
 
 const ScaleReference& cheetah3_reference() {
   static const ScaleReference ref = [] {
@@ -205,6 +249,8 @@ const ScaleReference& cheetah3_reference() {
     r.leg_length = c3.leg_length;
     r.leg_mass = c3.leg_mass;
     r.hip_inertia = c3.hip_inertia;
+    r.foot_inertia_min = c3.foot_inertia_min;
+    r.foot_inertia_max = c3.foot_inertia_max;
     return r;
   }();
   return ref;
@@ -216,6 +262,8 @@ RobotDefaults derive_robot_defaults(const fm::RobotDescription& robot, double st
   d.scale_mass = d.total_mass / ref.mass;
   d.scale_leg_mass = d.leg_mass / ref.leg_mass;
   d.scale_length = d.leg_length / ref.leg_length;
+  d.scale_foot_min = d.foot_inertia_min / ref.foot_inertia_min;
+  d.scale_foot_max = d.foot_inertia_max / ref.foot_inertia_max;
   d.stand_kp = ref.stand_kp * d.scale_mass * d.scale_length;
   d.stand_kd =
       ref.stand_kd * std::sqrt(d.stand_kp * d.hip_inertia / (ref.stand_kp * ref.hip_inertia));
@@ -236,14 +284,15 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   c.stance_fz_min = ref.stance_fz_min * d.scale_mass;
   c.event.hold_press = ref.event.hold_press * d.scale_mass;
   c.p_BH = d.p_BH;
-  c.swing.gains.kp = ref.swing.gains.kp * d.scale_leg_mass;
-  c.swing.gains.kd = ref.swing.gains.kd * d.scale_leg_mass;
-  c.stance_damping = ref.stance_damping * d.scale_leg_mass;
+  // Foot PDs: stiffness by the heaviest, damping by the lightest foot direction (header).
+  c.swing.gains.kp = ref.swing.gains.kp * d.scale_foot_max;
+  c.swing.gains.kd = ref.swing.gains.kd * d.scale_foot_min;
+  c.stance_damping = ref.stance_damping * d.scale_foot_min;
   c.swing.ff_mass = ref.swing.ff_mass * d.scale_leg_mass;
   c.swing.apex_height = ref.swing.apex_height * d.scale_length;
   c.swing.touchdown_depth = ref.swing.touchdown_depth * d.scale_length;
-  c.event.hold_gains.kp = ref.event.hold_gains.kp * d.scale_leg_mass;
-  c.event.hold_gains.kd = ref.event.hold_gains.kd * d.scale_leg_mass;
+  c.event.hold_gains.kp = ref.event.hold_gains.kp * d.scale_foot_max;
+  c.event.hold_gains.kd = ref.event.hold_gains.kd * d.scale_foot_min;
   cfg.command.body_height = d.body_height;
   cfg.fall_height = d.fall_height;
   cfg.contact.stiffness = d.contact_stiffness;
@@ -466,6 +515,8 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
          ", \"derived\": {\"stance_fraction\": " + json_number(d.stance_fraction) +
          ", \"leg_length_m\": " + json_number(d.leg_length) + ", \"leg_mass_kg\": " + json_number(d.leg_mass) +
          ", \"hip_inertia_kg_m2\": " + json_number(d.hip_inertia) +
+         ", \"foot_inertia_min_kg\": " + json_number(d.foot_inertia_min) +
+         ", \"foot_inertia_max_kg\": " + json_number(d.foot_inertia_max) +
          ", \"nominal_joints_rad\": " + vec(d.nominal_joints) +
          ", \"body_height_m\": " + json_number(d.body_height) + ", \"fall_height_m\": " +
          json_number(d.fall_height) + ", \"p_BCom_m\": " + vec(d.p_BCom) + ", \"inertia_B_kg_m2\": " +

@@ -68,6 +68,55 @@ TEST(RobotDefaults, Cheetah3DerivesItsHandSetConstants) {
   EXPECT_NEAR(d.total_mass, robot.total_mass(), 1e-12);
 }
 
+TEST(RobotDefaults, Cheetah3DerivesItsHandSetFootGains) {
+  // The foot-inertia scale laws are anchored on Cheetah 3: its own derivation gives its
+  // hand-set swing, stance-damping and hold gains bit for bit.
+  const fm::RobotDescription robot = fm::load_quadruped(fm::embedded_cheetah3_urdf());
+  const fsc::RobotDefaults d = fsc::derive_robot_defaults(robot);
+  EXPECT_EQ(d.scale_foot_min, 1.0);
+  EXPECT_EQ(d.scale_foot_max, 1.0);
+  fsc::SimulationConfig cfg;
+  fsc::apply_robot_defaults(d, cfg);
+  const footfall::control::ControllerParams ref;
+  EXPECT_EQ(cfg.controller.swing.gains.kp, ref.swing.gains.kp);
+  EXPECT_EQ(cfg.controller.swing.gains.kd, ref.swing.gains.kd);
+  EXPECT_EQ(cfg.controller.stance_damping, ref.stance_damping);
+  EXPECT_EQ(cfg.controller.event.hold_gains.kp, ref.event.hold_gains.kp);
+  EXPECT_EQ(cfg.controller.event.hold_gains.kd, ref.event.hold_gains.kd);
+  EXPECT_EQ(cfg.controller.swing.ff_mass, ref.swing.ff_mass);
+}
+
+TEST(RobotDefaults, FootInertiaOfAPointMassLegIsClosedForm) {
+  // Closed form: a leg whose only mass is a point m at the foot has M_leg = m J^T J, so
+  // Lambda = (J M_leg^-1 J^T)^-1 = m I; with an armature a on the knee (M_leg += a e3 e3^T)
+  // Lambda = J^-T M_leg J^-1 = m I + a w w^T, w = J^-T e3. J from Simbody (foot_jacobian),
+  // independent of the derivation's Newton-Euler passes.
+  fm::RobotDescription robot = fm::load_quadruped(urdf("unitree_style_12kg.urdf"));
+  const fsc::RobotDefaults d = fsc::derive_robot_defaults(robot);
+  const double m = 0.7, a = 0.05;
+  for (const fm::LegDesc& l : *robot.legs) {
+    for (int r = 0; r < 3; ++r) {
+      fm::BodyDesc& b = robot.bodies[static_cast<std::size_t>(l.body[r])];
+      b.transmission.reset();  // no rotor
+      b.mass = r == 2 ? m : 0.0;
+      b.I_Bcom.setZero();
+      b.p_BCom = l.p_KF;
+    }
+    robot.bodies[static_cast<std::size_t>(l.body[2])].armature = a;
+  }
+  const auto Lambda = fsc::foot_inertias(robot, d.nominal_joints);
+  const fm::RobotModel model(robot);
+  const Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
+                                         with_extra(robot, d.nominal_joints));
+  for (int leg = 0; leg < 4; ++leg) {
+    const Eigen::Matrix3d J = model.foot_jacobian(q, leg).block<3, 3>(0, 6 + 3 * leg);
+    const Eigen::Vector3d w = J.transpose().inverse() * Eigen::Vector3d::UnitZ();
+    const Eigen::Matrix3d expected = m * Eigen::Matrix3d::Identity() + a * w * w.transpose();
+    EXPECT_LT((Lambda[static_cast<std::size_t>(leg)] - expected).norm(), 1e-9 * expected.norm())
+        << leg;
+  }
+}
+
 TEST(RobotDefaults, NominalStanceAgreesWithSimbodyAndLimits) {
   // The derivation's own forward kinematics against Simbody's: the foot straight below the
   // hip joint, stance_fraction x leg length down; every joint within its URDF limits; the

@@ -27,7 +27,30 @@
 //                                                              under the weight's torque)
 //      stand kd  = 8 N m s/rad x sqrt(kp I_hip / (kp I_hip)_ref)   (the same damping ratio;
 //                  I_hip = the leg's inertia about its hip axis incl. reflected rotor inertia)
-//      swing kp, kd, ff_mass, hold kp, kd  x m_leg / m_leg,ref (the same foot bandwidth)
+//    Foot (operational-space) inertia, per leg at the nominal stance with the trunk held:
+//      Lambda = (J M_leg^-1 J^T)^-1   (3 x 3) [kg]
+//    M_leg the leg's 3 x 3 joint block of the mass matrix (armature approximation of the
+//    rotors), J the foot point's Jacobian over the leg's joints (trunk frame = World, trunk
+//    level). lambda_min, lambda_max = its smallest and largest eigenvalue, averaged over
+//    the legs. A Cartesian foot PD f = -Kp e - Kd e_dot with Kp = kp I, Kd = kd I moves the
+//    foot as Lambda e_ddot + kd e_dot + kp e = 0: its modes along Lambda's eigenvectors have
+//    frequencies sqrt(kp / lambda_i) and damping rates kd / lambda_i. In joint space the
+//    damping is M_leg^-1 J^T Kd J, whose eigenvalues are those kd / lambda_i: the fastest,
+//    kd / lambda_min, is how fast a torque jump from a quantized, differenced encoder velocity
+//    (tau = -J^T Kd J dqd at each sample) moves the lightest direction, and what makes CVODE
+//    cut its step there. Hence
+//      swing kp, hold kp         x lambda_max / lambda_max,ref  (the slowest foot mode keeps
+//                                 Cheetah 3's bandwidth: tracking and touchdown timing)
+//      swing kd, stance_damping, hold kd  x lambda_min / lambda_min,ref  (the fastest damping
+//                                 rate kd / lambda_min stays Cheetah 3's)
+//      swing ff_mass              x m_leg / m_leg,ref
+//    Cheetah 3's legs carry their rotors (the knee's alone reflects 0.068 kg m^2 against a
+//    0.027 kg m^2 link), so its Lambda is 0.55-2.39 kg; a rotorless 12 kg Unitree-style leg has
+//    0.067-0.54 kg: lambda_min 0.12 x Cheetah 3's, while its leg mass is 0.40 x. Scaled by the
+//    leg mass (before), its fastest damping rate was 3.3x Cheetah 3's (360 vs 110 1/s) and the
+//    4 s trot took 11016 CVODE steps (1625 error-test failures) against Cheetah 3's 5771 (39).
+//    Measured alternatives (that trot, `footfall run` with --set): kp x lambda_min / ref too
+//    (367 N/m) cost accuracy (96.08 %); ff_mass x lambda_max / ref (0.34 kg) 95.86 %.
 //      balance fz_min, fz_max             x m / m_ref          (the same fraction of m g)
 //      stance_fz_min, event.hold_press    x m / m_ref          (the same fraction of m g)
 //      swing apex, touchdown depth        x L / L_ref          (the same fraction of the leg)
@@ -90,6 +113,8 @@ struct ScaleReference {
   double leg_length = 0;        // L [m]
   double leg_mass = 0;          // mass of the abad, hip and knee bodies [kg]
   double hip_inertia = 0;       // leg inertia about the hip axis at the nominal stance [kg m^2]
+  double foot_inertia_min = 0;  // lambda_min [kg]
+  double foot_inertia_max = 0;  // lambda_max [kg]
   double stand_kp = 300.0;      // [N m/rad]
   double stand_kd = 8.0;        // [N m s/rad]
   double contact_stiffness = 1.0e5;  // [N/m]
@@ -103,6 +128,7 @@ struct RobotDefaults {
   double leg_length = 0;                              // mean over the legs [m]
   double leg_mass = 0;                                // mean [kg]
   double hip_inertia = 0;                             // mean [kg m^2]
+  double foot_inertia_min = 0, foot_inertia_max = 0;  // lambda_min, lambda_max, mean [kg]
   double body_height = 0;                             // [m]
   double fall_height = 0;                             // [m]
   double total_mass = 0;                              // [kg]
@@ -112,6 +138,7 @@ struct RobotDefaults {
   double stand_kp = 0, stand_kd = 0;                  // [N m/rad], [N m s/rad]
   double contact_stiffness = 0;                       // [N/m]
   double scale_mass = 1, scale_leg_mass = 1, scale_length = 1;  // vs Cheetah 3 [-]
+  double scale_foot_min = 1, scale_foot_max = 1;  // lambda_min, lambda_max vs Cheetah 3 [-]
 };
 
 // Scenario overrides for the extra joints; each vector empty (derived), one value (every extra
@@ -129,6 +156,10 @@ control::JointHoldParams extra_joint_hold(const model::RobotDescription& robot,
 // The extra joints' nominal pose with `settings` applied (extra_joints order).
 std::vector<double> extra_joint_nominal(const model::RobotDescription& robot,
                                         const ExtraJointSettings& settings);
+
+// Lambda (the formula above) of every leg at leg joints `joints` (leg-major), the trunk level and
+// held, rotors as armature, extra joints locked at their default pose [kg].
+std::array<Eigen::Matrix3d, 4> foot_inertias(const model::RobotDescription& robot, const control::JointVector& joints);
 
 // Throws model::ModelError when the nominal stance cannot be reached within the limits.
 RobotDefaults derive_robot_defaults(const model::RobotDescription& robot,
