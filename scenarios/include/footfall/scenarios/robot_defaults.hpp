@@ -33,7 +33,7 @@
 //    rotors), J the foot point's Jacobian over the leg's joints (trunk frame = World, trunk
 //    level). lambda_min, lambda_max = its smallest and largest eigenvalue, averaged over
 //    the legs. A Cartesian foot PD f = -Kp e - Kd e_dot with Kp = kp I, Kd = kd I moves the
-//    foot as Lambda e_ddot + kd e_dot + kp e = 0: its modes along Lambda's eigenvectors have
+//    foot as Lambda e_ddot + kd e_dot + kp e = 0 (linearized, trunk held): its modes along Lambda's eigenvectors have
 //    frequencies sqrt(kp / lambda_i) and damping rates kd / lambda_i. In joint space the
 //    damping is M_leg^-1 J^T Kd J, whose eigenvalues are those kd / lambda_i: the fastest,
 //    kd / lambda_min, is how fast a torque jump from a quantized, differenced encoder velocity
@@ -49,8 +49,9 @@
 //    0.067-0.54 kg: lambda_min 0.12 x Cheetah 3's, while its leg mass is 0.40 x. Scaled by the
 //    leg mass (before), its fastest damping rate was 3.3x Cheetah 3's (360 vs 110 1/s) and the
 //    4 s trot took 11016 CVODE steps (1625 error-test failures) against Cheetah 3's 5771 (39).
-//    Measured alternatives (that trot, `footfall run` with --set): kp x lambda_min / ref too
-//    (367 N/m) cost accuracy (96.08 %); ff_mass x lambda_max / ref (0.34 kg) 95.86 %.
+//    Now 7736 steps (193), detection accuracy 97.24 -> 97.66 %. Measured alternatives (that
+//    trot, `footfall run` with --set): kp x lambda_min / ref too (367 N/m) cost accuracy
+//    (96.08 %); ff_mass x tr Lambda / tr Lambda_ref (0.36 kg, kd 7.33, kp 1200) 95.86 %.
 //      balance fz_min, fz_max             x m / m_ref          (the same fraction of m g)
 //      stance_fz_min, event.hold_press    x m / m_ref          (the same fraction of m g)
 //      swing apex, touchdown depth        x L / L_ref          (the same fraction of the leg)
