@@ -11,38 +11,54 @@ namespace footfall::fmu {
 
 bool assemble_state(const SensorSample& s, Eigen::VectorXd& q, Eigen::VectorXd& u,
                     Eigen::VectorXd& tau) {
+  const Eigen::Index n = s.q_extra.size();
+  if (s.qd_extra.size() != n || s.tau_extra.size() != n || q.size() != 19 + n ||
+      u.size() != 18 + n || tau.size() != 12 + n)
+    throw std::invalid_argument(
+        "footfall::fmu::assemble_state: sizes do not fit: " + std::to_string(n) +
+        " extra joint angles, " + std::to_string(s.qd_extra.size()) + " rates, " +
+        std::to_string(s.tau_extra.size()) + " torques for q, u, tau of sizes " +
+        std::to_string(q.size()) + ", " + std::to_string(u.size()) + ", " +
+        std::to_string(tau.size()));
   const double norm = s.quat_WB.norm();
   if (!(norm >= 0.5 && norm <= 2.0)) return false;  // also false for NaN
   const Eigen::Vector4d qn = s.quat_WB / norm;
   const Eigen::Quaterniond quat_WB(qn(0), qn(1), qn(2), qn(3));
   q.head<4>() = qn;
   q.segment<3>(4) = s.p_WB;
-  q.tail<12>() = s.q_joint;
+  q.segment<12>(7) = s.q_joint;
+  q.tail(n) = s.q_extra;
   u.head<3>() = quat_WB * s.w_B;
   u.segment<3>(3) = s.v_WB;
-  u.tail<12>() = s.qd_joint;
-  tau = s.tau_joint;
+  u.segment<12>(6) = s.qd_joint;
+  u.tail(n) = s.qd_extra;
+  tau.head<12>() = s.tau_joint;
+  tau.tail(n) = s.tau_extra;
   return true;
 }
 
 InProcessEstimator::InProcessEstimator(const model::RobotDescription& robot,
                                        const estimator::EstimatorParams& params, double gravity,
                                        model::RotorModel rotors)
-    : robot_(robot),
+    : robot_(robot.extra_joints.empty()
+                 ? robot
+                 : model::lock_extra_joints(robot, model::default_extra_joint_pose(robot))),
       gravity_(gravity),
       terms_(robot, gravity, rotors),
       estimator_(params),
-      q_(Eigen::VectorXd::Zero(19)),
-      u_(Eigen::VectorXd::Zero(18)),
-      tau_(Eigen::VectorXd::Zero(12)) {
-  if (terms_.nu() != 18 || params.nu != 18) {
+      n_extra_(static_cast<int>(robot.extra_joints.size())),
+      q_(Eigen::VectorXd::Zero(terms_.nq())),
+      u_(Eigen::VectorXd::Zero(terms_.nu())),
+      tau_(Eigen::VectorXd::Zero(terms_.nu() - 6)) {
+  if (terms_.nu() != 18 + n_extra_ || params.nu != terms_.nu()) {
     throw std::invalid_argument("footfall::fmu::InProcessEstimator: needs a quadruped with 12 "
-                                "joints and EstimatorParams.nu = 18 (robot nu " +
-                                std::to_string(terms_.nu()) + ", params.nu " +
-                                std::to_string(params.nu) + ")");
+                                "leg joints (+ its extra joints) and EstimatorParams.nu = 18 + "
+                                "the extra joints (robot nu " +
+                                std::to_string(terms_.nu()) + ", " + std::to_string(n_extra_) +
+                                " extra joints, params.nu " + std::to_string(params.nu) + ")");
   }
   // Sized so that a refused first sample still passes the estimator's size checks.
-  dyn_.p = dyn_.CTu = dyn_.g = dyn_.Stau = Eigen::VectorXd::Zero(18);
+  dyn_.p = dyn_.CTu = dyn_.g = dyn_.Stau = Eigen::VectorXd::Zero(terms_.nu());
   for (auto& J : dyn_.J_leg) J.setZero();
   for (auto& p : dyn_.p_WF) p.setZero();
 }
@@ -56,6 +72,7 @@ InProcessEstimator::InProcessEstimator(const InProcessEstimator& o)
       gravity_(o.gravity_),
       terms_(o.terms_),
       estimator_(o.estimator_),
+      n_extra_(o.n_extra_),
       dyn_(o.dyn_),
       q_(o.q_),
       u_(o.u_),
@@ -120,6 +137,10 @@ const estimator::EstimatorOutput& InProcessEstimator::update(double t_s,
     ps = &filtered_;
   }
   const SensorSample& sample = *ps;
+  if (sample.q_extra.size() != n_extra_)
+    throw std::invalid_argument("footfall::fmu::InProcessEstimator: the robot has " +
+                                std::to_string(n_extra_) + " extra joints, the sample " +
+                                std::to_string(sample.q_extra.size()));
   trunk_.p_WB = sample.p_WB;
   trunk_.v_WB = sample.v_WB;
   if (!assemble_state(sample, q_, u_, tau_)) {

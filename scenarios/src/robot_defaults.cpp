@@ -466,7 +466,7 @@ std::string extra_joints_json(const fm::RobotDescription& robot, const ExtraJoin
            ", \"nominal_rad\": " + json_number(h.q_nominal[e]) + ", \"kp\": " + json_number(h.kp[e]) +
            ", \"kd\": " + json_number(h.kd[e]) + ", \"tau_ff_N_m\": " + json_number(h.tau_ff[e]) +
            ", \"effort_N_m\": " + json_number(h.effort[e]) +
-           ", \"estimator_model\": \"locked at nominal\"}";
+           ", \"estimator_model\": \"included\"}";
   }
   return out + "]";
 }

@@ -162,8 +162,7 @@ fm::RobotDescription controller_description(const SimulationConfig& cfg,
 
 fm::RobotDescription estimator_description(const SimulationConfig& cfg,
                                            const fm::RobotDescription& robot) {
-  return fm::approximate_rotors(
-      fm::apply_mismatch(controller_description(cfg, robot), cfg.mismatch),
+  return fm::approximate_rotors(fm::apply_mismatch(robot, cfg.mismatch),
       cfg.estimator_rotors == fm::RotorModel::kLumped ? fm::RotorModel::kLumped
                                                       : fm::RotorModel::kExact);
 }
@@ -172,6 +171,7 @@ fmu::InProcessEstimator loop_estimator(const SimulationConfig& cfg,
                                        const fm::RobotDescription& robot) {
   fe::EstimatorParams params = cfg.estimator;
   params.fsm.start_in_stance = true;  // the robot starts standing
+  params.nu = 18 + static_cast<int>(robot.extra_joints.size());  // an arm's joints too
   // On a lumped description armature and exact have nothing left to act on.
   const fm::RotorModel rotors = cfg.estimator_rotors == fm::RotorModel::kExact
                                     ? fm::RotorModel::kExact
@@ -197,14 +197,14 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   plant_options.joint_limit_scale = cfg.joint_limit_scale;
   const auto terrain = fm::make_terrain(cfg.terrain);
   const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.contact);
-  // Extra joints (an arm): held by a joint PD in the plant, locked at their nominal pose in the
-  // controller's and the estimator's model (robot_defaults.hpp).
-  const fm::RobotModel estimator_model(
-      fm::apply_mismatch(controller_description(cfg, robot), cfg.mismatch));  // controller
+  // Extra joints (an arm): held by a joint PD on their encoders in the plant; in the estimator's
+  // model (its dynamics terms, which the controller shares, cover them), locked at their nominal
+  // pose in the controller's derived parameters (robot_defaults.hpp).
+  const fm::RobotModel estimator_model(fm::apply_mismatch(robot, cfg.mismatch));
   const control::JointHold extra_hold(extra_joint_hold(robot, cfg.extra_joints, cfg.dt));
   const int n_extra = extra_hold.params().size();
   fm::JointEncoders extra_encoders = fm::extra_joint_encoders(cfg.sensors, robot);
-  Eigen::VectorXd q_extra, qd_extra, tau_extra;
+  Eigen::VectorXd q_extra, qd_extra, tau_extra = Eigen::VectorXd::Zero(n_extra);
   bool qd_extra_valid = false;
   fm::EstimatorTermsEvaluator terms_eval(estimator_model, cfg.estimator_rotors);
 
@@ -219,7 +219,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   est_params.fsm.start_in_stance = true;  // the robot starts standing
   // The in-process estimator's RigidBodyTerms use armature rotors on a description with rotors;
   // lumped rotors are removed from the description first.
-  const fm::RobotDescription estimator_robot = estimator_description(cfg, robot);
+  // The trunk-state filter needs only the legs' kinematics: the arm locked.
+  const fm::RobotDescription filter_robot =
+      estimator_description(cfg, controller_description(cfg, robot));
   std::unique_ptr<fmu::SensorEstimator> estimator;
   if (cfg.estimator_backend == EstimatorBackend::kInProcess) {
     estimator = std::make_unique<fmu::InProcessEstimator>(loop_estimator(cfg, robot));
@@ -269,9 +271,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     fe::StateEstimatorParams se = cfg.state_estimator;
     se.dt = cfg.dt;
     se.gravity = plant_model.gravity();
-    se.foot_height = (*estimator_robot.legs)[0].foot_radius;
+    se.foot_height = (*filter_robot.legs)[0].foot_radius;
     trunk_filter = std::make_unique<detail::TrunkStateFilter>(
-        estimator_robot, se, plant_model.gravity(), Eigen::Vector3d(q0.segment<3>(4)));
+        filter_robot, se, plant_model.gravity(), Eigen::Vector3d(q0.segment<3>(4)));
   }
   Eigen::Vector3d se_p2 = Eigen::Vector3d::Zero(), se_v2 = Eigen::Vector3d::Zero();
 
@@ -295,7 +297,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   fc::ControllerInput in;
   in.command = cfg.command;
   Eigen::VectorXd q_meas(estimator_model.nq()), u_meas(estimator_model.nu()),
-      tau_meas(fm::kNumJoints);
+      tau_meas(estimator_model.num_joints());
   Eigen::VectorXd tau(plant_model.num_joints());
   fmu::SensorSample sensed, sensed_ctrl;
   const bool inject_sensors = cfg.faults.sensors.any();
@@ -353,6 +355,13 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     to_sensor_sample(meas, sensed);
     sensed.s_phi = s_phi;
     sensed.phi = subphase;
+    if (n_extra > 0) {  // the arm's encoders and the hold torque held over (t_k-1, t_k]
+      extra_encoders.sample(plant_model.joint_angles(plant.q()).tail(n_extra), q_extra, qd_extra,
+                            qd_extra_valid);
+      sensed.q_extra = q_extra;
+      sensed.qd_extra = qd_extra_valid ? qd_extra : Eigen::VectorXd::Zero(n_extra);
+      sensed.tau_extra = tau_extra;
+    }
     const fe::EstimatorOutput& est = estimator->update(t, sensed);
     if (trunk_filter) {  // P(c): the next tick's leg trust (without P(c): s_hat as 0 / 1)
       if (res.estimator_outputs.p_contact) {
@@ -369,6 +378,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       to_sensor_sample(meas_ctrl, sensed_ctrl);
       sensed_ctrl.s_phi = s_phi;
       sensed_ctrl.phi = subphase;
+      sensed_ctrl.q_extra = sensed.q_extra;  // the arm's signals are not faulted
+      sensed_ctrl.qd_extra = sensed.qd_extra;
+      sensed_ctrl.tau_extra = sensed.tau_extra;
     }
     const bool assembled =
         fmu::assemble_state(faulted ? sensed_ctrl : sensed, q_meas, u_meas, tau_meas);
@@ -502,9 +514,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     if (k == n) break;
     const fc::JointVector& tau_legs = fmu_controller ? fmu_controller->tau() : out.tau;
     for (int j = 0; j < fm::kNumJoints; ++j) tau[j] = tau_legs[j];
-    if (n_extra > 0) {  // the arm's hold, on its encoders
-      extra_encoders.sample(plant_model.joint_angles(plant.q()).tail(n_extra), q_extra, qd_extra,
-                            qd_extra_valid);
+    if (n_extra > 0) {  // the arm's hold, on its encoders (sampled above)
       extra_hold.torques(q_extra, qd_extra, qd_extra_valid, tau_extra);
       tau.tail(n_extra) = tau_extra;
     }

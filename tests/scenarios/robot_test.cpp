@@ -360,12 +360,13 @@ TEST(RobotDefaults, ScenarioKeysOverrideDerivedValues) {
   EXPECT_EQ(c3.command.body_height, 0.479);
 }
 
-TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
-  // The controller and the estimator see the arm locked at its hold pose; the plant moves it
-  // under its PD. Against the same robot with the arm welded (its six joints fixed in the URDF:
-  // the estimator's model is then exact), 4 s of trot at 0.5 m/s, seed 1: the disturbance
-  // observers' foot-force errors grow by the arm's sway only. Measured (seeds 1-3): stance RMS
-  // +0.26 .. +0.41 N (of 22.6 N), settled swing +0.00 .. +0.02 N (of 1.5 N).
+TEST(RobotDefaults, ArmInTheEstimatorsModelCostsNothing) {
+  // The estimator's model includes the arm (its encoders and hold torques are estimator
+  // inputs); the plant moves it under its PD. Against the same robot with the arm welded (its six
+  // joints fixed in the URDF), 4 s of trot at 0.5 m/s, seed 1: the disturbance observers'
+  // foot-force errors agree within the run-to-run spread of this chaotic loop. Measured
+  // (seeds 1-3, `footfall trot --urdf FILE --duration 4 --v 0.5 --seed S`): stance RMS
+  // -0.34 / -0.21 / -0.23 N (of 28.2 N), settled swing -0.01 .. -0.02 N (of 1.5 N).
   const std::string arm = urdf("arm_on_trunk_14kg.urdf");
   std::ifstream in(arm);
   std::stringstream ss;
@@ -390,8 +391,8 @@ TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
   ASSERT_TRUE(a.complete && w.complete);
   EXPECT_FALSE(a.locomotion.fell);
   const int c = static_cast<int>(footfall::estimator::ObserverKind::kContinuous);
-  EXPECT_LT(std::abs(a.force.stance[c] - w.force.stance[c]), 1.0);
-  EXPECT_LT(std::abs(a.force.swing_settled[c] - w.force.swing_settled[c]), 0.1);
+  EXPECT_LT(std::abs(a.force.stance[c] - w.force.stance[c]), 0.6);
+  EXPECT_LT(std::abs(a.force.swing_settled[c] - w.force.swing_settled[c]), 0.05);
   // The FMU's 12 joint inputs cannot carry the arm: refused, naming the reason.
   try {
     (void)fsc::parse_scenario("name: t\nrobot:\n  urdf: " + arm + "\nestimator:\n  backend: fmi2\n",
@@ -399,6 +400,56 @@ TEST(RobotDefaults, ArmLockedInTheEstimatorCostsLittle) {
     ADD_FAILURE() << "the FMU backend was accepted for a robot with an arm";
   } catch (const fsc::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("12 joint inputs"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotDefaults, EstimatorTermsWithAnArmEqualThePlantsModel) {
+  // The in-process estimator of a robot with an arm (loop_estimator, as the loop builds it) on
+  // one sample: its Eigen terms over all 24 velocities equal Simbody's for the plant's model
+  // (M u, g; legs first, the arm's six joints after them), so the arm is in the estimator's
+  // model with the plant's joint order. The test robot has no rotors: exact to round-off.
+  const fm::RobotDescription robot = fm::load_quadruped(urdf("arm_on_trunk_14kg.urdf"));
+  ASSERT_EQ(robot.extra_joints.size(), 6u);
+  const fm::RobotModel plant_model(robot);
+  const fsc::SimulationConfig cfg;
+  footfall::fmu::InProcessEstimator est = fsc::loop_estimator(cfg, robot);
+  footfall::fmu::SensorSample s;
+  const Eigen::Quaterniond quat_WB = Eigen::Quaterniond(0.9, 0.1, -0.2, 0.3).normalized();
+  s.quat_WB << quat_WB.w(), quat_WB.x(), quat_WB.y(), quat_WB.z();
+  s.w_B = Eigen::Vector3d(0.3, -0.2, 0.1);
+  s.p_WB = Eigen::Vector3d(0.1, 0.2, 0.35);
+  s.v_WB = Eigen::Vector3d(0.5, -0.1, 0.05);
+  for (int j = 0; j < 12; ++j) {
+    s.q_joint[j] = 0.1 * std::sin(1.0 + j);
+    s.qd_joint[j] = 0.5 * std::cos(2.0 + j);
+    s.tau_joint[j] = 3.0 * std::sin(0.5 * j);
+  }
+  s.q_extra = Eigen::VectorXd::LinSpaced(6, -0.4, 0.6);
+  s.qd_extra = Eigen::VectorXd::LinSpaced(6, 0.7, -0.8);
+  s.tau_extra = Eigen::VectorXd::LinSpaced(6, 1.0, 2.0);
+  (void)est.update(0.0, s);
+  const footfall::estimator::DynamicsTerms& d = est.dynamics();
+  ASSERT_EQ(d.p.size(), 24);
+  Eigen::VectorXd q(25), u(24), joints(18), rates(18);
+  joints << s.q_joint, s.q_extra;
+  rates << s.qd_joint, s.qd_extra;
+  q = plant_model.make_q(quat_WB, s.p_WB, joints);
+  u = plant_model.make_u(quat_WB * s.w_B, s.v_WB, rates);
+  const Eigen::VectorXd p_ref = plant_model.mass_matrix(q) * u;
+  const Eigen::VectorXd g_ref = plant_model.gravity_force(q);
+  EXPECT_LT((d.p - p_ref).norm(), 1e-10 * p_ref.norm());
+  EXPECT_LT((d.g - g_ref).norm(), 1e-10 * g_ref.norm());
+  EXPECT_EQ(d.Stau.tail(6), s.tau_extra);
+  // A sample without the arm's signals is refused, naming the count.
+  footfall::fmu::SensorSample legs_only = s;
+  legs_only.q_extra.resize(0);
+  legs_only.qd_extra.resize(0);
+  legs_only.tau_extra.resize(0);
+  try {
+    (void)est.update(0.001, legs_only);
+    ADD_FAILURE() << "a sample without the arm's signals was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("6 extra joints"), std::string::npos) << e.what();
   }
 }
 

@@ -3,7 +3,8 @@
 // interface (SensorEstimator) and the tests can compare the two bit for bit.
 //
 // One tick: SensorSample -> [trunk-state filter: p_WB, v_WB from the IMU and the leg
-// kinematics, optional] -> q (19), u (18), tau (12) (assemble_state) -> DynamicsTerms
+// kinematics, optional] -> q (19 + n), u (18 + n), tau (12 + n) for n extra joints (an arm;
+// n = 0 in the FMU) (assemble_state) -> DynamicsTerms
 // (model::RigidBodyTerms, Eigen only) -> estimator::Estimator::update(t) -> EstimatorOutput
 // [-> the filter's leg trust for the next tick]. The trunk state the contact estimator used
 // (the inputs' p_WB, v_WB, or the filter's estimate) is trunk_state().
@@ -37,12 +38,17 @@ struct SensorSample {
   JointVector q_joint = JointVector::Zero();       // [rad], leg-major (legs.hpp)
   JointVector qd_joint = JointVector::Zero();      // [rad/s]
   JointVector tau_joint = JointVector::Zero();     // torque over (t_{k-1}, t_k] [N m]
+  // Extra joints (an arm on the trunk: RobotDescription::extra_joints, in that order, after the
+  // legs' 12 in q and u): angle [rad], rate [rad/s], torque over (t_{k-1}, t_k] [N m]. Empty
+  // for a robot without; an in-process estimator whose robot has n of them needs n each.
+  Eigen::VectorXd q_extra, qd_extra, tau_extra;
   std::array<bool, estimator::kNumLegs> s_phi{};    // scheduled contact
   std::array<double, estimator::kNumLegs> phi{};    // subphase in [0, 1]
 };
 
-// q = [quat (normalized, w x y z), p_WB, q_joint], u = [R_WB w_B, v_WB, qd_joint],
-// tau = tau_joint. q, u, tau must be sized 19, 18, 12 (no allocation).
+// q = [quat (normalized, w x y z), p_WB, q_joint, q_extra], u = [R_WB w_B, v_WB, qd_joint,
+// qd_extra], tau = [tau_joint, tau_extra]. q, u, tau must be sized 19 + n, 18 + n, 12 + n for
+// n = q_extra.size() (no allocation; std::invalid_argument otherwise).
 // Returns false (and leaves q, u, tau unspecified) if the quaternion norm is not in
 // [0.5, 2] or not finite: such an attitude is not a measurement.
 bool assemble_state(const SensorSample& s, Eigen::VectorXd& q, Eigen::VectorXd& u,
@@ -90,7 +96,11 @@ class SensorEstimator {
   virtual EstimatorOutputsAvailable outputs_available() const { return {}; }
 };
 
-// In-process: RigidBodyTerms + Estimator. Value type (a copy is a full snapshot).
+// In-process: RigidBodyTerms + Estimator. Value type (a copy is a full snapshot). The robot may
+// have extra joints (an arm): the dynamics terms then cover them (nu = 18 + n, legs first, as
+// the plant's), params.nu must be 18 + n, and every sample must carry their n signals; the
+// trunk-state filter, which needs only the legs' kinematics, sees them locked at their default
+// pose (model::lock_extra_joints).
 class InProcessEstimator final : public SensorEstimator {
  public:
   // rotors: how RigidBodyTerms treats the URDF's rotors (armature: the reflected-inertia
@@ -130,10 +140,11 @@ class InProcessEstimator final : public SensorEstimator {
   const estimator::DynamicsTerms& dynamics() const { return dyn_; }
 
  private:
-  model::RobotDescription robot_;  // for the filter
+  model::RobotDescription robot_;  // for the filter (extra joints locked)
   double gravity_;
   model::RigidBodyTerms terms_;
   estimator::Estimator estimator_;
+  int n_extra_ = 0;
   estimator::DynamicsTerms dyn_;
   Eigen::VectorXd q_, u_, tau_;
   std::unique_ptr<TrunkStateFilter> filter_;

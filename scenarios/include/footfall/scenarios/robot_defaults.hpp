@@ -70,10 +70,10 @@
 //  derivation) and shown in the run's JSON ("robot").
 //
 // Extra joints (RobotDescription::extra_joints: revolute joints outside the legs, e.g. an arm
-// on the trunk). The controller and the estimator see the robot with them locked at their
-// nominal pose q_nom (model::lock_extra_joints: the arm a rigid part of the trunk; the
-// derivation above uses that robot at the default pose); the plant simulates them, held by a
-// joint PD with gravity feed-forward (control/joint_hold.hpp). Per extra joint j, with the
+// on the trunk). The derivation above sees the robot with them locked at their nominal pose
+// q_nom (model::lock_extra_joints: the arm a rigid part of the trunk, at the default pose); the
+// estimator's model includes them (simulation.hpp, estimator_description); the plant simulates
+// them, held by a joint PD with gravity feed-forward (control/joint_hold.hpp). Per extra joint j, with the
 // trunk level, the legs at their nominal stance and the chain at q_nom (trunk frame), S_j the
 // bodies beyond j (its subtree), a_j, o_j its axis and origin, h the sample period:
 //   I_j    = 1 / (M_x^-1)_jj, M_x the extra joints' block of the mass matrix (rotors exact):

@@ -290,17 +290,13 @@ inline constexpr long long kMaxTraceBytes = 4LL << 30;  // 4 GiB
 // bound) when not finite or above kMaxRunSamples.
 long long run_sample_count(double duration, double dt);
 
-// Runs the master loop. `stop` (may be null): checked before every sample; when it reads
-// non-zero the run stops there (outcome kInterrupted; the value is reported as the signal
-// number, e.g. 2 for SIGINT). Async-signal-safe to raise: a lock-free atomic store.
-// `samples_done` (may be null): set to the number of samples simulated so far, for a progress
-// display polling it from another thread (it changes nothing else).
-// Throws std::invalid_argument on a bad config; runtime faults end the run instead (above).
+// The estimator's robot: the plant's with cfg.mismatch and the rotor model applied, extra joints
+// (an arm) included (their encoders and hold torques are in every SensorSample).
 model::RobotDescription estimator_description(const SimulationConfig& cfg,
                                               const model::RobotDescription& robot);
-// The controller's robot: the plant's with its extra joints (an arm) locked at their nominal
-// pose (cfg.extra_joints; model::lock_extra_joints). The estimator's description is this with
-// cfg.mismatch and the rotor model applied. The error of locking: README, "Your robot".
+// The controller's robot: the plant's with its extra joints locked at their nominal pose
+// (cfg.extra_joints; model::lock_extra_joints), for the derived balance parameters and the
+// trunk-state filter's leg kinematics.
 model::RobotDescription controller_description(const SimulationConfig& cfg,
                                                const model::RobotDescription& robot);
 // The estimator's model and the in-process estimator exactly as run_simulation builds them
@@ -309,6 +305,12 @@ model::RobotDescription controller_description(const SimulationConfig& cfg,
 fmu::InProcessEstimator loop_estimator(const SimulationConfig& cfg,
                                        const model::RobotDescription& robot);
 
+// Runs the master loop. `stop` (may be null): checked before every sample; when it reads
+// non-zero the run stops there (outcome kInterrupted; the value is reported as the signal
+// number, e.g. 2 for SIGINT). Async-signal-safe to raise: a lock-free atomic store.
+// `samples_done` (may be null): set to the number of samples simulated so far, for a progress
+// display polling it from another thread (it changes nothing else).
+// Throws std::invalid_argument on a bad config; runtime faults end the run instead (above).
 SimulationResult run_simulation(const SimulationConfig& config,
                                 const std::atomic<int>* stop = nullptr,
                                 std::atomic<long long>* samples_done = nullptr);
