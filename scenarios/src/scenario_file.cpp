@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -862,68 +863,67 @@ std::vector<fmu::SlotParameter> read_fmu_parameters(const Ctx& ctx, const YAML::
   return out;
 }
 
-// estimator: {external_fmu: PATH, parameters: {...}}: any contact-estimator FMU in the
-// estimator slot (EstimatorBackend::kExternalFmu); footfall's estimator keys do not apply.
-void read_external_estimator(const Ctx& ctx, Map& m, SimulationConfig& cfg, bool event_mode) {
+// A slot's section {external_fmu: PATH, parameters: {...}} (the key spec.name: estimator,
+// controller): footfall's own keys of the section refused, PATH taken relative to the scenario
+// file's directory, the FMU's modelDescription read and connected to the slot (then `check`,
+// which throws FmuError for what this run needs beyond the slot), its parameters read.
+struct ExternalFmu {
+  std::string path;
+  std::vector<fmu::SlotParameter> parameters;
+};
+ExternalFmu read_external_fmu(const Ctx& ctx, Map& m, const fmu::SlotSpec& spec,
+                              const std::function<void(const fmu::SlotConnection&)>& check) {
+  const std::string section(spec.name);
   for (const Map::Entry& e : m.entries())
     if (e.key != "external_fmu" && e.key != "parameters")
       fail_at(ctx, e.key_node.Mark(), m.join(e.key),
-              "not used with external_fmu (footfall's estimator settings do not apply to "
-              "another FMU; set the FMU's own parameters under estimator.parameters)");
-  std::string path;
-  string(m, "external_fmu", path);
-  std::filesystem::path p(path);
+              "not used with external_fmu (footfall's " + section +
+                  " settings do not apply to another FMU; set the FMU's own parameters under " +
+                  section + ".parameters)");
+  ExternalFmu out;
+  string(m, "external_fmu", out.path);
+  std::filesystem::path p(out.path);
   if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
-  path = p.lexically_normal().string();
+  out.path = p.lexically_normal().string();
   const YAML::Mark mark = m.key_mark("external_fmu");
+  const std::string key = section + ".external_fmu";
   fmu::ModelDescription md;
-  if (const std::string why = read_fmu_description(path, md); !why.empty())
-    fail_at(ctx, mark, "estimator.external_fmu", path + ": " + why);
+  if (const std::string why = read_fmu_description(out.path, md); !why.empty())
+    fail_at(ctx, mark, key, out.path + ": " + why);
   try {
-    const fmu::SlotConnection c = fmu::connect_slot(md);
-    if (event_mode && !c.outputs[static_cast<int>(fmu::SlotOutput::kMode)].present)
-      throw fmu::FmuError(
-          "the FMU has no output 'mode' (Int32[4], the per-leg FSM mode) that "
-          "the event-based controller acts on: run it in timed mode");
+    check(fmu::connect_slot(md, spec, {}));
   } catch (const fmu::FmuError& err) {
-    fail_at(ctx, mark, "estimator.external_fmu", path + ": " + err.what());
+    fail_at(ctx, mark, key, out.path + ": " + err.what());
   }
-  cfg.estimator_backend = EstimatorBackend::kExternalFmu;
-  cfg.fmu_path = path;
-  cfg.fmu_parameters.clear();
   if (const YAML::Node* n = m.get("parameters"))
-    cfg.fmu_parameters = read_fmu_parameters(ctx, *n, md, fmu::estimator_slot());
+    out.parameters = read_fmu_parameters(ctx, *n, md, spec);
   m.done();
+  return out;
+}
+
+// estimator: {external_fmu: PATH, parameters: {...}}: any contact-estimator FMU in the
+// estimator slot (EstimatorBackend::kExternalFmu); footfall's estimator keys do not apply.
+void read_external_estimator(const Ctx& ctx, Map& m, SimulationConfig& cfg, bool event_mode) {
+  ExternalFmu ext =
+      read_external_fmu(ctx, m, fmu::estimator_slot(), [&](const fmu::SlotConnection& c) {
+        if (event_mode && !c.outputs[static_cast<int>(fmu::SlotOutput::kMode)].present)
+          throw fmu::FmuError(
+              "the FMU has no output 'mode' (Int32[4], the per-leg FSM mode) that "
+              "the event-based controller acts on: run it in timed mode");
+      });
+  cfg.estimator_backend = EstimatorBackend::kExternalFmu;
+  cfg.fmu_path = std::move(ext.path);
+  cfg.fmu_parameters = std::move(ext.parameters);
 }
 
 // controller: {external_fmu: PATH, parameters: {...}}: any controller FMU in the controller
 // slot (ControllerBackend::kExternalFmu); footfall's controller keys do not apply.
 void read_external_controller(const Ctx& ctx, Map& m, SimulationConfig& cfg) {
-  for (const Map::Entry& e : m.entries())
-    if (e.key != "external_fmu" && e.key != "parameters")
-      fail_at(ctx, e.key_node.Mark(), m.join(e.key),
-              "not used with external_fmu (footfall's controller settings do not apply to "
-              "another FMU; set the FMU's own parameters under controller.parameters)");
-  std::string path;
-  string(m, "external_fmu", path);
-  std::filesystem::path p(path);
-  if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
-  path = p.lexically_normal().string();
-  const YAML::Mark mark = m.key_mark("external_fmu");
-  fmu::ModelDescription md;
-  if (const std::string why = read_fmu_description(path, md); !why.empty())
-    fail_at(ctx, mark, "controller.external_fmu", path + ": " + why);
-  try {
-    fmu::connect_slot(md, fmu::controller_slot(), {});
-  } catch (const fmu::FmuError& err) {
-    fail_at(ctx, mark, "controller.external_fmu", path + ": " + err.what());
-  }
+  ExternalFmu ext =
+      read_external_fmu(ctx, m, fmu::controller_slot(), [](const fmu::SlotConnection&) {});
   cfg.controller_backend = ControllerBackend::kExternalFmu;
-  cfg.controller_fmu_path = path;
-  cfg.controller_fmu_parameters.clear();
-  if (const YAML::Node* n = m.get("parameters"))
-    cfg.controller_fmu_parameters = read_fmu_parameters(ctx, *n, md, fmu::controller_slot());
-  m.done();
+  cfg.controller_fmu_path = std::move(ext.path);
+  cfg.controller_fmu_parameters = std::move(ext.parameters);
 }
 
 void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt,

@@ -10,6 +10,7 @@
 #include <limits>
 #include <string>
 
+#include "fmu_test_util.hpp"
 #include "footfall/fmu/slot_controller.hpp"
 
 namespace footfall::fmu {
@@ -21,13 +22,7 @@ const char* joint_pd_path(int version) {
   return version == 2 ? FOOTFALL_JOINT_PD_FMU2 : FOOTFALL_JOINT_PD_FMU3;
 }
 
-ModelDescription fmi3(const std::string& variables) {
-  return parse_model_description(
-      "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" instantiationToken=\"t\">"
-      "<CoSimulation modelIdentifier=\"m\"/><ModelVariables>"
-      "<Float64 name=\"time\" valueReference=\"0\" causality=\"independent\"/>" +
-      variables + "</ModelVariables></fmiModelDescription>");
-}
+using test::fmi3_description;
 
 std::string float64(const std::string& name, int vr, const std::string& causality, int n) {
   return "<Float64 name=\"" + name + "\" valueReference=\"" + std::to_string(vr) +
@@ -127,31 +122,31 @@ TEST(SlotController, SampleTimesMustFollowTheStep) {
 
 TEST(ControllerSlotConnection, RefusalsNameThePort) {
   const std::string q = float64("q_joint", 1, "input", 12);
-  const std::string none = refusal(fmi3(q));
+  const std::string none = refusal(fmi3_description(q));
   EXPECT_NE(none.find("the FMU has no output 'tau_joint', which the controller slot requires: "
                       "tau_joint (Float64[12])"),
             std::string::npos)
       << none;
-  const std::string size = refusal(fmi3(q + float64("tau_joint", 2, "output", 4)));
+  const std::string size = refusal(fmi3_description(q + float64("tau_joint", 2, "output", 4)));
   EXPECT_NE(size.find("FMU output 'tau_joint' has 4 element(s), the slot reads tau_joint "
                       "(Float64[12])"),
             std::string::npos)
       << size;
-  const std::string in_size =
-      refusal(fmi3(float64("q_joint", 1, "input", 3) + float64("tau_joint", 2, "output", 12)));
+  const std::string in_size = refusal(
+      fmi3_description(float64("q_joint", 1, "input", 3) + float64("tau_joint", 2, "output", 12)));
   EXPECT_NE(in_size.find("FMU input 'q_joint' has 3 element(s), the slot offers q_joint "
                          "(Float64[12])"),
             std::string::npos)
       << in_size;
   // f_B is an estimator-slot input, not a controller-slot one.
-  const std::string unknown =
-      refusal(fmi3(float64("f_B", 1, "input", 3) + float64("tau_joint", 2, "output", 12)));
+  const std::string unknown = refusal(
+      fmi3_description(float64("f_B", 1, "input", 3) + float64("tau_joint", 2, "output", 12)));
   EXPECT_NE(unknown.find("FMU input 'f_B' is not a signal the controller slot offers"),
             std::string::npos)
       << unknown;
-  const std::string type =
-      refusal(fmi3("<Int32 name=\"tau_joint\" valueReference=\"2\" causality=\"output\"><Dimension "
-                   "start=\"12\"/></Int32>"));
+  const std::string type = refusal(fmi3_description(
+      "<Int32 name=\"tau_joint\" valueReference=\"2\" causality=\"output\"><Dimension "
+      "start=\"12\"/></Int32>"));
   EXPECT_NE(type.find("FMU output 'tau_joint' is Int32, the slot reads tau_joint (Float64[12])"),
             std::string::npos)
       << type;

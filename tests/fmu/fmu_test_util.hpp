@@ -19,6 +19,15 @@
 
 namespace footfall::fmu::test {
 
+// A minimal FMI 3 co-simulation modelDescription: time (vr 0) and the given variables.
+inline ModelDescription fmi3_description(const std::string& variables) {
+  return parse_model_description(
+      "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" instantiationToken=\"t\">"
+      "<CoSimulation modelIdentifier=\"m\"/><ModelVariables>"
+      "<Float64 name=\"time\" valueReference=\"0\" causality=\"independent\"/>" +
+      variables + "</ModelVariables></fmiModelDescription>");
+}
+
 inline const char* fmu_path(int version) {
   return version == 2 ? FOOTFALL_FMU2_PATH : FOOTFALL_FMU3_PATH;
 }

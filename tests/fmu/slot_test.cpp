@@ -23,14 +23,7 @@ const char* passthrough_path(int version) {
   return version == 2 ? FOOTFALL_PASSTHROUGH_FMU2 : FOOTFALL_PASSTHROUGH_FMU3;
 }
 
-// A minimal FMI 3 modelDescription with the given variables.
-ModelDescription fmi3(const std::string& variables) {
-  return parse_model_description(
-      "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" instantiationToken=\"t\">"
-      "<CoSimulation modelIdentifier=\"m\"/><ModelVariables>"
-      "<Float64 name=\"time\" valueReference=\"0\" causality=\"independent\"/>" +
-      variables + "</ModelVariables></fmiModelDescription>");
-}
+using test::fmi3_description;
 
 const std::string kSHat3 =
     "<Boolean name=\"s_hat\" valueReference=\"2\" causality=\"output\" "
@@ -121,19 +114,19 @@ TEST(SlotConnection, PassthroughFmusTakeOnlyTheSchedule) {
 }
 
 TEST(SlotConnection, MissingRequiredOutputIsNamed) {
-  const std::string why = refusal(fmi3(kSPhi3));
+  const std::string why = refusal(fmi3_description(kSPhi3));
   EXPECT_NE(why.find("no output 's_hat'"), std::string::npos) << why;
   EXPECT_NE(why.find("requires"), std::string::npos) << why;
   // An s_hat that is not an output does not count.
-  const std::string local = refusal(fmi3(
+  const std::string local = refusal(fmi3_description(
       "<Boolean name=\"s_hat\" valueReference=\"2\" causality=\"local\"><Dimension start=\"4\"/>"
       "</Boolean>"));
   EXPECT_NE(local.find("no output 's_hat'"), std::string::npos) << local;
 }
 
 TEST(SlotConnection, UnknownInputIsNamed) {
-  const std::string why = refusal(
-      fmi3(kSHat3 + "<Float64 name=\"lidar_range\" valueReference=\"5\" causality=\"input\"/>"));
+  const std::string why = refusal(fmi3_description(
+      kSHat3 + "<Float64 name=\"lidar_range\" valueReference=\"5\" causality=\"input\"/>"));
   EXPECT_NE(why.find("FMU input 'lidar_range' is not a signal the estimator slot offers"),
             std::string::npos)
       << why;
@@ -141,32 +134,35 @@ TEST(SlotConnection, UnknownInputIsNamed) {
 }
 
 TEST(SlotConnection, WrongTypesAndSizesAreNamed) {
-  const std::string type =
-      refusal(fmi3(kSHat3 + "<Float64 name=\"s_phi\" valueReference=\"1\" causality=\"input\">"
-                            "<Dimension start=\"4\"/></Float64>"));
+  const std::string type = refusal(
+      fmi3_description(kSHat3 + "<Float64 name=\"s_phi\" valueReference=\"1\" causality=\"input\">"
+                                "<Dimension start=\"4\"/></Float64>"));
   EXPECT_NE(type.find("FMU input 's_phi' is Float64, the slot offers s_phi (Boolean[4])"),
             std::string::npos)
       << type;
   const std::string size =
-      refusal(fmi3(kSHat3 + "<Float64 name=\"q_joint\" valueReference=\"1\" causality=\"input\">"
-                            "<Dimension start=\"3\"/></Float64>"));
+      refusal(fmi3_description(kSHat3 +
+                               "<Float64 name=\"q_joint\" valueReference=\"1\" causality=\"input\">"
+                               "<Dimension start=\"3\"/></Float64>"));
   EXPECT_NE(size.find("FMU input 'q_joint' has 3 element(s)"), std::string::npos) << size;
-  const std::string element =
-      refusal(fmi3(kSHat3 + "<Float64 name=\"phi[4]\" valueReference=\"1\" causality=\"input\"/>"));
+  const std::string element = refusal(fmi3_description(
+      kSHat3 + "<Float64 name=\"phi[4]\" valueReference=\"1\" causality=\"input\"/>"));
   EXPECT_NE(element.find("FMU input 'phi[4]': no such element"), std::string::npos) << element;
   const std::string out_type =
-      refusal(fmi3("<Float64 name=\"s_hat\" valueReference=\"2\" causality=\"output\">"
-                   "<Dimension start=\"4\"/></Float64>"));
+      refusal(fmi3_description("<Float64 name=\"s_hat\" valueReference=\"2\" causality=\"output\">"
+                               "<Dimension start=\"4\"/></Float64>"));
   EXPECT_NE(out_type.find("FMU output 's_hat' is Float64"), std::string::npos) << out_type;
   const std::string optional_size =
-      refusal(fmi3(kSHat3 + "<Float64 name=\"p_contact\" valueReference=\"3\" causality=\"output\">"
-                            "<Dimension start=\"2\"/></Float64>"));
+      refusal(fmi3_description(
+          kSHat3 + "<Float64 name=\"p_contact\" valueReference=\"3\" causality=\"output\">"
+                   "<Dimension start=\"2\"/></Float64>"));
   EXPECT_NE(optional_size.find("FMU output 'p_contact' has 2 element(s)"), std::string::npos)
       << optional_size;
   // Int32 is accepted for s_hat (nonzero = contact), not for the probabilities.
-  EXPECT_EQ(refusal(fmi3("<Int32 name=\"s_hat\" valueReference=\"2\" causality=\"output\">"
-                         "<Dimension start=\"4\"/></Int32>")),
-            "");
+  EXPECT_EQ(
+      refusal(fmi3_description("<Int32 name=\"s_hat\" valueReference=\"2\" causality=\"output\">"
+                               "<Dimension start=\"4\"/></Int32>")),
+      "");
 }
 
 TEST(SlotConnection, Fmi2PortsNeedEveryElement) {

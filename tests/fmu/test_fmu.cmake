@@ -1,8 +1,11 @@
 # The test FMUs' build rule (passthrough/, joint_pd/).
 # footfall_test_fmu(STEM ID VERSION [DEFINE]): in the calling directory, builds
-# STEM_fmi<VERSION>.cpp as ID (with the compile definition DEFINE if given) and assembles
+# STEM_fmi<VERSION>.cpp (the model) with the test FMUs' skeleton
+# test_fmu_skeleton/fmi<VERSION>_skeleton.cpp (the standard's C API) as ID (with the compile
+# definition DEFINE if given) and assembles
 # ${CMAKE_BINARY_DIR}/tests/ID.fmu with modelDescription_fmi<VERSION>.xml, its
 # modelIdentifier set to ID; appends the .fmu to FOOTFALL_TEST_FMUS there.
+set(FOOTFALL_TEST_FMU_SKELETON_DIR ${CMAKE_CURRENT_LIST_DIR}/test_fmu_skeleton)
 function(footfall_test_fmu stem id v)
   if(v EQUAL 2)
     set(platform linux64)
@@ -11,11 +14,13 @@ function(footfall_test_fmu stem id v)
   endif()
   set(stage ${CMAKE_CURRENT_BINARY_DIR}/${id})
   set(fmu_file ${CMAKE_BINARY_DIR}/tests/${id}.fmu)
-  add_library(${id} SHARED ${stem}_fmi${v}.cpp)
+  add_library(${id} SHARED ${stem}_fmi${v}.cpp
+              ${FOOTFALL_TEST_FMU_SKELETON_DIR}/fmi${v}_skeleton.cpp)
   if(ARGC GREATER 3)
     target_compile_definitions(${id} PRIVATE ${ARGV3})
   endif()
-  target_include_directories(${id} PRIVATE ${FOOTFALL_SOURCE_DIR}/fmu/include)
+  target_include_directories(${id} PRIVATE ${FOOTFALL_SOURCE_DIR}/fmu/include
+                             ${FOOTFALL_TEST_FMU_SKELETON_DIR})
   target_link_libraries(${id} PRIVATE footfall_options)
   set_target_properties(${id} PROPERTIES PREFIX "" OUTPUT_NAME ${id}
     LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/${platform}

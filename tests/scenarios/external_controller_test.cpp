@@ -12,7 +12,6 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,38 +31,8 @@ const char* const kRoles[] = {"abad", "hip", "knee"};
 constexpr double kKp = 300.0, kKd = 8.0;  // the FMU's start values (joint_pd_model.hpp)
 constexpr double kQNom[3] = {0.0, -0.8, 1.6};
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  int col(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    ADD_FAILURE() << "no column " << name;
-    return 0;
-  }
-};
-
-Csv parse_csv(const std::string& text) {
-  Csv csv;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (csv.header.empty()) {
-      csv.header = cells;
-      continue;
-    }
-    std::vector<double> row;
-    row.reserve(cells.size());
-    for (const std::string& c : cells) row.push_back(std::strtod(c.c_str(), nullptr));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
+using footfall::scenarios::test::Csv;
+using footfall::scenarios::test::parse_csv;
 
 fsc::SimulationConfig pd_config(int fmi_version) {
   fsc::SimulationConfig cfg;

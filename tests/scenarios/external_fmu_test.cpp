@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,38 +28,8 @@ namespace {
 
 const char* const kLegs[] = {"FR", "FL", "RR", "RL"};
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  int col(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    ADD_FAILURE() << "no column " << name;
-    return 0;
-  }
-};
-
-Csv parse_csv(const std::string& text) {
-  Csv csv;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (csv.header.empty()) {
-      csv.header = cells;
-      continue;
-    }
-    std::vector<double> row;
-    row.reserve(cells.size());
-    for (const std::string& c : cells) row.push_back(std::strtod(c.c_str(), nullptr));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
+using footfall::scenarios::test::Csv;
+using footfall::scenarios::test::parse_csv;
 
 fsc::SimulationConfig loop_config(const std::string& name) {
   fsc::SimulationConfig cfg;

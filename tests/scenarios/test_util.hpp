@@ -8,7 +8,10 @@
 #include <unistd.h>
 #include <fcntl.h>
 
+#include <gtest/gtest.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -48,6 +51,41 @@ inline std::string trace_text(const SimulationResult& r, const std::string& tag)
   std::string text = slurp(dir / "trace.csv");
   fsys::remove_all(dir);
   return text;
+}
+
+// A CSV trace parsed: its header's column names and its rows as numbers ('#' lines skipped).
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  // The index of the column `name` (a test failure and 0 when there is none).
+  int col(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+inline Csv parse_csv(const std::string& text) {
+  Csv csv;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (csv.header.empty()) {
+      csv.header = cells;
+      continue;
+    }
+    std::vector<double> row;
+    row.reserve(cells.size());
+    for (const std::string& c : cells) row.push_back(std::strtod(c.c_str(), nullptr));
+    csv.rows.push_back(row);
+  }
+  return csv;
 }
 
 #ifdef FOOTFALL_CLI

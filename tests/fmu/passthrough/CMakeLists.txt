@@ -13,7 +13,7 @@ set(FOOTFALL_TEST_FMUS "")
 
 footfall_test_fmu(passthrough passthrough_contact_fmi3 3)
 footfall_test_fmu(passthrough passthrough_contact_fmi2 2)
-footfall_test_fmu(passthrough passthrough_contact_fmi3_nostate 3 FOOTFALL_PASSTHROUGH_WITHOUT_STATE_FUNCTIONS)
+footfall_test_fmu(passthrough passthrough_contact_fmi3_nostate 3 FOOTFALL_TEST_FMU_WITHOUT_STATE_FUNCTIONS)
 set(FOOTFALL_PASSTHROUGH_FMU3_PATH ${CMAKE_BINARY_DIR}/tests/passthrough_contact_fmi3.fmu
     CACHE INTERNAL "test FMU")
 set(FOOTFALL_PASSTHROUGH_FMU2_PATH ${CMAKE_BINARY_DIR}/tests/passthrough_contact_fmi2.fmu
