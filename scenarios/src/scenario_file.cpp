@@ -874,12 +874,13 @@ struct ExternalFmu {
 ExternalFmu read_external_fmu(const Ctx& ctx, Map& m, const fmu::SlotSpec& spec,
                               const std::function<void(const fmu::SlotConnection&)>& check) {
   const std::string section(spec.name);
+  std::string not_used = "not used with external_fmu (footfall's " + section;
+  not_used += " settings do not apply to another FMU; set the FMU's own parameters under ";
+  not_used += section;
+  not_used += ".parameters)";
   for (const Map::Entry& e : m.entries())
     if (e.key != "external_fmu" && e.key != "parameters")
-      fail_at(ctx, e.key_node.Mark(), m.join(e.key),
-              "not used with external_fmu (footfall's " + section +
-                  " settings do not apply to another FMU; set the FMU's own parameters under " +
-                  section + ".parameters)");
+      fail_at(ctx, e.key_node.Mark(), m.join(e.key), not_used);
   ExternalFmu out;
   string(m, "external_fmu", out.path);
   std::filesystem::path p(out.path);

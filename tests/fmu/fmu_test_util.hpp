@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -73,7 +75,9 @@ inline model::RobotDescription cheetah() {
 }
 
 // Bitwise comparison of every field the FMU exports.
-inline bool bits_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool bits_equal(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 inline void expect_identical(const estimator::EstimatorOutput& a,
                              const estimator::EstimatorOutput& b, int k, const char* what) {

@@ -29,7 +29,7 @@ namespace fsys = std::filesystem;
 
 // A new, empty directory of this process under the system's temporary directory.
 inline fsys::path fresh_dir(const std::string& tag) {
-  const fsys::path p =
+  fsys::path p =
       fsys::temp_directory_path() / ("footfall_" + tag + "_" + std::to_string(::getpid()));
   fsys::remove_all(p);
   fsys::create_directories(p);
