@@ -31,20 +31,10 @@ std::string float64(const std::string& name, int vr, const std::string& causalit
 }
 
 std::string refusal(const ModelDescription& md) {
-  try {
-    connect_slot(md, controller_slot(), {});
-  } catch (const FmuError& e) {
-    return e.what();
-  }
-  return "";
+  return test::slot_refusal(md, controller_slot());
 }
 
-SlotParameter number(const std::string& name, double v) {
-  SlotParameter p;
-  p.name = name;
-  p.number = v;
-  return p;
-}
+using test::number;
 
 // A sample with distinct joint values (a few degrees around the stand pose, rates of a few
 // rad/s) at tick k.

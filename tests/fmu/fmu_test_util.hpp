@@ -17,6 +17,7 @@
 #include "footfall/fmu/fmu_estimator.hpp"
 #include "footfall/fmu/importer.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/fmu/slot.hpp"
 #include "footfall/model/robot_description.hpp"
 
 namespace footfall::fmu::test {
@@ -28,6 +29,25 @@ inline ModelDescription fmi3_description(const std::string& variables) {
       "<CoSimulation modelIdentifier=\"m\"/><ModelVariables>"
       "<Float64 name=\"time\" valueReference=\"0\" causality=\"independent\"/>" +
       variables + "</ModelVariables></fmiModelDescription>");
+}
+
+// The FmuError message of connect_slot(md, spec, parameters) (empty: connected).
+inline std::string slot_refusal(const ModelDescription& md, const SlotSpec& spec,
+                                const std::vector<SlotParameter>& parameters = {}) {
+  try {
+    connect_slot(md, spec, parameters);
+  } catch (const FmuError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A numeric slot parameter `name` = v.
+inline SlotParameter number(const std::string& name, double v) {
+  SlotParameter p;
+  p.name = name;
+  p.number = v;
+  return p;
 }
 
 inline const char* fmu_path(int version) {

@@ -34,20 +34,10 @@ const std::string kSPhi3 =
 
 // The FmuError message of connect_slot (empty: connected).
 std::string refusal(const ModelDescription& md, const std::vector<SlotParameter>& p = {}) {
-  try {
-    connect_slot(md, p);
-  } catch (const FmuError& e) {
-    return e.what();
-  }
-  return "";
+  return test::slot_refusal(md, estimator_slot(), p);
 }
 
-SlotParameter number(const std::string& name, double v) {
-  SlotParameter p;
-  p.name = name;
-  p.number = v;
-  return p;
-}
+using test::number;
 
 std::vector<std::string> zip_entries(const std::string& path) {
   int err = 0;
