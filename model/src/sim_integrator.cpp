@@ -396,11 +396,7 @@ IntegratorStats CvodeIntegrator::stats() const {
   long jac_rhs = 0;  // right-hand sides spent on difference-quotient Jacobians
   CVodeGetNumLinRhsEvals(cv_->mem, &jac_rhs);
   now.rhs_evals += jac_rhs;
-  s.steps += now.steps;
-  s.rhs_evals += now.rhs_evals;
-  s.error_test_fails += now.error_test_fails;
-  s.nonlinear_fails += now.nonlinear_fails;
-  s.jac_evals += now.jac_evals;
+  s += now;
   return s;
 }
 

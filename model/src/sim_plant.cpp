@@ -424,11 +424,7 @@ std::array<Eigen::Vector3d, kNumLegs> Plant::foot_positions() const {
 
 IntegratorStats Plant::stats() const {
   IntegratorStats s = impl_->integrator.stats();
-  s.steps += stats_base_.steps;
-  s.rhs_evals += stats_base_.rhs_evals;
-  s.jac_evals += stats_base_.jac_evals;
-  s.error_test_fails += stats_base_.error_test_fails;
-  s.nonlinear_fails += stats_base_.nonlinear_fails;
+  s += stats_base_;
   return s;
 }
 

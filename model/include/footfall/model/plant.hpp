@@ -185,6 +185,14 @@ struct IntegratorStats {
   // rhs_evals includes those spent on difference-quotient Jacobians (none with
   // IntegratorConfig::analytic_jacobian).
   long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_fails = 0, nonlinear_fails = 0;
+  IntegratorStats& operator+=(const IntegratorStats& o) {
+    steps += o.steps;
+    rhs_evals += o.rhs_evals;
+    jac_evals += o.jac_evals;
+    error_test_fails += o.error_test_fails;
+    nonlinear_fails += o.nonlinear_fails;
+    return *this;
+  }
 };
 
 class RobotModel {
