@@ -40,6 +40,8 @@ bool assemble_state(const SensorSample& s, Eigen::VectorXd& q, Eigen::VectorXd& 
 InProcessEstimator::InProcessEstimator(const model::RobotDescription& robot,
                                        const estimator::EstimatorParams& params, double gravity,
                                        model::RotorModel rotors)
+    // The filter uses only the legs' kinematics, which do not depend on the arm's pose: any
+    // locked pose gives the same filter (the default one here).
     : robot_(robot.extra_joints.empty()
                  ? robot
                  : model::lock_extra_joints(robot, model::default_extra_joint_pose(robot))),
@@ -129,6 +131,13 @@ void InProcessEstimator::deserialize_trunk_filter(std::span<const double> state)
 
 const estimator::EstimatorOutput& InProcessEstimator::update(double t_s,
                                                              const SensorSample& in) {
+  if (in.q_extra.size() != n_extra_ || in.qd_extra.size() != n_extra_ ||
+      in.tau_extra.size() != n_extra_)
+    throw std::invalid_argument("footfall::fmu::InProcessEstimator: the robot has " +
+                                std::to_string(n_extra_) + " extra joints, the sample carries " +
+                                std::to_string(in.q_extra.size()) + " angles, " +
+                                std::to_string(in.qd_extra.size()) + " rates, " +
+                                std::to_string(in.tau_extra.size()) + " torques");
   updated_ = true;
   const SensorSample* ps = &in;
   if (filter_) {
@@ -137,10 +146,6 @@ const estimator::EstimatorOutput& InProcessEstimator::update(double t_s,
     ps = &filtered_;
   }
   const SensorSample& sample = *ps;
-  if (sample.q_extra.size() != n_extra_)
-    throw std::invalid_argument("footfall::fmu::InProcessEstimator: the robot has " +
-                                std::to_string(n_extra_) + " extra joints, the sample " +
-                                std::to_string(sample.q_extra.size()));
   trunk_.p_WB = sample.p_WB;
   trunk_.v_WB = sample.v_WB;
   if (!assemble_state(sample, q_, u_, tau_)) {

@@ -329,7 +329,7 @@ void Plant::advance_to(double t_next) {
 }
 
 std::size_t PlantSnapshot::samples() const {
-  return model_ ? history_.size() / static_cast<std::size_t>(model_->num_joints() + 2) : 0;
+  return model_ ? history_.size() / static_cast<std::size_t>(num_joints_ + 2) : 0;
 }
 
 void Plant::enable_snapshots() {
@@ -345,6 +345,7 @@ PlantSnapshot Plant::save() const {
                            std::to_string(time()) + " s)");
   PlantSnapshot s;
   s.model_ = &model_;
+  s.num_joints_ = model_.num_joints();
   s.config_ = config_;
   s.q0_ = q0_;
   s.u0_ = u0_;
@@ -358,6 +359,8 @@ PlantSnapshot Plant::save() const {
 }
 
 void Plant::restore(const PlantSnapshot& snapshot) {
+  if (snapshot.model_ == nullptr)
+    throw std::invalid_argument("plant: restore() of an empty snapshot (not from save())");
   if (snapshot.model_ != &model_)
     throw std::invalid_argument(
         "plant: restore() needs a snapshot of this plant's model (a snapshot is tied to the "
@@ -374,13 +377,16 @@ void Plant::restore(const PlantSnapshot& snapshot) {
     impl->integrator.set_joint_torques(snapshot.tau_);
     impl->torques_set = true;
   }
+  // Copies first, then no-throw moves: a failure up to here leaves the plant unchanged.
+  Eigen::VectorXd tau = snapshot.tau_, q0 = snapshot.q0_, u0 = snapshot.u0_;
+  std::vector<double> history = snapshot.history_;
   impl_ = std::move(impl);
-  tau_ = snapshot.tau_;
+  tau_ = std::move(tau);
   config_ = snapshot.config_;
-  q0_ = snapshot.q0_;
-  u0_ = snapshot.u0_;
+  q0_ = std::move(q0);
+  u0_ = std::move(u0);
   t0_ = snapshot.t0_;
-  history_ = snapshot.history_;
+  history_ = std::move(history);
   start_stats_ = snapshot.start_stats_;
   stats_base_ = snapshot.start_stats_;  // the fresh integrator counts from the start
   keep_history_ = true;

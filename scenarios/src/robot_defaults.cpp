@@ -302,6 +302,8 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   const estimator::ForceModelParams fref;
   cfg.estimator.contact.force.mu_fc_N = fref.mu_fc_N * d.scale_mass;
   cfg.estimator.contact.force.var_fc_N2 = fref.var_fc_N2 * d.scale_mass * d.scale_mass;
+  // The measured torque's noise, as the same fraction of the weight's torque (stand kp's law).
+  cfg.sensors.tau_noise_std = fm::SensorParams{}.tau_noise_std * d.scale_mass * d.scale_length;
 }
 
 namespace {
@@ -538,6 +540,7 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
          ", \"contact_stiffness_N_m\": " + json_number(cfg.contact.stiffness) +
          ", \"force_model_mu_fc_N\": " + json_number(cfg.estimator.contact.force.mu_fc_N) +
          ", \"force_model_var_fc_N2\": " + json_number(cfg.estimator.contact.force.var_fc_N2) +
+         ", \"torque_noise_N_m\": " + json_number(cfg.sensors.tau_noise_std) +
          ", \"atol_q\": " + json_number(cfg.integrator.atol_q) + ", \"atol_u\": " +
          json_number(cfg.integrator.atol_u) + "}}";
 }

@@ -51,6 +51,24 @@ void fill_slot_sample(const fm::MeasuredSample& m, const fe::EstimatorOutput& es
   s.body_height = command.body_height;
 }
 
+// An external controller's leg torques into tau's first 12 entries, finite ones clipped to the
+// URDF's effort limit of their role (abad, hip, knee), as footfall's controller clips its own;
+// non-finite ones pass (the plant refuses them). Returns how many were clipped.
+int clip_to_effort(const fc::JointVector& tau_legs, const Eigen::Vector3d& effort_limit,
+                   Eigen::VectorXd& tau) {
+  int clipped = 0;
+  for (int j = 0; j < fm::kNumJoints; ++j) {
+    const double limit = effort_limit[j % fm::kJointsPerLeg];
+    double v = tau_legs[j];
+    if (std::isfinite(v) && std::abs(v) > limit) {
+      v = std::copysign(limit, v);
+      ++clipped;
+    }
+    tau[j] = v;
+  }
+  return clipped;
+}
+
 std::string fmt_time(double t) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6g", t);
@@ -512,8 +530,13 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       break;
     }
     if (k == n) break;
-    const fc::JointVector& tau_legs = fmu_controller ? fmu_controller->tau() : out.tau;
-    for (int j = 0; j < fm::kNumJoints; ++j) tau[j] = tau_legs[j];
+    if (fmu_controller) {
+      const int clipped = clip_to_effort(fmu_controller->tau(), controller_params.effort_limit, tau);
+      if (t >= cfg.settle)
+        res.locomotion.max_clipped_joints = std::max(res.locomotion.max_clipped_joints, clipped);
+    } else {
+      for (int j = 0; j < fm::kNumJoints; ++j) tau[j] = out.tau[j];
+    }
     if (n_extra > 0) {  // the arm's hold, on its encoders (sampled above)
       extra_hold.torques(q_extra, qd_extra, qd_extra_valid, tau_extra);
       tau.tail(n_extra) = tau_extra;

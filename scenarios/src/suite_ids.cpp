@@ -85,6 +85,11 @@ std::string run_resume_key(const ScenarioFile& sf, fc::ControlMode mode) {
     if (fh.empty()) return "";
     text += "fmu " + fh + "\n";
   }
+  if (c.controller_backend == ControllerBackend::kExternalFmu) {
+    const std::string ch = file_hash(c.controller_fmu_path);
+    if (ch.empty()) return "";
+    text += "controller_fmu " + ch + "\n";
+  }
   return hex64(fnv1a(kFnvOffset, text.data(), text.size()));
 }
 

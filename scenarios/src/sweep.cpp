@@ -288,6 +288,8 @@ std::string run_id(const std::string& resolved, const ScenarioFile& sf) {
   std::string text = "footfall-sweep-run-v1\n" + resolved + "\nbinary " + build_id() + "\n";
   if (!sf.config.urdf.empty()) text += "urdf " + file_hash(sf.config.urdf) + "\n";
   if (!sf.config.fmu_path.empty()) text += "fmu " + file_hash(sf.config.fmu_path) + "\n";
+  if (!sf.config.controller_fmu_path.empty())
+    text += "controller_fmu " + file_hash(sf.config.controller_fmu_path) + "\n";
   return hex(fnv(text));
 }
 

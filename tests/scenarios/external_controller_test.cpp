@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -215,4 +217,35 @@ TEST(ExternalController, ScenarioKeyRefusalsNameTheProblem) {
   EXPECT_EQ(ok.config.controller_fmu_path, pd);
   ASSERT_EQ(ok.config.controller_fmu_parameters.size(), 1u);
   EXPECT_EQ(ok.config.controller_fmu_parameters[0].number, 5.0);
+}
+
+// Resuming (suite / sweep --resume) trusts a run whose key matches: the key must cover the
+// controller FMU's bytes, so a rebuilt FMU at the same path runs again.
+TEST(ExternalController, ResumeKeyCoversTheControllerFmusBytes) {
+  const std::filesystem::path dir = footfall::scenarios::test::fresh_dir("ext_ctrl_resume");
+  const std::filesystem::path fmu = dir / "pd.fmu";
+  std::filesystem::copy_file(FOOTFALL_JOINT_PD_FMU3, fmu);
+  std::ofstream(dir / "s.yaml") << "name: s\nduration: 2\nsettle: 1\ncontroller: {external_fmu: pd.fmu}\n";
+  const auto key = [&] {
+    return fsc::run_resume_key(fsc::load_scenario_file((dir / "s.yaml").string()),
+                               footfall::control::ControlMode::kTimed);
+  };
+  const std::string before = key();
+  ASSERT_FALSE(before.empty());
+  EXPECT_EQ(key(), before);
+  std::ofstream(fmu, std::ios::app) << "x";  // another build of the FMU at the same path
+  EXPECT_NE(key(), before);
+}
+
+// Finite FMU torques beyond the URDF's effort limits are clipped to them, as footfall's
+// controller clips its own, and counted (locomotion.max_clipped_joints).
+TEST(ExternalController, FmuTorquesAreClippedToTheEffortLimits) {
+  fsc::SimulationConfig cfg = pd_config(3);
+  cfg.duration = 0.02;
+  cfg.settle = 0.0;
+  // 1e4 N m/rad x 1 rad on every hip: 1e4 N m against Cheetah 3's 208.5 N m hip limit.
+  cfg.controller_fmu_parameters = {number("kp", 1e4), number("q_nom_hip", -1.8)};
+  const fsc::SimulationResult r = fsc::run_simulation(cfg);
+  EXPECT_TRUE(r.complete) << r.stop_reason;
+  EXPECT_GE(r.locomotion.max_clipped_joints, 4);
 }

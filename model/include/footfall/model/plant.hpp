@@ -271,10 +271,12 @@ class RobotModel {
 // (q, u, accelerations, contacts, stats) equals the one that plant produced or would produce.
 // Queries between samples (udot(), contacts(), true_sample(), ...) do not enter the history
 // and do not change it (tests/model/plant_snapshot_test.cpp checks both rhs routes).
-// Cost: restore replays the simulated time since the start (the CPU time the run took to get
-// there); memory (num_joints + 2) doubles per sample, kept only after enable_snapshots().
-// With IntegratorConfig::restart_at_samples CVODE restarts at every sample whose torques were
-// set, so there the history starts anew: the snapshot is one sample and restore is O(1).
+// Cost: restore replays the simulated time since the start (the plant's share of the CPU time
+// the run took to get there); memory (num_joints + 2) doubles per sample, kept only after
+// enable_snapshots(). With IntegratorConfig::restart_at_samples CVODE restarts at every sample
+// whose torques were set, so there the history starts anew at the last such sample (one sample
+// long when torques are set at every sample, as in the loop: restore is then O(1)).
+// A snapshot refers to the RobotModel it was saved from and must not outlive it.
 class PlantSnapshot {
  public:
   double time() const { return t_; }
@@ -283,6 +285,7 @@ class PlantSnapshot {
  private:
   friend class Plant;
   const RobotModel* model_ = nullptr;
+  int num_joints_ = 0;  // the history's stride is num_joints_ + 2
   IntegratorConfig config_;
   Eigen::VectorXd q0_, u0_, tau_;  // start state; torques held at the save
   double t0_ = 0, t_ = 0;

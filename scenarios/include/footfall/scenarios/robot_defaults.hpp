@@ -65,6 +65,11 @@
 //    what keeps BDF from cutting its step at every torque jump, whatever the robot's size.
 //      contact estimator's force model mu_fc x m / m_ref, var_fc x (m / m_ref)^2 (Table I's
 //                  40 N, 25 N^2 as the same fraction of the weight).
+//      measured joint torque noise  x (m L) / (m L)_ref   (the same fraction of the weight's
+//                  torque about the hip, as for a motor's current sensing scaled with its
+//                  size: Cheetah 3's assumed 0.5 N m is 23 % of the ODRI-style 3 kg robot's
+//                  stand torques and made its event-mode trot fall, 7-9 false contacts;
+//                  at 0.1 N m or less it trots, 0 false, seeds 1-2; scaled: 0.016 N m).
 //    m_leg = the mass below the abad joint of a leg (abad body included).
 //  Every derived value is overridable in a scenario file (the key sets it after the
 //  derivation) and shown in the run's JSON ("robot").
