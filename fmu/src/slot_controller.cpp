@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace footfall::fmu {
@@ -72,6 +73,9 @@ bool SlotController::send_inputs(const ControllerSlotSample& s) {
   *d++ = s.v_lateral;
   *d++ = s.yaw_rate;
   *d++ = s.body_height;
+  // The puts above follow the port table's Float64 order (slot_controller.hpp): all of it.
+  if (d != slot_->f64_sample().data() + slot_->f64_sample().size())
+    throw std::logic_error("SlotController: the Float64 sample does not fill the port table");
   std::vector<char>& b = slot_->bool_sample();  // s_hat 0..3, s_phi 4..7
   for (std::size_t leg = 0; leg < 4; ++leg) {
     b[leg] = s.s_hat[leg] ? 1 : 0;

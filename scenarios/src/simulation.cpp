@@ -657,10 +657,10 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
   // An external controller FMU: what it got and gave, per joint (simulation.hpp).
   const bool fmu_columns = res.controller == ControllerBackend::kExternalFmu;
   if (fmu_columns) {
-    static const char* kRole[] = {"abad", "hip", "knee"};
     for (const char* c : {"_q[rad]", "_qd[rad/s]", "_tau[N m]"})
       for (int j = 0; j < fm::kNumJoints; ++j)
-        cols.push_back(std::string(kLeg[j / 3]) + "_" + kRole[j % 3] + c);
+        cols.push_back(std::string(kLeg[j / 3]) + "_" +
+                       std::string(fm::kJointRoles[static_cast<std::size_t>(j % 3)]) + c);
   }
   write_csv_header(file.stream(), cols);
   std::vector<double> row;

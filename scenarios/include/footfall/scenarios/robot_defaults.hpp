@@ -33,8 +33,8 @@
 //    rotors), J the foot point's Jacobian over the leg's joints (trunk frame = World, trunk
 //    level). lambda_min, lambda_max = its smallest and largest eigenvalue, averaged over
 //    the legs. A Cartesian foot PD f = -Kp e - Kd e_dot with Kp = kp I, Kd = kd I moves the
-//    foot as Lambda e_ddot + kd e_dot + kp e = 0 (linearized, trunk held): its modes along Lambda's eigenvectors have
-//    frequencies sqrt(kp / lambda_i) and damping rates kd / lambda_i. In joint space the
+//    foot as Lambda e_ddot + kd e_dot + kp e = 0 (linearized, trunk held): its modes along
+//    Lambda's eigenvectors have frequencies sqrt(kp / lambda_i) and damping rates kd / lambda_i. In joint space the
 //    damping is M_leg^-1 J^T Kd J, whose eigenvalues are those kd / lambda_i: the fastest,
 //    kd / lambda_min, is how fast a torque jump from a quantized, differenced encoder velocity
 //    (tau = -J^T Kd J dqd at each sample) moves the lightest direction, and what makes CVODE
@@ -78,8 +78,8 @@
 // on the trunk). The derivation above sees the robot with them locked at their nominal pose
 // q_nom (model::lock_extra_joints: the arm a rigid part of the trunk, at the default pose); the
 // estimator's model includes them (simulation.hpp, estimator_description); the plant simulates
-// them, held by a joint PD with gravity feed-forward (control/joint_hold.hpp). Per extra joint j, with the
-// trunk level, the legs at their nominal stance and the chain at q_nom (trunk frame), S_j the
+// them, held by a joint PD with gravity feed-forward (control/joint_hold.hpp). Per extra
+// joint j, with the trunk level, the legs at their nominal stance and the chain at q_nom (trunk frame), S_j the
 // bodies beyond j (its subtree), a_j, o_j its axis and origin, h the sample period:
 //   I_j    = 1 / (M_x^-1)_jj, M_x the extra joints' block of the mass matrix (rotors exact):
 //            the inertia joint j feels when the other extra joints move freely (smaller than
@@ -165,7 +165,8 @@ std::vector<double> extra_joint_nominal(const model::RobotDescription& robot,
 
 // Lambda (the formula above) of every leg at leg joints `joints` (leg-major), the trunk level and
 // held, rotors as armature, extra joints locked at their default pose [kg].
-std::array<Eigen::Matrix3d, 4> foot_inertias(const model::RobotDescription& robot, const control::JointVector& joints);
+std::array<Eigen::Matrix3d, 4> foot_inertias(const model::RobotDescription& robot,
+                                              const control::JointVector& joints);
 
 // Throws model::ModelError when the nominal stance cannot be reached within the limits.
 RobotDefaults derive_robot_defaults(const model::RobotDescription& robot,
