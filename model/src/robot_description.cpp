@@ -513,7 +513,13 @@ void parse_text(const std::string& text, const std::string& source, ParsedUrdf& 
     console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
     console_bridge::useOutputHandler(&handler);
     try {
-      model = urdf::parseURDF(text);
+      // Debian's TinyXML 2.6.2 (under urdfdom) steps over a multi-byte UTF-8 lead byte without
+      // looking for the terminating NUL, so a name ending in one at the end of the text is read
+      // past it (the URDF fuzzer found it: heap-buffer-overflow in TiXmlBase::ReadName). NUL
+      // padding keeps that read inside the buffer, where it stops at the next NUL.
+      std::string padded = text;
+      padded.append(16, '\0');
+      model = urdf::parseURDF(padded);
     } catch (const std::exception& e) {  // urdfdom lets some number-parsing errors through
       model.reset();
       thrown = e.what();
