@@ -377,7 +377,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       extra_encoders.sample(plant_model.joint_angles(plant.q()).tail(n_extra), q_extra, qd_extra,
                             qd_extra_valid);
       sensed.q_extra = q_extra;
-      sensed.qd_extra = qd_extra_valid ? qd_extra : Eigen::VectorXd::Zero(n_extra);
+      if (qd_extra_valid) sensed.qd_extra = qd_extra;
+      else sensed.qd_extra.setZero(n_extra);  // no rate before the second sample
       sensed.tau_extra = tau_extra;
     }
     const fe::EstimatorOutput& est = estimator->update(t, sensed);

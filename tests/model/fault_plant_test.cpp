@@ -11,23 +11,13 @@
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/terrain.hpp"
+#include "standing_robot.hpp"
 
 namespace fm = footfall::model;
 
 namespace {
 
-struct StandingRobot {
-  std::shared_ptr<const fm::Terrain> terrain = fm::make_terrain(fm::TerrainSpec{});
-  fm::ContactParams contact;
-  std::unique_ptr<fm::RobotModel> model;
-  Eigen::VectorXd q0;
-  explicit StandingRobot(double stiffness) {
-    contact.stiffness = stiffness;
-    model = std::make_unique<fm::RobotModel>(fm::load_quadruped(fm::embedded_cheetah3_urdf()),
-                                             fm::ModelOptions{}, terrain, contact);
-    q0 = model->standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, contact.foot_radius, 0.002);
-  }
-};
+using StandingRobot = fm::test::StandingRobot;
 
 }  // namespace
 

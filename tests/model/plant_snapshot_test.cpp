@@ -20,24 +20,13 @@
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/terrain.hpp"
+#include "standing_robot.hpp"
 
 namespace fm = footfall::model;
 
 namespace {
 
-struct Robot {
-  std::shared_ptr<const fm::Terrain> terrain = fm::make_terrain(fm::TerrainSpec{});
-  fm::ContactParams contact;
-  std::unique_ptr<fm::RobotModel> model;
-  Eigen::VectorXd q0, joints_nom;
-  explicit Robot(double stiffness = 1e5) {
-    contact.stiffness = stiffness;
-    model = std::make_unique<fm::RobotModel>(fm::load_quadruped(fm::embedded_cheetah3_urdf()),
-                                             fm::ModelOptions{}, terrain, contact);
-    q0 = model->standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, contact.foot_radius, 0.002);
-    joints_nom = model->joint_angles(q0);
-  }
-};
+using Robot = fm::test::StandingRobot;
 
 // One sample of the PD law with a 2 Hz sway of the hips; `queries` also asks what the loop asks
 // between samples (accelerations, contacts, the sensors' truth).
