@@ -1,6 +1,9 @@
 #include "footfall/model/sensors.hpp"
 
+#include "footfall/model/byte_stream.hpp"
+
 #include <cmath>
+#include <locale>
 #include <numbers>
 #include <utility>
 #include <sstream>
@@ -94,6 +97,73 @@ void Sensors::reset() {
   t_previous_ = 0;
   q_previous_.setZero();
   qd_filtered_.setZero();
+}
+
+namespace {
+
+// A random engine's state in its standard text form (operator<<, classic locale): exact.
+std::string engine_text(const std::mt19937_64& rng) {
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os << rng;
+  return os.str();
+}
+
+std::mt19937_64 engine_from_text(const std::string& text) {
+  std::istringstream is(text);
+  is.imbue(std::locale::classic());
+  std::mt19937_64 rng;
+  is >> rng;
+  if (is.fail()) throw std::invalid_argument("sensor state: a random stream is malformed");
+  return rng;
+}
+
+// Every Sensors state has the same size; 64 kB bounds a stream's text (about 6.6 kB).
+constexpr std::size_t kMaxEngineText = 1 << 16;
+constexpr std::uint64_t kSensorStateMagic = 0x53544154534e4553ull;  // "SENSTATS"
+
+}  // namespace
+
+std::vector<std::uint8_t> Sensors::save_state() const {
+  ByteWriter w;
+  w.put(kSensorStateMagic);
+  w.put_string(engine_text(rng_));
+  w.put_string(engine_text(accel_rng_));
+  w.put_doubles(gyro_bias_.data(), 3);
+  w.put_doubles(accel_bias_.data(), 3);
+  w.put<std::uint8_t>(has_previous_ ? 1 : 0);
+  w.put<std::uint8_t>(filter_started_ ? 1 : 0);
+  w.put(t_previous_);
+  w.put_doubles(q_previous_.data(), kNumJoints);
+  w.put_doubles(qd_filtered_.data(), kNumJoints);
+  return std::move(w.out);
+}
+
+void Sensors::restore_state(const std::uint8_t* data, std::size_t size) {
+  if (data == nullptr && size > 0) throw std::invalid_argument("sensor state: no data");
+  ByteReader r{data, size, "sensor state"};
+  if (r.get<std::uint64_t>() != kSensorStateMagic)
+    throw std::invalid_argument("sensor state: not a footfall sensor state");
+  std::mt19937_64 rng = engine_from_text(r.get_string(kMaxEngineText));
+  std::mt19937_64 accel_rng = engine_from_text(r.get_string(kMaxEngineText));
+  const std::vector<double> gyro_bias = r.get_doubles(3), accel_bias = r.get_doubles(3);
+  const auto has_previous = r.get<std::uint8_t>(), filter_started = r.get<std::uint8_t>();
+  if (has_previous > 1 || filter_started > 1)
+    throw std::invalid_argument("sensor state: a flag is not 0 or 1");
+  const double t_previous = r.get<double>();
+  const std::vector<double> q_previous = r.get_doubles(kNumJoints);
+  const std::vector<double> qd_filtered = r.get_doubles(kNumJoints);
+  r.expect_end();
+  // Parsed whole: now the no-throw assignments.
+  rng_ = rng;
+  accel_rng_ = accel_rng;
+  gyro_bias_ = Eigen::Vector3d(gyro_bias.data());
+  accel_bias_ = Eigen::Vector3d(accel_bias.data());
+  has_previous_ = has_previous == 1;
+  filter_started_ = filter_started == 1;
+  t_previous_ = t_previous;
+  q_previous_ = Eigen::Map<const SensorJointVector>(q_previous.data());
+  qd_filtered_ = Eigen::Map<const SensorJointVector>(qd_filtered.data());
 }
 
 // Box-Muller from two 53-bit uniforms: u1 in (0, 1] (so log(u1) is finite), u2 in [0, 1).

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -281,6 +282,15 @@ class PlantSnapshot {
  public:
   double time() const { return t_; }
   std::size_t samples() const;  // advance_to calls replayed by a restore
+
+  // The snapshot as bytes (byte_stream.hpp: this build's in-memory representation, for FMU
+  // states) and back. from_bytes checks the sizes against `model` (joint count, nq, nu), the
+  // history's length and stride, finiteness and the integrator configuration (validate()),
+  // and throws std::invalid_argument naming what is wrong; the snapshot it returns is tied to
+  // `model`. to_bytes of an empty snapshot throws std::logic_error.
+  std::vector<std::uint8_t> to_bytes() const;
+  static PlantSnapshot from_bytes(const RobotModel& model, const std::uint8_t* data,
+                                  std::size_t size);
 
  private:
   friend class Plant;

@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -154,6 +155,13 @@ class Sensors {
   // Back to the state right after construction: the random stream restarts from the seed (the
   // same bias is drawn again), the encoder history and the filter are cleared.
   void reset();
+
+  // The sensors' state as bytes (both random streams, the biases, the encoder history and the
+  // velocity filter; byte_stream.hpp) and back: Sensors with equal params restored from it
+  // continue bit for bit as the saved ones. restore_state throws std::invalid_argument naming
+  // what is malformed and then leaves the sensors unchanged.
+  std::vector<std::uint8_t> save_state() const;
+  void restore_state(const std::uint8_t* data, std::size_t size);
 
   const SensorParams& params() const { return params_; }
   // Size of one encoder count at each joint [rad].
