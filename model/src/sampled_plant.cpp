@@ -57,12 +57,12 @@ MeasuredSample get_measured(ByteReader& r) {
 
 SampledPlant::SampledPlant(const RobotModel& model, const Eigen::VectorXd& q0,
                            const Eigen::VectorXd& u0, const IntegratorConfig& integrator,
-                           const SensorParams& sensors)
-    : plant_(model, q0, u0, integrator), sensors_(sensors) {
+                           const SensorParams& sensors, const SampledPlantOptions& options)
+    : plant_(model, q0, u0, integrator), sensors_(sensors), options_(options) {
   if (!model.has_contact())
     throw std::invalid_argument(
         "sampled plant: the model needs terrain (a quadruped with contact)");
-  plant_.enable_snapshots();
+  if (options_.snapshots) plant_.enable_snapshots();
   take_sample(0);
 }
 
@@ -70,7 +70,7 @@ void SampledPlant::fill_truth(long long k, PlantSample& s) const {
   s.k = k;
   s.truth = plant_.true_sample();
   s.truth.t = static_cast<double>(k) * period();  // exactly on the sensors' grid
-  s.truth.a_WB = plant_.udot().segment<3>(3);
+  if (options_.acceleration) s.truth.a_WB = plant_.udot().segment<3>(3);
   s.contacts = plant_.contacts();
   s.p_WF = plant_.foot_positions();
 }
@@ -86,7 +86,12 @@ void SampledPlant::step(const Eigen::VectorXd& tau) {
   plant_.set_joint_torques(tau);  // refuses bad torques before anything changes
   const long long k = sample_.k + 1;
   plant_.advance_to(static_cast<double>(k) * period());
-  take_sample(k);
+  try {
+    take_sample(k);
+  } catch (const std::invalid_argument& e) {  // only bad torques are invalid arguments here
+    throw std::runtime_error(std::string("sampled plant: the sensors refused sample ") +
+                             std::to_string(k) + ": " + e.what());
+  }
 }
 
 std::vector<std::uint8_t> SampledPlant::save() const {

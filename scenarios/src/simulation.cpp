@@ -12,6 +12,7 @@
 #include "footfall/fmu/fmu_estimator.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/data_paths.hpp"
+#include "footfall/model/sampled_plant.hpp"
 #include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "trunk_state.hpp"
@@ -231,8 +232,12 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       standing_q(plant_model, cfg.nominal_joints, *terrain, cfg.contact.foot_radius,
                  cfg.initial_clearance, extra_joint_nominal(robot, cfg.extra_joints));
   JointLimitHits limit_hits;
-  fm::Plant plant(plant_model, q0, Eigen::VectorXd::Zero(plant_model.nu()), cfg.integrator);
-  fm::Sensors sensors(cfg.sensors);
+  fm::SampledPlantOptions unit_options;
+  unit_options.snapshots = false;
+  unit_options.acceleration = cfg.trunk_state == TrunkStateSource::kKalman;  // accelerometer
+  fm::SampledPlant unit(plant_model, q0, Eigen::VectorXd::Zero(plant_model.nu()), cfg.integrator,
+                        cfg.sensors, unit_options);
+  const fm::Plant& plant = unit.plant();
   fe::EstimatorParams est_params = cfg.estimator;
   est_params.fsm.start_in_stance = true;  // the robot starts standing
   // The in-process estimator's RigidBodyTerms use armature rotors on a description with rotors;
@@ -352,10 +357,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     }
     if (samples_done != nullptr) samples_done->store(k, std::memory_order_relaxed);
     // --- sample and sense
-    fm::TrueSample truth = plant.true_sample();  // tau_cmd: held over (t_k-1, t_k]
-    truth.t = t;  // exactly on the grid the sensors expect
-    if (trunk_filter) truth.a_WB = plant.udot().segment<3>(3);  // for the accelerometer
-    fm::MeasuredSample meas = sensors.sample(truth);
+    const fm::PlantSample& plant_sample = unit.sample();  // at t = k dt; tau over (t_k-1, t_k]
+    fm::MeasuredSample meas = plant_sample.measured;
     // Faults between the sensors and the estimator; never on sample 0.
     const bool faulted = inject_sensors && k > 0 && injector.apply(k, meas);
     if (trunk_filter) trunk_filter->apply(t, meas);  // p_WB, v_WB from the filter
@@ -433,17 +436,17 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     if (fmu_controller) fmu_controller->update(t, slot_sample);
 
     // --- ground truth, metrics, trace
-    const auto contacts = plant.contacts();
-    const std::array<Eigen::Vector3d, kNumLegs> p_WF_true = plant.foot_positions();
-    const Eigen::Vector3d p_WB = plant.p_WB();
-    const Eigen::Vector3d rpy = roll_pitch_yaw(plant.quat_WB());
+    const auto& contacts = plant_sample.contacts;
+    const std::array<Eigen::Vector3d, kNumLegs>& p_WF_true = plant_sample.p_WF;
+    const Eigen::Vector3d p_WB = plant_sample.truth.p_WB;
+    const Eigen::Vector3d rpy = roll_pitch_yaw(plant_sample.truth.quat_WB);
     const double ground = terrain->height(p_WB.x(), p_WB.y());
     const bool after_settle = t >= cfg.settle;
     Sample sample;
     sample.t = t;
     sample.p_WB = p_WB;
     sample.rpy = rpy;
-    sample.v_WB = plant.v_WB();
+    sample.v_WB = plant_sample.truth.v_WB;
     sample.p_WB_est = meas.p_WB;
     sample.v_WB_est = meas.v_WB;
     sample.ground_z = ground;
@@ -544,7 +547,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     }
     if (k == nan_torque_k) tau[cfg.faults.nan_torque_joint] = std::numeric_limits<double>::quiet_NaN();
     try {
-      plant.set_joint_torques(tau);
+      unit.step(tau);  // holds tau over (t_k, t_k+1], advances, samples t_k+1
     } catch (const std::invalid_argument& e) {
       stop_run(
           RunOutcome::kTorqueRefused,
@@ -553,9 +556,6 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
               (fmu_controller ? " (torques from the controller FMU " + cfg.controller_fmu_path + ")"
                               : std::string()));
       break;
-    }
-    try {
-      plant.advance_to((k + 1) * cfg.dt);
     } catch (const fm::IntegrationError& e) {
       res.failure_time = e.time();
       stop_run(RunOutcome::kIntegrationFailed,

@@ -12,7 +12,8 @@
 //   step(tau)  holds tau (every joint of the model, legs first) over (t_k, t_k+1], advances the
 //              plant to t_k+1 and takes sample k+1. Non-finite or missized torques are refused
 //              (std::invalid_argument) before anything changes. A failed integration throws
-//              model::IntegrationError; the unit can then not be saved (Plant::save).
+//              model::IntegrationError; the unit can then not be saved (Plant::save). A
+//              sample the sensors refuse (a non-finite state) throws std::runtime_error.
 // Save / restore: save() returns the state as bytes (byte_stream.hpp, this build only): the
 // sample index, the plant's snapshot (PlantSnapshot::to_bytes: its start and torque history,
 // replayed on restore), the sensors' state after sample k and sample k's measurement. restore()
@@ -43,11 +44,21 @@ struct PlantSample {
   std::array<Eigen::Vector3d, kNumLegs> p_WF{};  // foot points in World [m] (ground truth)
 };
 
+struct SampledPlantOptions {
+  // Keep the plant's snapshot history (Plant::enable_snapshots; 14 doubles per sample for the
+  // quadruped): needed by save(), which throws std::logic_error without it.
+  bool snapshots = true;
+  // truth.a_WB from Plant::udot() (one right-hand-side evaluation per sample). Off: a_WB = 0,
+  // so the accelerometer reads R_WB^T (-g_W) + bias + noise, for runs that do not use it.
+  bool acceleration = true;
+};
+
 class SampledPlant {
  public:
-  // Enables the plant's snapshots, then takes sample 0.
+  // Takes sample 0.
   SampledPlant(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& u0,
-               const IntegratorConfig& integrator, const SensorParams& sensors);
+               const IntegratorConfig& integrator, const SensorParams& sensors,
+               const SampledPlantOptions& options = {});
 
   double period() const { return sensors_.params().dt; }
   const PlantSample& sample() const { return sample_; }
@@ -65,6 +76,7 @@ class SampledPlant {
 
   Plant plant_;
   Sensors sensors_;
+  SampledPlantOptions options_;
   PlantSample sample_;
 };
 
