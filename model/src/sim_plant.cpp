@@ -111,6 +111,14 @@ Eigen::VectorXd RobotModel::standing_q(const Eigen::Vector3d& leg_joints, const 
                                        double foot_radius, double clearance) const {
   Eigen::VectorXd joints(num_joints());
   for (int leg = 0; leg < kNumLegs; ++leg) joints.segment<3>(3 * leg) = leg_joints;
+  return standing_q(joints, terrain, foot_radius, clearance);
+}
+
+Eigen::VectorXd RobotModel::standing_q(const Eigen::VectorXd& joints, const Terrain& terrain,
+                                       double foot_radius, double clearance) const {
+  if (joints.size() != num_joints())
+    throw std::invalid_argument("standing_q: " + std::to_string(joints.size()) +
+                                " joint angles for a model with " + std::to_string(num_joints()));
   Eigen::VectorXd q = make_q(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), joints);
   double lowest = std::numeric_limits<double>::infinity();
   for (int leg = 0; leg < kNumLegs; ++leg) {

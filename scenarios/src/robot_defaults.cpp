@@ -417,14 +417,7 @@ Eigen::VectorXd standing_q(const fm::RobotModel& model, const control::JointVect
   all.head<fm::kNumJoints>() = joints;
   for (std::size_t k = 0; k < extra_joints.size(); ++k)
     all[fm::kNumJoints + static_cast<Eigen::Index>(k)] = extra_joints[k];
-  Eigen::VectorXd q = model.make_q(Eigen::Quaterniond::Identity(), Vector3d::Zero(), all);
-  double lowest = std::numeric_limits<double>::infinity();
-  for (int leg = 0; leg < fm::kNumLegs; ++leg) {
-    const Vector3d p = model.foot_position(q, leg);
-    lowest = std::min(lowest, p.z() - foot_radius - terrain.height(p.x(), p.y()));
-  }
-  q[6] += clearance - lowest;
-  return q;
+  return model.standing_q(all, terrain, foot_radius, clearance);
 }
 
 void count_limit_hits(const fm::RobotDescription& robot, const Eigen::VectorXd& joints, double t,

@@ -226,6 +226,9 @@ class RobotModel {
   // lowest foot sphere (radius foot_radius) is `clearance` above `terrain` (quadruped only).
   Eigen::VectorXd standing_q(const Eigen::Vector3d& leg_joints, const Terrain& terrain,
                              double foot_radius, double clearance) const;
+  // The same with every joint's angle given (num_joints, the model's joint order).
+  Eigen::VectorXd standing_q(const Eigen::VectorXd& joints, const Terrain& terrain,
+                             double foot_radius, double clearance) const;
 
   // Rigid-body queries at (q[, u]); no contact or joint friction involved.
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;                  // calcM

@@ -180,7 +180,7 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg);
 
 // q of a level trunk with the legs at `joints` (leg-major) and the extra joints at
 // `extra_joints` (empty: 0), raised so that the lowest foot sphere is `clearance` above the
-// terrain (per-leg joints, unlike RobotModel::standing_q).
+// terrain (RobotModel::standing_q over all joints).
 Eigen::VectorXd standing_q(const model::RobotModel& model, const control::JointVector& joints,
                            const model::Terrain& terrain, double foot_radius, double clearance,
                            const std::vector<double>& extra_joints = {});
