@@ -1,12 +1,14 @@
 # footfall fmu: the estimator + event FSM as FMI 2.0 and FMI 3.0 co-simulation FMUs, and the
 # framework's own importer (footfall_fmu).
 #
-#   footfall_fmu_table     the variable table (single source of truth; Eigen only)
+#   footfall_fmu_table     the generic table machinery (fmi_table.hpp) and the estimator's
+#                          variable table (single source of truth; Eigen only)
 #   footfall_fmu_pipeline  SensorSample -> RigidBodyTerms -> Estimator (in-process path)
-#   footfall_fmu_core      one FMU instance, version independent (mode machine, storage, state)
+#   footfall_fmu_core      the generic slave's non-template part (slave.hpp: mode machine,
+#                          logging, clock) and the estimator's model hooks (estimator_model.hpp)
 #   footfall_fmu2_binary   -> fmi2/footfall_estimator/binaries/linux64/footfall_estimator.so
 #   footfall_fmu3_binary   -> fmi3/footfall_estimator_fmi3/binaries/x86_64-linux/footfall_estimator_fmi3.so
-#   footfall_fmu_generate  host tool: modelDescription.xml + documentation from the table
+#   footfall_fmu_generate  host tool: modelDescription.xml + documentation from a model's table
 #   footfall_fmus          builds ${CMAKE_BINARY_DIR}/footfall_estimator.fmu and
 #                          ${CMAKE_BINARY_DIR}/footfall_estimator_fmi3.fmu
 #   footfall_fmu           the importer (libzip + dlopen) and FmuEstimator
@@ -18,7 +20,7 @@ add_library(footfall_libzip INTERFACE)
 target_include_directories(footfall_libzip SYSTEM INTERFACE ${FOOTFALL_LIBZIP_INCLUDE_DIR})
 target_link_libraries(footfall_libzip INTERFACE ${FOOTFALL_LIBZIP_LIBRARY})
 
-add_library(footfall_fmu_table STATIC src/variables.cpp)
+add_library(footfall_fmu_table STATIC src/fmi_table.cpp src/variables.cpp)
 target_include_directories(footfall_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(footfall_fmu_table PUBLIC footfall::estimator PRIVATE footfall_options)
 
@@ -27,7 +29,7 @@ add_library(footfall_fmu_pipeline STATIC src/sensor_estimator.cpp src/signals.cp
 target_link_libraries(footfall_fmu_pipeline
   PUBLIC footfall_fmu_table footfall::model footfall::estimator PRIVATE footfall_options)
 
-add_library(footfall_fmu_core STATIC src/instance.cpp)
+add_library(footfall_fmu_core STATIC src/slave.cpp src/estimator_model.cpp)
 target_link_libraries(footfall_fmu_core PUBLIC footfall_fmu_pipeline ${CMAKE_DL_LIBS}
   PRIVATE footfall_options)
 set_target_properties(footfall_fmu_core PROPERTIES CXX_VISIBILITY_PRESET hidden
@@ -51,7 +53,7 @@ foreach(v 2 3)
   set(stage ${CMAKE_CURRENT_BINARY_DIR}/fmi${v}/${id})
   set(fmu_file ${CMAKE_BINARY_DIR}/${id}.fmu)
   set(bin footfall_fmu${v}_binary)
-  add_library(${bin} SHARED src/fmi${v}_api.cpp)
+  add_library(${bin} SHARED src/estimator_fmi${v}.cpp)
   target_link_libraries(${bin} PRIVATE footfall_fmu_core footfall_options)
   set_target_properties(${bin} PROPERTIES
     PREFIX "" OUTPUT_NAME ${id}

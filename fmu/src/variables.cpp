@@ -1,89 +1,45 @@
+// The estimator FMU's table-derived data: its instantiation token and the texts the
+// generator writes around the table.
 #include "footfall/fmu/variables.hpp"
-
-#include <cstdio>
 
 namespace footfall::fmu {
 
-std::string scalar_name(const VariableDef& v, int element) {
-  std::string s(v.name);
-  if (v.dims[0] == 0) return s;
-  if (v.dims[1] == 0) return s + "[" + std::to_string(element) + "]";
-  return s + "[" + std::to_string(element / v.dims[1]) + "," + std::to_string(element % v.dims[1]) +
-         "]";
-}
-
-std::string_view causality_name(Causality c) {
-  switch (c) {
-    case Causality::kIndependent: return "independent";
-    case Causality::kInput: return "input";
-    case Causality::kOutput: return "output";
-    case Causality::kParameter: return "parameter";
-  }
-  return "?";
-}
-
-std::string_view variability_name(Variability v) {
-  switch (v) {
-    case Variability::kContinuous: return "continuous";
-    case Variability::kDiscrete: return "discrete";
-    case Variability::kFixed: return "fixed";
-  }
-  return "?";
-}
-
-namespace {
-struct Fnv {
-  std::uint64_t h;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) {
-      h ^= c[i];
-      h *= 1099511628211ull;
-    }
-  }
-  void str(std::string_view s) {
-    const std::uint64_t n = s.size();
-    bytes(&n, sizeof n);
-    bytes(s.data(), s.size());
-  }
-};
-}  // namespace
-
-namespace {
-std::string compute_instantiation_token() {
-  // Two independent FNV-1a streams over every field of every row (and the format version),
-  // printed as a GUID-shaped string.
-  Fnv a{14695981039346656037ull}, b{0x84222325cbf29ce4ull};
-  for (Fnv* f : {&a, &b}) {
-    f->str("footfall-estimator-fmu/1");
-    for (const auto& v : kVariables) {
-      f->str(v.name);
-      f->bytes(&v.vr, sizeof v.vr);
-      const std::uint8_t meta[3] = {static_cast<std::uint8_t>(v.causality),
-                                    static_cast<std::uint8_t>(v.variability),
-                                    static_cast<std::uint8_t>(v.type)};
-      f->bytes(meta, sizeof meta);
-      f->bytes(v.dims.data(), sizeof(int) * 2);
-      f->str(v.unit);
-      for (int e = 0; v.has_start() && e < v.elements(); ++e) {
-        const double s = v.start_of(e);
-        f->bytes(&s, sizeof s);
-      }
-      f->str(v.start_string);
-    }
-  }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "{%08x-%04x-%04x-%04x-%012llx}",
-                static_cast<unsigned>(a.h >> 32), static_cast<unsigned>((a.h >> 16) & 0xffff),
-                static_cast<unsigned>(a.h & 0xffff), static_cast<unsigned>(b.h >> 48),
-                static_cast<unsigned long long>(b.h & 0xffffffffffffull));
-  return buf;
-}
-}  // namespace
-
 std::string instantiation_token() {
-  static const std::string token = compute_instantiation_token();  // a function of the table
+  static const std::string token =
+      table_token(kVariables, "footfall-estimator-fmu/1");  // a function of the table
   return token;
+}
+
+const ModelInfo& estimator_model_info() {
+  static const ModelInfo info{
+      .title = "footfall estimator FMU",
+      .description =
+          "footfall contact-model-fusion estimator and event FSM (Bledt et al., ICRA 2018): "
+          "momentum observer, foot forces, phase/height/force contact models with Kalman "
+          "fusion, per-leg event-based contact FSM. Inputs set at the communication point t "
+          "are the sample at t; the outputs at t are its estimate (direct feedthrough); "
+          "doStep(t, h) commits it and advances to t + h.",
+      .conventions =
+          "Time convention (the standard co-simulation model): inputs set at the communication\n"
+          "point t are the sample at t (tau_joint = the torque that acted over (t - h, t]); the\n"
+          "outputs read at t are the estimate for that sample (direct feedthrough: computed on\n"
+          "the first read after the inputs were set; setting them again at t recomputes it).\n"
+          "The inputs set in initialization mode are the sample at startTime. doStep(t, h)\n"
+          "commits the sample at t and advances to t + h. h must equal the parameter\n"
+          "sample_period (fixed step) and t the previous point plus its step; otherwise an\n"
+          "error with a message. The k-th sample's time is startTime + k * sample_period.\n",
+      .table_source = "fmu/include/footfall/fmu/variables.hpp",
+      .variables = kVariables,
+      .log_descriptions = {"Event-FSM transitions (time, leg, from, to)",
+                           "Every FMI call on an instance, by function name", "Warnings",
+                           "Discarded steps (sample refused by the estimator)",
+                           "Errors: refused calls, bad arguments, failed initialization",
+                           "Fatal errors"},
+      .instantiation_token = &instantiation_token,
+      .default_step = var(Var::kSamplePeriod).start,
+      .direct_feedthrough = true,
+  };
+  return info;
 }
 
 }  // namespace footfall::fmu

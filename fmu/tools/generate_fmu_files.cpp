@@ -1,10 +1,16 @@
 // Build-time generator: writes an FMU's modelDescription.xml, documentation and default
-// parameter file from the compiled variable table (footfall/fmu/variables.hpp), so the XML and
-// the accessors in the binary cannot drift apart.
+// parameter file from a model's compiled variable table and texts (a ModelInfo,
+// footfall/fmu/fmi_table.hpp), so the XML and the accessors in the binary cannot drift apart.
 //
-//   footfall_fmu_generate <2|3> <modelIdentifier> <output folder>
+//   footfall_fmu_generate <2|3> <modelIdentifier> <output folder> [<model>]
 // writes <out>/modelDescription.xml, <out>/documentation/{index.html,_main.html,variables.txt},
-// <out>/resources/default_parameters.txt.
+// <out>/resources/default_parameters.txt for <model> (one of kModels below; default
+// "estimator", footfall/fmu/variables.hpp).
+//
+// ModelStructure: a direct-feedthrough model's outputs depend on every input (FMI 2.0 section
+// 3.1.4 / 4.2.3: ScalarVariable indices; FMI 3.0 section 2.4.8: value references); a model
+// without feedthrough declares dependencies="" (its outputs at t are a function of its state).
+// InitialUnknowns: the outputs, depending on all inputs and exact parameters.
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -13,7 +19,7 @@
 #include <sstream>
 #include <string>
 
-#include "../src/log_categories.hpp"
+#include "footfall/fmu/fmi_table.hpp"
 #include "footfall/fmu/variables.hpp"
 
 namespace fs = std::filesystem;
@@ -55,10 +61,10 @@ const std::map<std::string, UnitDef>& units() {
   return u;
 }
 
-std::string unit_definitions() {
+std::string unit_definitions(const ModelInfo& m) {
   std::ostringstream os;
   std::map<std::string, bool> used;
-  for (const auto& v : kVariables) {
+  for (const auto& v : m.variables) {
     if (!v.unit.empty()) used[std::string(v.unit)] = true;
   }
   os << "  <UnitDefinitions>\n";
@@ -88,30 +94,23 @@ std::string start_text(const VariableDef& v, int e) {
   return {};
 }
 
-std::string log_categories() {
+std::string log_categories(const ModelInfo& m) {
   std::ostringstream os;
   os << "  <LogCategories>\n";
-  for (const auto& c : kLogCategories) {
-    os << "    <Category name=\"" << c.name << "\" description=\"" << xml_escape(c.description)
-       << "\"/>\n";
+  for (int i = 0; i < kNumLogCategories; ++i) {
+    os << "    <Category name=\"" << kLogCategories[i].name << "\" description=\""
+       << xml_escape(m.log_descriptions[i]) << "\"/>\n";
   }
   os << "  </LogCategories>\n";
   return os.str();
 }
 
-const char* kDescription =
-    "footfall contact-model-fusion estimator and event FSM (Bledt et al., ICRA 2018): momentum "
-    "observer, foot forces, phase/height/force contact models with Kalman fusion, per-leg "
-    "event-based contact FSM. Inputs set at the communication point t are the sample at t; the "
-    "outputs at t are its estimate (direct feedthrough); doStep(t, h) commits it and advances "
-    "to t + h.";
-
-std::string fmi2_xml(const std::string& id) {
+std::string fmi2_xml(const ModelInfo& m, const std::string& id) {
   std::ostringstream os;
-  const double dt = var(Var::kSamplePeriod).start;
+  const double dt = m.default_step;
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
      << "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"" << id << "\" guid=\""
-     << instantiation_token() << "\" description=\"" << xml_escape(kDescription)
+     << m.instantiation_token() << "\" description=\"" << xml_escape(m.description)
      << "\" generationTool=\"footfall_fmu_generate\" version=\"0.1.0\""
      << " variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">\n"
      << "  <CoSimulation modelIdentifier=\"" << id << "\" needsExecutionTool=\"false\""
@@ -120,15 +119,15 @@ std::string fmi2_xml(const std::string& id) {
      << " canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\""
      << " canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\""
      << " providesDirectionalDerivative=\"false\"/>\n"
-     << unit_definitions() << log_categories()
+     << unit_definitions(m) << log_categories(m)
      << "  <DefaultExperiment startTime=\"0\" stepSize=\"" << num(dt) << "\"/>\n"
      << "  <ModelVariables>\n";
-  // Outputs depend on the inputs at the same communication point (direct feedthrough): list
-  // them (FMI 2.0 section 3.1.4 / 4.2.3: dependencies are ScalarVariable indices, 1-based).
+  // Direct feedthrough: the outputs depend on the inputs at the same communication point;
+  // list them (ScalarVariable indices, 1-based). Otherwise on none.
   std::string input_indices;
-  {
+  if (m.direct_feedthrough) {
     int i = 0;
-    for (const auto& v : kVariables) {
+    for (const auto& v : m.variables) {
       for (int e = 0; e < v.elements(); ++e) {
         ++i;
         if (v.causality != Causality::kInput) continue;
@@ -139,7 +138,7 @@ std::string fmi2_xml(const std::string& id) {
   }
   int index = 0;  // 1-based ScalarVariable index
   std::ostringstream outputs;
-  for (const auto& v : kVariables) {
+  for (const auto& v : m.variables) {
     for (int e = 0; e < v.elements(); ++e) {
       ++index;
       os << "    <!-- " << index << " -->\n"
@@ -175,12 +174,12 @@ std::string fmi2_xml(const std::string& id) {
   return os.str();
 }
 
-std::string fmi3_xml(const std::string& id) {
+std::string fmi3_xml(const ModelInfo& m, const std::string& id) {
   std::ostringstream os;
-  const double dt = var(Var::kSamplePeriod).start;
+  const double dt = m.default_step;
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
      << "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"" << id << "\" instantiationToken=\""
-     << instantiation_token() << "\" description=\"" << xml_escape(kDescription)
+     << m.instantiation_token() << "\" description=\"" << xml_escape(m.description)
      << "\" generationTool=\"footfall_fmu_generate\" version=\"0.1.0\""
      << " variableNamingConvention=\"structured\">\n"
      << "  <CoSimulation modelIdentifier=\"" << id << "\" needsExecutionTool=\"false\""
@@ -193,19 +192,19 @@ std::string fmi3_xml(const std::string& id) {
      << " maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\""
      << " mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\""
      << " hasEventMode=\"false\" providesEvaluateDiscreteStates=\"false\"/>\n"
-     << unit_definitions() << log_categories()
+     << unit_definitions(m) << log_categories(m)
      << "  <DefaultExperiment startTime=\"0\" stepSize=\"" << num(dt) << "\"/>\n"
      << "  <ModelVariables>\n";
-  // Outputs depend on the inputs at the same communication point (direct feedthrough):
-  // FMI 3.0 section 2.4.8, dependencies are value references.
+  // Direct feedthrough: the outputs depend on the inputs at the same communication point
+  // (dependencies are value references); otherwise on none.
   std::string input_vrs;
-  for (const auto& v : kVariables) {
-    if (v.causality != Causality::kInput) continue;
+  for (const auto& v : m.variables) {
+    if (!m.direct_feedthrough || v.causality != Causality::kInput) continue;
     if (!input_vrs.empty()) input_vrs += ' ';
     input_vrs += std::to_string(v.vr);
   }
   std::ostringstream outputs, initial;
-  for (const auto& v : kVariables) {
+  for (const auto& v : m.variables) {
     const char* tag = "";
     switch (v.type) {
       case VarType::kFloat64: tag = "Float64"; break;
@@ -247,18 +246,11 @@ std::string fmi3_xml(const std::string& id) {
   return os.str();
 }
 
-std::string variables_text(int version) {
+std::string variables_text(const ModelInfo& m, int version) {
   std::ostringstream os;
-  os << "footfall estimator FMU (FMI " << version << ".0 co-simulation): variables\n"
-     << "Generated from fmu/include/footfall/fmu/variables.hpp.\n\n"
-     << "Time convention (the standard co-simulation model): inputs set at the communication\n"
-     << "point t are the sample at t (tau_joint = the torque that acted over (t - h, t]); the\n"
-     << "outputs read at t are the estimate for that sample (direct feedthrough: computed on\n"
-     << "the first read after the inputs were set; setting them again at t recomputes it).\n"
-     << "The inputs set in initialization mode are the sample at startTime. doStep(t, h)\n"
-     << "commits the sample at t and advances to t + h. h must equal the parameter\n"
-     << "sample_period (fixed step) and t the previous point plus its step; otherwise an\n"
-     << "error with a message. The k-th sample's time is startTime + k * sample_period.\n\n";
+  os << m.title << " (FMI " << version << ".0 co-simulation): variables\n"
+     << "Generated from " << m.table_source << ".\n\n"
+     << m.conventions << "\n";
   if (version == 2) {
     os << "FMI 2 has no arrays: a row of n elements is n scalars name[0] .. name[n-1]\n"
        << "(f_hat_W[leg,axis] for the 4 x 3 force), value references vr .. vr + n - 1.\n\n";
@@ -266,7 +258,7 @@ std::string variables_text(int version) {
     os << "FMI 3: arrays (Dimension) as listed; one value reference per array.\n\n";
   }
   os << "vr    name                      causality    variability  type     dims   unit   start  description\n";
-  for (const auto& v : kVariables) {
+  for (const auto& v : m.variables) {
     std::string dims = v.dims[0] == 0 ? "1"
                        : v.dims[1] == 0 ? std::to_string(v.dims[0])
                                         : std::to_string(v.dims[0]) + "x" + std::to_string(v.dims[1]);
@@ -294,20 +286,20 @@ std::string variables_text(int version) {
   return os.str();
 }
 
-std::string html(int version) {
+std::string html(const ModelInfo& m, int version) {
   std::ostringstream os;
-  os << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>footfall estimator FMU"
-     << "</title></head><body>\n<h1>footfall estimator FMU (FMI " << version
-     << ".0 co-simulation)</h1>\n<p>" << xml_escape(kDescription) << "</p>\n<pre>"
-     << xml_escape(variables_text(version)) << "</pre>\n</body></html>\n";
+  os << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << xml_escape(m.title)
+     << "</title></head><body>\n<h1>" << xml_escape(m.title) << " (FMI " << version
+     << ".0 co-simulation)</h1>\n<p>" << xml_escape(m.description) << "</p>\n<pre>"
+     << xml_escape(variables_text(m, version)) << "</pre>\n</body></html>\n";
   return os.str();
 }
 
-std::string default_parameters() {
+std::string default_parameters(const ModelInfo& m) {
   std::ostringstream os;
-  os << "# Default parameters of the footfall estimator FMU (the start values of the\n"
+  os << "# Default parameters of the " << m.title << " (the start values of the\n"
      << "# parameters in modelDescription.xml). name = value [unit]\n";
-  for (const auto& v : kVariables) {
+  for (const auto& v : m.variables) {
     if (v.causality != Causality::kParameter) continue;
     os << v.name << " = "
        << (v.type == VarType::kString ? std::string(v.start_string) : start_text(v, 0));
@@ -324,21 +316,35 @@ void write(const fs::path& p, const std::string& text) {
   if (!f) throw std::runtime_error("cannot write " + p.string());
 }
 
+// The models this generator knows, by the name given on the command line.
+const std::map<std::string, const ModelInfo& (*)()>& models() {
+  static const std::map<std::string, const ModelInfo& (*)()> m = {
+      {"estimator", &estimator_model_info},
+  };
+  return m;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    if (argc != 4 || (std::string(argv[1]) != "2" && std::string(argv[1]) != "3")) {
-      std::cerr << "usage: footfall_fmu_generate <2|3> <modelIdentifier> <output folder>\n";
+    const std::string model = argc == 5 ? argv[4] : "estimator";
+    if ((argc != 4 && argc != 5) || (std::string(argv[1]) != "2" && std::string(argv[1]) != "3") ||
+        models().count(model) == 0) {
+      std::cerr << "usage: footfall_fmu_generate <2|3> <modelIdentifier> <output folder> "
+                   "[<model>]\n  <model>: one of";
+      for (const auto& [name, _] : models()) std::cerr << " " << name;
+      std::cerr << " (default estimator)\n";
       return 2;
     }
+    const ModelInfo& m = models().at(model)();
     const int version = std::stoi(argv[1]);
     const std::string id = argv[2];
     const fs::path out = argv[3];
-    write(out / "modelDescription.xml", version == 2 ? fmi2_xml(id) : fmi3_xml(id));
-    write(out / "documentation" / (version == 2 ? "_main.html" : "index.html"), html(version));
-    write(out / "documentation" / "variables.txt", variables_text(version));
-    write(out / "resources" / "default_parameters.txt", default_parameters());
+    write(out / "modelDescription.xml", version == 2 ? fmi2_xml(m, id) : fmi3_xml(m, id));
+    write(out / "documentation" / (version == 2 ? "_main.html" : "index.html"), html(m, version));
+    write(out / "documentation" / "variables.txt", variables_text(m, version));
+    write(out / "resources" / "default_parameters.txt", default_parameters(m));
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "footfall_fmu_generate: " << e.what() << "\n";

@@ -1,6 +1,6 @@
 // libFuzzer target: random FMI 2.0 call sequences on footfall's estimator FMU.
 //
-// fmu/src/fmi2_api.cpp is compiled into this executable and called directly (no dlopen). The
+// fmu/src/estimator_fmi2.cpp is compiled into this executable and called directly (no dlopen). The
 // input is a byte program (tests/fmu/fmi_fuzz_program.hpp): each step reads an opcode and its
 // arguments and makes one call: instantiate (up to 3 instances, valid and invalid arguments),
 // setup / enter / exit initialization, get / set Real, Integer, Boolean, String (value

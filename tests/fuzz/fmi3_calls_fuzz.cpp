@@ -1,6 +1,6 @@
 // libFuzzer target: random FMI 3.0 call sequences on footfall's estimator FMU.
 //
-// fmu/src/fmi3_api.cpp is compiled into this executable and called directly (no dlopen). The
+// fmu/src/estimator_fmi3.cpp is compiled into this executable and called directly (no dlopen). The
 // input is a byte program (tests/fmu/fmi_fuzz_program.hpp): each step reads an opcode and its
 // arguments and makes one call: instantiate (co-simulation with valid and invalid arguments,
 // model exchange, scheduled execution; up to 3 instances), enter / exit initialization, get /

@@ -1,12 +1,11 @@
 // The estimator FMU's variable table: the single source of truth for both FMI versions.
 //
-// Every row is one FMI 3 variable (scalar or array). FMI 2 has no arrays: a row of n elements
-// becomes n scalar variables named "<name>[i]" (row-major "<name>[i,j]" for 2-D rows),
-// 0-based, with value references vr + flat index. Row value references are spaced so that
-// these ranges never overlap (checked at compile time below), so one number means the same
-// element in both versions (FMI 3 addresses whole rows by their first vr).
+// Every row is one FMI 3 variable (scalar or array); FMI 2 sees a row of n elements as n
+// scalars "<name>[i]" with value references vr + i (fmi_table.hpp: the generic machinery,
+// whose consistency check, run at compile time below, keeps the vr ranges disjoint).
 //
-// From this table come: the FMU's get/set accessors (fmu/src/instance.cpp), the
+// From this table come: the FMU's get/set accessors (Slave<EstimatorModel>, fmu/src/slave.hpp
+// and estimator_model.hpp), the
 // modelDescription.xml of both FMUs and the documentation (generated at build time by
 // fmu/tools/generate_fmu_files.cpp from the same table), and the importer's name lookups in
 // the tests (which read the XML back and compare it with this table).
@@ -23,14 +22,9 @@
 
 #include "footfall/estimator/estimator.hpp"
 #include "footfall/estimator/state_estimator.hpp"
+#include "footfall/fmu/fmi_table.hpp"
 
 namespace footfall::fmu {
-
-enum class VarType : std::uint8_t { kFloat64, kInt32, kBoolean, kString };
-enum class Causality : std::uint8_t { kIndependent, kInput, kOutput, kParameter };
-enum class Variability : std::uint8_t { kContinuous, kDiscrete, kFixed };
-
-inline constexpr int kNumVarTypes = 4;
 
 // Row identifiers, in table order.
 enum class Var : int {
@@ -56,31 +50,6 @@ enum class Var : int {
   kCount
 };
 inline constexpr int kNumVars = static_cast<int>(Var::kCount);
-
-struct VariableDef {
-  Var id;
-  std::string_view name;
-  std::uint32_t vr;  // FMI 3 vr of the row; FMI 2 vr of element i is vr + i
-  Causality causality;
-  Variability variability;
-  VarType type;
-  std::array<int, 2> dims;  // {0, 0} scalar, {n, 0} vector, {n, m} matrix (row-major)
-  std::string_view unit;    // "" for none
-  std::string_view description;
-  double start = 0.0;                // start of every element (Boolean: 0 / 1)
-  const double* starts = nullptr;    // per-element starts instead (size = elements)
-  std::string_view start_string{};   // String rows
-
-  constexpr int elements() const {
-    return dims[0] == 0 ? 1 : dims[0] * (dims[1] == 0 ? 1 : dims[1]);
-  }
-  constexpr bool has_start() const {
-    return causality == Causality::kInput || causality == Causality::kParameter;
-  }
-  constexpr double start_of(int element) const {
-    return starts != nullptr ? starts[element] : start;
-  }
-};
 
 namespace detail {
 inline constexpr estimator::EstimatorParams kDefaults{};
@@ -287,77 +256,25 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
 }};
 // clang-format on
 
+// ---- derived layout (compile time), bound to this table ----
+using EstimatorTable = Table<kVariables>;
+using EstimatorValues = Values<kVariables>;
+inline constexpr const auto& kLayout = EstimatorTable::layout;
+inline constexpr const auto& kVrIndex = EstimatorTable::vr_index;
+
 constexpr const VariableDef& var(Var id) { return kVariables[static_cast<int>(id)]; }
+constexpr int type_count(VarType t) { return EstimatorTable::type_count(t); }
+constexpr int slot(Var id) { return EstimatorTable::slot(id); }
 
-// ---- derived layout (compile time) ----
-struct Layout {
-  std::array<int, kNumVars> slot{};          // offset of the row in its type's storage
-  std::array<int, kNumVarTypes> count{};     // storage size per type
-  std::uint32_t max_vr = 0;                  // largest FMI 2 value reference
-};
-
-constexpr Layout make_layout() {
-  Layout l;
-  for (int i = 0; i < kNumVars; ++i) {
-    const auto& v = kVariables[i];
-    const int t = static_cast<int>(v.type);
-    l.slot[i] = l.count[t];
-    l.count[t] += v.elements();
-    const std::uint32_t last = v.vr + static_cast<std::uint32_t>(v.elements()) - 1;
-    if (last > l.max_vr) l.max_vr = last;
-  }
-  return l;
-}
-inline constexpr Layout kLayout = make_layout();
-
-constexpr int type_count(VarType t) { return kLayout.count[static_cast<int>(t)]; }
-constexpr int slot(Var id) { return kLayout.slot[static_cast<int>(id)]; }
-
-// vr -> (row, element) for FMI 2; FMI 3 accepts only element 0 (the row's own vr).
-struct VrEntry {
-  std::int16_t row = -1;
-  std::int16_t element = 0;
-};
-constexpr std::array<VrEntry, kLayout.max_vr + 1> make_vr_index() {
-  std::array<VrEntry, kLayout.max_vr + 1> idx{};
-  for (int i = 0; i < kNumVars; ++i) {
-    for (int e = 0; e < kVariables[i].elements(); ++e) {
-      idx[kVariables[i].vr + e] = VrEntry{static_cast<std::int16_t>(i), static_cast<std::int16_t>(e)};
-    }
-  }
-  return idx;
-}
-inline constexpr auto kVrIndex = make_vr_index();
-
-constexpr bool table_is_consistent() {
-  for (int i = 0; i < kNumVars; ++i) {
-    if (static_cast<int>(kVariables[i].id) != i) return false;  // rows in enum order
-  }
-  // No two rows' vr ranges overlap (each vr maps back to exactly one row element).
-  int total = 0;
-  for (const auto& v : kVariables) total += v.elements();
-  int mapped = 0;
-  for (const auto& e : kVrIndex) mapped += e.row >= 0 ? 1 : 0;
-  if (mapped != total) return false;
-  for (int i = 0; i < kNumVars; ++i) {
-    for (int e = 0; e < kVariables[i].elements(); ++e) {
-      const auto& x = kVrIndex[kVariables[i].vr + e];
-      if (x.row != i || x.element != e) return false;
-    }
-  }
-  return true;
-}
-static_assert(table_is_consistent(), "variable table: rows out of order or vr ranges overlap");
+static_assert(EstimatorTable::consistent(),
+              "variable table: rows out of order or vr ranges overlap");
 static_assert(var(Var::kTauD).elements() == 18);
 static_assert(type_count(VarType::kString) == 1);
 static_assert(var(Var::kKalmanInitialFootStd).vr == 556);
 
-// Name of one FMI 2 scalar: "q_joint[3]", "f_hat_W[1,2]", or the row name for scalars.
-std::string scalar_name(const VariableDef& v, int element);
 // Deterministic fingerprint of the table (FMI 2 guid / FMI 3 instantiationToken), "{...}".
 std::string instantiation_token();
-// Names for the XML.
-std::string_view causality_name(Causality c);
-std::string_view variability_name(Variability v);
+// The estimator FMU's texts for the generator (fmu/tools/generate_fmu_files.cpp).
+const ModelInfo& estimator_model_info();
 
 }  // namespace footfall::fmu

@@ -1,16 +1,22 @@
-// FMI 2.0 co-simulation entry points: C adapters around footfall::fmu::Instance.
+// FMI 2.0 co-simulation entry points, written once for any model: C adapters around
+// footfall::fmu::Slave<ExportedModel> (slave.hpp). Included by exactly one .cpp per model and
+// FMI version, after it declares the model:
+//   namespace footfall::fmu { using ExportedModel = EstimatorModel; }
+//   #include "fmi2_api_impl.hpp"
+// (estimator_fmi2.cpp); that .cpp is the shared library's only source of fmi2* symbols.
 // Every function checks its handle, catches every exception (-> fmi2Error + log message, the
 // instance enters the Error state) and never lets one cross the C boundary.
+#pragma once
+
 #include <cstdarg>
 #include <cstring>
 #include <string>
 
 #include "footfall/fmu/footfall_fmi2.h"
-#include "footfall/fmu/variables.hpp"
 #include "handles.hpp"
-#include "instance.hpp"
+#include "slave.hpp"
 
-using footfall::fmu::Instance;
+using Instance = footfall::fmu::Slave<footfall::fmu::ExportedModel>;
 using footfall::fmu::Status;
 using footfall::fmu::VarType;
 
@@ -141,7 +147,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     if (fmuType != fmi2CoSimulation)
       return refuse("fmi2Instantiate: this FMU supports co-simulation only (fmuType must be "
                     "fmi2CoSimulation)");
-    const std::string token = footfall::fmu::instantiation_token();
+    const std::string token = Instance::instantiation_token();
     if (fmuGUID == nullptr || token != fmuGUID)
       return refuse("fmi2Instantiate: fmuGUID '" + std::string(fmuGUID ? fmuGUID : "(null)") +
                     "' does not match this binary's '" + token + "'");

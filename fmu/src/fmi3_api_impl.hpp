@@ -1,15 +1,19 @@
-// FMI 3.0 entry points: C adapters around footfall::fmu::Instance. Co-simulation only;
-// every other interface type's function exists (the standard's full list is exported) and
-// refuses with fmi3Error and a log message. No exception crosses the C boundary.
+// FMI 3.0 entry points, written once for any model: C adapters around
+// footfall::fmu::Slave<ExportedModel> (slave.hpp), included by one .cpp per model after it
+// declares `namespace footfall::fmu { using ExportedModel = ...; }` (estimator_fmi3.cpp).
+// Co-simulation only; every other interface type's function exists (the standard's full list
+// is exported) and refuses with fmi3Error and a log message. No exception crosses the C
+// boundary.
+#pragma once
+
 #include <cstring>
 #include <string>
 
 #include "footfall/fmu/footfall_fmi3.h"
-#include "footfall/fmu/variables.hpp"
 #include "handles.hpp"
-#include "instance.hpp"
+#include "slave.hpp"
 
-using footfall::fmu::Instance;
+using Instance = footfall::fmu::Slave<footfall::fmu::ExportedModel>;
 using footfall::fmu::Status;
 using footfall::fmu::VarType;
 
@@ -144,7 +148,7 @@ fmi3Instance fmi3InstantiateCoSimulation(
     };
     if (instanceName == nullptr || instanceName[0] == '\0')
       return refuse("fmi3InstantiateCoSimulation: instanceName is NULL or empty");
-    const std::string token = footfall::fmu::instantiation_token();
+    const std::string token = Instance::instantiation_token();
     if (instantiationToken == nullptr || token != instantiationToken)
       return refuse("fmi3InstantiateCoSimulation: instantiationToken '" +
                     std::string(instantiationToken ? instantiationToken : "(null)") +
