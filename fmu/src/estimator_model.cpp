@@ -148,8 +148,9 @@ std::optional<estimator::StateEstimatorParams> kalman_from(const EstimatorValues
   const auto& b = v.b;
   const int source = i32[slot(Var::kTrunkStateSource)];
   if (source != 0 && source != 1) {
-    throw std::invalid_argument("parameter trunk_state_source = " + std::to_string(source) +
-                                " must be 0 (the inputs p_WB, v_WB) or 1 (the internal Kalman filter)");
+    throw std::invalid_argument(
+        "parameter trunk_state_source = " + std::to_string(source) +
+        " must be 0 (the inputs p_WB, v_WB) or 1 (the internal Kalman filter)");
   }
   if (source == 0) return std::nullopt;
   const auto f = [&f64](Var id) { return f64[slot(id)]; };
@@ -259,15 +260,15 @@ std::unique_ptr<InProcessEstimator> EstimatorModel::build(const Values& v) {
   }
   const estimator::EstimatorParams params = params_from(v);
   const model::RotorModel rotors = rotor_model_from(v);
-  auto pipeline = rotors == model::RotorModel::kLumped
-                      ? std::make_unique<InProcessEstimator>(
-                            model::approximate_rotors(*robot_, model::RotorModel::kLumped),
-                            params, gravity)
-                      : std::make_unique<InProcessEstimator>(*robot_, params, gravity, rotors);
+  auto pipeline =
+      rotors == model::RotorModel::kLumped
+          ? std::make_unique<InProcessEstimator>(
+                model::approximate_rotors(*robot_, model::RotorModel::kLumped), params, gravity)
+          : std::make_unique<InProcessEstimator>(*robot_, params, gravity, rotors);
   if (const auto se = kalman_from(v)) {
-    pipeline->use_trunk_filter(*se, Eigen::Vector3d(v.f64[slot(Var::kKalmanP0X)],
-                                                    v.f64[slot(Var::kKalmanP0Y)],
-                                                    v.f64[slot(Var::kKalmanP0Z)]));
+    pipeline->use_trunk_filter(
+        *se, Eigen::Vector3d(v.f64[slot(Var::kKalmanP0X)], v.f64[slot(Var::kKalmanP0Y)],
+                             v.f64[slot(Var::kKalmanP0Z)]));
   }
   return pipeline;
 }
@@ -282,8 +283,7 @@ Status EstimatorModel::compute(double t, Values& v) {
   const auto& out = pipeline_->update(t, sample_from_inputs(v));
   publish(out, pipeline_->trunk_state(), v);
   computed_t_ = t;
-  computed_status_ =
-      out.status == estimator::UpdateStatus::kOk ? Status::kOk : Status::kWarning;
+  computed_status_ = out.status == estimator::UpdateStatus::kOk ? Status::kOk : Status::kWarning;
   return computed_status_;
 }
 
@@ -299,13 +299,13 @@ Status EstimatorModel::enter_step_mode(const SlaveBase& log, std::string_view fn
   return computed;
 }
 
-Status EstimatorModel::step(const SlaveBase& log, std::string_view fn, double /*t*/,
-                            double /*h*/, Values& /*v*/) const {
+Status EstimatorModel::step(const SlaveBase& log, std::string_view fn, double /*t*/, double /*h*/,
+                            Values& /*v*/) const {
   const auto& out = pipeline_->output();
   if (computed_status_ == Status::kWarning) {
     log.log(Status::kWarning, LogCategory::kStatusWarning,
-            std::string(fn) + ": the estimator refused the sample at t = " +
-                fmt_double(computed_t_) + " s (" +
+            std::string(fn) +
+                ": the estimator refused the sample at t = " + fmt_double(computed_t_) + " s (" +
                 std::string(estimator::update_status_name(out.status)) +
                 "; e.g. a quaternion of norm outside [0.5, 2]); the outputs keep their last "
                 "values");

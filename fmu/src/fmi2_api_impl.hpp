@@ -40,8 +40,7 @@ void sink(void* context, Status status, const char* category, const char* messag
     c->escaped += *p;
     if (*p == '%') c->escaped += '%';
   }
-  c->logger(c->env, c->name.c_str(), static_cast<fmi2Status>(status), category,
-            c->escaped.c_str());
+  c->logger(c->env, c->name.c_str(), static_cast<fmi2Status>(status), category, c->escaped.c_str());
 }
 
 // The component: context first (the Instance points into it), then the instance.
@@ -145,14 +144,15 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     if (instanceName == nullptr || instanceName[0] == '\0')
       return refuse("fmi2Instantiate: instanceName is NULL or empty");
     if (fmuType != fmi2CoSimulation)
-      return refuse("fmi2Instantiate: this FMU supports co-simulation only (fmuType must be "
-                    "fmi2CoSimulation)");
+      return refuse(
+          "fmi2Instantiate: this FMU supports co-simulation only (fmuType must be "
+          "fmi2CoSimulation)");
     const std::string token = Instance::instantiation_token();
     if (fmuGUID == nullptr || token != fmuGUID)
       return refuse("fmi2Instantiate: fmuGUID '" + std::string(fmuGUID ? fmuGUID : "(null)") +
                     "' does not match this binary's '" + token + "'");
-    auto* comp = new Component(name, uri_to_path(fmuResourceLocation), functions,
-                               loggingOn != fmi2False);
+    auto* comp =
+        new Component(name, uri_to_path(fmuResourceLocation), functions, loggingOn != fmi2False);
     footfall::fmu::handle_registry().add(comp);
     return comp;
   } catch (...) {
@@ -172,7 +172,8 @@ void fmi2FreeInstance(fmi2Component c) {
     footfall::fmu::handle_registry().retire(
         c, [logger = comp->context.logger, env = comp->context.env,
             name = comp->context.name](const std::string& msg) {
-          if (logger != nullptr) logger(env, name.c_str(), fmi2Error, "logStatusError", "%s", msg.c_str());
+          if (logger != nullptr)
+            logger(env, name.c_str(), fmi2Error, "logStatusError", "%s", msg.c_str());
         });
     delete comp;
   } catch (...) {
@@ -195,9 +196,8 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
-  return guarded(c, "fmi2ExitInitializationMode", [&](Instance& i) {
-    return i.exit_initialization("fmi2ExitInitializationMode");
-  });
+  return guarded(c, "fmi2ExitInitializationMode",
+                 [&](Instance& i) { return i.exit_initialization("fmi2ExitInitializationMode"); });
 }
 
 fmi2Status fmi2Terminate(fmi2Component c) {
@@ -274,15 +274,15 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, si
     return i.serialized_size("fmi2SerializedFMUstateSize", FMUstate, size);
   });
 }
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate,
-                                 fmi2Byte serializedState[], size_t size) {
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
+                                 size_t size) {
   return guarded(c, "fmi2SerializeFMUstate", [&](Instance& i) {
     return i.serialize("fmi2SerializeFMUstate", FMUstate,
                        reinterpret_cast<std::uint8_t*>(serializedState), size);
   });
 }
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[],
-                                   size_t size, fmi2FMUstate* FMUstate) {
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
+                                   fmi2FMUstate* FMUstate) {
   return guarded(c, "fmi2DeSerializeFMUstate", [&](Instance& i) {
     return i.deserialize("fmi2DeSerializeFMUstate",
                          reinterpret_cast<const std::uint8_t*>(serializedState), size, FMUstate);
@@ -300,8 +300,7 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
                                        const fmi2Integer[], const fmi2Real[]) {
   return guarded(c, "fmi2SetRealInputDerivatives", [&](Instance& i) {
-    return i.error("fmi2SetRealInputDerivatives",
-                   "not supported (canInterpolateInputs=\"false\")");
+    return i.error("fmi2SetRealInputDerivatives", "not supported (canInterpolateInputs=\"false\")");
   });
 }
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,

@@ -71,8 +71,8 @@ fmi3Status guarded(fmi3Instance c, const char* fn, F&& f) {
 
 // For the types this FMU declares no variable of: zero references is fine, any reference is
 // unknown.
-fmi3Status no_such_type(fmi3Instance c, const char* fn, const fmi3ValueReference vrs[],
-                        size_t nvr, const char* type) {
+fmi3Status no_such_type(fmi3Instance c, const char* fn, const fmi3ValueReference vrs[], size_t nvr,
+                        const char* type) {
   return guarded(c, fn, [&](Instance& i) {
     if (!i.allowed(fn, footfall::fmu::kModeAny & ~footfall::fmu::kModeFatal)) return Status::kError;
     if (nvr == 0) return Status::kOk;
@@ -127,8 +127,7 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3Stri
                                                fmi3Boolean, fmi3Boolean,
                                                fmi3InstanceEnvironment instanceEnvironment,
                                                fmi3LogMessageCallback logMessage,
-                                               fmi3ClockUpdateCallback,
-                                               fmi3LockPreemptionCallback,
+                                               fmi3ClockUpdateCallback, fmi3LockPreemptionCallback,
                                                fmi3UnlockPreemptionCallback) {
   return refuse_instantiate(instanceName, instanceEnvironment, logMessage,
                             "fmi3InstantiateScheduledExecution");
@@ -154,8 +153,9 @@ fmi3Instance fmi3InstantiateCoSimulation(
                     std::string(instantiationToken ? instantiationToken : "(null)") +
                     "' does not match this binary's '" + token + "'");
     if (eventModeUsed)
-      return refuse("fmi3InstantiateCoSimulation: eventModeUsed = true but the FMU has no "
-                    "event mode (hasEventMode=\"false\")");
+      return refuse(
+          "fmi3InstantiateCoSimulation: eventModeUsed = true but the FMU has no "
+          "event mode (hasEventMode=\"false\")");
     if (nRequiredIntermediateVariables != 0)
       return refuse("fmi3InstantiateCoSimulation: intermediate variables are not supported");
     (void)earlyReturnAllowed;  // the FMU never returns early
@@ -198,9 +198,8 @@ fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean /*toleranceDe
 }
 
 fmi3Status fmi3ExitInitializationMode(fmi3Instance c) {
-  return guarded(c, "fmi3ExitInitializationMode", [&](Instance& i) {
-    return i.exit_initialization("fmi3ExitInitializationMode");
-  });
+  return guarded(c, "fmi3ExitInitializationMode",
+                 [&](Instance& i) { return i.exit_initialization("fmi3ExitInitializationMode"); });
 }
 
 fmi3Status fmi3EnterEventMode(fmi3Instance c) {
@@ -268,14 +267,13 @@ fmi3Status fmi3SetString(fmi3Instance c, const fmi3ValueReference vr[], size_t n
 // ---- types without variables ----
 // (T is a type: T[] cannot be parenthesized.)
 // NOLINTBEGIN(bugprone-macro-parentheses)
-#define FOOTFALL_NO_TYPE(N, T)                                                                \
-  fmi3Status fmi3Get##N(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, T[],      \
-                        size_t) {                                                            \
-    return no_such_type(c, "fmi3Get" #N, vr, nvr, #N);                                        \
-  }                                                                                           \
-  fmi3Status fmi3Set##N(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const T[], \
-                        size_t) {                                                            \
-    return no_such_type(c, "fmi3Set" #N, vr, nvr, #N);                                        \
+#define FOOTFALL_NO_TYPE(N, T)                                                                    \
+  fmi3Status fmi3Get##N(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, T[], size_t) { \
+    return no_such_type(c, "fmi3Get" #N, vr, nvr, #N);                                            \
+  }                                                                                               \
+  fmi3Status fmi3Set##N(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const T[],     \
+                        size_t) {                                                                 \
+    return no_such_type(c, "fmi3Set" #N, vr, nvr, #N);                                            \
   }
 // NOLINTEND(bugprone-macro-parentheses)
 FOOTFALL_NO_TYPE(Float32, fmi3Float32)
@@ -292,8 +290,8 @@ fmi3Status fmi3GetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t n
                          fmi3Binary[], size_t) {
   return no_such_type(c, "fmi3GetBinary", vr, nvr, "Binary");
 }
-fmi3Status fmi3SetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
-                         const size_t[], const fmi3Binary[], size_t) {
+fmi3Status fmi3SetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const size_t[],
+                         const fmi3Binary[], size_t) {
   return no_such_type(c, "fmi3SetBinary", vr, nvr, "Binary");
 }
 fmi3Status fmi3GetClock(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, fmi3Clock[]) {
@@ -334,8 +332,8 @@ fmi3Status fmi3SerializedFMUStateSize(fmi3Instance c, fmi3FMUState FMUState, siz
     return i.serialized_size("fmi3SerializedFMUStateSize", FMUState, size);
   });
 }
-fmi3Status fmi3SerializeFMUState(fmi3Instance c, fmi3FMUState FMUState,
-                                 fmi3Byte serializedState[], size_t size) {
+fmi3Status fmi3SerializeFMUState(fmi3Instance c, fmi3FMUState FMUState, fmi3Byte serializedState[],
+                                 size_t size) {
   return guarded(c, "fmi3SerializeFMUState", [&](Instance& i) {
     return i.serialize("fmi3SerializeFMUState", FMUState, serializedState, size);
   });
@@ -354,8 +352,8 @@ fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const fmi3ValueReference
                      "not supported (providesDirectionalDerivatives=\"false\")");
 }
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference[], size_t,
-                                    const fmi3ValueReference[], size_t, const fmi3Float64[],
-                                    size_t, fmi3Float64[], size_t) {
+                                    const fmi3ValueReference[], size_t, const fmi3Float64[], size_t,
+                                    fmi3Float64[], size_t) {
   return unsupported(c, "fmi3GetAdjointDerivative",
                      "not supported (providesAdjointDerivatives=\"false\")");
 }
@@ -371,16 +369,15 @@ fmi3Status fmi3ExitConfigurationMode(fmi3Instance c) {
 }
 
 // ---- clocks ----
-fmi3Status fmi3GetIntervalDecimal(fmi3Instance c, const fmi3ValueReference[], size_t,
-                                  fmi3Float64[], fmi3IntervalQualifier[]) {
+fmi3Status fmi3GetIntervalDecimal(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3Float64[],
+                                  fmi3IntervalQualifier[]) {
   return unsupported(c, "fmi3GetIntervalDecimal", kNoClocks);
 }
-fmi3Status fmi3GetIntervalFraction(fmi3Instance c, const fmi3ValueReference[], size_t,
-                                   fmi3UInt64[], fmi3UInt64[], fmi3IntervalQualifier[]) {
+fmi3Status fmi3GetIntervalFraction(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3UInt64[],
+                                   fmi3UInt64[], fmi3IntervalQualifier[]) {
   return unsupported(c, "fmi3GetIntervalFraction", kNoClocks);
 }
-fmi3Status fmi3GetShiftDecimal(fmi3Instance c, const fmi3ValueReference[], size_t,
-                               fmi3Float64[]) {
+fmi3Status fmi3GetShiftDecimal(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3Float64[]) {
   return unsupported(c, "fmi3GetShiftDecimal", kNoClocks);
 }
 fmi3Status fmi3GetShiftFraction(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3UInt64[],
@@ -469,8 +466,9 @@ fmi3Status fmi3DoStep(fmi3Instance c, fmi3Float64 currentCommunicationPoint,
   return guarded(c, "fmi3DoStep", [&](Instance& i) {
     if (eventHandlingNeeded == nullptr || terminateSimulation == nullptr ||
         earlyReturn == nullptr || lastSuccessfulTime == nullptr) {
-      return i.error("fmi3DoStep", "an output argument (eventHandlingNeeded, "
-                                   "terminateSimulation, earlyReturn, lastSuccessfulTime) is NULL");
+      return i.error("fmi3DoStep",
+                     "an output argument (eventHandlingNeeded, "
+                     "terminateSimulation, earlyReturn, lastSuccessfulTime) is NULL");
     }
     const Status st = i.do_step("fmi3DoStep", currentCommunicationPoint, communicationStepSize);
     *eventHandlingNeeded = false;

@@ -15,19 +15,26 @@ std::string scalar_name(const VariableDef& v, int element) {
 
 std::string_view causality_name(Causality c) {
   switch (c) {
-    case Causality::kIndependent: return "independent";
-    case Causality::kInput: return "input";
-    case Causality::kOutput: return "output";
-    case Causality::kParameter: return "parameter";
+    case Causality::kIndependent:
+      return "independent";
+    case Causality::kInput:
+      return "input";
+    case Causality::kOutput:
+      return "output";
+    case Causality::kParameter:
+      return "parameter";
   }
   return "?";
 }
 
 std::string_view variability_name(Variability v) {
   switch (v) {
-    case Variability::kContinuous: return "continuous";
-    case Variability::kDiscrete: return "discrete";
-    case Variability::kFixed: return "fixed";
+    case Variability::kContinuous:
+      return "continuous";
+    case Variability::kDiscrete:
+      return "discrete";
+    case Variability::kFixed:
+      return "fixed";
   }
   return "?";
 }
@@ -73,9 +80,9 @@ std::string table_token(std::span<const VariableDef> rows, std::string_view tag)
     }
   }
   char buf[64];
-  std::snprintf(buf, sizeof buf, "{%08x-%04x-%04x-%04x-%012llx}",
-                static_cast<unsigned>(a.h >> 32), static_cast<unsigned>((a.h >> 16) & 0xffff),
-                static_cast<unsigned>(a.h & 0xffff), static_cast<unsigned>(b.h >> 48),
+  std::snprintf(buf, sizeof buf, "{%08x-%04x-%04x-%04x-%012llx}", static_cast<unsigned>(a.h >> 32),
+                static_cast<unsigned>((a.h >> 16) & 0xffff), static_cast<unsigned>(a.h & 0xffff),
+                static_cast<unsigned>(b.h >> 48),
                 static_cast<unsigned long long>(b.h & 0xffffffffffffull));
   return buf;
 }

@@ -1,5 +1,5 @@
 // Validation of the opaque instance handles an importer passes in. Process-wide data of this
-// shared library (besides the cache of parsed URDFs in instance.cpp): the set of live
+// shared library (besides the cache of parsed URDFs in estimator_model.cpp): the set of live
 // handles (so a NULL, foreign or freed handle is refused without touching freed memory) and
 // a short list of recently freed handles with their logger (so a call on a freed instance,
 // e.g. a double free, is still reported through the importer's callback). Guarded by a

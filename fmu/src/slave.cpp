@@ -10,10 +10,14 @@ namespace footfall::fmu {
 
 std::string_view type_name(VarType t) {
   switch (t) {
-    case VarType::kFloat64: return "Float64";
-    case VarType::kInt32: return "Int32";
-    case VarType::kBoolean: return "Boolean";
-    case VarType::kString: return "String";
+    case VarType::kFloat64:
+      return "Float64";
+    case VarType::kInt32:
+      return "Int32";
+    case VarType::kBoolean:
+      return "Boolean";
+    case VarType::kString:
+      return "String";
   }
   return "?";
 }
@@ -47,14 +51,22 @@ std::string library_dir() {
 
 std::string_view mode_name(std::uint32_t mode) {
   switch (mode) {
-    case kModeInstantiated: return "Instantiated";
-    case kModeInitialization: return "InitializationMode";
-    case kModeStep: return "StepMode";
-    case kModeTerminated: return "Terminated";
-    case kModeError: return "Error";
-    case kModeFatal: return "Fatal";
-    case kModeConfiguration: return "ConfigurationMode";
-    default: return "?";
+    case kModeInstantiated:
+      return "Instantiated";
+    case kModeInitialization:
+      return "InitializationMode";
+    case kModeStep:
+      return "StepMode";
+    case kModeTerminated:
+      return "Terminated";
+    case kModeError:
+      return "Error";
+    case kModeFatal:
+      return "Fatal";
+    case kModeConfiguration:
+      return "ConfigurationMode";
+    default:
+      return "?";
   }
 }
 
@@ -96,8 +108,8 @@ bool SlaveBase::refuse_mode(std::string_view fn, std::uint32_t allowed_modes) co
     if (!allowed_list.empty()) allowed_list += ", ";
     allowed_list += mode_name(m);
   }
-  error(fn, "not allowed in mode " + std::string(mode_name(mode_)) + " (allowed in: " +
-                allowed_list + ")");
+  error(fn, "not allowed in mode " + std::string(mode_name(mode_)) +
+                " (allowed in: " + allowed_list + ")");
   return false;
 }
 
@@ -133,7 +145,6 @@ Status SlaveBase::set_debug_logging(bool on, std::size_t n, const char* const* c
   return Status::kOk;
 }
 
-
 Status SlaveBase::discard(std::string_view fn, const std::string& message) const {
   message_.assign(fn);
   message_ += ": ";
@@ -143,14 +154,14 @@ Status SlaveBase::discard(std::string_view fn, const std::string& message) const
 }
 
 Status SlaveBase::setup_experiment(std::string_view fn, double start_time, bool stop_defined,
-                                  double stop_time) {
+                                   double stop_time) {
   if (!allowed(fn, kModeInstantiated)) return Status::kError;
   if (!std::isfinite(start_time)) {
     return error(fn, "startTime = " + fmt_double(start_time) + " is not finite");
   }
   if (stop_defined && !(std::isfinite(stop_time) && stop_time >= start_time)) {
-    return error(fn, "stopTime = " + fmt_double(stop_time) + " must be finite and not before startTime = " +
-                         fmt_double(start_time));
+    return error(fn, "stopTime = " + fmt_double(stop_time) +
+                         " must be finite and not before startTime = " + fmt_double(start_time));
   }
   t_start_ = start_time;
   t_comm_ = start_time;
@@ -158,7 +169,6 @@ Status SlaveBase::setup_experiment(std::string_view fn, double start_time, bool 
   t_stop_ = stop_defined ? stop_time : 0.0;
   return Status::kOk;
 }
-
 
 double SlaveBase::time_tolerance(double t, double step) const {
   // One step's millionth, plus a few rounding steps of t itself: an importer that

@@ -188,9 +188,8 @@ struct Access {
     }
     return t;
   }
-  static_assert(kNoVr < 0xffffffffu && T::layout.count[0] < 0xffff &&
-                T::layout.count[1] < 0xffff && T::layout.count[2] < 0xffff &&
-                T::layout.count[3] < 0xffff);  // fits VrAccess
+  static_assert(kNoVr < 0xffffffffu && T::layout.count[0] < 0xffff && T::layout.count[1] < 0xffff &&
+                T::layout.count[2] < 0xffff && T::layout.count[3] < 0xffff);  // fits VrAccess
   static constexpr Entries fmi2 = make(2);
   static constexpr Entries fmi3 = make(3);
   static const VrAccess& at(const VrAccess* table, std::uint32_t vr) {
@@ -293,9 +292,9 @@ class SlaveBase {
   double t_start_ = 0.0;
   double t_comm_ = 0.0;  // current communication point (as the importer computes it)
   bool stop_defined_ = false;
-  double t_stop_ = 0.0;        // when stop_defined_
-  std::uint64_t steps_ = 0;    // accepted doSteps since initialization
-  bool initial_dirty_ = true;  // initialization-mode inputs/parameters changed
+  double t_stop_ = 0.0;          // when stop_defined_
+  std::uint64_t steps_ = 0;      // accepted doSteps since initialization
+  bool initial_dirty_ = true;    // initialization-mode inputs/parameters changed
   mutable std::string message_;  // scratch for log formatting
 };
 
@@ -438,7 +437,7 @@ class Slave : public SlaveBase {
 
   std::vector<std::uint8_t> save();
   ParsedState parse_state(const std::uint8_t* data, std::size_t size) const;  // throws
-  void restore(const std::uint8_t* data, std::size_t size);  // throws on bad data
+  void restore(const std::uint8_t* data, std::size_t size);                   // throws on bad data
   Snapshot* find_snapshot(void* handle) const {
     for (const auto& s : snapshots_) {
       if (s.get() == handle) return s.get();
@@ -448,8 +447,7 @@ class Slave : public SlaveBase {
   static std::uint64_t token_hash() {
     static const std::uint64_t hash = [] {
       const std::string token = Model::instantiation_token();
-      return slave_detail::fnv1a(reinterpret_cast<const std::uint8_t*>(token.data()),
-                                 token.size());
+      return slave_detail::fnv1a(reinterpret_cast<const std::uint8_t*>(token.data()), token.size());
     }();
     return hash;
   }

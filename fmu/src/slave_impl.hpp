@@ -22,10 +22,18 @@ void Slave<Model>::load_start_values() {
     for (int e = 0; e < v.elements(); ++e) {
       const double x = v.has_start() ? v.start_of(e) : 0.0;
       switch (v.type) {
-        case VarType::kFloat64: values_.f64[s + e] = x; break;
-        case VarType::kInt32: values_.i32[s + e] = static_cast<std::int32_t>(x); break;
-        case VarType::kBoolean: values_.b[s + e] = x != 0.0; break;
-        case VarType::kString: values_.s[s + e] = std::string(v.start_string); break;
+        case VarType::kFloat64:
+          values_.f64[s + e] = x;
+          break;
+        case VarType::kInt32:
+          values_.i32[s + e] = static_cast<std::int32_t>(x);
+          break;
+        case VarType::kBoolean:
+          values_.b[s + e] = x != 0.0;
+          break;
+        case VarType::kString:
+          values_.s[s + e] = std::string(v.start_string);
+          break;
       }
     }
   }
@@ -94,8 +102,8 @@ typename Slave<Model>::ParsedState Slave<Model>::parse_state(const std::uint8_t*
     throw std::invalid_argument("not a footfall FMU state");
   const auto format = r.get<std::uint32_t>();
   if (format != Model::kStateFormat) {
-    throw std::invalid_argument("FMU state format " + std::to_string(format) +
-                                ", this FMU reads " + std::to_string(Model::kStateFormat));
+    throw std::invalid_argument("FMU state format " + std::to_string(format) + ", this FMU reads " +
+                                std::to_string(Model::kStateFormat));
   }
   if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(fmi_version_))
     throw std::invalid_argument("FMU state of another FMI version");
@@ -137,8 +145,8 @@ typename Slave<Model>::ParsedState Slave<Model>::parse_state(const std::uint8_t*
       continue;
     for (int e = 0; e < v.elements(); ++e) {
       if (!std::isfinite(ps.values.f64[TableT::slot(v.id) + e])) {
-        throw std::invalid_argument("FMU state holds a non-finite value of '" +
-                                    scalar_name(v, e) + "'");
+        throw std::invalid_argument("FMU state holds a non-finite value of '" + scalar_name(v, e) +
+                                    "'");
       }
     }
   }
@@ -164,8 +172,8 @@ void Slave<Model>::restore(const std::uint8_t* data, std::size_t size) {
 }
 template <class Model>
 Status Slave<Model>::resolve(std::string_view fn, VarType type, const std::uint32_t* vrs,
-                         std::size_t nvr, std::size_t n_values, bool for_set,
-                         std::vector<Resolved>& out) const {
+                             std::size_t nvr, std::size_t n_values, bool for_set,
+                             std::vector<Resolved>& out) const {
   out.clear();
   if (nvr == 0) return Status::kOk;
   if (vrs == nullptr) return error(fn, "valueReferences is NULL");
@@ -195,8 +203,8 @@ Status Slave<Model>::resolve(std::string_view fn, VarType type, const std::uint3
       if (v.causality == Causality::kParameter &&
           (mode_ & (kModeInstantiated | kModeInitialization)) == 0) {
         return error(fn, "parameter '" + vname() + "' has variability fixed: set it before " +
-                             "ExitInitializationMode (mode is " +
-                             std::string(mode_name(mode_)) + ")");
+                             "ExitInitializationMode (mode is " + std::string(mode_name(mode_)) +
+                             ")");
       }
     }
     const int count = fmi_version_ == 2 ? 1 : v.elements();
@@ -214,8 +222,8 @@ Status Slave<Model>::resolve(std::string_view fn, VarType type, const std::uint3
 // instance; `values` may have been written, which a refused call leaves unspecified).
 template <class Model>
 template <class T>
-int Slave<Model>::fast_get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
-                       T* values, std::size_t n_values) {
+int Slave<Model>::fast_get(std::string_view fn, VarType type, const std::uint32_t* vrs,
+                           std::size_t nvr, T* values, std::size_t n_values) {
   const auto want = static_cast<std::uint8_t>(type);
   const auto load = [&](int index) -> T {
     if constexpr (std::is_same_v<T, double>) {
@@ -223,7 +231,8 @@ int Slave<Model>::fast_get(std::string_view fn, VarType type, const std::uint32_
     } else if constexpr (std::is_same_v<T, bool>) {
       return values_.b[index];
     } else {  // int: FMI 2 Integer or Boolean, FMI 3 Int32
-      return type == VarType::kBoolean ? (values_.b[index] ? 1 : 0) : static_cast<T>(values_.i32[index]);
+      return type == VarType::kBoolean ? (values_.b[index] ? 1 : 0)
+                                       : static_cast<T>(values_.i32[index]);
     }
   };
   // Loads n values from storage index `index` (rows are contiguous in storage).
@@ -262,7 +271,8 @@ int Slave<Model>::fast_get(std::string_view fn, VarType type, const std::uint32_
           continue;
         }
       }
-      const std::size_t n = slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
+      const std::size_t n =
+          slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
       load_row(a.index, values + i, n);
       i += n;
     }
@@ -297,8 +307,8 @@ int Slave<Model>::fast_get(std::string_view fn, VarType type, const std::uint32_
 
 template <class Model>
 template <class T>
-Status Slave<Model>::get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
-                     T* values, std::size_t n_values) {
+Status Slave<Model>::get(std::string_view fn, VarType type, const std::uint32_t* vrs,
+                         std::size_t nvr, T* values, std::size_t n_values) {
   if (!allowed(fn, slave_detail::kGetModes)) return Status::kError;
   // Fast path (every tick): no allocation, no message building. Anything unusual (NULL
   // arrays, a refused reference, a count mismatch) takes the slow path below, which
@@ -324,7 +334,8 @@ Status Slave<Model>::get(std::string_view fn, VarType type, const std::uint32_t*
     const int base = TableT::layout.slot[r.row] + r.element;
     for (int j = 0; j < r.count; ++j, ++k) {
       if constexpr (std::is_same_v<T, double>) {
-        values[k] = kRows[r.row].causality == Causality::kIndependent ? time() : values_.f64[base + j];
+        values[k] =
+            kRows[r.row].causality == Causality::kIndependent ? time() : values_.f64[base + j];
       } else if constexpr (std::is_same_v<T, const char*>) {
         values[k] = values_.s[base + j].c_str();
       } else if constexpr (std::is_same_v<T, bool>) {
@@ -342,8 +353,8 @@ Status Slave<Model>::get(std::string_view fn, VarType type, const std::uint32_t*
 // nothing), then stores. False: nothing was changed, take the slow path.
 template <class Model>
 template <class T>
-bool Slave<Model>::fast_set(VarType type, const std::uint32_t* vrs, std::size_t nvr, const T* values,
-                        std::size_t n_values) {
+bool Slave<Model>::fast_set(VarType type, const std::uint32_t* vrs, std::size_t nvr,
+                            const T* values, std::size_t n_values) {
   const auto want = static_cast<std::uint8_t>(type);
   const std::uint8_t deny =
       slave_detail::kAccOutput | slave_detail::kAccIndependent |
@@ -380,7 +391,8 @@ bool Slave<Model>::fast_set(VarType type, const std::uint32_t* vrs, std::size_t 
       const std::uint32_t vr = vrs[i];
       const slave_detail::VrAccess& a = Acc::at(acc, vr);
       if (a.type != want || (a.flags & deny) != 0) return false;
-      const std::size_t n = slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
+      const std::size_t n =
+          slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
       if (n_runs < runs.size()) {
         runs[n_runs++] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(n)};
         covered = i + n;
@@ -396,7 +408,8 @@ bool Slave<Model>::fast_set(VarType type, const std::uint32_t* vrs, std::size_t 
     for (std::size_t i = covered; i < nvr;) {  // beyond the kept runs
       const std::uint32_t vr = vrs[i];
       const slave_detail::VrAccess& a = acc[vr];
-      const std::size_t n = slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
+      const std::size_t n =
+          slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
       store_row(a.index, values + i, n);
       i += n;
     }
@@ -425,8 +438,8 @@ bool Slave<Model>::fast_set(VarType type, const std::uint32_t* vrs, std::size_t 
 
 template <class Model>
 template <class T>
-Status Slave<Model>::set(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
-                     const T* values, std::size_t n_values) {
+Status Slave<Model>::set(std::string_view fn, VarType type, const std::uint32_t* vrs,
+                         std::size_t nvr, const T* values, std::size_t n_values) {
   if (!allowed(fn, slave_detail::kSetModes)) return Status::kError;
   // Fast path (every tick): no allocation, no message building. Any refusal re-runs the
   // slow path below, which validates from scratch and logs the message.
@@ -545,7 +558,8 @@ Status Slave<Model>::serialized_size(std::string_view fn, void* state, std::size
 }
 
 template <class Model>
-Status Slave<Model>::serialize(std::string_view fn, void* state, std::uint8_t* out, std::size_t size) {
+Status Slave<Model>::serialize(std::string_view fn, void* state, std::uint8_t* out,
+                               std::size_t size) {
   if (!allowed(fn, slave_detail::kStateModes)) return Status::kError;
   const Snapshot* s = find_snapshot(state);
   if (s == nullptr) return error(fn, "FMUState is NULL or not a state of this instance");
@@ -560,7 +574,7 @@ Status Slave<Model>::serialize(std::string_view fn, void* state, std::uint8_t* o
 
 template <class Model>
 Status Slave<Model>::deserialize(std::string_view fn, const std::uint8_t* in, std::size_t size,
-                             void** state) {
+                                 void** state) {
   if (!allowed(fn, slave_detail::kStateModes)) return Status::kError;
   if (state == nullptr || (in == nullptr && size > 0)) return error(fn, "NULL argument");
   Snapshot* target = nullptr;
@@ -583,6 +597,5 @@ Status Slave<Model>::deserialize(std::string_view fn, const std::uint8_t* in, st
   *state = target;
   return Status::kOk;
 }
-
 
 }  // namespace footfall::fmu

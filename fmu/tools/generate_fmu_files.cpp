@@ -37,11 +37,20 @@ std::string xml_escape(std::string_view s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -86,10 +95,14 @@ std::string unit_definitions(const ModelInfo& m) {
 std::string start_text(const VariableDef& v, int e) {
   const double s = v.start_of(e);
   switch (v.type) {
-    case VarType::kFloat64: return num(s);
-    case VarType::kInt32: return std::to_string(static_cast<int>(s));
-    case VarType::kBoolean: return s != 0.0 ? "true" : "false";
-    case VarType::kString: return std::string(v.start_string);
+    case VarType::kFloat64:
+      return num(s);
+    case VarType::kInt32:
+      return std::to_string(static_cast<int>(s));
+    case VarType::kBoolean:
+      return s != 0.0 ? "true" : "false";
+    case VarType::kString:
+      return std::string(v.start_string);
   }
   return {};
 }
@@ -148,10 +161,18 @@ std::string fmi2_xml(const ModelInfo& m, const std::string& id) {
       if (v.causality == Causality::kParameter) os << " initial=\"exact\"";
       os << " description=\"" << xml_escape(v.description) << "\">\n      <";
       switch (v.type) {
-        case VarType::kFloat64: os << "Real"; break;
-        case VarType::kInt32: os << "Integer"; break;
-        case VarType::kBoolean: os << "Boolean"; break;
-        case VarType::kString: os << "String"; break;
+        case VarType::kFloat64:
+          os << "Real";
+          break;
+        case VarType::kInt32:
+          os << "Integer";
+          break;
+        case VarType::kBoolean:
+          os << "Boolean";
+          break;
+        case VarType::kString:
+          os << "String";
+          break;
       }
       if (v.has_start()) os << " start=\"" << xml_escape(start_text(v, e)) << "\"";
       if (!v.unit.empty()) os << " unit=\"" << xml_escape(v.unit) << "\"";
@@ -207,10 +228,18 @@ std::string fmi3_xml(const ModelInfo& m, const std::string& id) {
   for (const auto& v : m.variables) {
     const char* tag = "";
     switch (v.type) {
-      case VarType::kFloat64: tag = "Float64"; break;
-      case VarType::kInt32: tag = "Int32"; break;
-      case VarType::kBoolean: tag = "Boolean"; break;
-      case VarType::kString: tag = "String"; break;
+      case VarType::kFloat64:
+        tag = "Float64";
+        break;
+      case VarType::kInt32:
+        tag = "Int32";
+        break;
+      case VarType::kBoolean:
+        tag = "Boolean";
+        break;
+      case VarType::kString:
+        tag = "String";
+        break;
     }
     os << "    <" << tag << " name=\"" << xml_escape(v.name) << "\" valueReference=\"" << v.vr
        << "\" causality=\"" << causality_name(v.causality) << "\" variability=\""
@@ -257,14 +286,16 @@ std::string variables_text(const ModelInfo& m, int version) {
   } else {
     os << "FMI 3: arrays (Dimension) as listed; one value reference per array.\n\n";
   }
-  os << "vr    name                      causality    variability  type     dims   unit   start  description\n";
+  os << "vr    name                      causality    variability  type     dims   unit   start  "
+        "description\n";
   for (const auto& v : m.variables) {
     std::string dims = v.dims[0] == 0 ? "1"
-                       : v.dims[1] == 0 ? std::to_string(v.dims[0])
-                                        : std::to_string(v.dims[0]) + "x" + std::to_string(v.dims[1]);
+                       : v.dims[1] == 0
+                           ? std::to_string(v.dims[0])
+                           : std::to_string(v.dims[0]) + "x" + std::to_string(v.dims[1]);
     std::string start = "-";
-    if (v.has_start()) start = v.type == VarType::kString ? std::string(v.start_string)
-                                                          : start_text(v, 0);
+    if (v.has_start())
+      start = v.type == VarType::kString ? std::string(v.start_string) : start_text(v, 0);
     if (v.starts != nullptr) {
       start.clear();
       for (int e = 0; e < v.elements(); ++e) {

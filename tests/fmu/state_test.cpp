@@ -104,7 +104,7 @@ TEST_P(State, StateOfAnotherParameterSetRestoresThoseParameters) {
     test::expect_identical(reference[i], out[i], 100 + static_cast<int>(i), "restored params");
 }
 
-// The serialized layout (instance.cpp, save()): a 40-byte header {magic u64, format u32,
+// The serialized layout (fmu/src/slave.hpp, save()): a 40-byte header {magic u64, format u32,
 // FMI version u32, token hash u64, payload size u64 (offset 24), payload FNV-1a 64 hash u64
 // (offset 32)}, then the payload {mode u32 (40), start time f64 (44), communication point f64
 // (52), stop time defined u8 (60), stop time f64 (61), sample index u64 (69), dirty u8 (77),

@@ -36,13 +36,11 @@ inline constexpr int kNumVarTypes = 4;
 struct RowId {
   int value = 0;
   template <class E>
-    requires std::is_enum_v<E>
+  requires std::is_enum_v<E>
   constexpr RowId(E e) : value(static_cast<int>(e)) {}
   template <class E>
-    requires std::is_enum_v<E>
-  constexpr operator E() const {
-    return static_cast<E>(value);
-  }
+  requires std::is_enum_v<E>
+  constexpr operator E() const { return static_cast<E>(value); }
   constexpr explicit operator int() const { return value; }
 };
 
