@@ -34,3 +34,6 @@ target_compile_definitions(fmu_controller_slot_test PRIVATE
   FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}"
   FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
 add_dependencies(fmu_controller_slot_test footfall_test_fmus)
+# The generic slave with a toy model without feedthrough (compiled against fmu/src directly).
+target_link_libraries(fmu_slave_test PRIVATE footfall_fmu_core)
+target_include_directories(fmu_slave_test PRIVATE ${FOOTFALL_SOURCE_DIR}/fmu/src)
