@@ -73,14 +73,6 @@ model::RobotDescription load_robot(const std::string& path) {
   return robot;
 }
 
-bool safe_relative_path(const std::string& s) {
-  if (s.empty() || s.front() == '/') return false;
-  for (const auto& part : std::filesystem::path(s)) {
-    if (part == "..") return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 model::RotorModel rotor_model_from(const EstimatorValues& v) {

@@ -304,8 +304,11 @@ fmi3Status fmi3SetClock(fmi3Instance c, const fmi3ValueReference vr[], size_t nv
 
 fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance c, fmi3ValueReference, size_t*) {
   return unsupported(c, "fmi3GetNumberOfVariableDependencies",
-                     "not supported: the model structure gives no dependencies (every output "
-                     "depends on every input)");
+                     footfall::fmu::ExportedModel::kDirectFeedthrough
+                         ? "not supported: the model structure gives no dependencies (every "
+                           "output depends on every input)"
+                         : "not supported: the model structure gives no dependencies (no "
+                           "output depends on an input at the same communication point)");
 }
 fmi3Status fmi3GetVariableDependencies(fmi3Instance c, fmi3ValueReference, size_t[],
                                        fmi3ValueReference[], size_t[], fmi3DependencyKind[],

@@ -29,6 +29,14 @@ std::string fmt_double(double v) {
   return os.str();
 }
 
+bool safe_relative_path(const std::string& s) {
+  if (s.empty() || s.front() == '/') return false;
+  for (const auto& part : std::filesystem::path(s)) {
+    if (part == "..") return false;
+  }
+  return true;
+}
+
 namespace slave_detail {
 
 std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {

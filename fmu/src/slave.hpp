@@ -27,7 +27,8 @@
 //   * doStep(t, h): the outputs at t are computed if they were not, then Model::step(t, h)
 //     commits the point / integrates over (t, t + h]; the outputs at t + h are computed on
 //     their first read. A step the model refuses: Discard (time stays at t) or Error (the
-//     instance enters the Error state; Reset or SetFMUState recover), with the model's message.
+//     instance enters the Error state; Reset or SetFMUState recover; Fatal: the Fatal state),
+//     with the model's message (SlaveBase::discard / error).
 // A refused call (wrong mode, bad argument) changes nothing and returns Error.
 //
 // FMU state: a header {magic, the model's format number, FMI version, token hash, payload
@@ -92,6 +93,8 @@ inline constexpr std::uint32_t kModeAny = 0x7fu;
 std::string_view mode_name(std::uint32_t mode);
 std::string_view type_name(VarType t);
 std::string fmt_double(double v);  // 17 significant digits
+// A file name parameter that stays inside the resources/ folder: relative, no "..".
+bool safe_relative_path(const std::string& s);
 
 // The API layer's sink: delivers one formatted message to the importer's callback.
 using LogSink = void (*)(void* context, Status status, const char* category, const char* message);
@@ -342,11 +345,11 @@ class Slave : public SlaveBase {
     Status st = compute_current(fn);
     if (st == Status::kError) return st;
     st = model_.step(*this, fn, t, h, values_);
-    if (st == Status::kError) {
-      enter_error_state();
+    if (st == Status::kError || st == Status::kFatal) {
+      mode_ = st == Status::kError ? kModeError : kModeFatal;
       return st;
     }
-    if (st == Status::kDiscard || st == Status::kFatal) return st;
+    if (st == Status::kDiscard) return st;
     ++steps_;  // a refused feedthrough sample still ends the step (kWarning)
     computed_ = false;
     t_comm_ = t + h;
