@@ -1,17 +1,18 @@
-# footfall fmu: the estimator + event FSM as FMI 2.0 and FMI 3.0 co-simulation FMUs, and the
-# framework's own importer (footfall_fmu).
+# footfall fmu: the estimator + event FSM and the quadruped plant as FMI 2.0 and FMI 3.0
+# co-simulation FMUs, and the framework's own importer (footfall_fmu).
 #
-#   footfall_fmu_table     the generic table machinery (fmi_table.hpp) and the estimator's
-#                          variable table (single source of truth; Eigen only)
-#   footfall_fmu_pipeline  SensorSample -> RigidBodyTerms -> Estimator (in-process path)
-#   footfall_fmu_core      the generic slave's non-template part (slave.hpp: mode machine,
-#                          logging, clock) and the estimator's model hooks (estimator_model.hpp)
-#   footfall_fmu2_binary   -> fmi2/footfall_estimator/binaries/linux64/footfall_estimator.so
-#   footfall_fmu3_binary   -> fmi3/footfall_estimator_fmi3/binaries/x86_64-linux/footfall_estimator_fmi3.so
-#   footfall_fmu_generate  host tool: modelDescription.xml + documentation from a model's table
-#   footfall_fmus          builds ${CMAKE_BINARY_DIR}/footfall_estimator.fmu and
-#                          ${CMAKE_BINARY_DIR}/footfall_estimator_fmi3.fmu
-#   footfall_fmu           the importer (libzip + dlopen) and FmuEstimator
+#   footfall_fmu_table       the generic table machinery (fmi_table.hpp) and the estimator's
+#                            variable table (single source of truth; Eigen only)
+#   footfall_fmu_pipeline    SensorSample -> RigidBodyTerms -> Estimator (in-process path)
+#   footfall_fmu_core        the generic slave's non-template part (slave.hpp: mode machine,
+#                            logging, clock), the URDF parameter's loader, the estimator's hooks
+#   footfall_fmu_plant_table the plant FMU's variable table; footfall_fmu_plant_core its hooks
+#   <id>_binary              -> fmi<v>/<id>/binaries/<platform>/<id>.so for the ids
+#                            footfall_estimator, footfall_estimator_fmi3, footfall_plant,
+#                            footfall_plant_fmi3 (FMI 2: linux64, FMI 3: x86_64-linux)
+#   footfall_fmu_generate    host tool: modelDescription.xml + documentation from a model's table
+#   footfall_fmus            builds ${CMAKE_BINARY_DIR}/<id>.fmu for the four
+#   footfall_fmu             the importer (libzip + dlopen) and FmuEstimator
 # libzip: Debian's libzip-config.cmake fails unless libzip-tools is installed (its targets
 # file checks for /usr/bin/zipcmp), so find the library and header directly.
 find_path(FOOTFALL_LIBZIP_INCLUDE_DIR zip.h REQUIRED)
@@ -29,48 +30,65 @@ add_library(footfall_fmu_pipeline STATIC src/sensor_estimator.cpp src/signals.cp
 target_link_libraries(footfall_fmu_pipeline
   PUBLIC footfall_fmu_table footfall::model footfall::estimator PRIVATE footfall_options)
 
-add_library(footfall_fmu_core STATIC src/slave.cpp src/estimator_model.cpp)
+add_library(footfall_fmu_core STATIC src/slave.cpp src/robot_files.cpp src/estimator_model.cpp)
 target_link_libraries(footfall_fmu_core PUBLIC footfall_fmu_pipeline ${CMAKE_DL_LIBS}
   PRIVATE footfall_options)
 set_target_properties(footfall_fmu_core PROPERTIES CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
+# The plant FMU's table (Eigen and the model's Simbody-free headers only: the generator runs
+# it) and its model hooks (the whole plant: Simbody, CVODE).
+add_library(footfall_fmu_plant_table STATIC src/plant_variables.cpp)
+target_include_directories(footfall_fmu_plant_table PUBLIC
+  $<TARGET_PROPERTY:footfall_model,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(footfall_fmu_plant_table PUBLIC footfall_fmu_table Eigen3::Eigen
+  PRIVATE footfall_options)
+add_library(footfall_fmu_plant_core STATIC src/plant_model.cpp)
+target_link_libraries(footfall_fmu_plant_core PUBLIC footfall_fmu_core footfall_fmu_plant_table
+  footfall::model PRIVATE footfall_options)
+set_target_properties(footfall_fmu_plant_core PROPERTIES CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
 add_executable(footfall_fmu_generate tools/generate_fmu_files.cpp)
-target_link_libraries(footfall_fmu_generate PRIVATE footfall_fmu_table footfall_options)
+target_link_libraries(footfall_fmu_generate PRIVATE footfall_fmu_table footfall_fmu_plant_table
+  footfall_options)
 
 set(FOOTFALL_FMU_URDF ${FOOTFALL_SOURCE_DIR}/model/urdf/cheetah3.urdf)
 set(FOOTFALL_FMU_FILES "")
+# One FMU: model (estimator / plant, the generator's name), its FMI version v, the
+# modelIdentifier id, the model's hooks library core. Sets FOOTFALL_<MODEL>_FMU<v>_PATH.
 # Platform folders as the standards name them for 64-bit Linux: FMI 2.0.x section 2.3
 # "linux64", FMI 3.0 section 2.5.1.4 the platform tuple "x86_64-linux".
-foreach(v 2 3)
+function(footfall_add_fmu model v id core)
   if(v EQUAL 2)
-    set(id footfall_estimator)
     set(platform linux64)
   else()
-    set(id footfall_estimator_fmi3)
     set(platform x86_64-linux)
   endif()
   set(stage ${CMAKE_CURRENT_BINARY_DIR}/fmi${v}/${id})
   set(fmu_file ${CMAKE_BINARY_DIR}/${id}.fmu)
-  set(bin footfall_fmu${v}_binary)
-  add_library(${bin} SHARED src/estimator_fmi${v}.cpp)
-  target_link_libraries(${bin} PRIVATE footfall_fmu_core footfall_options)
+  set(bin ${id}_binary)
+  add_library(${bin} SHARED src/${model}_fmi${v}.cpp)
+  target_link_libraries(${bin} PRIVATE ${core} footfall_options)
   set_target_properties(${bin} PROPERTIES
     PREFIX "" OUTPUT_NAME ${id}
     LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/${platform}
     BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN"
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/fmi${v}.map)
-  # --as-needed: of footfall_model only robot_description.o / rigid_body_terms.o are pulled in
-  # (static archive), and no SimTK / SUNDIALS library is recorded as needed.
-  # --exclude-libs + the version script: only the fmi2* / fmi3* functions are exported.
+  # --as-needed: the estimator pulls only robot_description.o / rigid_body_terms.o out of
+  # footfall_model (static archive), so no SimTK / SUNDIALS library is recorded as needed; the
+  # plant needs Simbody's shared libraries (bundled next to it below).
+  # --exclude-libs ALL: every symbol from a static archive (CVODE, footfall's own) is local,
+  # so CVODE's calls bind inside the binary and libSimTKmath's old SUNDIALS copies cannot
+  # interpose; with the version script only the fmi2* / fmi3* functions are exported.
   # --disable-new-dtags: DT_RPATH $ORIGIN also serves the bundled libraries' dependencies.
   target_link_options(${bin} PRIVATE -Wl,--as-needed -Wl,--no-undefined -Wl,--exclude-libs,ALL
     -Wl,--disable-new-dtags -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/fmi${v}.map)
   add_custom_command(OUTPUT ${fmu_file}
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}/resources ${stage}/documentation
             ${stage}/modelDescription.xml
-    COMMAND footfall_fmu_generate ${v} ${id} ${stage}
+    COMMAND footfall_fmu_generate ${v} ${id} ${stage} ${model}
     COMMAND ${CMAKE_COMMAND} -E copy ${FOOTFALL_FMU_URDF} ${stage}/resources/cheetah3.urdf
     COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${bin}>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake
@@ -81,10 +99,20 @@ foreach(v 2 3)
             ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake
     COMMENT "Assembling ${id}.fmu (FMI ${v}.0 co-simulation)"
     VERBATIM)
-  list(APPEND FOOTFALL_FMU_FILES ${fmu_file})
-  set(FOOTFALL_FMU${v}_PATH ${fmu_file} PARENT_SCOPE)
-  set(FOOTFALL_FMU${v}_PATH ${fmu_file})
-endforeach()
+  set(FOOTFALL_FMU_FILES ${FOOTFALL_FMU_FILES} ${fmu_file} PARENT_SCOPE)
+  string(TOUPPER ${model} M)
+  set(FOOTFALL_${M}_FMU${v}_PATH ${fmu_file} PARENT_SCOPE)
+endfunction()
+footfall_add_fmu(estimator 2 footfall_estimator footfall_fmu_core)
+footfall_add_fmu(estimator 3 footfall_estimator_fmi3 footfall_fmu_core)
+footfall_add_fmu(plant 2 footfall_plant footfall_fmu_plant_core)
+footfall_add_fmu(plant 3 footfall_plant_fmi3 footfall_fmu_plant_core)
+set(FOOTFALL_FMU2_PATH ${FOOTFALL_ESTIMATOR_FMU2_PATH})
+set(FOOTFALL_FMU3_PATH ${FOOTFALL_ESTIMATOR_FMU3_PATH})
+set(FOOTFALL_FMU2_PATH ${FOOTFALL_FMU2_PATH} PARENT_SCOPE)
+set(FOOTFALL_FMU3_PATH ${FOOTFALL_FMU3_PATH} PARENT_SCOPE)
+set(FOOTFALL_PLANT_FMU2_PATH ${FOOTFALL_PLANT_FMU2_PATH} PARENT_SCOPE)
+set(FOOTFALL_PLANT_FMU3_PATH ${FOOTFALL_PLANT_FMU3_PATH} PARENT_SCOPE)
 add_custom_target(footfall_fmus ALL DEPENDS ${FOOTFALL_FMU_FILES})
 install(FILES ${FOOTFALL_FMU_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/footfall/fmu)
 
@@ -96,4 +124,6 @@ target_link_libraries(footfall_fmu PUBLIC footfall_fmu_pipeline footfall_fmu_tab
   PRIVATE footfall_libzip ${CMAKE_DL_LIBS} footfall_options)
 # Where the build puts the FMUs (for tests and tools).
 target_compile_definitions(footfall_fmu PUBLIC
-  FOOTFALL_FMU2_PATH="${FOOTFALL_FMU2_PATH}" FOOTFALL_FMU3_PATH="${FOOTFALL_FMU3_PATH}")
+  FOOTFALL_FMU2_PATH="${FOOTFALL_FMU2_PATH}" FOOTFALL_FMU3_PATH="${FOOTFALL_FMU3_PATH}"
+  FOOTFALL_PLANT_FMU2_PATH="${FOOTFALL_PLANT_FMU2_PATH}"
+  FOOTFALL_PLANT_FMU3_PATH="${FOOTFALL_PLANT_FMU3_PATH}")

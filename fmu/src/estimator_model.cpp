@@ -2,78 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
-#include <filesystem>
-#include <fstream>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
 #include "footfall/fmu/trunk_state_filter.hpp"
+#include "robot_files.hpp"
 
 namespace footfall::fmu {
-namespace {
-
-// The contents of a (regular, not huge) file, or nullopt.
-std::optional<std::string> read_small_file(const std::string& path) {
-  constexpr std::uintmax_t kMaxBytes = 8u << 20;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec) ||
-      std::filesystem::file_size(path, ec) > kMaxBytes || ec)
-    return std::nullopt;
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return std::nullopt;
-  std::ostringstream os;
-  os << f.rdbuf();
-  if (!f.good() && !f.eof()) return std::nullopt;
-  return std::move(os).str();
-}
-
-// The robot of a URDF file, parsed once per distinct file contents for all instances of this
-// library (the only other process-wide data besides the handle registry, handles.hpp):
-// parsing is most of ExitInitializationMode's cost, and importers often instantiate an FMU
-// many times (a parameter sweep, one instance per run). The file is read on every call and
-// parsed again whenever its contents differ from every cached parse, so the result is always
-// that of load_quadruped(path) now. A file that cannot be read is left to load_quadruped (and
-// its error message).
-// The FMU's 12 joint inputs are the legs'; a robot with joints outside them (an arm) would need
-// their angles, rates and torques too.
-model::RobotDescription legs_only(model::RobotDescription robot) {
-  if (!robot.extra_joints.empty())
-    throw model::ModelError(robot.source + ": " + std::to_string(robot.extra_joints.size()) +
-                            " revolute joints outside the legs (first '" +
-                            robot.extra_joints.front().name +
-                            "'): the FMU has 12 joint inputs (the legs'); run such a robot "
-                            "with the in-process estimator");
-  return robot;
-}
-
-model::RobotDescription load_robot(const std::string& path) {
-  struct Entry {
-    std::string path, text;
-    model::RobotDescription robot;
-  };
-  static std::mutex mutex;
-  static std::deque<Entry> cache;  // most recent first
-  constexpr std::size_t kEntries = 4;
-  const std::optional<std::string> text = read_small_file(path);
-  if (!text) return legs_only(model::load_quadruped(path));
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (const Entry& e : cache) {
-      if (e.path == path && e.text == *text) return e.robot;
-    }
-  }
-  model::RobotDescription robot = legs_only(model::load_quadruped(path));
-  if (read_small_file(path) == text) {  // unchanged while parsing: cache it
-    std::lock_guard<std::mutex> lock(mutex);
-    cache.push_front({path, *text, robot});
-    if (cache.size() > kEntries) cache.pop_back();
-  }
-  return robot;
-}
-
-}  // namespace
 
 model::RotorModel rotor_model_from(const EstimatorValues& v) {
   const int m = v.i32[slot(Var::kRotorModel)];
@@ -233,16 +168,8 @@ EstimatorModel::~EstimatorModel() = default;
 
 std::unique_ptr<InProcessEstimator> EstimatorModel::build(const Values& v) {
   const std::string& urdf = v.s[slot(Var::kUrdf)];
-  if (!safe_relative_path(urdf)) {
-    throw std::invalid_argument("parameter urdf = '" + urdf +
-                                "' must be a relative path inside resources/ (no '..')");
-  }
   if (!robot_ || urdf_loaded_ != urdf) {
-    if (resource_dir_.empty()) {
-      throw std::invalid_argument("no resource location was given and none could be found");
-    }
-    const std::string path = (std::filesystem::path(resource_dir_) / urdf).string();
-    robot_ = load_robot(path);
+    robot_ = load_leg_robot(resource_dir_, urdf);
     urdf_loaded_ = urdf;
   }
   const double gravity = v.f64[slot(Var::kGravity)];

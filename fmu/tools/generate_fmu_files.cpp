@@ -20,6 +20,7 @@
 #include <string>
 
 #include "footfall/fmu/fmi_table.hpp"
+#include "footfall/fmu/plant_variables.hpp"
 #include "footfall/fmu/variables.hpp"
 
 namespace fs = std::filesystem;
@@ -66,6 +67,7 @@ const std::map<std::string, UnitDef>& units() {
       {"N.m", {1, 2, -2, 0}}, {"m", {0, 1, 0, 0}},     {"m/s", {0, 1, -1, 0}},
       {"N", {1, 1, -2, 0}},   {"Hz", {0, 0, -1, 0}},   {"m2", {0, 2, 0, 0}},
       {"N2", {2, 2, -4, 0}},  {"m/s2", {0, 1, -2, 0}}, {"N.m.s/rad", {1, 2, -1, -1}},
+      {"N/m", {1, 0, -2, 0}}, {"s/m", {0, -1, 1, 0}},
   };
   return u;
 }
@@ -351,6 +353,7 @@ void write(const fs::path& p, const std::string& text) {
 const std::map<std::string, const ModelInfo& (*)()>& models() {
   static const std::map<std::string, const ModelInfo& (*)()> m = {
       {"estimator", &estimator_model_info},
+      {"plant", &plant_model_info},
   };
   return m;
 }

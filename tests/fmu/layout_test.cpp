@@ -5,10 +5,10 @@
 //  * FMI 3.0 section 2.5.1.4: binaries/<platform tuple>/, x86_64-linux for 64-bit Linux.
 //  * Both: modelDescription.xml at the archive root, fmiVersion "2.0" / "3.0".
 //  * ModelStructure (FMI 2.0 section 3.1.4, FMI 3.0 section 2.4.8): every output is listed,
-//    with the inputs it depends on at the same communication point (here: all of them, the
-//    estimator is direct feedthrough); FMI 2 by 1-based ScalarVariable index, FMI 3 by value
-//    reference. FMI 3 declares no fixedInternalStepSize (the step is the parameter
-//    sample_period).
+//    with the inputs it depends on at the same communication point (the estimator: all of
+//    them, direct feedthrough; the plant: none, declared as an empty list); FMI 2 by 1-based
+//    ScalarVariable index, FMI 3 by value reference. FMI 3 declares no fixedInternalStepSize (the
+//    step is the parameter sample_period).
 // And the importer looks where the standard says, per version: an FMU laid out with the other
 // version's folder is refused with a message naming the path it looked for.
 #include <gtest/gtest.h>
@@ -18,8 +18,8 @@
 
 #include <filesystem>
 #include <iterator>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -91,15 +91,24 @@ struct Expected {
   int version;
   const char* id;
   const char* platform;
+  const char* path;
+  std::size_t inputs;  // input scalars (FMI 2) or rows (FMI 3)
+  bool feedthrough;    // every output depends on every input at the same point; else on none
 };
-const Expected kFmus[] = {{2, "footfall_estimator", "linux64"},
-                          {3, "footfall_estimator_fmi3", "x86_64-linux"}};
+// The estimator: 12 x 3 joint signals, quat 4, w_B 3, p_WB 3, v_WB 3, s_phi 4, phi 4, f_B 3
+// (the accelerometer): 60 scalars in 10 rows, direct feedthrough. The plant: tau_joint (12
+// scalars, 1 row); its outputs are its state's sample (no feedthrough).
+const Expected kFmus[] = {
+    {2, "footfall_estimator", "linux64", FOOTFALL_FMU2_PATH, 60, true},
+    {3, "footfall_estimator_fmi3", "x86_64-linux", FOOTFALL_FMU3_PATH, 10, true},
+    {2, "footfall_plant", "linux64", FOOTFALL_PLANT_FMU2_PATH, 12, false},
+    {3, "footfall_plant_fmi3", "x86_64-linux", FOOTFALL_PLANT_FMU3_PATH, 1, false}};
 
 class Layout : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(Layout, BinaryFolderIsTheStandardsPlatformName) {
   const Expected e = GetParam();
-  const std::string path = test::fmu_path(e.version);
+  const std::string path = e.path;
   const auto names = zip_entries(path);
   const std::set<std::string> have(names.begin(), names.end());
   EXPECT_TRUE(have.count("modelDescription.xml")) << path;
@@ -121,7 +130,7 @@ TEST_P(Layout, BinaryFolderIsTheStandardsPlatformName) {
 
 TEST_P(Layout, OutputsDeclareTheirDirectFeedthroughFromTheInputs) {
   const Expected e = GetParam();
-  const std::string xml = zip_text(test::fmu_path(e.version), "modelDescription.xml");
+  const std::string xml = zip_text(e.path, "modelDescription.xml");
   const std::string vars = xml.substr(xml.find("<ModelVariables>"),
                                       xml.find("</ModelVariables>") - xml.find("<ModelVariables>"));
   std::set<std::string> inputs, outputs;  // FMI 2: 1-based indices; FMI 3: value references
@@ -141,9 +150,7 @@ TEST_P(Layout, OutputsDeclareTheirDirectFeedthroughFromTheInputs) {
       }
     }
   }
-  // 12 x 3 joint signals, quat 4, w_B 3, p_WB 3, v_WB 3, s_phi 4, phi 4, f_B 3 (the
-  // accelerometer, added with the internal Kalman filter): 60 scalars in 10 rows.
-  ASSERT_EQ(inputs.size(), e.version == 2 ? 60u : 10u);
+  ASSERT_EQ(inputs.size(), e.inputs);
   const std::string structure = xml.substr(xml.find("<ModelStructure>"));
   const std::string block =
       e.version == 2 ? structure.substr(0, structure.find("</Outputs>")) : structure;
@@ -153,7 +160,14 @@ TEST_P(Layout, OutputsDeclareTheirDirectFeedthroughFromTheInputs) {
     listed.insert(who);
     std::istringstream deps(attr(u, "dependencies"));
     std::set<std::string> d{std::istream_iterator<std::string>(deps), {}};
-    EXPECT_EQ(d, inputs) << "output " << who << " should depend on every input";
+    // dependencies="" (present and empty): depends on no input (FMI 2.0 section 3.1.4, FMI 3.0
+    // section 2.4.8); absent: on all of them. The estimator lists them all.
+    if (e.feedthrough) {
+      EXPECT_EQ(d, inputs) << "output " << who << " should depend on every input";
+    } else {
+      EXPECT_NE(u.find(" dependencies=\"\""), std::string::npos)
+          << "output " << who << " should declare that it depends on no input: " << u;
+    }
   }
   EXPECT_EQ(listed, outputs);
   if (e.version == 3) {
@@ -164,7 +178,7 @@ TEST_P(Layout, OutputsDeclareTheirDirectFeedthroughFromTheInputs) {
 // A copy of the FMU with its binary folder renamed to the other version's platform name.
 std::string misplaced_copy(const Expected& e, const fs::path& dir) {
   const fs::path copy = dir / (std::string(e.id) + "_misplaced.fmu");
-  fs::copy_file(test::fmu_path(e.version), copy, fs::copy_options::overwrite_existing);
+  fs::copy_file(e.path, copy, fs::copy_options::overwrite_existing);
   const std::string wrong = e.version == 2 ? "x86_64-linux" : "linux64";
   int err = 0;
   zip_t* z = zip_open(copy.c_str(), 0, &err);
@@ -195,12 +209,12 @@ TEST_P(Layout, ImporterRefusesTheOtherVersionsFolderNamingThePath) {
     const std::string expected = std::string("binaries/") + e.platform + "/" + e.id + ".so";
     EXPECT_NE(std::string(err.what()).find(expected), std::string::npos) << err.what();
   }
-  EXPECT_NO_THROW(Fmu(test::fmu_path(e.version)));  // the standard layout loads
+  EXPECT_NO_THROW(Fmu(e.path));  // the standard layout loads
   fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Fmi, Layout, ::testing::ValuesIn(kFmus),
-                         [](const auto& info) { return "fmi" + std::to_string(info.param.version); });
+                         [](const auto& info) { return std::string(info.param.id); });
 
 }  // namespace
 }  // namespace footfall::fmu

@@ -1,7 +1,7 @@
-// modelDescription.xml of both FMUs, read back with the importer's parser, against the
-// compiled variable table: every variable's name, value reference, type, causality,
-// variability, unit, start value and dimensions; nothing extra; the output list; the
-// capability flags; the token the binary checks at instantiation.
+// modelDescription.xml of the four FMUs (estimator and plant, FMI 2 and 3), read back with the
+// importer's parser, against the compiled variable table: every variable's name, value reference,
+// type, causality, variability, unit, start value and dimensions; nothing extra; the output list;
+// the capability flags; the token the binary checks at instantiation.
 #include <gtest/gtest.h>
 
 #include <charconv>
@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fmu_test_util.hpp"
+#include "footfall/fmu/plant_variables.hpp"
 #include "footfall/fmu/variables.hpp"
 
 namespace footfall::fmu {
@@ -17,10 +18,14 @@ namespace {
 
 std::string type_name(VarType t, int version) {
   switch (t) {
-    case VarType::kFloat64: return version == 2 ? "Real" : "Float64";
-    case VarType::kInt32: return version == 2 ? "Integer" : "Int32";
-    case VarType::kBoolean: return "Boolean";
-    case VarType::kString: return "String";
+    case VarType::kFloat64:
+      return version == 2 ? "Real" : "Float64";
+    case VarType::kInt32:
+      return version == 2 ? "Integer" : "Int32";
+    case VarType::kBoolean:
+      return "Boolean";
+    case VarType::kString:
+      return "String";
   }
   return "?";
 }
@@ -36,23 +41,36 @@ double start_element(const ModelVariable& mv, VarType type, int e) {
   return v;
 }
 
-class ModelDescriptionTest : public ::testing::TestWithParam<int> {};
+// One FMU and the model it must describe.
+struct Case {
+  int version;
+  const char* path;
+  const char* id;
+  const ModelInfo& (*info)();
+};
+const Case kCases[] = {{2, FOOTFALL_FMU2_PATH, "footfall_estimator", &estimator_model_info},
+                       {3, FOOTFALL_FMU3_PATH, "footfall_estimator_fmi3", &estimator_model_info},
+                       {2, FOOTFALL_PLANT_FMU2_PATH, "footfall_plant", &plant_model_info},
+                       {3, FOOTFALL_PLANT_FMU3_PATH, "footfall_plant_fmi3", &plant_model_info}};
+
+class ModelDescriptionTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ModelDescriptionTest, MatchesTheCompiledTable) {
-  const int version = GetParam();
-  const Fmu fmu(test::fmu_path(version));
+  const int version = GetParam().version;
+  const ModelInfo& info = GetParam().info();
+  const Fmu fmu(GetParam().path);
   const ModelDescription& md = fmu.description();
   EXPECT_EQ(md.fmi_version, version);
-  EXPECT_EQ(md.model_identifier, version == 2 ? "footfall_estimator" : "footfall_estimator_fmi3");
-  EXPECT_EQ(md.token, instantiation_token());
+  EXPECT_EQ(md.model_identifier, GetParam().id);
+  EXPECT_EQ(md.token, info.instantiation_token());
   EXPECT_TRUE(md.can_get_and_set_state);
   EXPECT_TRUE(md.can_serialize_state);
   EXPECT_FALSE(md.can_handle_variable_step);
-  EXPECT_EQ(md.default_step, var(Var::kSamplePeriod).start);
+  EXPECT_EQ(md.default_step, info.default_step);
 
   std::size_t expected_count = 0;
   std::set<std::uint32_t> expected_outputs;
-  for (const VariableDef& v : kVariables) {
+  for (const VariableDef& v : info.variables) {
     const int rows = version == 2 ? v.elements() : 1;
     for (int e = 0; e < rows; ++e) {
       ++expected_count;
@@ -104,18 +122,19 @@ TEST_P(ModelDescriptionTest, MatchesTheCompiledTable) {
 }
 
 TEST_P(ModelDescriptionTest, FmuHoldsResourcesAndDocumentation) {
-  const Fmu fmu(test::fmu_path(GetParam()));
+  const Fmu fmu(GetParam().path);
   namespace fs = std::filesystem;
   const fs::path dir = fmu.unpacked_dir();
   EXPECT_TRUE(fs::exists(dir / "resources" / "cheetah3.urdf"));
   EXPECT_TRUE(fs::exists(dir / "resources" / "default_parameters.txt"));
   EXPECT_TRUE(fs::exists(dir / "documentation" / "variables.txt"));
-  EXPECT_TRUE(fs::exists(dir / "documentation" / (GetParam() == 2 ? "_main.html" : "index.html")));
+  EXPECT_TRUE(
+      fs::exists(dir / "documentation" / (GetParam().version == 2 ? "_main.html" : "index.html")));
   EXPECT_TRUE(fs::exists(fmu.binary_path()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Fmi, ModelDescriptionTest, ::testing::Values(2, 3),
-                         [](const auto& info) { return "fmi" + std::to_string(info.param); });
+INSTANTIATE_TEST_SUITE_P(Fmi, ModelDescriptionTest, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.id); });
 
 TEST(XmlReader, ParsesAttributesEntitiesAndComments) {
   const XmlElement e = parse_xml(

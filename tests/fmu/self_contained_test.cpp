@@ -1,7 +1,8 @@
 // The FMU binaries are self-contained: on the unzipped binary, ldd (LD_LIBRARY_PATH unset)
-// resolves every dependency either inside the FMU's binaries/x86_64-linux/ or to the base
-// system (libc, libm, libstdc++, libgcc_s, ld-linux); no Simbody / SUNDIALS library is
-// needed; only FMI functions are exported.
+// resolves every dependency either inside the FMU's binaries/<platform>/ or to the base
+// system (libc, libm, libstdc++, libgcc_s, ld-linux); only FMI functions are exported. The
+// estimator needs no Simbody / SUNDIALS library; the plant needs Simbody's (bundled, with
+// BLAS / LAPACK) and no SUNDIALS library (CVODE is linked statically, its symbols local).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -22,10 +23,21 @@ std::string run(const std::string& cmd) {
   return out;
 }
 
-class SelfContained : public ::testing::TestWithParam<int> {};
+struct Case {
+  int version;
+  const char* path;
+  bool simbody;  // the plant
+  const char* name;
+};
+const Case kCases[] = {{2, FOOTFALL_FMU2_PATH, false, "estimator_fmi2"},
+                       {3, FOOTFALL_FMU3_PATH, false, "estimator_fmi3"},
+                       {2, FOOTFALL_PLANT_FMU2_PATH, true, "plant_fmi2"},
+                       {3, FOOTFALL_PLANT_FMU3_PATH, true, "plant_fmi3"}};
+
+class SelfContained : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SelfContained, LddFindsOnlyBundledAndBaseLibraries) {
-  const Fmu fmu(test::fmu_path(GetParam()));
+  const Fmu fmu(GetParam().path);
   const std::string bin = fmu.binary_path();
   const std::string dir = std::filesystem::path(bin).parent_path().string();
   const std::string out = run("env -u LD_LIBRARY_PATH ldd '" + bin + "' 2>&1");
@@ -51,31 +63,40 @@ TEST_P(SelfContained, LddFindsOnlyBundledAndBaseLibraries) {
     EXPECT_EQ(path.rfind(dir + "/", 0), 0u) << name << " resolves outside the FMU: " << path;
     ++bundled;
   }
-  EXPECT_GE(bundled, 1) << out;  // urdfdom & co. come from inside the FMU
+  EXPECT_GE(bundled, GetParam().simbody ? 3 : 1) << out;  // urdfdom (and Simbody) from inside
+  if (GetParam().simbody) {
+    for (const char* lib : {"libSimTKsimbody.so", "libSimTKmath.so", "libSimTKcommon.so"})
+      EXPECT_NE(out.find(dir + "/" + lib), std::string::npos) << lib << " not bundled:\n" << out;
+  }
 }
 
-TEST_P(SelfContained, NeedsNoSimbodyOrSundials) {
-  const Fmu fmu(test::fmu_path(GetParam()));
+TEST_P(SelfContained, NeedsOnlyItsOwnLibrariesAndExportsOnlyFmi) {
+  const Case& c = GetParam();
+  const Fmu fmu(c.path);
   const std::string needed = run("readelf -d '" + fmu.binary_path() + "' 2>&1");
   EXPECT_NE(needed.find("NEEDED"), std::string::npos) << needed;
-  for (const char* bad : {"SimTK", "sundials", "simbody"}) {
-    EXPECT_EQ(needed.find(bad), std::string::npos) << bad << "\n" << needed;
-  }
+  EXPECT_EQ(needed.find("sundials"), std::string::npos) << needed;
+  for (const char* simbody : {"SimTK"})
+    EXPECT_EQ(needed.find(simbody) != std::string::npos, c.simbody) << needed;
   EXPECT_NE(needed.find("$ORIGIN"), std::string::npos) << needed;
   const std::string syms = run("nm -D --defined-only '" + fmu.binary_path() + "' 2>&1");
   std::istringstream is(syms);
   std::string addr, type, name;
   int n = 0;
-  const std::string prefix = GetParam() == 2 ? "fmi2" : "fmi3";
+  const std::string prefix = c.version == 2 ? "fmi2" : "fmi3";
   while (is >> addr >> type >> name) {
     EXPECT_EQ(name.rfind(prefix, 0), 0u) << "exported non-FMI symbol " << name;
     ++n;
   }
-  EXPECT_EQ(n, GetParam() == 2 ? 34 : 75);
+  EXPECT_EQ(n, c.version == 2 ? 34 : 75);  // the standard's function lists
+  // CVODE's functions are not even imported: they are resolved inside the binary.
+  const std::string undefined = run("nm -D --undefined-only '" + fmu.binary_path() + "' 2>&1");
+  EXPECT_EQ(undefined.find("CVode"), std::string::npos) << undefined;
+  EXPECT_EQ(undefined.find("N_V"), std::string::npos) << undefined;
 }
 
-INSTANTIATE_TEST_SUITE_P(Fmi, SelfContained, ::testing::Values(2, 3),
-                         [](const auto& info) { return "fmi" + std::to_string(info.param); });
+INSTANTIATE_TEST_SUITE_P(Fmi, SelfContained, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace footfall::fmu

@@ -8,7 +8,8 @@ footfall_add_fuzzer(urdf SOURCES urdf_fuzz.cpp LIBS footfall::model)
 # the __asan_* / __ubsan_* / __sanitizer_cov_* symbols are only defined by the executable that
 # loads them, so in a fuzz build the FMU libraries must allow them undefined (-z undefs, given
 # after --no-undefined, wins). The fuzzers never load these FMUs.
-foreach(bin footfall_fmu2_binary footfall_fmu3_binary)
+foreach(bin footfall_estimator_binary footfall_estimator_fmi3_binary footfall_plant_binary
+            footfall_plant_fmi3_binary)
   if(TARGET ${bin})
     target_link_options(${bin} PRIVATE -Wl,-z,undefs)
   endif()

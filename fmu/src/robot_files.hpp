@@ -1,0 +1,18 @@
+// The robot of an FMU's URDF parameter: a file name relative to the unzipped resources/
+// folder, loaded as a quadruped whose only joints are the 12 leg joints (the FMUs' joint
+// inputs and outputs are the legs'; a robot with an arm is refused with a message).
+// Parsed once per distinct file contents for all instances of the library (see robot_files.cpp).
+#pragma once
+
+#include <string>
+
+#include "footfall/model/robot_description.hpp"
+
+namespace footfall::fmu {
+
+// Throws std::invalid_argument for a path that is absolute or leaves resources/ ("parameter
+// urdf = '...' must be ...") or when no resource folder is known; model::ModelError for a file
+// that does not load (load_quadruped's message) or has joints outside the legs.
+model::RobotDescription load_leg_robot(const std::string& resource_dir, const std::string& urdf);
+
+}  // namespace footfall::fmu

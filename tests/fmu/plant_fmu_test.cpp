@@ -1,0 +1,244 @@
+// The plant FMUs (footfall_plant.fmu, FMI 2.0; footfall_plant_fmi3.fmu, FMI 3.0), loaded by
+// footfall's importer from the assembled archives:
+//   * they are the in-process plant unit (model::SampledPlant) behind the FMI boundary: driven
+//     by a joint PD on their own encoder outputs, every output equals the unit's bit for bit;
+//   * physics, an outside fact: the robot held in its stand comes to rest with the feet's true
+//     vertical forces summing to m g (static equilibrium; m from the URDF's masses);
+//   * FMU state: fmiGetFMUState / SetFMUState and the serialized form continue bit for bit
+//     (CVODE's history is replayed: plant_snapshot_test shows a naive restart diverges);
+//   * bad parameters are refused at exitInitializationMode with a message naming them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "fmu_test_util.hpp"
+#include "footfall/fmu/importer.hpp"
+#include "footfall/model/robot_description.hpp"
+#include "footfall/model/sampled_plant.hpp"
+#include "footfall/model/terrain.hpp"
+
+namespace footfall::fmu {
+namespace {
+
+const char* plant_path(int version) {
+  return version == 2 ? FOOTFALL_PLANT_FMU2_PATH : FOOTFALL_PLANT_FMU3_PATH;
+}
+
+// Value references of one row (FMI 2: its element vrs; FMI 3: the row's vr) and its size.
+struct Row {
+  std::vector<std::uint32_t> vrs;
+  std::size_t n = 0;
+};
+Row row(const FmuInstance& fmu, const std::string& name, std::size_t n) {
+  Row r;
+  r.n = n == 0 ? 1 : n;
+  if (fmu.fmi_version() == 3 || n == 0) {
+    r.vrs.push_back(fmu.vr(name));
+  } else {  // FMI 2: the row's scalars "name[i]" / "name[i,j]", in table (flat) order
+    for (const ModelVariable& v : fmu.fmu().description().variables)
+      if (v.name.rfind(name + "[", 0) == 0) r.vrs.push_back(v.vr);
+    EXPECT_EQ(r.vrs.size(), n) << name;
+  }
+  return r;
+}
+std::vector<double> get(FmuInstance& fmu, const Row& r) {
+  std::vector<double> x(r.n);
+  fmu.check(fmu.get_float64(r.vrs.data(), r.vrs.size(), x.data(), x.size()), "get");
+  return x;
+}
+void set(FmuInstance& fmu, const Row& r, const std::vector<double>& x) {
+  fmu.check(fmu.set_float64(r.vrs.data(), r.vrs.size(), x.data(), x.size()), "set");
+}
+
+// Every Float64 output of the FMU, in table order.
+struct Outputs {
+  std::vector<Row> rows;
+  explicit Outputs(const FmuInstance& fmu) {
+    std::vector<std::string> seen;
+    for (const ModelVariable& v : fmu.fmu().description().variables) {
+      if (v.causality != "output" || (v.type != "Float64" && v.type != "Real")) continue;
+      const std::string base = v.name.substr(0, v.name.find('['));
+      if (std::find(seen.begin(), seen.end(), base) != seen.end()) continue;
+      seen.push_back(base);
+      std::size_t n = v.elements();
+      if (fmu.fmi_version() == 2) {
+        n = 0;
+        for (const ModelVariable& w : fmu.fmu().description().variables)
+          n += w.name.rfind(base + "[", 0) == 0 ? 1 : 0;
+      }
+      rows.push_back(row(fmu, base, n == 1 && v.name == base ? 0 : n));
+    }
+  }
+  std::vector<double> read(FmuInstance& fmu) const {
+    std::vector<double> all;
+    for (const Row& r : rows) {
+      const std::vector<double> x = get(fmu, r);
+      all.insert(all.end(), x.begin(), x.end());
+    }
+    return all;
+  }
+};
+
+const Eigen::VectorXd kStand =
+    (Eigen::VectorXd(12) << 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6).finished();
+
+std::vector<double> pd(const std::vector<double>& q, const std::vector<double>& qd) {
+  std::vector<double> tau(12);
+  for (int j = 0; j < 12; ++j) tau[j] = 300.0 * (kStand[j] - q[j]) - 8.0 * qd[j];
+  return tau;
+}
+
+std::unique_ptr<FmuInstance> start(std::shared_ptr<const Fmu> fmu) {
+  auto inst = std::make_unique<FmuInstance>(std::move(fmu), "plant");
+  inst->check(inst->enter_initialization(0.0), "enter_initialization");
+  inst->check(inst->exit_initialization(), "exit_initialization");
+  return inst;
+}
+
+class PlantFmu : public ::testing::TestWithParam<int> {};
+
+TEST_P(PlantFmu, IsTheInProcessPlantUnitBitForBit) {
+  auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
+  auto inst = start(fmu);
+  const Row q = row(*inst, "q_joint", 12), qd = row(*inst, "qd_joint", 12),
+            tau = row(*inst, "tau_joint", 12), tau_m = row(*inst, "tau_measured", 12),
+            quat = row(*inst, "quat_WB", 4), f_B = row(*inst, "f_B", 3),
+            p_true = row(*inst, "true_p_WB", 3), f_true = row(*inst, "true_f_W", 12);
+  // The unit the FMU wraps, with the FMU's default parameters (its table's starts).
+  const auto terrain = model::make_terrain(model::TerrainSpec{});
+  model::ModelOptions options;
+  options.joint_friction = true;
+  const model::RobotModel robot(model::load_quadruped(model::embedded_cheetah3_urdf()), options,
+                                terrain, model::ContactParams{});
+  const Eigen::VectorXd q0 =
+      robot.standing_q(kStand, *terrain, model::ContactParams{}.foot_radius, 0.001);
+  model::SampledPlant unit(robot, q0, Eigen::VectorXd::Zero(robot.nu()), model::IntegratorConfig{},
+                           model::SensorParams{});
+  const double h = 1e-3;
+  for (int k = 0; k <= 300; ++k) {
+    const model::PlantSample& s = unit.sample();
+    const std::vector<double> qk = get(*inst, q), qdk = get(*inst, qd);
+    for (int j = 0; j < 12; ++j) {
+      ASSERT_TRUE(test::bits_equal(qk[j], s.measured.q[j])) << "k " << k << " q " << j;
+      ASSERT_TRUE(test::bits_equal(qdk[j], s.measured.qd[j])) << "k " << k << " qd " << j;
+      ASSERT_TRUE(test::bits_equal(get(*inst, tau_m)[j], s.measured.tau[j])) << "k " << k;
+    }
+    const std::vector<double> qu = get(*inst, quat), fb = get(*inst, f_B), pt = get(*inst, p_true),
+                              ft = get(*inst, f_true);
+    ASSERT_TRUE(test::bits_equal(qu[0], s.measured.quat_WB.w()) &&
+                test::bits_equal(qu[3], s.measured.quat_WB.z()))
+        << "k " << k;
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_TRUE(test::bits_equal(fb[i], s.measured.f_B[i])) << "k " << k;
+      ASSERT_TRUE(test::bits_equal(pt[i], s.truth.p_WB[i])) << "k " << k;
+    }
+    for (int leg = 0; leg < 4; ++leg)
+      for (int i = 0; i < 3; ++i)
+        ASSERT_TRUE(test::bits_equal(ft[3 * leg + i], s.contacts[leg].f_W[i])) << "k " << k;
+    const std::vector<double> u = pd(qk, qdk);
+    set(*inst, tau, u);
+    inst->check(inst->do_step(k * h, h), "do_step");
+    unit.step(Eigen::Map<const Eigen::VectorXd>(u.data(), 12));
+  }
+}
+
+TEST_P(PlantFmu, HeldInItsStandTheFeetCarryTheRobotsWeight) {
+  auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
+  auto inst = start(fmu);
+  const Row q = row(*inst, "q_joint", 12), qd = row(*inst, "qd_joint", 12),
+            tau = row(*inst, "tau_joint", 12), f_true = row(*inst, "true_f_W", 12),
+            v_true = row(*inst, "true_v_WB", 3);
+  const double h = 1e-3;
+  double fz_sum = 0;
+  int n = 0;
+  std::vector<double> v;
+  for (int k = 0; k < 3000; ++k) {
+    set(*inst, tau, pd(get(*inst, q), get(*inst, qd)));
+    inst->check(inst->do_step(k * h, h), "do_step");
+    if (k >= 2000) {
+      const std::vector<double> f = get(*inst, f_true);
+      fz_sum += f[2] + f[5] + f[8] + f[11];
+      ++n;
+    }
+    v = get(*inst, v_true);
+  }
+  const double m = model::load_quadruped(model::embedded_cheetah3_urdf()).total_mass();
+  // Over the last second the vertical momentum changes by m dv_z with |dv_z| < 1 mm/s (a
+  // residual fore-aft sway of ~2 mm/s decays): the mean force equals m g to 1e-4 relative
+  // (measured 7.5e-5); 5e-4 leaves room for that and the solver's rounding.
+  EXPECT_NEAR(fz_sum / n, m * 9.81, 5e-4 * m * 9.81) << "mean of the feet's vertical forces";
+  EXPECT_LT(std::hypot(v[0], v[1], v[2]), 2e-3) << "the trunk is nearly at rest";
+}
+
+TEST_P(PlantFmu, SavedStatesContinueBitForBit) {
+  auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
+  auto inst = start(fmu);
+  const Outputs outputs(*inst);
+  const Row q = row(*inst, "q_joint", 12), qd = row(*inst, "qd_joint", 12),
+            tau = row(*inst, "tau_joint", 12);
+  const double h = 1e-3;
+  auto step = [&](FmuInstance& x, int k) {
+    set(x, tau, pd(get(x, q), get(x, qd)));
+    x.check(x.do_step(k * h, h), "do_step");
+  };
+  for (int k = 0; k < 100; ++k) step(*inst, k);
+  void* state = nullptr;
+  inst->check(inst->get_state(&state), "get_state");
+  std::vector<std::uint8_t> bytes;
+  inst->check(inst->serialize_state(state, bytes), "serialize");
+  std::vector<std::vector<double>> original;
+  for (int k = 100; k < 200; ++k) {
+    step(*inst, k);
+    original.push_back(outputs.read(*inst));
+  }
+  inst->check(inst->set_state(state), "set_state");  // rollback
+  for (int k = 100; k < 200; ++k) {
+    step(*inst, k);
+    ASSERT_EQ(outputs.read(*inst), original[static_cast<std::size_t>(k - 100)])
+        << "rollback, k " << k;
+  }
+  auto other = start(fmu);  // another instance, from the serialized bytes
+  void* copy = nullptr;
+  other->check(other->deserialize_state(bytes, &copy), "deserialize");
+  other->check(other->set_state(copy), "set_state");
+  for (int k = 100; k < 200; ++k) {
+    step(*other, k);
+    ASSERT_EQ(outputs.read(*other), original[static_cast<std::size_t>(k - 100)]) << "copy, k " << k;
+  }
+  inst->check(inst->free_state(&state), "free_state");
+  other->check(other->free_state(&copy), "free_state");
+}
+
+TEST_P(PlantFmu, BadParametersAreRefusedByName) {
+  auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
+           {"contact_stiffness", -1.0}, {"sample_period", 0.0}, {"friction_coefficient", 11.0}}) {
+    std::string messages;
+    FmuInstance inst(fmu, "plant",
+                     [&messages](const LogRecord& r) { messages += r.message + "\n"; });
+    ASSERT_EQ(inst.enter_initialization(0.0), kFmiOk);
+    const std::uint32_t vr = inst.vr(name);
+    ASSERT_EQ(inst.set_float64(&vr, 1, &value, 1), kFmiOk);
+    EXPECT_EQ(inst.exit_initialization(), kFmiError) << name;
+    EXPECT_NE(messages.find("parameter " + name), std::string::npos) << messages;
+  }
+  std::string messages;
+  FmuInstance inst(fmu, "plant", [&messages](const LogRecord& r) { messages += r.message + "\n"; });
+  ASSERT_EQ(inst.enter_initialization(0.0), kFmiOk);
+  const std::uint32_t vr = inst.vr("urdf");
+  const char* bad = "../outside.urdf";
+  ASSERT_EQ(inst.set_string(&vr, 1, &bad, 1), kFmiOk);
+  EXPECT_EQ(inst.exit_initialization(), kFmiError);
+  EXPECT_NE(messages.find("urdf"), std::string::npos) << messages;
+}
+
+INSTANTIATE_TEST_SUITE_P(Fmi, PlantFmu, ::testing::Values(2, 3),
+                         [](const auto& info) { return "Fmi" + std::to_string(info.param); });
+
+}  // namespace
+}  // namespace footfall::fmu
