@@ -237,6 +237,52 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
   EXPECT_NE(messages.find("urdf"), std::string::npos) << messages;
 }
 
+// The generic slave's refusals, on the plant: each refused call returns Error with a message
+// and changes nothing (the run then continues exactly as one that never made those calls).
+TEST_P(PlantFmu, RefusedCallsAndCorruptStatesChangeNothing) {
+  auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
+  std::string messages;
+  auto a = std::make_unique<FmuInstance>(
+      fmu, "plant", [&messages](const LogRecord& r) { messages += r.message + "\n"; });
+  EXPECT_EQ(a->do_step(0.0, 1e-3), kFmiError);  // before initialization
+  a->check(a->enter_initialization(0.0), "enter_initialization");
+  a->check(a->exit_initialization(), "exit_initialization");
+  auto b = start(fmu);  // the reference: never refused anything
+  const Outputs outputs(*a);
+  const Row q = row(*a, "q_joint", 12), qd = row(*a, "qd_joint", 12),
+            tau = row(*a, "tau_joint", 12);
+  const double h = 1e-3;
+  auto step = [&](FmuInstance& x, int k) {
+    set(x, tau, pd(get(x, q), get(x, qd)));
+    x.check(x.do_step(k * h, h), "do_step");
+  };
+  for (int k = 0; k < 20; ++k) step(*a, k), step(*b, k);
+  void* state = nullptr;
+  a->check(a->get_state(&state), "get_state");
+  std::vector<std::uint8_t> bytes;
+  a->check(a->serialize_state(state, bytes), "serialize");
+  messages.clear();
+  EXPECT_EQ(a->do_step(20 * h, 2 * h), kFmiError);  // another step size
+  EXPECT_EQ(a->do_step(21 * h, h), kFmiError);      // another time
+  const std::vector<double> nan(12, std::nan(""));
+  EXPECT_EQ(a->set_float64(tau.vrs.data(), tau.vrs.size(), nan.data(), 12), kFmiError);
+  const double one = 1.0;
+  EXPECT_EQ(a->set_float64(q.vrs.data(), 1, &one, 1), kFmiError);  // an output
+  std::vector<std::uint8_t> corrupt = bytes;
+  corrupt[corrupt.size() / 2] ^= 0x10;
+  void* bad = nullptr;
+  EXPECT_EQ(a->deserialize_state(corrupt, &bad), kFmiError);
+  std::vector<std::uint8_t> cut(bytes.begin(), bytes.end() - 8);
+  EXPECT_EQ(a->deserialize_state(cut, &bad), kFmiError);
+  for (const char* what : {"step size", "not finite", "output", "hash", "truncated"})
+    EXPECT_NE(messages.find(what), std::string::npos) << what << " not in:\n" << messages;
+  for (int k = 20; k < 60; ++k) {
+    step(*a, k), step(*b, k);
+    ASSERT_EQ(outputs.read(*a), outputs.read(*b)) << "k " << k;
+  }
+  a->check(a->free_state(&state), "free_state");
+}
+
 INSTANTIATE_TEST_SUITE_P(Fmi, PlantFmu, ::testing::Values(2, 3),
                          [](const auto& info) { return "Fmi" + std::to_string(info.param); });
 
