@@ -1,7 +1,8 @@
 # footfall: contact model fusion for event-based locomotion (Bledt et al., ICRA 2018).
 # One library target per top-level folder; dependencies flow one way:
 #   estimator (Eigen only)  <-  model (Simbody, SUNDIALS, urdfdom)  <-  control  <-  scenarios (CLI)
-#   fmu: the estimator FMUs (estimator + the model's Eigen dynamics terms) and their importer.
+#   fmu: the FMUs over one generic slave - the estimator's (estimator + the model's Eigen
+#        dynamics terms only) and the plant's (the whole model) - and the importer.
 # Installed (cmake --install, or the .deb from cpack): bin/footfall, the estimator, model and
 # control libraries with their headers and a CMake package (find_package(footfall)), a
 # pkg-config file for the estimator, and share/footfall (robot, FMUs, suite, sweeps).
