@@ -75,6 +75,7 @@
 #include <vector>
 
 #include "footfall/fmu/fmi_table.hpp"
+#include "footfall/model/byte_stream.hpp"
 
 namespace footfall::fmu {
 
@@ -101,53 +102,12 @@ using LogSink = void (*)(void* context, Status status, const char* category, con
 
 namespace slave_detail {
 
-// Byte stream helpers for the FMU state.
-struct Writer {
-  std::vector<std::uint8_t> out;
-  template <class T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-    out.insert(out.end(), p, p + sizeof(T));
-  }
-  void put_bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const std::uint8_t*>(p);
-    out.insert(out.end(), c, c + n);
-  }
-  void put_string(const std::string& s) {
-    put<std::uint64_t>(s.size());
-    put_bytes(s.data(), s.size());
-  }
-};
-struct Reader {
-  const std::uint8_t* p;
-  std::size_t n;
-  std::size_t pos = 0;
-  void need(std::size_t k) const {
-    if (k > n - pos) throw std::invalid_argument("FMU state is truncated");
-  }
-  template <class T>
-  T get() {
-    need(sizeof(T));
-    T v;
-    std::memcpy(&v, p + pos, sizeof(T));
-    pos += sizeof(T);
-    return v;
-  }
-  void get_bytes(void* dst, std::size_t k) {
-    need(k);
-    if (k == 0) return;  // dst may be null then (an empty vector's data()): memcpy must not see it
-    std::memcpy(dst, p + pos, k);
-    pos += k;
-  }
-  std::string get_string() {
-    const auto len = get<std::uint64_t>();
-    if (len > (1u << 20)) throw std::invalid_argument("FMU state: implausible string length");
-    need(len);
-    std::string s(reinterpret_cast<const char*>(p + pos), len);
-    pos += len;
-    return s;
-  }
+// Byte stream helpers for the FMU state (model/byte_stream.hpp; messages name "FMU state").
+using Writer = model::ByteWriter;
+struct Reader : model::ByteReader {
+  Reader(const std::uint8_t* data, std::size_t size) : model::ByteReader{data, size, "FMU state"} {}
+  std::string get_string() { return model::ByteReader::get_string(kMaxString); }
+  static constexpr std::size_t kMaxString = 1u << 20;
 };
 
 std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n);

@@ -9,13 +9,11 @@
 //   build-fmuh/tests/fmu/fmu_bench [--benchmark_min_time=0.5] [--benchmark_repetitions=5]
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cstdio>
-#include <cstring>
-#include <map>
 #include <string>
 #include <vector>
 
+#include "bench_main.hpp"
 #include "fmu_test_util.hpp"
 
 namespace {
@@ -39,7 +37,8 @@ void drive(benchmark::State& state, SensorEstimator& e) {
   const auto& s = samples();
   std::int64_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(e.update(static_cast<double>(k) * kDt, s[k % kSamples]).legs[0].p_contact);
+    benchmark::DoNotOptimize(
+        e.update(static_cast<double>(k) * kDt, s[k % kSamples]).legs[0].p_contact);
     ++k;
   }
   state.SetItemsProcessed(state.iterations());
@@ -137,58 +136,18 @@ void BM_FmuIo(benchmark::State& state) {
 
 BENCHMARK(BM_InProcess)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Fmu)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FmuIo)->Args({2, 0})->Args({2, 1})->Args({3, 0})->Args({3, 1})
-    ->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_FmuIo)->Args({2, 0})->Args({2, 1})->Args({3, 0})->Args({3, 1})->Unit(
+    benchmark::kNanosecond);
 
-class Collector : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs) {
-      if (r.run_type == Run::RT_Iteration && !r.error_occurred) {
-        const std::string name = r.run_name.function_name +
-                                 (r.run_name.args.empty() ? "" : "/" + r.run_name.args);
-        const double to_ns = r.time_unit == benchmark::kMicrosecond   ? 1e3
-                             : r.time_unit == benchmark::kMillisecond ? 1e6
-                             : r.time_unit == benchmark::kSecond      ? 1e9
-                                                                      : 1.0;
-        per_tick_ns[name].push_back(r.GetAdjustedCPUTime() * to_ns);
-      }
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, std::vector<double>> per_tick_ns;
-};
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
-
-bool has_flag(int argc, char** argv, const char* prefix) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], prefix, std::strlen(prefix)) == 0) return true;
-  }
-  return false;
-}
+using bench::median;
+using bench::minimum;
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Defaults: 5 repetitions, random interleaving (the user's flags win).
-  std::vector<char*> args(argv, argv + argc);
-  std::string reps = "--benchmark_repetitions=5";
-  std::string interleave = "--benchmark_enable_random_interleaving=true";
-  if (!has_flag(argc, argv, "--benchmark_repetitions")) args.push_back(reps.data());
-  if (!has_flag(argc, argv, "--benchmark_enable_random_interleaving"))
-    args.push_back(interleave.data());
-  int n = static_cast<int>(args.size());
-  args.push_back(nullptr);
-  benchmark::Initialize(&n, args.data());
-  Collector reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto& t = reporter.per_tick_ns;
+  bench::Collector reporter;
+  bench::run_all(argc, argv, reporter);
+  const auto& t = reporter.ns;
   const auto in = t.find("BM_InProcess");
   if (in != t.end()) {
     const double in_med = median(in->second), in_min = minimum(in->second);

@@ -8,16 +8,14 @@
 //   build/tests/fmu/plant_fmu_bench [--benchmark_repetitions=5]
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <map>
 #include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "bench_main.hpp"
 #include "footfall/fmu/importer.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/sampled_plant.hpp"
@@ -104,55 +102,22 @@ void BM_PlantFmu(benchmark::State& state) {
 BENCHMARK(BM_PlantInProcess)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_PlantFmu)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-class Collector : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs)
-      if (r.run_type == Run::RT_Iteration && !r.error_occurred)
-        ms[r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args)]
-            .push_back(r.GetAdjustedCPUTime());
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, std::vector<double>> ms;
-};
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-bool has_flag(int argc, char** argv, const char* prefix) {
-  for (int i = 1; i < argc; ++i)
-    if (std::strncmp(argv[i], prefix, std::strlen(prefix)) == 0) return true;
-  return false;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<char*> args(argv, argv + argc);
-  std::string reps = "--benchmark_repetitions=5";
-  std::string interleave = "--benchmark_enable_random_interleaving=true";
-  if (!has_flag(argc, argv, "--benchmark_repetitions")) args.push_back(reps.data());
-  if (!has_flag(argc, argv, "--benchmark_enable_random_interleaving"))
-    args.push_back(interleave.data());
-  int n = static_cast<int>(args.size());
-  args.push_back(nullptr);
-  benchmark::Initialize(&n, args.data());
-  Collector reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto in = reporter.ms.find("BM_PlantInProcess");
-  if (in != reporter.ms.end()) {
-    const double in_med = median(in->second);
+  footfall::fmu::bench::Collector reporter;
+  footfall::fmu::bench::run_all(argc, argv, reporter);
+  const auto in = reporter.ns.find("BM_PlantInProcess");
+  if (in != reporter.ns.end()) {
+    const double in_med = footfall::fmu::bench::median(in->second);
     std::printf("\nper sample, CPU time, medians of %zu repetitions: in-process %.2f us\n",
-                in->second.size(), 1e3 * in_med / kSamples);
+                in->second.size(), 1e-3 * in_med / kSamples);
     for (const char* name : {"BM_PlantFmu/2", "BM_PlantFmu/3"}) {
-      const auto f = reporter.ms.find(name);
-      if (f == reporter.ms.end()) continue;
-      const double med = median(f->second);
+      const auto f = reporter.ns.find(name);
+      if (f == reporter.ns.end()) continue;
+      const double med = footfall::fmu::bench::median(f->second);
       std::printf("per sample: %s %.2f us: ratio fmu / in-process = %.3f, target <= 1.05: %s\n",
-                  name, 1e3 * med / kSamples, med / in_med,
+                  name, 1e-3 * med / kSamples, med / in_med,
                   med / in_med <= 1.05 ? "met" : "NOT met");
     }
   }
