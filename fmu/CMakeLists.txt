@@ -12,7 +12,7 @@
 #                            footfall_plant_fmi3 (FMI 2: linux64, FMI 3: x86_64-linux)
 #   footfall_fmu_generate    host tool: modelDescription.xml + documentation from a model's table
 #   footfall_fmus            builds ${CMAKE_BINARY_DIR}/<id>.fmu for the four
-#   footfall_fmu             the importer (libzip + dlopen) and FmuEstimator
+#   footfall_fmu             the importer (libzip + dlopen), FmuEstimator and FmuPlant
 # libzip: Debian's libzip-config.cmake fails unless libzip-tools is installed (its targets
 # file checks for /usr/bin/zipcmp), so find the library and header directly.
 find_path(FOOTFALL_LIBZIP_INCLUDE_DIR zip.h REQUIRED)
@@ -118,10 +118,10 @@ install(FILES ${FOOTFALL_FMU_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/footfal
 
 # The importer.
 add_library(footfall_fmu STATIC src/importer.cpp src/xml.cpp src/fmu_estimator.cpp
-            src/slot.cpp src/slot_estimator.cpp src/slot_controller.cpp)
+            src/fmu_plant.cpp src/slot.cpp src/slot_estimator.cpp src/slot_controller.cpp)
 add_library(footfall::fmu ALIAS footfall_fmu)
 target_link_libraries(footfall_fmu PUBLIC footfall_fmu_pipeline footfall_fmu_table
-  PRIVATE footfall_libzip ${CMAKE_DL_LIBS} footfall_options)
+  PRIVATE footfall_fmu_plant_table footfall_libzip ${CMAKE_DL_LIBS} footfall_options)
 # Where the build puts the FMUs (for tests and tools).
 target_compile_definitions(footfall_fmu PUBLIC
   FOOTFALL_FMU2_PATH="${FOOTFALL_FMU2_PATH}" FOOTFALL_FMU3_PATH="${FOOTFALL_FMU3_PATH}"

@@ -163,8 +163,11 @@ std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
   for (int j = 0; j < 12; ++j) joints[j] = f64(v, PlantVar::kStandJoints, j);
   const Eigen::VectorXd q0 = b->robot->standing_q(joints, *b->terrain, contact.foot_radius,
                                                   f64(v, PlantVar::kInitialClearance));
-  b->unit = std::make_unique<model::SampledPlant>(
-      *b->robot, q0, Eigen::VectorXd::Zero(b->robot->nu()), integrator_from(v), sensors_from(v));
+  model::SampledPlantOptions unit_options;  // snapshots on: the FMU state needs them
+  unit_options.acceleration = flag(v, PlantVar::kAccelerometerDynamics);
+  b->unit = std::make_unique<model::SampledPlant>(*b->robot, q0,
+                                                  Eigen::VectorXd::Zero(b->robot->nu()),
+                                                  integrator_from(v), sensors_from(v), unit_options);
   return b;
 }
 
@@ -206,7 +209,18 @@ Status PlantModel::compute(double /*t*/, Values& v) {
     }
     v.b[static_cast<std::size_t>(plant_slot(PlantVar::kTrueContact) + leg)] =
         s.contacts[l].normal_force > 0.0;
+    v.f64[static_cast<std::size_t>(plant_slot(PlantVar::kTrueNormalForce) + leg)] =
+        s.contacts[l].normal_force;
+    v.f64[static_cast<std::size_t>(plant_slot(PlantVar::kTruePenetration) + leg)] =
+        s.contacts[l].penetration;
   }
+  const model::IntegratorStats st = unit_->plant().stats();
+  double* stats = v.f64.data() + plant_slot(PlantVar::kIntegratorStats);
+  stats[0] = static_cast<double>(st.steps);
+  stats[1] = static_cast<double>(st.rhs_evals);
+  stats[2] = static_cast<double>(st.jac_evals);
+  stats[3] = static_cast<double>(st.error_test_fails);
+  stats[4] = static_cast<double>(st.nonlinear_fails);
   return Status::kOk;
 }
 

@@ -927,6 +927,40 @@ void read_external_controller(const Ctx& ctx, Map& m, SimulationConfig& cfg) {
   cfg.controller_fmu_parameters = std::move(ext.parameters);
 }
 
+// plant: {backend: in_process | fmi2 | fmi3, fmu: PATH}: where the plant runs (simulation.hpp,
+// PlantBackend); fmu (relative to the scenario file) replaces the build's plant FMU.
+void read_plant(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
+  Map m(ctx, node, "plant");
+  const int backend = choice(m, "backend", {"in_process", "fmi2", "fmi3"});
+  if (backend >= 0)
+    cfg.plant_backend = backend == 0   ? PlantBackend::kInProcess
+                        : backend == 1 ? PlantBackend::kFmi2
+                                       : PlantBackend::kFmi3;
+  if (string(m, "fmu", cfg.plant_fmu_path)) {
+    if (cfg.plant_backend == PlantBackend::kInProcess)
+      fail_at(ctx, m.key_mark("fmu"), "plant.fmu", "needs backend: fmi2 or fmi3");
+    std::filesystem::path p(cfg.plant_fmu_path);
+    if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec))
+      fail_at(ctx, m.key_mark("fmu"), "plant.fmu",
+              (ec ? "cannot access (" + ec.message() + "): " : "no such file: ") + p.string());
+    cfg.plant_fmu_path = p.lexically_normal().string();
+  }
+  // The FMU (given or the build's default) is checked now, not when the run starts.
+  if (cfg.plant_backend != PlantBackend::kInProcess) {
+    const std::string path = plant_fmu_file(cfg);
+    const int version = cfg.plant_backend == PlantBackend::kFmi3 ? 3 : 2;
+    if (const std::string why = fmu_file_problem(path, version); !why.empty())
+      fail_at(ctx,
+              m.has("fmu")       ? m.key_mark("fmu")
+              : m.has("backend") ? m.key_mark("backend")
+                                 : node.Mark(),
+              m.has("fmu") ? "plant.fmu" : "plant.backend", path + ": " + why);
+  }
+  m.done();
+}
+
 void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt,
                     bool event_mode) {
   fe::EstimatorParams& e = cfg.estimator;
@@ -1375,6 +1409,7 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
     Map c(ctx, *n, "integrator");
     read_integrator(c, cfg.integrator);
   }
+  if (const YAML::Node* n = m.get("plant")) read_plant(ctx, *n, cfg);
   if (const YAML::Node* n = m.get("detection")) {
     Map c(ctx, *n, "detection");
     read_detection(c, cfg.detection);

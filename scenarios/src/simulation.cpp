@@ -7,9 +7,11 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <variant>
 #include <stdexcept>
 
 #include "footfall/fmu/fmu_estimator.hpp"
+#include "footfall/fmu/fmu_plant.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/data_paths.hpp"
 #include "footfall/model/sampled_plant.hpp"
@@ -76,7 +78,97 @@ std::string fmt_time(double t) {
   return buf;
 }
 
+// The loop's plant: the in-process unit or the plant FMU, one sample / step contract
+// (sampled_plant.hpp, fmu_plant.hpp). One virtual call per sample and step; neither allocates.
+class LoopPlant {
+ public:
+  virtual ~LoopPlant() = default;
+  virtual const fm::PlantSample& sample() const = 0;
+  virtual void step(const Eigen::VectorXd& tau) = 0;
+  virtual fm::IntegratorStats stats() const = 0;
+  // The in-process plant's state (the arm's encoders read it); null for the FMU.
+  virtual const fm::Plant* plant() const { return nullptr; }
+};
+
+class InProcessPlant final : public LoopPlant {
+ public:
+  InProcessPlant(const fm::RobotModel& model, const Eigen::VectorXd& q0,
+                 const fm::IntegratorConfig& integrator, const fm::SensorParams& sensors,
+                 const fm::SampledPlantOptions& options)
+      : unit_(model, q0, Eigen::VectorXd::Zero(model.nu()), integrator, sensors, options) {}
+  const fm::PlantSample& sample() const override { return unit_.sample(); }
+  void step(const Eigen::VectorXd& tau) override { unit_.step(tau); }
+  fm::IntegratorStats stats() const override { return unit_.plant().stats(); }
+  const fm::Plant* plant() const override { return &unit_.plant(); }
+
+ private:
+  fm::SampledPlant unit_;
+};
+
+class PlantFmu final : public LoopPlant {
+ public:
+  PlantFmu(const std::string& path, const fmu::FmuPlantSettings& settings)
+      : fmu_(path, settings) {}
+  const fm::PlantSample& sample() const override { return fmu_.sample(); }
+  void step(const Eigen::VectorXd& tau) override { fmu_.step(tau); }
+  fm::IntegratorStats stats() const override { return fmu_.stats(); }
+
+ private:
+  fmu::FmuPlant fmu_;
+};
+
+std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
+                                           const fm::RobotDescription& robot,
+                                           const fm::RobotModel& plant_model,
+                                           const fm::ModelOptions& plant_options,
+                                           const Eigen::VectorXd& q0,
+                                           const fm::SampledPlantOptions& unit_options) {
+  if (cfg.plant_backend == PlantBackend::kInProcess)
+    return std::make_unique<InProcessPlant>(plant_model, q0, cfg.integrator, cfg.sensors,
+                                            unit_options);
+  if (!robot.extra_joints.empty())
+    throw std::invalid_argument(
+        "scenario '" + cfg.name + "': plant: backend " +
+        std::string(plant_backend_name(cfg.plant_backend)) + ": the robot " + robot.source +
+        " has " + std::to_string(robot.extra_joints.size()) +
+        " revolute joints outside the legs (first '" + robot.extra_joints.front().name +
+        "'), the plant FMU only the 12 leg joints: run it with plant: {backend: in_process}");
+  fmu::FmuPlantSettings s;
+  s.urdf_file = cfg.urdf;
+  s.contact = cfg.contact;
+  s.options = plant_options;
+  s.integrator = cfg.integrator;
+  s.sensors = cfg.sensors;
+  s.accelerometer_dynamics = unit_options.acceleration;
+  for (int j = 0; j < fm::kNumJoints; ++j)
+    s.stand_joints[static_cast<std::size_t>(j)] = cfg.nominal_joints[j];
+  s.initial_clearance = cfg.initial_clearance;
+  s.ground_height = std::get<fm::FlatParams>(cfg.terrain.params).height;  // validate(): flat
+  return std::make_unique<PlantFmu>(plant_fmu_file(cfg), s);
+}
+
 }  // namespace
+
+std::string default_plant_fmu_path(int fmi_version) {
+  return fmi_version == 3
+             ? model::data_path("fmu/footfall_plant_fmi3.fmu", FOOTFALL_PLANT_FMU3_PATH)
+             : model::data_path("fmu/footfall_plant.fmu", FOOTFALL_PLANT_FMU2_PATH);
+}
+
+std::string plant_fmu_file(const SimulationConfig& cfg) {
+  if (cfg.plant_backend == PlantBackend::kInProcess) return "";
+  if (!cfg.plant_fmu_path.empty()) return cfg.plant_fmu_path;
+  return default_plant_fmu_path(cfg.plant_backend == PlantBackend::kFmi3 ? 3 : 2);
+}
+
+std::string_view plant_backend_name(PlantBackend backend) {
+  switch (backend) {
+    case PlantBackend::kInProcess: return "in_process";
+    case PlantBackend::kFmi2: return "fmi2";
+    case PlantBackend::kFmi3: return "fmi3";
+  }
+  return "unknown";
+}
 
 std::string default_fmu_path(int fmi_version) {
   return fmi_version == 3 ? model::data_path("fmu/footfall_estimator_fmi3.fmu", FOOTFALL_FMU3_PATH)
@@ -149,6 +241,38 @@ void SimulationConfig::validate() const {
       bad("estimator: fmu needs the embedded robot (the FMU carries its URDF and has 12 joint "
           "inputs, the legs': a robot with an arm runs with estimator: in_process)");
     if (!mismatch.is_identity()) bad("estimator: fmu cannot apply a model mismatch");
+  }
+  if (plant_backend != PlantBackend::kInProcess) {
+    const std::string b = "plant: backend " + std::string(plant_backend_name(plant_backend));
+    if (!std::holds_alternative<fm::FlatParams>(terrain.params))
+      bad(b + " needs flat terrain (the plant FMU's ground is flat, parameter ground_height), "
+              "got terrain: " + std::string(fm::terrain_kind_name(terrain)) +
+          ": run it with plant: {backend: in_process}");
+    const fm::LegMapConfig default_legs;
+    bool legs_default = legs.default_foot_radius == default_legs.default_foot_radius;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      legs_default = legs_default && legs.foot_links[leg].empty();
+      for (const std::string& j : legs.joints[leg]) legs_default = legs_default && j.empty();
+    }
+    if (!legs_default)
+      bad(b + " loads its robot with the default leg map: legs: overrides need plant: "
+              "{backend: in_process}");
+    // Settings the plant FMU has no parameter for run at their defaults (fmu_plant.hpp).
+    const fm::IntegratorConfig d;
+    const auto fixed = [&](bool same, const char* key) {
+      if (!same)
+        bad(b + ": the plant FMU has no parameter for " + key +
+            " (it runs with the default): run it with plant: {backend: in_process}");
+    };
+    fixed(integrator.max_steps == d.max_steps, "integrator.max_steps");
+    fixed(integrator.max_step == d.max_step, "integrator.max_step");
+    fixed(integrator.project_quaternion == d.project_quaternion, "integrator.project_quaternion");
+    fixed(integrator.analytic_jacobian == d.analytic_jacobian, "integrator.analytic_jacobian");
+    fixed(integrator.lsetup_max_steps == d.lsetup_max_steps, "integrator.lsetup_max_steps");
+    fixed(integrator.dgamma_lsetup == d.dgamma_lsetup, "integrator.dgamma_lsetup");
+    fixed(integrator.jac_max_steps == d.jac_max_steps, "integrator.jac_max_steps");
+    fixed(sensors.gear_ratio == fm::SensorParams{}.gear_ratio,
+          "the sensors' gear ratios (its encoders have Cheetah 3's)");
   }
   if (controller_backend == ControllerBackend::kExternalFmu) {
     if (controller_fmu_path.empty())
@@ -235,9 +359,10 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   fm::SampledPlantOptions unit_options;
   unit_options.snapshots = false;
   unit_options.acceleration = cfg.trunk_state == TrunkStateSource::kKalman;  // accelerometer
-  fm::SampledPlant unit(plant_model, q0, Eigen::VectorXd::Zero(plant_model.nu()), cfg.integrator,
-                        cfg.sensors, unit_options);
-  const fm::Plant& plant = unit.plant();
+  const std::unique_ptr<LoopPlant> unit =
+      make_loop_plant(cfg, robot, plant_model, plant_options, q0, unit_options);
+  res.plant = cfg.plant_backend;
+  res.plant_fmu = plant_fmu_file(cfg);
   fe::EstimatorParams est_params = cfg.estimator;
   est_params.fsm.start_in_stance = true;  // the robot starts standing
   // The in-process estimator's RigidBodyTerms use armature rotors on a description with rotors;
@@ -322,6 +447,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   Eigen::VectorXd q_meas(estimator_model.nq()), u_meas(estimator_model.nu()),
       tau_meas(estimator_model.num_joints());
   Eigen::VectorXd tau(plant_model.num_joints());
+  Eigen::VectorXd leg_joints(fm::kNumJoints);  // the true leg joint angles (limit hits)
   fmu::SensorSample sensed, sensed_ctrl;
   const bool inject_sensors = cfg.faults.sensors.any();
   fm::SensorFaultInjector injector(cfg.faults.sensors, cfg.dt, n + 1);
@@ -357,7 +483,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     }
     if (samples_done != nullptr) samples_done->store(k, std::memory_order_relaxed);
     // --- sample and sense
-    const fm::PlantSample& plant_sample = unit.sample();  // at t = k dt; tau over (t_k-1, t_k]
+    const fm::PlantSample& plant_sample = unit->sample();  // at t = k dt; tau over (t_k-1, t_k]
     fm::MeasuredSample meas = plant_sample.measured;
     // Faults between the sensors and the estimator; never on sample 0.
     const bool faulted = inject_sensors && k > 0 && injector.apply(k, meas);
@@ -377,8 +503,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     sensed.s_phi = s_phi;
     sensed.phi = subphase;
     if (n_extra > 0) {  // the arm's encoders and the hold torque held over (t_k-1, t_k]
-      extra_encoders.sample(plant_model.joint_angles(plant.q()).tail(n_extra), q_extra, qd_extra,
-                            qd_extra_valid);
+      extra_encoders.sample(plant_model.joint_angles(unit->plant()->q()).tail(n_extra), q_extra,
+                            qd_extra, qd_extra_valid);  // in process only (make_loop_plant)
       sensed.q_extra = q_extra;
       if (qd_extra_valid) sensed.qd_extra = qd_extra;
       else sensed.qd_extra.setZero(n_extra);  // no rate before the second sample
@@ -526,7 +652,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
         ++res.trunk_state.samples;
       }
     }
-    count_limit_hits(robot, plant_model.joint_angles(plant.q()), t, limit_hits);
+    leg_joints = plant_sample.truth.q;  // = joint_angles(q)'s legs (Plant::true_sample)
+    count_limit_hits(robot, leg_joints, t, limit_hits);
     const double fall_rad = cfg.fall_angle_deg * std::numbers::pi / 180;
     if (p_WB.z() - ground < cfg.fall_height || std::abs(rpy.x()) > fall_rad ||
         std::abs(rpy.y()) > fall_rad) {
@@ -547,7 +674,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     }
     if (k == nan_torque_k) tau[cfg.faults.nan_torque_joint] = std::numeric_limits<double>::quiet_NaN();
     try {
-      unit.step(tau);  // holds tau over (t_k, t_k+1], advances, samples t_k+1
+      unit->step(tau);  // holds tau over (t_k, t_k+1], advances, samples t_k+1
     } catch (const std::invalid_argument& e) {
       stop_run(
           RunOutcome::kTorqueRefused,
@@ -560,6 +687,11 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       res.failure_time = e.time();
       stop_run(RunOutcome::kIntegrationFailed,
                "integration failed after the sample at t = " + fmt_time(t) + " s: " + e.what());
+      break;
+    } catch (const fmu::FmuError& e) {  // the plant FMU's doStep failed (its integration)
+      stop_run(RunOutcome::kIntegrationFailed,
+               "the plant FMU's step after the sample at t = " + fmt_time(t) + " s failed: " +
+                   e.what());
       break;
     }
   }
@@ -603,7 +735,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     ts.velocity_rms_norm = std::sqrt(se_v2.sum() / m);
   }
   if (fmu_controller) res.controller_rejected = fmu_controller->rejected();
-  res.integrator = plant.stats();
+  res.integrator = unit->stats();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }
@@ -614,6 +746,8 @@ std::string trace_trailer(const SimulationResult& res, const std::string& key) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", res.stop_time);
   line += std::string(" t_end=") + buf + " outcome=" + std::string(run_outcome_name(res.outcome));
+  if (res.plant != PlantBackend::kInProcess)
+    line += " plant=" + std::string(plant_backend_name(res.plant));
   if (res.controller != ControllerBackend::kInProcess)
     line += " controller=" + std::string(controller_backend_name(res.controller));
   if (std::isfinite(res.failure_time)) {

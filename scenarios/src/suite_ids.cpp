@@ -85,6 +85,11 @@ std::string run_resume_key(const ScenarioFile& sf, fc::ControlMode mode) {
     if (fh.empty()) return "";
     text += "fmu " + fh + "\n";
   }
+  if (c.plant_backend != PlantBackend::kInProcess) {
+    const std::string ph = file_hash(plant_fmu_file(c));
+    if (ph.empty()) return "";
+    text += "plant_fmu " + ph + "\n";
+  }
   if (c.controller_backend == ControllerBackend::kExternalFmu) {
     const std::string ch = file_hash(c.controller_fmu_path);
     if (ch.empty()) return "";

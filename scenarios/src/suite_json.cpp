@@ -163,6 +163,10 @@ std::string run_json(const RunReport& run) {
                                     .str())
              .integer("estimator_rejected", r.estimator_rejected)
              .raw("estimator_outputs_not_available", json_array(missing))
+             .raw("plant", Obj()
+                               .str("backend", plant_backend_name(r.plant))
+                               .str("fmu", r.plant_fmu)
+                               .str())
              .raw("controller", Obj()
                                     .str("backend", controller_backend_name(r.controller))
                                     .str("fmu", r.controller_fmu)
@@ -264,6 +268,13 @@ SimulationResult result_from_run_json(const std::string& text) {
   r.locomotion.touchdown_bounces = static_cast<int>(l.at("touchdown_bounces").as_number());
   r.locomotion.peak_normal_force = l.at("peak_normal_force_N").as_number();
   r.estimator_rejected = static_cast<int>(j.at("estimator_rejected").as_number());
+  if (const Json* p = j.find("plant")) {  // absent in results of older builds
+    const std::string& b = p->at("backend").as_string();
+    r.plant = b == "fmi3"   ? PlantBackend::kFmi3
+              : b == "fmi2" ? PlantBackend::kFmi2
+                            : PlantBackend::kInProcess;
+    r.plant_fmu = p->at("fmu").as_string();
+  }
   if (const Json* c = j.find("controller")) {  // absent in results of older builds
     r.controller = c->at("backend").as_string() == "external_fmu" ? ControllerBackend::kExternalFmu
                                                                   : ControllerBackend::kInProcess;

@@ -290,6 +290,8 @@ std::string run_id(const std::string& resolved, const ScenarioFile& sf) {
   if (!sf.config.fmu_path.empty()) text += "fmu " + file_hash(sf.config.fmu_path) + "\n";
   if (!sf.config.controller_fmu_path.empty())
     text += "controller_fmu " + file_hash(sf.config.controller_fmu_path) + "\n";
+  if (sf.config.plant_backend != PlantBackend::kInProcess)
+    text += "plant_fmu " + file_hash(plant_fmu_file(sf.config)) + "\n";
   return hex(fnv(text));
 }
 

@@ -31,13 +31,15 @@ enum class PlantVar : int {
   kQJoint, kQdJoint, kQdValid, kTauMeasured, kQuatWB, kWB, kFB, kPWB, kVWB,
   // ground-truth outputs
   kTrueQuatWB, kTruePWB, kTrueVWB, kTrueWWB, kTrueQJoint, kTrueQdJoint, kTrueFW, kTrueContact,
-  kTruePWF,
+  kTruePWF, kTrueNormalForce, kTruePenetration,
+  // the integrator's counters
+  kIntegratorStats,
   // parameters
   kSamplePeriod, kUrdf, kSeed, kStandJoints, kInitialClearance, kGroundHeight, kGravity,
   kContactStiffness, kContactDissipation, kFrictionCoefficient, kSlipVelocity, kFootRadius,
   kJointFriction, kRotors, kActuator, kJointLimitScale,
   kEncoderCounts, kVelocityCutoff, kTorqueNoise, kOrientationNoise, kGyroNoise, kGyroBias,
-  kPositionNoise, kVelocityNoise, kAccelNoise, kAccelBias,
+  kPositionNoise, kVelocityNoise, kAccelNoise, kAccelBias, kAccelerometerDynamics,
   kRtol, kAtolQ, kAtolU, kRhs, kRestartAtSamples,
   kCount
 };
@@ -95,6 +97,14 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
    "Ground truth: the foot's normal contact force is > 0, per leg"},
   {PlantVar::kTruePWF, "true_p_WF", 510, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 3}, "m",
    "Ground truth: foot point (sphere centre) positions in World, per leg"},
+  {PlantVar::kTrueNormalForce, "true_normal_force", 530, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "N",
+   "Ground truth: the normal contact force f_n >= 0 on each foot (Hunt-Crossley, contact.hpp), per leg"},
+  {PlantVar::kTruePenetration, "true_penetration", 540, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {4, 0}, "m",
+   "Ground truth: the foot sphere's penetration d >= 0 into the ground (> 0: overlapping), per leg"},
+  // ---- outputs: the integrator's counters since the start ----
+  {PlantVar::kIntegratorStats, "integrator_stats", 550, Causality::kOutput, Variability::kDiscrete, VarType::kFloat64, {5, 0}, "",
+   "CVODE's counters since the start (model::IntegratorStats): steps, right-hand-side evaluations, "
+   "Jacobian evaluations, error-test failures, nonlinear-solver failures (integers, exact as doubles)"},
   // ---- parameters (fixed: settable after instantiation and in initialization mode) ----
   {PlantVar::kSamplePeriod, "sample_period", 600, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
    "Sample period h = the only accepted communication step size", 1e-3},
@@ -149,6 +159,9 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
    "Standard deviation of the accelerometer's white noise per sample", 5e-2},
   {PlantVar::kAccelBias, "accel_bias", 669, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
    "Standard deviation of the accelerometer bias (drawn once per run)", 2e-2},
+  {PlantVar::kAccelerometerDynamics, "accelerometer_dynamics", 670, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
+   "The accelerometer's a_WB from the dynamics (one right-hand-side evaluation per sample); false: a_WB = 0, "
+   "f_B reads only gravity, bias and noise (for runs that do not use it)", 1.0},
   {PlantVar::kRtol, "integrator_rtol", 680, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
    "CVODE relative tolerance", plant_detail::kIntegrator.rtol},
   {PlantVar::kAtolQ, "integrator_atol_q", 681, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",

@@ -73,6 +73,16 @@ enum class EstimatorBackend { kInProcess, kFmi2, kFmi3, kExternalFmu };
 enum class ControllerBackend { kInProcess, kExternalFmu };
 std::string_view controller_backend_name(ControllerBackend backend);  // "in_process", ...
 
+// Where the plant (the robot, its contact and its sensors) runs: model::SampledPlant in this
+// process (kInProcess), or inside the plant FMU the build makes (fmu/: footfall_plant.fmu,
+// FMI 2.0; footfall_plant_fmi3.fmu, FMI 3.0; `plant_fmu_path`, default default_plant_fmu_path())
+// loaded by footfall's importer (fmu::FmuPlant: the same sample / step contract, the FMI
+// co-simulation convention: torques set at t_k held over (t_k, t_k+1], outputs at t_k+1 after
+// doStep). Both give bit-identical traces. The FMU plant needs flat terrain, the default leg
+// map and a robot with the 12 leg joints only (no arm).
+enum class PlantBackend { kInProcess, kFmi2, kFmi3 };
+std::string_view plant_backend_name(PlantBackend backend);  // "in_process", "fmi2", "fmi3"
+
 // Where the trunk position and velocity that the contact estimator and the controller get
 // come from. kKalman: estimator::StateEstimator on the IMU (attitude, gyro, accelerometer),
 // the encoders and the contact estimator's P(c) of the previous tick, started at the true
@@ -115,6 +125,8 @@ struct SimulationConfig {
   double joint_limit_scale = 1.0;
   model::RotorModel estimator_rotors = model::RotorModel::kArmature;  // armature or lumped
   model::IntegratorConfig integrator;
+  PlantBackend plant_backend = PlantBackend::kInProcess;
+  std::string plant_fmu_path;         // empty: default_plant_fmu_path() of the backend's version
   model::SensorParams sensors;        // sensors.seed is the run's seed
   TrunkStateSource trunk_state = TrunkStateSource::kKalman;
   // kKalman's filter. run_simulation sets dt (= dt), gravity (the plant's) and foot_height
@@ -240,6 +252,11 @@ enum class RunOutcome : int {
 // The estimator FMU footfall built for FMI version 2 or 3: <prefix>/share/footfall/fmu/ when
 // installed, else the build tree's (model/data_paths.hpp).
 std::string default_fmu_path(int fmi_version);
+// The plant FMU footfall built for FMI version 2 or 3 (installed or the build tree's).
+std::string default_plant_fmu_path(int fmi_version);
+// The plant FMU a config runs: its plant_fmu_path, else the default of its backend's version
+// ("" for the in-process plant).
+std::string plant_fmu_file(const SimulationConfig& config);
 
 // "completed", "integration_failed", "torque_refused", "interrupted", "error".
 std::string_view run_outcome_name(RunOutcome outcome);
@@ -277,6 +294,9 @@ struct SimulationResult {
   std::string controller_fmu;
   long controller_rejected = 0;
   std::vector<ControllerSample> controller_trace;
+  // Which plant ran (the JSON's "plant", the trace trailer's plant=) and, for an FMU, its path.
+  PlantBackend plant = PlantBackend::kInProcess;
+  std::string plant_fmu;
   model::IntegratorStats integrator;
   double wall_s = 0;
 };
@@ -321,7 +341,8 @@ void require_complete(const SimulationResult& result);
 // CSV trace with a header and units, written atomically (whole or not at all), ending with
 // one trailer line that says whether the run is complete (see scenarios/README.md):
 //   # footfall-trace: complete=1 samples=6001 t_end=6 outcome=completed
-// (an external controller FMU adds ` controller=external_fmu` after the outcome, and the
+// (the plant FMU adds ` plant=fmi2` / ` plant=fmi3` after the outcome;
+// an external controller FMU adds ` controller=external_fmu` after the outcome, and the
 // columns <joint>_q[rad], <joint>_qd[rad/s], <joint>_tau[N m] per joint FR_abad ... RL_knee
 // after the others: what the FMU got and the torques it gave for the next sample)
 //   # footfall-trace: complete=0 samples=533 t_end=0.532 outcome=integration_failed

@@ -1,0 +1,286 @@
+#include "footfall/fmu/fmu_plant.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "footfall/fmu/plant_variables.hpp"
+
+namespace footfall::fmu {
+namespace {
+
+// The outputs read after every step, in the order read_sample() unpacks them.
+constexpr PlantVar kOutF64[] = {
+    PlantVar::kQJoint,      PlantVar::kQdJoint,        PlantVar::kTauMeasured,
+    PlantVar::kQuatWB,      PlantVar::kWB,             PlantVar::kFB,
+    PlantVar::kPWB,         PlantVar::kVWB,            PlantVar::kTrueQuatWB,
+    PlantVar::kTruePWB,     PlantVar::kTrueVWB,        PlantVar::kTrueWWB,
+    PlantVar::kTrueQJoint,  PlantVar::kTrueQdJoint,    PlantVar::kTrueFW,
+    PlantVar::kTruePWF,     PlantVar::kTrueNormalForce, PlantVar::kTruePenetration,
+    PlantVar::kIntegratorStats};
+
+std::string fmu_name(const Fmu& fmu) { return "plant FMU '" + fmu.path() + "'"; }
+
+const ModelVariable& find_variable(const Fmu& fmu, const VariableDef& def,
+                                   const std::string& name) {
+  const ModelVariable* v = fmu.description().find(name);
+  if (v == nullptr)
+    throw FmuError(fmu_name(fmu) + ": no variable '" + name + "' (an " +
+                   std::string(causality_name(def.causality)) +
+                   " of footfall's plant FMU, plant_variables.hpp): not that FMU, or an older one");
+  if (v->causality != causality_name(def.causality))
+    throw FmuError(fmu_name(fmu) + ": variable '" + name + "' is an " + v->causality +
+                   ", footfall's plant FMU has an " + std::string(causality_name(def.causality)));
+  return *v;
+}
+
+// The value references of one row: FMI 3 the row's (its size checked), FMI 2 its scalars'.
+void add_vrs(const Fmu& fmu, PlantVar id, std::vector<std::uint32_t>& vrs) {
+  const VariableDef& def = plant_var(id);
+  const int n = def.elements();
+  if (fmu.fmi_version() == 3) {
+    const ModelVariable& v = find_variable(fmu, def, std::string(def.name));
+    if (static_cast<int>(v.elements()) != n)
+      throw FmuError(fmu_name(fmu) + ": variable '" + std::string(def.name) + "' has " +
+                     std::to_string(v.elements()) + " elements, footfall's plant FMU has " +
+                     std::to_string(n));
+    vrs.push_back(v.vr);
+    return;
+  }
+  for (int e = 0; e < n; ++e) vrs.push_back(find_variable(fmu, def, scalar_name(def, e)).vr);
+}
+
+// A setting the FMU has no parameter for must be the value the FMU runs with.
+template <class T>
+void require_fixed(const T& value, const T& fixed, const char* field) {
+  if (!(value == fixed))
+    throw std::invalid_argument(std::string("plant FMU: ") + field +
+                                " differs from the value the plant FMU runs with (it has no "
+                                "parameter for it): run it with the in-process plant");
+}
+
+void check_fixed_settings(const FmuPlantSettings& s) {
+  const model::ModelOptions o;
+  require_fixed(s.options.friction_velocity, o.friction_velocity, "ModelOptions.friction_velocity");
+  require_fixed(s.options.joint_limit_frequency, o.joint_limit_frequency,
+                "ModelOptions.joint_limit_frequency");
+  require_fixed(s.options.joint_limit_damping_ratio, o.joint_limit_damping_ratio,
+                "ModelOptions.joint_limit_damping_ratio");
+  require_fixed(s.options.joint_limit_width, o.joint_limit_width, "ModelOptions.joint_limit_width");
+  const model::IntegratorConfig c;
+  require_fixed(s.integrator.max_steps, c.max_steps, "IntegratorConfig.max_steps");
+  require_fixed(s.integrator.max_step, c.max_step, "IntegratorConfig.max_step");
+  require_fixed(s.integrator.project_quaternion, c.project_quaternion,
+                "IntegratorConfig.project_quaternion");
+  require_fixed(s.integrator.analytic_jacobian, c.analytic_jacobian,
+                "IntegratorConfig.analytic_jacobian");
+  require_fixed(s.integrator.lsetup_max_steps, c.lsetup_max_steps,
+                "IntegratorConfig.lsetup_max_steps");
+  require_fixed(s.integrator.dgamma_lsetup, c.dgamma_lsetup, "IntegratorConfig.dgamma_lsetup");
+  require_fixed(s.integrator.jac_max_steps, c.jac_max_steps, "IntegratorConfig.jac_max_steps");
+  const model::SensorParams p;
+  require_fixed(s.sensors.gear_ratio, p.gear_ratio,
+                "SensorParams.gear_ratio (the FMU's encoders have Cheetah 3's gear ratios)");
+  if (s.sensors.gravity != s.options.gravity)
+    throw std::invalid_argument(
+        "plant FMU: SensorParams.gravity differs from ModelOptions.gravity (the FMU has one "
+        "parameter gravity for both)");
+  if (s.options.rotors == model::RotorModel::kArmature)
+    throw std::invalid_argument(
+        "plant FMU: ModelOptions.rotors kArmature is an estimator-only model (parameter rotors: "
+        "0 exact, 2 lumped)");
+  if (s.sensors.seed > 0x7fffffffu)
+    throw std::invalid_argument("plant FMU: SensorParams.seed = " +
+                                std::to_string(s.sensors.seed) +
+                                " does not fit the FMU's Int32 parameter seed (0 .. 2^31 - 1)");
+}
+
+}  // namespace
+
+FmuPlant::FmuPlant(const std::string& fmu_path, const FmuPlantSettings& settings)
+    : h_(settings.sensors.dt) {
+  check_fixed_settings(settings);
+  fmu_ = std::make_shared<const Fmu>(fmu_path);
+  resolve_vrs();
+  instance_ = std::make_unique<FmuInstance>(fmu_, "plant");
+  set_parameters(settings);
+  FmuInstance& in = *instance_;
+  in.check(in.enter_initialization(0.0), fmu_name(*fmu_) + ": enterInitializationMode");
+  in.check(in.exit_initialization(), fmu_name(*fmu_) + ": exitInitializationMode");
+  read_sample(0);
+}
+
+FmuPlant::~FmuPlant() = default;
+
+int FmuPlant::fmi_version() const { return fmu_->fmi_version(); }
+const std::string& FmuPlant::path() const { return fmu_->path(); }
+
+void FmuPlant::resolve_vrs() {
+  add_vrs(*fmu_, PlantVar::kTauJoint, tau_vrs_);
+  std::size_t n = 0;
+  for (const PlantVar id : kOutF64) {
+    add_vrs(*fmu_, id, out_f64_vrs_);
+    n += static_cast<std::size_t>(plant_var(id).elements());
+  }
+  add_vrs(*fmu_, PlantVar::kQdValid, qd_valid_vr_);
+  out_f64_.assign(n, 0.0);
+  tau_values_.assign(12, 0.0);
+}
+
+void FmuPlant::set_parameters(const FmuPlantSettings& s) {
+  FmuInstance& in = *instance_;
+  int set = 0;  // every parameter row of the table, counted below
+  const auto what = [this](PlantVar id) {
+    return fmu_name(*fmu_) + ": setting parameter " + std::string(plant_var(id).name);
+  };
+  const auto f64 = [&](PlantVar id, std::span<const double> x) {
+    std::vector<std::uint32_t> vrs;
+    add_vrs(*fmu_, id, vrs);
+    in.check(in.set_float64(vrs.data(), vrs.size(), x.data(), x.size()), what(id));
+    ++set;
+  };
+  const auto real = [&](PlantVar id, double x) { f64(id, std::span<const double>(&x, 1)); };
+  const auto i32 = [&](PlantVar id, std::int32_t x) {
+    std::vector<std::uint32_t> vrs;
+    add_vrs(*fmu_, id, vrs);
+    in.check(in.set_int32(vrs.data(), 1, &x, 1), what(id));
+    ++set;
+  };
+  const auto boolean = [&](PlantVar id, bool x) {
+    std::vector<std::uint32_t> vrs;
+    add_vrs(*fmu_, id, vrs);
+    in.check(in.set_bool(vrs.data(), 1, &x, 1), what(id));
+    ++set;
+  };
+  const auto string = [&](PlantVar id, const std::string& x) {
+    std::vector<std::uint32_t> vrs;
+    add_vrs(*fmu_, id, vrs);
+    const char* c = x.c_str();
+    in.check(in.set_string(vrs.data(), 1, &c, 1), what(id));
+    ++set;
+  };
+
+  real(PlantVar::kSamplePeriod, s.sensors.dt);
+  std::string urdf = "cheetah3.urdf";  // the FMU's own copy (fmu/CMakeLists.txt)
+  if (!s.urdf_file.empty()) {          // into the unzipped resources/ folder
+    urdf = "footfall_robot.urdf";
+    std::error_code ec;
+    std::filesystem::copy_file(s.urdf_file, std::filesystem::path(fmu_->resources_dir()) / urdf,
+                               std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec)
+      throw FmuError(fmu_name(*fmu_) + ": cannot copy the robot '" + s.urdf_file +
+                     "' into its resources folder: " + ec.message());
+  }
+  string(PlantVar::kUrdf, urdf);
+  i32(PlantVar::kSeed, static_cast<std::int32_t>(s.sensors.seed));
+  f64(PlantVar::kStandJoints, s.stand_joints);
+  real(PlantVar::kInitialClearance, s.initial_clearance);
+  real(PlantVar::kGroundHeight, s.ground_height);
+  real(PlantVar::kGravity, s.options.gravity);
+  real(PlantVar::kContactStiffness, s.contact.stiffness);
+  real(PlantVar::kContactDissipation, s.contact.dissipation);
+  real(PlantVar::kFrictionCoefficient, s.contact.friction_coefficient);
+  real(PlantVar::kSlipVelocity, s.contact.slip_velocity);
+  real(PlantVar::kFootRadius, s.contact.foot_radius);
+  boolean(PlantVar::kJointFriction, s.options.joint_friction);
+  i32(PlantVar::kRotors, s.options.rotors == model::RotorModel::kLumped ? 2 : 0);
+  boolean(PlantVar::kActuator, s.options.actuator);
+  real(PlantVar::kJointLimitScale, s.options.joint_limit_scale);
+  i32(PlantVar::kEncoderCounts, s.sensors.encoder_counts_per_motor_rev);
+  real(PlantVar::kVelocityCutoff, s.sensors.velocity_cutoff_hz);
+  real(PlantVar::kTorqueNoise, s.sensors.tau_noise_std);
+  real(PlantVar::kOrientationNoise, s.sensors.orientation_noise_std);
+  real(PlantVar::kGyroNoise, s.sensors.gyro_noise_std);
+  real(PlantVar::kGyroBias, s.sensors.gyro_bias_std);
+  real(PlantVar::kPositionNoise, s.sensors.position_noise_std);
+  real(PlantVar::kVelocityNoise, s.sensors.velocity_noise_std);
+  real(PlantVar::kAccelNoise, s.sensors.accel_noise_std);
+  real(PlantVar::kAccelBias, s.sensors.accel_bias_std);
+  boolean(PlantVar::kAccelerometerDynamics, s.accelerometer_dynamics);
+  real(PlantVar::kRtol, s.integrator.rtol);
+  real(PlantVar::kAtolQ, s.integrator.atol_q);
+  real(PlantVar::kAtolU, s.integrator.atol_u);
+  i32(PlantVar::kRhs, s.integrator.rhs == model::IntegratorConfig::Rhs::kEigen ? 1 : 0);
+  boolean(PlantVar::kRestartAtSamples, s.integrator.restart_at_samples);
+  int parameters = 0;
+  for (const VariableDef& row : kPlantVariables)
+    parameters += row.causality == Causality::kParameter ? 1 : 0;
+  if (set != parameters)
+    throw std::logic_error("FmuPlant sets " + std::to_string(set) + " of the plant table's " +
+                           std::to_string(parameters) + " parameters");
+}
+
+void FmuPlant::step(const Eigen::VectorXd& tau) {
+  if (tau.size() != 12)
+    throw std::invalid_argument("plant FMU: " + std::to_string(tau.size()) +
+                                " joint torques, the FMU takes the 12 leg joints' (tau_joint)");
+  for (int j = 0; j < 12; ++j) {
+    if (!std::isfinite(tau[j]))
+      throw std::invalid_argument("plant FMU: joint torque " + std::to_string(j) +
+                                  " is not finite");
+    tau_values_[static_cast<std::size_t>(j)] = tau[j];
+  }
+  FmuInstance& in = *instance_;
+  in.check(in.set_float64(tau_vrs_.data(), tau_vrs_.size(), tau_values_.data(), 12),
+           fmu_name(*fmu_) + ": setting tau_joint");
+  const long long k = sample_.k;
+  in.check(in.do_step(static_cast<double>(k) * h_, h_), fmu_name(*fmu_) + ": doStep");
+  sample_.truth.tau_cmd = Eigen::Map<const model::SensorJointVector>(tau_values_.data());
+  read_sample(k + 1);
+}
+
+void FmuPlant::read_sample(long long k) {
+  FmuInstance& in = *instance_;
+  in.check(in.get_float64(out_f64_vrs_.data(), out_f64_vrs_.size(), out_f64_.data(),
+                          out_f64_.size()),
+           fmu_name(*fmu_) + ": reading the outputs");
+  bool qd_valid = false;
+  in.check(in.get_bool(qd_valid_vr_.data(), 1, &qd_valid, 1),
+           fmu_name(*fmu_) + ": reading qd_valid");
+  const double* p = out_f64_.data();
+  const auto take = [&p](auto& v) {  // a fixed-size Eigen vector
+    for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = *p++;
+  };
+  const auto quat = [&p](Eigen::Quaterniond& q) {
+    q = Eigen::Quaterniond(p[0], p[1], p[2], p[3]);
+    p += 4;
+  };
+  model::PlantSample& s = sample_;
+  s.k = k;
+  const double t = static_cast<double>(k) * h_;  // SampledPlant's grid
+  model::MeasuredSample& m = s.measured;
+  m.t = t;
+  take(m.q);
+  take(m.qd);
+  m.qd_valid = qd_valid;
+  take(m.tau);
+  quat(m.quat_WB);
+  take(m.w_B);
+  take(m.f_B);
+  take(m.p_WB);
+  take(m.v_WB);
+  model::TrueSample& tr = s.truth;
+  tr.t = t;
+  quat(tr.quat_WB);
+  take(tr.p_WB);
+  take(tr.v_WB);
+  take(tr.w_WB);
+  take(tr.q);
+  take(tr.qd);
+  for (model::FootContact& c : s.contacts) take(c.f_W);
+  for (Eigen::Vector3d& p_WF : s.p_WF) take(p_WF);
+  for (model::FootContact& c : s.contacts) c.normal_force = *p++;
+  for (model::FootContact& c : s.contacts) {
+    c.penetration = *p++;
+    c.in_contact = c.penetration > 0.0;
+  }
+  stats_.steps = static_cast<long>(p[0]);
+  stats_.rhs_evals = static_cast<long>(p[1]);
+  stats_.jac_evals = static_cast<long>(p[2]);
+  stats_.error_test_fails = static_cast<long>(p[3]);
+  stats_.nonlinear_fails = static_cast<long>(p[4]);
+}
+
+}  // namespace footfall::fmu
