@@ -12,14 +12,25 @@ namespace footfall::fmu {
 namespace {
 
 // The outputs read after every step, in the order read_sample() unpacks them.
-constexpr PlantVar kOutF64[] = {
-    PlantVar::kQJoint,      PlantVar::kQdJoint,        PlantVar::kTauMeasured,
-    PlantVar::kQuatWB,      PlantVar::kWB,             PlantVar::kFB,
-    PlantVar::kPWB,         PlantVar::kVWB,            PlantVar::kTrueQuatWB,
-    PlantVar::kTruePWB,     PlantVar::kTrueVWB,        PlantVar::kTrueWWB,
-    PlantVar::kTrueQJoint,  PlantVar::kTrueQdJoint,    PlantVar::kTrueFW,
-    PlantVar::kTruePWF,     PlantVar::kTrueNormalForce, PlantVar::kTruePenetration,
-    PlantVar::kIntegratorStats};
+constexpr PlantVar kOutF64[] = {PlantVar::kQJoint,
+                                PlantVar::kQdJoint,
+                                PlantVar::kTauMeasured,
+                                PlantVar::kQuatWB,
+                                PlantVar::kWB,
+                                PlantVar::kFB,
+                                PlantVar::kPWB,
+                                PlantVar::kVWB,
+                                PlantVar::kTrueQuatWB,
+                                PlantVar::kTruePWB,
+                                PlantVar::kTrueVWB,
+                                PlantVar::kTrueWWB,
+                                PlantVar::kTrueQJoint,
+                                PlantVar::kTrueQdJoint,
+                                PlantVar::kTrueFW,
+                                PlantVar::kTruePWF,
+                                PlantVar::kTrueNormalForce,
+                                PlantVar::kTruePenetration,
+                                PlantVar::kIntegratorStats};
 
 std::string fmu_name(const Fmu& fmu) { return "plant FMU '" + fmu.path() + "'"; }
 
@@ -92,8 +103,7 @@ void check_fixed_settings(const FmuPlantSettings& s) {
         "plant FMU: ModelOptions.rotors kArmature is an estimator-only model (parameter rotors: "
         "0 exact, 2 lumped)");
   if (s.sensors.seed > 0x7fffffffu)
-    throw std::invalid_argument("plant FMU: SensorParams.seed = " +
-                                std::to_string(s.sensors.seed) +
+    throw std::invalid_argument("plant FMU: SensorParams.seed = " + std::to_string(s.sensors.seed) +
                                 " does not fit the FMU's Int32 parameter seed (0 .. 2^31 - 1)");
 }
 
@@ -107,8 +117,8 @@ FmuPlant::FmuPlant(const std::string& fmu_path, const FmuPlantSettings& settings
   instance_ = std::make_unique<FmuInstance>(fmu_, "plant");
   set_parameters(settings);
   FmuInstance& in = *instance_;
-  in.check(in.enter_initialization(0.0), fmu_name(*fmu_) + ": enterInitializationMode");
-  in.check(in.exit_initialization(), fmu_name(*fmu_) + ": exitInitializationMode");
+  in.check(in.enter_initialization(0.0), "enterInitializationMode");
+  in.check(in.exit_initialization(), "exitInitializationMode (the plant's parameters)");
   read_sample(0);
 }
 
@@ -131,9 +141,9 @@ void FmuPlant::resolve_vrs() {
 
 void FmuPlant::set_parameters(const FmuPlantSettings& s) {
   FmuInstance& in = *instance_;
-  int set = 0;  // every parameter row of the table, counted below
-  const auto what = [this](PlantVar id) {
-    return fmu_name(*fmu_) + ": setting parameter " + std::string(plant_var(id).name);
+  int set = 0;                         // every parameter row of the table, counted below
+  const auto what = [](PlantVar id) {  // check() names the FMU
+    return "setting parameter " + std::string(plant_var(id).name);
   };
   const auto f64 = [&](PlantVar id, std::span<const double> x) {
     std::vector<std::uint32_t> vrs;
@@ -212,6 +222,8 @@ void FmuPlant::set_parameters(const FmuPlantSettings& s) {
                            std::to_string(parameters) + " parameters");
 }
 
+// The per-sample path: no allocation (the check() messages are literals; FmuInstance::check
+// names the FMU itself).
 void FmuPlant::step(const Eigen::VectorXd& tau) {
   if (tau.size() != 12)
     throw std::invalid_argument("plant FMU: " + std::to_string(tau.size()) +
@@ -224,21 +236,20 @@ void FmuPlant::step(const Eigen::VectorXd& tau) {
   }
   FmuInstance& in = *instance_;
   in.check(in.set_float64(tau_vrs_.data(), tau_vrs_.size(), tau_values_.data(), 12),
-           fmu_name(*fmu_) + ": setting tau_joint");
+           "setting tau_joint");
   const long long k = sample_.k;
-  in.check(in.do_step(static_cast<double>(k) * h_, h_), fmu_name(*fmu_) + ": doStep");
+  in.check(in.do_step(static_cast<double>(k) * h_, h_), "doStep");
   sample_.truth.tau_cmd = Eigen::Map<const model::SensorJointVector>(tau_values_.data());
   read_sample(k + 1);
 }
 
 void FmuPlant::read_sample(long long k) {
   FmuInstance& in = *instance_;
-  in.check(in.get_float64(out_f64_vrs_.data(), out_f64_vrs_.size(), out_f64_.data(),
-                          out_f64_.size()),
-           fmu_name(*fmu_) + ": reading the outputs");
+  in.check(
+      in.get_float64(out_f64_vrs_.data(), out_f64_vrs_.size(), out_f64_.data(), out_f64_.size()),
+      "reading the outputs");
   bool qd_valid = false;
-  in.check(in.get_bool(qd_valid_vr_.data(), 1, &qd_valid, 1),
-           fmu_name(*fmu_) + ": reading qd_valid");
+  in.check(in.get_bool(qd_valid_vr_.data(), 1, &qd_valid, 1), "reading qd_valid");
   const double* p = out_f64_.data();
   const auto take = [&p](auto& v) {  // a fixed-size Eigen vector
     for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = *p++;

@@ -41,9 +41,12 @@ constexpr Range kRanges[] = {
     {PlantVar::kAtolU, 0.0, 10.0, true},
 };
 
-double f64(const PlantValues& v, PlantVar id, int element = 0) {
-  return v.f64[static_cast<std::size_t>(plant_slot(id) + element)];
+// The storage index of a row's element.
+std::size_t at(PlantVar id, int element = 0) {
+  return static_cast<std::size_t>(plant_slot(id)) + static_cast<std::size_t>(element);
 }
+
+double f64(const PlantValues& v, PlantVar id, int element = 0) { return v.f64[at(id, element)]; }
 std::int32_t i32(const PlantValues& v, PlantVar id) {
   return v.i32[static_cast<std::size_t>(plant_slot(id))];
 }
@@ -165,9 +168,9 @@ std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
                                                   f64(v, PlantVar::kInitialClearance));
   model::SampledPlantOptions unit_options;  // snapshots on: the FMU state needs them
   unit_options.acceleration = flag(v, PlantVar::kAccelerometerDynamics);
-  b->unit = std::make_unique<model::SampledPlant>(*b->robot, q0,
-                                                  Eigen::VectorXd::Zero(b->robot->nu()),
-                                                  integrator_from(v), sensors_from(v), unit_options);
+  b->unit =
+      std::make_unique<model::SampledPlant>(*b->robot, q0, Eigen::VectorXd::Zero(b->robot->nu()),
+                                            integrator_from(v), sensors_from(v), unit_options);
   return b;
 }
 
@@ -203,16 +206,12 @@ Status PlantModel::compute(double /*t*/, Values& v) {
   for (int leg = 0; leg < model::kNumLegs; ++leg) {
     const auto l = static_cast<std::size_t>(leg);
     for (int i = 0; i < 3; ++i) {
-      v.f64[static_cast<std::size_t>(plant_slot(PlantVar::kTrueFW) + 3 * leg + i)] =
-          s.contacts[l].f_W[i];
-      v.f64[static_cast<std::size_t>(plant_slot(PlantVar::kTruePWF) + 3 * leg + i)] = s.p_WF[l][i];
+      v.f64[at(PlantVar::kTrueFW, 3 * leg + i)] = s.contacts[l].f_W[i];
+      v.f64[at(PlantVar::kTruePWF, 3 * leg + i)] = s.p_WF[l][i];
     }
-    v.b[static_cast<std::size_t>(plant_slot(PlantVar::kTrueContact) + leg)] =
-        s.contacts[l].normal_force > 0.0;
-    v.f64[static_cast<std::size_t>(plant_slot(PlantVar::kTrueNormalForce) + leg)] =
-        s.contacts[l].normal_force;
-    v.f64[static_cast<std::size_t>(plant_slot(PlantVar::kTruePenetration) + leg)] =
-        s.contacts[l].penetration;
+    v.b[at(PlantVar::kTrueContact, leg)] = s.contacts[l].normal_force > 0.0;
+    v.f64[at(PlantVar::kTrueNormalForce, leg)] = s.contacts[l].normal_force;
+    v.f64[at(PlantVar::kTruePenetration, leg)] = s.contacts[l].penetration;
   }
   const model::IntegratorStats st = unit_->plant().stats();
   double* stats = v.f64.data() + plant_slot(PlantVar::kIntegratorStats);
@@ -261,7 +260,7 @@ bool PlantModel::same_parameters(const Values& v) const {
   for (const VariableDef& row : kPlantVariables) {
     if (row.causality != Causality::kParameter) continue;
     for (int e = 0; e < row.elements(); ++e) {
-      const auto k = static_cast<std::size_t>(PlantTable::slot(row.id) + e);
+      const std::size_t k = at(row.id, e);
       const bool same = row.type == VarType::kFloat64   ? p.f64[k] == v.f64[k]
                         : row.type == VarType::kInt32   ? p.i32[k] == v.i32[k]
                         : row.type == VarType::kBoolean ? p.b[k] == v.b[k]

@@ -7,8 +7,8 @@
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <variant>
 #include <stdexcept>
+#include <variant>
 
 #include "footfall/fmu/fmu_estimator.hpp"
 #include "footfall/fmu/fmu_plant.hpp"
@@ -107,8 +107,7 @@ class InProcessPlant final : public LoopPlant {
 
 class PlantFmu final : public LoopPlant {
  public:
-  PlantFmu(const std::string& path, const fmu::FmuPlantSettings& settings)
-      : fmu_(path, settings) {}
+  PlantFmu(const std::string& path, const fmu::FmuPlantSettings& settings) : fmu_(path, settings) {}
   const fm::PlantSample& sample() const override { return fmu_.sample(); }
   void step(const Eigen::VectorXd& tau) override { fmu_.step(tau); }
   fm::IntegratorStats stats() const override { return fmu_.stats(); }
@@ -163,9 +162,12 @@ std::string plant_fmu_file(const SimulationConfig& cfg) {
 
 std::string_view plant_backend_name(PlantBackend backend) {
   switch (backend) {
-    case PlantBackend::kInProcess: return "in_process";
-    case PlantBackend::kFmi2: return "fmi2";
-    case PlantBackend::kFmi3: return "fmi3";
+    case PlantBackend::kInProcess:
+      return "in_process";
+    case PlantBackend::kFmi2:
+      return "fmi2";
+    case PlantBackend::kFmi3:
+      return "fmi3";
   }
   return "unknown";
 }
@@ -245,8 +247,10 @@ void SimulationConfig::validate() const {
   if (plant_backend != PlantBackend::kInProcess) {
     const std::string b = "plant: backend " + std::string(plant_backend_name(plant_backend));
     if (!std::holds_alternative<fm::FlatParams>(terrain.params))
-      bad(b + " needs flat terrain (the plant FMU's ground is flat, parameter ground_height), "
-              "got terrain: " + std::string(fm::terrain_kind_name(terrain)) +
+      bad(b +
+          " needs flat terrain (the plant FMU's ground is flat, parameter ground_height), "
+          "got terrain: " +
+          std::string(fm::terrain_kind_name(terrain)) +
           ": run it with plant: {backend: in_process}");
     const fm::LegMapConfig default_legs;
     bool legs_default = legs.default_foot_radius == default_legs.default_foot_radius;
@@ -255,8 +259,9 @@ void SimulationConfig::validate() const {
       for (const std::string& j : legs.joints[leg]) legs_default = legs_default && j.empty();
     }
     if (!legs_default)
-      bad(b + " loads its robot with the default leg map: legs: overrides need plant: "
-              "{backend: in_process}");
+      bad(b +
+          " loads its robot with the default leg map: legs: overrides need plant: "
+          "{backend: in_process}");
     // Settings the plant FMU has no parameter for run at their defaults (fmu_plant.hpp).
     const fm::IntegratorConfig d;
     const auto fixed = [&](bool same, const char* key) {
@@ -689,9 +694,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
                "integration failed after the sample at t = " + fmt_time(t) + " s: " + e.what());
       break;
     } catch (const fmu::FmuError& e) {  // the plant FMU's doStep failed (its integration)
-      stop_run(RunOutcome::kIntegrationFailed,
-               "the plant FMU's step after the sample at t = " + fmt_time(t) + " s failed: " +
-                   e.what());
+      stop_run(RunOutcome::kIntegrationFailed, "the plant FMU's step after the sample at t = " +
+                                                   fmt_time(t) + " s failed: " + e.what());
       break;
     }
   }

@@ -163,10 +163,8 @@ std::string run_json(const RunReport& run) {
                                     .str())
              .integer("estimator_rejected", r.estimator_rejected)
              .raw("estimator_outputs_not_available", json_array(missing))
-             .raw("plant", Obj()
-                               .str("backend", plant_backend_name(r.plant))
-                               .str("fmu", r.plant_fmu)
-                               .str())
+             .raw("plant",
+                  Obj().str("backend", plant_backend_name(r.plant)).str("fmu", r.plant_fmu).str())
              .raw("controller", Obj()
                                     .str("backend", controller_backend_name(r.controller))
                                     .str("fmu", r.controller_fmu)

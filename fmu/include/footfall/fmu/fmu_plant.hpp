@@ -47,7 +47,7 @@ struct FmuPlantSettings {
   model::ContactParams contact;
   model::ModelOptions options;  // options.gravity is the FMU's gravity (= sensors.gravity)
   model::IntegratorConfig integrator;
-  model::SensorParams sensors;  // sensors.dt is the FMU's sample_period
+  model::SensorParams sensors;         // sensors.dt is the FMU's sample_period
   bool accelerometer_dynamics = true;  // SampledPlantOptions::acceleration
   std::array<double, 12> stand_joints{0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6};
   double initial_clearance = 0.001;  // [m]

@@ -1,0 +1,188 @@
+// `plant: {backend: fmi2 | fmi3}`: the master loop with the plant inside the plant FMU
+// (footfall_plant.fmu / footfall_plant_fmi3.fmu, loaded by footfall's importer through
+// fmu::FmuPlant) and the estimator inside the estimator FMU gives the same run, bit for bit,
+// as everything in process.
+//
+// The outside fact checked: the FMI co-simulation convention for a unit without direct
+// feedthrough (FMI 2.0.x section 4.2.1, FMI 3.0 section 4.2.1 "fmi3DoStep"): inputs set at
+// the communication point t are held over (t, t + h], outputs read after doStep(t, h) are the
+// unit's at t + h. The in-process loop steps model::SampledPlant with exactly that contract
+// (sampled_plant.hpp); if the master read the FMU's outputs a step early or late, or set the
+// torques of the wrong step, the trot's trajectory would change within a few samples and the
+// traces below would differ.
+//
+// Compared bit for bit: the whole written trace (every column, %.17g; the trailer, which
+// names the build and the plant, apart), the estimator's sensor-level input of every sample
+// (every signal the plant's sensors give, f_B included) and the integrator's counters.
+// Timed trot 1.5 s with the Kalman trunk state (accelerometer in use) on both FMI versions;
+// event-based trot with the truth-plus-noise trunk state (the accelerometer's dynamics off in
+// both plants); a robot from another URDF, copied into the FMU's resources.
+// Refusals: non-flat terrain, an arm, an integrator setting the FMU has no parameter for, an
+// unknown backend name - each with a message naming the key.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+#include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
+#include "test_util.hpp"
+
+namespace fsc = footfall::scenarios;
+namespace fc = footfall::control;
+
+namespace {
+
+fsc::SimulationConfig trot(double duration) {
+  fsc::SimulationConfig cfg;
+  cfg.duration = duration;
+  cfg.settle = 0.2;
+  cfg.controller.gait.t0_s = 0.1;
+  cfg.command.v_forward = 0.5;
+  cfg.record_estimator_inputs = true;
+  return cfg;
+}
+
+// The trace without its trailer line (it names the build and, for the FMU, the plant).
+std::string rows(const std::string& trace) {
+  std::istringstream in(trace);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.rfind("# footfall-trace:", 0) != 0) out += line + "\n";
+  return out;
+}
+std::string trailer(const std::string& trace) {
+  return trace.substr(trace.rfind("# footfall-trace:"));
+}
+
+bool same_inputs(const footfall::fmu::SensorSample& a, const footfall::fmu::SensorSample& b) {
+  // Eigen's == compares exactly (no NaN is expected in these runs).
+  return a.quat_WB == b.quat_WB && a.w_B == b.w_B && a.p_WB == b.p_WB && a.v_WB == b.v_WB &&
+         a.f_B == b.f_B && a.q_joint == b.q_joint && a.qd_joint == b.qd_joint &&
+         a.tau_joint == b.tau_joint && a.s_phi == b.s_phi && a.phi == b.phi;
+}
+
+// Runs `cfg` in process and with the plant in the FMU of `plant` and the estimator on
+// `estimator` (the FMI 3 estimator FMU unless told), and compares the runs.
+void expect_identical(fsc::SimulationConfig cfg, fsc::PlantBackend plant, const std::string& tag,
+                      fsc::EstimatorBackend estimator = fsc::EstimatorBackend::kFmi3) {
+  cfg.name = tag + "_in_process";
+  const fsc::SimulationResult a = fsc::run_simulation(cfg);
+  cfg.name = tag + "_fmu";
+  cfg.plant_backend = plant;
+  cfg.estimator_backend = estimator;
+  const fsc::SimulationResult b = fsc::run_simulation(cfg);
+  ASSERT_TRUE(a.complete) << a.stop_reason;
+  ASSERT_TRUE(b.complete) << b.stop_reason;
+  EXPECT_FALSE(a.locomotion.fell);
+  EXPECT_EQ(a.plant, fsc::PlantBackend::kInProcess);
+  EXPECT_EQ(b.plant, plant);
+  EXPECT_EQ(b.plant_fmu, fsc::default_plant_fmu_path(plant == fsc::PlantBackend::kFmi3 ? 3 : 2));
+  const std::string ta = fsc::test::trace_text(a, tag + "_a");
+  const std::string tb = fsc::test::trace_text(b, tag + "_b");
+  ASSERT_GT(ta.size(), 100000u);
+  EXPECT_TRUE(rows(ta) == rows(tb)) << tag << ": the traces differ";
+  EXPECT_EQ(trailer(ta).find(" plant="), std::string::npos);
+  EXPECT_NE(trailer(tb).find(" plant=" + std::string(fsc::plant_backend_name(plant))),
+            std::string::npos)
+      << trailer(tb);
+  ASSERT_EQ(a.estimator_inputs.size(), b.estimator_inputs.size());
+  for (std::size_t k = 0; k < a.estimator_inputs.size(); ++k)
+    ASSERT_TRUE(same_inputs(a.estimator_inputs[k], b.estimator_inputs[k])) << tag << " k " << k;
+  EXPECT_EQ(a.true_contact, b.true_contact);
+  EXPECT_EQ(a.integrator.steps, b.integrator.steps);
+  EXPECT_EQ(a.integrator.rhs_evals, b.integrator.rhs_evals);
+  EXPECT_EQ(a.integrator.jac_evals, b.integrator.jac_evals);
+  EXPECT_EQ(a.integrator.error_test_fails, b.integrator.error_test_fails);
+  EXPECT_EQ(a.integrator.nonlinear_fails, b.integrator.nonlinear_fails);
+  EXPECT_GT(a.integrator.steps, 0);
+}
+
+}  // namespace
+
+TEST(PlantFmuInTheLoop, TimedTrotIsBitIdenticalFmi3) {
+  expect_identical(trot(1.5), fsc::PlantBackend::kFmi3, "timed_fmi3");
+}
+
+TEST(PlantFmuInTheLoop, TimedTrotIsBitIdenticalFmi2) {
+  expect_identical(trot(1.5), fsc::PlantBackend::kFmi2, "timed_fmi2");
+}
+
+TEST(PlantFmuInTheLoop, EventTrotWithTruthNoiseTrunkStateIsBitIdentical) {
+  fsc::SimulationConfig cfg = trot(1.2);
+  cfg.controller.mode = fc::ControlMode::kEventBased;
+  cfg.trunk_state = fsc::TrunkStateSource::kTruthNoise;  // a_WB off in both plants
+  expect_identical(cfg, fsc::PlantBackend::kFmi3, "event_fmi3");
+}
+
+// A URDF other than the embedded one: copied into the FMU's resources/ folder. The scenario
+// file's plant key, with the robot's derived stance (robot_defaults.hpp); the estimator in
+// process (the estimator FMU carries the embedded robot only).
+TEST(PlantFmuInTheLoop, AnotherRobotsUrdfIsCopiedIntoTheFmu) {
+  const std::string urdf =
+      std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/urdf/unitree_style_12kg.urdf";
+  const std::string text = "name: small\nduration: 0.6\nsettle: 0.2\nrobot: {urdf: " + urdf +
+                           "}\ncommand: {v_forward: 0.3}\n";
+  fsc::SimulationConfig cfg = fsc::parse_scenario(text, "small.yaml").config;
+  const fsc::ScenarioFile fmu =
+      fsc::parse_scenario(text + "plant: {backend: fmi3}\n", "small_fmu.yaml");
+  EXPECT_EQ(fmu.config.plant_backend, fsc::PlantBackend::kFmi3);
+  cfg.record_estimator_inputs = true;
+  expect_identical(cfg, fsc::PlantBackend::kFmi3, "unitree_fmi3",
+                   fsc::EstimatorBackend::kInProcess);
+}
+
+TEST(PlantFmuInTheLoop, RefusesWhatTheFmuCannotRunNamingTheKey) {
+  const auto message = [](const fsc::SimulationConfig& cfg) -> std::string {
+    try {
+      fsc::run_simulation(cfg);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  fsc::SimulationConfig step = trot(0.1);
+  step.settle = 0;
+  step.plant_backend = fsc::PlantBackend::kFmi3;
+  step.terrain.params = footfall::model::StepParams{};
+  const std::string m1 = message(step);
+  EXPECT_NE(m1.find("plant: backend fmi3 needs flat terrain"), std::string::npos) << m1;
+  EXPECT_NE(m1.find("terrain: step"), std::string::npos) << m1;
+
+  fsc::SimulationConfig integrator = trot(0.1);
+  integrator.settle = 0;
+  integrator.plant_backend = fsc::PlantBackend::kFmi2;
+  integrator.integrator.max_steps = 100;
+  const std::string m2 = message(integrator);
+  EXPECT_NE(m2.find("integrator.max_steps"), std::string::npos) << m2;
+
+  // An arm on the trunk: the FMU has the 12 leg joints only.
+  const std::string arm =
+      std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/urdf/arm_on_trunk_14kg.urdf";
+  fsc::SimulationConfig with_arm =
+      fsc::parse_scenario("name: arm\nduration: 0.1\nsettle: 0\nrobot: {urdf: " + arm + "}\n",
+                          "arm.yaml")
+          .config;
+  with_arm.plant_backend = fsc::PlantBackend::kFmi3;
+  const std::string m3 = message(with_arm);
+  EXPECT_NE(m3.find("outside the legs"), std::string::npos) << m3;
+  EXPECT_NE(m3.find("plant: {backend: in_process}"), std::string::npos) << m3;
+
+  // The scenario key: an unknown backend, a terrain the FMU cannot run.
+  try {
+    fsc::parse_scenario("name: x\nduration: 0.1\nsettle: 0\nplant: {backend: fmi4}\n", "x.yaml");
+    ADD_FAILURE() << "backend fmi4 accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.backend"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("in_process, fmi2, fmi3"), std::string::npos) << e.what();
+  }
+  try {
+    fsc::parse_scenario(
+        "name: x\nduration: 0.1\nsettle: 0\nterrain: {kind: slope, angle_deg: 5}\n"
+        "plant: {backend: fmi2}\n",
+        "x.yaml");
+    ADD_FAILURE() << "a slope accepted with the FMU plant";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("needs flat terrain"), std::string::npos) << e.what();
+  }
+}
