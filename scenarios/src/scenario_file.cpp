@@ -957,6 +957,16 @@ void read_plant(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
               : m.has("backend") ? m.key_mark("backend")
                                  : node.Mark(),
               m.has("fmu") ? "plant.fmu" : "plant.backend", path + ": " + why);
+    // The plant FMU has the 12 leg joints only (robot.urdf was read and checked before).
+    if (!cfg.urdf.empty()) {
+      const fm::RobotDescription robot = fm::load_quadruped(cfg.urdf, cfg.legs);
+      if (!robot.extra_joints.empty())
+        fail_at(ctx, m.has("backend") ? m.key_mark("backend") : node.Mark(), "plant.backend",
+                "the robot " + cfg.urdf + " has " + std::to_string(robot.extra_joints.size()) +
+                    " revolute joints outside the legs (first '" + robot.extra_joints.front().name +
+                    "'), the plant FMU only the 12 leg joints: run it with plant: {backend: "
+                    "in_process}");
+    }
   }
   m.done();
 }

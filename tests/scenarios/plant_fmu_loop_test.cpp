@@ -167,6 +167,15 @@ TEST(PlantFmuInTheLoop, RefusesWhatTheFmuCannotRunNamingTheKey) {
   const std::string m3 = message(with_arm);
   EXPECT_NE(m3.find("outside the legs"), std::string::npos) << m3;
   EXPECT_NE(m3.find("plant: {backend: in_process}"), std::string::npos) << m3;
+  try {  // the scenario file refuses it at load time
+    fsc::parse_scenario(
+        "name: arm\nduration: 0.1\nsettle: 0\nrobot: {urdf: " + arm + "}\nplant: {backend: fmi3}\n",
+        "arm.yaml");
+    ADD_FAILURE() << "an arm accepted with the FMU plant";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.backend"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside the legs"), std::string::npos) << e.what();
+  }
 
   // The scenario key: an unknown backend, a terrain the FMU cannot run.
   try {
