@@ -17,6 +17,7 @@
 #include "footfall/model/sampled_plant.hpp"
 #include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/output.hpp"
+#include "loop_plant.hpp"
 #include "trunk_state.hpp"
 
 namespace footfall::scenarios {
@@ -78,74 +79,6 @@ std::string fmt_time(double t) {
   return buf;
 }
 
-// The loop's plant: the in-process unit or the plant FMU, one sample / step contract
-// (sampled_plant.hpp, fmu_plant.hpp). One virtual call per sample and step; neither allocates.
-class LoopPlant {
- public:
-  virtual ~LoopPlant() = default;
-  virtual const fm::PlantSample& sample() const = 0;
-  virtual void step(const Eigen::VectorXd& tau) = 0;
-  virtual fm::IntegratorStats stats() const = 0;
-  // The in-process plant's state (the arm's encoders read it); null for the FMU.
-  virtual const fm::Plant* plant() const { return nullptr; }
-};
-
-class InProcessPlant final : public LoopPlant {
- public:
-  InProcessPlant(const fm::RobotModel& model, const Eigen::VectorXd& q0,
-                 const fm::IntegratorConfig& integrator, const fm::SensorParams& sensors,
-                 const fm::SampledPlantOptions& options)
-      : unit_(model, q0, Eigen::VectorXd::Zero(model.nu()), integrator, sensors, options) {}
-  const fm::PlantSample& sample() const override { return unit_.sample(); }
-  void step(const Eigen::VectorXd& tau) override { unit_.step(tau); }
-  fm::IntegratorStats stats() const override { return unit_.plant().stats(); }
-  const fm::Plant* plant() const override { return &unit_.plant(); }
-
- private:
-  fm::SampledPlant unit_;
-};
-
-class PlantFmu final : public LoopPlant {
- public:
-  PlantFmu(const std::string& path, const fmu::FmuPlantSettings& settings) : fmu_(path, settings) {}
-  const fm::PlantSample& sample() const override { return fmu_.sample(); }
-  void step(const Eigen::VectorXd& tau) override { fmu_.step(tau); }
-  fm::IntegratorStats stats() const override { return fmu_.stats(); }
-
- private:
-  fmu::FmuPlant fmu_;
-};
-
-std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
-                                           const fm::RobotDescription& robot,
-                                           const fm::RobotModel& plant_model,
-                                           const fm::ModelOptions& plant_options,
-                                           const Eigen::VectorXd& q0,
-                                           const fm::SampledPlantOptions& unit_options) {
-  if (cfg.plant_backend == PlantBackend::kInProcess)
-    return std::make_unique<InProcessPlant>(plant_model, q0, cfg.integrator, cfg.sensors,
-                                            unit_options);
-  if (!robot.extra_joints.empty())
-    throw std::invalid_argument(
-        "scenario '" + cfg.name + "': plant: backend " +
-        std::string(plant_backend_name(cfg.plant_backend)) + ": the robot " + robot.source +
-        " has " + std::to_string(robot.extra_joints.size()) +
-        " revolute joints outside the legs (first '" + robot.extra_joints.front().name +
-        "'), the plant FMU only the 12 leg joints: run it with plant: {backend: in_process}");
-  fmu::FmuPlantSettings s;
-  s.urdf_file = cfg.urdf;
-  s.contact = cfg.contact;
-  s.options = plant_options;
-  s.integrator = cfg.integrator;
-  s.sensors = cfg.sensors;
-  s.accelerometer_dynamics = unit_options.acceleration;
-  for (int j = 0; j < fm::kNumJoints; ++j)
-    s.stand_joints[static_cast<std::size_t>(j)] = cfg.nominal_joints[j];
-  s.initial_clearance = cfg.initial_clearance;
-  s.ground_height = std::get<fm::FlatParams>(cfg.terrain.params).height;  // validate(): flat
-  return std::make_unique<PlantFmu>(plant_fmu_file(cfg), s);
-}
-
 }  // namespace
 
 std::string default_plant_fmu_path(int fmi_version) {
@@ -183,11 +116,16 @@ std::string_view controller_backend_name(ControllerBackend backend) {
 
 std::string_view run_outcome_name(RunOutcome outcome) {
   switch (outcome) {
-    case RunOutcome::kCompleted: return "completed";
-    case RunOutcome::kIntegrationFailed: return "integration_failed";
-    case RunOutcome::kTorqueRefused: return "torque_refused";
-    case RunOutcome::kInterrupted: return "interrupted";
-    case RunOutcome::kError: return "error";
+    case RunOutcome::kCompleted:
+      return "completed";
+    case RunOutcome::kIntegrationFailed:
+      return "integration_failed";
+    case RunOutcome::kTorqueRefused:
+      return "torque_refused";
+    case RunOutcome::kInterrupted:
+      return "interrupted";
+    case RunOutcome::kError:
+      return "error";
   }
   return "unknown";
 }
@@ -311,14 +249,15 @@ fm::RobotDescription controller_description(const SimulationConfig& cfg,
 fm::RobotDescription estimator_description(const SimulationConfig& cfg,
                                            const fm::RobotDescription& robot) {
   return fm::approximate_rotors(fm::apply_mismatch(robot, cfg.mismatch),
-      cfg.estimator_rotors == fm::RotorModel::kLumped ? fm::RotorModel::kLumped
-                                                      : fm::RotorModel::kExact);
+                                cfg.estimator_rotors == fm::RotorModel::kLumped
+                                    ? fm::RotorModel::kLumped
+                                    : fm::RotorModel::kExact);
 }
 
 fmu::InProcessEstimator loop_estimator(const SimulationConfig& cfg,
                                        const fm::RobotDescription& robot) {
   fe::EstimatorParams params = cfg.estimator;
-  params.fsm.start_in_stance = true;  // the robot starts standing
+  params.fsm.start_in_stance = true;                             // the robot starts standing
   params.nu = 18 + static_cast<int>(robot.extra_joints.size());  // an arm's joints too
   // On a lumped description armature and exact have nothing left to act on.
   const fm::RotorModel rotors = cfg.estimator_rotors == fm::RotorModel::kExact
@@ -364,8 +303,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   fm::SampledPlantOptions unit_options;
   unit_options.snapshots = false;
   unit_options.acceleration = cfg.trunk_state == TrunkStateSource::kKalman;  // accelerometer
-  const std::unique_ptr<LoopPlant> unit =
-      make_loop_plant(cfg, robot, plant_model, plant_options, q0, unit_options);
+  const std::unique_ptr<detail::LoopPlant> unit =
+      detail::make_loop_plant(cfg, robot, plant_model, plant_options, q0, unit_options);
   res.plant = cfg.plant_backend;
   res.plant_fmu = plant_fmu_file(cfg);
   fe::EstimatorParams est_params = cfg.estimator;
@@ -382,8 +321,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     estimator = std::make_unique<fmu::SlotEstimator>(cfg.fmu_path, cfg.dt, cfg.fmu_parameters);
   } else {
     const bool v3 = cfg.estimator_backend == EstimatorBackend::kFmi3;
-    const std::string path =
-        !cfg.fmu_path.empty() ? cfg.fmu_path : default_fmu_path(v3 ? 3 : 2);
+    const std::string path = !cfg.fmu_path.empty() ? cfg.fmu_path : default_fmu_path(v3 ? 3 : 2);
     auto fmu_estimator = std::make_unique<fmu::FmuEstimator>(path, est_params);
     fmu_estimator->set_rotor_model(cfg.estimator_rotors);  // the FMU lumps them itself
     estimator = std::move(fmu_estimator);
@@ -439,8 +377,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   last_contact.fill(0);
   std::array<bool, kNumLegs> prev_s_phi{};
   prev_s_phi.fill(true);  // the robot starts standing
-  const int settle_samples = static_cast<int>(std::ceil(
-      5.0 / (fe::cutoff_hz_to_lambda(cfg.estimator.observer.cutoff_hz) * cfg.dt)));
+  const int settle_samples = static_cast<int>(
+      std::ceil(5.0 / (fe::cutoff_hz_to_lambda(cfg.estimator.observer.cutoff_hz) * cfg.dt)));
   std::array<std::array<std::vector<Eigen::Vector3d>, fe::kNumObserverKinds>, kNumLegs> f_obs;
   std::array<std::vector<Eigen::Vector3d>, kNumLegs> f_true;
   const double z0 = q0[6] - terrain->height(q0[4], q0[5]);
@@ -480,9 +418,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     if (stop != nullptr && k > 0) {
       const int sig = stop->load(std::memory_order_relaxed);
       if (sig != 0) {
-        stop_run(RunOutcome::kInterrupted,
-                 "interrupted (signal " + std::to_string(sig) + ") before the sample at t = " +
-                     fmt_time(t) + " s");
+        stop_run(RunOutcome::kInterrupted, "interrupted (signal " + std::to_string(sig) +
+                                               ") before the sample at t = " + fmt_time(t) + " s");
         break;
       }
     }
@@ -493,8 +430,10 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     // Faults between the sensors and the estimator; never on sample 0.
     const bool faulted = inject_sensors && k > 0 && injector.apply(k, meas);
     if (trunk_filter) trunk_filter->apply(t, meas);  // p_WB, v_WB from the filter
-    if (faulted) ++res.sensor_faulted_samples;
-    else last_good = meas;
+    if (faulted)
+      ++res.sensor_faulted_samples;
+    else
+      last_good = meas;
     const fm::MeasuredSample& meas_ctrl = faulted ? last_good : meas;  // zero-order hold
     // --- schedule, estimate, control
     const fc::GaitState gait = controller.schedule(t);
@@ -511,8 +450,10 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       extra_encoders.sample(plant_model.joint_angles(unit->plant()->q()).tail(n_extra), q_extra,
                             qd_extra, qd_extra_valid);  // in process only (make_loop_plant)
       sensed.q_extra = q_extra;
-      if (qd_extra_valid) sensed.qd_extra = qd_extra;
-      else sensed.qd_extra.setZero(n_extra);  // no rate before the second sample
+      if (qd_extra_valid)
+        sensed.qd_extra = qd_extra;
+      else
+        sensed.qd_extra.setZero(n_extra);  // no rate before the second sample
       sensed.tau_extra = tau_extra;
     }
     const fe::EstimatorOutput& est = estimator->update(t, sensed);
@@ -667,7 +608,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     }
     if (k == n) break;
     if (fmu_controller) {
-      const int clipped = clip_to_effort(fmu_controller->tau(), controller_params.effort_limit, tau);
+      const int clipped =
+          clip_to_effort(fmu_controller->tau(), controller_params.effort_limit, tau);
       if (t >= cfg.settle)
         res.locomotion.max_clipped_joints = std::max(res.locomotion.max_clipped_joints, clipped);
     } else {
@@ -677,7 +619,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
       extra_hold.torques(q_extra, qd_extra, qd_extra_valid, tau_extra);
       tau.tail(n_extra) = tau_extra;
     }
-    if (k == nan_torque_k) tau[cfg.faults.nan_torque_joint] = std::numeric_limits<double>::quiet_NaN();
+    if (k == nan_torque_k)
+      tau[cfg.faults.nan_torque_joint] = std::numeric_limits<double>::quiet_NaN();
     try {
       unit->step(tau);  // holds tau over (t_k, t_k+1], advances, samples t_k+1
     } catch (const std::invalid_argument& e) {
@@ -707,7 +650,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   for (int leg = 0; leg < kNumLegs; ++leg) {
     DetectionOptions opt = cfg.detection;
     opt.dt = cfg.dt;
-    res.detection_per_leg[leg] = detection_metrics(s_true[leg], s_hat_seq[leg], s_phi_seq[leg], opt);
+    res.detection_per_leg[leg] =
+        detection_metrics(s_true[leg], s_hat_seq[leg], s_phi_seq[leg], opt);
     parts.push_back(res.detection_per_leg[leg]);
   }
   res.detection = combine(parts);
@@ -773,16 +717,18 @@ std::string trace_trailer(const SimulationResult& res, const std::string& key) {
 
 void write_trace_csv(const SimulationResult& res, const std::string& path, const std::string& key) {
   AtomicFile file(path);
-  std::vector<std::string> cols = {"t[s]", "x[m]", "y[m]", "z[m]", "roll[rad]", "pitch[rad]",
-                                   "yaw[rad]", "vx[m/s]", "vy[m/s]", "vz[m/s]", "ground_z[m]"};
+  std::vector<std::string> cols = {"t[s]",      "x[m]",       "y[m]",       "z[m]",
+                                   "roll[rad]", "pitch[rad]", "yaw[rad]",   "vx[m/s]",
+                                   "vy[m/s]",   "vz[m/s]",    "ground_z[m]"};
   static const char* kLeg[] = {"FR", "FL", "RR", "RL"};
   for (const char* L : kLeg) {
     const std::string p = std::string(L) + "_";
-    for (const char* c : {"s[0/1]", "fx_true[N]", "fy_true[N]", "fz_true[N]", "pz_true[m]",
-                          "s_phi[0/1]", "subphase[-]", "pz[m]", "P_phase[-]", "P_height[-]",
-                          "P_force[-]", "P_contact[-]", "s_hat[0/1]", "mode[-]", "fx_hat[N]",
-                          "fy_hat[N]", "fz_hat[N]", "fz_continuous[N]", "fz_discrete[N]",
-                          "fz_integral[N]", "action[-]"})
+    for (const char* c : {"s[0/1]",     "fx_true[N]",       "fy_true[N]",     "fz_true[N]",
+                          "pz_true[m]", "s_phi[0/1]",       "subphase[-]",    "pz[m]",
+                          "P_phase[-]", "P_height[-]",      "P_force[-]",     "P_contact[-]",
+                          "s_hat[0/1]", "mode[-]",          "fx_hat[N]",      "fy_hat[N]",
+                          "fz_hat[N]",  "fz_continuous[N]", "fz_discrete[N]", "fz_integral[N]",
+                          "action[-]"})
       cols.push_back(p + c);
   }
   // Fault columns last (readers that go by position keep working).
@@ -790,8 +736,8 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
   cols.emplace_back("est_status[-]");
   for (const char* L : kLeg) cols.push_back(std::string(L) + "_force_valid[0/1]");
   // The trunk state the estimator and the controller got (trunk_state source).
-  for (const char* c : {"x_est[m]", "y_est[m]", "z_est[m]", "vx_est[m/s]", "vy_est[m/s]",
-                        "vz_est[m/s]"})
+  for (const char* c :
+       {"x_est[m]", "y_est[m]", "z_est[m]", "vx_est[m/s]", "vy_est[m/s]", "vz_est[m/s]"})
     cols.emplace_back(c);
   // An external controller FMU: what it got and gave, per joint (simulation.hpp).
   const bool fmu_columns = res.controller == ControllerBackend::kExternalFmu;
@@ -808,19 +754,35 @@ void write_trace_csv(const SimulationResult& res, const std::string& path, const
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t k = 0; k < res.trace.size(); ++k) {
     const Sample& s = res.trace[k];
-    row = {s.t,        s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.rpy.x(),  s.rpy.y(),
-           s.rpy.z(),  s.v_WB.x(), s.v_WB.y(), s.v_WB.z(), s.ground_z};
+    row = {s.t,       s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.rpy.x(), s.rpy.y(),
+           s.rpy.z(), s.v_WB.x(), s.v_WB.y(), s.v_WB.z(), s.ground_z};
     for (const LegSample& l : s.legs) {
       const double pp = a.p_phase ? l.p_phase : nan, ph = a.p_height ? l.p_height : nan,
                    pf = a.p_force ? l.p_force : nan, pc = a.p_contact ? l.p_contact : nan,
                    mode = a.mode ? double(static_cast<int>(l.mode)) : nan;
       const Eigen::Vector3d f_hat = a.f_hat_W ? l.f_hat_W : Eigen::Vector3d::Constant(nan);
       const double action = fmu_columns ? nan : double(static_cast<int>(l.action));
-      row.insert(row.end(),
-                 {double(l.s), l.f_true_W.x(), l.f_true_W.y(), l.f_true_W.z(), l.p_z_true,
-                  double(l.s_phi), l.subphase, l.p_z, pp, ph, pf, pc, double(l.s_hat), mode,
-                  f_hat.x(), f_hat.y(), f_hat.z(), l.f_obs_W[0].z(), l.f_obs_W[1].z(),
-                  l.f_obs_W[2].z(), action});
+      row.insert(row.end(), {double(l.s),
+                             l.f_true_W.x(),
+                             l.f_true_W.y(),
+                             l.f_true_W.z(),
+                             l.p_z_true,
+                             double(l.s_phi),
+                             l.subphase,
+                             l.p_z,
+                             pp,
+                             ph,
+                             pf,
+                             pc,
+                             double(l.s_hat),
+                             mode,
+                             f_hat.x(),
+                             f_hat.y(),
+                             f_hat.z(),
+                             l.f_obs_W[0].z(),
+                             l.f_obs_W[1].z(),
+                             l.f_obs_W[2].z(),
+                             action});
     }
     row.push_back(double(s.sensor_fault));
     row.push_back(double(static_cast<int>(s.estimator_status)));
