@@ -4,7 +4,8 @@
 // valid values (so that runs reach initialization, stepping and state save/restore) with the
 // hostile ones (NaN, inf, huge and negative values, unknown value references, wrong counts).
 // The harness owns every buffer it passes and sizes it by the count it passes; NULL is the
-// only invalid pointer it passes.
+// only invalid pointer it passes. The value-reference palettes come from the driven model's
+// variable table (VrLists<Table>; fmi_fuzz_model.hpp picks the model).
 #pragma once
 
 #include <cmath>
@@ -16,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "footfall/fmu/variables.hpp"
+#include "footfall/fmu/fmi_table.hpp"
 
 namespace footfall::fmu::fuzz {
 
@@ -240,7 +241,8 @@ class Buffer {
   std::size_t n_;
 };
 
-// Value references of the variable table, per FMI version: all, and per type.
+// Value references of a variable table (Tab = Table<rows>), per FMI version: all, and per type.
+template <class Tab>
 struct VrLists {
   std::vector<std::uint32_t> all;
   std::vector<std::uint32_t> of_type[kNumVarTypes];
@@ -248,7 +250,7 @@ struct VrLists {
   std::vector<std::uint32_t> outputs_of_type[kNumVarTypes];  // outputs + time
 
   explicit VrLists(int version) {
-    for (const VariableDef& v : kVariables) {
+    for (const VariableDef& v : Tab::rows) {
       const int t = static_cast<int>(v.type);
       const int n = version == 2 ? v.elements() : 1;
       for (int e = 0; e < n; ++e) {
@@ -275,8 +277,14 @@ struct VrLists {
       return base + static_cast<std::uint32_t>(static_cast<std::int8_t>(in.u8()) % 5);
     }
     if (b < 240) return in.u32();
-    const std::uint32_t special[] = {
-        0u, kLayout.max_vr, kLayout.max_vr + 1, 0xffffffffu, 0x7fffffffu, 0x80000000u, 99u, 1000u};
+    const std::uint32_t special[] = {0u,
+                                     Tab::layout.max_vr,
+                                     Tab::layout.max_vr + 1,
+                                     0xffffffffu,
+                                     0x7fffffffu,
+                                     0x80000000u,
+                                     99u,
+                                     1000u};
     return special[b % 8];
   }
 
@@ -294,11 +302,13 @@ struct VrLists {
 
 // FMI 3: the number of values a list of value references addresses (unknown ones count 1),
 // mostly used as nValues so that valid calls pass; otherwise a wrong count.
-inline std::size_t fmi3_values(Program& in, const std::vector<std::uint32_t>& vrs) {
+template <class Tab>
+std::size_t fmi3_values(Program& in, const std::vector<std::uint32_t>& vrs) {
   std::size_t n = 0;
   for (const std::uint32_t vr : vrs) {
-    const bool known = vr <= kLayout.max_vr && kVrIndex[vr].row >= 0 && kVrIndex[vr].element == 0;
-    n += known ? static_cast<std::size_t>(kVariables[kVrIndex[vr].row].elements()) : 1u;
+    const bool known =
+        vr <= Tab::layout.max_vr && Tab::vr_index[vr].row >= 0 && Tab::vr_index[vr].element == 0;
+    n += known ? static_cast<std::size_t>(Tab::rows[Tab::vr_index[vr].row].elements()) : 1u;
   }
   const std::uint8_t b = in.u8();
   if (b < 208) return n;

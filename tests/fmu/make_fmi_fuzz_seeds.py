@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes the seed corpora of the FMU call-sequence fuzzers:
-tests/fuzz/corpus/fmi2_calls/seed_* and tests/fuzz/corpus/fmi3_calls/seed_*.
+tests/fuzz/corpus/fmi{2,3}_calls/seed_* (the estimator FMU) and
+tests/fuzz/corpus/plant_fmi{2,3}_calls/seed_* (the plant FMU).
 
 The byte programs follow the readers in tests/fmu/fmi_fuzz_program.hpp and the opcode tables
 (`enum Op`) of tests/fuzz/fmi2_calls_fuzz.cpp / fmi3_calls_fuzz.cpp; change them together.
@@ -38,10 +39,22 @@ def time_code(case):  # 0 raw, 1 NaN, 2 inf, 3 now + h, 4 now - h, 5 0, 6 -1, 7 
 
 # Float64 inputs (elements) and all settable Float64 values (inputs + parameters), both
 # versions, in the variable table's order (inputs first); from the built FMU's
-# modelDescription.xml (causality input / parameter of the Real variables). Change them with
-# the table (fmu/src/variables.cpp).
-N_IN = 56
-N_SET = 103
+# modelDescription.xml (causality input / parameter of the Real variables), and the Boolean
+# input elements a tick sets. Change them with the tables (fmu/include/footfall/fmu/
+# variables.hpp, plant_variables.hpp).
+MODELS = {
+    "estimator": dict(n_in=56, n_set=103, n_bool_in=4),
+    "plant": dict(n_in=12, n_set=46, n_bool_in=0),
+}
+# The plant's settable Float64 values (FMI 2 scalars / FMI 3 elements) by index.
+PLANT_TAU = range(0, 12)
+PLANT_SAMPLE_PERIOD = 12
+PLANT_STAND = range(13, 25)
+PLANT_STIFFNESS, PLANT_DISSIPATION = 28, 29
+PLANT_RTOL, PLANT_ATOL_Q, PLANT_ATOL_U = 43, 44, 45
+PLANT_DEFAULTS = ([0.0] * 12 + [1e-3] + [0, -0.8, 1.6] * 4 +
+                  [0.001, 0.0, 9.81, 1e5, 2.0, 0.8, 0.02, 0.02, 1.0, 0.0,
+                   0.5, 1e-3, 1e-2, 5e-3, 5e-3, 2e-2, 5e-2, 2e-2, 1e-3, 1e-5, 1e-2])
 
 
 def r_small(k):
@@ -49,9 +62,18 @@ def r_small(k):
     return [0x00, k & 0xFF]
 
 
+def r_raw(x):
+    """real(): the raw double x."""
+    return [0x80] + list(struct.pack("<d", x))
+
+
 class P:
-    def __init__(self, version):
+    def __init__(self, version, model="estimator"):
         self.v = version
+        self.m = model
+        self.n_in = MODELS[model]["n_in"]
+        self.n_set = MODELS[model]["n_set"]
+        self.n_bool_in = MODELS[model]["n_bool_in"]
         self.b = bytearray()
 
     def raw(self, *xs):
@@ -87,9 +109,9 @@ class P:
         if self.v == 3:
             self.raw(0)  # nValues of the output read: exact
         for k in range(ticks):
-            vals = [((k * 7 + i * 3) * wiggle) % 16 - 8 for i in range(N_IN)]
+            vals = [((k * 7 + i * 3) * wiggle) % 16 - 8 for i in range(self.n_in)]
             self.raw([x & 0xFF for x in vals])
-            self.raw([(k // 4 + leg) % 2 for leg in range(4)])  # s_phi
+            self.raw([(k // 4 + leg) % 2 for leg in range(self.n_bool_in)])  # s_phi
         return self
 
     def do_step(self, h=0, t=0, step=0, nulls=0):
@@ -135,6 +157,18 @@ class P:
             self.raw(kind, at & 0xFF, at >> 8, payload)
         return self.raw(ref, 0, 0)
 
+    def set_by_vr(self, h, op, values):
+        """Sets the scalars {vr: value code(s)} in one call (a list of raw u32 picks)."""
+        assert len(values) <= 12  # count(): a byte < 224 is n % 13
+        self.raw(op, h, 200, len(values))
+        for vr in values:
+            self.raw(0xE0, list(struct.pack("<I", vr)))
+        if self.v == 3:
+            self.raw(0)  # nValues exact
+        for code in values.values():
+            self.raw(code)
+        return self.raw(0)
+
     def set_string(self, h, palette_index):
         self.raw(SET_STRING, h, 0)  # the String inputs / parameters: urdf
         if self.v == 3:
@@ -148,8 +182,8 @@ class P:
         return self.raw(FREE, slot)
 
 
-def valid_run(v):
-    p = P(v).instantiate().setup_and_enter().exit_init()
+def valid_run(v, m="estimator"):
+    p = P(v, m).instantiate().setup_and_enter().exit_init()
     # (8 accepted doSteps in all: the harness's kMaxSteps)
     p.run(ticks=3, wiggle=1).run(ticks=2, wiggle=2)
     p.get(GET_REAL).get(GET_INT).get(GET_BOOL).get(GET_STRING)
@@ -159,16 +193,16 @@ def valid_run(v):
     return p.simple(TERMINATE).simple(RESET).free()
 
 
-def misuse(v):
-    p = P(v)
+def misuse(v, m="estimator"):
+    p = P(v, m)
     p.do_step()                   # no instance
     p.instantiate()
     p.do_step().get(GET_REAL)      # before initialization
     p.exit_init()                  # not in initialization mode
     p.setup_and_enter().setup_and_enter()  # twice
     # NaN / inf / huge inputs (all refused or accepted as a whole)
-    p.set_real(0, [R_NAN] * N_IN + [R_ZERO] * (N_SET - N_IN))
-    p.set_real(0, [R_INF] * N_IN + [R_ZERO] * (N_SET - N_IN))
+    p.set_real(0, [R_NAN] * p.n_in + [R_ZERO] * (p.n_set - p.n_in))
+    p.set_real(0, [R_INF] * p.n_in + [R_ZERO] * (p.n_set - p.n_in))
     p.exit_init()
     for case in (1, 2, 3, 4, 5, 6, 8, 10):  # NaN, inf, -inf, -h, 0, 1e300, denormal, h(1+1e-8)
         p.do_step(step=step_code(case))
@@ -182,18 +216,18 @@ def misuse(v):
     if v == 3:
         p.raw(0)
     p.raw(0)
-    p.set_real(0, [R_ONE] * N_SET)  # parameters after initialization: refused
+    p.set_real(0, [R_ONE] * p.n_set)  # parameters after initialization: refused
     p.simple(TERMINATE).do_step().simple(TERMINATE)
     p.free().free().do_step().simple(RESET)  # double free, calls on a freed instance
     p.raw(FREE, 240)               # a foreign handle
     return p
 
 
-def hostile_parameters(v):
-    p = P(v).instantiate()
+def hostile_parameters(v, m="estimator"):
+    p = P(v, m).instantiate()
     # every input and parameter huge, then NaN, then plausible
-    p.set_real(0, [R_HUGE] * N_SET)
-    p.set_real(0, [0xD7] * N_SET)  # -1.0
+    p.set_real(0, [R_HUGE] * p.n_set)
+    p.set_real(0, [0xD7] * p.n_set)  # -1.0
     p.set_string(0, 4)             # urdf = "../cheetah3.urdf"
     p.setup_and_enter(start=[0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xEF, 0x7F])  # start = DBL_MAX
     p.exit_init()
@@ -202,13 +236,13 @@ def hostile_parameters(v):
     p.setup_and_enter().exit_init()
     p.simple(RESET)
     p.set_string(0, 7)             # urdf = "./cheetah3.urdf"
-    p.set_real(0, r_small(1) * N_SET)
+    p.set_real(0, r_small(1) * p.n_set)
     p.setup_and_enter().exit_init().run(ticks=7, wiggle=5)
     return p.free()
 
 
-def two_instances(v):
-    p = P(v).instantiate(0).instantiate(1, logging=True)
+def two_instances(v, m="estimator"):
+    p = P(v, m).instantiate(0).instantiate(1, logging=True)
     for h in (0, 1):
         p.setup_and_enter(h).exit_init(h)
     p.run(0, ticks=2, wiggle=1).run(1, ticks=2, wiggle=2)
@@ -223,8 +257,8 @@ def two_instances(v):
     return p.free(1)
 
 
-def corrupted_states(v):
-    p = P(v).instantiate().setup_and_enter().exit_init().run(ticks=5, wiggle=1)
+def corrupted_states(v, m="estimator"):
+    p = P(v, m).instantiate().setup_and_enter().exit_init().run(ticks=5, wiggle=1)
     p.get_state().serialize()
     # flip bytes in the header, the mode, the values and the estimator state; truncate; extend
     p.deserialize(ref=1, edits=[(0, 0, [0x47])])            # magic
@@ -238,12 +272,12 @@ def corrupted_states(v):
     return p.free()
 
 
-def nonfinite_state(v):
+def nonfinite_state(v, m="estimator"):
     """A serialized state with NaN written over the parameter sample_period (byte 885: 45 +
     8 * its Float64 slot 105; instance.cpp save()) or over the start time (byte 28),
     deserialized and set: both refused since the FMU checks restored values like a setter's
     (before, a NaN start time made doStep accept any communication point)."""
-    p = P(v).instantiate().setup_and_enter().exit_init().run(ticks=2, wiggle=1)
+    p = P(v, m).instantiate().setup_and_enter().exit_init().run(ticks=2, wiggle=1)
     p.get_state().serialize()
     p.deserialize(ref=1, edits=[(0x80, 885, [R_NAN])])
     p.deserialize(ref=2, edits=[(0x80, 28, [R_NAN])])  # the start time
@@ -252,8 +286,8 @@ def nonfinite_state(v):
     return p.free()
 
 
-def debug_logging(v):
-    p = P(v).instantiate(logging=True)
+def debug_logging(v, m="estimator"):
+    p = P(v, m).instantiate(logging=True)
     p.raw(DEBUG_LOGGING, 0, 1, 3, 0, 1, 6, 0)  # on: logEvents, logCalls, "bogus"
     p.raw(DEBUG_LOGGING, 0, 1, 2, 0, 1, 0)     # on: logEvents, logCalls
     p.setup_and_enter().exit_init().run(ticks=7, wiggle=3)
@@ -269,6 +303,86 @@ def debug_logging(v):
     return p.free()
 
 
+# ---- the plant (value references of plant_variables.hpp)
+VR_SAMPLE_PERIOD, VR_URDF, VR_SEED = 600, 601, 602
+VR_STIFFNESS, VR_DISSIPATION, VR_RTOL, VR_ATOL_Q, VR_ATOL_U = 640, 641, 680, 681, 682
+VR_ROTORS, VR_ACTUATOR, VR_ENCODER, VR_RHS = 651, 652, 660, 683
+
+
+def plant_long_run(v, m="plant"):
+    """Defaults, then 420 valid doSteps with small finite torques (|tau| <= 2 N.m: the robot
+    sags onto the ground), the outputs read now and then."""
+    p = P(v, m).instantiate().setup_and_enter().exit_init()
+    for k in range(60):
+        p.run(ticks=7, wiggle=k % 5 + 1)
+        if k % 10 == 9:
+            p.get(GET_REAL).get(GET_BOOL)
+    p.do_step(step=step_code(10)).do_step(t=time_code(4))  # refused: off the grid
+    p.get(GET_REAL).get(GET_STRING)
+    return p.simple(TERMINATE).free()
+
+
+def plant_save_restore(v, m="plant"):
+    """A state saved after 35 samples, restored (also through its serialized bytes) after
+    more steps and after a reset, and the run continued from it."""
+    p = P(v, m).instantiate().setup_and_enter().exit_init()
+    for k in range(5):
+        p.run(ticks=7, wiggle=k + 1)
+    p.get_state(ref=0).serialize(ref=0)
+    p.run(ticks=7, wiggle=2).run(ticks=7, wiggle=3)
+    p.set_state(ref=0).get(GET_REAL)
+    p.deserialize(ref=1).set_state(ref=1).run(ticks=7, wiggle=4)
+    p.get_state(ref=2).set_state(ref=0).set_state(ref=2).run(ticks=3)
+    p.simple(RESET).set_state(ref=1).run(ticks=5, wiggle=1).get(GET_REAL)
+    p.free_state(ref=0).free_state(ref=1).set_state(ref=1)  # a freed state
+    return p.free()
+
+
+def plant_bad_parameters(v, m="plant"):
+    """Parameters NaN, out of range and at the ends of their ranges (stiffness 1e9, tolerances
+    1e-12: CVODE's worst case, charged heavy by the harness), bad integers and URDF names."""
+    p = P(v, m).instantiate()
+    p.set_by_vr(0, SET_REAL, {VR_STIFFNESS: R_NAN, VR_RTOL: R_INF})  # refused by the setter
+    p.set_by_vr(0, SET_REAL, {VR_SAMPLE_PERIOD: 0xD7, VR_DISSIPATION: R_HUGE})  # -1, 1e308
+    p.setup_and_enter().exit_init()  # refused: out of range
+    p.simple(RESET)
+    p.raw(SET_INT, 0, 0)  # seed, rotors, encoder_counts, integrator_rhs
+    if v == 3:
+        p.raw(0)
+    p.raw(0, 0xFF, 4, 3, 0, 5, 0)  # -1, 1, 0, 5
+    p.setup_and_enter().exit_init()  # refused
+    p.simple(RESET)
+    for urdf in (6, 5, 1):  # "missing.urdf", "/etc/passwd", ""
+        p.set_string(0, urdf).setup_and_enter().exit_init().simple(RESET)
+    p.set_by_vr(0, SET_REAL, {VR_STIFFNESS: r_raw(1e9), VR_RTOL: r_raw(1e-12),
+                              VR_ATOL_Q: r_raw(1e-12), VR_ATOL_U: r_raw(1e-12)})
+    p.setup_and_enter().exit_init()
+    p.do_step().do_step().do_step().do_step()  # heavy: the harness runs at most 3
+    p.simple(RESET)
+    p.set_by_vr(0, SET_REAL, {VR_SAMPLE_PERIOD: R_ONE})  # h = 1 s
+    p.raw(SET_BOOL, 0, 200, 1, 0xE0, list(struct.pack("<I", VR_ACTUATOR)))
+    if v == 3:
+        p.raw(0)
+    p.raw(0, 0)  # actuator off
+    p.setup_and_enter().exit_init().run(ticks=2)
+    p.simple(RESET)
+    p.set_real(0, [R_HUGE] * 12 + [R_ZERO] * (p.n_set - 12))  # torques 1e308, zero parameters
+    p.setup_and_enter().exit_init().do_step()
+    return p.free()
+
+
+PLANT_SEEDS = {
+    "seed_long_run": plant_long_run,
+    "seed_save_restore": plant_save_restore,
+    "seed_bad_parameters": plant_bad_parameters,
+    "seed_valid_run": valid_run,
+    "seed_misuse": misuse,
+    "seed_hostile_parameters": hostile_parameters,
+    "seed_two_instances": two_instances,
+    "seed_corrupted_states": corrupted_states,
+    "seed_debug_logging": debug_logging,
+}
+
 SEEDS = {
     "seed_valid_run": valid_run,
     "seed_misuse": misuse,
@@ -281,13 +395,14 @@ SEEDS = {
 
 
 def main():
-    for v in (2, 3):
-        d = os.path.join(ROOT, "tests", "fuzz", "corpus", f"fmi{v}_calls")
-        os.makedirs(d, exist_ok=True)
-        for name, make in SEEDS.items():
-            with open(os.path.join(d, name), "wb") as f:
-                f.write(bytes(make(v).b))
-        print(f"{d}: {len(SEEDS)} seeds")
+    for model, prefix, seeds in (("estimator", "", SEEDS), ("plant", "plant_", PLANT_SEEDS)):
+        for v in (2, 3):
+            d = os.path.join(ROOT, "tests", "fuzz", "corpus", f"{prefix}fmi{v}_calls")
+            os.makedirs(d, exist_ok=True)
+            for name, make in seeds.items():
+                with open(os.path.join(d, name), "wb") as f:
+                    f.write(bytes(make(v, model).b))
+            print(f"{d}: {len(seeds)} seeds")
 
 
 if __name__ == "__main__":

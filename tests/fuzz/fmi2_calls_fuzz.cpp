@@ -1,6 +1,8 @@
-// libFuzzer target: random FMI 2.0 call sequences on footfall's estimator FMU.
+// libFuzzer target: random FMI 2.0 call sequences on one of footfall's FMUs: the estimator
+// (target fmi2_calls) or, with FOOTFALL_FUZZ_PLANT, the plant (plant_fmi2_calls);
+// tests/fmu/fmi_fuzz_model.hpp holds what differs between them, and the work bound per input.
 //
-// fmu/src/estimator_fmi2.cpp is compiled into this executable and called directly (no dlopen). The
+// fmu/src/<model>_fmi2.cpp is compiled into this executable and called directly (no dlopen). The
 // input is a byte program (tests/fmu/fmi_fuzz_program.hpp): each step reads an opcode and its
 // arguments and makes one call: instantiate (up to 3 instances, valid and invalid arguments),
 // setup / enter / exit initialization, get / set Real, Integer, Boolean, String (value
@@ -14,37 +16,40 @@
 // formats them like a printf-style importer (so an unescaped '%' would show) and drops them.
 // Nothing is written to stdout.
 //
-// Seed corpus: tests/fuzz/corpus/fmi2_calls/, written by tests/fmu/make_fmi_fuzz_seeds.py
-// (which encodes the programs with the opcode numbers of `enum Op` below); crash inputs found
-// later are kept there too, as regression cases.
+// Seed corpora: tests/fuzz/corpus/fmi2_calls/ and plant_fmi2_calls/, written by
+// tests/fmu/make_fmi_fuzz_seeds.py (which encodes the programs with the opcode numbers of `enum Op`
+// below); crash inputs found later are kept there too, as regression cases.
 #include <cctype>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "fmi_fuzz_model.hpp"
 #include "fmi_fuzz_program.hpp"
 #include "footfall/fmu/footfall_fmi2.h"
-#include "footfall/fmu/variables.hpp"
 
 namespace {
 
 using footfall::fmu::VarType;
+using footfall::fmu::fuzz::Budget;
 using footfall::fmu::fuzz::Buffer;
+using footfall::fmu::fuzz::FuzzModel;
 using footfall::fmu::fuzz::Program;
-using footfall::fmu::fuzz::VrLists;
+using Tab = FuzzModel::Tab;
+using VrLists = footfall::fmu::fuzz::VrLists<Tab>;
 
 constexpr int kSlots = 3;
 constexpr int kStatesPerSlot = 4;
 constexpr int kMaxOps = 600;
-// doSteps per input that the FMU would accept (those that run the estimator, about 1 ms each
-// under ASan + UBSan + coverage): with the initializations this bounds an input to some
-// 15 ms. Refused doSteps (wrong time or step size, wrong mode) are cheap and not limited.
-constexpr int kMaxSteps = 8;
+// The work of the doSteps the FMU would accept is bounded by FuzzModel's Budget
+// (fmi_fuzz_model.hpp); refused doSteps (wrong time or step size, wrong mode) are cheap and
+// not limited.
 
 // Would the FMU run the estimator for doStep(t, h)? (Its tolerances, a little wider.)
 bool accepted_step(double t, double h, double now, double dt) {
@@ -86,6 +91,7 @@ struct Slot {
   fmi2Component c = nullptr;  // may be a freed handle (kept on purpose)
   bool live = false;          // instantiated and not freed by the harness
   fmi2FMUstate states[kStatesPerSlot] = {};
+  long history = 0;                   // cost of its doSteps since the start (a restore's)
   int env_tag = 0;                    // its address is the componentEnvironment
   fmi2CallbackFunctions functions{};  // passed to fmi2Instantiate
 };
@@ -121,7 +127,9 @@ struct Run {
   Program in;
   Slot slots[kSlots];
   std::vector<std::uint8_t> blob;  // last serialized state
-  int steps = 0;
+  Budget budget;
+  std::map<const void*, long> state_history;  // per state handle got: its instance's history
+  long blob_history = 0;                      // the history of the state serialized in blob
   fmi2CallbackFunctions functions{&discard_log, &alloc_cb, &free_cb, nullptr, nullptr};
   fmi2CallbackFunctions no_logger{nullptr, &alloc_cb, &free_cb, nullptr, nullptr};
 
@@ -170,7 +178,7 @@ struct Run {
     if (s.live) return;  // the harness keeps at most one live instance per slot
     const char* names[] = {"fuzz", "", nullptr, "%s%n%%", "a very long instance name ........."};
     const char* name = names[in.u8() % 5];
-    const std::string token = footfall::fmu::instantiation_token();
+    const std::string token = FuzzModel::token();
     const std::uint8_t g = in.u8();
     const char* guid = g < 224 ? token.c_str() : g < 240 ? "{wrong}" : g < 248 ? "" : nullptr;
     const fmi2Type type = in.u8() < 240 ? fmi2CoSimulation : fmi2ModelExchange;
@@ -190,6 +198,7 @@ struct Run {
     if (c != nullptr) {
       s.c = c;
       s.live = true;
+      s.history = 0;
       for (auto& st : s.states) st = nullptr;
     }
   }
@@ -203,6 +212,37 @@ struct Run {
     Slot& s = slots[b % kSlots];
     fmi2FreeInstance(s.c);  // also a double free when !s.live
     s.live = false;         // s.c and s.states stay, as stale handles
+  }
+
+  // The harness's live slot of handle c, or NULL.
+  Slot* live_slot(fmi2Component c) {
+    for (Slot& s : slots) {
+      if (s.live && s.c == c) return &s;
+    }
+    return nullptr;
+  }
+
+  // FuzzModel::step_cost's reads of the instance's variables.
+  struct Reader {
+    fmi2Component c;
+    bool real(const footfall::fmu::VariableDef& row, double* out) const {
+      fmi2ValueReference vr[12];
+      const int n = row.elements();
+      for (int e = 0; e < n && e < 12; ++e) vr[e] = row.vr + static_cast<std::uint32_t>(e);
+      return n <= 12 && fmi2GetReal(c, vr, static_cast<size_t>(n), out) <= fmi2Warning;
+    }
+    bool boolean(const footfall::fmu::VariableDef& row) const {
+      fmi2Boolean b = fmi2False;
+      return fmi2GetBoolean(c, &row.vr, 1, &b) <= fmi2Warning && b != fmi2False;
+    }
+  };
+  // Charges an accepted doStep of instance c (false: the budget is spent, skip it).
+  bool charge_step(fmi2Component c) {
+    Reader r{c};
+    const long cost = FuzzModel::step_cost(r);
+    if (!budget.charge(cost)) return false;
+    if (Slot* s = live_slot(c)) s->history += cost;
+    return true;
   }
 
   double query(fmi2Component c, std::uint32_t vr, double fallback) {
@@ -239,48 +279,47 @@ struct Run {
   }
 
   void do_step(fmi2Component c) {
-    const double dt = query(c, footfall::fmu::var(footfall::fmu::Var::kSamplePeriod).vr, 1e-3);
+    const double dt = query(c, FuzzModel::kSamplePeriodVr, 1e-3);
     const double now = query(c, 0, 0.0);
     const double t = in.time(now, dt);
     const double h = in.step(dt);
     const bool no_prior = in.flag();
-    if (accepted_step(t, h, now, dt) && steps++ >= kMaxSteps) return;
+    if (accepted_step(t, h, now, dt) && !charge_step(c)) return;
     fmi2DoStep(c, t, h, no_prior ? fmi2True : fmi2False);
   }
 
-  // A plausible tick: all inputs (a unit quaternion, small signals), doStep, all outputs.
+  // A plausible tick: all inputs (FuzzModel::tick_input), doStep, all outputs.
   void run_ticks() {
     fmi2Component c = handle();
     const int n = in.u8() % 8;
     const auto& l = vrs();
     const auto& fin = l.inputs_of_type[static_cast<int>(VarType::kFloat64)];
     const auto& bin = l.inputs_of_type[static_cast<int>(VarType::kBoolean)];
-    for (int k = 0; k < n && steps < kMaxSteps; ++k) {  // (every tick counts as accepted)
+    // (every tick counts as accepted)
+    for (int k = 0; k < n && !budget.spent(); ++k) {
       std::vector<std::uint32_t> in_vrs;
       std::vector<double> in_vals;
       for (const std::uint32_t vr : fin) {
-        const auto& e = footfall::fmu::kVrIndex[vr];
-        if (footfall::fmu::kVariables[e.row].causality != footfall::fmu::Causality::kInput)
-          continue;
+        const auto& e = Tab::vr_index[vr];
+        const auto& row = Tab::rows[static_cast<std::size_t>(e.row)];
+        if (row.causality != footfall::fmu::Causality::kInput) continue;
         in_vrs.push_back(vr);
-        const bool quat = e.row == static_cast<int>(footfall::fmu::Var::kQuatWB);
-        in_vals.push_back(quat ? (e.element == 0 ? 1.0 : 0.0) +
-                                     static_cast<std::int8_t>(in.u8()) / 512.0
-                               : static_cast<std::int8_t>(in.u8()) / 64.0);
+        in_vals.push_back(FuzzModel::tick_input(row, e.element, in.u8()));
       }
       fmi2SetReal(c, in_vrs.data(), in_vrs.size(), in_vals.data());
       std::vector<std::uint32_t> b_vrs;
       std::vector<fmi2Boolean> b_vals;
       for (const std::uint32_t vr : bin) {
-        const auto& e = footfall::fmu::kVrIndex[vr];
-        if (footfall::fmu::kVariables[e.row].causality != footfall::fmu::Causality::kInput)
+        const auto& e = Tab::vr_index[vr];
+        if (Tab::rows[static_cast<std::size_t>(e.row)].causality !=
+            footfall::fmu::Causality::kInput)
           continue;
         b_vrs.push_back(vr);
         b_vals.push_back(in.flag() ? fmi2True : fmi2False);
       }
-      fmi2SetBoolean(c, b_vrs.data(), b_vrs.size(), b_vals.data());
-      ++steps;
-      const double dt = query(c, footfall::fmu::var(footfall::fmu::Var::kSamplePeriod).vr, 1e-3);
+      if (!b_vrs.empty()) fmi2SetBoolean(c, b_vrs.data(), b_vrs.size(), b_vals.data());
+      if (!charge_step(c)) break;
+      const double dt = query(c, FuzzModel::kSamplePeriodVr, 1e-3);
       fmi2DoStep(c, query(c, 0, 0.0), dt, fmi2True);
       const auto& fout = l.outputs_of_type[static_cast<int>(VarType::kFloat64)];
       std::vector<double> out(fout.size());
@@ -307,7 +346,22 @@ struct Run {
     }
     fmi2FMUstate tmp = *ref;
     if (b >= 240) tmp = state_arg();  // maybe someone else's
-    if (fmi2GetFMUstate(s.c, &tmp) <= fmi2Warning) *ref = tmp;
+    if (fmi2GetFMUstate(s.c, &tmp) <= fmi2Warning) {
+      *ref = tmp;
+      const Slot* owner = live_slot(s.c);
+      state_history[tmp] = owner != nullptr ? owner->history : 0;
+    }
+  }
+
+  // setFMUstate, charged the replay of the state's history (when it is one of c's).
+  void set_state(fmi2Component c, fmi2FMUstate st) {
+    Slot* s = live_slot(c);
+    const auto it = state_history.find(st);
+    const long history = it != state_history.end() ? it->second : 0;
+    if (FuzzModel::kReplayCosts && s != nullptr && it != state_history.end() &&
+        !budget.charge(history + FuzzModel::kBuildCost))
+      return;
+    if (fmi2SetFMUstate(c, st) <= fmi2Warning && s != nullptr) s->history = history;
   }
 
   void free_state() {
@@ -341,6 +395,8 @@ struct Run {
                               size) <= fmi2Warning &&
         !null_buf) {
       blob = std::move(buf);
+      const auto it = state_history.find(st);
+      blob_history = it != state_history.end() ? it->second : 0;
     }
   }
 
@@ -380,7 +436,11 @@ struct Run {
       return;
     }
     const fmi2Byte* data = nulls >= 244 ? nullptr : reinterpret_cast<const fmi2Byte*>(bytes.data());
-    if (fmi2DeSerializeFMUstate(s.c, data, bytes.size(), &tmp) <= fmi2Warning) *ref = tmp;
+    if (fmi2DeSerializeFMUstate(s.c, data, bytes.size(), &tmp) <= fmi2Warning) {
+      *ref = tmp;
+      // (Only the serialized bytes pass the FMU's hash check; others: never replayed here.)
+      state_history[tmp] = bytes == blob ? blob_history : FuzzModel::kBudget + 1;
+    }
   }
 
   void debug_logging() {
@@ -482,15 +542,21 @@ struct Run {
       case kEnterInit:
         fmi2EnterInitializationMode(handle());
         break;
-      case kExitInit:
-        fmi2ExitInitializationMode(handle());
+      case kExitInit: {
+        fmi2Component c = handle();
+        if (!budget.charge(FuzzModel::kBuildCost)) break;
+        if (fmi2ExitInitializationMode(c) <= fmi2Warning && live_slot(c) != nullptr)
+          live_slot(c)->history = 0;
         break;
+      }
       case kTerminate:
         fmi2Terminate(handle());
         break;
-      case kReset:
-        fmi2Reset(handle());
+      case kReset: {
+        fmi2Component c = handle();
+        if (fmi2Reset(c) <= fmi2Warning && live_slot(c) != nullptr) live_slot(c)->history = 0;
         break;
+      }
       case kSetReal:
         set_values<fmi2Real>(VarType::kFloat64, &fmi2SetReal, [&] { return in.real(); });
         break;
@@ -533,7 +599,7 @@ struct Run {
         break;
       case kSetState: {
         fmi2Component c = handle();
-        fmi2SetFMUstate(c, state_arg());
+        set_state(c, state_arg());
         break;
       }
       case kFreeState:

@@ -1,6 +1,8 @@
-// libFuzzer target: random FMI 3.0 call sequences on footfall's estimator FMU.
+// libFuzzer target: random FMI 3.0 call sequences on one of footfall's FMUs: the estimator
+// (target fmi3_calls) or, with FOOTFALL_FUZZ_PLANT, the plant (plant_fmi3_calls);
+// tests/fmu/fmi_fuzz_model.hpp holds what differs between them, and the work bound per input.
 //
-// fmu/src/estimator_fmi3.cpp is compiled into this executable and called directly (no dlopen). The
+// fmu/src/<model>_fmi3.cpp is compiled into this executable and called directly (no dlopen). The
 // input is a byte program (tests/fmu/fmi_fuzz_program.hpp): each step reads an opcode and its
 // arguments and makes one call: instantiate (co-simulation with valid and invalid arguments,
 // model exchange, scheduled execution; up to 3 instances), enter / exit initialization, get /
@@ -15,36 +17,39 @@
 // invalid pointer. Whatever the FMU does must not crash, trip ASan / UBSan or leak; its log
 // messages go to a callback that checks and drops them. Nothing is written to stdout.
 //
-// Seed corpus: tests/fuzz/corpus/fmi3_calls/, written by tests/fmu/make_fmi_fuzz_seeds.py
-// (which encodes the programs with the opcode numbers of `enum Op` below); crash inputs found
-// later are kept there too, as regression cases.
+// Seed corpora: tests/fuzz/corpus/fmi3_calls/ and plant_fmi3_calls/, written by
+// tests/fmu/make_fmi_fuzz_seeds.py (which encodes the programs with the opcode numbers of `enum Op`
+// below); crash inputs found later are kept there too, as regression cases.
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "fmi_fuzz_model.hpp"
 #include "fmi_fuzz_program.hpp"
 #include "footfall/fmu/footfall_fmi3.h"
-#include "footfall/fmu/variables.hpp"
 
 namespace {
 
 using footfall::fmu::VarType;
+using footfall::fmu::fuzz::Budget;
 using footfall::fmu::fuzz::Buffer;
+using footfall::fmu::fuzz::FuzzModel;
 using footfall::fmu::fuzz::Program;
-using footfall::fmu::fuzz::VrLists;
+using Tab = FuzzModel::Tab;
+using VrLists = footfall::fmu::fuzz::VrLists<Tab>;
 
 constexpr int kSlots = 3;
 constexpr int kStatesPerSlot = 4;
 constexpr int kMaxOps = 600;
-// doSteps per input that the FMU would accept (those that run the estimator, about 1 ms each
-// under ASan + UBSan + coverage): with the initializations this bounds an input to some
-// 15 ms. Refused doSteps (wrong time or step size, wrong mode) are cheap and not limited.
-constexpr int kMaxSteps = 8;
+// The work of the doSteps the FMU would accept is bounded by FuzzModel's Budget
+// (fmi_fuzz_model.hpp); refused doSteps (wrong time or step size, wrong mode) are cheap and
+// not limited.
 
 // Would the FMU run the estimator for doStep(t, h)? (Its tolerances, a little wider.)
 bool accepted_step(double t, double h, double now, double dt) {
@@ -86,7 +91,8 @@ struct Slot {
   fmi3Instance c = nullptr;  // may be a freed handle (kept on purpose)
   bool live = false;         // instantiated and not freed by the harness
   fmi3FMUState states[kStatesPerSlot] = {};
-  int env_tag = 0;  // its address is the instanceEnvironment
+  long history = 0;  // cost of its doSteps since the start (a restore's)
+  int env_tag = 0;   // its address is the instanceEnvironment
 };
 
 std::string g_resources;  // the staged resources folder (holds cheetah3.urdf), with a '/'
@@ -112,7 +118,9 @@ struct Run {
   Program in;
   Slot slots[kSlots];
   std::vector<std::uint8_t> blob;  // last serialized state
-  int steps = 0;
+  Budget budget;
+  std::map<const void*, long> state_history;  // per state handle got: its instance's history
+  long blob_history = 0;                      // the history of the state serialized in blob
 
   Run(const std::uint8_t* d, std::size_t n) : in(d, n) {}
 
@@ -148,7 +156,7 @@ struct Run {
     if (s.live) return;  // the harness keeps at most one live instance per slot
     const char* names[] = {"fuzz", "", nullptr, "%s%n%%", "a very long instance name ........."};
     const char* name = names[in.u8() % 5];
-    const std::string token = footfall::fmu::instantiation_token();
+    const std::string token = FuzzModel::token();
     const std::uint8_t g = in.u8();
     const char* tok = g < 224 ? token.c_str() : g < 240 ? "{wrong}" : g < 248 ? "" : nullptr;
     const std::string res = resource_path();
@@ -166,12 +174,13 @@ struct Run {
     if (c != nullptr) {
       s.c = c;
       s.live = true;
+      s.history = 0;
       for (auto& st : s.states) st = nullptr;
     }
   }
 
   void other_instantiate() {
-    const std::string token = footfall::fmu::instantiation_token();
+    const std::string token = FuzzModel::token();
     const std::string res = resource_path();
     fmi3Instance c = nullptr;
     int env = 0;
@@ -196,6 +205,35 @@ struct Run {
     s.live = false;         // s.c and s.states stay, as stale handles
   }
 
+  // The harness's live slot of handle c, or NULL.
+  Slot* live_slot(fmi3Instance c) {
+    for (Slot& s : slots) {
+      if (s.live && s.c == c) return &s;
+    }
+    return nullptr;
+  }
+
+  // FuzzModel::step_cost's reads of the instance's variables.
+  struct Reader {
+    fmi3Instance c;
+    bool real(const footfall::fmu::VariableDef& row, double* out) const {
+      const auto n = static_cast<size_t>(row.elements());
+      return n <= 12 && fmi3GetFloat64(c, &row.vr, 1, out, n) <= fmi3Warning;
+    }
+    bool boolean(const footfall::fmu::VariableDef& row) const {
+      fmi3Boolean b = false;
+      return fmi3GetBoolean(c, &row.vr, 1, &b, 1) <= fmi3Warning && b;
+    }
+  };
+  // Charges an accepted doStep of instance c (false: the budget is spent, skip it).
+  bool charge_step(fmi3Instance c) {
+    Reader r{c};
+    const long cost = FuzzModel::step_cost(r);
+    if (!budget.charge(cost)) return false;
+    if (Slot* s = live_slot(c)) s->history += cost;
+    return true;
+  }
+
   double query(fmi3Instance c, std::uint32_t vr, double fallback) {
     double v = fallback;
     if (fmi3GetFloat64(c, &vr, 1, &v, 1) > fmi3Warning || !std::isfinite(v)) return fallback;
@@ -209,7 +247,7 @@ struct Run {
                   Fill fill) {
     fmi3Instance c = handle();
     const std::vector<std::uint32_t> list = vrs().pick_list(in, type, true);
-    const std::size_t n = footfall::fmu::fuzz::fmi3_values(in, list);
+    const std::size_t n = footfall::fmu::fuzz::fmi3_values<Tab>(in, list);
     Buffer<T> values(n);
     for (auto& v : values) v = fill();
     const std::uint8_t nulls = in.u8();
@@ -224,7 +262,7 @@ struct Run {
                        fmi3Status* status = nullptr) {
     fmi3Instance c = handle();
     const std::vector<std::uint32_t> list = vrs().pick_list(in, type, false);
-    const std::size_t n = footfall::fmu::fuzz::fmi3_values(in, list);
+    const std::size_t n = footfall::fmu::fuzz::fmi3_values<Tab>(in, list);
     Buffer<T> values(n);
     const std::uint8_t nulls = in.u8();
     const fmi3Status st = fn(c, nulls == 255 ? nullptr : list.data(), list.size(),
@@ -234,7 +272,7 @@ struct Run {
   }
 
   void do_step(fmi3Instance c) {
-    const double dt = query(c, footfall::fmu::var(footfall::fmu::Var::kSamplePeriod).vr, 1e-3);
+    const double dt = query(c, FuzzModel::kSamplePeriodVr, 1e-3);
     const double now = query(c, 0, 0.0);
     const double t = in.time(now, dt);
     const double h = in.step(dt);
@@ -242,39 +280,43 @@ struct Run {
     fmi3Float64 last = 0.0;
     const std::uint8_t nulls = in.u8();
     const bool no_prior = in.flag();
-    if (accepted_step(t, h, now, dt) && steps++ >= kMaxSteps) return;
+    if (accepted_step(t, h, now, dt) && !charge_step(c)) return;
     fmi3DoStep(c, t, h, no_prior, nulls == 252 ? nullptr : &event,
                nulls == 253 ? nullptr : &terminate, nulls == 254 ? nullptr : &early,
                nulls == 255 ? nullptr : &last);
   }
 
-  // A plausible tick: all inputs (a unit quaternion, small signals), doStep, all outputs.
+  // A plausible tick: all inputs (FuzzModel::tick_input), doStep, all outputs.
   void run_ticks() {
     fmi3Instance c = handle();
     const int n = in.u8() % 8;
-    using footfall::fmu::Var;
     const auto& l = vrs();
     const auto& fout = l.outputs_of_type[static_cast<int>(VarType::kFloat64)];
-    const std::size_t n_out = footfall::fmu::fuzz::fmi3_values(in, fout);
-    for (int k = 0; k < n && steps < kMaxSteps; ++k) {  // (every tick counts as accepted)
+    const std::size_t n_out = footfall::fmu::fuzz::fmi3_values<Tab>(in, fout);
+    for (int k = 0; k < n && !budget.spent(); ++k) {  // (every tick counts as accepted)
       std::vector<std::uint32_t> in_vrs;
       std::vector<double> in_vals;
-      for (const auto& v : footfall::fmu::kVariables) {
-        if (v.causality != footfall::fmu::Causality::kInput || v.type != VarType::kFloat64)
-          continue;
-        in_vrs.push_back(v.vr);
-        for (int e = 0; e < v.elements(); ++e) {
-          in_vals.push_back(v.id == Var::kQuatWB
-                                ? (e == 0 ? 1.0 : 0.0) + static_cast<std::int8_t>(in.u8()) / 512.0
-                                : static_cast<std::int8_t>(in.u8()) / 64.0);
+      std::vector<std::uint32_t> b_vrs;
+      fmi3Boolean b_vals[16] = {};  // (std::vector<bool> has no data())
+      std::size_t n_b = 0;
+      for (const auto& v : Tab::rows) {
+        if (v.causality != footfall::fmu::Causality::kInput) continue;
+        if (v.type == VarType::kFloat64) {
+          in_vrs.push_back(v.vr);
+          for (int e = 0; e < v.elements(); ++e)
+            in_vals.push_back(FuzzModel::tick_input(v, e, in.u8()));
         }
       }
       fmi3SetFloat64(c, in_vrs.data(), in_vrs.size(), in_vals.data(), in_vals.size());
-      const std::uint32_t s_phi = footfall::fmu::var(Var::kSPhi).vr;
-      const fmi3Boolean b[4] = {in.flag(), in.flag(), in.flag(), in.flag()};
-      fmi3SetBoolean(c, &s_phi, 1, b, 4);
-      ++steps;
-      const double dt = query(c, footfall::fmu::var(Var::kSamplePeriod).vr, 1e-3);
+      for (const auto& v : Tab::rows) {  // (after the Float64 ones: the estimator's seeds)
+        if (v.causality != footfall::fmu::Causality::kInput || v.type != VarType::kBoolean)
+          continue;
+        b_vrs.push_back(v.vr);
+        for (int e = 0; e < v.elements() && n_b < 16; ++e) b_vals[n_b++] = in.flag();
+      }
+      if (!b_vrs.empty()) fmi3SetBoolean(c, b_vrs.data(), b_vrs.size(), b_vals, n_b);
+      if (!charge_step(c)) break;
+      const double dt = query(c, FuzzModel::kSamplePeriodVr, 1e-3);
       fmi3Boolean event = false, terminate = false, early = false;
       fmi3Float64 last = 0.0;
       fmi3DoStep(c, query(c, 0, 0.0), dt, true, &event, &terminate, &early, &last);
@@ -302,7 +344,22 @@ struct Run {
     }
     fmi3FMUState tmp = *ref;
     if (b >= 240) tmp = state_arg();  // maybe someone else's
-    if (fmi3GetFMUState(s.c, &tmp) <= fmi3Warning) *ref = tmp;
+    if (fmi3GetFMUState(s.c, &tmp) <= fmi3Warning) {
+      *ref = tmp;
+      const Slot* owner = live_slot(s.c);
+      state_history[tmp] = owner != nullptr ? owner->history : 0;
+    }
+  }
+
+  // setFMUState, charged the replay of the state's history (when it is one of c's).
+  void set_state(fmi3Instance c, fmi3FMUState st) {
+    Slot* s = live_slot(c);
+    const auto it = state_history.find(st);
+    const long history = it != state_history.end() ? it->second : 0;
+    if (FuzzModel::kReplayCosts && s != nullptr && it != state_history.end() &&
+        !budget.charge(history + FuzzModel::kBuildCost))
+      return;
+    if (fmi3SetFMUState(c, st) <= fmi3Warning && s != nullptr) s->history = history;
   }
 
   void free_state() {
@@ -334,6 +391,8 @@ struct Run {
     if (fmi3SerializeFMUState(c, st, null_buf ? nullptr : buf.data(), size) <= fmi3Warning &&
         !null_buf) {
       blob = std::move(buf);
+      const auto it = state_history.find(st);
+      blob_history = it != state_history.end() ? it->second : 0;
     }
   }
 
@@ -372,7 +431,11 @@ struct Run {
       return;
     }
     const fmi3Byte* data = nulls >= 244 ? nullptr : bytes.data();
-    if (fmi3DeserializeFMUState(s.c, data, bytes.size(), &tmp) <= fmi3Warning) *ref = tmp;
+    if (fmi3DeserializeFMUState(s.c, data, bytes.size(), &tmp) <= fmi3Warning) {
+      *ref = tmp;
+      // (Only the serialized bytes pass the FMU's hash check; others: never replayed here.)
+      state_history[tmp] = bytes == blob ? blob_history : FuzzModel::kBudget + 1;
+    }
   }
 
   void debug_logging() {
@@ -584,15 +647,21 @@ struct Run {
         fmi3EnterInitializationMode(c, tol, tolerance, start, stop_defined, in.real());
         break;
       }
-      case kExitInit:
-        fmi3ExitInitializationMode(handle());
+      case kExitInit: {
+        fmi3Instance c = handle();
+        if (!budget.charge(FuzzModel::kBuildCost)) break;
+        if (fmi3ExitInitializationMode(c) <= fmi3Warning && live_slot(c) != nullptr)
+          live_slot(c)->history = 0;
         break;
+      }
       case kTerminate:
         fmi3Terminate(handle());
         break;
-      case kReset:
-        fmi3Reset(handle());
+      case kReset: {
+        fmi3Instance c = handle();
+        if (fmi3Reset(c) <= fmi3Warning && live_slot(c) != nullptr) live_slot(c)->history = 0;
         break;
+      }
       case kSetFloat64:
         set_values<fmi3Float64>(VarType::kFloat64, &fmi3SetFloat64, [&] { return in.real(); });
         break;
@@ -632,7 +701,7 @@ struct Run {
         break;
       case kSetState: {
         fmi3Instance c = handle();
-        fmi3SetFMUState(c, state_arg());
+        set_state(c, state_arg());
         break;
       }
       case kFreeState:

@@ -1,0 +1,162 @@
+// The model an FMU call-sequence fuzzer drives (tests/fuzz/fmi2_calls_fuzz.cpp and
+// fmi3_calls_fuzz.cpp are each compiled twice, tests/fuzz/fmu.cmake): the estimator by
+// default, the quadruped plant with FOOTFALL_FUZZ_PLANT defined. A FuzzModel gives the harness
+// the variable table (value-reference palettes), the instantiation token, the sample-period
+// parameter (the only step size the FMU accepts), a plausible value for each input of a tick,
+// and the cost model that bounds the work of one input.
+//
+// Work bound. libFuzzer runs with -timeout=10 under ASan + UBSan, so no input may run longer
+// than a few seconds on a loaded machine. Each input gets kBudget cost units; the harness
+// charges an accepted doStep (one the FMU would run: valid time and step size) step_cost()
+// units, and skips the call when the budget is spent (refused calls are cheap and never
+// skipped).
+//   * Estimator: 1 unit per doStep (about 1 ms under the sanitizers), 8 units: as before the
+//     plant targets existed (its corpus replays the same calls).
+//   * Plant: one sample of the default plant (h = 1 ms, about 1 CVODE step, ~1.7 ms under the
+//     sanitizers) is 1 unit. Its work grows with the simulated time per sample and with
+//     anything that makes CVODE's steps tiny: tight tolerances, stiff contact, stiff friction,
+//     huge torques without the actuator model, ..., up to IntegratorConfig::max_steps = 20000
+//     steps per sample before CVODE gives up (CV_TOO_MUCH_WORK). Such a sample is too long for
+//     any budget: stiffness 1e9 and tolerances 1e-12 with the feet on the ground took 11 s
+//     under the sanitizers for one doStep. The FMU's parameter ranges rightly allow those
+//     values (tight-tolerance reference runs use rtol 1e-10, atol_q 1e-12), so the bound is the
+//     harness's: it reads the parameters and torques back from the instance before each
+//     accepted doStep; inside the nominal box below a doStep costs max(1, h / 1 ms) units (x4
+//     with restart_at_samples: a Jacobian per sample; x16 in the wider fine box), outside the
+//     fine box the harness skips the doStep
+//     (out-of-range values are still set, refused by exitInitializationMode, and in-range
+//     extremes still initialize, publish sample 0 and are saved and restored). kBudget = 500
+//     units is about 1 s under the sanitizers (measured at the boxes' corners).
+//     An FMU state's restore replays its torque history (plant_model.hpp), so setFMUState is
+//     charged the cost of the history it holds (the harness tracks it per instance and records
+//     it with every state it gets; a deserialized state passes the FMU's checks only with the
+//     payload it was serialized with (FNV-1a hash), so it carries the record of the serialized
+//     state); a restore that may rebuild the robot and each exitInitializationMode (which
+//     builds it: URDF, Simbody system) cost kBuildCost.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "footfall/fmu/fmi_table.hpp"
+#if defined(FOOTFALL_FUZZ_PLANT)
+#include "footfall/fmu/plant_variables.hpp"
+#else
+#include "footfall/fmu/variables.hpp"
+#endif
+
+namespace footfall::fmu::fuzz {
+
+#if defined(FOOTFALL_FUZZ_PLANT)
+
+struct FuzzModel {
+  using Tab = PlantTable;
+  static constexpr const char* kName = "plant";
+  static std::string token() { return plant_instantiation_token(); }
+  static constexpr std::uint32_t kSamplePeriodVr = plant_var(PlantVar::kSamplePeriod).vr;
+
+  static constexpr long kBudget = 500;
+  static constexpr long kOutside = kBudget + 1;  // a doStep outside the nominal box: never run
+  static constexpr long kBuildCost = 20;
+  static constexpr bool kReplayCosts = true;
+
+  // A plausible torque [N.m] from one fuzz byte: -32 .. 31.75.
+  static double tick_input(const VariableDef& /*row*/, int /*element*/, std::uint8_t b) {
+    return static_cast<std::int8_t>(b) / 4.0;
+  }
+
+  // The boxes: per Float64 parameter that sets CVODE's work (the defaults inside the nominal
+  // box; noise parameters and the ground height do not matter to the integrator), the
+  // nominal range [lo, hi] and the wider fine one [fine_lo, fine_hi] (tight tolerances, stiff
+  // friction: up to 10x the work per sample measured at its corner, feet on the ground).
+  struct Box {
+    PlantVar id;
+    double lo, hi, fine_lo, fine_hi;
+  };
+  static constexpr Box kBoxes[] = {
+      {PlantVar::kSamplePeriod, 1e-4, 0.05, 1e-4, 0.05},
+      {PlantVar::kInitialClearance, 0.0, 0.5, 0.0, 0.5},
+      {PlantVar::kGravity, 0.0, 20.0, 0.0, 20.0},
+      {PlantVar::kContactStiffness, 1e2, 1e6, 1e2, 1e6},
+      {PlantVar::kContactDissipation, 0.0, 10.0, 0.0, 10.0},
+      {PlantVar::kFrictionCoefficient, 0.0, 2.0, 0.0, 2.0},
+      {PlantVar::kSlipVelocity, 5e-3, 10.0, 1e-3, 10.0},
+      {PlantVar::kFootRadius, 5e-3, 0.1, 5e-3, 0.1},
+      {PlantVar::kJointLimitScale, 0.0, 10.0, 0.0, 10.0},
+      {PlantVar::kRtol, 1e-6, 1.0, 1e-6, 1.0},
+      {PlantVar::kAtolQ, 1e-6, 1.0, 1e-8, 1.0},
+      {PlantVar::kAtolU, 3e-3, 10.0, 1e-5, 10.0},
+  };
+  static constexpr long kFineFactor = 16;
+  static constexpr double kMaxNominalTorque = 100.0;  // [N.m], without the actuator model
+
+  // Read: real(row, out) reads a Float64 row's elements (false if refused), boolean(row).
+  template <class Read>
+  static long step_cost(Read& read) {
+    double x[12];
+    long factor = 1;
+    for (const Box& b : kBoxes) {
+      if (!read.real(plant_var(b.id), x) || !(x[0] >= b.fine_lo && x[0] <= b.fine_hi))
+        return kOutside;
+      if (!(x[0] >= b.lo && x[0] <= b.hi)) factor = kFineFactor;
+    }
+    if (!read.boolean(plant_var(PlantVar::kActuator))) {
+      if (!read.real(plant_var(PlantVar::kTauJoint), x)) return kOutside;
+      for (const double t : x) {
+        if (!(std::abs(t) <= kMaxNominalTorque)) return kOutside;
+      }
+    }
+    read.real(plant_var(PlantVar::kSamplePeriod), x);
+    const long per_sample = factor * std::max(1L, std::lround(x[0] / 1e-3));
+    return read.boolean(plant_var(PlantVar::kRestartAtSamples)) ? 4 * per_sample : per_sample;
+  }
+};
+
+#else
+
+struct FuzzModel {
+  using Tab = EstimatorTable;
+  static constexpr const char* kName = "estimator";
+  static std::string token() { return instantiation_token(); }
+  static constexpr std::uint32_t kSamplePeriodVr = var(Var::kSamplePeriod).vr;
+
+  // doSteps per input that the FMU would accept (those that run the estimator, about 1 ms each
+  // under ASan + UBSan + coverage): with the initializations this bounds an input to some
+  // 15 ms.
+  static constexpr long kBudget = 8;
+  static constexpr long kBuildCost = 0;
+  static constexpr bool kReplayCosts = false;
+
+  // A plausible input: a unit quaternion (w, x, y, z) near identity, small signals elsewhere.
+  static double tick_input(const VariableDef& row, int element, std::uint8_t b) {
+    const auto d = static_cast<std::int8_t>(b);
+    if (row.id == Var::kQuatWB) return (element == 0 ? 1.0 : 0.0) + d / 512.0;
+    return d / 64.0;
+  }
+
+  template <class Read>
+  static long step_cost(Read& /*read*/) {
+    return 1;
+  }
+};
+
+#endif
+
+// The work of one input so far (see above).
+class Budget {
+ public:
+  // Charges `cost` units if they are left (true: make the call).
+  bool charge(long cost) {
+    if (used_ + cost > FuzzModel::kBudget) return false;
+    used_ += cost;
+    return true;
+  }
+  bool spent() const { return used_ >= FuzzModel::kBudget; }
+
+ private:
+  long used_ = 0;
+};
+
+}  // namespace footfall::fmu::fuzz
