@@ -27,7 +27,7 @@ std::string describe(double t, int flag, const std::string& message) {
 
 extern "C" int cvode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
   return static_cast<CvodeIntegrator*>(user)->rhs(t, N_VGetArrayPointer(y),
-                                                  N_VGetArrayPointer(ydot));
+                                                   N_VGetArrayPointer(ydot));
 }
 
 extern "C" int cvode_project(realtype, N_Vector y, N_Vector corr, realtype, N_Vector err,
@@ -36,10 +36,10 @@ extern "C" int cvode_project(realtype, N_Vector y, N_Vector corr, realtype, N_Ve
       N_VGetArrayPointer(y), N_VGetArrayPointer(corr), err ? N_VGetArrayPointer(err) : nullptr);
 }
 
-extern "C" int cvode_jacobian(realtype t, N_Vector y, N_Vector, SUNMatrix J, void* user, N_Vector,
-                              N_Vector, N_Vector) {
+extern "C" int cvode_jacobian(realtype t, N_Vector y, N_Vector, SUNMatrix J, void* user,
+                              N_Vector, N_Vector, N_Vector) {
   return static_cast<CvodeIntegrator*>(user)->jacobian(t, N_VGetArrayPointer(y),
-                                                       SUNDenseMatrix_Data(J));
+                                                        SUNDenseMatrix_Data(J));
 }
 
 extern "C" void cvode_error(int code, const char*, const char* function, char* msg, void* user) {
@@ -150,7 +150,8 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
     check(CVodeSetJacFn(cv.mem, cvode_jacobian), "CVodeSetJacFn");
   }
   check(CVodeSetLSetupFrequency(cv.mem, config_.lsetup_max_steps), "CVodeSetLSetupFrequency");
-  check(CVodeSetDeltaGammaMaxLSetup(cv.mem, config_.dgamma_lsetup), "CVodeSetDeltaGammaMaxLSetup");
+  check(CVodeSetDeltaGammaMaxLSetup(cv.mem, config_.dgamma_lsetup),
+        "CVodeSetDeltaGammaMaxLSetup");
   check(CVodeSetJacEvalFrequency(cv.mem, config_.jac_max_steps), "CVodeSetJacEvalFrequency");
   check(CVodeSetMaxNumSteps(cv.mem, config_.max_steps), "CVodeSetMaxNumSteps");
   if (config_.max_step > 0) check(CVodeSetMaxStep(cv.mem, config_.max_step), "CVodeSetMaxStep");
@@ -281,7 +282,7 @@ int CvodeIntegrator::jacobian(double t, const double* y, double* J) {
     Eigen::Matrix<double, 4, 3> N;
     N.row(0) = -0.5 * e.transpose();
     N.bottomRows<3>() << 0.5 * e0, 0.5 * e.z(), -0.5 * e.y(),  //
-        -0.5 * e.z(), 0.5 * e0, 0.5 * e.x(),                   //
+        -0.5 * e.z(), 0.5 * e0, 0.5 * e.x(),                  //
         0.5 * e.y(), -0.5 * e.x(), 0.5 * e0;
     Jm.block<4, 3>(q0, nq_ + u0) = N;
     // d qdot_quat / d quat = 1/2 [0 -w^T; w [w]x].
@@ -347,10 +348,8 @@ void CvodeIntegrator::advance_to(double t_next) {
   if (flag >= 0) flag = CVode(cv.mem, t_next, cv.y, &t_reached, CV_NORMAL);
   if (flag < 0)
     throw IntegrationError(t_reached, flag,
-                           last_error_ + (rhs_error_.empty() ? ""
-                                                             : " [last right-hand-side "
-                                                               "failure: " +
-                                                                   rhs_error_ + "]"));
+                           last_error_ + (rhs_error_.empty() ? "" : " [last right-hand-side "
+                                                                    "failure: " + rhs_error_ + "]"));
   load(sample_, t_next, N_VGetArrayPointer(cv.y));
 }
 
