@@ -92,10 +92,14 @@ struct FuzzModel {
   static constexpr long kFineFactor = 16;
   static constexpr double kMaxNominalTorque = 100.0;  // [N.m], without the actuator model
 
-  // Read: real(row, out) reads a Float64 row's elements (false if refused), boolean(row).
+  // Read: real(row, out) reads a Float64 row's elements (false if refused), boolean(row) (false
+  // if refused).
   template <class Read>
   static long step_cost(Read& read) {
     double x[12];
+    // Not a readable instance (NULL, freed, foreign, or in no mode that steps): the FMU
+    // refuses the doStep at once.
+    if (!read.real(plant_var(PlantVar::kSamplePeriod), x)) return 0;
     long factor = 1;
     for (const Box& b : kBoxes) {
       if (!read.real(plant_var(b.id), x) || !(x[0] >= b.fine_lo && x[0] <= b.fine_hi))

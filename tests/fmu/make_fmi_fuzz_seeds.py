@@ -306,7 +306,8 @@ def debug_logging(v, m="estimator"):
 # ---- the plant (value references of plant_variables.hpp)
 VR_SAMPLE_PERIOD, VR_URDF, VR_SEED = 600, 601, 602
 VR_STIFFNESS, VR_DISSIPATION, VR_RTOL, VR_ATOL_Q, VR_ATOL_U = 640, 641, 680, 681, 682
-VR_ROTORS, VR_ACTUATOR, VR_ENCODER, VR_RHS = 651, 652, 660, 683
+VR_ROTORS, VR_ACTUATOR, VR_ENCODER, VR_RHS, VR_RESTART = 651, 652, 660, 683, 684
+VR_VELOCITY_CUTOFF = 661
 
 
 def plant_long_run(v, m="plant"):
@@ -340,7 +341,9 @@ def plant_save_restore(v, m="plant"):
 
 def plant_bad_parameters(v, m="plant"):
     """Parameters NaN, out of range and at the ends of their ranges (stiffness 1e9, tolerances
-    1e-12: CVODE's worst case, charged heavy by the harness), bad integers and URDF names."""
+    1e-12: CVODE's worst case, initialized but not stepped: outside the harness's box,
+    fmi_fuzz_model.hpp), bad integers and URDF names, h = 1 s (charged 1000 units: skipped),
+    torques 1e308."""
     p = P(v, m).instantiate()
     p.set_by_vr(0, SET_REAL, {VR_STIFFNESS: R_NAN, VR_RTOL: R_INF})  # refused by the setter
     p.set_by_vr(0, SET_REAL, {VR_SAMPLE_PERIOD: 0xD7, VR_DISSIPATION: R_HUGE})  # -1, 1e308
@@ -357,7 +360,7 @@ def plant_bad_parameters(v, m="plant"):
     p.set_by_vr(0, SET_REAL, {VR_STIFFNESS: r_raw(1e9), VR_RTOL: r_raw(1e-12),
                               VR_ATOL_Q: r_raw(1e-12), VR_ATOL_U: r_raw(1e-12)})
     p.setup_and_enter().exit_init()
-    p.do_step().do_step().do_step().do_step()  # heavy: the harness runs at most 3
+    p.do_step().do_step().do_step().do_step()  # skipped by the harness
     p.simple(RESET)
     p.set_by_vr(0, SET_REAL, {VR_SAMPLE_PERIOD: R_ONE})  # h = 1 s
     p.raw(SET_BOOL, 0, 200, 1, 0xE0, list(struct.pack("<I", VR_ACTUATOR)))
@@ -371,7 +374,30 @@ def plant_bad_parameters(v, m="plant"):
     return p.free()
 
 
+def plant_integrator_options(v, m="plant"):
+    """The other integrator and model options: CVODE restarted at every sample, the Eigen
+    right-hand side, lumped rotors, the joint-rate low-pass, h = 2 ms; 35 doSteps and a
+    save / restore."""
+    p = P(v, m).instantiate()
+    p.raw(SET_INT, 0, 0)  # seed, rotors, encoder_counts, integrator_rhs
+    if v == 3:
+        p.raw(0)
+    p.raw(0, 3, 0, 2, 0, 64, 4, 0)  # 3, 2, 64, 1
+    p.raw(SET_BOOL, 0, 200, 1, 0xE0, list(struct.pack("<I", VR_RESTART)))
+    if v == 3:
+        p.raw(0)
+    p.raw(1, 0)  # restart_at_samples on
+    p.set_by_vr(0, SET_REAL, {VR_SAMPLE_PERIOD: r_raw(2e-3), VR_VELOCITY_CUTOFF: r_raw(50.0)})
+    p.setup_and_enter().exit_init()
+    for k in range(3):
+        p.run(ticks=7, wiggle=k + 1)
+    p.get_state(ref=0).run(ticks=7, wiggle=4).set_state(ref=0).run(ticks=7, wiggle=5)
+    p.get(GET_REAL).get(GET_INT).get(GET_BOOL)
+    return p.free()
+
+
 PLANT_SEEDS = {
+    "seed_integrator_options": plant_integrator_options,
     "seed_long_run": plant_long_run,
     "seed_save_restore": plant_save_restore,
     "seed_bad_parameters": plant_bad_parameters,
