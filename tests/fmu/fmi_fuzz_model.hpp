@@ -12,7 +12,7 @@
 // skipped).
 //   * Estimator: 1 unit per doStep (about 1 ms under the sanitizers), 8 units: as before the
 //     plant targets existed (its corpus replays the same calls).
-//   * Plant: one sample of the default plant (h = 1 ms, about 1 CVODE step, ~1.7 ms under the
+//   * Plant: one sample of the default plant (h = 1 ms, about 1 CVODE step, ~1.8 ms under the
 //     sanitizers) is 1 unit. Its work grows with the simulated time per sample and with
 //     anything that makes CVODE's steps tiny: tight tolerances, stiff contact, stiff friction,
 //     huge torques without the actuator model, ..., up to IntegratorConfig::max_steps = 20000
@@ -23,10 +23,12 @@
 //     harness's: it reads the parameters and torques back from the instance before each
 //     accepted doStep; inside the nominal box below a doStep costs max(1, h / 1 ms) units (x4
 //     with restart_at_samples: a Jacobian per sample; x16 in the wider fine box), outside the
-//     fine box the harness skips the doStep
-//     (out-of-range values are still set, refused by exitInitializationMode, and in-range
-//     extremes still initialize, publish sample 0 and are saved and restored). kBudget = 500
-//     units is about 1 s under the sanitizers (measured at the boxes' corners).
+//     fine box the harness skips the doStep (out-of-range values are still set and refused by
+//     exitInitializationMode; in-range extremes still initialize, publish sample 0 and are
+//     saved and restored, but are not stepped). kBudget = 500
+//     units: 0.9 s for an input of the default plant, 2.6 s at the nominal box's corner (feet
+//     on the ground, every parameter at its bound) and 0.6 s at the fine box's (x16), measured
+//     under the sanitizers at load 2.3 on 2 cores; a 4x margin to -timeout=10.
 //     An FMU state's restore replays its torque history (plant_model.hpp), so setFMUState is
 //     charged the cost of the history it holds (the harness tracks it per instance and records
 //     it with every state it gets; a deserialized state passes the FMU's checks only with the
