@@ -83,6 +83,10 @@ target_compile_definitions(scenarios_external_controller_test PRIVATE
   FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}"
   FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
 add_dependencies(scenarios_external_controller_test footfall_test_fmus)
+# The plant FMU in the loop with a controller FMU too (three FMUs): the joint PD test FMU.
+target_compile_definitions(scenarios_plant_fmu_loop_test PRIVATE
+  FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}")
+add_dependencies(scenarios_plant_fmu_loop_test footfall_test_fmus)
 # The command line: an FMU without tau_joint in the controller slot is a usage error (exit 2)
 # naming the key and the missing port.
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/external_controller_no_tau.yaml

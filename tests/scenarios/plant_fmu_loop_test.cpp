@@ -108,6 +108,16 @@ TEST(PlantFmuInTheLoop, TimedTrotIsBitIdenticalFmi2) {
   expect_identical(trot(1.5), fsc::PlantBackend::kFmi2, "timed_fmi2");
 }
 
+// The whole loop of FMUs: the plant FMU, the estimator FMU and a third-party controller FMU
+// (tests/fmu/joint_pd: a joint PD holding the stand) against the in-process plant and
+// estimator with the same controller FMU.
+TEST(PlantFmuInTheLoop, PlantEstimatorAndControllerFmusAreBitIdentical) {
+  fsc::SimulationConfig cfg = trot(1.0);
+  cfg.controller_backend = fsc::ControllerBackend::kExternalFmu;
+  cfg.controller_fmu_path = FOOTFALL_JOINT_PD_FMU3;
+  expect_identical(cfg, fsc::PlantBackend::kFmi3, "three_fmus");
+}
+
 TEST(PlantFmuInTheLoop, EventTrotWithTruthNoiseTrunkStateIsBitIdentical) {
   fsc::SimulationConfig cfg = trot(1.2);
   cfg.controller.mode = fc::ControlMode::kEventBased;
