@@ -3,7 +3,7 @@
 // including the transition log when its ring is full and the update's transitions
 // overwrote its oldest entries. This is what lets the FMU compute the estimate of the sample
 // at the current communication point when an output is read and redo it when the inputs at
-// that point are set again (fmu/src/instance.hpp).
+// that point are set again (fmu/src/estimator_model.hpp).
 #include <gtest/gtest.h>
 
 #include <array>

@@ -274,7 +274,7 @@ def corrupted_states(v, m="estimator"):
 
 def nonfinite_state(v, m="estimator"):
     """A serialized state with NaN written over the parameter sample_period (byte 885: 45 +
-    8 * its Float64 slot 105; instance.cpp save()) or over the start time (byte 28),
+    8 * its Float64 slot 105; slave_impl.hpp save()) or over the start time (byte 28),
     deserialized and set: both refused since the FMU checks restored values like a setter's
     (before, a NaN start time made doStep accept any communication point)."""
     p = P(v, m).instantiate().setup_and_enter().exit_init().run(ticks=2, wiggle=1)
