@@ -163,11 +163,22 @@ struct Access {
 // FMI 2 importers pass arrays element by element, mostly in order: the length of the run
 // vrs[0] = vr, vrs[1] = vr + 1, ... (at most n), which all address one row (same type,
 // causality and consecutive storage), so only its first element needs the table.
+// (GCC 12 with -fsanitize=address,undefined at -O2 reports vrs[1] of a one-element array as
+// out of bounds once this is inlined into a caller passing n = 1, although j < n guards it: a
+// known false positive of -Warray-bounds after the sanitizers' instrumentation; silenced here
+// only.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#endif
 inline std::size_t run_length(const std::uint32_t* vrs, std::size_t n, std::uint32_t vr) {
   std::size_t j = 1;
   while (j < n && vrs[j] == vr + j) ++j;
   return j;
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 // Branch-free finiteness of n doubles (an OR reduction, vectorized): for |x|'s bits u, the
 // exponent field is all ones (inf, NaN) exactly when u + 2^52 reaches the sign bit.
 inline bool all_finite(const double* x, std::size_t n) {
