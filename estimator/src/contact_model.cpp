@@ -28,35 +28,9 @@ double phase_probability(bool s_phi, double phi, double mu_c0, double k_c0, doub
 }  // namespace
 
 void validate(const ContactModelParams& params) {
-  const auto& ph = params.phase;
-  const auto mean = [](double v, const char* name) {
-    detail::require(detail::in_closed(v, -1.0, 2.0), name, v, "in [-1, 2] (subphase)");
-  };
-  const auto var = [](double v, const char* name) {
-    detail::require(detail::in_open_closed(v, 0.0, 10.0), name, v, "in (0, 10]");
-  };
-  mean(ph.mu_c0, "contact.phase.mu_c0");
-  var(ph.var_c0, "contact.phase.var_c0");
-  mean(ph.mu_c1, "contact.phase.mu_c1");
-  var(ph.var_c1, "contact.phase.var_c1");
-  mean(ph.mu_cbar0, "contact.phase.mu_cbar0");
-  var(ph.var_cbar0, "contact.phase.var_cbar0");
-  mean(ph.mu_cbar1, "contact.phase.mu_cbar1");
-  var(ph.var_cbar1, "contact.phase.var_cbar1");
-  detail::require(detail::in_closed(params.height.mu_zg_m, -100.0, 100.0),
-                  "contact.height.mu_zg_m [m]", params.height.mu_zg_m, "in [-100, 100]");
-  detail::require(detail::in_open_closed(params.height.var_zg_m2, 0.0, 100.0),
-                  "contact.height.var_zg_m2 [m^2]", params.height.var_zg_m2, "in (0, 100]");
-  detail::require(detail::in_closed(params.force.mu_fc_N, -1e5, 1e5), "contact.force.mu_fc_N [N]",
-                  params.force.mu_fc_N, "in [-1e5, 1e5]");
-  detail::require(detail::in_open_closed(params.force.var_fc_N2, 0.0, 1e8),
-                  "contact.force.var_fc_N2 [N^2]", params.force.var_fc_N2, "in (0, 1e8]");
-  const auto cov = [](double v, const char* name) {
-    detail::require(detail::in_open_closed(v, 0.0, 1e6), name, v, "in (0, 1e6]");
-  };
-  cov(params.fusion.var_w, "contact.fusion.var_w");
-  cov(params.fusion.var_v1, "contact.fusion.var_v1");
-  cov(params.fusion.var_v2, "contact.fusion.var_v2");
+  EstimatorParams e;
+  e.contact = params;
+  detail::check_group(e, ParamGroup::kContact);
 }
 
 double phase_contact_probability(bool s_phi, double phi, const PhaseModelParams& p) {
@@ -115,12 +89,9 @@ LegContactProbabilities ContactFusion::evaluate(bool s_phi, double phi, double p
 }
 
 void validate(const HysteresisParams& params) {
-  detail::require(detail::in_open(params.on_level, 0.0, 1.0), "hysteresis.on_level",
-                  params.on_level, "in (0, 1)");
-  detail::require(std::isfinite(params.off_level) && params.off_level >= 0.0 &&
-                      params.off_level <= params.on_level,
-                  "hysteresis.off_level", params.off_level,
-                  "in [0, on_level = " + detail::format_number(params.on_level) + "]");
+  EstimatorParams e;
+  e.hysteresis = params;
+  detail::check_group(e, ParamGroup::kHysteresis);
 }
 
 Hysteresis::Hysteresis(const HysteresisParams& params, bool initial_state)

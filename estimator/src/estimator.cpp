@@ -66,12 +66,8 @@ std::string_view update_status_name(UpdateStatus status) {
 void validate(const EstimatorParams& params) {
   detail::require(params.nu >= kMinNu && params.nu <= 100000, "nu", params.nu,
                   "in [18, 100000] (6 base dofs + 4 legs x 3 joints at least)");
-  validate(params.observer);
-  validate(params.force_map);
-  validate(params.contact);
-  validate(params.hysteresis);
-  validate(params.fsm);
-  validate(params.friction_compensation);
+  if (const auto problem = find_problem(params))
+    detail::throw_bad_parameter(problem->param->name, problem->value, problem->rule);
 }
 
 Estimator::Estimator(const EstimatorParams& params)

@@ -61,18 +61,15 @@ LegFlags leg_mode_flags(LegMode mode) {
 }
 
 void validate(const FsmParams& params) {
-  detail::require(detail::in_closed(params.t_delay_s, 0.0, 10.0), "fsm.t_delay_s [s]",
-                  params.t_delay_s, "in [0, 10]");
-  detail::require(detail::in_open_closed(params.search_timeout_s, 0.0, 100.0),
-                  "fsm.search_timeout_s [s]", params.search_timeout_s, "in (0, 100]");
-  detail::require(params.log_capacity >= 1 && params.log_capacity <= (1 << 20),
-                  "fsm.log_capacity", params.log_capacity, "in [1, 1048576]");
+  EstimatorParams e;
+  e.fsm = params;
+  detail::check_group(e, ParamGroup::kFsm);
 }
 
 // ---------------------------------------------------------------------------------------------
 TransitionLog::TransitionLog(int capacity) {
-  detail::require(capacity >= 1 && capacity <= (1 << 20), "fsm.log_capacity", capacity,
-                  "in [1, 1048576]");
+  detail::require(capacity >= 1 && capacity <= (1 << 20), "log_capacity", capacity,
+                  "a whole number in [1, 1048576]");
   ring_.resize(static_cast<std::size_t>(capacity));
 }
 

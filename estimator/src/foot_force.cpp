@@ -9,12 +9,9 @@
 namespace footfall::estimator {
 
 void validate(const ForceMapParams& params) {
-  detail::require(detail::in_open_closed(params.sigma_threshold_m, 0.0, 1.0),
-                  "force_map.sigma_threshold_m [m]", params.sigma_threshold_m, "in (0, 1]");
-  detail::require(detail::in_open_closed(params.damping_max_m, 0.0, 1.0),
-                  "force_map.damping_max_m [m]", params.damping_max_m, "in (0, 1]");
-  detail::require(detail::in_open_closed(params.sigma_valid_m, 0.0, 1.0),
-                  "force_map.sigma_valid_m [m]", params.sigma_valid_m, "in (0, 1]");
+  EstimatorParams e;
+  e.force_map = params;
+  detail::check_group(e, ParamGroup::kForceMap);
 }
 
 FootForceMapper::FootForceMapper(const ForceMapParams& params) : params_(params) {

@@ -9,14 +9,9 @@
 namespace footfall::estimator {
 
 void validate(const FrictionCompensationParams& p) {
-  detail::require(detail::in_closed(p.damping, 0.0, 1e6), "friction_compensation.damping",
-                  p.damping, "finite and in [0, 1e6] N m s/rad");
-  detail::require(detail::in_closed(p.dry, 0.0, 1e6), "friction_compensation.dry", p.dry,
-                  "finite and in [0, 1e6] N m");
-  detail::require(detail::in_open_closed(p.velocity, 0.0, 1e6), "friction_compensation.velocity",
-                  p.velocity, "finite and in (0, 1e6] rad/s");
-  detail::require(detail::in_closed(p.scale, 0.0, 10.0), "friction_compensation.scale", p.scale,
-                  "finite and in [0, 10]");
+  EstimatorParams e;
+  e.friction_compensation = p;
+  detail::check_group(e, ParamGroup::kFriction);
 }
 
 double nominal_friction(const FrictionCompensationParams& p, double qd) {

@@ -30,22 +30,9 @@ std::string_view observer_kind_name(ObserverKind kind) {
 double cutoff_hz_to_lambda(double cutoff_hz) { return 2.0 * std::numbers::pi * cutoff_hz; }
 
 void validate(const ObserverParams& params) {
-  const int k = static_cast<int>(params.kind);
-  detail::require(k >= 0 && k < kNumObserverKinds, "observer.kind", k,
-                  "0 (continuous), 1 (discrete) or 2 (integral)");
-  detail::require(detail::in_open_closed(params.dt, 0.0, 1.0), "observer.dt [s]", params.dt,
-                  "in (0, 1]");
-  if (params.kind == ObserverKind::kIntegral) {
-    const double f_max = 1.0 / (2.0 * std::numbers::pi * params.dt);
-    detail::require(detail::in_open(params.cutoff_hz, 0.0, f_max), "observer.cutoff_hz [Hz]",
-                    params.cutoff_hz,
-                    "in (0, 1/(2 pi dt) = " + detail::format_number(f_max) +
-                        ") for the integral observer (lambda dt < 1)");
-  } else {
-    const double f_max = 0.5 / params.dt;
-    detail::require(detail::in_open(params.cutoff_hz, 0.0, f_max), "observer.cutoff_hz [Hz]",
-                    params.cutoff_hz, "in (0, 0.5/dt = " + detail::format_number(f_max) + ")");
-  }
+  EstimatorParams e;
+  e.observer = params;
+  detail::check_group(e, ParamGroup::kObserver);
 }
 
 MomentumObserver::MomentumObserver(const ObserverParams& params, int nu) : params_(params) {

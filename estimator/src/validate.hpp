@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "footfall/estimator/parameters.hpp"
+
 namespace footfall::estimator::detail {
 
 // Throws std::invalid_argument("footfall::estimator: parameter <name> = <value> is invalid:
@@ -13,6 +15,9 @@ namespace footfall::estimator::detail {
 
 // Short form of a number for messages (%.10g).
 std::string format_number(double v);
+
+// Throws throw_bad_parameter for the first problem of find_problem(params, group).
+void check_group(const EstimatorParams& params, ParamGroup group);
 
 inline void require(bool ok, std::string_view name, double value, std::string_view rule) {
   if (!ok) throw_bad_parameter(name, value, rule);

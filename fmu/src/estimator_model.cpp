@@ -19,52 +19,27 @@ model::RotorModel rotor_model_from(const EstimatorValues& v) {
   return static_cast<model::RotorModel>(m);
 }
 
-estimator::EstimatorParams params_from(const EstimatorValues& v) {
-  const auto& f64 = v.f64;
-  const auto& i32 = v.i32;
-  const auto& b = v.b;
-  estimator::EstimatorParams p;
-  const auto f = [&f64](Var id) { return f64[slot(id)]; };
-  p.nu = 18;
-  const int kind = i32[slot(Var::kObserverKind)];
-  if (kind < 0 || kind >= estimator::kNumObserverKinds) {
-    throw std::invalid_argument("parameter observer_kind = " + std::to_string(kind) +
-                                " must be 0 (continuous), 1 (discrete) or 2 (integral)");
+namespace {
+
+// A parameter variable's value as a double (Float64, Int32 or Boolean storage).
+double parameter_value(const EstimatorValues& v, Var id) {
+  switch (var(id).type) {
+    case VarType::kInt32: return static_cast<double>(v.i32[slot(id)]);
+    case VarType::kBoolean: return v.b[slot(id)] ? 1.0 : 0.0;
+    default: return v.f64[slot(id)];
   }
-  p.observer.kind = static_cast<estimator::ObserverKind>(kind);
-  p.observer.cutoff_hz = f(Var::kCutoffHz);
-  p.observer.dt = f(Var::kSamplePeriod);
-  p.force_map.sigma_threshold_m = f(Var::kSigmaThreshold);
-  p.force_map.damping_max_m = f(Var::kDampingMax);
-  p.force_map.sigma_valid_m = f(Var::kSigmaValid);
-  auto& ph = p.contact.phase;
-  ph.mu_c0 = f(Var::kMuC0);
-  ph.var_c0 = f(Var::kVarC0);
-  ph.mu_c1 = f(Var::kMuC1);
-  ph.var_c1 = f(Var::kVarC1);
-  ph.mu_cbar0 = f(Var::kMuCbar0);
-  ph.var_cbar0 = f(Var::kVarCbar0);
-  ph.mu_cbar1 = f(Var::kMuCbar1);
-  ph.var_cbar1 = f(Var::kVarCbar1);
-  p.contact.height.mu_zg_m = f(Var::kMuZg);
-  p.contact.height.var_zg_m2 = f(Var::kVarZg);
-  p.contact.force.mu_fc_N = f(Var::kMuFc);
-  p.contact.force.var_fc_N2 = f(Var::kVarFc);
-  p.contact.fusion.var_w = f(Var::kVarW);
-  p.contact.fusion.var_v1 = f(Var::kVarV1);
-  p.contact.fusion.var_v2 = f(Var::kVarV2);
-  p.hysteresis.on_level = f(Var::kOnLevel);
-  p.hysteresis.off_level = f(Var::kOffLevel);
-  p.fsm.t_delay_s = f(Var::kTDelay);
-  p.fsm.search_timeout_s = f(Var::kSearchTimeout);
-  p.fsm.start_in_stance = b[slot(Var::kStartInStance)];
-  p.fsm.log_capacity = i32[slot(Var::kLogCapacity)];
-  p.fsm.hold_every_contact = b[slot(Var::kHoldEveryContact)];
-  p.friction_compensation.enabled = b[slot(Var::kFrictionCompensation)];
-  p.friction_compensation.damping = f(Var::kFrictionDamping);
-  p.friction_compensation.dry = f(Var::kFrictionDry);
-  p.friction_compensation.velocity = f(Var::kFrictionVelocity);
-  p.friction_compensation.scale = f(Var::kFrictionScale);
+}
+
+}  // namespace
+
+// Every row of the estimator's parameter table from its variable; validate() then names the
+// variable of a bad value (the row's name is the variable's).
+estimator::EstimatorParams params_from(const EstimatorValues& v) {
+  estimator::EstimatorParams p;
+  p.nu = 18;
+  const auto rows = estimator::estimator_parameters();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    rows[i].set(p, parameter_value(v, kEstimatorParamVars[i]));
   rotor_model_from(v);  // validates
   return p;
 }

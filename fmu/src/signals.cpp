@@ -53,46 +53,14 @@ double output_value(const estimator::EstimatorOutput& out, const TrunkState& tru
 std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p, double gravity,
                                              const std::string& urdf, model::RotorModel rotors,
                                              const KalmanSetup* kalman) {
-  const auto& fc = p.friction_compensation;
-  const auto& ph = p.contact.phase;
-  std::vector<ParameterValue> v = {
-      {Var::kObserverKind, static_cast<double>(static_cast<int>(p.observer.kind)), {}},
-      {Var::kCutoffHz, p.observer.cutoff_hz, {}},
-      {Var::kSamplePeriod, p.observer.dt, {}},
-      {Var::kSigmaThreshold, p.force_map.sigma_threshold_m, {}},
-      {Var::kDampingMax, p.force_map.damping_max_m, {}},
-      {Var::kMuC0, ph.mu_c0, {}},
-      {Var::kVarC0, ph.var_c0, {}},
-      {Var::kMuC1, ph.mu_c1, {}},
-      {Var::kVarC1, ph.var_c1, {}},
-      {Var::kMuCbar0, ph.mu_cbar0, {}},
-      {Var::kVarCbar0, ph.var_cbar0, {}},
-      {Var::kMuCbar1, ph.mu_cbar1, {}},
-      {Var::kVarCbar1, ph.var_cbar1, {}},
-      {Var::kMuZg, p.contact.height.mu_zg_m, {}},
-      {Var::kVarZg, p.contact.height.var_zg_m2, {}},
-      {Var::kMuFc, p.contact.force.mu_fc_N, {}},
-      {Var::kVarFc, p.contact.force.var_fc_N2, {}},
-      {Var::kVarW, p.contact.fusion.var_w, {}},
-      {Var::kVarV1, p.contact.fusion.var_v1, {}},
-      {Var::kVarV2, p.contact.fusion.var_v2, {}},
-      {Var::kOnLevel, p.hysteresis.on_level, {}},
-      {Var::kOffLevel, p.hysteresis.off_level, {}},
-      {Var::kTDelay, p.fsm.t_delay_s, {}},
-      {Var::kSearchTimeout, p.fsm.search_timeout_s, {}},
-      {Var::kStartInStance, p.fsm.start_in_stance ? 1.0 : 0.0, {}},
-      {Var::kLogCapacity, static_cast<double>(p.fsm.log_capacity), {}},
-      {Var::kGravity, gravity, {}},
-      {Var::kUrdf, 0.0, urdf},
-      {Var::kSigmaValid, p.force_map.sigma_valid_m, {}},
-      {Var::kHoldEveryContact, p.fsm.hold_every_contact ? 1.0 : 0.0, {}},
-      {Var::kFrictionCompensation, fc.enabled ? 1.0 : 0.0, {}},
-      {Var::kFrictionDamping, fc.damping, {}},
-      {Var::kFrictionDry, fc.dry, {}},
-      {Var::kFrictionVelocity, fc.velocity, {}},
-      {Var::kFrictionScale, fc.scale, {}},
-      {Var::kRotorModel, static_cast<double>(static_cast<int>(rotors)), {}},
-  };
+  std::vector<ParameterValue> v;
+  const auto rows = estimator::estimator_parameters();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    v.push_back({kEstimatorParamVars[i], rows[i].get(p), {}});
+  v.push_back({Var::kGravity, gravity, {}});
+  v.push_back({Var::kUrdf, 0.0, urdf});
+  v.push_back({Var::kRotorModel, static_cast<double>(static_cast<int>(rotors)), {}});
+
   const estimator::StateEstimatorParams se = kalman != nullptr ? kalman->params : estimator::StateEstimatorParams{};
   const Eigen::Vector3d p0 = kalman != nullptr ? kalman->p_WB0 : Eigen::Vector3d::Zero();
   const auto b = [](bool x) { return x ? 1.0 : 0.0; };

@@ -183,22 +183,22 @@ TEST(ContactFusion, ParameterValidationNamesParameterAndValue) {
   };
   fe::ContactModelParams p;
   p.height.var_zg_m2 = 0.0;
-  expect_throw(p, "contact.height.var_zg_m2", "= 0 ");
+  expect_throw(p, "parameter height.variance ", "= 0 ");
   p = {};
   p.force.var_fc_N2 = -25.0;
-  expect_throw(p, "contact.force.var_fc_N2", "-25");
+  expect_throw(p, "parameter force.variance ", "-25");
   p = {};
   p.phase.var_c1 = std::numeric_limits<double>::infinity();
-  expect_throw(p, "contact.phase.var_c1", "inf");
+  expect_throw(p, "parameter phase.var_c1", "inf");
   p = {};
   p.phase.mu_cbar0 = 3.5;
-  expect_throw(p, "contact.phase.mu_cbar0", "3.5");
+  expect_throw(p, "parameter phase.mu_cbar0", "3.5");
   p = {};
   p.fusion.var_v2 = 0.0;
-  expect_throw(p, "contact.fusion.var_v2", "0");
+  expect_throw(p, "parameter fusion.var_v2", "0");
   p = {};
   p.height.mu_zg_m = std::nan("");
-  expect_throw(p, "contact.height.mu_zg_m", "nan");
+  expect_throw(p, "parameter height.mean ", "nan");
 }
 
 // ---------------------------------------------------------------------------------------------

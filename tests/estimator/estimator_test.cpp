@@ -246,22 +246,22 @@ TEST(Estimator, ParameterValidationNamesParameterAndValue) {
   EXPECT_NE(msg_of(p).find("parameter nu = 12 is invalid"), std::string::npos) << msg_of(p);
   p = {};
   p.observer.cutoff_hz = 600.0;
-  EXPECT_NE(msg_of(p).find("observer.cutoff_hz [Hz] = 600"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("parameter cutoff_hz = 600 is invalid: must be < 0.5 / sample_period = 500 Hz"), std::string::npos) << msg_of(p);
   p = {};
   p.observer.dt = -1e-3;
-  EXPECT_NE(msg_of(p).find("observer.dt [s] = -0.001"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("parameter sample_period = -0.001 is invalid: must be in (0, 1] s"), std::string::npos) << msg_of(p);
   p = {};
   p.hysteresis.off_level = 0.7;
-  EXPECT_NE(msg_of(p).find("hysteresis.off_level = 0.7"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("hysteresis.off_level = 0.7 is invalid: must be <= hysteresis.on_level = 0.5"), std::string::npos) << msg_of(p);
   p = {};
   p.contact.fusion.var_w = -0.998;
-  EXPECT_NE(msg_of(p).find("contact.fusion.var_w = -0.998"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("parameter fusion.var_w = -0.998"), std::string::npos) << msg_of(p);
   p = {};
   p.fsm.t_delay_s = std::numeric_limits<double>::infinity();
-  EXPECT_NE(msg_of(p).find("fsm.t_delay_s [s] = inf"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("parameter t_delay = inf"), std::string::npos) << msg_of(p);
   p = {};
   p.force_map.damping_max_m = 0.0;
-  EXPECT_NE(msg_of(p).find("force_map.damping_max_m [m] = 0"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("parameter force_map.damping_max = 0 is invalid"), std::string::npos) << msg_of(p);
   EXPECT_EQ(msg_of(fe::EstimatorParams{}), "");
 }
 

@@ -101,8 +101,8 @@ TEST(FootForce, ParameterValidationNamesParameterAndValue) {
     }
     return std::string();
   };
-  EXPECT_NE(msg_of({0.0, 0.02}).find("force_map.sigma_threshold_m [m] = 0"), std::string::npos);
-  EXPECT_NE(msg_of({0.02, -1.0}).find("force_map.damping_max_m [m] = -1"), std::string::npos);
+  EXPECT_NE(msg_of({0.0, 0.02}).find("parameter force_map.sigma_threshold = 0"), std::string::npos);
+  EXPECT_NE(msg_of({0.02, -1.0}).find("parameter force_map.damping_max = -1"), std::string::npos);
   EXPECT_NE(msg_of({std::nan(""), 0.02}).find("= nan"), std::string::npos);
   EXPECT_EQ(msg_of({}), "");
 }

@@ -265,13 +265,13 @@ TEST(EventFsm, ParameterValidationNamesParameterAndValue) {
   };
   fe::FsmParams p;
   p.t_delay_s = -0.1;
-  EXPECT_NE(msg_of(p).find("fsm.t_delay_s [s] = -0.1"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("parameter t_delay = -0.1 is invalid: must be in [0, 10] s"), std::string::npos) << msg_of(p);
   p = {};
   p.search_timeout_s = 0.0;
-  EXPECT_NE(msg_of(p).find("fsm.search_timeout_s [s] = 0"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("parameter search_timeout = 0"), std::string::npos) << msg_of(p);
   p = {};
   p.log_capacity = 0;
-  EXPECT_NE(msg_of(p).find("fsm.log_capacity = 0"), std::string::npos) << msg_of(p);
+  EXPECT_NE(msg_of(p).find("parameter log_capacity = 0 is invalid: must be a whole number in [1, 1048576]"), std::string::npos) << msg_of(p);
   EXPECT_EQ(msg_of(fe::FsmParams{}), "");
 }
 

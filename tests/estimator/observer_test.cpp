@@ -408,14 +408,14 @@ TEST(Observer, ParameterValidationNamesParameterAndValue) {
       EXPECT_NE(msg.find(value), std::string::npos) << msg;
     }
   };
-  expect_throw(params(ObserverKind::kDiscrete, -1.0), 1, "observer.cutoff_hz", "-1");
-  expect_throw(params(ObserverKind::kDiscrete, 0.0), 1, "observer.cutoff_hz", "0");
-  expect_throw(params(ObserverKind::kDiscrete, std::nan("")), 1, "observer.cutoff_hz", "nan");
-  expect_throw(params(ObserverKind::kDiscrete, 500.0), 1, "observer.cutoff_hz", "500");
-  expect_throw(params(ObserverKind::kIntegral, 160.0), 1, "observer.cutoff_hz", "160");
-  expect_throw(params(ObserverKind::kDiscrete, 15.0, 0.0), 1, "observer.dt", "0");
+  expect_throw(params(ObserverKind::kDiscrete, -1.0), 1, "parameter cutoff_hz ", "-1");
+  expect_throw(params(ObserverKind::kDiscrete, 0.0), 1, "parameter cutoff_hz ", "0");
+  expect_throw(params(ObserverKind::kDiscrete, std::nan("")), 1, "parameter cutoff_hz ", "nan");
+  expect_throw(params(ObserverKind::kDiscrete, 500.0), 1, "parameter cutoff_hz ", "500");
+  expect_throw(params(ObserverKind::kIntegral, 160.0), 1, "parameter cutoff_hz ", "160");
+  expect_throw(params(ObserverKind::kDiscrete, 15.0, 0.0), 1, "parameter sample_period ", "0");
   expect_throw(params(ObserverKind::kDiscrete), 0, "nu", "0");
-  expect_throw(params(static_cast<ObserverKind>(7)), 1, "observer.kind", "7");
+  expect_throw(params(static_cast<ObserverKind>(7)), 1, "parameter observer = 7 is invalid: must be 0 (continuous), 1 (discrete) or 2 (integral)", "7");
   EXPECT_NO_THROW(fe::MomentumObserver(params(ObserverKind::kIntegral, 150.0), 1));
   EXPECT_NO_THROW(fe::MomentumObserver(params(ObserverKind::kDiscrete, 160.0), 1));
 }

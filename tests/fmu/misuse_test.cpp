@@ -225,11 +225,11 @@ TEST_P(Misuse, BadParametersFailInitializationWithTheirName) {
   EXPECT_EQ(inst_->exit_initialization(), kFmiOk) << log_.all();
 
   auto other = std::make_unique<FmuInstance>(fmu_, "bad_kind", log_.handler());
-  const std::uint32_t k = vr("observer_kind");
+  const std::uint32_t k = vr("observer");
   const std::int32_t kind = 7;
   ASSERT_EQ(other->set_int32(&k, 1, &kind, 1), kFmiOk);
   ASSERT_EQ(other->enter_initialization(0.0), kFmiOk);
-  expect(other->exit_initialization(), kFmiError, "observer_kind = 7 must be 0");
+  expect(other->exit_initialization(), kFmiError, "parameter observer = 7 is invalid: must be 0 (continuous), 1 (discrete) or 2 (integral)");
 }
 
 TEST_P(Misuse, BadUrdfParameter) {

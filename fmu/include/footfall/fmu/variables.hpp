@@ -21,6 +21,7 @@
 #include <string_view>
 
 #include "footfall/estimator/estimator.hpp"
+#include "footfall/estimator/parameters.hpp"
 #include "footfall/estimator/state_estimator.hpp"
 #include "footfall/fmu/fmi_table.hpp"
 
@@ -53,6 +54,24 @@ inline constexpr int kNumVars = static_cast<int>(Var::kCount);
 
 namespace detail {
 inline constexpr estimator::EstimatorParams kDefaults{};
+
+constexpr VarType fmi_type(estimator::ParamKind kind) {
+  switch (kind) {
+    case estimator::ParamKind::kReal: return VarType::kFloat64;
+    case estimator::ParamKind::kBoolean: return VarType::kBoolean;
+    case estimator::ParamKind::kInteger:
+    case estimator::ParamKind::kChoice: return VarType::kInt32;
+  }
+  return VarType::kFloat64;
+}
+
+// The FMU variable of an estimator parameter (estimator/parameters.hpp): its name, type, unit,
+// description and start are the table's; only the value reference is the FMU's own.
+consteval VariableDef estimator_row(Var id, std::string_view name, std::uint32_t vr) {
+  const estimator::ParamDef& p = estimator::estimator_parameter(name);
+  return {id, p.name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p.kind), {0, 0},
+          p.unit, p.doc, estimator::default_value(p)};
+}
 inline constexpr estimator::StateEstimatorParams kSe{};
 inline constexpr double kQuatStart[4] = {1.0, 0.0, 0.0, 0.0};
 }  // namespace detail
@@ -132,80 +151,43 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
    "Trunk origin velocity in World the estimator used: the input v_WB (trunk_state_source = 0) or the "
    "internal Kalman filter's estimate (1)"},
   // ---- parameters (fixed: settable after instantiation and in initialization mode) ----
-  {Var::kObserverKind, "observer_kind", 500, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "Momentum observer: 0 continuous (eq. 3), 1 discrete (eq. 10), 2 integral",
-   static_cast<double>(static_cast<int>(detail::kDefaults.observer.kind))},
-  {Var::kCutoffHz, "cutoff_hz", 501, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "Hz",
-   "Observer cutoff frequency", detail::kDefaults.observer.cutoff_hz},
-  {Var::kSamplePeriod, "sample_period", 502, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
-   "Estimator sample period = the only accepted communication step size", detail::kDefaults.observer.dt},
-  {Var::kSigmaThreshold, "force_sigma_threshold", 503, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Damped foot-force solve below this smallest singular value of J_leg", detail::kDefaults.force_map.sigma_threshold_m},
-  {Var::kDampingMax, "force_damping_max", 504, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Damping of the foot-force solve at a singular J_leg", detail::kDefaults.force_map.damping_max_m},
-  {Var::kMuC0, "phase_mu_c0", 505, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Phase model (Table I): stance, expected subphase of touchdown", detail::kDefaults.contact.phase.mu_c0},
-  {Var::kVarC0, "phase_var_c0", 506, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Phase model: variance of mu_c0", detail::kDefaults.contact.phase.var_c0},
-  {Var::kMuC1, "phase_mu_c1", 507, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Phase model: stance, expected subphase of lift-off", detail::kDefaults.contact.phase.mu_c1},
-  {Var::kVarC1, "phase_var_c1", 508, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Phase model: variance of mu_c1", detail::kDefaults.contact.phase.var_c1},
-  {Var::kMuCbar0, "phase_mu_cbar0", 509, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Phase model: swing, expected subphase of lift-off", detail::kDefaults.contact.phase.mu_cbar0},
-  {Var::kVarCbar0, "phase_var_cbar0", 510, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Phase model: variance of mu_cbar0", detail::kDefaults.contact.phase.var_cbar0},
-  {Var::kMuCbar1, "phase_mu_cbar1", 511, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Phase model: swing, expected subphase of touchdown", detail::kDefaults.contact.phase.mu_cbar1},
-  {Var::kVarCbar1, "phase_var_cbar1", 512, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Phase model: variance of mu_cbar1", detail::kDefaults.contact.phase.var_cbar1},
-  {Var::kMuZg, "height_mu_zg", 513, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Height model: mean ground height in World", detail::kDefaults.contact.height.mu_zg_m},
-  {Var::kVarZg, "height_var_zg", 514, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m2",
-   "Height model: ground height variance", detail::kDefaults.contact.height.var_zg_m2},
-  {Var::kMuFc, "force_mu_fc", 515, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N",
-   "Force model: mean vertical force at contact", detail::kDefaults.contact.force.mu_fc_N},
-  {Var::kVarFc, "force_var_fc", 516, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N2",
-   "Force model: variance of mu_fc", detail::kDefaults.contact.force.var_fc_N2},
-  {Var::kVarW, "fusion_var_w", 517, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Kalman fusion: process noise Sigma_w (trust in the phase model)", detail::kDefaults.contact.fusion.var_w},
-  {Var::kVarV1, "fusion_var_v1", 518, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Kalman fusion: height measurement noise Sigma_v1", detail::kDefaults.contact.fusion.var_v1},
-  {Var::kVarV2, "fusion_var_v2", 519, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Kalman fusion: force measurement noise Sigma_v2", detail::kDefaults.contact.fusion.var_v2},
-  {Var::kOnLevel, "hysteresis_on", 520, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "s_hat turns on when P(c) > hysteresis_on", detail::kDefaults.hysteresis.on_level},
-  {Var::kOffLevel, "hysteresis_off", 521, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "s_hat turns off when P(c) <= hysteresis_off", detail::kDefaults.hysteresis.off_level},
-  {Var::kTDelay, "t_delay", 522, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
-   "FSM: early contact held this long -> stance (balance)", detail::kDefaults.fsm.t_delay_s},
-  {Var::kSearchTimeout, "search_timeout", 523, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
-   "FSM: late contact / contact lost -> contact timeout after this long", detail::kDefaults.fsm.search_timeout_s},
-  {Var::kStartInStance, "start_in_stance", 524, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "FSM and s_hat start in stance (robot standing)", detail::kDefaults.fsm.start_in_stance ? 1.0 : 0.0},
-  {Var::kLogCapacity, "fsm_log_capacity", 525, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "FSM transition ring-buffer capacity (part of the FMU state)", static_cast<double>(detail::kDefaults.fsm.log_capacity)},
+  detail::estimator_row(Var::kObserverKind, "observer", 500),
+  detail::estimator_row(Var::kCutoffHz, "cutoff_hz", 501),
+  detail::estimator_row(Var::kSamplePeriod, "sample_period", 502),
+  detail::estimator_row(Var::kSigmaThreshold, "force_map.sigma_threshold", 503),
+  detail::estimator_row(Var::kDampingMax, "force_map.damping_max", 504),
+  detail::estimator_row(Var::kMuC0, "phase.mu_c0", 505),
+  detail::estimator_row(Var::kVarC0, "phase.var_c0", 506),
+  detail::estimator_row(Var::kMuC1, "phase.mu_c1", 507),
+  detail::estimator_row(Var::kVarC1, "phase.var_c1", 508),
+  detail::estimator_row(Var::kMuCbar0, "phase.mu_cbar0", 509),
+  detail::estimator_row(Var::kVarCbar0, "phase.var_cbar0", 510),
+  detail::estimator_row(Var::kMuCbar1, "phase.mu_cbar1", 511),
+  detail::estimator_row(Var::kVarCbar1, "phase.var_cbar1", 512),
+  detail::estimator_row(Var::kMuZg, "height.mean", 513),
+  detail::estimator_row(Var::kVarZg, "height.variance", 514),
+  detail::estimator_row(Var::kMuFc, "force.mean", 515),
+  detail::estimator_row(Var::kVarFc, "force.variance", 516),
+  detail::estimator_row(Var::kVarW, "fusion.var_w", 517),
+  detail::estimator_row(Var::kVarV1, "fusion.var_v1", 518),
+  detail::estimator_row(Var::kVarV2, "fusion.var_v2", 519),
+  detail::estimator_row(Var::kOnLevel, "hysteresis.on_level", 520),
+  detail::estimator_row(Var::kOffLevel, "hysteresis.off_level", 521),
+  detail::estimator_row(Var::kTDelay, "t_delay", 522),
+  detail::estimator_row(Var::kSearchTimeout, "search_timeout", 523),
+  detail::estimator_row(Var::kStartInStance, "start_in_stance", 524),
+  detail::estimator_row(Var::kLogCapacity, "log_capacity", 525),
   {Var::kGravity, "gravity", 526, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
    "Gravity magnitude of the estimator's model (along -z World)", kDefaultGravity},
   {Var::kUrdf, "urdf", 527, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
    "Robot model: URDF file name relative to the FMU's resources/ folder", 0.0, nullptr, kDefaultUrdf},
-  {Var::kSigmaValid, "force_sigma_valid", 528, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Below this smallest singular value of J_leg the foot force is flagged invalid (force_valid)",
-   detail::kDefaults.force_map.sigma_valid_m},
-  {Var::kHoldEveryContact, "fsm_hold_every_contact", 529, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "FSM: every touchdown (also on time or late) is held t_delay before balance (paper rule; off by default)",
-   detail::kDefaults.fsm.hold_every_contact ? 1.0 : 0.0},
-  {Var::kFrictionCompensation, "friction_compensation", 530, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "Subtract nominal joint friction (viscous + smoothed Coulomb) from the observers' torque input",
-   detail::kDefaults.friction_compensation.enabled ? 1.0 : 0.0},
-  {Var::kFrictionDamping, "friction_damping", 531, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N.m.s/rad",
-   "Friction compensation: viscous coefficient b", detail::kDefaults.friction_compensation.damping},
-  {Var::kFrictionDry, "friction_dry", 532, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N.m",
-   "Friction compensation: Coulomb torque f_c", detail::kDefaults.friction_compensation.dry},
-  {Var::kFrictionVelocity, "friction_velocity", 533, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "rad/s",
-   "Friction compensation: tanh smoothing velocity v", detail::kDefaults.friction_compensation.velocity},
-  {Var::kFrictionScale, "friction_scale", 534, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Friction compensation: mismatch factor s on both terms", detail::kDefaults.friction_compensation.scale},
+  detail::estimator_row(Var::kSigmaValid, "force_map.sigma_valid", 528),
+  detail::estimator_row(Var::kHoldEveryContact, "hold_every_contact", 529),
+  detail::estimator_row(Var::kFrictionCompensation, "friction_compensation.enabled", 530),
+  detail::estimator_row(Var::kFrictionDamping, "friction_compensation.damping", 531),
+  detail::estimator_row(Var::kFrictionDry, "friction_compensation.dry", 532),
+  detail::estimator_row(Var::kFrictionVelocity, "friction_compensation.velocity", 533),
+  detail::estimator_row(Var::kFrictionScale, "friction_compensation.scale", 534),
   {Var::kRotorModel, "rotor_model", 535, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
    "Estimator's rotor model from the URDF drives: 0 exact (spinning bodies), 1 armature, 2 lumped (no spin)", 1.0},
   // ---- the trunk-state source and its Kalman filter (estimator/state_estimator.hpp) ----
@@ -265,6 +247,24 @@ inline constexpr const auto& kVrIndex = EstimatorTable::vr_index;
 constexpr const VariableDef& var(Var id) { return kVariables[static_cast<int>(id)]; }
 constexpr int type_count(VarType t) { return EstimatorTable::type_count(t); }
 constexpr int slot(Var id) { return EstimatorTable::slot(id); }
+
+// Each estimator parameter's FMU row, in the parameter table's order (Var::kCount: none).
+inline constexpr auto kEstimatorParamVars = [] {
+  std::array<Var, std::size(estimator::kEstimatorParameters)> ids{};
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    ids[i] = Var::kCount;
+    for (const VariableDef& row : kVariables)
+      if (row.name == estimator::kEstimatorParameters[i].name) ids[i] = row.id;
+  }
+  return ids;
+}();
+constexpr bool every_estimator_parameter_is_a_variable() {
+  for (Var id : kEstimatorParamVars)
+    if (id == Var::kCount) return false;
+  return true;
+}
+static_assert(every_estimator_parameter_is_a_variable(),
+              "an estimator parameter (estimator/parameters.hpp) has no FMU variable");
 
 static_assert(EstimatorTable::consistent(),
               "variable table: rows out of order or vr ranges overlap");
