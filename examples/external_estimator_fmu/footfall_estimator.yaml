@@ -20,4 +20,4 @@ estimator:
           mu_cbar0: 0.0, var_cbar0: 0.05, mu_cbar1: 1.0, var_cbar1: 0.05}
   height: {mean: 0.0, variance: 0.1}
   force: {mean: 40.0, variance: 25.0}
-  covariance: {sigma_w: 0.998, sigma_v1: 0.841, sigma_v2: 0.930}
+  fusion: {var_w: 0.998, var_v1: 0.841, var_v2: 0.930}

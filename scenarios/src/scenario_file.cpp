@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "footfall/estimator/parameters.hpp"
 #include "footfall/model/legs.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/terrain.hpp"
@@ -548,6 +549,105 @@ void read_plant(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
   m.done();
 }
 
+// One row of the estimator's parameter table from `m` under its key (the name's last part).
+void read_parameter(Map& m, const std::string& key, const fe::ParamDef& row, fe::EstimatorParams& e) {
+  switch (row.kind) {
+    case fe::ParamKind::kReal: {
+      double v = 0;
+      const Range r{row.range.lo, row.range.hi, row.range.lo_open, row.range.hi_open};
+      if (number(m, key, v, r, row.unit)) row.set(e, v);
+      return;
+    }
+    case fe::ParamKind::kInteger: {
+      long long v = 0;
+      if (integer(m, key, v, static_cast<long long>(row.range.lo), static_cast<long long>(row.range.hi)))
+        row.set(e, static_cast<double>(v));
+      return;
+    }
+    case fe::ParamKind::kBoolean: {
+      bool v = false;
+      if (boolean(m, key, v)) row.set(e, v ? 1.0 : 0.0);
+      return;
+    }
+    case fe::ParamKind::kChoice: {
+      const std::vector<std::string> names(row.choices.begin(), row.choices.end());
+      if (const int v = choice(m, key, names); v >= 0) row.set(e, v);
+      return;
+    }
+  }
+}
+
+// hysteresis.enabled: false gives one threshold (off_level = on_level); a scenario-file
+// convenience, not a parameter.
+void read_hysteresis_switch(Map& h, fe::EstimatorParams& e) {
+  bool enabled = true;
+  boolean(h, "enabled", enabled);
+  if (enabled) return;
+  if (h.has("off_level"))
+    fail_at(h.ctx(), h.key_mark("off_level"), "estimator.hysteresis.off_level",
+            "not used when enabled is false (one threshold: on_level)");
+  e.hysteresis.off_level = e.hysteresis.on_level;
+}
+
+// The mark of the value of key `name` ("a.b": key b of map a) under `node`; when it is not
+// given, the mark of the deepest map on its path.
+YAML::Mark mark_of(const YAML::Node& node, std::string_view name, bool& given) {
+  given = false;
+  if (!node.IsMap()) return node.Mark();
+  const std::size_t dot = name.find('.');
+  const std::string first(name.substr(0, dot));
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node k = it->first;
+    if (!k.IsScalar() || k.Scalar() != first) continue;
+    const YAML::Node v = it->second;
+    if (dot == std::string_view::npos) {
+      given = true;
+      return v.Mark();
+    }
+    const YAML::Mark inner = mark_of(v, name.substr(dot + 1), given);
+    return given ? inner : k.Mark();
+  }
+  return node.Mark();
+}
+
+// Every scenario row of the estimator's parameter table (estimator/parameters.hpp) by its
+// name, then the rules across rows, each failure at the key it names.
+void read_estimator_parameters(const Ctx& ctx, const YAML::Node& node, Map& m, fe::EstimatorParams& e,
+                               double dt) {
+  if (m.has("covariance"))
+    fail_at(ctx, m.key_mark("covariance"), "estimator.covariance",
+            "is now estimator.fusion, with keys var_w, var_v1, var_v2 (the values are variances)");
+  const auto rows = fe::estimator_parameters();
+  std::vector<std::string> sections;
+  for (const fe::ParamDef& row : rows) {
+    if (!row.scenario) continue;
+    const std::size_t dot = row.name.find('.');
+    if (dot == std::string_view::npos) {
+      read_parameter(m, std::string(row.name), row, e);
+    } else if (std::find(sections.begin(), sections.end(), row.name.substr(0, dot)) == sections.end()) {
+      sections.emplace_back(row.name.substr(0, dot));
+    }
+  }
+  for (const std::string& section : sections) {
+    const YAML::Node* n = m.get(section);
+    if (n == nullptr) continue;
+    Map s(ctx, *n, "estimator." + section);
+    for (const fe::ParamDef& row : rows)
+      if (row.scenario && row.name.starts_with(section + "."))
+        read_parameter(s, std::string(row.name.substr(section.size() + 1)), row, e);
+    if (section == "hysteresis") read_hysteresis_switch(s, e);
+    s.done();
+  }
+  e.observer.dt = dt;
+  if (const auto problem = fe::find_problem(e)) {
+    bool given = false;
+    const YAML::Mark mark = mark_of(node, problem->param->name, given);
+    fail_at(ctx, mark, "estimator." + std::string(problem->param->name),
+            "must be " + problem->rule + ", got " + fe::value_text(*problem->param, problem->value) +
+                (given ? "" : " (the default)"));
+  }
+}
+
 void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt,
                     bool event_mode) {
   fe::EstimatorParams& e = cfg.estimator;
@@ -581,91 +681,13 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
     if (const std::string why = fmu_file_problem(cfg.fmu_path, version); !why.empty())
       fail_at(ctx, m.key_mark("fmu"), "estimator.fmu", cfg.fmu_path + ": " + why);
   }
-  const int obs = choice(m, "observer", {"continuous", "discrete", "integral"});
-  if (obs >= 0) e.observer.kind = static_cast<fe::ObserverKind>(obs);
-  {
-    // The cutoff limit depends on the observer and the sample period (observer.hpp).
-    const bool integral = e.observer.kind == fe::ObserverKind::kIntegral;
-    const double hi = integral ? 1.0 / (2 * std::numbers::pi * dt) : 0.5 / dt;
-    number(m, "cutoff_hz", e.observer.cutoff_hz, open(0, hi), "Hz");
-  }
-  if (const YAML::Node* n = m.get("phase")) {
-    Map p(ctx, *n, "estimator.phase");
-    auto& ph = e.contact.phase;
-    number(p, "mu_c0", ph.mu_c0, closed(-1, 2));
-    number(p, "var_c0", ph.var_c0, lopen(0, 10));
-    number(p, "mu_c1", ph.mu_c1, closed(-1, 2));
-    number(p, "var_c1", ph.var_c1, lopen(0, 10));
-    number(p, "mu_cbar0", ph.mu_cbar0, closed(-1, 2));
-    number(p, "var_cbar0", ph.var_cbar0, lopen(0, 10));
-    number(p, "mu_cbar1", ph.mu_cbar1, closed(-1, 2));
-    number(p, "var_cbar1", ph.var_cbar1, lopen(0, 10));
-    p.done();
-  }
-  if (const YAML::Node* n = m.get("height")) {
-    Map h(ctx, *n, "estimator.height");
-    number(h, "mean", e.contact.height.mu_zg_m, closed(-100, 100), "m");
-    number(h, "variance", e.contact.height.var_zg_m2, lopen(0, 100), "m^2");
-    h.done();
-  }
-  if (const YAML::Node* n = m.get("force")) {
-    Map f(ctx, *n, "estimator.force");
-    number(f, "mean", e.contact.force.mu_fc_N, closed(-1e5, 1e5), "N");
-    number(f, "variance", e.contact.force.var_fc_N2, lopen(0, 1e8), "N^2");
-    f.done();
-  }
-  if (const YAML::Node* n = m.get("covariance")) {
-    Map c(ctx, *n, "estimator.covariance");
-    number(c, "sigma_w", e.contact.fusion.var_w, lopen(0, 1e6));
-    number(c, "sigma_v1", e.contact.fusion.var_v1, lopen(0, 1e6));
-    number(c, "sigma_v2", e.contact.fusion.var_v2, lopen(0, 1e6));
-    c.done();
-  }
-  if (const YAML::Node* n = m.get("hysteresis")) {
-    Map h(ctx, *n, "estimator.hysteresis");
-    bool enabled = true;
-    boolean(h, "enabled", enabled);
-    number(h, "on_level", e.hysteresis.on_level, open(0, 1));
-    const bool has_off = number(h, "off_level", e.hysteresis.off_level, ropen(0, 1));
-    if (!enabled) {
-      if (has_off)
-        fail_at(ctx, h.key_mark("off_level"), "estimator.hysteresis.off_level",
-                "not used when enabled is false (one threshold: on_level)");
-      e.hysteresis.off_level = e.hysteresis.on_level;
-    } else if (e.hysteresis.off_level > e.hysteresis.on_level) {
-      fail_at(ctx, h.key_mark(has_off ? "off_level" : "on_level"), "estimator.hysteresis",
-              "off_level (" + format_number(e.hysteresis.off_level) + ") must be <= on_level (" +
-                  format_number(e.hysteresis.on_level) + ")");
-    }
-    h.done();
-  }
-  number(m, "t_delay", e.fsm.t_delay_s, closed(0, 10), "s");
-  number(m, "search_timeout", e.fsm.search_timeout_s, lopen(0, 100), "s");
-  // The paper's hold rule for scheduled contact too (estimator/event_fsm.hpp).
-  boolean(m, "hold_every_contact", e.fsm.hold_every_contact);
-  if (const YAML::Node* n = m.get("force_map")) {
-    Map f(ctx, *n, "estimator.force_map");
-    number(f, "sigma_threshold", e.force_map.sigma_threshold_m, lopen(0, 1), "m");
-    number(f, "damping_max", e.force_map.damping_max_m, lopen(0, 1), "m");
-    f.done();
-  }
-  {  // The estimator's rotor model and friction compensation.
-    const int rotors = choice(m, "rotors", {"armature", "lumped", "exact"});
-    if (rotors >= 0)
-      cfg.estimator_rotors = rotors == 0   ? fm::RotorModel::kArmature
-                             : rotors == 1 ? fm::RotorModel::kLumped
-                                           : fm::RotorModel::kExact;
-    if (const YAML::Node* n = m.get("friction_compensation")) {
-      Map f(ctx, *n, "estimator.friction_compensation");
-      fe::FrictionCompensationParams& fc = e.friction_compensation;
-      boolean(f, "enabled", fc.enabled);
-      number(f, "damping", fc.damping, closed(0, 1e6), "N m s/rad");
-      number(f, "dry", fc.dry, closed(0, 1e6), "N m");
-      number(f, "velocity", fc.velocity, lopen(0, 1e6), "rad/s");
-      number(f, "scale", fc.scale, closed(0, 10), "");
-      f.done();
-    }
-  }
+  read_estimator_parameters(ctx, node, m, e, dt);
+  // The estimator's rotor model (a model option, not an estimator parameter).
+  const int rotors = choice(m, "rotors", {"armature", "lumped", "exact"});
+  if (rotors >= 0)
+    cfg.estimator_rotors = rotors == 0   ? fm::RotorModel::kArmature
+                           : rotors == 1 ? fm::RotorModel::kLumped
+                                         : fm::RotorModel::kExact;
   m.done();
 }
 

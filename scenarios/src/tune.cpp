@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "footfall/estimator/parameters.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/scenarios/output.hpp"
@@ -35,36 +36,55 @@ namespace fm = footfall::model;
 // ---------------------------------------------------------------------------------------------
 // The optimized parameters: where each lives in TunedParams, its transform and bounds.
 
+// A tuned value is a row of the estimator's parameter table (estimator/parameters.hpp) with
+// the search's bounds, which must lie inside the row's valid range.
 struct ParamSlot {
   TuneParameterInfo info;
-  double* (*field)(TunedParams&);
+  const fe::ParamDef* row;
+  double get(const TunedParams& p) const { return row->get(as_estimator(p)); }
+  void set(TunedParams& p, double v) const {
+    fe::EstimatorParams e = as_estimator(p);
+    row->set(e, v);
+    p = {e.contact, e.hysteresis};
+  }
+  static fe::EstimatorParams as_estimator(const TunedParams& p) {
+    fe::EstimatorParams e;
+    e.contact = p.contact;
+    e.hysteresis = p.hysteresis;
+    return e;
+  }
 };
 
 std::vector<ParamSlot> slots(const TuneOptions& o) {
   std::vector<ParamSlot> v;
-  auto add = [&](const char* name, bool log, double lo, double hi, double* (*f)(TunedParams&)) {
-    v.push_back({{name, log, lo, hi}, f});
+  auto add = [&](const char* name, bool log, double lo, double hi) {
+    const fe::ParamDef* row = fe::find_estimator_parameter(name);
+    if (row == nullptr || row->group != fe::ParamGroup::kContact || !fe::allowed(*row, lo) ||
+        !fe::allowed(*row, hi))
+      throw std::logic_error(std::string("tune: search bounds of ") + name +
+                             " are not inside a contact-model parameter's valid range");
+    v.push_back({{name, log, lo, hi}, row});
   };
   // Phase model (dimensionless subphase). Means of the 0-edges below 0.5, of the 1-edges
   // above it, so mu_c0 < mu_c1 and mu_cbar0 < mu_cbar1 always hold.
-  if (o.tune_means) add("phase.mu_c0", false, -0.3, 0.45, [](TunedParams& p) { return &p.contact.phase.mu_c0; });
-  add("phase.var_c0", true, 1e-4, 1.0, [](TunedParams& p) { return &p.contact.phase.var_c0; });
-  if (o.tune_means) add("phase.mu_c1", false, 0.55, 1.3, [](TunedParams& p) { return &p.contact.phase.mu_c1; });
-  add("phase.var_c1", true, 1e-4, 1.0, [](TunedParams& p) { return &p.contact.phase.var_c1; });
-  if (o.tune_means) add("phase.mu_cbar0", false, -0.3, 0.45, [](TunedParams& p) { return &p.contact.phase.mu_cbar0; });
-  add("phase.var_cbar0", true, 1e-4, 1.0, [](TunedParams& p) { return &p.contact.phase.var_cbar0; });
-  if (o.tune_means) add("phase.mu_cbar1", false, 0.55, 1.3, [](TunedParams& p) { return &p.contact.phase.mu_cbar1; });
-  add("phase.var_cbar1", true, 1e-4, 1.0, [](TunedParams& p) { return &p.contact.phase.var_cbar1; });
+  if (o.tune_means) add("phase.mu_c0", false, -0.3, 0.45);
+  add("phase.var_c0", true, 1e-4, 1.0);
+  if (o.tune_means) add("phase.mu_c1", false, 0.55, 1.3);
+  add("phase.var_c1", true, 1e-4, 1.0);
+  if (o.tune_means) add("phase.mu_cbar0", false, -0.3, 0.45);
+  add("phase.var_cbar0", true, 1e-4, 1.0);
+  if (o.tune_means) add("phase.mu_cbar1", false, 0.55, 1.3);
+  add("phase.var_cbar1", true, 1e-4, 1.0);
   // Height model [m], [m^2].
-  if (o.tune_means) add("height.mean", false, -0.1, 0.1, [](TunedParams& p) { return &p.contact.height.mu_zg_m; });
-  add("height.variance", true, 1e-6, 1.0, [](TunedParams& p) { return &p.contact.height.var_zg_m2; });
+  if (o.tune_means) add("height.mean", false, -0.1, 0.1);
+  add("height.variance", true, 1e-6, 1.0);
   // Force model [N], [N^2].
-  if (o.tune_means) add("force.mean", false, 0.0, 150.0, [](TunedParams& p) { return &p.contact.force.mu_fc_N; });
-  add("force.variance", true, 1.0, 1e4, [](TunedParams& p) { return &p.contact.force.var_fc_N2; });
-  // Fusion covariances (only their ratios matter; bounds keep the redundant scale finite).
-  add("covariance.sigma_w", true, 1e-2, 1e2, [](TunedParams& p) { return &p.contact.fusion.var_w; });
-  add("covariance.sigma_v1", true, 1e-2, 1e2, [](TunedParams& p) { return &p.contact.fusion.var_v1; });
-  add("covariance.sigma_v2", true, 1e-2, 1e2, [](TunedParams& p) { return &p.contact.fusion.var_v2; });
+  if (o.tune_means) add("force.mean", false, 0.0, 150.0);
+  add("force.variance", true, 1.0, 1e4);
+  // Fusion variances (only their ratios matter; bounds keep the redundant scale finite).
+  add("fusion.var_w", true, 1e-2, 1e2);
+  add("fusion.var_v1", true, 1e-2, 1e2);
+  add("fusion.var_v2", true, 1e-2, 1e2);
   return v;
 }
 
@@ -86,7 +106,7 @@ double from_unit(const TuneParameterInfo& i, double u) {
 std::vector<double> encode(const std::vector<ParamSlot>& s, const TuneOptions& o, TunedParams p) {
   std::vector<double> x;
   x.reserve(s.size());
-  for (const ParamSlot& slot : s) x.push_back(to_unit(slot.info, *slot.field(p)));
+  for (const ParamSlot& slot : s) x.push_back(to_unit(slot.info, slot.get(p)));
   if (o.tune_hysteresis) {
     x.push_back(std::clamp((p.hysteresis.on_level - kOnLo) / (kOnHi - kOnLo), 0.0, 1.0));
     x.push_back(std::clamp((p.hysteresis.on_level - p.hysteresis.off_level) / kBandHi, 0.0, 1.0));
@@ -100,7 +120,7 @@ TunedParams decode(const std::vector<ParamSlot>& s, const TuneOptions& o, const 
                    const double* x, const std::vector<double>& x0) {
   TunedParams p = base;
   for (size_t i = 0; i < s.size(); ++i)
-    if (x[i] != x0[i]) *s[i].field(p) = from_unit(s[i].info, x[i]);
+    if (x[i] != x0[i]) s[i].set(p, from_unit(s[i].info, x[i]));
   if (o.tune_hysteresis) {
     const size_t n = s.size();
     if (x[n] != x0[n] || x[n + 1] != x0[n + 1]) {
@@ -115,8 +135,7 @@ TunedParams decode(const std::vector<ParamSlot>& s, const TuneOptions& o, const 
 // The start with every optimized value clamped into its bounds.
 TunedParams clamp_start(const std::vector<ParamSlot>& s, const TuneOptions& o, TunedParams p) {
   for (const ParamSlot& slot : s) {
-    double* v = slot.field(p);
-    *v = std::clamp(*v, slot.info.lo, slot.info.hi);
+    slot.set(p, std::clamp(slot.get(p), slot.info.lo, slot.info.hi));
   }
   if (o.tune_hysteresis) {
     p.hysteresis.on_level = std::clamp(p.hysteresis.on_level, kOnLo, kOnHi);
@@ -388,29 +407,23 @@ void write_tuned_params(const TunedParams& p, const std::string& path,
   std::ostream& o = file.stream();
   for (const std::string& h : header) o << "# " << h << "\n";
   auto num = [](double v) { return fmt("%.17g", v); };
-  const auto& ph = p.contact.phase;
   o << "estimator:\n";
-  o << "  phase:\n";
-  o << "    mu_c0: " << num(ph.mu_c0) << "\n    var_c0: " << num(ph.var_c0) << "\n";
-  o << "    mu_c1: " << num(ph.mu_c1) << "\n    var_c1: " << num(ph.var_c1) << "\n";
-  o << "    mu_cbar0: " << num(ph.mu_cbar0) << "\n    var_cbar0: " << num(ph.var_cbar0) << "\n";
-  o << "    mu_cbar1: " << num(ph.mu_cbar1) << "\n    var_cbar1: " << num(ph.var_cbar1) << "\n";
-  o << "  height:   # [m], [m^2]\n";
-  o << "    mean: " << num(p.contact.height.mu_zg_m) << "\n    variance: "
-    << num(p.contact.height.var_zg_m2) << "\n";
-  o << "  force:    # [N], [N^2]\n";
-  o << "    mean: " << num(p.contact.force.mu_fc_N) << "\n    variance: "
-    << num(p.contact.force.var_fc_N2) << "\n";
-  o << "  covariance:\n";
-  o << "    sigma_w: " << num(p.contact.fusion.var_w) << "\n";
-  o << "    sigma_v1: " << num(p.contact.fusion.var_v1) << "\n";
-  o << "    sigma_v2: " << num(p.contact.fusion.var_v2) << "\n";
-  o << "  hysteresis:\n";
-  if (p.hysteresis.off_level == p.hysteresis.on_level) {
-    o << "    enabled: false\n    on_level: " << num(p.hysteresis.on_level) << "\n";
-  } else {
-    o << "    on_level: " << num(p.hysteresis.on_level) << "\n    off_level: "
-      << num(p.hysteresis.off_level) << "\n";
+  const fe::EstimatorParams e = ParamSlot::as_estimator(p);
+  const bool one_threshold = p.hysteresis.off_level == p.hysteresis.on_level;
+  std::string section;
+  for (const fe::ParamDef& row : fe::estimator_parameters()) {
+    if (row.group != fe::ParamGroup::kContact && row.group != fe::ParamGroup::kHysteresis) continue;
+    const std::size_t dot = row.name.find('.');
+    const std::string head(row.name.substr(0, dot));
+    if (head != section) {
+      section = head;
+      o << "  " << section << ":\n";
+      if (section == "hysteresis" && one_threshold) o << "    enabled: false\n";
+    }
+    if (row.name == "hysteresis.off_level" && one_threshold) continue;
+    o << "    " << row.name.substr(dot + 1) << ": " << num(row.get(e));
+    if (!row.unit.empty()) o << "  # " << row.unit;
+    o << "\n";
   }
   file.commit();
 }
@@ -425,47 +438,29 @@ TunedParams read_tuned_params(const std::string& path, const TunedParams& base) 
   }
   const YAML::Node est = root["estimator"];
   if (!est || !est.IsMap()) throw std::runtime_error(path + ": no 'estimator:' map");
-  auto section = [&](const char* name,
-                     std::vector<std::pair<const char*, double*>> keys) {
-    const YAML::Node n = est[name];
-    if (!n) return;
-    const std::string where = path + ": estimator." + name;
-    if (!n.IsMap()) throw std::runtime_error(where + ": not a map");
-    auto key_error = [&](const std::string& k, const char* what) {
-      std::string m = where;
-      m += '.';
-      m += k;
-      m += what;
-      return std::runtime_error(m);
-    };
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      auto it = std::find_if(keys.begin(), keys.end(), [&](auto& e) { return k == e.first; });
-      if (it == keys.end()) {
-        if (std::string(name) == "hysteresis" && k == "enabled") continue;
-        throw key_error(k, ": unknown key");
-      }
+  // The contact-model and hysteresis rows of the estimator's parameter table, by name.
+  fe::EstimatorParams e = ParamSlot::as_estimator(p);
+  for (const auto& kv : est) {
+    const std::string section = kv.first.as<std::string>();
+    const std::string where = path + ": estimator." + section;
+    if (!kv.second.IsMap()) throw std::runtime_error(where + ": not a map");
+    for (const auto& entry : kv.second) {
+      const std::string key = entry.first.as<std::string>();
+      if (section == "hysteresis" && key == "enabled") continue;
+      const fe::ParamDef* row = fe::find_estimator_parameter(section + "." + key);
+      if (row == nullptr ||
+          (row->group != fe::ParamGroup::kContact && row->group != fe::ParamGroup::kHysteresis))
+        throw std::runtime_error(where + "." + key + ": not a contact-model or hysteresis parameter");
       try {
-        *it->second = kv.second.as<double>();
-      } catch (const std::exception&) {
-        throw key_error(k, ": not a number");
+        row->set(e, entry.second.as<double>());
+      } catch (const YAML::Exception&) {
+        throw std::runtime_error(where + "." + key + ": not a number");
       }
     }
-  };
-  auto& ph = p.contact.phase;
-  section("phase", {{"mu_c0", &ph.mu_c0}, {"var_c0", &ph.var_c0}, {"mu_c1", &ph.mu_c1},
-                    {"var_c1", &ph.var_c1}, {"mu_cbar0", &ph.mu_cbar0}, {"var_cbar0", &ph.var_cbar0},
-                    {"mu_cbar1", &ph.mu_cbar1}, {"var_cbar1", &ph.var_cbar1}});
-  section("height", {{"mean", &p.contact.height.mu_zg_m}, {"variance", &p.contact.height.var_zg_m2}});
-  section("force", {{"mean", &p.contact.force.mu_fc_N}, {"variance", &p.contact.force.var_fc_N2}});
-  section("covariance", {{"sigma_w", &p.contact.fusion.var_w}, {"sigma_v1", &p.contact.fusion.var_v1},
-                         {"sigma_v2", &p.contact.fusion.var_v2}});
-  bool has_off = false;
-  if (const YAML::Node h = est["hysteresis"]; h && h.IsMap()) has_off = bool(h["off_level"]);
-  section("hysteresis", {{"on_level", &p.hysteresis.on_level}, {"off_level", &p.hysteresis.off_level}});
+  }
+  p = {e.contact, e.hysteresis};
   if (const YAML::Node h = est["hysteresis"]; h && h["enabled"] && !h["enabled"].as<bool>())
     p.hysteresis.off_level = p.hysteresis.on_level;
-  (void)has_off;
   try {
     fe::validate(p.contact);
     fe::validate(p.hysteresis);
@@ -648,7 +643,7 @@ int tune_command(const TuneCommandOptions& opt, std::ostream& out, std::ostream&
       all_params.tune_means = true;
       for (const ParamSlot& s : slots(all_params)) {
         TunedParams a = start, b = res.best;
-        out << fmt("  %-20s %-13.6g %-13.6g\n", s.info.name.c_str(), *s.field(a), *s.field(b));
+        out << fmt("  %-20s %-13.6g %-13.6g\n", s.info.name.c_str(), s.get(a), s.get(b));
       }
       out << fmt("  %-20s %-13.6g %-13.6g\n", "hysteresis.on_level", start.hysteresis.on_level,
                  res.best.hysteresis.on_level);

@@ -61,7 +61,7 @@ TEST(ScenarioFile, WrongTypeNamesFileLineAndKey) {
 TEST(ScenarioFile, OutOfRangeNamesFileLineAndKey) {
   const ScenarioError e = load_error("bad_out_of_range.yaml");
   const std::string msg = e.what();
-  EXPECT_NE(msg.find("bad_out_of_range.yaml:6:14: estimator.cutoff_hz: must be in (0, 500) Hz, "
+  EXPECT_NE(msg.find("bad_out_of_range.yaml:6:14: estimator.cutoff_hz: must be < 0.5 / sample_period = 500 Hz (Nyquist), "
                      "got 900"),
             std::string::npos) << msg;
 }
@@ -88,8 +88,8 @@ TEST(ScenarioFile, MoreSchemaErrors) {
        "terrain.parts[1].angle_deg: must be in (-60, 60) deg, got 70"},
       {"gait: {offsets: [0, 0.5, 0.5]}\n", "gait.offsets: expected a sequence of 4 numbers"},
       {"estimator: {observer: kalman}\n", "estimator.observer: must be one of continuous, discrete, integral, got 'kalman'"},
-      {"estimator: {observer: integral, cutoff_hz: 200}\n", "estimator.cutoff_hz: must be in (0, 159.1549431) Hz, got 200"},
-      {"estimator: {hysteresis: {on_level: 0.3, off_level: 0.4}}\n", "off_level (0.4) must be <= on_level (0.3)"},
+      {"estimator: {observer: integral, cutoff_hz: 200}\n", "estimator.cutoff_hz: must be < 1 / (2 pi sample_period) = 159.1549431 Hz (integral observer), got 200"},
+      {"estimator: {hysteresis: {on_level: 0.3, off_level: 0.4}}\n", "estimator.hysteresis.off_level: must be <= hysteresis.on_level = 0.3, got 0.4"},
       {"estimator: {hysteresis: {enabled: maybe}}\n", "estimator.hysteresis.enabled: expected true or false, got 'maybe'"},
       {"sensors: {noise: {velocity: -0.1}}\n", "sensors.noise.velocity: must be in [0, 10] m/s, got -0.1"},
       {"controller: {swing: {kp: [1, 2]}}\n", "controller.swing.kp: expected a number or a sequence of 3 numbers, got a sequence of 2"},
@@ -142,7 +142,7 @@ estimator:
   phase: {mu_c0: 0.1, var_c0: 0.04, mu_cbar1: 0.9, var_cbar1: 0.03}
   height: {mean: 0.01, variance: 0.05}
   force: {mean: 35, variance: 30}
-  covariance: {sigma_w: 0.9, sigma_v1: 0.8, sigma_v2: 0.7}
+  fusion: {var_w: 0.9, var_v1: 0.8, var_v2: 0.7}
   hysteresis: {enabled: false, on_level: 0.45}
   t_delay: 0.02
   search_timeout: 0.2

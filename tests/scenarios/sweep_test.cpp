@@ -87,7 +87,7 @@ TEST(Sweep, BadFilesNameTheKeyAndLine) {
   const std::string e = error_of(d.file("b.yaml", sweep_text("grid:\n  estimator.cutoff_hz: [15, 900]\n")));
   EXPECT_NE(e.find("b.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("estimator.cutoff_hz=900"), std::string::npos) << e;
-  EXPECT_NE(e.find("must be in"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be < 0.5 / sample_period = 500 Hz"), std::string::npos) << e;
   EXPECT_NE(error_of(d.file("c.yaml", sweep_text("grid:\n  seed: range(5, 2)\n"))).find("range(a, b[, step])"),
             std::string::npos);
   EXPECT_NE(error_of(d.file("d.yaml", sweep_text("grid:\n  seed: [1]\nrandom:\n  samples: 2\n  axes: {seed: {integers: [0, 9]}}\n")))

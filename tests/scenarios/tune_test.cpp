@@ -7,11 +7,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/robot_description.hpp"
+#include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
+#include "footfall/estimator/parameters.hpp"
 #include "footfall/scenarios/tune.hpp"
 
 namespace fsc = footfall::scenarios;
@@ -147,7 +151,33 @@ TEST(Tune, ParameterFileRoundTrips) {
   EXPECT_EQ(q.contact.fusion.var_v2, p.contact.fusion.var_v2);
   EXPECT_EQ(q.hysteresis.on_level, 0.45);
   EXPECT_EQ(q.hysteresis.off_level, 0.45);
+  // One name per parameter: the tuned file's estimator section, pasted into a scenario file,
+  // sets the same values through the scenario reader.
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = "name: tuned\nduration: 2\nsettle: 1\n" + text;
+  const fsc::ScenarioFile sf = fsc::parse_scenario(text, "tuned.yaml");
+  EXPECT_EQ(sf.config.estimator.contact.phase.mu_c0, p.contact.phase.mu_c0);
+  EXPECT_EQ(sf.config.estimator.contact.fusion.var_v2, p.contact.fusion.var_v2);
+  EXPECT_EQ(sf.config.estimator.contact.force.var_fc_N2, p.contact.force.var_fc_N2);
+  EXPECT_EQ(sf.config.estimator.hysteresis.off_level, 0.45);
   std::filesystem::remove(path);
+}
+
+// Every tuned value is a contact-model row of the estimator's parameter table, searched
+// inside the row's valid range (both bounds allowed by the table).
+TEST(Tune, SearchSpaceIsInsideTheParameterTable) {
+  fsc::TuneOptions o;
+  o.tune_means = true;
+  const auto space = fsc::tune_parameters(o);
+  ASSERT_EQ(space.size(), 15u);
+  for (const fsc::TuneParameterInfo& t : space) {
+    const footfall::estimator::ParamDef* row = footfall::estimator::find_estimator_parameter(t.name);
+    ASSERT_NE(row, nullptr) << t.name;
+    EXPECT_TRUE(footfall::estimator::allowed(*row, t.lo)) << t.name;
+    EXPECT_TRUE(footfall::estimator::allowed(*row, t.hi)) << t.name;
+    EXPECT_LT(t.lo, t.hi) << t.name;
+  }
 }
 
 // The README's claim that tuning generalizes: with a small budget (60 evaluations on the

@@ -41,7 +41,7 @@ estimator:
   phase: {mu_c0: 0, var_c0: 0.05, mu_c1: 1, var_c1: 0.05, mu_cbar0: 0, var_cbar0: 0.05, mu_cbar1: 1, var_cbar1: 0.05}
   height: {mean: 0, variance: 0.1}
   force: {mean: 40, variance: 25}
-  covariance: {sigma_w: 0.998, sigma_v1: 0.841, sigma_v2: 0.930}
+  fusion: {var_w: 0.998, var_v1: 0.841, var_v2: 0.930}
   hysteresis: {enabled: true, on_level: 0.5, off_level: 0.4}
   t_delay: 0.01
   search_timeout: 0.15
