@@ -70,6 +70,12 @@ std::optional<ParameterProblem> cross_problem(const EstimatorParams& e,
 
 }  // namespace
 
+std::string range_text(const ParamDef& p) {
+  if (p.kind == ParamKind::kBoolean || p.kind == ParamKind::kChoice) return "";
+  std::string s = range_text(p.range, "");
+  return s.starts_with("in ") ? s.substr(3) : s;
+}
+
 std::string rule_text(const ParamDef& p) {
   switch (p.kind) {
     case ParamKind::kBoolean: return "true or false";

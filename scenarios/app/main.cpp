@@ -288,6 +288,9 @@ static int run_cli(int argc, char** argv) {
   cmd_merge->add_option("--junit", merge.junit_path,
                         "also write a JUnit XML report (one test case per run) to FILE");
 
+  auto* cmd_params = app.add_subcommand(
+      "parameters", "list the estimator's parameters (scenario key, FMU variable, range), Markdown");
+
   std::string main_out = "results";
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
@@ -408,6 +411,10 @@ static int run_cli(int argc, char** argv) {
   if (*cmd_sweep) fsc::install_stop_handlers();
   sweep.run.stop = &fsc::stop_flag();
   sweep.run.progress = fsc::progress_wanted(sweep_progress);
+  if (*cmd_params) {
+    std::cout << fsc::estimator_parameters_markdown();
+    return std::cout.flush() ? 0 : 1;
+  }
   if (*cmd_sweep) return fsc::sweep_command(sweep, std::cout, std::cerr);
   if (*cmd_merge) return fsc::merge_command(merge, std::cout, std::cerr);
   if (*cmd_run) return fsc::run_command(run_file, run_opt);

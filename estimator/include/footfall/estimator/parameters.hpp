@@ -190,6 +190,8 @@ consteval const ParamDef& estimator_parameter(std::string_view name) {
 
 constexpr double default_value(const ParamDef& p) { return p.get(EstimatorParams{}); }
 
+// The range alone: "(0, 100]", "> 0", "[1, 1048576]" (kReal, kInteger), "" otherwise.
+std::string range_text(const ParamDef& p);
 // "in (0, 100] m2" (kReal, kInteger), "true or false", "0 (continuous), 1 (discrete) or 2 (integral)".
 std::string rule_text(const ParamDef& p);
 // A value as written in a scenario file: the number (%.10g), true / false, or the choice name.

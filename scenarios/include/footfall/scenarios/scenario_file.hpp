@@ -139,6 +139,10 @@ using ScenarioOverrides = std::vector<std::pair<std::string, std::string>>;
 // the value is not YAML.
 void set_yaml_key(const YAML::Node& root, const std::string& key, const std::string& value);
 
+// The estimator's parameter table (estimator/parameters.hpp) as a Markdown table: name, type,
+// unit, default, range, meaning (`footfall parameters`; scenarios/README.md shows it).
+std::string estimator_parameters_markdown();
+
 // Reads and validates a file. Relative `robot.urdf` paths are resolved against the file's
 // directory. `overrides` are set on the document first (their keys are checked like the
 // file's; a message about one names the key, with no line). Throws ScenarioError (every
