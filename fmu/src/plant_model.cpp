@@ -77,7 +77,11 @@ void check_ranges(const PlantValues& v) {
                                   std::to_string(hi) + "]");
   };
   int_in(PlantVar::kSeed, 0, 0x7fffffff);
-  int_in(PlantVar::kEncoderCounts, 1, 1 << 30);
+  const int counts = i32(v, PlantVar::kEncoderCounts);
+  if (counts < 0 || counts > (1 << 30))
+    throw std::invalid_argument("parameter encoder_counts = " + std::to_string(counts) +
+                                " must be 0 (the URDF's <footfall:encoder>, else 4096) or in [1, " +
+                                std::to_string(1 << 30) + "]");
   int_in(PlantVar::kRhs, 0, 1);
   int_in(PlantVar::kMaxSteps, 1, 0x7fffffff);  // IntegratorConfig::validate: > 0
   int_in(PlantVar::kLsetupMaxSteps, 1, 0x7fffffff);
@@ -109,12 +113,22 @@ model::ModelOptions options_from(const PlantValues& v) {
   return o;
 }
 
-model::SensorParams sensors_from(const PlantValues& v) {
+// The encoders' counts per motor revolution: the parameter, or with 0 the URDF's stated
+// resolution, else SensorParams' default (the rule of footfall's loop: robot_defaults.cpp).
+int encoder_counts_from(const PlantValues& v, const model::RobotDescription& robot) {
+  const int given = i32(v, PlantVar::kEncoderCounts);
+  if (given > 0) return given;
+  const int stated = model::stated_encoder_counts(robot);
+  return stated > 0 ? stated : model::SensorParams{}.encoder_counts_per_motor_rev;
+}
+
+// The sensors; the leg joints' gear ratios stay SensorParams' (Cheetah 3's), as in the loop.
+model::SensorParams sensors_from(const PlantValues& v, const model::RobotDescription& robot) {
   model::SensorParams s;
   s.dt = f64(v, PlantVar::kSamplePeriod);
   s.seed = static_cast<std::uint64_t>(i32(v, PlantVar::kSeed));
   s.gravity = f64(v, PlantVar::kGravity);
-  s.encoder_counts_per_motor_rev = i32(v, PlantVar::kEncoderCounts);
+  s.encoder_counts_per_motor_rev = encoder_counts_from(v, robot);
   s.velocity_cutoff_hz = f64(v, PlantVar::kVelocityCutoff);
   s.tau_noise_std = f64(v, PlantVar::kTorqueNoise);
   s.orientation_noise_std = f64(v, PlantVar::kOrientationNoise);
@@ -188,9 +202,9 @@ std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
   model::SampledPlantOptions unit_options;  // snapshots: what the FMU state replays
   unit_options.snapshots = flag(v, PlantVar::kKeepStateHistory);
   unit_options.acceleration = flag(v, PlantVar::kAccelerometerDynamics);
-  b->unit =
-      std::make_unique<model::SampledPlant>(*b->robot, q0, Eigen::VectorXd::Zero(b->robot->nu()),
-                                            integrator_from(v), sensors_from(v), unit_options);
+  b->unit = std::make_unique<model::SampledPlant>(
+      *b->robot, q0, Eigen::VectorXd::Zero(b->robot->nu()), integrator_from(v),
+      sensors_from(v, robot), unit_options);
   return b;
 }
 

@@ -18,7 +18,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
+#include <numbers>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -428,6 +430,137 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
   refused(
       "urdf", [bad](FmuInstance& in, std::uint32_t vr) { return in.set_string(&vr, 1, &bad, 1); },
       "urdf");
+}
+
+// A robot whose URDF states its encoders and other gear ratios (tests/model/urdf/
+// odri_style_3kg.urdf: <footfall:encoder counts_per_motor_rev="20000"/>, <mechanicalReduction>
+// 9), copied into the FMU's resources/. The FMU derives its encoders as footfall's loop does
+// (robot_defaults.cpp: the URDF's stated counts unless set; the leg joints' gear ratios stay
+// SensorParams', Cheetah 3's, whatever the URDF: tests/scenarios/robot_test.cpp):
+//   * encoder_counts = 0 (the default): every q_joint[j] is a whole multiple of the quantum
+//     2 pi / (20000 N_j), N_j = 7.667 (abad, hip) or 8.846 (knee), and within half a quantum of
+//     true_q_joint[j] (rounded to the nearest count); with 4096 counts or N = 9 the hip and
+//     knee angles (~45000 counts) would be off that grid by >= 1/9000 of a count;
+//   * q_joint, qd_joint, tau_measured, f_B and true_q_joint equal the in-process unit's built
+//     with those SensorParams, bit for bit, over 200 samples of a PD-held stand;
+//   * encoder_counts = 4096 set explicitly overrides the URDF: q_joint on the 4096 grid.
+std::unique_ptr<FmuInstance> start_with_urdf(std::shared_ptr<const Fmu> fmu, const char* urdf,
+                                             std::int32_t encoder_counts) {
+  auto inst = std::make_unique<FmuInstance>(std::move(fmu), "plant");
+  inst->check(inst->enter_initialization(0.0), "enter_initialization");
+  const std::uint32_t u = inst->vr("urdf"), c = inst->vr("encoder_counts");
+  inst->check(inst->set_string(&u, 1, &urdf, 1), "urdf");
+  inst->check(inst->set_int32(&c, 1, &encoder_counts, 1), "encoder_counts");
+  inst->check(inst->exit_initialization(), "exit_initialization");
+  return inst;
+}
+
+// |q / quantum - round(q / quantum)|, the largest over the joints [counts].
+double off_grid(const std::vector<double>& q, const std::vector<double>& quantum) {
+  double worst = 0;
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const double n = q[j] / quantum[j];
+    worst = std::max(worst, std::abs(n - std::round(n)));
+  }
+  return worst;
+}
+
+TEST_P(PlantFmu, AnotherRobotsEncodersFollowItsUrdfAsInTheLoop) {
+  auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
+  const std::filesystem::path src =
+      std::filesystem::path(FOOTFALL_SOURCE_DIR) / "tests/model/urdf/odri_style_3kg.urdf";
+  std::filesystem::copy_file(src, std::filesystem::path(fmu->resources_dir()) / "odri.urdf",
+                             std::filesystem::copy_options::overwrite_existing);
+  const model::RobotDescription description = model::load_quadruped(src.string());
+  ASSERT_EQ(model::stated_encoder_counts(description), 20000);
+  int transmissions = 0;
+  for (const model::BodyDesc& b : description.bodies)  // the Solo's 9:1, not Cheetah 3's
+    if (b.transmission) {
+      EXPECT_EQ(b.transmission->gear_ratio, 9.0) << b.name;
+      ++transmissions;
+    }
+  ASSERT_EQ(transmissions, 12);
+  std::vector<double> quantum(12), quantum_4096(12);
+  for (int j = 0; j < 12; ++j) {
+    const double gear = j % 3 == 2 ? 8.846 : 7.667;  // MIT's Cheetah 3 figures (sensors.hpp)
+    quantum[j] = 2.0 * std::numbers::pi / (20000.0 * gear);
+    quantum_4096[j] = 2.0 * std::numbers::pi / (4096.0 * gear);
+  }
+
+  // The in-process unit with the loop's encoder rule; everything else the FMU's defaults.
+  const auto terrain = model::make_terrain(model::TerrainSpec{});
+  model::ModelOptions options;
+  options.joint_friction = true;
+  const model::RobotModel robot(description, options, terrain, model::ContactParams{});
+  const Eigen::VectorXd q0 =
+      robot.standing_q(kStand, *terrain, model::ContactParams{}.foot_radius, 0.001);
+  model::SensorParams sensors;
+  sensors.encoder_counts_per_motor_rev = model::stated_encoder_counts(description);
+  model::SampledPlant unit(robot, q0, Eigen::VectorXd::Zero(robot.nu()), model::IntegratorConfig{},
+                           sensors);
+
+  auto inst = start_with_urdf(fmu, "odri.urdf", 0);
+  const Row q = row(*inst, "q_joint", 12), qd = row(*inst, "qd_joint", 12),
+            tau = row(*inst, "tau_joint", 12), q_true = row(*inst, "true_q_joint", 12),
+            tau_m = row(*inst, "tau_measured", 12), f_B = row(*inst, "f_B", 3);
+  const double h = 1e-3;
+  double worst = 0, worst_4096 = 0, worst_rounding = 0, moved = 0;  // moved: [quanta]
+  std::vector<double> q_start;
+  for (int k = 0; k <= 200; ++k) {
+    const model::PlantSample& s = unit.sample();
+    const std::vector<double> qk = get(*inst, q), qdk = get(*inst, qd), qt = get(*inst, q_true),
+                              tm = get(*inst, tau_m), fb = get(*inst, f_B);
+    for (int i = 0; i < 3; ++i) ASSERT_TRUE(test::bits_equal(fb[i], s.measured.f_B[i])) << k;
+    for (int j = 0; j < 12; ++j) {
+      ASSERT_TRUE(test::bits_equal(qk[j], s.measured.q[j])) << "k " << k << " q " << j;
+      ASSERT_TRUE(test::bits_equal(tm[j], s.measured.tau[j])) << "k " << k << " tau " << j;
+      ASSERT_TRUE(test::bits_equal(qdk[j], s.measured.qd[j])) << "k " << k << " qd " << j;
+      ASSERT_TRUE(test::bits_equal(qt[j], s.truth.q[j])) << "k " << k << " true q " << j;
+      worst_rounding = std::max(worst_rounding, std::abs(qk[j] - qt[j]) / quantum[j]);
+    }
+    if (k == 0) q_start = qt;
+    for (int j = 0; j < 12; ++j) moved = std::max(moved, std::abs(qt[j] - q_start[j]) / quantum[j]);
+    worst = std::max(worst, off_grid(qk, quantum));
+    worst_4096 = std::max(worst_4096, off_grid(qk, quantum_4096));
+    // A PD for the 3 kg robot (Cheetah 3's 300 N m/rad, 8 N m s/rad scaled by the mass ratio).
+    std::vector<double> u(12);
+    for (int j = 0; j < 12; ++j) u[j] = 20.0 * (kStand[j] - qk[j]) - 0.5 * qdk[j];
+    set(*inst, tau, u);
+    inst->check(inst->do_step(k * h, h), "do_step");
+    unit.step(Eigen::Map<const Eigen::VectorXd>(u.data(), 12));
+  }
+  // ~45000 counts: a whole number to 1e-11 (the division's rounding); 1e-6 leaves room.
+  EXPECT_LT(worst, 1e-6) << "q_joint is not on the 20000-count grid";
+  EXPECT_LE(worst_rounding, 0.5 + 1e-6) << "not rounded to the nearest count";
+  EXPECT_GT(worst_4096, 1e-3) << "the 4096 grid would pass too: a vacuous check";
+  EXPECT_GT(moved, 100.0) << "the joints stayed within a few counts: the run checks little";
+
+  // An explicit encoder_counts overrides the URDF's.
+  auto set_4096 = start_with_urdf(fmu, "odri.urdf", 4096);
+  EXPECT_LT(off_grid(get(*set_4096, q), quantum_4096), 1e-6);
+  EXPECT_GT(off_grid(get(*set_4096, q), quantum), 1e-3);
+}
+
+// encoder_counts: 0 (the URDF's) and 1 .. 2^30 are accepted; a negative value or one above 2^30
+// is refused at exitInitializationMode with Error naming the parameter and its rule.
+TEST_P(PlantFmu, EncoderCountsOutsideItsRuleAreRefusedByName) {
+  auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
+  for (const std::int32_t counts : {-1, 0, 1, 1 << 30, (1 << 30) + 1}) {
+    std::string messages;
+    FmuInstance inst(fmu, "plant",
+                     [&messages](const LogRecord& r) { messages += r.message + "\n"; });
+    ASSERT_EQ(inst.enter_initialization(0.0), kFmiOk);
+    const std::uint32_t vr = inst.vr("encoder_counts");
+    ASSERT_EQ(inst.set_int32(&vr, 1, &counts, 1), kFmiOk);
+    const bool valid = counts >= 0 && counts <= (1 << 30);
+    EXPECT_EQ(inst.exit_initialization(), valid ? kFmiOk : kFmiError) << counts;
+    if (valid) continue;
+    EXPECT_NE(messages.find("parameter encoder_counts = " + std::to_string(counts) +
+                            " must be 0 (the URDF's <footfall:encoder>, else 4096) or in [1, " +
+                            "1073741824]"),
+              std::string::npos)
+        << messages;
+  }
 }
 
 // The generic slave's refusals, on the plant: each refused call returns Error with a message

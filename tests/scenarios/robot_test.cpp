@@ -504,6 +504,9 @@ TEST(RobotDefaults, EncodersComeFromTheUrdfUnlessTheScenarioSetsThem) {
   const fsc::SimulationConfig odri = scenario("odri_style_3kg.urdf", "");
   EXPECT_EQ(odri.sensors.encoder_counts_per_motor_rev, 20000);
   EXPECT_FALSE(odri.encoder_counts_given);
+  // The leg joints' sensor gear ratios stay SensorParams' (Cheetah 3's) whatever the URDF's
+  // <mechanicalReduction> (9 here); the plant FMU does the same (plant_fmu_test.cpp).
+  EXPECT_EQ(odri.sensors.gear_ratio, fm::SensorParams{}.gear_ratio);
   const fm::RobotDescription odri_robot = fm::load_quadruped(urdf("odri_style_3kg.urdf"));
   const std::string json = fsc::robot_json(odri_robot, odri);
   EXPECT_NE(

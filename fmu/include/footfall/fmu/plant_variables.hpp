@@ -142,7 +142,10 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
   {PlantVar::kJointLimitScale, "joint_limit_scale", 653, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
    "Stiffness scale of the joint-limit spring (0 = off)", 1.0},
   {PlantVar::kEncoderCounts, "encoder_counts", 660, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "Encoder counts per motor revolution", 4096.0},
+   "Encoder counts per motor revolution N: 0 = the URDF's (its transmissions' <footfall:encoder "
+   "counts_per_motor_rev>), 4096 if it states none; 1 .. 2^30 = N, whatever the URDF states. One count of "
+   "joint j is 2 pi / (N x gear ratio j), the gear ratios Cheetah 3's (abad 7.667, hip 7.667, knee 8.846) "
+   "for every URDF, as in footfall's in-process sensors (model::SensorParams)", 0.0},
   {PlantVar::kVelocityCutoff, "velocity_cutoff", 661, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "Hz",
    "Cutoff of the low-pass on the differenced joint rates (0 = off)", 0.0},
   {PlantVar::kTorqueNoise, "torque_noise", 662, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N.m",
