@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "attitude.hpp"
+
 namespace footfall::scenarios::detail {
 
 namespace fm = footfall::model;
@@ -12,12 +14,6 @@ namespace fe = footfall::estimator;
 namespace fc = footfall::control;
 
 namespace {
-
-Eigen::Vector3d roll_pitch_yaw(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
-          std::atan2(R(1, 0), R(0, 0))};
-}
 
 // The trace sample's per-leg fields.
 void fill_leg(const fm::FootContact& contact, const Eigen::Vector3d& p_WF_true,

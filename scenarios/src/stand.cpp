@@ -3,17 +3,19 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <numbers>
 #include <ostream>
 #include <stdexcept>
 #include <utility>
 
+#include "attitude.hpp"
 #include "footfall/scenarios/build_info.hpp"
+#include "footfall/scenarios/master.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "footfall/scenarios/robot_defaults.hpp"
-#include "footfall/scenarios/master.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "plant_unit.hpp"
 
@@ -170,10 +172,8 @@ class StandProbe final : public Unit {
       s.feet_in_contact += f.f_W.z() > 0 ? 1 : 0;
     }
     s.ground_height = terrain_.height(plant.p_WB().x(), plant.p_WB().y());
-    const Eigen::Matrix3d R = plant.quat_WB().toRotationMatrix();
-    const double roll = std::atan2(R(2, 1), R(2, 2)),
-                 pitch = std::asin(-std::clamp(R(2, 0), -1.0, 1.0));
-    s.max_tilt_deg = std::max(std::abs(roll), std::abs(pitch)) * 180.0 / 3.141592653589793;
+    const Eigen::Vector3d rpy = roll_pitch_yaw(plant.quat_WB());
+    s.max_tilt_deg = std::max(std::abs(rpy.x()), std::abs(rpy.y())) * 180.0 / std::numbers::pi;
     s.final_trunk_height = plant.p_WB().z();
     s.height_drift = std::abs(plant.p_WB().z() - p_settle_.z());
     s.horizontal_drift = (plant.p_WB() - p_settle_).head<2>().norm();
