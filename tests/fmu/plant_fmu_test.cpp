@@ -110,6 +110,19 @@ std::unique_ptr<FmuInstance> start(std::shared_ptr<const Fmu> fmu) {
   return inst;
 }
 
+// One sample of the stand PD on the FMU's own encoders: tau_joint = pd(q_joint, qd_joint), then
+// doStep(k h, h), h the default sample period (any instance of the same FMU: same rows).
+struct PdStep {
+  static constexpr double kH = 1e-3;
+  Row q, qd, tau;
+  explicit PdStep(const FmuInstance& fmu)
+      : q(row(fmu, "q_joint", 12)), qd(row(fmu, "qd_joint", 12)), tau(row(fmu, "tau_joint", 12)) {}
+  void operator()(FmuInstance& x, int k) const {
+    set(x, tau, pd(get(x, q), get(x, qd)));
+    x.check(x.do_step(k * kH, kH), "do_step");
+  }
+};
+
 class PlantFmu : public ::testing::TestWithParam<int> {};
 
 TEST_P(PlantFmu, IsTheInProcessPlantUnitBitForBit) {
@@ -160,16 +173,13 @@ TEST_P(PlantFmu, IsTheInProcessPlantUnitBitForBit) {
 TEST_P(PlantFmu, HeldInItsStandTheFeetCarryTheRobotsWeight) {
   auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
   auto inst = start(fmu);
-  const Row q = row(*inst, "q_joint", 12), qd = row(*inst, "qd_joint", 12),
-            tau = row(*inst, "tau_joint", 12), f_true = row(*inst, "true_f_W", 12),
-            v_true = row(*inst, "true_v_WB", 3);
-  const double h = 1e-3;
+  const PdStep step(*inst);
+  const Row f_true = row(*inst, "true_f_W", 12), v_true = row(*inst, "true_v_WB", 3);
   double fz_sum = 0;
   int n = 0;
   std::vector<double> v;
   for (int k = 0; k < 3000; ++k) {
-    set(*inst, tau, pd(get(*inst, q), get(*inst, qd)));
-    inst->check(inst->do_step(k * h, h), "do_step");
+    step(*inst, k);
     if (k >= 2000) {
       const std::vector<double> f = get(*inst, f_true);
       fz_sum += f[2] + f[5] + f[8] + f[11];
@@ -189,13 +199,7 @@ TEST_P(PlantFmu, SavedStatesContinueBitForBit) {
   auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
   auto inst = start(fmu);
   const Outputs outputs(*inst);
-  const Row q = row(*inst, "q_joint", 12), qd = row(*inst, "qd_joint", 12),
-            tau = row(*inst, "tau_joint", 12);
-  const double h = 1e-3;
-  auto step = [&](FmuInstance& x, int k) {
-    set(x, tau, pd(get(x, q), get(x, qd)));
-    x.check(x.do_step(k * h, h), "do_step");
-  };
+  const PdStep step(*inst);
   for (int k = 0; k < 100; ++k) step(*inst, k);
   void* state = nullptr;
   inst->check(inst->get_state(&state), "get_state");
@@ -361,13 +365,7 @@ TEST_P(PlantFmu, WithoutStateHistoryStatesAreRefusedNamingTheParameter) {
   off.check(off.exit_initialization(), "exit_initialization");
   auto on = start(fmu);
   const Outputs outputs(off);
-  const Row q = row(off, "q_joint", 12), qd = row(off, "qd_joint", 12),
-            tau = row(off, "tau_joint", 12);
-  const double h = 1e-3;
-  auto step = [&](FmuInstance& x, int k) {
-    set(x, tau, pd(get(x, q), get(x, qd)));
-    x.check(x.do_step(k * h, h), "do_step");
-  };
+  const PdStep step(off);
   const auto state_size = [&on]() {  // the serialized state of `on` now [bytes]
     void* state = nullptr;
     on->check(on->get_state(&state), "get_state");
@@ -575,13 +573,9 @@ TEST_P(PlantFmu, RefusedCallsAndCorruptStatesChangeNothing) {
   a->check(a->exit_initialization(), "exit_initialization");
   auto b = start(fmu);  // the reference: never refused anything
   const Outputs outputs(*a);
-  const Row q = row(*a, "q_joint", 12), qd = row(*a, "qd_joint", 12),
-            tau = row(*a, "tau_joint", 12);
-  const double h = 1e-3;
-  auto step = [&](FmuInstance& x, int k) {
-    set(x, tau, pd(get(x, q), get(x, qd)));
-    x.check(x.do_step(k * h, h), "do_step");
-  };
+  const PdStep step(*a);
+  const Row &q = step.q, &tau = step.tau;
+  const double h = PdStep::kH;
   for (int k = 0; k < 20; ++k) step(*a, k), step(*b, k);
   void* state = nullptr;
   a->check(a->get_state(&state), "get_state");
