@@ -437,8 +437,9 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
 // SensorParams', Cheetah 3's, whatever the URDF: tests/scenarios/robot_test.cpp):
 //   * encoder_counts = 0 (the default): every q_joint[j] is a whole multiple of the quantum
 //     2 pi / (20000 N_j), N_j = 7.667 (abad, hip) or 8.846 (knee), and within half a quantum of
-//     true_q_joint[j] (rounded to the nearest count); with 4096 counts or N = 9 the hip and
-//     knee angles (~45000 counts) would be off that grid by >= 1/9000 of a count;
+//     true_q_joint[j] (rounded to the nearest count); on the grid of 4096 counts or of N = 9
+//     the hip and knee angles (2e4 - 5e4 counts) would be off it by multiples of 1/256 or
+//     1/9000 of a count;
 //   * q_joint, qd_joint, tau_measured, f_B and true_q_joint equal the in-process unit's built
 //     with those SensorParams, bit for bit, over 200 samples of a PD-held stand;
 //   * encoder_counts = 4096 set explicitly overrides the URDF: q_joint on the 4096 grid.
@@ -520,14 +521,14 @@ TEST_P(PlantFmu, AnotherRobotsEncodersFollowItsUrdfAsInTheLoop) {
     for (int j = 0; j < 12; ++j) moved = std::max(moved, std::abs(qt[j] - q_start[j]) / quantum[j]);
     worst = std::max(worst, off_grid(qk, quantum));
     worst_4096 = std::max(worst_4096, off_grid(qk, quantum_4096));
-    // A PD for the 3 kg robot (Cheetah 3's 300 N m/rad, 8 N m s/rad scaled by the mass ratio).
+    // A PD for the 3 kg robot (about Cheetah 3's 300 N m/rad, 8 N m s/rad x the mass ratio).
     std::vector<double> u(12);
     for (int j = 0; j < 12; ++j) u[j] = 20.0 * (kStand[j] - qk[j]) - 0.5 * qdk[j];
     set(*inst, tau, u);
     inst->check(inst->do_step(k * h, h), "do_step");
     unit.step(Eigen::Map<const Eigen::VectorXd>(u.data(), 12));
   }
-  // ~45000 counts: a whole number to 1e-11 (the division's rounding); 1e-6 leaves room.
+  // 2e4 - 5e4 counts: a whole number to 1e-11 (the division's rounding); 1e-6 leaves room.
   EXPECT_LT(worst, 1e-6) << "q_joint is not on the 20000-count grid";
   EXPECT_LE(worst_rounding, 0.5 + 1e-6) << "not rounded to the nearest count";
   EXPECT_GT(worst_4096, 1e-3) << "the 4096 grid would pass too: a vacuous check";
