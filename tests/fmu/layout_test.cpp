@@ -87,6 +87,50 @@ std::vector<std::string> elements(const std::string& xml, const std::string& tag
   return out;
 }
 
+// The structured naming convention (FMI 2.0 section 2.2.9, FMI 3.0 section 2.4.7.5): a
+// name is B-name [arrayIndices] {"." B-name [arrayIndices]}, B-name = nondigit {digit |
+// nondigit} (nondigit: a letter or "_"), arrayIndices = "[" unsignedInteger {"," unsignedInteger}
+// "]" (quoted names and der(.) are not used by footfall). A dot makes b a component of a.
+bool is_b_name_char(char c, bool first) {
+  const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+  return first ? letter : letter || (c >= '0' && c <= '9');
+}
+
+bool is_structured_name(const std::string& n) {
+  std::size_t i = 0;
+  while (true) {
+    if (i >= n.size() || !is_b_name_char(n[i], true)) return false;
+    while (i < n.size() && is_b_name_char(n[i], false)) ++i;
+    if (i < n.size() && n[i] == '[') {
+      do {
+        ++i;
+        const std::size_t digits = i;
+        while (i < n.size() && n[i] >= '0' && n[i] <= '9') ++i;
+        if (i == digits) return false;
+      } while (i < n.size() && n[i] == ',');
+      if (i >= n.size() || n[i] != ']') return false;
+      ++i;
+    }
+    if (i == n.size()) return true;
+    if (n[i] != '.') return false;
+    ++i;
+  }
+}
+
+// The name attributes of the elements inside <ModelVariables>.
+std::vector<std::string> variable_names(const std::string& xml) {
+  const std::size_t b = xml.find("<ModelVariables>");
+  const std::size_t e = xml.find("</ModelVariables>");
+  std::vector<std::string> names;
+  if (b == std::string::npos || e == std::string::npos) return names;
+  const std::string body = xml.substr(b, e - b);
+  for (std::size_t p = 0; (p = body.find(" name=\"", p)) != std::string::npos;) {
+    p += 7;
+    names.push_back(body.substr(p, body.find('"', p) - p));
+  }
+  return names;
+}
+
 struct Expected {
   int version;
   const char* id;
@@ -213,8 +257,38 @@ TEST_P(Layout, ImporterRefusesTheOtherVersionsFolderNamingThePath) {
   fs::remove_all(dir);
 }
 
+// Every FMU declares variableNamingConvention="structured"; every variable name must follow
+// that grammar (the standard's EBNF, above), be unique, and not be both a value and a
+// component's parent ("a" and "a.b"), which structured importers (Modelica tools) map to
+// records. The estimator's parameters are named "height.variance", "force_map.sigma_valid".
+TEST_P(Layout, VariableNamesFollowTheStructuredNamingConvention) {
+  const Expected e = GetParam();
+  const std::string xml = zip_text(e.path, "modelDescription.xml");
+  const auto root = elements(xml, "fmiModelDescription");
+  ASSERT_EQ(root.size(), 1u);
+  ASSERT_EQ(attr(root[0], "variableNamingConvention"), "structured");
+  const std::vector<std::string> names = variable_names(xml);
+  ASSERT_GT(names.size(), 10u);
+  std::set<std::string> seen;
+  for (const std::string& n : names) {
+    EXPECT_TRUE(is_structured_name(n)) << e.path << ": '" << n << "'";
+    EXPECT_TRUE(seen.insert(n).second) << e.path << ": duplicate '" << n << "'";
+  }
+  for (const std::string& n : names) {
+    for (std::size_t dot = n.find('.'); dot != std::string::npos; dot = n.find('.', dot + 1))
+      EXPECT_EQ(seen.count(n.substr(0, dot)), 0u) << e.path << ": '" << n.substr(0, dot)
+                                                  << "' is a variable and the parent of '" << n << "'";
+  }
+  // The grammar check can fail (guards against a vacuous test).
+  EXPECT_FALSE(is_structured_name("height..variance"));
+  EXPECT_FALSE(is_structured_name("1x"));
+  EXPECT_FALSE(is_structured_name("q[]"));
+  EXPECT_TRUE(is_structured_name("f_hat_W[3,2]"));
+}
+
 INSTANTIATE_TEST_SUITE_P(Fmi, Layout, ::testing::ValuesIn(kFmus),
                          [](const auto& info) { return std::string(info.param.id); });
 
 }  // namespace
 }  // namespace footfall::fmu
+

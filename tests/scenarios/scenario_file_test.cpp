@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
+#include "footfall/estimator/parameters.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/suite.hpp"
 
@@ -504,3 +508,64 @@ TEST(ScenarioFile, EndlessDocumentsAreRefusedAtOnce) {
   }
 }
 
+
+namespace footfall::scenarios {
+namespace {
+
+namespace fe = footfall::estimator;
+
+// An allowed value of the row, not its default, that also keeps the rules across rows.
+std::string other_value_text(const fe::ParamDef& p) {
+  const double d = fe::default_value(p);
+  if (p.kind == fe::ParamKind::kBoolean) return d != 0.0 ? "false" : "true";
+  if (p.kind == fe::ParamKind::kChoice)
+    return std::string(p.choices[static_cast<std::size_t>(d + 1) % p.choices.size()]);
+  if (p.kind == fe::ParamKind::kInteger) return std::to_string(static_cast<long long>(d) + 1);
+  const double lo = std::isfinite(p.range.lo) ? p.range.lo : -1.0;
+  const double hi = std::isfinite(p.range.hi) ? p.range.hi : lo + 10.0;
+  for (double f : {0.37, 0.77, 0.002}) {
+    fe::EstimatorParams e;
+    p.set(e, lo + f * (hi - lo));
+    if (!fe::find_problem(e)) return fe::value_text(p, lo + f * (hi - lo));
+  }
+  ADD_FAILURE() << "no other value for " << p.name;
+  return "";
+}
+
+// Every scenario row of the estimator's parameter table is the key of its name: --set
+// estimator.<name>=V (the same reader as the file) sets exactly that row.
+TEST(ScenarioFile, EveryEstimatorParameterIsTheKeyOfItsName) {
+  const std::string text = "name: p\nduration: 2\nsettle: 1\n";
+  const SimulationConfig base = parse_scenario(text, "p.yaml").config;
+  for (const fe::ParamDef& p : fe::estimator_parameters()) {
+    const std::string key = "estimator." + std::string(p.name);
+    const std::string value = other_value_text(p);
+    if (!p.scenario) {
+      EXPECT_THROW(parse_scenario(text, "p.yaml", ".", {{key, value}}), ScenarioError) << key;
+      continue;
+    }
+    const SimulationConfig c = parse_scenario(text, "p.yaml", ".", {{key, value}}).config;
+    EXPECT_EQ(fe::value_text(p, p.get(c.estimator)), value) << key;
+    EXPECT_NE(p.get(c.estimator), p.get(base.estimator)) << key;
+    for (const fe::ParamDef& q : fe::estimator_parameters()) {
+      if (&q == &p) continue;
+      EXPECT_EQ(q.get(c.estimator), q.get(base.estimator)) << key << " also set " << q.name;
+    }
+  }
+}
+
+// scenarios/README.md's parameter table is `footfall parameters` (the table's text).
+TEST(ScenarioFile, ReadmeShowsTheEstimatorParameterTable) {
+  std::ifstream in(std::string(FOOTFALL_SOURCE_DIR) + "/scenarios/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- footfall parameters: begin -->\n";
+  const std::size_t b = readme.find(begin);
+  const std::size_t e = readme.find("<!-- footfall parameters: end -->");
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), estimator_parameters_markdown())
+      << "regenerate with: footfall parameters";
+}
+
+}  // namespace
+}  // namespace footfall::scenarios

@@ -1,0 +1,101 @@
+// The estimator's parameter table (estimator/parameters.hpp) against the structs it describes:
+// each row reads and writes its own member and no other, its default is the struct's, the
+// validate() messages name the row, and the ranges are those the rows state.
+#include "footfall/estimator/parameters.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace fe = footfall::estimator;
+
+namespace {
+
+// An allowed value of the row that differs from its default.
+double other_value(const fe::ParamDef& p) {
+  const double d = fe::default_value(p);
+  switch (p.kind) {
+    case fe::ParamKind::kBoolean: return d != 0.0 ? 0.0 : 1.0;
+    case fe::ParamKind::kChoice: return std::fmod(d + 1.0, static_cast<double>(p.choices.size()));
+    case fe::ParamKind::kInteger: return d + 1.0 <= p.range.hi ? d + 1.0 : d - 1.0;
+    case fe::ParamKind::kReal: break;
+  }
+  const double lo = std::isfinite(p.range.lo) ? p.range.lo : -1.0;
+  const double hi = std::isfinite(p.range.hi) ? p.range.hi : lo + 10.0;
+  for (double f : {0.37, 0.77, 0.11}) {
+    const double v = lo + f * (hi - lo);
+    if (v != d && fe::allowed(p, v)) return v;
+  }
+  ADD_FAILURE() << "no other value for " << p.name;
+  return d;
+}
+
+}  // namespace
+
+TEST(ParameterTable, NamesAreUniqueAndEachRowOwnsOneMember) {
+  std::set<std::string> names;
+  for (const fe::ParamDef& p : fe::estimator_parameters()) {
+    EXPECT_TRUE(names.insert(std::string(p.name)).second) << "duplicate " << p.name;
+    EXPECT_FALSE(p.doc.empty()) << p.name;
+    // Setting this row changes this row's value only (a row pointing at another row's member,
+    // or two rows at one member, fails here).
+    fe::EstimatorParams e;
+    const double v = other_value(p);
+    p.set(e, v);
+    EXPECT_EQ(p.get(e), v) << p.name;
+    for (const fe::ParamDef& q : fe::estimator_parameters()) {
+      if (&q == &p) continue;
+      EXPECT_EQ(q.get(e), fe::default_value(q)) << p.name << " also changed " << q.name;
+    }
+  }
+}
+
+TEST(ParameterTable, DefaultsAreValidAndEveryRowIsChecked) {
+  EXPECT_FALSE(fe::find_problem(fe::EstimatorParams{}).has_value());
+  EXPECT_NO_THROW(fe::validate(fe::EstimatorParams{}));
+  for (const fe::ParamDef& p : fe::estimator_parameters()) {
+    EXPECT_TRUE(fe::allowed(p, fe::default_value(p))) << p.name;
+    if (p.kind == fe::ParamKind::kBoolean) continue;  // a bool member cannot hold a bad value
+    // Just outside the range (or not a choice / not 0 or 1): refused, naming the row.
+    double bad = std::nan("");
+    if (p.kind == fe::ParamKind::kChoice) bad = static_cast<double>(p.choices.size());
+    else if (std::isfinite(p.range.hi)) bad = p.range.hi_open ? p.range.hi : std::nextafter(p.range.hi, INFINITY);
+    if (p.kind == fe::ParamKind::kInteger) bad = p.range.hi + 1.0;
+    fe::EstimatorParams e;
+    p.set(e, bad);
+    try {
+      fe::validate(e);
+      ADD_FAILURE() << p.name << " = " << bad << " accepted";
+    } catch (const std::invalid_argument& ex) {
+      const std::string msg = ex.what();
+      EXPECT_NE(msg.find("parameter " + std::string(p.name) + " = "), std::string::npos) << msg;
+      EXPECT_NE(msg.find(fe::rule_text(p)), std::string::npos) << msg;
+    }
+  }
+}
+
+// The rules across rows (parameters.hpp), at their closed-form limits.
+TEST(ParameterTable, CrossRowRules) {
+  fe::EstimatorParams e;
+  e.observer.dt = 1e-3;
+  e.observer.cutoff_hz = 499.999;
+  EXPECT_FALSE(fe::find_problem(e).has_value());
+  e.observer.cutoff_hz = 500.0;  // 0.5 / dt: Nyquist
+  ASSERT_TRUE(fe::find_problem(e).has_value());
+  EXPECT_EQ(fe::find_problem(e)->param->name, "cutoff_hz");
+  e.observer.kind = fe::ObserverKind::kIntegral;
+  e.observer.cutoff_hz = 159.0;  // 1 / (2 pi dt) = 159.1549 Hz
+  EXPECT_FALSE(fe::find_problem(e).has_value());
+  e.observer.cutoff_hz = 159.2;
+  EXPECT_EQ(fe::find_problem(e)->param->name, "cutoff_hz");
+  e = {};
+  e.hysteresis.on_level = 0.3;  // the default off_level 0.4 is now above it
+  ASSERT_TRUE(fe::find_problem(e).has_value());
+  EXPECT_EQ(fe::find_problem(e)->param->name, "hysteresis.off_level");
+  EXPECT_EQ(fe::find_problem(e)->rule, "<= hysteresis.on_level = 0.3");
+  e.hysteresis.off_level = 0.3;
+  EXPECT_FALSE(fe::find_problem(e).has_value());
+}
