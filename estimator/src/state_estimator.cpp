@@ -44,51 +44,13 @@ std::array<double, 19> param_values(const StateEstimatorParams& p) {
 }  // namespace
 
 void validate(const StateEstimatorParams& p) {
-  using detail::in_closed;
   using detail::in_open_closed;
   using detail::require;
-  require(in_open_closed(p.dt, 0.0, 1.0), "state_estimator.dt [s]", p.dt, "in (0, 1]");
-  require(in_open_closed(p.gravity, 0.0, 100.0), "state_estimator.gravity [m/s^2]", p.gravity,
-          "in (0, 100]");
-  require(in_closed(p.accel_noise_std, 0.0, 1e3), "state_estimator.accel_noise_std [m/s^2]",
-          p.accel_noise_std, "in [0, 1000]");
-  require(in_closed(p.position_noise_std, 0.0, 1e3),
-          "state_estimator.position_noise_std [m/sqrt(s)]", p.position_noise_std,
-          "in [0, 1000]");
-  require(in_open_closed(p.foot_stance_noise_std, 0.0, 1e3),
-          "state_estimator.foot_stance_noise_std [m/sqrt(s)]", p.foot_stance_noise_std,
-          "in (0, 1000]");
-  require(in_open_closed(p.foot_swing_noise_std, 0.0, 1e3),
-          "state_estimator.foot_swing_noise_std [m/sqrt(s)]", p.foot_swing_noise_std,
-          "in (0, 1000]");
-  require(in_open_closed(p.kinematic_position_std, 0.0, 1.0),
-          "state_estimator.kinematic_position_std [m]", p.kinematic_position_std, "in (0, 1]");
-  require(in_open_closed(p.kinematic_velocity_stance_std, 0.0, 1e4),
-          "state_estimator.kinematic_velocity_stance_std [m/s]",
-          p.kinematic_velocity_stance_std, "in (0, 10000]");
-  require(in_open_closed(p.kinematic_velocity_swing_std, 0.0, 1e4),
-          "state_estimator.kinematic_velocity_swing_std [m/s]", p.kinematic_velocity_swing_std,
-          "in (0, 10000]");
-  require(in_closed(p.foot_height, -100.0, 100.0), "state_estimator.foot_height [m]",
-          p.foot_height, "in [-100, 100]");
-  require(in_open_closed(p.foot_height_stance_std, 0.0, 1e4),
-          "state_estimator.foot_height_stance_std [m]", p.foot_height_stance_std,
-          "in (0, 10000]");
-  require(in_open_closed(p.foot_height_swing_std, 0.0, 1e4),
-          "state_estimator.foot_height_swing_std [m]", p.foot_height_swing_std,
-          "in (0, 10000]");
-  require(in_open_closed(p.initial_position_std, 0.0, 1e3),
-          "state_estimator.initial_position_std [m]", p.initial_position_std, "in (0, 1000]");
-  require(in_open_closed(p.initial_velocity_std, 0.0, 1e3),
-          "state_estimator.initial_velocity_std [m/s]", p.initial_velocity_std, "in (0, 1000]");
-  require(in_open_closed(p.initial_foot_std, 0.0, 1e3), "state_estimator.initial_foot_std [m]",
-          p.initial_foot_std, "in (0, 1000]");
-  require(in_closed(p.accel_bias_noise_std, 0.0, 1e3),
-          "state_estimator.accel_bias_noise_std [m/s^2/sqrt(s)]", p.accel_bias_noise_std,
-          "in [0, 1000]");
-  require(in_open_closed(p.initial_accel_bias_std, 0.0, 1e3),
-          "state_estimator.initial_accel_bias_std [m/s^2]", p.initial_accel_bias_std,
-          "in (0, 1000]");
+  // dt and gravity are the estimator's sample_period and the model's gravity (not rows).
+  require(in_open_closed(p.dt, 0.0, 1.0), "sample_period", p.dt, "in (0, 1] s");
+  require(in_open_closed(p.gravity, 0.0, 100.0), "gravity", p.gravity, "in (0, 100] m/s2");
+  if (const auto problem = find_problem(p))
+    detail::throw_bad_parameter(problem->param->name, problem->value, problem->rule);
 }
 
 void leg_kinematics(const DynamicsTerms& dyn, const Eigen::Vector3d& p_WB_used,

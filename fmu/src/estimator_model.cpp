@@ -47,7 +47,6 @@ estimator::EstimatorParams params_from(const EstimatorValues& v) {
 std::optional<estimator::StateEstimatorParams> kalman_from(const EstimatorValues& v) {
   const auto& f64 = v.f64;
   const auto& i32 = v.i32;
-  const auto& b = v.b;
   const int source = i32[slot(Var::kTrunkStateSource)];
   if (source != 0 && source != 1) {
     throw std::invalid_argument(
@@ -59,23 +58,8 @@ std::optional<estimator::StateEstimatorParams> kalman_from(const EstimatorValues
   estimator::StateEstimatorParams se;
   se.dt = f(Var::kSamplePeriod);
   se.gravity = f(Var::kGravity);
-  se.accel_noise_std = f(Var::kKalmanAccelNoise);
-  se.position_noise_std = f(Var::kKalmanPositionNoise);
-  se.foot_stance_noise_std = f(Var::kKalmanFootStanceNoise);
-  se.foot_swing_noise_std = f(Var::kKalmanFootSwingNoise);
-  se.estimate_accel_bias = b[slot(Var::kKalmanAccelBias)];
-  se.accel_bias_noise_std = f(Var::kKalmanAccelBiasNoise);
-  se.initial_accel_bias_std = f(Var::kKalmanInitialAccelBiasStd);
-  se.kinematic_position_std = f(Var::kKalmanKinematicPositionStd);
-  se.kinematic_velocity_stance_std = f(Var::kKalmanKinematicVelocityStanceStd);
-  se.kinematic_velocity_swing_std = f(Var::kKalmanKinematicVelocitySwingStd);
-  se.use_foot_height = b[slot(Var::kKalmanUseFootHeight)];
-  se.foot_height = f(Var::kKalmanFootHeight);
-  se.foot_height_stance_std = f(Var::kKalmanFootHeightStanceStd);
-  se.foot_height_swing_std = f(Var::kKalmanFootHeightSwingStd);
-  se.initial_position_std = f(Var::kKalmanInitialPositionStd);
-  se.initial_velocity_std = f(Var::kKalmanInitialVelocityStd);
-  se.initial_foot_std = f(Var::kKalmanInitialFootStd);
+  const auto rows = estimator::state_estimator_parameters();
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i].set(se, parameter_value(v, kStateParamVars[i]));
   try {
     estimator::validate(se);
   } catch (const std::invalid_argument& e) {

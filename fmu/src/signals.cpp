@@ -63,31 +63,16 @@ std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p
 
   const estimator::StateEstimatorParams se = kalman != nullptr ? kalman->params : estimator::StateEstimatorParams{};
   const Eigen::Vector3d p0 = kalman != nullptr ? kalman->p_WB0 : Eigen::Vector3d::Zero();
-  const auto b = [](bool x) { return x ? 1.0 : 0.0; };
   const std::vector<ParameterValue> k = {
       {Var::kTrunkStateSource, kalman != nullptr ? 1.0 : 0.0, {}},
       {Var::kKalmanP0X, p0.x(), {}},
       {Var::kKalmanP0Y, p0.y(), {}},
       {Var::kKalmanP0Z, p0.z(), {}},
-      {Var::kKalmanAccelNoise, se.accel_noise_std, {}},
-      {Var::kKalmanPositionNoise, se.position_noise_std, {}},
-      {Var::kKalmanFootStanceNoise, se.foot_stance_noise_std, {}},
-      {Var::kKalmanFootSwingNoise, se.foot_swing_noise_std, {}},
-      {Var::kKalmanAccelBias, b(se.estimate_accel_bias), {}},
-      {Var::kKalmanAccelBiasNoise, se.accel_bias_noise_std, {}},
-      {Var::kKalmanInitialAccelBiasStd, se.initial_accel_bias_std, {}},
-      {Var::kKalmanKinematicPositionStd, se.kinematic_position_std, {}},
-      {Var::kKalmanKinematicVelocityStanceStd, se.kinematic_velocity_stance_std, {}},
-      {Var::kKalmanKinematicVelocitySwingStd, se.kinematic_velocity_swing_std, {}},
-      {Var::kKalmanUseFootHeight, b(se.use_foot_height), {}},
-      {Var::kKalmanFootHeight, se.foot_height, {}},
-      {Var::kKalmanFootHeightStanceStd, se.foot_height_stance_std, {}},
-      {Var::kKalmanFootHeightSwingStd, se.foot_height_swing_std, {}},
-      {Var::kKalmanInitialPositionStd, se.initial_position_std, {}},
-      {Var::kKalmanInitialVelocityStd, se.initial_velocity_std, {}},
-      {Var::kKalmanInitialFootStd, se.initial_foot_std, {}},
   };
   v.insert(v.end(), k.begin(), k.end());
+  const auto kalman_rows = estimator::state_estimator_parameters();
+  for (std::size_t i = 0; i < kalman_rows.size(); ++i)
+    v.push_back({kStateParamVars[i], kalman_rows[i].get(se), {}});
   return v;
 }
 

@@ -549,8 +549,9 @@ void read_plant(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
   m.done();
 }
 
-// One row of the estimator's parameter table from `m` under its key (the name's last part).
-void read_parameter(Map& m, const std::string& key, const fe::ParamDef& row, fe::EstimatorParams& e) {
+// One row of a parameter table from `m` under its key (the name's last part).
+template <class P>
+void read_parameter(Map& m, const std::string& key, const fe::ParamRow<P>& row, P& e) {
   switch (row.kind) {
     case fe::ParamKind::kReal: {
       double v = 0;
@@ -691,6 +692,19 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
   m.done();
 }
 
+// sensors.state_estimator: the scenario rows of the Kalman filter's table
+// (estimator/parameters.hpp, names "state_estimator.<key>").
+void read_state_estimator(const Ctx& ctx, const YAML::Node& node, fe::StateEstimatorParams& se) {
+  Map f(ctx, node, "sensors.state_estimator");
+  if (f.has("kinematic_velocity_noise"))
+    fail_at(ctx, f.key_mark("kinematic_velocity_noise"), "sensors.state_estimator.kinematic_velocity_noise",
+            "is now kinematic_velocity_stance_std (and kinematic_velocity_swing_std for a swing leg)");
+  constexpr std::string_view kPrefix = "state_estimator.";
+  for (const fe::StateParamDef& row : fe::state_estimator_parameters())
+    if (row.scenario) read_parameter(f, std::string(row.name.substr(kPrefix.size())), row, se);
+  f.done();  // each row's range was checked as it was read; the table has no rule across rows
+}
+
 void read_sensors(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt) {
   fm::SensorParams& s = cfg.sensors;
   Map m(ctx, node, "sensors");
@@ -698,16 +712,7 @@ void read_sensors(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg,
   const int trunk = choice(m, "trunk_state", {"kalman", "truth_noise"});
   if (trunk >= 0)
     cfg.trunk_state = trunk == 0 ? TrunkStateSource::kKalman : TrunkStateSource::kTruthNoise;
-  if (const YAML::Node* n = m.get("state_estimator")) {
-    Map f(ctx, *n, "sensors.state_estimator");
-    fe::StateEstimatorParams& se = cfg.state_estimator;
-    boolean(f, "foot_height_rows", se.use_foot_height);
-    boolean(f, "accel_bias_states", se.estimate_accel_bias);
-    number(f, "accel_noise", se.accel_noise_std, closed(0, 1000), "m/s^2");
-    number(f, "foot_stance_noise", se.foot_stance_noise_std, lopen(0, 1000), "m/sqrt(s)");
-    number(f, "kinematic_velocity_noise", se.kinematic_velocity_stance_std, lopen(0, 1e4), "m/s");
-    f.done();
-  }
+  if (const YAML::Node* n = m.get("state_estimator")) read_state_estimator(ctx, *n, cfg.state_estimator);
   if (m.get("encoder_counts")) cfg.encoder_counts_given = true;
   integer(m, "encoder_counts", s.encoder_counts_per_motor_rev, 1, 1 << 30);
   // gear_ratio is given per joint type (abad, hip, knee) and applies to every leg.

@@ -382,16 +382,16 @@ TEST(StateEstimator, ParametersAreValidatedWithNames) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message([](auto& p) { p.dt = 0; }).find("state_estimator.dt [s] = 0"),
+  EXPECT_NE(message([](auto& p) { p.dt = 0; }).find("parameter sample_period = 0 is invalid: must be in (0, 1] s"),
             std::string::npos);
-  EXPECT_NE(message([](auto& p) { p.accel_noise_std = -1; }).find("accel_noise_std"),
+  EXPECT_NE(message([](auto& p) { p.accel_noise_std = -1; }).find("parameter state_estimator.accel_noise = -1 is invalid: must be in [0, 1000] m/s2"),
             std::string::npos);
-  EXPECT_NE(message([](auto& p) { p.foot_swing_noise_std = 0; }).find("foot_swing_noise_std"),
+  EXPECT_NE(message([](auto& p) { p.foot_swing_noise_std = 0; }).find("parameter state_estimator.foot_swing_noise = 0"),
             std::string::npos);
   EXPECT_NE(message([](auto& p) { p.kinematic_position_std = NAN; })
-                .find("kinematic_position_std"),
+                .find("parameter state_estimator.kinematic_position_std = nan"),
             std::string::npos);
-  EXPECT_NE(message([](auto& p) { p.foot_height = 1e3; }).find("foot_height [m] = 1000"),
+  EXPECT_NE(message([](auto& p) { p.foot_height = 1e3; }).find("parameter state_estimator.foot_height = 1000 is invalid: must be in [-100, 100] m"),
             std::string::npos);
   EXPECT_EQ(message([](auto&) {}), "no error");
 }

@@ -145,8 +145,9 @@ TEST_P(KalmanState, TruncatedOrCorruptedStatesAreRefused) {
 TEST_P(KalmanState, BadSourceOrFilterParameterIsRefusedAtInitialization) {
   for (const auto& [name, value, message] :
        {std::tuple{"trunk_state_source", 2.0, "trunk_state_source = 2"},
-        std::tuple{"kalman_accel_noise", -1.0,
-                   "Kalman filter parameters (trunk_state_source = 1): "}}) {
+        std::tuple{"state_estimator.accel_noise", -1.0,
+                   "Kalman filter parameters (trunk_state_source = 1): footfall::estimator: parameter "
+                   "state_estimator.accel_noise = -1 is invalid: must be in [0, 1000] m/s2"}}) {
     FmuInstance in(fmu_, "bad", log_.handler());
     const std::uint32_t vr = in.vr(name);
     if (std::string(name) == "trunk_state_source") {

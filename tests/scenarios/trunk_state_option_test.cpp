@@ -23,7 +23,7 @@ TEST(TrunkStateOption, DefaultIsKalmanAndKeysAreRead) {
   const ScenarioFile sf = parse_scenario(
       "name: b\nsensors:\n  trunk_state: truth_noise\n  noise: {accel: 0.2, accel_bias: 0}\n"
       "  state_estimator: {foot_height_rows: false, accel_bias_states: false, accel_noise: 2,\n"
-      "                    foot_stance_noise: 0.05, kinematic_velocity_noise: 0.3}\n",
+      "                    foot_stance_noise: 0.05, kinematic_velocity_stance_std: 0.3}\n",
       "b.yaml");
   const SimulationConfig& c = sf.config;
   EXPECT_EQ(c.trunk_state, TrunkStateSource::kTruthNoise);

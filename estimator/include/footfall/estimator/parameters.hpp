@@ -34,13 +34,14 @@
 #include <string_view>
 
 #include "footfall/estimator/estimator.hpp"
+#include "footfall/estimator/state_estimator.hpp"
 
 namespace footfall::estimator {
 
 enum class ParamKind : int { kReal, kInteger, kBoolean, kChoice };
 
 // Which sub-struct a row lives in (the sub-structs' own validate() checks their rows).
-enum class ParamGroup : int { kObserver, kForceMap, kContact, kHysteresis, kFsm, kFriction };
+enum class ParamGroup : int { kObserver, kForceMap, kContact, kHysteresis, kFsm, kFriction, kStateEstimator };
 
 struct ParamRange {
   double lo = -std::numeric_limits<double>::infinity();
@@ -55,7 +56,9 @@ struct ParamRange {
   }
 };
 
-struct ParamDef {
+// One row of a parameter table over the struct P (EstimatorParams, StateEstimatorParams).
+template <class P>
+struct ParamRow {
   std::string_view name;
   ParamKind kind;
   ParamGroup group;
@@ -63,10 +66,12 @@ struct ParamDef {
   ParamRange range;
   std::span<const std::string_view> choices;  // kChoice only
   std::string_view doc;
-  double (*get)(const EstimatorParams&);
-  void (*set)(EstimatorParams&, double);
+  double (*get)(const P&);
+  void (*set)(P&, double);
   bool scenario = true;
 };
+using ParamDef = ParamRow<EstimatorParams>;
+using StateParamDef = ParamRow<StateEstimatorParams>;
 
 namespace detail {
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -79,9 +84,11 @@ inline constexpr std::array<std::string_view, 3> kObserverChoices = {"continuous
 }  // namespace detail
 
 // A row's accessor pair over one member.
-#define FOOTFALL_PARAM_ACCESS(member)                                          \
-  [](const EstimatorParams& p) { return static_cast<double>(p.member); },      \
-      [](EstimatorParams& p, double v) { p.member = static_cast<decltype(p.member)>(v); }
+#define FOOTFALL_PARAM_ACCESS_OF(P, member)                  \
+  [](const P& p) { return static_cast<double>(p.member); }, \
+      [](P& p, double v) { p.member = static_cast<decltype(p.member)>(v); }
+#define FOOTFALL_PARAM_ACCESS(member) FOOTFALL_PARAM_ACCESS_OF(EstimatorParams, member)
+#define FOOTFALL_STATE_ACCESS(member) FOOTFALL_PARAM_ACCESS_OF(StateEstimatorParams, member)
 
 // clang-format off
 inline constexpr ParamDef kEstimatorParameters[] = {
@@ -169,45 +176,122 @@ inline constexpr ParamDef kEstimatorParameters[] = {
   {"friction_compensation.scale", ParamKind::kReal, ParamGroup::kFriction, "", detail::closed(0, 10), {},
    "Friction compensation: mismatch factor s on both terms", FOOTFALL_PARAM_ACCESS(friction_compensation.scale)},
 };
+
+// The trunk-state Kalman filter's table (state_estimator.hpp). A scenario file writes these
+// under `sensors:` ("state_estimator.accel_noise" is sensors: {state_estimator: {accel_noise:
+// V}}); the estimator FMU's variable has the name as it is. dt and gravity are not rows: they
+// are the estimator's sample_period and the model's gravity. Units with a square root of time
+// are in the doc ("" as an FMI unit).
+inline constexpr StateParamDef kStateEstimatorParameters[] = {
+  {"state_estimator.accel_noise", ParamKind::kReal, ParamGroup::kStateEstimator, "m/s2", detail::closed(0, 1e3), {},
+   "Kalman filter: white trunk acceleration, per-sample std (process noise)", FOOTFALL_STATE_ACCESS(accel_noise_std)},
+  {"state_estimator.position_noise", ParamKind::kReal, ParamGroup::kStateEstimator, "", detail::closed(0, 1e3), {},
+   "Kalman filter: extra trunk position random walk [m/sqrt(s)]", FOOTFALL_STATE_ACCESS(position_noise_std)},
+  {"state_estimator.foot_stance_noise", ParamKind::kReal, ParamGroup::kStateEstimator, "", detail::lopen(0, 1e3), {},
+   "Kalman filter: foot random walk in stance [m/sqrt(s)]", FOOTFALL_STATE_ACCESS(foot_stance_noise_std)},
+  {"state_estimator.foot_swing_noise", ParamKind::kReal, ParamGroup::kStateEstimator, "", detail::lopen(0, 1e3), {},
+   "Kalman filter: foot random walk in swing [m/sqrt(s)]", FOOTFALL_STATE_ACCESS(foot_swing_noise_std)},
+  {"state_estimator.accel_bias_states", ParamKind::kBoolean, ParamGroup::kStateEstimator, "", detail::closed(0, 1), {},
+   "Kalman filter: estimate the accelerometer bias (3 extra states; false: the 18-state filter)",
+   FOOTFALL_STATE_ACCESS(estimate_accel_bias)},
+  {"state_estimator.accel_bias_noise", ParamKind::kReal, ParamGroup::kStateEstimator, "", detail::closed(0, 1e3), {},
+   "Kalman filter: accelerometer bias random walk [m/s2/sqrt(s)]", FOOTFALL_STATE_ACCESS(accel_bias_noise_std)},
+  {"state_estimator.initial_accel_bias_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m/s2", detail::lopen(0, 1e3), {},
+   "Kalman filter: initial accelerometer bias std", FOOTFALL_STATE_ACCESS(initial_accel_bias_std)},
+  {"state_estimator.kinematic_position_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m", detail::lopen(0, 1), {},
+   "Kalman filter: leg-kinematics foot position noise", FOOTFALL_STATE_ACCESS(kinematic_position_std)},
+  {"state_estimator.kinematic_velocity_stance_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m/s", detail::lopen(0, 1e4), {},
+   "Kalman filter: leg-kinematics velocity noise of a leg in contact", FOOTFALL_STATE_ACCESS(kinematic_velocity_stance_std)},
+  {"state_estimator.kinematic_velocity_swing_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m/s", detail::lopen(0, 1e4), {},
+   "Kalman filter: leg-kinematics velocity noise of a leg in swing", FOOTFALL_STATE_ACCESS(kinematic_velocity_swing_std)},
+  {"state_estimator.foot_height_rows", ParamKind::kBoolean, ParamGroup::kStateEstimator, "", detail::closed(0, 1), {},
+   "Kalman filter: stance-foot height rows (flat ground at World z = 0)", FOOTFALL_STATE_ACCESS(use_foot_height)},
+  {"state_estimator.foot_height", ParamKind::kReal, ParamGroup::kStateEstimator, "m", detail::closed(-100, 100), {},
+   "Kalman filter: height of a stance foot's point above World z = 0 (the foot sphere's radius)",
+   FOOTFALL_STATE_ACCESS(foot_height), false},
+  {"state_estimator.foot_height_stance_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m", detail::lopen(0, 1e4), {},
+   "Kalman filter: foot-height noise in stance", FOOTFALL_STATE_ACCESS(foot_height_stance_std)},
+  {"state_estimator.foot_height_swing_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m", detail::lopen(0, 1e4), {},
+   "Kalman filter: foot-height noise in swing", FOOTFALL_STATE_ACCESS(foot_height_swing_std)},
+  {"state_estimator.initial_position_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m", detail::lopen(0, 1e3), {},
+   "Kalman filter: initial trunk position std", FOOTFALL_STATE_ACCESS(initial_position_std)},
+  {"state_estimator.initial_velocity_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m/s", detail::lopen(0, 1e3), {},
+   "Kalman filter: initial trunk velocity std", FOOTFALL_STATE_ACCESS(initial_velocity_std)},
+  {"state_estimator.initial_foot_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m", detail::lopen(0, 1e3), {},
+   "Kalman filter: initial foot position std", FOOTFALL_STATE_ACCESS(initial_foot_std)},
+};
 // clang-format on
 #undef FOOTFALL_PARAM_ACCESS
+#undef FOOTFALL_STATE_ACCESS
+#undef FOOTFALL_PARAM_ACCESS_OF
 
 inline constexpr std::span<const ParamDef> estimator_parameters() { return kEstimatorParameters; }
+inline constexpr std::span<const StateParamDef> state_estimator_parameters() {
+  return kStateEstimatorParameters;
+}
 
 // The row named `name`, or nullptr. constexpr: the FMU's variable rows are built from it.
-constexpr const ParamDef* find_estimator_parameter(std::string_view name) {
-  for (const ParamDef& p : kEstimatorParameters)
+template <class P>
+constexpr const ParamRow<P>* find_row(std::span<const ParamRow<P>> rows, std::string_view name) {
+  for (const ParamRow<P>& p : rows)
     if (p.name == name) return &p;
   return nullptr;
 }
-
-// The row by name; a name not in the table does not compile (constant evaluation throws).
-consteval const ParamDef& estimator_parameter(std::string_view name) {
-  const ParamDef* p = find_estimator_parameter(name);
-  if (p == nullptr) throw "not an estimator parameter";
-  return *p;
+constexpr const ParamDef* find_estimator_parameter(std::string_view name) {
+  return find_row(estimator_parameters(), name);
+}
+constexpr const StateParamDef* find_state_estimator_parameter(std::string_view name) {
+  return find_row(state_estimator_parameters(), name);
 }
 
-constexpr double default_value(const ParamDef& p) { return p.get(EstimatorParams{}); }
+template <class P>
+constexpr double default_value(const ParamRow<P>& p) {
+  return p.get(P{});
+}
+
+namespace detail {
+std::string range_text(ParamKind kind, const ParamRange& range);
+std::string rule_text(ParamKind kind, const ParamRange& range, std::string_view unit,
+                      std::span<const std::string_view> choices);
+std::string value_text(ParamKind kind, const ParamRange& range,
+                       std::span<const std::string_view> choices, double v);
+bool allowed(ParamKind kind, const ParamRange& range, std::size_t num_choices, double v);
+}  // namespace detail
 
 // The range alone: "(0, 100]", "> 0", "[1, 1048576]" (kReal, kInteger), "" otherwise.
-std::string range_text(const ParamDef& p);
-// "in (0, 100] m2" (kReal, kInteger), "true or false", "0 (continuous), 1 (discrete) or 2 (integral)".
-std::string rule_text(const ParamDef& p);
+template <class P>
+std::string range_text(const ParamRow<P>& p) {
+  return detail::range_text(p.kind, p.range);
+}
+// "in (0, 100] m2" (kReal, kInteger), "true or false", "0 (continuous), 1 (discrete) or 2
+// (integral)".
+template <class P>
+std::string rule_text(const ParamRow<P>& p) {
+  return detail::rule_text(p.kind, p.range, p.unit, p.choices);
+}
 // A value as written in a scenario file: the number (%.10g), true / false, or the choice name.
-std::string value_text(const ParamDef& p, double v);
-
+template <class P>
+std::string value_text(const ParamRow<P>& p, double v) {
+  return detail::value_text(p.kind, p.range, p.choices, v);
+}
 // Whether v is allowed for the row on its own (range, finiteness, whole number, choice index).
-bool allowed(const ParamDef& p, double v);
+template <class P>
+bool allowed(const ParamRow<P>& p, double v) {
+  return detail::allowed(p.kind, p.range, p.choices.size(), v);
+}
 
 // The first row whose value is not allowed, then the rules across rows, in table order; only
 // rows of `group` when given. nullopt: everything valid.
-struct ParameterProblem {
-  const ParamDef* param;  // the row the message names
+template <class P>
+struct ParamProblem {
+  const ParamRow<P>* param;  // the row the message names
   double value;
-  std::string rule;       // what the value must be: "in (0, 100] m2", "< 500 Hz (Nyquist)"
+  std::string rule;  // what the value must be: "in (0, 100] m2", "< 500 Hz (Nyquist)"
 };
+using ParameterProblem = ParamProblem<EstimatorParams>;
 std::optional<ParameterProblem> find_problem(const EstimatorParams& params,
                                              std::optional<ParamGroup> group = std::nullopt);
+// The Kalman filter's rows (dt and gravity are checked by validate(StateEstimatorParams)).
+std::optional<ParamProblem<StateEstimatorParams>> find_problem(const StateEstimatorParams& params);
 
 }  // namespace footfall::estimator

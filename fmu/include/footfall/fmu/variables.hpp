@@ -67,10 +67,15 @@ constexpr VarType fmi_type(estimator::ParamKind kind) {
 
 // The FMU variable of an estimator parameter (estimator/parameters.hpp): its name, type, unit,
 // description and start are the table's; only the value reference is the FMU's own.
+// A name in neither table does not compile (constant evaluation throws).
 consteval VariableDef estimator_row(Var id, std::string_view name, std::uint32_t vr) {
-  const estimator::ParamDef& p = estimator::estimator_parameter(name);
-  return {id, p.name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p.kind), {0, 0},
-          p.unit, p.doc, estimator::default_value(p)};
+  if (const estimator::ParamDef* p = estimator::find_estimator_parameter(name))
+    return {id, p->name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p->kind), {0, 0},
+            p->unit, p->doc, estimator::default_value(*p)};
+  if (const estimator::StateParamDef* p = estimator::find_state_estimator_parameter(name))
+    return {id, p->name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p->kind), {0, 0},
+            p->unit, p->doc, estimator::default_value(*p)};
+  throw "not an estimator or state-estimator parameter";
 }
 inline constexpr estimator::StateEstimatorParams kSe{};
 inline constexpr double kQuatStart[4] = {1.0, 0.0, 0.0, 0.0};
@@ -194,47 +199,29 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
   {Var::kTrunkStateSource, "trunk_state_source", 536, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
    "Trunk position and velocity: 0 the inputs p_WB, v_WB; 1 the internal Kalman filter (IMU quat_WB, w_B, f_B + leg "
    "kinematics, each leg trusted by the previous sample's p_contact; p_WB, v_WB inputs then ignored)", 0.0},
-  {Var::kKalmanP0X, "kalman_p0_x", 537, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+  {Var::kKalmanP0X, "state_estimator.p0_x", 537, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
    "Kalman filter: initial trunk position in World, x (the odometry origin; the robot starts at rest)"},
-  {Var::kKalmanP0Y, "kalman_p0_y", 538, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+  {Var::kKalmanP0Y, "state_estimator.p0_y", 538, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
    "Kalman filter: initial trunk position in World, y"},
-  {Var::kKalmanP0Z, "kalman_p0_z", 539, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+  {Var::kKalmanP0Z, "state_estimator.p0_z", 539, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
    "Kalman filter: initial trunk position in World, z"},
-  {Var::kKalmanAccelNoise, "kalman_accel_noise", 540, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
-   "Kalman filter: white trunk acceleration, per-sample std", detail::kSe.accel_noise_std},
-  {Var::kKalmanPositionNoise, "kalman_position_noise", 541, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Kalman filter: extra trunk position random walk [m/sqrt(s)]", detail::kSe.position_noise_std},
-  {Var::kKalmanFootStanceNoise, "kalman_foot_stance_noise", 542, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Kalman filter: foot random walk in stance [m/sqrt(s)]", detail::kSe.foot_stance_noise_std},
-  {Var::kKalmanFootSwingNoise, "kalman_foot_swing_noise", 543, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Kalman filter: foot random walk in swing [m/sqrt(s)]", detail::kSe.foot_swing_noise_std},
-  {Var::kKalmanAccelBias, "kalman_accel_bias_states", 544, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "Kalman filter: estimate the accelerometer bias (3 extra states)", detail::kSe.estimate_accel_bias ? 1.0 : 0.0},
-  {Var::kKalmanAccelBiasNoise, "kalman_accel_bias_noise", 545, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Kalman filter: accelerometer bias random walk [m/s2/sqrt(s)]", detail::kSe.accel_bias_noise_std},
-  {Var::kKalmanInitialAccelBiasStd, "kalman_initial_accel_bias_std", 546, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
-   "Kalman filter: initial accelerometer bias std", detail::kSe.initial_accel_bias_std},
-  {Var::kKalmanKinematicPositionStd, "kalman_kinematic_position_std", 547, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Kalman filter: leg-kinematics foot position noise", detail::kSe.kinematic_position_std},
-  {Var::kKalmanKinematicVelocityStanceStd, "kalman_kinematic_velocity_stance_std", 548, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s",
-   "Kalman filter: leg-kinematics velocity noise of a leg in contact", detail::kSe.kinematic_velocity_stance_std},
-  {Var::kKalmanKinematicVelocitySwingStd, "kalman_kinematic_velocity_swing_std", 549, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s",
-   "Kalman filter: leg-kinematics velocity noise of a leg in swing", detail::kSe.kinematic_velocity_swing_std},
-  {Var::kKalmanUseFootHeight, "kalman_use_foot_height", 550, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "Kalman filter: stance-foot height rows (flat ground at World z = 0)", detail::kSe.use_foot_height ? 1.0 : 0.0},
-  {Var::kKalmanFootHeight, "kalman_foot_height", 551, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Kalman filter: height of a stance foot's point above World z = 0 (the foot sphere's radius; the master "
-   "loop sets the robot's)", detail::kSe.foot_height},
-  {Var::kKalmanFootHeightStanceStd, "kalman_foot_height_stance_std", 552, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Kalman filter: foot-height noise in stance", detail::kSe.foot_height_stance_std},
-  {Var::kKalmanFootHeightSwingStd, "kalman_foot_height_swing_std", 553, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Kalman filter: foot-height noise in swing", detail::kSe.foot_height_swing_std},
-  {Var::kKalmanInitialPositionStd, "kalman_initial_position_std", 554, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Kalman filter: initial trunk position std", detail::kSe.initial_position_std},
-  {Var::kKalmanInitialVelocityStd, "kalman_initial_velocity_std", 555, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s",
-   "Kalman filter: initial trunk velocity std", detail::kSe.initial_velocity_std},
-  {Var::kKalmanInitialFootStd, "kalman_initial_foot_std", 556, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Kalman filter: initial foot position std", detail::kSe.initial_foot_std},
+  detail::estimator_row(Var::kKalmanAccelNoise, "state_estimator.accel_noise", 540),
+  detail::estimator_row(Var::kKalmanPositionNoise, "state_estimator.position_noise", 541),
+  detail::estimator_row(Var::kKalmanFootStanceNoise, "state_estimator.foot_stance_noise", 542),
+  detail::estimator_row(Var::kKalmanFootSwingNoise, "state_estimator.foot_swing_noise", 543),
+  detail::estimator_row(Var::kKalmanAccelBias, "state_estimator.accel_bias_states", 544),
+  detail::estimator_row(Var::kKalmanAccelBiasNoise, "state_estimator.accel_bias_noise", 545),
+  detail::estimator_row(Var::kKalmanInitialAccelBiasStd, "state_estimator.initial_accel_bias_std", 546),
+  detail::estimator_row(Var::kKalmanKinematicPositionStd, "state_estimator.kinematic_position_std", 547),
+  detail::estimator_row(Var::kKalmanKinematicVelocityStanceStd, "state_estimator.kinematic_velocity_stance_std", 548),
+  detail::estimator_row(Var::kKalmanKinematicVelocitySwingStd, "state_estimator.kinematic_velocity_swing_std", 549),
+  detail::estimator_row(Var::kKalmanUseFootHeight, "state_estimator.foot_height_rows", 550),
+  detail::estimator_row(Var::kKalmanFootHeight, "state_estimator.foot_height", 551),
+  detail::estimator_row(Var::kKalmanFootHeightStanceStd, "state_estimator.foot_height_stance_std", 552),
+  detail::estimator_row(Var::kKalmanFootHeightSwingStd, "state_estimator.foot_height_swing_std", 553),
+  detail::estimator_row(Var::kKalmanInitialPositionStd, "state_estimator.initial_position_std", 554),
+  detail::estimator_row(Var::kKalmanInitialVelocityStd, "state_estimator.initial_velocity_std", 555),
+  detail::estimator_row(Var::kKalmanInitialFootStd, "state_estimator.initial_foot_std", 556),
 }};
 // clang-format on
 
@@ -248,23 +235,29 @@ constexpr const VariableDef& var(Var id) { return kVariables[static_cast<int>(id
 constexpr int type_count(VarType t) { return EstimatorTable::type_count(t); }
 constexpr int slot(Var id) { return EstimatorTable::slot(id); }
 
-// Each estimator parameter's FMU row, in the parameter table's order (Var::kCount: none).
-inline constexpr auto kEstimatorParamVars = [] {
-  std::array<Var, std::size(estimator::kEstimatorParameters)> ids{};
-  for (std::size_t i = 0; i < ids.size(); ++i) {
+// Each parameter table row's FMU variable, in the table's order (Var::kCount: none).
+template <std::size_t N, class Rows>
+constexpr std::array<Var, N> variables_of(const Rows& rows) {
+  std::array<Var, N> ids{};
+  for (std::size_t i = 0; i < N; ++i) {
     ids[i] = Var::kCount;
     for (const VariableDef& row : kVariables)
-      if (row.name == estimator::kEstimatorParameters[i].name) ids[i] = row.id;
+      if (row.name == rows[i].name) ids[i] = row.id;
   }
   return ids;
-}();
-constexpr bool every_estimator_parameter_is_a_variable() {
-  for (Var id : kEstimatorParamVars)
+}
+inline constexpr auto kEstimatorParamVars =
+    variables_of<std::size(estimator::kEstimatorParameters)>(estimator::kEstimatorParameters);
+inline constexpr auto kStateParamVars = variables_of<std::size(estimator::kStateEstimatorParameters)>(
+    estimator::kStateEstimatorParameters);
+template <std::size_t N>
+constexpr bool all_found(const std::array<Var, N>& ids) {
+  for (Var id : ids)
     if (id == Var::kCount) return false;
   return true;
 }
-static_assert(every_estimator_parameter_is_a_variable(),
-              "an estimator parameter (estimator/parameters.hpp) has no FMU variable");
+static_assert(all_found(kEstimatorParamVars) && all_found(kStateParamVars),
+              "a parameter of estimator/parameters.hpp has no FMU variable");
 
 static_assert(EstimatorTable::consistent(),
               "variable table: rows out of order or vr ranges overlap");
