@@ -8,7 +8,8 @@ namespace {
 
 namespace fe = footfall::estimator;
 
-std::string_view type_name(const fe::ParamDef& p) {
+template <class P>
+std::string_view type_name(const fe::ParamRow<P>& p) {
   switch (p.kind) {
     case fe::ParamKind::kReal: return "number";
     case fe::ParamKind::kInteger: return "integer";
@@ -18,7 +19,8 @@ std::string_view type_name(const fe::ParamDef& p) {
   return "";
 }
 
-std::string allowed_values(const fe::ParamDef& p) {
+template <class P>
+std::string allowed_values(const fe::ParamRow<P>& p) {
   if (p.kind != fe::ParamKind::kChoice) return fe::range_text(p);
   std::string s;
   for (std::size_t i = 0; i < p.choices.size(); ++i) {
@@ -28,11 +30,10 @@ std::string allowed_values(const fe::ParamDef& p) {
   return s;
 }
 
-}  // namespace
-
-std::string estimator_parameters_markdown() {
+template <class P>
+std::string table(std::span<const fe::ParamRow<P>> rows) {
   std::string s = "| name | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
-  for (const fe::ParamDef& p : fe::estimator_parameters()) {
+  for (const fe::ParamRow<P>& p : rows) {
     s += "| `";
     s += p.name;
     s += "` | ";
@@ -48,6 +49,16 @@ std::string estimator_parameters_markdown() {
     if (!p.scenario) s += " (an FMU parameter, not a scenario key: the loop sets it)";
     s += " |\n";
   }
+  return s;
+}
+
+}  // namespace
+
+std::string estimator_parameters_markdown() {
+  std::string s = "Under `estimator:`\n\n";
+  s += table(fe::estimator_parameters());
+  s += "\nUnder `sensors:` (the trunk-state Kalman filter, estimator/state_estimator.hpp)\n\n";
+  s += table(fe::state_estimator_parameters());
   return s;
 }
 

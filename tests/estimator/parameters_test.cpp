@@ -15,7 +15,8 @@ namespace fe = footfall::estimator;
 namespace {
 
 // An allowed value of the row that differs from its default.
-double other_value(const fe::ParamDef& p) {
+template <class P>
+double other_value(const fe::ParamRow<P>& p) {
   const double d = fe::default_value(p);
   switch (p.kind) {
     case fe::ParamKind::kBoolean: return d != 0.0 ? 0.0 : 1.0;
@@ -35,20 +36,43 @@ double other_value(const fe::ParamDef& p) {
 
 }  // namespace
 
-TEST(ParameterTable, NamesAreUniqueAndEachRowOwnsOneMember) {
-  std::set<std::string> names;
-  for (const fe::ParamDef& p : fe::estimator_parameters()) {
+// Setting a row changes that row's value only (a row pointing at another row's member, or two
+// rows at one member, fails here); names are unique across both tables (one FMU namespace).
+template <class P>
+void expect_rows_own_their_members(std::span<const fe::ParamRow<P>> rows, std::set<std::string>& names) {
+  for (const fe::ParamRow<P>& p : rows) {
     EXPECT_TRUE(names.insert(std::string(p.name)).second) << "duplicate " << p.name;
     EXPECT_FALSE(p.doc.empty()) << p.name;
-    // Setting this row changes this row's value only (a row pointing at another row's member,
-    // or two rows at one member, fails here).
-    fe::EstimatorParams e;
+    P e{};
     const double v = other_value(p);
     p.set(e, v);
     EXPECT_EQ(p.get(e), v) << p.name;
-    for (const fe::ParamDef& q : fe::estimator_parameters()) {
+    for (const fe::ParamRow<P>& q : rows) {
       if (&q == &p) continue;
       EXPECT_EQ(q.get(e), fe::default_value(q)) << p.name << " also changed " << q.name;
+    }
+  }
+}
+
+TEST(ParameterTable, NamesAreUniqueAndEachRowOwnsOneMember) {
+  std::set<std::string> names;
+  expect_rows_own_their_members(fe::estimator_parameters(), names);
+  expect_rows_own_their_members(fe::state_estimator_parameters(), names);
+}
+
+TEST(ParameterTable, KalmanFilterRowsAreCheckedByName) {
+  EXPECT_NO_THROW(fe::validate(fe::StateEstimatorParams{}));
+  for (const fe::StateParamDef& p : fe::state_estimator_parameters()) {
+    EXPECT_TRUE(fe::allowed(p, fe::default_value(p))) << p.name;
+    if (p.kind == fe::ParamKind::kBoolean) continue;
+    fe::StateEstimatorParams e;
+    p.set(e, p.range.hi_open ? p.range.hi : std::nextafter(p.range.hi, INFINITY));
+    try {
+      fe::validate(e);
+      ADD_FAILURE() << p.name << " above its range accepted";
+    } catch (const std::invalid_argument& ex) {
+      EXPECT_NE(std::string(ex.what()).find("parameter " + std::string(p.name) + " = "), std::string::npos)
+          << ex.what();
     }
   }
 }

@@ -515,7 +515,8 @@ namespace {
 namespace fe = footfall::estimator;
 
 // An allowed value of the row, not its default, that also keeps the rules across rows.
-std::string other_value_text(const fe::ParamDef& p) {
+template <class P>
+std::string other_value_text(const fe::ParamRow<P>& p) {
   const double d = fe::default_value(p);
   if (p.kind == fe::ParamKind::kBoolean) return d != 0.0 ? "false" : "true";
   if (p.kind == fe::ParamKind::kChoice)
@@ -524,7 +525,7 @@ std::string other_value_text(const fe::ParamDef& p) {
   const double lo = std::isfinite(p.range.lo) ? p.range.lo : -1.0;
   const double hi = std::isfinite(p.range.hi) ? p.range.hi : lo + 10.0;
   for (double f : {0.37, 0.77, 0.002}) {
-    fe::EstimatorParams e;
+    P e{};
     p.set(e, lo + f * (hi - lo));
     if (!fe::find_problem(e)) return fe::value_text(p, lo + f * (hi - lo));
   }
@@ -550,6 +551,26 @@ TEST(ScenarioFile, EveryEstimatorParameterIsTheKeyOfItsName) {
     for (const fe::ParamDef& q : fe::estimator_parameters()) {
       if (&q == &p) continue;
       EXPECT_EQ(q.get(c.estimator), q.get(base.estimator)) << key << " also set " << q.name;
+    }
+  }
+}
+
+// The same for the Kalman filter's rows, under sensors: (sensors.state_estimator.<key>).
+TEST(ScenarioFile, EveryKalmanFilterParameterIsTheKeyOfItsName) {
+  const std::string text = "name: p\nduration: 2\nsettle: 1\n";
+  const SimulationConfig base = parse_scenario(text, "p.yaml").config;
+  for (const fe::StateParamDef& p : fe::state_estimator_parameters()) {
+    const std::string key = "sensors." + std::string(p.name);
+    const std::string value = other_value_text(p);
+    if (!p.scenario) {
+      EXPECT_THROW(parse_scenario(text, "p.yaml", ".", {{key, value}}), ScenarioError) << key;
+      continue;
+    }
+    const SimulationConfig c = parse_scenario(text, "p.yaml", ".", {{key, value}}).config;
+    EXPECT_EQ(fe::value_text(p, p.get(c.state_estimator)), value) << key;
+    for (const fe::StateParamDef& q : fe::state_estimator_parameters()) {
+      if (&q == &p) continue;
+      EXPECT_EQ(q.get(c.state_estimator), q.get(base.state_estimator)) << key << " also set " << q.name;
     }
   }
 }
