@@ -308,6 +308,11 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     se.foot_height = (*filter_robot.legs)[0].foot_radius;
     trunk_filter = std::make_unique<detail::TrunkStateFilter>(
         filter_robot, se, plant_model.gravity(), Eigen::Vector3d(q0.segment<3>(4)));
+    res.parameters_json = parameters_json(
+        cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params, &se);
+  } else {
+    res.parameters_json = parameters_json(
+        cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params, nullptr);
   }
   // validate() bounded it: <= kMaxRunSamples (10^9) fits an int.
   const int n = static_cast<int>(n_samples - 1);

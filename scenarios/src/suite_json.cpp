@@ -142,6 +142,7 @@ std::string run_json(const RunReport& run) {
              .str("error", run.error)
              .num("duration_s", run.duration)
              .raw("robot", r.robot_json.empty() ? "null" : r.robot_json)
+             .raw("parameters", r.parameters_json.empty() ? "null" : r.parameters_json)
              .raw("metrics", r.outcome == RunOutcome::kError ? "null" : metrics_json(r))
              .raw("checks", json_array(checks))
              .raw("detection", detection_json(r.detection))

@@ -12,7 +12,9 @@
 #include <string>
 
 #include "footfall/estimator/parameters.hpp"
+#include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/suite.hpp"
 
 namespace footfall::scenarios {
@@ -573,6 +575,33 @@ TEST(ScenarioFile, EveryKalmanFilterParameterIsTheKeyOfItsName) {
       EXPECT_EQ(q.get(c.state_estimator), q.get(base.state_estimator)) << key << " also set " << q.name;
     }
   }
+}
+
+// A run's JSON records every row the estimator and the Kalman filter ran with, by name, with
+// the value as a scenario file writes it: a non-default value set by --set comes back.
+TEST(ScenarioFile, ARunRecordsItsParametersByName) {
+  const std::string text = "name: p\nduration: 0.2\nsettle: 0.1\n";
+  const SimulationConfig cfg =
+      parse_scenario(text, "p.yaml", ".",
+                     {{"estimator.height.variance", "0.05"}, {"estimator.observer", "integral"},
+                      {"sensors.state_estimator.accel_bias_states", "false"}})
+          .config;
+  const SimulationResult r = run_simulation(cfg);
+  const Json j = Json::parse(r.parameters_json);
+  const Json& e = j.at("estimator");
+  ASSERT_EQ(e.members().size(), fe::estimator_parameters().size());
+  for (const fe::ParamDef& p : fe::estimator_parameters()) ASSERT_NE(e.find(p.name), nullptr) << p.name;
+  EXPECT_EQ(e.at("height.variance").as_number(), 0.05);
+  EXPECT_EQ(e.at("observer").as_string(), "integral");
+  EXPECT_EQ(e.at("start_in_stance").as_bool(), true);  // the loop starts standing
+  EXPECT_EQ(e.at("sample_period").as_number(), cfg.dt);
+  const Json& k = j.at("state_estimator");
+  ASSERT_EQ(k.members().size(), fe::state_estimator_parameters().size());
+  EXPECT_EQ(k.at("state_estimator.accel_bias_states").as_bool(), false);
+  // truth_noise: no Kalman filter ran.
+  SimulationConfig truth = cfg;
+  truth.trunk_state = TrunkStateSource::kTruthNoise;
+  EXPECT_TRUE(Json::parse(run_simulation(truth).parameters_json).at("state_estimator").is_null());
 }
 
 // scenarios/README.md's parameter table is `footfall parameters` (the table's text).

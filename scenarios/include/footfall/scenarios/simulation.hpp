@@ -265,9 +265,17 @@ std::string plant_fmu_file(const SimulationConfig& config);
 // "completed", "integration_failed", "torque_refused", "interrupted", "error".
 std::string_view run_outcome_name(RunOutcome outcome);
 
+// {"estimator": {name: value, ...} | null, "state_estimator": {...} | null}, names and values as
+// in a scenario file (estimator/parameters.hpp's tables).
+std::string parameters_json(const estimator::EstimatorParams* estimator,
+                            const estimator::StateEstimatorParams* state_estimator);
+
 struct SimulationResult {
   std::string name;
   std::string robot_json;  // the robot, its leg map and derived values (robot_defaults.hpp)
+  // The parameters footfall's estimator and Kalman filter ran with, by their table names
+  // (parameters_json); null for a part the run did not have (an external FMU, truth_noise).
+  std::string parameters_json;
   // How the run ended. complete == (outcome == kCompleted). When not complete, the trace and
   // the metrics cover [0, stop_time] only.
   bool complete = true;

@@ -1,7 +1,9 @@
-// The estimator's parameter table as Markdown (scenarios/README.md's table is this text; a
-// test compares them).
+// The estimator's parameter tables as Markdown (scenarios/README.md's table is this text; a
+// test compares them) and as a run's JSON record.
 #include "footfall/estimator/parameters.hpp"
+#include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
+#include "footfall/scenarios/simulation.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -52,7 +54,36 @@ std::string table(std::span<const fe::ParamRow<P>> rows) {
   return s;
 }
 
+// {"name": value, ...} over every row: numbers, true / false, a choice's name.
+template <class P>
+std::string values_json(std::span<const fe::ParamRow<P>> rows, const P& params) {
+  std::string s = "{";
+  for (const fe::ParamRow<P>& p : rows) {
+    if (s.size() > 1) s += ", ";
+    s += json_string(p.name);
+    s += ": ";
+    const double v = p.get(params);
+    switch (p.kind) {
+      case fe::ParamKind::kBoolean: s += v != 0.0 ? "true" : "false"; break;
+      case fe::ParamKind::kChoice: s += json_string(fe::value_text(p, v)); break;
+      case fe::ParamKind::kInteger:
+      case fe::ParamKind::kReal: s += json_number(v); break;
+    }
+  }
+  return s + "}";
+}
+
 }  // namespace
+
+std::string parameters_json(const fe::EstimatorParams* estimator,
+                            const fe::StateEstimatorParams* state_estimator) {
+  std::string s = "{\"estimator\": ";
+  s += estimator != nullptr ? values_json(fe::estimator_parameters(), *estimator) : "null";
+  s += ", \"state_estimator\": ";
+  s += state_estimator != nullptr ? values_json(fe::state_estimator_parameters(), *state_estimator)
+                                  : "null";
+  return s + "}";
+}
 
 std::string estimator_parameters_markdown() {
   std::string s = "Under `estimator:`\n\n";
