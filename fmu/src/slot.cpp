@@ -57,6 +57,38 @@ const SlotPort* find_port(std::span<const SlotPort> ports, std::string_view name
   return nullptr;
 }
 
+// The slot port an FMU variable's base name stands for under the port map: the port mapped to
+// it, "" for a port name the map gives another FMU name, else the name itself.
+std::string port_of(std::string_view fmu_base, const SlotPortMap& ports) {
+  for (const auto& [port, fmu_name] : ports)
+    if (fmu_name == fmu_base) return port;
+  for (const auto& [port, fmu_name] : ports)
+    if (port == fmu_base) return "";
+  return std::string(fmu_base);
+}
+
+// The FMU variable name the port is read from (the map's, else the port's own).
+std::string fmu_name_of(std::string_view port, const SlotPortMap& ports) {
+  for (const auto& [p, fmu_name] : ports)
+    if (p == port) return fmu_name;
+  return std::string(port);
+}
+
+// The FMU variable's name with its base replaced by the port it stands for ("" base: none).
+std::string translated(std::string_view fmu_name, const SlotPortMap& ports) {
+  const std::size_t open = fmu_name.find('[');
+  const std::string_view base = fmu_name.substr(0, open);
+  std::string t = port_of(base, ports);
+  if (t.empty()) return t;
+  if (open != std::string_view::npos) t += fmu_name.substr(open);
+  return t;
+}
+
+// " (the slot's p_WB)" when the map renames the port, else "".
+std::string mapped_note(std::string_view port, const SlotPortMap& ports) {
+  return fmu_name_of(port, ports) == port ? "" : " (the slot's " + std::string(port) + ")";
+}
+
 // "name", "name[i]" or "name[i,j]": the base name and the flat element (-1: none).
 struct ParsedName {
   std::string_view base;
@@ -99,13 +131,17 @@ ParsedName parse_name(std::string_view name, std::span<const SlotPort> ports) {
   return r;
 }
 
-void connect_input(const ModelVariable& v, const SlotSpec& spec, SlotConnection& c) {
-  const ParsedName pn = parse_name(v.name, spec.inputs);
-  const SlotPort* port = find_port(spec.inputs, pn.base);
-  const std::string who = "FMU input " + quoted(v.name);
+void connect_input(const ModelVariable& v, const SlotSpec& spec, const SlotPortMap& ports,
+                   SlotConnection& c) {
+  const std::string name = translated(v.name, ports);
+  const ParsedName pn = parse_name(name, spec.inputs);
+  const SlotPort* port = name.empty() ? nullptr : find_port(spec.inputs, pn.base);
+  std::string who = "FMU input " + quoted(v.name);
+  if (port != nullptr) who += mapped_note(port->name, ports);
   if (port == nullptr)
     throw FmuError(who + " is not a signal the " + std::string(spec.name) +
-                   " slot offers (it offers " + port_list(spec.inputs) + ")");
+                   " slot offers (it offers " + port_list(spec.inputs) +
+                   (ports.empty() ? "" : ", under the scenario's port map") + ")");
   if (pn.malformed) throw FmuError(who + ": no such element of the slot's " + port_text(*port));
   const std::optional<SlotType> t = slot_type(v.type);
   if (!t || *t != port->type)
@@ -135,7 +171,8 @@ struct OutputParts {
 
 // The variables of output port `port` (empty: absent and optional).
 std::vector<const ModelVariable*> output_variables(const SlotSpec& spec, const SlotPort& port,
-                                                   const OutputParts& p) {
+                                                   const SlotPortMap& ports, const OutputParts& p) {
+  const std::string fmu_name = fmu_name_of(port.name, ports);
   std::vector<const ModelVariable*> vars;
   if (p.whole != nullptr) {
     vars.push_back(p.whole);
@@ -153,14 +190,14 @@ std::vector<const ModelVariable*> output_variables(const SlotSpec& spec, const S
   for (int e = 0; e < port.elements(); ++e) have += p.elements[e] != nullptr ? 1 : 0;
   if (have == 0) {
     if (port.required)
-      throw FmuError("the FMU has no output " + quoted(port.name) + ", which the " +
-                     std::string(spec.name) + " slot requires: " + port_text(port) + ", the " +
+      throw FmuError("the FMU has no output " + quoted(fmu_name) + mapped_note(port.name, ports) +
+                     ", which the " + std::string(spec.name) + " slot requires: " + port_text(port) + ", the " +
                      std::string(port.meaning) + " (" + std::string(spec.order) + ")");
     return vars;
   }
   for (int e = 0; e < port.elements(); ++e) {
     if (p.elements[e] == nullptr)
-      throw FmuError("FMU output " + quoted(port.name) + " has " + std::to_string(have) + " of " +
+      throw FmuError("FMU output " + quoted(fmu_name) + " has " + std::to_string(have) + " of " +
                      std::to_string(port.elements()) + " elements: element " + std::to_string(e) +
                      " is missing (the slot reads " + port_text(port) + ")");
     vars.push_back(p.elements[e]);
@@ -168,13 +205,16 @@ std::vector<const ModelVariable*> output_variables(const SlotSpec& spec, const S
   return vars;
 }
 
-void connect_outputs(const ModelDescription& md, const SlotSpec& spec, SlotConnection& c) {
+void connect_outputs(const ModelDescription& md, const SlotSpec& spec, const SlotPortMap& ports,
+                     SlotConnection& c) {
   std::vector<OutputParts> parts(spec.outputs.size());
   for (std::size_t i = 0; i < parts.size(); ++i)
     parts[i].elements.assign(static_cast<std::size_t>(spec.outputs[i].elements()), nullptr);
   for (const ModelVariable& v : md.variables) {
     if (v.causality != "output") continue;
-    const ParsedName pn = parse_name(v.name, spec.outputs);
+    const std::string name = translated(v.name, ports);
+    if (name.empty()) continue;  // its port is read from another FMU variable
+    const ParsedName pn = parse_name(name, spec.outputs);
     const SlotPort* port = find_port(spec.outputs, pn.base);
     if (port == nullptr) continue;  // an output the slot does not read
     if (pn.malformed)
@@ -190,7 +230,7 @@ void connect_outputs(const ModelDescription& md, const SlotSpec& spec, SlotConne
   for (std::size_t i = 0; i < spec.outputs.size(); ++i) {
     const SlotPort& port = spec.outputs[i];
     SlotConnection::Output& out = c.outputs[i];
-    const std::vector<const ModelVariable*> vars = output_variables(spec, port, parts[i]);
+    const std::vector<const ModelVariable*> vars = output_variables(spec, port, ports, parts[i]);
     if (vars.empty()) continue;
     for (const ModelVariable* v : vars) {
       const std::optional<SlotType> t = slot_type(v->type);
@@ -329,13 +369,34 @@ bool SlotConnection::takes(std::string_view input_port) const {
   return false;
 }
 
+void check_port_map(const SlotSpec& spec, const SlotPortMap& ports) {
+  for (std::size_t i = 0; i < ports.size(); ++i) {
+    const auto& [port, fmu_name] = ports[i];
+    if (find_port(spec.inputs, port) == nullptr && find_port(spec.outputs, port) == nullptr)
+      throw FmuError("port map: " + quoted(port) + " is not a port of the " +
+                     std::string(spec.name) + " slot (inputs: " + port_list(spec.inputs) +
+                     "; outputs: " + port_list(spec.outputs) + ")");
+    if (fmu_name.empty() || fmu_name.find('[') != std::string::npos)
+      throw FmuError("port map: " + quoted(port) + " must name a whole FMU variable, got " +
+                     quoted(fmu_name));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (ports[j].first == port) throw FmuError("port map: " + quoted(port) + " is mapped twice");
+      if (ports[j].second == fmu_name)
+        throw FmuError("port map: " + quoted(ports[j].first) + " and " + quoted(port) +
+                       " both map to the FMU's " + quoted(fmu_name));
+    }
+  }
+}
+
 SlotConnection connect_slot(const ModelDescription& md, const SlotSpec& spec,
-                            const std::vector<SlotParameter>& parameters) {
+                            const std::vector<SlotParameter>& parameters,
+                            const SlotPortMap& ports) {
+  check_port_map(spec, ports);
   SlotConnection c;
   c.inputs = spec.inputs;
   for (const ModelVariable& v : md.variables)
-    if (v.causality == "input") connect_input(v, spec, c);
-  connect_outputs(md, spec, c);
+    if (v.causality == "input") connect_input(v, spec, ports, c);
+  connect_outputs(md, spec, ports, c);
   for (const SlotParameter& p : parameters) check_parameter(md, p);
   c.parameters = parameters;
   return c;
@@ -345,10 +406,10 @@ SlotConnection connect_slot(const ModelDescription& md, const SlotSpec& spec,
 
 SlotInstance::SlotInstance(std::shared_ptr<const Fmu> fmu, const SlotSpec& spec,
                            const std::vector<SlotParameter>& parameters, LogHandler log,
-                           const std::string& instance_name)
+                           const std::string& instance_name, const SlotPortMap& ports)
     : fmu_(std::move(fmu)), spec_(spec) {
   try {
-    connection_ = connect_slot(fmu_->description(), spec_, parameters);
+    connection_ = connect_slot(fmu_->description(), spec_, parameters, ports);
   } catch (const FmuError& e) {
     throw FmuError("FMU '" + fmu_->path() + "': " + e.what());
   }

@@ -40,19 +40,20 @@ std::span<const SlotPort> controller_slot_inputs() { return kInputs; }
 std::span<const SlotPort> controller_slot_outputs() { return kOutputs; }
 
 SlotController::SlotController(const std::string& fmu_path, double step_size_s,
-                               const std::vector<SlotParameter>& parameters, LogHandler log)
+                               const std::vector<SlotParameter>& parameters, LogHandler log,
+                               const SlotPortMap& ports)
     : SlotController(std::make_shared<const Fmu>(fmu_path), step_size_s, parameters,
-                     std::move(log)) {}
+                     std::move(log), "controller", ports) {}
 
 SlotController::SlotController(std::shared_ptr<const Fmu> fmu, double step_size_s,
                                const std::vector<SlotParameter>& parameters, LogHandler log,
-                               const std::string& instance_name) {
+                               const std::string& instance_name, const SlotPortMap& ports) {
   if (!(step_size_s > 0.0) || !std::isfinite(step_size_s))
     throw FmuError("SlotController: the step size must be > 0 s, got " +
                    std::to_string(step_size_s));
   clock_.dt = step_size_s;
   slot_ = std::make_unique<SlotInstance>(std::move(fmu), kSpec, parameters, std::move(log),
-                                         instance_name);
+                                         instance_name, ports);
 }
 
 SlotController::~SlotController() = default;

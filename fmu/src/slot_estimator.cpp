@@ -53,19 +53,20 @@ SlotConnection connect_slot(const ModelDescription& md,
 // ------------------------------------------------------------------------------- SlotEstimator
 
 SlotEstimator::SlotEstimator(const std::string& fmu_path, double step_size_s,
-                             const std::vector<SlotParameter>& parameters, LogHandler log)
+                             const std::vector<SlotParameter>& parameters, LogHandler log,
+                             const SlotPortMap& ports)
     : SlotEstimator(std::make_shared<const Fmu>(fmu_path), step_size_s, parameters,
-                    std::move(log)) {}
+                    std::move(log), "estimator", ports) {}
 
 SlotEstimator::SlotEstimator(std::shared_ptr<const Fmu> fmu, double step_size_s,
                              const std::vector<SlotParameter>& parameters, LogHandler log,
-                             const std::string& instance_name) {
+                             const std::string& instance_name, const SlotPortMap& ports) {
   if (!(step_size_s > 0.0) || !std::isfinite(step_size_s))
     throw FmuError("SlotEstimator: the step size must be > 0 s, got " +
                    std::to_string(step_size_s));
   clock_.dt = step_size_s;
   slot_ = std::make_unique<SlotInstance>(std::move(fmu), kSpec, parameters, std::move(log),
-                                         instance_name);
+                                         instance_name, ports);
   const auto has = [&](SlotOutput o) { return slot_->present(static_cast<std::size_t>(o)); };
   available_.p_contact = has(SlotOutput::kPContact);
   available_.p_phase = has(SlotOutput::kPPhase);

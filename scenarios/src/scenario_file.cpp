@@ -400,7 +400,8 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, SimulationConfig& c
 // parameter's type asks and checked (connect_slot, footfall/fmu/slot.hpp).
 std::vector<fmu::SlotParameter> read_fmu_parameters(const Ctx& ctx, const YAML::Node& node,
                                                     const fmu::ModelDescription& md,
-                                                    const fmu::SlotSpec& spec) {
+                                                    const fmu::SlotSpec& spec,
+                                                    const fmu::SlotPortMap& ports) {
   Map m(ctx, node, std::string(spec.name) + ".parameters");
   std::vector<fmu::SlotParameter> out;
   for (Map::Entry& e : m.entries()) {
@@ -432,7 +433,7 @@ std::vector<fmu::SlotParameter> read_fmu_parameters(const Ctx& ctx, const YAML::
         break;
     }
     try {
-      fmu::connect_slot(md, spec, {p});  // the type's own checks (an Int32 takes integers)
+      fmu::connect_slot(md, spec, {p}, ports);  // the type's own checks (an Int32 takes integers)
     } catch (const fmu::FmuError& err) {
       fail_at(ctx, v.Mark(), path, err.what());
     }
@@ -448,7 +449,21 @@ std::vector<fmu::SlotParameter> read_fmu_parameters(const Ctx& ctx, const YAML::
 struct ExternalFmu {
   std::string path;
   std::vector<fmu::SlotParameter> parameters;
+  fmu::SlotPortMap ports;
 };
+
+// <slot>.ports: {port: FMU variable name, ...} (fmu::SlotPortMap), checked by connect_slot.
+fmu::SlotPortMap read_port_map(const Ctx& ctx, const YAML::Node& node, const std::string& path) {
+  Map m(ctx, node, path);
+  fmu::SlotPortMap ports;
+  for (Map::Entry& e : m.entries()) {
+    e.used = true;
+    if (!e.value.IsScalar() || e.value.Tag() == "!")
+      fail_at(ctx, e.value.Mark(), m.join(e.key), "expected an FMU variable name, got " + type_name(e.value));
+    ports.emplace_back(e.key, e.value.Scalar());
+  }
+  return ports;
+}
 ExternalFmu read_external_fmu(const Ctx& ctx, Map& m, const fmu::SlotSpec& spec,
                               const std::function<void(const fmu::SlotConnection&)>& check) {
   const std::string section(spec.name);
@@ -457,7 +472,7 @@ ExternalFmu read_external_fmu(const Ctx& ctx, Map& m, const fmu::SlotSpec& spec,
   not_used += section;
   not_used += ".parameters)";
   for (const Map::Entry& e : m.entries())
-    if (e.key != "external_fmu" && e.key != "parameters")
+    if (e.key != "external_fmu" && e.key != "parameters" && e.key != "ports")
       fail_at(ctx, e.key_node.Mark(), m.join(e.key), not_used);
   ExternalFmu out;
   string(m, "external_fmu", out.path);
@@ -469,13 +484,17 @@ ExternalFmu read_external_fmu(const Ctx& ctx, Map& m, const fmu::SlotSpec& spec,
   fmu::ModelDescription md;
   if (const std::string why = read_fmu_description(out.path, md); !why.empty())
     fail_at(ctx, mark, key, out.path + ": " + why);
+  const YAML::Mark ports_mark = m.key_mark("ports");
+  if (const YAML::Node* n = m.get("ports")) out.ports = read_port_map(ctx, *n, section + ".ports");
   try {
-    check(fmu::connect_slot(md, spec, {}));
+    check(fmu::connect_slot(md, spec, {}, out.ports));
   } catch (const fmu::FmuError& err) {
-    fail_at(ctx, mark, key, out.path + ": " + err.what());
+    const bool map_entry = std::string_view(err.what()).starts_with("port map: ");
+    fail_at(ctx, map_entry ? ports_mark : mark, map_entry ? section + ".ports" : key,
+            out.path + ": " + err.what());
   }
   if (const YAML::Node* n = m.get("parameters"))
-    out.parameters = read_fmu_parameters(ctx, *n, md, spec);
+    out.parameters = read_fmu_parameters(ctx, *n, md, spec, out.ports);
   m.done();
   return out;
 }
@@ -493,6 +512,7 @@ void read_external_estimator(const Ctx& ctx, Map& m, SimulationConfig& cfg, bool
   cfg.estimator_backend = EstimatorBackend::kExternalFmu;
   cfg.fmu_path = std::move(ext.path);
   cfg.fmu_parameters = std::move(ext.parameters);
+  cfg.fmu_ports = std::move(ext.ports);
 }
 
 // controller: {external_fmu: PATH, parameters: {...}}: any controller FMU in the controller
@@ -503,6 +523,7 @@ void read_external_controller(const Ctx& ctx, Map& m, SimulationConfig& cfg) {
   cfg.controller_backend = ControllerBackend::kExternalFmu;
   cfg.controller_fmu_path = std::move(ext.path);
   cfg.controller_fmu_parameters = std::move(ext.parameters);
+  cfg.controller_fmu_ports = std::move(ext.ports);
 }
 
 // plant: {backend: in_process | fmi2 | fmi3, fmu: PATH}: where the plant runs (simulation.hpp,

@@ -264,7 +264,8 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   if (cfg.estimator_backend == EstimatorBackend::kInProcess) {
     estimator = std::make_unique<fmu::InProcessEstimator>(loop_estimator(cfg, robot));
   } else if (cfg.estimator_backend == EstimatorBackend::kExternalFmu) {
-    estimator = std::make_unique<fmu::SlotEstimator>(cfg.fmu_path, cfg.dt, cfg.fmu_parameters);
+    estimator = std::make_unique<fmu::SlotEstimator>(cfg.fmu_path, cfg.dt, cfg.fmu_parameters,
+                                                     fmu::LogHandler{}, cfg.fmu_ports);
   } else {
     const bool v3 = cfg.estimator_backend == EstimatorBackend::kFmi3;
     const std::string path = !cfg.fmu_path.empty() ? cfg.fmu_path : default_fmu_path(v3 ? 3 : 2);
@@ -293,8 +294,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   std::unique_ptr<fmu::SlotController> fmu_controller;
   res.controller = cfg.controller_backend;
   if (cfg.controller_backend == ControllerBackend::kExternalFmu) {
-    fmu_controller = std::make_unique<fmu::SlotController>(cfg.controller_fmu_path, cfg.dt,
-                                                           cfg.controller_fmu_parameters);
+    fmu_controller = std::make_unique<fmu::SlotController>(
+        cfg.controller_fmu_path, cfg.dt, cfg.controller_fmu_parameters, fmu::LogHandler{},
+        cfg.controller_fmu_ports);
     res.controller_fmu = cfg.controller_fmu_path;
     if (cfg.record_trace) res.controller_trace.reserve(static_cast<std::size_t>(n_samples));
   }

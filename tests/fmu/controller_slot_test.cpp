@@ -210,5 +210,59 @@ TEST(SlotController, EveryInputReachesTheVariableOfItsName) {
   for (int leg = 0; leg < 4; ++leg) EXPECT_EQ(mode[leg], s.mode[leg]) << "mode[" << leg << "]";
 }
 
+// A port map (SlotPortMap) connects an FMU whose variables are named otherwise: the slot's
+// tau_joint read from the FMU's "torques", q_joint sent to its "q"; each map error named.
+TEST(ControllerSlotConnection, PortMapConnectsOtherNames) {
+  const ModelDescription md =
+      fmi3_description(float64("q", 1, "input", 12) + float64("torques", 2, "output", 12));
+  EXPECT_NE(refusal(md).find("FMU input 'q' is not a signal the controller slot offers"),
+            std::string::npos);
+  const SlotPortMap ports = {{"tau_joint", "torques"}, {"q_joint", "q"}};
+  const SlotConnection c = connect_slot(md, controller_slot(), {}, ports);
+  const auto tau = static_cast<std::size_t>(ControllerSlotOutput::kTauJoint);
+  ASSERT_TRUE(c.outputs[tau].present);
+  EXPECT_EQ(c.outputs[tau].vrs, std::vector<std::uint32_t>{2});
+  EXPECT_EQ(c.in_f64_vrs, std::vector<std::uint32_t>{1});
+  EXPECT_TRUE(c.takes("q_joint"));
+  EXPECT_FALSE(c.takes("qd_joint"));
+  const auto map_refusal = [&md](const SlotPortMap& m) {
+    try {
+      connect_slot(md, controller_slot(), {}, m);
+    } catch (const FmuError& e) {
+      return std::string(e.what());
+    }
+    return std::string("connected");
+  };
+  EXPECT_EQ(map_refusal({{"torque", "torques"}}).rfind("port map: 'torque' is not a port of the controller slot", 0), 0u);
+  EXPECT_EQ(map_refusal({{"tau_joint", "torques"}, {"tau_joint", "q"}}),
+            "port map: 'tau_joint' is mapped twice");
+  EXPECT_EQ(map_refusal({{"tau_joint", "torques"}, {"q_joint", "torques"}}),
+            "port map: 'tau_joint' and 'q_joint' both map to the FMU's 'torques'");
+  EXPECT_EQ(map_refusal({{"tau_joint", "torques[0]"}}),
+            "port map: 'tau_joint' must name a whole FMU variable, got 'torques[0]'");
+  // A mapped output the FMU lacks: named by the FMU's name and the slot's port.
+  EXPECT_NE(map_refusal({{"tau_joint", "tau"}, {"q_joint", "q"}})
+                .find("the FMU has no output 'tau' (the slot's tau_joint), which the controller "
+                      "slot requires"),
+            std::string::npos);
+}
+
+// End to end through the echo FMU: with p_WB and v_WB swapped by the map, the sample's p_WB
+// reaches the FMU's v_WB variable and v_WB its p_WB (read back by the FMU's value references).
+TEST(SlotController, PortMapSendsEachPortToItsMappedVariable) {
+  SlotController ctrl(FOOTFALL_ECHO_FMU3, kDt, {}, {}, {{"p_WB", "v_WB"}, {"v_WB", "p_WB"}});
+  ControllerSlotSample s;
+  s.p_WB = {1.5, 2.5, 3.5};
+  s.v_WB = {-4.0, -5.0, -6.0};
+  (void)ctrl.update(0.0, s);
+  FmuInstance& in = ctrl.instance();
+  for (const auto& [name, want] : {std::pair{"v_WB", s.p_WB}, std::pair{"p_WB", s.v_WB}}) {
+    const std::uint32_t vr = in.vr(name);
+    double v[3] = {};
+    ASSERT_EQ(in.get_float64(&vr, 1, v, 3), kFmiOk) << name;
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(v[i], want[i]) << name << "[" << i << "]";
+  }
+}
+
 }  // namespace
 }  // namespace footfall::fmu

@@ -219,6 +219,29 @@ TEST(ExternalController, ScenarioKeyRefusalsNameTheProblem) {
   EXPECT_EQ(ok.config.controller_fmu_parameters[0].number, 5.0);
 }
 
+// controller.ports: the slot's ports mapped to the FMU's names, checked at load time against
+// the FMU (a bad entry is refused under controller.ports, naming it).
+TEST(ExternalController, PortMapIsReadAndCheckedAtLoadTime) {
+  const std::string pd = FOOTFALL_JOINT_PD_FMU3;
+  const fsc::ScenarioFile ok = fsc::parse_scenario(
+      "name: ok\ncontroller: {external_fmu: " + pd + ", ports: {q_joint: qd_joint, qd_joint: q_joint}}\n",
+      "ok.yaml");
+  const footfall::fmu::SlotPortMap want = {{"q_joint", "qd_joint"}, {"qd_joint", "q_joint"}};
+  EXPECT_EQ(ok.config.controller_fmu_ports, want);
+  const std::string bad = scenario_error("{external_fmu: " + pd + ", ports: {torques: tau_joint}}");
+  EXPECT_NE(bad.find("controller.ports: " + pd + ": port map: 'torques' is not a port of the controller slot"),
+            std::string::npos)
+      << bad;
+  const std::string missing = scenario_error("{external_fmu: " + pd + ", ports: {tau_joint: tau}}");
+  EXPECT_NE(missing.find("controller.external_fmu: " + pd +
+                         ": the FMU has no output 'tau' (the slot's tau_joint)"),
+            std::string::npos)
+      << missing;
+  const std::string not_text = scenario_error("{external_fmu: " + pd + ", ports: {q_joint: [a]}}");
+  EXPECT_NE(not_text.find("controller.ports.q_joint: expected an FMU variable name"), std::string::npos)
+      << not_text;
+}
+
 // Resuming (suite / sweep --resume) trusts a run whose key matches: the key must cover the
 // controller FMU's bytes, so a rebuilt FMU at the same path runs again.
 TEST(ExternalController, ResumeKeyCoversTheControllerFmusBytes) {

@@ -29,6 +29,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "footfall/fmu/importer.hpp"
@@ -80,6 +81,12 @@ const ModelVariable& slot_parameter(const ModelDescription& md, std::string_view
 // The kind of value the parameter takes (Float64/Real, Int32/Integer: kNumber).
 SlotParameter::Kind slot_parameter_kind(const ModelVariable& v);
 
+// A scenario's port map: (slot port, FMU variable name) pairs, for an FMU whose variables are
+// named otherwise. A mapped FMU variable stands for its port only (also when it has another
+// port's name); a mapped port is read from / sent to its FMU variable only. Each port at most
+// once, each FMU name at most once, ports of the slot only, whole variables (no "[i]").
+using SlotPortMap = std::vector<std::pair<std::string, std::string>>;
+
 // The checked name mapping of one FMU onto a slot.
 struct SlotConnection {
   // Value references and, per value, the index into its type's flat sample.
@@ -95,9 +102,10 @@ struct SlotConnection {
   std::span<const SlotPort> inputs;               // the spec's offered ports (for takes())
   bool takes(std::string_view input_port) const;  // the FMU has (part of) this input
 };
-// Throws FmuError naming the FMU variable (or parameter) on the first refusal.
+// Throws FmuError naming the FMU variable (or parameter, or map entry) on the first refusal.
 SlotConnection connect_slot(const ModelDescription& md, const SlotSpec& spec,
-                            const std::vector<SlotParameter>& parameters);
+                            const std::vector<SlotParameter>& parameters,
+                            const SlotPortMap& ports = {});
 
 // One FMU instance connected to a slot: the flat samples, the per-tick set / get calls and
 // the parameter setting. The FMU's errors come as FmuError (FmuInstance::check).
@@ -107,7 +115,7 @@ class SlotInstance {
   // parameters.
   SlotInstance(std::shared_ptr<const Fmu> fmu, const SlotSpec& spec,
                const std::vector<SlotParameter>& parameters, LogHandler log,
-               const std::string& instance_name);
+               const std::string& instance_name, const SlotPortMap& ports = {});
 
   // The flat samples the master fills before send().
   std::vector<double>& f64_sample() { return flat_f64_; }

@@ -90,10 +90,11 @@ class SlotController {
   // Loads the FMU, connects it (connect_slot with controller_slot()) and sets the given
   // parameters; step_size_s is the master's sample period (the FMU's communication step).
   SlotController(const std::string& fmu_path, double step_size_s,
-                 const std::vector<SlotParameter>& parameters = {}, LogHandler log = {});
+                 const std::vector<SlotParameter>& parameters = {}, LogHandler log = {},
+                 const SlotPortMap& ports = {});
   SlotController(std::shared_ptr<const Fmu> fmu, double step_size_s,
                  const std::vector<SlotParameter>& parameters = {}, LogHandler log = {},
-                 const std::string& instance_name = "controller");
+                 const std::string& instance_name = "controller", const SlotPortMap& ports = {});
   ~SlotController();
   SlotController(const SlotController&) = delete;
   SlotController& operator=(const SlotController&) = delete;

@@ -92,10 +92,11 @@ class SlotEstimator final : public SensorEstimator {
   // Loads the FMU, connects it (connect_slot) and sets the given parameters; step_size_s is
   // the master's sample period (the FMU's communication step).
   SlotEstimator(const std::string& fmu_path, double step_size_s,
-                const std::vector<SlotParameter>& parameters = {}, LogHandler log = {});
+                const std::vector<SlotParameter>& parameters = {}, LogHandler log = {},
+                const SlotPortMap& ports = {});
   SlotEstimator(std::shared_ptr<const Fmu> fmu, double step_size_s,
                 const std::vector<SlotParameter>& parameters = {}, LogHandler log = {},
-                const std::string& instance_name = "estimator");
+                const std::string& instance_name = "estimator", const SlotPortMap& ports = {});
   ~SlotEstimator() override;
   SlotEstimator(const SlotEstimator&) = delete;
   SlotEstimator& operator=(const SlotEstimator&) = delete;

@@ -142,11 +142,13 @@ struct SimulationConfig {
   std::string fmu_path;               // empty: default_fmu_path() of the backend's version
   // kExternalFmu: the FMU's parameters set by name (the others keep their start values).
   std::vector<fmu::SlotParameter> fmu_parameters;
+  fmu::SlotPortMap fmu_ports;  // kExternalFmu: slot port -> FMU variable, for other names
   control::ControllerParams controller;  // mode (timed / event), gait, gains
   ControllerBackend controller_backend = ControllerBackend::kInProcess;
   std::string controller_fmu_path;  // kExternalFmu: the FMU
   // kExternalFmu: the FMU's parameters set by name (the others keep their start values).
   std::vector<fmu::SlotParameter> controller_fmu_parameters;
+  fmu::SlotPortMap controller_fmu_ports;  // kExternalFmu: slot port -> FMU variable
   control::Command command;
   double duration = 10.0;             // [s]
   double dt = 1e-3;                   // sample period [s] (estimator, controller, sensors)
