@@ -442,19 +442,27 @@ TunedParams read_tuned_params(const std::string& path, const TunedParams& base) 
   fe::EstimatorParams e = ParamSlot::as_estimator(p);
   for (const auto& kv : est) {
     const std::string section = kv.first.as<std::string>();
-    const std::string where = path + ": estimator." + section;
+    std::string where = path;
+    where += ": estimator.";
+    where += section;
     if (!kv.second.IsMap()) throw std::runtime_error(where + ": not a map");
     for (const auto& entry : kv.second) {
       const std::string key = entry.first.as<std::string>();
       if (section == "hysteresis" && key == "enabled") continue;
-      const fe::ParamDef* row = fe::find_estimator_parameter(section + "." + key);
+      std::string name = section;
+      name += '.';
+      name += key;
+      const fe::ParamDef* row = fe::find_estimator_parameter(name);
+      std::string at = where;
+      at += '.';
+      at += key;
       if (row == nullptr ||
           (row->group != fe::ParamGroup::kContact && row->group != fe::ParamGroup::kHysteresis))
-        throw std::runtime_error(where + "." + key + ": not a contact-model or hysteresis parameter");
+        throw std::runtime_error(at + ": not a contact-model or hysteresis parameter");
       try {
         row->set(e, entry.second.as<double>());
       } catch (const YAML::Exception&) {
-        throw std::runtime_error(where + "." + key + ": not a number");
+        throw std::runtime_error(at + ": not a number");
       }
     }
   }

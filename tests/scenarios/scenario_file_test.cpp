@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -535,46 +536,38 @@ std::string other_value_text(const fe::ParamRow<P>& p) {
   return "";
 }
 
-// Every scenario row of the estimator's parameter table is the key of its name: --set
-// estimator.<name>=V (the same reader as the file) sets exactly that row.
-TEST(ScenarioFile, EveryEstimatorParameterIsTheKeyOfItsName) {
+// Every scenario row of a table is the key `section.<name>` (--set uses the file's reader):
+// it sets exactly that row (part(config) is the table's struct); a non-scenario row is refused.
+template <class P, class Part>
+void expect_rows_are_keys(std::span<const fe::ParamRow<P>> rows, const std::string& section, Part part) {
   const std::string text = "name: p\nduration: 2\nsettle: 1\n";
   const SimulationConfig base = parse_scenario(text, "p.yaml").config;
-  for (const fe::ParamDef& p : fe::estimator_parameters()) {
-    const std::string key = "estimator." + std::string(p.name);
+  for (const fe::ParamRow<P>& p : rows) {
+    const std::string key = section + "." + std::string(p.name);
     const std::string value = other_value_text(p);
     if (!p.scenario) {
       EXPECT_THROW(parse_scenario(text, "p.yaml", ".", {{key, value}}), ScenarioError) << key;
       continue;
     }
     const SimulationConfig c = parse_scenario(text, "p.yaml", ".", {{key, value}}).config;
-    EXPECT_EQ(fe::value_text(p, p.get(c.estimator)), value) << key;
-    EXPECT_NE(p.get(c.estimator), p.get(base.estimator)) << key;
-    for (const fe::ParamDef& q : fe::estimator_parameters()) {
+    EXPECT_EQ(fe::value_text(p, p.get(part(c))), value) << key;
+    EXPECT_NE(p.get(part(c)), p.get(part(base))) << key;
+    for (const fe::ParamRow<P>& q : rows) {
       if (&q == &p) continue;
-      EXPECT_EQ(q.get(c.estimator), q.get(base.estimator)) << key << " also set " << q.name;
+      EXPECT_EQ(q.get(part(c)), q.get(part(base))) << key << " also set " << q.name;
     }
   }
 }
 
-// The same for the Kalman filter's rows, under sensors: (sensors.state_estimator.<key>).
+TEST(ScenarioFile, EveryEstimatorParameterIsTheKeyOfItsName) {
+  expect_rows_are_keys(fe::estimator_parameters(), "estimator",
+                       [](const SimulationConfig& c) { return c.estimator; });
+}
+
+// The Kalman filter's rows are written under sensors: (sensors.state_estimator.<key>).
 TEST(ScenarioFile, EveryKalmanFilterParameterIsTheKeyOfItsName) {
-  const std::string text = "name: p\nduration: 2\nsettle: 1\n";
-  const SimulationConfig base = parse_scenario(text, "p.yaml").config;
-  for (const fe::StateParamDef& p : fe::state_estimator_parameters()) {
-    const std::string key = "sensors." + std::string(p.name);
-    const std::string value = other_value_text(p);
-    if (!p.scenario) {
-      EXPECT_THROW(parse_scenario(text, "p.yaml", ".", {{key, value}}), ScenarioError) << key;
-      continue;
-    }
-    const SimulationConfig c = parse_scenario(text, "p.yaml", ".", {{key, value}}).config;
-    EXPECT_EQ(fe::value_text(p, p.get(c.state_estimator)), value) << key;
-    for (const fe::StateParamDef& q : fe::state_estimator_parameters()) {
-      if (&q == &p) continue;
-      EXPECT_EQ(q.get(c.state_estimator), q.get(base.state_estimator)) << key << " also set " << q.name;
-    }
-  }
+  expect_rows_are_keys(fe::state_estimator_parameters(), "sensors",
+                       [](const SimulationConfig& c) { return c.state_estimator; });
 }
 
 // A run's JSON records every row the estimator and the Kalman filter ran with, by name, with

@@ -83,12 +83,14 @@ inline constexpr std::array<std::string_view, 3> kObserverChoices = {"continuous
                                                                      "integral"};
 }  // namespace detail
 
-// A row's accessor pair over one member.
+// A row's accessor pair over one member (P is a type name: it cannot be parenthesized).
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define FOOTFALL_PARAM_ACCESS_OF(P, member)                  \
   [](const P& p) { return static_cast<double>(p.member); }, \
       [](P& p, double v) { p.member = static_cast<decltype(p.member)>(v); }
 #define FOOTFALL_PARAM_ACCESS(member) FOOTFALL_PARAM_ACCESS_OF(EstimatorParams, member)
 #define FOOTFALL_STATE_ACCESS(member) FOOTFALL_PARAM_ACCESS_OF(StateEstimatorParams, member)
+// NOLINTEND(bugprone-macro-parentheses)
 
 // clang-format off
 inline constexpr ParamDef kEstimatorParameters[] = {
