@@ -1,5 +1,6 @@
-// The estimator's parameter table: one row per setting of EstimatorParams, the single source
-// of its name, kind, unit, valid range, default and meaning.
+// The estimator's parameter tables: one row per setting of EstimatorParams (and a second
+// table for the trunk-state Kalman filter, StateEstimatorParams, below), the single source of
+// each setting's name, kind, unit, valid range, default and meaning.
 //
 // Conventions
 // - `name` is the parameter's one name everywhere: the key under `estimator:` in a scenario
@@ -15,14 +16,17 @@
 //     cutoff_hz < 0.5 / sample_period (continuous, discrete: Nyquist), or
 //     cutoff_hz < 1 / (2 pi sample_period) (integral: the Euler pole 1 - lambda dt > 0);
 //     hysteresis.off_level <= hysteresis.on_level.
-// - `scenario`: false for the one row a scenario sets itself (sample_period = the scenario's
-//   dt) and for start_in_stance (the loop starts standing); they are FMU parameters only.
-// - The defaults are EstimatorParams{}'s: default_value(row) reads them through the row, so a
+// - `scenario`: false for the rows the loop sets itself (sample_period = the scenario's dt,
+//   start_in_stance: the loop starts standing, state_estimator.foot_height: the robot's foot
+//   radius); they are FMU parameters only.
+// - The defaults are the structs' (P{}): default_value(row) reads them through the row, so a
 //   default written in a struct cannot disagree with the table.
 //
-// Adding a parameter: a member in its struct, one row here. The scenario reader, the FMU's
-// variables and their XML, tune's bounds check and scenarios/README's table follow (a test
-// checks the README against `footfall parameters --markdown`).
+// Adding a parameter: a member in its struct, one row here, and an FMU row
+// (fmu/include/footfall/fmu/variables.hpp: detail::estimator_row(Var, name, vr); a
+// static_assert there refuses a row without one). The scenario reader, the FMU's
+// params_from and its XML, the importer, tune's bounds check, the run JSON and
+// scenarios/README's table follow (a test checks the README against `footfall parameters`).
 #pragma once
 
 #include <array>
