@@ -67,14 +67,22 @@ constexpr VarType fmi_type(estimator::ParamKind kind) {
 
 // The FMU variable of an estimator parameter (estimator/parameters.hpp): its name, type, unit,
 // description and start are the table's; only the value reference is the FMU's own.
-// A name in neither table does not compile (constant evaluation throws).
+template <class Row>
+consteval VariableDef parameter_row(Var id, const Row& p, std::uint32_t vr) {
+  return {id, p.name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p.kind), {0, 0},
+          p.unit, p.doc, estimator::default_value(p)};
+}
+
+// A name in neither table does not compile (constant evaluation throws). Indexed loops, no
+// pointers: GCC's -fsanitize=undefined turns a pointer's null check into a non-constant
+// expression.
 consteval VariableDef estimator_row(Var id, std::string_view name, std::uint32_t vr) {
-  if (const estimator::ParamDef* p = estimator::find_estimator_parameter(name))
-    return {id, p->name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p->kind), {0, 0},
-            p->unit, p->doc, estimator::default_value(*p)};
-  if (const estimator::StateParamDef* p = estimator::find_state_estimator_parameter(name))
-    return {id, p->name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p->kind), {0, 0},
-            p->unit, p->doc, estimator::default_value(*p)};
+  for (std::size_t i = 0; i < std::size(estimator::kEstimatorParameters); ++i)
+    if (estimator::kEstimatorParameters[i].name == name)
+      return parameter_row(id, estimator::kEstimatorParameters[i], vr);
+  for (std::size_t i = 0; i < std::size(estimator::kStateEstimatorParameters); ++i)
+    if (estimator::kStateEstimatorParameters[i].name == name)
+      return parameter_row(id, estimator::kStateEstimatorParameters[i], vr);
   throw "not an estimator or state-estimator parameter";
 }
 inline constexpr estimator::StateEstimatorParams kSe{};
