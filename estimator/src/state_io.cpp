@@ -55,12 +55,6 @@ void StateReader::get_vector(Eigen::VectorXd& v) {
 
 namespace detail {
 
-std::string format_number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 void throw_bad_parameter(std::string_view name, double value, std::string_view rule) {
   std::string msg = "footfall::estimator: parameter ";
   msg.append(name);

@@ -13,9 +13,6 @@ namespace footfall::estimator::detail {
 // must be <rule>").
 [[noreturn]] void throw_bad_parameter(std::string_view name, double value, std::string_view rule);
 
-// Short form of a number for messages (%.10g).
-std::string format_number(double v);
-
 // Throws throw_bad_parameter for the first problem of find_problem(params, group).
 void check_group(const EstimatorParams& params, ParamGroup group);
 

@@ -10,8 +10,8 @@ namespace {
 
 namespace fe = footfall::estimator;
 
-template <class P>
-std::string_view type_name(const fe::ParamRow<P>& p) {
+template <class P, class G>
+std::string_view type_name(const fe::ParamRow<P, G>& p) {
   switch (p.kind) {
     case fe::ParamKind::kReal: return "number";
     case fe::ParamKind::kInteger: return "integer";
@@ -21,8 +21,8 @@ std::string_view type_name(const fe::ParamRow<P>& p) {
   return "";
 }
 
-template <class P>
-std::string allowed_values(const fe::ParamRow<P>& p) {
+template <class P, class G>
+std::string allowed_values(const fe::ParamRow<P, G>& p) {
   if (p.kind != fe::ParamKind::kChoice) return fe::range_text(p);
   std::string s;
   for (std::size_t i = 0; i < p.choices.size(); ++i) {
@@ -32,10 +32,10 @@ std::string allowed_values(const fe::ParamRow<P>& p) {
   return s;
 }
 
-template <class P>
-std::string table(std::span<const fe::ParamRow<P>> rows) {
+template <class P, class G>
+std::string table(std::span<const fe::ParamRow<P, G>> rows) {
   std::string s = "| name | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
-  for (const fe::ParamRow<P>& p : rows) {
+  for (const fe::ParamRow<P, G>& p : rows) {
     s += "| `";
     s += p.name;
     s += "` | ";
@@ -55,10 +55,10 @@ std::string table(std::span<const fe::ParamRow<P>> rows) {
 }
 
 // {"name": value, ...} over every row: numbers, true / false, a choice's name.
-template <class P>
-std::string values_json(std::span<const fe::ParamRow<P>> rows, const P& params) {
+template <class P, class G>
+std::string values_json(std::span<const fe::ParamRow<P, G>> rows, const P& params) {
   std::string s = "{";
-  for (const fe::ParamRow<P>& p : rows) {
+  for (const fe::ParamRow<P, G>& p : rows) {
     if (s.size() > 1) s += ", ";
     s += json_string(p.name);
     s += ": ";

@@ -50,11 +50,7 @@ ScenarioError::ScenarioError(std::string file, int line, int column, std::string
       line_(line),
       column_(column) {}
 
-std::string format_number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string format_number(double v) { return estimator::detail::format_number(v); }
 
 std::string_view mode_key(fc::ControlMode mode) {
   return mode == fc::ControlMode::kEventBased ? "event" : "timed";
@@ -571,13 +567,12 @@ void read_plant(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
 }
 
 // One row of a parameter table from `m` under its key (the name's last part).
-template <class P>
-void read_parameter(Map& m, const std::string& key, const fe::ParamRow<P>& row, P& e) {
+template <class P, class G>
+void read_parameter(Map& m, const std::string& key, const fe::ParamRow<P, G>& row, P& e) {
   switch (row.kind) {
     case fe::ParamKind::kReal: {
       double v = 0;
-      const Range r{row.range.lo, row.range.hi, row.range.lo_open, row.range.hi_open};
-      if (number(m, key, v, r, row.unit)) row.set(e, v);
+      if (number(m, key, v, row.range, row.unit)) row.set(e, v);
       return;
     }
     case fe::ParamKind::kInteger: {

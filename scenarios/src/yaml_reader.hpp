@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "footfall/estimator/param_table.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 
 namespace footfall::scenarios::detail {
@@ -80,28 +81,17 @@ inline std::string suggest(const std::string& key, const std::vector<std::string
   return s;
 }
 
-// A value range; the bounds are inclusive unless marked open; +-inf means unbounded.
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
-  bool contains(double v) const {
-    if (lo_open ? !(v > lo) : !(v >= lo)) return false;
-    if (hi_open ? !(v < hi) : !(v <= hi)) return false;
-    return true;
-  }
-  std::string text(std::string_view unit) const {
-    const std::string u = unit.empty() ? "" : " " + std::string(unit);
-    if (lo == -kInf && hi == kInf) return "must be finite";
-    if (hi == kInf) return std::string("must be ") + (lo_open ? "> " : ">= ") + format_number(lo) + u;
-    if (lo == -kInf) return std::string("must be ") + (hi_open ? "< " : "<= ") + format_number(hi) + u;
-    return std::string("must be in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
-           format_number(hi) + (hi_open ? ")" : "]") + u;
-  }
-};
-inline Range closed(double lo, double hi) { return {lo, hi, false, false}; }
-inline Range open(double lo, double hi) { return {lo, hi, true, true}; }
-inline Range lopen(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
-inline Range ropen(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
+// A value range (the parameter tables' type, estimator/param_table.hpp): the bounds are
+// inclusive unless marked open; +-inf means unbounded; the value must be finite.
+using Range = estimator::ParamRange;
+// "must be in (0, 1] m", "must be >= 0", as the tables' messages.
+inline std::string range_rule(const Range& r, std::string_view unit) {
+  return "must be " + estimator::detail::rule_text(estimator::ParamKind::kReal, r, unit, {});
+}
+using estimator::detail::closed;
+using estimator::detail::lopen;
+using estimator::detail::open;
+using estimator::detail::ropen;
 inline Range nonnegative() { return {0, kInf, false, false}; }
 
 class Map {
@@ -190,7 +180,7 @@ inline double to_number(const Ctx& ctx, const YAML::Node& n, const std::string& 
 
 inline void check_range(const Ctx& ctx, const YAML::Node& n, const std::string& key, double v,
                  const Range& r, std::string_view unit) {
-  if (!r.contains(v)) fail_at(ctx, n.Mark(), key, r.text(unit) + ", got " + format_number(v));
+  if (!r.contains(v)) fail_at(ctx, n.Mark(), key, range_rule(r, unit) + ", got " + format_number(v));
 }
 
 inline bool number(Map& m, const std::string& key, double& out, const Range& r, std::string_view unit = "") {

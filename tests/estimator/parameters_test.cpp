@@ -10,44 +10,28 @@
 #include <stdexcept>
 #include <string>
 
+#include "../support/param_values.hpp"
+
 namespace fe = footfall::estimator;
 
 namespace {
 
-// An allowed value of the row that differs from its default.
-template <class P>
-double other_value(const fe::ParamRow<P>& p) {
-  const double d = fe::default_value(p);
-  switch (p.kind) {
-    case fe::ParamKind::kBoolean: return d != 0.0 ? 0.0 : 1.0;
-    case fe::ParamKind::kChoice: return std::fmod(d + 1.0, static_cast<double>(p.choices.size()));
-    case fe::ParamKind::kInteger: return d + 1.0 <= p.range.hi ? d + 1.0 : d - 1.0;
-    case fe::ParamKind::kReal: break;
-  }
-  const double lo = std::isfinite(p.range.lo) ? p.range.lo : -1.0;
-  const double hi = std::isfinite(p.range.hi) ? p.range.hi : lo + 10.0;
-  for (double f : {0.37, 0.77, 0.11}) {
-    const double v = lo + f * (hi - lo);
-    if (v != d && fe::allowed(p, v)) return v;
-  }
-  ADD_FAILURE() << "no other value for " << p.name;
-  return d;
-}
+using footfall::testing::other_value;
 
 }  // namespace
 
 // Setting a row changes that row's value only (a row pointing at another row's member, or two
 // rows at one member, fails here); names are unique across both tables (one FMU namespace).
-template <class P>
-void expect_rows_own_their_members(std::span<const fe::ParamRow<P>> rows, std::set<std::string>& names) {
-  for (const fe::ParamRow<P>& p : rows) {
+template <class P, class G>
+void expect_rows_own_their_members(std::span<const fe::ParamRow<P, G>> rows, std::set<std::string>& names) {
+  for (const fe::ParamRow<P, G>& p : rows) {
     EXPECT_TRUE(names.insert(std::string(p.name)).second) << "duplicate " << p.name;
     EXPECT_FALSE(p.doc.empty()) << p.name;
     P e{};
     const double v = other_value(p);
     p.set(e, v);
     EXPECT_EQ(p.get(e), v) << p.name;
-    for (const fe::ParamRow<P>& q : rows) {
+    for (const fe::ParamRow<P, G>& q : rows) {
       if (&q == &p) continue;
       EXPECT_EQ(q.get(e), fe::default_value(q)) << p.name << " also changed " << q.name;
     }

@@ -17,6 +17,7 @@
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/suite.hpp"
+#include "../support/param_values.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -518,31 +519,22 @@ namespace {
 namespace fe = footfall::estimator;
 
 // An allowed value of the row, not its default, that also keeps the rules across rows.
-template <class P>
-std::string other_value_text(const fe::ParamRow<P>& p) {
-  const double d = fe::default_value(p);
-  if (p.kind == fe::ParamKind::kBoolean) return d != 0.0 ? "false" : "true";
-  if (p.kind == fe::ParamKind::kChoice)
-    return std::string(p.choices[static_cast<std::size_t>(d + 1) % p.choices.size()]);
-  if (p.kind == fe::ParamKind::kInteger) return std::to_string(static_cast<long long>(d) + 1);
-  const double lo = std::isfinite(p.range.lo) ? p.range.lo : -1.0;
-  const double hi = std::isfinite(p.range.hi) ? p.range.hi : lo + 10.0;
-  for (double f : {0.37, 0.77, 0.002}) {
+template <class P, class G>
+std::string other_value_text(const fe::ParamRow<P, G>& p) {
+  return fe::value_text(p, footfall::testing::other_value(p, [&p](double v) {
     P e{};
-    p.set(e, lo + f * (hi - lo));
-    if (!fe::find_problem(e)) return fe::value_text(p, lo + f * (hi - lo));
-  }
-  ADD_FAILURE() << "no other value for " << p.name;
-  return "";
+    p.set(e, v);
+    return !fe::find_problem(e);
+  }));
 }
 
 // Every scenario row of a table is the key `section.<name>` (--set uses the file's reader):
 // it sets exactly that row (part(config) is the table's struct); a non-scenario row is refused.
-template <class P, class Part>
-void expect_rows_are_keys(std::span<const fe::ParamRow<P>> rows, const std::string& section, Part part) {
+template <class P, class G, class Part>
+void expect_rows_are_keys(std::span<const fe::ParamRow<P, G>> rows, const std::string& section, Part part) {
   const std::string text = "name: p\nduration: 2\nsettle: 1\n";
   const SimulationConfig base = parse_scenario(text, "p.yaml").config;
-  for (const fe::ParamRow<P>& p : rows) {
+  for (const fe::ParamRow<P, G>& p : rows) {
     const std::string key = section + "." + std::string(p.name);
     const std::string value = other_value_text(p);
     if (!p.scenario) {
@@ -552,7 +544,7 @@ void expect_rows_are_keys(std::span<const fe::ParamRow<P>> rows, const std::stri
     const SimulationConfig c = parse_scenario(text, "p.yaml", ".", {{key, value}}).config;
     EXPECT_EQ(fe::value_text(p, p.get(part(c))), value) << key;
     EXPECT_NE(p.get(part(c)), p.get(part(base))) << key;
-    for (const fe::ParamRow<P>& q : rows) {
+    for (const fe::ParamRow<P, G>& q : rows) {
       if (&q == &p) continue;
       EXPECT_EQ(q.get(part(c)), q.get(part(base))) << key << " also set " << q.name;
     }

@@ -7,11 +7,7 @@
 //   file (a dot is a nested map: "height.variance" is estimator: {height: {variance: V}}), the
 //   command line's `--set estimator.<name>=V`, the estimator FMU's variable (FMI structured
 //   naming), tune's search space, the JSON, and every message of validate().
-// - `unit` is an FMI unit string ("m2" is m^2, "N.m" is N m); "" = dimensionless.
-// - A range [lo, hi] with open or closed ends; infinite ends are written as such. The value
-//   must also be finite. kInteger values are whole numbers in the range; kBoolean is 0 or 1;
-//   kChoice is an index into `choices` (the FMU variable is that Int32, a scenario file writes
-//   the choice's name).
+// - Rows, ranges, kinds, units and defaults follow param_table.hpp.
 // - Rules that couple two parameters are not rows; validate() checks them after the rows:
 //     cutoff_hz < 0.5 / sample_period (continuous, discrete: Nyquist), or
 //     cutoff_hz < 1 / (2 pi sample_period) (integral: the Euler pole 1 - lambda dt > 0);
@@ -30,71 +26,29 @@
 #pragma once
 
 #include <array>
-#include <cmath>
-#include <limits>
 #include <optional>
 #include <span>
-#include <string>
 #include <string_view>
 
 #include "footfall/estimator/estimator.hpp"
+#include "footfall/estimator/param_table.hpp"
 #include "footfall/estimator/state_estimator.hpp"
 
 namespace footfall::estimator {
 
-enum class ParamKind : int { kReal, kInteger, kBoolean, kChoice };
-
 // Which sub-struct a row lives in (the sub-structs' own validate() checks their rows).
 enum class ParamGroup : int { kObserver, kForceMap, kContact, kHysteresis, kFsm, kFriction, kStateEstimator };
 
-struct ParamRange {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  bool hi_open = false;
-  constexpr bool contains(double v) const {
-    if (!(v == v) || v == std::numeric_limits<double>::infinity() ||
-        v == -std::numeric_limits<double>::infinity())
-      return false;
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-};
-
-// One row of a parameter table over the struct P (EstimatorParams, StateEstimatorParams).
-template <class P>
-struct ParamRow {
-  std::string_view name;
-  ParamKind kind;
-  ParamGroup group;
-  std::string_view unit;
-  ParamRange range;
-  std::span<const std::string_view> choices;  // kChoice only
-  std::string_view doc;
-  double (*get)(const P&);
-  void (*set)(P&, double);
-  bool scenario = true;
-};
-using ParamDef = ParamRow<EstimatorParams>;
-using StateParamDef = ParamRow<StateEstimatorParams>;
+using ParamDef = ParamRow<EstimatorParams, ParamGroup>;
+using StateParamDef = ParamRow<StateEstimatorParams, ParamGroup>;
 
 namespace detail {
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr ParamRange closed(double lo, double hi) { return {lo, hi, false, false}; }
-constexpr ParamRange open(double lo, double hi) { return {lo, hi, true, true}; }
-constexpr ParamRange lopen(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
-constexpr ParamRange ropen(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
 inline constexpr std::array<std::string_view, 3> kObserverChoices = {"continuous", "discrete",
                                                                      "integral"};
 }  // namespace detail
 
-// A row's accessor pair over one member (P is a type name: it cannot be parenthesized).
-// NOLINTBEGIN(bugprone-macro-parentheses)
-#define FOOTFALL_PARAM_ACCESS_OF(P, member)                  \
-  [](const P& p) { return static_cast<double>(p.member); }, \
-      [](P& p, double v) { p.member = static_cast<decltype(p.member)>(v); }
 #define FOOTFALL_PARAM_ACCESS(member) FOOTFALL_PARAM_ACCESS_OF(EstimatorParams, member)
 #define FOOTFALL_STATE_ACCESS(member) FOOTFALL_PARAM_ACCESS_OF(StateEstimatorParams, member)
-// NOLINTEND(bugprone-macro-parentheses)
 
 // clang-format off
 inline constexpr ParamDef kEstimatorParameters[] = {
@@ -229,7 +183,6 @@ inline constexpr StateParamDef kStateEstimatorParameters[] = {
 // clang-format on
 #undef FOOTFALL_PARAM_ACCESS
 #undef FOOTFALL_STATE_ACCESS
-#undef FOOTFALL_PARAM_ACCESS_OF
 
 inline constexpr std::span<const ParamDef> estimator_parameters() { return kEstimatorParameters; }
 inline constexpr std::span<const StateParamDef> state_estimator_parameters() {
@@ -237,12 +190,6 @@ inline constexpr std::span<const StateParamDef> state_estimator_parameters() {
 }
 
 // The row named `name`, or nullptr. constexpr: the FMU's variable rows are built from it.
-template <class P>
-constexpr const ParamRow<P>* find_row(std::span<const ParamRow<P>> rows, std::string_view name) {
-  for (const ParamRow<P>& p : rows)
-    if (p.name == name) return &p;
-  return nullptr;
-}
 constexpr const ParamDef* find_estimator_parameter(std::string_view name) {
   return find_row(estimator_parameters(), name);
 }
@@ -250,54 +197,12 @@ constexpr const StateParamDef* find_state_estimator_parameter(std::string_view n
   return find_row(state_estimator_parameters(), name);
 }
 
-template <class P>
-constexpr double default_value(const ParamRow<P>& p) {
-  return p.get(P{});
-}
-
-namespace detail {
-std::string range_text(ParamKind kind, const ParamRange& range);
-std::string rule_text(ParamKind kind, const ParamRange& range, std::string_view unit,
-                      std::span<const std::string_view> choices);
-std::string value_text(ParamKind kind, const ParamRange& range,
-                       std::span<const std::string_view> choices, double v);
-bool allowed(ParamKind kind, const ParamRange& range, std::size_t num_choices, double v);
-}  // namespace detail
-
-// The range alone: "(0, 100]", "> 0", "[1, 1048576]" (kReal, kInteger), "" otherwise.
-template <class P>
-std::string range_text(const ParamRow<P>& p) {
-  return detail::range_text(p.kind, p.range);
-}
-// "in (0, 100] m2" (kReal, kInteger), "true or false", "0 (continuous), 1 (discrete) or 2
-// (integral)".
-template <class P>
-std::string rule_text(const ParamRow<P>& p) {
-  return detail::rule_text(p.kind, p.range, p.unit, p.choices);
-}
-// A value as written in a scenario file: the number (%.10g), true / false, or the choice name.
-template <class P>
-std::string value_text(const ParamRow<P>& p, double v) {
-  return detail::value_text(p.kind, p.range, p.choices, v);
-}
-// Whether v is allowed for the row on its own (range, finiteness, whole number, choice index).
-template <class P>
-bool allowed(const ParamRow<P>& p, double v) {
-  return detail::allowed(p.kind, p.range, p.choices.size(), v);
-}
-
-// The first row whose value is not allowed, then the rules across rows, in table order; only
-// rows of `group` when given. nullopt: everything valid.
-template <class P>
-struct ParamProblem {
-  const ParamRow<P>* param;  // the row the message names
-  double value;
-  std::string rule;  // what the value must be: "in (0, 100] m2", "< 500 Hz (Nyquist)"
-};
-using ParameterProblem = ParamProblem<EstimatorParams>;
+// The first row (of `group` when given) whose value is not allowed, then the rules across rows,
+// in table order. nullopt: everything valid.
+using ParameterProblem = ParamProblem<EstimatorParams, ParamGroup>;
 std::optional<ParameterProblem> find_problem(const EstimatorParams& params,
                                              std::optional<ParamGroup> group = std::nullopt);
 // The Kalman filter's rows (dt and gravity are checked by validate(StateEstimatorParams)).
-std::optional<ParamProblem<StateEstimatorParams>> find_problem(const StateEstimatorParams& params);
+std::optional<ParamProblem<StateEstimatorParams, ParamGroup>> find_problem(const StateEstimatorParams& params);
 
 }  // namespace footfall::estimator
