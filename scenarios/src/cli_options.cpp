@@ -307,15 +307,15 @@ StandConfig cli_stand_config(const std::map<std::string, std::string>& given,
   if (has("fall_height")) stand.fall_height = c.fall_height;
   if (has("robot.urdf")) stand.urdf = c.urdf;
   if (has("robot.legs") || has("robot.default_foot_radius")) stand.legs = c.legs;
-  if (has("robot.joint_friction")) stand.joint_friction = c.joint_friction;
+  if (has("robot.joint_friction")) stand.joint_friction = c.plant.joint_friction;
   if (has("robot.nominal_joints")) stand.nominal_joints = c.nominal_joints;
   if (has("robot.extra_joints")) stand.extra_joints = c.extra_joints;
-  if (has("integrator")) stand.integrator = c.integrator;
-  if (has("contact")) stand.contact = c.contact;
+  if (has("integrator")) stand.integrator = c.plant.integrator;
+  if (has("contact")) stand.contact = c.plant.contact;
   stand.contact_stiffness_given = has("contact.stiffness");
   stand.encoder_counts_given = has("sensors.encoder_counts");
   if (has("terrain")) stand.terrain = c.terrain;
-  if (has("sensors") || has("seed") || has("dt")) stand.sensors = c.sensors;  // sensors.dt = dt
+  if (has("sensors") || has("seed") || has("dt")) stand.sensors = c.plant.sensors;  // sensors.dt = dt
   return stand;
 }
 

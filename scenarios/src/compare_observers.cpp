@@ -24,20 +24,20 @@ using Job = ObserverComparisonJob;
 
 void set_dt(SimulationConfig& c, double dt) {
   c.dt = dt;
-  c.sensors.dt = dt;
+  c.plant.sensors.dt = dt;
   c.estimator.observer.dt = dt;
 }
 
 void no_sensor_noise(SimulationConfig& c) {
-  c.sensors.encoder_counts_per_motor_rev = 1 << 26;
-  c.sensors.tau_noise_std = 0;
-  c.sensors.orientation_noise_std = 0;
-  c.sensors.gyro_noise_std = 0;
-  c.sensors.gyro_bias_std = 0;
-  c.sensors.position_noise_std = 0;
-  c.sensors.velocity_noise_std = 0;
-  c.sensors.accel_noise_std = 0;
-  c.sensors.accel_bias_std = 0;
+  c.plant.sensors.encoder_counts_per_motor_rev = 1 << 26;
+  c.plant.sensors.tau_noise_std = 0;
+  c.plant.sensors.orientation_noise_std = 0;
+  c.plant.sensors.gyro_noise_std = 0;
+  c.plant.sensors.gyro_bias_std = 0;
+  c.plant.sensors.position_noise_std = 0;
+  c.plant.sensors.velocity_noise_std = 0;
+  c.plant.sensors.accel_noise_std = 0;
+  c.plant.sensors.accel_bias_std = 0;
 }
 
 // Ideal: no sensor noise, ideal encoders, no joint friction; the estimator's rotors exact (the
@@ -45,7 +45,7 @@ void no_sensor_noise(SimulationConfig& c) {
 SimulationConfig ideal_exact(const SimulationConfig& base) {
   SimulationConfig c = base;
   no_sensor_noise(c);
-  c.joint_friction = false;
+  c.plant.joint_friction = false;
   c.estimator_rotors = model::RotorModel::kExact;
   return c;
 }
@@ -59,7 +59,7 @@ SimulationConfig realistic(const SimulationConfig& base) {
   SimulationConfig c = base;
   c.estimator_rotors = model::RotorModel::kExact;
   c.estimator.friction_compensation.enabled = true;
-  c.sensors.encoder_counts_per_motor_rev = 16384;
+  c.plant.sensors.encoder_counts_per_motor_rev = 16384;
   return c;
 }
 
@@ -92,7 +92,7 @@ void add_effect_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
   }
   for (int counts : {1024, 16384, 1 << 26}) {
     Job j{"encoder", std::to_string(counts) + " counts/rev", base};
-    j.config.sensors.encoder_counts_per_motor_rev = counts;
+    j.config.plant.sensors.encoder_counts_per_motor_rev = counts;
     jobs.push_back(j);
   }
   {
@@ -100,7 +100,7 @@ void add_effect_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
     no_sensor_noise(j.config);
     jobs.push_back(j);
     Job i{"ideal", "no sensor noise, no joint friction", j.config};
-    i.config.joint_friction = false;
+    i.config.plant.joint_friction = false;
     jobs.push_back(i);
     Job f{"ideal", "no noise, no friction, faster trot 0.3 s, 0.5 m/s", i.config};
     f.config.controller.gait.period_s = 0.3;
@@ -112,7 +112,7 @@ void add_effect_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
   }
   {
     Job j{"joint friction", "off (sensors as baseline)", base};
-    j.config.joint_friction = false;
+    j.config.plant.joint_friction = false;
     jobs.push_back(j);
   }
   {
@@ -156,7 +156,7 @@ void add_full_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
   for (double vn : {0.0, 0.05}) {
     Job j{"trunk state", fmt("truth + noise, %.2f m/s", vn), base};
     j.config.trunk_state = TrunkStateSource::kTruthNoise;
-    j.config.sensors.velocity_noise_std = vn;
+    j.config.plant.sensors.velocity_noise_std = vn;
     jobs.push_back(j);
   }
   for (const auto& [period, apex] : {std::pair{0.4, 0.12}, std::pair{0.3, 0.16}}) {
@@ -197,21 +197,21 @@ void add_full_axes(const SimulationConfig& base, std::vector<Job>& jobs) {
   minus("trunk state truth + 0.02 m/s noise",
         [](SimulationConfig& c) { c.trunk_state = TrunkStateSource::kTruthNoise; });
   minus("plant actuator ideal (no voltage / torque limit)",
-        [](SimulationConfig& c) { c.plant_actuator = false; });
+        [](SimulationConfig& c) { c.plant.actuator = false; });
   minus("no joint friction in the plant (compensation off)", [](SimulationConfig& c) {
-    c.joint_friction = false;
+    c.plant.joint_friction = false;
     c.estimator.friction_compensation.enabled = false;
   });
-  minus("torque noise 0", [](SimulationConfig& c) { c.sensors.tau_noise_std = 0; });
+  minus("torque noise 0", [](SimulationConfig& c) { c.plant.sensors.tau_noise_std = 0; });
   minus("no sensor noise, ideal encoders", [](SimulationConfig& c) { no_sensor_noise(c); });
   for (int counts : {4096, 65536, 1 << 20, 1 << 26})
     minus(std::to_string(counts) + " counts/rev",
-          [counts](SimulationConfig& c) { c.sensors.encoder_counts_per_motor_rev = counts; });
+          [counts](SimulationConfig& c) { c.plant.sensors.encoder_counts_per_motor_rev = counts; });
   // The same configuration with other noise draws (sensors.seed): the spread of the ratio.
   for (std::uint64_t seed : {2, 3, 4, 5}) {
     Job j{"realistic seeds",
           "seed " + std::to_string(seed) + ", " + swing_label(kFastPeriod, kFastApex), fast};
-    j.config.sensors.seed = seed;
+    j.config.plant.sensors.seed = seed;
     jobs.push_back(j);
   }
 }

@@ -13,7 +13,7 @@ std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
                                            const Eigen::VectorXd& q0,
                                            const fm::SampledPlantOptions& unit_options) {
   if (cfg.plant_backend == PlantBackend::kInProcess)
-    return std::make_unique<InProcessPlant>(plant_model, q0, cfg.integrator, cfg.sensors,
+    return std::make_unique<InProcessPlant>(plant_model, q0, cfg.plant.integrator, cfg.plant.sensors,
                                             unit_options);
   if (!robot.extra_joints.empty())
     throw std::invalid_argument(
@@ -24,10 +24,10 @@ std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
         "'), the plant FMU only the 12 leg joints: run it with plant: {backend: in_process}");
   fmu::FmuPlantSettings s;
   s.urdf_file = cfg.urdf;
-  s.contact = cfg.contact;
+  s.contact = cfg.plant.contact;
   s.options = plant_options;
-  s.integrator = cfg.integrator;
-  s.sensors = cfg.sensors;
+  s.integrator = cfg.plant.integrator;
+  s.sensors = cfg.plant.sensors;
   s.accelerometer_dynamics = unit_options.acceleration;
   for (int j = 0; j < fm::kNumJoints; ++j)
     s.stand_joints[static_cast<std::size_t>(j)] = cfg.nominal_joints[j];

@@ -296,7 +296,7 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   c.event.hold_gains.kd = ref.event.hold_gains.kd * d.scale_foot_min;
   cfg.command.body_height = d.body_height;
   cfg.fall_height = d.fall_height;
-  cfg.contact.stiffness = d.contact_stiffness;
+  cfg.plant.contact.stiffness = d.contact_stiffness;
   cfg.nominal_joints = d.nominal_joints;
   // The force model of the contact estimator (Table I: 40 N, 25 N^2 for Cheetah 3) in the
   // same fraction of the weight.
@@ -304,9 +304,9 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   cfg.estimator.contact.force.mu_fc_N = fref.mu_fc_N * d.scale_mass;
   cfg.estimator.contact.force.var_fc_N2 = fref.var_fc_N2 * d.scale_mass * d.scale_mass;
   // The measured torque's noise, as the same fraction of the weight's torque (stand kp's law).
-  cfg.sensors.tau_noise_std = fm::SensorParams{}.tau_noise_std * d.scale_mass * d.scale_length;
+  cfg.plant.sensors.tau_noise_std = fm::SensorParams{}.tau_noise_std * d.scale_mass * d.scale_length;
   // The encoders the URDF states (robot_description.hpp, <footfall:encoder>); none: the default.
-  if (d.encoder_counts > 0) cfg.sensors.encoder_counts_per_motor_rev = d.encoder_counts;
+  if (d.encoder_counts > 0) cfg.plant.sensors.encoder_counts_per_motor_rev = d.encoder_counts;
 }
 
 std::string encoder_counts_source(bool given, const fm::RobotDescription& robot) {
@@ -538,16 +538,16 @@ std::string robot_json(const fm::RobotDescription& robot, const SimulationConfig
          ", \"swing_kd\": " + vec(c.swing.gains.kd) +
          ", \"stance_damping_N_s_m\": " + vec(c.stance_damping) + ", \"swing_ff_mass_kg\": " +
          json_number(c.swing.ff_mass) + ", \"apex_height_m\": " + json_number(c.swing.apex_height) +
-         ", \"contact_stiffness_N_m\": " + json_number(cfg.contact.stiffness) +
+         ", \"contact_stiffness_N_m\": " + json_number(cfg.plant.contact.stiffness) +
          ", \"force_model_mu_fc_N\": " + json_number(cfg.estimator.contact.force.mu_fc_N) +
          ", \"force_model_var_fc_N2\": " + json_number(cfg.estimator.contact.force.var_fc_N2) +
-         ", \"torque_noise_N_m\": " + json_number(cfg.sensors.tau_noise_std) +
+         ", \"torque_noise_N_m\": " + json_number(cfg.plant.sensors.tau_noise_std) +
          ", \"encoder_counts_per_motor_rev\": " +
-         std::to_string(cfg.sensors.encoder_counts_per_motor_rev) +
+         std::to_string(cfg.plant.sensors.encoder_counts_per_motor_rev) +
          ", \"encoder_counts_source\": " +
-         quoted(encoder_counts_source(cfg.encoder_counts_given, robot)) +
-         ", \"atol_q\": " + json_number(cfg.integrator.atol_q) + ", \"atol_u\": " +
-         json_number(cfg.integrator.atol_u) + "}}";
+         quoted(encoder_counts_source(cfg.plant.encoder_counts_given, robot)) +
+         ", \"atol_q\": " + json_number(cfg.plant.integrator.atol_q) + ", \"atol_u\": " +
+         json_number(cfg.plant.integrator.atol_u) + "}}";
 }
 
 }  // namespace footfall::scenarios

@@ -64,6 +64,68 @@ namespace {
 using namespace detail;  // NOLINT(google-build-using-namespace): this file's own reader
 
 
+// One row of a parameter table from `m` under its key (the name's last part).
+template <class P, class G>
+void read_parameter(Map& m, const std::string& key, const fe::ParamRow<P, G>& row, P& e) {
+  switch (row.kind) {
+    case fe::ParamKind::kReal: {
+      double v = 0;
+      if (number(m, key, v, row.range, row.unit)) row.set(e, v);
+      return;
+    }
+    case fe::ParamKind::kInteger: {
+      long long v = 0;
+      if (integer(m, key, v, static_cast<long long>(row.range.lo), static_cast<long long>(row.range.hi)))
+        row.set(e, static_cast<double>(v));
+      return;
+    }
+    case fe::ParamKind::kBoolean: {
+      bool v = false;
+      if (boolean(m, key, v)) row.set(e, v ? 1.0 : 0.0);
+      return;
+    }
+    case fe::ParamKind::kChoice: {
+      const std::vector<std::string> names(row.choices.begin(), row.choices.end());
+      if (const int v = choice(m, key, names); v >= 0) row.set(e, v);
+      return;
+    }
+  }
+}
+
+// Every scenario row of `rows` whose name is under `prefix` ("" : every row; "contact": the
+// rows "contact.*"), each by its key path below m (a dot is a nested map, read as its own Map
+// and closed: unknown keys there fail). hook(section, map) runs on each nested map before it
+// is closed, for the keys there that are not rows.
+template <class P, class G, class Hook>
+void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
+               std::span<const fe::ParamRow<P, G>> rows, P& p, Hook hook) {
+  const std::string lead = prefix.empty() ? prefix : prefix + ".";
+  std::vector<std::string> sections;
+  for (const fe::ParamRow<P, G>& row : rows) {
+    if (!row.scenario || !row.name.starts_with(lead)) continue;
+    const std::string_view rest = row.name.substr(lead.size());
+    const std::size_t dot = rest.find('.');
+    if (dot == std::string_view::npos) {
+      read_parameter(m, std::string(rest), row, p);
+    } else if (std::find(sections.begin(), sections.end(), rest.substr(0, dot)) == sections.end()) {
+      sections.emplace_back(rest.substr(0, dot));
+    }
+  }
+  for (const std::string& section : sections) {
+    const YAML::Node* n = m.get(section);
+    if (n == nullptr) continue;
+    Map s(ctx, *n, m.join(section));
+    read_rows(ctx, s, lead + section, rows, p, hook);
+    hook(section, s);
+    s.done();
+  }
+}
+template <class P, class G>
+void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
+               std::span<const fe::ParamRow<P, G>> rows, P& p) {
+  read_rows(ctx, m, prefix, rows, p, [](const std::string&, Map&) {});
+}
+
 fm::TerrainSpec read_terrain(const Ctx& ctx, const YAML::Node& node, const std::string& path,
                              std::uint64_t default_seed, int depth) {
   if (++ctx.terrains > kMaxScenarioTerrains)
@@ -235,13 +297,8 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
               (ec ? "cannot access (" + ec.message() + "): " : "no such file: ") + p.string());
     cfg.urdf = p.lexically_normal().string();
   }
-  boolean(m, "joint_friction", cfg.joint_friction);
-  {  // Plant drives (URDF transmission extension): rotor model and actuator model.
-    const int rotors = choice(m, "rotors", {"exact", "lumped"});
-    if (rotors >= 0) cfg.plant_rotors = rotors == 0 ? fm::RotorModel::kExact : fm::RotorModel::kLumped;
-    boolean(m, "actuator", cfg.plant_actuator);
-  }
-  number(m, "joint_limit_scale", cfg.joint_limit_scale, closed(0, 100));
+  // The plant's drive and joint rows (model/plant_parameters.hpp: robot.*).
+  read_rows(ctx, m, "robot", fm::plant_parameters(), cfg.plant);
   number(m, "default_foot_radius", cfg.legs.default_foot_radius, lopen(0, 0.2), "m");
   if (const YAML::Node* legs = m.get("legs")) {
     Map lm(ctx, *legs, "robot.legs");
@@ -288,15 +345,6 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
                   robot.extra_joints.front().name + " first), got " + std::to_string(v->size()));
     }
   }
-}
-
-void read_contact(Map& m, fm::ContactParams& c) {
-  number(m, "stiffness", c.stiffness, lopen(0, 1e8), "N/m");
-  number(m, "dissipation", c.dissipation, closed(0, 100), "s/m");
-  number(m, "friction_coefficient", c.friction_coefficient, closed(0, 5));
-  number(m, "slip_velocity", c.slip_velocity, lopen(0, 1), "m/s");
-  number(m, "foot_radius", c.foot_radius, lopen(0, 0.2), "m");
-  m.done();
 }
 
 fc::GaitParams read_gait(const Ctx& ctx, const YAML::Node& node) {
@@ -566,34 +614,6 @@ void read_plant(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
   m.done();
 }
 
-// One row of a parameter table from `m` under its key (the name's last part).
-template <class P, class G>
-void read_parameter(Map& m, const std::string& key, const fe::ParamRow<P, G>& row, P& e) {
-  switch (row.kind) {
-    case fe::ParamKind::kReal: {
-      double v = 0;
-      if (number(m, key, v, row.range, row.unit)) row.set(e, v);
-      return;
-    }
-    case fe::ParamKind::kInteger: {
-      long long v = 0;
-      if (integer(m, key, v, static_cast<long long>(row.range.lo), static_cast<long long>(row.range.hi)))
-        row.set(e, static_cast<double>(v));
-      return;
-    }
-    case fe::ParamKind::kBoolean: {
-      bool v = false;
-      if (boolean(m, key, v)) row.set(e, v ? 1.0 : 0.0);
-      return;
-    }
-    case fe::ParamKind::kChoice: {
-      const std::vector<std::string> names(row.choices.begin(), row.choices.end());
-      if (const int v = choice(m, key, names); v >= 0) row.set(e, v);
-      return;
-    }
-  }
-}
-
 // hysteresis.enabled: false gives one threshold (off_level = on_level); a scenario-file
 // convenience, not a parameter.
 void read_hysteresis_switch(Map& h, fe::EstimatorParams& e) {
@@ -627,6 +647,18 @@ YAML::Mark mark_of(const YAML::Node& node, std::string_view name, bool& given) {
   return node.Mark();
 }
 
+// A table's problem (a row's value, or a rule across rows) at the value of the key it names
+// below `node` (`lead` + name), "(the default)" when that key was not given.
+template <class P, class G>
+[[noreturn]] void fail_problem(const Ctx& ctx, const YAML::Node& node, const std::string& lead,
+                               const fe::ParamProblem<P, G>& problem) {
+  bool given = false;
+  const YAML::Mark mark = mark_of(node, problem.param->name, given);
+  fail_at(ctx, mark, lead + std::string(problem.param->name),
+          "must be " + problem.rule + ", got " + fe::value_text(*problem.param, problem.value) +
+              (given ? "" : " (the default)"));
+}
+
 // Every scenario row of the estimator's parameter table (estimator/parameters.hpp) by its
 // name, then the rules across rows, each failure at the key it names.
 void read_estimator_parameters(const Ctx& ctx, const YAML::Node& node, Map& m, fe::EstimatorParams& e,
@@ -634,35 +666,11 @@ void read_estimator_parameters(const Ctx& ctx, const YAML::Node& node, Map& m, f
   if (m.has("covariance"))
     fail_at(ctx, m.key_mark("covariance"), "estimator.covariance",
             "is now estimator.fusion, with keys var_w, var_v1, var_v2 (the values are variances)");
-  const auto rows = fe::estimator_parameters();
-  std::vector<std::string> sections;
-  for (const fe::ParamDef& row : rows) {
-    if (!row.scenario) continue;
-    const std::size_t dot = row.name.find('.');
-    if (dot == std::string_view::npos) {
-      read_parameter(m, std::string(row.name), row, e);
-    } else if (std::find(sections.begin(), sections.end(), row.name.substr(0, dot)) == sections.end()) {
-      sections.emplace_back(row.name.substr(0, dot));
-    }
-  }
-  for (const std::string& section : sections) {
-    const YAML::Node* n = m.get(section);
-    if (n == nullptr) continue;
-    Map s(ctx, *n, "estimator." + section);
-    for (const fe::ParamDef& row : rows)
-      if (row.scenario && row.name.starts_with(section + "."))
-        read_parameter(s, std::string(row.name.substr(section.size() + 1)), row, e);
+  read_rows(ctx, m, "", fe::estimator_parameters(), e, [&e](const std::string& section, Map& s) {
     if (section == "hysteresis") read_hysteresis_switch(s, e);
-    s.done();
-  }
+  });
   e.observer.dt = dt;
-  if (const auto problem = fe::find_problem(e)) {
-    bool given = false;
-    const YAML::Mark mark = mark_of(node, problem->param->name, given);
-    fail_at(ctx, mark, "estimator." + std::string(problem->param->name),
-            "must be " + problem->rule + ", got " + fe::value_text(*problem->param, problem->value) +
-                (given ? "" : " (the default)"));
-  }
+  if (const auto problem = fe::find_problem(e)) fail_problem(ctx, node, "estimator.", *problem);
 }
 
 void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt,
@@ -721,33 +729,21 @@ void read_state_estimator(const Ctx& ctx, const YAML::Node& node, fe::StateEstim
   f.done();  // each row's range was checked as it was read; the table has no rule across rows
 }
 
-void read_sensors(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, double dt) {
-  fm::SensorParams& s = cfg.sensors;
+void read_sensors(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
+  fm::SensorParams& s = cfg.plant.sensors;
   Map m(ctx, node, "sensors");
   // Trunk position/velocity for the estimator and the controller (simulation.hpp).
   const int trunk = choice(m, "trunk_state", {"kalman", "truth_noise"});
   if (trunk >= 0)
     cfg.trunk_state = trunk == 0 ? TrunkStateSource::kKalman : TrunkStateSource::kTruthNoise;
   if (const YAML::Node* n = m.get("state_estimator")) read_state_estimator(ctx, *n, cfg.state_estimator);
-  if (m.get("encoder_counts")) cfg.encoder_counts_given = true;
-  integer(m, "encoder_counts", s.encoder_counts_per_motor_rev, 1, 1 << 30);
   // gear_ratio is given per joint type (abad, hip, knee) and applies to every leg.
   Eigen::Vector3d gear = s.gear_ratio.head<3>();
   if (vector3(m, "gear_ratio", gear, lopen(0, 1000)))
     for (Eigen::Index leg = 0; leg < kNumLegs; ++leg) s.gear_ratio.segment<3>(3 * leg) = gear;
-  number(m, "velocity_cutoff_hz", s.velocity_cutoff_hz, ropen(0, 0.5 / dt), "Hz");
-  if (const YAML::Node* n = m.get("noise")) {
-    Map z(ctx, *n, "sensors.noise");
-    number(z, "torque", s.tau_noise_std, closed(0, 100), "N m");
-    number(z, "orientation", s.orientation_noise_std, closed(0, 1), "rad");
-    number(z, "gyro", s.gyro_noise_std, closed(0, 10), "rad/s");
-    number(z, "gyro_bias", s.gyro_bias_std, closed(0, 10), "rad/s");
-    number(z, "position", s.position_noise_std, closed(0, 1), "m");
-    number(z, "velocity", s.velocity_noise_std, closed(0, 10), "m/s");
-    number(z, "accel", s.accel_noise_std, closed(0, 100), "m/s^2");
-    number(z, "accel_bias", s.accel_bias_std, closed(0, 100), "m/s^2");
-    z.done();
-  }
+  // The plant's sensor rows (model/plant_parameters.hpp: sensors.*, sensors.noise.*); the
+  // cutoff's rule (below Nyquist) is checked with the other plant rows in parse_scenario.
+  read_rows(ctx, m, "sensors", fm::plant_parameters(), cfg.plant);
   m.done();
 }
 
@@ -757,23 +753,6 @@ void read_mismatch(Map& m, fm::ModelMismatch& mm) {
   vector3(m, "com_offset", mm.com_offset_B, closed(-0.5, 0.5), "m");
   number(m, "added_damping", mm.added_damping, closed(0, 100), "N m s/rad");
   number(m, "added_friction", mm.added_friction, closed(0, 100), "N m");
-  m.done();
-}
-
-void read_integrator(Map& m, fm::IntegratorConfig& c) {
-  number(m, "rtol", c.rtol, lopen(0, 0.1));
-  number(m, "atol_q", c.atol_q, lopen(0, 1), "rad or m");
-  number(m, "atol_u", c.atol_u, lopen(0, 10), "rad/s or m/s");
-  integer(m, "max_steps", c.max_steps, 1, 100'000'000);
-  number(m, "max_step", c.max_step, closed(0, 1), "s");
-  boolean(m, "restart_at_samples", c.restart_at_samples);
-  boolean(m, "analytic_jacobian", c.analytic_jacobian);
-  integer(m, "lsetup_max_steps", c.lsetup_max_steps, 1, 1'000'000);
-  number(m, "dgamma_lsetup", c.dgamma_lsetup, lopen(0, 10));
-  integer(m, "jac_max_steps", c.jac_max_steps, 1, 1'000'000);
-  const int rhs = choice(m, "rhs", {"simbody", "eigen"});
-  if (rhs >= 0)
-    c.rhs = rhs == 0 ? fm::IntegratorConfig::Rhs::kSimbody : fm::IntegratorConfig::Rhs::kEigen;
   m.done();
 }
 
@@ -963,10 +942,10 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
   number(m, "dt", cfg.dt, closed(kMinScenarioDt, 0.01), "s");
   number(m, "duration", cfg.duration, lopen(0, 600), "s");
   number(m, "settle", cfg.settle, ropen(0, cfg.duration), "s");
-  std::uint64_t seed = cfg.sensors.seed;
+  std::uint64_t seed = cfg.plant.sensors.seed;
   integer(m, "seed", seed, 0, std::numeric_limits<long long>::max());
-  cfg.sensors.seed = seed;
-  cfg.sensors.dt = cfg.dt;
+  cfg.plant.sensors.seed = seed;
+  cfg.plant.sensors.dt = cfg.dt;
   cfg.estimator.observer.dt = cfg.dt;
   cfg.detection.dt = cfg.dt;
   number(m, "initial_clearance", cfg.initial_clearance, ropen(0, 0.5), "m");
@@ -992,7 +971,8 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
   if (robot_keys.nominal_given) cfg.nominal_joints = robot_keys.nominal;
   if (const YAML::Node* n = m.get("contact")) {
     Map c(ctx, *n, "contact");
-    read_contact(c, cfg.contact);
+    read_rows(ctx, c, "contact", fm::plant_parameters(), cfg.plant);
+    c.done();
   }
   if (const YAML::Node* n = m.get("terrain")) cfg.terrain = read_terrain(ctx, *n, "terrain", seed, 0);
   if (const YAML::Node* n = m.get("gait")) cfg.controller.gait = read_gait(ctx, *n);
@@ -1031,16 +1011,19 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
         std::find(sf.modes.begin(), sf.modes.end(), fc::ControlMode::kEventBased) != sf.modes.end();
     read_estimator(ctx, *n, cfg, cfg.dt, event);
   }
-  if (const YAML::Node* n = m.get("sensors")) read_sensors(ctx, *n, cfg, cfg.dt);
+  if (const YAML::Node* n = m.get("sensors")) read_sensors(ctx, *n, cfg);
   if (const YAML::Node* n = m.get("mismatch")) {
     Map c(ctx, *n, "mismatch");
     read_mismatch(c, cfg.mismatch);
   }
   if (const YAML::Node* n = m.get("integrator")) {
     Map c(ctx, *n, "integrator");
-    read_integrator(c, cfg.integrator);
+    read_rows(ctx, c, "integrator", fm::plant_parameters(), cfg.plant);
+    c.done();
   }
   if (const YAML::Node* n = m.get("plant")) read_plant(ctx, *n, cfg);
+  // The plant table's rule across rows, at the key it names (every row was checked as read).
+  if (const auto problem = fm::find_problem(cfg.plant)) fail_problem(ctx, root, "", *problem);
   if (const YAML::Node* n = m.get("detection")) {
     Map c(ctx, *n, "detection");
     read_detection(c, cfg.detection);

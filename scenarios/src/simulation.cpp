@@ -129,7 +129,7 @@ void SimulationConfig::validate() const {
   if (!(initial_clearance >= 0 && initial_clearance < 0.5))
     bad("initial_clearance must be in [0, 0.5) m");
   if (!(contact_force_threshold >= 0)) bad("contact_force_threshold must be >= 0 N");
-  if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
+  if (std::abs(plant.sensors.dt - dt) > 1e-12) bad("plant.sensors.dt must equal dt");
   if (std::abs(estimator.observer.dt - dt) > 1e-12) bad("estimator.observer.dt must equal dt");
   if (estimator_backend == EstimatorBackend::kExternalFmu && fmu_path.empty())
     bad("estimator: an external FMU needs its path (estimator.external_fmu)");
@@ -164,7 +164,7 @@ void SimulationConfig::validate() const {
         bad(b + ": the plant FMU has no parameter for " + key +
             " (it runs with the default): run it with plant: {backend: in_process}");
     };
-    fixed(sensors.gear_ratio == fm::SensorParams{}.gear_ratio,
+    fixed(plant.sensors.gear_ratio == fm::SensorParams{}.gear_ratio,
           "the sensors' gear ratios (its encoders have Cheetah 3's)");
   }
   if (controller_backend == ControllerBackend::kExternalFmu) {
@@ -174,9 +174,14 @@ void SimulationConfig::validate() const {
       bad("controller: an external FMU replaces footfall's controller, whose timed / event "
           "modes do not apply: run it in timed mode (the FMU gets the estimator's mode input)");
   }
-  integrator.validate();
-  contact.validate();
-  sensors.validate();
+  try {
+    fm::validate(plant);
+  } catch (const std::invalid_argument& e) {
+    bad(e.what());
+  }
+  plant.integrator.validate();
+  plant.contact.validate();
+  plant.sensors.validate();
   try {
     faults.validate();
   } catch (const std::invalid_argument& e) {
@@ -228,23 +233,23 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
   const fm::RobotDescription robot = fm::load_quadruped(urdf, cfg.legs);
   fm::ModelOptions plant_options;
-  plant_options.joint_friction = cfg.joint_friction;
-  plant_options.rotors = cfg.plant_rotors;
-  plant_options.actuator = cfg.plant_actuator;
-  plant_options.joint_limit_scale = cfg.joint_limit_scale;
+  plant_options.joint_friction = cfg.plant.joint_friction;
+  plant_options.rotors = cfg.plant.rotors;
+  plant_options.actuator = cfg.plant.actuator;
+  plant_options.joint_limit_scale = cfg.plant.joint_limit_scale;
   const auto terrain = fm::make_terrain(cfg.terrain);
-  const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.contact);
+  const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.plant.contact);
   // Extra joints (an arm): held by a joint PD on their encoders in the plant; in the estimator's
   // model (its dynamics terms, which the controller shares, cover them), locked at their nominal
   // pose in the controller's derived parameters (robot_defaults.hpp).
   const fm::RobotModel estimator_model(fm::apply_mismatch(robot, cfg.mismatch));
   const control::JointHold extra_hold(extra_joint_hold(robot, cfg.extra_joints, cfg.dt));
   const int n_extra = extra_hold.params().size();
-  fm::JointEncoders extra_encoders = fm::extra_joint_encoders(cfg.sensors, robot);
+  fm::JointEncoders extra_encoders = fm::extra_joint_encoders(cfg.plant.sensors, robot);
 
   // Initial pose: the controller's nominal stance, lowest foot just above the ground.
   const Eigen::VectorXd q0 =
-      standing_q(plant_model, cfg.nominal_joints, *terrain, cfg.contact.foot_radius,
+      standing_q(plant_model, cfg.nominal_joints, *terrain, cfg.plant.contact.foot_radius,
                  cfg.initial_clearance, extra_joint_nominal(robot, cfg.extra_joints));
   fm::SampledPlantOptions unit_options;
   unit_options.snapshots = false;

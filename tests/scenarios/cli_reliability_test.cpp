@@ -358,7 +358,7 @@ TEST(CliReliability, SampleCountsAreBounded) {
   SimulationConfig cfg;
   cfg.duration = 600;
   cfg.dt = 1e-5;  // 6e7 samples: allowed without a trace, refused with one (> 4 GiB)
-  cfg.sensors.dt = cfg.estimator.observer.dt = cfg.detection.dt = cfg.dt;
+  cfg.plant.sensors.dt = cfg.estimator.observer.dt = cfg.detection.dt = cfg.dt;
   cfg.record_trace = false;
   EXPECT_NO_THROW(cfg.validate());
   cfg.record_trace = true;

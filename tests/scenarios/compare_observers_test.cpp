@@ -75,10 +75,10 @@ TEST(CompareObservers, JobsCarryTheirAxisChange) {
   EXPECT_EQ(re->config.estimator_rotors, model::RotorModel::kExact);
   EXPECT_TRUE(re->config.estimator.friction_compensation.enabled);
   EXPECT_EQ(re->config.estimator.friction_compensation.scale, 1.0);
-  EXPECT_EQ(re->config.sensors.encoder_counts_per_motor_rev, 16384);
-  EXPECT_TRUE(re->config.joint_friction);  // the plant keeps every effect
-  EXPECT_TRUE(re->config.plant_actuator);
-  EXPECT_EQ(re->config.sensors.tau_noise_std, b.sensors.tau_noise_std);
+  EXPECT_EQ(re->config.plant.sensors.encoder_counts_per_motor_rev, 16384);
+  EXPECT_TRUE(re->config.plant.joint_friction);  // the plant keeps every effect
+  EXPECT_TRUE(re->config.plant.actuator);
+  EXPECT_EQ(re->config.plant.sensors.tau_noise_std, b.plant.sensors.tau_noise_std);
   EXPECT_EQ(re->config.controller.swing.apex_height, 0.16);
   EXPECT_EQ(re->config.duration, b.duration);  // the target row runs the full scenario
 
@@ -95,7 +95,7 @@ TEST(CompareObservers, JobsCarryTheirAxisChange) {
   EXPECT_EQ(arm->config.controller.gait.period_s, 0.4);
   const auto* seed = find(full, "realistic seeds", "seed 3");
   ASSERT_NE(seed, nullptr);
-  EXPECT_EQ(seed->config.sensors.seed, 3u);
+  EXPECT_EQ(seed->config.plant.sensors.seed, 3u);
   const auto* lumped = find(full, "rotors", "lumped");
   ASSERT_NE(lumped, nullptr);
   EXPECT_EQ(lumped->config.estimator_rotors, model::RotorModel::kLumped);

@@ -38,8 +38,8 @@ SimulationResult run(const char* tag, double rtol, model::IntegratorConfig::Rhs 
   SimulationConfig cfg = closed_loop_config(control::ControlMode::kTimed, 3.0, 1.0);
   if (moving) cfg.command.v_forward = 0.5;
   cfg.record_trace = true;
-  cfg.integrator.rtol = rtol;
-  cfg.integrator.rhs = rhs;
+  cfg.plant.integrator.rtol = rtol;
+  cfg.plant.integrator.rhs = rhs;
   return run_closed_loop(tag, cfg);
 }
 

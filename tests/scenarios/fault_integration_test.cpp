@@ -60,8 +60,8 @@ TEST(IntegrationFault, AbsurdlyStiffContactStopsTheRunWithTimeAndReason) {
   // N/m, the range's top, with CVODE allowed only 20 steps per sample: the first contact
   // needs more. (1e15 N/m, used before, is out of the scenario range now, and with the rotor
   // plant's reduced equations CVODE got through it, the robot bouncing off as "fallen".)
-  cfg.contact.stiffness = 1e8;
-  cfg.integrator.max_steps = 20;
+  cfg.plant.contact.stiffness = 1e8;
+  cfg.plant.integrator.max_steps = 20;
   const SimulationResult r = run_simulation(cfg);
   EXPECT_FALSE(r.complete);
   EXPECT_EQ(r.outcome, RunOutcome::kIntegrationFailed);

@@ -44,7 +44,7 @@ TEST(PaperScenario, MainJobAndObserverComparisonUseTheFile) {
     EXPECT_EQ(got.controller.gait.t0_s, want.controller.gait.t0_s);
     EXPECT_EQ(got.duration, want.duration);
     EXPECT_EQ(got.settle, want.settle);
-    EXPECT_EQ(got.sensors.seed, want.sensors.seed);
+    EXPECT_EQ(got.plant.sensors.seed, want.plant.sensors.seed);
   }
   // The comparison's base: the same file (timed), its own duration only when asked.
   const fsc::SimulationConfig base = fsc::observer_comparison_base();

@@ -135,7 +135,7 @@ const fsc::SimulationResult& trot_reference(bool moving) {
   static bool done[2] = {false, false};
   if (!done[moving]) {
     fsc::SimulationConfig cfg = trot_config(moving);
-    cfg.integrator = tight();
+    cfg.plant.integrator = tight();
     ref[moving] = fsc::run_simulation(cfg);
     done[moving] = true;
   }
@@ -145,7 +145,7 @@ const fsc::SimulationResult& trot_reference(bool moving) {
 void BM_Trot(benchmark::State& state) {
   const bool moving = state.range(0) != 0;
   fsc::SimulationConfig cfg = trot_config(moving);
-  cfg.integrator = under_test(cfg.integrator);
+  cfg.plant.integrator = under_test(cfg.plant.integrator);
   fsc::SimulationResult r;
   double cpu = 0;
   for (auto _ : state) {
@@ -176,8 +176,8 @@ void BM_Trot(benchmark::State& state) {
   state.counters["max_foot_z_err_m"] = err_foot;
   if (env_number("FOOTFALL_BENCH_FLOOR", 0) != 0) {
     fsc::SimulationConfig c2 = trot_config(moving);
-    c2.integrator = tight();
-    c2.integrator.rtol = c2.integrator.atol_q = c2.integrator.atol_u = 1e-9;
+    c2.plant.integrator = tight();
+    c2.plant.integrator.rtol = c2.plant.integrator.atol_q = c2.plant.integrator.atol_u = 1e-9;
     const fsc::SimulationResult ref2 = fsc::run_simulation(c2);
     double floor_pos = 0, floor_foot = 0;
     for (size_t k = 0; k < ref2.trace.size() && k < ref.trace.size(); ++k) {

@@ -122,13 +122,13 @@ TEST(PlantFmuInTheLoop, PlantEstimatorAndControllerFmusAreBitIdentical) {
 }
 
 fsc::SimulationConfig off_default_integrator(fsc::SimulationConfig cfg) {
-  cfg.integrator.analytic_jacobian = false;
-  cfg.integrator.lsetup_max_steps = 7;
-  cfg.integrator.dgamma_lsetup = 0.2;
-  cfg.integrator.jac_max_steps = 13;
-  cfg.integrator.max_step = 5e-4;
-  cfg.integrator.max_steps = 5000;
-  cfg.integrator.project_quaternion = false;
+  cfg.plant.integrator.analytic_jacobian = false;
+  cfg.plant.integrator.lsetup_max_steps = 7;
+  cfg.plant.integrator.dgamma_lsetup = 0.2;
+  cfg.plant.integrator.jac_max_steps = 13;
+  cfg.plant.integrator.max_step = 5e-4;
+  cfg.plant.integrator.max_steps = 5000;
+  cfg.plant.integrator.project_quaternion = false;
   return cfg;
 }
 

@@ -339,7 +339,7 @@ TEST(RobotDefaults, ScenarioKeysOverrideDerivedValues) {
   const fsc::RobotDefaults d =
       fsc::derive_robot_defaults(fm::load_quadruped(urdf("odri_style_3kg.urdf")));
   EXPECT_EQ(derived.controller.balance.mass, d.total_mass);
-  EXPECT_EQ(derived.contact.stiffness, d.contact_stiffness);
+  EXPECT_EQ(derived.plant.contact.stiffness, d.contact_stiffness);
   EXPECT_EQ(derived.command.body_height, d.body_height);
   EXPECT_EQ(derived.fall_height, d.fall_height);
   EXPECT_TRUE(derived.nominal_joints == d.nominal_joints);
@@ -348,7 +348,7 @@ TEST(RobotDefaults, ScenarioKeysOverrideDerivedValues) {
              "command:\n  body_height: 0.2\ncontroller:\n  balance:\n    mass: 3.5\n",
       "mem.yaml").config;
   EXPECT_EQ(over.controller.balance.mass, 3.5);
-  EXPECT_EQ(over.contact.stiffness, 12345);
+  EXPECT_EQ(over.plant.contact.stiffness, 12345);
   EXPECT_EQ(over.command.body_height, 0.2);
   EXPECT_EQ(over.fall_height, 0.1);
   EXPECT_EQ(over.nominal_joints[4], -0.7);
@@ -357,7 +357,7 @@ TEST(RobotDefaults, ScenarioKeysOverrideDerivedValues) {
   // The embedded Cheetah 3 keeps its hand-set values (the paper scenario is unchanged).
   const fsc::SimulationConfig c3 = fsc::parse_scenario("name: t\n", "mem.yaml").config;
   EXPECT_EQ(c3.controller.balance.mass, 45.07);
-  EXPECT_EQ(c3.contact.stiffness, 1e5);
+  EXPECT_EQ(c3.plant.contact.stiffness, 1e5);
   EXPECT_EQ(c3.command.body_height, 0.479);
 }
 
@@ -502,32 +502,32 @@ TEST(RobotDefaults, EncodersComeFromTheUrdfUnlessTheScenarioSetsThem) {
         .config;
   };
   const fsc::SimulationConfig odri = scenario("odri_style_3kg.urdf", "");
-  EXPECT_EQ(odri.sensors.encoder_counts_per_motor_rev, 20000);
-  EXPECT_FALSE(odri.encoder_counts_given);
+  EXPECT_EQ(odri.plant.sensors.encoder_counts_per_motor_rev, 20000);
+  EXPECT_FALSE(odri.plant.encoder_counts_given);
   // The leg joints' sensor gear ratios stay SensorParams' (Cheetah 3's) whatever the URDF's
   // <mechanicalReduction> (9 here); the plant FMU does the same (plant_fmu_test.cpp).
-  EXPECT_EQ(odri.sensors.gear_ratio, fm::SensorParams{}.gear_ratio);
+  EXPECT_EQ(odri.plant.sensors.gear_ratio, fm::SensorParams{}.gear_ratio);
   const fm::RobotDescription odri_robot = fm::load_quadruped(urdf("odri_style_3kg.urdf"));
   const std::string json = fsc::robot_json(odri_robot, odri);
   EXPECT_NE(
       json.find("\"encoder_counts_per_motor_rev\": 20000, \"encoder_counts_source\": \"urdf\""),
       std::string::npos)
       << json;
-  const fm::Sensors sensors(odri.sensors);
+  const fm::Sensors sensors(odri.plant.sensors);
   for (int j = 0; j < fm::kNumJoints; ++j)
     EXPECT_DOUBLE_EQ(sensors.resolution()[j],
-                     2 * std::acos(-1.0) / (20000.0 * odri.sensors.gear_ratio[j]));
+                     2 * std::acos(-1.0) / (20000.0 * odri.plant.sensors.gear_ratio[j]));
 
   const fsc::SimulationConfig set =
       scenario("odri_style_3kg.urdf", "sensors: {encoder_counts: 8192}\n");
-  EXPECT_EQ(set.sensors.encoder_counts_per_motor_rev, 8192);
+  EXPECT_EQ(set.plant.sensors.encoder_counts_per_motor_rev, 8192);
   EXPECT_NE(
       fsc::robot_json(odri_robot, set)
           .find("\"encoder_counts_per_motor_rev\": 8192, \"encoder_counts_source\": \"scenario\""),
       std::string::npos);
 
   const fsc::SimulationConfig any = scenario("anybotics_style_80kg.urdf", "");
-  EXPECT_EQ(any.sensors.encoder_counts_per_motor_rev,
+  EXPECT_EQ(any.plant.sensors.encoder_counts_per_motor_rev,
             fm::SensorParams{}.encoder_counts_per_motor_rev);
   EXPECT_NE(fsc::robot_json(fm::load_quadruped(urdf("anybotics_style_80kg.urdf")), any)
                 .find("\"encoder_counts_source\": \"default\""),
@@ -537,12 +537,12 @@ TEST(RobotDefaults, EncodersComeFromTheUrdfUnlessTheScenarioSetsThem) {
 
   // The arm's joints (no transmission) use the robot's counts and the legs' abad ratio.
   const fsc::SimulationConfig arm = scenario("arm_on_trunk_14kg.urdf", "");
-  EXPECT_EQ(arm.sensors.encoder_counts_per_motor_rev, 16384);
+  EXPECT_EQ(arm.plant.sensors.encoder_counts_per_motor_rev, 16384);
   const fm::JointEncoders extra =
-      fm::extra_joint_encoders(arm.sensors, fm::load_quadruped(urdf("arm_on_trunk_14kg.urdf")));
+      fm::extra_joint_encoders(arm.plant.sensors, fm::load_quadruped(urdf("arm_on_trunk_14kg.urdf")));
   ASSERT_EQ(extra.resolution().size(), 6);
   EXPECT_DOUBLE_EQ(extra.resolution()[0],
-                   2 * std::acos(-1.0) / (16384.0 * arm.sensors.gear_ratio[0]));
+                   2 * std::acos(-1.0) / (16384.0 * arm.plant.sensors.gear_ratio[0]));
 }
 
 TEST(RobotDefaults, StandTakesTheUrdfEncodersUnlessTheOptionIsGiven) {

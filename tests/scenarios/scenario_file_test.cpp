@@ -177,14 +177,14 @@ expect:
   EXPECT_EQ(c.duration, 2.5);
   EXPECT_EQ(c.settle, 0.5);
   EXPECT_EQ(c.dt, 0.002);
-  EXPECT_EQ(c.sensors.dt, 0.002);
+  EXPECT_EQ(c.plant.sensors.dt, 0.002);
   EXPECT_EQ(c.estimator.observer.dt, 0.002);
-  EXPECT_EQ(c.sensors.seed, 42u);
+  EXPECT_EQ(c.plant.sensors.seed, 42u);
   EXPECT_EQ(c.initial_clearance, 0.002);
   EXPECT_TRUE(c.urdf.empty());
-  EXPECT_FALSE(c.joint_friction);
-  EXPECT_EQ(c.contact.stiffness, 2.0e5);
-  EXPECT_EQ(c.contact.friction_coefficient, 0.7);
+  EXPECT_FALSE(c.plant.joint_friction);
+  EXPECT_EQ(c.plant.contact.stiffness, 2.0e5);
+  EXPECT_EQ(c.plant.contact.friction_coefficient, 0.7);
   const auto& comp = std::get<fm::CompositeParams>(c.terrain.params);
   ASSERT_EQ(comp.parts.size(), 2u);
   const auto& rough = std::get<fm::RoughParams>(comp.parts[0].params);
@@ -224,17 +224,17 @@ expect:
   EXPECT_EQ(c.estimator.hysteresis.off_level, 0.45);  // hysteresis off: one threshold
   EXPECT_EQ(c.estimator.fsm.t_delay_s, 0.02);
   EXPECT_EQ(c.estimator.fsm.search_timeout_s, 0.2);
-  EXPECT_EQ(c.sensors.encoder_counts_per_motor_rev, 2048);
-  EXPECT_EQ(c.sensors.velocity_cutoff_hz, 100);
-  EXPECT_EQ(c.sensors.tau_noise_std, 0.1);
-  EXPECT_EQ(c.sensors.velocity_noise_std, 0.01);
-  EXPECT_EQ(c.sensors.gyro_bias_std, 0.0);
-  EXPECT_EQ(c.sensors.gyro_noise_std, fm::SensorParams{}.gyro_noise_std);  // default kept
+  EXPECT_EQ(c.plant.sensors.encoder_counts_per_motor_rev, 2048);
+  EXPECT_EQ(c.plant.sensors.velocity_cutoff_hz, 100);
+  EXPECT_EQ(c.plant.sensors.tau_noise_std, 0.1);
+  EXPECT_EQ(c.plant.sensors.velocity_noise_std, 0.01);
+  EXPECT_EQ(c.plant.sensors.gyro_bias_std, 0.0);
+  EXPECT_EQ(c.plant.sensors.gyro_noise_std, fm::SensorParams{}.gyro_noise_std);  // default kept
   EXPECT_EQ(c.mismatch.mass_scale, 1.05);
   EXPECT_EQ(c.mismatch.com_offset_B, Eigen::Vector3d(0.01, 0, 0));
-  EXPECT_EQ(c.integrator.rtol, 1.0e-4);
-  EXPECT_EQ(c.integrator.atol_q, 1.0e-6);
-  EXPECT_EQ(c.integrator.atol_u, 1.0e-3);
+  EXPECT_EQ(c.plant.integrator.rtol, 1.0e-4);
+  EXPECT_EQ(c.plant.integrator.atol_q, 1.0e-6);
+  EXPECT_EQ(c.plant.integrator.atol_u, 1.0e-3);
   EXPECT_EQ(c.detection.match_window_s, 0.03);
   EXPECT_EQ(c.detection.dt, 0.002);
 
@@ -262,7 +262,7 @@ TEST(ScenarioFile, DefaultsAreTheConfigDefaults) {
   EXPECT_EQ(sf.modes[0], fc::ControlMode::kTimed);
   EXPECT_EQ(sf.config.dt, d.dt);
   EXPECT_EQ(sf.config.settle, d.settle);
-  EXPECT_EQ(sf.config.sensors.seed, d.sensors.seed);
+  EXPECT_EQ(sf.config.plant.sensors.seed, d.plant.sensors.seed);
   EXPECT_EQ(sf.config.estimator.observer.cutoff_hz, d.estimator.observer.cutoff_hz);
   EXPECT_EQ(sf.config.controller.gait.period_s, d.controller.gait.period_s);
   EXPECT_TRUE(std::holds_alternative<fm::FlatParams>(sf.config.terrain.params));
@@ -427,10 +427,10 @@ TEST(ScenarioFile, DriveAndFrictionCompensationKeys) {
   // Defaults: the faithful plant (exact rotors, actuator on), armature in the estimator, no
   // friction compensation.
   const SimulationConfig d = parse_scenario("duration: 3\n", "d.yaml").config;
-  EXPECT_EQ(d.plant_rotors, model::RotorModel::kExact);
-  EXPECT_TRUE(d.plant_actuator);
-  EXPECT_EQ(d.joint_limit_scale, 1.0);
-  EXPECT_EQ(parse_scenario("robot: {joint_limit_scale: 0}\n", "l.yaml").config.joint_limit_scale,
+  EXPECT_EQ(d.plant.rotors, model::RotorModel::kExact);
+  EXPECT_TRUE(d.plant.actuator);
+  EXPECT_EQ(d.plant.joint_limit_scale, 1.0);
+  EXPECT_EQ(parse_scenario("robot: {joint_limit_scale: 0}\n", "l.yaml").config.plant.joint_limit_scale,
             0.0);
   EXPECT_THROW(parse_scenario("robot: {joint_limit_scale: -1}\n", "l.yaml"), ScenarioError);
   EXPECT_EQ(d.estimator_rotors, model::RotorModel::kArmature);
@@ -442,8 +442,8 @@ TEST(ScenarioFile, DriveAndFrictionCompensationKeys) {
                      "velocity: 0.1, scale: 0.8}\n",
                      "c.yaml")
           .config;
-  EXPECT_EQ(c.plant_rotors, model::RotorModel::kLumped);
-  EXPECT_FALSE(c.plant_actuator);
+  EXPECT_EQ(c.plant.rotors, model::RotorModel::kLumped);
+  EXPECT_FALSE(c.plant.actuator);
   EXPECT_EQ(c.estimator_rotors, model::RotorModel::kLumped);
   const auto& fc = c.estimator.friction_compensation;
   EXPECT_TRUE(fc.enabled);
@@ -475,17 +475,17 @@ TEST(ScenarioFile, DriveAndFrictionCompensationKeys) {
 TEST(ScenarioFile, IntegratorRhsAndNewtonKeys) {
   using Rhs = model::IntegratorConfig::Rhs;
   const SimulationConfig d = parse_scenario("duration: 3\n", "d.yaml").config;
-  EXPECT_EQ(d.integrator.rhs, Rhs::kSimbody);  // Simbody stays the default engine
+  EXPECT_EQ(d.plant.integrator.rhs, Rhs::kSimbody);  // Simbody stays the default engine
   const SimulationConfig c =
       parse_scenario("integrator: {rhs: eigen, analytic_jacobian: false, lsetup_max_steps: 5, "
                      "dgamma_lsetup: 0.1, jac_max_steps: 7}\n",
                      "i.yaml")
           .config;
-  EXPECT_EQ(c.integrator.rhs, Rhs::kEigen);
-  EXPECT_FALSE(c.integrator.analytic_jacobian);
-  EXPECT_EQ(c.integrator.lsetup_max_steps, 5);
-  EXPECT_EQ(c.integrator.dgamma_lsetup, 0.1);
-  EXPECT_EQ(c.integrator.jac_max_steps, 7);
+  EXPECT_EQ(c.plant.integrator.rhs, Rhs::kEigen);
+  EXPECT_FALSE(c.plant.integrator.analytic_jacobian);
+  EXPECT_EQ(c.plant.integrator.lsetup_max_steps, 5);
+  EXPECT_EQ(c.plant.integrator.dgamma_lsetup, 0.1);
+  EXPECT_EQ(c.plant.integrator.jac_max_steps, 7);
   const std::string e = error_of("integrator: {rhs: mujoco}\n");
   EXPECT_NE(e.find("integrator.rhs"), std::string::npos) << e;
   EXPECT_NE(e.find("simbody, eigen"), std::string::npos) << e;

@@ -133,7 +133,7 @@ TEST(StateEstimatorLoop, TrotDriftIsBoundedOver20Seconds) {
 
   // The drift's cause: the same run with a bias-free gyro.
   SimulationConfig no_gyro_bias = paper_trot(20.0, TrunkStateSource::kKalman);
-  no_gyro_bias.sensors.gyro_bias_std = 0.0;
+  no_gyro_bias.plant.sensors.gyro_bias_std = 0.0;
   const SimulationResult g = run_simulation(no_gyro_bias);
   ASSERT_TRUE(g.complete);
   std::printf("kalman 20 s trot, gyro bias 0: position rms (%.3g, %.3g, %.3g) m, max |error| %.3g "

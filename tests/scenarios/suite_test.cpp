@@ -55,7 +55,7 @@ TEST(Suite, ShortScenarioRunTwiceIsBitIdentical) {
 
   // The comparison does see a difference: another sensor-noise seed.
   SimulationConfig other = cfg;
-  other.sensors.seed += 1;
+  other.plant.sensors.seed += 1;
   const SimulationResult c = run_simulation(other);
   EXPECT_FALSE(traces_identical(a, c, &where));
   EXPECT_NE(where.find("differs"), std::string::npos) << where;

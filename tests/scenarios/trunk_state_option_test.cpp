@@ -27,8 +27,8 @@ TEST(TrunkStateOption, DefaultIsKalmanAndKeysAreRead) {
       "b.yaml");
   const SimulationConfig& c = sf.config;
   EXPECT_EQ(c.trunk_state, TrunkStateSource::kTruthNoise);
-  EXPECT_EQ(c.sensors.accel_noise_std, 0.2);
-  EXPECT_EQ(c.sensors.accel_bias_std, 0.0);
+  EXPECT_EQ(c.plant.sensors.accel_noise_std, 0.2);
+  EXPECT_EQ(c.plant.sensors.accel_bias_std, 0.0);
   EXPECT_FALSE(c.state_estimator.use_foot_height);
   EXPECT_FALSE(c.state_estimator.estimate_accel_bias);
   EXPECT_EQ(c.state_estimator.accel_noise_std, 2.0);

@@ -43,6 +43,7 @@
 #include "footfall/fmu/variables.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
+#include "footfall/model/plant_parameters.hpp"
 #include "footfall/model/robot_description.hpp"
 #include "footfall/model/sensors.hpp"
 #include "footfall/model/terrain.hpp"
@@ -115,23 +116,13 @@ struct SimulationConfig {
   // extra_joint_hold); empty vectors: derived.
   ExtraJointSettings extra_joints;
   model::TerrainSpec terrain;
-  model::ContactParams contact;
-  bool joint_friction = true;         // URDF <dynamics> in the plant (unknown to the estimator)
-  // Drives (URDF transmission extension; no effect on a URDF without them): the plant's rotors
-  // (exact spinning bodies or lumped), its actuator model, the estimator's rotor model.
-  model::RotorModel plant_rotors = model::RotorModel::kExact;
-  bool plant_actuator = true;
-  // Joint limit force in the plant (model::ModelOptions::joint_limit_scale): stiffness scale,
-  // 0 = off.
-  double joint_limit_scale = 1.0;
+  // The plant's settings (model/plant_parameters.hpp: one row per scenario key, e.g.
+  // contact.stiffness): drives, foot contact, sensors, integrator. plant.sensors.seed is the
+  // run's seed, plant.sensors.dt (the table's sample_period) must equal dt.
+  model::PlantParams plant;
   model::RotorModel estimator_rotors = model::RotorModel::kArmature;  // armature or lumped
-  model::IntegratorConfig integrator;
   PlantBackend plant_backend = PlantBackend::kInProcess;
   std::string plant_fmu_path;         // empty: default_plant_fmu_path() of the backend's version
-  model::SensorParams sensors;        // sensors.seed is the run's seed
-  // sensors.encoder_counts was given in the scenario (or --set / --encoder-counts): it
-  // overrides the URDF's <footfall:encoder> (the run's JSON names the source, robot_defaults.hpp).
-  bool encoder_counts_given = false;
   TrunkStateSource trunk_state = TrunkStateSource::kKalman;
   // kKalman's filter. run_simulation sets dt (= dt), gravity (the plant's) and foot_height
   // (the estimator robot's foot radius: a stance foot's sphere centre above flat ground).

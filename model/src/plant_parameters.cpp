@@ -1,0 +1,46 @@
+// The plant's parameter table (plant_parameters.hpp): the rule across rows and validate().
+#include "footfall/model/plant_parameters.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace footfall::model {
+
+ModelOptions PlantParams::model_options(double gravity) const {
+  ModelOptions o;
+  o.gravity = gravity;
+  o.joint_friction = joint_friction;
+  o.rotors = rotors;
+  o.actuator = actuator;
+  o.joint_limit_scale = joint_limit_scale;
+  return o;
+}
+
+std::optional<PlantParamProblem> find_problem(const PlantParams& params) {
+  if (auto problem = estimator::row_problem(plant_parameters(), params, std::optional<PlantGroup>{}))
+    return problem;
+  // The joint rates' low-pass: below Nyquist of the sample period (0 = off).
+  const double f_max = 0.5 / params.sensors.dt;
+  const double cutoff = params.sensors.velocity_cutoff_hz;
+  if (!(cutoff < f_max)) {
+    std::string rule = "< 0.5 / sample_period = ";
+    rule += estimator::detail::format_number(f_max);
+    rule += " Hz (Nyquist)";
+    return PlantParamProblem{find_plant_parameter("sensors.velocity_cutoff_hz"), cutoff, rule};
+  }
+  return std::nullopt;
+}
+
+void validate(const PlantParams& params) {
+  const auto problem = find_problem(params);
+  if (!problem) return;
+  std::string msg = "footfall::model: parameter ";
+  msg += problem->param->name;
+  msg += " = ";
+  msg += estimator::value_text(*problem->param, problem->value);
+  msg += " is invalid: must be ";
+  msg += problem->rule;
+  throw std::invalid_argument(msg);
+}
+
+}  // namespace footfall::model
