@@ -73,43 +73,23 @@ void require_fixed(const T& value, const T& fixed, const char* field) {
                                 "parameter for it): run it with the in-process plant");
 }
 
-// A `long` setting as the FMU's Int32 parameter (std::invalid_argument if it does not fit; the
-// FMU refuses values outside its range by name at exitInitializationMode).
-std::int32_t int32_setting(long x, PlantVar id) {
-  if (x < INT32_MIN || x > INT32_MAX)
-    throw std::invalid_argument("plant FMU: " + std::to_string(x) + " does not fit the FMU's " +
-                                "Int32 parameter " + std::string(plant_var(id).name));
-  return static_cast<std::int32_t>(x);
-}
-
 void check_fixed_settings(const FmuPlantSettings& s) {
-  const model::ModelOptions o;
-  require_fixed(s.options.friction_velocity, o.friction_velocity, "ModelOptions.friction_velocity");
-  require_fixed(s.options.joint_limit_frequency, o.joint_limit_frequency,
-                "ModelOptions.joint_limit_frequency");
-  require_fixed(s.options.joint_limit_damping_ratio, o.joint_limit_damping_ratio,
-                "ModelOptions.joint_limit_damping_ratio");
-  require_fixed(s.options.joint_limit_width, o.joint_limit_width, "ModelOptions.joint_limit_width");
-  const model::SensorParams p;
-  require_fixed(s.sensors.gear_ratio, p.gear_ratio,
+  require_fixed(s.params.sensors.gear_ratio, model::SensorParams{}.gear_ratio,
                 "SensorParams.gear_ratio (the FMU's encoders have Cheetah 3's gear ratios)");
-  if (s.sensors.gravity != s.options.gravity)
+  if (s.params.rotors == model::RotorModel::kArmature)
     throw std::invalid_argument(
-        "plant FMU: SensorParams.gravity differs from ModelOptions.gravity (the FMU has one "
-        "parameter gravity for both)");
-  if (s.options.rotors == model::RotorModel::kArmature)
-    throw std::invalid_argument(
-        "plant FMU: ModelOptions.rotors kArmature is an estimator-only model (parameter rotors: "
-        "0 exact, 2 lumped)");
-  if (s.sensors.seed > 0x7fffffffu)
-    throw std::invalid_argument("plant FMU: SensorParams.seed = " + std::to_string(s.sensors.seed) +
+        "plant FMU: robot.rotors armature is an estimator-only model (the plant's are exact or "
+        "lumped)");
+  if (s.params.sensors.seed > 0x7fffffffu)
+    throw std::invalid_argument("plant FMU: SensorParams.seed = " +
+                                std::to_string(s.params.sensors.seed) +
                                 " does not fit the FMU's Int32 parameter seed (0 .. 2^31 - 1)");
 }
 
 }  // namespace
 
 FmuPlant::FmuPlant(const std::string& fmu_path, const FmuPlantSettings& settings)
-    : h_(settings.sensors.dt) {
+    : h_(settings.params.sensors.dt) {
   check_fixed_settings(settings);
   fmu_ = std::make_shared<const Fmu>(fmu_path);
   resolve_vrs();
@@ -171,7 +151,23 @@ void FmuPlant::set_parameters(const FmuPlantSettings& s) {
     ++set;
   };
 
-  real(PlantVar::kSamplePeriod, s.sensors.dt);
+  // The table's rows, each by its FMU variable's type (the FMU checks the values against the
+  // table at exitInitializationMode; a value no Int32 holds is refused here).
+  const auto rows = model::plant_parameters();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const PlantVar id = kPlantParamVars[i];
+    const double x = rows[i].get(s.params);
+    switch (plant_var(id).type) {
+      case VarType::kInt32:
+        if (!(x >= INT32_MIN && x <= INT32_MAX))
+          throw std::invalid_argument("plant FMU: " + std::string(rows[i].name) + " = " +
+                                      estimator::detail::format_number(x) + " does not fit the FMU's Int32 parameter");
+        i32(id, static_cast<std::int32_t>(x));
+        break;
+      case VarType::kBoolean: boolean(id, x != 0.0); break;
+      default: real(id, x); break;
+    }
+  }
   std::string urdf = "cheetah3.urdf";  // the FMU's own copy (fmu/CMakeLists.txt)
   if (!s.urdf_file.empty()) {          // into the unzipped resources/ folder
     urdf = "footfall_robot.urdf";
@@ -183,44 +179,12 @@ void FmuPlant::set_parameters(const FmuPlantSettings& s) {
                      "' into its resources folder: " + ec.message());
   }
   string(PlantVar::kUrdf, urdf);
-  i32(PlantVar::kSeed, static_cast<std::int32_t>(s.sensors.seed));
+  i32(PlantVar::kSeed, static_cast<std::int32_t>(s.params.sensors.seed));
   f64(PlantVar::kStandJoints, s.stand_joints);
   real(PlantVar::kInitialClearance, s.initial_clearance);
   real(PlantVar::kGroundHeight, s.ground_height);
-  real(PlantVar::kGravity, s.options.gravity);
-  real(PlantVar::kContactStiffness, s.contact.stiffness);
-  real(PlantVar::kContactDissipation, s.contact.dissipation);
-  real(PlantVar::kFrictionCoefficient, s.contact.friction_coefficient);
-  real(PlantVar::kSlipVelocity, s.contact.slip_velocity);
-  real(PlantVar::kFootRadius, s.contact.foot_radius);
-  boolean(PlantVar::kJointFriction, s.options.joint_friction);
-  i32(PlantVar::kRotors, s.options.rotors == model::RotorModel::kLumped ? 2 : 0);
-  boolean(PlantVar::kActuator, s.options.actuator);
-  real(PlantVar::kJointLimitScale, s.options.joint_limit_scale);
-  i32(PlantVar::kEncoderCounts, s.sensors.encoder_counts_per_motor_rev);
-  real(PlantVar::kVelocityCutoff, s.sensors.velocity_cutoff_hz);
-  real(PlantVar::kTorqueNoise, s.sensors.tau_noise_std);
-  real(PlantVar::kOrientationNoise, s.sensors.orientation_noise_std);
-  real(PlantVar::kGyroNoise, s.sensors.gyro_noise_std);
-  real(PlantVar::kGyroBias, s.sensors.gyro_bias_std);
-  real(PlantVar::kPositionNoise, s.sensors.position_noise_std);
-  real(PlantVar::kVelocityNoise, s.sensors.velocity_noise_std);
-  real(PlantVar::kAccelNoise, s.sensors.accel_noise_std);
-  real(PlantVar::kAccelBias, s.sensors.accel_bias_std);
+  real(PlantVar::kGravity, s.params.sensors.gravity);
   boolean(PlantVar::kAccelerometerDynamics, s.accelerometer_dynamics);
-  real(PlantVar::kRtol, s.integrator.rtol);
-  real(PlantVar::kAtolQ, s.integrator.atol_q);
-  real(PlantVar::kAtolU, s.integrator.atol_u);
-  i32(PlantVar::kRhs, s.integrator.rhs == model::IntegratorConfig::Rhs::kEigen ? 1 : 0);
-  boolean(PlantVar::kRestartAtSamples, s.integrator.restart_at_samples);
-  i32(PlantVar::kMaxSteps, int32_setting(s.integrator.max_steps, PlantVar::kMaxSteps));
-  real(PlantVar::kMaxStep, s.integrator.max_step);
-  boolean(PlantVar::kProjectQuaternion, s.integrator.project_quaternion);
-  boolean(PlantVar::kAnalyticJacobian, s.integrator.analytic_jacobian);
-  i32(PlantVar::kLsetupMaxSteps,
-      int32_setting(s.integrator.lsetup_max_steps, PlantVar::kLsetupMaxSteps));
-  real(PlantVar::kDgammaLsetup, s.integrator.dgamma_lsetup);
-  i32(PlantVar::kJacMaxSteps, int32_setting(s.integrator.jac_max_steps, PlantVar::kJacMaxSteps));
   boolean(PlantVar::kKeepStateHistory, s.keep_state_history);
   int parameters = 0;
   for (const VariableDef& row : kPlantVariables)

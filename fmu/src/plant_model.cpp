@@ -9,39 +9,15 @@
 namespace footfall::fmu {
 namespace {
 
-// The parameters' ranges (closed unless noted), checked before anything is built so that a
-// message names the FMU's parameter (the model structs' own checks name their C++ fields).
+// The ranges of the FMU's own parameters (closed); the table's rows carry theirs.
 struct Range {
   PlantVar id;
   double lo, hi;
-  bool lo_open;  // lo excluded
 };
 constexpr Range kRanges[] = {
-    {PlantVar::kSamplePeriod, 0.0, 1.0, true},
-    {PlantVar::kInitialClearance, 0.0, 1.0, false},
-    {PlantVar::kGroundHeight, -1e3, 1e3, false},
-    {PlantVar::kGravity, 0.0, 100.0, false},
-    {PlantVar::kContactStiffness, 0.0, 1e9, true},
-    {PlantVar::kContactDissipation, 0.0, 1e3, false},
-    {PlantVar::kFrictionCoefficient, 0.0, 10.0, false},
-    {PlantVar::kSlipVelocity, 0.0, 10.0, true},
-    {PlantVar::kFootRadius, 0.0, 1.0, true},
-    {PlantVar::kJointLimitScale, 0.0, 1e6, false},
-    {PlantVar::kVelocityCutoff, 0.0, 1e6, false},
-    {PlantVar::kTorqueNoise, 0.0, 1e3, false},
-    {PlantVar::kOrientationNoise, 0.0, 1.0, false},
-    {PlantVar::kGyroNoise, 0.0, 1e2, false},
-    {PlantVar::kGyroBias, 0.0, 1e2, false},
-    {PlantVar::kPositionNoise, 0.0, 10.0, false},
-    {PlantVar::kVelocityNoise, 0.0, 10.0, false},
-    {PlantVar::kAccelNoise, 0.0, 1e3, false},
-    {PlantVar::kAccelBias, 0.0, 1e3, false},
-    {PlantVar::kRtol, 0.0, 1.0, true},
-    {PlantVar::kAtolQ, 0.0, 1.0, true},
-    {PlantVar::kAtolU, 0.0, 10.0, true},
-    // IntegratorConfig::validate's rules (max_step >= 0, dgamma_lsetup > 0), bounded above.
-    {PlantVar::kMaxStep, 0.0, 1e3, false},
-    {PlantVar::kDgammaLsetup, 0.0, 1e3, true},
+    {PlantVar::kInitialClearance, 0.0, 1.0},
+    {PlantVar::kGroundHeight, -1e3, 1e3},
+    {PlantVar::kGravity, 0.0, 100.0},
 };
 
 constexpr const char* kNoHistory =
@@ -61,102 +37,46 @@ bool flag(const PlantValues& v, PlantVar id) {
   return v.b[static_cast<std::size_t>(plant_slot(id))];
 }
 
-void check_ranges(const PlantValues& v) {
+// A parameter's value as the table's double (Int32, Boolean or Float64 storage).
+double parameter_value(const PlantValues& v, PlantVar id) {
+  switch (plant_var(id).type) {
+    case VarType::kInt32: return static_cast<double>(i32(v, id));
+    case VarType::kBoolean: return flag(v, id) ? 1.0 : 0.0;
+    default: return f64(v, id);
+  }
+}
+
+// The table's settings (model/plant_parameters.hpp) from the FMU's parameters, checked by the
+// table (a message names the FMU variable = the row); sensors' seed and gravity are the FMU's.
+model::PlantParams plant_params_from(const PlantValues& v) {
   for (const Range& r : kRanges) {
     const double x = f64(v, r.id);
-    if (x < r.lo || x > r.hi || (r.lo_open && x == r.lo))
+    if (!(x >= r.lo && x <= r.hi))
       throw std::invalid_argument("parameter " + std::string(plant_var(r.id).name) + " = " +
-                                  fmt_double(x) + " must be in " + (r.lo_open ? "(" : "[") +
-                                  fmt_double(r.lo) + ", " + fmt_double(r.hi) + "]");
+                                  fmt_double(x) + " is invalid: must be in [" + fmt_double(r.lo) +
+                                  ", " + fmt_double(r.hi) + "]");
   }
-  const auto int_in = [&v](PlantVar id, int lo, int hi) {
-    const int x = i32(v, id);
-    if (x < lo || x > hi)
-      throw std::invalid_argument("parameter " + std::string(plant_var(id).name) + " = " +
-                                  std::to_string(x) + " must be in [" + std::to_string(lo) + ", " +
-                                  std::to_string(hi) + "]");
-  };
-  int_in(PlantVar::kSeed, 0, 0x7fffffff);
-  const int counts = i32(v, PlantVar::kEncoderCounts);
-  if (counts < 0 || counts > (1 << 30))
-    throw std::invalid_argument("parameter encoder_counts = " + std::to_string(counts) +
-                                " must be 0 (the URDF's <footfall:encoder>, else 4096) or in [1, " +
-                                std::to_string(1 << 30) + "]");
-  int_in(PlantVar::kRhs, 0, 1);
-  int_in(PlantVar::kMaxSteps, 1, 0x7fffffff);  // IntegratorConfig::validate: > 0
-  int_in(PlantVar::kLsetupMaxSteps, 1, 0x7fffffff);
-  int_in(PlantVar::kJacMaxSteps, 1, 0x7fffffff);
-  const int rotors = i32(v, PlantVar::kRotors);
-  if (rotors != 0 && rotors != 2)
-    throw std::invalid_argument("parameter rotors = " + std::to_string(rotors) +
-                                " must be 0 (exact) or 2 (lumped)");
-}
-
-model::ContactParams contact_from(const PlantValues& v) {
-  model::ContactParams c;
-  c.stiffness = f64(v, PlantVar::kContactStiffness);
-  c.dissipation = f64(v, PlantVar::kContactDissipation);
-  c.friction_coefficient = f64(v, PlantVar::kFrictionCoefficient);
-  c.slip_velocity = f64(v, PlantVar::kSlipVelocity);
-  c.foot_radius = f64(v, PlantVar::kFootRadius);
-  return c;
-}
-
-model::ModelOptions options_from(const PlantValues& v) {
-  model::ModelOptions o;
-  o.gravity = f64(v, PlantVar::kGravity);
-  o.joint_friction = flag(v, PlantVar::kJointFriction);
-  o.rotors =
-      i32(v, PlantVar::kRotors) == 2 ? model::RotorModel::kLumped : model::RotorModel::kExact;
-  o.actuator = flag(v, PlantVar::kActuator);
-  o.joint_limit_scale = f64(v, PlantVar::kJointLimitScale);
-  return o;
+  if (const int seed = i32(v, PlantVar::kSeed); seed < 0)
+    throw std::invalid_argument("parameter seed = " + std::to_string(seed) +
+                                " is invalid: must be >= 0");
+  model::PlantParams p;
+  const auto rows = model::plant_parameters();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    rows[i].set(p, parameter_value(v, kPlantParamVars[i]));
+  if (const auto problem = model::find_problem(p))
+    throw std::invalid_argument("parameter " + std::string(problem->param->name) + " = " +
+                                fmt_double(problem->value) + " is invalid: must be " + problem->rule);
+  p.sensors.seed = static_cast<std::uint64_t>(i32(v, PlantVar::kSeed));
+  p.sensors.gravity = f64(v, PlantVar::kGravity);
+  return p;
 }
 
 // The encoders' counts per motor revolution: the parameter, or with 0 the URDF's stated
 // resolution, else SensorParams' default (the rule of footfall's loop: robot_defaults.cpp).
-int encoder_counts_from(const PlantValues& v, const model::RobotDescription& robot) {
-  const int given = i32(v, PlantVar::kEncoderCounts);
-  if (given > 0) return given;
+void resolve_encoder_counts(model::PlantParams& p, const model::RobotDescription& robot) {
+  if (p.encoder_counts_given) return;
   const int stated = model::stated_encoder_counts(robot);
-  return stated > 0 ? stated : model::SensorParams{}.encoder_counts_per_motor_rev;
-}
-
-// The sensors; the leg joints' gear ratios stay SensorParams' (Cheetah 3's), as in the loop.
-model::SensorParams sensors_from(const PlantValues& v, const model::RobotDescription& robot) {
-  model::SensorParams s;
-  s.dt = f64(v, PlantVar::kSamplePeriod);
-  s.seed = static_cast<std::uint64_t>(i32(v, PlantVar::kSeed));
-  s.gravity = f64(v, PlantVar::kGravity);
-  s.encoder_counts_per_motor_rev = encoder_counts_from(v, robot);
-  s.velocity_cutoff_hz = f64(v, PlantVar::kVelocityCutoff);
-  s.tau_noise_std = f64(v, PlantVar::kTorqueNoise);
-  s.orientation_noise_std = f64(v, PlantVar::kOrientationNoise);
-  s.gyro_noise_std = f64(v, PlantVar::kGyroNoise);
-  s.gyro_bias_std = f64(v, PlantVar::kGyroBias);
-  s.position_noise_std = f64(v, PlantVar::kPositionNoise);
-  s.velocity_noise_std = f64(v, PlantVar::kVelocityNoise);
-  s.accel_noise_std = f64(v, PlantVar::kAccelNoise);
-  s.accel_bias_std = f64(v, PlantVar::kAccelBias);
-  return s;
-}
-
-model::IntegratorConfig integrator_from(const PlantValues& v) {
-  model::IntegratorConfig c;
-  c.rtol = f64(v, PlantVar::kRtol);
-  c.atol_q = f64(v, PlantVar::kAtolQ);
-  c.atol_u = f64(v, PlantVar::kAtolU);
-  c.rhs = i32(v, PlantVar::kRhs) == 1 ? model::IntegratorConfig::Rhs::kEigen
-                                      : model::IntegratorConfig::Rhs::kSimbody;
-  c.restart_at_samples = flag(v, PlantVar::kRestartAtSamples);
-  c.max_steps = i32(v, PlantVar::kMaxSteps);
-  c.max_step = f64(v, PlantVar::kMaxStep);
-  c.project_quaternion = flag(v, PlantVar::kProjectQuaternion);
-  c.analytic_jacobian = flag(v, PlantVar::kAnalyticJacobian);
-  c.lsetup_max_steps = i32(v, PlantVar::kLsetupMaxSteps);
-  c.dgamma_lsetup = f64(v, PlantVar::kDgammaLsetup);
-  c.jac_max_steps = i32(v, PlantVar::kJacMaxSteps);
-  return c;
+  if (stated > 0) p.sensors.encoder_counts_per_motor_rev = stated;
 }
 
 // The publishing helpers: row <- values.
@@ -184,27 +104,28 @@ PlantModel::PlantModel(const std::string& resource_dir) : resource_dir_(resource
 PlantModel::~PlantModel() = default;
 
 std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
-  check_ranges(v);
+  model::PlantParams p = plant_params_from(v);
   const model::RobotDescription robot =
       load_leg_robot(resource_dir_, v.s[static_cast<std::size_t>(plant_slot(PlantVar::kUrdf))]);
+  resolve_encoder_counts(p, robot);  // the leg joints' gear ratios stay Cheetah 3's, as in the loop
   auto b = std::make_unique<Built>();
   b->parameters = v;
   b->keep_history = flag(v, PlantVar::kKeepStateHistory);
   model::TerrainSpec spec;
   spec.params = model::FlatParams{f64(v, PlantVar::kGroundHeight)};
   b->terrain = model::make_terrain(spec);
-  const model::ContactParams contact = contact_from(v);
-  b->robot = std::make_unique<model::RobotModel>(robot, options_from(v), b->terrain, contact);
+  b->robot = std::make_unique<model::RobotModel>(robot, p.model_options(p.sensors.gravity),
+                                                 b->terrain, p.contact);
   Eigen::VectorXd joints(12);
   for (int j = 0; j < 12; ++j) joints[j] = f64(v, PlantVar::kStandJoints, j);
-  const Eigen::VectorXd q0 = b->robot->standing_q(joints, *b->terrain, contact.foot_radius,
+  const Eigen::VectorXd q0 = b->robot->standing_q(joints, *b->terrain, p.contact.foot_radius,
                                                   f64(v, PlantVar::kInitialClearance));
   model::SampledPlantOptions unit_options;  // snapshots: what the FMU state replays
   unit_options.snapshots = flag(v, PlantVar::kKeepStateHistory);
   unit_options.acceleration = flag(v, PlantVar::kAccelerometerDynamics);
-  b->unit = std::make_unique<model::SampledPlant>(
-      *b->robot, q0, Eigen::VectorXd::Zero(b->robot->nu()), integrator_from(v),
-      sensors_from(v, robot), unit_options);
+  b->unit = std::make_unique<model::SampledPlant>(*b->robot, q0,
+                                                  Eigen::VectorXd::Zero(b->robot->nu()),
+                                                  p.integrator, p.sensors, unit_options);
   return b;
 }
 

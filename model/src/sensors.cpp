@@ -50,14 +50,6 @@ Eigen::Quaterniond quat_exp(const Eigen::Vector3d& rv) {
 
 }  // namespace
 
-SensorJointVector cheetah3_gear_ratios() {
-  // MIT's public Cheetah-Software (its Cheetah 3 model builder): ab/ad 7.667, hip 7.667,
-  // knee 8.846.
-  SensorJointVector g;
-  for (int leg = 0; leg < kNumLegs; ++leg) g.segment<3>(kJointsPerLeg * leg) << 7.667, 7.667, 8.846;
-  return g;
-}
-
 void SensorParams::validate() const {
   require_positive("dt", dt);
   if (encoder_counts_per_motor_rev <= 0)

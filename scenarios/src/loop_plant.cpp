@@ -9,7 +9,6 @@ namespace footfall::scenarios::detail {
 std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
                                            const fm::RobotDescription& robot,
                                            const fm::RobotModel& plant_model,
-                                           const fm::ModelOptions& plant_options,
                                            const Eigen::VectorXd& q0,
                                            const fm::SampledPlantOptions& unit_options) {
   if (cfg.plant_backend == PlantBackend::kInProcess)
@@ -24,10 +23,7 @@ std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
         "'), the plant FMU only the 12 leg joints: run it with plant: {backend: in_process}");
   fmu::FmuPlantSettings s;
   s.urdf_file = cfg.urdf;
-  s.contact = cfg.plant.contact;
-  s.options = plant_options;
-  s.integrator = cfg.plant.integrator;
-  s.sensors = cfg.plant.sensors;
+  s.params = cfg.plant;
   s.accelerometer_dynamics = unit_options.acceleration;
   for (int j = 0; j < fm::kNumJoints; ++j)
     s.stand_joints[static_cast<std::size_t>(j)] = cfg.nominal_joints[j];

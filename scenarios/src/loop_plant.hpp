@@ -60,7 +60,6 @@ class PlantFmu final : public LoopPlant {
 std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
                                            const fm::RobotDescription& robot,
                                            const fm::RobotModel& plant_model,
-                                           const fm::ModelOptions& plant_options,
                                            const Eigen::VectorXd& q0,
                                            const fm::SampledPlantOptions& unit_options);
 

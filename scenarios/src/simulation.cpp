@@ -232,13 +232,9 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   // The plant (truth) and the estimator's model (possibly mismatched, no contact).
   const std::string urdf = cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf;
   const fm::RobotDescription robot = fm::load_quadruped(urdf, cfg.legs);
-  fm::ModelOptions plant_options;
-  plant_options.joint_friction = cfg.plant.joint_friction;
-  plant_options.rotors = cfg.plant.rotors;
-  plant_options.actuator = cfg.plant.actuator;
-  plant_options.joint_limit_scale = cfg.plant.joint_limit_scale;
   const auto terrain = fm::make_terrain(cfg.terrain);
-  const fm::RobotModel plant_model(robot, plant_options, terrain, cfg.plant.contact);
+  const fm::RobotModel plant_model(robot, cfg.plant.model_options(cfg.plant.sensors.gravity), terrain,
+                                   cfg.plant.contact);
   // Extra joints (an arm): held by a joint PD on their encoders in the plant; in the estimator's
   // model (its dynamics terms, which the controller shares, cover them), locked at their nominal
   // pose in the controller's derived parameters (robot_defaults.hpp).
@@ -255,7 +251,7 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   unit_options.snapshots = false;
   unit_options.acceleration = cfg.trunk_state == TrunkStateSource::kKalman;  // accelerometer
   std::unique_ptr<detail::LoopPlant> unit =
-      detail::make_loop_plant(cfg, robot, plant_model, plant_options, q0, unit_options);
+      detail::make_loop_plant(cfg, robot, plant_model, q0, unit_options);
   res.plant = cfg.plant_backend;
   res.plant_fmu = plant_fmu_file(cfg);
   fe::EstimatorParams est_params = cfg.estimator;

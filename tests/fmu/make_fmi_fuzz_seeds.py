@@ -310,8 +310,8 @@ VR_ROTORS, VR_ACTUATOR, VR_ENCODER, VR_RHS, VR_RESTART = 651, 652, 660, 683, 684
 VR_VELOCITY_CUTOFF = 661
 VR_MAX_STEPS, VR_MAX_STEP, VR_ANALYTIC, VR_LSETUP, VR_DGAMMA, VR_JAC = 685, 686, 688, 689, 690, 691
 VR_KEEP_HISTORY = 692
-# integer() codes of the Int32 parameters' defaults after seed, rotors, encoder_counts and
-# integrator_rhs: integrator_max_steps 20000 (a raw u32), _lsetup_max_steps 20, _jac_max_steps 51.
+# integer() codes of the Int32 parameters' defaults after seed, robot.rotors, sensors.encoder_counts and
+# integrator.rhs: integrator.max_steps 20000 (a raw u32), .lsetup_max_steps 20, .jac_max_steps 51.
 I_DEFAULT_LIMITS = [7] + list(struct.pack("<I", 20000)) + [0, 20, 0, 51]
 
 
@@ -387,7 +387,7 @@ def plant_integrator_options(v, m="plant"):
     p.raw(SET_INT, 0, 0)  # seed, rotors, encoder_counts, integrator_rhs, the step limits
     if v == 3:
         p.raw(0)
-    p.raw(0, 3, 0, 2, 0, 64, 4, I_DEFAULT_LIMITS, 0)  # 3, 2, 64, 1, the defaults
+    p.raw(0, 3, 0, 1, 0, 64, 4, I_DEFAULT_LIMITS, 0)  # 3, 1 (lumped), 64, 1, the defaults
     p.raw(SET_BOOL, 0, 200, 1, 0xE0, list(struct.pack("<I", VR_RESTART)))
     if v == 3:
         p.raw(0)

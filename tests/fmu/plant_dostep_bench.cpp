@@ -1,15 +1,15 @@
 // What bounds one doStep of the plant FMU (footfall_plant_fmi3.fmu through footfall's importer):
-//   BM_ExtremeDoStep/N   in-range extremes - contact_stiffness 1e9, every integrator tolerance
+//   BM_ExtremeDoStep/N   in-range extremes - contact.stiffness 1e8, every integrator tolerance
 //                        1e-12, gravity 100, slip_velocity 1e-6, the feet on the ground
-//                        (initial_clearance 0), zero torques - with integrator_max_steps = N,
+//                        (initial_clearance 0), zero torques - with integrator.max_steps = N,
 //                        stepped (h = 1 ms) until a doStep fails or 100 samples (3 repetitions,
 //                        up to ~20 s each): the Time column is the longest doStep's wall time
 //                        (counters: failed runs, samples done). CVODE gives up after N steps in
 //                        one doStep (CV_TOO_MUCH_WORK), so N bounds a doStep's time.
 //   BM_Work/variant      200 samples of the stand under a joint PD with the Jacobian / LU
 //                        settings of the fuzz harness's cost model (fmi_fuzz_model.hpp): 0 the
-//                        defaults, 1 integrator_analytic_jacobian off, 2 integrator_jac_max_steps
-//                        and integrator_lsetup_max_steps 1, 3 both, 4 integrator_max_step 1e-4.
+//                        defaults, 1 integrator.analytic_jacobian off, 2 integrator.jac_max_steps
+//                        and integrator.lsetup_max_steps 1, 3 both, 4 integrator.max_step 1e-4.
 //   build/tests/fmu/plant_dostep_bench [--benchmark_repetitions=5]
 #include <benchmark/benchmark.h>
 
@@ -57,10 +57,10 @@ std::shared_ptr<const ffmu::Fmu> plant_fmu() {
 }
 
 void BM_ExtremeDoStep(benchmark::State& state) {
-  Settings s = {{"contact_stiffness", 1e9},   {"integrator_rtol", 1e-12},
-                {"integrator_atol_q", 1e-12}, {"integrator_atol_u", 1e-12},
+  Settings s = {{"contact.stiffness", 1e8},   {"integrator.rtol", 1e-12},
+                {"integrator.atol_q", 1e-12}, {"integrator.atol_u", 1e-12},
                 {"initial_clearance", 0.0},   {"gravity", 100.0},
-                {"slip_velocity", 1e-6},      {"integrator_max_steps", 0.0}};
+                {"contact.slip_velocity", 1e-6}, {"integrator.max_steps", 0.0}};
   s.back().second = static_cast<double>(state.range(0));
   double failed = 0, samples = 0;
   for (auto _ : state) {
@@ -88,12 +88,12 @@ constexpr int kSamples = 200;
 void BM_Work(benchmark::State& state) {
   const std::vector<Settings> variants = {
       {},
-      {{"integrator_analytic_jacobian", 0}},
-      {{"integrator_jac_max_steps", 1}, {"integrator_lsetup_max_steps", 1}},
-      {{"integrator_analytic_jacobian", 0},
-       {"integrator_jac_max_steps", 1},
-       {"integrator_lsetup_max_steps", 1}},
-      {{"integrator_max_step", 1e-4}},
+      {{"integrator.analytic_jacobian", 0}},
+      {{"integrator.jac_max_steps", 1}, {"integrator.lsetup_max_steps", 1}},
+      {{"integrator.analytic_jacobian", 0},
+       {"integrator.jac_max_steps", 1},
+       {"integrator.lsetup_max_steps", 1}},
+      {{"integrator.max_step", 1e-4}},
   };
   const Settings& s = variants[static_cast<std::size_t>(state.range(0))];
   for (auto _ : state) {

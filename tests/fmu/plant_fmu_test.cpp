@@ -324,17 +324,17 @@ TEST_P(PlantFmu, EachIntegratorParameterReachesCvode) {
   const Trace reference = run_unit(model::IntegratorConfig{}, kSamples);
   ASSERT_EQ(reference.failed_at, -1);
   const std::vector<IntegratorCase> cases = {
-      {"integrator_max_steps", 1, [](model::IntegratorConfig& c) { c.max_steps = 1; }},
-      {"integrator_max_step", 2e-4, [](model::IntegratorConfig& c) { c.max_step = 2e-4; }},
-      {"integrator_project_quaternion", 0,
+      {"integrator.max_steps", 1, [](model::IntegratorConfig& c) { c.max_steps = 1; }},
+      {"integrator.max_step", 2e-4, [](model::IntegratorConfig& c) { c.max_step = 2e-4; }},
+      {"integrator.project_quaternion", 0,
        [](model::IntegratorConfig& c) { c.project_quaternion = false; }},
-      {"integrator_analytic_jacobian", 0,
+      {"integrator.analytic_jacobian", 0,
        [](model::IntegratorConfig& c) { c.analytic_jacobian = false; }},
-      {"integrator_lsetup_max_steps", 3,
+      {"integrator.lsetup_max_steps", 3,
        [](model::IntegratorConfig& c) { c.lsetup_max_steps = 3; }},
-      {"integrator_dgamma_lsetup", 0.01,
+      {"integrator.dgamma_lsetup", 0.01,
        [](model::IntegratorConfig& c) { c.dgamma_lsetup = 0.01; }},
-      {"integrator_jac_max_steps", 5, [](model::IntegratorConfig& c) { c.jac_max_steps = 5; }},
+      {"integrator.jac_max_steps", 5, [](model::IntegratorConfig& c) { c.jac_max_steps = 5; }},
   };
   for (const IntegratorCase& c : cases) {
     model::IntegratorConfig config;
@@ -407,23 +407,23 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
     EXPECT_NE(messages.find(expect), std::string::npos) << messages;
   };
   for (const auto& [name, value] :
-       std::vector<std::pair<std::string, double>>{{"contact_stiffness", -1.0},
+       std::vector<std::pair<std::string, double>>{{"contact.stiffness", -1.0},
                                                    {"sample_period", 0.0},
-                                                   {"friction_coefficient", 11.0},
-                                                   {"integrator_max_step", -1e-3},
-                                                   {"integrator_dgamma_lsetup", 0.0}})
+                                                   {"contact.friction_coefficient", 11.0},
+                                                   {"integrator.max_step", -1e-3},
+                                                   {"integrator.dgamma_lsetup", 0.0}})
     refused(
         name,
         [v = value](FmuInstance& in, std::uint32_t vr) { return in.set_float64(&vr, 1, &v, 1); },
         "parameter " + name);
   for (const auto& [name, value] :
-       std::vector<std::pair<std::string, std::int32_t>>{{"integrator_max_steps", 0},
-                                                         {"integrator_lsetup_max_steps", -1},
-                                                         {"integrator_jac_max_steps", 0}})
+       std::vector<std::pair<std::string, std::int32_t>>{{"integrator.max_steps", 0},
+                                                         {"integrator.lsetup_max_steps", -1},
+                                                         {"integrator.jac_max_steps", 0}})
     refused(
         name,
         [v = value](FmuInstance& in, std::uint32_t vr) { return in.set_int32(&vr, 1, &v, 1); },
-        "parameter " + name + " = " + std::to_string(value) + " must be in [1");
+        "parameter " + name + " = " + std::to_string(value) + " is invalid: must be a whole number in [1");
   const char* bad = "../outside.urdf";
   refused(
       "urdf", [bad](FmuInstance& in, std::uint32_t vr) { return in.set_string(&vr, 1, &bad, 1); },
@@ -447,9 +447,9 @@ std::unique_ptr<FmuInstance> start_with_urdf(std::shared_ptr<const Fmu> fmu, con
                                              std::int32_t encoder_counts) {
   auto inst = std::make_unique<FmuInstance>(std::move(fmu), "plant");
   inst->check(inst->enter_initialization(0.0), "enter_initialization");
-  const std::uint32_t u = inst->vr("urdf"), c = inst->vr("encoder_counts");
+  const std::uint32_t u = inst->vr("urdf"), c = inst->vr("sensors.encoder_counts");
   inst->check(inst->set_string(&u, 1, &urdf, 1), "urdf");
-  inst->check(inst->set_int32(&c, 1, &encoder_counts, 1), "encoder_counts");
+  inst->check(inst->set_int32(&c, 1, &encoder_counts, 1), "sensors.encoder_counts");
   inst->check(inst->exit_initialization(), "exit_initialization");
   return inst;
 }
@@ -549,14 +549,13 @@ TEST_P(PlantFmu, EncoderCountsOutsideItsRuleAreRefusedByName) {
     FmuInstance inst(fmu, "plant",
                      [&messages](const LogRecord& r) { messages += r.message + "\n"; });
     ASSERT_EQ(inst.enter_initialization(0.0), kFmiOk);
-    const std::uint32_t vr = inst.vr("encoder_counts");
+    const std::uint32_t vr = inst.vr("sensors.encoder_counts");
     ASSERT_EQ(inst.set_int32(&vr, 1, &counts, 1), kFmiOk);
     const bool valid = counts >= 0 && counts <= (1 << 30);
     EXPECT_EQ(inst.exit_initialization(), valid ? kFmiOk : kFmiError) << counts;
     if (valid) continue;
-    EXPECT_NE(messages.find("parameter encoder_counts = " + std::to_string(counts) +
-                            " must be 0 (the URDF's <footfall:encoder>, else 4096) or in [1, " +
-                            "1073741824]"),
+    EXPECT_NE(messages.find("parameter sensors.encoder_counts = " + std::to_string(counts) +
+                            " is invalid: must be a whole number in [0, 1073741824]"),
               std::string::npos)
         << messages;
   }

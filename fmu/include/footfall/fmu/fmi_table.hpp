@@ -22,6 +22,8 @@
 #include <string_view>
 #include <type_traits>
 
+#include "footfall/estimator/param_table.hpp"
+
 namespace footfall::fmu {
 
 enum class VarType : std::uint8_t { kFloat64, kInt32, kBoolean, kString };
@@ -198,5 +200,26 @@ struct ModelInfo {
   double default_step;      // DefaultExperiment stepSize [s]
   bool direct_feedthrough;  // outputs at t depend on the inputs at t (ModelStructure)
 };
+
+namespace detail {
+constexpr VarType fmi_type(estimator::ParamKind kind) {
+  switch (kind) {
+    case estimator::ParamKind::kReal: return VarType::kFloat64;
+    case estimator::ParamKind::kBoolean: return VarType::kBoolean;
+    case estimator::ParamKind::kInteger:
+    case estimator::ParamKind::kChoice: return VarType::kInt32;
+  }
+  return VarType::kFloat64;
+}
+
+// The FMU variable of a parameter table's row (estimator/param_table.hpp): its name, type,
+// unit, description and start are the table's; only the id and value reference are the FMU's.
+template <class Row>
+consteval VariableDef parameter_row(RowId id, const Row& p, std::uint32_t vr) {
+  return {id, p.name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p.kind), {0, 0},
+          p.unit, p.doc, estimator::default_value(p)};
+}
+
+}  // namespace detail
 
 }  // namespace footfall::fmu

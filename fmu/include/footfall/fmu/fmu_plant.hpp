@@ -18,10 +18,11 @@
 //              refuses them); a step the FMU refuses throws FmuError quoting its message.
 // stats(): the FMU's integrator_stats row (CVODE's counters since the start) at sample k.
 //
-// Parameters: every one of the FMU's 54 is set by name from the settings (a wrong or missing
-// name, or a row of the wrong size, is an FmuError naming the FMU and the variable); settings
-// the FMU has no parameter for must keep the value the FMU runs with (the model structs'
-// defaults), else std::invalid_argument naming the field. The robot: urdf_file "" is the
+// Parameters: every one of the FMU's is set by name from the settings (the plant table's rows
+// by a loop over the table; a wrong or missing name, or a row of the wrong size, is an
+// FmuError naming the FMU and the variable); settings the FMU has no parameter for (the
+// sensors' gear ratios) must keep the value the FMU runs with, else std::invalid_argument
+// naming the field. The robot: urdf_file "" is the
 // FMU's own resources/cheetah3.urdf; another file is copied into the unzipped resources/
 // folder (as footfall_robot.urdf) and named by the urdf parameter. The FMU refuses robots with
 // joints outside the 12 leg joints (its message is quoted). Construction ends in step mode.
@@ -37,6 +38,7 @@
 #include "footfall/fmu/importer.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
+#include "footfall/model/plant_parameters.hpp"
 #include "footfall/model/sampled_plant.hpp"
 #include "footfall/model/sensors.hpp"
 
@@ -44,10 +46,9 @@ namespace footfall::fmu {
 
 struct FmuPlantSettings {
   std::string urdf_file;  // "" : the FMU's embedded Cheetah 3 (resources/cheetah3.urdf)
-  model::ContactParams contact;
-  model::ModelOptions options;  // options.gravity is the FMU's gravity (= sensors.gravity)
-  model::IntegratorConfig integrator;
-  model::SensorParams sensors;         // sensors.dt is the FMU's sample_period
+  // The plant table's rows (model/plant_parameters.hpp), each the FMU variable of its name;
+  // params.sensors.dt is the FMU's sample_period, .seed its seed, .gravity its gravity.
+  model::PlantParams params;
   bool accelerometer_dynamics = true;  // SampledPlantOptions::acceleration
   std::array<double, 12> stand_joints{0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6};
   double initial_clearance = 0.001;  // [m]

@@ -14,12 +14,15 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "footfall/fmu/fmi_table.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
+#include "footfall/model/plant_parameters.hpp"
 #include "footfall/model/sensors.hpp"
 
 namespace footfall::fmu {
@@ -48,9 +51,16 @@ enum class PlantVar : int {
 inline constexpr int kNumPlantVars = static_cast<int>(PlantVar::kCount);
 
 namespace plant_detail {
-inline constexpr model::ContactParams kContact{};
-inline constexpr model::IntegratorConfig kIntegrator{};
 inline constexpr double kStand[12] = {0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6};
+
+// The FMU variable of a row of the plant's table (model/plant_parameters.hpp): name, type,
+// unit, description and start are the table's. A name not in the table does not compile.
+consteval VariableDef plant_row(PlantVar id, std::string_view name, std::uint32_t vr) {
+  for (std::size_t i = 0; i < std::size(model::kPlantParameters); ++i)
+    if (model::kPlantParameters[i].name == name)
+      return detail::parameter_row(id, model::kPlantParameters[i], vr);
+  throw "not a plant parameter (model/plant_parameters.hpp)";
+}
 }  // namespace plant_detail
 
 // clang-format off
@@ -108,8 +118,7 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
    "CVODE's counters since the start (model::IntegratorStats): steps, right-hand-side evaluations, "
    "Jacobian evaluations, error-test failures, nonlinear-solver failures (integers, exact as doubles)"},
   // ---- parameters (fixed: settable after instantiation and in initialization mode) ----
-  {PlantVar::kSamplePeriod, "sample_period", 600, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
-   "Sample period h = the only accepted communication step size", 1e-3},
+  plant_detail::plant_row(PlantVar::kSamplePeriod, "sample_period", 600),
   {PlantVar::kUrdf, "urdf", 601, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
    "The robot: a URDF file name relative to the FMU's resources folder (a quadruped with 12 leg joints, legs.hpp)",
    0.0, nullptr, "cheetah3.urdf"},
@@ -123,85 +132,61 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
    "Height of the flat ground in World", 0.0},
   {PlantVar::kGravity, "gravity", 632, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
    "Gravitational acceleration along -z of World", 9.81},
-  {PlantVar::kContactStiffness, "contact_stiffness", 640, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N/m",
-   "Foot contact stiffness k (Hunt-Crossley, contact.hpp)", plant_detail::kContact.stiffness},
-  {PlantVar::kContactDissipation, "contact_dissipation", 641, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s/m",
-   "Foot contact dissipation c (Hunt-Crossley)", plant_detail::kContact.dissipation},
-  {PlantVar::kFrictionCoefficient, "friction_coefficient", 642, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Coulomb friction coefficient mu of the feet", plant_detail::kContact.friction_coefficient},
-  {PlantVar::kSlipVelocity, "slip_velocity", 643, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s",
-   "Regularization velocity of the friction law", plant_detail::kContact.slip_velocity},
-  {PlantVar::kFootRadius, "foot_radius", 644, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Radius of the foot spheres", plant_detail::kContact.foot_radius},
-  {PlantVar::kJointFriction, "joint_friction", 650, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "Joint damping and dry friction from the URDF <dynamics>", 1.0},
-  {PlantVar::kRotors, "rotors", 651, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "Rotors of the URDF's transmissions: 0 exact (spinning bodies), 2 lumped (welded, no spin)", 0.0},
-  {PlantVar::kActuator, "actuator", 652, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "MIT's actuator model (voltage and torque limits, back-EMF) on the joints with a motor", 1.0},
-  {PlantVar::kJointLimitScale, "joint_limit_scale", 653, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "Stiffness scale of the joint-limit spring (0 = off)", 1.0},
-  {PlantVar::kEncoderCounts, "encoder_counts", 660, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "Encoder counts per motor revolution N: 0 = the URDF's (its transmissions' <footfall:encoder "
-   "counts_per_motor_rev>), 4096 if it states none; 1 .. 2^30 = N, whatever the URDF states. One count of "
-   "joint j is 2 pi / (N x gear ratio j), the gear ratios Cheetah 3's (abad 7.667, hip 7.667, knee 8.846) "
-   "for every URDF, as in footfall's in-process sensors (model::SensorParams)", 0.0},
-  {PlantVar::kVelocityCutoff, "velocity_cutoff", 661, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "Hz",
-   "Cutoff of the low-pass on the differenced joint rates (0 = off)", 0.0},
-  {PlantVar::kTorqueNoise, "torque_noise", 662, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "N.m",
-   "Standard deviation of the measured torques' white noise", 0.5},
-  {PlantVar::kOrientationNoise, "orientation_noise", 663, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "rad",
-   "Standard deviation of the IMU attitude's white noise, per trunk axis", 1e-3},
-  {PlantVar::kGyroNoise, "gyro_noise", 664, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "rad/s",
-   "Standard deviation of the gyro's white noise per sample", 1e-2},
-  {PlantVar::kGyroBias, "gyro_bias", 665, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "rad/s",
-   "Standard deviation of the gyro bias (drawn once per run)", 5e-3},
-  {PlantVar::kPositionNoise, "position_noise", 666, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Standard deviation of p_WB's white noise", 5e-3},
-  {PlantVar::kVelocityNoise, "velocity_noise", 667, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s",
-   "Standard deviation of v_WB's white noise", 2e-2},
-  {PlantVar::kAccelNoise, "accel_noise", 668, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
-   "Standard deviation of the accelerometer's white noise per sample", 5e-2},
-  {PlantVar::kAccelBias, "accel_bias", 669, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m/s2",
-   "Standard deviation of the accelerometer bias (drawn once per run)", 2e-2},
+  plant_detail::plant_row(PlantVar::kContactStiffness, "contact.stiffness", 640),
+  plant_detail::plant_row(PlantVar::kContactDissipation, "contact.dissipation", 641),
+  plant_detail::plant_row(PlantVar::kFrictionCoefficient, "contact.friction_coefficient", 642),
+  plant_detail::plant_row(PlantVar::kSlipVelocity, "contact.slip_velocity", 643),
+  plant_detail::plant_row(PlantVar::kFootRadius, "contact.foot_radius", 644),
+  plant_detail::plant_row(PlantVar::kJointFriction, "robot.joint_friction", 650),
+  plant_detail::plant_row(PlantVar::kRotors, "robot.rotors", 651),
+  plant_detail::plant_row(PlantVar::kActuator, "robot.actuator", 652),
+  plant_detail::plant_row(PlantVar::kJointLimitScale, "robot.joint_limit_scale", 653),
+  plant_detail::plant_row(PlantVar::kEncoderCounts, "sensors.encoder_counts", 660),
+  plant_detail::plant_row(PlantVar::kVelocityCutoff, "sensors.velocity_cutoff_hz", 661),
+  plant_detail::plant_row(PlantVar::kTorqueNoise, "sensors.noise.torque", 662),
+  plant_detail::plant_row(PlantVar::kOrientationNoise, "sensors.noise.orientation", 663),
+  plant_detail::plant_row(PlantVar::kGyroNoise, "sensors.noise.gyro", 664),
+  plant_detail::plant_row(PlantVar::kGyroBias, "sensors.noise.gyro_bias", 665),
+  plant_detail::plant_row(PlantVar::kPositionNoise, "sensors.noise.position", 666),
+  plant_detail::plant_row(PlantVar::kVelocityNoise, "sensors.noise.velocity", 667),
+  plant_detail::plant_row(PlantVar::kAccelNoise, "sensors.noise.accel", 668),
+  plant_detail::plant_row(PlantVar::kAccelBias, "sensors.noise.accel_bias", 669),
   {PlantVar::kAccelerometerDynamics, "accelerometer_dynamics", 670, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
    "The accelerometer's a_WB from the dynamics (one right-hand-side evaluation per sample); false: a_WB = 0, "
    "f_B reads only gravity, bias and noise (for runs that do not use it)", 1.0},
-  {PlantVar::kRtol, "integrator_rtol", 680, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "CVODE relative tolerance", plant_detail::kIntegrator.rtol},
-  {PlantVar::kAtolQ, "integrator_atol_q", 681, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "CVODE absolute tolerance on q [rad or m]", plant_detail::kIntegrator.atol_q},
-  {PlantVar::kAtolU, "integrator_atol_u", 682, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "CVODE absolute tolerance on u [rad/s or m/s]", plant_detail::kIntegrator.atol_u},
-  {PlantVar::kRhs, "integrator_rhs", 683, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "Right-hand side: 0 Simbody, 1 the same model's dynamics in Eigen (faster, equal to round-off)", 0.0},
-  {PlantVar::kRestartAtSamples, "integrator_restart_at_samples", 684, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "Restart CVODE at every sample: slower, but an FMU state is then one sample long (else it holds the torque "
-   "history since the start, replayed on restore)", 0.0},
-  {PlantVar::kMaxSteps, "integrator_max_steps", 685, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "CVODE steps per sample before doStep fails (CV_TOO_MUCH_WORK, >= 1): bounds the work of one doStep",
-   static_cast<double>(plant_detail::kIntegrator.max_steps)},
-  {PlantVar::kMaxStep, "integrator_max_step", 686, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "s",
-   "CVODE's largest internal step (0 = no limit)", plant_detail::kIntegrator.max_step},
-  {PlantVar::kProjectQuaternion, "integrator_project_quaternion", 687, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "Keep the trunk's quaternion on the unit sphere", plant_detail::kIntegrator.project_quaternion ? 1.0 : 0.0},
-  {PlantVar::kAnalyticJacobian, "integrator_analytic_jacobian", 688, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
-   "Give CVODE the analytic Jacobian (else difference quotients of the right-hand side)",
-   plant_detail::kIntegrator.analytic_jacobian ? 1.0 : 0.0},
-  {PlantVar::kLsetupMaxSteps, "integrator_lsetup_max_steps", 689, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "CVODE refactors its Newton matrix after at most this many steps (>= 1, CVodeSetLSetupFrequency)",
-   static_cast<double>(plant_detail::kIntegrator.lsetup_max_steps)},
-  {PlantVar::kDgammaLsetup, "integrator_dgamma_lsetup", 690, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "",
-   "... or when gamma changed by more than this fraction (> 0, CVodeSetDeltaGammaMaxLSetup)",
-   plant_detail::kIntegrator.dgamma_lsetup},
-  {PlantVar::kJacMaxSteps, "integrator_jac_max_steps", 691, Causality::kParameter, Variability::kFixed, VarType::kInt32, {0, 0}, "",
-   "CVODE evaluates a new Jacobian after at most this many steps (>= 1, CVodeSetJacEvalFrequency)",
-   static_cast<double>(plant_detail::kIntegrator.jac_max_steps)},
+  plant_detail::plant_row(PlantVar::kRtol, "integrator.rtol", 680),
+  plant_detail::plant_row(PlantVar::kAtolQ, "integrator.atol_q", 681),
+  plant_detail::plant_row(PlantVar::kAtolU, "integrator.atol_u", 682),
+  plant_detail::plant_row(PlantVar::kRhs, "integrator.rhs", 683),
+  plant_detail::plant_row(PlantVar::kRestartAtSamples, "integrator.restart_at_samples", 684),
+  plant_detail::plant_row(PlantVar::kMaxSteps, "integrator.max_steps", 685),
+  plant_detail::plant_row(PlantVar::kMaxStep, "integrator.max_step", 686),
+  plant_detail::plant_row(PlantVar::kProjectQuaternion, "integrator.project_quaternion", 687),
+  plant_detail::plant_row(PlantVar::kAnalyticJacobian, "integrator.analytic_jacobian", 688),
+  plant_detail::plant_row(PlantVar::kLsetupMaxSteps, "integrator.lsetup_max_steps", 689),
+  plant_detail::plant_row(PlantVar::kDgammaLsetup, "integrator.dgamma_lsetup", 690),
+  plant_detail::plant_row(PlantVar::kJacMaxSteps, "integrator.jac_max_steps", 691),
   {PlantVar::kKeepStateHistory, "keep_state_history", 692, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
    "Keep the torque history that FMU states replay (14 doubles per sample); false: no history, "
    "and getFMUState is refused once initialized", 1.0},
 }};
 // clang-format on
+
+// Each row of the plant's table, its FMU variable (PlantVar::kCount: none).
+inline constexpr auto kPlantParamVars = [] {
+  std::array<PlantVar, std::size(model::kPlantParameters)> ids{};
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    ids[i] = PlantVar::kCount;
+    for (const VariableDef& row : kPlantVariables)
+      if (row.name == model::kPlantParameters[i].name) ids[i] = row.id;
+  }
+  return ids;
+}();
+static_assert([] {
+  for (PlantVar id : kPlantParamVars)
+    if (id == PlantVar::kCount) return false;
+  return true;
+}(), "a row of model/plant_parameters.hpp has no plant FMU variable");
 
 using PlantTable = Table<kPlantVariables>;
 using PlantValues = Values<kPlantVariables>;

@@ -55,24 +55,6 @@ inline constexpr int kNumVars = static_cast<int>(Var::kCount);
 namespace detail {
 inline constexpr estimator::EstimatorParams kDefaults{};
 
-constexpr VarType fmi_type(estimator::ParamKind kind) {
-  switch (kind) {
-    case estimator::ParamKind::kReal: return VarType::kFloat64;
-    case estimator::ParamKind::kBoolean: return VarType::kBoolean;
-    case estimator::ParamKind::kInteger:
-    case estimator::ParamKind::kChoice: return VarType::kInt32;
-  }
-  return VarType::kFloat64;
-}
-
-// The FMU variable of an estimator parameter (estimator/parameters.hpp): its name, type, unit,
-// description and start are the table's; only the value reference is the FMU's own.
-template <class Row>
-consteval VariableDef parameter_row(Var id, const Row& p, std::uint32_t vr) {
-  return {id, p.name, vr, Causality::kParameter, Variability::kFixed, fmi_type(p.kind), {0, 0},
-          p.unit, p.doc, estimator::default_value(p)};
-}
-
 // A name in neither table does not compile (constant evaluation throws). Indexed loops, no
 // pointers: GCC's -fsanitize=undefined turns a pointer's null check into a non-constant
 // expression.

@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -41,9 +42,21 @@ namespace footfall::model {
 // One value per joint, leg-major: FR, FL, RR, RL, each (abad, hip, knee); see legs.hpp.
 using SensorJointVector = Eigen::Matrix<double, kNumJoints, 1>;
 
+// Per-joint gear ratios, leg-major (a literal type: SensorParams is a constant of the plant's
+// parameter table, plant_parameters.hpp).
+using JointGearRatios = std::array<double, kNumJoints>;
+
 // Gear ratios per joint from MIT's public Cheetah-Software (Cheetah 3 model builder): ab/ad
 // 7.667, hip 7.667, knee 8.846.
-SensorJointVector cheetah3_gear_ratios();
+constexpr JointGearRatios cheetah3_gear_ratios() {
+  JointGearRatios g{};
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    g[static_cast<std::size_t>(kJointsPerLeg * leg)] = 7.667;
+    g[static_cast<std::size_t>(kJointsPerLeg * leg + 1)] = 7.667;
+    g[static_cast<std::size_t>(kJointsPerLeg * leg + 2)] = 8.846;
+  }
+  return g;
+}
 
 struct SensorParams {
   double dt = 1e-3;  // sample period [s]; the paper samples at 1 kHz
@@ -58,7 +71,7 @@ struct SensorParams {
   // optical encoder, quadrature; open_robot_actuator_hardware, actuator_module_v1/README.md),
   // Unitree A1 / B1 joint motor 16384 (14-bit; unitree_actuator_sdk, motor_msg_A1B1.h).
   int encoder_counts_per_motor_rev = 4096;
-  SensorJointVector gear_ratio = cheetah3_gear_ratios();  // motor turns per joint turn [-]
+  JointGearRatios gear_ratio = cheetah3_gear_ratios();  // motor turns per joint turn [-]
 
   // Optional first-order low-pass on the differenced joint velocity, cutoff in Hz; 0 = off.
   double velocity_cutoff_hz = 0.0;
