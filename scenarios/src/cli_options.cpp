@@ -313,7 +313,7 @@ StandConfig cli_stand_config(const std::map<std::string, std::string>& given,
   if (has("integrator")) stand.integrator = c.plant.integrator;
   if (has("contact")) stand.contact = c.plant.contact;
   stand.contact_stiffness_given = has("contact.stiffness");
-  stand.encoder_counts_given = has("sensors.encoder_counts");
+  stand.encoder_counts_given = c.plant.encoder_counts_given;  // 0 is "not given"
   if (has("terrain")) stand.terrain = c.terrain;
   if (has("sensors") || has("seed") || has("dt")) stand.sensors = c.plant.sensors;  // sensors.dt = dt
   return stand;

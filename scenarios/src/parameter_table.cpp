@@ -1,6 +1,8 @@
-// The estimator's parameter tables as Markdown (scenarios/README.md's table is this text; a
-// test compares them) and as a run's JSON record.
+// The parameter tables (the estimator's, the Kalman filter's, the plant's) as Markdown
+// (scenarios/README.md's tables are this text; a test compares them) and as a run's JSON
+// record.
 #include "footfall/estimator/parameters.hpp"
+#include "footfall/model/plant_parameters.hpp"
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
@@ -9,6 +11,7 @@ namespace footfall::scenarios {
 namespace {
 
 namespace fe = footfall::estimator;
+namespace fm = footfall::model;
 
 template <class P, class G>
 std::string_view type_name(const fe::ParamRow<P, G>& p) {
@@ -75,9 +78,11 @@ std::string values_json(std::span<const fe::ParamRow<P, G>> rows, const P& param
 
 }  // namespace
 
-std::string parameters_json(const fe::EstimatorParams* estimator,
+std::string parameters_json(const fm::PlantParams& plant, const fe::EstimatorParams* estimator,
                             const fe::StateEstimatorParams* state_estimator) {
-  std::string s = "{\"estimator\": ";
+  std::string s = "{\"plant\": ";
+  s += values_json(fm::plant_parameters(), plant);
+  s += ", \"estimator\": ";
   s += estimator != nullptr ? values_json(fe::estimator_parameters(), *estimator) : "null";
   s += ", \"state_estimator\": ";
   s += state_estimator != nullptr ? values_json(fe::state_estimator_parameters(), *state_estimator)
@@ -91,6 +96,10 @@ std::string estimator_parameters_markdown() {
   s += "\nUnder `sensors:` (the trunk-state Kalman filter, estimator/state_estimator.hpp)\n\n";
   s += table(fe::state_estimator_parameters());
   return s;
+}
+
+std::string plant_parameters_markdown() {
+  return "Keys from the file's root (model/plant_parameters.hpp)\n\n" + table(fm::plant_parameters());
 }
 
 }  // namespace footfall::scenarios

@@ -63,7 +63,6 @@ namespace {
 
 using namespace detail;  // NOLINT(google-build-using-namespace): this file's own reader
 
-
 // One row of a parameter table from `m` under its key (the name's last part).
 template <class P, class G>
 void read_parameter(Map& m, const std::string& key, const fe::ParamRow<P, G>& row, P& e) {

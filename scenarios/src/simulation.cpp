@@ -312,10 +312,10 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
     trunk_filter = std::make_unique<detail::TrunkStateFilter>(
         filter_robot, se, plant_model.gravity(), Eigen::Vector3d(q0.segment<3>(4)));
     res.parameters_json = parameters_json(
-        cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params, &se);
+        cfg.plant, cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params, &se);
   } else {
     res.parameters_json = parameters_json(
-        cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params, nullptr);
+        cfg.plant, cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params, nullptr);
   }
   // validate() bounded it: <= kMaxRunSamples (10^9) fits an int.
   const int n = static_cast<int>(n_samples - 1);

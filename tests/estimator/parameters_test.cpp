@@ -14,29 +14,7 @@
 
 namespace fe = footfall::estimator;
 
-namespace {
-
-using footfall::testing::other_value;
-
-}  // namespace
-
-// Setting a row changes that row's value only (a row pointing at another row's member, or two
-// rows at one member, fails here); names are unique across both tables (one FMU namespace).
-template <class P, class G>
-void expect_rows_own_their_members(std::span<const fe::ParamRow<P, G>> rows, std::set<std::string>& names) {
-  for (const fe::ParamRow<P, G>& p : rows) {
-    EXPECT_TRUE(names.insert(std::string(p.name)).second) << "duplicate " << p.name;
-    EXPECT_FALSE(p.doc.empty()) << p.name;
-    P e{};
-    const double v = other_value(p);
-    p.set(e, v);
-    EXPECT_EQ(p.get(e), v) << p.name;
-    for (const fe::ParamRow<P, G>& q : rows) {
-      if (&q == &p) continue;
-      EXPECT_EQ(q.get(e), fe::default_value(q)) << p.name << " also changed " << q.name;
-    }
-  }
-}
+using footfall::testing::expect_rows_own_their_members;
 
 TEST(ParameterTable, NamesAreUniqueAndEachRowOwnsOneMember) {
   std::set<std::string> names;

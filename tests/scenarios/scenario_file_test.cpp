@@ -524,7 +524,7 @@ std::string other_value_text(const fe::ParamRow<P, G>& p) {
   return fe::value_text(p, footfall::testing::other_value(p, [&p](double v) {
     P e{};
     p.set(e, v);
-    return !fe::find_problem(e);
+    return !find_problem(e);  // the table's own (ADL: estimator or model)
   }));
 }
 
@@ -535,7 +535,7 @@ void expect_rows_are_keys(std::span<const fe::ParamRow<P, G>> rows, const std::s
   const std::string text = "name: p\nduration: 2\nsettle: 1\n";
   const SimulationConfig base = parse_scenario(text, "p.yaml").config;
   for (const fe::ParamRow<P, G>& p : rows) {
-    const std::string key = section + "." + std::string(p.name);
+    const std::string key = section.empty() ? std::string(p.name) : section + "." + std::string(p.name);
     const std::string value = other_value_text(p);
     if (!p.scenario) {
       EXPECT_THROW(parse_scenario(text, "p.yaml", ".", {{key, value}}), ScenarioError) << key;
@@ -562,6 +562,11 @@ TEST(ScenarioFile, EveryKalmanFilterParameterIsTheKeyOfItsName) {
                        [](const SimulationConfig& c) { return c.state_estimator; });
 }
 
+// The plant's rows are keys from the file's root (contact.stiffness, sensors.noise.torque).
+TEST(ScenarioFile, EveryPlantParameterIsTheKeyOfItsName) {
+  expect_rows_are_keys(fm::plant_parameters(), "", [](const SimulationConfig& c) { return c.plant; });
+}
+
 // A run's JSON records every row the estimator and the Kalman filter ran with, by name, with
 // the value as a scenario file writes it: a non-default value set by --set comes back.
 TEST(ScenarioFile, ARunRecordsItsParametersByName) {
@@ -569,7 +574,8 @@ TEST(ScenarioFile, ARunRecordsItsParametersByName) {
   const SimulationConfig cfg =
       parse_scenario(text, "p.yaml", ".",
                      {{"estimator.height.variance", "0.05"}, {"estimator.observer", "integral"},
-                      {"sensors.state_estimator.accel_bias_states", "false"}})
+                      {"sensors.state_estimator.accel_bias_states", "false"},
+                      {"contact.stiffness", "54321"}})
           .config;
   const SimulationResult r = run_simulation(cfg);
   const Json j = Json::parse(r.parameters_json);
@@ -580,6 +586,11 @@ TEST(ScenarioFile, ARunRecordsItsParametersByName) {
   EXPECT_EQ(e.at("observer").as_string(), "integral");
   EXPECT_EQ(e.at("start_in_stance").as_bool(), true);  // the loop starts standing
   EXPECT_EQ(e.at("sample_period").as_number(), cfg.dt);
+  const Json& pl = j.at("plant");
+  ASSERT_EQ(pl.members().size(), fm::plant_parameters().size());
+  EXPECT_EQ(pl.at("contact.stiffness").as_number(), 54321.0);
+  EXPECT_EQ(pl.at("integrator.rhs").as_string(), "simbody");
+  EXPECT_EQ(pl.at("sample_period").as_number(), cfg.dt);
   const Json& k = j.at("state_estimator");
   ASSERT_EQ(k.members().size(), fe::state_estimator_parameters().size());
   EXPECT_EQ(k.at("state_estimator.accel_bias_states").as_bool(), false);
@@ -589,17 +600,22 @@ TEST(ScenarioFile, ARunRecordsItsParametersByName) {
   EXPECT_TRUE(Json::parse(run_simulation(truth).parameters_json).at("state_estimator").is_null());
 }
 
-// scenarios/README.md's parameter table is `footfall parameters` (the table's text).
-TEST(ScenarioFile, ReadmeShowsTheEstimatorParameterTable) {
+// scenarios/README.md's parameter tables are `footfall parameters` (the tables' text): the
+// estimator's and the Kalman filter's block, and the plant's.
+TEST(ScenarioFile, ReadmeShowsTheParameterTables) {
   std::ifstream in(std::string(FOOTFALL_SOURCE_DIR) + "/scenarios/README.md");
   const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string begin = "<!-- footfall parameters: begin -->\n";
-  const std::size_t b = readme.find(begin);
-  const std::size_t e = readme.find("<!-- footfall parameters: end -->");
-  ASSERT_NE(b, std::string::npos);
-  ASSERT_NE(e, std::string::npos);
-  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), estimator_parameters_markdown())
-      << "regenerate with: footfall parameters";
+  const auto block = [&readme](const std::string& tag) {
+    const std::string begin = "<!-- footfall parameters" + tag + ": begin -->\n";
+    const std::size_t b = readme.find(begin);
+    const std::size_t e = readme.find("<!-- footfall parameters" + tag + ": end -->");
+    EXPECT_NE(b, std::string::npos) << tag;
+    EXPECT_NE(e, std::string::npos) << tag;
+    if (b == std::string::npos || e == std::string::npos || e < b) return std::string();
+    return readme.substr(b + begin.size(), e - b - begin.size());
+  };
+  EXPECT_EQ(block(""), estimator_parameters_markdown()) << "regenerate with: footfall parameters";
+  EXPECT_EQ(block(" (plant)"), plant_parameters_markdown()) << "regenerate with: footfall parameters";
 }
 
 }  // namespace

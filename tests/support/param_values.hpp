@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <span>
+#include <string>
 
 #include "footfall/estimator/param_table.hpp"
 
@@ -42,6 +45,25 @@ double other_value(const estimator::ParamRow<P, G>& p, Keep keep) {
 template <class P, class G>
 double other_value(const estimator::ParamRow<P, G>& p) {
   return other_value(p, [](double) { return true; });
+}
+
+// Setting a row changes that row's value only (a row pointing at another row's member, or two
+// rows at one member, fails here); each row has a doc line; names are unique across the tables
+// given the same `names` (one FMU namespace).
+template <class P, class G>
+void expect_rows_own_their_members(std::span<const estimator::ParamRow<P, G>> rows, std::set<std::string>& names) {
+  for (const estimator::ParamRow<P, G>& p : rows) {
+    EXPECT_TRUE(names.insert(std::string(p.name)).second) << "duplicate " << p.name;
+    EXPECT_FALSE(p.doc.empty()) << p.name;
+    P e{};
+    const double v = other_value(p);
+    p.set(e, v);
+    EXPECT_EQ(p.get(e), v) << p.name;
+    for (const estimator::ParamRow<P, G>& q : rows) {
+      if (&q == &p) continue;
+      EXPECT_EQ(q.get(e), estimator::default_value(q)) << p.name << " also changed " << q.name;
+    }
+  }
 }
 
 }  // namespace footfall::testing

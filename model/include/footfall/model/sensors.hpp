@@ -50,11 +50,7 @@ using JointGearRatios = std::array<double, kNumJoints>;
 // 7.667, hip 7.667, knee 8.846.
 constexpr JointGearRatios cheetah3_gear_ratios() {
   JointGearRatios g{};
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    g[static_cast<std::size_t>(kJointsPerLeg * leg)] = 7.667;
-    g[static_cast<std::size_t>(kJointsPerLeg * leg + 1)] = 7.667;
-    g[static_cast<std::size_t>(kJointsPerLeg * leg + 2)] = 8.846;
-  }
+  for (std::size_t j = 0; j < g.size(); ++j) g[j] = j % kJointsPerLeg == 2 ? 8.846 : 7.667;
   return g;
 }
 

@@ -258,9 +258,11 @@ std::string plant_fmu_file(const SimulationConfig& config);
 // "completed", "integration_failed", "torque_refused", "interrupted", "error".
 std::string_view run_outcome_name(RunOutcome outcome);
 
-// {"estimator": {name: value, ...} | null, "state_estimator": {...} | null}, names and values as
-// in a scenario file (estimator/parameters.hpp's tables).
-std::string parameters_json(const estimator::EstimatorParams* estimator,
+// {"plant": {name: value, ...}, "estimator": {...} | null, "state_estimator": {...} | null},
+// names and values as in a scenario file (model/plant_parameters.hpp's and
+// estimator/parameters.hpp's tables).
+std::string parameters_json(const model::PlantParams& plant,
+                            const estimator::EstimatorParams* estimator,
                             const estimator::StateEstimatorParams* state_estimator);
 
 struct SimulationResult {
