@@ -289,7 +289,7 @@ static int run_cli(int argc, char** argv) {
                         "also write a JUnit XML report (one test case per run) to FILE");
 
   auto* cmd_params = app.add_subcommand(
-      "parameters", "list the estimator's and the plant's parameters (scenario key, FMU variable, range), Markdown");
+      "parameters", "list the estimator's, the plant's and the controller's parameters (scenario key, FMU variable, range), Markdown");
 
   std::string main_out = "results";
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
@@ -412,7 +412,9 @@ static int run_cli(int argc, char** argv) {
   sweep.run.stop = &fsc::stop_flag();
   sweep.run.progress = fsc::progress_wanted(sweep_progress);
   if (*cmd_params) {
-    std::cout << fsc::estimator_parameters_markdown() << '\n' << fsc::plant_parameters_markdown();
+    std::cout << fsc::estimator_parameters_markdown() << '\n'
+              << fsc::plant_parameters_markdown() << '\n'
+              << fsc::controller_parameters_markdown();
     return std::cout.flush() ? 0 : 1;
   }
   if (*cmd_sweep) return fsc::sweep_command(sweep, std::cout, std::cerr);

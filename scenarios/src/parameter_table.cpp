@@ -1,6 +1,7 @@
-// The parameter tables (the estimator's, the Kalman filter's, the plant's) as Markdown
-// (scenarios/README.md's tables are this text; a test compares them) and as a run's JSON
-// record.
+// The parameter tables (the estimator's, the Kalman filter's, the plant's, the controller's) as
+// Markdown (scenarios/README.md's tables are this text; a test compares them) and as a run's
+// JSON record.
+#include "footfall/control/parameters.hpp"
 #include "footfall/estimator/parameters.hpp"
 #include "footfall/model/plant_parameters.hpp"
 #include "footfall/scenarios/json.hpp"
@@ -12,6 +13,7 @@ namespace {
 
 namespace fe = footfall::estimator;
 namespace fm = footfall::model;
+namespace fc = footfall::control;
 
 template <class P, class G>
 std::string_view type_name(const fe::ParamRow<P, G>& p) {
@@ -57,6 +59,32 @@ std::string table(std::span<const fe::ParamRow<P, G>> rows) {
   return s;
 }
 
+// The vector rows' lines of the same table: type "N numbers", default "(a, b, c)".
+template <class P, class G>
+std::string vector_lines(std::span<const fe::VectorParamRow<P, G>> rows) {
+  const P defaults{};
+  std::string s;
+  for (const fe::VectorParamRow<P, G>& p : rows) {
+    s += "| `";
+    s += p.name;
+    s += "` | ";
+    s += std::to_string(p.size);
+    s += " numbers | ";
+    s += p.unit;
+    s += " | (";
+    for (int i = 0; i < p.size; ++i) {
+      if (i > 0) s += ", ";
+      s += fe::detail::format_number(p.get(defaults, i));
+    }
+    s += ") | ";
+    s += fe::detail::range_text(fe::ParamKind::kReal, p.range);
+    s += " each | ";
+    s += p.doc;
+    s += " |\n";
+  }
+  return s;
+}
+
 // {"name": value, ...} over every row: numbers, true / false, a choice's name.
 template <class P, class G>
 std::string values_json(std::span<const fe::ParamRow<P, G>> rows, const P& params) {
@@ -76,12 +104,35 @@ std::string values_json(std::span<const fe::ParamRow<P, G>> rows, const P& param
   return s + "}";
 }
 
+// ..., "name": [a, b, c] over every vector row (appended to values_json's object).
+template <class P, class G>
+std::string with_vectors(std::string object, std::span<const fe::VectorParamRow<P, G>> rows,
+                         const P& params) {
+  object.pop_back();  // the closing brace
+  for (const fe::VectorParamRow<P, G>& p : rows) {
+    if (object.size() > 1) object += ", ";
+    object += json_string(p.name);
+    object += ": [";
+    for (int i = 0; i < p.size; ++i) {
+      if (i > 0) object += ", ";
+      object += json_number(p.get(params, i));
+    }
+    object += ']';
+  }
+  return object + "}";
+}
+
 }  // namespace
 
-std::string parameters_json(const fm::PlantParams& plant, const fe::EstimatorParams* estimator,
+std::string parameters_json(const fm::PlantParams& plant, const fc::ControllerParams* controller,
+                            const fe::EstimatorParams* estimator,
                             const fe::StateEstimatorParams* state_estimator) {
   std::string s = "{\"plant\": ";
   s += values_json(fm::plant_parameters(), plant);
+  s += ", \"controller\": ";
+  s += controller != nullptr ? with_vectors(values_json(fc::controller_parameters(), *controller),
+                                            fc::controller_vector_parameters(), *controller)
+                             : "null";
   s += ", \"estimator\": ";
   s += estimator != nullptr ? values_json(fe::estimator_parameters(), *estimator) : "null";
   s += ", \"state_estimator\": ";
@@ -96,6 +147,11 @@ std::string estimator_parameters_markdown() {
   s += "\nUnder `sensors:` (the trunk-state Kalman filter, estimator/state_estimator.hpp)\n\n";
   s += table(fe::state_estimator_parameters());
   return s;
+}
+
+std::string controller_parameters_markdown() {
+  return "Under `controller:` (control/parameters.hpp)\n\n" + table(fc::controller_parameters()) +
+         vector_lines(fc::controller_vector_parameters());
 }
 
 std::string plant_parameters_markdown() {

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "footfall/control/parameters.hpp"
 #include "footfall/estimator/parameters.hpp"
 #include "footfall/model/legs.hpp"
 #include "footfall/model/robot_description.hpp"
@@ -91,17 +92,27 @@ void read_parameter(Map& m, const std::string& key, const fe::ParamRow<P, G>& ro
   }
 }
 
-// Every scenario row of `rows` whose name is under `prefix` ("" : every row; "contact": the
-// rows "contact.*"), each by its key path below m (a dot is a nested map, read as its own Map
-// and closed: unknown keys there fail). hook(section, map) runs on each nested map before it
-// is closed, for the keys there that are not rows.
+// A vector row (3 numbers) from `m` under its key.
+template <class P, class G>
+void read_parameter(Map& m, const std::string& key, const fe::VectorParamRow<P, G>& row, P& e) {
+  if (row.size != 3) throw std::logic_error("read_parameter: vector rows have 3 elements");
+  Eigen::Vector3d v(row.get(e, 0), row.get(e, 1), row.get(e, 2));
+  if (vector3(m, key, v, row.range, row.unit))
+    for (int i = 0; i < 3; ++i) row.set(e, i, v[i]);
+}
+
+// Every scenario row of `rows` and `vectors` whose name is under `prefix` ("" : every row;
+// "contact": the rows "contact.*"), each by its key path below m (a dot is a nested map, read
+// as its own Map and closed: unknown keys there fail). hook(section, map) runs on each nested
+// map before it is closed, for the keys there that are not rows.
 template <class P, class G, class Hook>
 void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
-               std::span<const fe::ParamRow<P, G>> rows, P& p, Hook hook) {
+               std::span<const fe::ParamRow<P, G>> rows,
+               std::span<const fe::VectorParamRow<P, G>> vectors, P& p, Hook hook) {
   const std::string lead = prefix.empty() ? prefix : prefix + ".";
   std::vector<std::string> sections;
-  for (const fe::ParamRow<P, G>& row : rows) {
-    if (!row.scenario || !row.name.starts_with(lead)) continue;
+  const auto visit = [&](const auto& row, bool scenario) {
+    if (!scenario || !row.name.starts_with(lead)) return;
     const std::string_view rest = row.name.substr(lead.size());
     const std::size_t dot = rest.find('.');
     if (dot == std::string_view::npos) {
@@ -109,15 +120,22 @@ void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
     } else if (std::find(sections.begin(), sections.end(), rest.substr(0, dot)) == sections.end()) {
       sections.emplace_back(rest.substr(0, dot));
     }
-  }
+  };
+  for (const fe::ParamRow<P, G>& row : rows) visit(row, row.scenario);
+  for (const fe::VectorParamRow<P, G>& row : vectors) visit(row, true);
   for (const std::string& section : sections) {
     const YAML::Node* n = m.get(section);
     if (n == nullptr) continue;
     Map s(ctx, *n, m.join(section));
-    read_rows(ctx, s, lead + section, rows, p, hook);
+    read_rows(ctx, s, lead + section, rows, vectors, p, hook);
     hook(section, s);
     s.done();
   }
+}
+template <class P, class G, class Hook>
+void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
+               std::span<const fe::ParamRow<P, G>> rows, P& p, Hook hook) {
+  read_rows(ctx, m, prefix, rows, std::span<const fe::VectorParamRow<P, G>>{}, p, hook);
 }
 template <class P, class G>
 void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
@@ -394,48 +412,9 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, SimulationConfig& c
             "sets an external FMU's parameters: only with controller.external_fmu");
   const int md = choice(m, "mode", {"timed", "event"});
   if (md >= 0) mode = md == 0 ? fc::ControlMode::kTimed : fc::ControlMode::kEventBased;
-  number(m, "max_accel", c.max_accel, lopen(0, 100), "m/s^2");
-  number(m, "max_yaw_accel", c.max_yaw_accel, lopen(0, 100), "rad/s^2");
-  // Stance unloading before a scheduled lift-off (control/locomotion.hpp).
-  number(m, "unload_fraction", c.unload_fraction, closed(0, 0.5));
-  number(m, "stance_fz_min", c.stance_fz_min, closed(0, 1e4), "N");
-  vector3(m, "stance_damping", c.stance_damping, closed(0, 1e4), "N s/m");
-  if (const YAML::Node* n = m.get("swing")) {
-    Map s(ctx, *n, "controller.swing");
-    number(s, "apex_height", c.swing.apex_height, closed(0, 0.4), "m");
-    number(s, "touchdown_depth", c.swing.touchdown_depth, closed(0, 0.1), "m");
-    number(s, "ff_mass", c.swing.ff_mass, closed(0, 20), "kg");
-    vector3(s, "kp", c.swing.gains.kp, closed(0, 1e5), "N/m");
-    vector3(s, "kd", c.swing.gains.kd, closed(0, 1e4), "N s/m");
-    number(s, "foothold_kv", c.swing.foothold.k_v, closed(0, 1), "s");
-    number(s, "max_reach", c.swing.foothold.max_reach, lopen(0, 1), "m");
-    s.done();
-  }
-  if (const YAML::Node* n = m.get("event")) {
-    Map e(ctx, *n, "controller.event");
-    number(e, "extend_speed", c.event.extend_speed, lopen(0, 10), "m/s");
-    number(e, "max_extend", c.event.max_extend, lopen(0, 1), "m");
-    vector3(e, "hold_kp", c.event.hold_gains.kp, closed(0, 1e5), "N/m");
-    vector3(e, "hold_kd", c.event.hold_gains.kd, closed(0, 1e4), "N s/m");
-    number(e, "hold_press", c.event.hold_press, closed(0, 1e4), "N");
-    e.done();
-  }
-  if (const YAML::Node* n = m.get("balance")) {
-    Map b(ctx, *n, "controller.balance");
-    vector3(b, "kp_p", c.balance.kp_p, closed(0, 1e5), "1/s^2");
-    vector3(b, "kd_p", c.balance.kd_p, closed(0, 1e4), "1/s");
-    vector3(b, "kp_R", c.balance.kp_R, closed(0, 1e5), "1/s^2");
-    vector3(b, "kd_w", c.balance.kd_w, closed(0, 1e4), "1/s");
-    number(b, "mu", c.balance.mu, lopen(0, 5));
-    number(b, "fz_min", c.balance.fz_min, closed(0, 1e4), "N");
-    number(b, "fz_max", c.balance.fz_max, lopen(0, 1e5), "N");
-    number(b, "max_position_error", c.balance.max_position_error, lopen(0, 10), "m");
-    // Derived from the robot (robot_defaults.hpp); given here, they override it.
-    number(b, "mass", c.balance.mass, lopen(0, 1e4), "kg");
-    vector3(b, "inertia", c.balance.inertia_B, lopen(0, 1e4), "kg m^2");
-    vector3(b, "p_BCom", c.balance.p_BCom, closed(-10, 10), "m");
-    b.done();
-  }
+  // Every row of the controller's table (control/parameters.hpp).
+  read_rows(ctx, m, "", fc::controller_parameters(), fc::controller_vector_parameters(), c,
+            [](const std::string&, Map&) {});
   m.done();
 }
 

@@ -304,19 +304,19 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
 
   // Trunk state source (kKalman: the state estimator; see trunk_state.hpp).
   std::unique_ptr<detail::TrunkStateFilter> trunk_filter;
+  fe::StateEstimatorParams se = cfg.state_estimator;  // the filter's (kKalman)
   if (cfg.trunk_state == TrunkStateSource::kKalman) {
-    fe::StateEstimatorParams se = cfg.state_estimator;
     se.dt = cfg.dt;
     se.gravity = plant_model.gravity();
     se.foot_height = (*filter_robot.legs)[0].foot_radius;
     trunk_filter = std::make_unique<detail::TrunkStateFilter>(
         filter_robot, se, plant_model.gravity(), Eigen::Vector3d(q0.segment<3>(4)));
-    res.parameters_json = parameters_json(
-        cfg.plant, cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params, &se);
-  } else {
-    res.parameters_json = parameters_json(
-        cfg.plant, cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params, nullptr);
   }
+  res.parameters_json = parameters_json(
+      cfg.plant,
+      cfg.controller_backend == ControllerBackend::kExternalFmu ? nullptr : &cfg.controller,
+      cfg.estimator_backend == EstimatorBackend::kExternalFmu ? nullptr : &est_params,
+      trunk_filter != nullptr ? &se : nullptr);
   // validate() bounded it: <= kMaxRunSamples (10^9) fits an int.
   const int n = static_cast<int>(n_samples - 1);
   if (cfg.record_trace) res.trace.reserve(n + 1);

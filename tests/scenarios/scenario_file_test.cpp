@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "footfall/control/parameters.hpp"
 #include "footfall/estimator/parameters.hpp"
 #include "footfall/scenarios/json.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
@@ -518,13 +519,29 @@ namespace {
 
 namespace fe = footfall::estimator;
 
+// The rules across a table's rows: its find_problem (ADL: the estimator's or the model's); for
+// the controller also ControllerParams::validate (fz_min < fz_max and the like).
+template <class P>
+bool keeps_rules(const P& e) {
+  return !find_problem(e);
+}
+bool keeps_rules(const fc::ControllerParams& e) {
+  if (fc::find_problem(e)) return false;
+  try {
+    e.validate();
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  return true;
+}
+
 // An allowed value of the row, not its default, that also keeps the rules across rows.
 template <class P, class G>
 std::string other_value_text(const fe::ParamRow<P, G>& p) {
   return fe::value_text(p, footfall::testing::other_value(p, [&p](double v) {
     P e{};
     p.set(e, v);
-    return !find_problem(e);  // the table's own (ADL: estimator or model)
+    return keeps_rules(e);
   }));
 }
 
@@ -562,6 +579,41 @@ TEST(ScenarioFile, EveryKalmanFilterParameterIsTheKeyOfItsName) {
                        [](const SimulationConfig& c) { return c.state_estimator; });
 }
 
+// The controller's rows are keys under controller: (scalars; the vector rows below).
+TEST(ScenarioFile, EveryControllerParameterIsTheKeyOfItsName) {
+  expect_rows_are_keys(fc::controller_parameters(), "controller",
+                       [](const SimulationConfig& c) { return c.controller; });
+}
+
+// A vector row is a sequence of 3 numbers; each element is checked against the row's range.
+TEST(ScenarioFile, EveryControllerVectorParameterIsTheKeyOfItsName) {
+  const std::string text = "name: p\nduration: 2\nsettle: 1\n";
+  for (const fc::ControllerVectorDef& row : fc::controller_vector_parameters()) {
+    const std::string key = "controller." + std::string(row.name);
+    const double lo = row.range.lo, hi = row.range.hi;
+    const double v[3] = {lo + 0.25 * (hi - lo), lo + 0.5 * (hi - lo), lo + 0.75 * (hi - lo)};  // exact in %.10g
+    // Appended piecewise: GCC 12's -Wrestrict misfires on chained string +.
+    std::string value = "[";
+    for (int i = 0; i < 3; ++i) {
+      value += format_number(v[i]);
+      value += i < 2 ? ", " : "]";
+    }
+    const SimulationConfig c = parse_scenario(text, "p.yaml", ".", {{key, value}}).config;
+    for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(row.get(c.controller, i), v[i]) << key;
+    std::string bad = "[";
+    bad += format_number(v[0]);
+    bad += ", ";
+    bad += format_number(hi * 2 + 1);
+    bad += ", 0]";
+    try {
+      parse_scenario(text, "p.yaml", ".", {{key, bad}});
+      ADD_FAILURE() << key << " = " << bad << " accepted";
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
 // The plant's rows are keys from the file's root (contact.stiffness, sensors.noise.torque).
 TEST(ScenarioFile, EveryPlantParameterIsTheKeyOfItsName) {
   expect_rows_are_keys(fm::plant_parameters(), "", [](const SimulationConfig& c) { return c.plant; });
@@ -575,7 +627,7 @@ TEST(ScenarioFile, ARunRecordsItsParametersByName) {
       parse_scenario(text, "p.yaml", ".",
                      {{"estimator.height.variance", "0.05"}, {"estimator.observer", "integral"},
                       {"sensors.state_estimator.accel_bias_states", "false"},
-                      {"contact.stiffness", "54321"}})
+                      {"contact.stiffness", "54321"}, {"controller.swing.touchdown_depth", "0.004"}})
           .config;
   const SimulationResult r = run_simulation(cfg);
   const Json j = Json::parse(r.parameters_json);
@@ -586,6 +638,12 @@ TEST(ScenarioFile, ARunRecordsItsParametersByName) {
   EXPECT_EQ(e.at("observer").as_string(), "integral");
   EXPECT_EQ(e.at("start_in_stance").as_bool(), true);  // the loop starts standing
   EXPECT_EQ(e.at("sample_period").as_number(), cfg.dt);
+  const Json& ctl = j.at("controller");
+  ASSERT_EQ(ctl.members().size(),
+            fc::controller_parameters().size() + fc::controller_vector_parameters().size());
+  EXPECT_EQ(ctl.at("swing.touchdown_depth").as_number(), 0.004);
+  EXPECT_EQ(ctl.at("swing.kp").items().size(), 3u);
+  EXPECT_EQ(ctl.at("swing.kp").items()[2].as_number(), cfg.controller.swing.gains.kp.z());
   const Json& pl = j.at("plant");
   ASSERT_EQ(pl.members().size(), fm::plant_parameters().size());
   EXPECT_EQ(pl.at("contact.stiffness").as_number(), 54321.0);
@@ -616,6 +674,8 @@ TEST(ScenarioFile, ReadmeShowsTheParameterTables) {
   };
   EXPECT_EQ(block(""), estimator_parameters_markdown()) << "regenerate with: footfall parameters";
   EXPECT_EQ(block(" (plant)"), plant_parameters_markdown()) << "regenerate with: footfall parameters";
+  EXPECT_EQ(block(" (controller)"), controller_parameters_markdown())
+      << "regenerate with: footfall parameters";
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace footfall::estimator {
 
@@ -57,6 +58,22 @@ struct ParamRow {
   bool scenario = true;
 };
 
+// A row of `size` numbers (a 3-vector of gains), each element in `range`: a scenario file
+// writes a sequence of `size` numbers, the JSON an array. Element i through get / set (i <
+// size). Used where a unit's setting is a vector (the controller's gains); not an FMU
+// variable.
+template <class P, class G>
+struct VectorParamRow {
+  std::string_view name;
+  G group;
+  std::string_view unit;
+  ParamRange range;
+  int size;
+  std::string_view doc;
+  double (*get)(const P&, int);
+  void (*set)(P&, int, double);
+};
+
 namespace detail {
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr ParamRange closed(double lo, double hi) { return {lo, hi, false, false}; }
@@ -79,6 +96,12 @@ std::string format_number(double v);
 #define FOOTFALL_PARAM_ACCESS_OF(P, member)                  \
   [](const P& p) { return static_cast<double>(p.member); }, \
       [](P& p, double v) { p.member = static_cast<decltype(p.member)>(v); }
+// NOLINTEND(bugprone-macro-parentheses)
+
+// A vector row's accessor pair over one Eigen member (element i).
+// NOLINTBEGIN(bugprone-macro-parentheses)
+#define FOOTFALL_VECTOR_ACCESS_OF(P, member)              \
+  [](const P& p, int i) { return p.member[i]; }, [](P& p, int i, double v) { p.member[i] = v; }
 // NOLINTEND(bugprone-macro-parentheses)
 
 // The row named `name`, or nullptr.
@@ -124,6 +147,16 @@ struct ParamProblem {
   double value;
   std::string rule;  // what the value must be: "in (0, 100] m2", "< 500 Hz (Nyquist)"
 };
+
+// The first element of a vector row outside its range (or not finite), as a problem of the
+// row: nullopt when every element is allowed.
+template <class P, class G>
+std::optional<std::pair<int, double>> vector_problem(const VectorParamRow<P, G>& row,
+                                                     const P& params) {
+  for (int i = 0; i < row.size; ++i)
+    if (const double v = row.get(params, i); !row.range.contains(v)) return std::pair{i, v};
+  return std::nullopt;
+}
 
 // The first row (of `group` when given) whose value in `params` is not allowed.
 template <class P, class G>

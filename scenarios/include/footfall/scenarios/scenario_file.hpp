@@ -144,6 +144,8 @@ void set_yaml_key(const YAML::Node& root, const std::string& key, const std::str
 std::string estimator_parameters_markdown();
 // The plant's table (model/plant_parameters.hpp), keys from the file's root, the same columns.
 std::string plant_parameters_markdown();
+// The controller's table (control/parameters.hpp), keys under `controller:`, the same columns.
+std::string controller_parameters_markdown();
 
 // Reads and validates a file. Relative `robot.urdf` paths are resolved against the file's
 // directory. `overrides` are set on the document first (their keys are checked like the

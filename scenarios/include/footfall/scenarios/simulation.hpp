@@ -258,10 +258,13 @@ std::string plant_fmu_file(const SimulationConfig& config);
 // "completed", "integration_failed", "torque_refused", "interrupted", "error".
 std::string_view run_outcome_name(RunOutcome outcome);
 
-// {"plant": {name: value, ...}, "estimator": {...} | null, "state_estimator": {...} | null},
-// names and values as in a scenario file (model/plant_parameters.hpp's and
-// estimator/parameters.hpp's tables).
+// {"plant": {name: value, ...}, "controller": {...} | null, "estimator": {...} | null,
+// "state_estimator": {...} | null}, names and values as in a scenario file
+// (model/plant_parameters.hpp's, control/parameters.hpp's and estimator/parameters.hpp's
+// tables; a vector row is an array). null: that unit is an external FMU (or, for the Kalman
+// filter, did not run).
 std::string parameters_json(const model::PlantParams& plant,
+                            const control::ControllerParams* controller,
                             const estimator::EstimatorParams* estimator,
                             const estimator::StateEstimatorParams* state_estimator);
 
