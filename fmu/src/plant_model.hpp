@@ -20,7 +20,7 @@
 // (tests/fmu/plant_fmu_test.cpp). The plant's part of the state is its torque history since the
 // start, replayed on restore (CVODE's multistep history cannot be read or set through the
 // SUNDIALS API): 14 doubles per sample, and a restore costs the simulated time since the
-// start; with integrator_restart_at_samples both are one sample.
+// start; with integrator.restart_at_samples both are one sample.
 // keep_state_history = false (for importers that take no FMU states: no memory growing with
 // the run) keeps no history, and an initialized plant then has no FMU state: getFMUState is
 // refused (Error, logged naming keep_state_history; the instance is unchanged and runs on).

@@ -29,7 +29,7 @@ const ModelInfo& plant_model_info() {
           "step) and t the previous point plus its step; otherwise an error with a message.\n"
           "Rows named true_* are ground truth, for validation only. The FMU state holds the\n"
           "torque history since the start (replayed on restore) unless\n"
-          "integrator_restart_at_samples is true.\n",
+          "integrator.restart_at_samples is true.\n",
       .table_source = "fmu/include/footfall/fmu/plant_variables.hpp",
       .variables = kPlantVariables,
       .log_descriptions = {"(none: the plant has no events)",
