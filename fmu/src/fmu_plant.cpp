@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <span>
 #include <stdexcept>
 #include <string>
 
 #include "footfall/fmu/plant_variables.hpp"
+#include "footfall/model/terrain_text.hpp"
 
 namespace footfall::fmu {
 namespace {
@@ -182,7 +184,22 @@ void FmuPlant::set_parameters(const FmuPlantSettings& s) {
   i32(PlantVar::kSeed, static_cast<std::int32_t>(s.params.sensors.seed));
   f64(PlantVar::kStandJoints, s.stand_joints);
   real(PlantVar::kInitialClearance, s.initial_clearance);
-  real(PlantVar::kGroundHeight, s.ground_height);
+  std::string terrain;  // "": flat at ground_height
+  double ground_height = 0.0;
+  if (const auto* flat = std::get_if<model::FlatParams>(&s.terrain.params)) {
+    ground_height = flat->height;
+  } else {
+    terrain = "footfall_terrain.txt";
+    const std::filesystem::path file = std::filesystem::path(fmu_->resources_dir()) / terrain;
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << model::terrain_text(s.terrain);
+    out.close();
+    if (!out)
+      throw FmuError(fmu_name(*fmu_) + ": cannot write the terrain file '" + file.string() +
+                     "' into its resources folder");
+  }
+  real(PlantVar::kGroundHeight, ground_height);
+  string(PlantVar::kTerrain, terrain);
   real(PlantVar::kGravity, s.params.sensors.gravity);
   boolean(PlantVar::kAccelerometerDynamics, s.accelerometer_dynamics);
   boolean(PlantVar::kKeepStateHistory, s.keep_state_history);

@@ -79,6 +79,19 @@ void resolve_encoder_counts(model::PlantParams& p, const model::RobotDescription
   if (stated > 0) p.sensors.encoder_counts_per_motor_rev = stated;
 }
 
+// The ground: flat at ground_height, or the terrain file the parameter terrain names (then
+// ground_height must stay 0: the ground is given in one place).
+model::TerrainSpec terrain_from(const std::string& resource_dir, const PlantValues& v) {
+  const std::string& name = v.s[static_cast<std::size_t>(plant_slot(PlantVar::kTerrain))];
+  const double ground = f64(v, PlantVar::kGroundHeight);
+  if (name.empty()) return model::TerrainSpec{model::FlatParams{ground}};
+  if (ground != 0.0)
+    throw std::invalid_argument("parameter ground_height = " + fmt_double(ground) +
+                                " is invalid with a terrain file (terrain = '" + name +
+                                "'): must be 0 (the file gives the ground)");
+  return load_terrain_file(resource_dir, name);
+}
+
 // The publishing helpers: row <- values.
 template <class V>
 void put(PlantValues& v, PlantVar id, const V& x) {
@@ -111,9 +124,7 @@ std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
   auto b = std::make_unique<Built>();
   b->parameters = v;
   b->keep_history = flag(v, PlantVar::kKeepStateHistory);
-  model::TerrainSpec spec;
-  spec.params = model::FlatParams{f64(v, PlantVar::kGroundHeight)};
-  b->terrain = model::make_terrain(spec);
+  b->terrain = model::make_terrain(terrain_from(resource_dir_, v));
   b->robot = std::make_unique<model::RobotModel>(robot, p.model_options(p.sensors.gravity),
                                                  b->terrain, p.contact);
   Eigen::VectorXd joints(12);

@@ -15,7 +15,8 @@ const ModelInfo& plant_model_info() {
       .description =
           "footfall quadruped plant: a Simbody multibody robot from a URDF (rotors, MIT's "
           "actuator model, joint friction and limits), penalty foot contact with Coulomb "
-          "friction on flat ground, integrated by SUNDIALS CVODE between samples, and its "
+          "friction on flat ground or a terrain file's (steps, slopes, rough ground, boxes), "
+          "integrated by SUNDIALS CVODE between samples, and its "
           "sensors (quantized encoders, measured torque, IMU, noisy trunk position and "
           "velocity). Joint torques in, held over each step; sensor signals and ground truth "
           "(true_*) out.",

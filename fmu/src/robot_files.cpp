@@ -85,4 +85,23 @@ model::RobotDescription load_leg_robot(const std::string& resource_dir, const st
   return load_robot((std::filesystem::path(resource_dir) / urdf).string());
 }
 
+model::TerrainSpec load_terrain_file(const std::string& resource_dir, const std::string& name) {
+  if (!safe_relative_path(name))
+    throw std::invalid_argument("parameter terrain = '" + name +
+                                "' must be a relative path inside resources/ (no '..')");
+  if (resource_dir.empty())
+    throw std::invalid_argument("no resource location was given and none could be found");
+  const std::string path = (std::filesystem::path(resource_dir) / name).string();
+  const std::optional<std::string> text = read_small_file(path);
+  if (!text)
+    throw std::invalid_argument("parameter terrain = '" + name +
+                                "': cannot read the file (a regular file of at most 8 MiB in "
+                                "resources/)");
+  try {
+    return model::parse_terrain_text(*text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("parameter terrain = '" + name + "': " + e.what());
+  }
+}
+
 }  // namespace footfall::fmu

@@ -1,4 +1,4 @@
-// The robot of an FMU's URDF parameter: a file name relative to the unzipped resources/
+// The robot of an FMU's URDF parameter (and the plant FMU's terrain file): a file name relative to the unzipped resources/
 // folder, loaded as a quadruped whose only joints are the 12 leg joints (the FMUs' joint
 // inputs and outputs are the legs'; a robot with an arm is refused with a message).
 // Parsed once per distinct file contents for all instances of the library (see robot_files.cpp).
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "footfall/model/robot_description.hpp"
+#include "footfall/model/terrain_text.hpp"
 
 namespace footfall::fmu {
 
@@ -14,5 +15,10 @@ namespace footfall::fmu {
 // urdf = '...' must be ...") or when no resource folder is known; model::ModelError for a file
 // that does not load (load_quadruped's message) or has joints outside the legs.
 model::RobotDescription load_leg_robot(const std::string& resource_dir, const std::string& urdf);
+
+// The terrain of the plant FMU's `terrain` parameter: a terrain file (model/terrain_text.hpp)
+// relative to resources/. Throws std::invalid_argument naming the parameter (path, unreadable
+// file, syntax); make_terrain checks the values.
+model::TerrainSpec load_terrain_file(const std::string& resource_dir, const std::string& name);
 
 }  // namespace footfall::fmu

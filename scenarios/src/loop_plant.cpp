@@ -28,7 +28,7 @@ std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
   for (int j = 0; j < fm::kNumJoints; ++j)
     s.stand_joints[static_cast<std::size_t>(j)] = cfg.nominal_joints[j];
   s.initial_clearance = cfg.initial_clearance;
-  s.ground_height = std::get<fm::FlatParams>(cfg.terrain.params).height;  // validate(): flat
+  s.terrain = cfg.terrain;
   return std::make_unique<PlantFmu>(plant_fmu_file(cfg), s);
 }
 

@@ -142,12 +142,6 @@ void SimulationConfig::validate() const {
   }
   if (plant_backend != PlantBackend::kInProcess) {
     const std::string b = "plant: backend " + std::string(plant_backend_name(plant_backend));
-    if (!std::holds_alternative<fm::FlatParams>(terrain.params))
-      bad(b +
-          " needs flat terrain (the plant FMU's ground is flat, parameter ground_height), "
-          "got terrain: " +
-          std::string(fm::terrain_kind_name(terrain)) +
-          ": run it with plant: {backend: in_process}");
     const fm::LegMapConfig default_legs;
     bool legs_default = legs.default_foot_radius == default_legs.default_foot_radius;
     for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -428,6 +428,12 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
   refused(
       "urdf", [bad](FmuInstance& in, std::uint32_t vr) { return in.set_string(&vr, 1, &bad, 1); },
       "urdf");
+  // The terrain file: outside resources/, missing, or not a terrain file (the URDF).
+  for (const char* terrain : {"../outside.txt", "missing_terrain.txt", "cheetah3.urdf"})
+    refused(
+        "terrain",
+        [terrain](FmuInstance& in, std::uint32_t vr) { return in.set_string(&vr, 1, &terrain, 1); },
+        "parameter terrain = '" + std::string(terrain) + "'");
 }
 
 // A robot whose URDF states its encoders and other gear ratios (tests/model/urdf/

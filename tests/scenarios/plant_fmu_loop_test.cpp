@@ -20,8 +20,10 @@
 // Integrator settings off their defaults (each is a parameter of the plant FMU): the FMU run
 // equals the in-process run with the same settings, and differs from it with the defaults (so
 // the settings really reach the FMU's integrator).
-// Refusals: non-flat terrain, an arm, an unknown backend name - each with a message naming the
-// key.
+// A terrain other than flat (rough ground plus a step, boxes) goes to the FMU as a terrain file
+// (model/terrain_text.hpp) in its resources/: the run is bit-identical too, so the file gives
+// the FMU the very terrain of the in-process run.
+// Refusals: an arm, an unknown backend name - each with a message naming the key.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -172,6 +174,27 @@ TEST(PlantFmuInTheLoop, AnotherRobotsUrdfIsCopiedIntoTheFmu) {
                    fsc::EstimatorBackend::kInProcess);
 }
 
+TEST(PlantFmuInTheLoop, RoughGroundWithAStepIsBitIdentical) {
+  fsc::SimulationConfig cfg = trot(1.2);
+  footfall::model::RoughParams rough;
+  rough.amplitude = 0.005;
+  rough.seed = 7;
+  footfall::model::StepParams step;
+  step.x_edge = 0.25;
+  step.height_after = 0.03;
+  cfg.terrain.params = footfall::model::CompositeParams{
+      {footfall::model::TerrainSpec{rough}, footfall::model::TerrainSpec{step}}};
+  expect_identical(cfg, fsc::PlantBackend::kFmi3, "rough_step_fmi3");
+}
+
+TEST(PlantFmuInTheLoop, BoxesAreBitIdenticalFmi2) {
+  fsc::SimulationConfig cfg = trot(1.0);
+  footfall::model::BoxesParams boxes;
+  boxes.blocks = {{0.2, 0.6, -0.5, 0.5, 0.02}};
+  cfg.terrain.params = boxes;
+  expect_identical(cfg, fsc::PlantBackend::kFmi2, "boxes_fmi2");
+}
+
 TEST(PlantFmuInTheLoop, RefusesWhatTheFmuCannotRunNamingTheKey) {
   const auto message = [](const fsc::SimulationConfig& cfg) -> std::string {
     try {
@@ -181,14 +204,6 @@ TEST(PlantFmuInTheLoop, RefusesWhatTheFmuCannotRunNamingTheKey) {
     }
     return "(no error)";
   };
-  fsc::SimulationConfig step = trot(0.1);
-  step.settle = 0;
-  step.plant_backend = fsc::PlantBackend::kFmi3;
-  step.terrain.params = footfall::model::StepParams{};
-  const std::string m1 = message(step);
-  EXPECT_NE(m1.find("plant: backend fmi3 needs flat terrain"), std::string::npos) << m1;
-  EXPECT_NE(m1.find("terrain: step"), std::string::npos) << m1;
-
   // An arm on the trunk: the FMU has the 12 leg joints only.
   const std::string arm =
       std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/urdf/arm_on_trunk_14kg.urdf";
@@ -210,21 +225,12 @@ TEST(PlantFmuInTheLoop, RefusesWhatTheFmuCannotRunNamingTheKey) {
     EXPECT_NE(std::string(e.what()).find("outside the legs"), std::string::npos) << e.what();
   }
 
-  // The scenario key: an unknown backend, a terrain the FMU cannot run.
+  // The scenario key: an unknown backend.
   try {
     fsc::parse_scenario("name: x\nduration: 0.1\nsettle: 0\nplant: {backend: fmi4}\n", "x.yaml");
     ADD_FAILURE() << "backend fmi4 accepted";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("plant.backend"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("in_process, fmi2, fmi3"), std::string::npos) << e.what();
-  }
-  try {
-    fsc::parse_scenario(
-        "name: x\nduration: 0.1\nsettle: 0\nterrain: {kind: slope, angle_deg: 5}\n"
-        "plant: {backend: fmi2}\n",
-        "x.yaml");
-    ADD_FAILURE() << "a slope accepted with the FMU plant";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("needs flat terrain"), std::string::npos) << e.what();
   }
 }

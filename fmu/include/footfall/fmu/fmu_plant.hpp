@@ -24,7 +24,8 @@
 // sensors' gear ratios) must keep the value the FMU runs with, else std::invalid_argument
 // naming the field. The robot: urdf_file "" is the
 // FMU's own resources/cheetah3.urdf; another file is copied into the unzipped resources/
-// folder (as footfall_robot.urdf) and named by the urdf parameter. The FMU refuses robots with
+// folder (as footfall_robot.urdf) and named by the urdf parameter; so is a terrain other than flat
+// (footfall_terrain.txt, the terrain parameter). The FMU refuses robots with
 // joints outside the 12 leg joints (its message is quoted). Construction ends in step mode.
 #pragma once
 
@@ -39,6 +40,7 @@
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
 #include "footfall/model/plant_parameters.hpp"
+#include "footfall/model/terrain.hpp"
 #include "footfall/model/sampled_plant.hpp"
 #include "footfall/model/sensors.hpp"
 
@@ -52,7 +54,10 @@ struct FmuPlantSettings {
   bool accelerometer_dynamics = true;  // SampledPlantOptions::acceleration
   std::array<double, 12> stand_joints{0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6, 0, -0.8, 1.6};
   double initial_clearance = 0.001;  // [m]
-  double ground_height = 0.0;        // flat ground [m]
+  // The ground: flat is the FMU's ground_height; any other kind is written into the unzipped
+  // resources/ folder as footfall_terrain.txt (model/terrain_text.hpp) and named by the FMU's
+  // terrain parameter.
+  model::TerrainSpec terrain;
   // The FMU's keep_state_history: FmuPlant takes no FMU states, so by default the FMU keeps no
   // torque history for them (memory then does not grow with the run; the outputs are the same).
   bool keep_state_history = false;

@@ -45,7 +45,7 @@ enum class PlantVar : int {
   kPositionNoise, kVelocityNoise, kAccelNoise, kAccelBias, kAccelerometerDynamics,
   kRtol, kAtolQ, kAtolU, kRhs, kRestartAtSamples, kMaxSteps, kMaxStep, kProjectQuaternion,
   kAnalyticJacobian, kLsetupMaxSteps, kDgammaLsetup, kJacMaxSteps,
-  kKeepStateHistory,
+  kKeepStateHistory, kTerrain,
   kCount
 };
 inline constexpr int kNumPlantVars = static_cast<int>(PlantVar::kCount);
@@ -169,6 +169,10 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
   {PlantVar::kKeepStateHistory, "keep_state_history", 692, Causality::kParameter, Variability::kFixed, VarType::kBoolean, {0, 0}, "",
    "Keep the torque history that FMU states replay (14 doubles per sample); false: no history, "
    "and getFMUState is refused once initialized", 1.0},
+  {PlantVar::kTerrain, "terrain", 693, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
+   "The ground: \"\" = flat at ground_height; else a terrain file (model/terrain_text.hpp: flat, step, slope, "
+   "rough, boxes, composite) relative to the FMU's resources folder, with ground_height 0",
+   0.0, nullptr, ""},
 }};
 // clang-format on
 
