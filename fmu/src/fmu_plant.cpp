@@ -163,7 +163,8 @@ void FmuPlant::set_parameters(const FmuPlantSettings& s) {
       case VarType::kInt32:
         if (!(x >= INT32_MIN && x <= INT32_MAX))
           throw std::invalid_argument("plant FMU: " + std::string(rows[i].name) + " = " +
-                                      estimator::detail::format_number(x) + " does not fit the FMU's Int32 parameter");
+                                      estimator::detail::format_number(x) +
+                                      " does not fit the FMU's Int32 parameter");
         i32(id, static_cast<std::int32_t>(x));
         break;
       case VarType::kBoolean: boolean(id, x != 0.0); break;

@@ -61,8 +61,15 @@ model::PlantParams plant_params_from(const PlantValues& v) {
                                 " is invalid: must be >= 0");
   model::PlantParams p;
   const auto rows = model::plant_parameters();
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    rows[i].set(p, parameter_value(v, kPlantParamVars[i]));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    // Checked before it is set: a setter may map a value it cannot hold (a choice's index).
+    const double x = parameter_value(v, kPlantParamVars[i]);
+    if (!estimator::allowed(rows[i], x))
+      throw std::invalid_argument("parameter " + std::string(rows[i].name) + " = " +
+                                  fmt_double(x) + " is invalid: must be " +
+                                  estimator::rule_text(rows[i]));
+    rows[i].set(p, x);
+  }
   if (const auto problem = model::find_problem(p))
     throw std::invalid_argument("parameter " + std::string(problem->param->name) + " = " +
                                 fmt_double(problem->value) + " is invalid: must be " + problem->rule);

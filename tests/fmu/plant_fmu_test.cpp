@@ -424,6 +424,15 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
         name,
         [v = value](FmuInstance& in, std::uint32_t vr) { return in.set_int32(&vr, 1, &v, 1); },
         "parameter " + name + " = " + std::to_string(value) + " is invalid: must be a whole number in [1");
+  // robot.rotors is the table's choice, 0 exact or 1 lumped (not an integer code: 2 was lumped
+  // before the parameter table and is refused now, naming the choices).
+  refused(
+      "robot.rotors",
+      [](FmuInstance& in, std::uint32_t vr) {
+        const std::int32_t two = 2;
+        return in.set_int32(&vr, 1, &two, 1);
+      },
+      "parameter robot.rotors = 2 is invalid: must be 0 (exact) or 1 (lumped)");
   const char* bad = "../outside.urdf";
   refused(
       "urdf", [bad](FmuInstance& in, std::uint32_t vr) { return in.set_string(&vr, 1, &bad, 1); },
