@@ -74,17 +74,17 @@ inline constexpr PlantParamDef kPlantParameters[] = {
    FOOTFALL_PLANT_ACCESS(sensors.dt), false},
   // ---- robot: drives and joints (plant.hpp ModelOptions) ----
   {"robot.joint_friction", estimator::ParamKind::kBoolean, PlantGroup::kRobot, "", estimator::detail::closed(0, 1), {},
-   "Joint damping and dry friction from the URDF <dynamics> in the plant (the estimator does not model them)",
+   "Joint damping and dry friction from the URDF dynamics elements in the plant (the estimator does not model them)",
    FOOTFALL_PLANT_ACCESS(joint_friction)},
   {"robot.rotors", estimator::ParamKind::kChoice, PlantGroup::kRobot, "", estimator::detail::closed(0, 1), detail::kRotorChoices,
    "Rotors of the URDF's transmissions in the plant: exact (spinning bodies) or lumped (welded, no spin)",
    [](const PlantParams& p) { return p.rotors == RotorModel::kLumped ? 1.0 : 0.0; },
    [](PlantParams& p, double v) { p.rotors = v != 0.0 ? RotorModel::kLumped : RotorModel::kExact; }},
   {"robot.actuator", estimator::ParamKind::kBoolean, PlantGroup::kRobot, "", estimator::detail::closed(0, 1), {},
-   "MIT's actuator model (voltage and torque limits, back-EMF) on the joints with a <footfall:motor>",
+   "MIT's actuator model (voltage and torque limits, back-EMF) on the joints with a footfall:motor element",
    FOOTFALL_PLANT_ACCESS(actuator)},
   {"robot.joint_limit_scale", estimator::ParamKind::kReal, PlantGroup::kRobot, "", estimator::detail::closed(0, 100), {},
-   "Stiffness scale of the joint-limit spring past the URDF <limit> (0 = off)", FOOTFALL_PLANT_ACCESS(joint_limit_scale)},
+   "Stiffness scale of the joint-limit spring past the URDF joint limits (0 = off)", FOOTFALL_PLANT_ACCESS(joint_limit_scale)},
   // ---- contact: the feet on the ground (contact.hpp) ----
   {"contact.stiffness", estimator::ParamKind::kReal, PlantGroup::kContact, "N/m", estimator::detail::lopen(0, 1e8), {},
    "Foot contact stiffness k (Hunt-Crossley)", FOOTFALL_PLANT_ACCESS(contact.stiffness)},
@@ -98,7 +98,7 @@ inline constexpr PlantParamDef kPlantParameters[] = {
    "Radius of the foot spheres", FOOTFALL_PLANT_ACCESS(contact.foot_radius)},
   // ---- sensors (sensors.hpp) ----
   {"sensors.encoder_counts", estimator::ParamKind::kInteger, PlantGroup::kSensors, "", estimator::detail::closed(0, 1 << 30), {},
-   "Encoder counts per motor revolution N (0: the URDF's <footfall:encoder>, else 4096); one count of joint j is "
+   "Encoder counts per motor revolution N (0: the URDF's footfall:encoder element, else 4096); one count of joint j is "
    "2 pi / (N x gear ratio j)",
    [](const PlantParams& p) {
      return p.encoder_counts_given ? static_cast<double>(p.sensors.encoder_counts_per_motor_rev) : 0.0;
