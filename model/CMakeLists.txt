@@ -17,7 +17,7 @@ find_library(TINYXML_LIBRARY NAMES tinyxml REQUIRED)
 # link with --no-undefined fails otherwise).
 set(FOOTFALL_MODEL_CORE_SOURCES src/robot_description.cpp src/rigid_body_terms.cpp
     src/terrain.cpp src/contact.cpp src/sensors.cpp src/sensor_faults.cpp src/data_paths.cpp
-    src/plant_parameters.cpp src/terrain_text.cpp)
+    src/plant_parameters.cpp src/terrain_text.cpp src/leg_map_text.cpp)
 list(TRANSFORM FOOTFALL_MODEL_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 file(GLOB FOOTFALL_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM FOOTFALL_MODEL_SOURCES ${FOOTFALL_MODEL_CORE_SOURCES})

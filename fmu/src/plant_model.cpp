@@ -70,20 +70,12 @@ model::PlantParams plant_params_from(const PlantValues& v) {
                                   estimator::rule_text(rows[i]));
     rows[i].set(p, x);
   }
-  if (const auto problem = model::find_problem(p))
+  if (const auto problem = model::find_cross_problem(p))  // each row was checked above
     throw std::invalid_argument("parameter " + std::string(problem->param->name) + " = " +
                                 fmt_double(problem->value) + " is invalid: must be " + problem->rule);
   p.sensors.seed = static_cast<std::uint64_t>(i32(v, PlantVar::kSeed));
   p.sensors.gravity = f64(v, PlantVar::kGravity);
   return p;
-}
-
-// The encoders' counts per motor revolution: the parameter, or with 0 the URDF's stated
-// resolution, else SensorParams' default (the rule of footfall's loop: robot_defaults.cpp).
-void resolve_encoder_counts(model::PlantParams& p, const model::RobotDescription& robot) {
-  if (p.encoder_counts_given) return;
-  const int stated = model::stated_encoder_counts(robot);
-  if (stated > 0) p.sensors.encoder_counts_per_motor_rev = stated;
 }
 
 // The ground: flat at ground_height, or the terrain file the parameter terrain names (then
@@ -127,7 +119,7 @@ std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
   model::PlantParams p = plant_params_from(v);
   const model::RobotDescription robot =
       load_leg_robot(resource_dir_, v.s[static_cast<std::size_t>(plant_slot(PlantVar::kUrdf))]);
-  resolve_encoder_counts(p, robot);  // the leg joints' gear ratios stay Cheetah 3's, as in the loop
+  p.use_stated_encoder_counts(model::stated_encoder_counts(robot));  // the leg joints' gear ratios stay Cheetah 3's, as in the loop
   auto b = std::make_unique<Built>();
   b->parameters = v;
   b->keep_history = flag(v, PlantVar::kKeepStateHistory);

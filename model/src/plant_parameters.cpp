@@ -16,9 +16,17 @@ ModelOptions PlantParams::model_options(double gravity) const {
   return o;
 }
 
+void PlantParams::use_stated_encoder_counts(int stated) {
+  if (!encoder_counts_given && stated > 0) sensors.encoder_counts_per_motor_rev = stated;
+}
+
 std::optional<PlantParamProblem> find_problem(const PlantParams& params) {
   if (auto problem = estimator::row_problem(plant_parameters(), params, std::optional<PlantGroup>{}))
     return problem;
+  return find_cross_problem(params);
+}
+
+std::optional<PlantParamProblem> find_cross_problem(const PlantParams& params) {
   // The joint rates' low-pass: below Nyquist of the sample period (0 = off).
   const double f_max = 0.5 / params.sensors.dt;
   const double cutoff = params.sensors.velocity_cutoff_hz;

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "footfall/model/leg_map_text.hpp"
 #include "footfall/scenarios/output.hpp"
 
 namespace footfall::scenarios {
@@ -140,46 +141,34 @@ std::string describe_stat(const struct stat& st) {
 }  // namespace
 
 std::string legs_option_yaml(std::string_view option, const std::string& text) {
-  auto bad = [&](const std::string& why) {
-    throw UsageError(std::string(option) + ": " + why + " (expected LEG=FOOT[:ABAD:HIP:KNEE],... "
-                     "with LEG one of FR FL RR RL, e.g. FR=RF_FOOT,FL=LF_FOOT,RR=RH_FOOT,RL=LH_FOOT), "
-                     "got '" + text + "'");
-  };
-  auto split = [](const std::string& s, char sep) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t at = s.find(sep, start);
-      out.push_back(s.substr(start, at == std::string::npos ? std::string::npos : at - start));
-      if (at == std::string::npos) return out;
-      start = at + 1;
-    }
-  };
-  if (text.empty()) bad("empty leg map");
-  std::map<std::string, std::string> legs;  // sorted by leg name: one spelling per map
-  for (const std::string& item : split(text, ',')) {
-    const std::size_t eq = item.find('=');
-    if (eq == std::string::npos) bad("'" + item + "' has no '='");
-    const std::string leg = item.substr(0, eq);
-    if (leg != "FR" && leg != "FL" && leg != "RR" && leg != "RL") bad("unknown leg '" + leg + "'");
-    if (legs.count(leg)) bad("leg " + leg + " given twice");
-    const std::vector<std::string> names = split(item.substr(eq + 1), ':');
-    if (names.size() != 1 && names.size() != 4) bad("leg " + leg + ": give FOOT or FOOT:ABAD:HIP:KNEE");
-    for (const auto& n : names)
-      if (n.empty()) bad("leg " + leg + ": empty name");
-    std::string y = "{foot: " + yaml_scalar(names[0]);
-    if (names.size() == 4) {
-      y += ", joints: [";
-      for (std::size_t k = 1; k < 4; ++k) {
-        if (k > 1) y += ", ";
-        y += yaml_scalar(names[k]);
+  if (text.empty())  // the grammar's empty map is "no overrides"; an option must say something
+    throw UsageError(std::string(option) + ": empty leg map (expected " +
+                     std::string(model::kLegMapGrammar) + "), got ''");
+  model::LegMapConfig legs;
+  try {
+    legs = model::parse_leg_map(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(option) + ": " + e.what());
+  }
+  std::map<std::string_view, std::string> out_legs;  // sorted by leg name: one spelling per map
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const std::string& foot = legs.foot_links[static_cast<std::size_t>(leg)];
+    const auto& joints = legs.joints[static_cast<std::size_t>(leg)];
+    if (foot.empty() && joints[0].empty()) continue;
+    std::string y = "{";
+    if (!foot.empty()) y += "foot: " + yaml_scalar(foot);
+    if (!joints[0].empty()) {
+      y += foot.empty() ? "joints: [" : ", joints: [";
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (k > 0) y += ", ";
+        y += yaml_scalar(joints[k]);
       }
       y += "]";
     }
-    legs[leg] = y + "}";
+    out_legs[model::kLegNames[leg]] = y + "}";
   }
   std::string out = "{";
-  for (const auto& [leg, y] : legs) {
+  for (const auto& [leg, y] : out_legs) {
     if (out.size() > 1) out += ", ";
     out += leg;
     out += ": ";
@@ -251,8 +240,8 @@ bool stand_uses(const std::string& key) {
     if (key == k) return true;
   for (const std::string_view k :
        {"terrain", "contact", "integrator", "sensors", "robot.urdf", "robot.legs",
-        "robot.default_foot_radius", "robot.joint_friction", "robot.nominal_joints",
-        "robot.extra_joints"})
+        "robot.default_foot_radius", "robot.joint_friction", "robot.rotors", "robot.actuator",
+        "robot.joint_limit_scale", "robot.nominal_joints", "robot.extra_joints"})
     if (key_in(key, k)) return true;
   return false;
 }
@@ -307,15 +296,20 @@ StandConfig cli_stand_config(const std::map<std::string, std::string>& given,
   if (has("fall_height")) stand.fall_height = c.fall_height;
   if (has("robot.urdf")) stand.urdf = c.urdf;
   if (has("robot.legs") || has("robot.default_foot_radius")) stand.legs = c.legs;
-  if (has("robot.joint_friction")) stand.joint_friction = c.plant.joint_friction;
+  if (has("robot.joint_friction")) stand.plant.joint_friction = c.plant.joint_friction;
+  if (has("robot.rotors")) stand.plant.rotors = c.plant.rotors;
+  if (has("robot.actuator")) stand.plant.actuator = c.plant.actuator;
+  if (has("robot.joint_limit_scale")) stand.plant.joint_limit_scale = c.plant.joint_limit_scale;
   if (has("robot.nominal_joints")) stand.nominal_joints = c.nominal_joints;
   if (has("robot.extra_joints")) stand.extra_joints = c.extra_joints;
-  if (has("integrator")) stand.integrator = c.plant.integrator;
-  if (has("contact")) stand.contact = c.plant.contact;
+  if (has("integrator")) stand.plant.integrator = c.plant.integrator;
+  if (has("contact")) stand.plant.contact = c.plant.contact;
   stand.contact_stiffness_given = has("contact.stiffness");
-  stand.encoder_counts_given = c.plant.encoder_counts_given;  // 0 is "not given"
+  stand.plant.encoder_counts_given = c.plant.encoder_counts_given;  // 0 is "not given"
   if (has("terrain")) stand.terrain = c.terrain;
-  if (has("sensors") || has("seed") || has("dt")) stand.sensors = c.plant.sensors;  // sensors.dt = dt
+  // sensors.dt = dt. Only when given: c's sensors also hold the loop's torque noise derived
+  // from another robot (apply_robot_defaults), which the stand has never used.
+  if (has("sensors") || has("seed") || has("dt")) stand.plant.sensors = c.plant.sensors;
   return stand;
 }
 

@@ -85,9 +85,11 @@ std::string vector_lines(std::span<const fe::VectorParamRow<P, G>> rows) {
   return s;
 }
 
-// {"name": value, ...} over every row: numbers, true / false, a choice's name.
+// {"name": value, ...} over every row (numbers, true / false, a choice's name), then
+// "name": [a, b, c] over every vector row.
 template <class P, class G>
-std::string values_json(std::span<const fe::ParamRow<P, G>> rows, const P& params) {
+std::string values_json(std::span<const fe::ParamRow<P, G>> rows, const P& params,
+                        std::span<const fe::VectorParamRow<P, G>> vectors = {}) {
   std::string s = "{";
   for (const fe::ParamRow<P, G>& p : rows) {
     if (s.size() > 1) s += ", ";
@@ -101,25 +103,17 @@ std::string values_json(std::span<const fe::ParamRow<P, G>> rows, const P& param
       case fe::ParamKind::kReal: s += json_number(v); break;
     }
   }
-  return s + "}";
-}
-
-// ..., "name": [a, b, c] over every vector row (appended to values_json's object).
-template <class P, class G>
-std::string with_vectors(std::string object, std::span<const fe::VectorParamRow<P, G>> rows,
-                         const P& params) {
-  object.pop_back();  // the closing brace
-  for (const fe::VectorParamRow<P, G>& p : rows) {
-    if (object.size() > 1) object += ", ";
-    object += json_string(p.name);
-    object += ": [";
+  for (const fe::VectorParamRow<P, G>& p : vectors) {
+    if (s.size() > 1) s += ", ";
+    s += json_string(p.name);
+    s += ": [";
     for (int i = 0; i < p.size; ++i) {
-      if (i > 0) object += ", ";
-      object += json_number(p.get(params, i));
+      if (i > 0) s += ", ";
+      s += json_number(p.get(params, i));
     }
-    object += ']';
+    s += ']';
   }
-  return object + "}";
+  return s + "}";
 }
 
 }  // namespace
@@ -130,8 +124,8 @@ std::string parameters_json(const fm::PlantParams& plant, const fc::ControllerPa
   std::string s = "{\"plant\": ";
   s += values_json(fm::plant_parameters(), plant);
   s += ", \"controller\": ";
-  s += controller != nullptr ? with_vectors(values_json(fc::controller_parameters(), *controller),
-                                            fc::controller_vector_parameters(), *controller)
+  s += controller != nullptr ? values_json(fc::controller_parameters(), *controller,
+                                           fc::controller_vector_parameters())
                              : "null";
   s += ", \"estimator\": ";
   s += estimator != nullptr ? values_json(fe::estimator_parameters(), *estimator) : "null";

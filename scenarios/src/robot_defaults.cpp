@@ -306,7 +306,7 @@ void apply_robot_defaults(const RobotDefaults& d, SimulationConfig& cfg) {
   // The measured torque's noise, as the same fraction of the weight's torque (stand kp's law).
   cfg.plant.sensors.tau_noise_std = fm::SensorParams{}.tau_noise_std * d.scale_mass * d.scale_length;
   // The encoders the URDF states (robot_description.hpp, <footfall:encoder>); none: the default.
-  if (d.encoder_counts > 0) cfg.plant.sensors.encoder_counts_per_motor_rev = d.encoder_counts;
+  cfg.plant.use_stated_encoder_counts(d.encoder_counts);
 }
 
 std::string encoder_counts_source(bool given, const fm::RobotDescription& robot) {

@@ -105,10 +105,13 @@ void read_parameter(Map& m, const std::string& key, const fe::VectorParamRow<P, 
 // "contact": the rows "contact.*"), each by its key path below m (a dot is a nested map, read
 // as its own Map and closed: unknown keys there fail). hook(section, map) runs on each nested
 // map before it is closed, for the keys there that are not rows.
-template <class P, class G, class Hook>
+struct NoHook {
+  void operator()(const std::string& /*section*/, Map& /*map*/) const {}
+};
+template <class P, class G, class Hook = NoHook>
 void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
                std::span<const fe::ParamRow<P, G>> rows,
-               std::span<const fe::VectorParamRow<P, G>> vectors, P& p, Hook hook) {
+               std::span<const fe::VectorParamRow<P, G>> vectors, P& p, Hook hook = {}) {
   const std::string lead = prefix.empty() ? prefix : prefix + ".";
   std::vector<std::string> sections;
   const auto visit = [&](const auto& row, bool scenario) {
@@ -132,15 +135,10 @@ void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
     s.done();
   }
 }
-template <class P, class G, class Hook>
+template <class P, class G, class Hook = NoHook>
 void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
-               std::span<const fe::ParamRow<P, G>> rows, P& p, Hook hook) {
+               std::span<const fe::ParamRow<P, G>> rows, P& p, Hook hook = {}) {
   read_rows(ctx, m, prefix, rows, std::span<const fe::VectorParamRow<P, G>>{}, p, hook);
-}
-template <class P, class G>
-void read_rows(const Ctx& ctx, Map& m, const std::string& prefix,
-               std::span<const fe::ParamRow<P, G>> rows, P& p) {
-  read_rows(ctx, m, prefix, rows, p, [](const std::string&, Map&) {});
 }
 
 fm::TerrainSpec read_terrain(const Ctx& ctx, const YAML::Node& node, const std::string& path,
@@ -413,8 +411,7 @@ void read_controller(const Ctx& ctx, const YAML::Node& node, SimulationConfig& c
   const int md = choice(m, "mode", {"timed", "event"});
   if (md >= 0) mode = md == 0 ? fc::ControlMode::kTimed : fc::ControlMode::kEventBased;
   // Every row of the controller's table (control/parameters.hpp).
-  read_rows(ctx, m, "", fc::controller_parameters(), fc::controller_vector_parameters(), c,
-            [](const std::string&, Map&) {});
+  read_rows(ctx, m, "", fc::controller_parameters(), fc::controller_vector_parameters(), c);
   m.done();
 }
 

@@ -208,10 +208,10 @@ void StandConfig::validate() const {
   if ((kp && !(*kp >= 0)) || (kd && !(*kd >= 0))) bad("kp and kd must be >= 0");
   if (!(force_tolerance > 0 && force_tolerance < 1)) bad("force_tolerance must be in (0, 1)");
   if (!(max_tilt_deg > 0 && max_tilt_deg <= 180)) bad("max_tilt_deg must be in (0, 180] deg");
-  integrator.validate();
-  contact.validate();
-  sensors.validate();
-  if (std::abs(sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
+  plant.integrator.validate();
+  plant.contact.validate();
+  plant.sensors.validate();
+  if (std::abs(plant.sensors.dt - dt) > 1e-12) bad("sensors.dt must equal dt");
 }
 
 StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::string>& trace_path,
@@ -231,18 +231,16 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
     kp = d.stand_kp;
     kd = d.stand_kd;
     fall_height = d.fall_height;
-    if (!cfg.contact_stiffness_given) cfg.contact.stiffness = d.contact_stiffness;
-    if (!cfg.encoder_counts_given && d.encoder_counts > 0)  // the URDF's <footfall:encoder>
-      cfg.sensors.encoder_counts_per_motor_rev = d.encoder_counts;
+    if (!cfg.contact_stiffness_given) cfg.plant.contact.stiffness = d.contact_stiffness;
+    cfg.plant.use_stated_encoder_counts(d.encoder_counts);
   }
   if (cfg.nominal_joints) nominal = *cfg.nominal_joints;
   if (cfg.kp) kp = *cfg.kp;
   if (cfg.kd) kd = *cfg.kd;
   if (cfg.fall_height) fall_height = *cfg.fall_height;
-  fm::ModelOptions options;
-  options.joint_friction = cfg.joint_friction;
   auto terrain = fm::make_terrain(cfg.terrain);
-  const fm::RobotModel model(robot, options, terrain, cfg.contact);
+  const fm::RobotModel model(robot, cfg.plant.model_options(fm::ModelOptions{}.gravity), terrain,
+                             cfg.plant.contact);
 
   // Initial pose: nominal joints, trunk level, lowest foot sphere drop_height above ground.
   const Eigen::VectorXd joints = nominal;
@@ -269,8 +267,8 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
   unit_options.acceleration = false;  // the stand's sensors' accelerometer is not read
   unit_options.contacts = false;      // the probe asks the plant when it needs them
   detail::PlantUnit plant(
-      std::make_unique<detail::InProcessPlant>(model, q0, cfg.integrator, cfg.sensors, unit_options),
-      model, fm::extra_joint_encoders(cfg.sensors, robot), cfg.dt);
+      std::make_unique<detail::InProcessPlant>(model, q0, cfg.plant.integrator, cfg.plant.sensors, unit_options),
+      model, fm::extra_joint_encoders(cfg.plant.sensors, robot), cfg.dt);
   StandPd pd(tau_ff, joints, kp, kd, effort, cfg.dt);
   detail::JointHoldUnit hold(extra_hold, cfg.dt);
   detail::TorqueMux torques(n_extra, cfg.dt);
@@ -300,9 +298,9 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
   summary.kp = kp;
   summary.kd = kd;
   summary.extra_hold = extra_hold.params();
-  summary.contact_stiffness = cfg.contact.stiffness;
-  summary.encoder_counts = cfg.sensors.encoder_counts_per_motor_rev;
-  summary.encoder_counts_source = encoder_counts_source(cfg.encoder_counts_given, robot);
+  summary.contact_stiffness = cfg.plant.contact.stiffness;
+  summary.encoder_counts = cfg.plant.sensors.encoder_counts_per_motor_rev;
+  summary.encoder_counts_source = encoder_counts_source(cfg.plant.encoder_counts_given, robot);
   summary.leg_naming = robot.leg_naming;
   summary.warnings = robot.warnings;
   summary.force_error = summary.final_normal_force / (summary.total_mass * 9.81) - 1.0;

@@ -84,7 +84,7 @@ const fsc::StandSummary& stand_reference() {
     fsc::StandConfig cfg;
     cfg.duration = 10.0;
     cfg.record_q = true;
-    cfg.integrator = tight();
+    cfg.plant.integrator = tight();
     return fsc::run_stand(cfg, std::nullopt);
   }();
   return ref;
@@ -94,7 +94,7 @@ void BM_Stand10s(benchmark::State& state) {
   fsc::StandConfig cfg;
   cfg.duration = 10.0;
   cfg.record_q = true;
-  cfg.integrator = under_test(cfg.integrator);
+  cfg.plant.integrator = under_test(cfg.plant.integrator);
   fsc::StandSummary s;
   double cpu = 0;
   for (auto _ : state) {

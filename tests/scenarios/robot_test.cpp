@@ -461,7 +461,7 @@ TEST(RobotDefaults, StandSetEqualsItsOptionAndKeys) {
       fsc::cli_stand_config({{"--contact-stiffness", "54321"}, {"--duration", "0.2"}});
   const fsc::StandConfig by_set =
       fsc::cli_stand_config({{"--duration", "0.2"}}, {{"contact.stiffness", "54321"}});
-  EXPECT_EQ(by_set.contact.stiffness, 54321);
+  EXPECT_EQ(by_set.plant.contact.stiffness, 54321);
   EXPECT_TRUE(by_set.contact_stiffness_given);
   const fsc::StandSummary a = fsc::run_stand(by_option, std::nullopt),
                          b = fsc::run_stand(by_set, std::nullopt);
@@ -475,6 +475,16 @@ TEST(RobotDefaults, StandSetEqualsItsOptionAndKeys) {
   ASSERT_EQ(s.extra_hold.size(), 6);
   EXPECT_EQ(s.extra_hold.kp[3], 40.0);
   EXPECT_EQ(s.extra_hold.q_nominal[1], 0.5);
+  // The plant's drive rows reach the stand's plant: lumped rotors are another model of the
+  // same robot (the rotor bodies welded to their carriers), so the stand's forces differ.
+  const fsc::StandConfig lumped =
+      fsc::cli_stand_config({{"--duration", "0.2"}}, {{"robot.rotors", "lumped"}});
+  EXPECT_EQ(lumped.plant.rotors, fm::RotorModel::kLumped);
+  EXPECT_EQ(fsc::cli_stand_config({}, {{"robot.joint_limit_scale", "0.5"}}).plant.joint_limit_scale, 0.5);
+  EXPECT_FALSE(fsc::cli_stand_config({}, {{"robot.actuator", "false"}}).plant.actuator);
+  const fsc::StandSummary exact =
+      fsc::run_stand(fsc::cli_stand_config({{"--duration", "0.2"}}), std::nullopt);
+  EXPECT_NE(fsc::run_stand(lumped, std::nullopt).final_trunk_height, exact.final_trunk_height);
   // Bad key, bad value, a key the stand does not use: UsageError naming the key.
   for (const auto& [key, value, needle] :
        std::vector<std::tuple<std::string, std::string, std::string>>{
@@ -554,7 +564,7 @@ TEST(RobotDefaults, StandTakesTheUrdfEncodersUnlessTheOptionIsGiven) {
   const fsc::StandConfig given = fsc::cli_stand_config({{"--urdf", urdf("unitree_style_12kg.urdf")},
                                                         {"--duration", "0.05"},
                                                         {"--encoder-counts", "4096"}});
-  EXPECT_TRUE(given.encoder_counts_given);
+  EXPECT_TRUE(given.plant.encoder_counts_given);
   const fsc::StandSummary option = fsc::run_stand(given, std::nullopt);
   EXPECT_EQ(option.encoder_counts, 4096);
   EXPECT_EQ(option.encoder_counts_source, "scenario");

@@ -47,7 +47,7 @@ TEST(Stand, TwoRunsGiveByteIdenticalTraces) {
   EXPECT_TRUE(a == b) << "traces differ";
   // The comparison can fail: a finer encoder changes the PD torques and so the trace. (The
   // sensor seed would not: the stand PD reads only encoders, which are noise-free.)
-  cfg.sensors.encoder_counts_per_motor_rev = 8192;
+  cfg.plant.sensors.encoder_counts_per_motor_rev = 8192;
   fsc::run_stand(cfg, (dir / "c.csv").string());
   EXPECT_FALSE(a == slurp(dir / "c.csv"));
   std::filesystem::remove_all(dir);
@@ -83,7 +83,7 @@ TEST(Stand, FailedRunLeavesNoPartialTrace) {
   { std::ofstream(dir / "t.csv") << "old\n"; }
   fsc::StandConfig cfg;
   cfg.duration = 0.2;
-  cfg.integrator.max_steps = 1;
+  cfg.plant.integrator.max_steps = 1;
   EXPECT_THROW(fsc::run_stand(cfg, (dir / "t.csv").string()), std::runtime_error);
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;

@@ -53,6 +53,10 @@ struct PlantParams {
 
   // ModelOptions with these drive settings and `gravity` (the others at their defaults).
   ModelOptions model_options(double gravity) const;
+  // The encoder rule, in one place: sensors.encoder_counts when given, else the robot's stated
+  // counts (`stated` > 0: stated_encoder_counts() of robot_description.hpp), else
+  // SensorParams' 4096. Call once the robot is known; a given value is kept.
+  void use_stated_encoder_counts(int stated);
 };
 
 // The section of a scenario file a row is in (its name's first part).
@@ -174,6 +178,8 @@ constexpr const PlantParamDef* find_plant_parameter(std::string_view name) {
 // The first row whose value is not allowed, then the rule across rows; nullopt: all valid.
 using PlantParamProblem = estimator::ParamProblem<PlantParams, PlantGroup>;
 std::optional<PlantParamProblem> find_problem(const PlantParams& params);
+// The rule across rows alone (for a caller that has checked each row already).
+std::optional<PlantParamProblem> find_cross_problem(const PlantParams& params);
 // Throws std::invalid_argument("footfall::model: parameter <name> = <value> is invalid: must
 // be <rule>") for find_problem's first problem.
 void validate(const PlantParams& params);

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "footfall/model/plant_parameters.hpp"
 #include "footfall/model/contact.hpp"
 #include "footfall/model/plant.hpp"
 #include "footfall/model/sensors.hpp"
@@ -49,15 +50,12 @@ struct StandConfig {
   double force_tolerance = 0.01;  // |sum f_z - m g| / (m g) at the end [-]
   double max_tilt_deg = 10.0;     // |roll|, |pitch| at the end [deg]
   std::optional<double> fall_height;  // trunk origin above the ground [m]; nullopt: derived
-  model::IntegratorConfig integrator;
-  model::ContactParams contact;        // stiffness derived unless contact_stiffness_given
+  // The plant's settings (plant_parameters.hpp: robot drives, contact, sensors, integrator).
+  // The contact stiffness is derived from another robot unless contact_stiffness_given; the
+  // encoders follow PlantParams' rule (given, else the URDF's, else 4096).
+  model::PlantParams plant;
   bool contact_stiffness_given = false;
-  // sensors.encoder_counts_per_motor_rev was given (--encoder-counts, --set): it overrides the
-  // URDF's <footfall:encoder>.
-  bool encoder_counts_given = false;
   model::TerrainSpec terrain;
-  model::SensorParams sensors;
-  bool joint_friction = true;  // the URDF <dynamics> in the plant
   bool record_q = false;       // keep q at every sample in StandSummary::q_history
   void validate() const;       // throws std::invalid_argument naming the field
 };
