@@ -9,6 +9,7 @@
 #include <string>
 
 #include "footfall/fmu/plant_variables.hpp"
+#include "footfall/model/leg_map_text.hpp"
 #include "footfall/model/terrain_text.hpp"
 
 namespace footfall::fmu {
@@ -66,18 +67,13 @@ void add_vrs(const Fmu& fmu, PlantVar id, std::vector<std::uint32_t>& vrs) {
   for (int e = 0; e < n; ++e) vrs.push_back(find_variable(fmu, def, scalar_name(def, e)).vr);
 }
 
-// A setting the FMU has no parameter for must be the value the FMU runs with.
-template <class T>
-void require_fixed(const T& value, const T& fixed, const char* field) {
-  if (!(value == fixed))
-    throw std::invalid_argument(std::string("plant FMU: ") + field +
-                                " differs from the value the plant FMU runs with (it has no "
-                                "parameter for it): run it with the in-process plant");
-}
-
+// What the FMU's parameters cannot say.
 void check_fixed_settings(const FmuPlantSettings& s) {
-  require_fixed(s.params.sensors.gear_ratio, model::SensorParams{}.gear_ratio,
-                "SensorParams.gear_ratio (the FMU's encoders have Cheetah 3's gear ratios)");
+  if (!model::uniform_gear_ratios(s.params.sensors))
+    throw std::invalid_argument(
+        "plant FMU: SensorParams.gear_ratio: the legs' gear ratios differ, and the FMU's "
+        "sensors.gear_ratio is one per joint role (abad, hip, knee) for every leg: run it with "
+        "the in-process plant");
   if (s.params.rotors == model::RotorModel::kArmature)
     throw std::invalid_argument(
         "plant FMU: robot.rotors armature is an estimator-only model (the plant's are exact or "
@@ -182,6 +178,16 @@ void FmuPlant::set_parameters(const FmuPlantSettings& s) {
                      "' into its resources folder: " + ec.message());
   }
   string(PlantVar::kUrdf, urdf);
+  try {
+    string(PlantVar::kLegs, model::leg_map_text(s.legs));
+  } catch (const std::invalid_argument& e) {
+    throw FmuError(fmu_name(*fmu_) + ": robot.legs: " + e.what());
+  }
+  real(PlantVar::kDefaultFootRadius, s.legs.default_foot_radius);
+  std::array<double, model::kJointsPerLeg> gear{};
+  for (int i = 0; i < model::kJointsPerLeg; ++i)
+    gear[static_cast<std::size_t>(i)] = model::kPlantVectorParameters[0].get(s.params, i);
+  f64(PlantVar::kGearRatio, gear);
   i32(PlantVar::kSeed, static_cast<std::int32_t>(s.params.sensors.seed));
   f64(PlantVar::kStandJoints, s.stand_joints);
   real(PlantVar::kInitialClearance, s.initial_clearance);

@@ -3,21 +3,24 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "footfall/model/leg_map_text.hpp"
 #include "footfall/model/terrain.hpp"
 #include "robot_files.hpp"
 
 namespace footfall::fmu {
 namespace {
 
-// The ranges of the FMU's own parameters (closed); the table's rows carry theirs.
+// The ranges of the FMU's own parameters (closed, or open below); the table's rows carry theirs.
 struct Range {
   PlantVar id;
   double lo, hi;
+  bool lo_open = false;
 };
 constexpr Range kRanges[] = {
     {PlantVar::kInitialClearance, 0.0, 1.0},
     {PlantVar::kGroundHeight, -1e3, 1e3},
     {PlantVar::kGravity, 0.0, 100.0},
+    {PlantVar::kDefaultFootRadius, 0.0, 0.2, true},  // the scenario key robot.default_foot_radius's
 };
 
 constexpr const char* kNoHistory =
@@ -51,10 +54,12 @@ double parameter_value(const PlantValues& v, PlantVar id) {
 model::PlantParams plant_params_from(const PlantValues& v) {
   for (const Range& r : kRanges) {
     const double x = f64(v, r.id);
-    if (!(x >= r.lo && x <= r.hi))
+    if (!((r.lo_open ? x > r.lo : x >= r.lo) && x <= r.hi))
       throw std::invalid_argument("parameter " + std::string(plant_var(r.id).name) + " = " +
-                                  fmt_double(x) + " is invalid: must be in [" + fmt_double(r.lo) +
-                                  ", " + fmt_double(r.hi) + "]");
+                                  fmt_double(x) + " is invalid: must be in " +
+                                  (r.lo_open ? "(" : "[") +
+                                  estimator::detail::format_number(r.lo) + ", " +
+                                  estimator::detail::format_number(r.hi) + "]");
   }
   if (const int seed = i32(v, PlantVar::kSeed); seed < 0)
     throw std::invalid_argument("parameter seed = " + std::to_string(seed) +
@@ -70,12 +75,34 @@ model::PlantParams plant_params_from(const PlantValues& v) {
                                   estimator::rule_text(rows[i]));
     rows[i].set(p, x);
   }
+  const model::PlantVectorDef& gear = model::kPlantVectorParameters[0];  // sensors.gear_ratio
+  for (int i = 0; i < gear.size; ++i) {
+    const double x = f64(v, PlantVar::kGearRatio, i);
+    if (!gear.range.contains(x))
+      throw std::invalid_argument(
+          "parameter " + std::string(gear.name) + "[" + std::to_string(i) + "] = " + fmt_double(x) +
+          " is invalid: must be " +
+          estimator::detail::rule_text(estimator::ParamKind::kReal, gear.range, gear.unit, {}));
+    gear.set(p, i, x);
+  }
   if (const auto problem = model::find_cross_problem(p))  // each row was checked above
     throw std::invalid_argument("parameter " + std::string(problem->param->name) + " = " +
                                 fmt_double(problem->value) + " is invalid: must be " + problem->rule);
   p.sensors.seed = static_cast<std::uint64_t>(i32(v, PlantVar::kSeed));
   p.sensors.gravity = f64(v, PlantVar::kGravity);
   return p;
+}
+
+// The leg map of robot.legs (the grammar of --legs) with robot.default_foot_radius.
+model::LegMapConfig leg_map_from(const PlantValues& v) {
+  model::LegMapConfig base;
+  base.default_foot_radius = f64(v, PlantVar::kDefaultFootRadius);
+  const std::string& text = v.s[static_cast<std::size_t>(plant_slot(PlantVar::kLegs))];
+  try {
+    return model::parse_leg_map(text, base);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("parameter robot.legs: " + std::string(e.what()));
+  }
 }
 
 // The ground: flat at ground_height, or the terrain file the parameter terrain names (then
@@ -118,7 +145,8 @@ PlantModel::~PlantModel() = default;
 std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
   model::PlantParams p = plant_params_from(v);
   const model::RobotDescription robot =
-      load_leg_robot(resource_dir_, v.s[static_cast<std::size_t>(plant_slot(PlantVar::kUrdf))]);
+      load_leg_robot(resource_dir_, v.s[static_cast<std::size_t>(plant_slot(PlantVar::kUrdf))],
+                     leg_map_from(v));
   p.use_stated_encoder_counts(model::stated_encoder_counts(robot));  // the leg joints' gear ratios stay Cheetah 3's, as in the loop
   auto b = std::make_unique<Built>();
   b->parameters = v;

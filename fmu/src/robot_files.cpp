@@ -32,8 +32,8 @@ std::optional<std::string> read_small_file(const std::string& path) {
 // library (the only other process-wide data besides the handle registry, handles.hpp):
 // parsing is most of ExitInitializationMode's cost, and importers often instantiate an FMU
 // many times (a parameter sweep, one instance per run). The file is read on every call and
-// parsed again whenever its contents differ from every cached parse, so the result is always
-// that of load_quadruped(path) now. A file that cannot be read is left to load_quadruped (and
+// parsed again whenever its contents (or the leg map) differ from every cached parse, so the
+// result is always that of load_quadruped(path, legs) now. A file that cannot be read is left to load_quadruped (and
 // its error message).
 // The FMU's 12 joint inputs are the legs'; a robot with joints outside them (an arm) would need
 // their angles, rates and torques too.
@@ -47,26 +47,31 @@ model::RobotDescription legs_only(model::RobotDescription robot) {
   return robot;
 }
 
-model::RobotDescription load_robot(const std::string& path) {
+model::RobotDescription load_robot(const std::string& path, const model::LegMapConfig& legs) {
   struct Entry {
     std::string path, text;
+    model::LegMapConfig legs;
     model::RobotDescription robot;
+  };
+  const auto same_legs = [](const model::LegMapConfig& a, const model::LegMapConfig& b) {
+    return a.foot_links == b.foot_links && a.joints == b.joints &&
+           a.default_foot_radius == b.default_foot_radius;
   };
   static std::mutex mutex;
   static std::deque<Entry> cache;  // most recent first
   constexpr std::size_t kEntries = 4;
   const std::optional<std::string> text = read_small_file(path);
-  if (!text) return legs_only(model::load_quadruped(path));
+  if (!text) return legs_only(model::load_quadruped(path, legs));
   {
     std::lock_guard<std::mutex> lock(mutex);
     for (const Entry& e : cache) {
-      if (e.path == path && e.text == *text) return e.robot;
+      if (e.path == path && e.text == *text && same_legs(e.legs, legs)) return e.robot;
     }
   }
-  model::RobotDescription robot = legs_only(model::load_quadruped(path));
+  model::RobotDescription robot = legs_only(model::load_quadruped(path, legs));
   if (read_small_file(path) == text) {  // unchanged while parsing: cache it
     std::lock_guard<std::mutex> lock(mutex);
-    cache.push_front({path, *text, robot});
+    cache.push_front({path, *text, legs, robot});
     if (cache.size() > kEntries) cache.pop_back();
   }
   return robot;
@@ -74,7 +79,8 @@ model::RobotDescription load_robot(const std::string& path) {
 
 }  // namespace
 
-model::RobotDescription load_leg_robot(const std::string& resource_dir, const std::string& urdf) {
+model::RobotDescription load_leg_robot(const std::string& resource_dir, const std::string& urdf,
+                                       const model::LegMapConfig& legs) {
   if (!safe_relative_path(urdf)) {
     throw std::invalid_argument("parameter urdf = '" + urdf +
                                 "' must be a relative path inside resources/ (no '..')");
@@ -82,7 +88,7 @@ model::RobotDescription load_leg_robot(const std::string& resource_dir, const st
   if (resource_dir.empty()) {
     throw std::invalid_argument("no resource location was given and none could be found");
   }
-  return load_robot((std::filesystem::path(resource_dir) / urdf).string());
+  return load_robot((std::filesystem::path(resource_dir) / urdf).string(), legs);
 }
 
 model::TerrainSpec load_terrain_file(const std::string& resource_dir, const std::string& name) {

@@ -14,7 +14,9 @@ namespace footfall::fmu {
 // Throws std::invalid_argument for a path that is absolute or leaves resources/ ("parameter
 // urdf = '...' must be ...") or when no resource folder is known; model::ModelError for a file
 // that does not load (load_quadruped's message) or has joints outside the legs.
-model::RobotDescription load_leg_robot(const std::string& resource_dir, const std::string& urdf);
+// `legs` is the leg map (model/leg_map_text.hpp; the plant FMU's robot.legs).
+model::RobotDescription load_leg_robot(const std::string& resource_dir, const std::string& urdf,
+                                       const model::LegMapConfig& legs = {});
 
 // The terrain of the plant FMU's `terrain` parameter: a terrain file (model/terrain_text.hpp)
 // relative to resources/. Throws std::invalid_argument naming the parameter (path, unreadable

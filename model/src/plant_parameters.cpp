@@ -39,16 +39,34 @@ std::optional<PlantParamProblem> find_cross_problem(const PlantParams& params) {
   return std::nullopt;
 }
 
+bool uniform_gear_ratios(const SensorParams& sensors) {
+  for (std::size_t j = kJointsPerLeg; j < sensors.gear_ratio.size(); ++j)
+    if (sensors.gear_ratio[j] != sensors.gear_ratio[j % kJointsPerLeg]) return false;
+  return true;
+}
+
 void validate(const PlantParams& params) {
-  const auto problem = find_problem(params);
-  if (!problem) return;
   std::string msg = "footfall::model: parameter ";
-  msg += problem->param->name;
-  msg += " = ";
-  msg += estimator::value_text(*problem->param, problem->value);
-  msg += " is invalid: must be ";
-  msg += problem->rule;
-  throw std::invalid_argument(msg);
+  if (const auto problem = find_problem(params)) {
+    msg += problem->param->name;
+    msg += " = ";
+    msg += estimator::value_text(*problem->param, problem->value);
+    msg += " is invalid: must be ";
+    msg += problem->rule;
+    throw std::invalid_argument(msg);
+  }
+  for (const PlantVectorDef& row : plant_vector_parameters()) {
+    if (const auto bad = estimator::vector_problem(row, params)) {
+      msg += row.name;
+      msg += '[';
+      msg += std::to_string(bad->first);
+      msg += "] = ";
+      msg += estimator::detail::format_number(bad->second);
+      msg += " is invalid: must be ";
+      msg += estimator::detail::rule_text(estimator::ParamKind::kReal, row.range, row.unit, {});
+      throw std::invalid_argument(msg);
+    }
+  }
 }
 
 }  // namespace footfall::model

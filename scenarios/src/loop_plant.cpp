@@ -23,6 +23,7 @@ std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
         "'), the plant FMU only the 12 leg joints: run it with plant: {backend: in_process}");
   fmu::FmuPlantSettings s;
   s.urdf_file = cfg.urdf;
+  s.legs = cfg.legs;
   s.params = cfg.plant;
   s.accelerometer_dynamics = unit_options.acceleration;
   for (int j = 0; j < fm::kNumJoints; ++j)

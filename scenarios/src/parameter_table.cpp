@@ -122,7 +122,7 @@ std::string parameters_json(const fm::PlantParams& plant, const fc::ControllerPa
                             const fe::EstimatorParams* estimator,
                             const fe::StateEstimatorParams* state_estimator) {
   std::string s = "{\"plant\": ";
-  s += values_json(fm::plant_parameters(), plant);
+  s += values_json(fm::plant_parameters(), plant, fm::plant_vector_parameters());
   s += ", \"controller\": ";
   s += controller != nullptr ? values_json(fc::controller_parameters(), *controller,
                                            fc::controller_vector_parameters())
@@ -149,7 +149,8 @@ std::string controller_parameters_markdown() {
 }
 
 std::string plant_parameters_markdown() {
-  return "Keys from the file's root (model/plant_parameters.hpp)\n\n" + table(fm::plant_parameters());
+  return "Keys from the file's root (model/plant_parameters.hpp)\n\n" + table(fm::plant_parameters()) +
+         vector_lines(fm::plant_vector_parameters());
 }
 
 }  // namespace footfall::scenarios

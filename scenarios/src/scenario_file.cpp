@@ -705,20 +705,16 @@ void read_state_estimator(const Ctx& ctx, const YAML::Node& node, fe::StateEstim
 }
 
 void read_sensors(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
-  fm::SensorParams& s = cfg.plant.sensors;
   Map m(ctx, node, "sensors");
   // Trunk position/velocity for the estimator and the controller (simulation.hpp).
   const int trunk = choice(m, "trunk_state", {"kalman", "truth_noise"});
   if (trunk >= 0)
     cfg.trunk_state = trunk == 0 ? TrunkStateSource::kKalman : TrunkStateSource::kTruthNoise;
   if (const YAML::Node* n = m.get("state_estimator")) read_state_estimator(ctx, *n, cfg.state_estimator);
-  // gear_ratio is given per joint type (abad, hip, knee) and applies to every leg.
-  Eigen::Vector3d gear(s.gear_ratio[0], s.gear_ratio[1], s.gear_ratio[2]);
-  if (vector3(m, "gear_ratio", gear, lopen(0, 1000)))
-    for (std::size_t j = 0; j < s.gear_ratio.size(); ++j) s.gear_ratio[j] = gear[static_cast<Eigen::Index>(j % 3)];
-  // The plant's sensor rows (model/plant_parameters.hpp: sensors.*, sensors.noise.*); the
-  // cutoff's rule (below Nyquist) is checked with the other plant rows in parse_scenario.
-  read_rows(ctx, m, "sensors", fm::plant_parameters(), cfg.plant);
+  // The plant's sensor rows (model/plant_parameters.hpp: sensors.*, sensors.noise.*, and
+  // sensors.gear_ratio, one ratio per joint role for every leg); the cutoff's rule (below
+  // Nyquist) is checked with the other plant rows in parse_scenario.
+  read_rows(ctx, m, "sensors", fm::plant_parameters(), fm::plant_vector_parameters(), cfg.plant);
   m.done();
 }
 

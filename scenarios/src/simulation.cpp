@@ -14,6 +14,7 @@
 #include "footfall/fmu/fmu_plant.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/data_paths.hpp"
+#include "footfall/model/leg_map_text.hpp"
 #include "footfall/model/sampled_plant.hpp"
 #include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/output.hpp"
@@ -142,24 +143,15 @@ void SimulationConfig::validate() const {
   }
   if (plant_backend != PlantBackend::kInProcess) {
     const std::string b = "plant: backend " + std::string(plant_backend_name(plant_backend));
-    const fm::LegMapConfig default_legs;
-    bool legs_default = legs.default_foot_radius == default_legs.default_foot_radius;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      legs_default = legs_default && legs.foot_links[leg].empty();
-      for (const std::string& j : legs.joints[leg]) legs_default = legs_default && j.empty();
+    try {  // the FMU's robot.legs spells the map as text (model/leg_map_text.hpp)
+      (void)fm::leg_map_text(legs);
+    } catch (const std::invalid_argument& e) {
+      bad(b + ": robot.legs: " + e.what() + ": run it with plant: {backend: in_process}");
     }
-    if (!legs_default)
-      bad(b +
-          " loads its robot with the default leg map: legs: overrides need plant: "
-          "{backend: in_process}");
-    // Settings the plant FMU has no parameter for run at their defaults (fmu_plant.hpp).
-    const auto fixed = [&](bool same, const char* key) {
-      if (!same)
-        bad(b + ": the plant FMU has no parameter for " + key +
-            " (it runs with the default): run it with plant: {backend: in_process}");
-    };
-    fixed(plant.sensors.gear_ratio == fm::SensorParams{}.gear_ratio,
-          "the sensors' gear ratios (its encoders have Cheetah 3's)");
+    // What the plant FMU's parameters cannot say (a scenario file cannot either: only C++).
+    if (!fm::uniform_gear_ratios(plant.sensors))
+      bad(b + ": the legs' gear ratios differ, and the FMU's sensors.gear_ratio is one per joint "
+              "role for every leg: run it with plant: {backend: in_process}");
   }
   if (controller_backend == ControllerBackend::kExternalFmu) {
     if (controller_fmu_path.empty())

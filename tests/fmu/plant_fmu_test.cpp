@@ -443,6 +443,30 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
         "terrain",
         [terrain](FmuInstance& in, std::uint32_t vr) { return in.set_string(&vr, 1, &terrain, 1); },
         "parameter terrain = '" + std::string(terrain) + "'");
+  // The leg map: bad grammar (the message of --legs), a foot link the URDF does not have (the
+  // loader's message names it), and a foot radius outside (0, 0.2] m.
+  for (const auto& [legs, expect] : std::vector<std::pair<const char*, std::string>>{
+           {"XX=a", "parameter robot.legs: unknown leg 'XX'"},
+           {"FR=no_such_link", "no_such_link"}})
+    refused(
+        "robot.legs",
+        [legs = legs](FmuInstance& in, std::uint32_t vr) { return in.set_string(&vr, 1, &legs, 1); },
+        expect);
+  refused(
+      "robot.default_foot_radius",
+      [](FmuInstance& in, std::uint32_t vr) {
+        const double zero = 0.0;
+        return in.set_float64(&vr, 1, &zero, 1);
+      },
+      "parameter robot.default_foot_radius = 0 is invalid: must be in (0, 0.2]");
+  // A vector: FMI 3 sets the array, FMI 2 its scalar element sensors.gear_ratio[1].
+  refused(
+      GetParam() == 3 ? "sensors.gear_ratio" : "sensors.gear_ratio[1]",
+      [](FmuInstance& in, std::uint32_t vr) {
+        const double gear[3] = {7.667, 0.0, 8.846};
+        return in.fmu().fmi_version() == 3 ? in.set_float64(&vr, 1, gear, 3) : in.set_float64(&vr, 1, &gear[1], 1);
+      },
+      "parameter sensors.gear_ratio[1] = 0 is invalid: must be in (0, 1000]");
 }
 
 // A robot whose URDF states its encoders and other gear ratios (tests/model/urdf/

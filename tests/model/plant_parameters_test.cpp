@@ -87,3 +87,44 @@ TEST(PlantParameterTable, EncoderCountsZeroMeansNotGiven) {
   EXPECT_FALSE(p.encoder_counts_given);
   EXPECT_EQ(p.sensors.encoder_counts_per_motor_rev, fm::SensorParams{}.encoder_counts_per_motor_rev);
 }
+
+// The encoder rule in one place: a given count is kept, else the robot's stated one, else 4096.
+TEST(PlantParameterTable, StatedEncoderCountsApplyOnlyWhenNoneWasGiven) {
+  fm::PlantParams p;
+  p.use_stated_encoder_counts(0);  // the robot states none
+  EXPECT_EQ(p.sensors.encoder_counts_per_motor_rev, 4096);
+  p.use_stated_encoder_counts(20000);
+  EXPECT_EQ(p.sensors.encoder_counts_per_motor_rev, 20000);
+  fm::find_plant_parameter("sensors.encoder_counts")->set(p, 8192);
+  p.use_stated_encoder_counts(16384);
+  EXPECT_EQ(p.sensors.encoder_counts_per_motor_rev, 8192);
+}
+
+// sensors.gear_ratio: element i is joint role i (abad, hip, knee) of every leg, as the 12
+// per-joint ratios of SensorParams (leg-major); its default is Cheetah 3's; an element outside
+// (0, 1000] is refused naming the element.
+TEST(PlantParameterTable, GearRatioRowSetsEveryLegsJointRole) {
+  const fm::PlantVectorDef& row = fm::plant_vector_parameters()[0];
+  ASSERT_EQ(row.name, "sensors.gear_ratio");
+  ASSERT_EQ(row.size, 3);
+  fm::PlantParams p;
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(row.get(p, i), fm::cheetah3_gear_ratios()[static_cast<std::size_t>(i)]);
+  row.set(p, 1, 9.1);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_EQ(p.sensors.gear_ratio[static_cast<std::size_t>(3 * leg + 1)], 9.1) << leg;
+    EXPECT_EQ(p.sensors.gear_ratio[static_cast<std::size_t>(3 * leg)], 7.667) << leg;
+    EXPECT_EQ(p.sensors.gear_ratio[static_cast<std::size_t>(3 * leg + 2)], 8.846) << leg;
+  }
+  EXPECT_TRUE(fm::uniform_gear_ratios(p.sensors));
+  p.sensors.gear_ratio[4] = 5.0;  // FL's hip alone: no value of the row says this
+  EXPECT_FALSE(fm::uniform_gear_ratios(p.sensors));
+  row.set(p, 2, 0.0);
+  try {
+    fm::validate(p);
+    ADD_FAILURE() << "a gear ratio of 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter sensors.gear_ratio[2] = 0 is invalid: must be in (0, 1000]"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -26,6 +26,7 @@
 // Refusals: an arm, an unknown backend name - each with a message naming the key.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -174,6 +175,54 @@ TEST(PlantFmuInTheLoop, AnotherRobotsUrdfIsCopiedIntoTheFmu) {
                    fsc::EstimatorBackend::kInProcess);
 }
 
+// Another robot that loads only with its leg map: the ANYbotics-style test robot with its
+// feet renamed out of every naming family the loader knows (paw_1 .. paw_4) and their
+// collision spheres removed, so both robot.legs and robot.default_foot_radius (0.03 m, the
+// spheres' radius) must reach the FMU: without the map it cannot find a foot, without the
+// radius its feet are 0.02 m and the trace differs. The master hands the map to the FMU's
+// robot.legs as text (model/leg_map_text.hpp); the run is the in-process one, bit for bit.
+TEST(PlantFmuInTheLoop, ALegMapAndFootRadiusReachTheFmu) {
+  namespace ft = fsc::test;
+  std::string urdf = ft::slurp(std::string(FOOTFALL_SOURCE_DIR) +
+                               "/tests/model/urdf/anybotics_style_80kg.urdf");
+  const auto replace_all = [&urdf](const std::string& from, const std::string& to) {
+    int n = 0;
+    for (std::size_t at = urdf.find(from); at != std::string::npos; at = urdf.find(from, at + to.size()), ++n)
+      urdf.replace(at, from.size(), to);
+    return n;
+  };
+  ASSERT_EQ(replace_all("<collision><origin xyz=\"0 0 0\"/><geometry><sphere radius=\"0.03\"/></geometry></collision>", ""), 4);
+  for (const auto& [from, to] : {std::pair{"RF_FOOT", "paw_1"}, std::pair{"LF_FOOT", "paw_2"},
+                                 std::pair{"RH_FOOT", "paw_3"}, std::pair{"LH_FOOT", "paw_4"}})
+    ASSERT_GT(replace_all(from, to), 0) << from;
+  const ft::fsys::path dir = ft::fresh_dir("paws");
+  {
+    std::ofstream(dir / "paws.urdf", std::ios::binary) << urdf;
+  }
+  const std::string robot = "robot: {urdf: " + (dir / "paws.urdf").string();
+  const std::string rest = "}\nname: paws\nduration: 0.6\nsettle: 0.2\ncommand: {v_forward: 0.5}\n";
+  EXPECT_THROW((void)fsc::parse_scenario(robot + rest, "paws.yaml"), fsc::ScenarioError);
+  fsc::SimulationConfig cfg =
+      fsc::parse_scenario(robot + ", default_foot_radius: 0.03, legs: {FR: {foot: paw_1}, FL: {foot: paw_2}, "
+                                  "RR: {foot: paw_3}, RL: {foot: paw_4}}" + rest,
+                          "paws.yaml")
+          .config;
+  cfg.record_estimator_inputs = true;
+  expect_identical(cfg, fsc::PlantBackend::kFmi2, "paws_fmi2", fsc::EstimatorBackend::kInProcess);
+  ft::fsys::remove_all(dir);
+}
+
+// Encoders with other gear ratios (sensors.gear_ratio, one per joint role): a coarser or finer
+// count changes every joint angle the controller reads; the FMU's parameter gives the same run.
+TEST(PlantFmuInTheLoop, GearRatiosOffTheDefaultsAreBitIdentical) {
+  fsc::SimulationConfig cfg = trot(0.6);
+  const auto& gear = footfall::model::plant_vector_parameters()[0];
+  gear.set(cfg.plant, 0, 6.0);
+  gear.set(cfg.plant, 1, 9.1);
+  gear.set(cfg.plant, 2, 10.5);
+  expect_identical(cfg, fsc::PlantBackend::kFmi3, "gears_fmi3");
+}
+
 TEST(PlantFmuInTheLoop, RoughGroundWithAStepIsBitIdentical) {
   fsc::SimulationConfig cfg = trot(1.2);
   footfall::model::RoughParams rough;
@@ -224,6 +273,13 @@ TEST(PlantFmuInTheLoop, RefusesWhatTheFmuCannotRunNamingTheKey) {
     EXPECT_NE(std::string(e.what()).find("plant.backend"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("outside the legs"), std::string::npos) << e.what();
   }
+
+  // Gear ratios that differ between legs (only C++ can say this): the FMU takes one per role.
+  fsc::SimulationConfig legs_differ = trot(0.5);
+  legs_differ.plant.sensors.gear_ratio[4] = 5.0;
+  legs_differ.plant_backend = fsc::PlantBackend::kFmi2;
+  const std::string mg = message(legs_differ);
+  EXPECT_NE(mg.find("gear ratios differ"), std::string::npos) << mg;
 
   // The scenario key: an unknown backend.
   try {

@@ -122,6 +122,19 @@ TEST(ScenarioFile, MoreSchemaErrors) {
   EXPECT_NE(msg.find("fz_max"), std::string::npos) << msg;
 }
 
+// sensors.gear_ratio, the plant table's vector row: three ratios (abad, hip, knee) for every
+// leg, or one for all; each element checked by name.
+TEST(ScenarioFile, GearRatioSetsEveryLegsJointRoles) {
+  const fm::SensorParams& s =
+      parse_scenario("sensors: {gear_ratio: [6, 9.1, 10.5]}\n", "g.yaml").config.plant.sensors;
+  for (std::size_t j = 0; j < s.gear_ratio.size(); ++j)
+    EXPECT_EQ(s.gear_ratio[j], (std::array<double, 3>{6, 9.1, 10.5})[j % 3]) << j;
+  EXPECT_NE(error_of("sensors: {gear_ratio: [0, 9.1, 10.5]}\n").find("sensors.gear_ratio[0]: must be in (0, 1000], got 0"),
+            std::string::npos);
+  EXPECT_NE(error_of("sensors: {gear_ratio: [6, 9.1]}\n").find("sensors.gear_ratio: expected a number or a sequence of 3"),
+            std::string::npos);
+}
+
 TEST(ScenarioFile, ParsesIntoTheExpectedConfig) {
   const std::string text = R"(
 name: parse_me
@@ -645,8 +658,10 @@ TEST(ScenarioFile, ARunRecordsItsParametersByName) {
   EXPECT_EQ(ctl.at("swing.kp").items().size(), 3u);
   EXPECT_EQ(ctl.at("swing.kp").items()[2].as_number(), cfg.controller.swing.gains.kp.z());
   const Json& pl = j.at("plant");
-  ASSERT_EQ(pl.members().size(), fm::plant_parameters().size());
+  ASSERT_EQ(pl.members().size(), fm::plant_parameters().size() + fm::plant_vector_parameters().size());
   EXPECT_EQ(pl.at("contact.stiffness").as_number(), 54321.0);
+  EXPECT_EQ(pl.at("sensors.gear_ratio").items().size(), 3u);
+  EXPECT_EQ(pl.at("sensors.gear_ratio").items()[2].as_number(), 8.846);
   EXPECT_EQ(pl.at("integrator.rhs").as_string(), "simbody");
   EXPECT_EQ(pl.at("sample_period").as_number(), cfg.dt);
   const Json& k = j.at("state_estimator");

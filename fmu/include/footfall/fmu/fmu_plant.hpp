@@ -20,9 +20,9 @@
 //
 // Parameters: every one of the FMU's is set by name from the settings (the plant table's rows
 // by a loop over the table; a wrong or missing name, or a row of the wrong size, is an
-// FmuError naming the FMU and the variable); settings the FMU has no parameter for (the
-// sensors' gear ratios) must keep the value the FMU runs with, else std::invalid_argument
-// naming the field. The robot: urdf_file "" is the
+// FmuError naming the FMU and the variable); what the parameters cannot say (gear ratios that
+// differ between legs, the estimator-only armature rotors) is std::invalid_argument naming the
+// field. The robot: urdf_file "" is the
 // FMU's own resources/cheetah3.urdf; another file is copied into the unzipped resources/
 // folder (as footfall_robot.urdf) and named by the urdf parameter; so is a terrain other than flat
 // (footfall_terrain.txt, the terrain parameter). The FMU refuses robots with
@@ -38,6 +38,7 @@
 
 #include "footfall/fmu/importer.hpp"
 #include "footfall/model/contact.hpp"
+#include "footfall/model/robot_description.hpp"
 #include "footfall/model/plant.hpp"
 #include "footfall/model/plant_parameters.hpp"
 #include "footfall/model/terrain.hpp"
@@ -48,6 +49,8 @@ namespace footfall::fmu {
 
 struct FmuPlantSettings {
   std::string urdf_file;  // "" : the FMU's embedded Cheetah 3 (resources/cheetah3.urdf)
+  // The FMU's robot.legs (as text, model/leg_map_text.hpp) and robot.default_foot_radius.
+  model::LegMapConfig legs;
   // The plant table's rows (model/plant_parameters.hpp), each the FMU variable of its name;
   // params.sensors.dt is the FMU's sample_period, .seed its seed, .gravity its gravity.
   model::PlantParams params;

@@ -45,7 +45,7 @@ enum class PlantVar : int {
   kPositionNoise, kVelocityNoise, kAccelNoise, kAccelBias, kAccelerometerDynamics,
   kRtol, kAtolQ, kAtolU, kRhs, kRestartAtSamples, kMaxSteps, kMaxStep, kProjectQuaternion,
   kAnalyticJacobian, kLsetupMaxSteps, kDgammaLsetup, kJacMaxSteps,
-  kKeepStateHistory, kTerrain,
+  kKeepStateHistory, kTerrain, kLegs, kDefaultFootRadius, kGearRatio,
   kCount
 };
 inline constexpr int kNumPlantVars = static_cast<int>(PlantVar::kCount);
@@ -60,6 +60,24 @@ consteval VariableDef plant_row(PlantVar id, std::string_view name, std::uint32_
     if (model::kPlantParameters[i].name == name)
       return detail::parameter_row(id, model::kPlantParameters[i], vr);
   throw "not a plant parameter (model/plant_parameters.hpp)";
+}
+
+// The same for a vector row: a Float64 vector of the row's size, starts the row's defaults.
+inline constexpr auto kGearRatioStarts = [] {
+  std::array<double, model::kJointsPerLeg> s{};
+  for (int i = 0; i < model::kJointsPerLeg; ++i)
+    s[static_cast<std::size_t>(i)] = model::kPlantVectorParameters[0].get(model::PlantParams{}, i);
+  return s;
+}();
+consteval VariableDef plant_vector_row(PlantVar id, std::string_view name, std::uint32_t vr,
+                                       const double* starts) {
+  for (std::size_t i = 0; i < std::size(model::kPlantVectorParameters); ++i) {
+    const model::PlantVectorDef& p = model::kPlantVectorParameters[i];
+    if (p.name == name)
+      return {id, p.name, vr, Causality::kParameter, Variability::kFixed, VarType::kFloat64,
+              {p.size, 0}, p.unit, p.doc, 0.0, starts};
+  }
+  throw "not a plant vector parameter (model/plant_parameters.hpp)";
 }
 }  // namespace plant_detail
 
@@ -173,6 +191,14 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
    "The ground: \"\" = flat at ground_height; else a terrain file (model/terrain_text.hpp: flat, step, slope, "
    "rough, boxes, composite) relative to the FMU's resources folder, with ground_height 0",
    0.0, nullptr, ""},
+  {PlantVar::kLegs, "robot.legs", 694, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
+   "Leg map: \"\" = the loader's defaults; else LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL RR RL; the URDF's link and "
+   "joint names; model/leg_map_text.hpp), the grammar of footfall's --legs",
+   0.0, nullptr, ""},
+  {PlantVar::kDefaultFootRadius, "robot.default_foot_radius", 695, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Foot sphere radius of a foot link without a <collision><sphere>, in (0, 0.2]", 0.02},
+  plant_detail::plant_vector_row(PlantVar::kGearRatio, "sensors.gear_ratio", 696,
+                                 plant_detail::kGearRatioStarts.data()),
 }};
 // clang-format on
 
@@ -191,6 +217,9 @@ static_assert([] {
     if (id == PlantVar::kCount) return false;
   return true;
 }(), "a row of model/plant_parameters.hpp has no plant FMU variable");
+static_assert(std::size(model::kPlantVectorParameters) == 1 &&
+                  model::kPlantVectorParameters[0].name == "sensors.gear_ratio",
+              "a vector row of model/plant_parameters.hpp has no plant FMU variable");
 
 using PlantTable = Table<kPlantVariables>;
 using PlantValues = Values<kPlantVariables>;

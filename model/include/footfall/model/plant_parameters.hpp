@@ -63,6 +63,7 @@ struct PlantParams {
 enum class PlantGroup : int { kLoop, kRobot, kContact, kSensors, kIntegrator };
 
 using PlantParamDef = estimator::ParamRow<PlantParams, PlantGroup>;
+using PlantVectorDef = estimator::VectorParamRow<PlantParams, PlantGroup>;
 
 namespace detail {
 inline constexpr std::array<std::string_view, 2> kRotorChoices = {"exact", "lumped"};
@@ -170,6 +171,24 @@ inline constexpr PlantParamDef kPlantParameters[] = {
 
 inline constexpr std::span<const PlantParamDef> plant_parameters() { return kPlantParameters; }
 
+// The rows of several numbers. sensors.gear_ratio is one ratio per joint role (abad, hip,
+// knee), the same for every leg (SensorParams holds 12: element i of the row is joint role i
+// of each leg; a PlantParams whose legs differ has no row value, uniform_gear_ratios()).
+// clang-format off
+inline constexpr PlantVectorDef kPlantVectorParameters[] = {
+  {"sensors.gear_ratio", PlantGroup::kSensors, "", estimator::detail::lopen(0, 1000), kJointsPerLeg,
+   "Encoder gear ratio N_j per joint role (abad, hip, knee), every leg: one count of joint j is 2 pi / (counts x N_j)",
+   [](const PlantParams& p, int i) { return p.sensors.gear_ratio[static_cast<std::size_t>(i)]; },
+   [](PlantParams& p, int i, double v) {
+     for (int leg = 0; leg < kNumLegs; ++leg)
+       p.sensors.gear_ratio[static_cast<std::size_t>(kJointsPerLeg * leg + i)] = v;
+   }},
+};
+// clang-format on
+inline constexpr std::span<const PlantVectorDef> plant_vector_parameters() { return kPlantVectorParameters; }
+// Every leg has the same gear ratio per joint role (what sensors.gear_ratio can say).
+bool uniform_gear_ratios(const SensorParams& sensors);
+
 // The row named `name` ("contact.stiffness"), or nullptr.
 constexpr const PlantParamDef* find_plant_parameter(std::string_view name) {
   return estimator::find_row(plant_parameters(), name);
@@ -181,7 +200,8 @@ std::optional<PlantParamProblem> find_problem(const PlantParams& params);
 // The rule across rows alone (for a caller that has checked each row already).
 std::optional<PlantParamProblem> find_cross_problem(const PlantParams& params);
 // Throws std::invalid_argument("footfall::model: parameter <name> = <value> is invalid: must
-// be <rule>") for find_problem's first problem.
+// be <rule>") for find_problem's first problem, else for the first vector element outside its
+// row's range ("sensors.gear_ratio[2] = 0").
 void validate(const PlantParams& params);
 
 }  // namespace footfall::model
