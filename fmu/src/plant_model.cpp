@@ -156,7 +156,9 @@ std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
                                                  b->terrain, p.contact);
   Eigen::VectorXd joints(12);
   for (int j = 0; j < 12; ++j) joints[j] = f64(v, PlantVar::kStandJoints, j);
-  const Eigen::VectorXd q0 = b->robot->standing_q(joints, *b->terrain, p.contact.foot_radius,
+  // The lowest foot sphere `initial_clearance` above the ground: the robot's spheres (the URDF's
+  // collision sphere, else robot.default_foot_radius), which the contact uses.
+  const Eigen::VectorXd q0 = b->robot->standing_q(joints, *b->terrain, (*robot.legs)[0].foot_radius,
                                                   f64(v, PlantVar::kInitialClearance));
   model::SampledPlantOptions unit_options;  // snapshots: what the FMU state replays
   unit_options.snapshots = flag(v, PlantVar::kKeepStateHistory);

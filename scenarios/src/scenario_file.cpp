@@ -942,6 +942,10 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
   if (robot_keys.nominal_given) cfg.nominal_joints = robot_keys.nominal;
   if (const YAML::Node* n = m.get("contact")) {
     Map c(ctx, *n, "contact");
+    if (c.has("foot_radius"))
+      fail_at(ctx, c.key_mark("foot_radius"), "contact.foot_radius",
+              "is not a key: the foot spheres are the robot's (the URDF's <collision><sphere>, "
+              "else robot.default_foot_radius)");
     read_rows(ctx, c, "contact", fm::plant_parameters(), cfg.plant);
     c.done();
   }

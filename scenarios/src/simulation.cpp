@@ -229,9 +229,10 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   const int n_extra = extra_hold.params().size();
   fm::JointEncoders extra_encoders = fm::extra_joint_encoders(cfg.plant.sensors, robot);
 
-  // Initial pose: the controller's nominal stance, lowest foot just above the ground.
+  // Initial pose: the controller's nominal stance, the lowest foot sphere (the robot's: the
+  // URDF's collision sphere, else robot.default_foot_radius, as the contact) just above ground.
   const Eigen::VectorXd q0 =
-      standing_q(plant_model, cfg.nominal_joints, *terrain, cfg.plant.contact.foot_radius,
+      standing_q(plant_model, cfg.nominal_joints, *terrain, (*robot.legs)[0].foot_radius,
                  cfg.initial_clearance, extra_joint_nominal(robot, cfg.extra_joints));
   fm::SampledPlantOptions unit_options;
   unit_options.snapshots = false;

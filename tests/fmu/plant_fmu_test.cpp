@@ -530,14 +530,23 @@ TEST_P(PlantFmu, AnotherRobotsEncodersFollowItsUrdfAsInTheLoop) {
   model::ModelOptions options;
   options.joint_friction = true;
   const model::RobotModel robot(description, options, terrain, model::ContactParams{});
-  const Eigen::VectorXd q0 =
-      robot.standing_q(kStand, *terrain, model::ContactParams{}.foot_radius, 0.001);
+  const double foot_radius = (*description.legs)[0].foot_radius;  // its 0.016 m spheres
+  ASSERT_EQ(foot_radius, 0.016);
+  const Eigen::VectorXd q0 = robot.standing_q(kStand, *terrain, foot_radius, 0.001);
   model::SensorParams sensors;
   sensors.encoder_counts_per_motor_rev = model::stated_encoder_counts(description);
   model::SampledPlant unit(robot, q0, Eigen::VectorXd::Zero(robot.nu()), model::IntegratorConfig{},
                            sensors);
 
   auto inst = start_with_urdf(fmu, "odri.urdf", 0);
+  // Sample 0 is the documented start: at rest, the lowest foot sphere (the URDF's radius, which
+  // the contact uses) initial_clearance = 1 mm above the ground, no foot in the ground.
+  const std::vector<double> p_WF = get(*inst, row(*inst, "true_p_WF", 12)),
+                            pen = get(*inst, row(*inst, "true_penetration", 4));
+  double lowest = INFINITY;
+  for (int leg = 0; leg < 4; ++leg) lowest = std::min(lowest, p_WF[static_cast<std::size_t>(3 * leg + 2)]);
+  EXPECT_NEAR(lowest - foot_radius, 0.001, 1e-12);
+  for (double d : pen) EXPECT_EQ(d, 0.0);
   const Row q = row(*inst, "q_joint", 12), qd = row(*inst, "qd_joint", 12),
             tau = row(*inst, "tau_joint", 12), q_true = row(*inst, "true_q_joint", 12),
             tau_m = row(*inst, "tau_measured", 12), f_B = row(*inst, "f_B", 3);

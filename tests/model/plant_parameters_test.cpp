@@ -25,9 +25,15 @@ TEST(PlantParameterTable, NamesAreUniqueAndEachRowOwnsOneMember) {
 // changing one, fails here): the plant FMU's start values and the scenario defaults are these.
 TEST(PlantParameterTable, DefaultsAreTheModelStructs) {
   const fm::PlantParams p;
-  const auto get = [&p](const char* name) { return fm::find_plant_parameter(name)->get(p); };
+  const auto get = [&p](const char* name) {
+    const fm::PlantParamDef* row = fm::find_plant_parameter(name);
+    EXPECT_NE(row, nullptr) << name;
+    return row != nullptr ? row->get(p) : NAN;
+  };
   EXPECT_EQ(get("contact.stiffness"), fm::ContactParams{}.stiffness);
-  EXPECT_EQ(get("contact.foot_radius"), fm::ContactParams{}.foot_radius);
+  EXPECT_EQ(get("contact.slip_velocity"), fm::ContactParams{}.slip_velocity);
+  // The foot spheres are the robot's (URDF, else robot.default_foot_radius), not a plant row.
+  EXPECT_EQ(fm::find_plant_parameter("contact.foot_radius"), nullptr);
   EXPECT_EQ(get("sensors.noise.torque"), fm::SensorParams{}.tau_noise_std);
   EXPECT_EQ(get("sensors.noise.accel_bias"), fm::SensorParams{}.accel_bias_std);
   EXPECT_EQ(get("sample_period"), fm::SensorParams{}.dt);

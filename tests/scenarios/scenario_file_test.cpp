@@ -135,6 +135,14 @@ TEST(ScenarioFile, GearRatioSetsEveryLegsJointRoles) {
             std::string::npos);
 }
 
+// contact.foot_radius is refused with the reason: the plant's contact always used the robot's
+// foot spheres, so the key only moved the initial pose (into the ground for a 3 cm sphere).
+TEST(ScenarioFile, FootRadiusIsTheRobotsNotAContactKey) {
+  const std::string m = error_of("contact: {foot_radius: 0.03}\n");
+  EXPECT_NE(m.find("contact.foot_radius"), std::string::npos) << m;
+  EXPECT_NE(m.find("robot.default_foot_radius"), std::string::npos) << m;
+}
+
 TEST(ScenarioFile, ParsesIntoTheExpectedConfig) {
   const std::string text = R"(
 name: parse_me

@@ -39,7 +39,7 @@ enum class PlantVar : int {
   kIntegratorStats,
   // parameters
   kSamplePeriod, kUrdf, kSeed, kStandJoints, kInitialClearance, kGroundHeight, kGravity,
-  kContactStiffness, kContactDissipation, kFrictionCoefficient, kSlipVelocity, kFootRadius,
+  kContactStiffness, kContactDissipation, kFrictionCoefficient, kSlipVelocity,
   kJointFriction, kRotors, kActuator, kJointLimitScale,
   kEncoderCounts, kVelocityCutoff, kTorqueNoise, kOrientationNoise, kGyroNoise, kGyroBias,
   kPositionNoise, kVelocityNoise, kAccelNoise, kAccelBias, kAccelerometerDynamics,
@@ -154,7 +154,6 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
   plant_detail::plant_row(PlantVar::kContactDissipation, "contact.dissipation", 641),
   plant_detail::plant_row(PlantVar::kFrictionCoefficient, "contact.friction_coefficient", 642),
   plant_detail::plant_row(PlantVar::kSlipVelocity, "contact.slip_velocity", 643),
-  plant_detail::plant_row(PlantVar::kFootRadius, "contact.foot_radius", 644),
   plant_detail::plant_row(PlantVar::kJointFriction, "robot.joint_friction", 650),
   plant_detail::plant_row(PlantVar::kRotors, "robot.rotors", 651),
   plant_detail::plant_row(PlantVar::kActuator, "robot.actuator", 652),

@@ -224,6 +224,7 @@ class RobotModel {
   Eigen::VectorXd joint_rates(const Eigen::VectorXd& u) const;
   // q of a level trunk with every leg at `leg_joints` (abad, hip, knee), raised so that the
   // lowest foot sphere (radius foot_radius) is `clearance` above `terrain` (quadruped only).
+  // The plant's contact uses the description's (*legs)[0].foot_radius: pass that one.
   Eigen::VectorXd standing_q(const Eigen::Vector3d& leg_joints, const Terrain& terrain,
                              double foot_radius, double clearance) const;
   // The same with every joint's angle given (num_joints, the model's joint order).

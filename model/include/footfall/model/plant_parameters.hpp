@@ -99,8 +99,6 @@ inline constexpr PlantParamDef kPlantParameters[] = {
    "Coulomb friction coefficient mu of the feet", FOOTFALL_PLANT_ACCESS(contact.friction_coefficient)},
   {"contact.slip_velocity", estimator::ParamKind::kReal, PlantGroup::kContact, "m/s", estimator::detail::lopen(0, 1), {},
    "Regularization velocity of the friction law", FOOTFALL_PLANT_ACCESS(contact.slip_velocity)},
-  {"contact.foot_radius", estimator::ParamKind::kReal, PlantGroup::kContact, "m", estimator::detail::lopen(0, 0.2), {},
-   "Radius of the foot spheres", FOOTFALL_PLANT_ACCESS(contact.foot_radius)},
   // ---- sensors (sensors.hpp) ----
   {"sensors.encoder_counts", estimator::ParamKind::kInteger, PlantGroup::kSensors, "", estimator::detail::closed(0, 1 << 30), {},
    "Encoder counts per motor revolution N (0: the URDF's footfall:encoder element, else 4096); one count of joint j is "
@@ -181,7 +179,8 @@ inline constexpr PlantVectorDef kPlantVectorParameters[] = {
    [](const PlantParams& p, int i) { return p.sensors.gear_ratio[static_cast<std::size_t>(i)]; },
    [](PlantParams& p, int i, double v) {
      for (int leg = 0; leg < kNumLegs; ++leg)
-       p.sensors.gear_ratio[static_cast<std::size_t>(kJointsPerLeg * leg + i)] = v;
+       p.sensors.gear_ratio[static_cast<std::size_t>(kJointsPerLeg) * static_cast<std::size_t>(leg) +
+                            static_cast<std::size_t>(i)] = v;
    }},
 };
 // clang-format on

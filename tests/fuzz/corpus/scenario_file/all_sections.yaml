@@ -17,7 +17,7 @@ robot:
   legs:
     FR: {foot: FR_foot, joints: [FR_abad_joint, FR_hip_joint, FR_knee_joint]}
     RL: {foot: RL_foot}
-contact: {stiffness: 1e5, dissipation: 2, friction_coefficient: 0.8, slip_velocity: 0.02, foot_radius: 0.02}
+contact: {stiffness: 1e5, dissipation: 2, friction_coefficient: 0.8, slip_velocity: 0.02}
 terrain:
   kind: composite
   parts:
