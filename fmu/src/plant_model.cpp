@@ -156,6 +156,11 @@ std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
                                                  b->terrain, p.contact);
   Eigen::VectorXd joints(12);
   for (int j = 0; j < 12; ++j) joints[j] = f64(v, PlantVar::kStandJoints, j);
+  if (p.joint_limit_scale > 0.0)
+    if (const auto bad = model::leg_joint_outside_limits(robot, joints.head<12>()))
+      throw std::invalid_argument("parameter stand_joints: " + *bad +
+                                  ": the limit's spring (robot.joint_limit_scale > 0) would throw "
+                                  "the robot; start inside the URDF's limits");
   // The lowest foot sphere `initial_clearance` above the ground: the robot's spheres (the URDF's
   // collision sphere, else robot.default_foot_radius), which the contact uses.
   const Eigen::VectorXd q0 = b->robot->standing_q(joints, *b->terrain, (*robot.legs)[0].foot_radius,

@@ -1041,6 +1041,32 @@ int stated_encoder_counts(const RobotDescription& robot) {
   return 0;
 }
 
+std::optional<std::string> leg_joint_outside_limits(const RobotDescription& robot,
+                                                    const Eigen::Matrix<double, kNumJoints, 1>& leg_joints) {
+  if (!robot.legs) throw ModelError(robot.source + ": leg joints need a quadruped description");
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (int k = 0; k < kJointsPerLeg; ++k) {
+      const int j = kJointsPerLeg * leg + k;
+      const BodyDesc& b = robot.bodies[static_cast<std::size_t>((*robot.legs)[leg].body[k])];
+      const double q = leg_joints[j];
+      if (!(b.lower < b.upper) || (q >= b.lower && q <= b.upper)) continue;
+      std::string s = "leg joint ";
+      s += std::to_string(j);
+      s += " (";
+      s += b.joint;
+      s += ") = ";
+      s += num(q);
+      s += " rad is outside its limits [";
+      s += num(b.lower);
+      s += ", ";
+      s += num(b.upper);
+      s += "] rad";
+      return s;
+    }
+  }
+  return std::nullopt;
+}
+
 RobotDescription load_urdf(const std::string& path) { return parse_urdf(read_file(path), path); }
 
 RobotDescription load_quadruped(const std::string& path, const LegMapConfig& cfg) {

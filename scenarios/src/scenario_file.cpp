@@ -940,6 +940,16 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
     if (m.get("fall_height")) cfg.fall_height = fall_height;
   }
   if (robot_keys.nominal_given) cfg.nominal_joints = robot_keys.nominal;
+  // The stance (given or derived) inside the URDF's joint limits while their spring is on
+  // (robot_description.hpp leg_joint_outside_limits): checked now, not when the run starts.
+  if (cfg.plant.joint_limit_scale > 0.0)
+    wrap(ctx, m.get("robot") != nullptr ? m.get("robot")->Mark() : m.mark(), "robot.nominal_joints", [&] {
+      const fm::RobotDescription robot =
+          fm::load_quadruped(cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf, cfg.legs);
+      if (const auto bad = fm::leg_joint_outside_limits(robot, cfg.nominal_joints))
+        throw std::invalid_argument(*bad + ": the limit's spring (robot.joint_limit_scale > 0) "
+                                           "would throw the robot; start inside the URDF's limits");
+    });
   if (const YAML::Node* n = m.get("contact")) {
     Map c(ctx, *n, "contact");
     if (c.has("foot_radius"))

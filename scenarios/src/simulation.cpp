@@ -229,6 +229,11 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   const int n_extra = extra_hold.params().size();
   fm::JointEncoders extra_encoders = fm::extra_joint_encoders(cfg.plant.sensors, robot);
 
+  if (cfg.plant.joint_limit_scale > 0.0)
+    if (const auto bad = fm::leg_joint_outside_limits(robot, cfg.nominal_joints))
+      throw std::invalid_argument("scenario '" + cfg.name + "': robot.nominal_joints: " + *bad +
+                                  ": the limit's spring (robot.joint_limit_scale > 0) would throw "
+                                  "the robot; start inside the URDF's limits");
   // Initial pose: the controller's nominal stance, the lowest foot sphere (the robot's: the
   // URDF's collision sphere, else robot.default_foot_radius, as the contact) just above ground.
   const Eigen::VectorXd q0 =

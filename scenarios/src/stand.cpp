@@ -238,6 +238,11 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
   if (cfg.kp) kp = *cfg.kp;
   if (cfg.kd) kd = *cfg.kd;
   if (cfg.fall_height) fall_height = *cfg.fall_height;
+  if (cfg.plant.joint_limit_scale > 0.0)
+    if (const auto bad = fm::leg_joint_outside_limits(robot, nominal))
+      throw std::invalid_argument("stand: robot.nominal_joints: " + *bad +
+                                  ": the limit's spring (robot.joint_limit_scale > 0) would throw "
+                                  "the robot; start inside the URDF's limits");
   auto terrain = fm::make_terrain(cfg.terrain);
   const fm::RobotModel model(robot, cfg.plant.model_options(fm::ModelOptions{}.gravity), terrain,
                              cfg.plant.contact);

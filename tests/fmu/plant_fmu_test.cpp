@@ -503,6 +503,28 @@ double off_grid(const std::vector<double>& q, const std::vector<double>& quantum
   return worst;
 }
 
+// A start outside the URDF's joint limits is refused, naming the joint: the default
+// stand_joints (Cheetah 3's knees at +1.6 rad) against the ANYbotics-style robot's front knees,
+// limited to [-2.6, 0.1] rad (X knees), would meet the limit spring at full stiffness (an
+// outside fmusim run saw ~20 kN at the feet and the trunk thrown 0.6 m up).
+TEST_P(PlantFmu, AStartOutsideTheJointLimitsIsRefused) {
+  auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
+  std::filesystem::copy_file(
+      std::filesystem::path(FOOTFALL_SOURCE_DIR) / "tests/model/urdf/anybotics_style_80kg.urdf",
+      std::filesystem::path(fmu->resources_dir()) / "anymal.urdf",
+      std::filesystem::copy_options::overwrite_existing);
+  std::string messages;
+  FmuInstance inst(fmu, "plant", [&messages](const LogRecord& r) { messages += r.message + "\n"; });
+  ASSERT_EQ(inst.enter_initialization(0.0), kFmiOk);
+  const char* urdf = "anymal.urdf";
+  const std::uint32_t u = inst.vr("urdf");
+  ASSERT_EQ(inst.set_string(&u, 1, &urdf, 1), kFmiOk);
+  EXPECT_EQ(inst.exit_initialization(), kFmiError);
+  EXPECT_NE(messages.find("parameter stand_joints: leg joint 2 (RF_KFE) = 1.6 rad is outside its limits [-2.6, 0.1] rad"),
+            std::string::npos)
+      << messages;
+}
+
 TEST_P(PlantFmu, AnotherRobotsEncodersFollowItsUrdfAsInTheLoop) {
   auto fmu = std::make_shared<const Fmu>(plant_path(GetParam()));
   const std::filesystem::path src =

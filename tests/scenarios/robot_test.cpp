@@ -295,6 +295,31 @@ TEST(RobotDefaults, RunLegsOverrideEqualsScenarioLegMap) {
   }
 }
 
+// A nominal stance outside the URDF's joint limits is refused before the run, naming the joint
+// (the limit spring would throw the robot): by the scenario file at load time (exit 2), and by
+// run_simulation for a config built in C++; with the limits off (joint_limit_scale 0) it runs.
+TEST(RobotDefaults, ANominalStanceOutsideTheJointLimitsIsRefused) {
+  const std::string text = "name: x\nduration: 0.05\nsettle: 0\nrobot: {urdf: " +
+                           urdf("anybotics_style_80kg.urdf") + ", nominal_joints: [0, -0.8, 1.6]";
+  const std::string why = "leg joint 2 (RF_KFE) = 1.6 rad is outside its limits [-2.6, 0.1] rad";
+  try {
+    (void)fsc::parse_scenario(text + "}\n", "x.yaml");
+    ADD_FAILURE() << "a stance outside the limits loaded";
+  } catch (const fsc::ScenarioError& e) {
+    EXPECT_EQ(e.key(), "robot.nominal_joints");
+    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+  }
+  fsc::SimulationConfig cfg = fsc::parse_scenario(text + ", joint_limit_scale: 0}\n", "x.yaml").config;
+  EXPECT_NO_THROW((void)fsc::run_simulation(cfg));
+  cfg.plant.joint_limit_scale = 1.0;
+  try {
+    (void)fsc::run_simulation(cfg);
+    ADD_FAILURE() << "a start outside the limits ran";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.nominal_joints: " + why), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotDefaults, LegsOptionIsChecked) {
   EXPECT_EQ(fsc::legs_option_yaml("--legs", "RL=b,FR=a:j1:j2:j3"),
             "{FR: {foot: a, joints: [j1, j2, j3]}, RL: {foot: b}}");

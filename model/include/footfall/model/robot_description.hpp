@@ -229,6 +229,14 @@ inline constexpr double kMaxGearRatio = 1e4;  // [-] <mechanicalReduction>
 // revolution; the loader checked they agree), 0 when none states one.
 int stated_encoder_counts(const RobotDescription& robot);
 
+// The first leg joint whose angle in `leg_joints` (leg-major FR, FL, RR, RL x abad, hip, knee)
+// is outside its URDF <limit lower upper> (joints with lower < upper only), as
+// "leg joint 5 (RF_KFE) = 1.6 rad is outside its limits [-2.6, 0.1] rad"; nullopt: none is.
+// A start outside a limit meets the plant's limit spring at full stiffness (ModelOptions
+// joint_limit_*) and throws the robot. Quadruped descriptions only.
+std::optional<std::string> leg_joint_outside_limits(const RobotDescription& robot,
+                                                    const Eigen::Matrix<double, kNumJoints, 1>& leg_joints);
+
 RobotDescription load_urdf(const std::string& path);
 // The same from URDF text in memory; `source` names it in messages (like a file name).
 RobotDescription parse_urdf(const std::string& text, const std::string& source);
