@@ -100,14 +100,16 @@ fmi2Status guarded(fmi2Component c, const char* fn, F&& f) {
     return fmi2Error;
   }
   try {
-    inst->log_call(fn);
-    return static_cast<fmi2Status>(f(*inst));
+    const Status status = f(*inst);
+    inst->log_call(fn, status);
+    return static_cast<fmi2Status>(status);
   } catch (const std::exception& e) {
     inst->error(fn, std::string("internal error: ") + e.what());
   } catch (...) {
     inst->error(fn, "internal error (unknown exception)");
   }
   inst->enter_error_state();
+  inst->log_call(fn, Status::kError);
   return fmi2Error;
 }
 
@@ -167,7 +169,7 @@ void fmi2FreeInstance(fmi2Component c) {
       report_bad_handle(c, "fmi2FreeInstance");
       return;
     }
-    inst->log_call("fmi2FreeInstance");
+    inst->log_call("fmi2FreeInstance", Status::kOk);
     auto* comp = static_cast<Component*>(c);
     footfall::fmu::handle_registry().retire(
         c, [logger = comp->context.logger, env = comp->context.env,

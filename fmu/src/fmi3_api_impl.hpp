@@ -58,14 +58,16 @@ fmi3Status guarded(fmi3Instance c, const char* fn, F&& f) {
     return fmi3Error;
   }
   try {
-    inst->log_call(fn);
-    return static_cast<fmi3Status>(f(*inst));
+    const Status status = f(*inst);
+    inst->log_call(fn, status);
+    return static_cast<fmi3Status>(status);
   } catch (const std::exception& e) {
     inst->error(fn, std::string("internal error: ") + e.what());
   } catch (...) {
     inst->error(fn, "internal error (unknown exception)");
   }
   inst->enter_error_state();
+  inst->log_call(fn, Status::kError);
   return fmi3Error;
 }
 
@@ -175,7 +177,7 @@ void fmi3FreeInstance(fmi3Instance c) {
       report_bad_handle(c, "fmi3FreeInstance");
       return;
     }
-    inst->log_call("fmi3FreeInstance");
+    inst->log_call("fmi3FreeInstance", Status::kOk);
     auto* comp = static_cast<Component*>(c);
     footfall::fmu::handle_registry().retire(
         c, [logger = comp->context.logger, env = comp->context.env](const std::string& msg) {

@@ -121,12 +121,10 @@ bool SlaveBase::refuse_mode(std::string_view fn, std::uint32_t allowed_modes) co
   return false;
 }
 
-void SlaveBase::log_call_always(std::string_view fn, std::string_view args) const {
+void SlaveBase::log_call_always(std::string_view fn, Status status) const {
   std::string m(fn);
-  m += '(';
-  m += args;
-  m += ')';
-  log(Status::kOk, LogCategory::kCalls, m);
+  m += "()";
+  log(status, LogCategory::kCalls, m);
 }
 
 Status SlaveBase::set_debug_logging(bool on, std::size_t n, const char* const* categories) {

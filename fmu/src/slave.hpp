@@ -232,9 +232,11 @@ class SlaveBase {
   bool allowed(std::string_view fn, std::uint32_t allowed_modes) const {
     return (mode_ & allowed_modes) != 0 || refuse_mode(fn, allowed_modes);
   }
-  // Logs "<fn>(<args>)" under logCalls (a debug category: one test on the hot path when off).
-  void log_call(std::string_view fn, std::string_view args = {}) const {
-    if (enabled_[static_cast<int>(LogCategory::kCalls)]) log_call_always(fn, args);
+  // Logs "<fn>()" under logCalls once the call returned, with the status it returns (so an
+  // importer's log shows a failed call as failed; a debug category: one test on the hot path
+  // when off).
+  void log_call(std::string_view fn, Status status) const {
+    if (enabled_[static_cast<int>(LogCategory::kCalls)]) log_call_always(fn, status);
   }
 
   Status set_debug_logging(bool on, std::size_t n, const char* const* categories);
@@ -248,7 +250,7 @@ class SlaveBase {
 
  protected:
   bool refuse_mode(std::string_view fn, std::uint32_t allowed_modes) const;  // logs, false
-  void log_call_always(std::string_view fn, std::string_view args) const;
+  void log_call_always(std::string_view fn, Status status) const;
   // The doStep(t, h) checks of the clock convention for the fixed step `step`; kOk or the
   // logged kError. step_source names where the step comes from.
   Status check_step(std::string_view fn, double t, double h, double step,

@@ -411,7 +411,14 @@ TEST_P(Misuse, DebugLoggingCategories) {
   // With logCalls on, every call is logged; nothing is written to stdout.
   EXPECT_EQ(inst_->set_debug_logging(true, {"logCalls"}), kFmiOk);
   initialize();
-  EXPECT_TRUE(log_.contains("ExitInitializationMode("));
+  EXPECT_TRUE(log_.contains("ExitInitializationMode()", kFmiOk));
+  // A call is logged once it returned, with its status: a refused doStep as Error (an importer
+  // showed "[OK] fmi3ExitInitializationMode()" before the Error it returned, when the line was
+  // written on entry).
+  log_.clear();
+  EXPECT_EQ(inst_->do_step(0.0, 5e-3), kFmiError);
+  EXPECT_TRUE(log_.contains("DoStep()", kFmiError)) << log_.all();
+  EXPECT_FALSE(log_.contains("DoStep()", kFmiOk)) << log_.all();
   // Status messages can be switched off too.
   EXPECT_EQ(inst_->set_debug_logging(false, {"logStatusError"}), kFmiOk);
   log_.clear();
