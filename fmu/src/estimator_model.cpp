@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "footfall/fmu/trunk_state_filter.hpp"
+#include "footfall/model/leg_map_text.hpp"
 #include "robot_files.hpp"
 
 namespace footfall::fmu {
@@ -127,9 +128,27 @@ EstimatorModel::~EstimatorModel() = default;
 
 std::unique_ptr<InProcessEstimator> EstimatorModel::build(const Values& v) {
   const std::string& urdf = v.s[slot(Var::kUrdf)];
-  if (!robot_ || urdf_loaded_ != urdf) {
-    robot_ = load_leg_robot(resource_dir_, urdf);
-    urdf_loaded_ = urdf;
+  const double radius = v.f64[slot(Var::kDefaultFootRadius)];
+  if (!(radius > 0.0 && radius <= 0.2))
+    throw std::invalid_argument("parameter robot.default_foot_radius = " + fmt_double(radius) +
+                                " is invalid: must be in (0, 0.2]");
+  // The robot's key: the file, the leg map and the radius it was loaded with.
+  std::string key = urdf;
+  key += '\n';
+  key += v.s[slot(Var::kLegs)];
+  key += '\n';
+  key += fmt_double(radius);
+  if (!robot_ || urdf_loaded_ != key) {
+    model::LegMapConfig base;
+    base.default_foot_radius = radius;
+    model::LegMapConfig legs;
+    try {
+      legs = model::parse_leg_map(v.s[slot(Var::kLegs)], base);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("parameter robot.legs: " + std::string(e.what()));
+    }
+    robot_ = load_leg_robot(resource_dir_, urdf, legs);
+    urdf_loaded_ = key;
   }
   const double gravity = v.f64[slot(Var::kGravity)];
   if (!(gravity >= 0.0 && gravity <= 100.0)) {

@@ -84,7 +84,8 @@ class EstimatorModel {
   void log_transitions(const SlaveBase& log, int count) const;
 
   std::string resource_dir_;
-  // The robot loaded for urdf_loaded_ (kept across reset and parameter changes).
+  // The robot loaded for urdf_loaded_ (the urdf, robot.legs and robot.default_foot_radius it
+  // was loaded with; kept across reset and parameter changes).
   std::optional<model::RobotDescription> robot_;
   std::string urdf_loaded_;
   std::unique_ptr<InProcessEstimator> pipeline_;

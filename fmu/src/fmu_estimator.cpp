@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "footfall/fmu/variables.hpp"
+#include "footfall/model/leg_map_text.hpp"
 
 namespace footfall::fmu {
 namespace {
@@ -48,6 +50,28 @@ void FmuEstimator::set_rotor_model(model::RotorModel rotors) {
   const std::uint32_t vr = in.vr("rotor_model");
   const auto v = static_cast<std::int32_t>(rotors);
   in.check(in.set_int32(&vr, 1, &v, 1), "setting parameter rotor_model");
+}
+
+void FmuEstimator::use_robot(const std::string& urdf_file, const model::LegMapConfig& legs) {
+  if (clock_.initialized) throw FmuError("FmuEstimator: the robot is set before the first sample");
+  if (!urdf_file.empty()) {
+    const std::string name = "footfall_robot.urdf";
+    std::error_code ec;
+    std::filesystem::copy_file(urdf_file, std::filesystem::path(fmu_->resources_dir()) / name,
+                               std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec)
+      throw FmuError("FMU '" + fmu_->path() + "': cannot copy the robot '" + urdf_file +
+                     "' into its resources folder: " + ec.message());
+    set_parameter({Var::kUrdf, 0.0, name});
+  }
+  std::string text;
+  try {
+    text = model::leg_map_text(legs);
+  } catch (const std::invalid_argument& e) {
+    throw FmuError("FMU '" + fmu_->path() + "': robot.legs: " + e.what());
+  }
+  set_parameter({Var::kLegs, 0.0, text});
+  set_parameter({Var::kDefaultFootRadius, legs.default_foot_radius, {}});
 }
 
 void FmuEstimator::add_vrs(std::vector<std::uint32_t>& vrs, const char* name, int n,
@@ -125,7 +149,9 @@ void FmuEstimator::use_trunk_filter(const estimator::StateEstimatorParams& param
   KalmanSetup k{params, p_WB0};
   for (const ParameterValue& pv : parameter_values(estimator::EstimatorParams{}, gravity_, "",
                                                    model::RotorModel::kArmature, &k))
-    if (static_cast<int>(pv.id) >= static_cast<int>(Var::kTrunkStateSource)) set_parameter(pv);
+    if (static_cast<int>(pv.id) >= static_cast<int>(Var::kTrunkStateSource) &&
+        static_cast<int>(pv.id) <= static_cast<int>(Var::kKalmanInitialFootStd))
+      set_parameter(pv);
 }
 
 void FmuEstimator::set_parameter(const ParameterValue& pv) {

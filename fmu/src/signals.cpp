@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "footfall/model/leg_map_text.hpp"
+
 namespace footfall::fmu {
 
 double input_value(const SensorSample& s, Var id, int e) {
@@ -52,7 +54,8 @@ double output_value(const estimator::EstimatorOutput& out, const TrunkState& tru
 
 std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p, double gravity,
                                              const std::string& urdf, model::RotorModel rotors,
-                                             const KalmanSetup* kalman) {
+                                             const KalmanSetup* kalman,
+                                             const model::LegMapConfig& legs) {
   std::vector<ParameterValue> v;
   const auto rows = estimator::estimator_parameters();
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -73,6 +76,8 @@ std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p
   const auto kalman_rows = estimator::state_estimator_parameters();
   for (std::size_t i = 0; i < kalman_rows.size(); ++i)
     v.push_back({kStateParamVars[i], kalman_rows[i].get(se), {}});
+  v.push_back({Var::kLegs, 0.0, model::leg_map_text(legs)});
+  v.push_back({Var::kDefaultFootRadius, legs.default_foot_radius, {}});
   return v;
 }
 

@@ -681,6 +681,16 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
     if (const std::string why = fmu_file_problem(cfg.fmu_path, version); !why.empty())
       fail_at(ctx, m.key_mark("fmu"), "estimator.fmu", cfg.fmu_path + ": " + why);
   }
+  // The estimator FMU has the 12 leg joints' inputs only (robot.urdf was read and checked before).
+  if (cfg.estimator_backend != EstimatorBackend::kInProcess && !cfg.urdf.empty()) {
+    const fm::RobotDescription robot = fm::load_quadruped(cfg.urdf, cfg.legs);
+    if (!robot.extra_joints.empty())
+      fail_at(ctx, m.has("backend") ? m.key_mark("backend") : node.Mark(), "estimator.backend",
+              "the robot " + cfg.urdf + " has " + std::to_string(robot.extra_joints.size()) +
+                  " revolute joints outside the legs (first '" + robot.extra_joints.front().name +
+                  "'), the estimator FMU has 12 joint inputs (the legs'): run it with estimator: "
+                  "{backend: in_process}");
+  }
   read_estimator_parameters(ctx, node, m, e, dt);
   // The estimator's rotor model (a model option, not an estimator parameter).
   const int rotors = choice(m, "rotors", {"armature", "lumped", "exact"});

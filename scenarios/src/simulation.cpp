@@ -136,9 +136,6 @@ void SimulationConfig::validate() const {
     bad("estimator: an external FMU needs its path (estimator.external_fmu)");
   if (estimator_backend == EstimatorBackend::kFmi2 ||
       estimator_backend == EstimatorBackend::kFmi3) {
-    if (!urdf.empty())
-      bad("estimator: fmu needs the embedded robot (the FMU carries its URDF and has 12 joint "
-          "inputs, the legs': a robot with an arm runs with estimator: in_process)");
     if (!mismatch.is_identity()) bad("estimator: fmu cannot apply a model mismatch");
   }
   if (plant_backend != PlantBackend::kInProcess) {
@@ -262,8 +259,15 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   } else {
     const bool v3 = cfg.estimator_backend == EstimatorBackend::kFmi3;
     const std::string path = !cfg.fmu_path.empty() ? cfg.fmu_path : default_fmu_path(v3 ? 3 : 2);
+    if (!robot.extra_joints.empty())
+      throw std::invalid_argument(
+          "scenario '" + cfg.name + "': estimator: fmu: the robot " + robot.source + " has " +
+          std::to_string(robot.extra_joints.size()) + " revolute joints outside the legs (first '" +
+          robot.extra_joints.front().name +
+          "'), the estimator FMU only the 12 leg joints: run it with estimator: in_process");
     auto fmu_estimator = std::make_unique<fmu::FmuEstimator>(path, est_params);
     fmu_estimator->set_rotor_model(cfg.estimator_rotors);  // the FMU lumps them itself
+    fmu_estimator->use_robot(cfg.urdf, cfg.legs);          // "": the FMU's own Cheetah 3
     estimator = std::move(fmu_estimator);
   }
   const auto* in_process = dynamic_cast<const fmu::InProcessEstimator*>(estimator.get());

@@ -246,6 +246,29 @@ TEST_P(Misuse, BadUrdfParameter) {
   expect(inst_->set_string(&u, 1, &null_str, 1), kFmiError, "string value is NULL");
 }
 
+// The leg map and foot radius of the estimator FMU's robot (as the plant FMU's): bad grammar,
+// a foot the URDF does not have, and a radius outside (0, 0.2] m are refused naming the
+// parameter.
+TEST_P(Misuse, BadLegMapIsRefusedByName) {
+  const std::uint32_t l = vr("robot.legs"), r = vr("robot.default_foot_radius");
+  for (const auto& [legs, needle] : std::vector<std::pair<const char*, std::string>>{
+           {"XX=a", "parameter robot.legs: unknown leg 'XX'"}, {"FR=no_such_link", "no_such_link"}}) {
+    auto inst = std::make_unique<FmuInstance>(fmu_, "legs", log_.handler());
+    ASSERT_EQ(inst->set_string(&l, 1, &legs, 1), kFmiOk);
+    ASSERT_EQ(inst->enter_initialization(0.0), kFmiOk);
+    EXPECT_EQ(inst->exit_initialization(), kFmiError) << legs;
+    EXPECT_TRUE(log_.contains(needle, kFmiError)) << log_.all();
+    log_.clear();
+  }
+  auto inst = std::make_unique<FmuInstance>(fmu_, "radius", log_.handler());
+  const double zero = 0.0;
+  ASSERT_EQ(inst->set_float64(&r, 1, &zero, 1), kFmiOk);
+  ASSERT_EQ(inst->enter_initialization(0.0), kFmiOk);
+  EXPECT_EQ(inst->exit_initialization(), kFmiError);
+  EXPECT_TRUE(log_.contains("parameter robot.default_foot_radius = 0 is invalid: must be in (0, 0.2]", kFmiError))
+      << log_.all();
+}
+
 // A robot with joints outside the legs (the arm test robot) is refused at initialization: the
 // FMU's joint inputs are the legs' 12, so the arm's angles, rates and torques have no input.
 TEST_P(Misuse, RobotWithAnArmIsRefusedNamingTheJoint) {

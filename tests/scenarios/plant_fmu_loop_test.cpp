@@ -160,7 +160,7 @@ TEST(PlantFmuInTheLoop, EventTrotWithTruthNoiseTrunkStateIsBitIdentical) {
 
 // A URDF other than the embedded one: copied into the FMU's resources/ folder. The scenario
 // file's plant key, with the robot's derived stance (robot_defaults.hpp); the estimator in
-// process (the estimator FMU carries the embedded robot only).
+// process.
 TEST(PlantFmuInTheLoop, AnotherRobotsUrdfIsCopiedIntoTheFmu) {
   const std::string urdf =
       std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/urdf/unitree_style_12kg.urdf";
@@ -209,6 +209,10 @@ TEST(PlantFmuInTheLoop, ALegMapAndFootRadiusReachTheFmu) {
           .config;
   cfg.record_estimator_inputs = true;
   expect_identical(cfg, fsc::PlantBackend::kFmi2, "paws_fmi2", fsc::EstimatorBackend::kInProcess);
+  // And the estimator FMU too: the master copies the URDF into its resources/ and sets its
+  // robot.legs and robot.default_foot_radius (FmuEstimator::use_robot); its observers and
+  // contact models then run on this robot, bit for bit as in process.
+  expect_identical(cfg, fsc::PlantBackend::kFmi3, "paws_fmi3_both", fsc::EstimatorBackend::kFmi3);
   ft::fsys::remove_all(dir);
 }
 

@@ -65,6 +65,10 @@ class FmuEstimator final : public SensorEstimator {
 
   // The FMU's rotor_model parameter (default armature); only before the first update().
   void set_rotor_model(model::RotorModel rotors);
+  // Another robot than the FMU's own: `urdf_file` is copied into the unzipped resources/ folder
+  // (as footfall_robot.urdf) and named by the urdf parameter ("": the FMU's own URDF), `legs`
+  // sets robot.legs (as text) and robot.default_foot_radius. Only before the first update(); FmuError naming what failed.
+  void use_robot(const std::string& urdf_file, const model::LegMapConfig& legs);
 
   FmuInstance& instance() { return *instance_; }
   bool initialized() const { return clock_.initialized; }

@@ -12,6 +12,7 @@
 #include "footfall/estimator/estimator.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/fmu/variables.hpp"
+#include "footfall/model/robot_description.hpp"
 
 namespace footfall::fmu {
 
@@ -36,8 +37,11 @@ struct ParameterValue {
   double number = 0.0;
   std::string text;
 };
+// `legs`: robot.legs (as text, model/leg_map_text.hpp; throws std::invalid_argument for a map
+// the text cannot spell) and robot.default_foot_radius.
 std::vector<ParameterValue> parameter_values(
     const estimator::EstimatorParams& p, double gravity, const std::string& urdf,
-    model::RotorModel rotors = model::RotorModel::kArmature, const KalmanSetup* kalman = nullptr);
+    model::RotorModel rotors = model::RotorModel::kArmature, const KalmanSetup* kalman = nullptr,
+    const model::LegMapConfig& legs = {});
 
 }  // namespace footfall::fmu

@@ -48,6 +48,7 @@ enum class Var : int {
   kKalmanKinematicPositionStd, kKalmanKinematicVelocityStanceStd, kKalmanKinematicVelocitySwingStd,
   kKalmanUseFootHeight, kKalmanFootHeight, kKalmanFootHeightStanceStd, kKalmanFootHeightSwingStd,
   kKalmanInitialPositionStd, kKalmanInitialVelocityStd, kKalmanInitialFootStd,
+  kLegs, kDefaultFootRadius,
   kCount
 };
 inline constexpr int kNumVars = static_cast<int>(Var::kCount);
@@ -212,6 +213,13 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
   detail::estimator_row(Var::kKalmanInitialPositionStd, "state_estimator.initial_position_std", 554),
   detail::estimator_row(Var::kKalmanInitialVelocityStd, "state_estimator.initial_velocity_std", 555),
   detail::estimator_row(Var::kKalmanInitialFootStd, "state_estimator.initial_foot_std", 556),
+  // ---- the robot's leg map (as the plant FMU's) ----
+  {Var::kLegs, "robot.legs", 557, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
+   "Leg map of the urdf: \"\" = the loader's defaults; else LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL RR RL; the "
+   "URDF's link and joint names; model/leg_map_text.hpp), the grammar of footfall's --legs",
+   0.0, nullptr, ""},
+  {Var::kDefaultFootRadius, "robot.default_foot_radius", 558, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
+   "Foot sphere radius of a foot link without a <collision><sphere>, in (0, 0.2]", 0.02},
 }};
 // clang-format on
 
@@ -252,7 +260,7 @@ static_assert(all_found(kEstimatorParamVars) && all_found(kStateParamVars),
 static_assert(EstimatorTable::consistent(),
               "variable table: rows out of order or vr ranges overlap");
 static_assert(var(Var::kTauD).elements() == 18);
-static_assert(type_count(VarType::kString) == 1);
+static_assert(type_count(VarType::kString) == 2);  // urdf, robot.legs
 static_assert(var(Var::kKalmanInitialFootStd).vr == 556);
 
 // Deterministic fingerprint of the table (FMI 2 guid / FMI 3 instantiationToken), "{...}".

@@ -57,7 +57,9 @@ inline constexpr int kNumLegs = estimator::kNumLegs;
 // Where the estimator runs: in this process, or inside one of the two FMUs the build makes
 // (fmu/), loaded by footfall's own importer. Both take the same sensor-level samples
 // (fmu::SensorSample) and give bit-identical traces. The FMUs carry the embedded Cheetah 3
-// URDF, so they require the embedded robot and no model mismatch. kExternalFmu: any FMI 2.0 /
+// URDF; another robot's URDF is copied into the FMU's resources/ and its leg map set
+// (fmu::FmuEstimator::use_robot). No model mismatch, no joints outside the legs (the FMU has
+// the 12 leg joints' inputs). kExternalFmu: any FMI 2.0 /
 // 3.0 co-simulation contact-estimator FMU (`fmu_path`, its FMI version from its
 // modelDescription) connected by name through the estimator slot
 // (footfall/fmu/slot_estimator.hpp): the master offers it the sensor-level signals and reads
