@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "footfall/fmu/trunk_state_filter.hpp"
-#include "footfall/model/leg_map_text.hpp"
 #include "robot_files.hpp"
 
 namespace footfall::fmu {
@@ -129,9 +128,7 @@ EstimatorModel::~EstimatorModel() = default;
 std::unique_ptr<InProcessEstimator> EstimatorModel::build(const Values& v) {
   const std::string& urdf = v.s[slot(Var::kUrdf)];
   const double radius = v.f64[slot(Var::kDefaultFootRadius)];
-  if (!(radius > 0.0 && radius <= 0.2))
-    throw std::invalid_argument("parameter robot.default_foot_radius = " + fmt_double(radius) +
-                                " is invalid: must be in (0, 0.2]");
+  const model::LegMapConfig legs = leg_map_parameters(v.s[slot(Var::kLegs)], radius);
   // The robot's key: the file, the leg map and the radius it was loaded with.
   std::string key = urdf;
   key += '\n';
@@ -139,14 +136,6 @@ std::unique_ptr<InProcessEstimator> EstimatorModel::build(const Values& v) {
   key += '\n';
   key += fmt_double(radius);
   if (!robot_ || urdf_loaded_ != key) {
-    model::LegMapConfig base;
-    base.default_foot_radius = radius;
-    model::LegMapConfig legs;
-    try {
-      legs = model::parse_leg_map(v.s[slot(Var::kLegs)], base);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("parameter robot.legs: " + std::string(e.what()));
-    }
     robot_ = load_leg_robot(resource_dir_, urdf, legs);
     urdf_loaded_ = key;
   }

@@ -3,24 +3,21 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "footfall/model/leg_map_text.hpp"
 #include "footfall/model/terrain.hpp"
 #include "robot_files.hpp"
 
 namespace footfall::fmu {
 namespace {
 
-// The ranges of the FMU's own parameters (closed, or open below); the table's rows carry theirs.
+// The ranges of the FMU's own parameters (closed); the table's rows carry theirs.
 struct Range {
   PlantVar id;
   double lo, hi;
-  bool lo_open = false;
 };
 constexpr Range kRanges[] = {
     {PlantVar::kInitialClearance, 0.0, 1.0},
     {PlantVar::kGroundHeight, -1e3, 1e3},
     {PlantVar::kGravity, 0.0, 100.0},
-    {PlantVar::kDefaultFootRadius, 0.0, 0.2, true},  // the scenario key robot.default_foot_radius's
 };
 
 constexpr const char* kNoHistory =
@@ -54,10 +51,9 @@ double parameter_value(const PlantValues& v, PlantVar id) {
 model::PlantParams plant_params_from(const PlantValues& v) {
   for (const Range& r : kRanges) {
     const double x = f64(v, r.id);
-    if (!((r.lo_open ? x > r.lo : x >= r.lo) && x <= r.hi))
+    if (!(x >= r.lo && x <= r.hi))
       throw std::invalid_argument("parameter " + std::string(plant_var(r.id).name) + " = " +
-                                  fmt_double(x) + " is invalid: must be in " +
-                                  (r.lo_open ? "(" : "[") +
+                                  fmt_double(x) + " is invalid: must be in [" +
                                   estimator::detail::format_number(r.lo) + ", " +
                                   estimator::detail::format_number(r.hi) + "]");
   }
@@ -95,14 +91,8 @@ model::PlantParams plant_params_from(const PlantValues& v) {
 
 // The leg map of robot.legs (the grammar of --legs) with robot.default_foot_radius.
 model::LegMapConfig leg_map_from(const PlantValues& v) {
-  model::LegMapConfig base;
-  base.default_foot_radius = f64(v, PlantVar::kDefaultFootRadius);
-  const std::string& text = v.s[static_cast<std::size_t>(plant_slot(PlantVar::kLegs))];
-  try {
-    return model::parse_leg_map(text, base);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("parameter robot.legs: " + std::string(e.what()));
-  }
+  return leg_map_parameters(v.s[static_cast<std::size_t>(plant_slot(PlantVar::kLegs))],
+                            f64(v, PlantVar::kDefaultFootRadius));
 }
 
 // The ground: flat at ground_height, or the terrain file the parameter terrain names (then

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "footfall/model/leg_map_text.hpp"
 #include "slave.hpp"
 
 namespace footfall::fmu {
@@ -89,6 +90,19 @@ model::RobotDescription load_leg_robot(const std::string& resource_dir, const st
     throw std::invalid_argument("no resource location was given and none could be found");
   }
   return load_robot((std::filesystem::path(resource_dir) / urdf).string(), legs);
+}
+
+model::LegMapConfig leg_map_parameters(const std::string& legs, double default_foot_radius) {
+  if (!(default_foot_radius > 0.0 && default_foot_radius <= 0.2))
+    throw std::invalid_argument("parameter robot.default_foot_radius = " + fmt_double(default_foot_radius) +
+                                " is invalid: must be in (0, 0.2]");
+  model::LegMapConfig base;
+  base.default_foot_radius = default_foot_radius;
+  try {
+    return model::parse_leg_map(legs, base);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("parameter robot.legs: " + std::string(e.what()));
+  }
 }
 
 model::TerrainSpec load_terrain_file(const std::string& resource_dir, const std::string& name) {

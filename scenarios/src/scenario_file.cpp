@@ -545,6 +545,20 @@ void read_external_controller(const Ctx& ctx, Map& m, SimulationConfig& cfg) {
   cfg.controller_fmu_ports = std::move(ext.ports);
 }
 
+// The plant and estimator FMUs have the 12 leg joints only: another robot with joints outside
+// the legs (an arm) is refused at `section`.backend (robot.urdf was read and checked before).
+void refuse_joints_outside_legs(const Ctx& ctx, const YAML::Mark& mark, const SimulationConfig& cfg,
+                                const std::string& section) {
+  if (cfg.urdf.empty()) return;
+  const fm::RobotDescription robot = fm::load_quadruped(cfg.urdf, cfg.legs);
+  if (robot.extra_joints.empty()) return;
+  fail_at(ctx, mark, section + ".backend",
+          "the robot " + cfg.urdf + " has " + std::to_string(robot.extra_joints.size()) +
+              " revolute joints outside the legs (first '" + robot.extra_joints.front().name +
+              "'), the " + section + " FMU has 12 joint inputs (the legs'): run it with " +
+              section + ": {backend: in_process}");
+}
+
 // plant: {backend: in_process | fmi2 | fmi3, fmu: PATH}: where the plant runs (simulation.hpp,
 // PlantBackend); fmu (relative to the scenario file) replaces the build's plant FMU.
 void read_plant(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
@@ -575,16 +589,8 @@ void read_plant(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg) {
               : m.has("backend") ? m.key_mark("backend")
                                  : node.Mark(),
               m.has("fmu") ? "plant.fmu" : "plant.backend", path + ": " + why);
-    // The plant FMU has the 12 leg joints only (robot.urdf was read and checked before).
-    if (!cfg.urdf.empty()) {
-      const fm::RobotDescription robot = fm::load_quadruped(cfg.urdf, cfg.legs);
-      if (!robot.extra_joints.empty())
-        fail_at(ctx, m.has("backend") ? m.key_mark("backend") : node.Mark(), "plant.backend",
-                "the robot " + cfg.urdf + " has " + std::to_string(robot.extra_joints.size()) +
-                    " revolute joints outside the legs (first '" + robot.extra_joints.front().name +
-                    "'), the plant FMU only the 12 leg joints: run it with plant: {backend: "
-                    "in_process}");
-    }
+    refuse_joints_outside_legs(ctx, m.has("backend") ? m.key_mark("backend") : node.Mark(), cfg,
+                               "plant");
   }
   m.done();
 }
@@ -681,16 +687,9 @@ void read_estimator(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cf
     if (const std::string why = fmu_file_problem(cfg.fmu_path, version); !why.empty())
       fail_at(ctx, m.key_mark("fmu"), "estimator.fmu", cfg.fmu_path + ": " + why);
   }
-  // The estimator FMU has the 12 leg joints' inputs only (robot.urdf was read and checked before).
-  if (cfg.estimator_backend != EstimatorBackend::kInProcess && !cfg.urdf.empty()) {
-    const fm::RobotDescription robot = fm::load_quadruped(cfg.urdf, cfg.legs);
-    if (!robot.extra_joints.empty())
-      fail_at(ctx, m.has("backend") ? m.key_mark("backend") : node.Mark(), "estimator.backend",
-              "the robot " + cfg.urdf + " has " + std::to_string(robot.extra_joints.size()) +
-                  " revolute joints outside the legs (first '" + robot.extra_joints.front().name +
-                  "'), the estimator FMU has 12 joint inputs (the legs'): run it with estimator: "
-                  "{backend: in_process}");
-  }
+  if (cfg.estimator_backend != EstimatorBackend::kInProcess)
+    refuse_joints_outside_legs(ctx, m.has("backend") ? m.key_mark("backend") : node.Mark(), cfg,
+                               "estimator");
   read_estimator_parameters(ctx, node, m, e, dt);
   // The estimator's rotor model (a model option, not an estimator parameter).
   const int rotors = choice(m, "rotors", {"armature", "lumped", "exact"});

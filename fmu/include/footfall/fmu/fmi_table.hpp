@@ -220,6 +220,20 @@ consteval VariableDef parameter_row(RowId id, const Row& p, std::uint32_t vr) {
           p.unit, p.doc, estimator::default_value(p)};
 }
 
+// The robot's leg map (robot.legs, model/leg_map_text.hpp) and the radius of feet without a
+// collision sphere: the same two parameters in the plant and the estimator FMU.
+consteval VariableDef leg_map_row(RowId id, std::uint32_t vr) {
+  return {id, "robot.legs", vr, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
+          "Leg map of the urdf: \"\" = the loader's defaults; else LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL "
+          "RR RL; the URDF's link and joint names; model/leg_map_text.hpp), the grammar of footfall's --legs",
+          0.0, nullptr, ""};
+}
+consteval VariableDef default_foot_radius_row(RowId id, std::uint32_t vr) {
+  return {id, "robot.default_foot_radius", vr, Causality::kParameter, Variability::kFixed,
+          VarType::kFloat64, {0, 0}, "m",
+          "Foot sphere radius of a foot link without a <collision><sphere>, in (0, 0.2]", 0.02};
+}
+
 }  // namespace detail
 
 }  // namespace footfall::fmu

@@ -190,12 +190,8 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
    "The ground: \"\" = flat at ground_height; else a terrain file (model/terrain_text.hpp: flat, step, slope, "
    "rough, boxes, composite) relative to the FMU's resources folder, with ground_height 0",
    0.0, nullptr, ""},
-  {PlantVar::kLegs, "robot.legs", 694, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
-   "Leg map: \"\" = the loader's defaults; else LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL RR RL; the URDF's link and "
-   "joint names; model/leg_map_text.hpp), the grammar of footfall's --legs",
-   0.0, nullptr, ""},
-  {PlantVar::kDefaultFootRadius, "robot.default_foot_radius", 695, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Foot sphere radius of a foot link without a <collision><sphere>, in (0, 0.2]", 0.02},
+  detail::leg_map_row(PlantVar::kLegs, 694),
+  detail::default_foot_radius_row(PlantVar::kDefaultFootRadius, 695),
   plant_detail::plant_vector_row(PlantVar::kGearRatio, "sensors.gear_ratio", 696,
                                  plant_detail::kGearRatioStarts.data()),
 }};

@@ -214,12 +214,8 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
   detail::estimator_row(Var::kKalmanInitialVelocityStd, "state_estimator.initial_velocity_std", 555),
   detail::estimator_row(Var::kKalmanInitialFootStd, "state_estimator.initial_foot_std", 556),
   // ---- the robot's leg map (as the plant FMU's) ----
-  {Var::kLegs, "robot.legs", 557, Causality::kParameter, Variability::kFixed, VarType::kString, {0, 0}, "",
-   "Leg map of the urdf: \"\" = the loader's defaults; else LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL RR RL; the "
-   "URDF's link and joint names; model/leg_map_text.hpp), the grammar of footfall's --legs",
-   0.0, nullptr, ""},
-  {Var::kDefaultFootRadius, "robot.default_foot_radius", 558, Causality::kParameter, Variability::kFixed, VarType::kFloat64, {0, 0}, "m",
-   "Foot sphere radius of a foot link without a <collision><sphere>, in (0, 0.2]", 0.02},
+  detail::leg_map_row(Var::kLegs, 557),
+  detail::default_foot_radius_row(Var::kDefaultFootRadius, 558),
 }};
 // clang-format on
 
