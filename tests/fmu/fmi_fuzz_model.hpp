@@ -99,7 +99,6 @@ struct FuzzModel {
       {PlantVar::kContactDissipation, 0.0, 10.0, 0.0, 10.0},
       {PlantVar::kFrictionCoefficient, 0.0, 2.0, 0.0, 2.0},
       {PlantVar::kSlipVelocity, 5e-3, 10.0, 1e-3, 10.0},
-      {PlantVar::kFootRadius, 5e-3, 0.1, 5e-3, 0.1},
       {PlantVar::kJointLimitScale, 0.0, 10.0, 0.0, 10.0},
       {PlantVar::kRtol, 1e-6, 1.0, 1e-6, 1.0},
       {PlantVar::kAtolQ, 1e-6, 1.0, 1e-8, 1.0},
