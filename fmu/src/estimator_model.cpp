@@ -129,15 +129,10 @@ std::unique_ptr<InProcessEstimator> EstimatorModel::build(const Values& v) {
   const std::string& urdf = v.s[slot(Var::kUrdf)];
   const double radius = v.f64[slot(Var::kDefaultFootRadius)];
   const model::LegMapConfig legs = leg_map_parameters(v.s[slot(Var::kLegs)], radius);
-  // The robot's key: the file, the leg map and the radius it was loaded with.
-  std::string key = urdf;
-  key += '\n';
-  key += v.s[slot(Var::kLegs)];
-  key += '\n';
-  key += fmt_double(radius);
-  if (!robot_ || urdf_loaded_ != key) {
+  if (!robot_ || urdf_loaded_ != urdf || legs_loaded_ != legs) {
     robot_ = load_leg_robot(resource_dir_, urdf, legs);
-    urdf_loaded_ = key;
+    urdf_loaded_ = urdf;
+    legs_loaded_ = legs;
   }
   const double gravity = v.f64[slot(Var::kGravity)];
   if (!(gravity >= 0.0 && gravity <= 100.0)) {

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "footfall/fmu/sensor_estimator.hpp"
+#include "footfall/model/robot_description.hpp"
 #include "footfall/fmu/variables.hpp"
 #include "slave.hpp"
 
@@ -84,10 +85,11 @@ class EstimatorModel {
   void log_transitions(const SlaveBase& log, int count) const;
 
   std::string resource_dir_;
-  // The robot loaded for urdf_loaded_ (the urdf, robot.legs and robot.default_foot_radius it
-  // was loaded with; kept across reset and parameter changes).
+  // The robot loaded from urdf_loaded_ with legs_loaded_ (robot.legs and
+  // robot.default_foot_radius; kept across reset and parameter changes).
   std::optional<model::RobotDescription> robot_;
   std::string urdf_loaded_;
+  model::LegMapConfig legs_loaded_;
   std::unique_ptr<InProcessEstimator> pipeline_;
   InProcessEstimator::Checkpoint checkpoint_;  // the state before the last compute
   double computed_t_ = 0.0;                    // the sample time of the last compute

@@ -4,11 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <string>
 
 #include "footfall/fmu/variables.hpp"
-#include "footfall/model/leg_map_text.hpp"
+#include "leg_map_parameter.hpp"
 
 namespace footfall::fmu {
 namespace {
@@ -56,21 +55,10 @@ void FmuEstimator::use_robot(const std::string& urdf_file, const model::LegMapCo
   if (clock_.initialized) throw FmuError("FmuEstimator: the robot is set before the first sample");
   if (!urdf_file.empty()) {
     const std::string name = "footfall_robot.urdf";
-    std::error_code ec;
-    std::filesystem::copy_file(urdf_file, std::filesystem::path(fmu_->resources_dir()) / name,
-                               std::filesystem::copy_options::overwrite_existing, ec);
-    if (ec)
-      throw FmuError("FMU '" + fmu_->path() + "': cannot copy the robot '" + urdf_file +
-                     "' into its resources folder: " + ec.message());
+    fmu_->copy_into_resources(urdf_file, name);
     set_parameter({Var::kUrdf, 0.0, name});
   }
-  std::string text;
-  try {
-    text = model::leg_map_text(legs);
-  } catch (const std::invalid_argument& e) {
-    throw FmuError("FMU '" + fmu_->path() + "': robot.legs: " + e.what());
-  }
-  set_parameter({Var::kLegs, 0.0, text});
+  set_parameter({Var::kLegs, 0.0, detail::leg_map_parameter_text("FMU '" + fmu_->path() + "'", legs)});
   set_parameter({Var::kDefaultFootRadius, legs.default_foot_radius, {}});
 }
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "footfall/fmu/plant_variables.hpp"
-#include "footfall/model/leg_map_text.hpp"
+#include "leg_map_parameter.hpp"
 #include "footfall/model/terrain_text.hpp"
 
 namespace footfall::fmu {
@@ -170,19 +170,10 @@ void FmuPlant::set_parameters(const FmuPlantSettings& s) {
   std::string urdf = "cheetah3.urdf";  // the FMU's own copy (fmu/CMakeLists.txt)
   if (!s.urdf_file.empty()) {          // into the unzipped resources/ folder
     urdf = "footfall_robot.urdf";
-    std::error_code ec;
-    std::filesystem::copy_file(s.urdf_file, std::filesystem::path(fmu_->resources_dir()) / urdf,
-                               std::filesystem::copy_options::overwrite_existing, ec);
-    if (ec)
-      throw FmuError(fmu_name(*fmu_) + ": cannot copy the robot '" + s.urdf_file +
-                     "' into its resources folder: " + ec.message());
+    fmu_->copy_into_resources(s.urdf_file, urdf);
   }
   string(PlantVar::kUrdf, urdf);
-  try {
-    string(PlantVar::kLegs, model::leg_map_text(s.legs));
-  } catch (const std::invalid_argument& e) {
-    throw FmuError(fmu_name(*fmu_) + ": robot.legs: " + e.what());
-  }
+  string(PlantVar::kLegs, detail::leg_map_parameter_text(fmu_name(*fmu_), s.legs));
   real(PlantVar::kDefaultFootRadius, s.legs.default_foot_radius);
   std::array<double, model::kJointsPerLeg> gear{};
   for (int i = 0; i < model::kJointsPerLeg; ++i)

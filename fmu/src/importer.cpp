@@ -288,6 +288,20 @@ std::string Fmu::binary_path() const {
 
 std::string Fmu::resources_dir() const { return (fs::path(dir_) / "resources").string(); }
 
+void Fmu::copy_into_resources(const std::string& file, const std::string& name) const {
+  std::error_code ec;
+  fs::copy_file(file, fs::path(resources_dir()) / name, fs::copy_options::overwrite_existing, ec);
+  if (ec) {
+    std::string msg = "FMU '";
+    msg += path_;
+    msg += "': cannot copy '";
+    msg += file;
+    msg += "' into its resources folder: ";
+    msg += ec.message();
+    throw FmuError(msg);
+  }
+}
+
 void* Fmu::optional_symbol(const char* name) const {
   dlerror();
   return dlsym(lib_, name);

@@ -72,15 +72,9 @@ model::PlantParams plant_params_from(const PlantValues& v) {
     rows[i].set(p, x);
   }
   const model::PlantVectorDef& gear = model::kPlantVectorParameters[0];  // sensors.gear_ratio
-  for (int i = 0; i < gear.size; ++i) {
-    const double x = f64(v, PlantVar::kGearRatio, i);
-    if (!gear.range.contains(x))
-      throw std::invalid_argument(
-          "parameter " + std::string(gear.name) + "[" + std::to_string(i) + "] = " + fmt_double(x) +
-          " is invalid: must be " +
-          estimator::detail::rule_text(estimator::ParamKind::kReal, gear.range, gear.unit, {}));
-    gear.set(p, i, x);
-  }
+  for (int i = 0; i < gear.size; ++i) gear.set(p, i, f64(v, PlantVar::kGearRatio, i));
+  if (const auto problem = model::find_vector_problem(p))
+    throw std::invalid_argument("parameter " + *problem);
   if (const auto problem = model::find_cross_problem(p))  // each row was checked above
     throw std::invalid_argument("parameter " + std::string(problem->param->name) + " = " +
                                 fmt_double(problem->value) + " is invalid: must be " + problem->rule);
@@ -146,15 +140,13 @@ std::unique_ptr<PlantModel::Built> PlantModel::build(const Values& v) const {
                                                  b->terrain, p.contact);
   Eigen::VectorXd joints(12);
   for (int j = 0; j < 12; ++j) joints[j] = f64(v, PlantVar::kStandJoints, j);
-  if (p.joint_limit_scale > 0.0)
-    if (const auto bad = model::leg_joint_outside_limits(robot, joints.head<12>()))
-      throw std::invalid_argument("parameter stand_joints: " + *bad +
-                                  ": the limit's spring (robot.joint_limit_scale > 0) would throw "
-                                  "the robot; start inside the URDF's limits");
+  if (const auto bad =
+          model::leg_joint_outside_limits(robot, joints.head<12>(), p.joint_limit_scale))
+    throw std::invalid_argument("parameter stand_joints: " + *bad);
   // The lowest foot sphere `initial_clearance` above the ground: the robot's spheres (the URDF's
   // collision sphere, else robot.default_foot_radius), which the contact uses.
-  const Eigen::VectorXd q0 = b->robot->standing_q(joints, *b->terrain, (*robot.legs)[0].foot_radius,
-                                                  f64(v, PlantVar::kInitialClearance));
+  const Eigen::VectorXd q0 =
+      b->robot->standing_q(joints, *b->terrain, f64(v, PlantVar::kInitialClearance));
   model::SampledPlantOptions unit_options;  // snapshots: what the FMU state replays
   unit_options.snapshots = flag(v, PlantVar::kKeepStateHistory);
   unit_options.acceleration = flag(v, PlantVar::kAccelerometerDynamics);

@@ -54,10 +54,6 @@ model::RobotDescription load_robot(const std::string& path, const model::LegMapC
     model::LegMapConfig legs;
     model::RobotDescription robot;
   };
-  const auto same_legs = [](const model::LegMapConfig& a, const model::LegMapConfig& b) {
-    return a.foot_links == b.foot_links && a.joints == b.joints &&
-           a.default_foot_radius == b.default_foot_radius;
-  };
   static std::mutex mutex;
   static std::deque<Entry> cache;  // most recent first
   constexpr std::size_t kEntries = 4;
@@ -66,7 +62,7 @@ model::RobotDescription load_robot(const std::string& path, const model::LegMapC
   {
     std::lock_guard<std::mutex> lock(mutex);
     for (const Entry& e : cache) {
-      if (e.path == path && e.text == *text && same_legs(e.legs, legs)) return e.robot;
+      if (e.path == path && e.text == *text && e.legs == legs) return e.robot;
     }
   }
   model::RobotDescription robot = legs_only(model::load_quadruped(path, legs));

@@ -29,7 +29,8 @@ using spatial::Vector6d;
 EigenRhs::EigenRhs(const RobotDescription& robot, const ModelOptions& options,
                    std::vector<std::optional<JointLimit>> limits, const Terrain* terrain,
                    const ContactParams& contact)
-    : options_(options), terrain_(terrain), contact_(contact) {
+    : options_(options), terrain_(terrain) {
+  contact_.fill(contact);
   if (options.rotors == RotorModel::kArmature)
     refuse("rotor model armature (the plant supports exact and lumped)");
   robot_ = approximate_rotors(robot, options.rotors);
@@ -87,6 +88,7 @@ EigenRhs::EigenRhs(const RobotDescription& robot, const ModelOptions& options,
     for (int leg = 0; leg < kNumLegs; ++leg) {
       foot_body_[leg] = (*robot_.legs)[leg].body[2];
       p_BS_[leg] = (*robot_.legs)[leg].p_KF;
+      contact_[static_cast<size_t>(leg)].foot_radius = (*robot_.legs)[leg].foot_radius;
     }
   }
   const size_t n = bodies_.size();
@@ -151,7 +153,8 @@ void EigenRhs::bias(Eigen::VectorXd& out) {
       const Eigen::Vector3d p_WS = p_WB_[k] + R * p_BS_[leg];
       const Eigen::Vector3d w_W = R * v_[k].head<3>();
       const Eigen::Vector3d v_WS = R * (v_[k].tail<3>() + v_[k].head<3>().cross(p_BS_[leg]));
-      const FootContact c = compute_foot_contact(*terrain_, p_WS, v_WS, w_W, contact_);
+      const FootContact c = compute_foot_contact(*terrain_, p_WS, v_WS, w_W,
+                                                    contact_[static_cast<size_t>(leg)]);
       if (!c.in_contact) continue;
       f_[k].head<3>() -= R.transpose() * (c.p_WC - p_WB_[k]).cross(c.f_W);
       f_[k].tail<3>() -= R.transpose() * c.f_W;

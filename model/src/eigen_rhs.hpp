@@ -99,7 +99,7 @@ class EigenRhs {
   std::vector<Body> bodies_;
   std::vector<JointForce> joints_;
   const Terrain* terrain_;
-  ContactParams contact_;
+  std::array<ContactParams, kNumLegs> contact_;  // per leg: its foot sphere's radius
   std::array<int, kNumLegs> foot_body_{};
   std::array<Eigen::Vector3d, kNumLegs> p_BS_{};
   int nj_ = 0;

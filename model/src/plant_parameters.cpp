@@ -55,18 +55,26 @@ void validate(const PlantParams& params) {
     msg += problem->rule;
     throw std::invalid_argument(msg);
   }
+  if (const auto bad = find_vector_problem(params)) {
+    msg += *bad;
+    throw std::invalid_argument(msg);
+  }
+}
+
+std::optional<std::string> find_vector_problem(const PlantParams& params) {
   for (const PlantVectorDef& row : plant_vector_parameters()) {
     if (const auto bad = estimator::vector_problem(row, params)) {
-      msg += row.name;
+      std::string msg(row.name);
       msg += '[';
       msg += std::to_string(bad->first);
       msg += "] = ";
       msg += estimator::detail::format_number(bad->second);
       msg += " is invalid: must be ";
       msg += estimator::detail::rule_text(estimator::ParamKind::kReal, row.range, row.unit, {});
-      throw std::invalid_argument(msg);
+      return msg;
     }
   }
+  return std::nullopt;
 }
 
 }  // namespace footfall::model

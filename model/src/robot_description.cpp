@@ -1041,9 +1041,11 @@ int stated_encoder_counts(const RobotDescription& robot) {
   return 0;
 }
 
-std::optional<std::string> leg_joint_outside_limits(const RobotDescription& robot,
-                                                    const Eigen::Matrix<double, kNumJoints, 1>& leg_joints) {
+std::optional<std::string> leg_joint_outside_limits(
+    const RobotDescription& robot, const Eigen::Matrix<double, kNumJoints, 1>& leg_joints,
+    double joint_limit_scale) {
   if (!robot.legs) throw ModelError(robot.source + ": leg joints need a quadruped description");
+  if (!(joint_limit_scale > 0.0)) return std::nullopt;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (int k = 0; k < kJointsPerLeg; ++k) {
       const int j = kJointsPerLeg * leg + k;
@@ -1060,7 +1062,8 @@ std::optional<std::string> leg_joint_outside_limits(const RobotDescription& robo
       s += num(b.lower);
       s += ", ";
       s += num(b.upper);
-      s += "] rad";
+      s += "] rad: the limit's spring (robot.joint_limit_scale > 0) would throw the robot; "
+           "start inside the URDF's limits";
       return s;
     }
   }

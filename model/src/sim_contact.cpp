@@ -20,6 +20,7 @@ FootContactForce::FootContactForce(const SimTK::SimbodyMatterSubsystem& matter,
   if (!terrain_) throw std::invalid_argument("FootContactForce: terrain must not be null");
   params_.validate();
   bodies_.reserve(feet_.size());
+  foot_params_.reserve(feet_.size());
   for (std::size_t i = 0; i < feet_.size(); ++i) {
     const SimTK::MobilizedBodyIndex b = feet_[i].body;
     if (!b.isValid() || int(b) >= matter.getNumBodies())
@@ -32,6 +33,9 @@ FootContactForce::FootContactForce(const SimTK::SimbodyMatterSubsystem& matter,
         throw std::invalid_argument("FootContactForce: feet[" + std::to_string(i) +
                                     "].p_BS must be finite");
     bodies_.push_back(matter.getMobilizedBody(b));
+    foot_params_.push_back(params_);
+    foot_params_.back().foot_radius = feet_[i].radius;
+    foot_params_.back().validate();
   }
 }
 
@@ -41,7 +45,7 @@ FootContact FootContactForce::evaluate_foot(const SimTK::State& state, std::size
   const Eigen::Vector3d p_WS = to_eigen(body.findStationLocationInGround(state, p_BS));
   const Eigen::Vector3d v_WS = to_eigen(body.findStationVelocityInGround(state, p_BS));
   const Eigen::Vector3d w_WB = to_eigen(body.getBodyAngularVelocity(state));
-  return compute_foot_contact(*terrain_, p_WS, v_WS, w_WB, params_);
+  return compute_foot_contact(*terrain_, p_WS, v_WS, w_WB, foot_params_[i]);
 }
 
 void FootContactForce::calcForce(const SimTK::State& state,
@@ -69,7 +73,7 @@ void FootContactForce::add_generalized_derivatives(const SimTK::State& state, in
     const Eigen::Vector3d p_WS = to_eigen(body.findStationLocationInGround(state, p_BS));
     const Eigen::Vector3d v_WS = to_eigen(body.findStationVelocityInGround(state, p_BS));
     const Eigen::Vector3d w_WB = to_eigen(body.getBodyAngularVelocity(state));
-    if (!foot_contact_derivatives(*terrain_, p_WS, v_WS, w_WB, params_, K_p, K_v)) continue;
+    if (!foot_contact_derivatives(*terrain_, p_WS, v_WS, w_WB, foot_params_[i], K_p, K_v)) continue;
     body.getMatterSubsystem().calcStationJacobian(state, body.getMobilizedBodyIndex(), p_BS, js);
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < nu; ++c) J(r, c) = js(r, c);
@@ -83,8 +87,8 @@ SimTK::Real FootContactForce::calcPotentialEnergy(const SimTK::State& state) con
   for (std::size_t i = 0; i < feet_.size(); ++i) {
     const Eigen::Vector3d p_WS =
         to_eigen(bodies_[i].findStationLocationInGround(state, feet_[i].p_BS));
-    const double g = foot_signed_distance(*terrain_, p_WS, params_.foot_radius);
-    if (g < 0.0) energy += contact_potential_energy(-g, params_);
+    const double g = foot_signed_distance(*terrain_, p_WS, feet_[i].radius);
+    if (g < 0.0) energy += contact_potential_energy(-g, foot_params_[i]);
   }
   return energy;
 }

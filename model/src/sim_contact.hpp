@@ -20,16 +20,19 @@
 
 namespace footfall::model {
 
-// A foot sphere: the body carrying it and the sphere centre in that body's frame B.
+// A foot sphere: the body carrying it, the sphere centre in that body's frame B, its radius.
 struct FootStation {
   SimTK::MobilizedBodyIndex body;
   SimTK::Vec3 p_BS{0.0};  // [m]
+  double radius = 0.02;   // [m]; replaces the shared ContactParams::foot_radius for this foot
 };
 
 class FootContactForce final : public SimTK::Force::Custom::Implementation {
  public:
-  // Every foot body must already exist in matter. Throws std::invalid_argument on a null
-  // terrain, bad params (ContactParams::validate) or an unknown body index.
+  // Every foot body must already exist in matter. `params` are every foot's, but for the
+  // radius: each foot's own (FootStation::radius). Throws std::invalid_argument on a null
+  // terrain, bad params (ContactParams::validate, with each foot's radius) or an unknown body
+  // index.
   FootContactForce(const SimTK::SimbodyMatterSubsystem& matter,
                    std::shared_ptr<const Terrain> terrain, const ContactParams& params,
                    std::vector<FootStation> feet);
@@ -57,7 +60,7 @@ class FootContactForce final : public SimTK::Force::Custom::Implementation {
 
   std::size_t num_feet() const { return feet_.size(); }
   const std::vector<FootStation>& feet() const { return feet_; }
-  const ContactParams& params() const { return params_; }
+  const ContactParams& params() const { return params_; }  // shared (the radius is per foot)
   const Terrain& terrain() const { return *terrain_; }
 
  private:
@@ -66,6 +69,7 @@ class FootContactForce final : public SimTK::Force::Custom::Implementation {
   std::shared_ptr<const Terrain> terrain_;
   ContactParams params_;
   std::vector<FootStation> feet_;
+  std::vector<ContactParams> foot_params_;    // params_ with feet_[i].radius
   std::vector<SimTK::MobilizedBody> bodies_;  // handles of feet_[i].body
 };
 

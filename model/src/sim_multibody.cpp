@@ -358,10 +358,9 @@ Multibody::Multibody(RobotDescription robot, const ModelOptions& options,
     std::vector<FootStation> feet;
     feet.reserve(kNumLegs);
     for (int leg = 0; leg < kNumLegs; ++leg)
-      feet.push_back({foot_body(leg).getMobilizedBodyIndex(), foot_station(leg)});
-    ContactParams params = contact;
-    params.foot_radius = (*robot_.legs)[0].foot_radius;
-    contact_ = add_foot_contact(*forces_, *matter_, std::move(terrain), params, std::move(feet));
+      feet.push_back({foot_body(leg).getMobilizedBodyIndex(), foot_station(leg),
+                      (*robot_.legs)[leg].foot_radius});
+    contact_ = add_foot_contact(*forces_, *matter_, std::move(terrain), contact, std::move(feet));
     contact_index_ = contact_.getForceIndex();
   }
 

@@ -108,14 +108,16 @@ Eigen::VectorXd RobotModel::joint_rates(const Eigen::VectorXd& u) const {
 }
 
 Eigen::VectorXd RobotModel::standing_q(const Eigen::Vector3d& leg_joints, const Terrain& terrain,
-                                       double foot_radius, double clearance) const {
+                                       double clearance) const {
   Eigen::VectorXd joints(num_joints());
   for (int leg = 0; leg < kNumLegs; ++leg) joints.segment<3>(3 * leg) = leg_joints;
-  return standing_q(joints, terrain, foot_radius, clearance);
+  return standing_q(joints, terrain, clearance);
 }
 
 Eigen::VectorXd RobotModel::standing_q(const Eigen::VectorXd& joints, const Terrain& terrain,
-                                       double foot_radius, double clearance) const {
+                                       double clearance) const {
+  const auto& legs = description().legs;
+  if (!legs) throw std::invalid_argument("standing_q: " + description().source + " is not a quadruped");
   if (joints.size() != num_joints())
     throw std::invalid_argument("standing_q: " + std::to_string(joints.size()) +
                                 " joint angles for a model with " + std::to_string(num_joints()));
@@ -123,7 +125,7 @@ Eigen::VectorXd RobotModel::standing_q(const Eigen::VectorXd& joints, const Terr
   double lowest = std::numeric_limits<double>::infinity();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Eigen::Vector3d p = foot_position(q, leg);
-    lowest = std::min(lowest, p.z() - foot_radius - terrain.height(p.x(), p.y()));
+    lowest = std::min(lowest, p.z() - (*legs)[leg].foot_radius - terrain.height(p.x(), p.y()));
   }
   q[6] += clearance - lowest;
   return q;

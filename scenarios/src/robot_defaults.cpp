@@ -419,13 +419,13 @@ control::JointHoldParams extra_joint_hold(const fm::RobotDescription& robot_in,
 }
 
 Eigen::VectorXd standing_q(const fm::RobotModel& model, const control::JointVector& joints,
-                           const fm::Terrain& terrain, double foot_radius, double clearance,
+                           const fm::Terrain& terrain, double clearance,
                            const std::vector<double>& extra_joints) {
   Eigen::VectorXd all = Eigen::VectorXd::Zero(model.num_joints());
   all.head<fm::kNumJoints>() = joints;
   for (std::size_t k = 0; k < extra_joints.size(); ++k)
     all[fm::kNumJoints + static_cast<Eigen::Index>(k)] = extra_joints[k];
-  return model.standing_q(all, terrain, foot_radius, clearance);
+  return model.standing_q(all, terrain, clearance);
 }
 
 void count_limit_hits(const fm::RobotDescription& robot, const Eigen::VectorXd& joints, double t,

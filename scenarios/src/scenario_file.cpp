@@ -955,9 +955,9 @@ ScenarioFile parse_scenario(const std::string& text, const std::string& source,
     wrap(ctx, m.get("robot") != nullptr ? m.get("robot")->Mark() : m.mark(), "robot.nominal_joints", [&] {
       const fm::RobotDescription robot =
           fm::load_quadruped(cfg.urdf.empty() ? fm::embedded_cheetah3_urdf() : cfg.urdf, cfg.legs);
-      if (const auto bad = fm::leg_joint_outside_limits(robot, cfg.nominal_joints))
-        throw std::invalid_argument(*bad + ": the limit's spring (robot.joint_limit_scale > 0) "
-                                           "would throw the robot; start inside the URDF's limits");
+      if (const auto bad =
+              fm::leg_joint_outside_limits(robot, cfg.nominal_joints, cfg.plant.joint_limit_scale))
+        throw std::invalid_argument(*bad);
     });
   if (const YAML::Node* n = m.get("contact")) {
     Map c(ctx, *n, "contact");

@@ -226,16 +226,14 @@ SimulationResult run_simulation(const SimulationConfig& cfg, const std::atomic<i
   const int n_extra = extra_hold.params().size();
   fm::JointEncoders extra_encoders = fm::extra_joint_encoders(cfg.plant.sensors, robot);
 
-  if (cfg.plant.joint_limit_scale > 0.0)
-    if (const auto bad = fm::leg_joint_outside_limits(robot, cfg.nominal_joints))
-      throw std::invalid_argument("scenario '" + cfg.name + "': robot.nominal_joints: " + *bad +
-                                  ": the limit's spring (robot.joint_limit_scale > 0) would throw "
-                                  "the robot; start inside the URDF's limits");
+  if (const auto bad =
+          fm::leg_joint_outside_limits(robot, cfg.nominal_joints, cfg.plant.joint_limit_scale))
+    throw std::invalid_argument("scenario '" + cfg.name + "': robot.nominal_joints: " + *bad);
   // Initial pose: the controller's nominal stance, the lowest foot sphere (the robot's: the
   // URDF's collision sphere, else robot.default_foot_radius, as the contact) just above ground.
   const Eigen::VectorXd q0 =
-      standing_q(plant_model, cfg.nominal_joints, *terrain, (*robot.legs)[0].foot_radius,
-                 cfg.initial_clearance, extra_joint_nominal(robot, cfg.extra_joints));
+      standing_q(plant_model, cfg.nominal_joints, *terrain, cfg.initial_clearance,
+                 extra_joint_nominal(robot, cfg.extra_joints));
   fm::SampledPlantOptions unit_options;
   unit_options.snapshots = false;
   unit_options.acceleration = cfg.trunk_state == TrunkStateSource::kKalman;  // accelerometer

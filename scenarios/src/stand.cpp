@@ -238,21 +238,17 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
   if (cfg.kp) kp = *cfg.kp;
   if (cfg.kd) kd = *cfg.kd;
   if (cfg.fall_height) fall_height = *cfg.fall_height;
-  if (cfg.plant.joint_limit_scale > 0.0)
-    if (const auto bad = fm::leg_joint_outside_limits(robot, nominal))
-      throw std::invalid_argument("stand: robot.nominal_joints: " + *bad +
-                                  ": the limit's spring (robot.joint_limit_scale > 0) would throw "
-                                  "the robot; start inside the URDF's limits");
+  if (const auto bad = fm::leg_joint_outside_limits(robot, nominal, cfg.plant.joint_limit_scale))
+    throw std::invalid_argument("stand: robot.nominal_joints: " + *bad);
   auto terrain = fm::make_terrain(cfg.terrain);
   const fm::RobotModel model(robot, cfg.plant.model_options(fm::ModelOptions{}.gravity), terrain,
                              cfg.plant.contact);
 
   // Initial pose: nominal joints, trunk level, lowest foot sphere drop_height above ground.
   const Eigen::VectorXd joints = nominal;
-  const double foot_radius = (*robot.legs)[0].foot_radius;
   const control::JointHold extra_hold(extra_joint_hold(robot, cfg.extra_joints, cfg.dt));
   const int n_extra = extra_hold.params().size();
-  const Eigen::VectorXd q0 = standing_q(model, nominal, *terrain, foot_radius, cfg.drop_height,
+  const Eigen::VectorXd q0 = standing_q(model, nominal, *terrain, cfg.drop_height,
                                         extra_joint_nominal(robot, cfg.extra_joints));
 
   // Feed-forward: each foot pushes m g / 4 up; tau = -J_leg^T f (f acts on the robot).

@@ -46,7 +46,7 @@ void BM_PlantInProcess(benchmark::State& state) {
   Eigen::VectorXd stand(12);
   for (int leg = 0; leg < 4; ++leg) stand.segment<3>(3 * leg) = Eigen::Vector3d(0, -0.8, 1.6);
   const Eigen::VectorXd q0 =
-      robot.standing_q(stand, *terrain, fm::ContactParams{}.foot_radius, 0.001);
+      robot.standing_q(stand, *terrain, 0.001);
   fm::SampledPlantOptions loop;
   loop.snapshots = false;
   for (auto _ : state) {

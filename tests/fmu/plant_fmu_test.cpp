@@ -139,7 +139,7 @@ TEST_P(PlantFmu, IsTheInProcessPlantUnitBitForBit) {
   const model::RobotModel robot(model::load_quadruped(model::embedded_cheetah3_urdf()), options,
                                 terrain, model::ContactParams{});
   const Eigen::VectorXd q0 =
-      robot.standing_q(kStand, *terrain, model::ContactParams{}.foot_radius, 0.001);
+      robot.standing_q(kStand, *terrain, 0.001);
   model::SampledPlant unit(robot, q0, Eigen::VectorXd::Zero(robot.nu()), model::IntegratorConfig{},
                            model::SensorParams{});
   const double h = 1e-3;
@@ -267,7 +267,7 @@ Trace run_unit(const model::IntegratorConfig& config, int samples) {
   const model::RobotModel robot(model::load_quadruped(model::embedded_cheetah3_urdf()), options,
                                 terrain, model::ContactParams{});
   const Eigen::VectorXd q0 =
-      robot.standing_q(kStand, *terrain, model::ContactParams{}.foot_radius, 0.001);
+      robot.standing_q(kStand, *terrain, 0.001);
   model::SampledPlant unit(robot, q0, Eigen::VectorXd::Zero(robot.nu()), config,
                            model::SensorParams{});
   Trace r;
@@ -554,7 +554,7 @@ TEST_P(PlantFmu, AnotherRobotsEncodersFollowItsUrdfAsInTheLoop) {
   const model::RobotModel robot(description, options, terrain, model::ContactParams{});
   const double foot_radius = (*description.legs)[0].foot_radius;  // its 0.016 m spheres
   ASSERT_EQ(foot_radius, 0.016);
-  const Eigen::VectorXd q0 = robot.standing_q(kStand, *terrain, foot_radius, 0.001);
+  const Eigen::VectorXd q0 = robot.standing_q(kStand, *terrain, 0.001);
   model::SensorParams sensors;
   sensors.encoder_counts_per_motor_rev = model::stated_encoder_counts(description);
   model::SampledPlant unit(robot, q0, Eigen::VectorXd::Zero(robot.nu()), model::IntegratorConfig{},

@@ -12,7 +12,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <random>
 #include <string>
 
@@ -33,7 +35,28 @@ fm::IntegratorConfig eigen_rhs() {
 struct Case {
   fm::RotorModel rotors = fm::RotorModel::kExact;
   std::shared_ptr<const fm::Terrain> terrain;
+  fm::RobotDescription robot = fm::load_quadruped(fm::embedded_cheetah3_urdf());
 };
+
+// The embedded Cheetah 3 with foot spheres of 20, 25, 30 and 35 mm (FR, FL, RR, RL: the URDF's
+// order of the foot links).
+fm::RobotDescription cheetah_with_mixed_feet() {
+  std::ifstream in(fm::embedded_cheetah3_urdf());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string sphere = "<sphere radius=\"0.02\"/>";
+  const char* radii[] = {"0.020", "0.025", "0.030", "0.035"};
+  std::size_t at = 0;
+  for (const char* r : radii) {
+    at = text.find(sphere, at);
+    if (at == std::string::npos) return {};
+    const std::string with = std::string("<sphere radius=\"") + r + "\"/>";
+    text.replace(at, sphere.size(), with);
+    at += with.size();
+  }
+  return fm::parse_quadruped(text, "cheetah3 with mixed feet");
+}
 
 // Max over random states of |udot_eigen - udot_simbody| / max|udot_simbody| (and the same for
 // qdot); counts feet in contact and joints past a limit over the states.
@@ -42,8 +65,7 @@ void compare(const Case& c, double* err_u, double* err_q, int* feet, int* past_l
   options.joint_friction = true;
   options.rotors = c.rotors;
   const fm::ContactParams contact;
-  const fm::RobotModel model(fm::load_quadruped(fm::embedded_cheetah3_urdf()), options, c.terrain,
-                             contact);
+  const fm::RobotModel model(c.robot, options, c.terrain, contact);
   std::mt19937 rng(15);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   *err_u = *err_q = 0;
@@ -52,8 +74,7 @@ void compare(const Case& c, double* err_u, double* err_q, int* feet, int* past_l
   for (int trial = 0; trial < 20; ++trial) {
     // Standing pose, 1-4 mm into the ground, perturbed: a tilted, moving trunk, swinging legs,
     // and every fourth trial two knees pushed past their lower limit (-0.1 rad).
-    Eigen::VectorXd q = model.standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *c.terrain,
-                                         contact.foot_radius, -2.5e-3 + 1.5e-3 * uni(rng));
+    Eigen::VectorXd q = model.standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *c.terrain, -2.5e-3 + 1.5e-3 * uni(rng));
     const Eigen::Vector3d axis(uni(rng), uni(rng), uni(rng));
     const Eigen::Quaterniond R(Eigen::AngleAxisd(0.03 * uni(rng), axis.normalized()));
     // Off the unit sphere by up to 1e-3, as CVODE's iterates are between projections.
@@ -121,6 +142,47 @@ TEST(EigenRhs, MatchesSimbodyOnASlopeWithLumpedRotors) {
   EXPECT_LT(eq, 1e-12);
 }
 
+// Feet of different sizes: each foot's own sphere in both routes (not one radius for all), so
+// they agree as above. Measured 6.5e-14.
+TEST(EigenRhs, MatchesSimbodyWithFeetOfDifferentRadii) {
+  Case c;
+  c.terrain = std::make_shared<fm::FlatTerrain>(fm::FlatParams{0.0});
+  c.robot = cheetah_with_mixed_feet();
+  ASSERT_TRUE(c.robot.legs);
+  ASSERT_EQ((*c.robot.legs)[3].foot_radius, 0.035);
+  double eu = 0, eq = 0;
+  int feet = 0, limits = 0;
+  compare(c, &eu, &eq, &feet, &limits);
+  std::printf("mixed feet, flat: udot %.2g, qdot %.2g (relative); %d feet loaded\n", eu, eq, feet);
+  EXPECT_GT(feet, 12);  // measured 16: the 1-4 mm deep stance reaches the larger spheres only
+  EXPECT_LT(eu, 1e-9);
+  EXPECT_LT(eq, 1e-12);
+}
+
+// Closed form on flat ground at height 0: with every leg at the same joints, the four sphere
+// centres are at one height z, so foot i's clearance is z - r_i; standing_q puts the lowest
+// sphere (the largest, 35 mm) at the clearance asked, and the plant's force plate reports each
+// foot's own g = z - r_i.
+TEST(EigenRhs, EachFootTouchesWithItsOwnSphere) {
+  const fm::RobotDescription robot = cheetah_with_mixed_feet();
+  ASSERT_TRUE(robot.legs);
+  const auto terrain = std::make_shared<fm::FlatTerrain>(fm::FlatParams{0.0});
+  const fm::RobotModel model(robot, fm::ModelOptions{}, terrain, fm::ContactParams{});
+  const Eigen::VectorXd q = model.standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, -1e-3);
+  for (const fm::IntegratorConfig& config : {fm::IntegratorConfig{}, eigen_rhs()}) {
+    const fm::Plant plant(model, q, Eigen::VectorXd::Zero(model.nu()), config);
+    const auto contacts = plant.contacts();
+    const double z = model.foot_position(q, 3).z();
+    for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+      const double r = (*robot.legs)[static_cast<std::size_t>(leg)].foot_radius;
+      EXPECT_NEAR(contacts[static_cast<std::size_t>(leg)].signed_distance, z - r, 1e-12) << leg;
+    }
+    EXPECT_NEAR(contacts[3].signed_distance, -1e-3, 1e-12);
+    EXPECT_FALSE(contacts[0].in_contact);  // 15 mm above the ground
+    EXPECT_TRUE(contacts[3].in_contact);
+  }
+}
+
 TEST(EigenRhs, RefusesAFixedBaseRobot) {
   const fm::RobotModel model(
       fm::load_urdf(std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/data/pendulum.urdf"));
@@ -152,7 +214,7 @@ TEST(EigenRhs, NewtonJacobianMatchesSimbodys) {
   const fm::RobotModel model(fm::load_quadruped(fm::embedded_cheetah3_urdf()), options, terrain,
                              contact);
   Eigen::VectorXd q =
-      model.standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, contact.foot_radius, -1.5e-3);
+      model.standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, -1.5e-3);
   const Eigen::Quaterniond R(Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.3, 1, 0.2).normalized()));
   q.head<4>() << R.w(), R.x(), R.y(), R.z();
   Eigen::VectorXd qd(fm::kNumJoints);

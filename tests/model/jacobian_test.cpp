@@ -97,8 +97,7 @@ struct Standing {
     model = std::make_unique<fm::RobotModel>(fm::load_quadruped(fm::embedded_cheetah3_urdf()),
                                              options, terrain, contact);
     // 1.5 mm into the ground, trunk tilted and moving, legs swinging: every term active.
-    q0 = model->standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, contact.foot_radius,
-                           -1.5e-3);
+    q0 = model->standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, -1.5e-3);
     const Eigen::Quaterniond R(Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.3, 1, 0.2).normalized()));
     q0.head<4>() << R.w(), R.x(), R.y(), R.z();
     Eigen::VectorXd qd(fm::kNumJoints);

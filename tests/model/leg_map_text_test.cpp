@@ -13,12 +13,6 @@ namespace fm = footfall::model;
 
 namespace {
 
-void expect_same(const fm::LegMapConfig& a, const fm::LegMapConfig& b) {
-  EXPECT_EQ(a.foot_links, b.foot_links);
-  EXPECT_EQ(a.joints, b.joints);
-  EXPECT_EQ(a.default_foot_radius, b.default_foot_radius);
-}
-
 std::string message(const std::string& text) {
   try {
     (void)fm::parse_leg_map(text);
@@ -37,7 +31,7 @@ TEST(LegMapText, ReadsBackWhatItWrites) {
   legs.joints[3] = {"x", "y", "z"};  // joints without a foot: FOOT empty in the four-name form
   const std::string text = fm::leg_map_text(legs);
   EXPECT_EQ(text, "FR=a:j1:j2:j3,RR=RH_FOOT,RL=:x:y:z");
-  expect_same(fm::parse_leg_map(text), legs);
+  EXPECT_EQ(fm::parse_leg_map(text), legs);
   EXPECT_TRUE(fm::has_leg_overrides(legs));
   // No overrides: the empty text, and back.
   EXPECT_EQ(fm::leg_map_text(fm::LegMapConfig{}), "");

@@ -257,8 +257,7 @@ int run() {
   const auto terrain = std::make_shared<fm::FlatTerrain>(fm::FlatParams{0.0});
   const fm::ContactParams contact;
   const fm::RobotModel model(robot, options, terrain, contact);
-  const Eigen::VectorXd q0 = model.standing_q(Eigen::Vector3d(0, -0.8, 1.6), *terrain,
-                                              contact.foot_radius, 1e-3);
+  const Eigen::VectorXd q0 = model.standing_q(Eigen::Vector3d(0, -0.8, 1.6), *terrain, 1e-3);
   mjModel* mj = load_mujoco(urdf, robot, q0[6]);
   const double g = model.gravity(), m_ff = model.total_mass(), m_mj = mj_getTotalmass(mj);
   mj->opt.gravity[2] = -g;

@@ -27,7 +27,7 @@ struct Setup {
     options.joint_friction = true;
     model = std::make_unique<fm::RobotModel>(fm::load_quadruped(fm::embedded_cheetah3_urdf()),
                                              options, terrain, contact);
-    q0 = model->standing_q(Eigen::Vector3d(0, -0.8, 1.6), *terrain, contact.foot_radius, 1e-3);
+    q0 = model->standing_q(Eigen::Vector3d(0, -0.8, 1.6), *terrain, 1e-3);
   }
 };
 

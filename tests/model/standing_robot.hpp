@@ -20,7 +20,7 @@ struct StandingRobot {
     contact.stiffness = stiffness;
     model = std::make_unique<RobotModel>(load_quadruped(embedded_cheetah3_urdf()), ModelOptions{},
                                          terrain, contact);
-    q0 = model->standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, contact.foot_radius, 0.002);
+    q0 = model->standing_q(Eigen::Vector3d(0.0, -0.8, 1.6), *terrain, 0.002);
     joints_nom = model->joint_angles(q0);
   }
 };

@@ -86,6 +86,10 @@ class Fmu {
   const std::string& unpacked_dir() const { return dir_; }
   std::string binary_path() const;
   std::string resources_dir() const;  // absolute, no trailing slash
+  // Copies `file` into resources_dir() as `name` (a plain file name; an earlier copy is
+  // replaced), for a file parameter the FMU resolves relative to its resources (a robot's
+  // URDF). Throws FmuError naming the FMU, the file and the reason.
+  void copy_into_resources(const std::string& file, const std::string& name) const;
   // dlsym; throws FmuError naming the symbol if missing.
   void* symbol(const char* name) const;
   // dlsym; nullptr if missing.

@@ -223,13 +223,13 @@ class RobotModel {
   Eigen::VectorXd joint_angles(const Eigen::VectorXd& q) const;
   Eigen::VectorXd joint_rates(const Eigen::VectorXd& u) const;
   // q of a level trunk with every leg at `leg_joints` (abad, hip, knee), raised so that the
-  // lowest foot sphere (radius foot_radius) is `clearance` above `terrain` (quadruped only).
-  // The plant's contact uses the description's (*legs)[0].foot_radius: pass that one.
+  // lowest foot sphere (each leg's, LegDesc::foot_radius, the sphere the contact uses) is
+  // `clearance` above `terrain` (quadruped only).
   Eigen::VectorXd standing_q(const Eigen::Vector3d& leg_joints, const Terrain& terrain,
-                             double foot_radius, double clearance) const;
+                             double clearance) const;
   // The same with every joint's angle given (num_joints, the model's joint order).
   Eigen::VectorXd standing_q(const Eigen::VectorXd& joints, const Terrain& terrain,
-                             double foot_radius, double clearance) const;
+                             double clearance) const;
 
   // Rigid-body queries at (q[, u]); no contact or joint friction involved.
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;                  // calcM

@@ -30,6 +30,7 @@
 #include <array>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "footfall/estimator/param_table.hpp"
@@ -202,5 +203,8 @@ std::optional<PlantParamProblem> find_cross_problem(const PlantParams& params);
 // be <rule>") for find_problem's first problem, else for the first vector element outside its
 // row's range ("sensors.gear_ratio[2] = 0").
 void validate(const PlantParams& params);
+// The first vector element outside its row's range, as "sensors.gear_ratio[2] = 0 is invalid:
+// must be in (0, 1000]"; nullopt: all are inside.
+std::optional<std::string> find_vector_problem(const PlantParams& params);
 
 }  // namespace footfall::model

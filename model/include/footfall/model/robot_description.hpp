@@ -150,6 +150,12 @@ struct LegMapConfig {
   std::array<std::string, kNumLegs> foot_links;                           // optional overrides
   std::array<std::array<std::string, kJointsPerLeg>, kNumLegs> joints;    // optional overrides
   double default_foot_radius = 0.02;  // [m] when the foot link has no <collision><sphere>
+  // Member-wise (written out: the Simbody side of model/ compiles this header as C++17).
+  friend bool operator==(const LegMapConfig& a, const LegMapConfig& b) {
+    return a.foot_links == b.foot_links && a.joints == b.joints &&
+           a.default_foot_radius == b.default_foot_radius;
+  }
+  friend bool operator!=(const LegMapConfig& a, const LegMapConfig& b) { return !(a == b); }
 };
 
 struct LegDesc {
@@ -229,13 +235,16 @@ inline constexpr double kMaxGearRatio = 1e4;  // [-] <mechanicalReduction>
 // revolution; the loader checked they agree), 0 when none states one.
 int stated_encoder_counts(const RobotDescription& robot);
 
-// The first leg joint whose angle in `leg_joints` (leg-major FR, FL, RR, RL x abad, hip, knee)
-// is outside its URDF <limit lower upper> (joints with lower < upper only), as
-// "leg joint 5 (RF_KFE) = 1.6 rad is outside its limits [-2.6, 0.1] rad"; nullopt: none is.
-// A start outside a limit meets the plant's limit spring at full stiffness (ModelOptions
-// joint_limit_*) and throws the robot. Quadruped descriptions only.
-std::optional<std::string> leg_joint_outside_limits(const RobotDescription& robot,
-                                                    const Eigen::Matrix<double, kNumJoints, 1>& leg_joints);
+// A start the plant cannot take: with the joint-limit spring on (joint_limit_scale > 0), the
+// first leg joint whose angle in `leg_joints` (leg-major FR, FL, RR, RL x abad, hip, knee) is
+// outside its URDF <limit lower upper> (joints with lower < upper only), as "leg joint 5
+// (RF_KFE) = 1.6 rad is outside its limits [-2.6, 0.1] rad: the limit's spring ... would throw
+// the robot; start inside the URDF's limits" (the caller prefixes the key or parameter);
+// nullopt: none is, or the spring is off. A start outside a limit meets the spring at full
+// stiffness (ModelOptions joint_limit_*) and throws the robot. Quadruped descriptions only.
+std::optional<std::string> leg_joint_outside_limits(
+    const RobotDescription& robot, const Eigen::Matrix<double, kNumJoints, 1>& leg_joints,
+    double joint_limit_scale);
 
 RobotDescription load_urdf(const std::string& path);
 // The same from URDF text in memory; `source` names it in messages (like a file name).

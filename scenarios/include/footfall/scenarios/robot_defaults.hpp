@@ -190,7 +190,7 @@ std::string encoder_counts_source(bool given, const model::RobotDescription& rob
 // `extra_joints` (empty: 0), raised so that the lowest foot sphere is `clearance` above the
 // terrain (RobotModel::standing_q over all joints).
 Eigen::VectorXd standing_q(const model::RobotModel& model, const control::JointVector& joints,
-                           const model::Terrain& terrain, double foot_radius, double clearance,
+                           const model::Terrain& terrain, double clearance,
                            const std::vector<double>& extra_joints = {});
 
 // Joint-limit excursions over a run (past the URDF <limit>s, where the plant's limit spring acts).
