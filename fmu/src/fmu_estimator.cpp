@@ -270,6 +270,7 @@ FmuEstimator::Snapshot FmuEstimator::save() {
   s.steps = clock_.steps;
   s.initialized = clock_.initialized;
   s.out = out_;
+  s.trunk = trunk_;
   return s;
 }
 
@@ -284,6 +285,26 @@ void FmuEstimator::restore(const Snapshot& s) {
   clock_.steps = s.steps;
   clock_.initialized = s.initialized;
   out_ = s.out;
+  trunk_ = s.trunk;
+}
+
+namespace {
+struct FmuEstimatorState final : SensorEstimator::State {
+  explicit FmuEstimatorState(FmuEstimator::Snapshot s) : snapshot(std::move(s)) {}
+  FmuEstimator::Snapshot snapshot;
+};
+}  // namespace
+
+std::shared_ptr<const SensorEstimator::State> FmuEstimator::save_state() {
+  return std::make_shared<FmuEstimatorState>(save());
+}
+
+void FmuEstimator::restore_state(const State& state) {
+  const auto* s = dynamic_cast<const FmuEstimatorState*>(&state);
+  if (s == nullptr)
+    throw std::invalid_argument("FMU '" + fmu_->path() +
+                                "': the state to restore is not an estimator FMU's");
+  restore(s->snapshot);
 }
 
 }  // namespace footfall::fmu

@@ -230,6 +230,35 @@ void FmuPlant::step(const Eigen::VectorXd& tau) {
   read_sample(k + 1);
 }
 
+FmuPlant::Snapshot FmuPlant::save() {
+  FmuInstance& in = *instance_;
+  Snapshot s;
+  void* state = nullptr;
+  in.check(in.get_state(&state), "GetFMUState");
+  const int st = in.serialize_state(state, s.fmu_state);
+  in.free_state(&state);
+  in.check(st, "SerializeFMUState");
+  s.sample = sample_;
+  s.stats = stats_;
+  s.tau = tau_values_;
+  return s;
+}
+
+void FmuPlant::restore(const Snapshot& s) {
+  if (s.tau.size() != tau_values_.size())
+    throw std::invalid_argument("plant FMU: the snapshot holds " + std::to_string(s.tau.size()) +
+                                " torques, the FMU takes " + std::to_string(tau_values_.size()));
+  FmuInstance& in = *instance_;
+  void* state = nullptr;
+  in.check(in.deserialize_state(s.fmu_state, &state), "DeserializeFMUState");
+  const int st = in.set_state(state);
+  in.free_state(&state);
+  in.check(st, "SetFMUState");
+  sample_ = s.sample;
+  stats_ = s.stats;
+  tau_values_ = s.tau;
+}
+
 void FmuPlant::read_sample(long long k) {
   FmuInstance& in = *instance_;
   in.check(

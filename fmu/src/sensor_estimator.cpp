@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -63,6 +64,34 @@ InProcessEstimator::InProcessEstimator(const model::RobotDescription& robot,
   dyn_.p = dyn_.CTu = dyn_.g = dyn_.Stau = Eigen::VectorXd::Zero(terms_.nu());
   for (auto& J : dyn_.J_leg) J.setZero();
   for (auto& p : dyn_.p_WF) p.setZero();
+}
+
+std::shared_ptr<const SensorEstimator::State> SensorEstimator::save_state() {
+  throw std::logic_error("this estimator cannot save its state");
+}
+
+void SensorEstimator::restore_state(const State& state) {
+  (void)state;
+  throw std::logic_error("this estimator cannot restore a state");
+}
+
+namespace {
+struct InProcessState final : SensorEstimator::State {
+  explicit InProcessState(const InProcessEstimator& e) : estimator(e) {}
+  InProcessEstimator estimator;
+};
+}  // namespace
+
+std::shared_ptr<const SensorEstimator::State> InProcessEstimator::save_state() {
+  return std::make_shared<InProcessState>(*this);
+}
+
+void InProcessEstimator::restore_state(const State& state) {
+  const auto* s = dynamic_cast<const InProcessState*>(&state);
+  if (s == nullptr)
+    throw std::invalid_argument("InProcessEstimator: the state to restore is not an in-process "
+                                "estimator's");
+  *this = s->estimator;
 }
 
 InProcessEstimator::~InProcessEstimator() = default;

@@ -175,4 +175,9 @@ const estimator::EstimatorOutput& SlotEstimator::update(double t_s, const Sensor
   return out_;
 }
 
+std::shared_ptr<const SensorEstimator::State> SlotEstimator::save_state() {
+  throw std::logic_error("the estimator slot's FMU cannot save its state (the slot takes no FMU "
+                         "states of a third-party FMU)");
+}
+
 }  // namespace footfall::fmu

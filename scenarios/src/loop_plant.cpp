@@ -30,6 +30,7 @@ std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
     s.stand_joints[static_cast<std::size_t>(j)] = cfg.nominal_joints[j];
   s.initial_clearance = cfg.initial_clearance;
   s.terrain = cfg.terrain;
+  s.keep_state_history = unit_options.snapshots;  // what the FMU's states replay
   return std::make_unique<PlantFmu>(plant_fmu_file(cfg), s);
 }
 

@@ -6,7 +6,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <any>
+#include <cstdint>
 #include <memory>
+#include <stdexcept>
+#include <vector>
 
 #include "footfall/fmu/fmu_plant.hpp"
 #include "footfall/model/plant.hpp"
@@ -27,6 +31,11 @@ class LoopPlant {
   virtual fm::IntegratorStats stats() const = 0;
   // The in-process plant's state (the arm's encoders read it); null for the FMU.
   virtual const fm::Plant* plant() const { return nullptr; }
+  // The plant's state after its last sample (SampledPlant::save bytes, FmuPlant::Snapshot) and
+  // its restore (std::invalid_argument for another backend's state); both need the backend's
+  // history kept (SampledPlantOptions::snapshots, FmuPlantSettings::keep_state_history).
+  virtual std::any save() = 0;
+  virtual void restore(const std::any& state) = 0;
 };
 
 class InProcessPlant final : public LoopPlant {
@@ -39,6 +48,12 @@ class InProcessPlant final : public LoopPlant {
   void step(const Eigen::VectorXd& tau) override { unit_.step(tau); }
   fm::IntegratorStats stats() const override { return unit_.plant().stats(); }
   const fm::Plant* plant() const override { return &unit_.plant(); }
+  std::any save() override { return unit_.save(); }
+  void restore(const std::any& state) override {
+    const auto* bytes = std::any_cast<std::vector<std::uint8_t>>(&state);
+    if (bytes == nullptr) throw std::invalid_argument("plant: the state is not an in-process plant's");
+    unit_.restore(bytes->data(), bytes->size());
+  }
 
  private:
   fm::SampledPlant unit_;
@@ -50,13 +65,20 @@ class PlantFmu final : public LoopPlant {
   const fm::PlantSample& sample() const override { return fmu_.sample(); }
   void step(const Eigen::VectorXd& tau) override { fmu_.step(tau); }
   fm::IntegratorStats stats() const override { return fmu_.stats(); }
+  std::any save() override { return fmu_.save(); }
+  void restore(const std::any& state) override {
+    const auto* s = std::any_cast<fmu::FmuPlant::Snapshot>(&state);
+    if (s == nullptr) throw std::invalid_argument("plant: the state is not a plant FMU's");
+    fmu_.restore(*s);
+  }
 
  private:
   fmu::FmuPlant fmu_;
 };
 
 // The plant cfg.plant_backend names, started at q0 (at rest). The FMU gets every plant setting
-// as a parameter (throws std::invalid_argument for a robot with joints outside the legs).
+// as a parameter (throws std::invalid_argument for a robot with joints outside the legs), and
+// keeps its state history when unit_options.snapshots asks the in-process one to.
 std::unique_ptr<LoopPlant> make_loop_plant(const SimulationConfig& cfg,
                                            const fm::RobotDescription& robot,
                                            const fm::RobotModel& plant_model,

@@ -204,4 +204,18 @@ void LoopProbe::finish() {
   ts.velocity_rms_norm = std::sqrt(se_v2_.sum() / m);
 }
 
+// The sequences, the running metrics and the result so far (the trace recorded up to k): a
+// copy, O(k), as the run's record is.
+std::unique_ptr<UnitState> LoopProbe::save() {
+  return copy_of(s_true_, s_hat_seq_, s_phi_seq_, swing_mask_, settled_mask_, stance_mask_,
+                 last_contact_, prev_s_phi_, f_obs_, f_true_, x_settle_, t_settle_, se_p2_, se_v2_,
+                 limit_hits_, leg_joints_, res_);
+}
+
+void LoopProbe::restore(const UnitState& state) {
+  copy_back(state, s_true_, s_hat_seq_, s_phi_seq_, swing_mask_, settled_mask_, stance_mask_,
+            last_contact_, prev_s_phi_, f_obs_, f_true_, x_settle_, t_settle_, se_p2_, se_v2_,
+            limit_hits_, leg_joints_, res_);
+}
+
 }  // namespace footfall::scenarios::detail

@@ -33,6 +33,8 @@ class LoopProbe final : public Unit {
             const model::Terrain& terrain, double z0, bool fmu_controller, long long n,
             SimulationResult& res);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
   // The metrics over the samples seen (after the run, whatever ended it).
   void finish();
   const JointLimitHits& limit_hits() const { return limit_hits_; }

@@ -1,6 +1,9 @@
 #include "loop_units.hpp"
 
 #include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace footfall::scenarios::detail {
@@ -139,6 +142,13 @@ TickResult SensorFaultUnit::output(long long k) {
   return TickResult::kContinue;
 }
 
+std::unique_ptr<UnitState> SensorFaultUnit::save() {
+  return copy_of(injector_, measured_, faulted_, faulted_samples_);
+}
+void SensorFaultUnit::restore(const UnitState& state) {
+  copy_back(state, injector_, measured_, faulted_, faulted_samples_);
+}
+
 // --- trunk state
 
 TrunkStateUnit::TrunkStateUnit(std::unique_ptr<TrunkStateFilter> filter, bool p_contact, double h)
@@ -168,6 +178,28 @@ void TrunkStateUnit::update(long long k) {
   }
 }
 
+namespace {
+struct TrunkStateUnitState final : UnitState {
+  std::optional<TrunkStateFilter> filter;  // empty without the filter
+  fm::MeasuredSample measured;
+};
+}  // namespace
+
+std::unique_ptr<UnitState> TrunkStateUnit::save() {
+  auto s = std::make_unique<TrunkStateUnitState>();
+  if (filter_) s->filter.emplace(*filter_);
+  s->measured = measured_;
+  return s;
+}
+void TrunkStateUnit::restore(const UnitState& state) {
+  const auto& s = state_of<TrunkStateUnitState>(state);
+  if (s.filter.has_value() != (filter_ != nullptr))
+    throw std::invalid_argument("unit 'trunk_state': the state is of a unit " +
+                                std::string(s.filter ? "with" : "without") + " the filter");
+  if (filter_) *filter_ = *s.filter;
+  measured_ = s.measured;
+}
+
 // --- hold
 
 SampleHoldUnit::SampleHoldUnit(double h) : Unit("hold", h) {
@@ -182,6 +214,9 @@ TickResult SampleHoldUnit::output(long long k) {
   return TickResult::kContinue;
 }
 
+std::unique_ptr<UnitState> SampleHoldUnit::save() { return copy_of(held_); }
+void SampleHoldUnit::restore(const UnitState& state) { copy_back(state, held_); }
+
 // --- scheduler
 
 SchedulerUnit::SchedulerUnit(const fc::LocomotionController& controller, double h)
@@ -193,6 +228,10 @@ TickResult SchedulerUnit::output(long long k) {
   gait_ = controller_.schedule(static_cast<double>(k) * period());
   return TickResult::kContinue;
 }
+
+// The schedule's own state is the controller's (saved by the controller unit).
+std::unique_ptr<UnitState> SchedulerUnit::save() { return copy_of(gait_); }
+void SchedulerUnit::restore(const UnitState& state) { copy_back(state, gait_); }
 
 // --- estimator
 
@@ -228,6 +267,29 @@ TickResult EstimatorUnit::output(long long k) {
   fill_sensed(*measured_, *gait_, *arm_, *tau_held_, sensed_);
   (void)estimator_.update(static_cast<double>(k) * period(), sensed_);
   return TickResult::kContinue;
+}
+
+namespace {
+struct EstimatorUnitState final : UnitState {
+  std::shared_ptr<const fmu::SensorEstimator::State> estimator;
+  fmu::SensorSample sensed;
+};
+}  // namespace
+
+std::unique_ptr<UnitState> EstimatorUnit::save() {
+  auto s = std::make_unique<EstimatorUnitState>();
+  try {
+    s->estimator = estimator_.save_state();
+  } catch (const std::logic_error& e) {
+    throw std::logic_error("unit 'estimator': " + std::string(e.what()));
+  }
+  s->sensed = sensed_;
+  return s;
+}
+void EstimatorUnit::restore(const UnitState& state) {
+  const auto& s = state_of<EstimatorUnitState>(state);
+  estimator_.restore_state(*s.estimator);
+  sensed_ = s.sensed;
 }
 
 // --- dynamics terms
@@ -267,6 +329,19 @@ TickResult DynamicsUnit::output(long long k) {
   return TickResult::kContinue;
 }
 
+// `terms` points at the shared estimator's terms or at computed_: saved as which of the two
+// (the shared estimator's are restored with it).
+std::unique_ptr<UnitState> DynamicsUnit::save() {
+  return copy_of(computed_, terms_ != &computed_, w_W_, q_, u_, tau_, sensed_);
+}
+void DynamicsUnit::restore(const UnitState& state) {
+  bool shared = false;
+  copy_back(state, computed_, shared, w_W_, q_, u_, tau_, sensed_);
+  if (shared && shared_ == nullptr)
+    throw std::invalid_argument("unit 'dynamics': the state shares an estimator's terms, this unit has none");
+  terms_ = shared ? &shared_->dynamics() : &computed_;
+}
+
 // --- observers
 
 ObserverUnit::ObserverUnit(fe::ObserverBank bank, double h)
@@ -284,6 +359,9 @@ TickResult ObserverUnit::output(long long k) {
     bank_.update(**terms_);
   return TickResult::kContinue;
 }
+
+std::unique_ptr<UnitState> ObserverUnit::save() { return copy_of(bank_); }
+void ObserverUnit::restore(const UnitState& state) { copy_back(state, bank_); }
 
 // --- controller
 
@@ -331,6 +409,19 @@ TickResult ControllerUnit::output(long long k) {
   return TickResult::kContinue;
 }
 
+// footfall's controller is saved whole (it also holds the schedule); a controller FMU in the
+// slot cannot be (SlotController keeps no FMU states).
+std::unique_ptr<UnitState> ControllerUnit::save() {
+  if (fmu_ != nullptr)
+    throw std::logic_error("unit 'controller': a controller FMU in the slot cannot save its state");
+  return copy_of(controller_, in_, legs_, fmu_tau_, clipped_);
+}
+void ControllerUnit::restore(const UnitState& state) {
+  if (fmu_ != nullptr)
+    throw std::logic_error("unit 'controller': a controller FMU in the slot cannot restore a state");
+  copy_back(state, controller_, in_, legs_, fmu_tau_, clipped_);
+}
+
 // --- torque faults
 
 TorqueFaultUnit::TorqueFaultUnit(long long k_fault, int joint, int nu, double h)
@@ -344,5 +435,8 @@ TickResult TorqueFaultUnit::output(long long k) {
   if (k == k_fault_) tau_[joint_] = std::numeric_limits<double>::quiet_NaN();
   return TickResult::kContinue;
 }
+
+std::unique_ptr<UnitState> TorqueFaultUnit::save() { return copy_of(tau_); }
+void TorqueFaultUnit::restore(const UnitState& state) { copy_back(state, tau_); }
 
 }  // namespace footfall::scenarios::detail

@@ -54,6 +54,8 @@ class SensorFaultUnit final : public Unit {
  public:
   SensorFaultUnit(const model::SensorFaultParams& faults, double h, long long samples);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
   long faulted_samples() const { return faulted_samples_; }
 
  private:
@@ -71,6 +73,8 @@ class TrunkStateUnit final : public Unit {
   // estimator's P(c) is available (else its s_hat as 0 / 1 is the trust).
   TrunkStateUnit(std::unique_ptr<TrunkStateFilter> filter, bool p_contact, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
   void update(long long k) override;
 
  private:
@@ -85,6 +89,8 @@ class SampleHoldUnit final : public Unit {
  public:
   explicit SampleHoldUnit(double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   model::MeasuredSample held_;
@@ -98,6 +104,8 @@ class SchedulerUnit final : public Unit {
  public:
   SchedulerUnit(const control::LocomotionController& controller, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   const control::LocomotionController& controller_;
@@ -114,6 +122,8 @@ class EstimatorUnit final : public Unit {
  public:
   EstimatorUnit(fmu::SensorEstimator& estimator, int n_arm, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   fmu::SensorEstimator& estimator_;
@@ -132,6 +142,8 @@ class DynamicsUnit final : public Unit {
   DynamicsUnit(const model::RobotModel& estimator_model, model::RotorModel rotors,
                const fmu::InProcessEstimator* shared, int n_arm, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   model::EstimatorTermsEvaluator eval_;
@@ -155,6 +167,8 @@ class ObserverUnit final : public Unit {
  public:
   ObserverUnit(estimator::ObserverBank bank, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   estimator::ObserverBank bank_;
@@ -171,6 +185,8 @@ class ControllerUnit final : public Unit {
   ControllerUnit(control::LocomotionController& controller, fmu::SlotController* fmu,
                  const control::Command& command, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   control::LocomotionController& controller_;
@@ -194,6 +210,8 @@ class TorqueFaultUnit final : public Unit {
  public:
   TorqueFaultUnit(long long k_fault, int joint, int nu, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   long long k_fault_;

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace footfall::scenarios {
@@ -167,13 +169,25 @@ Master::Master(std::vector<Unit*> units, const Wiring& wiring) {
 
 RunEnd Master::run(long long n, const std::atomic<int>* interrupt,
                    std::atomic<long long>* samples_done) {
+  if (broken_) throw std::logic_error("master: a unit threw at sample " + std::to_string(k_) +
+                                      "; the run cannot go on");
+  if (stopped_) throw std::logic_error("master: the run was stopped at sample " +
+                                       std::to_string(k_) + "; it cannot go on");
   RunEnd end;
-  for (long long k = 0; k <= n; ++k) {
+  end.k = k_;
+  if (n < next_) return end;  // computed already
+  broken_ = true;  // until the units' calls below return
+  if (pending_) {
+    for (Unit* u : order_) u->update(next_ - 1);
+    pending_ = false;
+  }
+  for (long long k = next_; k <= n; ++k) {
     if (interrupt != nullptr && k > 0) {
       const int sig = interrupt->load(std::memory_order_relaxed);
       if (sig != 0) {
         end.kind = RunEnd::Kind::kInterrupted;
         end.signal = sig;
+        broken_ = false;
         return end;
       }
     }
@@ -182,14 +196,50 @@ RunEnd Master::run(long long n, const std::atomic<int>* interrupt,
     end.k = k;
     for (Unit* u : order_)
       if (u->output(k) == TickResult::kStop && end.by == nullptr) end.by = u;
+    next_ = k + 1;
     if (end.by != nullptr) {
       end.kind = RunEnd::Kind::kStopped;
-      return end;
+      stopped_ = true;
+      break;
     }
-    if (k == n) break;
+    if (k == n) {
+      pending_ = true;
+      break;
+    }
     for (Unit* u : order_) u->update(k);
   }
+  broken_ = false;
   return end;
+}
+
+MasterState Master::save() {
+  if (broken_)
+    throw std::logic_error("master: a unit threw at sample " + std::to_string(k_) +
+                           "; there is no state to save");
+  MasterState s;
+  s.next = next_;
+  s.pending = pending_;
+  s.stopped = stopped_;
+  s.units.reserve(order_.size());
+  for (Unit* u : order_) s.units.push_back(u->save());
+  return s;
+}
+
+void Master::restore(const MasterState& s) {
+  if (s.units.size() != order_.size())
+    throw std::invalid_argument("master: the state holds " + std::to_string(s.units.size()) +
+                                " units, the master has " + std::to_string(order_.size()));
+  broken_ = true;  // until every unit is restored
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    if (!s.units[i])
+      throw std::invalid_argument("master: the state of unit '" + order_[i]->name() + "' is empty");
+    order_[i]->restore(*s.units[i]);
+  }
+  next_ = s.next;
+  k_ = s.next - 1;
+  pending_ = s.pending;
+  stopped_ = s.stopped;
+  broken_ = false;
 }
 
 }  // namespace footfall::scenarios

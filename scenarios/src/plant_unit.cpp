@@ -1,5 +1,6 @@
 #include "plant_unit.hpp"
 
+#include <any>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -50,6 +51,31 @@ void PlantUnit::update(long long k) {
   tau_held_ = *tau_;
 }
 
+namespace {
+struct PlantUnitState final : UnitState {
+  PlantUnitState(std::any p, const fm::JointEncoders& e, const ArmEncoderSample& a,
+                 const Eigen::VectorXd& t)
+      : plant(std::move(p)), arm_encoders(e), arm(a), tau_held(t) {}
+  std::any plant;
+  fm::JointEncoders arm_encoders;
+  ArmEncoderSample arm;
+  Eigen::VectorXd tau_held;
+};
+}  // namespace
+
+std::unique_ptr<UnitState> PlantUnit::save() {
+  if (step_failed_) throw std::logic_error("unit 'plant': a failed step leaves no state to save");
+  return std::make_unique<PlantUnitState>(plant_->save(), arm_encoders_, arm_, tau_held_);
+}
+void PlantUnit::restore(const UnitState& state) {
+  const auto& s = state_of<PlantUnitState>(state);
+  plant_->restore(s.plant);
+  arm_encoders_ = s.arm_encoders;
+  arm_ = s.arm;
+  tau_held_ = s.tau_held;
+  step_failed_ = false;
+}
+
 TorqueMux::TorqueMux(int n_arm, double h)
     : Unit("torques", h), tau_(Eigen::VectorXd::Zero(fm::kNumJoints + n_arm)) {
   add_input("legs", &legs_, torque_port(fm::kNumJoints), /*feedthrough=*/true);
@@ -63,6 +89,9 @@ TickResult TorqueMux::output(long long k) {
   tau_.tail(arm_->size()) = *arm_;
   return TickResult::kContinue;
 }
+
+std::unique_ptr<UnitState> TorqueMux::save() { return copy_of(tau_); }
+void TorqueMux::restore(const UnitState& state) { copy_back(state, tau_); }
 
 JointHoldUnit::JointHoldUnit(control::JointHold hold, double h)
     : Unit("arm_hold", h),
@@ -78,5 +107,8 @@ TickResult JointHoldUnit::output(long long k) {
   hold_.torques(arm_->q, arm_->qd, arm_->qd_valid, tau_);
   return TickResult::kContinue;
 }
+
+std::unique_ptr<UnitState> JointHoldUnit::save() { return copy_of(hold_, tau_); }
+void JointHoldUnit::restore(const UnitState& state) { copy_back(state, hold_, tau_); }
 
 }  // namespace footfall::scenarios::detail

@@ -48,6 +48,8 @@ class PlantUnit final : public Unit {
             model::JointEncoders arm_encoders, double h);
 
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
   void update(long long k) override;
   model::IntegratorStats stats() const { return plant_->stats(); }
   bool step_failed() const { return step_failed_; }
@@ -67,6 +69,8 @@ class TorqueMux final : public Unit {
  public:
   TorqueMux(int n_arm, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   Eigen::VectorXd tau_;
@@ -78,6 +82,8 @@ class JointHoldUnit final : public Unit {
  public:
   JointHoldUnit(control::JointHold hold, double h);
   TickResult output(long long k) override;
+  std::unique_ptr<UnitState> save() override;
+  void restore(const UnitState& state) override;
 
  private:
   control::JointHold hold_;

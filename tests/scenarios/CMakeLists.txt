@@ -87,6 +87,10 @@ add_dependencies(scenarios_external_controller_test footfall_test_fmus)
 target_compile_definitions(scenarios_plant_fmu_loop_test PRIVATE
   FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}")
 add_dependencies(scenarios_plant_fmu_loop_test footfall_test_fmus)
+# Save / restore of the loop: a controller FMU in the slot is refused by name.
+target_compile_definitions(scenarios_simulation_state_test PRIVATE
+  FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}")
+add_dependencies(scenarios_simulation_state_test footfall_test_fmus)
 # The command line: an FMU without tau_joint in the controller slot is a usage error (exit 2)
 # naming the key and the missing port.
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/external_controller_no_tau.yaml

@@ -1,12 +1,15 @@
 // The co-simulation master (scenarios/master.hpp) on toy units: the closed form of a sampled
 // feedback loop, the tick's order and its Moore / Mealy semantics, stops and interrupts, and
-// every wiring refusal, each naming the ports.
+// every wiring refusal, each naming the ports; a run that goes on where it ended, and save /
+// restore of the units (the rest of the run again, bit for bit, in this master or a new one).
 #include "footfall/scenarios/master.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +30,8 @@ class Integrator final : public Unit {
     x_ += period() * *u_;
     ++updates;
   }
+  std::unique_ptr<UnitState> save() override { return copy_of(x_, updates); }
+  void restore(const UnitState& s) override { copy_back(s, x_, updates); }
   int updates = 0;
 
  private:
@@ -46,6 +51,8 @@ class Gain final : public Unit {
     out_ = gain_ * *in_;
     return TickResult::kContinue;
   }
+  std::unique_ptr<UnitState> save() override { return copy_of(out_); }
+  void restore(const UnitState& s) override { copy_back(s, out_); }
 
  private:
   double gain_, out_ = 0;
@@ -68,6 +75,8 @@ class Recorder final : public Unit {
     if (interrupt != nullptr && k == interrupt_at) interrupt->store(15);
     return k == stop_at_ ? TickResult::kStop : TickResult::kContinue;
   }
+  std::unique_ptr<UnitState> save() override { return copy_of(ks, xs, us); }
+  void restore(const UnitState& s) override { copy_back(s, ks, xs, us); }
   std::vector<long long> ks;
   std::vector<double> xs, us;
   std::atomic<int>* interrupt = nullptr;
@@ -109,6 +118,109 @@ TEST(Master, SampledFeedbackLoopIsItsClosedFormAndOrdersByFeedthrough) {
     EXPECT_EQ(probe.us[k], -2.0 * probe.xs[k]) << k;
   }
   EXPECT_EQ(plant.updates, 10);  // not after the last sample
+}
+
+void expect_closed_form(const Recorder& probe, int n) {
+  ASSERT_EQ(probe.xs.size(), static_cast<std::size_t>(n + 1));
+  for (int k = 0; k <= n; ++k) {
+    EXPECT_EQ(probe.ks[k], k);
+    EXPECT_EQ(probe.xs[k], std::ldexp(3.0, -k)) << k;
+    EXPECT_EQ(probe.us[k], -2.0 * probe.xs[k]) << k;
+  }
+}
+
+// run(4) then run(10): update(4) first, then samples 5 .. 10 - the calls of run(10).
+TEST(Master, ARunGoesOnWhereItEnded) {
+  const double h = 0.25;
+  Recorder probe(h);
+  Gain controller("controller", -2.0, h);
+  Integrator plant(3.0, h);
+  Master master({&plant, &controller, &probe}, kLoop);
+  EXPECT_EQ(master.run(4).k, 4);
+  EXPECT_EQ(plant.updates, 4);
+  EXPECT_EQ(master.next_sample(), 5);
+  EXPECT_EQ(master.run(4).k, 4);  // nothing left to do up to 4
+  EXPECT_EQ(plant.updates, 4);
+  EXPECT_EQ(master.run(10).k, 10);
+  EXPECT_EQ(plant.updates, 10);
+  expect_closed_form(probe, 10);
+}
+
+// Saved after sample 4, run to 10, restored: samples 5 .. 10 again, the same (the closed form);
+// restored into a master of new units: the same again.
+TEST(Master, RestoreRepeatsTheRestOfTheRun) {
+  const double h = 0.25;
+  Recorder probe(h);
+  Gain controller("controller", -2.0, h);
+  Integrator plant(3.0, h);
+  Master master({&plant, &controller, &probe}, kLoop);
+  master.run(4);
+  const MasterState saved = master.save();
+  EXPECT_EQ(saved.next, 5);
+  EXPECT_TRUE(saved.pending);
+  master.run(10);
+  master.restore(saved);
+  EXPECT_EQ(probe.xs.size(), 5u);
+  EXPECT_EQ(plant.updates, 4);
+  master.run(10);
+  expect_closed_form(probe, 10);
+  EXPECT_EQ(plant.updates, 10);
+
+  Recorder probe2(h);
+  Gain controller2("controller", -2.0, h);
+  Integrator plant2(100.0, h);  // another start: the state replaces it
+  Master other({&plant2, &controller2, &probe2}, kLoop);
+  other.restore(saved);
+  other.run(10);
+  expect_closed_form(probe2, 10);
+}
+
+// A unit without save(), a state of another unit or master, a run after a stop.
+TEST(Master, SaveAndRestoreRefusalsNameTheUnit) {
+  class Constant final : public Unit {
+   public:
+    explicit Constant(double h) : Unit("constant", h) { add_output("y", &y_, kScalar); }
+    TickResult output(long long) override { return TickResult::kContinue; }
+
+   private:
+    double y_ = 1.0;
+  };
+  Constant c(1.0);
+  Gain g("gain", 2.0, 1.0);
+  Master m({&c, &g}, {{"constant.y", "gain.in"}});
+  m.run(2);
+  try {
+    (void)m.save();
+    FAIL() << "saved a unit without save()";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "unit 'constant' cannot save its state");
+  }
+  Integrator plant(1.0, 1.0);
+  Gain controller("controller", -0.5, 1.0);
+  Recorder probe(1.0, /*stop_at=*/3);
+  Master loop({&plant, &controller, &probe}, kLoop);
+  loop.run(1);
+  const MasterState good = loop.save();
+  MasterState s = good;
+  std::swap(s.units[0], s.units[1]);  // the gain's state for the integrator
+  try {
+    loop.restore(s);
+    FAIL() << "restored another unit's state";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unit 'integrator': the state to restore is not one it saved");
+  }
+  s.units.pop_back();
+  EXPECT_THROW(loop.restore(s), std::invalid_argument);
+  // A restore that threw leaves the master refusing to go on until one succeeds.
+  EXPECT_THROW(loop.run(100), std::logic_error);
+  loop.restore(good);
+  EXPECT_EQ(loop.run(100).kind, RunEnd::Kind::kStopped);
+  try {
+    loop.run(200);
+    FAIL() << "a stopped run went on";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "master: the run was stopped at sample 3; it cannot go on");
+  }
 }
 
 TEST(Master, AStopEndsAfterTheSamplesOutputsWithoutUpdating) {

@@ -58,10 +58,14 @@ class FmuEstimator final : public SensorEstimator {
     std::uint64_t steps = 0;
     bool initialized = false;
     estimator::EstimatorOutput out;
+    TrunkState trunk;
   };
   Snapshot save();
   // Deserializes and sets the FMU state (the FMI mode comes with it).
   void restore(const Snapshot& snapshot);
+  // The same as a SensorEstimator::State.
+  std::shared_ptr<const State> save_state() override;
+  void restore_state(const State& state) override;
 
   // The FMU's rotor_model parameter (default armature); only before the first update().
   void set_rotor_model(model::RotorModel rotors);

@@ -61,8 +61,9 @@ struct FmuPlantSettings {
   // resources/ folder as footfall_terrain.txt (model/terrain_text.hpp) and named by the FMU's
   // terrain parameter.
   model::TerrainSpec terrain;
-  // The FMU's keep_state_history: FmuPlant takes no FMU states, so by default the FMU keeps no
-  // torque history for them (memory then does not grow with the run; the outputs are the same).
+  // The FMU's keep_state_history: needed by save() (the FMU's state replays its torque
+  // history); off by default, so that memory does not grow with the run (the outputs are the
+  // same either way).
   bool keep_state_history = false;
 };
 
@@ -80,6 +81,18 @@ class FmuPlant {
   const model::PlantSample& sample() const { return sample_; }
   void step(const Eigen::VectorXd& tau);
   const model::IntegratorStats& stats() const { return stats_; }
+
+  // The FMU's state (FMI get + serialize: it also restores into another instance of the same
+  // FMU with the same parameters) and this wrapper's last sample, stats and torques. save()
+  // needs keep_state_history (else the FMU refuses: FmuError with its message).
+  struct Snapshot {
+    std::vector<std::uint8_t> fmu_state;
+    model::PlantSample sample;
+    model::IntegratorStats stats;
+    std::vector<double> tau;
+  };
+  Snapshot save();
+  void restore(const Snapshot& snapshot);
 
  private:
   void resolve_vrs();

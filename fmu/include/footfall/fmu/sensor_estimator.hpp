@@ -94,6 +94,18 @@ class SensorEstimator {
   virtual const estimator::EstimatorOutput& update(double t_s, const SensorSample& sample) = 0;
   virtual const estimator::EstimatorOutput& output() const = 0;
   virtual EstimatorOutputsAvailable outputs_available() const { return {}; }
+
+  // The estimator's state between samples, for the master's save / restore
+  // (scenarios/unit.hpp): opaque; restore_state() of it into this estimator, or one built the
+  // same way, makes it equal bit for bit to the saved one (its output() too). The default:
+  // the estimator cannot save (std::logic_error); a state of another kind of estimator is
+  // std::invalid_argument.
+  class State {
+   public:
+    virtual ~State() = default;
+  };
+  virtual std::shared_ptr<const State> save_state();
+  virtual void restore_state(const State& state);
 };
 
 // In-process: RigidBodyTerms + Estimator. Value type (a copy is a full snapshot). The robot may
@@ -120,6 +132,9 @@ class InProcessEstimator final : public SensorEstimator {
                         const Eigen::Vector3d& p_WB0) override;
   const TrunkState& trunk_state() const override { return trunk_; }
   const TrunkStateFilter* trunk_filter() const { return filter_.get(); }
+  // A copy of this estimator (it is a value type).
+  std::shared_ptr<const State> save_state() override;
+  void restore_state(const State& state) override;
 
   // The state before a sample, to redo it (the FMU's repeated inputs at one time): the
   // estimator's checkpoint plus a copy of the filter and the published trunk state.

@@ -110,6 +110,8 @@ class SlotEstimator final : public SensorEstimator {
   // The p_WB, v_WB offered with the last sample.
   const TrunkState& trunk_state() const override { return trunk_; }
   EstimatorOutputsAvailable outputs_available() const override { return available_; }
+  // Not available: the slot takes no FMU states of a third-party FMU (std::logic_error).
+  std::shared_ptr<const State> save_state() override;
 
   const SlotConnection& connection() const { return slot_->connection(); }
   FmuInstance& instance() { return slot_->instance(); }

@@ -30,6 +30,7 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -346,6 +347,57 @@ fmu::InProcessEstimator loop_estimator(const SimulationConfig& cfg,
 SimulationResult run_simulation(const SimulationConfig& config,
                                 const std::atomic<int>* stop = nullptr,
                                 std::atomic<long long>* samples_done = nullptr);
+
+// The same run, advanced in steps, saved and restored: run_simulation(cfg) is
+// Simulation(cfg).advance_to(last) then finish(). The constructor builds the units and the
+// wiring (and throws what run_simulation throws for a bad config); advance_to(k) computes the
+// samples up to k (master.hpp: a later call goes on from there, with the same calls as one run);
+// finish() returns the result of the samples computed (the metrics over them, as
+// run_simulation's after its end) and ends the run.
+//
+// Save / restore (Options::savable; like MuJoCo's mj_getState / mj_setState): save() between
+// advance_to calls holds every unit's state (scenarios/unit.hpp; the plant's as its CVODE
+// history, model/plant.hpp PlantSnapshot) and the result so far. restore(s) into this
+// simulation, or another built from the same config with savable on, makes it go on bit for
+// bit as it went on after the save: the same trace and result for the same later calls
+// (tests/scenarios/simulation_state_test.cpp). Every built-in unit saves, footfall's plant and
+// estimator FMUs too; a third-party FMU in the estimator or controller slot does not
+// (std::logic_error naming the unit).
+struct SimulationOptions {
+  // Keep what Simulation::save() needs: the plant's history ((num_joints + 2) doubles per
+  // sample).
+  bool savable = false;
+};
+
+class Simulation {
+ public:
+  using Options = SimulationOptions;
+  struct State;  // opaque
+
+  explicit Simulation(const SimulationConfig& config, Options options = {},
+                      const std::atomic<int>* stop = nullptr,
+                      std::atomic<long long>* samples_done = nullptr);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  long long last_sample() const;  // the run's last sample index n (samples 0 .. n)
+  long long next_sample() const;  // the next sample advance_to computes
+  // Computes the samples up to min(k, last_sample()); false when the run has ended (its last
+  // sample, a fall, a stop: SimulationResult::outcome). std::logic_error after finish().
+  bool advance_to(long long k);
+  bool ended() const;
+  SimulationResult finish();
+
+  // std::logic_error without Options::savable, after the run ended, or from a unit that
+  // cannot save; std::invalid_argument for a state of another simulation's layout.
+  std::shared_ptr<const State> save();
+  void restore(const State& state);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Throws std::runtime_error("run 'NAME' stopped at t = ... s: REASON") unless complete.
 void require_complete(const SimulationResult& result);

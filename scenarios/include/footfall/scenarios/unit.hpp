@@ -25,9 +25,21 @@
 //
 // A unit asks the run to end by returning TickResult::kStop from output(k) (a probe that sees
 // the robot fall); the master then finishes sample k's outputs and does not update.
+//
+// Save / restore (like MuJoCo's mj_getState / mj_setState, FMI's Get/SetFMUState): save() is
+// called after output(k) (where Master::run pauses, master.hpp) and returns the unit's state
+// there: its outputs' values and everything update(k) and the later ticks read besides its
+// inputs (the inputs are other units' outputs, saved by them). restore() of that state into
+// the same unit, or one built the same way, makes it equal bit for bit to the unit at the save:
+// the same outputs now, and for the same inputs the same outputs at every later sample. A state
+// is opaque; restoring it into another kind of unit throws std::invalid_argument naming the
+// unit. A unit that cannot save (the default) throws std::logic_error naming itself.
 #pragma once
 
+#include <memory>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 #include <typeindex>
 #include <utility>
 #include <vector>
@@ -44,6 +56,11 @@ struct PortInfo {
 };
 
 enum class TickResult { kContinue, kStop };
+
+class UnitState {
+ public:
+  virtual ~UnitState() = default;
+};
 
 class Unit {
  public:
@@ -78,7 +95,42 @@ class Unit {
   virtual TickResult output(long long k) = 0;
   virtual void update(long long k) { (void)k; }
 
+  // The unit's state after output(k) (see above); non-const: an FMU's state is taken by a call.
+  virtual std::unique_ptr<UnitState> save() {
+    throw std::logic_error("unit '" + name_ + "' cannot save its state");
+  }
+  virtual void restore(const UnitState& state) {
+    (void)state;
+    throw std::logic_error("unit '" + name_ + "' cannot restore a state");
+  }
+
  protected:
+  // A state that is a copy of the given members (values; a reference member copies the object
+  // it refers to), and its copy back into them: the save / restore of a unit whose state is
+  // plain values.
+  template <class... T>
+  class CopiedState final : public UnitState {
+   public:
+    explicit CopiedState(const T&... v) : values(v...) {}
+    std::tuple<T...> values;
+  };
+  template <class... T>
+  static std::unique_ptr<UnitState> copy_of(const T&... members) {
+    return std::make_unique<CopiedState<T...>>(members...);
+  }
+  template <class... T>
+  void copy_back(const UnitState& state, T&... members) const {
+    std::tie(members...) = state_of<CopiedState<T...>>(state).values;
+  }
+  // `state` as the unit's own state type S; std::invalid_argument naming the unit if it is not.
+  template <class S>
+  const S& state_of(const UnitState& state) const {
+    const auto* s = dynamic_cast<const S*>(&state);
+    if (s == nullptr)
+      throw std::invalid_argument("unit '" + name_ + "': the state to restore is not one it saved");
+    return *s;
+  }
+
   // `value` must outlive the unit's runs; output(k) rewrites it in place.
   template <class T>
   void add_output(std::string name, const T* value, PortInfo info, bool truth = false) {
