@@ -80,7 +80,12 @@ struct Loop {
 void BM_MasterTick(benchmark::State& state) {
   Loop loop;
   fsc::Master master(loop.units, ring_wiring());
-  for (auto _ : state) benchmark::DoNotOptimize(master.run(kTicks - 1));
+  // Each iteration goes on for the next kTicks samples (a run goes on where it ended).
+  long long last = -1;
+  for (auto _ : state) {
+    last += kTicks;
+    benchmark::DoNotOptimize(master.run(last));
+  }
   state.counters["s_per_tick"] = benchmark::Counter(
       static_cast<double>(kTicks),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -90,11 +95,12 @@ void BM_HandLoop(benchmark::State& state) {
   Loop loop;
   fsc::Master master(loop.units, ring_wiring());  // binds the inputs; the loop is by hand
   const std::vector<fsc::Unit*>& order = master.order();
+  long long next = 0;  // the same calls as the master's: update(k - 1), then output(k)
   for (auto _ : state) {
-    for (long long k = 0; k < kTicks; ++k) {
-      for (fsc::Unit* u : order) (void)u->output(k);
-      if (k + 1 < kTicks)
-        for (fsc::Unit* u : order) u->update(k);
+    for (long long j = 0; j < kTicks; ++j, ++next) {
+      if (next > 0)
+        for (fsc::Unit* u : order) u->update(next - 1);
+      for (fsc::Unit* u : order) (void)u->output(next);
     }
     benchmark::ClobberMemory();
   }
