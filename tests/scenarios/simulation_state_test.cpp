@@ -21,6 +21,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "test_util.hpp"
 
@@ -146,6 +147,21 @@ TEST(SimulationState, RestoreRepeatsTheRunWithPlantAndEstimatorFmus) {
   cfg.plant_backend = fsc::PlantBackend::kFmi2;
   cfg.estimator_backend = fsc::EstimatorBackend::kFmi2;
   expect_restores(cfg, 333, "fmus2");
+}
+
+// A robot from another URDF with an arm: the arm's encoders and joint PD carry state too.
+TEST(SimulationState, RestoreRepeatsARunOfARobotWithAnArm) {
+  const std::string urdf =
+      std::string(FOOTFALL_SOURCE_DIR) + "/tests/model/urdf/arm_on_trunk_14kg.urdf";
+  fsc::SimulationConfig cfg =
+      fsc::parse_scenario("name: arm\nduration: 1\nsettle: 0.2\nrobot: {urdf: " + urdf +
+                              "}\ncommand: {v_forward: 0.3}\n",
+                          "arm.yaml")
+          .config;
+  const fsc::SimulationConfig faults = trot(1.0);
+  cfg.faults = faults.faults;
+  cfg.record_estimator_inputs = true;
+  expect_restores(cfg, 450, "arm");
 }
 
 TEST(SimulationState, RefusalsNameTheReason) {
