@@ -259,13 +259,8 @@ const estimator::EstimatorOutput& FmuEstimator::update(double t_s, const SensorS
 }
 
 FmuEstimator::Snapshot FmuEstimator::save() {
-  FmuInstance& in = *instance_;
   Snapshot s;
-  void* state = nullptr;
-  in.check(in.get_state(&state), "GetFMUState");
-  const int st = in.serialize_state(state, s.fmu_state);
-  in.free_state(&state);
-  in.check(st, "SerializeFMUState");
+  s.fmu_state = instance_->saved_state();
   s.t0 = clock_.t0;
   s.steps = clock_.steps;
   s.initialized = clock_.initialized;
@@ -275,12 +270,7 @@ FmuEstimator::Snapshot FmuEstimator::save() {
 }
 
 void FmuEstimator::restore(const Snapshot& s) {
-  FmuInstance& in = *instance_;
-  void* state = nullptr;
-  in.check(in.deserialize_state(s.fmu_state, &state), "DeserializeFMUState");
-  const int st = in.set_state(state);
-  in.free_state(&state);
-  in.check(st, "SetFMUState");
+  instance_->restore_saved_state(s.fmu_state);
   clock_.t0 = s.t0;
   clock_.steps = s.steps;
   clock_.initialized = s.initialized;

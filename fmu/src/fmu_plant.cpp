@@ -231,13 +231,8 @@ void FmuPlant::step(const Eigen::VectorXd& tau) {
 }
 
 FmuPlant::Snapshot FmuPlant::save() {
-  FmuInstance& in = *instance_;
   Snapshot s;
-  void* state = nullptr;
-  in.check(in.get_state(&state), "GetFMUState");
-  const int st = in.serialize_state(state, s.fmu_state);
-  in.free_state(&state);
-  in.check(st, "SerializeFMUState");
+  s.fmu_state = instance_->saved_state();
   s.sample = sample_;
   s.stats = stats_;
   s.tau = tau_values_;
@@ -248,12 +243,7 @@ void FmuPlant::restore(const Snapshot& s) {
   if (s.tau.size() != tau_values_.size())
     throw std::invalid_argument("plant FMU: the snapshot holds " + std::to_string(s.tau.size()) +
                                 " torques, the FMU takes " + std::to_string(tau_values_.size()));
-  FmuInstance& in = *instance_;
-  void* state = nullptr;
-  in.check(in.deserialize_state(s.fmu_state, &state), "DeserializeFMUState");
-  const int st = in.set_state(state);
-  in.free_state(&state);
-  in.check(st, "SetFMUState");
+  instance_->restore_saved_state(s.fmu_state);
   sample_ = s.sample;
   stats_ = s.stats;
   tau_values_ = s.tau;

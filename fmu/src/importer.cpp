@@ -648,4 +648,22 @@ int FmuInstance::deserialize_state(const std::vector<std::uint8_t>& bytes, void*
   return api3_->deserialize(handle_, bytes.data(), bytes.size(), s);
 }
 
+std::vector<std::uint8_t> FmuInstance::saved_state() {
+  std::vector<std::uint8_t> bytes;
+  void* state = nullptr;
+  check(get_state(&state), "GetFMUState");
+  const int st = serialize_state(state, bytes);
+  free_state(&state);
+  check(st, "SerializeFMUState");
+  return bytes;
+}
+
+void FmuInstance::restore_saved_state(const std::vector<std::uint8_t>& bytes) {
+  void* state = nullptr;
+  check(deserialize_state(bytes, &state), "DeserializeFMUState");
+  const int st = set_state(state);
+  free_state(&state);
+  check(st, "SetFMUState");
+}
+
 }  // namespace footfall::fmu

@@ -1,29 +1,17 @@
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/robot_defaults.hpp"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <stdexcept>
-#include <variant>
 
-#include "footfall/fmu/fmu_estimator.hpp"
-#include "footfall/fmu/fmu_plant.hpp"
 #include "footfall/fmu/sensor_estimator.hpp"
 #include "footfall/model/data_paths.hpp"
 #include "footfall/model/leg_map_text.hpp"
-#include "footfall/model/sampled_plant.hpp"
 #include "footfall/scenarios/build_info.hpp"
 #include "footfall/scenarios/output.hpp"
-#include "footfall/scenarios/master.hpp"
-#include "loop_plant.hpp"
-#include "loop_probe.hpp"
-#include "loop_units.hpp"
-#include "plant_unit.hpp"
-#include "trunk_state.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios {
 namespace {
@@ -31,12 +19,6 @@ namespace {
 namespace fm = footfall::model;
 namespace fe = footfall::estimator;
 namespace fc = footfall::control;
-
-std::string fmt_time(double t) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", t);
-  return buf;
-}
 
 }  // namespace
 

@@ -18,6 +18,7 @@
 #include "loop_probe.hpp"
 #include "loop_units.hpp"
 #include "plant_unit.hpp"
+#include "text_format.hpp"
 #include "trunk_state.hpp"
 
 namespace footfall::scenarios {
@@ -27,11 +28,6 @@ namespace fm = footfall::model;
 namespace fe = footfall::estimator;
 namespace fc = footfall::control;
 
-std::string fmt_time(double t) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", t);
-  return buf;
-}
 
 // The loop's estimator: in process, a third-party FMU in the slot, or footfall's FMU.
 std::unique_ptr<fmu::SensorEstimator> make_estimator(const SimulationConfig& cfg,

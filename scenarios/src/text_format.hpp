@@ -17,5 +17,7 @@ std::string fmt(const char* f, A... a) {
 
 // v with 17 significant digits ("%.17g"): text that strtod reads back bit for bit.
 inline std::string num17(double v) { return fmt("%.17g", v); }
+// A time (or any number) in messages: 6 significant digits ("%.6g").
+inline std::string fmt_time(double t) { return fmt("%.6g", t); }
 
 }  // namespace footfall::scenarios

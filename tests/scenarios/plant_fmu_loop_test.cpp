@@ -49,14 +49,7 @@ fsc::SimulationConfig trot(double duration) {
   return cfg;
 }
 
-// The trace without its trailer line (it names the build and, for the FMU, the plant).
-std::string rows(const std::string& trace) {
-  std::istringstream in(trace);
-  std::string line, out;
-  while (std::getline(in, line))
-    if (line.rfind("# footfall-trace:", 0) != 0) out += line + "\n";
-  return out;
-}
+using footfall::scenarios::test::trace_rows;
 std::string trailer(const std::string& trace) {
   return trace.substr(trace.rfind("# footfall-trace:"));
 }
@@ -87,7 +80,7 @@ void expect_identical(fsc::SimulationConfig cfg, fsc::PlantBackend plant, const 
   const std::string ta = fsc::test::trace_text(a, tag + "_a");
   const std::string tb = fsc::test::trace_text(b, tag + "_b");
   ASSERT_GT(ta.size(), 100000u);
-  EXPECT_TRUE(rows(ta) == rows(tb)) << tag << ": the traces differ";
+  EXPECT_TRUE(trace_rows(ta) == trace_rows(tb)) << tag << ": the traces differ";
   EXPECT_EQ(trailer(ta).find(" plant="), std::string::npos);
   EXPECT_NE(trailer(tb).find(" plant=" + std::string(fsc::plant_backend_name(plant))),
             std::string::npos)
@@ -147,8 +140,8 @@ TEST(PlantFmuInTheLoop, IntegratorSettingsOffTheirDefaultsAreBitIdentical) {
   const fsc::SimulationResult b = fsc::run_simulation(fmu_default);
   ASSERT_TRUE(a.complete && b.complete);
   EXPECT_NE(a.integrator.rhs_evals, b.integrator.rhs_evals);
-  EXPECT_FALSE(rows(fsc::test::trace_text(a, "integrator_a")) ==
-               rows(fsc::test::trace_text(b, "integrator_b")));
+  EXPECT_FALSE(trace_rows(fsc::test::trace_text(a, "integrator_a")) ==
+               trace_rows(fsc::test::trace_text(b, "integrator_b")));
 }
 
 TEST(PlantFmuInTheLoop, EventTrotWithTruthNoiseTrunkStateIsBitIdentical) {

@@ -43,14 +43,7 @@ fsc::SimulationConfig trot(double duration) {
   return cfg;
 }
 
-// The trace without its trailer line (it names the build).
-std::string rows(const std::string& trace) {
-  std::istringstream in(trace);
-  std::string line, out;
-  while (std::getline(in, line))
-    if (line.rfind("# footfall-trace:", 0) != 0) out += line + "\n";
-  return out;
-}
+using footfall::scenarios::test::trace_rows;
 
 // Equal, element by element, or both NaN (a faulted sample's NaN burst).
 template <class A>
@@ -65,7 +58,7 @@ void expect_same_run(const fsc::SimulationResult& a, const fsc::SimulationResult
   const std::string ta = fsc::test::trace_text(a, tag + "_a");
   const std::string tb = fsc::test::trace_text(b, tag + "_b");
   ASSERT_GT(ta.size(), 100000u);
-  EXPECT_TRUE(rows(ta) == rows(tb)) << tag << ": the traces differ";
+  EXPECT_TRUE(trace_rows(ta) == trace_rows(tb)) << tag << ": the traces differ";
   ASSERT_EQ(a.estimator_inputs.size(), b.estimator_inputs.size());
   for (std::size_t k = 0; k < a.estimator_inputs.size(); ++k) {
     const auto &x = a.estimator_inputs[k], &y = b.estimator_inputs[k];

@@ -53,6 +53,15 @@ inline std::string trace_text(const SimulationResult& r, const std::string& tag)
   return text;
 }
 
+// The trace's rows: its text without the trailer line (it names the build and the backends).
+inline std::string trace_rows(const std::string& trace) {
+  std::istringstream in(trace);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.rfind("# footfall-trace:", 0) != 0) out += line + "\n";
+  return out;
+}
+
 // A CSV trace parsed: its header's column names and its rows as numbers ('#' lines skipped).
 struct Csv {
   std::vector<std::string> header;

@@ -165,6 +165,10 @@ class FmuInstance {
   int free_state(void** state);
   int serialize_state(void* state, std::vector<std::uint8_t>& bytes);
   int deserialize_state(const std::vector<std::uint8_t>& bytes, void** state);
+  // The two a save and a restore make: get + serialize (+ free), deserialize + set (+ free);
+  // FmuError (check()) naming the call that failed.
+  std::vector<std::uint8_t> saved_state();
+  void restore_saved_state(const std::vector<std::uint8_t>& bytes);
 
   // Throws FmuError("<fmu>: <what> returned <status>: <last error message>") unless
   // status is OK or Warning.
