@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace footfall::fmu {
@@ -505,6 +506,26 @@ void SlotInstance::read(std::size_t o) {
       in.check(in.get_bool(port.vrs.data(), port.vrs.size(), read_bool_.get(), n), what);
       break;
   }
+}
+
+std::vector<std::uint8_t> SlotInstance::saved_state(const std::string& who) {
+  const ModelDescription& md = fmu_->description();
+  const char* missing = !md.can_get_and_set_state ? "canGetAndSetFMUState"
+                        : !md.can_serialize_state ? "canSerializeFMUState"
+                                                  : nullptr;
+  if (missing != nullptr) {
+    std::string msg = who;
+    msg += "'s FMU '";
+    msg += fmu_->path();
+    msg += "' cannot save its state: its modelDescription.xml does not declare ";
+    msg += missing;
+    throw std::logic_error(msg);
+  }
+  return instance_->saved_state();
+}
+
+void SlotInstance::restore_saved_state(const std::vector<std::uint8_t>& bytes) {
+  instance_->restore_saved_state(bytes);
 }
 
 }  // namespace footfall::fmu

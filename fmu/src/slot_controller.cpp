@@ -98,4 +98,20 @@ const SlotController::Torques& SlotController::update(double t_s,
   return tau_;
 }
 
+SlotController::Snapshot SlotController::save() {
+  Snapshot s;
+  s.fmu_state = slot_->saved_state("the controller slot");
+  s.clock = clock_;
+  s.tau = tau_;
+  s.rejected = rejected_;
+  return s;
+}
+
+void SlotController::restore(const Snapshot& s) {
+  slot_->restore_saved_state(s.fmu_state);
+  clock_ = s.clock;
+  tau_ = s.tau;
+  rejected_ = s.rejected;
+}
+
 }  // namespace footfall::fmu

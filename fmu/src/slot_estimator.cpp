@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -175,9 +176,33 @@ const estimator::EstimatorOutput& SlotEstimator::update(double t_s, const Sensor
   return out_;
 }
 
+namespace {
+struct SlotEstimatorState final : SensorEstimator::State {
+  std::vector<std::uint8_t> fmu_state;
+  SampleClock clock;
+  estimator::EstimatorOutput out;
+  TrunkState trunk;
+};
+}  // namespace
+
 std::shared_ptr<const SensorEstimator::State> SlotEstimator::save_state() {
-  throw std::logic_error("the estimator slot's FMU cannot save its state (the slot takes no FMU "
-                         "states of a third-party FMU)");
+  auto s = std::make_shared<SlotEstimatorState>();
+  s->fmu_state = slot_->saved_state("the estimator slot");
+  s->clock = clock_;
+  s->out = out_;
+  s->trunk = trunk_;
+  return s;
+}
+
+void SlotEstimator::restore_state(const State& state) {
+  const auto* s = dynamic_cast<const SlotEstimatorState*>(&state);
+  if (s == nullptr)
+    throw std::invalid_argument("FMU '" + slot_->fmu().path() +
+                                "': the state to restore is not an estimator slot's");
+  slot_->restore_saved_state(s->fmu_state);
+  clock_ = s->clock;
+  out_ = s->out;
+  trunk_ = s->trunk;
 }
 
 }  // namespace footfall::fmu

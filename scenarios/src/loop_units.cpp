@@ -409,17 +409,27 @@ TickResult ControllerUnit::output(long long k) {
   return TickResult::kContinue;
 }
 
-// footfall's controller is saved whole (it also holds the schedule); a controller FMU in the
-// slot cannot be (SlotController keeps no FMU states).
+// footfall's controller is saved whole (it also holds the schedule), a controller FMU in the
+// slot by its FMU state (SlotController::save).
 std::unique_ptr<UnitState> ControllerUnit::save() {
-  if (fmu_ != nullptr)
-    throw std::logic_error("unit 'controller': a controller FMU in the slot cannot save its state");
-  return copy_of(controller_, in_, legs_, fmu_tau_, clipped_);
+  std::optional<fmu::SlotController::Snapshot> slot_state;
+  if (fmu_ != nullptr) {
+    try {
+      slot_state = fmu_->save();
+    } catch (const std::logic_error& e) {
+      throw std::logic_error("unit 'controller': " + std::string(e.what()));
+    }
+  }
+  return copy_of(controller_, in_, slot_, legs_, fmu_tau_, clipped_, slot_state);
 }
 void ControllerUnit::restore(const UnitState& state) {
-  if (fmu_ != nullptr)
-    throw std::logic_error("unit 'controller': a controller FMU in the slot cannot restore a state");
-  copy_back(state, controller_, in_, legs_, fmu_tau_, clipped_);
+  std::optional<fmu::SlotController::Snapshot> slot_state;
+  copy_back(state, controller_, in_, slot_, legs_, fmu_tau_, clipped_, slot_state);
+  if (slot_state.has_value() != (fmu_ != nullptr))
+    throw std::invalid_argument("unit 'controller': the state is of a unit " +
+                                std::string(slot_state ? "with" : "without") +
+                                " a controller FMU");
+  if (fmu_ != nullptr) fmu_->restore(*slot_state);
 }
 
 // --- torque faults

@@ -4,7 +4,10 @@
 # test_fmu_skeleton/fmi<VERSION>_skeleton.cpp (the standard's C API) as ID (with the compile
 # definition DEFINE if given) and assembles
 # ${CMAKE_BINARY_DIR}/tests/ID.fmu with modelDescription_fmi<VERSION>.xml, its
-# modelIdentifier set to ID; appends the .fmu to FOOTFALL_TEST_FMUS there.
+# modelIdentifier set to ID; appends the .fmu to FOOTFALL_TEST_FMUS there. With
+# FOOTFALL_TEST_FMU_STATES set in the calling directory (a model that saves, Model::save) and
+# no DEFINE FOOTFALL_TEST_FMU_WITHOUT_STATE_FUNCTIONS, the modelDescription's
+# canGetAndSetFMUState and canSerializeFMUState become "true".
 set(FOOTFALL_TEST_FMU_SKELETON_DIR ${CMAKE_CURRENT_LIST_DIR}/test_fmu_skeleton)
 function(footfall_test_fmu stem id v)
   if(v EQUAL 2)
@@ -16,8 +19,10 @@ function(footfall_test_fmu stem id v)
   set(fmu_file ${CMAKE_BINARY_DIR}/tests/${id}.fmu)
   add_library(${id} SHARED ${stem}_fmi${v}.cpp
               ${FOOTFALL_TEST_FMU_SKELETON_DIR}/fmi${v}_skeleton.cpp)
+  set(define "")
   if(ARGC GREATER 3)
-    target_compile_definitions(${id} PRIVATE ${ARGV3})
+    set(define ${ARGV3})
+    target_compile_definitions(${id} PRIVATE ${define})
   endif()
   target_include_directories(${id} PRIVATE ${FOOTFALL_SOURCE_DIR}/fmu/include
                              ${FOOTFALL_TEST_FMU_SKELETON_DIR})
@@ -34,6 +39,10 @@ function(footfall_test_fmu stem id v)
   file(READ ${md_in} md)
   string(REGEX REPLACE "modelIdentifier=\"[^\"]*\"" "modelIdentifier=\"${id}\""
          md "${md}")
+  if(FOOTFALL_TEST_FMU_STATES AND NOT define STREQUAL "FOOTFALL_TEST_FMU_WITHOUT_STATE_FUNCTIONS")
+    string(REGEX REPLACE "(canGetAndSetFMU[sS]tate|canSerializeFMU[sS]tate)=\"false\"" "\\1=\"true\""
+           md "${md}")
+  endif()
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${id}_modelDescription.xml "${md}")
   add_custom_command(OUTPUT ${fmu_file}
     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_BINARY_DIR}/${id}_modelDescription.xml

@@ -87,9 +87,12 @@ add_dependencies(scenarios_external_controller_test footfall_test_fmus)
 target_compile_definitions(scenarios_plant_fmu_loop_test PRIVATE
   FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}")
 add_dependencies(scenarios_plant_fmu_loop_test footfall_test_fmus)
-# Save / restore of the loop: a controller FMU in the slot is refused by name.
+# Save / restore of the loop: the pass-through estimator FMUs save their state, the joint PD
+# controller FMU does not declare it (refused by name).
 target_compile_definitions(scenarios_simulation_state_test PRIVATE
-  FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}")
+  FOOTFALL_JOINT_PD_FMU3="${FOOTFALL_JOINT_PD_FMU3_PATH}"
+  FOOTFALL_PASSTHROUGH_FMU2="${FOOTFALL_PASSTHROUGH_FMU2_PATH}"
+  FOOTFALL_PASSTHROUGH_FMU3="${FOOTFALL_PASSTHROUGH_FMU3_PATH}")
 add_dependencies(scenarios_simulation_state_test footfall_test_fmus)
 # The command line: an FMU without tau_joint in the controller slot is a usage error (exit 2)
 # naming the key and the missing port.

@@ -7,11 +7,14 @@
 //    runs include what carries state across samples: CVODE's multistep history (the plant's
 //    snapshot replays it, model/plant.hpp), the Kalman trunk-state filter, the estimator's
 //    FSM and observers, the controller's gait and QP, seeded sensor noise and random sensor
-//    fault bursts after the save point, and the plant and estimator inside their FMUs (FMI
-//    Get/Set/Serialize FMUState);
+//    fault bursts after the save point, the plant and estimator inside their FMUs (FMI
+//    Get/Set/Serialize FMUState), and a third-party estimator FMU in the slot (the test
+//    pass-through with a lag: its history is its state, saved by the FMI calls);
 //  - keeping the history for saves does not change the run (the trace equals run_simulation's);
 //  - refusals name what is wrong: a simulation built without savable, a run that has ended, a
-//    controller FMU in the slot (a third-party FMU keeps no states for the slot).
+//    controller FMU in the slot whose modelDescription.xml does not declare
+//    canGetAndSetFMUState (FMI 2.0.4 section 2.1.8, FMI 3.0 section 2.3.6: without it the
+//    importer must not call the state functions).
 // Outside fact: none beyond the determinism contract itself; the reference each run is compared
 // with is run_simulation, the loop every other test and the suite check.
 #include <gtest/gtest.h>
@@ -142,6 +145,22 @@ TEST(SimulationState, RestoreRepeatsTheRunWithPlantAndEstimatorFmus) {
   expect_restores(cfg, 333, "fmus2");
 }
 
+// The pass-through estimator FMU with a 25-sample lag: its s_hat is the schedule 25 samples
+// ago, a history kept inside the FMU, which reaches the trace through s_hat and the detection
+// metrics (the timed controller does not act on it).
+TEST(SimulationState, RestoreRepeatsARunWithAThirdPartyEstimatorFmu) {
+  for (const int version : {3, 2}) {
+    fsc::SimulationConfig cfg = trot(1.0);
+    cfg.estimator_backend = fsc::EstimatorBackend::kExternalFmu;
+    cfg.fmu_path = version == 2 ? FOOTFALL_PASSTHROUGH_FMU2 : FOOTFALL_PASSTHROUGH_FMU3;
+    footfall::fmu::SlotParameter lag;
+    lag.name = "lag_samples";
+    lag.number = 25;
+    cfg.fmu_parameters = {lag};
+    expect_restores(cfg, 512, "passthrough" + std::to_string(version));
+  }
+}
+
 // A robot from another URDF with an arm: the arm's encoders and joint PD carry state too.
 TEST(SimulationState, RestoreRepeatsARunOfARobotWithAnArm) {
   const std::string urdf =
@@ -186,7 +205,9 @@ TEST(SimulationState, RefusalsNameTheReason) {
   with_fmu.controller_fmu_path = FOOTFALL_JOINT_PD_FMU3;
   fsc::Simulation slot(with_fmu, {.savable = true});
   slot.advance_to(10);
-  EXPECT_NE(message([&] { (void)slot.save(); })
-                .find("unit 'controller': a controller FMU in the slot cannot save its state"),
-            std::string::npos);
+  EXPECT_EQ(message([&] { (void)slot.save(); }),
+            "unit 'controller': the controller slot's FMU '" +
+                std::string(FOOTFALL_JOINT_PD_FMU3) +
+                "' cannot save its state: its modelDescription.xml does not declare "
+                "canGetAndSetFMUState");
 }

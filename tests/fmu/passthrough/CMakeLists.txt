@@ -5,10 +5,12 @@
 # zipped the way fmu/ packages footfall's FMUs, with the binary in the standard's platform
 # folder (FMI 2: binaries/linux64, FMI 3: binaries/x86_64-linux):
 #   ${CMAKE_BINARY_DIR}/tests/passthrough_contact_fmi3.fmu, .../passthrough_contact_fmi2.fmu
-# and the FMI 3 one without the six FMU-state functions (passthrough_contact_fmi3_nostate.fmu:
+# (both with the FMU state: canGetAndSetFMUState, canSerializeFMUState), and the FMI 3 one
+# without the six FMU-state functions (passthrough_contact_fmi3_nostate.fmu:
 # the standard requires them, but exporters leave them out when canGetAndSetFMUState is false,
 # and the importer must still load such an FMU).
 set(FOOTFALL_TEST_FMUS "")
+set(FOOTFALL_TEST_FMU_STATES TRUE)  # the pass-through saves its state (FMI get / set / serialize)
 
 
 footfall_test_fmu(passthrough passthrough_contact_fmi3 3)

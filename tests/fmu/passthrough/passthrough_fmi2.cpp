@@ -80,6 +80,11 @@ class PassthroughModel final : public Model {
 
   void step() override { model_.commit(); }
   void reset() override { model_.reset(); }
+  bool save(std::vector<unsigned char>& bytes) const override {
+    bytes = model_.bytes();
+    return true;
+  }
+  bool load(const std::vector<unsigned char>& bytes) override { return model_.from_bytes(bytes); }
 
  private:
   Passthrough model_;

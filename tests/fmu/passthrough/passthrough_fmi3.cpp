@@ -7,9 +7,10 @@
 //
 // Variables (modelDescription_fmi3.xml): vr 0 time, vr 1 s_phi Boolean[4] input, vr 2 s_hat
 // Boolean[4] output, vr 3 lag_samples Int32 parameter (fixed, start 0, >= 0).
-// Exports every function of the standard: the co-simulation ones work; FMU state, other
-// variable types, derivatives, clocks, event mode and model exchange return fmi3Error
-// (canGetAndSetFMUState="false", no such variables), the other interface types' instantiate
+// Exports every function of the standard: the co-simulation ones and the FMU state (get, set,
+// serialize: canGetAndSetFMUState and canSerializeFMUState "true", set by
+// tests/fmu/test_fmu.cmake) work; other variable types, derivatives, clocks, event mode and
+// model exchange return fmi3Error (no such variables), the other interface types' instantiate
 // functions NULL.
 #include <new>
 
@@ -85,6 +86,11 @@ class PassthroughModel final : public Model {
 
   void step() override { model_.commit(); }
   void reset() override { model_.reset(); }
+  bool save(std::vector<unsigned char>& bytes) const override {
+    bytes = model_.bytes();
+    return true;
+  }
+  bool load(const std::vector<unsigned char>& bytes) override { return model_.from_bytes(bytes); }
 
  private:
   Passthrough model_;

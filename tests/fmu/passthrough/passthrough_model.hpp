@@ -12,8 +12,10 @@
 
 #include <array>
 #include <cstddef>
+#include <cstring>
 #include <deque>
 #include <string>
+#include <vector>
 
 namespace footfall::test_fmu {
 
@@ -41,6 +43,32 @@ class Passthrough {
     history_.clear();
     s_phi_.fill(true);
     lag_ = 0;
+  }
+  // The FMU state's model part: lag, s_phi and the history, one byte per flag.
+  std::vector<unsigned char> bytes() const {
+    std::vector<unsigned char> b(sizeof(int));
+    std::memcpy(b.data(), &lag_, sizeof(int));
+    for (bool s : s_phi_) b.push_back(s ? 1 : 0);
+    for (const Legs& h : history_)
+      for (bool s : h) b.push_back(s ? 1 : 0);
+    return b;
+  }
+  // false: not bytes() of a pass-through (size, flag values, a history longer than the lag).
+  bool from_bytes(const std::vector<unsigned char>& b) {
+    if (b.size() < sizeof(int) + kLegs || (b.size() - sizeof(int)) % kLegs != 0) return false;
+    for (std::size_t i = sizeof(int); i < b.size(); ++i)
+      if (b[i] > 1) return false;
+    int lag = 0;
+    std::memcpy(&lag, b.data(), sizeof(int));
+    const std::size_t entries = (b.size() - sizeof(int)) / kLegs - 1;
+    if (lag < 0 || entries > static_cast<std::size_t>(lag)) return false;
+    lag_ = lag;
+    std::size_t at = sizeof(int);
+    for (std::size_t l = 0; l < kLegs; ++l) s_phi_[l] = b[at++] != 0;
+    history_.assign(entries, Legs{});
+    for (Legs& h : history_)
+      for (std::size_t l = 0; l < kLegs; ++l) h[l] = b[at++] != 0;
+    return true;
   }
 
  private:

@@ -1,6 +1,7 @@
 // The FMI 2.0 API of the test FMUs' skeleton (fmi2_skeleton.hpp): the functions every test FMU
 // exports, forwarding the typed get/set, doStep and reset to the FMU's Model.
 #include "fmi2_skeleton.hpp"
+#include "saved_state.hpp"
 
 #include <cstring>
 #include <new>
@@ -35,6 +36,10 @@ namespace {
 using footfall::test_fmu::fmi2::fail;
 using footfall::test_fmu::fmi2::Instance;
 using footfall::test_fmu::fmi2::Mode;
+using footfall::test_fmu::SavedState;
+using footfall::test_fmu::deserialize;
+using footfall::test_fmu::serialize;
+using footfall::test_fmu::serialized_size;
 
 Instance* cast(fmi2Component c) { return static_cast<Instance*>(c); }
 
@@ -159,25 +164,59 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
   return fmi2OK;
 }
 
-// Not supported (capability flags false in modelDescription_fmi2.xml).
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate*) {
-  return fail(cast(c), "GetFMUstate: not supported");
+// The FMU state (saved_state.hpp) when the model saves, else "not supported" (the capability
+// flags false in modelDescription_fmi2.xml).
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
+  Instance* in = cast(c);
+  SavedState s;
+  s.mode = static_cast<std::int32_t>(in->mode);
+  s.time = in->time;
+  if (state == nullptr || !in->model->save(s.model)) return fail(in, "GetFMUstate: not supported");
+  if (*state != nullptr) {  // the standard: overwrite the state given
+    *static_cast<SavedState*>(*state) = std::move(s);
+    return fmi2OK;
+  }
+  *state = new (std::nothrow) SavedState(std::move(s));
+  return *state != nullptr ? fmi2OK : fail(in, "GetFMUstate: out of memory");
 }
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate) {
-  return fail(cast(c), "SetFMUstate: not supported");
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) {
+  Instance* in = cast(c);
+  if (state == nullptr) return fail(in, "SetFMUstate: no state");
+  const auto& s = *static_cast<const SavedState*>(state);
+  if (!in->model->load(s.model))
+    return fail(in, "SetFMUstate: not supported, or not a state of this model");
+  in->mode = static_cast<Mode>(s.mode);
+  in->time = s.time;
+  return fmi2OK;
 }
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* state) {
+fmi2Status fmi2FreeFMUstate(fmi2Component, fmi2FMUstate* state) {
   if (state == nullptr || *state == nullptr) return fmi2OK;
-  return fail(cast(c), "FreeFMUstate: not supported");
+  delete static_cast<SavedState*>(*state);
+  *state = nullptr;
+  return fmi2OK;
 }
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate, size_t*) {
-  return fail(cast(c), "SerializedFMUstateSize: not supported");
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t* size) {
+  if (state == nullptr || size == nullptr) return fail(cast(c), "SerializedFMUstateSize: no state");
+  *size = serialized_size(*static_cast<const SavedState*>(state));
+  return fmi2OK;
 }
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate, fmi2Byte[], size_t) {
-  return fail(cast(c), "SerializeFMUstate: not supported");
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte bytes[],
+                                 size_t size) {
+  if (state == nullptr || bytes == nullptr) return fail(cast(c), "SerializeFMUstate: no state");
+  const auto& s = *static_cast<const SavedState*>(state);
+  if (size != serialized_size(s))
+    return fail(cast(c), "SerializeFMUstate: size is not SerializedFMUstateSize's");
+  serialize(s, reinterpret_cast<unsigned char*>(bytes));
+  return fmi2OK;
 }
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte[], size_t, fmi2FMUstate*) {
-  return fail(cast(c), "DeSerializeFMUstate: not supported");
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size,
+                                   fmi2FMUstate* state) {
+  SavedState s;
+  if (state == nullptr ||
+      !deserialize(reinterpret_cast<const unsigned char*>(bytes), size, 4, s))
+    return fail(cast(c), "DeSerializeFMUstate: not a serialized state of this FMU");
+  *state = new (std::nothrow) SavedState(std::move(s));
+  return *state != nullptr ? fmi2OK : fail(cast(c), "DeSerializeFMUstate: out of memory");
 }
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
                                         const fmi2ValueReference[], size_t, const fmi2Real[],

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "footfall/fmu/footfall_fmi2.h"
 
@@ -77,6 +78,16 @@ class Model {
                                  const fmi2Boolean value[]);
   // doStep's model part, before time advances (the step's checks have passed).
   virtual void step() {}
+  // The FMU state's model part (saved_state.hpp): false (the default) for a model that keeps
+  // no states (GetFMUState then fails "not supported"); load false for bytes it did not save.
+  virtual bool save(std::vector<unsigned char>& bytes) const {
+    (void)bytes;
+    return false;
+  }
+  virtual bool load(const std::vector<unsigned char>& bytes) {
+    (void)bytes;
+    return false;
+  }
   // fmi2Reset: back to the start values.
   virtual void reset() = 0;
 };

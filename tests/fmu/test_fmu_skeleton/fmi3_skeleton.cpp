@@ -1,6 +1,7 @@
 // The FMI 3.0 API of the test FMUs' skeleton (fmi3_skeleton.hpp): the functions every test FMU
 // exports, forwarding the typed get/set, doStep and reset to the FMU's Model.
 #include "fmi3_skeleton.hpp"
+#include "saved_state.hpp"
 
 #include <cstring>
 #include <new>
@@ -39,6 +40,10 @@ namespace {
 using footfall::test_fmu::fmi3::fail;
 using footfall::test_fmu::fmi3::Instance;
 using footfall::test_fmu::fmi3::Mode;
+using footfall::test_fmu::SavedState;
+using footfall::test_fmu::deserialize;
+using footfall::test_fmu::serialize;
+using footfall::test_fmu::serialized_size;
 
 Instance* cast(fmi3Instance instance) { return static_cast<Instance*>(instance); }
 
@@ -174,27 +179,59 @@ FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetString(fmi3Instance instance, const fmi3V
 // Left out with FOOTFALL_TEST_FMU_WITHOUT_STATE_FUNCTIONS (passthrough_contact_fmi3_nostate,
 // passthrough/CMakeLists.txt): an FMU whose exporter omitted the FMU-state functions.
 #ifndef FOOTFALL_TEST_FMU_WITHOUT_STATE_FUNCTIONS
-FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState*) {
-  return fail(cast(instance), "GetFMUState: not supported");
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState* state) {
+  Instance* in = cast(instance);
+  SavedState s;
+  s.mode = static_cast<std::int32_t>(in->mode);
+  s.time = in->time;
+  if (state == nullptr || !in->model->save(s.model)) return fail(in, "GetFMUState: not supported");
+  if (*state != nullptr) {  // the standard: overwrite the state given
+    *static_cast<SavedState*>(*state) = std::move(s);
+    return fmi3OK;
+  }
+  *state = new (std::nothrow) SavedState(std::move(s));
+  return *state != nullptr ? fmi3OK : fail(in, "GetFMUState: out of memory");
 }
-FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState) {
-  return fail(cast(instance), "SetFMUState: not supported");
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState state) {
+  Instance* in = cast(instance);
+  if (state == nullptr) return fail(in, "SetFMUState: no state");
+  const auto& s = *static_cast<const SavedState*>(state);
+  if (!in->model->load(s.model))
+    return fail(in, "SetFMUState: not supported, or not a state of this model");
+  in->mode = static_cast<Mode>(s.mode);
+  in->time = s.time;
+  return fmi3OK;
 }
-FOOTFALL_FMI3_EXPORT fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState* state) {
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3FreeFMUState(fmi3Instance, fmi3FMUState* state) {
   if (state == nullptr || *state == nullptr) return fmi3OK;
-  return fail(cast(instance), "FreeFMUState: not supported");
+  delete static_cast<SavedState*>(*state);
+  *state = nullptr;
+  return fmi3OK;
 }
-FOOTFALL_FMI3_EXPORT fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState,
-                                                           size_t*) {
-  return fail(cast(instance), "SerializedFMUStateSize: not supported");
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance,
+                                                           fmi3FMUState state, size_t* size) {
+  if (state == nullptr || size == nullptr)
+    return fail(cast(instance), "SerializedFMUStateSize: no state");
+  *size = serialized_size(*static_cast<const SavedState*>(state));
+  return fmi3OK;
 }
-FOOTFALL_FMI3_EXPORT fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState,
-                                                      fmi3Byte[], size_t) {
-  return fail(cast(instance), "SerializeFMUState: not supported");
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState state,
+                                                      fmi3Byte bytes[], size_t size) {
+  if (state == nullptr || bytes == nullptr) return fail(cast(instance), "SerializeFMUState: no state");
+  const auto& s = *static_cast<const SavedState*>(state);
+  if (size != serialized_size(s))
+    return fail(cast(instance), "SerializeFMUState: size is not SerializedFMUStateSize's");
+  serialize(s, bytes);
+  return fmi3OK;
 }
-FOOTFALL_FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte[],
-                                                        size_t, fmi3FMUState*) {
-  return fail(cast(instance), "DeserializeFMUState: not supported");
+FOOTFALL_FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance,
+                                                        const fmi3Byte bytes[], size_t size,
+                                                        fmi3FMUState* state) {
+  SavedState s;
+  if (state == nullptr || !deserialize(bytes, size, 4, s))
+    return fail(cast(instance), "DeserializeFMUState: not a serialized state of this FMU");
+  *state = new (std::nothrow) SavedState(std::move(s));
+  return *state != nullptr ? fmi3OK : fail(cast(instance), "DeserializeFMUState: out of memory");
 }
 #endif
 

@@ -13,8 +13,10 @@
 //    no events, no early return), Terminate, Reset (time 0, Model::reset);
 //  - Get/Set Float64, Int32, Boolean: the Model's overrides; by default, nvr == 0 is OK and
 //    anything else an error "Get<Type>: no <Type> variable"; String likewise;
-//  - FMU state: refused (canGetAndSetFMUState="false"); left out when compiled with
-//    FOOTFALL_TEST_FMU_WITHOUT_STATE_FUNCTIONS (an exporter that omitted them);
+//  - FMU state: the instance's mode and time and the model's bytes (saved_state.hpp) when the
+//    model saves (Model::save), else refused "not supported" (canGetAndSetFMUState="false");
+//    the six functions left out when compiled with FOOTFALL_TEST_FMU_WITHOUT_STATE_FUNCTIONS
+//    (an exporter that omitted them);
 //  - the other variable types, derivatives, clocks, event mode and model exchange: fmi3Error,
 //    "<function>: not supported by this FMU" (no such variables in the modelDescription).
 #pragma once
@@ -22,6 +24,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "footfall/fmu/footfall_fmi3.h"
 
@@ -75,6 +78,16 @@ class Model {
                                  const fmi3Boolean values[], size_t n);
   // doStep's model part, before time advances (the step's checks have passed).
   virtual void step() {}
+  // The FMU state's model part (saved_state.hpp): false (the default) for a model that keeps
+  // no states (GetFMUState then fails "not supported"); load false for bytes it did not save.
+  virtual bool save(std::vector<unsigned char>& bytes) const {
+    (void)bytes;
+    return false;
+  }
+  virtual bool load(const std::vector<unsigned char>& bytes) {
+    (void)bytes;
+    return false;
+  }
   // fmi3Reset: back to the start values.
   virtual void reset() = 0;
 };

@@ -137,6 +137,13 @@ class SlotInstance {
   FmuInstance& instance() { return *instance_; }
   const Fmu& fmu() const { return *fmu_; }
 
+  // The FMU's state as bytes and back (FmuInstance::saved_state), for an FMU whose
+  // modelDescription.xml declares canGetAndSetFMUState and canSerializeFMUState; otherwise
+  // std::logic_error "<who>'s FMU '<path>' cannot save its state: its modelDescription.xml
+  // does not declare canGetAndSetFMUState" (or canSerializeFMUState).
+  std::vector<std::uint8_t> saved_state(const std::string& who);
+  void restore_saved_state(const std::vector<std::uint8_t>& bytes);
+
  private:
   void set_parameters();
 

@@ -104,6 +104,17 @@ class SlotController {
   const Torques& tau() const { return tau_; }
   long rejected() const { return rejected_; }  // samples not sent (non-finite)
 
+  // The FMU's state (SlotInstance::saved_state: std::logic_error for an FMU that does not
+  // declare it) and this slot's clock, torques and count, and their restore.
+  struct Snapshot {
+    std::vector<std::uint8_t> fmu_state;
+    SampleClock clock;
+    Torques tau = Torques::Zero();
+    long rejected = 0;
+  };
+  Snapshot save();
+  void restore(const Snapshot& snapshot);
+
   const SlotConnection& connection() const { return slot_->connection(); }
   FmuInstance& instance() { return slot_->instance(); }
 

@@ -110,8 +110,10 @@ class SlotEstimator final : public SensorEstimator {
   // The p_WB, v_WB offered with the last sample.
   const TrunkState& trunk_state() const override { return trunk_; }
   EstimatorOutputsAvailable outputs_available() const override { return available_; }
-  // Not available: the slot takes no FMU states of a third-party FMU (std::logic_error).
+  // The FMU's state (FMI get + serialize: SlotInstance::saved_state, std::logic_error for an
+  // FMU that does not declare it) and this slot's clock, output and trunk state.
   std::shared_ptr<const State> save_state() override;
+  void restore_state(const State& state) override;
 
   const SlotConnection& connection() const { return slot_->connection(); }
   FmuInstance& instance() { return slot_->instance(); }

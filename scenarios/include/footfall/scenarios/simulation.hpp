@@ -361,8 +361,9 @@ SimulationResult run_simulation(const SimulationConfig& config,
 // simulation, or another built from the same config with savable on, makes it go on bit for
 // bit as it went on after the save: the same trace and result for the same later calls
 // (tests/scenarios/simulation_state_test.cpp). Every built-in unit saves, footfall's plant and
-// estimator FMUs too; a third-party FMU in the estimator or controller slot does not
-// (std::logic_error naming the unit).
+// estimator FMUs too, and a third-party FMU in the estimator or controller slot when its
+// modelDescription.xml declares canGetAndSetFMUState and canSerializeFMUState (else
+// std::logic_error naming the unit, the FMU and the missing flag).
 struct SimulationOptions {
   // Keep what Simulation::save() needs: the plant's history ((num_joints + 2) doubles per
   // sample).
