@@ -329,14 +329,15 @@ TickResult DynamicsUnit::output(long long k) {
   return TickResult::kContinue;
 }
 
-// `terms` points at the shared estimator's terms or at computed_: saved as which of the two
-// (the shared estimator's are restored with it).
+// The outputs: `terms` points at the shared estimator's terms or at computed_, saved as which
+// of the two (the shared estimator's are restored with it); q_, u_, tau_, sensed_ are scratch
+// that output(k) rewrites.
 std::unique_ptr<UnitState> DynamicsUnit::save() {
-  return copy_of(computed_, terms_ != &computed_, w_W_, q_, u_, tau_, sensed_);
+  return copy_of(computed_, terms_ != &computed_, w_W_);
 }
 void DynamicsUnit::restore(const UnitState& state) {
   bool shared = false;
-  copy_back(state, computed_, shared, w_W_, q_, u_, tau_, sensed_);
+  copy_back(state, computed_, shared, w_W_);
   if (shared && shared_ == nullptr)
     throw std::invalid_argument("unit 'dynamics': the state shares an estimator's terms, this unit has none");
   terms_ = shared ? &shared_->dynamics() : &computed_;
@@ -410,9 +411,13 @@ TickResult ControllerUnit::output(long long k) {
 }
 
 // footfall's controller is saved whole (it also holds the schedule), a controller FMU in the
-// slot by its FMU state (SlotController::save).
+// slot by its FMU state (SlotController::save); slot_ is scratch that output(k) rewrites.
+namespace {
+using SlotState = std::optional<fmu::SlotController::Snapshot>;
+}  // namespace
+
 std::unique_ptr<UnitState> ControllerUnit::save() {
-  std::optional<fmu::SlotController::Snapshot> slot_state;
+  SlotState slot_state;
   if (fmu_ != nullptr) {
     try {
       slot_state = fmu_->save();
@@ -420,16 +425,19 @@ std::unique_ptr<UnitState> ControllerUnit::save() {
       throw std::logic_error("unit 'controller': " + std::string(e.what()));
     }
   }
-  return copy_of(controller_, in_, slot_, legs_, fmu_tau_, clipped_, slot_state);
+  return copy_of(controller_, in_, legs_, fmu_tau_, clipped_, slot_state);
 }
 void ControllerUnit::restore(const UnitState& state) {
-  std::optional<fmu::SlotController::Snapshot> slot_state;
-  copy_back(state, controller_, in_, slot_, legs_, fmu_tau_, clipped_, slot_state);
-  if (slot_state.has_value() != (fmu_ != nullptr))
+  using Saved = CopiedState<fc::LocomotionController, fc::ControllerInput, Eigen::VectorXd,
+                            fmu::JointVector, int, SlotState>;
+  const SlotState& slot_state = std::get<5>(state_of<Saved>(state).values);
+  if (slot_state.has_value() != (fmu_ != nullptr))  // checked before anything changes
     throw std::invalid_argument("unit 'controller': the state is of a unit " +
                                 std::string(slot_state ? "with" : "without") +
                                 " a controller FMU");
-  if (fmu_ != nullptr) fmu_->restore(*slot_state);
+  SlotState restored;
+  copy_back(state, controller_, in_, legs_, fmu_tau_, clipped_, restored);
+  if (fmu_ != nullptr) fmu_->restore(*restored);
 }
 
 // --- torque faults

@@ -39,15 +39,7 @@ namespace fc = footfall::control;
 
 namespace {
 
-fsc::SimulationConfig trot(double duration) {
-  fsc::SimulationConfig cfg;
-  cfg.duration = duration;
-  cfg.settle = 0.2;
-  cfg.controller.gait.t0_s = 0.1;
-  cfg.command.v_forward = 0.5;
-  cfg.record_estimator_inputs = true;
-  return cfg;
-}
+fsc::SimulationConfig trot(double duration) { return fsc::test::short_trot(duration); }
 
 using footfall::scenarios::test::trace_rows;
 std::string trailer(const std::string& trace) {

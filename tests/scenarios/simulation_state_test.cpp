@@ -33,12 +33,7 @@ namespace fsc = footfall::scenarios;
 namespace {
 
 fsc::SimulationConfig trot(double duration) {
-  fsc::SimulationConfig cfg;
-  cfg.duration = duration;
-  cfg.settle = 0.2;
-  cfg.controller.gait.t0_s = 0.1;
-  cfg.command.v_forward = 0.5;
-  cfg.record_estimator_inputs = true;
+  fsc::SimulationConfig cfg = fsc::test::short_trot(duration);
   // Random sensor bursts from 0.7 s on: the injector's schedule runs across the save point.
   cfg.faults.sensors.burst_rate_hz = 4.0;
   cfg.faults.sensors.burst_max_samples = 5;
@@ -210,4 +205,11 @@ TEST(SimulationState, RefusalsNameTheReason) {
                 std::string(FOOTFALL_JOINT_PD_FMU3) +
                 "' cannot save its state: its modelDescription.xml does not declare "
                 "canGetAndSetFMUState");
+  // A state of the loop with footfall's controller does not restore into one with an FMU.
+  try {
+    slot.restore(*state);
+    ADD_FAILURE() << "restored a state without a controller FMU";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unit 'controller': the state is of a unit without a controller FMU");
+  }
 }

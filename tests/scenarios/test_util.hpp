@@ -53,6 +53,18 @@ inline std::string trace_text(const SimulationResult& r, const std::string& tag)
   return text;
 }
 
+// A short trot at 0.5 m/s on the embedded Cheetah 3 (gait from 0.1 s, metrics after 0.2 s),
+// recording the estimator's inputs: the run the loop-equivalence tests compare.
+inline SimulationConfig short_trot(double duration) {
+  SimulationConfig cfg;
+  cfg.duration = duration;
+  cfg.settle = 0.2;
+  cfg.controller.gait.t0_s = 0.1;
+  cfg.command.v_forward = 0.5;
+  cfg.record_estimator_inputs = true;
+  return cfg;
+}
+
 // The trace's rows: its text without the trailer line (it names the build and the backends).
 inline std::string trace_rows(const std::string& trace) {
   std::istringstream in(trace);
