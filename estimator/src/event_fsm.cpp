@@ -103,8 +103,10 @@ void TransitionLog::mark(Mark& m) const {
   const std::size_t cap = ring_.size();
   // Pushes fill the free slots first, then overwrite from head_ on: save what may be lost.
   if (count_ + kMaxUndo > cap) {
-    for (std::size_t k = 0; k < std::min<std::size_t>(kMaxUndo, cap); ++k) {
-      m.overwritten[k] = ring_[(head_ + k) % cap];
+    // (head_ < cap: one conditional subtraction wraps the index; no division per tick.)
+    for (std::size_t k = 0, i = head_; k < std::min<std::size_t>(kMaxUndo, cap); ++k) {
+      m.overwritten[k] = ring_[i];
+      if (++i == cap) i = 0;
     }
   }
 }
@@ -116,8 +118,9 @@ void TransitionLog::undo_to(const Mark& m) {
   }
   const std::size_t cap = ring_.size();
   if (m.count + kMaxUndo > cap) {
-    for (std::size_t k = 0; k < std::min<std::size_t>(kMaxUndo, cap); ++k) {
-      ring_[(m.head + k) % cap] = m.overwritten[k];
+    for (std::size_t k = 0, i = m.head; k < std::min<std::size_t>(kMaxUndo, cap); ++k) {
+      ring_[i] = m.overwritten[k];
+      if (++i == cap) i = 0;
     }
   }
   head_ = m.head;

@@ -32,16 +32,18 @@ class HandleRegistry {
   // no handle has been retired since (generation counter), avoids the lock.
   bool live(void* h) {
     if (h == nullptr) return false;
-    thread_local void* cached = nullptr;
-    thread_local std::uint64_t cached_generation = 0;
+    // One thread-local object: one TLS lookup (__tls_get_addr in a shared library) per call.
+    struct Cached {
+      void* handle = nullptr;
+      std::uint64_t generation = 0;
+    };
+    thread_local Cached cached;
+    Cached& c = cached;
     const std::uint64_t g = generation_.load(std::memory_order_acquire);
-    if (h == cached && cached_generation == g) return true;
+    if (h == c.handle && c.generation == g) return true;
     std::lock_guard<std::mutex> lock(m_);
     const bool ok = live_.count(h) != 0;
-    if (ok) {
-      cached = h;
-      cached_generation = generation_.load(std::memory_order_relaxed);
-    }
+    if (ok) c = {h, generation_.load(std::memory_order_relaxed)};
     return ok;
   }
   // Removes h from the live set; `report` may be called later for misuse of h.

@@ -181,6 +181,29 @@ inline std::size_t run_length(const std::uint32_t* vrs, std::size_t n, std::uint
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
+// A validated access plan for one list of value references, kept so that an importer passing
+// the same list every tick (the usual case) pays one memcmp instead of re-validating it: the
+// copies between the caller's array and storage, and the union of the references' causality
+// bits (checked against the mode at each call). Built on a miss; its vectors keep their
+// capacity, so a hit never allocates.
+struct VrCopy {
+  static constexpr std::uint16_t kTime = 0xffff;  // index of the independent variable (time)
+  std::uint16_t index;  // first slot in the type's storage, or kTime
+  std::uint16_t n;      // values copied
+  std::uint32_t at;     // offset in the caller's array
+};
+struct VrPlan {
+  std::uint8_t type = 0xff;  // VarType; 0xff: empty
+  std::uint8_t flags = 0;    // union of the references' kAcc* bits
+  std::size_t n_values = 0;
+  std::vector<std::uint32_t> vrs;
+  std::vector<VrCopy> copies;
+  bool matches(std::uint8_t t, const std::uint32_t* v, std::size_t nvr, std::size_t nv) const {
+    return t == type && nvr == vrs.size() && nv == n_values &&
+           (nvr == 0 || std::memcmp(v, vrs.data(), nvr * sizeof(std::uint32_t)) == 0);
+  }
+};
+
 // Branch-free finiteness of n doubles (an OR reduction, vectorized): for |x|'s bits u, the
 // exponent field is all ones (inf, NaN) exactly when u + 2^52 reaches the sign bit.
 inline bool all_finite(const double* x, std::size_t n) {
@@ -385,6 +408,10 @@ class Slave : public SlaveBase {
   };
   using Acc = slave_detail::Access<Model::kRows>;
 
+  // The plan for this list (the cached one, or built now): nullptr if some reference is
+  // unknown or of another type, or n_values does not match (the slow path says which).
+  const slave_detail::VrPlan* plan(bool for_set, VarType type, const std::uint32_t* vrs,
+                                   std::size_t nvr, std::size_t n_values);
   template <class T>
   int fast_get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
                T* values, std::size_t n_values);
@@ -438,6 +465,7 @@ class Slave : public SlaveBase {
   ValuesT values_;
   Model model_;
   std::vector<std::unique_ptr<Snapshot>> snapshots_;
+  std::array<slave_detail::VrPlan, 2 * 4> plans_;  // [for_set][VarType]
 };
 
 }  // namespace footfall::fmu

@@ -218,89 +218,77 @@ Status Slave<Model>::resolve(std::string_view fn, VarType type, const std::uint3
   return Status::kOk;
 }
 
+// Builds (on a miss) the plan of one reference list. FMI 2: one value per reference, copied
+// in runs of consecutive references within a row (rows are contiguous in storage); FMI 3:
+// whole rows.
+template <class Model>
+const slave_detail::VrPlan* Slave<Model>::plan(bool for_set, VarType type,
+                                               const std::uint32_t* vrs, std::size_t nvr,
+                                               std::size_t n_values) {
+  const auto want = static_cast<std::uint8_t>(type);
+  slave_detail::VrPlan& p = plans_[(for_set ? 4 : 0) + static_cast<int>(type)];
+  if (p.matches(want, vrs, nvr, n_values)) return &p;
+  p.type = 0xff;  // empty until the new list is validated
+  p.flags = 0;
+  p.copies.clear();
+  const bool fmi2 = fmi_version_ == 2;
+  const slave_detail::VrAccess* acc = fmi2 ? Acc::fmi2.data() : Acc::fmi3.data();
+  std::size_t k = 0;  // values addressed so far
+  for (std::size_t i = 0; i < nvr;) {
+    const std::uint32_t vr = vrs[i];
+    const slave_detail::VrAccess& a = Acc::at(acc, vr);
+    if (a.type != want) return nullptr;
+    p.flags |= a.flags;
+    const bool is_time = (a.flags & slave_detail::kAccIndependent) != 0;
+    const std::size_t n_vr =
+        fmi2 && !is_time ? slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr)
+                         : 1;
+    const std::size_t n = fmi2 ? n_vr : a.count;
+    if (n > n_values - k) return nullptr;
+    p.copies.push_back({is_time ? slave_detail::VrCopy::kTime : a.index,
+                        static_cast<std::uint16_t>(n), static_cast<std::uint32_t>(k)});
+    k += n;
+    i += n_vr;
+  }
+  if (k != n_values) return nullptr;
+  p.vrs.assign(vrs, vrs + nvr);
+  p.n_values = n_values;
+  p.type = want;
+  return &p;
+}
+
 // The get fast path: the status, or -1 for "take the slow path" (nothing was changed in the
 // instance; `values` may have been written, which a refused call leaves unspecified).
 template <class Model>
 template <class T>
 int Slave<Model>::fast_get(std::string_view fn, VarType type, const std::uint32_t* vrs,
                            std::size_t nvr, T* values, std::size_t n_values) {
-  const auto want = static_cast<std::uint8_t>(type);
-  const auto load = [&](int index) -> T {
-    if constexpr (std::is_same_v<T, double>) {
-      return values_.f64[index];
-    } else if constexpr (std::is_same_v<T, bool>) {
-      return values_.b[index];
-    } else {  // int: FMI 2 Integer or Boolean, FMI 3 Int32
-      return type == VarType::kBoolean ? (values_.b[index] ? 1 : 0)
-                                       : static_cast<T>(values_.i32[index]);
-    }
-  };
   // Loads n values from storage index `index` (rows are contiguous in storage).
   const auto load_row = [&](int index, T* v, std::size_t n) {
     if constexpr (std::is_same_v<T, double>) {
       std::memcpy(v, &values_.f64[index], n * sizeof(double));
     } else if constexpr (std::is_same_v<T, bool>) {
       std::memcpy(v, &values_.b[index], n * sizeof(bool));
-    } else {
-      for (std::size_t j = 0; j < n; ++j) v[j] = load(index + static_cast<int>(j));
+    } else if (type == VarType::kBoolean) {  // FMI 2 Boolean
+      for (std::size_t j = 0; j < n; ++j) v[j] = values_.b[index + j] ? 1 : 0;
+    } else {  // FMI 2 Integer, FMI 3 Int32
+      for (std::size_t j = 0; j < n; ++j) v[j] = static_cast<T>(values_.i32[index + j]);
     }
   };
-  std::uint8_t seen = 0;    // causality bits of the addressed variables
-  if (fmi_version_ == 2) {  // one value per vr
-    const slave_detail::VrAccess* acc = Acc::fmi2.data();
-    if (nvr != n_values) return -1;
-    if (stale()) {
-      // Outputs are computed from the inputs set so far (direct feedthrough): validate
-      // everything before that.
-      for (std::size_t i = 0; i < nvr; ++i) {
-        const slave_detail::VrAccess& a = Acc::at(acc, vrs[i]);
-        if (a.type != want) return -1;
-        seen |= a.flags;
-      }
-      if ((seen & slave_detail::kAccOutput) != 0 && compute_current(fn) == Status::kError)
-        return static_cast<int>(Status::kError);
-    }
-    // One pass over the runs of consecutive references: validate and copy.
-    for (std::size_t i = 0; i < nvr;) {
-      const std::uint32_t vr = vrs[i];
-      const slave_detail::VrAccess& a = Acc::at(acc, vr);
-      if (a.type != want) return -1;
-      if constexpr (std::is_same_v<T, double>) {
-        if ((a.flags & slave_detail::kAccIndependent) != 0) {  // time is computed, not stored
-          values[i++] = time();
-          continue;
-        }
-      }
-      const std::size_t n =
-          slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
-      load_row(a.index, values + i, n);
-      i += n;
-    }
-    return static_cast<int>(Status::kOk);
-  }
-  // FMI 3: whole rows; validate (so no row is read beyond n_values), then copy.
-  const slave_detail::VrAccess* acc = Acc::fmi3.data();
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < nvr; ++i) {
-    const slave_detail::VrAccess& a = Acc::at(acc, vrs[i]);
-    if (a.type != want || a.count > n_values - k) return -1;
-    seen |= a.flags;
-    k += a.count;
-  }
-  if (k != n_values) return -1;
-  if (stale() && (seen & slave_detail::kAccOutput) != 0 && compute_current(fn) == Status::kError)
+  const slave_detail::VrPlan* p = plan(false, type, vrs, nvr, n_values);
+  if (p == nullptr) return -1;
+  // Outputs are computed from the inputs set so far (direct feedthrough).
+  if ((p->flags & slave_detail::kAccOutput) != 0 && stale() &&
+      compute_current(fn) == Status::kError)
     return static_cast<int>(Status::kError);
-  k = 0;
-  for (std::size_t i = 0; i < nvr; ++i) {
-    const slave_detail::VrAccess& a = acc[vrs[i]];
+  for (const slave_detail::VrCopy& c : p->copies) {
     if constexpr (std::is_same_v<T, double>) {
-      if ((a.flags & slave_detail::kAccIndependent) != 0) {  // time is computed, not stored
-        values[k++] = time();
+      if (c.index == slave_detail::VrCopy::kTime) {  // time is computed, not stored
+        values[c.at] = time();
         continue;
       }
     }
-    load_row(a.index, values + k, a.count);
-    k += a.count;
+    load_row(c.index, values + c.at, c.n);
   }
   return static_cast<int>(Status::kOk);
 }
@@ -355,84 +343,27 @@ template <class Model>
 template <class T>
 bool Slave<Model>::fast_set(VarType type, const std::uint32_t* vrs, std::size_t nvr,
                             const T* values, std::size_t n_values) {
-  const auto want = static_cast<std::uint8_t>(type);
   const std::uint8_t deny =
       slave_detail::kAccOutput | slave_detail::kAccIndependent |
       ((mode_ & (kModeInstantiated | kModeInitialization)) != 0 ? 0 : slave_detail::kAccParameter);
-  const auto store = [&](int index, T v) {
-    if constexpr (std::is_same_v<T, double>) {
-      values_.f64[index] = v;
-    } else if constexpr (std::is_same_v<T, bool>) {
-      values_.b[index] = v;
-    } else if (type == VarType::kBoolean) {
-      values_.b[index] = v != 0;
-    } else {
-      values_.i32[index] = static_cast<std::int32_t>(v);
-    }
-  };
   // Stores n values at storage index `index` (rows are contiguous in storage).
   const auto store_row = [&](int index, const T* v, std::size_t n) {
     if constexpr (std::is_same_v<T, double>) {
       std::memcpy(&values_.f64[index], v, n * sizeof(double));
-    } else {
-      for (std::size_t j = 0; j < n; ++j) store(index + static_cast<int>(j), v[j]);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      std::memcpy(&values_.b[index], v, n * sizeof(bool));
+    } else if (type == VarType::kBoolean) {  // FMI 2 Boolean
+      for (std::size_t j = 0; j < n; ++j) values_.b[index + j] = v[j] != 0;
+    } else {  // FMI 2 Integer, FMI 3 Int32
+      for (std::size_t j = 0; j < n; ++j) values_.i32[index + j] = static_cast<std::int32_t>(v[j]);
     }
   };
-  if (fmi_version_ == 2) {  // one value per vr, mostly in runs of consecutive references
-    const slave_detail::VrAccess* acc = Acc::fmi2.data();
-    if (nvr != n_values) return false;
-    // Validate each run by its first reference; keep the first runs for the copy.
-    struct Run {
-      std::uint32_t begin, n;
-    };
-    std::array<Run, 32> runs;
-    std::size_t n_runs = 0, covered = 0;
-    for (std::size_t i = 0; i < nvr;) {
-      const std::uint32_t vr = vrs[i];
-      const slave_detail::VrAccess& a = Acc::at(acc, vr);
-      if (a.type != want || (a.flags & deny) != 0) return false;
-      const std::size_t n =
-          slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
-      if (n_runs < runs.size()) {
-        runs[n_runs++] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(n)};
-        covered = i + n;
-      }
-      i += n;
-    }
-    if constexpr (std::is_same_v<T, double>) {
-      if (!slave_detail::all_finite(values, n_values)) return false;
-    }
-    for (std::size_t r = 0; r < n_runs; ++r) {
-      store_row(acc[vrs[runs[r].begin]].index, values + runs[r].begin, runs[r].n);
-    }
-    for (std::size_t i = covered; i < nvr;) {  // beyond the kept runs
-      const std::uint32_t vr = vrs[i];
-      const slave_detail::VrAccess& a = acc[vr];
-      const std::size_t n =
-          slave_detail::run_length(vrs + i, std::min<std::size_t>(a.span, nvr - i), vr);
-      store_row(a.index, values + i, n);
-      i += n;
-    }
-    return true;
-  }
-  // FMI 3: whole rows.
-  const slave_detail::VrAccess* acc = Acc::fmi3.data();
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < nvr; ++i) {
-    const slave_detail::VrAccess& a = Acc::at(acc, vrs[i]);
-    if (a.type != want || (a.flags & deny) != 0 || a.count > n_values - k) return false;
-    k += a.count;
-  }
-  if (k != n_values) return false;
+  const slave_detail::VrPlan* p = plan(true, type, vrs, nvr, n_values);
+  if (p == nullptr || (p->flags & deny) != 0) return false;
   if constexpr (std::is_same_v<T, double>) {
     if (!slave_detail::all_finite(values, n_values)) return false;
   }
-  k = 0;
-  for (std::size_t i = 0; i < nvr; ++i) {
-    const slave_detail::VrAccess& a = acc[vrs[i]];
-    store_row(a.index, values + k, a.count);
-    k += a.count;
-  }
+  for (const slave_detail::VrCopy& c : p->copies) store_row(c.index, values + c.at, c.n);
   return true;
 }
 

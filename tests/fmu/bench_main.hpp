@@ -27,11 +27,14 @@ class Collector : public benchmark::ConsoleReporter {
                              : r.time_unit == benchmark::kSecond      ? 1e9
                                                                       : 1.0;
         ns[name].push_back(r.GetAdjustedCPUTime() * to_ns);
+        for (const auto& [key, c] : r.counters) counter[name][key].push_back(c.value);
       }
     }
     ConsoleReporter::ReportRuns(runs);
   }
   std::map<std::string, std::vector<double>> ns;
+  // Each repetition's user counters, by benchmark name and counter name.
+  std::map<std::string, std::map<std::string, std::vector<double>>> counter;
 };
 
 inline double median(std::vector<double> v) {

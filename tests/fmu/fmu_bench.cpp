@@ -9,7 +9,9 @@
 //   build-fmuh/tests/fmu/fmu_bench [--benchmark_min_time=0.5] [--benchmark_repetitions=5]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,45 @@ void BM_InProcess(benchmark::State& state) {
 void BM_Fmu(benchmark::State& state) {
   FmuEstimator e(test::fmu_path(static_cast<int>(state.range(0))), {});
   drive(state, e);
+}
+
+// The ratio itself, paired: the in-process estimator and the FMU take turns in blocks of
+// kBlock ticks (which goes first alternates), each block timed in thread CPU time, so a load
+// change on the shared machine hits both alike; counter "ratio" = FMU time / in-process time
+// over the repetition. The two walk the sample sequence half a period apart, so neither reads
+// samples the other has just brought into the cache.
+double thread_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
+}
+
+void BM_Paired(benchmark::State& state) {
+  constexpr int kBlock = 100;
+  const auto robot = test::cheetah();
+  InProcessEstimator in_process(robot, {});
+  FmuEstimator fmu(test::fmu_path(static_cast<int>(state.range(0))), {});
+  const auto& s = samples();
+  std::int64_t k_in = 0, k_fmu = 0;
+  const auto block = [&](SensorEstimator& e, std::int64_t& k, std::int64_t offset) {
+    const double t0 = thread_cpu_ns();
+    for (int i = 0; i < kBlock; ++i, ++k) {
+      benchmark::DoNotOptimize(
+          e.update(static_cast<double>(k) * kDt, s[(k + offset) % kSamples]).legs[0].p_contact);
+    }
+    return thread_cpu_ns() - t0;
+  };
+  double ns_in = 0.0, ns_fmu = 0.0;
+  bool fmu_first = false;
+  for (auto _ : state) {
+    if (fmu_first) ns_fmu += block(fmu, k_fmu, kSamples / 2);
+    ns_in += block(in_process, k_in, 0);
+    if (!fmu_first) ns_fmu += block(fmu, k_fmu, kSamples / 2);
+    fmu_first = !fmu_first;
+  }
+  state.counters["ratio"] = ns_fmu / ns_in;
+  state.counters["in_ns"] = ns_in / static_cast<double>(k_in);
+  state.counters["fmu_ns"] = ns_fmu / static_cast<double>(k_fmu);
 }
 
 // Diagnostic: only the per-tick value transfer through the importer (the same sets and gets
@@ -136,6 +177,7 @@ void BM_FmuIo(benchmark::State& state) {
 
 BENCHMARK(BM_InProcess)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Fmu)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Paired)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FmuIo)->Args({2, 0})->Args({2, 1})->Args({3, 0})->Args({3, 1})->Unit(
     benchmark::kNanosecond);
 
@@ -148,6 +190,18 @@ int main(int argc, char** argv) {
   bench::Collector reporter;
   bench::run_all(argc, argv, reporter);
   const auto& t = reporter.ns;
+  for (const char* v : {"2", "3"}) {
+    const auto p = reporter.counter.find(std::string("BM_Paired/") + v);
+    if (p == reporter.counter.end() || p->second.count("ratio") == 0) continue;
+    const std::vector<double>& r = p->second.at("ratio");
+    std::printf(
+        "paired (blocks of 100 ticks taking turns): FMI %s FMU / in-process = %.3f (median of "
+        "%zu repetitions; range %.3f-%.3f; in-process %.0f ns, FMU %.0f ns a tick) target <= "
+        "1.1: %s\n",
+        v, median(r), r.size(), minimum(r), *std::max_element(r.begin(), r.end()),
+        median(p->second.at("in_ns")), median(p->second.at("fmu_ns")),
+        median(r) <= 1.1 ? "met" : "NOT met");
+  }
   const auto in = t.find("BM_InProcess");
   if (in != t.end()) {
     const double in_med = median(in->second), in_min = minimum(in->second);

@@ -177,6 +177,48 @@ TEST_P(Misuse, SetOutputsAndFixedParametersAfterInitialization) {
          "parameter 'cutoff_hz' has variability fixed");
 }
 
+// The slave keeps a validated plan of the last reference list per call kind and type, so
+// an importer passing the same list every tick skips re-validation. The plan must follow the
+// list's content (not its address), and what depends on the mode (parameters are fixed after
+// initialization) must be checked at every call, also on a cached list.
+TEST_P(Misuse, ACachedReferenceListIsCheckedAgainstItsContentAndTheMode) {
+  const std::uint32_t c = vr("cutoff_hz");
+  const double f = 12.0;
+  ASSERT_EQ(inst_->set_float64(&c, 1, &f, 1), kFmiOk) << log_.all();  // cached, Instantiated
+  initialize();
+  expect(inst_->set_float64(&c, 1, &f, 1), kFmiError,
+         "parameter 'cutoff_hz' has variability fixed");
+  // Two rows of 12 Float64 inputs set to different values, read back through ONE array whose
+  // content is rewritten in place between the calls.
+  const auto refs = [&](const std::string& row) {
+    std::vector<std::uint32_t> r;
+    for (std::uint32_t i = 0; i < (version() == 2 ? 12u : 1u); ++i) r.push_back(vr(row) + i);
+    return r;
+  };
+  const std::vector<double> q(12, 0.25), qd(12, -0.5);
+  std::vector<std::uint32_t> list = refs("q_joint");
+  ASSERT_EQ(inst_->set_float64(list.data(), list.size(), q.data(), 12), kFmiOk) << log_.all();
+  const std::vector<std::uint32_t> qd_refs = refs("qd_joint");
+  ASSERT_EQ(inst_->set_float64(qd_refs.data(), qd_refs.size(), qd.data(), 12), kFmiOk);
+  std::vector<double> back(12, 0.0);
+  ASSERT_EQ(inst_->get_float64(list.data(), list.size(), back.data(), 12), kFmiOk);
+  EXPECT_EQ(back, q);
+  list = qd_refs;  // same size, same address (no reallocation), other variables
+  ASSERT_EQ(inst_->get_float64(list.data(), list.size(), back.data(), 12), kFmiOk);
+  EXPECT_EQ(back, qd);
+  // The cached list with one reference made unknown, and (FMI 3: nValues is an argument)
+  // with a wrong count.
+  list.back() = 99999;
+  expect(inst_->get_float64(list.data(), list.size(), back.data(), 12), kFmiError,
+         "unknown value reference 99999");
+  list = qd_refs;
+  ASSERT_EQ(inst_->get_float64(list.data(), list.size(), back.data(), 12), kFmiOk);
+  if (version() == 3) {
+    expect(inst_->get_float64(list.data(), list.size(), back.data(), 11), kFmiError,
+           "nValues = 11 but the value references address 12 values");
+  }
+}
+
 TEST_P(Misuse, WrongStepSizeAndWrongTime) {
   initialize();
   expect(inst_->do_step(0.0, 2e-3), kFmiError,
