@@ -1,12 +1,13 @@
 // doStep cost through the importer (FMI 2 and FMI 3 FMUs) versus the in-process estimator
 // path doing the same work (SensorSample -> RigidBodyTerms -> Estimator). Each iteration is
 // one 1 kHz tick of the synthetic sequence (inputs precomputed, so only the estimator path is
-// timed). Prints both and the ratios (target <= 1.1).
+// timed). Prints both and the ratios (target <= 1.1): paired (BM_Paired, the figure to quote:
+// both in one benchmark, taking turns) and from separate benchmarks (BM_Fmu over BM_InProcess).
 // By default every benchmark runs 5 repetitions in random interleaved order (so a load change
-// on the shared machine hits all three alike); the ratios use the median (and, for reference,
-// the minimum) CPU time per tick over the repetitions. Both defaults can be overridden
-// (--benchmark_repetitions=N, --benchmark_enable_random_interleaving=false).
-//   build-fmuh/tests/fmu/fmu_bench [--benchmark_min_time=0.5] [--benchmark_repetitions=5]
+// on the shared machine hits them alike); the separate ratios use the median (and, for
+// reference, the minimum) CPU time per tick over the repetitions. Both defaults can be
+// overridden (--benchmark_repetitions=N, --benchmark_enable_random_interleaving=false).
+//   build/tests/fmu/fmu_bench [--benchmark_min_time=0.3] [--benchmark_repetitions=9]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
