@@ -122,7 +122,7 @@ bool StateEstimator::all_finite(const StateEstimatorInput& in) {
             in.f_B.allFinite();
   for (int leg = 0; leg < kNumLegs; ++leg)
     ok = ok && in.r_W[leg].allFinite() && in.rdot_W[leg].allFinite() &&
-         in.u_stance_W[leg].allFinite() &&
+         in.u_stance_W[leg].allFinite() && std::isfinite(in.foot_radius[leg]) &&
          std::isfinite(in.contact[leg]);
   return ok;
 }
@@ -191,7 +191,7 @@ bool StateEstimator::correct(const StateEstimatorInput& in) {
     if (params_.use_foot_height) {
       const double sz =
           blend_std(params_.foot_height_stance_std, params_.foot_height_swing_std, c);
-      y_[r0 + 6] = params_.foot_height;
+      y_[r0 + 6] = params_.foot_height + in.foot_radius[leg];
       r_diag_[r0 + 6] = sz * sz;
     } else {
       y_[r0 + 6] = 0.0;  // H row is zero: no effect

@@ -30,6 +30,9 @@ TrunkStateFilter::TrunkStateFilter(const model::RobotDescription& robot,
     }
     chains_[leg].radius = ld.foot_radius;
   }
+  if (robot.legs) {  // every leg's, also when the chains are not the rolling ones
+    for (int leg = 0; leg < fe::kNumLegs; ++leg) in_.foot_radius[leg] = (*robot.legs)[leg].foot_radius;
+  }
   trust_.fill(1.0);  // the robot starts standing (as the contact estimator does)
 }
 

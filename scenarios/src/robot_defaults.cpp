@@ -229,7 +229,12 @@ RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stanc
     d.foot_inertia_min += lambda[0] / fm::kNumLegs;  // ascending
     d.foot_inertia_max += lambda[2] / fm::kNumLegs;
   }
-  d.fall_height = 0.5 * (d.body_height + legs[0].foot_radius);
+  // Standing, each foot's centre is its own radius above the ground: the trunk stands
+  // body_height + the mean radius high (summed in pairs: exactly the radius when all four
+  // are equal).
+  const double mean_radius = ((legs[0].foot_radius + legs[1].foot_radius) +
+                              (legs[2].foot_radius + legs[3].foot_radius)) / 4.0;
+  d.fall_height = 0.5 * (d.body_height + mean_radius);
   return d;
 }
 

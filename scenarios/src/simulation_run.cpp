@@ -169,7 +169,6 @@ Simulation::Impl::Impl(const SimulationConfig& config, Options opts,
   if (cfg.trunk_state == TrunkStateSource::kKalman) {
     se.dt = cfg.dt;
     se.gravity = plant_model->gravity();
-    se.foot_height = (*filter_robot.legs)[0].foot_radius;
     trunk_filter = std::make_unique<detail::TrunkStateFilter>(
         filter_robot, se, plant_model->gravity(), Eigen::Vector3d(q0.segment<3>(4)));
   }

@@ -73,6 +73,35 @@ struct Noise {
 
 }  // namespace
 
+// Outside fact (geometry): on flat ground at z = 0 a foot sphere's centre, where the leg
+// kinematics end, is its own radius above the ground. With feet of four radii the height rows
+// must use each leg's radius (foot_height + rho_i): then a trunk started 5 cm too high settles
+// on the truth; with one radius for all legs (the first leg's, what the filter did before) the
+// trunk settles off by about the mean radius difference (measured values in the comments).
+TEST(StateEstimator, EachLegsFootRadiusSetsItsHeightRow) {
+  const std::array<double, fe::kNumLegs> rho{0.02, 0.025, 0.03, 0.035};
+  Truth truth;
+  for (int leg = 0; leg < fe::kNumLegs; ++leg) truth.p_WF[leg].z() = rho[leg];
+  const auto settle = [&](const std::array<double, fe::kNumLegs>& radius_used) {
+    fe::StateEstimatorParams p = params();
+    p.foot_height = 0.0;  // the contact points are on z = 0
+    fe::StateEstimator f(p);
+    f.reset(truth.p_WB + Eigen::Vector3d(0, 0, 0.05));
+    for (int k = 0; k <= 3000; ++k) {
+      fe::StateEstimatorInput in = exact_input(k * kDt, truth);
+      in.foot_radius = radius_used;
+      EXPECT_EQ(f.update(in).status, fe::StateEstimatorStatus::kOk);
+    }
+    return f.output().p_WB.z() - truth.p_WB.z();
+  };
+  const double per_leg = settle(rho);
+  const double first_legs = settle({rho[0], rho[0], rho[0], rho[0]});
+  std::printf("trunk height error after 3 s: per-leg radii %.3g m, the first leg's %.3g m\n",
+              per_leg, first_legs);
+  EXPECT_LT(std::abs(per_leg), 1e-8);  // measured 1.5e-10 m
+  EXPECT_GT(std::abs(first_legs), 5e-3);  // mean(rho) - rho[0] = 7.5 mm
+}
+
 // Outside fact: under constant acceleration a, p(t) = p0 + v0 t + a t^2 / 2, v(t) = v0 + a t.
 // The prediction is exact for it, so with consistent (noiseless) kinematics every innovation
 // is zero and the estimate stays on the closed form; a prediction error of one dt^2 a / 2 per

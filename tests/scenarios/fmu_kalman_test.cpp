@@ -33,14 +33,14 @@ TEST(FmuKalman, InternalFilterReproducesTheLoopsTrunkEstimate) {
   ASSERT_TRUE(r.complete);
   ASSERT_EQ(r.estimator_inputs.size(), r.trace.size());
 
-  // The filter as run_simulation sets it up: dt, the plant's gravity, the estimator robot's
-  // foot radius; the odometry origin is the true initial trunk position.
+  // The filter as run_simulation sets it up: dt, the plant's gravity (each foot's radius comes
+  // from the robot, in process and inside the FMU); the odometry origin is the true initial
+  // trunk position.
   const model::RobotDescription robot =
       model::load_quadruped(model::embedded_cheetah3_urdf(), cfg.legs);
   estimator::StateEstimatorParams se = cfg.state_estimator;
   se.dt = cfg.dt;
   se.gravity = fmu::kDefaultGravity;
-  se.foot_height = (*estimator_description(cfg, robot).legs)[0].foot_radius;
   const Eigen::Vector3d p0 = r.trace[0].p_WB;
 
   fmu::InProcessEstimator direct = loop_estimator(cfg, robot);

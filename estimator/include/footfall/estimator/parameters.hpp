@@ -167,7 +167,7 @@ inline constexpr StateParamDef kStateEstimatorParameters[] = {
   {"state_estimator.foot_height_rows", ParamKind::kBoolean, ParamGroup::kStateEstimator, "", detail::closed(0, 1), {},
    "Kalman filter: stance-foot height rows (flat ground at World z = 0)", FOOTFALL_STATE_ACCESS(use_foot_height)},
   {"state_estimator.foot_height", ParamKind::kReal, ParamGroup::kStateEstimator, "m", detail::closed(-100, 100), {},
-   "Kalman filter: height of a stance foot's point above World z = 0 (the foot sphere's radius)",
+   "Kalman filter: height of a stance foot's contact point above World z = 0 (flat ground; each leg's foot point is its foot radius higher)",
    FOOTFALL_STATE_ACCESS(foot_height), false},
   {"state_estimator.foot_height_stance_std", ParamKind::kReal, ParamGroup::kStateEstimator, "m", detail::lopen(0, 1e4), {},
    "Kalman filter: foot-height noise in stance", FOOTFALL_STATE_ACCESS(foot_height_stance_std)},

@@ -49,9 +49,11 @@
 //                acceleration that makes the IMU agree with the stance-foot kinematics)
 //   velocity     y = u_i - rdot_i = v_WB               R = sigma_v(c_i)^2 I3
 //                (a foot in contact: v_WF = v_WB + rdot_i = u_i)
-//   height       y = foot_height  = e_z^T p_WF_i       R = sigma_z(c_i)^2   (optional)
-//                (a stance foot's point is foot_height above World z = 0: flat ground, the
-//                foot radius; the Cheetah 3 filter uses the same row with 0)
+//   height       y = foot_height + rho_i = e_z^T p_WF_i  R = sigma_z(c_i)^2  (optional)
+//                (flat ground: a stance foot's contact point is foot_height above World
+//                z = 0, and its foot point p_WF_i, where the leg kinematics end, is rho_i
+//                above that: the foot sphere's radius, per leg; the Cheetah 3 filter uses the
+//                same row with point feet)
 // The kinematic position row is NOT contact-weighted (as in the Cheetah 3 filter): a swing
 // foot's state must follow its kinematics so that it touches down where the leg is; its huge
 // process noise alone keeps it from pulling the trunk (its innovation goes into the foot).
@@ -137,7 +139,8 @@ struct StateEstimatorParams {
   // 0.2 rad/s steps (std ~0.08 rad/s) on a 0.3-0.7 m lever, plus the foot's rolling; ours.
   double kinematic_velocity_stance_std = 0.1;
   double kinematic_velocity_swing_std = 10.0;
-  // Foot-height rows: a stance foot's point is foot_height [m] above World z = 0.
+  // Foot-height rows: a stance foot's contact point is foot_height [m] above World z = 0
+  // (its foot point is StateEstimatorInput::foot_radius higher).
   bool use_foot_height = true;
   double foot_height = 0.0;             // [m], |.| <= 100
   double foot_height_stance_std = 5e-3; // [m], (0, 1e4]; ours
@@ -169,6 +172,7 @@ struct StateEstimatorInput {
   std::array<Eigen::Vector3d, kNumLegs> r_W = zero_leg_vectors();   // p_WF_i - p_WB, World [m]
   std::array<Eigen::Vector3d, kNumLegs> rdot_W = zero_leg_vectors();      // d/dt r_W [m/s]
   std::array<Eigen::Vector3d, kNumLegs> u_stance_W = zero_leg_vectors();  // u_i (0: point feet)
+  std::array<double, kNumLegs> foot_radius{};  // rho_i: foot point above contact [m] (0: point feet)
   std::array<double, kNumLegs> contact{};                    // trust c_i; clamped to [0, 1]
 };
 

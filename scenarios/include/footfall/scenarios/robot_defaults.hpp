@@ -15,7 +15,7 @@
 //    foot 0.481 m below the hip at (0, -0.795, 1.59), next to its hand-set (0, -0.8, 1.6).
 //    The solution must lie within the joint limits (else a ModelError naming the joint).
 //  - body_height = -z_F averaged over the legs (trunk origin above the foot points);
-//    fall_height = 0.5 (body_height + foot radius) (trunk origin above the ground: half the
+//    fall_height = 0.5 (body_height + mean foot radius) (trunk origin above the ground: half the
 //    standing height; Cheetah 3: 0.25 m).
 //  - p_BH (foothold centre per leg) = (x_F, y_F, 0) at the nominal stance.
 //  - Balance: mass = total mass m (rotors included); p_BCom and the principal inertia =
