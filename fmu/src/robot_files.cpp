@@ -88,10 +88,14 @@ model::RobotDescription load_leg_robot(const std::string& resource_dir, const st
   return load_robot((std::filesystem::path(resource_dir) / urdf).string(), legs);
 }
 
+static_assert(model::kMaxFootRadius == 1.0,
+              "fmi_table.hpp's robot.default_foot_radius description states (0, 1]");
+
 model::LegMapConfig leg_map_parameters(const std::string& legs, double default_foot_radius) {
-  if (!(default_foot_radius > 0.0 && default_foot_radius <= 0.2))
+  // The loader's bound (model::kMaxFootRadius), checked here to name the FMU parameter.
+  if (!(default_foot_radius > 0.0 && default_foot_radius <= model::kMaxFootRadius))
     throw std::invalid_argument("parameter robot.default_foot_radius = " + fmt_double(default_foot_radius) +
-                                " is invalid: must be in (0, 0.2]");
+                                " is invalid: must be in (0, " + fmt_double(model::kMaxFootRadius) + "]");
   model::LegMapConfig base;
   base.default_foot_radius = default_foot_radius;
   try {

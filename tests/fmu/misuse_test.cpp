@@ -289,7 +289,7 @@ TEST_P(Misuse, BadUrdfParameter) {
 }
 
 // The leg map and foot radius of the estimator FMU's robot (as the plant FMU's): bad grammar,
-// a foot the URDF does not have, and a radius outside (0, 0.2] m are refused naming the
+// a foot the URDF does not have, and a radius outside (0, 1] m are refused naming the
 // parameter.
 TEST_P(Misuse, BadLegMapIsRefusedByName) {
   const std::uint32_t l = vr("robot.legs"), r = vr("robot.default_foot_radius");
@@ -307,7 +307,7 @@ TEST_P(Misuse, BadLegMapIsRefusedByName) {
   ASSERT_EQ(inst->set_float64(&r, 1, &zero, 1), kFmiOk);
   ASSERT_EQ(inst->enter_initialization(0.0), kFmiOk);
   EXPECT_EQ(inst->exit_initialization(), kFmiError);
-  EXPECT_TRUE(log_.contains("parameter robot.default_foot_radius = 0 is invalid: must be in (0, 0.2]", kFmiError))
+  EXPECT_TRUE(log_.contains("parameter robot.default_foot_radius = 0 is invalid: must be in (0, 1]", kFmiError))
       << log_.all();
 }
 

@@ -444,7 +444,7 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
         [terrain](FmuInstance& in, std::uint32_t vr) { return in.set_string(&vr, 1, &terrain, 1); },
         "parameter terrain = '" + std::string(terrain) + "'");
   // The leg map: bad grammar (the message of --legs), a foot link the URDF does not have (the
-  // loader's message names it), and a foot radius outside (0, 0.2] m.
+  // loader's message names it), and a foot radius outside (0, 1] m.
   for (const auto& [legs, expect] : std::vector<std::pair<const char*, std::string>>{
            {"XX=a", "parameter robot.legs: unknown leg 'XX'"},
            {"FR=no_such_link", "no_such_link"}})
@@ -458,7 +458,7 @@ TEST_P(PlantFmu, BadParametersAreRefusedByName) {
         const double zero = 0.0;
         return in.set_float64(&vr, 1, &zero, 1);
       },
-      "parameter robot.default_foot_radius = 0 is invalid: must be in (0, 0.2]");
+      "parameter robot.default_foot_radius = 0 is invalid: must be in (0, 1]");
   // A vector: FMI 3 sets the array, FMI 2 its scalar element sensors.gear_ratio[1].
   refused(
       GetParam() == 3 ? "sensors.gear_ratio" : "sensors.gear_ratio[1]",

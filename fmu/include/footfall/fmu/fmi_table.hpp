@@ -231,7 +231,8 @@ consteval VariableDef leg_map_row(RowId id, std::uint32_t vr) {
 consteval VariableDef default_foot_radius_row(RowId id, std::uint32_t vr) {
   return {id, "robot.default_foot_radius", vr, Causality::kParameter, Variability::kFixed,
           VarType::kFloat64, {0, 0}, "m",
-          "Foot sphere radius of a foot link without a <collision><sphere>, in (0, 0.2]", 0.02};
+          "Foot sphere radius of a foot link without a <collision><sphere>, in (0, 1] "
+          "(model::kMaxFootRadius)", 0.02};
 }
 
 }  // namespace detail
