@@ -28,7 +28,6 @@ TrunkStateFilter::TrunkStateFilter(const model::RobotDescription& robot,
       chains_[leg].axis[r] = b.axis_J;
       parent = ld.body[r];
     }
-    chains_[leg].radius = ld.foot_radius;
   }
   if (robot.legs) {  // every leg's, also when the chains are not the rolling ones
     for (int leg = 0; leg < fe::kNumLegs; ++leg) in_.foot_radius[leg] = (*robot.legs)[leg].foot_radius;
@@ -84,7 +83,7 @@ void TrunkStateFilter::rolling_velocities(const Eigen::Quaterniond& quat_WB, con
       R = R * c.R_PJ[r] * Eigen::AngleAxisd(q[j], c.axis[r]).toRotationMatrix();
       omega += (R * c.axis[r]) * qd[j];
     }
-    in_.u_stance_W[leg] = omega.cross(Eigen::Vector3d(0.0, 0.0, c.radius));
+    in_.u_stance_W[leg] = omega.cross(Eigen::Vector3d(0.0, 0.0, in_.foot_radius[leg]));
   }
 }
 

@@ -428,14 +428,13 @@ std::unique_ptr<UnitState> ControllerUnit::save() {
   return copy_of(controller_, in_, legs_, fmu_tau_, clipped_, slot_state);
 }
 void ControllerUnit::restore(const UnitState& state) {
-  using Saved = CopiedState<fc::LocomotionController, fc::ControllerInput, Eigen::VectorXd,
-                            fmu::JointVector, int, SlotState>;
-  const SlotState& slot_state = std::get<5>(state_of<Saved>(state).values);
+  SlotState restored;
+  const SlotState& slot_state =
+      std::get<5>(saved_values(state, controller_, in_, legs_, fmu_tau_, clipped_, restored));
   if (slot_state.has_value() != (fmu_ != nullptr))  // checked before anything changes
     throw std::invalid_argument("unit 'controller': the state is of a unit " +
                                 std::string(slot_state ? "with" : "without") +
                                 " a controller FMU");
-  SlotState restored;
   copy_back(state, controller_, in_, legs_, fmu_tau_, clipped_, restored);
   if (fmu_ != nullptr) fmu_->restore(*restored);
 }

@@ -61,8 +61,7 @@ class TrunkStateFilter {
   struct LegChain {
     std::array<Eigen::Matrix3d, 3> R_PJ;
     std::array<Eigen::Vector3d, 3> axis;
-    double radius = 0.0;
-  };
+  };  // (each foot's radius: in_.foot_radius)
   bool rolling_ = false;  // the legs are chains trunk -> abad -> hip -> knee
   std::array<LegChain, estimator::kNumLegs> chains_{};
   model::RigidBodyTerms terms_;

@@ -120,7 +120,12 @@ class Unit {
   }
   template <class... T>
   void copy_back(const UnitState& state, T&... members) const {
-    std::tie(members...) = state_of<CopiedState<T...>>(state).values;
+    std::tie(members...) = saved_values(state, members...);
+  }
+  // The values copy_back(state, members...) would copy, to check before anything changes.
+  template <class... T>
+  const std::tuple<T...>& saved_values(const UnitState& state, const T&... /*members*/) const {
+    return state_of<CopiedState<T...>>(state).values;
   }
   // `state` as the unit's own state type S; std::invalid_argument naming the unit if it is not.
   template <class S>
