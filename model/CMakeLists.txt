@@ -15,7 +15,8 @@ find_library(TINYXML_LIBRARY NAMES tinyxml REQUIRED)
 
 # The core's sources: Simbody-free, and nothing in them calls the plant (the estimator FMU's
 # link with --no-undefined fails otherwise).
-set(FOOTFALL_MODEL_CORE_SOURCES src/robot_description.cpp src/rigid_body_terms.cpp
+set(FOOTFALL_MODEL_CORE_SOURCES src/robot_description.cpp src/urdf_transmission.cpp
+    src/robot_variants.cpp src/rigid_body_terms.cpp
     src/terrain.cpp src/contact.cpp src/sensors.cpp src/sensor_faults.cpp src/data_paths.cpp
     src/plant_parameters.cpp src/terrain_text.cpp src/leg_map_text.cpp)
 list(TRANSFORM FOOTFALL_MODEL_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

@@ -1,3 +1,7 @@
+// URDF -> RobotDescription (robot_description.hpp): urdfdom's tree checked, fixed links merged
+// into their bodies and then checked, the legs found by name or leg map, the feet's spheres.
+// The <transmission> extension: urdf_transmission.cpp; descriptions derived from a
+// description (locked extra joints, mismatch, rotor approximations): robot_variants.cpp.
 #include "footfall/model/robot_description.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -8,26 +12,50 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <initializer_list>
 #include <map>
 #include <mutex>
 #include <sstream>
 #include <string_view>
-#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "footfall/model/data_paths.hpp"
+#include "urdf_detail.hpp"
 
 namespace footfall::model {
+
+namespace urdf_detail {
+
+void check_inertia_of(const std::string& file, const std::string& what, const Eigen::Matrix3d& I) {
+  if (!I.allFinite() || I.cwiseAbs().maxCoeff() > kMaxInertia) {
+    std::ostringstream os;
+    os << what << ": inertia entries must be finite and within +-"
+       << num(kMaxInertia) << " kg m^2 (ixx " << I(0, 0) << ", iyy " << I(1, 1) << ", izz "
+       << I(2, 2) << ", ixy " << I(0, 1) << ", ixz " << I(0, 2) << ", iyz " << I(1, 2) << ")";
+    fail(file, os.str());
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+  const Eigen::Vector3d& d = es.eigenvalues();
+  std::ostringstream os;
+  os << what << ": inertia is not physical (principal moments " << d(0) << ", "
+     << d(1) << ", " << d(2) << " kg m^2): ";
+  if (!(d(0) > 0)) fail(file, os.str() + "not positive definite");
+  const double tol = 1e-9 * d.sum();
+  if (d(0) + d(1) < d(2) - tol) fail(file, os.str() + "violates the triangle inequality");
+}
+
+}  // namespace urdf_detail
+
 namespace {
 
-// Concatenates strings and string-likes into one (no temporaries per '+').
-template <class... Parts>
-std::string cat(const Parts&... parts) {
-  std::string s;
-  ((s += parts), ...);
-  return s;
-}
+using urdf_detail::cat;
+using urdf_detail::check_inertia_of;
+using urdf_detail::check_pose;
+using urdf_detail::combine;
+using urdf_detail::fail;
+using urdf_detail::MassProps;
+using urdf_detail::num;
+using urdf_detail::read_transmissions;
+using urdf_detail::to_iso;
 
 
 // urdfdom reports parse errors through console_bridge's global handler; collect them so the
@@ -52,82 +80,6 @@ class CollectingHandler : public console_bridge::OutputHandler {
 std::mutex& console_mutex() {
   static std::mutex m;
   return m;
-}
-
-[[noreturn]] void fail(const std::string& file, const std::string& what) {
-  throw ModelError(file + ": " + what);
-}
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-// `what` (e.g. "joint 'x': <origin>") must have finite numbers, |xyz| <= kMaxLength.
-void check_pose(const std::string& file, const std::string& what, const urdf::Pose& pose) {
-  const urdf::Vector3& p = pose.position;
-  const urdf::Rotation& r = pose.rotation;
-  for (const double v : {p.x, p.y, p.z}) {
-    if (!std::isfinite(v) || std::abs(v) > kMaxLength)
-      fail(file, what + " xyz (" + num(p.x) + ", " + num(p.y) + ", " + num(p.z) +
-                     ") must be finite and within +-" + num(kMaxLength) + " m");
-  }
-  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z) || !std::isfinite(r.w) ||
-      !(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w > 0.25))
-    fail(file, what + " rpy must be finite");
-}
-
-Eigen::Isometry3d to_iso(const urdf::Pose& pose) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return X;
-}
-
-// Mass properties of one rigid piece in some frame: mass, COM, inertia about the COM.
-struct MassProps {
-  double m = 0;
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-};
-
-Eigen::Matrix3d skew_sq(const Eigen::Vector3d& r) {  // |r|^2 I - r r^T (parallel-axis term)
-  return r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose();
-}
-
-// Combines two pieces already expressed in the same frame.
-MassProps combine(const MassProps& a, const MassProps& b) {
-  MassProps out;
-  out.m = a.m + b.m;
-  if (out.m <= 0) return out;
-  out.c = (a.m * a.c + b.m * b.c) / out.m;
-  out.I = a.I + a.m * skew_sq(a.c - out.c) + b.I + b.m * skew_sq(b.c - out.c);
-  return out;
-}
-
-// Checks an inertia about the COM: symmetric positive definite and the triangle inequality
-// on its principal moments (any physical body satisfies both).
-void check_inertia_of(const std::string& file, const std::string& what, const Eigen::Matrix3d& I) {
-  if (!I.allFinite() || I.cwiseAbs().maxCoeff() > kMaxInertia) {
-    std::ostringstream os;
-    os << what << ": inertia entries must be finite and within +-"
-       << num(kMaxInertia) << " kg m^2 (ixx " << I(0, 0) << ", iyy " << I(1, 1) << ", izz "
-       << I(2, 2) << ", ixy " << I(0, 1) << ", ixz " << I(0, 2) << ", iyz " << I(1, 2) << ")";
-    fail(file, os.str());
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
-  const Eigen::Vector3d& d = es.eigenvalues();
-  std::ostringstream os;
-  os << what << ": inertia is not physical (principal moments " << d(0) << ", "
-     << d(1) << ", " << d(2) << " kg m^2): ";
-  if (!(d(0) > 0)) fail(file, os.str() + "not positive definite");
-  const double tol = 1e-9 * d.sum();
-  if (d(0) + d(1) < d(2) - tol) fail(file, os.str() + "violates the triangle inequality");
 }
 
 void check_inertia(const std::string& file, const std::string& link, const Eigen::Matrix3d& I) {
@@ -551,14 +503,6 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-// Message pieces joined without operator+ chains (the loops below would otherwise trip
-// clang-tidy's performance-inefficient-string-concatenation).
-std::string cat(std::initializer_list<std::string_view> parts) {
-  std::string s;
-  for (const std::string_view p : parts) s += p;
-  return s;
-}
-
 // Leg naming families (prefix of the foot link, case-insensitive), per leg FR, FL, RR, RL:
 // the first family in this order whose foot link exists names that leg.
 struct LegFamily {
@@ -635,241 +579,6 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
   return out;
 }
 
-// ----- The <transmission> extension (robot_description.hpp) ---------------------------------
-
-constexpr const char* kRotorTag = "footfall:rotor";
-constexpr const char* kMotorTag = "footfall:motor";
-constexpr const char* kEncoderTag = "footfall:encoder";
-constexpr long long kMaxEncoderCounts = 1LL << 30;  // the scenario key's bound too
-
-// A strict number: the whole text, finite.
-double parse_number(const std::string& file, const std::string& what, const char* text) {
-  if (!text) fail(file, what + ": missing number");
-  const std::string s(text);
-  std::istringstream is(s);
-  is.imbue(std::locale::classic());
-  double v = 0;
-  is >> v;
-  std::string rest;
-  if (is.fail() || (is >> rest) || !std::isfinite(v))
-    fail(file, what + ": '" + s + "' is not a finite number");
-  return v;
-}
-
-Eigen::Vector3d parse_vec3(const std::string& file, const std::string& what, const char* text,
-                           const Eigen::Vector3d& fallback) {
-  if (!text) return fallback;
-  const std::string s(text);
-  std::istringstream is(s);
-  is.imbue(std::locale::classic());
-  Eigen::Vector3d v;
-  std::string rest;
-  if (!(is >> v.x() >> v.y() >> v.z()) || (is >> rest) || !v.allFinite())
-    fail(file, what + ": '" + s + "' is not three finite numbers");
-  return v;
-}
-
-const TiXmlElement* only_child(const std::string& file, const std::string& what,
-                               const TiXmlElement& parent, const char* tag, bool required) {
-  const TiXmlElement* first = parent.FirstChildElement(tag);
-  if (!first) {
-    if (required) fail(file, what + ": missing <" + tag + ">");
-    return nullptr;
-  }
-  if (first->NextSiblingElement(tag)) fail(file, what + ": more than one <" + tag + ">");
-  return first;
-}
-
-// <origin xyz rpy>: URDF's convention, R = Rz(yaw) Ry(pitch) Rx(roll); absent = identity.
-Eigen::Isometry3d parse_origin(const std::string& file, const std::string& what,
-                               const TiXmlElement& parent) {
-  const TiXmlElement* o = only_child(file, what, parent, "origin", false);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  if (!o) return X;
-  const Eigen::Vector3d xyz =
-      parse_vec3(file, what + " <origin xyz>", o->Attribute("xyz"), Eigen::Vector3d::Zero());
-  const Eigen::Vector3d rpy =
-      parse_vec3(file, what + " <origin rpy>", o->Attribute("rpy"), Eigen::Vector3d::Zero());
-  if (xyz.cwiseAbs().maxCoeff() > kMaxLength)
-    fail(file, what + " <origin xyz> must be within +-" + num(kMaxLength) + " m");
-  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  X.translation() = xyz;
-  return X;
-}
-
-double positive_attribute(const std::string& file, const std::string& what,
-                          const TiXmlElement& e, const char* name, double max) {
-  const char* text = e.Attribute(name);
-  if (!text) fail(file, what + ": missing attribute " + name);
-  const double v = parse_number(file, what + " " + name, text);
-  if (!(v > 0 && v <= max))
-    fail(file, what + " " + name + " = " + num(v) + " must be in (0, " + num(max) + "]");
-  return v;
-}
-
-RotorDesc parse_rotor(const std::string& file, const std::string& what, const TiXmlElement& e,
-                      const Eigen::Isometry3d& X_PL) {
-  RotorDesc r;
-  r.X_PR = X_PL * parse_origin(file, what, e);
-  const TiXmlElement* axis = only_child(file, what, e, "axis", true);
-  const Eigen::Vector3d a =
-      parse_vec3(file, what + " <axis xyz>", axis->Attribute("xyz"), Eigen::Vector3d::Zero());
-  if (!(a.norm() > 1e-9)) fail(file, what + " <axis xyz> must be a nonzero vector");
-  r.axis_R = a.normalized();
-  const TiXmlElement* in = only_child(file, what, e, "inertial", true);
-  const std::string iw = what + " <inertial>";
-  const Eigen::Isometry3d X_RC = parse_origin(file, iw, *in);
-  const TiXmlElement* mass = only_child(file, iw, *in, "mass", true);
-  r.mass = positive_attribute(file, iw + " <mass>", *mass, "value", kMaxMass);
-  const TiXmlElement* inertia = only_child(file, iw, *in, "inertia", true);
-  auto entry = [&](const char* name) {
-    return parse_number(file, iw + " <inertia " + name + ">", inertia->Attribute(name));
-  };
-  Eigen::Matrix3d I_C;
-  I_C << entry("ixx"), entry("ixy"), entry("ixz"),  //
-      entry("ixy"), entry("iyy"), entry("iyz"),     //
-      entry("ixz"), entry("iyz"), entry("izz");
-  check_inertia_of(file, what, I_C);
-  r.p_RCom = X_RC.translation();
-  r.I_Rcom = X_RC.linear() * I_C * X_RC.linear().transpose();
-  return r;
-}
-
-MotorDesc parse_motor(const std::string& file, const std::string& what, const TiXmlElement& e) {
-  MotorDesc m;
-  m.torque_constant = positive_attribute(file, what, e, "torque_constant", 1e6);
-  m.resistance = positive_attribute(file, what, e, "resistance", 1e6);
-  m.max_torque = positive_attribute(file, what, e, "max_torque", 1e6);
-  m.max_voltage = positive_attribute(file, what, e, "max_voltage", 1e6);
-  return m;
-}
-
-// <footfall:encoder counts_per_motor_rev="N">: a whole number in [1, 2^30].
-int parse_encoder(const std::string& file, const std::string& what, const TiXmlElement& e) {
-  const char* text = e.Attribute("counts_per_motor_rev");
-  if (!text) fail(file, what + ": missing attribute counts_per_motor_rev");
-  const std::string s(text);
-  std::size_t used = 0;
-  long long n = 0;
-  if (!s.empty() && std::isdigit(static_cast<unsigned char>(s[0]))) {  // no sign, no blanks
-    try {
-      n = std::stoll(s, &used);
-    } catch (const std::out_of_range&) {
-      used = 0;
-    }
-  }
-  if (used == 0 || used != s.size() || n < 1 || n > kMaxEncoderCounts)
-    fail(file, what + " counts_per_motor_rev = '" + s + "' must be a whole number in [1, " +
-                   std::to_string(kMaxEncoderCounts) + "]");
-  return static_cast<int>(n);
-}
-
-// Every transmission that states an encoder states the same counts (one sensor resolution).
-void check_encoders_agree(const std::string& file, const RobotDescription& robot) {
-  const BodyDesc* first = nullptr;
-  for (const BodyDesc& b : robot.bodies) {
-    if (!b.transmission || b.transmission->encoder_counts == 0) continue;
-    if (!first) {
-      first = &b;
-    } else if (b.transmission->encoder_counts != first->transmission->encoder_counts) {
-      fail(file, cat("transmission '", b.transmission->name, "' <", kEncoderTag,
-                     "> counts_per_motor_rev = ", std::to_string(b.transmission->encoder_counts),
-                     " differs from ", std::to_string(first->transmission->encoder_counts),
-                     " of joint '", first->joint, "' (joint '", b.joint,
-                     "'): the sensors have one resolution for every joint"));
-    }
-  }
-}
-
-// Reads every <transmission> of the file into the bodies of `robot` (built by `builder`).
-void read_transmissions(const std::string& file, const std::string& text,
-                        const std::map<std::string, int>& merged_into,
-                        const std::map<std::string, Eigen::Isometry3d>& link_in_body,
-                        RobotDescription& robot) {
-  if (text.find("<transmission") == std::string::npos) return;  // nothing to read
-  TiXmlDocument doc;
-  doc.Parse(text.c_str());
-  if (doc.Error()) fail(file, std::string("malformed XML: ") + doc.ErrorDesc());
-  const TiXmlElement* root = doc.RootElement();
-  if (!root) return;
-  for (const TiXmlElement* t = root->FirstChildElement("transmission"); t;
-       t = t->NextSiblingElement("transmission")) {
-    const char* name = t->Attribute("name");
-    const std::string tname = name ? name : "";
-    const std::string what = "transmission '" + tname + "'";
-    if (tname.empty()) fail(file, "a <transmission> has no name");
-    const TiXmlElement* joint = only_child(file, what, *t, "joint", true);
-    const char* jn = joint->Attribute("name");
-    if (!jn) fail(file, what + ": <joint> has no name");
-    const std::string jname(jn);
-    auto body = std::find_if(robot.bodies.begin(), robot.bodies.end(), [&](const BodyDesc& b) {
-      return b.joint == jname && b.type == JointType::kRevolute;
-    });
-    if (body == robot.bodies.end())
-      fail(file, cat(what, ": joint '", jname, "' is not a revolute or continuous joint of the robot"));
-    if (body->transmission)
-      fail(file, cat(what, ": joint '", jname, "' already has transmission '",
-                     body->transmission->name, "'"));
-    const TiXmlElement* actuator = only_child(file, what, *t, "actuator", true);
-    TransmissionDesc td;
-    td.name = tname;
-    const TiXmlElement* red = only_child(file, what + " <actuator>", *actuator,
-                                         "mechanicalReduction", true);
-    td.gear_ratio = parse_number(file, what + " <mechanicalReduction>", red->GetText());
-    if (!(td.gear_ratio > 0 && td.gear_ratio <= kMaxGearRatio))
-      fail(file, what + " <mechanicalReduction> = " + num(td.gear_ratio) + " must be in (0, " +
-                     num(kMaxGearRatio) + "]");
-    for (const TiXmlElement* c = actuator->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      const std::string tag = c->ValueStr();
-      if (tag.rfind("footfall:", 0) == 0 && tag != kRotorTag && tag != kMotorTag &&
-          tag != kEncoderTag)
-        fail(file, cat(what, ": unknown element <", tag, "> (expected <", kRotorTag, ">, <",
-                       kMotorTag, "> or <", kEncoderTag, ">)"));
-    }
-    if (const TiXmlElement* r = only_child(file, what, *actuator, kRotorTag, false)) {
-      const std::string rw = what + " <" + kRotorTag + ">";
-      const char* ln = r->Attribute("link");
-      if (!ln) fail(file, rw + ": missing attribute link (the carrier link)");
-      const auto carrier = merged_into.find(ln);
-      if (carrier == merged_into.end()) fail(file, rw + ": link '" + ln + "' not found");
-      if (carrier->second != body->parent)
-        fail(file, cat(rw, ": link '", ln, "' must be the parent link of joint '", jname,
-                       "' (or a link fixed to it): the rotor is carried by the joint's parent"));
-      td.rotor = parse_rotor(file, rw, *r, link_in_body.at(ln));
-    }
-    if (const TiXmlElement* m = only_child(file, what, *actuator, kMotorTag, false))
-      td.motor = parse_motor(file, what + " <" + kMotorTag + ">", *m);
-    if (const TiXmlElement* e = only_child(file, what, *actuator, kEncoderTag, false))
-      td.encoder_counts =
-          parse_encoder(file, cat(what, " (joint '", jname, "') <", kEncoderTag, ">"), *e);
-    body->transmission = std::move(td);
-  }
-  check_encoders_agree(file, robot);
-}
-
-// Mass properties of a rotor in its carrier body's frame, averaged over the rotor angle (the
-// mass distribution of the spinning rotor smeared around its axis): first moment projected on
-// the axis line, inertia about the rotor origin averaged over a turn about the axis,
-//   avg(R I R^T) = (a^T I a) a a^T + (tr I - a^T I a) / 2 (I3 - a a^T).
-// For a balanced, axisymmetric rotor that is its mass properties at any angle.
-MassProps rotor_in_carrier(const RotorDesc& r) {
-  const Eigen::Vector3d& a = r.axis_R;
-  const Eigen::Matrix3d I_o = r.I_Rcom + r.mass * skew_sq(r.p_RCom);  // about R's origin
-  const double axial = a.dot(I_o * a);
-  const Eigen::Matrix3d aa = a * a.transpose();
-  const Eigen::Matrix3d I_avg =
-      axial * aa + 0.5 * (I_o.trace() - axial) * (Eigen::Matrix3d::Identity() - aa);
-  const Eigen::Vector3d c_R = a.dot(r.p_RCom) * a;  // averaged COM, in R
-  MassProps mp;
-  mp.m = r.mass;
-  mp.c = r.X_PR * c_R;
-  mp.I = r.X_PR.linear() * (I_avg - r.mass * skew_sq(c_R)) * r.X_PR.linear().transpose();
-  return mp;
-}
-
 // The revolute joints outside the legs (bodies after the 12 leg bodies, in body order); a
 // ModelError when one hangs off a leg link (a joint inside a leg beyond abad, hip, knee).
 std::vector<ExtraJointDesc> extra_joints_of(
@@ -902,129 +611,7 @@ std::vector<ExtraJointDesc> extra_joints_of(
   return out;
 }
 
-Eigen::Isometry3d joint_rotation(const BodyDesc& b, double q) {
-  Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
-  R.linear() = Eigen::AngleAxisd(q, b.axis_J).toRotationMatrix();
-  return R;
-}
-
-MassProps transformed(const MassProps& mp, const Eigen::Isometry3d& X_AB) {
-  const Eigen::Matrix3d R = X_AB.linear();
-  return {mp.m, X_AB * mp.c, R * mp.I * R.transpose()};
-}
-
 }  // namespace
-
-std::vector<double> default_extra_joint_pose(const RobotDescription& robot) {
-  std::vector<double> q;
-  q.reserve(robot.extra_joints.size());
-  for (const ExtraJointDesc& e : robot.extra_joints) {
-    const BodyDesc& b = robot.bodies.at(static_cast<std::size_t>(e.body));
-    q.push_back(std::min(std::max(0.0, b.lower), b.upper));
-  }
-  return q;
-}
-
-RobotDescription lock_extra_joints(const RobotDescription& robot,
-                                   const std::vector<double>& q_extra) {
-  if (q_extra.size() != robot.extra_joints.size())
-    throw std::invalid_argument("lock_extra_joints: expected " +
-                                std::to_string(robot.extra_joints.size()) + " angles, got " +
-                                std::to_string(q_extra.size()));
-  RobotDescription out = robot;
-  if (robot.extra_joints.empty()) return out;
-  const std::size_t n = robot.bodies.size();
-  std::vector<bool> locked(n, false);
-  std::vector<double> q(n, 0.0);
-  for (std::size_t k = 0; k < q_extra.size(); ++k) {
-    if (!std::isfinite(q_extra[k]))
-      throw std::invalid_argument("lock_extra_joints: angle of joint '" +
-                                  robot.extra_joints[k].name + "' is not finite");
-    const auto b = static_cast<std::size_t>(robot.extra_joints[k].body);
-    locked[b] = true;
-    q[b] = q_extra[k];
-  }
-  // keep[i]: the kept body i is merged into; X_KB[i]: body i's frame in it. Parents come
-  // before children in body order.
-  std::vector<int> keep(n);
-  std::vector<Eigen::Isometry3d> X_KB(n, Eigen::Isometry3d::Identity());
-  for (std::size_t i = 0; i < n; ++i) {
-    keep[i] = static_cast<int>(i);
-    const BodyDesc& b = robot.bodies[i];
-    if (!locked[i]) continue;
-    const auto p = static_cast<std::size_t>(b.parent);
-    keep[i] = keep[p];
-    X_KB[i] = X_KB[p] * b.X_PJ * joint_rotation(b, q[i]);
-    BodyDesc& k = out.bodies[static_cast<std::size_t>(keep[i])];
-    MassProps mp{k.mass, k.p_BCom, k.I_Bcom};
-    if (b.mass > 0) mp = combine(mp, transformed(MassProps{b.mass, b.p_BCom, b.I_Bcom}, X_KB[i]));
-    if (const RotorDesc* r = b.rotor())
-      mp = combine(mp, transformed(rotor_in_carrier(*r), X_KB[p]));
-    k.mass = mp.m;
-    k.p_BCom = mp.c;
-    k.I_Bcom = mp.I;
-  }
-  // Drop the locked bodies; re-point the parents (a kept body's parent is never locked: only
-  // the legs' bodies stay, and they hang off the trunk and each other).
-  std::vector<int> index(n, -1);
-  std::vector<BodyDesc> bodies;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (locked[i]) continue;
-    index[i] = static_cast<int>(bodies.size());
-    bodies.push_back(out.bodies[i]);
-  }
-  for (BodyDesc& b : bodies) {
-    if (b.parent < 0) continue;
-    if (locked[static_cast<std::size_t>(b.parent)])
-      throw std::logic_error("lock_extra_joints: a kept body hangs off a locked one");
-    b.parent = index[static_cast<std::size_t>(b.parent)];
-  }
-  out.bodies = std::move(bodies);
-  if (out.legs)
-    for (LegDesc& l : *out.legs)
-      for (int& b : l.body) b = index[static_cast<std::size_t>(b)];
-  out.extra_joints.clear();
-  return out;
-}
-
-double RotorDesc::spin_inertia() const {
-  const Eigen::Vector3d r = p_RCom;  // COM relative to the axis line through R's origin
-  return axis_R.dot((I_Rcom + mass * skew_sq(r)) * axis_R);
-}
-
-double RobotDescription::total_mass() const {
-  double m = 0;
-  for (const auto& b : bodies) {
-    m += b.mass;
-    if (const RotorDesc* r = b.rotor()) m += r->mass;
-  }
-  return m;
-}
-
-int RobotDescription::num_rotors() const {
-  return static_cast<int>(std::count_if(bodies.begin(), bodies.end(),
-                                        [](const BodyDesc& b) { return b.rotor() != nullptr; }));
-}
-
-Eigen::Vector3d RobotDescription::com_root() const {
-  // Body poses in the root frame at q = 0 (revolute joints at zero: B = J).
-  std::vector<Eigen::Isometry3d> X_RB(bodies.size(), Eigen::Isometry3d::Identity());
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < bodies.size(); ++i) {
-    if (bodies[i].parent >= 0) X_RB[i] = X_RB[bodies[i].parent] * bodies[i].X_PJ;
-    sum += bodies[i].mass * (X_RB[i] * bodies[i].p_BCom);
-    if (const RotorDesc* r = bodies[i].rotor())  // carried by the parent, at rotor angle 0
-      sum += r->mass * (X_RB[bodies[i].parent] * (r->X_PR * r->p_RCom));
-  }
-  const double m = total_mass();
-  return m > 0 ? Eigen::Vector3d(sum / m) : Eigen::Vector3d::Zero();
-}
-
-int RobotDescription::num_revolute() const {
-  return static_cast<int>(std::count_if(bodies.begin(), bodies.end(), [](const BodyDesc& b) {
-    return b.type == JointType::kRevolute;
-  }));
-}
 
 RobotDescription parse_urdf(const std::string& text, const std::string& path) {
   ParsedUrdf urdf;
@@ -1142,61 +729,6 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
   robot.leg_naming = naming;
   // After the leg checks, whose messages are the more basic ones.
   read_transmissions(path, text, builder.merged_into_, builder.link_in_body_, robot);
-  return robot;
-}
-
-bool ModelMismatch::is_identity() const {
-  return mass_scale == 1.0 && inertia_scale == 1.0 && com_offset_B.isZero(0) &&
-         added_damping == 0.0 && added_friction == 0.0;
-}
-
-RobotDescription apply_mismatch(RobotDescription robot, const ModelMismatch& mm) {
-  if (!(mm.mass_scale > 0) || !(mm.inertia_scale > 0))
-    throw std::invalid_argument("model mismatch: mass_scale and inertia_scale must be > 0");
-  if (!(mm.added_damping >= 0) || !(mm.added_friction >= 0))
-    throw std::invalid_argument("model mismatch: added_damping and added_friction must be >= 0");
-  for (auto& b : robot.bodies) {
-    if (b.mass <= 0) continue;
-    b.mass *= mm.mass_scale;
-    b.I_Bcom *= mm.mass_scale * mm.inertia_scale;
-    b.p_BCom += mm.com_offset_B;
-    if (b.type == JointType::kRevolute) {
-      b.damping += mm.added_damping;
-      b.friction += mm.added_friction;
-    }
-    if (b.transmission && b.transmission->rotor) {
-      RotorDesc& r = *b.transmission->rotor;
-      r.mass *= mm.mass_scale;
-      r.I_Rcom *= mm.mass_scale * mm.inertia_scale;
-    }
-  }
-  return robot;
-}
-
-const char* rotor_model_name(RotorModel model) {
-  switch (model) {
-    case RotorModel::kExact: return "exact";
-    case RotorModel::kArmature: return "armature";
-    case RotorModel::kLumped: return "lumped";
-  }
-  return "?";
-}
-
-RobotDescription approximate_rotors(RobotDescription robot, RotorModel model) {
-  if (model == RotorModel::kExact) return robot;
-  for (BodyDesc& b : robot.bodies) {
-    const RotorDesc* r = b.rotor();
-    if (!r) continue;
-    BodyDesc& carrier = robot.bodies.at(static_cast<std::size_t>(b.parent));
-    const MassProps merged =
-        combine(MassProps{carrier.mass, carrier.p_BCom, carrier.I_Bcom}, rotor_in_carrier(*r));
-    carrier.mass = merged.m;
-    carrier.p_BCom = merged.c;
-    carrier.I_Bcom = merged.I;
-    const double N = b.transmission->gear_ratio;
-    if (model == RotorModel::kArmature) b.armature = N * N * r->spin_inertia();
-    b.transmission->rotor.reset();
-  }
   return robot;
 }
 
