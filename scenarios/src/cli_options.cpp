@@ -12,6 +12,7 @@
 
 #include "footfall/model/leg_map_text.hpp"
 #include "footfall/scenarios/output.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios {
 
@@ -313,21 +314,13 @@ StandConfig cli_stand_config(const std::map<std::string, std::string>& given,
   return stand;
 }
 
-namespace {
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-}  // namespace
-
 double cli_number(std::string_view option, const std::string& text, double lo, double hi,
                   std::string_view unit) {
   // Appended piecewise: GCC 12's -Wrestrict misfires on chained string + here.
   std::string range = "must be a finite number in [";
-  range += fmt(lo);
+  range += fmt("%.10g", lo);
   range += ", ";
-  range += fmt(hi);
+  range += fmt("%.10g", hi);
   range += "]";
   if (!unit.empty()) {
     range += ' ';

@@ -3,17 +3,16 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
-#include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "footfall/scenarios/progress.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/suite.hpp"
+#include "parallel.hpp"
 #include "text_format.hpp"
 
 namespace footfall::scenarios {
@@ -295,11 +294,18 @@ std::vector<ObserverComparisonRow> run_observer_comparison(const std::vector<Job
   std::vector<std::atomic<long long>> live(static_cast<size_t>(threads));
   std::vector<ObserverComparisonRow> rows(jobs.size());
   std::vector<std::string> errors(jobs.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&](size_t slot) {
-    for (size_t i = next++; i < jobs.size(); i = next++) {
+  {
+    std::optional<detail::Ticker> ticker;
+    if (opt.progress)
+      ticker.emplace(std::chrono::milliseconds(100), std::chrono::milliseconds(100), [&] {
+        long long done = finished.load();
+        for (auto& a : live) done += a.load(std::memory_order_relaxed);
+        progress.counter()->store(std::min(done, total), std::memory_order_relaxed);
+      });
+    detail::parallel_for(jobs.size(), threads, [&](std::size_t i, int slot) {
+      const auto s = static_cast<std::size_t>(slot);
       try {
-        const SimulationResult r = run_simulation(jobs[i].config, nullptr, &live[slot]);
+        const SimulationResult r = run_simulation(jobs[i].config, nullptr, &live[s]);
         require_complete(r);
         rows[i] = {jobs[i].sweep, jobs[i].value, r.force, r.locomotion.fell,
                    jobs[i].config.duration};
@@ -307,33 +313,8 @@ std::vector<ObserverComparisonRow> run_observer_comparison(const std::vector<Job
         errors[i] = e.what();
       }
       finished += run_sample_count(jobs[i].config.duration, jobs[i].config.dt);
-      live[slot] = 0;
-    }
-  };
-  std::mutex mu;
-  std::condition_variable cv;
-  bool stop = false;
-  std::thread ticker;
-  if (opt.progress)
-    ticker = std::thread([&] {
-      std::unique_lock<std::mutex> lock(mu);
-      while (!cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return stop; })) {
-        long long done = finished.load();
-        for (auto& a : live) done += a.load(std::memory_order_relaxed);
-        progress.counter()->store(std::min(done, total), std::memory_order_relaxed);
-      }
+      live[s] = 0;
     });
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<size_t>(threads));
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker, static_cast<size_t>(t));
-  for (auto& t : pool) t.join();
-  if (ticker.joinable()) {
-    {
-      std::lock_guard<std::mutex> lock(mu);
-      stop = true;
-    }
-    cv.notify_all();
-    ticker.join();
   }
   for (size_t i = 0; i < jobs.size(); ++i)
     if (!errors[i].empty())

@@ -16,6 +16,7 @@
 #include "footfall/scenarios/suite.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/stand.hpp"
+#include "parallel.hpp"
 #include "text_format.hpp"
 
 namespace footfall::scenarios {
@@ -50,17 +51,13 @@ int run_main_job(const std::string& out_dir) {
       paper_trot(control::ControlMode::kTimed, EstimatorBackend::kFmi3)};
   {
     std::string errors[3];
-    std::vector<std::thread> pool;
-    pool.reserve(3);
-    for (int i = 0; i < 3; ++i)
-      pool.emplace_back([&, i] {
-        try {
-          runs[i] = run_simulation(cfgs[i]);
-        } catch (const std::exception& e) {
-          errors[i] = e.what();
-        }
-      });
-    for (auto& t : pool) t.join();
+    detail::parallel_for(3, 3, [&](std::size_t i, int /*slot*/) {
+      try {
+        runs[i] = run_simulation(cfgs[i]);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    });
     for (int i = 0; i < 3; ++i) {
       if (!errors[i].empty()) throw std::runtime_error(errors[i]);
       require_complete(runs[i]);

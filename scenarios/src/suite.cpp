@@ -12,11 +12,11 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -29,6 +29,7 @@
 #include "footfall/scenarios/junit.hpp"
 #include "footfall/scenarios/output.hpp"
 #include "footfall/scenarios/progress.hpp"
+#include "parallel.hpp"
 #include "suite_internal.hpp"
 
 namespace footfall::scenarios {
@@ -163,7 +164,7 @@ class SuiteRun {
   // The worker pool.
   void run_pool();
   void plan_pool();
-  void worker(int slot);
+  void run_job(size_t k, int slot);  // order_[k] on worker `slot`
   JobOutcome simulate(const SimulationConfig& cfg, int slot);
   void publish_run(const Job& job, const SimulationConfig& cfg, JobOutcome& outcome,
                    std::string& out_error, std::vector<std::string>& written);
@@ -171,7 +172,7 @@ class SuiteRun {
                          std::vector<std::string>& written) const;
   void print_run_end(const Job& job, const std::string& error, RunState state);
   std::string samples_text();
-  void tick_loop();
+  void draw_progress();
   // Steps after the pool.
   void note_stop_signal();
   void check_determinism();
@@ -188,9 +189,8 @@ class SuiteRun {
   int pick_ = -1;  // the run the determinism check repeats (index into rep_.runs)
   std::mutex mu_;
   std::string summary_path_;
-  // The pool: the jobs to run (longest first), the next to take, how many ended.
+  // The pool: the jobs to run (longest first), how many ended.
   std::vector<size_t> order_;
-  std::atomic<size_t> next_{0};
   size_t done_ = 0;
   bool tty_ = false;
   int threads_ = 1;
@@ -201,10 +201,6 @@ class SuiteRun {
   long long samples_total_ = 0;
   std::atomic<long long> samples_finished_{0};
   std::vector<std::atomic<long long>> samples_live_;
-  // The progress ticker's wake-up.
-  std::mutex tick_mu_;
-  std::condition_variable tick_cv_;
-  bool tick_stop_ = false;
 };
 
 SuiteReport SuiteRun::finish(int code) {
@@ -409,21 +405,15 @@ void SuiteRun::write_index(std::string_view state) {
 
 void SuiteRun::run_pool() {
   plan_pool();
-  std::vector<std::thread> pool;
-  pool.reserve(threads_);
-  for (int t = 0; t < threads_; ++t) pool.emplace_back([this, t] { worker(t); });
-  // Between run ends, the bar's sample count is redrawn (terminal: every 0.25 s after 1 s;
-  // otherwise every 5 s). It only reads counters: no result depends on it.
-  std::thread ticker;
-  if (opt_.progress) ticker = std::thread([this] { tick_loop(); });
-  for (auto& t : pool) t.join();
-  if (ticker.joinable()) {
-    {
-      std::lock_guard<std::mutex> tl(tick_mu_);
-      tick_stop_ = true;
+  {
+    // Between run ends, the bar's sample count is redrawn (terminal: every 0.25 s after 1 s;
+    // otherwise every 5 s). It only reads counters: no result depends on it.
+    std::optional<detail::Ticker> ticker;
+    if (opt_.progress) {
+      const ProgressTiming timing = progress_timing(tty_);  // progress.hpp
+      ticker.emplace(timing.first, timing.period, [this] { draw_progress(); });
     }
-    tick_cv_.notify_all();
-    ticker.join();
+    detail::parallel_for(order_.size(), threads_, [this](size_t k, int slot) { run_job(k, slot); });
   }
   if (opt_.progress && tty_) err_ << "\n";
 }
@@ -449,37 +439,33 @@ void SuiteRun::plan_pool() {
   samples_live_ = std::vector<std::atomic<long long>>(static_cast<size_t>(threads_));
 }
 
-void SuiteRun::worker(int slot) {
-  for (;;) {
-    if (stop_requested() != 0) return;  // start nothing new
-    const size_t i = next_.fetch_add(1);
-    if (i >= order_.size()) return;
-    const Job& job = jobs_[order_[i]];
-    SimulationConfig cfg = job.file->config_for(job.mode);
-    cfg.record_trace = job.keep_trace || job.slot < 0 || opt_.write_traces;
-    cfg.record_estimator_inputs = !opt_.fmu_inputs_dir.empty() && job.slot >= 0;
-    if (job.slot >= 0) {
-      std::lock_guard<std::mutex> lock(mu_);
-      rep_.runs[job.slot].state = RunState::kRunning;
-    }
-    JobOutcome outcome = simulate(cfg, slot);
-    std::string out_error;
-    std::vector<std::string> written;
-    if (job.slot >= 0) {
-      publish_run(job, cfg, outcome, out_error, written);
-    } else {
-      rerun_ = std::move(outcome.result);
-      rerun_error_ = outcome.error;
-      rerun_state_ = outcome.state;
-    }
-    samples_finished_ += samples_live_[static_cast<size_t>(slot)].exchange(0) + 1;
+void SuiteRun::run_job(size_t k, int slot) {
+  if (stop_requested() != 0) return;  // start nothing new
+  const Job& job = jobs_[order_[k]];
+  SimulationConfig cfg = job.file->config_for(job.mode);
+  cfg.record_trace = job.keep_trace || job.slot < 0 || opt_.write_traces;
+  cfg.record_estimator_inputs = !opt_.fmu_inputs_dir.empty() && job.slot >= 0;
+  if (job.slot >= 0) {
     std::lock_guard<std::mutex> lock(mu_);
-    for (auto& w : written) rep_.written.push_back(std::move(w));
-    if (!out_error.empty() && rep_.output_error.empty()) rep_.output_error = out_error;
-    ++done_;
-    write_index("running");
-    if (opt_.progress) print_run_end(job, outcome.error, outcome.state);
+    rep_.runs[job.slot].state = RunState::kRunning;
   }
+  JobOutcome outcome = simulate(cfg, slot);
+  std::string out_error;
+  std::vector<std::string> written;
+  if (job.slot >= 0) {
+    publish_run(job, cfg, outcome, out_error, written);
+  } else {
+    rerun_ = std::move(outcome.result);
+    rerun_error_ = outcome.error;
+    rerun_state_ = outcome.state;
+  }
+  samples_finished_ += samples_live_[static_cast<size_t>(slot)].exchange(0) + 1;
+  std::lock_guard<std::mutex> lock(mu_);
+  for (auto& w : written) rep_.written.push_back(std::move(w));
+  if (!out_error.empty() && rep_.output_error.empty()) rep_.output_error = out_error;
+  ++done_;
+  write_index("running");
+  if (opt_.progress) print_run_end(job, outcome.error, outcome.state);
 }
 
 JobOutcome SuiteRun::simulate(const SimulationConfig& cfg, int slot) {
@@ -590,24 +576,18 @@ std::string SuiteRun::samples_text() {
   return t;
 }
 
-// The progress ticker's thread: redraws the bar until tick_stop_.
-void SuiteRun::tick_loop() {
-  const ProgressTiming timing = progress_timing(tty_);  // progress.hpp
-  auto next = wall0_ + timing.first;
-  std::unique_lock<std::mutex> tl(tick_mu_);
-  while (!tick_cv_.wait_until(tl, next, [&] { return tick_stop_; })) {
-    next += timing.period;
-    std::lock_guard<std::mutex> lock(mu_);
-    constexpr int kBar = 24;
-    const int filled = static_cast<int>(kBar * done_ / std::max<size_t>(1, order_.size()));
-    const double el = elapsed_s();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%s[%s%s] %zu/%zu %5.1f s ", tty_ ? "\r" : "",
-                  std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(), done_,
-                  order_.size(), el);
-    err_ << buf << samples_text() << (tty_ ? "\033[K" : "\n");
-    err_.flush();
-  }
+// The progress ticker's tick (run_pool): redraws the bar.
+void SuiteRun::draw_progress() {
+  std::lock_guard<std::mutex> lock(mu_);
+  constexpr int kBar = 24;
+  const int filled = static_cast<int>(kBar * done_ / std::max<size_t>(1, order_.size()));
+  const double el = elapsed_s();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s[%s%s] %zu/%zu %5.1f s ", tty_ ? "\r" : "",
+                std::string(filled, '#').c_str(), std::string(kBar - filled, '.').c_str(), done_,
+                order_.size(), el);
+  err_ << buf << samples_text() << (tty_ ? "\033[K" : "\n");
+  err_.flush();
 }
 
 // Interrupted only if the signal cost something (a run stopped or never started); one that

@@ -6,17 +6,14 @@
 #include <string>
 
 #include "footfall/scenarios/suite.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios {
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+// A table cell: printf-style, "-" for a value not measured (NaN) or not finite.
+std::string cell(const char* f, double v) { return std::isfinite(v) ? fmt(f, v) : "-"; }
 
 }  // namespace
 
@@ -45,21 +42,21 @@ void print_summary(const SuiteReport& report, std::ostream& out) {
     const SimulationResult& r = run.result;
     const auto& sw = r.force.swing_settled;
     const std::string rms =
-        fmt("%.1f", sw[C]) + "/" + fmt("%.1f", sw[D]) + "/" + fmt("%.1f", sw[I]);
+        cell("%.1f", sw[C]) + "/" + cell("%.1f", sw[D]) + "/" + cell("%.1f", sw[I]);
     const bool has_td = r.detection.touchdown_delay.count > 0;
     const bool has_lo = r.detection.liftoff_delay.count > 0;
     std::snprintf(
         line, sizeof line, "%-24s %-5s %7s %7s %7s %7s %7s %5d %5d %5d %20s %5s %5d %6s %6s %6s\n",
         run.scenario.c_str(), std::string(mode_key(run.mode)).c_str(),
-        fmt("%.2f", 100 * r.detection.accuracy).c_str(),
-        r.detection.paper_samples ? fmt("%.2f", 100 * r.detection.paper_accuracy).c_str() : "-",
-        has_td ? fmt("%.1f", 1e3 * r.detection.touchdown_delay.mean_s).c_str() : "-",
-        has_td ? fmt("%.1f", 1e3 * r.detection.touchdown_delay.max_s).c_str() : "-",
-        has_lo ? fmt("%.1f", 1e3 * r.detection.liftoff_delay.mean_s).c_str() : "-",
+        cell("%.2f", 100 * r.detection.accuracy).c_str(),
+        r.detection.paper_samples ? cell("%.2f", 100 * r.detection.paper_accuracy).c_str() : "-",
+        has_td ? cell("%.1f", 1e3 * r.detection.touchdown_delay.mean_s).c_str() : "-",
+        has_td ? cell("%.1f", 1e3 * r.detection.touchdown_delay.max_s).c_str() : "-",
+        has_lo ? cell("%.1f", 1e3 * r.detection.liftoff_delay.mean_s).c_str() : "-",
         r.detection.missed_contacts, r.detection.false_detections, r.locomotion.touchdown_bounces,
-        rms.c_str(), fmt("%.2f", sw[C] / sw[D]).c_str(), r.locomotion.fell ? 1 : 0,
-        fmt("%.2f", r.locomotion.max_roll_deg).c_str(),
-        fmt("%.2f", r.locomotion.max_pitch_deg).c_str(),
+        rms.c_str(), cell("%.2f", sw[C] / sw[D]).c_str(), r.locomotion.fell ? 1 : 0,
+        cell("%.2f", r.locomotion.max_roll_deg).c_str(),
+        cell("%.2f", r.locomotion.max_pitch_deg).c_str(),
         run.state == RunState::kInterrupted                                     ? "INTR"
         : run.state == RunState::kNotStarted || run.state == RunState::kRunning ? "NOTRUN"
         : !run.error.empty()                                                    ? "ERROR"

@@ -23,6 +23,7 @@
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "footfall/scenarios/suite.hpp"
+#include "parallel.hpp"
 #include "text_format.hpp"
 
 namespace footfall::scenarios {
@@ -534,82 +535,75 @@ SweepReport run_sweep(const Sweep& sw, const SweepOptions& opt, std::ostream& ou
         << opt.shard << "/" << opt.shards << " on " << threads << " thread(s)"
         << (rep.resumed ? " (" + std::to_string(rep.resumed) + " resumed)" : "") << "\n";
   std::mutex mu;
-  std::atomic<std::size_t> next{0};
   std::atomic<int> stopped{0};
   const auto t0 = std::chrono::steady_clock::now();
-  auto worker = [&] {
-    for (;;) {
-      if (opt.stop != nullptr && opt.stop->load() != 0) {
-        stopped = opt.stop->load();
-        return;
-      }
-      const std::size_t i = next.fetch_add(1);
-      if (i >= todo.size()) return;
-      const SweepRun& r = *todo[i];
-      RunReport rr;
-      rr.scenario = r.base_name;
-      rr.file = r.base;
-      rr.mode = r.mode;
-      rr.run_name = r.base_name + "/" + std::string(mode_key(r.mode));
-      rr.key = r.id;
-      try {
-        const ScenarioFile sf =
-            parse_scenario(r.resolved_yaml, r.base, fsys::path(r.base).parent_path().string());
-        SimulationConfig cfg = sf.config_for(r.mode);
-        cfg.record_trace = false;
-        rr.duration = cfg.duration;
-        rr.result = run_simulation(cfg, opt.stop);
-        rr.state = rr.result.complete ? RunState::kDone
-                   : rr.result.outcome == RunOutcome::kInterrupted ? RunState::kInterrupted
-                                                                    : RunState::kFailed;
-        if (!rr.result.complete) rr.error = rr.result.stop_reason;
-      } catch (const std::exception& e) {
-        rr.state = RunState::kFailed;
-        rr.error = e.what();
-        rr.result = SimulationResult{};
-        rr.result.outcome = RunOutcome::kError;
-        rr.result.stop_reason = rr.error;
-      }
-      if (rr.state == RunState::kInterrupted) {
-        stopped = opt.stop != nullptr ? opt.stop->load() : 2;
-        return;  // an interrupted run leaves no result (it is run again on resume)
-      }
-      std::string write_error;
-      try {
-        const std::string stem = (runs_dir / r.id).string();
-        write_whole(stem + ".yaml", r.resolved_yaml);
-        std::string json = run_json(rr);
-        const auto close = json.find_last_of('}');
-        json = json.substr(0, close) + ", \"sweep\": " + sweep_fields(sw, r) + "}\n";
-        write_whole(stem + ".json", json);  // last: its presence means the run is recorded
-      } catch (const std::exception& e) {
-        write_error = e.what();
-      }
-      std::lock_guard<std::mutex> lock(mu);
-      ++rep.ran;
-      const bool ok = rr.state == RunState::kDone && write_error.empty();
-      if (!ok) {
-        ++rep.failed;
-        rep.failed_ids.push_back(r.id);
-        err << "footfall: run " << r.id << " (" << rr.run_name << ", " << describe(r.axes)
-            << ") " << (write_error.empty() ? "failed: " + rr.error : write_error) << "\n";
-      }
-      if (opt.progress) {
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        err << "  [" << rep.ran << "/" << todo.size() << "] " << r.id << " " << rr.run_name << " "
-            << describe(r.axes) << (ok ? " ok" : " FAILED");
-        // Time left from the mean wall time per finished run and the threads in use.
-        const double left = el / rep.ran * (static_cast<double>(todo.size()) - rep.ran);
-        char t[64];
-        std::snprintf(t, sizeof t, "  %.1f s, ~%.0f s left\n", el, left);
-        err << t;
-      }
+  // One run of the shard; at an interrupt it starts nothing (the rest return at once).
+  auto run_one = [&](std::size_t i, int /*slot*/) {
+    if (opt.stop != nullptr && opt.stop->load() != 0) {
+      stopped = opt.stop->load();
+      return;
+    }
+    const SweepRun& r = *todo[i];
+    RunReport rr;
+    rr.scenario = r.base_name;
+    rr.file = r.base;
+    rr.mode = r.mode;
+    rr.run_name = r.base_name + "/" + std::string(mode_key(r.mode));
+    rr.key = r.id;
+    try {
+      const ScenarioFile sf =
+          parse_scenario(r.resolved_yaml, r.base, fsys::path(r.base).parent_path().string());
+      SimulationConfig cfg = sf.config_for(r.mode);
+      cfg.record_trace = false;
+      rr.duration = cfg.duration;
+      rr.result = run_simulation(cfg, opt.stop);
+      rr.state = rr.result.complete ? RunState::kDone
+                 : rr.result.outcome == RunOutcome::kInterrupted ? RunState::kInterrupted
+                                                                  : RunState::kFailed;
+      if (!rr.result.complete) rr.error = rr.result.stop_reason;
+    } catch (const std::exception& e) {
+      rr.state = RunState::kFailed;
+      rr.error = e.what();
+      rr.result = SimulationResult{};
+      rr.result.outcome = RunOutcome::kError;
+      rr.result.stop_reason = rr.error;
+    }
+    if (rr.state == RunState::kInterrupted) {
+      stopped = opt.stop != nullptr ? opt.stop->load() : 2;
+      return;  // an interrupted run leaves no result (it is run again on resume)
+    }
+    std::string write_error;
+    try {
+      const std::string stem = (runs_dir / r.id).string();
+      write_whole(stem + ".yaml", r.resolved_yaml);
+      std::string json = run_json(rr);
+      const auto close = json.find_last_of('}');
+      json = json.substr(0, close) + ", \"sweep\": " + sweep_fields(sw, r) + "}\n";
+      write_whole(stem + ".json", json);  // last: its presence means the run is recorded
+    } catch (const std::exception& e) {
+      write_error = e.what();
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    ++rep.ran;
+    const bool ok = rr.state == RunState::kDone && write_error.empty();
+    if (!ok) {
+      ++rep.failed;
+      rep.failed_ids.push_back(r.id);
+      err << "footfall: run " << r.id << " (" << rr.run_name << ", " << describe(r.axes)
+          << ") " << (write_error.empty() ? "failed: " + rr.error : write_error) << "\n";
+    }
+    if (opt.progress) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      err << "  [" << rep.ran << "/" << todo.size() << "] " << r.id << " " << rr.run_name << " "
+          << describe(r.axes) << (ok ? " ok" : " FAILED");
+      // Time left from the mean wall time per finished run and the threads in use.
+      const double left = el / rep.ran * (static_cast<double>(todo.size()) - rep.ran);
+      char t[64];
+      std::snprintf(t, sizeof t, "  %.1f s, ~%.0f s left\n", el, left);
+      err << t;
     }
   };
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  detail::parallel_for(todo.size(), threads, run_one);
   std::sort(rep.failed_ids.begin(), rep.failed_ids.end());
   out << "sweep '" << sw.name << "' shard " << opt.shard << "/" << opt.shards << ": " << rep.ran
       << " ran, " << rep.resumed << " resumed, " << rep.failed << " failed, of "

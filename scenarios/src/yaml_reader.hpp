@@ -32,10 +32,20 @@ struct Ctx {
 };
 
 // A scalar for a message: quoted, long ones cut (the message stays one readable line).
+// (Appended piece by piece: GCC 12 inlines "'" + text into a false -Wrestrict warning.)
 inline std::string quote(const std::string& text) {
   constexpr std::size_t kMax = 60;
-  if (text.size() <= kMax) return "'" + text + "'";
-  return "'" + text.substr(0, kMax) + "...' (" + std::to_string(text.size()) + " characters)";
+  std::string q = "'";
+  if (text.size() <= kMax) {
+    q += text;
+    q += '\'';
+    return q;
+  }
+  q.append(text, 0, kMax);
+  q += "...' (";
+  q += std::to_string(text.size());
+  q += " characters)";
+  return q;
 }
 
 [[noreturn]] inline void fail_at(const Ctx& ctx, const YAML::Mark& mark, const std::string& key,
