@@ -195,7 +195,7 @@ Status PlantModel::compute(double /*t*/, Values& v) {
     v.f64[at(PlantVar::kTrueNormalForce, leg)] = s.contacts[l].normal_force;
     v.f64[at(PlantVar::kTruePenetration, leg)] = s.contacts[l].penetration;
   }
-  const model::IntegratorStats st = unit_->plant().stats();
+  const model::IntegratorStats st = unit_->plant().counters();
   double* stats = v.f64.data() + plant_slot(PlantVar::kIntegratorStats);
   stats[0] = static_cast<double>(st.steps);
   stats[1] = static_cast<double>(st.rhs_evals);

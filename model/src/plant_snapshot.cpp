@@ -1,6 +1,7 @@
 // PlantSnapshot <-> bytes (plant.hpp). Layout (byte_stream.hpp): magic, format, the model's
 // joint count / nq / nu, the integrator configuration field by field, t0, t, the
-// torques-pending flag, the start stats, q0, u0, the held torques, the history.
+// torques-pending flag, the start stats (counters, BDF orders, step-limit counts), q0, u0, the
+// held torques, the history.
 #include <cmath>
 #include <limits>
 #include <string>
@@ -12,7 +13,7 @@ namespace footfall::model {
 namespace {
 
 constexpr std::uint64_t kSnapshotMagic = 0x50534e4150534e50ull;  // "PNSPANSP"
-constexpr std::uint32_t kSnapshotFormat = 1;
+constexpr std::uint32_t kSnapshotFormat = 2;  // 2: the stats' step-limit counts
 // A history longer than this (doubles) is refused as implausible (8 GB).
 constexpr std::size_t kMaxHistory = std::size_t{1} << 30;
 
@@ -62,14 +63,29 @@ IntegratorConfig get_config(ByteReader& r) {
 void put_stats(ByteWriter& w, const IntegratorStats& s) {
   for (long v : {s.steps, s.rhs_evals, s.jac_evals, s.error_test_fails, s.nonlinear_fails})
     w.put<std::int64_t>(v);
+  for (long v : s.bdf_order) w.put<std::int64_t>(v);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(s.limiting.size()));
+  for (long v : s.limiting) w.put<std::int64_t>(v);
 }
 
-IntegratorStats get_stats(ByteReader& r) {
+long get_count(ByteReader& r) {
+  const auto v = static_cast<long>(r.get<std::int64_t>());
+  if (v < 0) throw std::invalid_argument(r.what + ": a negative integrator count");
+  return v;
+}
+
+// `ny` = nq + nu: the length of a non-empty limiting vector.
+IntegratorStats get_stats(ByteReader& r, int ny) {
   IntegratorStats s;
-  for (long* v : {&s.steps, &s.rhs_evals, &s.jac_evals, &s.error_test_fails, &s.nonlinear_fails}) {
-    *v = static_cast<long>(r.get<std::int64_t>());
-    if (*v < 0) throw std::invalid_argument(r.what + ": a negative integrator count");
-  }
+  for (long* v : {&s.steps, &s.rhs_evals, &s.jac_evals, &s.error_test_fails, &s.nonlinear_fails})
+    *v = get_count(r);
+  for (long& v : s.bdf_order) v = get_count(r);
+  const auto n = r.get<std::uint32_t>();
+  if (n != 0 && n != static_cast<std::uint32_t>(ny))
+    throw std::invalid_argument(r.what + ": " + std::to_string(n) +
+                                " step-limit counts for a state of " + std::to_string(ny));
+  s.limiting.resize(n);
+  for (long& v : s.limiting) v = get_count(r);
   return s;
 }
 
@@ -133,7 +149,7 @@ PlantSnapshot PlantSnapshot::from_bytes(const RobotModel& model, const std::uint
   s.t0_ = get_time(r, "t0");
   s.t_ = get_time(r, "t");
   s.torques_pending_ = get_flag(r, "torques_pending");
-  s.start_stats_ = get_stats(r);
+  s.start_stats_ = get_stats(r, nq + nu);
   s.q0_ = get_vector(r, nq, "q0");
   s.u0_ = get_vector(r, nu, "u0");
   s.tau_ = get_vector(r, nj, "tau");

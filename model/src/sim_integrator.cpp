@@ -72,6 +72,7 @@ IntegrationError::IntegrationError(double t, int flag, const std::string& messag
 struct CvodeIntegrator::Sundials {
   SUNContext ctx = nullptr;
   N_Vector y = nullptr, atol = nullptr;
+  N_Vector local_error = nullptr, weights = nullptr;  // step diagnostics (count_step_limits)
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   void* mem = nullptr;
@@ -79,6 +80,8 @@ struct CvodeIntegrator::Sundials {
     if (mem) CVodeFree(&mem);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
+    if (weights) N_VDestroy(weights);
+    if (local_error) N_VDestroy(local_error);
     if (atol) N_VDestroy(atol);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
@@ -118,7 +121,11 @@ CvodeIntegrator::CvodeIntegrator(const Multibody& model, const SimTK::State& ini
   check(SUNContext_Create(nullptr, &cv.ctx), "SUNContext_Create");
   cv.y = N_VNew_Serial(n, cv.ctx);
   cv.atol = N_VNew_Serial(n, cv.ctx);
-  if (!cv.y || !cv.atol) throw IntegrationError(t0, CV_MEM_FAIL, "N_VNew_Serial");
+  cv.local_error = N_VNew_Serial(n, cv.ctx);
+  cv.weights = N_VNew_Serial(n, cv.ctx);
+  if (!cv.y || !cv.atol || !cv.local_error || !cv.weights)
+    throw IntegrationError(t0, CV_MEM_FAIL, "N_VNew_Serial");
+  limiting_.assign(static_cast<std::size_t>(n), 0);
   double* y = N_VGetArrayPointer(cv.y);
   double* atol = N_VGetArrayPointer(cv.atol);
   for (int i = 0; i < nq_; ++i) {
@@ -339,7 +346,7 @@ void CvodeIntegrator::advance_to(double t_next) {
   rhs_error_.clear();
   int flag = 0;
   if (config_.restart_at_samples && restart_pending_) {
-    base_ = stats();  // CVodeReInit zeroes CVODE's counters: keep the totals
+    base_ = counters();  // CVodeReInit zeroes CVODE's counters: keep the totals
     flag = CVodeReInit(cv.mem, t0, cv.y);
     restart_pending_ = false;
   }
@@ -351,6 +358,30 @@ void CvodeIntegrator::advance_to(double t_next) {
                            last_error_ + (rhs_error_.empty() ? "" : " [last right-hand-side "
                                                                     "failure: " + rhs_error_ + "]"));
   load(sample_, t_next, N_VGetArrayPointer(cv.y));
+  count_step_limits();
+}
+
+void CvodeIntegrator::count_step_limits() {
+  Sundials& cv = *cv_;
+  int order = 0;
+  if (CVodeGetLastOrder(cv.mem, &order) != CV_SUCCESS ||
+      CVodeGetEstLocalErrors(cv.mem, cv.local_error) != CV_SUCCESS ||
+      CVodeGetErrWeights(cv.mem, cv.weights) != CV_SUCCESS)
+    return;  // no step taken (cannot happen after a successful advance; counted nowhere)
+  const double* e = N_VGetArrayPointer(cv.local_error);
+  const double* w = N_VGetArrayPointer(cv.weights);
+  std::size_t worst = 0;
+  double worst_value = -1;
+  for (std::size_t i = 0; i < limiting_.size(); ++i) {
+    const double v = std::abs(e[i] * w[i]);
+    if (v > worst_value) {
+      worst_value = v;
+      worst = i;
+    }
+  }
+  if (order >= 1 && order <= static_cast<int>(bdf_order_.size()))
+    ++bdf_order_[static_cast<std::size_t>(order - 1)];
+  ++limiting_[worst];
 }
 
 const SimTK::State& CvodeIntegrator::state() const {
@@ -389,7 +420,7 @@ const SimTK::State& CvodeIntegrator::accelerations() const {
   return constrained_;
 }
 
-IntegratorStats CvodeIntegrator::stats() const {
+IntegratorStats CvodeIntegrator::counters() const {
   IntegratorStats s = base_;
   IntegratorStats now;
   CVodeGetNumSteps(cv_->mem, &now.steps);
@@ -400,7 +431,16 @@ IntegratorStats CvodeIntegrator::stats() const {
   long jac_rhs = 0;  // right-hand sides spent on difference-quotient Jacobians
   CVodeGetNumLinRhsEvals(cv_->mem, &jac_rhs);
   now.rhs_evals += jac_rhs;
-  s += now;
+  s.add_counters(now);
+  return s;
+}
+
+IntegratorStats CvodeIntegrator::stats() const {
+  IntegratorStats s = counters();
+  // The step diagnostics are this object's own counts (CVodeReInit does not reset them), so
+  // they replace whatever base_ holds instead of adding to it.
+  s.bdf_order = bdf_order_;
+  s.limiting = limiting_;
   return s;
 }
 

@@ -28,9 +28,11 @@
 
 #include <Eigen/Core>
 #include <SimTKsimbody.h>
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "eigen_rhs.hpp"
 #include "sim_multibody.hpp"
@@ -66,6 +68,7 @@ class CvodeIntegrator {
   // Torques for the next interval (held until set again).
   void set_joint_torques(const Eigen::VectorXd& tau);
   IntegratorStats stats() const;
+  IntegratorStats counters() const;  // stats() without the step diagnostics (no allocation)
 
   // Internals for the C callbacks.
   int rhs(double t, const double* y, double* ydot);
@@ -104,6 +107,12 @@ class CvodeIntegrator {
   Multibody::ReducedScratch jac_mass_;
   Eigen::MatrixXd D_x_, D_u_, J_x_, J_u_;
   SimTK::Matrix js_;
+  // Per sample: its last step's BDF order and the component with the largest weighted local
+  // error (IntegratorStats::bdf_order, ::limiting); read-only CVODE getters, so counting them
+  // changes no result.
+  void count_step_limits();
+  std::array<long, 5> bdf_order_{};
+  std::vector<long> limiting_;
   bool restart_pending_ = false;  // torques changed since the last restart
   IntegratorStats base_;          // counters accumulated before the last CVodeReInit
 };

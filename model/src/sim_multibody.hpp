@@ -58,6 +58,7 @@ class Multibody {
   // Revolute joint k (in q/u order): its q and u indices in the State.
   int joint_q_index(int k) const { return joint_q_[k]; }
   int joint_u_index(int k) const { return joint_u_[k]; }
+  int joint_body(int k) const { return joint_body_[k]; }  // its RobotDescription body
   // Foot point of leg i in its knee body's frame; the knee mobilized body (quadruped only).
   SimTK::Vec3 foot_station(int leg) const;
   const SimTK::MobilizedBody& foot_body(int leg) const;

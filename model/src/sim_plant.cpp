@@ -438,6 +438,54 @@ std::array<Eigen::Vector3d, kNumLegs> Plant::foot_positions() const {
   return out;
 }
 
+std::vector<std::pair<std::string, long>> named_step_limits(const IntegratorStats& stats,
+                                                            const std::vector<std::string>& names) {
+  if (stats.limiting.empty()) return {};
+  if (stats.limiting.size() != names.size())
+    throw std::invalid_argument("named_step_limits: " + std::to_string(stats.limiting.size()) +
+                                " counts for " + std::to_string(names.size()) + " names");
+  std::vector<std::size_t> order(names.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return stats.limiting[a] > stats.limiting[b];
+  });
+  std::vector<std::pair<std::string, long>> out;
+  for (std::size_t i : order)
+    if (stats.limiting[i] > 0) out.emplace_back(names[i], stats.limiting[i]);
+  return out;
+}
+
+std::vector<std::string> Plant::state_names() const {
+  const Multibody& mb = model_.impl().mb;
+  const int nq = mb.nq();
+  std::vector<std::string> names(static_cast<std::size_t>(nq + mb.nu()));
+  for (std::size_t i = 0; i < names.size(); ++i)  // anything not named below
+    names[i] = i < static_cast<std::size_t>(nq) ? "q" + std::to_string(i)
+                                                : "u" + std::to_string(i - nq);
+  if (model_.floating()) {  // a Free mobilizer first: q = [quaternion; p], u = [w; v]
+    const char* q_names[] = {"trunk qw", "trunk qx", "trunk qy", "trunk qz",
+                             "trunk x",  "trunk y",  "trunk z"};
+    const char* u_names[] = {"trunk wx", "trunk wy", "trunk wz",
+                             "trunk vx", "trunk vy", "trunk vz"};
+    for (std::size_t i = 0; i < 7; ++i) names[i] = q_names[i];
+    for (std::size_t i = 0; i < 6; ++i) names[static_cast<std::size_t>(nq) + i] = u_names[i];
+  }
+  const auto& bodies = model_.description().bodies;
+  for (int k = 0; k < mb.num_joints(); ++k) {
+    const std::string& joint = bodies[static_cast<std::size_t>(mb.joint_body(k))].joint;
+    names[static_cast<std::size_t>(mb.joint_q_index(k))] = joint + " angle";
+    names[static_cast<std::size_t>(nq) + static_cast<std::size_t>(mb.joint_u_index(k))] =
+        joint + " rate";
+  }
+  return names;
+}
+
+IntegratorStats Plant::counters() const {
+  IntegratorStats s = impl_->integrator.counters();
+  s.add_counters(stats_base_);
+  return s;
+}
+
 IntegratorStats Plant::stats() const {
   IntegratorStats s = impl_->integrator.stats();
   s += stats_base_;

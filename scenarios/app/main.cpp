@@ -83,6 +83,22 @@ void add_progress_flags(CLI::App* cmd, int& flag) {
                          "no progress on stderr");
 }
 
+// Where CVODE's steps were limited: each sample's last step's BDF order, and the state
+// components with the largest weighted local error (model::IntegratorStats, the top three).
+void print_step_limits(const footfall::model::IntegratorStats& st,
+                       const std::vector<std::pair<std::string, long>>& limits) {
+  const long n = st.samples();
+  if (n <= 0) return;
+  const auto pct = [n](long c) { return 100.0 * static_cast<double>(c) / static_cast<double>(n); };
+  long higher = 0;
+  for (std::size_t k = 2; k < st.bdf_order.size(); ++k) higher += st.bdf_order[k];
+  std::printf("  CVODE steps limited by:");
+  for (std::size_t i = 0; i < limits.size() && i < 3; ++i)
+    std::printf("%s %s %.0f %%", i ? "," : "", limits[i].first.c_str(), pct(limits[i].second));
+  std::printf(" of samples; BDF order 1 / 2 / 3+ in %.0f / %.0f / %.0f %%\n", pct(st.bdf_order[0]),
+              pct(st.bdf_order[1]), pct(higher));
+}
+
 void print_stand(const fsc::StandSummary& s, double duration) {
   std::printf("stand: %d samples, robot mass %.3f kg, m g = %.2f N\n", s.samples, s.total_mass,
               s.total_mass * 9.81);
@@ -113,6 +129,7 @@ void print_stand(const fsc::StandSummary& s, double duration) {
   std::printf("  CVODE: %ld steps, %ld rhs evaluations, %ld Jacobians; wall %.2f s (%.1fx real time)\n",
               s.stats.steps, s.stats.rhs_evals, s.stats.jac_evals, s.wall_seconds,
               duration / s.wall_seconds);
+  print_step_limits(s.stats, s.step_limits);
 }
 
 }  // namespace
@@ -458,6 +475,9 @@ static int run_cli(int argc, char** argv) {
                   r.force.swing_settled[0] / r.force.swing_settled[1]);
       std::printf("  wall %.2f s (%.1fx real time), estimator rejected %d samples\n", r.wall_s,
                   r.locomotion.t_end / r.wall_s, r.estimator_rejected);
+      std::printf("  CVODE: %ld steps, %ld rhs evaluations, %ld error-test failures\n",
+                  r.integrator.steps, r.integrator.rhs_evals, r.integrator.error_test_fails);
+      print_step_limits(r.integrator, r.step_limits);
       if (trot.faults.any())
         std::printf("  faults: %ld corrupted sensor samples, %ld gaps bridged by the estimator\n",
                     r.sensor_faulted_samples, r.estimator_resyncs);

@@ -21,6 +21,9 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "footfall/control/joint_hold.hpp"
 #include "footfall/model/plant.hpp"
@@ -52,6 +55,13 @@ class PlantUnit final : public Unit {
   void restore(const UnitState& state) override;
   void update(long long k) override;
   model::IntegratorStats stats() const { return plant_->stats(); }
+  // model::named_step_limits of the in-process plant; empty for a plant FMU (which reports
+  // only the five counters).
+  std::vector<std::pair<std::string, long>> step_limits() const {
+    const model::Plant* p = plant_->plant();
+    return p ? model::named_step_limits(p->stats(), p->state_names())
+             : std::vector<std::pair<std::string, long>>{};
+  }
   bool step_failed() const { return step_failed_; }
 
  private:

@@ -280,6 +280,7 @@ SimulationResult Simulation::finish() {
   s.probe->finish();
   if (s.fmu_controller) res.controller_rejected = s.fmu_controller->rejected();
   res.integrator = s.plant->stats();
+  res.step_limits = s.plant->step_limits();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.wall0).count();
   return res;
 }

@@ -295,6 +295,7 @@ StandSummary run_stand(const StandConfig& cfg_in, const std::optional<std::strin
   (void)master.run(n, nullptr, samples_done);  // an integration failure throws
   summary.samples = n;
   summary.stats = plant.stats();
+  summary.step_limits = plant.step_limits();
   summary.nominal_joints = nominal;
   summary.kp = kp;
   summary.kd = kd;

@@ -45,6 +45,22 @@ std::string json_array(const std::vector<std::string>& items) {
   return s + "]";
 }
 
+// Samples by the BDF order of their last CVODE step, orders 1..5 (model::IntegratorStats).
+std::string bdf_order_json(const footfall::model::IntegratorStats& st) {
+  std::vector<std::string> items;
+  for (long n : st.bdf_order) items.push_back(std::to_string(n));
+  return json_array(items);
+}
+
+// The limiting state components, most samples first: [{"component": ..., "samples": n}, ...].
+std::string step_limits_json(const std::vector<std::pair<std::string, long>>& limits) {
+  std::vector<std::string> items;
+  items.reserve(limits.size());
+  for (const auto& [name, n] : limits)
+    items.push_back(Obj().str("component", name).integer("samples", n).str());
+  return json_array(items);
+}
+
 std::string delays_json(const EdgeDelays& d) {
   return Obj()
       .integer("count", d.count)
@@ -192,6 +208,8 @@ std::string run_json(const RunReport& run) {
                                     .integer("jac_evals", r.integrator.jac_evals)
                                     .integer("error_test_fails", r.integrator.error_test_fails)
                                     .integer("nonlinear_fails", r.integrator.nonlinear_fails)
+                                    .raw("bdf_order_samples", bdf_order_json(r.integrator))
+                                    .raw("limiting", step_limits_json(r.step_limits))
                                     .str())
              .num("wall_s", r.wall_s)
              .str() +
@@ -295,6 +313,15 @@ SimulationResult result_from_run_json(const std::string& text) {
   r.integrator.jac_evals = static_cast<long>(in.at("jac_evals").as_number());
   r.integrator.error_test_fails = static_cast<long>(in.at("error_test_fails").as_number());
   r.integrator.nonlinear_fails = static_cast<long>(in.at("nonlinear_fails").as_number());
+  const std::vector<Json>& orders = in.at("bdf_order_samples").items();
+  if (orders.size() != r.integrator.bdf_order.size())
+    throw std::runtime_error("integrator.bdf_order_samples: expected " +
+                             std::to_string(r.integrator.bdf_order.size()) + " counts");
+  for (std::size_t k = 0; k < orders.size(); ++k)
+    r.integrator.bdf_order[k] = static_cast<long>(orders[k].as_number());
+  for (const Json& l : in.at("limiting").items())
+    r.step_limits.emplace_back(l.at("component").as_string(),
+                               static_cast<long>(l.at("samples").as_number()));
   r.wall_s = j.at("wall_s").as_number();
   // Self-check: every metric recomputed from the restored fields equals the stored one.
   const Json& m = j.at("metrics");

@@ -60,7 +60,8 @@ std::vector<Eigen::VectorXd> run(const Robot& r, fm::Plant& plant, int n, bool q
 
 bool same_stats(const fm::IntegratorStats& a, const fm::IntegratorStats& b) {
   return a.steps == b.steps && a.rhs_evals == b.rhs_evals && a.jac_evals == b.jac_evals &&
-         a.error_test_fails == b.error_test_fails && a.nonlinear_fails == b.nonlinear_fails;
+         a.error_test_fails == b.error_test_fails && a.nonlinear_fails == b.nonlinear_fails &&
+         a.bdf_order == b.bdf_order && a.limiting == b.limiting && a.samples() > 0;
 }
 
 void expect_restore_is_bit_identical(fm::IntegratorConfig::Rhs rhs, bool restart = false) {

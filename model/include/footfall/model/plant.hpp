@@ -22,6 +22,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "footfall/estimator/dynamics_terms.hpp"
@@ -186,7 +187,23 @@ struct IntegratorStats {
   // rhs_evals includes those spent on difference-quotient Jacobians (none with
   // IntegratorConfig::analytic_jacobian).
   long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_fails = 0, nonlinear_fails = 0;
-  IntegratorStats& operator+=(const IntegratorStats& o) {
+  // Where the steps were limited, one count per sample (advance_to), from the sample's last
+  // CVODE step: bdf_order[k - 1] counts the samples whose last step had BDF order k
+  // (CVodeGetLastOrder); limiting[i] those in which state component i of y = [q; u] had the
+  // largest weighted local error estimate |e_i| w_i (CVodeGetEstLocalErrors x
+  // CVodeGetErrWeights, w_i = 1 / (rtol |y_i| + atol_i)): the component CVODE's error test
+  // binds on, so the one whose dynamics set the step size. limiting is empty before the first
+  // sample, else nq + nu long (Plant::state_names() names them).
+  std::array<long, 5> bdf_order{};
+  std::vector<long> limiting;
+  long samples() const {
+    long n = 0;
+    for (long c : bdf_order) n += c;
+    return n;
+  }
+  // The five counters alone (no step diagnostics, so nothing is allocated): for callers that
+  // read them every sample, e.g. the plant FMU's integrator_stats output.
+  IntegratorStats& add_counters(const IntegratorStats& o) {
     steps += o.steps;
     rhs_evals += o.rhs_evals;
     jac_evals += o.jac_evals;
@@ -194,7 +211,20 @@ struct IntegratorStats {
     nonlinear_fails += o.nonlinear_fails;
     return *this;
   }
+  IntegratorStats& operator+=(const IntegratorStats& o) {
+    add_counters(o);
+    for (std::size_t k = 0; k < bdf_order.size(); ++k) bdf_order[k] += o.bdf_order[k];
+    if (limiting.size() < o.limiting.size()) limiting.resize(o.limiting.size(), 0);
+    for (std::size_t i = 0; i < o.limiting.size(); ++i) limiting[i] += o.limiting[i];
+    return *this;
+  }
 };
+
+// The non-zero IntegratorStats::limiting counts by state component (names: Plant::state_names(),
+// nq + nu of them), most samples first, ties in state order. Throws std::invalid_argument when
+// the sizes differ (an empty limiting gives an empty list).
+std::vector<std::pair<std::string, long>> named_step_limits(const IntegratorStats& stats,
+                                                            const std::vector<std::string>& names);
 
 class RobotModel {
  public:
@@ -351,6 +381,13 @@ class Plant {
   // Foot point positions in World at the current sample.
   std::array<Eigen::Vector3d, kNumLegs> foot_positions() const;
   IntegratorStats stats() const;
+  // stats() without the step diagnostics (bdf_order zero, limiting empty): no allocation.
+  IntegratorStats counters() const;
+  // Names of the integrator's state components y = [q; u] (nq + nu; IntegratorStats::limiting):
+  // "trunk qw" .. "trunk qz", "trunk x" .. "trunk z" (q of the free base: quaternion, position
+  // in World), "trunk wx" .. "trunk wz", "trunk vx" .. "trunk vz" (its u: angular, linear
+  // velocity in World), "<joint> angle" and "<joint> rate" for each revolute joint (URDF name).
+  std::vector<std::string> state_names() const;
   const RobotModel& model() const { return model_; }
 
   // Snapshots (PlantSnapshot above). enable_snapshots() must come before the first advance_to

@@ -33,6 +33,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "footfall/control/locomotion.hpp"
@@ -311,6 +312,9 @@ struct SimulationResult {
   PlantBackend plant = PlantBackend::kInProcess;
   std::string plant_fmu;
   model::IntegratorStats integrator;
+  // The state components that limited CVODE's steps, by name, most samples first
+  // (model::named_step_limits; the BDF orders are in `integrator`); empty for a plant FMU.
+  std::vector<std::pair<std::string, long>> step_limits;
   double wall_s = 0;
 };
 

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "footfall/model/plant_parameters.hpp"
@@ -86,6 +87,7 @@ struct StandSummary {
   std::vector<std::string> warnings;  // the loader's
   double wall_seconds = 0;            // [s]
   model::IntegratorStats stats;
+  std::vector<std::pair<std::string, long>> step_limits;  // model::named_step_limits
   std::vector<Eigen::VectorXd> q_history;  // when StandConfig::record_q
 };
 
