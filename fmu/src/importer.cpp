@@ -482,15 +482,30 @@ FmuInstance::FmuInstance(std::shared_ptr<const Fmu> fmu, const std::string& inst
         state_sym<fmi3SerializeFMUStateTYPE>(f, "fmi3SerializeFMUState"),
         state_sym<fmi3DeserializeFMUStateTYPE>(f, "fmi3DeserializeFMUState"),
     });
+    // FMI 3: loggingOn = false forbids every log call, errors included, and this importer
+    // reports an FMU's errors with its messages; so it instantiates with logging on and, unless
+    // asked for logging, turns off the declared categories that are not logStatus* ones.
     const std::string res = resources + "/";
     handle_ = api3_->instantiate(name_.c_str(), f.description().token.c_str(), res.c_str(), false,
-                                 logging_on, false, false, nullptr, 0, this,
-                                 &footfall_importer_log3, nullptr);
+                                 true, false, false, nullptr, 0, this, &footfall_importer_log3,
+                                 nullptr);
+    if (handle_ != nullptr && !logging_on && quiet_debug_categories() >= kFmiError) {
+      free_instance();
+      throw FmuError("FMU '" + f.path() + "': fmi3SetDebugLogging of '" + name_ + "' failed" +
+                     (last_error_.empty() ? std::string() : ": " + last_error_));
+    }
   }
   if (handle_ == nullptr) {
     throw FmuError("FMU '" + f.path() + "': instantiation of '" + name_ + "' failed" +
                    (last_error_.empty() ? std::string() : ": " + last_error_));
   }
+}
+
+int FmuInstance::quiet_debug_categories() {
+  std::vector<std::string> debug;
+  for (const std::string& c : fmu_->description().log_categories)
+    if (c.rfind("logStatus", 0) != 0) debug.push_back(c);
+  return debug.empty() ? kFmiOk : set_debug_logging(false, debug);
 }
 
 FmuInstance::~FmuInstance() {

@@ -85,9 +85,7 @@ SlaveBase::SlaveBase(int fmi_version, std::string name, std::string resource_dir
       resource_dir_(std::move(resource_dir)),
       sink_(sink),
       sink_context_(sink_context) {
-  for (int i = 0; i < kNumLogCategories; ++i) {
-    enabled_[i] = kLogCategories[i].debug ? logging_on : true;
-  }
+  for (int i = 0; i < kNumLogCategories; ++i) enabled_[i] = follows_logging_on(i) ? logging_on : true;
   if (resource_dir_.empty()) {
     const std::string lib = slave_detail::library_dir();
     if (!lib.empty())
@@ -143,7 +141,7 @@ Status SlaveBase::set_debug_logging(bool on, std::size_t n, const char* const* c
   }
   for (int c = 0; c < kNumLogCategories; ++c) {
     if (n == 0) {
-      enabled_[c] = kLogCategories[c].debug ? on : true;
+      enabled_[c] = follows_logging_on(c) ? on : true;
     } else if (which[c] != 0) {
       enabled_[c] = on;
     }

@@ -244,7 +244,11 @@ class SlaveBase {
   std::uint32_t mode() const { return mode_; }
   double time() const { return t_comm_; }  // the current communication point
 
-  // Logging: status categories on by default, debug ones (events, calls) with logging_on.
+  // Logging: the debug categories (events, calls) follow loggingOn (and SetDebugLogging). The
+  // status categories do too for FMI 3 ("If loggingOn = fmi3False, then any logging is
+  // disabled and the logMessage callback function must not be called by the FMU", FMI 3.0,
+  // the common states section on loggingOn); for FMI 2, whose loggingOn disables "debug logging" only, they are always
+  // on, so an importer sees why a call failed.
   void log(Status status, LogCategory category, const std::string& message) const;
   bool log_enabled(LogCategory c) const { return enabled_[static_cast<int>(c)]; }
   // Logs "<fn>: <message>" as an error and returns kError.
@@ -273,6 +277,9 @@ class SlaveBase {
 
  protected:
   bool refuse_mode(std::string_view fn, std::uint32_t allowed_modes) const;  // logs, false
+  bool follows_logging_on(int category) const {
+    return kLogCategories[category].debug || fmi_version_ == 3;
+  }
   void log_call_always(std::string_view fn, Status status) const;
   // The doStep(t, h) checks of the clock convention for the fixed step `step`; kOk or the
   // logged kError. step_source names where the step comes from.

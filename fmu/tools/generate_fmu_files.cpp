@@ -3,7 +3,10 @@
 // footfall/fmu/fmi_table.hpp), so the XML and the accessors in the binary cannot drift apart.
 //
 //   footfall_fmu_generate <2|3> <modelIdentifier> <output folder> [<model>]
-// writes <out>/modelDescription.xml, <out>/documentation/{index.html,_main.html,variables.txt},
+// writes <out>/modelDescription.xml, <out>/documentation/{index.html,variables.txt,
+// externalDependencies.txt} (index.html: the entry point FMI 2.0.x and FMI 3.0 both name in
+// their FMU distribution sections; externalDependencies.txt: what the binary needs from the
+// system, which FMI 2.0.x says should and FMI 3.0 says must be documented),
 // <out>/resources/default_parameters.txt for <model> (one of kModels below; default
 // "estimator", footfall/fmu/variables.hpp).
 //
@@ -360,6 +363,25 @@ const std::map<std::string, const ModelInfo& (*)()>& models() {
 
 }  // namespace
 
+// The base system libraries the binary loads (everything else it needs is bundled beside it
+// with run path $ORIGIN; tests/fmu/self_contained_test.cpp checks the binary against this list).
+std::string external_dependencies(int version) {
+  std::string s = "External dependencies of this FMU's binary (";
+  s += version == 2 ? "binaries/linux64" : "binaries/x86_64-linux";
+  s += ")\n\n"
+       "It loads these libraries of the system (64-bit x86 Linux with glibc), and nothing else\n"
+       "from outside the FMU: every other library it needs is in its binaries folder, found by\n"
+       "the run path $ORIGIN.\n\n"
+       "  ld-linux-x86-64.so.2   the dynamic loader\n"
+       "  libc.so.6              glibc 2.34 or later\n"
+       "  libm.so.6              glibc's math library\n"
+       "  libstdc++.so.6         the GNU C++ runtime of GCC 12 or later (e.g. Debian 12)\n"
+       "  libgcc_s.so.1          GCC's support library\n\n"
+       "No files, servers or licenses are needed; the robot model and default parameters are in\n"
+       "resources/.\n";
+  return s;
+}
+
 int main(int argc, char** argv) {
   try {
     const std::string model = argc == 5 ? argv[4] : "estimator";
@@ -376,7 +398,8 @@ int main(int argc, char** argv) {
     const std::string id = argv[2];
     const fs::path out = argv[3];
     write(out / "modelDescription.xml", version == 2 ? fmi2_xml(m, id) : fmi3_xml(m, id));
-    write(out / "documentation" / (version == 2 ? "_main.html" : "index.html"), html(m, version));
+    write(out / "documentation" / "index.html", html(m, version));
+    write(out / "documentation" / "externalDependencies.txt", external_dependencies(version));
     write(out / "documentation" / "variables.txt", variables_text(m, version));
     write(out / "resources" / "default_parameters.txt", default_parameters(m));
     return 0;

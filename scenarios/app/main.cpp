@@ -60,7 +60,10 @@ struct TableOptions {
   std::map<std::string, std::string> given() const {
     std::map<std::string, std::string> out;
     for (const auto& [name, opt] : options)
-      if (opt->count() > 0) out[name] = values.at(name);
+      if (opt->count() > 0) {
+        const auto v = values.find(name);  // a flag has no text: "true" or "false" (--flag=false)
+        out[name] = v != values.end() ? v->second : (opt->as<bool>() ? "true" : "false");
+      }
     return out;
   }
 };
@@ -464,10 +467,15 @@ static int run_cli(int argc, char** argv) {
       std::printf("trot (%s): fell %d at t = %.3f s; height dev %.4f m, roll %.2f deg, pitch %.2f deg, vx %.3f m/s\n",
                   trot_mode.c_str(), r.locomotion.fell, r.locomotion.t_end, r.locomotion.max_height_dev,
                   r.locomotion.max_roll_deg, r.locomotion.max_pitch_deg, r.locomotion.mean_vx);
-      std::printf("  detection: accuracy %.2f %%, touchdown delay mean %.1f ms max %.1f ms, lift-off delay mean %.1f ms, missed %d, false %d\n",
-                  100 * r.detection.accuracy, 1e3 * r.detection.touchdown_delay.mean_s,
-                  1e3 * r.detection.touchdown_delay.max_s, 1e3 * r.detection.liftoff_delay.mean_s,
-                  r.detection.missed_contacts, r.detection.false_detections);
+      if (r.detection.samples == 0) {
+        std::printf("  detection: not measured (no sample after the settle time, %.3g s)\n",
+                    trot.settle);
+      } else {
+        std::printf("  detection: accuracy %.2f %%, touchdown delay mean %.1f ms max %.1f ms, lift-off delay mean %.1f ms, missed %d, false %d\n",
+                    100 * r.detection.accuracy, 1e3 * r.detection.touchdown_delay.mean_s,
+                    1e3 * r.detection.touchdown_delay.max_s, 1e3 * r.detection.liftoff_delay.mean_s,
+                    r.detection.missed_contacts, r.detection.false_detections);
+      }
       std::printf("  swing RMS force error: continuous %.2f N, discrete %.2f N, integral %.2f N; stance: %.2f / %.2f / %.2f N\n",
                   r.force.swing[0], r.force.swing[1], r.force.swing[2], r.force.stance[0], r.force.stance[1], r.force.stance[2]);
       std::printf("  settled-swing RMS: continuous %.2f N, discrete %.2f N, integral %.2f N (ratio c/d %.2f)\n",
@@ -490,6 +498,12 @@ static int run_cli(int argc, char** argv) {
         return r.outcome == fsc::RunOutcome::kInterrupted
                    ? fsc::exit_code_for_signal(fsc::stop_flag().load())
                    : 1;
+      }
+      if (r.locomotion.fell) {
+        std::fflush(stdout);  // the summary first, then the error (also when both are piped)
+        std::fprintf(stderr, "footfall: error: the robot fell at t = %.6g s: %s\n",
+                     r.locomotion.t_end, r.locomotion.fall_reason.c_str());
+        return 1;
       }
     } else if (*cmd_cmp) {
       fsc::ObserverComparisonOptions cmp_run;

@@ -186,7 +186,7 @@ std::string cli_scenario_yaml(std::string_view command, const std::map<std::stri
   for (const auto& [name, text] : given) {
     const CliOption* o = find_cli_option(command, name);
     if (!o) throw UsageError(name + ": not an option of " + std::string(command));
-    std::string v = o->flag ? "true" : text;
+    std::string v = o->flag ? (text == "false" ? "false" : "true") : text;
     if (o->key == "estimator.backend" && v == "inprocess") v = "in_process";
     insert(root, std::string(o->key),
            o->key == "robot.legs" ? legs_option_yaml(name + " (" + std::string(o->key) + ")", v)

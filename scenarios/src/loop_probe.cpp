@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "attitude.hpp"
+#include "text_format.hpp"
 
 namespace footfall::scenarios::detail {
 
@@ -98,8 +99,17 @@ TickResult LoopProbe::output(long long k) {
   leg_joints_ = ps.truth.q;  // = joint_angles(q)'s legs (Plant::true_sample)
   count_limit_hits(robot_, leg_joints_, t, limit_hits_);
   const double fall_rad = cfg_.fall_angle_deg * std::numbers::pi / 180;
-  if (p_WB.z() - ground < cfg_.fall_height || std::abs(sample.rpy.x()) > fall_rad ||
-      std::abs(sample.rpy.y()) > fall_rad) {
+  const double height = p_WB.z() - ground;
+  const double deg = 180 / std::numbers::pi;
+  if (height < cfg_.fall_height) {
+    res_.locomotion.fall_reason = fmt("the trunk is %.4f m above the ground, below the fall height %.4f m",
+                                      height, cfg_.fall_height);
+  } else if (std::abs(sample.rpy.x()) > fall_rad || std::abs(sample.rpy.y()) > fall_rad) {
+    res_.locomotion.fall_reason =
+        fmt("roll %.1f deg, pitch %.1f deg: beyond the fall angle %.3g deg", deg * sample.rpy.x(),
+            deg * sample.rpy.y(), cfg_.fall_angle_deg);
+  }
+  if (!res_.locomotion.fall_reason.empty()) {
     res_.locomotion.fell = true;
     return TickResult::kStop;
   }

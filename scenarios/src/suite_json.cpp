@@ -170,6 +170,7 @@ std::string run_json(const RunReport& run) {
                                      .str())
              .raw("locomotion", Obj()
                                     .boolean("fell", l.fell)
+                                    .str("fall_reason", l.fall_reason)
                                     .num("t_end_s", l.t_end)
                                     .num("max_height_dev_m", l.max_height_dev)
                                     .num("max_roll_deg", l.max_roll_deg)
@@ -277,6 +278,7 @@ SimulationResult result_from_run_json(const std::string& text) {
   read_per_observer(f.at("stance"), r.force.stance);
   const Json& l = j.at("locomotion");
   r.locomotion.fell = l.at("fell").as_bool();
+  r.locomotion.fall_reason = l.at("fall_reason").as_string();
   r.locomotion.t_end = l.at("t_end_s").as_number();
   r.locomotion.max_height_dev = l.at("max_height_dev_m").as_number();
   r.locomotion.max_roll_deg = l.at("max_roll_deg").as_number();

@@ -128,8 +128,12 @@ TEST_P(ModelDescriptionTest, FmuHoldsResourcesAndDocumentation) {
   EXPECT_TRUE(fs::exists(dir / "resources" / "cheetah3.urdf"));
   EXPECT_TRUE(fs::exists(dir / "resources" / "default_parameters.txt"));
   EXPECT_TRUE(fs::exists(dir / "documentation" / "variables.txt"));
-  EXPECT_TRUE(
-      fs::exists(dir / "documentation" / (GetParam().version == 2 ? "_main.html" : "index.html")));
+  // The documentation's entry point is documentation/index.html in both standards' FMU
+  // distribution sections (FMI 2.0.x section 2.3, FMI 3.0 section 2.5; _main.html was FMI
+  // 1.0's name), and external dependencies are documented in externalDependencies.txt there.
+  EXPECT_TRUE(fs::exists(dir / "documentation" / "index.html"));
+  EXPECT_FALSE(fs::exists(dir / "documentation" / "_main.html"));
+  EXPECT_TRUE(fs::exists(dir / "documentation" / "externalDependencies.txt"));
   EXPECT_TRUE(fs::exists(fmu.binary_path()));
 }
 

@@ -61,8 +61,11 @@ void pd_step(PlantSlave& s, int k, double h) {
 }
 
 std::unique_ptr<PlantSlave> start(bool keep, Log& log) {
+  // Logging on with the debug categories off (FMI 3's loggingOn = false silences errors too).
   auto s = std::make_unique<PlantSlave>(3, "plant", FOOTFALL_SOURCE_DIR "/model/urdf", &Log::sink,
-                                        &log, false);
+                                        &log, true);
+  const char* debug[] = {"logEvents", "logCalls"};
+  EXPECT_EQ(s->set_debug_logging(false, 2, debug), Status::kOk);
   const std::uint32_t vr = plant_var(PlantVar::kKeepStateHistory).vr;
   EXPECT_EQ(s->set<bool>("set", VarType::kBoolean, &vr, 1, &keep, 1), Status::kOk);
   EXPECT_EQ(s->enter_initialization("enter"), Status::kOk);

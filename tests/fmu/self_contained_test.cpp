@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "fmu_test_util.hpp"
@@ -51,6 +53,12 @@ TEST_P(SelfContained, LddFindsOnlyBundledAndBaseLibraries) {
     }
     return false;
   };
+  // Every system library it loads is named in documentation/externalDependencies.txt (FMI 2.0.x
+  // section 2.3: "should be present to document these dependencies"; FMI 3.0: must).
+  std::ifstream deps_file(std::filesystem::path(fmu.unpacked_dir()) / "documentation" /
+                          "externalDependencies.txt");
+  const std::string deps((std::istreambuf_iterator<char>(deps_file)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(deps.empty());
   std::istringstream is(out);
   std::string line;
   int bundled = 0;
@@ -58,6 +66,10 @@ TEST_P(SelfContained, LddFindsOnlyBundledAndBaseLibraries) {
     std::istringstream ls(line);
     std::string name, arrow, path;
     ls >> name >> arrow >> path;
+    if (name.rfind("/lib64/ld-linux", 0) == 0) name = "ld-linux-x86-64.so.2";  // the loader line
+    if (is_base(name) && name.rfind("linux-vdso", 0) != 0) {
+      EXPECT_NE(deps.find(name), std::string::npos) << name << " is not in externalDependencies.txt";
+    }
     if (arrow != "=>") continue;  // vdso and the loader line
     if (is_base(name)) continue;
     EXPECT_EQ(path.rfind(dir + "/", 0), 0u) << name << " resolves outside the FMU: " << path;

@@ -99,7 +99,13 @@ struct Log {
 class SlaveTest : public ::testing::TestWithParam<int> {
  protected:
   Log log;
-  Slave<ToyPlant> s{GetParam(), "toy", "/nonexistent", &Log::sink, &log, false};
+  // Logging on with the debug categories off, as footfall's importer instantiates: FMI 3's
+  // loggingOn = false would silence the status messages these tests read too.
+  Slave<ToyPlant> s{GetParam(), "toy", "/nonexistent", &Log::sink, &log, true};
+  SlaveTest() {
+    const char* debug[] = {"logEvents", "logCalls"};
+    EXPECT_EQ(s.set_debug_logging(false, 2, debug), Status::kOk);
+  }
   double x() {
     const std::uint32_t vr = 2;
     double v = NAN;
@@ -128,6 +134,33 @@ TEST_P(SlaveTest, OutputsAreTheStateAndInputsAreHeldOverTheStep) {
   set_u(-1.0);
   ASSERT_EQ(s.do_step("doStep", 2.25, 0.25), Status::kOk);
   EXPECT_EQ(x(), 1.5);
+}
+
+// Outside facts: FMI 3.0 (common states, loggingOn): "If loggingOn = fmi3False, then any
+// logging is disabled and the logMessage callback function must not be called by the FMU";
+// FMI 2.0's loggingOn = fmi2False disables debug logging only, so its errors are still logged.
+TEST(SlaveLogging, LoggingOffSilencesEveryCategoryForFmi3AndOnlyTheDebugOnesForFmi2) {
+  for (const int version : {2, 3}) {
+    Log log;
+    Slave<ToyPlant> s{version, "toy", "/nonexistent", &Log::sink, &log, false};
+    const std::uint32_t unknown = 999;  // refused (in Instantiated mode, get is not allowed)
+    double v = 0;
+    EXPECT_EQ(s.get<double>("get", VarType::kFloat64, &unknown, 1, &v, 1), Status::kError);
+    if (version == 3) {
+      EXPECT_TRUE(log.lines.empty()) << log.lines.front();
+    } else {
+      ASSERT_EQ(log.lines.size(), 1u);
+      EXPECT_EQ(log.lines[0].rfind("logStatusError: get: ", 0), 0u)
+          << log.lines[0];
+    }
+    // Turned on by SetDebugLogging (all categories, nCategories = 0), errors are logged again.
+    EXPECT_EQ(s.set_debug_logging(true, 0, nullptr), Status::kOk);
+    log.lines.clear();
+    EXPECT_EQ(s.get<double>("get", VarType::kFloat64, &unknown, 1, &v, 1), Status::kError);
+    bool error_logged = false;
+    for (const auto& l : log.lines) error_logged |= l.rfind("logStatusError:", 0) == 0;
+    EXPECT_TRUE(error_logged) << "FMI " << version;
+  }
 }
 
 TEST_P(SlaveTest, ARefusedStepIsDiscardWithTheModelsMessageAndKeepsTheTime) {

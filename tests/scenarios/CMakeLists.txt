@@ -33,6 +33,22 @@ add_test(NAME scenarios/cli_run_falls
          COMMAND footfall run --no-progress
                  ${FOOTFALL_SOURCE_DIR}/tests/scenarios/data/robot_weak_knees_trot.yaml)
 set_tests_properties(scenarios/cli_run_falls PROPERTIES WILL_FAIL TRUE LABELS scenarios)
+# --restart, the one flag among the table options (it has no text: once failed with map::at),
+# with and without a value.
+add_test(NAME scenarios/cli_stand_restart_flag
+         COMMAND footfall stand --no-progress --duration 1.5 --restart)
+set_tests_properties(scenarios/cli_stand_restart_flag PROPERTIES LABELS scenarios)
+add_test(NAME scenarios/cli_stand_restart_flag_false
+         COMMAND footfall stand --no-progress --duration 1.5 --restart=false)
+set_tests_properties(scenarios/cli_stand_restart_flag_false PROPERTIES LABELS scenarios)
+add_test(NAME scenarios/cli_trot_falls
+         COMMAND footfall trot --no-progress --duration 3
+                 --urdf ${FOOTFALL_SOURCE_DIR}/tests/model/urdf/weak_knees_falls.urdf)
+set_tests_properties(scenarios/cli_trot_falls PROPERTIES WILL_FAIL TRUE LABELS scenarios)
+add_test(NAME scenarios/cli_trot_falls_message
+         COMMAND sh -c "$<TARGET_FILE:footfall> trot --no-progress --duration 3 --urdf ${FOOTFALL_SOURCE_DIR}/tests/model/urdf/weak_knees_falls.urdf 2>&1; true")
+set_tests_properties(scenarios/cli_trot_falls_message PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "detection: not measured.*footfall: error: the robot fell at t = [0-9.]+ s: the trunk is [0-9.]+ m above the ground, below the fall height")
 
 # Stance-leg foot damping (control/locomotion.hpp, ControllerParams::stance_damping): without
 # it, rough_terrain's timed run fell at integrator rtol 0.95e-3 (an RR stance foot landed late

@@ -181,6 +181,8 @@ class FmuInstance {
   struct Api2;
   struct Api3;
   bool has_state_functions() const;
+  // FMI 3, logging not asked for: the declared categories other than logStatus* off.
+  int quiet_debug_categories();
   // Sets last_error() to name the function and returns Error.
   int missing_state_function(const char* name);
 

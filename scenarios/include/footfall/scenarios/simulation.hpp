@@ -226,6 +226,7 @@ struct TrunkStateErrors {
 
 struct LocomotionMetrics {
   bool fell = false;
+  std::string fall_reason;      // when fell: the limit crossed, with the values ("" otherwise)
   double t_end = 0;             // last sample simulated [s]
   double max_height_dev = 0;    // |(z - ground) - (z0 - ground0)| after settle [m]
   double max_roll_deg = 0, max_pitch_deg = 0;
