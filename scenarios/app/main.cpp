@@ -426,6 +426,7 @@ static int run_cli(int argc, char** argv) {
   // SIGINT / SIGTERM: the commands that poll the stop flag finish cleanly (runs stop at their
   // next sample, results so far are kept) and exit 128 + signal; the others keep the default
   // action.
+  fsc::install_cleanup_handlers();
   if (*cmd_run || *cmd_suite || *cmd_trot) fsc::install_stop_handlers();
   run_opt.stop = suite_opt.stop = &fsc::stop_flag();
   if (*cmd_sweep) fsc::install_stop_handlers();

@@ -127,11 +127,42 @@ std::streamsize FdOutBuf::xsputn(const char* s, std::streamsize n) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The temporaries of the AtomicFiles alive now, for remove_live_temporaries() (a signal
+// handler): fixed slots of lock-free atomic pointers to each AtomicFile's own tmp_ text.
+namespace {
+constexpr int kTempSlots = 256;
+std::array<std::atomic<const char*>, kTempSlots> g_live_temps{};
+static_assert(std::atomic<const char*>::is_always_lock_free,
+              "the signal handler needs lock-free atomics (async-signal-safe)");
+
+void track_temp(const char* path) {
+  for (auto& slot : g_live_temps) {
+    const char* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, path)) return;
+  }  // all slots taken: that temporary is only removed by the normal paths
+}
+
+void untrack_temp(const char* path) {
+  for (auto& slot : g_live_temps) {
+    const char* expected = path;
+    if (slot.compare_exchange_strong(expected, nullptr)) return;
+  }
+}
+}  // namespace
+
+void remove_live_temporaries() noexcept {
+  for (auto& slot : g_live_temps)
+    if (const char* p = slot.load()) (void)::unlink(p);
+}
+
 AtomicFile::AtomicFile(std::string path)
     : path_(std::move(path)), tmp_(temp_name(path_)), fd_(open_temp(path_, tmp_)), buf_(fd_),
-      out_(&buf_) {}
+      out_(&buf_) {
+  track_temp(tmp_.c_str());
+}
 
 AtomicFile::~AtomicFile() {
+  untrack_temp(tmp_.c_str());
   if (done_) return;
   ::close(fd_);
   ::unlink(tmp_.c_str());
@@ -160,6 +191,7 @@ void AtomicFile::commit() {
   // target while the output was written.
   if (const std::string why = output_path_problem(path_); !why.empty())
     fail("it is " + why + kReplaceRule, -1);
+  untrack_temp(tmp_.c_str());  // from here on the name is the target's (a signal keeps it)
   if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail("rename: ", errno);
   done_ = true;
   // Make the rename itself durable (best effort: not every file system supports it).

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <charconv>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -210,12 +211,18 @@ inline bool integer(Map& m, const std::string& key, Int& out, long long lo, long
   const std::string path = m.join(key);
   if (!n->IsScalar() || n->Tag() == "!")
     fail_at(m.ctx(), n->Mark(), path, "expected an integer, got " + type_name(*n));
+  // Decimal digits with an optional sign only: yaml-cpp would read 010 as octal 8 and 0x10 as
+  // 16 (YAML 1.1's forms), which no one writing encoder counts means.
+  const std::string& text = n->Scalar();
   long long v = 0;
-  try {
-    v = n->as<long long>();
-  } catch (const YAML::Exception&) {
-    fail_at(m.ctx(), n->Mark(), path, "expected an integer, got " + quote(n->Scalar()));
-  }
+  const std::size_t digits_from = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+  const char* first = text.data() + digits_from;
+  const char* last = text.data() + text.size();
+  const auto r = std::from_chars(first, last, v);
+  if (digits_from == text.size() || *first < '0' || *first > '9' || r.ec != std::errc() ||
+      r.ptr != last)
+    fail_at(m.ctx(), n->Mark(), path, "expected an integer, got " + quote(text) + " (decimal digits)");
+  if (digits_from == 1 && text[0] == '-') v = -v;
   if (v < lo || v > hi)
     fail_at(m.ctx(), n->Mark(), path,
             "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +

@@ -295,5 +295,34 @@ TEST(SuiteInterrupt, StopFlagBeforeStartRunsNothing) {
   fsys::remove_all(out);
 }
 
+// A command that does not poll the stop flag (stand writes its trace while it runs) dies by the
+// signal, and its handler removes the trace's temporary first: nothing is left behind, and a
+// file that was at the output path before is untouched (SIGINT and SIGTERM; for SIGINT the
+// process's status is the signal's, as a shell expects).
+TEST(SignalCleanup, AStandKilledWhileWritingLeavesNoTemporaryAndKeepsTheOldFile) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fsys::path dir = fresh_dir("signal_cleanup_" + std::to_string(sig));
+    const fsys::path trace = dir / "stand.csv";
+    std::ofstream(trace) << "earlier\n";
+    const pid_t pid = spawn({"stand", "--duration", "60", "--no-progress", "--out", trace.string()},
+                            dir);
+    // Wait until the temporary exists (the stand is writing), then signal.
+    bool writing = false;
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!writing && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+      for (const auto& e : fsys::directory_iterator(dir))
+        writing |= e.path().filename().string().find(".tmp.") != std::string::npos;
+      if (!writing) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_TRUE(writing) << "the stand never started its trace";
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    ::kill(pid, sig);
+    EXPECT_EQ(wait_exit(pid), 1000 + sig) << "signal " << sig;
+    expect_no_temporaries(dir);
+    EXPECT_EQ(slurp(trace), "earlier\n");
+    fsys::remove_all(dir);
+  }
+}
+
 }  // namespace
 }  // namespace footfall::scenarios

@@ -85,6 +85,9 @@ TEST(ScenarioFile, MoreSchemaErrors) {
       {"duration: -1\n", "t.yaml:1:11: duration: must be in (0, 600] s, got -1"},
       {"duration: 2\nsettle: 3\n", "t.yaml:2:9: settle: must be in [0, 2) s, got 3"},
       {"seed: 1.5\n", "t.yaml:1:7: seed: expected an integer, got '1.5'"},
+      // YAML 1.1's hex and octal forms are refused (yaml-cpp reads them), and 010 is ten below.
+      {"seed: 0x10\n", "t.yaml:1:7: seed: expected an integer, got '0x10' (decimal digits)"},
+      {"seed: --5\n", "t.yaml:1:7: seed: expected an integer, got '--5' (decimal digits)"},
       {"modes: [timed, walk]\n", "t.yaml:1:16: modes[1]: must be timed or event, got 'walk'"},
       {"modes: [timed, timed]\n", "modes[1]: mode given twice"},
       {"modes: [timed]\ncontroller: {mode: event}\n", "modes: give either controller.mode or modes"},
@@ -124,6 +127,14 @@ TEST(ScenarioFile, MoreSchemaErrors) {
 
 // sensors.gear_ratio, the plant table's vector row: three ratios (abad, hip, knee) for every
 // leg, or one for all; each element checked by name.
+TEST(ScenarioFile, IntegersAreDecimalEvenWithALeadingZero) {
+  // yaml-cpp alone reads 010 as octal 8; a scenario's integers are decimal.
+  EXPECT_EQ(parse_scenario("seed: 010\n", "t.yaml").config.plant.sensors.seed, 10u);
+  EXPECT_EQ(parse_scenario("sensors: {encoder_counts: 0100}\n", "t.yaml")
+                .config.plant.sensors.encoder_counts_per_motor_rev,
+            100);
+}
+
 TEST(ScenarioFile, GearRatioSetsEveryLegsJointRoles) {
   const fm::SensorParams& s =
       parse_scenario("sensors: {gear_ratio: [6, 9.1, 10.5]}\n", "g.yaml").config.plant.sensors;

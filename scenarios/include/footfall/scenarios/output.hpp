@@ -78,6 +78,12 @@ class AtomicFile {
 // absent or a regular file. lstat(2): never follows a link.
 std::string output_path_problem(const std::string& path);
 
+// Removes the temporaries of every AtomicFile alive now (async-signal-safe: unlink(2) of
+// names kept in lock-free slots; for the handlers of interrupt.hpp, before the process dies by
+// a signal). At most 256 are tracked at once; beyond that a temporary is only removed by
+// AtomicFile itself or by the next suite run in its directory.
+void remove_live_temporaries() noexcept;
+
 // The temporaries AtomicFile makes for `target` are named target + kAtomicTempMarker + ...
 inline constexpr std::string_view kAtomicTempMarker = ".tmp.";
 
