@@ -437,6 +437,7 @@ void check_no_percent(const std::string& file, const std::string& text) {
 // the model; this drops those references when the parsed model goes away.
 struct ParsedUrdf {
   urdf::ModelInterfaceSharedPtr model;
+  std::vector<std::string> warnings;  // what parse_text changed (detach_floating_world)
   ParsedUrdf() = default;
   ParsedUrdf(const ParsedUrdf&) = delete;
   ParsedUrdf& operator=(const ParsedUrdf&) = delete;
@@ -451,6 +452,30 @@ struct ParsedUrdf {
   const urdf::ModelInterface& operator*() const { return *model; }
   const urdf::ModelInterface* operator->() const { return model.get(); }
 };
+
+// A root link 'world' (no inertia) whose one child joint is `floating`: the ROS way to say "a
+// free-floating base" (Unitree ships such files). The world link and the floating joint are
+// dropped and the child becomes the root, which footfall gives a free (6-DOF) mobilizer: what
+// Pinocchio (JointModelFreeFlyer) and MuJoCo (a free joint) make of a floating joint. The
+// joint's origin, an initial pose, is not used (footfall places the robot itself).
+void detach_floating_world(ParsedUrdf& u) {
+  urdf::ModelInterface& m = *u.model;
+  const urdf::LinkSharedPtr root = m.root_link_;
+  if (!root || root->name != "world" || root->inertial || root->child_joints.size() != 1) return;
+  const urdf::JointSharedPtr joint = root->child_joints[0];
+  if (!joint || joint->type != urdf::Joint::FLOATING) return;
+  const auto child = m.links_.find(joint->child_link_name);
+  if (child == m.links_.end() || !child->second) return;
+  child->second->parent_joint.reset();
+  child->second->setParent(urdf::LinkSharedPtr());
+  root->child_links.clear();
+  root->child_joints.clear();
+  m.joints_.erase(joint->name);
+  m.links_.erase(root->name);
+  m.root_link_ = child->second;
+  u.warnings.push_back("link 'world' and its floating joint '" + joint->name + "' dropped: '" +
+                       child->second->name + "' is the free-floating root");
+}
 
 void parse_text(const std::string& text, const std::string& source, ParsedUrdf& out) {
   if (text.size() > kMaxUrdfBytes)
@@ -487,11 +512,18 @@ void parse_text(const std::string& text, const std::string& source, ParsedUrdf& 
     fail(source, "malformed URDF: " + (why.empty() ? std::string("urdfdom rejected it") : why));
   }
   check_tree(source, *model);
+  detach_floating_world(out);
 }
 
 std::string read_file(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "cannot open URDF file (not found)");
+  if (path.empty()) fail("(empty path)", "cannot open URDF file: no path given");
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) fail(path, "cannot open URDF file (not found)");
+  if (!std::filesystem::is_regular_file(status))
+    fail(path, std::string("cannot open URDF file: it is ") +
+                   (std::filesystem::is_directory(status) ? "a directory"
+                                                          : "a device, FIFO or socket, not a file"));
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxUrdfBytes)
     fail(path, "URDF file of " + std::to_string(size) + " bytes, more than the limit of " +
@@ -618,6 +650,7 @@ RobotDescription parse_urdf(const std::string& text, const std::string& path) {
   parse_text(text, path, urdf);
   Builder builder(path, *urdf, nullptr);
   RobotDescription robot = builder.build();
+  robot.warnings.insert(robot.warnings.begin(), urdf.warnings.begin(), urdf.warnings.end());
   read_transmissions(path, text, builder.merged_into_, builder.link_in_body_, robot);
   return robot;
 }
@@ -682,6 +715,7 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
     for (int r = 0; r < kJointsPerLeg; ++r) rank[legs[leg].second[r]] = leg * kJointsPerLeg + r;
   Builder builder(path, *urdf, &rank);
   RobotDescription robot = builder.build();
+  robot.warnings.insert(robot.warnings.begin(), urdf.warnings.begin(), urdf.warnings.end());
   // First: a joint hanging off a leg would also shift the leg bodies' indices below.
   std::array<std::array<std::string, kJointsPerLeg>, kNumLegs> leg_joints;
   for (int leg = 0; leg < kNumLegs; ++leg) leg_joints[leg] = legs[leg].second;

@@ -160,6 +160,16 @@ void check_encoders_agree(const std::string& file, const RobotDescription& robot
   }
 }
 
+// The type attribute of the URDF's <joint name="..."> ("" when there is none).
+std::string urdf_joint_type(const TiXmlElement& robot, const std::string& name) {
+  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* n = j->Attribute("name");
+    const char* type = j->Attribute("type");
+    if (n && name == n) return type ? type : "";
+  }
+  return "";
+}
+
 }  // namespace
 
 void read_transmissions(const std::string& file, const std::string& text,
@@ -185,6 +195,11 @@ void read_transmissions(const std::string& file, const std::string& text,
     auto body = std::find_if(robot.bodies.begin(), robot.bodies.end(), [&](const BodyDesc& b) {
       return b.joint == jname && b.type == JointType::kRevolute;
     });
+    if (body == robot.bodies.end() && urdf_joint_type(*root, jname) == "fixed") {
+      // A ROS transmission on a fixed joint (e.g. a gripper's locked fingers) drives nothing.
+      robot.warnings.push_back(cat(what, " on the fixed joint '", jname, "' ignored"));
+      continue;
+    }
     if (body == robot.bodies.end())
       fail(file, cat(what, ": joint '", jname, "' is not a revolute or continuous joint of the robot"));
     if (body->transmission)

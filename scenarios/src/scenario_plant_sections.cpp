@@ -175,6 +175,8 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
   }
   std::string urdf;
   if (string(m, "urdf", urdf) && urdf != "embedded") {
+    if (urdf.empty())
+      fail_at(ctx, m.get("urdf")->Mark(), "robot.urdf", "empty path (a URDF file, or embedded)");
     std::filesystem::path p(urdf);
     if (p.is_relative()) p = std::filesystem::path(ctx.base_dir) / p;
     // The error_code overload: a path the system refuses (e.g. too long) is an input error too.

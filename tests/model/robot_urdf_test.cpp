@@ -128,6 +128,51 @@ TEST(RobotUrdf, MergeRules) {
   EXPECT_NE(error_of(t).find("link 'base': mass must be > 0 kg (got -0.001)"), std::string::npos);
 }
 
+// A root link 'world' joined to the trunk by a `floating` joint is ROS's "free-floating base"
+// (Unitree's as2.urdf ships it): it loads as the same free-floating robot, with a warning. A
+// `fixed` joint to the world stays a fixed base, refused for a quadruped.
+TEST(RobotUrdf, AWorldLinkWithAFloatingJointIsAFreeFloatingBase) {
+  const std::string text = slurp(urdf("unitree_style_12kg.urdf"));
+  const std::string world = R"(<link name="world"/><joint name="world_to_base" type="floating">)"
+                            R"(<origin xyz="0 0 0.5"/><parent link="world"/><child link="base"/>)"
+                            R"(</joint>)";
+  const std::size_t at = text.find('>', text.find("<robot")) + 1;
+  std::string t = text;
+  t.insert(at, world);
+  const fm::RobotDescription plain = fm::parse_quadruped(text, "plain.urdf");
+  const fm::RobotDescription floating = fm::parse_quadruped(t, "floating.urdf");
+  ASSERT_EQ(floating.bodies.size(), plain.bodies.size());
+  for (std::size_t i = 0; i < plain.bodies.size(); ++i) {
+    EXPECT_EQ(floating.bodies[i].name, plain.bodies[i].name);
+    EXPECT_EQ(floating.bodies[i].type, plain.bodies[i].type);
+    EXPECT_EQ(floating.bodies[i].mass, plain.bodies[i].mass);
+  }
+  EXPECT_EQ(floating.bodies[0].type, fm::JointType::kFloating);
+  EXPECT_TRUE(has_warning(floating, "link 'world' and its floating joint 'world_to_base' dropped"));
+  std::string fixed = t;
+  fixed.replace(fixed.find(R"(type="floating")"), 15, R"(type="fixed")");
+  EXPECT_NE(error_of(fixed).find("is the world (fixed base)"), std::string::npos) << error_of(fixed);
+}
+
+// A ROS <transmission> on a fixed joint (ANYmal + Kinova's locked fingers) drives nothing: it
+// is ignored with a warning; one naming a joint the URDF does not have stays an error.
+TEST(RobotUrdf, ATransmissionOnAFixedJointIsIgnored) {
+  const std::string text = slurp(urdf("unitree_style_12kg.urdf"));
+  const auto with_transmission = [&](const std::string& joint) {
+    std::string t = text;
+    t.insert(t.rfind("</robot>"),
+             "<transmission name=\"t_fixed\"><type>transmission_interface/SimpleTransmission</type>"
+             "<joint name=\"" + joint + "\"><hardwareInterface>EffortJointInterface</hardwareInterface>"
+             "</joint><actuator name=\"m\"><mechanicalReduction>1</mechanicalReduction></actuator>"
+             "</transmission>");
+    return t;
+  };
+  const fm::RobotDescription r = fm::parse_quadruped(with_transmission("floating_base"), "t.urdf");
+  EXPECT_TRUE(has_warning(r, "transmission 't_fixed' on the fixed joint 'floating_base' ignored"));
+  EXPECT_NE(error_of(with_transmission("no_such_joint")).find("joint 'no_such_joint' is not a revolute"),
+            std::string::npos);
+}
+
 TEST(RobotUrdf, NamingIsCaseInsensitive) {
   // HyQ-style lower-case names (lf_foot ...) are the same family as ANYmal's.
   std::string t = slurp(urdf("anybotics_style_80kg.urdf"));
