@@ -690,6 +690,63 @@ std::optional<std::string> leg_joint_outside_limits(
   return std::nullopt;
 }
 
+namespace {
+
+const char* const kLegJointRoles[kJointsPerLeg] = {"first (ab/ad)", "second (hip)", "third (knee)"};
+
+// Each leg its own foot and joints: a map that gives two legs the same foot (or joint) would
+// otherwise be reported as a broken chain.
+void check_legs_distinct(
+    const std::string& path,
+    const std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumLegs>& legs) {
+  std::map<std::string, int> owner;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const auto claim = [&](const std::string& name, const char* kind) {
+      const auto [it, fresh] = owner.emplace(std::string(kind) + name, leg);
+      if (!fresh)
+        fail(path, "legs " + std::string(kLegNames[it->second]) + " and " +
+                       std::string(kLegNames[leg]) + " have the same " + kind + " '" + name +
+                       "': each leg needs its own");
+    };
+    claim(legs[leg].first, "foot");
+    for (const std::string& j : legs[leg].second) claim(j, "joint");
+  }
+}
+
+// A mapped foot link with collision shapes but no sphere (a mesh, say): its foot becomes the
+// default sphere at the link's origin, which the user should know.
+void warn_if_no_sphere(const urdf::Link& foot, std::string_view leg, double default_radius,
+                       std::vector<std::string>& warnings) {
+  if (foot.collision_array.empty()) return;
+  for (const auto& col : foot.collision_array)
+    if (col && col->geometry && col->geometry->type == urdf::Geometry::SPHERE) return;
+  warnings.push_back("leg " + std::string(leg) + ": foot link '" + foot.name +
+                     "' has no <collision> sphere: the foot is a sphere of radius " +
+                     num(default_radius) + " m (robot.default_foot_radius) at the link's origin");
+}
+
+// Which leg is which, from where its first joint sits on the trunk, in the trunk's frame
+// (REP 103: x forward, y left): FR x > 0, y < 0; FL x > 0, y > 0; RR x < 0, y < 0; RL x < 0,
+// y > 0. A leg map that swaps legs is refused rather than run with every per-leg result under
+// the wrong name.
+void check_leg_sides(const std::string& path, const RobotDescription& robot) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const BodyDesc& hip = robot.bodies[static_cast<std::size_t>((*robot.legs)[leg].body[0])];
+    const Eigen::Vector3d p = hip.X_PJ.translation();
+    const bool front = leg == 0 || leg == 1, right = leg == 0 || leg == 2;
+    if ((front ? p.x() > 0 : p.x() < 0) && (right ? p.y() < 0 : p.y() > 0)) continue;
+    fail(path, "leg " + std::string(kLegNames[leg]) + ": its first joint '" + hip.joint +
+                   "' is at x = " + num(p.x()) + " m, y = " + num(p.y()) +
+                   " m in the trunk frame, not " + (front ? "front" : "rear") + " (x " +
+                   (front ? "> 0" : "< 0") + ") " + (right ? "right" : "left") + " (y " +
+                   (right ? "< 0" : "> 0") +
+                   "), with the trunk frame x forward, y left (REP 103); check the leg map "
+                   "(--legs, robot.legs)");
+  }
+}
+
+}  // namespace
+
 RobotDescription load_urdf(const std::string& path) { return parse_urdf(read_file(path), path); }
 
 RobotDescription load_quadruped(const std::string& path, const LegMapConfig& cfg) {
@@ -721,6 +778,7 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
   for (int leg = 0; leg < kNumLegs; ++leg) leg_joints[leg] = legs[leg].second;
   robot.extra_joints = extra_joints_of(path, robot, leg_joints);
 
+  check_legs_distinct(path, legs);
   std::array<LegDesc, kNumLegs> legs_out;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegDesc& ld = legs_out[leg];
@@ -730,10 +788,12 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
                              [&](const BodyDesc& b) { return b.joint == jn; });
       ld.body[r] = static_cast<int>(it - robot.bodies.begin());
       const int expected = 1 + leg * kJointsPerLeg + r;  // body 0 is the trunk
-      if (it == robot.bodies.end() || ld.body[r] != expected ||
-          robot.bodies[ld.body[r]].type != JointType::kRevolute)
-        fail(path, "leg " + std::string(kLegNames[leg]) + ": joint '" + jn +
-                       "' is not a revolute joint in a 3-joint chain from the trunk");
+      const std::string what = "leg " + std::string(kLegNames[leg]) + ": joint '" + jn + "'";
+      if (it == robot.bodies.end() || it->type != JointType::kRevolute)
+        fail(path, what + " is not a revolute joint of the robot");
+      if (ld.body[r] != expected)
+        fail(path, what + " is not the " + kLegJointRoles[r] + " joint of a 3-joint chain from "
+                       "the trunk (the joints go from the trunk to the foot, in that order)");
     }
     ld.foot_link = legs[leg].first;
     const auto merged = builder.merged_into_.find(ld.foot_link);
@@ -744,6 +804,7 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
     ld.p_KF = X_KL.translation();
     ld.foot_radius = cfg.default_foot_radius;
     auto foot_link = urdf->getLink(ld.foot_link);
+    warn_if_no_sphere(*foot_link, kLegNames[leg], cfg.default_foot_radius, robot.warnings);
     for (const auto& col : foot_link->collision_array) {
       if (col && col->geometry && col->geometry->type == urdf::Geometry::SPHERE) {
         const double radius = static_cast<const urdf::Sphere&>(*col->geometry).radius;
@@ -761,6 +822,7 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
   }
   robot.legs = legs_out;
   robot.leg_naming = naming;
+  check_leg_sides(path, robot);
   // After the leg checks, whose messages are the more basic ones.
   read_transmissions(path, text, builder.merged_into_, builder.link_in_body_, robot);
   return robot;

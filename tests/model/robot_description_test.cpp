@@ -374,9 +374,58 @@ TEST(RobotDescription, LegMapNamingAFixedJointIsAnError) {
     ADD_FAILURE() << "no ModelError";
   } catch (const fm::ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("mem.urdf: leg RL: joint 'RL_knee_joint' is not a "
-                                         "revolute joint in a 3-joint chain from the trunk"),
+                                         "revolute joint of the robot"),
               std::string::npos) << e.what();
   }
+}
+
+std::string leg_map_error(const fm::LegMapConfig& cfg) {
+  try {
+    (void)fm::parse_quadruped(slurp(fm::embedded_cheetah3_urdf()), "mem.urdf", cfg);
+  } catch (const fm::ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A leg map that swaps legs, shares a foot or lists a leg's joints out of order is refused with
+// what is wrong (it ran, or said "not a revolute joint in a 3-joint chain"). Which leg is which
+// comes from where its first joint sits on the trunk, with the trunk frame x forward, y left
+// (REP 103, the ROS convention every public quadruped URDF we tried follows).
+TEST(RobotDescription, LegMapErrorsSayWhatIsWrong) {
+  fm::LegMapConfig swapped;
+  swapped.foot_links = {"FL_foot", "FR_foot", "RR_foot", "RL_foot"};
+  std::string msg = leg_map_error(swapped);
+  EXPECT_NE(msg.find("leg FR: its first joint 'FL_abad_joint' is at x = 0.3 m, y = 0.128 m in the "
+                     "trunk frame, not front (x > 0) right (y < 0)"),
+            std::string::npos) << msg;
+  fm::LegMapConfig front_rear;
+  front_rear.foot_links = {"RR_foot", "RL_foot", "FR_foot", "FL_foot"};
+  EXPECT_NE(leg_map_error(front_rear).find("leg FR: its first joint 'RR_abad_joint'"),
+            std::string::npos) << leg_map_error(front_rear);
+  fm::LegMapConfig shared;
+  shared.foot_links = {"FR_foot", "FR_foot", "RR_foot", "RL_foot"};
+  msg = leg_map_error(shared);
+  EXPECT_NE(msg.find("legs FR and FL have the same foot 'FR_foot': each leg needs its own"),
+            std::string::npos) << msg;
+  fm::LegMapConfig order;
+  order.joints[0] = {"FR_hip_joint", "FR_abad_joint", "FR_knee_joint"};
+  msg = leg_map_error(order);
+  EXPECT_NE(msg.find("leg FR: joint 'FR_hip_joint' is not the first (ab/ad) joint of a 3-joint "
+                     "chain from the trunk"),
+            std::string::npos) << msg;
+  EXPECT_EQ(leg_map_error(fm::LegMapConfig{}), "");  // the embedded map itself loads
+}
+
+// A foot link whose collision is not a sphere (a mesh) gets the default sphere, with a warning.
+TEST(RobotDescription, AFootWithoutACollisionSphereIsWarnedAbout) {
+  const std::string text = cheetah_with(R"(<sphere radius="0.02"/>)", R"(<box size="0.02 0.02 0.02"/>)");
+  const fm::RobotDescription r = fm::parse_quadruped(text, "mem.urdf");
+  bool warned = false;
+  for (const auto& w : r.warnings)
+    warned |= w.find("foot link 'FR_foot' has no <collision> sphere: the foot is a sphere of "
+                     "radius 0.02 m") != std::string::npos;
+  EXPECT_TRUE(warned);
 }
 
 TEST(RobotDescription, PercentSignsAreRefusedNotPrinted) {

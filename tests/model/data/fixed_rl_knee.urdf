@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- footfall test fixture: model/urdf/cheetah3.urdf (comments removed) with RL_knee_joint made
      fixed: 12 bodies. A leg map naming RL_knee_joint as RL's knee must be a ModelError ("leg RL:
-     joint 'RL_knee_joint' is not a revolute joint in a 3-joint chain from the trunk"); the
+     joint 'RL_knee_joint' is not a revolute joint of the robot"); the
      loader used to read one past the last body here. -->
 <robot name="fixed_rl_knee">
   <link name="trunk">
