@@ -315,13 +315,21 @@ static int run_cli(int argc, char** argv) {
   auto* cmd_main = app.add_subcommand("main", "the main job on the embedded Cheetah 3 model");
   cmd_main->add_option("--out", main_out, "output directory")->capture_default_str();
 
+  // An option given with an empty value (--out "") names nothing to write: refused, not ignored.
+  const auto given_nonempty = [](const CLI::App* cmd, const char* option, const std::string& value) {
+    if (cmd->count(option) > 0 && value.empty())
+      throw fsc::UsageError(std::string(option) + ": empty path");
+  };
   // Every value checked, every config built, before anything runs (throws fsc::UsageError).
   auto check_options = [&] {
     if (*cmd_stand) {
       stand = fsc::cli_stand_config(stand_opts.given(), fsc::parse_set_options(stand_set));
       if (!stand_kd.empty() || cmd_stand->count("--kd") > 0)
         stand.kd = fsc::cli_number("--kd", stand_kd, 0, 1e4, "N m s/rad");
-      if (!stand_out.empty() || cmd_stand->count("--out") > 0) fsc::check_output_file("--out", stand_out);
+      if (!stand_out.empty() || cmd_stand->count("--out") > 0) {
+        fsc::check_output_file("--out", stand_out);
+        fsc::check_not_an_input("--out", stand_out, {{"--urdf", stand.urdf}});
+      }
       try {
         stand.validate();
       } catch (const std::invalid_argument& e) {
@@ -347,7 +355,10 @@ static int run_cli(int argc, char** argv) {
             "--sensor-fault-seed", trot_fault_seed, 0, std::numeric_limits<long long>::max()));
       if (cmd_trot->count("--nan-torque-at") > 0)
         trot.faults.nan_torque_at_s = fsc::cli_number("--nan-torque-at", trot_nan_torque, 0, d, "s");
-      if (cmd_trot->count("--out") > 0) fsc::check_output_file("--out", trot_out);
+      if (cmd_trot->count("--out") > 0) {
+        fsc::check_output_file("--out", trot_out);
+        fsc::check_not_an_input("--out", trot_out, {{"--urdf", trot.urdf}});
+      }
       try {
         trot.validate();
       } catch (const std::invalid_argument& e) {
@@ -373,6 +384,10 @@ static int run_cli(int argc, char** argv) {
       fsc::SuiteOptions& o = *cmd_run ? run_opt : suite_opt;
       if (o.jobs < 0 || o.jobs > 1024)
         throw fsc::UsageError("--jobs: must be an integer in [0, 1024], got " + std::to_string(o.jobs));
+      const CLI::App* cmd = *cmd_run ? cmd_run : cmd_suite;
+      given_nonempty(cmd, "--out", o.out_dir);
+      given_nonempty(cmd, "--junit", o.junit_path);
+      if (*cmd_run) given_nonempty(cmd, "--fmu-inputs", o.fmu_inputs_dir);
       fsc::check_output_dir("--out", o.out_dir);
       if (!o.fmu_inputs_dir.empty()) fsc::check_output_dir("--fmu-inputs", o.fmu_inputs_dir);
       if (!o.junit_path.empty()) fsc::check_output_file("--junit", o.junit_path);
@@ -381,6 +396,8 @@ static int run_cli(int argc, char** argv) {
       if (*cmd_run && cmd_run->count("--legs") > 0)
         o.overrides.emplace_back("robot.legs", fsc::legs_option_yaml("--legs (robot.legs)", run_legs));
       if (*cmd_run) fsc::check_input_file("FILE", run_file);
+      if (*cmd_run && !o.junit_path.empty())
+        fsc::check_not_an_input("--junit", o.junit_path, {{"FILE", run_file}});
       if (*cmd_suite && !suite_dir.empty()) fsc::check_input_dir("DIR", suite_dir);
       o.progress = fsc::progress_wanted(*cmd_run ? run_progress : suite_progress);
     } else if (*cmd_tune) {
@@ -395,6 +412,9 @@ static int run_cli(int argc, char** argv) {
       for (const auto& f : tune.train_files) fsc::check_input_file("--train", f);
       for (const auto& f : tune.holdout_files) fsc::check_input_file("--holdout", f);
       fsc::check_output_file("--out", tune.out);
+      for (const auto& f : tune.train_files) fsc::check_not_an_input("--out", tune.out, {{"--train", f}});
+      for (const auto& f : tune.holdout_files)
+        fsc::check_not_an_input("--out", tune.out, {{"--holdout", f}});
       tune.progress = fsc::progress_wanted(tune_progress);
     } else if (*cmd_plots) {
       if (cmd_plots->count("--t-start") > 0)
@@ -403,6 +423,7 @@ static int run_cli(int argc, char** argv) {
       if (!plot_event.empty()) fsc::check_input_file("--event", plot_event);
       fsc::check_output_dir("--out", plot_out);
     } else if (*cmd_main) {
+      given_nonempty(cmd_main, "--out", main_out);
       fsc::check_output_dir("--out", main_out);
     } else if (*cmd_merge) {
       if (!merge.junit_path.empty()) fsc::check_output_file("--junit", merge.junit_path);

@@ -350,6 +350,25 @@ void check_output_file(std::string_view option, const std::string& path) {
   if (!why.empty())
     throw UsageError(std::string(option) + ": refusing to write '" + path + "': it is " + why +
                      " (footfall writes only new files or replaces regular files)");
+  // Its directory must exist now: else the run would go to its end and fail only there.
+  std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  const auto st = std::filesystem::status(dir, ec);
+  if (!std::filesystem::is_directory(st))
+    throw UsageError(std::string(option) + ": cannot write '" + path + "': '" + dir.string() +
+                     (std::filesystem::exists(st) ? "' is not a directory" : "' does not exist"));
+}
+
+void check_not_an_input(std::string_view option, const std::string& output,
+                        const std::vector<std::pair<std::string, std::string>>& inputs) {
+  for (const auto& [name, input] : inputs) {
+    if (input.empty()) continue;
+    std::error_code ec;
+    if (std::filesystem::equivalent(output, input, ec) && !ec)
+      throw UsageError(std::string(option) + ": '" + output + "' is also the input " + name +
+                       " ('" + input + "'): footfall would replace it");
+  }
 }
 
 void check_output_dir(std::string_view option, const std::string& path) {

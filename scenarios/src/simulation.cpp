@@ -100,15 +100,23 @@ void SimulationConfig::validate() const {
   };
   if (!(duration > 0)) bad("duration must be > 0 s");
   if (!(dt > 0 && dt <= 0.01)) bad("dt must be in (0, 0.01] s");
-  if (!(settle >= 0 && settle < duration)) bad("settle must be in [0, duration)");
+  if (!(settle >= 0 && settle < duration)) {
+    std::string m = "settle = ";  // appended piecewise (GCC 12 -Wrestrict)
+    m += fmt_time(settle);
+    m += " s must be in [0, duration) = [0, ";
+    m += fmt_time(duration);
+    m += ") s (the metrics start at settle)";
+    bad(m);
+  }
+  long long samples = 0;
   try {
-    const long long samples = run_sample_count(duration, dt);
-    if (record_trace && samples > kMaxTraceBytes / static_cast<long long>(sizeof(Sample)))
-      bad("the trace of " + std::to_string(samples) + " samples would take more than " +
-          std::to_string(kMaxTraceBytes >> 30) + " GiB (shorten the run or turn record_trace off)");
+    samples = run_sample_count(duration, dt);
   } catch (const std::invalid_argument& e) {
     bad(e.what());
   }
+  if (record_trace && samples > kMaxTraceBytes / static_cast<long long>(sizeof(Sample)))
+    bad("the trace of " + std::to_string(samples) + " samples would take more than " +
+        std::to_string(kMaxTraceBytes >> 30) + " GiB (shorten the run or turn record_trace off)");
   if (!(initial_clearance >= 0 && initial_clearance < 0.5))
     bad("initial_clearance must be in [0, 0.5) m");
   if (!(contact_force_threshold >= 0)) bad("contact_force_threshold must be >= 0 N");

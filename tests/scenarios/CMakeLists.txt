@@ -41,6 +41,21 @@ set_tests_properties(scenarios/cli_stand_restart_flag PROPERTIES LABELS scenario
 add_test(NAME scenarios/cli_stand_restart_flag_false
          COMMAND footfall stand --no-progress --duration 1.5 --restart=false)
 set_tests_properties(scenarios/cli_stand_restart_flag_false PROPERTIES LABELS scenarios)
+# Outputs checked before anything runs (exit 2): an output that is an input of the command
+# (it would be replaced), and an output in a directory that does not exist (the run went to its
+# end and failed only there).
+add_test(NAME scenarios/cli_output_is_an_input
+         COMMAND sh -c "cp ${FOOTFALL_SOURCE_DIR}/model/urdf/cheetah3.urdf cli_out_in.urdf && $<TARGET_FILE:footfall> stand --no-progress --duration 0.1 --urdf cli_out_in.urdf --out cli_out_in.urdf; rc=$?; cmp -s cli_out_in.urdf ${FOOTFALL_SOURCE_DIR}/model/urdf/cheetah3.urdf && echo unchanged; echo rc=$rc")
+set_tests_properties(scenarios/cli_output_is_an_input PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "--out: 'cli_out_in.urdf' is also the input --urdf .*unchanged.*rc=2")
+add_test(NAME scenarios/cli_output_dir_missing
+         COMMAND sh -c "$<TARGET_FILE:footfall> trot --no-progress --duration 3 --out no_such_dir_42/x.csv 2>&1; echo rc=$?")
+set_tests_properties(scenarios/cli_output_dir_missing PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "^footfall: error: --out: cannot write 'no_such_dir_42/x.csv': 'no_such_dir_42' does not exist\nrc=2")
+add_test(NAME scenarios/cli_empty_output_path
+         COMMAND sh -c "$<TARGET_FILE:footfall> run ${FOOTFALL_SOURCE_DIR}/scenarios/suite/paper_flat_trot.yaml --junit '' 2>&1; echo rc=$?")
+set_tests_properties(scenarios/cli_empty_output_path PROPERTIES LABELS scenarios
+  PASS_REGULAR_EXPRESSION "^footfall: error: --junit: empty path\nrc=2")
 add_test(NAME scenarios/cli_trot_falls
          COMMAND footfall trot --no-progress --duration 3
                  --urdf ${FOOTFALL_SOURCE_DIR}/tests/model/urdf/weak_knees_falls.urdf)

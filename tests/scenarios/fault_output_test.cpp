@@ -220,9 +220,14 @@ TEST(OutputFaults, CommandLineReportsTheFullDiskAndTheBadDirectory) {
   EXPECT_EQ(run("run " + file + " --no-progress --out " + bad), kExitBadInput);
   e = slurp(in / "e.txt");
   EXPECT_NE(e.find("cannot create output directory '" + bad + "'"), std::string::npos) << e;
-  EXPECT_EQ(run("trot --duration 0.3 --settle 0.1 --out " + (in / "plain" / "t.csv").string()), 1);
+  // A trace whose directory is a file: refused before the run (it ran to its end first).
+  EXPECT_EQ(run("trot --duration 0.3 --settle 0.1 --out " + (in / "plain" / "t.csv").string()),
+            kExitBadInput);
   e = slurp(in / "e.txt");
-  EXPECT_NE(e.find("cannot write '" + (in / "plain" / "t.csv").string() + "'"), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot write '" + (in / "plain" / "t.csv").string() + "': '" +
+                   (in / "plain").string() + "' is not a directory"),
+            std::string::npos) << e;
+  EXPECT_EQ(slurp(in / "o.txt"), "");  // nothing ran
   fsys::remove_all(in);
   fsys::remove_all(out);
 }

@@ -90,6 +90,10 @@ long long cli_integer(std::string_view option, const std::string& text, long lon
 // Throws UsageError "OPTION: refusing to write 'PATH': it is a FIFO (footfall writes only new
 // files or replaces regular files)".
 void check_output_file(std::string_view option, const std::string& path);
+// An output must not be one of the command's inputs (the same file by std::filesystem::
+// equivalent, when both exist): `inputs` are (option or key, path) pairs; empty paths skipped.
+void check_not_an_input(std::string_view option, const std::string& output,
+                        const std::vector<std::pair<std::string, std::string>>& inputs);
 // An output directory: absent (created later) or a directory (a link to one is followed:
 // footfall writes inside it, never replaces it). Throws UsageError otherwise.
 void check_output_dir(std::string_view option, const std::string& path);
