@@ -365,9 +365,16 @@ void check_not_an_input(std::string_view option, const std::string& output,
   for (const auto& [name, input] : inputs) {
     if (input.empty()) continue;
     std::error_code ec;
-    if (std::filesystem::equivalent(output, input, ec) && !ec)
-      throw UsageError(std::string(option) + ": '" + output + "' is also the input " + name +
-                       " ('" + input + "'): footfall would replace it");
+    if (!std::filesystem::equivalent(output, input, ec) || ec) continue;
+    std::string m(option);
+    m += ": '";
+    m += output;
+    m += "' is also the input ";
+    m += name;
+    m += " ('";
+    m += input;
+    m += "'): footfall would replace it";
+    throw UsageError(m);
   }
 }
 
