@@ -483,13 +483,16 @@ FmuInstance::FmuInstance(std::shared_ptr<const Fmu> fmu, const std::string& inst
         state_sym<fmi3DeserializeFMUStateTYPE>(f, "fmi3DeserializeFMUState"),
     });
     // FMI 3: loggingOn = false forbids every log call, errors included, and this importer
-    // reports an FMU's errors with its messages; so it instantiates with logging on and, unless
-    // asked for logging, turns off the declared categories that are not logStatus* ones.
+    // reports an FMU's errors with its messages; so for an FMU that declares log categories it
+    // instantiates with logging on and, unless asked for logging, turns off the declared
+    // categories that are not logStatus* ones (an FMU that declares none keeps loggingOn as
+    // asked: there is no category to keep).
+    const bool quiet = !logging_on && !f.description().log_categories.empty();
     const std::string res = resources + "/";
     handle_ = api3_->instantiate(name_.c_str(), f.description().token.c_str(), res.c_str(), false,
-                                 true, false, false, nullptr, 0, this, &footfall_importer_log3,
-                                 nullptr);
-    if (handle_ != nullptr && !logging_on && quiet_debug_categories() >= kFmiError) {
+                                 logging_on || quiet, false, false, nullptr, 0, this,
+                                 &footfall_importer_log3, nullptr);
+    if (handle_ != nullptr && quiet && quiet_debug_categories() >= kFmiError) {
       free_instance();
       throw FmuError("FMU '" + f.path() + "': fmi3SetDebugLogging of '" + name_ + "' failed" +
                      (last_error_.empty() ? std::string() : ": " + last_error_));
