@@ -205,18 +205,31 @@ ScenarioFile cli_scenario(std::string_view command, const std::map<std::string, 
     sf.name = sf.config.name = std::string(command);
     return sf;
   } catch (const ScenarioError& e) {
-    // The option whose key is the error's key, else the longest key the error's key starts
-    // (or that starts with it: a section-level check such as estimator.hysteresis).
+    // The option whose key is the error's key, else one whose key the error's key starts with;
+    // a section-level check (the error's key is a prefix, e.g. robot: the URDF loaded with the
+    // leg map) names every option of that section given, not the first of them.
     const CliOption* best = nullptr;
+    std::vector<const CliOption*> in_section;
     for (const auto& [name, text_] : given) {
       const CliOption* o = find_cli_option(command, name);
       const std::string k(o->key);
-      const bool match = e.key() == k || e.key().rfind(k + ".", 0) == 0 ||
-                         k.rfind(e.key() + ".", 0) == 0;
-      if (match && (!best || e.key() == k)) best = o;
+      if (e.key() == k || e.key().rfind(k + ".", 0) == 0) {
+        if (!best || e.key() == k) best = o;
+      } else if (k.rfind(e.key() + ".", 0) == 0) {
+        in_section.push_back(o);
+      }
     }
+    if (!best && in_section.size() == 1) best = in_section.front();
     if (best)
       throw UsageError(std::string(best->name) + " (" + std::string(best->key) + "): " + e.message());
+    if (!in_section.empty()) {
+      std::string names;
+      for (const CliOption* o : in_section) {
+        if (!names.empty()) names += ", ";
+        names += o->name;
+      }
+      throw UsageError(names + " (" + e.key() + "): " + e.message());
+    }
     throw UsageError("the options of " + std::string(command) + ": " +
                      (e.key().empty() ? "" : e.key() + ": ") + e.message());
   }

@@ -333,6 +333,17 @@ TEST(RobotDefaults, LegsOptionIsChecked) {
     EXPECT_NE(std::string(e.what()).find("--legs (robot.legs)"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("no_such_link"), std::string::npos) << e.what();
   }
+  // A URDF refused with both --urdf and --legs given: the error is the robot section's, so
+  // both options are named (it was blamed on --legs alone).
+  try {
+    (void)fsc::cli_scenario("trot", {{"--urdf", std::string(FOOTFALL_SOURCE_DIR) +
+                                                    "/tests/model/data/zero_mass.urdf"},
+                                     {"--legs", "FR=FR_foot,FL=FL_foot,RR=RR_foot,RL=RL_foot"}});
+    ADD_FAILURE();
+  } catch (const fsc::UsageError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--legs, --urdf (robot): ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mass must be > 0"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RobotDefaults, ARobotThatFallsFailsStandAndRun) {
