@@ -355,7 +355,7 @@ void set_yaml_key(const YAML::Node& root, const std::string& key, const std::str
 
 ScenarioFile parse_scenario(const std::string& text, const std::string& source,
                             const std::string& base_dir, const ScenarioOverrides& overrides) {
-  const Ctx ctx{source, base_dir};
+  const Ctx ctx{source, base_dir, 0, &overrides};
   if (text.size() > kMaxScenarioBytes)
     throw ScenarioError(source, 0, 0, "",
                         "larger than the limit of " + std::to_string(kMaxScenarioBytes) +

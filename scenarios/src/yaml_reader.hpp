@@ -30,6 +30,20 @@ struct Ctx {
   std::string source;
   std::string base_dir;
   mutable int terrains = 0;  // terrain maps read so far (composite parts included)
+  // The --set KEY=VALUE overrides applied to the document: a refusal of a key they set (or of
+  // a key under one) names the override, not a position in the file that does not hold it.
+  const ScenarioOverrides* overrides = nullptr;
+  const std::pair<std::string, std::string>* override_of(const std::string& key) const {
+    if (overrides == nullptr || key.empty()) return nullptr;
+    const std::pair<std::string, std::string>* found = nullptr;
+    for (const auto& kv : *overrides) {
+      const std::string& k = kv.first;
+      if (key == k || (key.size() > k.size() && key.compare(0, k.size(), k) == 0 &&
+                       (key[k.size()] == '.' || key[k.size()] == '[')))
+        found = &kv;  // the last one given wins, as it does when applied
+    }
+    return found;
+  }
 };
 
 // A scalar for a message: quoted, long ones cut (the message stays one readable line).
@@ -51,6 +65,15 @@ inline std::string quote(const std::string& text) {
 
 [[noreturn]] inline void fail_at(const Ctx& ctx, const YAML::Mark& mark, const std::string& key,
                           const std::string& message) {
+  if (const auto* o = ctx.override_of(key)) {
+    std::string m = message;  // appended piecewise (GCC 12 -Wrestrict)
+    m += " (set by --set ";
+    m += o->first;
+    m += "=";
+    m += o->second;
+    m += ")";
+    throw ScenarioError(ctx.source, 0, 0, key, m);
+  }
   if (mark.is_null()) throw ScenarioError(ctx.source, 0, 0, key, message);
   throw ScenarioError(ctx.source, mark.line + 1, mark.column + 1, key, message);
 }

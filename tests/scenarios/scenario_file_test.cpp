@@ -127,6 +127,33 @@ TEST(ScenarioFile, MoreSchemaErrors) {
 
 // sensors.gear_ratio, the plant table's vector row: three ratios (abad, hip, knee) for every
 // leg, or one for all; each element checked by name.
+// A value a --set override put there is refused naming the override, not a file position
+// (the override's own text starts at 1:1, which pointed at the file's first line).
+TEST(ScenarioFile, AnOverridesRefusalNamesTheOverride) {
+  try {
+    (void)parse_scenario("name: s1\nduration: 2\n", "t.yaml", ".", {{"duration", "-1"}});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "t.yaml: duration: must be in (0, 600] s, got -1 (set by --set duration=-1)");
+  }
+  try {
+    (void)parse_scenario("name: s1\n", "t.yaml", ".", {{"estimator", "{cutoff_hz: 900}"}});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("estimator.cutoff_hz: must be < 0.5 / sample_period = 500 Hz"),
+              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(set by --set estimator={cutoff_hz: 900})"), std::string::npos)
+        << e.what();
+  }
+  // The file's own errors keep their positions.
+  try {
+    (void)parse_scenario("name: s1\nduration: -2\n", "t.yaml", ".", {{"seed", "3"}});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:2:11: duration"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioFile, IntegersAreDecimalEvenWithALeadingZero) {
   // yaml-cpp alone reads 010 as octal 8; a scenario's integers are decimal.
   EXPECT_EQ(parse_scenario("seed: 010\n", "t.yaml").config.plant.sensors.seed, 10u);
