@@ -486,6 +486,22 @@ bool has_result(const std::string& path, const std::string& id) {
   }
 }
 
+// The name of the sweep whose manifest is in `out_dir` ("" when there is none or it is not one).
+std::string sweep_in(const std::string& out_dir) {
+  std::ifstream in(fsys::path(out_dir) / "sweep.json", std::ios::binary);
+  if (!in) return "";
+  std::ostringstream os;
+  os << in.rdbuf();
+  try {
+    const Json j = Json::parse(os.str());
+    const Json* format = j.find("format");
+    if (format == nullptr || format->as_string() != "footfall-sweep-v1") return "";
+    return j.at("sweep").as_string();
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
 }  // namespace
 
 void write_manifest(const Sweep& sweep, const std::string& out_dir) {
@@ -508,6 +524,15 @@ SweepReport run_sweep(const Sweep& sw, const SweepOptions& opt, std::ostream& ou
   if (ec || !fsys::is_directory(runs_dir, ec)) {
     err << "footfall: error: cannot create '" << runs_dir.string() << "': "
         << (ec ? ec.message() : std::string("not a directory")) << "\n";
+    rep.exit_code = 2;
+    return rep;
+  }
+  // A directory that holds another sweep's results is not this sweep's: writing this manifest
+  // would orphan them silently (the same sweep again, e.g. another shard or a resume, is fine).
+  if (const std::string other = sweep_in(opt.out_dir); !other.empty() && other != sw.name) {
+    err << "footfall: error: --out: '" << opt.out_dir << "' holds the results of sweep '" << other
+        << "' (its sweep.json), not of sweep '" << sw.name
+        << "': give another --out, or remove that directory first\n";
     rep.exit_code = 2;
     return rep;
   }

@@ -136,6 +136,29 @@ TEST(Sweep, GridOrderAndReproducibleRandomDesign) {
 
 // Local -j 2 versus three shards run in reverse order: byte-identical merged files. Then a
 // missing and a failed result, resume, and a result of another binary.
+// A second, different sweep into a directory that holds a sweep's results is refused (it
+// overwrote sweep.json and orphaned the first one's runs); the same sweep again is not.
+TEST(Sweep, AnotherSweepsDirectoryIsRefused) {
+  TempDir d("other");
+  const fsc::Sweep first = fsc::load_sweep(d.file("a.yaml", sweep_text("grid:\n  seed: [1]\n")));
+  std::string text = sweep_text("grid:\n  seed: [2]\n");
+  text.replace(text.find("name: t"), 7, "name: u");
+  const fsc::Sweep second = fsc::load_sweep(d.file("b.yaml", text));
+  fsc::SweepOptions o;
+  o.out_dir = (d.path / "out").string();
+  o.progress = false;
+  std::ostringstream out, err;
+  ASSERT_EQ(fsc::run_sweep(first, o, out, err).exit_code, 0) << err.str();
+  const std::string manifest = slurp(d.path / "out" / "sweep.json");
+  EXPECT_EQ(fsc::run_sweep(second, o, out, err).exit_code, 2);
+  EXPECT_NE(err.str().find("holds the results of sweep 't' (its sweep.json), not of sweep 'u'"),
+            std::string::npos) << err.str();
+  EXPECT_EQ(slurp(d.path / "out" / "sweep.json"), manifest);  // untouched
+  err.str("");
+  o.resume = true;
+  EXPECT_EQ(fsc::run_sweep(first, o, out, err).exit_code, 0) << err.str();
+}
+
 TEST(Sweep, MergeIsIndependentOfShardsAndReportsMissingRuns) {
   TempDir d("merge");
   const std::string file = d.file("m.yaml", sweep_text("grid:\n  seed: range(0, 3)\n  estimator.cutoff_hz: [10, 15]\n"));
