@@ -161,7 +161,8 @@ class Builder {
           const std::map<std::string, int>* leg_rank)
       : file_(std::move(file)), urdf_(urdf), order_{leg_rank} {}
 
-  RobotDescription build() {
+  // `warnings`: what reading the text already said (ParsedUrdf::warnings), listed first.
+  RobotDescription build(const std::vector<std::string>& warnings) {
     RobotDescription robot;
     robot.source = file_;
     robot.name = urdf_.getName();
@@ -190,7 +191,8 @@ class Builder {
     }
     ignore_grounded_inertia(robot);
     check_masses(robot);
-    robot.warnings = warnings_;
+    robot.warnings = warnings;
+    robot.warnings.insert(robot.warnings.end(), warnings_.begin(), warnings_.end());
     return robot;
   }
 
@@ -649,8 +651,7 @@ RobotDescription parse_urdf(const std::string& text, const std::string& path) {
   ParsedUrdf urdf;
   parse_text(text, path, urdf);
   Builder builder(path, *urdf, nullptr);
-  RobotDescription robot = builder.build();
-  robot.warnings.insert(robot.warnings.begin(), urdf.warnings.begin(), urdf.warnings.end());
+  RobotDescription robot = builder.build(urdf.warnings);
   read_transmissions(path, text, builder.merged_into_, builder.link_in_body_, robot);
   return robot;
 }
@@ -713,18 +714,6 @@ void check_legs_distinct(
   }
 }
 
-// A mapped foot link with collision shapes but no sphere (a mesh, say): its foot becomes the
-// default sphere at the link's origin, which the user should know.
-void warn_if_no_sphere(const urdf::Link& foot, std::string_view leg, double default_radius,
-                       std::vector<std::string>& warnings) {
-  if (foot.collision_array.empty()) return;
-  for (const auto& col : foot.collision_array)
-    if (col && col->geometry && col->geometry->type == urdf::Geometry::SPHERE) return;
-  warnings.push_back("leg " + std::string(leg) + ": foot link '" + foot.name +
-                     "' has no <collision> sphere: the foot is a sphere of radius " +
-                     num(default_radius) + " m (robot.default_foot_radius) at the link's origin");
-}
-
 // Which leg is which, from where its first joint sits on the trunk, in the trunk's frame
 // (REP 103: x forward, y left): FR x > 0, y < 0; FL x > 0, y > 0; RR x < 0, y < 0; RL x < 0,
 // y > 0. A leg map that swaps legs is refused rather than run with every per-leg result under
@@ -771,8 +760,7 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (int r = 0; r < kJointsPerLeg; ++r) rank[legs[leg].second[r]] = leg * kJointsPerLeg + r;
   Builder builder(path, *urdf, &rank);
-  RobotDescription robot = builder.build();
-  robot.warnings.insert(robot.warnings.begin(), urdf.warnings.begin(), urdf.warnings.end());
+  RobotDescription robot = builder.build(urdf.warnings);
   // First: a joint hanging off a leg would also shift the leg bodies' indices below.
   std::array<std::array<std::string, kJointsPerLeg>, kNumLegs> leg_joints;
   for (int leg = 0; leg < kNumLegs; ++leg) leg_joints[leg] = legs[leg].second;
@@ -804,7 +792,7 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
     ld.p_KF = X_KL.translation();
     ld.foot_radius = cfg.default_foot_radius;
     auto foot_link = urdf->getLink(ld.foot_link);
-    warn_if_no_sphere(*foot_link, kLegNames[leg], cfg.default_foot_radius, robot.warnings);
+    bool sphere = false;
     for (const auto& col : foot_link->collision_array) {
       if (col && col->geometry && col->geometry->type == urdf::Geometry::SPHERE) {
         const double radius = static_cast<const urdf::Sphere&>(*col->geometry).radius;
@@ -816,9 +804,16 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
         check_pose(path, what + "<origin>", col->origin);
         ld.foot_radius = radius;
         ld.p_KF = X_KL * to_iso(col->origin).translation();  // sphere centre is the foot point
+        sphere = true;
         break;
       }
     }
+    // Collision shapes but no sphere (a mesh, say): the default sphere at the link's origin.
+    if (!sphere && !foot_link->collision_array.empty())
+      robot.warnings.push_back("leg " + std::string(kLegNames[leg]) + ": foot link '" +
+                               ld.foot_link + "' has no <collision> sphere: the foot is a sphere "
+                               "of radius " + num(cfg.default_foot_radius) +
+                               " m (robot.default_foot_radius) at the link's origin");
   }
   robot.legs = legs_out;
   robot.leg_naming = naming;

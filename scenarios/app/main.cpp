@@ -412,9 +412,10 @@ static int run_cli(int argc, char** argv) {
       for (const auto& f : tune.train_files) fsc::check_input_file("--train", f);
       for (const auto& f : tune.holdout_files) fsc::check_input_file("--holdout", f);
       fsc::check_output_file("--out", tune.out);
-      for (const auto& f : tune.train_files) fsc::check_not_an_input("--out", tune.out, {{"--train", f}});
-      for (const auto& f : tune.holdout_files)
-        fsc::check_not_an_input("--out", tune.out, {{"--holdout", f}});
+      std::vector<std::pair<std::string, std::string>> tune_inputs;
+      for (const auto& f : tune.train_files) tune_inputs.emplace_back("--train", f);
+      for (const auto& f : tune.holdout_files) tune_inputs.emplace_back("--holdout", f);
+      fsc::check_not_an_input("--out", tune.out, tune_inputs);
       tune.progress = fsc::progress_wanted(tune_progress);
     } else if (*cmd_plots) {
       if (cmd_plots->count("--t-start") > 0)
@@ -445,8 +446,9 @@ static int run_cli(int argc, char** argv) {
     return fsc::kExitBadInput;
   }
   // SIGINT / SIGTERM: the commands that poll the stop flag finish cleanly (runs stop at their
-  // next sample, results so far are kept) and exit 128 + signal; the others keep the default
-  // action.
+  // next sample, results so far are kept) and exit 128 + signal; the others (and a second
+  // signal) remove the temporaries of the files being written, then die by the signal
+  // (interrupt.hpp).
   fsc::install_cleanup_handlers();
   if (*cmd_run || *cmd_suite || *cmd_trot) fsc::install_stop_handlers();
   run_opt.stop = suite_opt.stop = &fsc::stop_flag();
