@@ -179,7 +179,8 @@ const EstimatorOutput& Estimator::update(double t_s, const DynamicsTerms& dyn,
 }
 
 void Estimator::save_checkpoint(Checkpoint& cp) const {
-  cp.observer = observer_;
+  observer_.mark(cp.observer);
+  cp.saved = true;
   cp.hysteresis = hysteresis_;
   fsm_.save_checkpoint(cp.fsm);
   cp.has_time = has_time_;
@@ -187,8 +188,10 @@ void Estimator::save_checkpoint(Checkpoint& cp) const {
 }
 
 void Estimator::rollback(const Checkpoint& cp) {
-  if (!cp.observer) throw std::logic_error("footfall::estimator: rollback without a checkpoint");
-  observer_ = *cp.observer;
+  if (!cp.saved) throw std::logic_error("footfall::estimator: rollback without a checkpoint");
+  if (cp.observer.x.size() != 5 * static_cast<Eigen::Index>(params_.nu))
+    throw std::logic_error("footfall::estimator: rollback to another estimator's checkpoint");
+  observer_.undo_to(cp.observer);
   hysteresis_ = cp.hysteresis;
   fsm_.rollback(cp.fsm);
   has_time_ = cp.has_time;

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -143,6 +144,28 @@ void MomentumObserver::save_state(StateWriter& out) const {
   out.put_vector(p0_);
   out.put_vector(integral_);
   out.put_vector(x_last_);
+}
+
+void MomentumObserver::mark(Mark& m) const {
+  const std::size_t n = static_cast<std::size_t>(tau_d_.size());
+  m.x.resize(static_cast<Eigen::Index>(5 * n));  // a no-op once sized
+  double* x = m.x.data();
+  for (const Eigen::VectorXd* v : {&tau_d_, &w_, &p0_, &integral_, &x_last_}) {
+    std::memcpy(x, v->data(), n * sizeof(double));
+    x += n;
+  }
+  m.initialized = initialized_;
+}
+
+void MomentumObserver::undo_to(const Mark& m) {
+  const std::size_t n = static_cast<std::size_t>(tau_d_.size());
+  assert(static_cast<std::size_t>(m.x.size()) == 5 * n);
+  const double* x = m.x.data();
+  for (Eigen::VectorXd* v : {&tau_d_, &w_, &p0_, &integral_, &x_last_}) {
+    std::memcpy(v->data(), x, n * sizeof(double));
+    x += n;
+  }
+  initialized_ = m.initialized;
 }
 
 void MomentumObserver::load_state(StateReader& in) {

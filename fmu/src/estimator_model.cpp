@@ -71,8 +71,8 @@ std::optional<estimator::StateEstimatorParams> kalman_from(const EstimatorValues
 
 namespace {
 
-SensorSample sample_from_inputs(const EstimatorValues& v) {
-  SensorSample s;
+// Fills every field of `s` that the FMU has an input for (it has no extra joints).
+void sample_from_inputs(const EstimatorValues& v, SensorSample& s) {
   const auto& f64 = v.f64;
   // Fixed-size copies (inlined; no memmove call per row on the per-tick path).
   const auto row = [&f64]<int N>(Var id, Eigen::Matrix<double, N, 1>& dst) {
@@ -88,7 +88,6 @@ SensorSample sample_from_inputs(const EstimatorValues& v) {
   row(Var::kTauJoint, s.tau_joint);
   for (int i = 0; i < 4; ++i) s.phi[i] = f64[slot(Var::kPhi) + i];
   for (int i = 0; i < 4; ++i) s.s_phi[i] = v.b[slot(Var::kSPhi) + i];
-  return s;
 }
 
 void publish(const estimator::EstimatorOutput& out, const TrunkState& trunk, EstimatorValues& v) {
@@ -161,7 +160,8 @@ void EstimatorModel::configure(const Values& v) {
 
 Status EstimatorModel::compute(double t, Values& v) {
   pipeline_->save_checkpoint(checkpoint_);
-  const auto& out = pipeline_->update(t, sample_from_inputs(v));
+  sample_from_inputs(v, sample_);
+  const auto& out = pipeline_->update(t, sample_);
   publish(out, pipeline_->trunk_state(), v);
   computed_t_ = t;
   computed_status_ = out.status == estimator::UpdateStatus::kOk ? Status::kOk : Status::kWarning;

@@ -92,6 +92,7 @@ class EstimatorModel {
   model::LegMapConfig legs_loaded_;
   std::unique_ptr<InProcessEstimator> pipeline_;
   InProcessEstimator::Checkpoint checkpoint_;  // the state before the last compute
+  SensorSample sample_;                        // the inputs of the last compute (reused)
   double computed_t_ = 0.0;                    // the sample time of the last compute
   Status computed_status_ = Status::kOk;
 };

@@ -12,7 +12,7 @@
 namespace footfall::fmu {
 namespace {
 
-// p_contact, p_phase, p_height, p_force, sigma_min, f_hat, tau_d, p_hat_WB, v_hat_WB
+// p_contact, p_phase, p_height, p_force, f_hat, sigma_min, tau_d, p_hat_WB, v_hat_WB
 constexpr int kOutF64 = 4 * 5 + 12 + 18 + 3 + 3;
 constexpr int kOutI32 = 4 + 2;       // mode, status, transitions
 constexpr int kOutBool = 4 * 6 + 1;  // s_hat, hold, balance, extend, regularized, valid, resynced
@@ -98,13 +98,15 @@ void FmuEstimator::resolve_vrs() {
   add_vrs(in_f64_, "phi", 4);
   add_vrs(in_f64_, "f_B", 3);
   add_vrs(in_bool_, "s_phi", 4);
-  // Outputs, in the order read_outputs() reads them.
+  // Outputs, in the order read_outputs() reads them. Inputs and outputs are listed in the
+  // variable table's order (value references ascending), so footfall's FMU copies each call's
+  // values in one block.
   add_vrs(out_f64_, "p_contact", 4);
   add_vrs(out_f64_, "p_phase", 4);
   add_vrs(out_f64_, "p_height", 4);
   add_vrs(out_f64_, "p_force", 4);
-  add_vrs(out_f64_, "sigma_min_J", 4);
   add_vrs(out_f64_, "f_hat_W", 12, 3);
+  add_vrs(out_f64_, "sigma_min_J", 4);
   add_vrs(out_f64_, "tau_d", 18);
   add_vrs(out_f64_, "p_hat_WB", 3);
   add_vrs(out_f64_, "v_hat_WB", 3);
@@ -172,9 +174,19 @@ void FmuEstimator::set_parameter(const ParameterValue& pv) {
 }
 
 void FmuEstimator::send_inputs(const SensorSample& sample) {
+  // Every Float64 input of the sample goes into the buffer and is checked on the way, in one
+  // branch-free pass: the bits u of |x| + 2^52 reach the sign bit exactly for inf and NaN (an
+  // OR reduction). A non-finite sample is sent as all zeros (the FMU's estimator refuses the
+  // zero quaternion).
   double* d = in_f64_values_.data();
+  std::uint64_t acc = 0;
   const auto put = [&]<int N>(const double* src) {  // fixed size: inlined, no memmove call
-    for (int i = 0; i < N; ++i) d[i] = src[i];
+    for (int i = 0; i < N; ++i) {
+      std::uint64_t u;
+      std::memcpy(&u, src + i, sizeof u);
+      acc |= (u & 0x7fffffffffffffffull) + (1ull << 52);
+      d[i] = src[i];
+    }
     d += N;
   };
   put.operator()<12>(sample.q_joint.data());
@@ -186,15 +198,6 @@ void FmuEstimator::send_inputs(const SensorSample& sample) {
   put.operator()<3>(sample.v_WB.data());
   put.operator()<4>(sample.phi.data());
   put.operator()<3>(sample.f_B.data());
-  // Every Float64 input of the sample is in the buffer: check them in one branch-free pass.
-  // A non-finite sample is sent as all zeros (the FMU's estimator refuses the zero quaternion).
-  // (Bits of |x| + 2^52 reach the sign bit exactly for inf and NaN: an OR reduction.)
-  std::uint64_t acc = 0;
-  for (const double x : in_f64_values_) {
-    std::uint64_t u;
-    std::memcpy(&u, &x, sizeof u);
-    acc |= (u & 0x7fffffffffffffffull) + (1ull << 52);
-  }
   if ((acc >> 63) != 0) std::fill(in_f64_values_.begin(), in_f64_values_.end(), 0.0);
   for (int i = 0; i < 4; ++i) in_bool_values_[i] = sample.s_phi[i];
   FmuInstance& in = *instance_;
@@ -219,8 +222,8 @@ void FmuEstimator::read_outputs() {
     leg.p_phase = f[4 + i];
     leg.p_height = f[8 + i];
     leg.p_force = f[12 + i];
-    leg.sigma_min_J_m = f[16 + i];
-    leg.f_hat_W = Eigen::Vector3d(f[20 + 3 * i], f[21 + 3 * i], f[22 + 3 * i]);
+    leg.f_hat_W = Eigen::Vector3d(f[16 + 3 * i], f[17 + 3 * i], f[18 + 3 * i]);
+    leg.sigma_min_J_m = f[28 + i];
     leg.mode = static_cast<estimator::LegMode>(out_i32_values_[i]);
     const bool* b = out_bool_values_.get();
     leg.s_hat = b[i];

@@ -417,8 +417,16 @@ class Slave : public SlaveBase {
 
   // The plan for this list (the cached one, or built now): nullptr if some reference is
   // unknown or of another type, or n_values does not match (the slow path says which).
+  // The hit (every tick) is inline; a miss builds the plan out of line.
   const slave_detail::VrPlan* plan(bool for_set, VarType type, const std::uint32_t* vrs,
-                                   std::size_t nvr, std::size_t n_values);
+                                   std::size_t nvr, std::size_t n_values) {
+    slave_detail::VrPlan& p = plans_[(for_set ? 4 : 0) + static_cast<int>(type)];
+    if (p.matches(static_cast<std::uint8_t>(type), vrs, nvr, n_values)) return &p;
+    return build_plan(p, type, vrs, nvr, n_values);
+  }
+  const slave_detail::VrPlan* build_plan(slave_detail::VrPlan& p, VarType type,
+                                         const std::uint32_t* vrs, std::size_t nvr,
+                                         std::size_t n_values);
   template <class T>
   int fast_get(std::string_view fn, VarType type, const std::uint32_t* vrs, std::size_t nvr,
                T* values, std::size_t n_values);

@@ -222,12 +222,10 @@ Status Slave<Model>::resolve(std::string_view fn, VarType type, const std::uint3
 // in runs of consecutive references within a row (rows are contiguous in storage); FMI 3:
 // whole rows.
 template <class Model>
-const slave_detail::VrPlan* Slave<Model>::plan(bool for_set, VarType type,
-                                               const std::uint32_t* vrs, std::size_t nvr,
-                                               std::size_t n_values) {
+const slave_detail::VrPlan* Slave<Model>::build_plan(slave_detail::VrPlan& p, VarType type,
+                                                     const std::uint32_t* vrs, std::size_t nvr,
+                                                     std::size_t n_values) {
   const auto want = static_cast<std::uint8_t>(type);
-  slave_detail::VrPlan& p = plans_[(for_set ? 4 : 0) + static_cast<int>(type)];
-  if (p.matches(want, vrs, nvr, n_values)) return &p;
   p.type = 0xff;  // empty until the new list is validated
   p.flags = 0;
   p.copies.clear();
@@ -245,8 +243,17 @@ const slave_detail::VrPlan* Slave<Model>::plan(bool for_set, VarType type,
                          : 1;
     const std::size_t n = fmi2 ? n_vr : a.count;
     if (n > n_values - k) return nullptr;
-    p.copies.push_back({is_time ? slave_detail::VrCopy::kTime : a.index,
-                        static_cast<std::uint16_t>(n), static_cast<std::uint32_t>(k)});
+    const std::uint16_t index = is_time ? slave_detail::VrCopy::kTime : a.index;
+    // Rows of one type are consecutive in storage: a copy that continues the previous one in
+    // both storage and the caller's array joins it (an importer passing the references in
+    // table order pays one copy per call, not one per row).
+    slave_detail::VrCopy* last = p.copies.empty() ? nullptr : &p.copies.back();
+    if (last != nullptr && !is_time && last->index != slave_detail::VrCopy::kTime &&
+        last->index + last->n == index && last->at + last->n == k && last->n + n <= 0xffff) {
+      last->n = static_cast<std::uint16_t>(last->n + n);
+    } else {
+      p.copies.push_back({index, static_cast<std::uint16_t>(n), static_cast<std::uint32_t>(k)});
+    }
     k += n;
     i += n_vr;
   }

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "footfall/estimator/estimator.hpp"
@@ -64,6 +65,38 @@ TEST_P(Checkpoint, RollbackUndoesATentativeUpdateBitIdentically) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LogCapacity, Checkpoint, ::testing::Values(3, 256));
+
+// Each observer kind keeps different state vectors (the integral observer its p0 and running
+// integral, the others their low-pass state): the checkpoint restores all of them, from the
+// first sample (initialization) on.
+class CheckpointObserver : public ::testing::TestWithParam<fe::ObserverKind> {};
+
+TEST_P(CheckpointObserver, RollbackRestoresEveryStateVector) {
+  fe::EstimatorParams p;
+  p.observer.kind = GetParam();
+  p.observer.cutoff_hz = 10.0;  // valid for all three kinds at 1 kHz
+  const auto stream = trot_stream(400);
+  const auto garbage = trot_stream(600);
+  fe::Estimator plain(p), tentative(p);
+  fe::Estimator::Checkpoint cp;
+  for (int k = 0; k < 400; ++k) {
+    update(plain, k, stream[k]);
+    tentative.save_checkpoint(cp);
+    update(tentative, k, garbage[k + 200]);
+    tentative.rollback(cp);
+    update(tentative, k, stream[k]);
+    ASSERT_EQ(tentative.serialize(), plain.serialize()) << "tick " << k;
+  }
+  EXPECT_TRUE(plain.observer().tau_d().norm() > 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, CheckpointObserver,
+                         ::testing::Values(fe::ObserverKind::kContinuous,
+                                           fe::ObserverKind::kDiscrete,
+                                           fe::ObserverKind::kIntegral),
+                         [](const auto& info) {
+                           return std::string(fe::observer_kind_name(info.param));
+                         });
 
 TEST(Checkpoint, RollingBackTwoUpdatesIsRefusedOrExact) {
   const auto stream = trot_stream(400);

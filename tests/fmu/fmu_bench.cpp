@@ -140,8 +140,8 @@ void BM_FmuIo(benchmark::State& state) {
                                {"p_phase", 4},
                                {"p_height", 4},
                                {"p_force", 4},
-                               {"sigma_min_J", 4},
                                {"f_hat_W", 12},
+                               {"sigma_min_J", 4},
                                {"tau_d", 18}});
   const auto out_i32 =
       vrs_of(in, version, {{"mode", 4}, {"estimator_status", 1}, {"fsm_transitions", 1}});

@@ -38,7 +38,6 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -138,7 +137,8 @@ class Estimator {
   // rollback() restores this estimator bit-identically to the moment of save_checkpoint(),
   // provided at most one update() came in between (std::logic_error otherwise).
   struct Checkpoint {
-    std::optional<MomentumObserver> observer;  // engaged by the first save_checkpoint()
+    MomentumObserver::Mark observer;
+    bool saved = false;  // set by save_checkpoint()
     std::array<Hysteresis, kNumLegs> hysteresis;
     EventFsm::Checkpoint fsm;
     bool has_time = false;

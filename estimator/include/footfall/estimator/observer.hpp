@@ -121,6 +121,16 @@ class MomentumObserver {
   void save_state(StateWriter& out) const;
   void load_state(StateReader& in);
 
+  // A restore point of what update(), bridge(), resync() and reset() change (the five state
+  // vectors and the flag; not the parameters): undo_to() makes this observer bit-identical to
+  // the moment of mark(). No allocation once a Mark has been used.
+  struct Mark {
+    Eigen::VectorXd x;  // tau_d, w, p0, integral, x_last (5 nu)
+    bool initialized = false;
+  };
+  void mark(Mark& m) const;
+  void undo_to(const Mark& m);  // m from this observer (or one of the same nu)
+
  private:
   ObserverParams params_;
   double lambda_ = 0.0;
