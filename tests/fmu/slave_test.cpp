@@ -136,6 +136,35 @@ TEST_P(SlaveTest, OutputsAreTheStateAndInputsAreHeldOverTheStep) {
   EXPECT_EQ(x(), 1.5);
 }
 
+// The per-tick path copies one block per run of references that continue in storage (all
+// Float64 rows here: time, u, x, step, x0 in table order): any order, subset, repeat or
+// crossing of rows reads each reference's own value; a set that reaches a parameter in step
+// mode is refused whole and changes nothing, also when the same list comes again (its plan is
+// cached).
+TEST_P(SlaveTest, EveryReferenceListReadsAndWritesItsOwnValues) {
+  start(2.0);
+  set_u(3.0);
+  const auto get = [&](std::vector<std::uint32_t> vrs) {
+    std::vector<double> v(vrs.size(), NAN);
+    EXPECT_EQ(s.get<double>("get", VarType::kFloat64, vrs.data(), vrs.size(), v.data(), v.size()),
+              Status::kOk);
+    return v;
+  };
+  // time 2, u 3, x 1 (x0), step 0.25, x0 1
+  EXPECT_EQ(get({0, 1, 2, 3, 4}), (std::vector<double>{2.0, 3.0, 1.0, 0.25, 1.0}));
+  EXPECT_EQ(get({1, 2, 3, 4}), (std::vector<double>{3.0, 1.0, 0.25, 1.0}));
+  EXPECT_EQ(get({4, 3, 2, 1, 0}), (std::vector<double>{1.0, 0.25, 1.0, 3.0, 2.0}));
+  EXPECT_EQ(get({3, 4, 1, 2}), (std::vector<double>{0.25, 1.0, 3.0, 1.0}));
+  EXPECT_EQ(get({1, 1, 2, 2}), (std::vector<double>{3.0, 3.0, 1.0, 1.0}));
+  EXPECT_EQ(get({2, 0, 1}), (std::vector<double>{1.0, 2.0, 3.0}));
+  const std::uint32_t u_step[] = {1, 3};
+  const double values[] = {5.0, 0.5};
+  for (int again = 0; again < 2; ++again) {
+    EXPECT_EQ(s.set<double>("set", VarType::kFloat64, u_step, 2, values, 2), Status::kError);
+    EXPECT_EQ(get({1, 3}), (std::vector<double>{3.0, 0.25})) << "call " << again;
+  }
+}
+
 // Outside facts: FMI 3.0 (common states, loggingOn): "If loggingOn = fmi3False, then any
 // logging is disabled and the logMessage callback function must not be called by the FMU";
 // FMI 2.0's loggingOn = fmi2False disables debug logging only, so its errors are still logged.
