@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -185,9 +186,42 @@ BENCHMARK(BM_FmuIo)->Args({2, 0})->Args({2, 1})->Args({3, 0})->Args({3, 1})->Uni
 using bench::median;
 using bench::minimum;
 
+// --count-ticks {0|2|3}: 2,000 ticks of one path (0 in-process, 2 / 3 the FMI 2 / FMI 3 FMU)
+// after 500 untimed ones, each through count_tick(), for an instruction count that load does
+// not move:
+//   valgrind --tool=callgrind --toggle-collect='*count_tick*' build/tests/fmu/fmu_bench
+//   --count-ticks 2   (callgrind_annotate: total / 2,000 = instructions a tick)
+[[gnu::noinline]] double count_tick(SensorEstimator& e, std::int64_t k) {
+  return e.update(static_cast<double>(k) * kDt, samples()[k % kSamples]).legs[0].p_contact;
+}
+
+int count_ticks(const std::string& path) {
+  if (path != "0" && path != "2" && path != "3") {
+    std::fprintf(stderr, "fmu_bench: --count-ticks takes 0 (in-process), 2 or 3, not '%s'\n",
+                 path.c_str());
+    return 2;
+  }
+  const auto robot = test::cheetah();
+  std::unique_ptr<SensorEstimator> e;
+  if (path == "0") {
+    e = std::make_unique<InProcessEstimator>(robot, estimator::EstimatorParams{});
+  } else {
+    e = std::make_unique<FmuEstimator>(test::fmu_path(std::stoi(path)),
+                                       estimator::EstimatorParams{});
+  }
+  double sum = 0.0;
+  for (std::int64_t k = 0; k < 500; ++k)
+    sum += e->update(static_cast<double>(k) * kDt, samples()[k]).legs[0].p_contact;
+  for (std::int64_t k = 500; k < 2500; ++k) sum += count_tick(*e, k);
+  std::printf("2000 ticks of path %s (sum of p_contact %.6f)\n", path.c_str(), sum);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--count-ticks")
+    return count_ticks(argc >= 3 ? argv[2] : "");
   bench::Collector reporter;
   bench::run_all(argc, argv, reporter);
   const auto& t = reporter.ns;
