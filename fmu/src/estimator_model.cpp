@@ -127,7 +127,8 @@ EstimatorModel::~EstimatorModel() = default;
 std::unique_ptr<InProcessEstimator> EstimatorModel::build(const Values& v) {
   const std::string& urdf = v.s[slot(Var::kUrdf)];
   const double radius = v.f64[slot(Var::kDefaultFootRadius)];
-  const model::LegMapConfig legs = leg_map_parameters(v.s[slot(Var::kLegs)], radius);
+  const model::LegMapConfig legs =
+      leg_map_parameters(v.s[slot(Var::kLegs)], radius, v.b[slot(Var::kBalanceInertia)]);
   if (!robot_ || urdf_loaded_ != urdf || legs_loaded_ != legs) {
     robot_ = load_leg_robot(resource_dir_, urdf, legs);
     urdf_loaded_ = urdf;

@@ -60,6 +60,7 @@ void FmuEstimator::use_robot(const std::string& urdf_file, const model::LegMapCo
   }
   set_parameter({Var::kLegs, 0.0, detail::leg_map_parameter_text("FMU '" + fmu_->path() + "'", legs)});
   set_parameter({Var::kDefaultFootRadius, legs.default_foot_radius, {}});
+  set_parameter({Var::kBalanceInertia, legs.balance_inertia ? 1.0 : 0.0, {}});
 }
 
 void FmuEstimator::add_vrs(std::vector<std::uint32_t>& vrs, const char* name, int n,

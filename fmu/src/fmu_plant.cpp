@@ -175,6 +175,7 @@ void FmuPlant::set_parameters(const FmuPlantSettings& s) {
   string(PlantVar::kUrdf, urdf);
   string(PlantVar::kLegs, detail::leg_map_parameter_text(fmu_name(*fmu_), s.legs));
   real(PlantVar::kDefaultFootRadius, s.legs.default_foot_radius);
+  boolean(PlantVar::kBalanceInertia, s.legs.balance_inertia);
   std::array<double, model::kJointsPerLeg> gear{};
   for (int i = 0; i < model::kJointsPerLeg; ++i)
     gear[static_cast<std::size_t>(i)] = model::kPlantVectorParameters[0].get(s.params, i);

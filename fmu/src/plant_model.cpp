@@ -83,10 +83,12 @@ model::PlantParams plant_params_from(const PlantValues& v) {
   return p;
 }
 
-// The leg map of robot.legs (the grammar of --legs) with robot.default_foot_radius.
+// The leg map of robot.legs (the grammar of --legs) with robot.default_foot_radius and
+// robot.balance_inertia.
 model::LegMapConfig leg_map_from(const PlantValues& v) {
   return leg_map_parameters(v.s[static_cast<std::size_t>(plant_slot(PlantVar::kLegs))],
-                            f64(v, PlantVar::kDefaultFootRadius));
+                            f64(v, PlantVar::kDefaultFootRadius),
+                            flag(v, PlantVar::kBalanceInertia));
 }
 
 // The ground: flat at ground_height, or the terrain file the parameter terrain names (then

@@ -91,13 +91,15 @@ model::RobotDescription load_leg_robot(const std::string& resource_dir, const st
 static_assert(model::kMaxFootRadius == 1.0,
               "fmi_table.hpp's robot.default_foot_radius description states (0, 1]");
 
-model::LegMapConfig leg_map_parameters(const std::string& legs, double default_foot_radius) {
+model::LegMapConfig leg_map_parameters(const std::string& legs, double default_foot_radius,
+                                       bool balance_inertia) {
   // The loader's bound (model::kMaxFootRadius), checked here to name the FMU parameter.
   if (!(default_foot_radius > 0.0 && default_foot_radius <= model::kMaxFootRadius))
     throw std::invalid_argument("parameter robot.default_foot_radius = " + fmt_double(default_foot_radius) +
                                 " is invalid: must be in (0, " + fmt_double(model::kMaxFootRadius) + "]");
   model::LegMapConfig base;
   base.default_foot_radius = default_foot_radius;
+  base.balance_inertia = balance_inertia;
   try {
     return model::parse_leg_map(legs, base);
   } catch (const std::invalid_argument& e) {

@@ -21,7 +21,8 @@ model::RobotDescription load_leg_robot(const std::string& resource_dir, const st
 // The leg map of the FMUs' robot.legs text (model/leg_map_text.hpp) with their
 // robot.default_foot_radius; std::invalid_argument naming the parameter for bad text or a
 // radius outside (0, 0.2] m (the scenario key's range).
-model::LegMapConfig leg_map_parameters(const std::string& legs, double default_foot_radius);
+model::LegMapConfig leg_map_parameters(const std::string& legs, double default_foot_radius,
+                                       bool balance_inertia);
 
 // The terrain of the plant FMU's `terrain` parameter: a terrain file (model/terrain_text.hpp)
 // relative to resources/. Throws std::invalid_argument naming the parameter (path, unreadable

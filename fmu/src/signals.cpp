@@ -78,6 +78,7 @@ std::vector<ParameterValue> parameter_values(const estimator::EstimatorParams& p
     v.push_back({kStateParamVars[i], kalman_rows[i].get(se), {}});
   v.push_back({Var::kLegs, 0.0, model::leg_map_text(legs)});
   v.push_back({Var::kDefaultFootRadius, legs.default_foot_radius, {}});
+  v.push_back({Var::kBalanceInertia, legs.balance_inertia ? 1.0 : 0.0, {}});
   return v;
 }
 

@@ -25,7 +25,8 @@ namespace footfall::model {
 
 namespace urdf_detail {
 
-void check_inertia_of(const std::string& file, const std::string& what, const Eigen::Matrix3d& I) {
+void check_inertia_of(const std::string& file, const std::string& what, const Eigen::Matrix3d& I,
+                      const std::string& triangle_hint) {
   if (!I.allFinite() || I.cwiseAbs().maxCoeff() > kMaxInertia) {
     std::ostringstream os;
     os << what << ": inertia entries must be finite and within +-"
@@ -40,7 +41,8 @@ void check_inertia_of(const std::string& file, const std::string& what, const Ei
      << d(1) << ", " << d(2) << " kg m^2): ";
   if (!(d(0) > 0)) fail(file, os.str() + "not positive definite");
   const double tol = 1e-9 * d.sum();
-  if (d(0) + d(1) < d(2) - tol) fail(file, os.str() + "violates the triangle inequality");
+  if (d(0) + d(1) < d(2) - tol)
+    fail(file, os.str() + "violates the triangle inequality" + triangle_hint);
 }
 
 }  // namespace urdf_detail
@@ -82,9 +84,15 @@ std::mutex& console_mutex() {
   return m;
 }
 
-void check_inertia(const std::string& file, const std::string& link, const Eigen::Matrix3d& I) {
-  check_inertia_of(file, "link '" + link + "'", I);
+void check_inertia(const std::string& file, const std::string& link, const Eigen::Matrix3d& I,
+                   const std::string& triangle_hint = "") {
+  check_inertia_of(file, "link '" + link + "'", I, triangle_hint);
 }
+
+// A moving body's inertia is refused with this way past it.
+constexpr const char* kBalanceHint =
+    " (robot.balance_inertia: true gives such a body the mean of its principal moments, as "
+    "MuJoCo's balanceinertia does)";
 
 // True when I (about the COM) is symmetric positive definite and its principal moments obey
 // the triangle inequality (to 1e-9 of their sum): the moving-body rule of check_inertia_of.
@@ -158,8 +166,8 @@ struct ChildOrder {
 class Builder {
  public:
   Builder(std::string file, const urdf::ModelInterface& urdf,
-          const std::map<std::string, int>* leg_rank)
-      : file_(std::move(file)), urdf_(urdf), order_{leg_rank} {}
+          const std::map<std::string, int>* leg_rank, bool balance_inertia = false)
+      : file_(std::move(file)), urdf_(urdf), order_{leg_rank}, balance_inertia_(balance_inertia) {}
 
   // `warnings`: what reading the text already said (ParsedUrdf::warnings), listed first.
   RobotDescription build(const std::vector<std::string>& warnings) {
@@ -312,10 +320,11 @@ class Builder {
   }
 
   // The merged bodies (a link and everything fixed to it): a moving body needs mass > 0 and a
-  // physical inertia about its COM; a welded root (fixed base) may be massless.
-  void check_masses(const RobotDescription& robot) const {
+  // physical inertia about its COM (balanced first if asked); a welded root (fixed base) may
+  // be massless.
+  void check_masses(RobotDescription& robot) {
     for (std::size_t i = 0; i < robot.bodies.size(); ++i) {
-      const BodyDesc& b = robot.bodies[i];
+      BodyDesc& b = robot.bodies[i];
       if (b.type == JointType::kWeld && b.parent < 0) continue;  // welded to Ground
       const auto merged = body_links_.find(static_cast<int>(i));
       std::string with;
@@ -327,10 +336,11 @@ class Builder {
       if (!(b.mass > 0))
         fail(file_, "link '" + b.name + "': mass must be > 0 kg for a moving body (no <inertial> "
                     "with mass > 0 on it or on the links fixed to it)");
+      if (balance_inertia_) balance(b, merged == body_links_.end() ? nullptr : &merged->second);
       if (merged == body_links_.end()) {
-        check_inertia(file_, b.name, b.I_Bcom);
+        check_inertia(file_, b.name, b.I_Bcom, kBalanceHint);
       } else {
-        check_inertia_of(file_, "link '" + b.name + "'" + with, b.I_Bcom);
+        check_inertia_of(file_, "link '" + b.name + "'" + with, b.I_Bcom, kBalanceHint);
       }
     }
   }
@@ -342,9 +352,33 @@ class Builder {
   std::map<std::string, Eigen::Isometry3d> link_in_body_;  // URDF link frame in its body
 
  private:
+  // LegMapConfig::balance_inertia: a positive-definite I_Bcom whose principal moments break
+  // the triangle inequality becomes their mean times the identity (trace kept). Its links'
+  // own "absorbed" warnings are replaced by this one (nothing absorbed them).
+  void balance(BodyDesc& b, const std::vector<std::string>* merged_links) {
+    if (!b.I_Bcom.allFinite()) return;  // check_inertia_of names it
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(b.I_Bcom);
+    const Eigen::Vector3d& d = es.eigenvalues();  // ascending
+    if (!(d(0) > 0) || d(0) + d(1) >= d(2) - 1e-9 * d.sum()) return;
+    const double mean = d.sum() / 3.0;
+    b.I_Bcom = mean * Eigen::Matrix3d::Identity();
+    std::ostringstream os;
+    os << "link '" << b.name << "': principal moments " << d(0) << ", " << d(1) << ", " << d(2)
+       << " kg m^2 break the triangle inequality; balanced to their mean " << mean
+       << " kg m^2 each (robot.balance_inertia)";
+    std::vector<std::string> links{b.name};
+    if (merged_links != nullptr) links.insert(links.end(), merged_links->begin(), merged_links->end());
+    for (const std::string& n : links) {
+      const std::string absorbed = "link '" + n + "': inertia is not physical";
+      std::erase_if(warnings_, [&](const std::string& w) { return w.rfind(absorbed, 0) == 0; });
+    }
+    warnings_.push_back(os.str());
+  }
+
   std::string file_;
   const urdf::ModelInterface& urdf_;
   ChildOrder order_;
+  bool balance_inertia_ = false;
 };
 
 // The tree urdfdom built: at most kMaxLinks links and joints, every link reachable from the
@@ -549,11 +583,17 @@ const std::array<LegFamily, 3> kLegFamilies = {{
     {"FR/FL/HR/HL (ODRI)", {"FR", "FL", "HR", "HL"}},
 }};
 
-// The link named <prefix>_foot or <prefix>_foot_link, case-insensitive ("" if none).
+// The link named <prefix>_foot or <prefix>_foot_link, else <prefix>_toe, toe_<prefix> or
+// toe<prefix> (pybullet's A1, Aliengo, Laikago and Mini Cheetah), case-insensitive ("" if
+// none).
 std::string find_foot(const urdf::ModelInterface& urdf, const std::string& prefix) {
-  for (const auto& [name, link] : urdf.links_) {
-    const std::string u = upper(name);
-    if (u == prefix + "_FOOT" || u == prefix + "_FOOT_LINK") return name;
+  for (const bool toe : {false, true}) {
+    for (const auto& [name, link] : urdf.links_) {
+      const std::string u = upper(name);
+      if (!toe && (u == prefix + "_FOOT" || u == prefix + "_FOOT_LINK")) return name;
+      if (toe && (u == prefix + "_TOE" || u == "TOE_" + prefix || u == "TOE" + prefix))
+        return name;
+    }
   }
   return "";
 }
@@ -582,7 +622,7 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
       }
       if (foot.empty())
         fail(file, cat({"leg ", leg_name, ": no foot link (looked for ", looked,
-                        ", case-insensitive, also *_foot_link; set the leg map's foot link, ",
+                        ", case-insensitive, also *_foot_link, *_toe, toe_*, toe*; set the leg map's foot link, ",
                         "e.g. --legs)"}));
     }
     auto link = urdf.getLink(foot);
@@ -759,7 +799,7 @@ RobotDescription parse_quadruped(const std::string& text, const std::string& pat
   std::map<std::string, int> rank;
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (int r = 0; r < kJointsPerLeg; ++r) rank[legs[leg].second[r]] = leg * kJointsPerLeg + r;
-  Builder builder(path, *urdf, &rank);
+  Builder builder(path, *urdf, &rank, cfg.balance_inertia);
   RobotDescription robot = builder.build(urdf.warnings);
   // First: a joint hanging off a leg would also shift the leg bodies' indices below.
   std::array<std::array<std::string, kJointsPerLeg>, kNumLegs> leg_joints;

@@ -97,7 +97,9 @@ inline MassProps transformed(const MassProps& mp, const Eigen::Isometry3d& X_AB)
 
 // Checks an inertia about the COM: symmetric positive definite and the triangle inequality
 // on its principal moments (any physical body satisfies both); ModelError quoting `what`.
-void check_inertia_of(const std::string& file, const std::string& what, const Eigen::Matrix3d& I);
+// `triangle_hint` is appended to the triangle-inequality message (how to get past it).
+void check_inertia_of(const std::string& file, const std::string& what, const Eigen::Matrix3d& I,
+                      const std::string& triangle_hint = "");
 
 // Reads every <transmission> of the URDF text into the bodies of `robot` (built from the same
 // text; merged_into: URDF link -> body index, link_in_body: each link's frame in its body),

@@ -24,6 +24,8 @@ const std::vector<CliOption>& cli_option_table() {
       {"stand", "--urdf", "robot.urdf", "robot URDF (default: embedded Cheetah 3)"},
       {"stand", "--legs", "robot.legs",
        "leg map LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL RR RL; URDF link and joint names)"},
+      {"stand", "--balance-inertia", "robot.balance_inertia",
+       "a body whose inertia breaks the triangle inequality gets its principal moments' mean", true},
       {"stand", "--rtol", "integrator.rtol", "CVODE relative tolerance"},
       {"stand", "--atol-q", "integrator.atol_q", "CVODE absolute tolerance on q"},
       {"stand", "--atol-u", "integrator.atol_u", "CVODE absolute tolerance on u"},
@@ -42,6 +44,8 @@ const std::vector<CliOption>& cli_option_table() {
       {"trot", "--urdf", "robot.urdf", "robot URDF (default: embedded Cheetah 3)"},
       {"trot", "--legs", "robot.legs",
        "leg map LEG=FOOT[:ABAD:HIP:KNEE],... (LEG: FR FL RR RL; URDF link and joint names)"},
+      {"trot", "--balance-inertia", "robot.balance_inertia",
+       "a body whose inertia breaks the triangle inequality gets its principal moments' mean", true},
       {"trot", "--mode", "controller.mode", "timed | event"},
       {"trot", "--estimator", "estimator.backend",
        "in_process (alias inprocess) | fmi2 | fmi3 (run it in the FMU)"},
@@ -240,8 +244,8 @@ namespace {
 // The keys footfall stand reads (cli_options.hpp).
 constexpr std::string_view kStandKeys =
     "duration, dt, seed, initial_clearance, fall_height, terrain.*, contact.*, integrator.*, "
-    "sensors.*, robot.urdf, robot.legs, robot.default_foot_radius, robot.joint_friction, "
-    "robot.nominal_joints, robot.extra_joints.*";
+    "sensors.*, robot.urdf, robot.legs, robot.default_foot_radius, robot.balance_inertia, "
+    "robot.joint_friction, robot.nominal_joints, robot.extra_joints.*";
 
 bool key_in(const std::string& key, std::string_view section) {  // section or below it
   return key == section ||
@@ -254,7 +258,8 @@ bool stand_uses(const std::string& key) {
     if (key == k) return true;
   for (const std::string_view k :
        {"terrain", "contact", "integrator", "sensors", "robot.urdf", "robot.legs",
-        "robot.default_foot_radius", "robot.joint_friction", "robot.rotors", "robot.actuator",
+        "robot.default_foot_radius", "robot.balance_inertia", "robot.joint_friction",
+        "robot.rotors", "robot.actuator",
         "robot.joint_limit_scale", "robot.nominal_joints", "robot.extra_joints"})
     if (key_in(key, k)) return true;
   return false;
@@ -309,7 +314,8 @@ StandConfig cli_stand_config(const std::map<std::string, std::string>& given,
   if (has("initial_clearance")) stand.drop_height = c.initial_clearance;
   if (has("fall_height")) stand.fall_height = c.fall_height;
   if (has("robot.urdf")) stand.urdf = c.urdf;
-  if (has("robot.legs") || has("robot.default_foot_radius")) stand.legs = c.legs;
+  if (has("robot.legs") || has("robot.default_foot_radius") || has("robot.balance_inertia"))
+    stand.legs = c.legs;
   if (has("robot.joint_friction")) stand.plant.joint_friction = c.plant.joint_friction;
   if (has("robot.rotors")) stand.plant.rotors = c.plant.rotors;
   if (has("robot.actuator")) stand.plant.actuator = c.plant.actuator;

@@ -189,6 +189,7 @@ void read_robot(const Ctx& ctx, const YAML::Node& node, SimulationConfig& cfg, R
   // The plant's drive and joint rows (model/plant_parameters.hpp: robot.*).
   read_rows(ctx, m, "robot", fm::plant_parameters(), cfg.plant);
   number(m, "default_foot_radius", cfg.legs.default_foot_radius, lopen(0, fm::kMaxFootRadius), "m");
+  boolean(m, "balance_inertia", cfg.legs.balance_inertia);
   if (const YAML::Node* legs = m.get("legs")) {
     Map lm(ctx, *legs, "robot.legs");
     for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -7,6 +7,7 @@
 #include <random>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 #include "footfall/model/plant.hpp"
 #include "footfall/model/robot_description.hpp"
@@ -166,11 +167,23 @@ TEST(RobotDescription, HindLegPrefixesAndExplicitLegMap) {
   EXPECT_EQ((*a.legs)[2].foot_link, "HR_foot");
   EXPECT_EQ((*a.legs)[3].foot_link, "HL_foot");
 
-  text = std::regex_replace(text, std::regex("_foot\""), "_toe\"");
+  // pybullet's feet: FR_toe (A1, Aliengo), toeFR (Laikago), toe_fr (Mini Cheetah) are found.
+  for (const auto& [re, out, fr] :
+       {std::tuple{"(\\w\\w)_foot\"", "$1_toe\"", "FR_toe"},
+        std::tuple{"(\\w\\w)_foot\"", "toe$1\"", "toeFR"},
+        std::tuple{"(\\w\\w)_foot\"", "toe_$1\"", "toe_FR"}}) {
+    std::ofstream(hr) << std::regex_replace(text, std::regex(re), out);
+    const fm::RobotDescription t = fm::load_quadruped(hr.string());
+    EXPECT_EQ((*t.legs)[0].foot_link, fr);
+    for (int leg = 0; leg < fm::kNumLegs; ++leg)
+      EXPECT_EQ((*t.legs)[leg].body, (*a.legs)[leg].body) << fr;
+  }
+
+  text = std::regex_replace(text, std::regex("_foot\""), "_tip\"");
   std::ofstream(hr) << text;
   EXPECT_THROW(fm::load_quadruped(hr.string()), fm::ModelError);
   fm::LegMapConfig cfg;
-  cfg.foot_links = {"FR_toe", "FL_toe", "HR_toe", "HL_toe"};
+  cfg.foot_links = {"FR_tip", "FL_tip", "HR_tip", "HL_tip"};
   const fm::RobotDescription b = fm::load_quadruped(hr.string(), cfg);
   for (int leg = 0; leg < fm::kNumLegs; ++leg) {
     EXPECT_EQ((*b.legs)[leg].body, (*a.legs)[leg].body);
@@ -415,6 +428,52 @@ TEST(RobotDescription, LegMapErrorsSayWhatIsWrong) {
                      "chain from the trunk"),
             std::string::npos) << msg;
   EXPECT_EQ(leg_map_error(fm::LegMapConfig{}), "");  // the embedded map itself loads
+}
+
+// A moving body whose principal moments break the triangle inequality (here FR_thigh with
+// moments 0.001, 0.002, 0.004 kg m^2, as pybullet's Mini Cheetah thighs break it by 4.2 %) is
+// refused, saying how to get past it; with balance_inertia it gets the mean of its moments
+// (trace kept, as MuJoCo's compiler balanceinertia does), with a warning, and nothing else
+// changes.
+TEST(RobotDescription, BalanceInertiaGivesABadMovingBodyTheMeanOfItsMoments) {
+  const std::string text = cheetah_with(
+      R"re(<inertia ixx="0.00902243416" ixy="0.000389191727" ixz="-0.00129126649" iyy="0.00832522233" iyz="0.00323960233" izz="0.00217054361"/>)re",
+      R"(<inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.004"/>)");
+  const std::string msg = quadruped_error(text);
+  EXPECT_NE(msg.find("link 'FR_thigh'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("violates the triangle inequality (robot.balance_inertia: true gives such a "
+                     "body the mean of its principal moments"),
+            std::string::npos)
+      << msg;
+  fm::LegMapConfig balance;
+  balance.balance_inertia = true;
+  const fm::RobotDescription r = fm::parse_quadruped(text, "mem.urdf", balance);
+  const fm::RobotDescription plain = fm::parse_quadruped(slurp(fm::embedded_cheetah3_urdf()), "x");
+  ASSERT_EQ(r.bodies.size(), plain.bodies.size());
+  for (std::size_t i = 0; i < r.bodies.size(); ++i) {
+    const fm::BodyDesc& b = r.bodies[i];
+    EXPECT_EQ(b.mass, plain.bodies[i].mass) << b.name;
+    if (b.name == "FR_thigh") {
+      EXPECT_LT((b.I_Bcom - (0.007 / 3.0) * Eigen::Matrix3d::Identity()).norm(), 1e-18);
+    } else {
+      EXPECT_EQ(b.I_Bcom, plain.bodies[i].I_Bcom) << b.name;
+    }
+  }
+  int warned = 0;
+  for (const auto& w : r.warnings) {
+    warned += w.find("link 'FR_thigh': principal moments 0.001, 0.002, 0.004 kg m^2 break the "
+                     "triangle inequality; balanced to their mean") != std::string::npos;
+    EXPECT_EQ(w.find("'FR_thigh': inertia is not physical"), std::string::npos) << w;
+  }
+  EXPECT_EQ(warned, 1);
+  // A tensor that is not positive definite is refused either way.
+  const std::string negative = cheetah_with(R"re(izz="0.00217054361")re", R"(izz="-0.001")");
+  try {
+    (void)fm::parse_quadruped(negative, "mem.urdf", balance);
+    ADD_FAILURE() << "a negative moment was balanced";
+  } catch (const fm::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
+  }
 }
 
 // A foot link whose collision is not a sphere (a mesh) gets the default sphere, with a warning.

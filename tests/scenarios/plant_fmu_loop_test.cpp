@@ -30,6 +30,7 @@
 #include <sstream>
 #include <string>
 
+#include "footfall/model/robot_description.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
 #include "footfall/scenarios/simulation.hpp"
 #include "test_util.hpp"
@@ -198,6 +199,39 @@ TEST(PlantFmuInTheLoop, ALegMapAndFootRadiusReachTheFmu) {
   // robot.legs and robot.default_foot_radius (FmuEstimator::use_robot); its observers and
   // contact models then run on this robot, bit for bit as in process.
   expect_identical(cfg, fsc::PlantBackend::kFmi3, "paws_fmi3_both", fsc::EstimatorBackend::kFmi3);
+  ft::fsys::remove_all(dir);
+}
+
+// robot.balance_inertia reaches both FMUs: the embedded Cheetah 3 with its FR thigh's inertia
+// replaced by one whose principal moments break the triangle inequality (0.001, 0.002, 0.004
+// kg m^2) is refused without it; with it, the plant FMU and the estimator FMU balance the thigh
+// as the in-process plant and estimator do, bit for bit.
+TEST(PlantFmuInTheLoop, BalanceInertiaReachesTheFmus) {
+  namespace ft = fsc::test;
+  std::string urdf = ft::slurp(footfall::model::embedded_cheetah3_urdf());
+  const std::string thigh =
+      R"(<inertia ixx="0.00902243416" ixy="0.000389191727" ixz="-0.00129126649" iyy="0.00832522233" iyz="0.00323960233" izz="0.00217054361"/>)";
+  const std::size_t at = urdf.find(thigh);
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, thigh.size(), R"(<inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.004"/>)");
+  const ft::fsys::path dir = ft::fresh_dir("balance");
+  {
+    std::ofstream(dir / "thigh.urdf", std::ios::binary) << urdf;
+  }
+  const std::string robot = "robot: {urdf: " + (dir / "thigh.urdf").string();
+  const std::string rest = "}\nname: thigh\nduration: 0.6\nsettle: 0.2\ncommand: {v_forward: 0.5}\n";
+  try {
+    (void)fsc::parse_scenario(robot + rest, "thigh.yaml");
+    ADD_FAILURE() << "the unbalanced thigh loaded";
+  } catch (const fsc::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.balance_inertia: true"), std::string::npos)
+        << e.what();
+  }
+  fsc::SimulationConfig cfg =
+      fsc::parse_scenario(robot + ", balance_inertia: true" + rest, "thigh.yaml").config;
+  cfg.record_estimator_inputs = true;
+  expect_identical(cfg, fsc::PlantBackend::kFmi2, "thigh_fmi2", fsc::EstimatorBackend::kInProcess);
+  expect_identical(cfg, fsc::PlantBackend::kFmi3, "thigh_fmi3_both", fsc::EstimatorBackend::kFmi3);
   ft::fsys::remove_all(dir);
 }
 

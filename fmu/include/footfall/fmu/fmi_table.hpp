@@ -234,6 +234,12 @@ consteval VariableDef default_foot_radius_row(RowId id, std::uint32_t vr) {
           "Foot sphere radius of a foot link without a <collision><sphere>, in (0, 1] "
           "(model::kMaxFootRadius)", 0.02};
 }
+consteval VariableDef balance_inertia_row(RowId id, std::uint32_t vr) {
+  return {id, "robot.balance_inertia", vr, Causality::kParameter, Variability::kFixed,
+          VarType::kBoolean, {0, 0}, "",
+          "A moving body of the urdf whose principal moments break the triangle inequality: false "
+          "refuses the file, true gives the body their mean (MuJoCo's balanceinertia)", 0.0};
+}
 
 }  // namespace detail
 

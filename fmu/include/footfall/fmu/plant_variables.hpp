@@ -45,7 +45,7 @@ enum class PlantVar : int {
   kPositionNoise, kVelocityNoise, kAccelNoise, kAccelBias, kAccelerometerDynamics,
   kRtol, kAtolQ, kAtolU, kRhs, kRestartAtSamples, kMaxSteps, kMaxStep, kProjectQuaternion,
   kAnalyticJacobian, kLsetupMaxSteps, kDgammaLsetup, kJacMaxSteps,
-  kKeepStateHistory, kTerrain, kLegs, kDefaultFootRadius, kGearRatio,
+  kKeepStateHistory, kTerrain, kLegs, kDefaultFootRadius, kGearRatio, kBalanceInertia,
   kCount
 };
 inline constexpr int kNumPlantVars = static_cast<int>(PlantVar::kCount);
@@ -194,6 +194,7 @@ inline constexpr std::array<VariableDef, kNumPlantVars> kPlantVariables = {{
   detail::default_foot_radius_row(PlantVar::kDefaultFootRadius, 695),
   plant_detail::plant_vector_row(PlantVar::kGearRatio, "sensors.gear_ratio", 696,
                                  plant_detail::kGearRatioStarts.data()),
+  detail::balance_inertia_row(PlantVar::kBalanceInertia, 708),
 }};
 // clang-format on
 

@@ -48,7 +48,7 @@ enum class Var : int {
   kKalmanKinematicPositionStd, kKalmanKinematicVelocityStanceStd, kKalmanKinematicVelocitySwingStd,
   kKalmanUseFootHeight, kKalmanFootHeight, kKalmanFootHeightStanceStd, kKalmanFootHeightSwingStd,
   kKalmanInitialPositionStd, kKalmanInitialVelocityStd, kKalmanInitialFootStd,
-  kLegs, kDefaultFootRadius,
+  kLegs, kDefaultFootRadius, kBalanceInertia,
   kCount
 };
 inline constexpr int kNumVars = static_cast<int>(Var::kCount);
@@ -216,6 +216,7 @@ inline constexpr std::array<VariableDef, kNumVars> kVariables = {{
   // ---- the robot's leg map (as the plant FMU's) ----
   detail::leg_map_row(Var::kLegs, 557),
   detail::default_foot_radius_row(Var::kDefaultFootRadius, 558),
+  detail::balance_inertia_row(Var::kBalanceInertia, 559),
 }};
 // clang-format on
 

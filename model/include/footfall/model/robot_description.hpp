@@ -150,10 +150,17 @@ struct LegMapConfig {
   std::array<std::string, kNumLegs> foot_links;                           // optional overrides
   std::array<std::array<std::string, kJointsPerLeg>, kNumLegs> joints;    // optional overrides
   double default_foot_radius = 0.02;  // [m] when the foot link has no <collision><sphere>
+  // A moving body whose principal moments of inertia break the triangle inequality (Mini
+  // Cheetah's published thighs): false refuses the file naming the link; true gives the body
+  // the mean of its three principal moments about its COM (the same trace; a sphere-like
+  // tensor), with a warning naming the link and both tensors' moments, as MuJoCo's compiler
+  // option balanceinertia does. A tensor that is not positive definite is refused either way.
+  bool balance_inertia = false;
   // Member-wise (written out: the Simbody side of model/ compiles this header as C++17).
   friend bool operator==(const LegMapConfig& a, const LegMapConfig& b) {
     return a.foot_links == b.foot_links && a.joints == b.joints &&
-           a.default_foot_radius == b.default_foot_radius;
+           a.default_foot_radius == b.default_foot_radius &&
+           a.balance_inertia == b.balance_inertia;
   }
   friend bool operator!=(const LegMapConfig& a, const LegMapConfig& b) { return !(a == b); }
 };
