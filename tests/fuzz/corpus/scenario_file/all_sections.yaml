@@ -14,6 +14,7 @@ robot:
   urdf: embedded
   joint_friction: false
   default_foot_radius: 0.02
+  balance_inertia: false
   legs:
     FR: {foot: FR_foot, joints: [FR_abad_joint, FR_hip_joint, FR_knee_joint]}
     RL: {foot: RL_foot}
