@@ -7,6 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cctype>
+#include <limits>
+#include <optional>
 #include <cmath>
 #include <console_bridge/console.h>
 #include <filesystem>
@@ -598,12 +600,52 @@ std::string find_foot(const urdf::ModelInterface& urdf, const std::string& prefi
   return "";
 }
 
+// The origin of the first movable joint between the root and `link`, in the root link's frame
+// at the zero configuration (NaN if the chain has none): the side of the trunk a leg hangs from.
+Eigen::Vector3d first_joint_in_root(const urdf::ModelInterface& urdf, const std::string& link) {
+  std::vector<const urdf::Joint*> up;  // from the link up to the root
+  for (auto l = urdf.getLink(link); l && l->parent_joint; l = l->getParent())
+    up.push_back(l->parent_joint.get());
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (auto it = up.rbegin(); it != up.rend(); ++it) {
+    X = X * to_iso((*it)->parent_to_joint_origin_transform);
+    if ((*it)->type != urdf::Joint::FIXED) return X.translation();
+  }
+  return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+}
+
+// Feet numbered instead of named (Ghost Robotics' Spirit 40 and Vision 60: toe0 .. toe3): when
+// exactly four links are named toe<N> or foot<N> (case-insensitive, one digit), each goes to the
+// leg on whose side of the trunk its chain's first joint sits (x forward, y left, REP 103), if
+// that gives every leg one foot; else none (the caller reports the named search).
+std::optional<std::array<std::string, kNumLegs>> numbered_feet(const urdf::ModelInterface& urdf) {
+  std::vector<std::string> feet;
+  for (const auto& [name, link] : urdf.links_) {
+    const std::string u = upper(name);
+    for (const std::string_view stem : {"TOE", "FOOT"})
+      if (u.size() == stem.size() + 1 && u.compare(0, stem.size(), stem) == 0 &&
+          std::isdigit(static_cast<unsigned char>(u.back())))
+        feet.push_back(name);
+  }
+  if (feet.size() != kNumLegs) return std::nullopt;
+  std::array<std::string, kNumLegs> out;
+  for (const std::string& f : feet) {
+    const Eigen::Vector3d p = first_joint_in_root(urdf, f);
+    if (!(p.x() != 0.0 && p.y() != 0.0)) return std::nullopt;  // NaN or on an axis
+    const int leg = (p.x() > 0 ? 0 : 2) + (p.y() > 0 ? 1 : 0);  // FR, FL, RR, RL
+    if (!out[leg].empty()) return std::nullopt;
+    out[leg] = f;
+  }
+  return out;
+}
+
 // Finds each leg's foot link and its three revolute joints (root to foot); `naming` gets the
 // naming family used per leg ("explicit" for a leg-map override).
 std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumLegs> map_legs(
     const std::string& file, const urdf::ModelInterface& urdf, const LegMapConfig& cfg,
     std::array<std::string, kNumLegs>& naming) {
   std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumLegs> out;
+  const auto numbered = numbered_feet(urdf);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::string leg_name(kLegNames[leg]);
     std::string foot = cfg.foot_links[leg];
@@ -620,9 +662,14 @@ std::array<std::pair<std::string, std::array<std::string, kJointsPerLeg>>, kNumL
           break;
         }
       }
+      if (foot.empty() && numbered) {
+        foot = (*numbered)[leg];
+        naming[leg] = "numbered (toe<N>, foot<N>) by position";
+      }
       if (foot.empty())
         fail(file, cat({"leg ", leg_name, ": no foot link (looked for ", looked,
-                        ", case-insensitive, also *_foot_link, *_toe, toe_*, toe*; set the leg map's foot link, ",
+                        ", case-insensitive, also *_foot_link, *_toe, toe_*, toe*, and four ",
+                        "numbered toe<N> or foot<N>; set the leg map's foot link, ",
                         "e.g. --legs)"}));
     }
     auto link = urdf.getLink(foot);

@@ -179,6 +179,31 @@ TEST(RobotDescription, HindLegPrefixesAndExplicitLegMap) {
       EXPECT_EQ((*t.legs)[leg].body, (*a.legs)[leg].body) << fr;
   }
 
+  // Numbered feet (Ghost Robotics' Spirit 40 and Vision 60: toe0 FL, toe1 RL, toe2 FR, toe3
+  // RR) go to the leg on whose side of the trunk their chain starts (x forward, y left).
+  {
+    std::string numbered = text;
+    for (const auto& [from, to] : {std::pair{"FR_foot\"", "toe2\""}, std::pair{"FL_foot\"", "toe0\""},
+                                   std::pair{"HR_foot\"", "toe3\""}, std::pair{"HL_foot\"", "toe1\""}})
+      numbered = std::regex_replace(numbered, std::regex(from), to);
+    std::ofstream(hr) << numbered;
+    const fm::RobotDescription t = fm::load_quadruped(hr.string());
+    const std::array<std::string, fm::kNumLegs> feet = {"toe2", "toe0", "toe3", "toe1"};
+    for (int leg = 0; leg < fm::kNumLegs; ++leg) {
+      EXPECT_EQ((*t.legs)[leg].foot_link, feet[leg]);
+      EXPECT_EQ((*t.legs)[leg].body, (*a.legs)[leg].body);
+      EXPECT_EQ(t.leg_naming[leg], "numbered (toe<N>, foot<N>) by position");
+    }
+    // Three numbered feet (one renamed): no assignment, the named search's message.
+    std::ofstream(hr) << std::regex_replace(numbered, std::regex("\"toe3\""), "\"toe_x\"");
+    try {
+      (void)fm::load_quadruped(hr.string());
+      ADD_FAILURE() << "three numbered feet were assigned";
+    } catch (const fm::ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find("no foot link"), std::string::npos) << e.what();
+    }
+  }
+
   text = std::regex_replace(text, std::regex("_foot\""), "_tip\"");
   std::ofstream(hr) << text;
   EXPECT_THROW(fm::load_quadruped(hr.string()), fm::ModelError);
