@@ -105,6 +105,13 @@ bool physical_inertia(const Eigen::Matrix3d& I) {
   return d(0) > 0 && d(0) + d(1) >= d(2) - 1e-9 * d.sum();
 }
 
+// The warning for a link with mass whose own inertia is not physical (kept as given; the merged
+// body decides: Builder::check_masses). Builder::balance drops it again by this text.
+std::string absorbed_warning(const std::string& link) {
+  return "link '" + link + "': inertia is not physical (not positive definite or violates the "
+         "triangle inequality); absorbed into the body it is fixed to";
+}
+
 // One link's own <inertial> in its link frame. The per-link rules (the ROS conventions
 // Pinocchio's and MuJoCo's URDF readers accept): a negative or absurd mass, or absurd or
 // non-finite numbers, are errors; a link with mass 0 (or no <inertial>) is a frame and
@@ -137,10 +144,7 @@ MassProps link_mass_props(const std::string& file, const urdf::Link& link,
                          "massless frame (inertia ignored)");
     return mp;
   }
-  if (!physical_inertia(I_C) && !I_C.isZero(0))
-    warnings.push_back("link '" + link.name + "': inertia is not physical (not positive definite "
-                       "or violates the triangle inequality); absorbed into the body it is fixed "
-                       "to");
+  if (!physical_inertia(I_C) && !I_C.isZero(0)) warnings.push_back(absorbed_warning(link.name));
   const Eigen::Isometry3d X_LC = to_iso(in.origin);  // inertia frame C in link frame L
   mp.m = in.mass;
   mp.c = X_LC.translation();
@@ -358,10 +362,10 @@ class Builder {
   // the triangle inequality becomes their mean times the identity (trace kept). Its links'
   // own "absorbed" warnings are replaced by this one (nothing absorbed them).
   void balance(BodyDesc& b, const std::vector<std::string>* merged_links) {
-    if (!b.I_Bcom.allFinite()) return;  // check_inertia_of names it
+    if (!b.I_Bcom.allFinite() || physical_inertia(b.I_Bcom)) return;  // else check_inertia_of
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(b.I_Bcom);
     const Eigen::Vector3d& d = es.eigenvalues();  // ascending
-    if (!(d(0) > 0) || d(0) + d(1) >= d(2) - 1e-9 * d.sum()) return;
+    if (!(d(0) > 0)) return;  // not positive definite: refused by check_inertia_of
     const double mean = d.sum() / 3.0;
     b.I_Bcom = mean * Eigen::Matrix3d::Identity();
     std::ostringstream os;
@@ -370,10 +374,7 @@ class Builder {
        << " kg m^2 each (robot.balance_inertia)";
     std::vector<std::string> links{b.name};
     if (merged_links != nullptr) links.insert(links.end(), merged_links->begin(), merged_links->end());
-    for (const std::string& n : links) {
-      const std::string absorbed = "link '" + n + "': inertia is not physical";
-      std::erase_if(warnings_, [&](const std::string& w) { return w.rfind(absorbed, 0) == 0; });
-    }
+    for (const std::string& n : links) std::erase(warnings_, absorbed_warning(n));
     warnings_.push_back(os.str());
   }
 
