@@ -218,7 +218,8 @@ RobotDefaults derive_geometry(const fm::RobotDescription& robot_in, double stanc
   for (int leg = 0; leg < fm::kNumLegs; ++leg) {
     const Vector3d p_F = foot_point(robot, X, leg);
     depth += -p_F.z();
-    d.p_BH[leg] = Vector3d(p_F.x(), p_F.y(), 0.0);
+    // Under the hip, moved sideways with the COM (header: a lateral offset leans the trot).
+    d.p_BH[leg] = Vector3d(p_F.x(), p_F.y() + c.y(), 0.0);
     hip_inertia += hip_axis_inertia(robot, X, leg);
   }
   d.body_height = depth / fm::kNumLegs;

@@ -17,7 +17,8 @@
 // _RHS=simbody|eigen (IntegratorConfig::rhs; the references stay Simbody's). FOOTFALL_BENCH_FLOOR=1
 // also runs a second reference (rtol = atol = 1e-9) and prints its distance from the first: the
 // error floor of the chaotic closed loop. FOOTFALL_BENCH_NO_REF=1 skips the trot references
-// (speed and CVODE counters only; the errors then read NaN).
+// (speed and CVODE counters only; the errors then read NaN). FOOTFALL_BENCH_URDF=FILE runs the
+// trots (runs and references) on that robot (robot.urdf) instead of the embedded Cheetah 3.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -127,6 +128,7 @@ double trot_duration() {
 fsc::SimulationConfig trot_config(bool moving) {
   std::string yaml = "name: trot\nduration: " + std::to_string(trot_duration()) + "\n";
   if (moving) yaml += "command: {v_forward: 0.5}\n";
+  if (const char* urdf = std::getenv("FOOTFALL_BENCH_URDF")) yaml += "robot: {urdf: '" + std::string(urdf) + "'}\n";
   return fsc::parse_scenario(yaml, "plant_bench").config;
 }
 

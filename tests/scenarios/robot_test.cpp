@@ -158,6 +158,47 @@ TEST(RobotDefaults, NominalStanceAgreesWithSimbodyAndLimits) {
   }
 }
 
+TEST(RobotDefaults, ALateralComOffsetMovesTheFootholds) {
+  // The Unitree-style robot with its trunk's COM moved 40 mm to the left (5.2 of 12.72 kg:
+  // c_y = 16.4 mm, pybullet's Mini Cheetah has 13 mm). Statics: the derived foothold centres
+  // are the feet under the hips moved sideways by the composite COM's c_y (robot_defaults.hpp),
+  // and c_y is the mass-weighted mean (closed form). Closed loop, 4 s at 0.5 m/s: with the
+  // footholds under the hips the trunk leans (measured 17.9 deg largest roll), with them
+  // under the COM it rolls like the symmetric robot (8.6 deg; symmetric 7.6 deg).
+  std::ifstream in(urdf("unitree_style_12kg.urdf"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string from = R"(<link name="trunk"><inertial><origin xyz="0.01 0 0"/>)";
+  std::string text = ss.str();
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), R"(<link name="trunk"><inertial><origin xyz="0.01 0.04 0"/>)");
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("footfall_lateral_com_" + std::to_string(::getpid()) + ".urdf"))
+                               .string();
+  std::ofstream(file) << text;
+  const fm::RobotDescription robot = fm::load_quadruped(file);
+  const fsc::RobotDefaults d = fsc::derive_robot_defaults(robot);
+  const fsc::RobotDefaults sym = fsc::derive_robot_defaults(fm::load_quadruped(urdf("unitree_style_12kg.urdf")));
+  EXPECT_NEAR(d.p_BCom.y(), 5.2 * 0.04 / robot.total_mass(), 1e-12);
+  EXPECT_NEAR(sym.p_BCom.y(), 0.0, 1e-15);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_NEAR(d.p_BH[leg].y() - sym.p_BH[leg].y(), d.p_BCom.y(), 1e-12) << leg;
+    EXPECT_NEAR(d.p_BH[leg].x(), sym.p_BH[leg].x(), 1e-12) << leg;  // c_x is not followed
+  }
+  fsc::SimulationConfig cfg =
+      fsc::parse_scenario("name: t\nduration: 4\nsettle: 1\nrobot:\n  urdf: " + file +
+                              "\ncommand:\n  v_forward: 0.5\n",
+                          "mem.yaml")
+          .config;
+  const fsc::SimulationResult under_com = fsc::run_simulation(cfg);
+  for (auto& p : cfg.controller.p_BH) p.y() -= d.p_BCom.y();
+  const fsc::SimulationResult under_hips = fsc::run_simulation(cfg);
+  std::filesystem::remove(file);
+  ASSERT_TRUE(under_com.complete && under_hips.complete);
+  EXPECT_LT(under_com.locomotion.max_roll_deg, 12.0);
+  EXPECT_GT(under_hips.locomotion.max_roll_deg, 14.0);
+}
+
 TEST(RobotDefaults, EveryTestRobotStands) {
   // Normal force within 1 % of m g at the end, trunk drift over the second half under 5 mm
   // (measured 0.2 % / 2 mm at most), and the stand's own pass/fail says so.

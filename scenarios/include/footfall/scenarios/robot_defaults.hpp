@@ -17,7 +17,21 @@
 //  - body_height = -z_F averaged over the legs (trunk origin above the foot points);
 //    fall_height = 0.5 (body_height + mean foot radius) (trunk origin above the ground: half the
 //    standing height; Cheetah 3: 0.25 m).
-//  - p_BH (foothold centre per leg) = (x_F, y_F, 0) at the nominal stance.
+//  - p_BH (foothold centre per leg) = (x_F, y_F + c_y, 0) at the nominal stance, c_y the
+//    composite COM's lateral offset (below): the feet under the hips, moved sideways with the
+//    COM. A trot stands on one diagonal pair, then the other. The weight's moment about the
+//    support diagonal from an offset (c_x, c_y) has c_y's part with the same sign on both
+//    diagonals (a steady lean that the stance forces fight at every step) and c_x's part
+//    alternating (a rocking that averages out over the cycle), so only c_y is followed.
+//    Measured (`footfall trot --urdf F --duration 4`, largest |roll| after settle): the
+//    Unitree-style robot with its trunk COM moved 40 mm left (c_y = 16 mm) rolled 17.9 deg at
+//    0.5 m/s and 14.7 deg in place with the feet under the hips, 8.6 / 5.6 deg now (the
+//    symmetric robot 7.6 deg at 0.5 m/s); pybullet's Mini Cheetah (c_y = 13 mm) 18.2-18.5 ->
+//    2.9-3.3 deg in place, seeds 1-3. Following c_x as well made the forward-COM robots roll
+//    more (the arm robot 1.8 -> 3.6 deg, the ODRI-style 9.1 -> 13.5 deg at 0.5 m/s). On public
+//    URDFs, whose COMs sit a few mm off the middle (3 s trots in place): Unitree A1 2.76 ->
+//    0.99 deg, HyQ 2.24 -> 0.76 deg, none more than 0.12 deg higher. Symmetric robots (Cheetah
+//    3, the test robots) are unchanged.
 //  - Balance: mass = total mass m (rotors included); p_BCom and the principal inertia =
 //    the whole robot's composite COM and inertia about it at the nominal stance (the
 //    diagonal of the composite tensor in B; off-diagonal terms of a symmetric robot vanish).
