@@ -79,6 +79,12 @@ void add_table_options(CLI::App* cmd, std::string_view command, TableOptions& t)
 }
 
 // --progress / --no-progress: +1 / -1; neither: 0 (only on a terminal).
+// CLI11 converts an empty value ("-j ''") to 0 for a number, which would then mean "the
+// default": refused here, naming the option.
+const CLI::Validator kNotEmpty(
+    [](std::string& s) { return s.empty() ? std::string("empty value") : std::string(); }, "",
+    "NOT_EMPTY");
+
 void add_progress_flags(CLI::App* cmd, int& flag) {
   cmd->add_flag_function("--progress", [&flag](std::int64_t) { flag = 1; },
                          "progress on stderr even when it is not a terminal");
@@ -224,7 +230,7 @@ static int run_cli(int argc, char** argv) {
   cmd_run->add_option("FILE", run_file, "scenario file (.yaml)")->required();
   cmd_run->add_option("--out", run_opt.out_dir, "output directory (JSON summaries, traces)");
   cmd_run->add_flag("--traces", run_opt.write_traces, "also write CSV traces into --out");
-  cmd_run->add_option("-j,--jobs", run_opt.jobs, "worker threads (0 = all cores)")->capture_default_str();
+  cmd_run->add_option("-j,--jobs", run_opt.jobs, "worker threads (0 = all cores)")->check(kNotEmpty)->capture_default_str();
   cmd_run->add_flag("--determinism", run_opt.determinism_check, "repeat one run, compare traces bit for bit");
   int run_progress = 0, suite_progress = 0;
   add_progress_flags(cmd_run, run_progress);
@@ -236,7 +242,7 @@ static int run_cli(int argc, char** argv) {
   cmd_suite->add_option("DIR", suite_dir, "scenario directory (default: the shipped suite)");
   cmd_suite->add_option("--out", suite_opt.out_dir, "output directory (JSON summaries, traces)");
   cmd_suite->add_flag("--traces", suite_opt.write_traces, "also write CSV traces into --out");
-  cmd_suite->add_option("-j,--jobs", suite_opt.jobs, "worker threads (0 = all cores)")->capture_default_str();
+  cmd_suite->add_option("-j,--jobs", suite_opt.jobs, "worker threads (0 = all cores)")->check(kNotEmpty)->capture_default_str();
   cmd_suite->add_flag("--determinism", suite_opt.determinism_check, "repeat one run, compare traces bit for bit");
   cmd_suite->add_option("--determinism-run", suite_opt.determinism_run, "run to repeat: SCENARIO[/MODE] (default: the shortest)");
   cmd_suite->add_option("--only", suite_opt.only, "run only these scenarios (names)");
@@ -289,15 +295,17 @@ static int run_cli(int argc, char** argv) {
   auto* cmd_sweep = app.add_subcommand("sweep", "run a parameter sweep (all runs, one shard, or a Slurm job array)");
   cmd_sweep->add_option("FILE", sweep.file, "sweep file (.yaml)")->required();
   cmd_sweep->add_option("--out", sweep.run.out_dir, "output directory (manifest, runs/, slurm/)")->required();
-  cmd_sweep->add_option("-j,--jobs", sweep.run.jobs, "worker threads (0 = all cores)")->capture_default_str();
+  cmd_sweep->add_option("-j,--jobs", sweep.run.jobs, "worker threads (0 = all cores)")->check(kNotEmpty)->capture_default_str();
   cmd_sweep->add_option("--shard", sweep.shard, "run shard I of N (I/N; run i is in shard i mod N)")->capture_default_str();
   cmd_sweep->add_flag("--resume", sweep.run.resume, "skip runs whose result has the same id");
   int sweep_progress = 0;
   add_progress_flags(cmd_sweep, sweep_progress);
   cmd_sweep->add_flag("--slurm", sweep.slurm, "write an sbatch job array (one task per shard) and a merge job");
-  cmd_sweep->add_option("--shards", sweep.slurm_options.shards, "--slurm: array tasks (default min(runs, 1000))");
+  cmd_sweep->add_option("--shards", sweep.slurm_options.shards, "--slurm: array tasks, [1, 1000000] (default min(runs, 1000))")
+      ->check(kNotEmpty & CLI::Range(1, 1'000'000));
   cmd_sweep->add_option("--partition", sweep.slurm_options.partition, "--slurm: partition");
-  cmd_sweep->add_option("--array-max", sweep.slurm_options.array_max, "--slurm: tasks running at once (%K)");
+  cmd_sweep->add_option("--array-max", sweep.slurm_options.array_max, "--slurm: tasks running at once (%K)")
+      ->check(kNotEmpty);
   cmd_sweep->add_option("--time", sweep.slurm_options.time_limit, "--slurm: time limit per task (Slurm format)");
   cmd_sweep->add_option("--cpus-per-task", sweep.slurm_options.cpus_per_task, "--slurm: threads per task")->capture_default_str();
   cmd_sweep->add_flag("--submit", sweep.slurm_options.submit, "--slurm: submit with sbatch and print the job ids");
@@ -371,8 +379,18 @@ static int run_cli(int argc, char** argv) {
       if (cmd_cmp->count("--out") > 0) fsc::check_output_file("--out", cmp_out);
       if (cmd_cmp->count("--short-duration") > 0)
         cmp_short = fsc::cli_number("--short-duration", cmp_short_text, 1e-3, 600, "s");
-      cmp_jobs = fsc::observer_comparison_jobs(fsc::observer_comparison_base(cmp_duration),
-                                              cmp_full, cmp_short);
+      const fsc::SimulationConfig base = fsc::observer_comparison_base(cmp_duration);
+      // The comparison keeps the paper scenario's settle: every run must last longer.
+      const auto after_settle = [&](const char* option, double duration) {
+        if (!(duration > base.settle))
+          throw fsc::UsageError(std::string(option) + ": must be more than the paper scenario's settle time " +
+                                fsc::format_number(base.settle) + " s (the metrics start there), got " +
+                                fsc::format_number(duration) + " s");
+      };
+      if (given.count("--duration")) after_settle("--duration", cmp_duration);
+      if (cmd_cmp->count("--short-duration") > 0 && cmp_short < base.duration)
+        after_settle("--short-duration", cmp_short);
+      cmp_jobs = fsc::observer_comparison_jobs(base, cmp_full, cmp_short);
       if (!cmp_axes.empty()) {
         try {
           cmp_jobs = fsc::select_axes(std::move(cmp_jobs), cmp_axes);

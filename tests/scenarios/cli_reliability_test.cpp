@@ -236,6 +236,11 @@ TEST(CliReliability, ExplicitOptionsRefuseBadValues) {
       {{"trot", "--estimator", "fmi4"}, "--estimator (estimator.backend): must be one of in_process, fmi2, fmi3"},
       {{"trot", "--period", "1e-300"}, "--period (gait.period): must be in [0.05, 10] s"},
       {{"stand", "--seed", "-1"}, "--seed (seed): must be in [0, 9223372036854775807], got -1"},
+      // The comparison keeps the paper scenario's 1 s settle (scenarios/suite/paper_flat_trot.yaml).
+      {{"compare-observers", "--duration", "1"},
+       "--duration: must be more than the paper scenario's settle time 1 s (the metrics start there), got 1 s"},
+      {{"compare-observers", "--short-duration", "0.5"},
+       "--short-duration: must be more than the paper scenario's settle time 1 s"},
   };
   for (const Case& c : cases) {
     const CliRun r = run_cli(c.args, log, 20);
@@ -259,6 +264,23 @@ TEST(CliReliability, UsageErrorsExitTwo) {
     const CliRun r = run_cli(args, log);
     EXPECT_EQ(r.exit_code, 2) << args[0] << " " << args.back() << ": " << r.err;
     EXPECT_FALSE(r.err.empty());
+  }
+  // Empty numbers (CLI11 would read them as 0, the "default" of -j and --shards) and a shard
+  // count below 1, each named (the sweep file need not exist: options are checked first).
+  struct Empty {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  for (const Empty& c : std::vector<Empty>{
+           {{"run", "x.yaml", "-j", ""}, "--jobs: empty value"},
+           {{"suite", "--jobs", ""}, "--jobs: empty value"},
+           {{"sweep", "x.yaml", "--out", "o", "-j", ""}, "--jobs: empty value"},
+           {{"sweep", "x.yaml", "--out", "o", "--slurm", "--shards", "0"}, "--shards: Value 0 not in range 1 to 1000000"},
+           {{"sweep", "x.yaml", "--out", "o", "--slurm", "--shards", "-2"}, "--shards: Value -2 not in range"},
+           {{"sweep", "x.yaml", "--out", "o", "--slurm", "--array-max", ""}, "--array-max: empty value"}}) {
+    const CliRun r = run_cli(c.args, log);
+    EXPECT_EQ(r.exit_code, 2) << c.args.back() << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, c.message)) << r.err;
   }
 }
 
