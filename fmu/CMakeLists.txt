@@ -59,7 +59,9 @@ set(FOOTFALL_FMU_FILES "")
 # modelIdentifier id, the model's hooks library core. Sets FOOTFALL_<MODEL>_FMU<v>_PATH.
 # Platform folders as the standards name them for 64-bit Linux: FMI 2.0.x section 2.3
 # "linux64", FMI 3.0 section 2.5.1.4 the platform tuple "x86_64-linux".
-function(footfall_add_fmu model v id core)
+# compiled_in: files owned by the packages whose code is compiled into the binary (a header of
+# a header-only library, a static archive), "|"-separated, for the FMU's licenses folder.
+function(footfall_add_fmu model v id core compiled_in)
   if(v EQUAL 2)
     set(platform linux64)
   else()
@@ -90,23 +92,30 @@ function(footfall_add_fmu model v id core)
             ${stage}/modelDescription.xml
     COMMAND footfall_fmu_generate ${v} ${id} ${stage} ${model}
     COMMAND ${CMAKE_COMMAND} -E copy ${FOOTFALL_FMU_URDF} ${stage}/resources/cheetah3.urdf
-    COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${bin}>
+    COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${bin}> -DDOC=${stage}/documentation
+            -DPROJECT_LICENSE=${PROJECT_SOURCE_DIR}/LICENSE "-DCOMPILED_IN=${compiled_in}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake
     COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu_file}
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu_file}
             --format=zip modelDescription.xml binaries/${platform} resources documentation
     DEPENDS ${bin} footfall_fmu_generate ${FOOTFALL_FMU_URDF}
-            ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake
+            ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_libs.cmake ${PROJECT_SOURCE_DIR}/LICENSE
     COMMENT "Assembling ${id}.fmu (FMI ${v}.0 co-simulation)"
     VERBATIM)
   set(FOOTFALL_FMU_FILES ${FOOTFALL_FMU_FILES} ${fmu_file} PARENT_SCOPE)
   string(TOUPPER ${model} M)
   set(FOOTFALL_${M}_FMU${v}_PATH ${fmu_file} PARENT_SCOPE)
 endfunction()
-footfall_add_fmu(estimator 2 footfall_estimator footfall_fmu_core)
-footfall_add_fmu(estimator 3 footfall_estimator_fmi3 footfall_fmu_core)
-footfall_add_fmu(plant 2 footfall_plant footfall_fmu_plant_core)
-footfall_add_fmu(plant 3 footfall_plant_fmi3 footfall_fmu_plant_core)
+# Compiled in: Eigen (header-only) in both; SUNDIALS CVODE (static) in the plant.
+get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET eigen_include 0 eigen_include)
+set(eigen_file ${eigen_include}/Eigen/Core)
+find_package(SUNDIALS 6 REQUIRED)  # its imported targets are local to model/
+set(cvode_file $<TARGET_FILE:SUNDIALS::cvode_static>)
+footfall_add_fmu(estimator 2 footfall_estimator footfall_fmu_core "${eigen_file}")
+footfall_add_fmu(estimator 3 footfall_estimator_fmi3 footfall_fmu_core "${eigen_file}")
+footfall_add_fmu(plant 2 footfall_plant footfall_fmu_plant_core "${eigen_file}|${cvode_file}")
+footfall_add_fmu(plant 3 footfall_plant_fmi3 footfall_fmu_plant_core "${eigen_file}|${cvode_file}")
 set(FOOTFALL_FMU2_PATH ${FOOTFALL_ESTIMATOR_FMU2_PATH})
 set(FOOTFALL_FMU3_PATH ${FOOTFALL_ESTIMATOR_FMU3_PATH})
 set(FOOTFALL_FMU2_PATH ${FOOTFALL_FMU2_PATH} PARENT_SCOPE)

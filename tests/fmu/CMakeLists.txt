@@ -22,6 +22,9 @@ foreach(src ${fmu_test_sources})
   endif()
 endforeach()
 
+# The licenses folder's footfall.txt is the repository's LICENSE.
+target_compile_definitions(fmu_self_contained_test PRIVATE
+  FOOTFALL_LICENSE_FILE="${PROJECT_SOURCE_DIR}/LICENSE")
 # The estimator slot's tests use the pass-through test FMUs (passthrough/).
 foreach(t fmu_slot_test)
   target_compile_definitions(${t} PRIVATE

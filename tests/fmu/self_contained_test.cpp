@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -105,6 +106,46 @@ TEST_P(SelfContained, NeedsOnlyItsOwnLibrariesAndExportsOnlyFmi) {
   const std::string undefined = run("nm -D --undefined-only '" + fmu.binary_path() + "' 2>&1");
   EXPECT_EQ(undefined.find("CVode"), std::string::npos) << undefined;
   EXPECT_EQ(undefined.find("N_V"), std::string::npos) << undefined;
+}
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST_P(SelfContained, LicensesCoverEverythingItContains) {
+  // FMI 3.0 section 2.5.1.1, "Directory licenses": if present it must hold the entry point
+  // license.spdx, license.txt or license.html, and the standard strongly recommends bundling
+  // every license of the FMU's code and binaries. Both versions use that layout. Checked: the
+  // entry point exists; footfall's text is the repository's LICENSE; every library in the
+  // binaries folder has a line naming it and its license file, which exists and is not
+  // empty; the code compiled in is named (Eigen in both, SUNDIALS' CVODE in the plant).
+  const Fmu fmu(GetParam().path);
+  const std::filesystem::path lic = std::filesystem::path(fmu.unpacked_dir()) / "documentation" / "licenses";
+  const std::string index = read_file(lic / "license.txt");
+  ASSERT_FALSE(index.empty()) << "no documentation/licenses/license.txt";
+  EXPECT_EQ(read_file(lic / "footfall.txt"), read_file(FOOTFALL_LICENSE_FILE));
+  const std::filesystem::path bin = fmu.binary_path();
+  int libraries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(bin.parent_path())) {
+    const std::string name = e.path().filename().string();
+    if (name == bin.filename().string()) continue;
+    ++libraries;
+    const std::size_t at = index.find("\n  " + name + ", ");
+    ASSERT_NE(at, std::string::npos) << name << " is not in license.txt:\n" << index;
+    const std::size_t colon = index.find(": ", at);
+    const std::string file = index.substr(colon + 2, index.find('\n', colon) - colon - 2);
+    EXPECT_GT(read_file(lic / file).size(), 100u) << name << ": " << file;
+  }
+  EXPECT_GE(libraries, GetParam().simbody ? 3 : 1);
+  EXPECT_NE(index.find("  libeigen3-dev: libeigen3-dev.txt"), std::string::npos) << index;
+  EXPECT_EQ(index.find("  libsundials-dev: libsundials-dev.txt") != std::string::npos, GetParam().simbody)
+      << index;
+  for (const char* f : {"libeigen3-dev.txt", "libsundials-dev.txt"}) {
+    if (index.find(f) != std::string::npos) {
+      EXPECT_GT(read_file(lic / f).size(), 100u) << f;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Fmi, SelfContained, ::testing::ValuesIn(kCases),
