@@ -565,6 +565,7 @@ static int run_cli(int argc, char** argv) {
                                                        : fsc::TuneAlgorithm::kSbplx;
       return fsc::tune_command(tune, std::cout, std::cerr);
     } else if (*cmd_plots) {
+      plot.warnings = &std::cerr;
       for (const auto& f : fsc::render_plots(plot_trace, plot_out, plot))
         std::printf("wrote %s\n", f.c_str());
       if (!plot_event.empty())
@@ -577,6 +578,9 @@ static int run_cli(int argc, char** argv) {
       return fsc::run_main_job(main_out);
     }
   } catch (const fsc::UsageError& e) {
+    std::fprintf(stderr, "footfall: error: %s\n", e.what());
+    return fsc::kExitBadInput;
+  } catch (const fsc::PlotInputError& e) {  // a trace that is not one: bad input
     std::fprintf(stderr, "footfall: error: %s\n", e.what());
     return fsc::kExitBadInput;
   } catch (const std::exception& e) {

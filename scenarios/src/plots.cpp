@@ -37,26 +37,29 @@ struct Csv {
   int index(const std::string& name) const {  // 0-based
     const auto it = std::find(columns.begin(), columns.end(), name);
     if (it == columns.end())
-      throw PlotError(path + ": no column '" + name + "' (not a footfall trace?)");
+      throw PlotInputError(path + ": no column '" + name + "' (not a footfall trace?)");
     return static_cast<int>(it - columns.begin());
   }
   int col(const std::string& name) const { return index(name) + 1; }  // gnuplot: 1-based
   double at(size_t r, int idx) const { return rows[r][idx]; }
 };
 
-Csv read_csv(const std::string& path) {
+Csv read_csv(const std::string& path, std::ostream* warnings) {
   std::ifstream in(path);
-  if (!in) throw PlotError(path + ": cannot open the trace");
+  if (!in) throw PlotInputError(path + ": cannot open the trace");
   Csv c;
   c.path = path;
   std::string line;
-  if (!std::getline(in, line)) throw PlotError(path + ": empty file");
+  if (!std::getline(in, line)) throw PlotInputError(path + ": empty file");
   {
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) c.columns.push_back(cell);
   }
   while (std::getline(in, line)) {
+    if (warnings != nullptr && line.rfind("# footfall-trace: complete=0", 0) == 0)
+      *warnings << "footfall: warning: " << path << ": the trace is incomplete (" << line.substr(2)
+                << "); the plots show the samples it has\n";
     if (line.empty() || line[0] == '#') continue;  // the trailer (complete=...) and comments
     std::vector<double> r;
     r.reserve(c.columns.size());
@@ -66,15 +69,15 @@ Csv read_csv(const std::string& path) {
       r.push_back(std::strtod(p, &end));
       p = end;
       if (*p == ',') ++p;
-      else if (*p) throw PlotError(path + ": bad number in row " + std::to_string(c.rows.size() + 1));
+      else if (*p) throw PlotInputError(path + ": bad number in row " + std::to_string(c.rows.size() + 1));
     }
     if (r.size() != c.columns.size())
-      throw PlotError(path + ": row " + std::to_string(c.rows.size() + 1) + " has " +
+      throw PlotInputError(path + ": row " + std::to_string(c.rows.size() + 1) + " has " +
                       std::to_string(r.size()) + " cells, the header " +
                       std::to_string(c.columns.size()));
     c.rows.push_back(std::move(r));
   }
-  if (c.rows.size() < 2) throw PlotError(path + ": fewer than 2 samples");
+  if (c.rows.size() < 2) throw PlotInputError(path + ": fewer than 2 samples");
   return c;
 }
 
@@ -193,10 +196,10 @@ bool plot_tool_available(const std::string& tool) { return !find_on_path(tool).e
 std::vector<std::string> render_plots(const std::string& trace_csv, const std::string& out_dir,
                                       const PlotOptions& o) {
   if (o.leg < 0 || o.leg > 3) throw PlotError("plots: leg must be 0..3");
+  const Csv c = read_csv(trace_csv, o.warnings);  // bad input first, whatever the machine has
   if (!plot_tool_available(o.tool))
     throw PlotError("plot tool '" + o.tool +
                     "' not found on PATH: install gnuplot (Debian: apt-get install gnuplot-nox)");
-  const Csv c = read_csv(trace_csv);
   std::error_code ec;
   fsys::create_directories(out_dir, ec);
   if (ec) throw PlotError(out_dir + ": cannot create: " + ec.message());
@@ -212,7 +215,7 @@ std::vector<std::string> render_plots(const std::string& trace_csv, const std::s
   {
     const int sphi = c.index(L + "_s_phi[0/1]");
     const auto lo = edges(c, sphi, t_start, false);
-    if (lo.empty()) throw PlotError(trace_csv + ": leg " + L + " has no scheduled lift-off after t = " +
+    if (lo.empty()) throw PlotInputError(trace_csv + ": leg " + L + " has no scheduled lift-off after t = " +
                                     fmt("%g", t_start) + " s");
     size_t r0 = lo.front(), r1 = r0;
     while (r1 + 1 < c.rows.size() && c.at(r1, sphi) < 0.5) ++r1;
@@ -332,10 +335,10 @@ std::vector<std::string> render_plots(const std::string& trace_csv, const std::s
 
 std::string render_comparison_plot(const std::string& timed_csv, const std::string& event_csv,
                                    const std::string& out_png, const PlotOptions& o) {
+  const Csv a = read_csv(timed_csv, o.warnings), e = read_csv(event_csv, o.warnings);
   if (!plot_tool_available(o.tool))
     throw PlotError("plot tool '" + o.tool +
                     "' not found on PATH: install gnuplot (Debian: apt-get install gnuplot-nox)");
-  const Csv a = read_csv(timed_csv), e = read_csv(event_csv);
   const fsys::path out(out_png);
   if (out.has_parent_path()) {
     std::error_code ec;

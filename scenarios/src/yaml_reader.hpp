@@ -111,7 +111,13 @@ inline std::string suggest(const std::string& key, const std::vector<std::string
   if (!best.empty() && best_d <= std::max<int>(2, static_cast<int>(key.size()) / 3))
     s = " (did you mean '" + best + "'?)";
   s += "; known keys:";
-  for (size_t i = 0; i < known.size(); ++i) s += (i ? ", " : " ") + known[i];
+  // Each once, in the order read (a key read twice, e.g. `name` by two passes, is one key).
+  std::vector<std::string_view> listed;
+  for (const auto& k : known) {
+    if (std::find(listed.begin(), listed.end(), k) != listed.end()) continue;
+    s += (listed.empty() ? " " : ", ") + k;
+    listed.push_back(k);
+  }
   return s;
 }
 

@@ -265,6 +265,7 @@ TEST(CliReliability, UsageErrorsExitTwo) {
     EXPECT_EQ(r.exit_code, 2) << args[0] << " " << args.back() << ": " << r.err;
     EXPECT_FALSE(r.err.empty());
   }
+  std::ofstream(log / "not_a_trace.csv") << "hello\n1,2,3\n";
   // Empty numbers (CLI11 would read them as 0, the "default" of -j and --shards) and a shard
   // count below 1, each named (the sweep file need not exist: options are checked first).
   struct Empty {
@@ -277,7 +278,10 @@ TEST(CliReliability, UsageErrorsExitTwo) {
            {{"sweep", "x.yaml", "--out", "o", "-j", ""}, "--jobs: empty value"},
            {{"sweep", "x.yaml", "--out", "o", "--slurm", "--shards", "0"}, "--shards: Value 0 not in range 1 to 1000000"},
            {{"sweep", "x.yaml", "--out", "o", "--slurm", "--shards", "-2"}, "--shards: Value -2 not in range"},
-           {{"sweep", "x.yaml", "--out", "o", "--slurm", "--array-max", ""}, "--array-max: empty value"}}) {
+           {{"sweep", "x.yaml", "--out", "o", "--slurm", "--array-max", ""}, "--array-max: empty value"},
+           // A file that is not a footfall trace is bad input too.
+           {{"plots", (log / "not_a_trace.csv").string(), "--out", (log / "png").string()},
+            "not_a_trace.csv: row 1 has 3 cells, the header 1"}}) {
     const CliRun r = run_cli(c.args, log);
     EXPECT_EQ(r.exit_code, 2) << c.args.back() << ": " << r.err;
     EXPECT_TRUE(contains(r.err, c.message)) << r.err;

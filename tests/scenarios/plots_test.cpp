@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "footfall/scenarios/plots.hpp"
 #include "footfall/scenarios/scenario_file.hpp"
@@ -42,12 +43,16 @@ TEST(Plots, MissingToolIsAClearError) {
   fsc::PlotOptions o;
   o.tool = "/nonexistent/gnuplot";
   EXPECT_FALSE(fsc::plot_tool_available(o.tool));
+  // A readable trace (the CSV is read first: bad input is reported whatever the machine has).
+  const fsys::path csv = fsys::temp_directory_path() / "footfall_plots_tool_test.csv";
+  std::ofstream(csv) << "t[s]\n0\n0.001\n";
   try {
-    fsc::render_plots("/nonexistent.csv", "/tmp", o);
+    fsc::render_plots(csv.string(), "/tmp", o);
     FAIL() << "no error";
   } catch (const fsc::PlotError& e) {
     EXPECT_NE(std::string(e.what()).find("gnuplot-nox"), std::string::npos) << e.what();
   }
+  fsys::remove(csv);
 }
 
 TEST(Plots, RendersNonEmptyPngs) {
@@ -74,8 +79,27 @@ TEST(Plots, RendersNonEmptyPngs) {
   // A bad trace: an error, and no file for it.
   const std::string bad = (dir / "bad.csv").string();
   std::ofstream(bad) << "a,b\n1,2\n3,4\n";
-  EXPECT_THROW(fsc::render_plots(bad, (dir / "bad").string(), o), fsc::PlotError);
+  EXPECT_THROW(fsc::render_plots(bad, (dir / "bad").string(), o), fsc::PlotInputError);
   EXPECT_TRUE(!fsys::exists(dir / "bad") || fsys::is_empty(dir / "bad"));
+  // An incomplete trace (a failed run's: the trailer says complete=0) is drawn, with a warning
+  // naming the file and the trailer.
+  const std::string partial = (dir / "partial.csv").string();
+  {
+    std::ifstream in(timed);
+    std::ofstream out(partial);
+    std::string line;
+    while (std::getline(in, line) && line.rfind("# footfall-trace:", 0) != 0) out << line << "\n";
+    out << "# footfall-trace: complete=0 samples=1601 t_end=1.6 outcome=integration_failed\n";
+  }
+  std::ostringstream warnings;
+  o.warnings = &warnings;
+  EXPECT_GE(fsc::render_plots(partial, (dir / "partial").string(), o).size(), 2u);
+  EXPECT_NE(warnings.str().find("partial.csv: the trace is incomplete (footfall-trace: complete=0"),
+            std::string::npos)
+      << warnings.str();
+  warnings.str("");
+  (void)fsc::render_plots(timed, (dir / "png2").string(), o);
+  EXPECT_EQ(warnings.str(), "");  // a complete trace: nothing to say
   fsys::remove_all(dir);
 }
 

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,12 @@ class PlotError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+// The trace itself is unusable (cannot be read, not a footfall trace, malformed rows, fewer
+// than 2 samples): bad input, which `footfall plots` reports with exit code 2.
+class PlotInputError : public PlotError {
+ public:
+  using PlotError::PlotError;
+};
 
 struct PlotOptions {
   std::string tool = "gnuplot";  // program name (looked up on PATH) or path
@@ -33,15 +40,19 @@ struct PlotOptions {
   double t_start = 1.0;          // windows are chosen after this time [s]
   double fig7_span = 2.5;        // [s] of Fig. 7
   int width = 1000, height = 900;  // [px]
+  // Where to say that a trace is incomplete (its trailer reads complete=0: a run that failed
+  // or was interrupted; its samples are drawn); nullptr: not said.
+  std::ostream* warnings = nullptr;
 };
 
 // Whether `tool` can be run (found on PATH, or an executable path).
 bool plot_tool_available(const std::string& tool = "gnuplot");
 
 // Renders fig3, fig7 and (when the trace has an early contact) fig9 from one trace into
-// out_dir (created if needed). Returns the PNGs written. Throws PlotError: the tool is missing
-// (the message says which package to install), the CSV lacks a column or has no rows, or the
-// tool failed (its stderr in the message).
+// out_dir (created if needed). Returns the PNGs written. Throws PlotInputError when the CSV
+// cannot be read, is malformed, lacks a column or has fewer than 2 rows (checked first), and
+// PlotError when the tool is missing (the message says which package to install) or failed
+// (its stderr in the message).
 std::vector<std::string> render_plots(const std::string& trace_csv, const std::string& out_dir,
                                       const PlotOptions& options = {});
 
