@@ -57,7 +57,7 @@ const Eigen::VectorXd& torque_input(const FrictionCompensationParams& friction,
 std::string_view update_status_name(UpdateStatus status) {
   switch (status) {
     case UpdateStatus::kOk: return "ok";
-    case UpdateStatus::kRejectedNonFinite: return "rejected: non-finite input";
+    case UpdateStatus::kRejectedNonFinite: return "rejected: non-finite or unusable input";
     case UpdateStatus::kRejectedTime: return "rejected: time not increasing";
   }
   return "unknown";

@@ -104,7 +104,7 @@ const std::vector<MetricInfo>& metric_table() {
        [](const R& r) { return r.locomotion.mean_vx; }},
       {"peak_force", "N", "largest true normal force on any foot after settle",
        [](const R& r) { return r.locomotion.peak_normal_force; }},
-      {"rejected", "", "estimator samples refused (non-finite input)",
+      {"rejected", "", "estimator samples refused (non-finite or unusable input)",
        [](const R& r) { return double(r.estimator_rejected); }},
   };
   return table;

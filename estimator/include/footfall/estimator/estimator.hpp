@@ -68,7 +68,9 @@ void validate(const EstimatorParams& params);
 
 enum class UpdateStatus : int {
   kOk = 0,
-  kRejectedNonFinite = 1,  // NaN/inf in the time, dynamics terms or subphases
+  kRejectedNonFinite = 1,  // NaN/inf in the time, dynamics terms or subphases, or an unusable
+                           // input upstream (fmu::SensorEstimator: a quaternion of norm outside
+                           // [0.5, 2], handed on as a NaN time)
   kRejectedTime = 2,       // time not after the last accepted sample
 };
 std::string_view update_status_name(UpdateStatus status);
