@@ -12,20 +12,30 @@
 # package's copyright file (/usr/share/doc/<package>/copyright, which carries the license
 # texts) plus the /usr/share/common-licenses texts it refers to. A file no Debian package owns
 # (a build outside Debian) is listed as such, with a warning.
-# Usage: cmake -DBINARY=<path to .so> [-DDOC=<dir> -DPROJECT_LICENSE=<file> -DCOMPILED_IN=<a;b>]
-#        -P bundle_libs.cmake
+# Usage: cmake -DBINARY=<absolute path of binaries/<platform>/<id>.so> [-DDOC=<dir>
+#        -DPROJECT_LICENSE=<file> -DCOMPILED_IN=<a|b>] -P bundle_libs.cmake
 cmake_minimum_required(VERSION 3.17)  # IN_LIST, ZIP_LISTS
 if(NOT BINARY)
   message(FATAL_ERROR "bundle_libs.cmake: BINARY not set")
 endif()
 get_filename_component(dir "${BINARY}" DIRECTORY)
 get_filename_component(binary_name "${BINARY}" NAME)
-# Start from the binary alone: copies bundled by an earlier build (which ldd would find through
-# $ORIGIN, hiding their system origin, or which the binary may no longer need) are removed.
-file(GLOB earlier "${dir}/*")
+# The folder is emptied below: only an FMU's platform folder (FMI 2.0 linux64, FMI 3.0
+# x86_64-linux) given by an absolute path that is no glob pattern, holding the binary.
+if(NOT IS_ABSOLUTE "${BINARY}" OR NOT EXISTS "${BINARY}" OR IS_DIRECTORY "${BINARY}"
+   OR NOT dir MATCHES "/binaries/(linux64|x86_64-linux)$" OR dir MATCHES "[][*?]")
+  message(FATAL_ERROR "bundle_libs.cmake: BINARY must be an existing binary in an FMU's "
+                      "binaries/linux64 or binaries/x86_64-linux folder, given by an absolute "
+                      "path without [ ] * ?: ${BINARY}")
+endif()
+# Start from the binary alone: the files (not folders) other than the binary, copies bundled
+# by an earlier build (which ldd would find through $ORIGIN, hiding their system origin, or
+# which the binary may no longer need), are removed.
+file(GLOB earlier LIST_DIRECTORIES false "${dir}/*")
 foreach(f IN LISTS earlier)
   get_filename_component(n "${f}" NAME)
-  if(NOT n STREQUAL binary_name)
+  get_filename_component(d "${f}" DIRECTORY)
+  if(d STREQUAL dir AND NOT n STREQUAL binary_name)
     file(REMOVE "${f}")
   endif()
 endforeach()
@@ -54,10 +64,10 @@ foreach(line IN LISTS lines)
       continue()
     endif()
     get_filename_component(real "${path}" REALPATH)
-    file(COPY_FILE "${real}" "${dir}/${name}" ONLY_IF_DIFFERENT)
+    file(COPY_FILE "${real}" "${dir}/${name}")
     message(STATUS "bundled ${name} (${real})")
     list(APPEND bundled_names "${name}")
-    list(APPEND bundled_paths "${real}")
+    list(APPEND bundled_paths "${path}")
   endif()
 endforeach()
 
@@ -70,13 +80,20 @@ set(copied_common "")
 
 # The Debian package owning `file` ("" when none), its copyright file copied to lic/<package>.txt
 # with the common-licenses texts it names.
+# dpkg knows a file by the path its package ships (on merged-/usr systems /lib/... may be what
+# it knows for what is /usr/lib/...): the path as given, its real path, and that without /usr.
 function(package_license file out_package)
-  execute_process(COMMAND dpkg-query -S "${file}" OUTPUT_VARIABLE owner RESULT_VARIABLE rc
-                  ERROR_QUIET)
+  get_filename_component(real "${file}" REALPATH)
+  string(REGEX REPLACE "^/usr/" "/" unmerged "${real}")
   set(pkg "")
-  if(rc EQUAL 0 AND owner MATCHES "^([^:, ]+)")
-    set(pkg "${CMAKE_MATCH_1}")
-  endif()
+  foreach(candidate IN ITEMS "${file}" "${real}" "${unmerged}")
+    execute_process(COMMAND dpkg-query -S "${candidate}" OUTPUT_VARIABLE owner RESULT_VARIABLE rc
+                    ERROR_QUIET)
+    if(rc EQUAL 0 AND owner MATCHES "^([^:, ]+)")
+      set(pkg "${CMAKE_MATCH_1}")
+      break()
+    endif()
+  endforeach()
   set(copyright "/usr/share/doc/${pkg}/copyright")
   if(pkg STREQUAL "" OR NOT EXISTS "${copyright}")
     message(WARNING "bundle_libs.cmake: no Debian copyright file for ${file}; its license is not in the FMU")

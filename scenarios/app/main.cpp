@@ -78,13 +78,13 @@ void add_table_options(CLI::App* cmd, std::string_view command, TableOptions& t)
   }
 }
 
-// --progress / --no-progress: +1 / -1; neither: 0 (only on a terminal).
 // CLI11 converts an empty value ("-j ''") to 0 for a number, which would then mean "the
 // default": refused here, naming the option.
 const CLI::Validator kNotEmpty(
     [](std::string& s) { return s.empty() ? std::string("empty value") : std::string(); }, "",
     "NOT_EMPTY");
 
+// --progress / --no-progress: +1 / -1; neither: 0 (only on a terminal).
 void add_progress_flags(CLI::App* cmd, int& flag) {
   cmd->add_flag_function("--progress", [&flag](std::int64_t) { flag = 1; },
                          "progress on stderr even when it is not a terminal");

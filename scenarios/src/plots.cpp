@@ -50,6 +50,7 @@ Csv read_csv(const std::string& path, std::ostream* warnings) {
   Csv c;
   c.path = path;
   std::string line;
+  bool trailer = false;  // every footfall trace ends with one (scenarios/README.md)
   if (!std::getline(in, line)) throw PlotInputError(path + ": empty file");
   {
     std::stringstream ss(line);
@@ -57,6 +58,7 @@ Csv read_csv(const std::string& path, std::ostream* warnings) {
     while (std::getline(ss, cell, ',')) c.columns.push_back(cell);
   }
   while (std::getline(in, line)) {
+    if (line.rfind("# footfall-trace:", 0) == 0) trailer = true;
     if (warnings != nullptr && line.rfind("# footfall-trace: complete=0", 0) == 0)
       *warnings << "footfall: warning: " << path << ": the trace is incomplete (" << line.substr(2)
                 << "); the plots show the samples it has\n";
@@ -77,6 +79,8 @@ Csv read_csv(const std::string& path, std::ostream* warnings) {
                       std::to_string(c.columns.size()));
     c.rows.push_back(std::move(r));
   }
+  if (!trailer)
+    throw PlotInputError(path + ": no '# footfall-trace:' trailer line (not a footfall trace, or cut short)");
   if (c.rows.size() < 2) throw PlotInputError(path + ": fewer than 2 samples");
   return c;
 }

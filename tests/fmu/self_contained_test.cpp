@@ -131,13 +131,20 @@ TEST_P(SelfContained, LicensesCoverEverythingItContains) {
     const std::string name = e.path().filename().string();
     if (name == bin.filename().string()) continue;
     ++libraries;
+    // Its own line: "  <library>, <package>: <package>.txt".
     const std::size_t at = index.find("\n  " + name + ", ");
     ASSERT_NE(at, std::string::npos) << name << " is not in license.txt:\n" << index;
-    const std::size_t colon = index.find(": ", at);
-    const std::string file = index.substr(colon + 2, index.find('\n', colon) - colon - 2);
+    const std::size_t end = index.find('\n', at + 1);
+    const std::string line = index.substr(at + 1, end - at - 1);
+    const std::size_t colon = line.find(": ");
+    ASSERT_NE(colon, std::string::npos) << line;
+    const std::string file = line.substr(colon + 2);
     EXPECT_GT(read_file(lic / file).size(), 100u) << name << ": " << file;
   }
-  EXPECT_GE(libraries, GetParam().simbody ? 3 : 1);
+  EXPECT_EQ(index.find("no Debian package owns"), std::string::npos) << index;
+  // urdfdom, console_bridge, tinyxml; the plant also Simbody's three, BLAS, LAPACK, gfortran,
+  // quadmath (Debian 12).
+  EXPECT_GE(libraries, GetParam().simbody ? 10 : 3);
   EXPECT_NE(index.find("  libeigen3-dev: libeigen3-dev.txt"), std::string::npos) << index;
   EXPECT_EQ(index.find("  libsundials-dev: libsundials-dev.txt") != std::string::npos, GetParam().simbody)
       << index;

@@ -266,6 +266,7 @@ TEST(CliReliability, UsageErrorsExitTwo) {
     EXPECT_FALSE(r.err.empty());
   }
   std::ofstream(log / "not_a_trace.csv") << "hello\n1,2,3\n";
+  std::ofstream(log / "other.csv") << "a,b\n1,2\n3,4\n";
   // Empty numbers (CLI11 would read them as 0, the "default" of -j and --shards) and a shard
   // count below 1, each named (the sweep file need not exist: options are checked first).
   struct Empty {
@@ -281,7 +282,10 @@ TEST(CliReliability, UsageErrorsExitTwo) {
            {{"sweep", "x.yaml", "--out", "o", "--slurm", "--array-max", ""}, "--array-max: empty value"},
            // A file that is not a footfall trace is bad input too.
            {{"plots", (log / "not_a_trace.csv").string(), "--out", (log / "png").string()},
-            "not_a_trace.csv: row 1 has 3 cells, the header 1"}}) {
+            "not_a_trace.csv: row 1 has 3 cells, the header 1"},
+           // Well formed, but not a trace: no trailer (refused whether gnuplot is there or not).
+           {{"plots", (log / "other.csv").string(), "--out", (log / "png").string()},
+            "other.csv: no '# footfall-trace:' trailer line"}}) {
     const CliRun r = run_cli(c.args, log);
     EXPECT_EQ(r.exit_code, 2) << c.args.back() << ": " << r.err;
     EXPECT_TRUE(contains(r.err, c.message)) << r.err;

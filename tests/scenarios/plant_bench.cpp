@@ -128,7 +128,11 @@ double trot_duration() {
 fsc::SimulationConfig trot_config(bool moving) {
   std::string yaml = "name: trot\nduration: " + std::to_string(trot_duration()) + "\n";
   if (moving) yaml += "command: {v_forward: 0.5}\n";
-  if (const char* urdf = std::getenv("FOOTFALL_BENCH_URDF")) yaml += "robot: {urdf: '" + std::string(urdf) + "'}\n";
+  if (const char* urdf = std::getenv("FOOTFALL_BENCH_URDF")) {
+    std::string quoted;  // YAML single-quoted: ' doubled
+    for (const char ch : std::string(urdf)) quoted += ch == '\'' ? std::string("''") : std::string(1, ch);
+    yaml += "robot: {urdf: '" + quoted + "'}\n";
+  }
   return fsc::parse_scenario(yaml, "plant_bench").config;
 }
 

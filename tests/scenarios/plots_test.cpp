@@ -45,7 +45,7 @@ TEST(Plots, MissingToolIsAClearError) {
   EXPECT_FALSE(fsc::plot_tool_available(o.tool));
   // A readable trace (the CSV is read first: bad input is reported whatever the machine has).
   const fsys::path csv = fsys::temp_directory_path() / "footfall_plots_tool_test.csv";
-  std::ofstream(csv) << "t[s]\n0\n0.001\n";
+  std::ofstream(csv) << "t[s]\n0\n0.001\n# footfall-trace: complete=1 samples=2\n";
   try {
     fsc::render_plots(csv.string(), "/tmp", o);
     FAIL() << "no error";

@@ -159,19 +159,20 @@ TEST(RobotDefaults, NominalStanceAgreesWithSimbodyAndLimits) {
 }
 
 TEST(RobotDefaults, ALateralComOffsetMovesTheFootholds) {
-  // The Unitree-style robot with its trunk's COM moved 40 mm to the left (5.2 of 12.72 kg:
-  // c_y = 16.4 mm, pybullet's Mini Cheetah has 13 mm). Statics: the derived foothold centres
-  // are the feet under the hips moved sideways by the composite COM's c_y (robot_defaults.hpp),
-  // and c_y is the mass-weighted mean (closed form). Closed loop, 4 s at 0.5 m/s: with the
-  // footholds under the hips the trunk leans (measured 17.9 deg largest roll), with them
-  // under the COM it rolls like the symmetric robot (8.6 deg; symmetric 7.6 deg).
+  // The Unitree-style robot with its trunk's COM moved 40 mm to the left and 20 mm forward
+  // (5.2 of 12.72 kg: c_y = 16.4 mm, pybullet's Mini Cheetah has 13 mm). Statics: the derived
+  // foothold centres are the feet under the hips moved sideways by the composite COM's c_y
+  // and not forward by its c_x (robot_defaults.hpp), and the offsets are the mass-weighted
+  // means (closed form). Closed loop, 4 s at 0.5 m/s: with the footholds under the hips the
+  // trunk leans (largest roll measured 17.2 deg), with them moved by c_y it rolls like
+  // the symmetric robot (8.1 deg; symmetric 7.6 deg).
   std::ifstream in(urdf("unitree_style_12kg.urdf"));
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string from = R"(<link name="trunk"><inertial><origin xyz="0.01 0 0"/>)";
   std::string text = ss.str();
   ASSERT_NE(text.find(from), std::string::npos);
-  text.replace(text.find(from), from.size(), R"(<link name="trunk"><inertial><origin xyz="0.01 0.04 0"/>)");
+  text.replace(text.find(from), from.size(), R"(<link name="trunk"><inertial><origin xyz="0.03 0.04 0"/>)");
   const std::string file = (std::filesystem::temp_directory_path() /
                             ("footfall_lateral_com_" + std::to_string(::getpid()) + ".urdf"))
                                .string();
@@ -180,6 +181,7 @@ TEST(RobotDefaults, ALateralComOffsetMovesTheFootholds) {
   const fsc::RobotDefaults d = fsc::derive_robot_defaults(robot);
   const fsc::RobotDefaults sym = fsc::derive_robot_defaults(fm::load_quadruped(urdf("unitree_style_12kg.urdf")));
   EXPECT_NEAR(d.p_BCom.y(), 5.2 * 0.04 / robot.total_mass(), 1e-12);
+  EXPECT_NEAR(d.p_BCom.x() - sym.p_BCom.x(), 5.2 * 0.02 / robot.total_mass(), 1e-12);
   EXPECT_NEAR(sym.p_BCom.y(), 0.0, 1e-15);
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_NEAR(d.p_BH[leg].y() - sym.p_BH[leg].y(), d.p_BCom.y(), 1e-12) << leg;
@@ -195,8 +197,8 @@ TEST(RobotDefaults, ALateralComOffsetMovesTheFootholds) {
   const fsc::SimulationResult under_hips = fsc::run_simulation(cfg);
   std::filesystem::remove(file);
   ASSERT_TRUE(under_com.complete && under_hips.complete);
-  EXPECT_LT(under_com.locomotion.max_roll_deg, 12.0);
-  EXPECT_GT(under_hips.locomotion.max_roll_deg, 14.0);
+  EXPECT_LT(under_com.locomotion.max_roll_deg, 12.0) << under_com.locomotion.max_roll_deg;
+  EXPECT_GT(under_hips.locomotion.max_roll_deg, 14.0) << under_hips.locomotion.max_roll_deg;
 }
 
 TEST(RobotDefaults, EveryTestRobotStands) {

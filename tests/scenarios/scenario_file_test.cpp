@@ -119,6 +119,14 @@ TEST(ScenarioFile, MoreSchemaErrors) {
     EXPECT_NE(msg.find(c.expected), std::string::npos)
         << "input:\n" << c.text << "message: " << msg << "\nexpected to contain: " << c.expected;
   }
+  // The known keys are listed once each, although the top level reads `name` and `robot` in
+  // two passes.
+  const std::string unknown = error_of("duration: 1\nbogus: 3\n");
+  for (const char* key : {" name,", " robot,", " duration,"}) {
+    const std::size_t first = unknown.find(key);
+    EXPECT_NE(first, std::string::npos) << key << ": " << unknown;
+    EXPECT_EQ(unknown.find(key, first + 1), std::string::npos) << key << " twice: " << unknown;
+  }
   // The parameter structs' own validate() messages are passed on with the file name.
   const std::string msg = error_of("controller: {balance: {fz_min: 100, fz_max: 50}}\n");
   EXPECT_EQ(msg.rfind("t.yaml: ", 0), 0u) << msg;

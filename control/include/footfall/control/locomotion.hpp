@@ -144,7 +144,8 @@ struct ControllerParams {
   SwingParams swing;
   EventParams event;
   BalanceParams balance;
-  // Hip ground-projection reference per leg in the trunk frame (foothold centre) [m].
+  // Foothold centre per leg in the trunk frame [m]: Cheetah 3's hip ground projections; for
+  // another robot the hip's moved sideways by its COM's lateral offset (robot_defaults.hpp).
   std::array<Eigen::Vector3d, kNumLegs> p_BH{
       Eigen::Vector3d(0.3, -0.173, 0), Eigen::Vector3d(0.3, 0.173, 0),
       Eigen::Vector3d(-0.3, -0.173, 0), Eigen::Vector3d(-0.3, 0.173, 0)};

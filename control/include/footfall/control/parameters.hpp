@@ -12,7 +12,7 @@
 //   structs' validate() keeps its own, wider, rules (e.g. > 0) for C++ callers, and runs on
 //   the assembled configuration.
 // - Not rows: controller.mode (the scenario's run mode, with `modes:`), the gait (`gait:`),
-//   the hip references p_BH and effort limits (derived from the robot, robot_defaults.hpp),
+//   the foothold centres p_BH and effort limits (derived from the robot, robot_defaults.hpp),
 //   and the collision-retry settings of SwingParams, which no scenario sets. For a URDF other
 //   than the embedded Cheetah 3 the balance mass, inertia and COM are derived from the robot
 //   before the file's keys are read (a key given overrides them); the table's defaults are

@@ -26,7 +26,9 @@
 // the way before it moves forward and keeps it at the apex while it crosses, for stepping over
 // an obstacle the event-based controller has bumped into (locomotion.hpp).
 //
-// Foothold (World): the hip's ground projection at touchdown plus the Raibert term
+// Foothold (World): the foothold centre's ground projection at touchdown (p_BH: the hip's,
+// or for a robot whose COM sits to one side the hip's moved sideways by that offset,
+// scenarios/robot_defaults.hpp) plus the Raibert term
 //   pf_xy = p_hip_xy + v_xy t_left + v_xy T_st / 2 + k_v (v_xy - v_cmd_xy)
 // where p_hip = p_WB + R_yaw p_BH (yaw-only rotation: roll and pitch do not move the foothold),
 // t_left the time left in the swing and T_st the stance duration. The offset from the hip

@@ -50,7 +50,8 @@ bool plot_tool_available(const std::string& tool = "gnuplot");
 
 // Renders fig3, fig7 and (when the trace has an early contact) fig9 from one trace into
 // out_dir (created if needed). Returns the PNGs written. Throws PlotInputError when the CSV
-// cannot be read, is malformed, lacks a column or has fewer than 2 rows (checked first), and
+// cannot be read, is malformed, has no `# footfall-trace:` trailer or fewer than 2 rows (all
+// checked before the tool is looked for), lacks a column or (Fig. 9) a scheduled lift-off, and
 // PlotError when the tool is missing (the message says which package to install) or failed
 // (its stderr in the message).
 std::vector<std::string> render_plots(const std::string& trace_csv, const std::string& out_dir,
