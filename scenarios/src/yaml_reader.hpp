@@ -111,13 +111,7 @@ inline std::string suggest(const std::string& key, const std::vector<std::string
   if (!best.empty() && best_d <= std::max<int>(2, static_cast<int>(key.size()) / 3))
     s = " (did you mean '" + best + "'?)";
   s += "; known keys:";
-  // Each once, in the order read (a key read twice, e.g. `name` by two passes, is one key).
-  std::vector<std::string_view> listed;
-  for (const auto& k : known) {
-    if (std::find(listed.begin(), listed.end(), k) != listed.end()) continue;
-    s += (listed.empty() ? " " : ", ") + k;
-    listed.push_back(k);
-  }
+  for (size_t i = 0; i < known.size(); ++i) s += (i ? ", " : " ") + known[i];
   return s;
 }
 
@@ -170,7 +164,8 @@ class Map {
 
   // The value under `key` (marks the key as known), or nullptr.
   const YAML::Node* get(const std::string& key) {
-    known_.push_back(key);
+    // Once, in the order first asked for (the top level asks for `name` and `robot` twice).
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
     const auto it = index_.find(key);
     if (it == index_.end()) return nullptr;
     Entry& e = entries_[it->second];
